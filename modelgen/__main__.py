@@ -1,0 +1,4 @@
+"""python -m modelgen"""
+from .cli import main
+
+main()

@@ -1,0 +1,4 @@
+"""Pure analyses of derived equations: canonical form, classification, state form."""
+from .model import Model, analyse
+
+__all__ = ["Model", "analyse"]

@@ -1,0 +1,48 @@
+"""The analysed model: canonical ODEs, classification and state form of one derivation."""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from ..errors import Location
+from ..laws.derivation import Derivation
+from ..spec.model import Spec
+from .canonical import ODE, canonical
+from .classify import Classification, classify
+from .statespace import StateFormError, StateSpace, state_space
+from .variables import Variables, variables_of
+
+
+@dataclass(frozen=True)
+class Model:
+    derivation: Derivation
+    variables: Variables
+    odes: tuple[ODE, ...]
+    classification: Classification
+    state_space: StateSpace
+
+    @property
+    def spec(self) -> Spec:
+        return self.derivation.spec
+
+    @property
+    def order_names(self) -> dict[str, int]:
+        order = self.spec.declaration_order()
+        for name in self.derivation.unknowns:
+            order.setdefault(name, len(order))
+        return order
+
+
+def analyse(derivation: Derivation) -> Model:
+    variables = variables_of(derivation)
+    spec = derivation.spec
+    order_names = spec.declaration_order()
+    odes = tuple(canonical(residual, index, variables)
+                 for index, residual in enumerate(derivation.residuals))
+    classification = classify(odes, variables, order_names)
+    try:
+        form = state_space(derivation.residuals, variables, derivation.outputs, spec.state_names,
+                           lti=classification.lti)
+    except StateFormError as error:
+        error.location = error.location or Location(spec.file)
+        raise
+    return Model(derivation, variables, odes, classification, form)

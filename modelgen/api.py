@@ -1,0 +1,34 @@
+"""The Python API: load a spec, derive its model, render it."""
+from __future__ import annotations
+
+import os
+import tempfile
+
+from .analysis.model import Model, analyse
+from .laws import derive
+from .spec.load import load_spec
+from .spec.model import Spec
+
+
+def build(path: str) -> Model:
+    """Load, derive and analyse the spec at ``path``."""
+    return analyse(derive(load_spec(path)))
+
+
+def model_of(spec: Spec) -> Model:
+    return analyse(derive(spec))
+
+
+def write_atomic(path: str, text: str) -> None:
+    """Write ``text`` to ``path`` through a temporary file and a rename, so that an interrupted
+    run never leaves a truncated file or clobbers an existing one."""
+    folder = os.path.dirname(os.path.abspath(path))
+    handle, temporary = tempfile.mkstemp(prefix=".modelgen-", dir=folder)
+    try:
+        with os.fdopen(handle, "w", encoding="utf-8", newline="\n") as stream:
+            stream.write(text)
+        os.replace(temporary, path)
+    except BaseException:
+        if os.path.exists(temporary):
+            os.unlink(temporary)
+        raise

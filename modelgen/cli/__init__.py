@@ -1,0 +1,7 @@
+"""The command-line interface: the one place where errors become messages and exit codes."""
+from __future__ import annotations
+
+from .app import app, main
+from . import commands  # noqa: F401,E402  (registers the commands on app)
+
+__all__ = ["app", "main"]

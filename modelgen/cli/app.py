@@ -1,0 +1,109 @@
+"""The typer app, the error boundary and output helpers shared by every command.
+
+Nothing here imports sympy at module level: ``modelgen --help`` stays fast.
+"""
+from __future__ import annotations
+
+import os
+import sys
+from collections.abc import Callable
+from enum import Enum
+from typing import Annotated, Any, NoReturn
+
+import typer
+
+from .. import __version__
+
+EXIT_OK, EXIT_WRONG, EXIT_BAD_INPUT, EXIT_INTERNAL = 0, 1, 2, 3
+
+app = typer.Typer(
+    name="modelgen",
+    help="Derive governing ODEs, classification and state form of lumped physical systems "
+         "from a YAML spec.",
+    no_args_is_help=True, add_completion=False, pretty_exceptions_enable=False,
+    context_settings={"help_option_names": ["-h", "--help"]},
+)
+
+
+class Format(str, Enum):
+    text = "text"
+    json = "json"
+
+
+FormatOption = Annotated[Format, typer.Option("--format", "-f", help="Output format.")]
+PlainOption = Annotated[bool, typer.Option("--plain", help="Plain text, no colour or styling.")]
+OutputOption = Annotated[str | None, typer.Option("--output", "-o", metavar="FILE",
+                                                  help="Write to FILE (atomically) instead "
+                                                       "of standard output.")]
+SpecArgument = Annotated[str, typer.Argument(metavar="SPEC", help="The model's YAML spec.")]
+
+
+def _version(value: bool) -> None:
+    if value:
+        typer.echo(f"modelgen {__version__}")
+        raise typer.Exit(EXIT_OK)
+
+
+@app.callback()
+def _root(version: Annotated[bool, typer.Option("--version", callback=_version,
+                                                is_eager=True,
+                                                help="Show the version and exit.")] = False,
+          ) -> None:
+    """modelgen: from a physical system to a dynamic model (Lecture 2's workflow)."""
+
+
+def fail(message: str, code: int = EXIT_BAD_INPUT) -> NoReturn:
+    sys.stderr.write(message.rstrip("\n") + "\n")
+    raise typer.Exit(code)
+
+
+def guarded(action: Callable[[], int | None]) -> None:
+    """Run a command: modelgen's errors become one-line messages and exit code 2."""
+    from ..errors import ModelgenError
+
+    try:
+        code = action()
+    except ModelgenError as error:
+        fail(error.render())
+    except RecursionError:
+        fail("error: input is nested too deeply to process")
+    except MemoryError:
+        fail("error: input is too large to process")
+    except KeyboardInterrupt:
+        fail("interrupted", 130)
+    except (typer.Exit, typer.Abort, SystemExit):
+        raise
+    except Exception as error:  # noqa: BLE001 - the boundary: never a traceback for a user
+        fail(f"internal error: {type(error).__name__}: {error} (please report this with the "
+             "spec that caused it)", EXIT_INTERNAL)
+    raise typer.Exit(code or EXIT_OK)
+
+
+def styled(plain_flag: bool) -> bool:
+    """Rich styling only on a terminal, never when piped, with NO_COLOR, or with --plain."""
+    return not plain_flag and sys.stdout.isatty() and not os.environ.get("NO_COLOR")
+
+
+def emit(text: str, output: str | None) -> None:
+    if output:
+        from ..api import write_atomic
+
+        write_atomic(output, text)
+    else:
+        sys.stdout.write(text)
+        sys.stdout.flush()
+
+
+def show_sections(sections: list[Any], plain_flag: bool, output: str | None) -> None:
+    from ..render.document import plain
+
+    if output or not styled(plain_flag):
+        emit(plain(sections), output)
+        return
+    from .console import print_sections
+
+    print_sections(sections)
+
+
+def main() -> None:
+    app()

@@ -1,0 +1,217 @@
+"""Turn a parsed expression tree into sympy objects, resolving names against a Namespace.
+
+Every bound that keeps later algebra from hanging (exponent size, division by zero) is checked
+here, where the offending text is still known.
+"""
+from __future__ import annotations
+
+import math
+
+import sympy
+
+from ..errors import ExprError, did_you_mean
+from . import symbols
+from .namespace import CONSTANTS, FUNCTIONS, Namespace
+from .syntax import Binary, Call, Equation, Matrix, Name, Node, Num, Unary, parse
+
+MAX_EXPONENT = 100
+MAX_RESULT_DIGITS = 300
+
+
+class Builder:
+    def __init__(self, source: str, namespace: Namespace) -> None:
+        self.source = source
+        self.namespace = namespace
+
+    def error(self, message: str, node: Node) -> ExprError:
+        return ExprError(message, self.source, node.start, node.end)
+
+    def build(self, node: Node) -> sympy.Expr:
+        if isinstance(node, Num):
+            return self.number(node)
+        if isinstance(node, Name):
+            return self.name(node)
+        if isinstance(node, Unary):
+            operand = self.build(node.operand)
+            return -operand if node.op == "-" else operand
+        if isinstance(node, Binary):
+            return self.binary(node)
+        if isinstance(node, Call):
+            return self.call(node)
+        if isinstance(node, Equation):
+            raise self.error("an equation ('=') is not allowed here", node)
+        if isinstance(node, Matrix):
+            raise self.error("a matrix is not allowed here", node)
+        raise self.error("unsupported expression", node)  # pragma: no cover - exhaustive above
+
+    def number(self, node: Num) -> sympy.Expr:
+        text = node.text
+        if any(ch in text for ch in ".eE"):
+            return sympy.Float(text, 15)
+        return sympy.Integer(int(text))
+
+    def name(self, node: Name) -> sympy.Expr:
+        entry = self.namespace.get(node.name)
+        if entry is None:
+            if node.name in CONSTANTS and not node.primes:
+                return CONSTANTS[node.name]
+            if node.name == "t" and not node.primes:
+                return symbols.t
+            if node.name in FUNCTIONS:
+                raise self.error(f"'{node.name}' is a function; write {node.name}(...)", node)
+            raise self.unknown(node.name, node)
+        if node.primes:
+            if entry.max_order == 0 and not entry.base:
+                raise self.error(f"'{node.name}' is a {entry.kind} and has no time derivative; "
+                                 "only coordinates, states and signals take a prime", node)
+            if entry.max_order and entry.order + node.primes > entry.max_order:
+                raise self.error(f"{node.name}{chr(39) * node.primes} is a derivative of order "
+                                 f"{entry.order + node.primes}; at most "
+                                 f"{entry.max_order - entry.order} prime(s) are allowed on "
+                                 f"'{node.name}'", node)
+            return entry.derivative(node.primes)
+        return entry.value
+
+    def unknown(self, name: str, node: Node) -> ExprError:
+        known = self.namespace.names()
+        hint = did_you_mean(name, known)
+        if not hint and len(name) > 1:
+            # Students write kq for k*q: say so when the name splits into declared names.
+            split = split_product(name, known)
+            if split:
+                hint = f"; did you mean {'*'.join(split)}?"
+        return self.error(f"unknown name '{name}'{hint}", node)
+
+    def binary(self, node: Binary) -> sympy.Expr:
+        left = self.build(node.left)
+        right = self.build(node.right)
+        if node.op == "+":
+            return left + right
+        if node.op == "-":
+            return left - right
+        if node.op == "*":
+            return left * right
+        if node.op == "/":
+            if right == 0:
+                raise self.error("division by zero", node.right)
+            return left / right
+        return self.power(left, right, node)
+
+    def power(self, base: sympy.Expr, exponent: sympy.Expr, node: Binary) -> sympy.Expr:
+        if exponent.is_Number:
+            if abs(exponent) > MAX_EXPONENT:
+                raise self.error(f"exponent {exponent} is too large (the limit is "
+                                 f"{MAX_EXPONENT})", node.right)
+            if base == 0 and exponent.is_negative:
+                raise self.error("division by zero (0 to a negative power)", node)
+            if base.is_Number and base != 0:
+                digits = float(abs(exponent)) * abs(math.log10(abs(float(base))))
+                if digits > MAX_RESULT_DIGITS:
+                    raise self.error(f"{base}^{exponent} has too many digits", node)
+        elif exponent.has(sympy.Symbol) or exponent.has(sympy.Function):
+            pass
+        else:
+            raise self.error("exponent must be a number or an expression of declared names",
+                             node.right)
+        return sympy.Pow(base, exponent)
+
+    def call(self, node: Call) -> sympy.Expr:
+        name = node.function
+        primes = len(name) - len(name.rstrip("'"))
+        name = name.rstrip("'")
+        if name == "diff":
+            return self.diff(node)
+        entry = self.namespace.get(name)
+        if entry is not None:
+            # m(t), q(t), u(t): a declared quantity written with its time argument.
+            if len(node.args) != 1 or not (isinstance(node.args[0], Name)
+                                           and node.args[0].name == "t"
+                                           and not node.args[0].primes):
+                raise self.error(f"'{name}' is a {entry.kind}, not a function; write {name} or "
+                                 f"{name}(t)", node)
+            if primes:
+                return self.name(Name(node.start, node.end, name, primes))
+            return entry.value
+        if name not in FUNCTIONS:
+            hint = did_you_mean(name, list(FUNCTIONS) + self.namespace.names())
+            raise self.error(f"unknown function '{name}'{hint}", node)
+        if primes:
+            raise self.error("a prime (') may only follow a name, as in q'", node)
+        function, arity = FUNCTIONS[name]
+        if len(node.args) != arity:
+            plural = "s" if arity > 1 else ""
+            raise self.error(f"{name}() takes {arity} argument{plural}, got {len(node.args)}",
+                             node)
+        args = [self.build(arg) for arg in node.args]
+        if name in ("log", "ln") and args[0] == 0:
+            raise self.error("log(0) is undefined", node)
+        return function(*args)
+
+    def diff(self, node: Call) -> sympy.Expr:
+        args = node.args
+        if len(args) not in (2, 3):
+            raise self.error("diff takes (name, t) or (name, t, order)", node)
+        target, variable = args[0], args[1]
+        if isinstance(target, Call) and len(target.args) == 1:
+            target = Name(target.start, target.end, target.function)
+        if not isinstance(target, Name):
+            raise self.error("diff differentiates a name, as in diff(q, t, 2)", args[0])
+        if not (isinstance(variable, Name) and variable.name == "t" and not variable.primes):
+            raise self.error("diff differentiates with respect to t", variable)
+        order = 1
+        if len(args) == 3:
+            count = args[2]
+            if not (isinstance(count, Num) and count.text.isdigit() and 1 <= int(count.text) <= 9):
+                raise self.error("the order of diff must be a whole number from 1 to 9", count)
+            order = int(count.text)
+        return self.name(Name(node.start, node.end, target.name, target.primes + order))
+
+
+def split_product(name: str, known: list[str]) -> list[str] | None:
+    """Split 'mgl' into ['m', 'g', 'l'] when every piece is a declared name (longest first)."""
+    if len(name) > 40:
+        return None
+    names = sorted(known, key=lambda n: (-len(n), n))
+    memo: dict[str, list[str] | None] = {}
+
+    def split(rest: str) -> list[str] | None:
+        if not rest:
+            return []
+        if rest in memo:
+            return memo[rest]
+        found = None
+        for candidate in names:
+            if rest.startswith(candidate):
+                tail = split(rest[len(candidate):])
+                if tail is not None:
+                    found = [candidate, *tail]
+                    break
+        memo[rest] = found
+        return found
+
+    pieces = split(name)
+    return pieces if pieces and len(pieces) > 1 else None
+
+
+def build_expression(source: str, namespace: Namespace) -> sympy.Expr:
+    """Parse and build one expression (no '=')."""
+    builder = Builder(source, namespace)
+    result = builder.build(parse(source, "expression"))
+    return _finite(result, source)
+
+
+def build_equation(source: str, namespace: Namespace) -> tuple[sympy.Expr, sympy.Expr]:
+    """Parse and build one equation 'left = right'."""
+    tree = parse(source, "equation")
+    assert isinstance(tree, Equation)
+    builder = Builder(source, namespace)
+    left = _finite(builder.build(tree.left), source)
+    right = _finite(builder.build(tree.right), source)
+    return left, right
+
+
+def _finite(value: sympy.Expr, source: str) -> sympy.Expr:
+    if value.has(sympy.zoo, sympy.nan, sympy.oo, -sympy.oo):
+        raise ExprError("expression is undefined (division by zero or infinity)", source, 0,
+                        len(source))
+    return value

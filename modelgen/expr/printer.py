@@ -1,0 +1,139 @@
+"""Print sympy expressions back in modelgen's own syntax (parseable) or its display form.
+
+The syntax form (``m*q'' + b*q' + k*q``) is what JSON carries and what parses back to the same
+expression; the display form (``m q'' + b q' + k q``, θ for theta) is the textbook look for a
+terminal. Factors of a product are ordered as the spec declares its names (m g l sin θ).
+"""
+from __future__ import annotations
+
+from collections.abc import Mapping
+
+import sympy
+from sympy.printing.precedence import PRECEDENCE, precedence
+from sympy.printing.str import StrPrinter
+
+from .syntax import GREEK
+
+_GREEK_NAMES = {name: letter for letter, name in GREEK.items()}
+_FUNCTION_NAMES = {"Abs": "abs", "Heaviside": "heaviside", "Min": "min", "Max": "max"}
+
+
+def display_name(name: str) -> str:
+    """theta -> θ, b_theta -> b_θ, q_e -> q_e: Greek letter names shown as letters."""
+    base = name.rstrip("'")
+    primes = name[len(base):]
+    parts = [_GREEK_NAMES.get(part, part) for part in base.split("_")]
+    return "_".join(parts) + primes
+
+
+class SyntaxPrinter(StrPrinter):
+    """Prints with '^', and orders product factors by the spec's declaration order."""
+
+    printmethod = "_modelgen_syntax"
+
+    def __init__(self, order: Mapping[str, int] | None = None, display: bool = False) -> None:
+        super().__init__({"order": "none"})
+        self.name_order = dict(order or {})
+        self.display = display
+        self.times = " " if display else "*"
+
+    def _factor_key(self, factor: sympy.Expr) -> tuple[int, int, str]:
+        base = factor.base if factor.is_Pow else factor
+        if isinstance(base, sympy.Symbol):
+            name = base.name.rstrip("'")
+            return (0, self.name_order.get(name, 10_000), base.name)
+        if isinstance(base, sympy.Function) and base.args == (sympy.Symbol("t", real=True),):
+            return (0, self.name_order.get(type(base).__name__, 10_000), str(base))
+        return (1, 0, sympy.default_sort_key(factor).__repr__())
+
+    def _print_Symbol(self, expr: sympy.Symbol) -> str:
+        return display_name(expr.name) if self.display else expr.name
+
+    def _print_Function(self, expr: sympy.Function) -> str:
+        name = type(expr).__name__
+        name = _FUNCTION_NAMES.get(name, name)
+        if self.display:
+            name = display_name(name)
+        return f"{name}({', '.join(self._print(arg) for arg in expr.args)})"
+
+    _print_Abs = _print_Function
+    _print_Heaviside = _print_Function
+    _print_sign = _print_Function
+
+    def _print_MinMaxBase(self, expr: sympy.Expr) -> str:
+        name = _FUNCTION_NAMES[type(expr).__name__]
+        return f"{name}({', '.join(self._print(arg) for arg in expr.args)})"
+
+    _print_Min = _print_MinMaxBase
+    _print_Max = _print_MinMaxBase
+
+    def _print_Float(self, expr: sympy.Float) -> str:
+        return repr(float(expr))
+
+    def _print_Pi(self, expr: sympy.Expr) -> str:
+        return "π" if self.display else "pi"
+
+    def _print_Exp1(self, expr: sympy.Expr) -> str:
+        return "exp(1)"
+
+    def _print_Rational(self, expr: sympy.Rational) -> str:
+        return str(expr.p) if expr.q == 1 else f"{expr.p}/{expr.q}"
+
+    def _print_Pow(self, expr: sympy.Pow, rational: bool = False) -> str:
+        base, exponent = expr.as_base_exp()
+        if exponent == sympy.S.Half:
+            return f"sqrt({self._print(base)})"
+        if exponent.is_Rational and exponent.is_negative:
+            return self._print_Mul(sympy.Mul(sympy.S.One, expr, evaluate=False))
+        base_text = self._print(base)
+        if precedence(base) <= PRECEDENCE["Pow"] or base.is_Pow or (
+                base.is_Number and base.is_negative) or base.is_Rational and base.q != 1:
+            base_text = f"({base_text})"
+        exponent_text = self._print(exponent)
+        if not (exponent.is_Integer and exponent >= 0) and not exponent.is_Symbol:
+            exponent_text = f"({exponent_text})"
+        return f"{base_text}^{exponent_text}"
+
+    def _print_Mul(self, expr: sympy.Expr) -> str:
+        coefficient, rest = expr.as_coeff_Mul()
+        if coefficient.is_negative:
+            return "-" + self._print_Mul_positive(-coefficient, rest)
+        return self._print_Mul_positive(coefficient, rest)
+
+    def _print_Mul_positive(self, coefficient: sympy.Expr, rest: sympy.Expr) -> str:
+        numerator: list[sympy.Expr] = []
+        denominator: list[sympy.Expr] = []
+        for factor in sympy.Mul.make_args(rest):
+            if factor.is_Pow and factor.exp.is_Rational and factor.exp.is_negative:
+                denominator.append(sympy.Pow(factor.base, -factor.exp))
+            elif factor != 1:
+                numerator.append(factor)
+        numerator.sort(key=self._factor_key)
+        denominator.sort(key=self._factor_key)
+        top = [self.parenthesize(factor, PRECEDENCE["Mul"], strict=False) for factor in numerator]
+        bottom = [self.parenthesize(factor, PRECEDENCE["Mul"], strict=False)
+                  for factor in denominator]
+        if coefficient.is_Rational:
+            if coefficient.p != 1 or not top:
+                top.insert(0, str(coefficient.p))
+            if coefficient.q != 1:
+                bottom.insert(0, str(coefficient.q))
+        elif coefficient != 1:
+            top.insert(0, self._print(coefficient))
+        text = self.times.join(top)
+        if bottom:
+            below = self.times.join(bottom)
+            if len(bottom) > 1:
+                below = f"({below})"
+            text = f"{text}/{below}"
+        return text
+
+
+def to_text(expr: sympy.Expr, order: Mapping[str, int] | None = None) -> str:
+    """The parseable syntax form of an expression."""
+    return SyntaxPrinter(order).doprint(expr)
+
+
+def to_display(expr: sympy.Expr, order: Mapping[str, int] | None = None) -> str:
+    """The textbook display form: implicit products, Greek letters."""
+    return SyntaxPrinter(order, display=True).doprint(expr)

@@ -1,0 +1,38 @@
+"""Physical laws: pick the law from the kinds of element a spec uses, and apply it."""
+from __future__ import annotations
+
+from collections.abc import Callable
+
+from ..errors import SpecError
+from ..spec.model import Spec
+from .derivation import Balance, Derivation
+from .given import given
+from .newton import newton
+
+__all__ = ["Balance", "Derivation", "derive"]
+
+
+def _laws() -> dict[frozenset[str], Callable[[Spec], Derivation]]:
+    table: dict[frozenset[str], Callable[[Spec], Derivation]] = {
+        frozenset({"mechanical"}): newton,
+    }
+    try:
+        from .kirchhoff import LAWS
+    except ImportError:
+        return table
+    table.update(LAWS)
+    return table
+
+
+def derive(spec: Spec) -> Derivation:
+    """Apply the law the spec's elements call for (or take its given equations)."""
+    if spec.equations:
+        return given(spec)
+    if not spec.elements:
+        raise SpecError("the spec has neither elements nor equations", None)
+    domains = frozenset(type(element).domain for element in spec.elements)
+    law = _laws().get(domains)
+    if law is None:
+        raise SpecError(f"no law combines elements of the domains {', '.join(sorted(domains))}",
+                        spec.elements[0].loc)
+    return law(spec)

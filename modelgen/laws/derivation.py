@@ -1,0 +1,44 @@
+"""The result of applying a physical law: governing equations plus the steps that led to them."""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import sympy
+
+from ..elements.base import Force
+from ..spec.model import Spec
+
+
+@dataclass(frozen=True)
+class Balance:
+    """One application of the law: a body's free-body diagram (or a loop's voltages).
+
+    The law reads ``inertia_term = sum(forces)``: m q'' = u + d - b q' - k q.
+    """
+
+    coordinate: str
+    body: str
+    law: str  # in words: "Newton's second law, sum of forces = m q''"
+    forces: tuple[Force, ...]
+    inertia_term: sympy.Expr
+    quantity: str = "force"  # force, torque, voltage, current
+
+
+@dataclass(frozen=True)
+class Derivation:
+    """Governing equations ``residual = 0``, one per unknown, with the steps kept.
+
+    ``unknowns`` are the dependent variables (coordinates, or velocities/currents when the
+    position or charge never enters); their derivatives are the symbols u, u', u'' of
+    ``expr.symbols.signal``.
+    """
+
+    spec: Spec
+    law: str
+    unknowns: tuple[str, ...]
+    residuals: tuple[sympy.Expr, ...]
+    balances: tuple[Balance, ...] = ()
+    outputs: tuple[tuple[str, sympy.Expr], ...] = ()
+    notes: tuple[str, ...] = ()
+    # Meaning of each unknown when it is not a declared coordinate (v = x', i = q_e').
+    meanings: dict[str, str] = field(default_factory=dict)

@@ -1,0 +1,44 @@
+"""Newton's second law: for each body, the sum of forces (torques) equals m q'' (J θ'')."""
+from __future__ import annotations
+
+import sympy
+
+from ..elements.base import Force, MechanicalElement
+from ..errors import SpecError
+from ..expr import symbols
+from ..expr.printer import to_display
+from ..spec.model import Spec
+from .derivation import Balance, Derivation
+from .velocity import in_velocity
+
+
+def newton(spec: Spec) -> Derivation:
+    inertias = {c.name: c.inertia for c in spec.coordinates}
+    by_body: dict[str, list[Force]] = {c.name: [] for c in spec.coordinates}
+    for element in spec.elements:
+        assert isinstance(element, MechanicalElement)
+        for force in element.forces(inertias):
+            by_body[force.on].append(force)
+    balances = []
+    residuals = []
+    for coordinate in spec.coordinates:
+        forces = tuple(by_body[coordinate.name])
+        inertia = coordinate.inertia
+        if inertia is None and not forces:
+            raise SpecError(f"coordinate '{coordinate.name}' has no inertia and no element acts "
+                            "on it: give the body an inertia or connect it", coordinate.loc)
+        rotational = coordinate.domain == "rotational"
+        quantity = "torque" if rotational else "force"
+        acceleration = symbols.signal(coordinate.name, 2)
+        inertia_term = (inertia or sympy.S.Zero) * acceleration
+        sigma = "sum of torques" if rotational else "sum of forces"
+        law = (f"Newton's second law: {sigma} = {to_display(inertia_term)}" if inertia
+               is not None else f"massless point: {sigma} = 0")
+        balances.append(Balance(coordinate.name, coordinate.body, law, forces, inertia_term,
+                                quantity))
+        total = sympy.Add(*(force.value for force in forces))
+        residuals.append(inertia_term - total)
+    derivation = Derivation(spec, "Newton's second law", tuple(c.name for c in spec.coordinates),
+                            tuple(residuals), tuple(balances),
+                            tuple((o.name, o.expr) for o in spec.outputs))
+    return in_velocity(derivation)

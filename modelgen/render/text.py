@@ -1,0 +1,170 @@
+"""The derive report as text sections, in the order of the lecture's workflow (§5, §10)."""
+from __future__ import annotations
+
+from ..analysis.model import Model
+from .document import Lines, Section, Table
+from .math import ModelPrinter, matrix_block
+
+_ROLE_TITLE = {"reference": "reference", "input": "control input", "disturbance": "disturbance",
+               "parameter": "parameter"}
+DENSE_LIMIT = 12  # matrices with more rows or columns are summarised, not printed in full
+
+
+def summary_section(model: Model) -> Section:
+    spec = model.spec
+    lines = [f"{spec.name}: {spec.description}" if spec.description else spec.name]
+    if spec.objective:
+        lines.append(f"objective: {spec.objective}")
+    if spec.domain != "generic":
+        lines.append(f"domain: {spec.domain}")
+    if spec.includes:
+        lines.append(f"boundary includes: {', '.join(spec.includes)}")
+    if spec.excludes:
+        lines.append(f"boundary excludes: {', '.join(spec.excludes)}")
+    blocks: list[Lines | Table] = [Lines(tuple(lines))]
+    if spec.assumptions:
+        blocks.append(Lines(("assumptions:", *(f"  - {a}" for a in spec.assumptions))))
+    return Section("Model", tuple(blocks))
+
+
+def roles_section(model: Model, show: ModelPrinter) -> Section:
+    """Lecture 2, Table 1: every quantity with its role, symbol, meaning and unit."""
+    spec = model.spec
+    rows: list[tuple[str, str, str, str]] = []
+    meanings = model.derivation.meanings
+    for state in model.state_space.states:
+        meaning = show.expr(state.meaning)
+        base = state.meaning.name.rstrip("'")
+        order = len(state.meaning.name) - len(base)
+        described = next((c.description for c in spec.coordinates if c.name == base), "")
+        if base in meanings:
+            described = f"{show.symbol(meanings[base])}, rate of {meanings[base].rstrip(chr(39))}"
+        if order:
+            described = f"time derivative of {show.symbol(base)}" if order == 1 else (
+                f"derivative {order} of {show.symbol(base)}")
+        rows.append(("state", show.symbol(state.name), f"{meaning}" + (
+            f" ({described})" if described else ""), ""))
+    for quantity in (*spec.references, *spec.inputs, *spec.disturbances):
+        rows.append((_ROLE_TITLE[quantity.role], show.symbol(quantity.name),
+                     quantity.description, quantity.unit))
+    for output in spec.outputs:
+        rows.append(("output", show.symbol(output.name),
+                     f"{show.expr(output.expr)}" + (f" ({output.description})"
+                                                    if output.description else ""), ""))
+    for parameter in spec.parameters:
+        symbol = show.expr(parameter.symbol) if parameter.definition is None else (
+            f"{show.expr(parameter.symbol)} = {show.expr(parameter.definition)}")
+        rows.append(("parameter", symbol, parameter.description, parameter.unit))
+    return Section("Quantities (Lecture 2, Table 1)",
+                   (Table(("role", "symbol", "meaning", "unit"), tuple(rows)),))
+
+
+def steps_section(model: Model, show: ModelPrinter) -> Section:
+    derivation = model.derivation
+    spec = model.spec
+    blocks: list[Lines | Table] = []
+    coordinate_lines = []
+    for coordinate in spec.coordinates:
+        text = f"{show.symbol(coordinate.name)}: {coordinate.description or coordinate.name}"
+        if coordinate.positive:
+            text += f"; positive {coordinate.positive}"
+        coordinate_lines.append(text)
+    blocks.append(Lines(("Step 1. Coordinates and sign conventions:",
+                         *(f"  {line}" for line in coordinate_lines))))
+    if derivation.balances:
+        rows = []
+        for balance in derivation.balances:
+            body = balance.body or balance.coordinate
+            for force in balance.forces:
+                rows.append((body, force.label, show.expr(force.value)))
+            if not balance.forces:
+                rows.append((body, "(no forces)", "0"))
+        blocks.append(Lines(("Step 2. Free-body diagram: forces along each positive "
+                             "direction",)))
+        blocks.append(Table(("body", "load", "value"), tuple(rows)))
+        law_lines = [f"Step 3. Apply {derivation.law}:"]
+        for balance in derivation.balances:
+            total = " + ".join(show.expr(f.value) for f in balance.forces) or "0"
+            total = total.replace("+ -", "- ")
+            law_lines.append(f"  {balance.law}")
+            law_lines.append(f"    {show.expr(balance.inertia_term)} = {total}")
+        blocks.append(Lines(tuple(law_lines)))
+    else:
+        blocks.append(Lines((f"The spec gives its equations directly ({derivation.law}).",)))
+    for note in derivation.notes:
+        blocks.append(Lines((f"Note: {note}",)))
+    return Section("Derivation", tuple(blocks))
+
+
+def equations_section(model: Model, show: ModelPrinter) -> Section:
+    lines = []
+    for ode in model.odes:
+        lhs, rhs = show.ode(ode)
+        lines.append(f"{lhs} = {rhs}")
+    return Section("Governing equations", (Lines(tuple(lines), math=True),))
+
+
+def classification_section(model: Model) -> Section:
+    c = model.classification
+    lines = [f"order: {c.order} ({c.reasons['order']})",
+             f"initial conditions: {', '.join(c.initial_conditions)}",
+             c.reasons["linearity"]]
+    if "smoothness" in c.reasons:
+        lines.append(c.reasons["smoothness"])
+    lines.append(c.reasons["time"])
+    lines.append(f"verdict: {c.summary()}")
+    return Section("Classification (Lecture 2, §7)", (Lines(tuple(lines)),))
+
+
+def state_section(model: Model, show: ModelPrinter) -> Section:
+    form = model.state_space
+    state_vector = ", ".join(show.expr(s.meaning) for s in form.states)
+    names = ", ".join(show.symbol(s.name) for s in form.states)
+    blocks: list[Lines | Table] = [
+        Lines((f"x = [{names}] = [{state_vector}]",
+               *(f"{show.symbol(s.name)} = {show.expr(s.meaning)}" for s in form.states))),
+        Lines(tuple(show.state_equations()), math=True),
+    ]
+    if form.outputs:
+        blocks.append(Lines(tuple(show.output_equations()), math=True))
+    if form.matrices is not None:
+        vectors = [f"u = [{', '.join(show.expr(s) for s in form.inputs)}]"]
+        if form.disturbances:
+            vectors.append(f"d = [{', '.join(show.expr(s) for s in form.disturbances)}]")
+        if form.outputs:
+            vectors.append(f"y = [{', '.join(show.symbol(n) for n in form.outputs)}]")
+        blocks.append(Lines((f"LTI: x' = A x + B u + E d, y = C x + D u + F d   with "
+                             + "; ".join(vectors),)))
+        matrix_lines: list[str] = []
+        for name, matrix in form.matrices.items():
+            if matrix.rows == 0 or matrix.cols == 0:
+                continue
+            if max(matrix.rows, matrix.cols) > DENSE_LIMIT:
+                matrix_lines.append(f"{name}: {matrix.rows}x{matrix.cols}, "
+                                    f"{len(matrix.entries)} nonzero entries (see --format json)")
+            else:
+                matrix_lines.extend(matrix_block(name, show.matrix_rows(matrix)))
+        blocks.append(Lines(tuple(matrix_lines), math=True))
+        if form.constant is not None:
+            blocks.append(Lines(("constant forcing K (x' = A x + B u + E d + K): "
+                                 + ", ".join(show.expr(k) for k in form.constant),)))
+    else:
+        blocks.append(Lines(("no A, B, C, D: the model is not linear time-invariant",)))
+    return Section("State form (Lecture 2, §8)", tuple(blocks))
+
+
+def derive_sections(model: Model, display: bool = True) -> list[Section]:
+    show = ModelPrinter(model, display)
+    return [summary_section(model), roles_section(model, show), steps_section(model, show),
+            equations_section(model, show), classification_section(model),
+            state_section(model, show)]
+
+
+def classify_sections(model: Model, display: bool = True) -> list[Section]:
+    show = ModelPrinter(model, display)
+    return [equations_section(model, show), classification_section(model)]
+
+
+def state_sections(model: Model, display: bool = True) -> list[Section]:
+    show = ModelPrinter(model, display)
+    return [equations_section(model, show), state_section(model, show)]

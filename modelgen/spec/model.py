@@ -1,0 +1,106 @@
+"""The validated spec: frozen records of everything a user declared, each with its location."""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
+
+import sympy
+
+from ..errors import Location
+from ..expr.namespace import Namespace
+
+if TYPE_CHECKING:
+    from ..elements.base import Element
+
+DOMAINS = ("translational", "rotational", "electrical", "mixed", "generic")
+ROLES = ("parameter", "input", "disturbance", "reference", "coordinate", "output")
+
+
+@dataclass(frozen=True)
+class Quantity:
+    """A declared name in one of the roles of the lecture's Table 1."""
+
+    name: str
+    role: str
+    description: str = ""
+    unit: str = ""
+    loc: Location = field(default=Location("<spec>"), compare=False)
+
+
+@dataclass(frozen=True)
+class Parameter(Quantity):
+    symbol: sympy.Expr = sympy.S.Zero  # k, or k(t) when it varies with time
+    positive: bool = True
+    time_varying: bool = False
+    value: float | None = None  # a nominal number, for simulation and numeric checks
+    definition: sympy.Expr | None = None  # k(t) = k0*(1 + e*cos(w*t)), when given
+
+
+@dataclass(frozen=True)
+class Signal(Quantity):
+    """An input, disturbance or reference: a function of time from outside the plant."""
+
+    tracks: str = ""  # a reference: the output it is the desired value of
+
+
+@dataclass(frozen=True)
+class Coordinate(Quantity):
+    """A generalized coordinate: a body's displacement or angle, or a dependent variable."""
+
+    body: str = ""
+    positive: str = ""  # the sign convention, in words (right, up, counterclockwise)
+    inertia: sympy.Expr | None = None
+    velocity: str = ""  # the name of its rate (v, omega, i), used when modelled in velocity
+    domain: str = "generic"
+
+
+@dataclass(frozen=True)
+class Output:
+    name: str
+    expr: sympy.Expr
+    text: str
+    description: str = ""
+    loc: Location = field(default=Location("<spec>"), compare=False)
+
+
+@dataclass(frozen=True)
+class GivenEquation:
+    """An ODE the spec writes out directly, as ``lhs = rhs``."""
+
+    lhs: sympy.Expr
+    rhs: sympy.Expr
+    text: str
+    loc: Location = field(default=Location("<spec>"), compare=False)
+
+
+@dataclass(frozen=True)
+class Spec:
+    name: str
+    file: str
+    description: str = ""
+    domain: str = "generic"
+    objective: str = ""
+    includes: tuple[str, ...] = ()
+    excludes: tuple[str, ...] = ()
+    assumptions: tuple[str, ...] = ()
+    parameters: tuple[Parameter, ...] = ()
+    inputs: tuple[Signal, ...] = ()
+    disturbances: tuple[Signal, ...] = ()
+    references: tuple[Signal, ...] = ()
+    coordinates: tuple[Coordinate, ...] = ()
+    elements: tuple[Element, ...] = ()
+    equations: tuple[GivenEquation, ...] = ()
+    outputs: tuple[Output, ...] = ()
+    state_names: tuple[str, ...] = ()
+    method: str = ""  # circuits: "loop" or "node"
+    namespace: Namespace = field(default_factory=Namespace, compare=False)
+
+    def coordinate(self, name: str) -> Coordinate:
+        return next(c for c in self.coordinates if c.name == name)
+
+    def declaration_order(self) -> dict[str, int]:
+        """Every declared name with its position, so printed products follow the spec."""
+        names = [p.name for p in self.parameters]
+        names += [c.name for c in self.coordinates] + [c.velocity for c in self.coordinates]
+        names += [s.name for s in (*self.inputs, *self.disturbances, *self.references)]
+        return {name: index for index, name in enumerate(names) if name}

@@ -1,0 +1,98 @@
+"""The JSON Schema of the spec format, generated from the field tables and element registry."""
+from __future__ import annotations
+
+from typing import Any
+
+from ..elements.base import FieldSpec, element_types
+from .fields import BOUNDARY_FIELDS, ENTRY_FIELDS, OUTPUT_FIELDS, TOP_LEVEL, Key
+
+NAME_PATTERN = "^[A-Za-z][A-Za-z0-9_]*$"
+_KIND_SCHEMA: dict[str, dict[str, Any]] = {
+    "text": {"type": "string"},
+    "integer": {"type": "integer"},
+    "text_list": {"type": "array", "items": {"type": "string"}},
+    "bool": {"type": "boolean"},
+    "name": {"type": "string", "pattern": NAME_PATTERN},
+    "expression": {"type": ["string", "number"]},
+    "parameters": {"type": ["string", "number"]},
+    "law": {"type": "string"},
+    "number_or_expression": {"type": ["number", "string"]},
+    "coordinate": {"type": "string", "pattern": NAME_PATTERN},
+    "direction": {"enum": ["positive", "negative"]},
+    "ends": {"type": "array", "items": {"type": "string"}, "minItems": 2, "maxItems": 2},
+    "nodes": {"type": "array", "items": {"type": ["string", "integer"]}, "minItems": 2,
+              "maxItems": 2},
+}
+
+
+def _key(key: Key) -> dict[str, Any]:
+    schema = dict(_KIND_SCHEMA.get(key.kind, {}))
+    if key.kind == "choice":
+        schema = {"enum": list(key.choices)}
+    schema["description"] = key.description
+    if key.example is not None:
+        schema["examples"] = [key.example]
+    return schema
+
+
+def _object(keys: tuple[Key, ...]) -> dict[str, Any]:
+    return {"type": "object", "additionalProperties": False,
+            "properties": {key.name: _key(key) for key in keys}}
+
+
+def _entries(section: str) -> dict[str, Any]:
+    entry = {"oneOf": [{"type": "null"}, {"type": "string"}, _object(ENTRY_FIELDS[section])]}
+    return {"type": "object", "propertyNames": {"pattern": NAME_PATTERN},
+            "additionalProperties": entry}
+
+
+def _field(spec: FieldSpec) -> dict[str, Any]:
+    schema = dict(_KIND_SCHEMA[spec.kind])
+    schema["description"] = spec.description
+    if spec.default is not None:
+        schema["default"] = spec.default
+    if spec.example is not None:
+        schema["examples"] = [spec.example]
+    return schema
+
+
+def _elements() -> dict[str, Any]:
+    variants = []
+    for name, cls in sorted(element_types().items()):
+        properties = {"type": {"const": name}}
+        properties.update({f.name: _field(f) for f in cls.fields})
+        variants.append({
+            "title": name, "description": cls.summary, "type": "object",
+            "additionalProperties": False, "properties": properties,
+            "required": ["type", *(f.name for f in cls.fields if f.required)],
+        })
+    return {"type": "array", "items": {"oneOf": variants}}
+
+
+def spec_schema() -> dict[str, Any]:
+    properties: dict[str, Any] = {}
+    for key in TOP_LEVEL:
+        if key.kind == "declarations":
+            schema = _entries(key.name)
+            schema["description"] = key.description
+        elif key.kind == "boundary":
+            schema = {**_object(BOUNDARY_FIELDS), "description": key.description}
+        elif key.kind == "elements":
+            schema = {**_elements(), "description": key.description}
+        elif key.kind == "outputs":
+            schema = {"type": "object", "description": key.description,
+                      "additionalProperties": {"oneOf": [{"type": "string"},
+                                                         _object(OUTPUT_FIELDS)]}}
+        elif key.kind == "states":
+            schema = {"type": "array", "items": {"type": "string", "pattern": NAME_PATTERN},
+                      "description": key.description}
+        else:
+            schema = _key(key)
+        properties[key.name] = schema
+    return {
+        "$schema": "https://json-schema.org/draft/2020-12/schema",
+        "title": "modelgen spec (version 1)",
+        "description": "A lumped physical system for modelgen to derive equations from.",
+        "type": "object", "additionalProperties": False, "required": ["name"],
+        "properties": properties,
+    }

@@ -1,0 +1,227 @@
+"""Read YAML safely into a tree of located values.
+
+The tree is built from PyYAML's event stream with an explicit stack (no recursion, so deep
+nesting cannot overflow), and refuses what a spec never needs and an attacker would use:
+Python or custom tags, aliases and merge keys, duplicate keys, several documents, huge files.
+"""
+from __future__ import annotations
+
+import codecs
+from dataclasses import dataclass, field
+from typing import Any
+
+import yaml
+from yaml.constructor import SafeConstructor
+from yaml.resolver import Resolver
+
+from ..errors import Location, SpecError
+
+MAX_BYTES = 1_000_000
+MAX_DEPTH = 40
+MAX_EVENTS = 200_000
+
+_PLAIN_TAGS = {
+    "tag:yaml.org,2002:str", "tag:yaml.org,2002:int", "tag:yaml.org,2002:float",
+    "tag:yaml.org,2002:bool", "tag:yaml.org,2002:null",
+}
+_COLLECTION_TAGS = {"tag:yaml.org,2002:map", "tag:yaml.org,2002:seq"}
+
+
+@dataclass(frozen=True)
+class YNode:
+    """A YAML value with its location; mappings keep the location of each key too."""
+
+    value: Any  # dict[str, YNode] | list[YNode] | str | int | float | bool | None
+    loc: Location
+    keys: dict[str, Location] = field(default_factory=dict)
+    style: str | None = None  # a scalar's quote style: None (plain), "'", '"', "|", ">"
+    raw: str = ""  # a scalar's text as written (YAML 1.1 reads `on` as true; a key stays "on")
+
+    @property
+    def text_start(self) -> Location:
+        """Where a scalar's own text begins (after an opening quote)."""
+        if self.style in ("'", '"'):
+            return self.loc.shifted(1)
+        if self.style in ("|", ">"):
+            return Location(self.loc.file, self.loc.line + 1, self.loc.column + 2)
+        return self.loc
+
+    def kind(self) -> str:
+        return type_name(self.value)
+
+
+def type_name(value: Any) -> str:
+    if isinstance(value, dict):
+        return "a mapping"
+    if isinstance(value, list):
+        return "a list"
+    if isinstance(value, bool):
+        return "a boolean"
+    if isinstance(value, (int, float)):
+        return "a number"
+    if value is None:
+        return "empty"
+    return "a string"
+
+
+def decode(data: bytes, file: str) -> str:
+    if len(data) > MAX_BYTES:
+        raise SpecError(f"file is {len(data)} bytes; the limit for a spec is {MAX_BYTES} bytes",
+                        Location(file))
+    for bom, name in ((codecs.BOM_UTF32_LE, "UTF-32"), (codecs.BOM_UTF32_BE, "UTF-32"),
+                      (codecs.BOM_UTF16_LE, "UTF-16"), (codecs.BOM_UTF16_BE, "UTF-16")):
+        if data.startswith(bom):
+            raise SpecError(f"file is {name}-encoded; save it as UTF-8", Location(file))
+    if data.startswith(codecs.BOM_UTF8):
+        data = data[len(codecs.BOM_UTF8):]
+    try:
+        text = data.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        raise SpecError(f"invalid UTF-8 (byte 0x{data[exc.start]:02x}); save the file as UTF-8",
+                        _offset_location(data, exc.start, file)) from None
+    nul = text.find("\x00")
+    if nul >= 0:
+        raise SpecError("NUL byte in file; a spec is a text file",
+                        _text_location(text, nul, file))
+    return text
+
+
+def _offset_location(data: bytes, offset: int, file: str) -> Location:
+    before = data[:offset]
+    line = before.count(b"\n") + 1
+    column = len(before) - (before.rfind(b"\n") + 1) + 1
+    return Location(file, line, column)
+
+
+def _text_location(text: str, offset: int, file: str) -> Location:
+    line = text.count("\n", 0, offset) + 1
+    return Location(file, line, offset - (text.rfind("\n", 0, offset) + 1) + 1)
+
+
+def _mark(mark: Any, file: str) -> Location:
+    return Location(file, mark.line + 1, mark.column + 1)
+
+
+def _short(tag: str) -> str:
+    return tag.replace("tag:yaml.org,2002:", "!!")
+
+
+_constructor = SafeConstructor()
+_resolver = Resolver()
+
+
+def _scalar(event: yaml.ScalarEvent, file: str) -> YNode:
+    loc = _mark(event.start_mark, file)
+    tag = event.tag
+    if tag not in (None, "!"):
+        if tag not in _PLAIN_TAGS:
+            raise SpecError(f"YAML tag '{_short(tag)}' is not allowed; write plain values", loc)
+    else:
+        tag = _resolver.resolve(yaml.ScalarNode, event.value, event.implicit)
+    if tag not in _PLAIN_TAGS:
+        tag = "tag:yaml.org,2002:str"  # timestamps and the like stay text
+    node = yaml.ScalarNode(tag, event.value, event.start_mark, event.end_mark)
+    try:
+        value = _constructor.construct_object(node, deep=False)
+    except (yaml.YAMLError, ValueError) as exc:
+        raise SpecError(f"invalid value {event.value!r}: {exc}", loc) from None
+    if isinstance(value, float) and value != value or value in (float("inf"), float("-inf")):
+        value = event.value  # .nan / .inf are not numbers a spec can use; keep the text
+    return YNode(value, loc, style=event.style, raw=event.value)
+
+
+def load_tree(text: str, file: str) -> YNode:
+    """Parse YAML text into a YNode tree, or raise SpecError at the offending place."""
+    stack: list[tuple[str, Location, Any, dict[str, Location], list[Any]]] = []
+    root: YNode | None = None
+    documents = 0
+    try:
+        for count, event in enumerate(yaml.parse(text, Loader=yaml.SafeLoader)):
+            if count > MAX_EVENTS:
+                raise SpecError(f"spec has more than {MAX_EVENTS} YAML nodes",
+                                _mark(event.start_mark, file))
+            if isinstance(event, yaml.AliasEvent):
+                raise SpecError("YAML aliases (*name) are not allowed in a spec; write the value "
+                                "out", _mark(event.start_mark, file))
+            if isinstance(event, yaml.DocumentStartEvent):
+                documents += 1
+                if documents > 1:
+                    raise SpecError("a spec holds one YAML document; remove the second '---'",
+                                    _mark(event.start_mark, file))
+                continue
+            if isinstance(event, (yaml.MappingStartEvent, yaml.SequenceStartEvent)):
+                loc = _mark(event.start_mark, file)
+                if event.tag not in (None, "!") and event.tag not in _COLLECTION_TAGS:
+                    raise SpecError(f"YAML tag '{_short(event.tag)}' is not allowed; write plain "
+                                    "values", loc)
+                if len(stack) >= MAX_DEPTH:
+                    raise SpecError(f"spec is nested more than {MAX_DEPTH} levels deep", loc)
+                if isinstance(event, yaml.MappingStartEvent):
+                    stack.append(("map", loc, {}, {}, []))
+                else:
+                    stack.append(("seq", loc, [], {}, []))
+                continue
+            if isinstance(event, (yaml.MappingEndEvent, yaml.SequenceEndEvent)):
+                kind, loc, value, keys, pending = stack.pop()
+                node = YNode(value, loc, keys)
+            elif isinstance(event, yaml.ScalarEvent):
+                node = _scalar(event, file)
+            else:
+                continue
+            if not stack:
+                root = node
+                continue
+            _attach(stack[-1], node)
+    except yaml.MarkedYAMLError as exc:
+        mark = exc.problem_mark or exc.context_mark
+        loc = _mark(mark, file) if mark else Location(file)
+        problem = exc.problem or exc.context or "invalid YAML"
+        raise SpecError(f"invalid YAML: {problem}", loc) from None
+    except yaml.YAMLError as exc:  # reader errors: unacceptable characters
+        position = getattr(exc, "position", 0)
+        raise SpecError(f"invalid YAML: {getattr(exc, 'reason', exc)}",
+                        _text_location(text, int(position), file)) from None
+    if root is None:
+        raise SpecError("the spec is empty", Location(file))
+    return root
+
+
+def _attach(parent: tuple[str, Location, Any, dict[str, Location], list[Any]],
+            node: YNode) -> None:
+    kind, _, value, keys, pending = parent
+    if kind == "seq":
+        value.append(node)
+        return
+    if not pending:
+        if not isinstance(node.value, (str, int, float, bool)) or node.value is None:
+            raise SpecError("a mapping key must be a plain name", node.loc)
+        key = node.raw
+        if key == "<<":
+            raise SpecError("YAML merge keys (<<) are not allowed in a spec; write the fields "
+                            "out", node.loc)
+        if key in value:
+            first = keys[key]
+            raise SpecError(f"duplicate key '{key}' (first given at line {first.line}); remove "
+                            "one", node.loc)
+        pending.append((key, node.loc))
+        return
+    key, key_loc = pending.pop()
+    value[key] = node
+    keys[key] = key_loc
+
+
+def read_tree(path: str) -> YNode:
+    """Read a spec file into a YNode tree."""
+    try:
+        with open(path, "rb") as handle:
+            data = handle.read(MAX_BYTES + 1)
+    except FileNotFoundError:
+        raise SpecError("no such file", Location(path)) from None
+    except IsADirectoryError:
+        raise SpecError("is a directory, not a spec file", Location(path)) from None
+    except OSError as exc:
+        raise SpecError(f"cannot read file: {exc.strerror}", Location(path)) from None
+    if len(data) > MAX_BYTES:
+        raise SpecError(f"file is larger than {MAX_BYTES} bytes, the limit for a spec",
+                        Location(path))
+    return load_tree(decode(data, path), path)
