@@ -1,0 +1,233 @@
+"""Linearization about an operating point, and the equilibria of a model for constant inputs.
+
+The Jacobians are taken of modelgen's own state form f(x, u, d), h(x, u, d), whose states and
+signals are plain symbols: nothing like sympy's Derivative objects can be left over in A, B, C,
+D (the bugs of sympy's own linearizer, sympy issues 20486 and 9506). A nonsmooth term is
+replaced by its smooth branch on the side of its kink where the operating point lies; at the
+kink itself there is no derivative, and that is an error that says so.
+"""
+from __future__ import annotations
+
+import signal
+import threading
+from collections.abc import Iterator, Mapping, Sequence
+from contextlib import contextmanager
+from dataclasses import dataclass
+
+import sympy
+
+from ..errors import Location, ModelgenError
+from ..expr import symbols
+from ..expr.printer import to_display
+from .classify import NONSMOOTH
+from .model import Model
+from .point import parse_assignments
+
+SOLVE_SECONDS = 10
+MAX_SOLVE_STATES = 6
+
+
+class LinearizeError(ModelgenError):
+    pass
+
+
+@dataclass(frozen=True)
+class Linearization:
+    """x' ≈ f0 + A δx + B δu + E δd, y ≈ h0 + C δx + D δu + F δd about the point."""
+
+    point: tuple[tuple[sympy.Symbol, sympy.Expr], ...]  # states (by meaning) and signals
+    defaulted: tuple[sympy.Symbol, ...]  # those not given, taken as 0
+    matrices: dict[str, sympy.ImmutableMatrix]
+    f0: tuple[sympy.Expr, ...]  # f at the point: all zero at an equilibrium
+    h0: tuple[sympy.Expr, ...]
+    notes: tuple[str, ...] = ()
+
+    @property
+    def equilibrium(self) -> bool:
+        return all(value == 0 for value in self.f0)
+
+
+@dataclass(frozen=True)
+class Equilibrium:
+    states: tuple[tuple[sympy.Symbol, sympy.Expr | None], ...]  # None: any value
+    linearization: Linearization
+    stability: str
+
+
+def linearize(model: Model, at: Sequence[str] = (), option: str = "--at") -> Linearization:
+    """Linearize about the point given as NAME=VALUE texts (the rest at 0)."""
+    return linearize_about(model, parse_assignments(model, at, option))
+
+
+def linearize_about(model: Model, given: Mapping[sympy.Symbol, sympy.Expr]) -> Linearization:
+    form = model.state_space
+    x = [s.symbol for s in form.states]
+    meaning = {s.meaning: s.symbol for s in form.states}
+    point: dict[sympy.Symbol, sympy.Expr] = {}
+    defaulted = []
+    for symbol in [s.meaning for s in form.states] + list(form.inputs) + list(form.disturbances):
+        if symbol in given:
+            point[symbol] = given[symbol]
+        else:
+            point[symbol] = sympy.S.Zero
+            defaulted.append(symbol)
+    at = {meaning.get(k, k): v for k, v in point.items()}
+    notes: list[str] = []
+    f = [_smooth_branch(e, at, point, model, notes) for e in form.f]
+    h = [_smooth_branch(e, at, point, model, notes) for e in form.h]
+    u, d = list(form.inputs), list(form.disturbances)
+
+    def jacobian(exprs: list[sympy.Expr], wrt: list[sympy.Symbol]) -> sympy.ImmutableMatrix:
+        rows = [[_at(sympy.diff(e, v), at) for v in wrt] for e in exprs]
+        return sympy.ImmutableMatrix(len(exprs), len(wrt), [c for row in rows for c in row])
+
+    matrices = {"A": jacobian(f, x), "B": jacobian(f, u), "E": jacobian(f, d),
+                "C": jacobian(h, x), "D": jacobian(h, u), "F": jacobian(h, d)}
+    if any(e.has(symbols.t) for m in matrices.values() for e in m):
+        notes.append("the model is time-varying: the matrices depend on t")
+    return Linearization(tuple(point.items()), tuple(defaulted), matrices,
+                         tuple(_at(e, at) for e in f), tuple(_at(e, at) for e in h),
+                         tuple(notes))
+
+
+def _at(expr: sympy.Expr, at: Mapping[sympy.Symbol, sympy.Expr]) -> sympy.Expr:
+    # xreplace, not subs: the point is put in as given, and sympy evaluates cos(pi) = -1.
+    return expr.xreplace(at)
+
+
+def _smooth_branch(expr: sympy.Expr, at: Mapping[sympy.Symbol, sympy.Expr],
+                   point: Mapping[sympy.Symbol, sympy.Expr], model: Model,
+                   notes: list[str]) -> sympy.Expr:
+    """Replace sgn, abs, Heaviside, min, max by the smooth branch the point lies on."""
+    order = model.order_names
+    meanings = {s.symbol: s.meaning for s in model.state_space.states}
+
+    def show(e: sympy.Expr) -> str:
+        return to_display(e.xreplace(meanings), order)
+
+    replacements: dict[sympy.Expr, sympy.Expr] = {}
+    for atom in sorted(expr.atoms(*NONSMOOTH), key=sympy.default_sort_key):
+        if not atom.free_symbols & set(at):
+            continue
+        if isinstance(atom, (sympy.Min, sympy.Max)):
+            first, second = atom.args[0], sympy.Max(*atom.args[1:]) if isinstance(
+                atom, sympy.Max) else sympy.Min(*atom.args[1:])
+            argument = first - second
+        elif isinstance(atom, (sympy.sign, sympy.Abs, sympy.Heaviside)):
+            argument = atom.args[0]
+        else:
+            raise LinearizeError(f"cannot linearize {show(atom)}: it is not differentiable")
+        value = argument.xreplace(at)
+        where = ", ".join(f"{show(k)} = {show(v)}" for k, v in point.items())
+        if value == 0:
+            state = show(argument)
+            raise LinearizeError(
+                f"cannot linearize at {where}: {show(atom)} has a kink or jump where {state} = 0, "
+                f"and {state} = 0 at this point, so it has no derivative there (a nonsmooth "
+                f"model, Lecture 2 §6); linearize about a point with {state} ≠ 0, or model "
+                "the effect smoothly (e.g. viscous instead of Coulomb friction)",
+                Location(model.spec.file))
+        side = 1 if value.is_positive else -1 if value.is_negative else 0
+        if side == 0:
+            raise LinearizeError(f"cannot linearize at {where}: the sign of {show(argument)} "
+                                 f"= {show(value)} is unknown, so the side of the kink of "
+                                 f"{show(atom)} is unknown", Location(model.spec.file))
+        if isinstance(atom, sympy.sign):
+            replacements[atom] = sympy.Integer(side)
+        elif isinstance(atom, sympy.Abs):
+            replacements[atom] = side * argument
+        elif isinstance(atom, sympy.Heaviside):
+            replacements[atom] = sympy.Integer(1 if side > 0 else 0)
+        else:
+            larger = side > 0
+            keep_first = larger if isinstance(atom, sympy.Max) else not larger
+            replacements[atom] = first if keep_first else second
+        notes.append(f"{show(atom)} is smooth near the point ({show(argument)} "
+                     f"{'>' if side > 0 else '<'} 0): it is {show(replacements[atom])} there")
+    return expr.xreplace(replacements) if replacements else expr
+
+
+@contextmanager
+def bounded(seconds: int) -> Iterator[None]:
+    """Stop a symbolic solve that runs too long (main thread on Unix; unbounded elsewhere)."""
+    usable = hasattr(signal, "SIGALRM") and threading.current_thread() is threading.main_thread()
+    if not usable:
+        yield
+        return
+
+    def stop(signum: int, frame: object) -> None:
+        raise LinearizeError(f"solving for the equilibria took longer than {seconds} s; give "
+                             "numeric parameter values with --set")
+
+    previous = signal.signal(signal.SIGALRM, stop)
+    signal.alarm(seconds)
+    try:
+        yield
+    finally:
+        signal.alarm(0)
+        signal.signal(signal.SIGALRM, previous)
+
+
+def equilibria(model: Model, inputs: Sequence[str] = (),
+               option: str = "--equilibrium") -> tuple[Equilibrium, ...]:
+    """The states where f(x, u0, d0) = 0 for the constant inputs given (the rest 0)."""
+    form = model.state_space
+    signals = [*form.inputs, *form.disturbances]
+    given = parse_assignments(model, inputs, option, allowed=signals)
+    constant = {s: given.get(s, sympy.S.Zero) for s in signals}
+    x = [s.symbol for s in form.states]
+    f = [e.xreplace(constant) for e in form.f]
+    known: dict[sympy.Symbol, sympy.Expr] = {}
+    # x1' = x2 forces x2 = 0: the rate states are found without solving.
+    for expr in f:
+        if expr in x:
+            known[expr] = sympy.S.Zero
+    rest = [e.xreplace(known) for e in f if e not in x]
+    rest = [e for e in rest if e != 0]
+    unknown = [s for s in x if s not in known]
+    if len(unknown) > MAX_SOLVE_STATES:
+        raise LinearizeError(f"{len(unknown)} states to solve for: more than "
+                             f"{MAX_SOLVE_STATES}; linearize with --at at a point you know")
+    if any(e.atoms(*NONSMOOTH) for e in rest):
+        raise LinearizeError("the model is nonsmooth: its equilibria are not isolated roots "
+                             "(friction can hold a body anywhere in its stiction band); "
+                             "linearize with --at instead", Location(model.spec.file))
+    with bounded(SOLVE_SECONDS):
+        solutions = sympy.solve(rest, unknown, dict=True) if rest else [{}]
+    if rest and not solutions:
+        return ()
+    meaning = {s.symbol: s.meaning for s in form.states}
+    result = []
+    for solution in sorted(solutions, key=lambda s: [sympy.default_sort_key(s.get(v, v))
+                                                     for v in unknown]):
+        values = {**known, **solution}
+        states = tuple((meaning[s], values.get(s)) for s in x)
+        point = {**{meaning[s]: v for s, v in values.items()}, **constant}
+        linear = linearize_about(model, point)
+        result.append(Equilibrium(states, linear, stability(linear.matrices["A"])))
+    return tuple(result)
+
+
+def stability(a: sympy.ImmutableMatrix) -> str:
+    """Asymptotic stability from the signs of the characteristic polynomial's coefficients
+    (Routh-Hurwitz up to third order); 'unknown' when the parameters do not decide it."""
+    s = sympy.Symbol("s")
+    coefficients = [sympy.factor(c) for c in a.charpoly(s).all_coeffs()]
+    n = len(coefficients) - 1
+    signs = [c.is_positive for c in coefficients]
+    if any(c.is_negative for c in coefficients):
+        return "unstable (a coefficient of the characteristic polynomial is negative)"
+    if any(c == 0 for c in coefficients):
+        return "not asymptotically stable (a coefficient of the characteristic polynomial is 0)"
+    if not all(signs):
+        return "unknown (the signs of the characteristic polynomial depend on the parameters)"
+    if n <= 2:
+        return "asymptotically stable"
+    if n == 3:
+        a3, a2, a1, a0 = coefficients
+        test = sympy.factor(a2 * a1 - a3 * a0)
+        if test.is_positive:
+            return "asymptotically stable"
+        if test.is_negative or test == 0:
+            return "not asymptotically stable (Routh-Hurwitz: a2 a1 <= a3 a0)"
+    return "unknown (decide with Routh-Hurwitz for the parameter values)"

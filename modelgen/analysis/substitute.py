@@ -1,0 +1,104 @@
+"""Limiting cases (Lecture 2 §10): ``--set b=0`` puts a parameter to a value or an expression of
+the other parameters before the model is analysed, e.g. the undamped oscillator."""
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import replace
+
+import sympy
+
+from ..errors import ExprError, Location, SpecError, did_you_mean
+from ..expr.build import Builder
+from ..expr.namespace import Namespace
+from ..expr.printer import to_display
+from ..expr.syntax import Equation, Name, parse
+from ..laws.derivation import Derivation
+from ..spec.model import Parameter, Spec
+
+SET_LOCATION = Location("--set")
+
+
+def parameter_namespace(spec: Spec) -> Namespace:
+    """The names a setting's value may use: the spec's parameters (and pi, t)."""
+    return Namespace({name: entry for name, entry in spec.namespace.entries.items()
+                      if entry.kind == "parameter"})
+
+
+def parse_setting(text: str, spec: Spec, option: str = "--set") -> tuple[Parameter, sympy.Expr]:
+    """'b=0' -> (the parameter b, 0); the value is parsed by modelgen's own parser."""
+    where = Location(option)
+    try:
+        tree = parse(text, "equation")
+    except ExprError as error:
+        if "expected an equation" in error.message:
+            raise SpecError(f"{option} takes NAME=VALUE (b=0, k=4*m), not '{text}'", where)
+        raise error.at(where)
+    assert isinstance(tree, Equation)
+    if not isinstance(tree.left, Name) or tree.left.primes:
+        raise ExprError(f"{option} sets a parameter: write NAME=VALUE", text, tree.left.start,
+                        tree.left.end).at(where)
+    name = tree.left.name
+    parameter = next((p for p in spec.parameters if p.name == name), None)
+    if parameter is None:
+        known = [p.name for p in spec.parameters]
+        role = next((q.role for q in (*spec.inputs, *spec.disturbances, *spec.coordinates)
+                     if q.name == name), "")
+        article = "an" if role[:1] in ("a", "e", "i", "o", "u") else "a"
+        reason = (f"'{name}' is {article} {role}, not a parameter" if role else
+                  f"unknown parameter '{name}'{did_you_mean(name, known)}")
+        raise ExprError(reason, text, tree.left.start, tree.left.end).at(where)
+    if parameter.definition is not None and not parameter.time_varying:
+        raise ExprError(f"'{name}' is defined by its value {to_display(parameter.definition)}; "
+                        "set the parameters it is made of", text, tree.left.start,
+                        tree.left.end).at(where)
+    builder = Builder(text, parameter_namespace(spec))
+    try:
+        value = builder.build(tree.right)
+    except ExprError as error:
+        raise error.at(where)
+    if value.has(sympy.zoo, sympy.nan, sympy.oo):
+        raise ExprError("the value is undefined", text, tree.right.start,
+                        tree.right.end).at(where)
+    if value.has(parameter.symbol):
+        raise ExprError(f"the value of '{name}' may not use '{name}' itself", text,
+                        tree.right.start, tree.right.end).at(where)
+    return parameter, value
+
+
+def settings_map(spec: Spec, settings: Sequence[str],
+                 option: str = "--set") -> dict[sympy.Basic, sympy.Expr]:
+    mapping: dict[sympy.Basic, sympy.Expr] = {}
+    seen: set[str] = set()
+    for text in settings:
+        parameter, value = parse_setting(text, spec, option)
+        if parameter.name in seen:
+            raise SpecError(f"{option} gives '{parameter.name}' twice", Location(option))
+        seen.add(parameter.name)
+        mapping[parameter.symbol] = value
+    # Settings may use each other (b=2*sqrt(k*m), k=4): apply them until nothing changes.
+    for _ in range(len(mapping)):
+        mapping = {key: value.xreplace(mapping) for key, value in mapping.items()}
+    return mapping
+
+
+def apply_settings(derivation: Derivation, settings: Sequence[str]) -> Derivation:
+    """The derivation with each NAME=VALUE of ``settings`` substituted into its residuals,
+    outputs and free-body forces (a force that becomes zero drops out of its balance)."""
+    if not settings:
+        return derivation
+    mapping = settings_map(derivation.spec, settings)
+    # subs, not xreplace: m(t) is replaced as a whole, and the result re-evaluates (0*q' -> 0).
+    def put(expr: sympy.Expr) -> sympy.Expr:
+        return expr.subs(mapping) if expr.has(*mapping) else expr
+
+    balances = tuple(
+        replace(balance, inertia_term=put(balance.inertia_term),
+                forces=tuple(replace(force, value=put(force.value)) for force in balance.forces
+                             if put(force.value) != 0))
+        for balance in derivation.balances)
+    words = ", ".join(f"{to_display(key)} = {to_display(value)}"
+                      for key, value in mapping.items())
+    return replace(derivation, residuals=tuple(put(r) for r in derivation.residuals),
+                   outputs=tuple((name, put(expr)) for name, expr in derivation.outputs),
+                   balances=balances,
+                   notes=(*derivation.notes, f"limiting case: {words} (set before deriving)"))
