@@ -102,3 +102,30 @@ def apply_settings(derivation: Derivation, settings: Sequence[str]) -> Derivatio
                    outputs=tuple((name, put(expr)) for name, expr in derivation.outputs),
                    balances=balances,
                    notes=(*derivation.notes, f"limiting case: {words} (set before deriving)"))
+
+
+def parameter_values(spec: Spec, texts: Sequence[str] = (),
+                     option: str = "--param") -> dict[sympy.Basic, sympy.Expr]:
+    """Numbers for parameters: the spec's nominal ``value``s, overridden by NAME=VALUE texts
+    (a value may use other parameters: b=2*sqrt(k*m))."""
+    values: dict[sympy.Basic, sympy.Expr] = {
+        p.symbol: sympy.Float(p.value, 15) for p in spec.parameters
+        if p.value is not None and p.definition is None}
+    values.update(settings_map(spec, texts, option))
+    for _ in range(len(values) + 1):
+        values = {key: value.subs(values) if value.free_symbols else value
+                  for key, value in values.items()}
+    return values
+
+
+def unvalued(spec: Spec, values: dict[sympy.Basic, sympy.Expr],
+             exprs: Sequence[sympy.Expr]) -> list[str]:
+    """The parameters the expressions use that still have no number."""
+    names = []
+    for parameter in spec.parameters:
+        symbol = parameter.symbol
+        used = any(expr.has(symbol) for expr in exprs)
+        value = values.get(symbol)
+        if used and (value is None or not value.is_number):
+            names.append(parameter.name)
+    return names
