@@ -5,8 +5,8 @@ from dataclasses import dataclass
 
 import sympy
 
-from .terms import Term, split_terms
-from .variables import Variables, derivative_order, is_unknown
+from .terms import Term, looks_negative, split_terms
+from .variables import Variables, orders_of
 
 
 @dataclass(frozen=True)
@@ -28,15 +28,16 @@ class ODE:
 
 
 def canonical(residual: sympy.Expr, index: int, variables: Variables) -> ODE:
-    order = variables.lhs_order(index)
-    terms = split_terms(residual, [*order, *variables.signal_symbols()])
-    lhs = [term for term in terms if any(is_unknown(s, variables.unknowns)
-                                         for s in term.monomial.free_symbols)]
-    rhs = [Term(-term.coefficient, term.monomial) for term in terms if term not in lhs]
+    terms = split_terms(residual, variables.equation_rank(index))
+    lhs, rhs = [], []
+    for term in terms:
+        if any(variables.unknown_index(s) is not None for s in term.monomial.free_symbols):
+            lhs.append(term)
+        else:
+            rhs.append(Term(-term.coefficient, term.monomial))
     # The leading term is written positive (m q'', not -m q'').
-    if lhs and lhs[0].coefficient.could_extract_minus_sign():
+    if lhs and looks_negative(lhs[0].coefficient):
         lhs = [Term(-t.coefficient, t.monomial) for t in lhs]
         rhs = [Term(-t.coefficient, t.monomial) for t in rhs]
-    unknown = variables.unknowns[index]
-    highest = max(derivative_order(residual, name) for name in variables.unknowns)
-    return ODE(unknown, tuple(lhs), tuple(rhs), max(highest, 0))
+    highest = max(orders_of([residual], variables.unknowns).values(), default=0)
+    return ODE(variables.unknowns[index], tuple(lhs), tuple(rhs), highest)

@@ -2,13 +2,13 @@
 not), time-invariant or time-varying — each verdict with the term that decides it."""
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 
 import sympy
 
 from ..expr import symbols
-from ..expr.printer import to_display
+from ..expr.printer import display_name, to_display, to_text
 from .canonical import ODE
 from .terms import Term
 from .variables import Variables
@@ -45,11 +45,16 @@ def _ordinal(n: int) -> str:
     return {1: "first", 2: "second", 3: "third", 4: "fourth"}.get(n, f"{n}th")
 
 
-def classify(odes: Sequence[ODE], variables: Variables,
-             order_names: Mapping[str, int]) -> Classification:
-    show = lambda expr: to_display(expr, order_names)  # noqa: E731
+def classify(odes: Sequence[ODE], variables: Variables, order_names: Mapping[str, int],
+             display: bool = False,
+             show: Callable[[sympy.Expr], str] | None = None) -> Classification:
+    """Classify; ``display`` writes the reasons in the textbook form (θ, sgn) instead of the
+    parseable syntax form used in JSON; ``show`` prints their math another way (LaTeX)."""
+    printer = to_display if display else to_text
+    name_of = show or (lambda symbol: _name(symbol.name, display))  # noqa: E731
+    show = show or (lambda expr: printer(expr, order_names))  # noqa: E731
     dynamic = set(variables.unknown_symbols()) | set(variables.signal_symbols())
-    conditions = tuple(f"{symbols.signal(name, k).name}(0)"
+    conditions = tuple(f"{name_of(symbols.signal(name, k))}(0)"
                        for name, n in zip(variables.unknowns, variables.orders) for k in range(n))
     order = sum(variables.orders)
     reasons: dict[str, str] = {}
@@ -73,7 +78,8 @@ def classify(odes: Sequence[ODE], variables: Variables,
         reasons["linearity"] = "nonlinear: " + "; ".join(why for _, why in nonlinear)
         if nonsmooth:
             reasons["smoothness"] = "nonsmooth: " + "; ".join(
-                f"{show(term.value)} has a kink or jump" for term, _ in nonsmooth)
+                f"{show(term.value)} {_kink(term.monomial, dynamic, show)}"
+                for term, _ in nonsmooth)
         else:
             reasons["smoothness"] = "smooth: every nonlinear term is differentiable"
     else:
@@ -88,10 +94,14 @@ def classify(odes: Sequence[ODE], variables: Variables,
         reasons["time"] = "time-varying: " + "; ".join(
             f"{show(part)} depends explicitly on t" for part in varying)
     else:
-        reasons["time"] = ("time-invariant: no coefficient depends explicitly on t (inputs "
-                           "u(t), d(t) do not make a model time-varying)")
+        reasons["time"] = ("time-invariant: no coefficient depends explicitly on t (input "
+                           "signals such as u(t) do not make a model time-varying)")
     return Classification(tuple(ode.order for ode in odes), order, conditions, not nonlinear,
                           not nonsmooth, not varying, constants, reasons)
+
+
+def _name(name: str, display: bool) -> str:
+    return display_name(name) if display else name
 
 
 def _present_signals(terms: Sequence[Term], variables: Variables) -> list[sympy.Symbol]:
@@ -113,7 +123,16 @@ def _nonlinearity(term: Term, dynamic: set[sympy.Symbol], show) -> str:  # type:
         word = _DEGREE.get(degree, f"of degree {degree}") if degree > 0 else f"of power {degree}"
         return f"{text} is {word} in {show(monomial.base)}"
     inside = sorted((s for s in monomial.free_symbols if s in dynamic), key=lambda s: s.name)
-    return f"{text} is nonlinear in {', '.join(show(s) for s in inside)}"
+    kind = "nonlinear and nonsmooth" if _is_nonsmooth(monomial, dynamic) else "nonlinear"
+    return f"{text} is {kind} in {', '.join(show(s) for s in inside)}"
+
+
+def _kink(monomial: sympy.Expr, dynamic: set[sympy.Symbol], show) -> str:  # type: ignore[no-untyped-def]
+    atom = next(a for a in sorted(monomial.atoms(*NONSMOOTH), key=sympy.default_sort_key)
+                if a.free_symbols & dynamic)
+    jumps = isinstance(atom, (sympy.sign, sympy.Heaviside, sympy.floor, sympy.ceiling))
+    where = " = ".join([show(atom.args[0]), "0"]) if len(atom.args) == 1 else "its switch points"
+    return f"{'jumps' if jumps else 'has a kink'} at {where}"
 
 
 def _is_nonsmooth(monomial: sympy.Expr, dynamic: set[sympy.Symbol]) -> bool:

@@ -31,16 +31,24 @@ class Model:
             order.setdefault(name, len(order))
         return order
 
+    def _repr_latex_(self) -> str:
+        """The ODEs and state equations, so that Jupyter shows the model as math."""
+        from ..render.latex import repr_latex
+
+        return repr_latex(self)
+
 
 def analyse(derivation: Derivation) -> Model:
     variables = variables_of(derivation)
     spec = derivation.spec
     order_names = spec.declaration_order()
+    for name in derivation.unknowns:
+        order_names.setdefault(name, len(order_names))
     odes = tuple(canonical(residual, index, variables)
                  for index, residual in enumerate(derivation.residuals))
     classification = classify(odes, variables, order_names)
     try:
-        form = state_space(derivation.residuals, variables, derivation.outputs, spec.state_names,
+        form = state_space(odes, variables, derivation.outputs, spec.state_names,
                            lti=classification.lti)
     except StateFormError as error:
         error.location = error.location or Location(spec.file)

@@ -1,15 +1,21 @@
 """The first-order state form x' = f(x, u, d, t), y = h(x, u, d, t) (Lecture 2 §8), and for LTI
-models the matrices A, B, E, C, D, F built straight from coefficients (no solve, no simplify)."""
+models the matrices A, B, E, C, D, F read straight off the coefficients (no solve, no simplify).
+
+f and h are held as ordered Terms, computed once from the canonical ODEs' collected terms, so a
+1000-body chain never rebuilds or re-expands its expressions.
+"""
 from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
+from functools import cached_property
 
 import sympy
 
 from ..errors import ModelgenError
 from ..expr import symbols
-from .terms import expand_linear
+from .canonical import ODE
+from .terms import Term, order_terms, over_one_denominator, split_terms
 from .variables import Variables
 
 Sparse = dict[tuple[int, int], sympy.Expr]
@@ -46,17 +52,34 @@ class StateSpace:
     inputs: tuple[sympy.Symbol, ...]
     disturbances: tuple[sympy.Symbol, ...]
     outputs: tuple[str, ...]
-    f: tuple[sympy.Expr, ...]
-    h: tuple[sympy.Expr, ...]
+    f_terms: tuple[tuple[Term, ...], ...]  # x_i' = sum of f_terms[i], in textbook order
+    h_terms: tuple[tuple[Term, ...], ...]
     matrices: dict[str, Matrix] | None  # A, B, E, C, D, F when the model is LTI
     constant: tuple[sympy.Expr, ...] | None = None  # x' = A x + ... + K, when K != 0
+
+    @cached_property
+    def f(self) -> tuple[sympy.Expr, ...]:
+        return tuple(sympy.Add(*(t.value for t in terms)) for terms in self.f_terms)
+
+    @cached_property
+    def h(self) -> tuple[sympy.Expr, ...]:
+        return tuple(sympy.Add(*(t.value for t in terms)) for terms in self.h_terms)
+
+    def rank(self, symbol: sympy.Basic) -> int | None:
+        """A variable's place in x, u, d order (for ordering terms), None for the rest."""
+        return self._ranks.get(symbol)  # type: ignore[call-overload]
+
+    @cached_property
+    def _ranks(self) -> dict[sympy.Symbol, int]:
+        order = [s.symbol for s in self.states] + list(self.inputs) + list(self.disturbances)
+        return {symbol: index for index, symbol in enumerate(order)}
 
 
 class StateFormError(ModelgenError):
     pass
 
 
-def state_space(residuals: Sequence[sympy.Expr], variables: Variables,
+def state_space(odes: Sequence[ODE], variables: Variables,
                 outputs: Sequence[tuple[str, sympy.Expr]], names: Sequence[str] = (),
                 lti: bool = False) -> StateSpace:
     unknowns, orders = variables.unknowns, variables.orders
@@ -73,32 +96,38 @@ def state_space(residuals: Sequence[sympy.Expr], variables: Variables,
     states = tuple(State(n, m) for n, m in zip(names, meanings))
     to_state = {m: symbols.signal(n) for n, m in zip(names, meanings)}
     highest = [symbols.signal(n, order) for n, order in zip(unknowns, orders)]
-    solved = _solve_highest(residuals, highest)
-    substitution = {**to_state, **{h: s.xreplace(to_state) for h, s in zip(highest, solved)}}
-    f: list[sympy.Expr] = []
+    solved = _solve_highest(odes, highest, to_state)
+
+    signal_set = set(variables.signal_symbols())
+    order = [s.symbol for s in states] + [s for s in variables.signal_symbols()]
+    rank = {symbol: index for index, symbol in enumerate(order)}.get
+    f_terms: list[tuple[Term, ...]] = []
     position = 0
-    for order, solution in zip(orders, solved):
-        for k in range(order - 1):
-            f.append(symbols.signal(names[position + k + 1]))
-        f.append(expand_linear(solution.xreplace(to_state)))
-        position += order
-    h = []
+    for unknown_order, solution in zip(orders, solved):
+        for k in range(unknown_order - 1):
+            f_terms.append((Term(sympy.S.One, symbols.signal(names[position + k + 1])),))
+        f_terms.append(tuple(order_terms(solution, rank)))
+        position += unknown_order
+    substitution = {**to_state, **{h: sympy.Add(*(t.value for t in s))
+                                   for h, s in zip(highest, solved)}}
+    h_terms = []
     for name, expr in outputs:
         value = expr.xreplace(substitution)
-        leftover = [s for s in value.free_symbols
-                    if isinstance(s, sympy.Symbol) and s.name.rstrip("'") in unknowns]
+        leftover = [s for s in value.free_symbols if variables.unknown_index(s) is not None]
         if leftover:
             raise StateFormError(f"output '{name}' uses {leftover[0].name}, a derivative the "
                                  "state form cannot express")
-        h.append(expand_linear(value))
-    present = set().union(*(e.free_symbols for e in (*f, *h))) if f else set()
+        h_terms.append(tuple(split_terms(value, rank)))
+    present = {s for terms in (*f_terms, *h_terms) for t in terms
+               for s in t.monomial.free_symbols if s in signal_set}
     inputs = _signals(variables.inputs, present)
     disturbances = _signals(variables.disturbances, present)
     matrices, constant = None, None
     if lti:
-        matrices, constant = _matrices(f, h, [s.symbol for s in states], inputs, disturbances)
-    return StateSpace(states, inputs, disturbances, tuple(n for n, _ in outputs), tuple(f),
-                      tuple(h), matrices, constant)
+        matrices, constant = _matrices(f_terms, h_terms, [s.symbol for s in states], inputs,
+                                       disturbances)
+    return StateSpace(states, inputs, disturbances, tuple(n for n, _ in outputs),
+                      tuple(f_terms), tuple(h_terms), matrices, constant)
 
 
 def _signals(names: Sequence[str], present: set[sympy.Basic]) -> tuple[sympy.Symbol, ...]:
@@ -110,75 +139,69 @@ def _signals(names: Sequence[str], present: set[sympy.Basic]) -> tuple[sympy.Sym
     return tuple(result)
 
 
-def _solve_highest(residuals: Sequence[sympy.Expr],
-                   highest: Sequence[sympy.Symbol]) -> list[sympy.Expr]:
-    """Solve M h = -R for the highest derivatives h; M is read off the coefficients.
+def _solve_highest(odes: Sequence[ODE], highest: Sequence[sympy.Symbol],
+                   to_state: dict[sympy.Symbol, sympy.Symbol]) -> list[list[Term]]:
+    """Solve M h = -R for the highest derivatives h, from the ODEs' collected terms.
 
     A diagonal M (one body per equation, the usual case) is divided row by row; anything else
-    is solved by LU on the small coupled block.
+    is solved by LU on the (small) coupled system.
     """
     index = {h: i for i, h in enumerate(highest)}
     rows: list[dict[int, sympy.Expr]] = []
-    rests: list[sympy.Expr] = []
-    for residual in residuals:
+    rests: list[list[Term]] = []
+    for ode in odes:
         row: dict[int, sympy.Expr] = {}
-        rest = []
-        for term in sympy.Add.make_args(expand_linear(residual)):
-            found = term.free_symbols & index.keys()
-            if not found:
-                rest.append(term)
-                continue
-            coefficient, monomial = term.as_independent(*found, as_Add=False)
-            if monomial not in index:
-                raise StateFormError(f"{monomial} enters nonlinearly, so the equations cannot be "
-                                     "written as x' = f(x, u)")
-            j = index[monomial]
-            row[j] = row.get(j, sympy.S.Zero) + coefficient
-        rows.append({j: c for j, c in row.items() if c != 0})
-        rests.append(sympy.Add(*rest))
+        rest: list[Term] = []
+        residual = [*ode.lhs, *(Term(-t.coefficient, t.monomial) for t in ode.rhs)]
+        for term in residual:
+            if term.monomial in index:
+                row[index[term.monomial]] = term.coefficient
+            elif term.monomial.free_symbols & index.keys():
+                raise StateFormError(f"{term.monomial} enters nonlinearly, so the equations "
+                                     "cannot be written as x' = f(x, u)")
+            else:
+                rest.append(Term(term.coefficient, term.monomial.xreplace(to_state)))
+        rows.append(row)
+        rests.append(rest)
     if all(list(row) == [i] for i, row in enumerate(rows)):
-        return [-rest / row[i] for i, (row, rest) in enumerate(zip(rows, rests))]
+        return [[Term(over_one_denominator(-t.coefficient / row[i]), t.monomial) for t in rest]
+                for i, (row, rest) in enumerate(zip(rows, rests))]
     n = len(highest)
     mass = sympy.Matrix(n, n, lambda i, j: rows[i].get(j, sympy.S.Zero))
     if mass.rank() < n:
         raise StateFormError("the equations cannot be solved for the highest derivatives "
                              f"({', '.join(h.name for h in highest)}): their coefficient matrix "
                              "is singular")
-    solution = mass.LUsolve(sympy.Matrix([-r for r in rests]))
-    return [sympy.cancel(entry) for entry in solution]
+    right = sympy.Matrix([-sympy.Add(*(t.value for t in rest)) for rest in rests])
+    solution = mass.LUsolve(right)
+    variables = {m for rest in rests for t in rest for m in t.monomial.free_symbols}
+    return [split_terms(sympy.cancel(entry), sorted(variables, key=str)) for entry in solution]
 
 
-def _matrices(f: Sequence[sympy.Expr], h: Sequence[sympy.Expr], x: Sequence[sympy.Symbol],
-              u: Sequence[sympy.Symbol], d: Sequence[sympy.Symbol]) -> tuple[
-                  dict[str, Matrix], tuple[sympy.Expr, ...] | None]:
+def _matrices(f_terms: Sequence[Sequence[Term]], h_terms: Sequence[Sequence[Term]],
+              x: Sequence[sympy.Symbol], u: Sequence[sympy.Symbol], d: Sequence[sympy.Symbol]
+              ) -> tuple[dict[str, Matrix], tuple[sympy.Expr, ...] | None]:
     columns = {s: ("x", i) for i, s in enumerate(x)}
     columns.update({s: ("u", i) for i, s in enumerate(u)})
     columns.update({s: ("d", i) for i, s in enumerate(d)})
-    variables = set(columns)
 
-    def split(exprs: Sequence[sympy.Expr]) -> tuple[dict[str, Sparse], list[sympy.Expr]]:
+    def split(rows: Sequence[Sequence[Term]]) -> tuple[dict[str, Sparse], list[sympy.Expr]]:
         parts: dict[str, Sparse] = {"x": {}, "u": {}, "d": {}}
         constants = []
-        for row, expr in enumerate(exprs):
+        for row, terms in enumerate(rows):
             constant = sympy.S.Zero
-            for term in sympy.Add.make_args(expr):
-                found = term.free_symbols & variables
-                if not found:
-                    constant += term
+            for term in terms:
+                if term.monomial == 1:
+                    constant += term.coefficient
                     continue
-                coefficient, monomial = term.as_independent(*found, as_Add=False)
-                part, col = columns[monomial]
-                key = (row, col)
-                parts[part][key] = parts[part].get(key, sympy.S.Zero) + coefficient
+                part, col = columns[term.monomial]
+                parts[part][(row, col)] = term.coefficient
             constants.append(constant)
-        for entries in parts.values():
-            for key in [k for k, v in entries.items() if v == 0]:
-                del entries[key]
         return parts, constants
 
-    state_parts, state_constants = split(f)
-    output_parts, _ = split(h)
-    n, m, p, r = len(x), len(u), len(d), len(h)
+    state_parts, state_constants = split(f_terms)
+    output_parts, _ = split(h_terms)
+    n, m, p, r = len(x), len(u), len(d), len(h_terms)
     matrices = {
         "A": Matrix(n, n, state_parts["x"]), "B": Matrix(n, m, state_parts["u"]),
         "E": Matrix(n, p, state_parts["d"]), "C": Matrix(r, n, output_parts["x"]),

@@ -2,15 +2,20 @@
 
 ``m*q'' + b*q' + k*q`` : each term is a coefficient free of the model's variables (parameters,
 t) times a monomial in them; terms with the same monomial are collected ((b1 + b2) x1').
+Everything here is linear in the number of terms: it runs on 1000-body chains.
 """
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Hashable, Sequence
 from dataclasses import dataclass
 
 import sympy
 
+from ..errors import ModelgenError
 from ..expr.printer import SyntaxPrinter
+
+MAX_EXPANDED_TERMS = 20_000
+Rank = Callable[[sympy.Symbol], Hashable | None]  # a variable's place in the order, or None
 
 
 @dataclass(frozen=True)
@@ -23,45 +28,152 @@ class Term:
         return self.coefficient * self.monomial
 
 
+class ExpansionTooLarge(ModelgenError):
+    pass
+
+
 def expand_linear(expr: sympy.Expr) -> sympy.Expr:
-    """Distribute products over sums, but leave powers, and function arguments, alone."""
-    return sympy.expand(expr, deep=False, mul=True, multinomial=False, power_exp=False,
-                        power_base=False, log=False)
+    """Distribute products over sums — k2*(x1 - x2) becomes k2*x1 - k2*x2 — but leave powers
+    ((x1 - x2)^3) and function arguments (sin(θ1 - θ2)) alone, as a textbook does."""
+    return sympy.Add(*distributed(expr))
 
 
-def split_terms(expr: sympy.Expr, variables: Sequence[sympy.Symbol]) -> list[Term]:
-    """Collect ``expr`` by monomials in ``variables``, ordered: the linear terms in the order of
-    ``variables``, then nonlinear terms, then the terms free of the variables."""
-    variable_set = set(variables)
-    position = {v: i for i, v in enumerate(variables)}
-    collected: dict[sympy.Expr, sympy.Expr] = {}
-    for term in sympy.Add.make_args(expand_linear(expr)):
-        if not term.free_symbols & variable_set:
-            coefficient, monomial = term, sympy.S.One
+def distributed(expr: sympy.Expr) -> list[sympy.Expr]:
+    """The terms of ``expr`` with products distributed over sums (see expand_linear)."""
+    return [sympy.Mul(*factors) for factors in factor_lists(expr)]
+
+
+def factor_lists(expr: sympy.Expr) -> list[tuple[sympy.Expr, ...]]:
+    """Each term of the distributed ``expr`` as its tuple of factors (no product is built:
+    building sympy products is what costs time on large models)."""
+    if expr.is_Add:
+        return [factors for arg in expr.args for factors in factor_lists(arg)]
+    if not expr.is_Mul:
+        return [(expr,)]
+    products: list[tuple[sympy.Expr, ...]] = [()]
+    for factor in expr.args:
+        if not (factor.is_Add or factor.is_Mul):
+            products = [p + (factor,) for p in products]
+            continue
+        pieces = factor_lists(factor)
+        if len(products) * len(pieces) > MAX_EXPANDED_TERMS:
+            raise ExpansionTooLarge(f"expression too large: expanding it gives more than "
+                                    f"{MAX_EXPANDED_TERMS} terms")
+        products = [p + piece for p in products for piece in pieces]
+    return products
+
+
+def split_factors(factors: Sequence[sympy.Expr], is_variable: Callable[[sympy.Basic], bool]
+                  ) -> tuple[sympy.Expr, sympy.Expr]:
+    """(coefficient, monomial): the product of the factors free of variables, and of the rest."""
+    coefficient: list[sympy.Expr] = []
+    monomial: list[sympy.Expr] = []
+    for factor in factors:
+        if factor.is_Number or not any(is_variable(s) for s in factor.free_symbols):
+            coefficient.append(factor)
         else:
-            coefficient, monomial = term.as_independent(*variable_set, as_Add=False)
-        collected[monomial] = collected.get(monomial, sympy.S.Zero) + coefficient
+            monomial.append(factor)
+    return sympy.Mul(*coefficient), sympy.Mul(*monomial)
 
-    def key(item: tuple[sympy.Expr, sympy.Expr]) -> tuple[int, int, str]:
-        monomial = item[0]
-        if monomial in position:
-            return (0, position[monomial], "")
+
+def split_term(term: sympy.Expr, is_variable: Callable[[sympy.Basic], bool]) -> tuple[
+        sympy.Expr, sympy.Expr]:
+    """(coefficient, monomial) of one product."""
+    return split_factors(sympy.Mul.make_args(term), is_variable)
+
+
+def looks_negative(expr: sympy.Expr) -> bool:
+    """Whether a textbook would write ``expr`` with a leading minus: -k, -k/m, -(a + b).
+
+    A cheap, deterministic stand-in for sympy's could_extract_minus_sign, which is slow on sums.
+    """
+    if expr.is_Number:
+        return bool(expr < 0)
+    if expr.is_Mul:
+        return bool(expr.as_coeff_Mul()[0] < 0) or any(
+            factor.is_Add and looks_negative(factor) for factor in expr.args)
+    if expr.is_Add:
+        return all(looks_negative(arg) for arg in expr.args)
+    return False
+
+
+def over_one_denominator(coefficient: sympy.Expr) -> sympy.Expr:
+    """k_s/m_u + k_t/m_u -> (k_s + k_t)/m_u when every term shares the denominator (cheap,
+    unlike together)."""
+    if not coefficient.is_Add:
+        return coefficient
+    parts = [term.as_numer_denom() for term in coefficient.args]
+    denominators = {d for _, d in parts}
+    if len(denominators) != 1 or denominators == {sympy.S.One}:
+        return coefficient
+    (denominator,) = denominators
+    return sympy.Mul(sympy.Add(*(n for n, _ in parts)), 1 / denominator)
+
+
+def split_terms(expr: sympy.Expr, order: Rank | Sequence[sympy.Symbol]) -> list[Term]:
+    """Collect ``expr`` by monomials in the variables, ordered: linear terms by rank, then
+    nonlinear terms, then the terms free of the variables.
+
+    ``order`` is either the variables in order, or a function giving a variable's rank (None
+    for anything that is not a variable) — the latter avoids building per-call tables.
+    """
+    rank = as_rank(order)
+
+    def is_variable(symbol: sympy.Basic) -> bool:
+        return rank(symbol) is not None  # type: ignore[arg-type]
+
+    collected: dict[sympy.Expr, list[sympy.Expr]] = {}
+    for factors in factor_lists(expr):
+        coefficient, monomial = split_factors(factors, is_variable)
+        collected.setdefault(monomial, []).append(coefficient)
+    terms = [Term(over_one_denominator(sympy.Add(*parts)), monomial)
+             for monomial, parts in collected.items()]
+    return order_terms([term for term in terms if term.coefficient != 0], rank)
+
+
+def as_rank(order: Rank | Sequence[sympy.Symbol]) -> Rank:
+    if callable(order):
+        return order
+    return {symbol: index for index, symbol in enumerate(order)}.get
+
+
+def order_terms(terms: Sequence[Term], order: Rank | Sequence[sympy.Symbol]) -> list[Term]:
+    """Terms in textbook order: linear ones by their variable's rank, then nonlinear ones, then
+    those free of the variables."""
+    rank = as_rank(order)
+
+    def key(term: Term) -> tuple[int, Hashable, str]:
+        monomial = term.monomial
         if monomial == 1:
-            return (2, 0, "")
-        first = min((position[s] for s in monomial.free_symbols if s in position), default=0)
-        return (1, first, sympy.srepr(monomial))
+            return (2, (), "")
+        if isinstance(monomial, sympy.Symbol):
+            return (0, rank(monomial), "")
+        ranks = sorted(r for s in monomial.free_symbols if (r := rank(s)) is not None)  # type: ignore[arg-type,type-var]
+        return (1, ranks[0] if ranks else (), str(monomial))
 
-    terms = [Term(c, m) for m, c in sorted(collected.items(), key=key) if c != 0]
-    return terms
+    return sorted(terms, key=key)
+
+
+def signed_coefficient(term: Term) -> tuple[bool, sympy.Expr]:
+    """(negative, the coefficient written positive): the sign a textbook puts before a term.
+    Shared by the text and LaTeX renderers, so that both sign every term alike."""
+    coefficient = term.coefficient
+    negative = looks_negative(coefficient) and not coefficient.is_Add
+    if negative:
+        coefficient = -coefficient
+    numerator, denominator = coefficient.as_numer_denom()
+    if numerator.is_Add and looks_negative(numerator):
+        negative = not negative
+        coefficient = sympy.Mul(sympy.Add(*(-a for a in numerator.args)), 1 / denominator,
+                                evaluate=False)
+    return negative, coefficient
 
 
 def term_text(term: Term, printer: SyntaxPrinter) -> tuple[bool, str]:
     """(negative, text) of one term, the coefficient written as a textbook does: (b1 + b2) x1',
     q_e/C, (k/m) x1, m g l sin(θ)."""
-    coefficient, monomial = term.coefficient, term.monomial
-    negative = coefficient.could_extract_minus_sign()
-    if negative:
-        coefficient = -coefficient
+    negative, coefficient = signed_coefficient(term)
+    monomial = term.monomial
     times = printer.times
     if monomial == 1:
         return negative, printer.doprint(coefficient)
@@ -94,7 +206,3 @@ def join_terms(terms: Sequence[Term], printer: SyntaxPrinter) -> str:
         else:
             parts.append(f" - {text}" if negative else f" + {text}")
     return "".join(parts)
-
-
-def make_printer(order: Mapping[str, int], display: bool) -> SyntaxPrinter:
-    return SyntaxPrinter(order, display=display)

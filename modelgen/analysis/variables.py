@@ -1,7 +1,9 @@
 """Which symbols of a derivation are unknowns, which are signals, and in what order they print."""
 from __future__ import annotations
 
-from dataclasses import dataclass
+from collections.abc import Hashable
+from dataclasses import dataclass, field
+from functools import cached_property
 
 import sympy
 
@@ -15,39 +17,65 @@ class Variables:
     inputs: tuple[str, ...]
     disturbances: tuple[str, ...]
     orders: tuple[int, ...]  # highest derivative of each unknown anywhere in the equations
+    _index: dict[str, int] = field(default_factory=dict, compare=False, repr=False)
 
-    def unknown_symbols(self, top: int | None = None) -> list[sympy.Symbol]:
+    def __post_init__(self) -> None:
+        self._index.update({name: i for i, name in enumerate(self.unknowns)})
+
+    def unknown_symbols(self) -> list[sympy.Symbol]:
         """All derivatives of the unknowns present up to each one's order."""
         return [symbols.signal(name, k) for name, n in zip(self.unknowns, self.orders)
-                for k in range(n + 1 if top is None else top + 1)]
+                for k in range(n + 1)]
 
     def signal_symbols(self, orders: int = 2) -> list[sympy.Symbol]:
         """Inputs then disturbances, each with its derivatives (highest first: b y' + k y)."""
         return [symbols.signal(name, k) for name in (*self.inputs, *self.disturbances)
                 for k in range(orders, -1, -1)]
 
-    def lhs_order(self, own: int) -> list[sympy.Symbol]:
-        """Unknown symbols in textbook order for equation ``own``: by derivative, highest first,
-        the equation's own unknown first within each derivative order."""
-        top = max(self.orders, default=0)
-        names = [self.unknowns[own], *(n for i, n in enumerate(self.unknowns) if i != own)]
-        return [symbols.signal(name, k) for k in range(top, -1, -1) for name in names]
+    @cached_property
+    def _signal_rank(self) -> dict[sympy.Symbol, int]:
+        return {s: i for i, s in enumerate(self.signal_symbols())}
+
+    def unknown_index(self, symbol: sympy.Basic) -> tuple[int, int] | None:
+        """(which unknown, derivative order) of an unknown's symbol, else None."""
+        if not isinstance(symbol, sympy.Symbol):
+            return None
+        base, order = symbols.split_derivative(symbol)
+        index = self._index.get(base)
+        return None if index is None else (index, order)
+
+    def equation_rank(self, own: int):  # type: ignore[no-untyped-def]
+        """Rank of each variable in equation ``own``, in textbook order: unknowns by derivative,
+        highest first, the equation's own unknown first within each order; then signals."""
+        signal_rank = self._signal_rank
+
+        def rank(symbol: sympy.Basic) -> Hashable | None:
+            found = self.unknown_index(symbol)
+            if found is not None:
+                index, order = found
+                return (0, -order, 0 if index == own else 1 + index)
+            position = signal_rank.get(symbol)  # type: ignore[call-overload]
+            return None if position is None else (1, position, 0)
+
+        return rank
 
 
-def is_unknown(symbol: sympy.Basic, unknowns: tuple[str, ...]) -> bool:
-    return isinstance(symbol, sympy.Symbol) and symbol.name.rstrip("'") in unknowns
-
-
-def derivative_order(expr: sympy.Expr, name: str) -> int:
-    """The highest derivative of ``name`` in ``expr`` (-1 when absent)."""
-    orders = [symbols.split_derivative(s)[1] for s in expr.free_symbols
-              if isinstance(s, sympy.Symbol) and s.name.rstrip("'") == name]
-    return max(orders, default=-1)
+def orders_of(expressions: list[sympy.Expr], unknowns: tuple[str, ...]) -> dict[str, int]:
+    """The highest derivative of each unknown over all ``expressions`` (one pass)."""
+    wanted = set(unknowns)
+    highest: dict[str, int] = {}
+    for expr in expressions:
+        for symbol in expr.free_symbols:
+            if isinstance(symbol, sympy.Symbol):
+                base, order = symbols.split_derivative(symbol)
+                if base in wanted and order > highest.get(base, -1):
+                    highest[base] = order
+    return highest
 
 
 def variables_of(derivation: Derivation) -> Variables:
     spec = derivation.spec
-    orders = tuple(max((derivative_order(r, name) for r in derivation.residuals), default=0)
-                   for name in derivation.unknowns)
+    highest = orders_of(list(derivation.residuals), derivation.unknowns)
     return Variables(derivation.unknowns, tuple(s.name for s in spec.inputs),
-                     tuple(s.name for s in spec.disturbances), tuple(max(o, 0) for o in orders))
+                     tuple(s.name for s in spec.disturbances),
+                     tuple(max(highest.get(name, 0), 0) for name in derivation.unknowns))

@@ -65,6 +65,7 @@ class Spring(MechanicalElement):
         FieldSpec("law", "law", "restoring force as a function of the stretch delta "
                   "(nonlinear spring), e.g. k1*delta + k3*delta^3", required=False,
                   example="k1*delta + k3*delta^3"),
+        FieldSpec("label", "text", "what the element is, in words", required=False, default=""),
     )
     example = {"type": "spring", "k": "k", "between": ["q", "ground"]}
     exclusive = ("k", "law")
@@ -72,6 +73,7 @@ class Spring(MechanicalElement):
     between: tuple[End, End] = (End("", "ground"), End("", "ground"))
     k: sympy.Expr | None = None
     law: sympy.Expr | None = None
+    label: str = ""
 
     def forces(self, inertias: Mapping[str, sympy.Expr]) -> tuple[Force, ...]:
         if self.law is not None:
@@ -81,7 +83,7 @@ class Spring(MechanicalElement):
             assert self.k is not None
             value = self.k * _stretch(self.between, 0)
             label = f"{self.type_name.replace('_', ' ')} {to_display(self.k)}"
-        return _reactions(self.between, value, label, self.kind)
+        return _reactions(self.between, value, self.label or label, self.kind)
 
 
 @register
@@ -95,6 +97,7 @@ class Damper(MechanicalElement):
         FieldSpec("b", "parameters", "viscous damping coefficient", required=False, example="b"),
         FieldSpec("law", "law", "damping force as a function of the relative velocity delta' "
                   "(nonlinear damper), e.g. c*delta'*abs(delta')", required=False),
+        FieldSpec("label", "text", "what the element is, in words", required=False, default=""),
     )
     example = {"type": "damper", "b": "b", "between": ["q", "ground"]}
     exclusive = ("b", "law")
@@ -102,6 +105,7 @@ class Damper(MechanicalElement):
     between: tuple[End, End] = (End("", "ground"), End("", "ground"))
     b: sympy.Expr | None = None
     law: sympy.Expr | None = None
+    label: str = ""
 
     def forces(self, inertias: Mapping[str, sympy.Expr]) -> tuple[Force, ...]:
         if self.law is not None:
@@ -111,7 +115,7 @@ class Damper(MechanicalElement):
             assert self.b is not None
             value = self.b * _stretch(self.between, 1)
             label = f"{self.type_name.replace('_', ' ')} {to_display(self.b)}"
-        return _reactions(self.between, value, label, self.kind)
+        return _reactions(self.between, value, self.label or label, self.kind)
 
 
 @register
@@ -124,16 +128,18 @@ class CoulombFriction(MechanicalElement):
         ENDS,
         FieldSpec("F0", "parameters", "friction force magnitude at nonzero velocity",
                   example="F0"),
+        FieldSpec("label", "text", "what the element is, in words", required=False, default=""),
     )
     example = {"type": "coulomb_friction", "F0": "F0", "between": ["q", "ground"]}
 
     between: tuple[End, End] = (End("", "ground"), End("", "ground"))
     F0: sympy.Expr = sympy.S.Zero
+    label: str = ""
 
     def forces(self, inertias: Mapping[str, sympy.Expr]) -> tuple[Force, ...]:
         value = self.F0 * sympy.sign(_stretch(self.between, 1))
-        return _reactions(self.between, value, f"Coulomb friction {to_display(self.F0)}",
-                          self.kind)
+        label = self.label or f"Coulomb friction {to_display(self.F0)}"
+        return _reactions(self.between, value, label, self.kind)
 
 
 @register

@@ -12,6 +12,7 @@ import sympy
 from sympy.printing.precedence import PRECEDENCE, precedence
 from sympy.printing.str import StrPrinter
 
+from . import symbols
 from .syntax import GREEK
 
 _GREEK_NAMES = {name: letter for letter, name in GREEK.items()}
@@ -22,8 +23,14 @@ def display_name(name: str) -> str:
     """theta -> θ, b_theta -> b_θ, q_e -> q_e: Greek letter names shown as letters."""
     base = name.rstrip("'")
     primes = name[len(base):]
-    parts = [_GREEK_NAMES.get(part, part) for part in base.split("_")]
-    return "_".join(parts) + primes
+    return "_".join(_greek(part) for part in base.split("_")) + primes
+
+
+def _greek(part: str) -> str:
+    """theta -> θ and theta1 -> θ1 (a Greek word, then digits)."""
+    word = part.rstrip("0123456789")
+    letter = _GREEK_NAMES.get(word)
+    return letter + part[len(word):] if letter else part
 
 
 class SyntaxPrinter(StrPrinter):
@@ -42,9 +49,26 @@ class SyntaxPrinter(StrPrinter):
         if isinstance(base, sympy.Symbol):
             name = base.name.rstrip("'")
             return (0, self.name_order.get(name, 10_000), base.name)
-        if isinstance(base, sympy.Function) and base.args == (sympy.Symbol("t", real=True),):
+        if isinstance(base, sympy.Function) and base.args == (symbols.t,):
             return (0, self.name_order.get(type(base).__name__, 10_000), str(base))
-        return (1, 0, sympy.default_sort_key(factor).__repr__())
+        # Anything else keeps its place: sympy's own argument order is fixed and deterministic,
+        # and the sort is stable.
+        return (1, 0, "")
+
+    def _print_Add(self, expr: sympy.Expr, order: str | None = None) -> str:
+        # sympy keeps an Add's arguments in a fixed canonical order; numbers go last (x - 1),
+        # which avoids the costly as_ordered_terms sort of the default printer.
+        terms = sorted(expr.args, key=lambda arg: bool(arg.is_Number))
+        parts = []
+        for index, term in enumerate(terms):
+            text = self._print(term)
+            if precedence(term) < PRECEDENCE["Add"]:
+                text = f"({text})"
+            if text.startswith("-"):
+                parts.append(("-" if index == 0 else " - ") + text[1:])
+            else:
+                parts.append(text if index == 0 else " + " + text)
+        return "".join(parts)
 
     def _print_Symbol(self, expr: sympy.Symbol) -> str:
         return display_name(expr.name) if self.display else expr.name
@@ -53,7 +77,7 @@ class SyntaxPrinter(StrPrinter):
         name = type(expr).__name__
         name = _FUNCTION_NAMES.get(name, name)
         if self.display:
-            name = display_name(name)
+            name = "sgn" if name == "sign" else display_name(name)
         return f"{name}({', '.join(self._print(arg) for arg in expr.args)})"
 
     _print_Abs = _print_Function
@@ -96,9 +120,19 @@ class SyntaxPrinter(StrPrinter):
 
     def _print_Mul(self, expr: sympy.Expr) -> str:
         coefficient, rest = expr.as_coeff_Mul()
-        if coefficient.is_negative:
-            return "-" + self._print_Mul_positive(-coefficient, rest)
-        return self._print_Mul_positive(coefficient, rest)
+        negative = bool(coefficient.is_negative)
+        if negative:
+            coefficient = -coefficient
+        # -(k_s + k_t)/m_u reads better than (-k_s - k_t)/m_u: pull the sign out of a sum.
+        factors = list(sympy.Mul.make_args(rest))
+        for index, factor in enumerate(factors):
+            if factor.is_Add and all(_leading_minus(arg) for arg in factor.args):
+                factors[index] = sympy.Add(*(-arg for arg in factor.args))
+                negative = not negative
+                rest = sympy.Mul(*factors, evaluate=False)
+                break
+        text = self._print_Mul_positive(coefficient, rest)
+        return "-" + text if negative else text
 
     def _print_Mul_positive(self, coefficient: sympy.Expr, rest: sympy.Expr) -> str:
         numerator: list[sympy.Expr] = []
@@ -127,6 +161,12 @@ class SyntaxPrinter(StrPrinter):
                 below = f"({below})"
             text = f"{text}/{below}"
         return text
+
+
+def _leading_minus(expr: sympy.Expr) -> bool:
+    if expr.is_Number:
+        return bool(expr < 0)
+    return expr.is_Mul and bool(expr.as_coeff_Mul()[0] < 0)
 
 
 def to_text(expr: sympy.Expr, order: Mapping[str, int] | None = None) -> str:

@@ -15,13 +15,14 @@ def in_velocity(derivation: Derivation) -> Derivation:
     spec = derivation.spec
     taken = set(spec.namespace.names()) | set(RESERVED)
     expressions = [*derivation.residuals, *(expr for _, expr in derivation.outputs)]
+    present = set().union(*(expr.free_symbols for expr in expressions))
     unknowns = list(derivation.unknowns)
     mapping = {}
     meanings = dict(derivation.meanings)
     notes = list(derivation.notes)
     for index, name in enumerate(derivation.unknowns):
         position = symbols.signal(name)
-        if any(expr.has(position) for expr in expressions):
+        if position in present:
             continue
         coordinate = spec.coordinate(name)
         rate = coordinate.velocity or _rate_name(name, coordinate.domain, taken)

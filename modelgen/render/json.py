@@ -47,8 +47,8 @@ def model_dict(model: Model) -> dict[str, Any]:
         "inputs": [s.name for s in form.inputs],
         "disturbances": [s.name for s in form.disturbances],
         "outputs": list(form.outputs),
-        "f": [show.ordered(f) for f in form.f],
-        "h": [show.ordered(h) for h in form.h],
+        "f": [show.terms(f) for f in form.f_terms],
+        "h": [show.terms(h) for h in form.h_terms],
         **{name: (matrix_json(matrices[name], show) if matrices else None)
            for name in ("A", "B", "E", "C", "D", "F")},
         "constant": [show.expr(k) for k in form.constant] if form.constant else None,

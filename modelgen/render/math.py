@@ -8,7 +8,7 @@ import sympy
 from ..analysis.canonical import ODE
 from ..analysis.model import Model
 from ..analysis.statespace import Matrix
-from ..analysis.terms import join_terms, split_terms
+from ..analysis.terms import Term, join_terms, split_terms
 from ..expr.printer import SyntaxPrinter
 
 
@@ -19,9 +19,7 @@ class ModelPrinter:
         self.model = model
         self.printer = SyntaxPrinter(model.order_names, display=display)
         self.display = display
-        form = model.state_space
-        self.state_order = [s.symbol for s in form.states] + list(form.inputs) + list(
-            form.disturbances)
+        self.state_order = model.state_space.rank
 
     def expr(self, expr: sympy.Expr) -> str:
         return self.printer.doprint(expr)
@@ -36,14 +34,17 @@ class ModelPrinter:
         """An expression of the states and inputs, terms in state order (x1, x2, u, d)."""
         return join_terms(split_terms(expr, self.state_order), self.printer)
 
+    def terms(self, terms: Sequence[Term]) -> str:
+        return join_terms(terms, self.printer)
+
     def state_equations(self) -> list[str]:
         form = self.model.state_space
-        return [f"{self.symbol(s.name + chr(39))} = {self.ordered(f)}"
-                for s, f in zip(form.states, form.f)]
+        return [f"{self.symbol(s.name + chr(39))} = {self.terms(f)}"
+                for s, f in zip(form.states, form.f_terms)]
 
     def output_equations(self) -> list[str]:
         form = self.model.state_space
-        return [f"{self.symbol(n)} = {self.ordered(h)}" for n, h in zip(form.outputs, form.h)]
+        return [f"{self.symbol(n)} = {self.terms(h)}" for n, h in zip(form.outputs, form.h_terms)]
 
     def matrix_rows(self, matrix: Matrix) -> list[list[str]]:
         return [[self.expr(matrix.get(i, j)) for j in range(matrix.cols)]

@@ -1,6 +1,7 @@
 """The derive report as text sections, in the order of the lecture's workflow (§5, §10)."""
 from __future__ import annotations
 
+from ..analysis.classify import classify
 from ..analysis.model import Model
 from .document import Lines, Section, Table
 from .math import ModelPrinter, matrix_block
@@ -105,7 +106,7 @@ def equations_section(model: Model, show: ModelPrinter) -> Section:
 
 
 def classification_section(model: Model) -> Section:
-    c = model.classification
+    c = classify(model.odes, model.variables, model.order_names, display=True)
     lines = [f"order: {c.order} ({c.reasons['order']})",
              f"initial conditions: {', '.join(c.initial_conditions)}",
              c.reasons["linearity"]]

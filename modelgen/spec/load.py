@@ -58,6 +58,8 @@ class SpecLoader:
         self.namespace = Namespace()
         self.declared: dict[str, tuple[str, Location]] = {}
         self.references: dict[str, Signal] = {}
+        self._parameters: tuple[int, Namespace] | None = None
+        self._law_space: Namespace | None = None
 
     # ----- small typed readers ------------------------------------------------------------
     def text(self, node: YNode | None, what: str) -> str:
@@ -306,8 +308,14 @@ class SpecLoader:
         return tuple(result)
 
     def parameter_namespace(self) -> Namespace:
-        return Namespace({name: entry for name, entry in self.namespace.entries.items()
-                          if entry.kind == "parameter"})
+        """The parameters alone (for stiffnesses, inertias): cached, since a large spec asks
+        for it once per element."""
+        count = len(self.namespace.entries)
+        if self._parameters is None or self._parameters[0] != count:
+            only = Namespace({name: entry for name, entry in self.namespace.entries.items()
+                              if entry.kind == "parameter"})
+            self._parameters = (count, only)
+        return self._parameters[1]
 
     # ----- elements ------------------------------------------------------------------------
     def elements(self, node: YNode | None, coordinates: tuple[Coordinate, ...]) -> tuple[
@@ -393,9 +401,10 @@ class SpecLoader:
                 return None
             return value
         if spec.kind == "law":
-            law_space = self.parameter_namespace().with_entries(
-                {DELTA: signal_entry("stretch", DELTA, 1)})
-            return self.expression(node, law_space, what)
+            if self._law_space is None:
+                self._law_space = self.parameter_namespace().with_entries(
+                    {DELTA: signal_entry("stretch", DELTA, 1)})
+            return self.expression(node, self._law_space, what)
         if spec.kind == "coordinate":
             return self.coordinate_name(node, what)
         if spec.kind == "ends":
