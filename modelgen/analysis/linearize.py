@@ -18,10 +18,12 @@ import sympy
 
 from ..errors import Location, ModelgenError
 from ..expr import symbols
-from ..expr.printer import to_display
+from ..expr.printer import display_name, to_display
+from .canonical import ODE, canonical
 from .classify import NONSMOOTH
 from .model import Model
 from .point import parse_assignments
+from .variables import Variables
 
 SOLVE_SECONDS = 10
 MAX_SOLVE_STATES = 6
@@ -231,3 +233,27 @@ def stability(a: sympy.ImmutableMatrix) -> str:
         if test.is_negative or test == 0:
             return "not asymptotically stable (Routh-Hurwitz: a2 a1 <= a3 a0)"
     return "unknown (decide with Routh-Hurwitz for the parameter values)"
+
+
+def linear_odes(model: Model, linear: Linearization) -> tuple[ODE, ...]:
+    """The governing ODEs linearized about an equilibrium, in deviation variables δq, δu
+    (named so), in the canonical form of the model's own ODEs."""
+    point = dict(linear.point)
+    variables = model.variables
+    dynamic = [*variables.unknown_symbols(), *variables.signal_symbols()]
+    at = {symbol: point.get(symbol, sympy.S.Zero) for symbol in dynamic}
+    rename = {}
+    for symbol in dynamic:
+        base, order = symbols.split_derivative(symbol)
+        rename[symbol] = symbols.signal("δ" + display_name(base), order)
+    notes: list[str] = []
+    residuals = []
+    for residual in model.derivation.residuals:
+        smooth = _smooth_branch(residual, at, point, model, notes)
+        residuals.append(sympy.Add(*(_at(sympy.diff(smooth, v), at) * rename[v]
+                                     for v in dynamic if smooth.has(v))))
+    deviations = Variables(tuple("δ" + display_name(n) for n in variables.unknowns),
+                           tuple("δ" + display_name(n) for n in variables.inputs),
+                           tuple("δ" + display_name(n) for n in variables.disturbances),
+                           variables.orders)
+    return tuple(canonical(r, i, deviations) for i, r in enumerate(residuals))

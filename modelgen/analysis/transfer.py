@@ -47,10 +47,22 @@ class Transfer:
 
     @property
     def poles(self) -> tuple[sympy.Expr, ...] | None:
-        return _roots(self.denominator)
+        """Every pole, or None when some have no closed form (see ``factored_poles``)."""
+        found, rest = _roots(self.denominator)
+        return None if rest else found
 
     @property
     def zeros(self) -> tuple[sympy.Expr, ...] | None:
+        found, rest = _roots(self.numerator)
+        return None if rest else found
+
+    @property
+    def factored_poles(self) -> tuple[tuple[sympy.Expr, ...], tuple[sympy.Poly, ...]]:
+        """The poles found in closed form, and the factors of degree > 2 left over."""
+        return _roots(self.denominator)
+
+    @property
+    def factored_zeros(self) -> tuple[tuple[sympy.Expr, ...], tuple[sympy.Poly, ...]]:
         return _roots(self.numerator)
 
     @property
@@ -75,21 +87,24 @@ class Transfer:
         return found[1] / (2 * sympy.sqrt(found[2] * found[0])) if found else None
 
 
-def _roots(poly: sympy.Poly) -> tuple[sympy.Expr, ...] | None:
-    """Roots with multiplicity: by formula up to degree 2 (per factor), numerically when the
-    coefficients are numbers, otherwise None (a symbolic cubic formula helps nobody)."""
+def _roots(poly: sympy.Poly) -> tuple[tuple[sympy.Expr, ...], tuple[sympy.Poly, ...]]:
+    """Roots with multiplicity: by formula per factor up to degree 2, numerically when the
+    coefficients are numbers; symbolic factors of higher degree are returned unsolved (a
+    symbolic cubic formula helps nobody)."""
     if poly.degree() <= 0:
-        return ()
+        return (), ()
     if all(c.is_number for c in poly.all_coeffs()):
         if all(c.is_Rational for c in poly.all_coeffs()) and poly.degree() <= 2:
-            return _sorted(sympy.roots(poly, multiple=True))
-        return _sorted([sympy.Float(r, 12) if r.is_real else r for r in poly.nroots(n=15)])
+            return _sorted(sympy.roots(poly, multiple=True)), ()
+        return _sorted([sympy.Float(r, 12) if r.is_real else r for r in poly.nroots(n=15)]), ()
     found: list[sympy.Expr] = []
+    rest: list[sympy.Poly] = []
     for factor, multiplicity in sympy.factor_list(poly)[1]:
         if factor.degree() > 2:
-            return None
-        found.extend(sympy.roots(factor, multiple=True) * multiplicity)
-    return tuple(found)
+            rest.extend([factor] * multiplicity)
+        else:
+            found.extend(sympy.roots(factor, multiple=True) * multiplicity)
+    return tuple(found), tuple(rest)
 
 
 def _sorted(values: Sequence[sympy.Expr]) -> tuple[sympy.Expr, ...]:
