@@ -7,6 +7,7 @@ from typing import Any
 
 import sympy
 
+from ..analysis.analogy import Analogy
 from ..analysis.linearize import Equilibrium, Linearization, linear_odes
 from ..analysis.model import Model
 from ..analysis.terms import Term, join_terms
@@ -159,6 +160,11 @@ def second_order_text(transfer: Transfer, show: SyntaxPrinter) -> tuple[str, str
     if found is None:
         return None
     a2, a1, a0 = found
+    if all(c.is_number for c in found):
+        wn, zeta = transfer.natural_frequency, transfer.damping_ratio
+        assert wn is not None and zeta is not None
+        return (show.doprint(wn) if wn.is_Rational else f"{float(wn):.6g}",
+                show.doprint(zeta) if zeta.is_Rational else f"{float(zeta):.6g}")
     times = show.times
     ratio = show.doprint(sympy.cancel(a0 / a2))
     product = (f"{show.doprint(a0)}{times}{show.doprint(a2)}" if _simple(a0) and _simple(a2)
@@ -172,9 +178,20 @@ def second_order_text(transfer: Transfer, show: SyntaxPrinter) -> tuple[str, str
 def _roots_text(found: tuple[tuple[sympy.Expr, ...], tuple[sympy.Poly, ...]],
                 show: SyntaxPrinter) -> str:
     roots, rest = found
-    parts = [show.doprint(r) for r in roots]
+    parts = [_root_text(r, show) for r in roots]
     parts += [f"the roots of {poly_text(p, show)}" for p in rest]
     return ", ".join(parts) or "none"
+
+
+def _root_text(root: sympy.Expr, show: SyntaxPrinter) -> str:
+    """A numeric root as a decimal (complex ones as a ± bj); a symbolic one as it stands."""
+    if not root.is_number or root.is_Rational:
+        return show.doprint(root)
+    value = complex(root)
+    if value.imag == 0:
+        return f"{value.real:.6g}"
+    sign = "+" if value.imag > 0 else "-"
+    return f"{value.real:.6g} {sign} {abs(value.imag):.6g}j"
 
 
 def _signal_name(symbol: sympy.Symbol, show: SyntaxPrinter) -> str:
@@ -207,7 +224,7 @@ def transfer_json(model: Model, transfers: Sequence[Transfer]) -> list[dict[str,
     show = _printer(model, False)
 
     def roots(found: tuple[tuple[sympy.Expr, ...], tuple[sympy.Poly, ...]]) -> dict[str, Any]:
-        return {"roots": [show.doprint(r) for r in found[0]],
+        return {"roots": [_root_text(r, show) for r in found[0]],
                 "unsolved_factors": [poly_text(p, show) for p in found[1]]}
 
     result = []
@@ -223,3 +240,21 @@ def transfer_json(model: Model, transfers: Sequence[Transfer]) -> list[dict[str,
             "dc_gain": show.doprint(gain) if gain is not None else None,
             "wn": second[0] if second else None, "zeta": second[1] if second else None})
     return result
+
+
+def structure_lines(source: Model, analogue: Model, analogy: Analogy, same: bool,
+                    path: str) -> list[str]:
+    """What the analogue is, its equations beside the source's, and the verdict."""
+    lines = [f"wrote {path}: the {analogy.target} analogue of {source.spec.name}"]
+    for model in (source, analogue):
+        show = _printer(model, True)
+        for ode in model.odes:
+            lines.append(f"  {model.spec.name}: {join_terms(ode.lhs, show)} = "
+                         f"{join_terms(ode.rhs, show)}")
+    show = _printer(analogue, True)
+    pairs = ", ".join(f"{old} -> {show.doprint(new)}" for old, new in (
+        (p.name, analogy.symbols[p.symbol]) for p in source.spec.parameters
+        if p.symbol in analogy.symbols))
+    lines.append(f"same structure (Lecture 2, Table 3): {pairs}" if same else
+                 "the structure differs: please report this with the spec")
+    return lines
