@@ -22,7 +22,7 @@ from .terms import join_terms
 
 DOMAINS = ("translational", "rotational", "electrical")
 # Per role: the names (longest first), unit and description in each domain.
-ROLES = {
+ROLES: dict[str, dict[str, tuple[tuple[str, ...], str, str]]] = {
     "inertia": {"translational": (("m",), "kg", "mass"),
                 "rotational": (("J",), "kg*m^2", "rotational inertia"),
                 "electrical": (("L",), "H", "inductance")},
@@ -87,8 +87,9 @@ def analog(model: Model, target: str) -> Analogy:
     roles = _parameter_roles(model)
     names: dict[str, str] = {}
     mapping: dict[sympy.Basic, sympy.Expr] = {}
-    taken = {p.name for p in spec.parameters if p.name not in roles} | {
-        q.name for q in (*spec.inputs, *spec.disturbances, *spec.outputs)}
+    taken = {p.name for p in spec.parameters if p.name not in roles}
+    taken |= {q.name for q in (*spec.inputs, *spec.disturbances)} | {
+        o.name for o in spec.outputs}
     for parameter in spec.parameters:
         role = roles.get(parameter.name)
         if role is None:

@@ -6,8 +6,17 @@ import re
 import sympy
 
 from ..elements.base import Element
-from .analogy import (COORDINATE, EFFORT, ELEMENT_NAMES, ROLES, AnalogyError, element_kind,
-                      equations_text, expr_text, quoted)
+from .analogy import (
+    COORDINATE,
+    EFFORT,
+    ELEMENT_NAMES,
+    ROLES,
+    AnalogyError,
+    element_kind,
+    equations_text,
+    expr_text,
+    quoted,
+)
 from .dimension import UnitError, parse_unit
 from .model import Model
 
@@ -22,18 +31,17 @@ def write_spec(model: Model, source: str, target: str, names: dict[str, str],
     by_name = {p.name: p.symbol for p in spec.parameters}
     pairs = ", ".join(f"{old} {_ARROW} {expr_text(by_name[old], mapping)}" for old in names
                       if old in roles)
-    lines = [f"# The {target} analogue of {spec.name} (Lecture 2, Table 3: force-voltage "
-             "analogy).", f"# Written by 'modelgen analog'; {pairs or 'names unchanged'}.",
+    lines = [(f"# The {target} analogue of {spec.name} (Lecture 2, Table 3: force-voltage "
+              "analogy)."), f"# Written by 'modelgen analog'; {pairs or 'names unchanged'}.",
              f"name: {spec.name}_{target}",
              f"description: {quoted(f'{target.capitalize()} analogue of {spec.name}')}",
              f"domain: {target}",
              "assumptions:",
              f"  - {quoted(f'the {target} analogue of {spec.name} under Lecture 2, Table 3')}"]
-    for role, word in (("inertia", "inertia"), ("damping", "dissipation"),
-                       ("stiffness", "storage")):
-        chosen = [names[p] for p, r in roles.items() if r == role]
+    for kind in ("inertia", "damping", "stiffness"):
+        chosen = [names[p] for p, r in roles.items() if r == kind]
         if chosen:
-            what = ROLES[role][target][2]
+            what = ROLES[kind][target][2]
             lines.append(f"  - {quoted(f'linear, constant {what}: ' + ', '.join(chosen))}")
     lines.append("parameters:")
     for parameter in spec.parameters:
@@ -43,9 +51,9 @@ def write_spec(model: Model, source: str, target: str, names: dict[str, str],
                  else _number(parameter.value))
         if role is None:
             # Its unit is left out: the dimension of a law's coefficient changes with the domain.
-            fields = _fields(description=parameter.description, value=value,
-                             time_varying=varying)
-            lines.append(f"  {parameter.name}: {fields}")
+            entry = _fields(description=parameter.description, value=value,
+                            time_varying=varying)
+            lines.append(f"  {parameter.name}: {entry}")
             continue
         _, unit, what = ROLES[role][target]
         analogue = expr_text(parameter.symbol, mapping)

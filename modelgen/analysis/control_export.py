@@ -56,7 +56,7 @@ def _control() -> Any:
     return control
 
 
-def _numeric(matrix: sympy.Matrix, numbers: Mapping[sympy.Basic, sympy.Expr],
+def _numeric(matrix: sympy.Matrix, numbers: dict[sympy.Basic, sympy.Expr],
              model: Model) -> list[list[float]]:
     filled = matrix.subs(numbers) if numbers else matrix
     missing = unvalued(model.spec, numbers, list(matrix))

@@ -216,7 +216,7 @@ class _Parser:
         return base
 
     def exponent(self) -> Fraction:
-        kind, text, pos = self.take()
+        _, text, pos = self.take()
         if text == "(":
             sign = -1 if self.peek()[1] == "-" and self.take() else 1
             numerator = self.integer(self.take()[1], pos)
@@ -230,7 +230,7 @@ class _Parser:
                 raise UnitError("division by zero in the exponent", pos)
             return Fraction(sign * numerator, denominator)
         if text == "-":
-            return -self.integer(self.take()[1], pos)
+            return Fraction(-self.integer(self.take()[1], pos))
         return Fraction(self.integer(text, pos))
 
     def integer(self, text: str, pos: int) -> int:

@@ -128,7 +128,7 @@ def _smooth_branch(expr: sympy.Expr, at: Mapping[sympy.Symbol, sympy.Expr],
                 f"and {state} = 0 at this point, so it has no derivative there (a nonsmooth "
                 f"model, Lecture 2 §6); linearize about a point with {state} ≠ 0, or model "
                 "the effect smoothly (e.g. viscous instead of Coulomb friction)",
-                Location(model.spec.file))
+                _element_location(model, atom.xreplace(meanings)))
         side = 1 if value.is_positive else -1 if value.is_negative else 0
         if side == 0:
             raise LinearizeError(f"cannot linearize at {where}: the sign of {show(argument)} "
@@ -147,6 +147,16 @@ def _smooth_branch(expr: sympy.Expr, at: Mapping[sympy.Symbol, sympy.Expr],
         notes.append(f"{show(atom)} is smooth near the point ({show(argument)} "
                      f"{'>' if side > 0 else '<'} 0): it is {show(replacements[atom])} there")
     return expr.xreplace(replacements) if replacements else expr
+
+
+def _element_location(model: Model, atom: sympy.Expr) -> Location:
+    """Where the element that brings a nonsmooth term is written (else the spec file)."""
+    inertias = {c.name: c.inertia for c in model.spec.coordinates}
+    for element in model.spec.elements:
+        forces = getattr(element, "forces", None)
+        if forces is not None and any(f.value.has(atom) for f in forces(inertias)):
+            return element.loc
+    return Location(model.spec.file)
 
 
 @contextmanager
@@ -179,6 +189,10 @@ def equilibria(model: Model, inputs: Sequence[str] = (),
     constant = {s: given.get(s, sympy.S.Zero) for s in signals}
     x = [s.symbol for s in form.states]
     f = [e.xreplace(constant) for e in form.f]
+    if any(atom.free_symbols & set(x) for e in f for atom in e.atoms(*NONSMOOTH)):
+        raise LinearizeError("the model is nonsmooth: its equilibria are not isolated roots "
+                             "(friction can hold a body anywhere in its stiction band); "
+                             "linearize with --at instead", Location(model.spec.file))
     known: dict[sympy.Symbol, sympy.Expr] = {}
     # x1' = x2 forces x2 = 0: the rate states are found without solving.
     for expr in f:
@@ -190,10 +204,6 @@ def equilibria(model: Model, inputs: Sequence[str] = (),
     if len(unknown) > MAX_SOLVE_STATES:
         raise LinearizeError(f"{len(unknown)} states to solve for: more than "
                              f"{MAX_SOLVE_STATES}; linearize with --at at a point you know")
-    if any(e.atoms(*NONSMOOTH) for e in rest):
-        raise LinearizeError("the model is nonsmooth: its equilibria are not isolated roots "
-                             "(friction can hold a body anywhere in its stiction band); "
-                             "linearize with --at instead", Location(model.spec.file))
     with bounded(SOLVE_SECONDS):
         solutions = sympy.solve(rest, unknown, dict=True) if rest else [{}]
     if rest and not solutions:

@@ -11,7 +11,7 @@ from ..expr import symbols
 from ..expr.build import Builder
 from ..expr.syntax import Equation, Name, parse
 from .model import Model
-from .substitute import parameter_namespace
+from .substitute import only_parameters, parameter_namespace
 
 
 def assignable(model: Model) -> dict[str, sympy.Symbol]:
@@ -65,6 +65,7 @@ def parse_assignments(model: Model, texts: Sequence[str], option: str,
         if symbol in result:
             raise ExprError(f"{option} gives '{written}' twice", text, left.start,
                             left.end).at(where)
+        only_parameters(tree.right, text, model.spec, where)
         try:
             value = Builder(text, parameter_namespace(model.spec)).build(tree.right)
         except ExprError as error:

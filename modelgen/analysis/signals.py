@@ -20,7 +20,7 @@ from ..spec.model import Spec
 from .substitute import parameter_namespace
 
 # name: (argument names, default arguments); sine's frequency is in rad/s.
-KINDS = {"step": (("amplitude", "start"), (1.0, 0.0)),
+KINDS: dict[str, tuple[tuple[str, ...], tuple[float, ...]]] = {"step": (("amplitude", "start"), (1.0, 0.0)),
          "impulse": (("area", "start"), (1.0, 0.0)),
          "sine": (("amplitude", "frequency", "phase"), (1.0, 1.0, 0.0)),
          "constant": (("value",), (1.0,))}
@@ -73,7 +73,8 @@ def parse_inputs(spec: Spec, texts: Sequence[str], values: Mapping[sympy.Basic, 
 
 def _signal(name: str, node: Node, text: str, spec: Spec,
             values: Mapping[sympy.Basic, sympy.Expr], where: Location) -> InputSignal:
-    kind, args = "", ()
+    kind = ""
+    args: tuple[Node, ...] = ()
     if isinstance(node, Name) and node.name in KINDS and not node.primes:
         kind = node.name
     elif isinstance(node, Call) and node.function in KINDS:

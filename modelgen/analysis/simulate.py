@@ -10,6 +10,7 @@ from __future__ import annotations
 
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
+from itertools import pairwise
 from typing import Any
 
 import sympy
@@ -104,7 +105,7 @@ def simulate(model: Model, params: Sequence[str] = (), inputs: Sequence[str] = (
                      *(sig.start for sig in signals.values() if 0 < sig.start < t_end)})
     state = numpy.array(x0, dtype=float)
     rows: list[tuple[float, ...]] = []
-    for index, (left, right) in enumerate(zip(breaks, breaks[1:])):
+    for index, (left, right) in enumerate(pairwise(breaks)):
         state = state + sum((jump for at, jump in jumps if at == left),
                             numpy.zeros(len(x)))
         drive = _drive(w, signals, left)
@@ -113,9 +114,9 @@ def simulate(model: Model, params: Sequence[str] = (), inputs: Sequence[str] = (
         # The piece's end is evaluated too: it is where the next piece starts.
         wanted = numpy.append(inside, right) if not len(inside) or inside[-1] < right else inside
         solution = integrate.solve_ivp(
-            lambda t, y: rhs(t, y, drive(t)), (left, right), state, method=method,
+            lambda t, y, drive=drive: rhs(t, y, drive(t)), (left, right), state, method=method,
             t_eval=wanted, rtol=1e-10, atol=1e-12,
-            jac=(lambda t, y: jac(t, y, drive(t))) if method in ("LSODA", "Radau", "BDF")
+            jac=(lambda t, y, drive=drive: jac(t, y, drive(t))) if method in ("LSODA", "Radau", "BDF")
             else None)
         if not solution.success:
             raise ModelgenError(f"the solver stopped near t = {left:g}: {solution.message}",

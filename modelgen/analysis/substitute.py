@@ -11,7 +11,7 @@ from ..errors import ExprError, Location, SpecError, did_you_mean
 from ..expr.build import Builder
 from ..expr.namespace import Namespace
 from ..expr.printer import to_display
-from ..expr.syntax import Equation, Name, parse
+from ..expr.syntax import Equation, Name, Node, parse
 from ..laws.derivation import Derivation
 from ..spec.model import Parameter, Spec
 
@@ -51,6 +51,7 @@ def parse_setting(text: str, spec: Spec, option: str = "--set") -> tuple[Paramet
         raise ExprError(f"'{name}' is defined by its value {to_display(parameter.definition)}; "
                         "set the parameters it is made of", text, tree.left.start,
                         tree.left.end).at(where)
+    only_parameters(tree.right, text, spec, where)
     builder = Builder(text, parameter_namespace(spec))
     try:
         value = builder.build(tree.right)
@@ -63,6 +64,27 @@ def parse_setting(text: str, spec: Spec, option: str = "--set") -> tuple[Paramet
         raise ExprError(f"the value of '{name}' may not use '{name}' itself", text,
                         tree.right.start, tree.right.end).at(where)
     return parameter, value
+
+
+def only_parameters(node: Node, text: str, spec: Spec, where: Location) -> None:
+    """A value may use parameters, numbers, pi and t: name a declared signal and say so."""
+    stack = [node]
+    while stack:
+        current = stack.pop()
+        if isinstance(current, Name):
+            entry = spec.namespace.get(current.name)
+            if entry is not None and entry.kind != "parameter":
+                article = "an" if entry.kind[:1] in "aeiou" else "a"
+                raise ExprError(f"'{current.name}' is {article} {entry.kind}; a value here may use "
+                                "parameters, numbers, pi and t only", text, current.start,
+                                current.end).at(where)
+        for value in vars(current).values():
+            if isinstance(value, Node):
+                stack.append(value)
+            elif isinstance(value, tuple):
+                stack.extend(v for v in value if isinstance(v, Node))
+                stack.extend(w for v in value if isinstance(v, tuple) for w in v
+                             if isinstance(w, Node))
 
 
 def settings_map(spec: Spec, settings: Sequence[str],

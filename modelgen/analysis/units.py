@@ -11,18 +11,10 @@ import sympy
 from ..errors import ErrorList, ModelgenError, SpecError
 from ..expr import symbols
 from ..spec.model import Spec
-from .dimension import ONE, TIME, Dimension, UnitError, parse_unit
+from .dimension import TIME, Dimension, UnitError, parse_unit
+from .dimension_of import DimensionConflict, Dimensions
 from .model import Model
 from .terms import Term, split_terms, term_text
-
-Lookup = Mapping[sympy.Basic, Dimension]
-_TRANSCENDENTAL = (sympy.sin, sympy.cos, sympy.tan, sympy.asin, sympy.acos, sympy.atan,
-                   sympy.sinh, sympy.cosh, sympy.tanh, sympy.exp, sympy.log)
-_DIMENSIONLESS_RESULT = (sympy.sign, sympy.Heaviside)
-
-
-class DimensionConflict(Exception):
-    """Inside one expression, two things that must agree do not (sin of a length, q + q')."""
 
 
 @dataclass(frozen=True)
@@ -70,78 +62,6 @@ class UnitReport:
         return "units: consistent"
 
 
-class Dimensions:
-    """The dimension of a sympy expression from the dimensions of its symbols (None: unknown)."""
-
-    def __init__(self, lookup: Lookup, show: Callable[[sympy.Expr], str] = str) -> None:
-        self.lookup = lookup
-        self.show = show
-
-    def of(self, expr: sympy.Expr) -> Dimension | None:
-        if expr.is_Number or expr.is_NumberSymbol or expr in (sympy.E, sympy.I):
-            return ONE
-        if expr in self.lookup:
-            return self.lookup[expr]
-        if expr == symbols.t:
-            return TIME
-        if isinstance(expr, sympy.Symbol) or (isinstance(expr, sympy.Function)
-                                              and expr.args == (symbols.t,)
-                                              and not isinstance(expr, _TRANSCENDENTAL)):
-            return None
-        if expr.is_Add:
-            return self.common(expr.args, expr)
-        if expr.is_Mul:
-            result = ONE
-            for factor in expr.args:
-                found = self.of(factor)
-                if found is None:
-                    return None
-                result = result * found
-            return result
-        if expr.is_Pow:
-            return self.power(expr)
-        if isinstance(expr, _TRANSCENDENTAL):
-            self.dimensionless(expr.args[0], expr)
-            return ONE
-        if isinstance(expr, _DIMENSIONLESS_RESULT):
-            self.of(expr.args[0])
-            return ONE
-        if isinstance(expr, sympy.atan2):
-            self.common(expr.args, expr)
-            return ONE
-        if isinstance(expr, (sympy.Abs, sympy.Min, sympy.Max)):
-            return self.common(expr.args, expr)
-        return None
-
-    def power(self, expr: sympy.Expr) -> Dimension | None:
-        base, exponent = expr.as_base_exp()
-        if exponent.is_Rational:
-            found = self.of(base)
-            return None if found is None else found ** Fraction(int(exponent.p), int(exponent.q))
-        self.dimensionless(exponent, expr)
-        self.dimensionless(base, expr)
-        return ONE
-
-    def dimensionless(self, argument: sympy.Expr, whole: sympy.Expr) -> None:
-        found = self.of(argument)
-        if found is not None and not found.dimensionless:
-            raise DimensionConflict(f"{self.show(whole)} needs a dimensionless argument, but "
-                                    f"{self.show(argument)} is {found}")
-
-    def common(self, parts: Sequence[sympy.Expr], whole: sympy.Expr) -> Dimension | None:
-        known: tuple[sympy.Expr, Dimension] | None = None
-        for part in parts:
-            found = self.of(part)
-            if found is None:
-                continue
-            if known is None:
-                known = (part, found)
-            elif found != known[1]:
-                raise DimensionConflict(f"{self.show(whole)} combines {self.show(known[0])} "
-                                        f"({known[1]}) with {self.show(part)} ({found})")
-        return known[1] if known else None
-
-
 def declared_dimensions(spec: Spec) -> tuple[Declared, ...]:
     """Every unit the spec declares, parsed; all unreadable units raised together."""
     errors: list[ModelgenError] = []
@@ -186,24 +106,40 @@ def dimension_lookup(model: Model, declared: Sequence[Declared]) -> dict[sympy.B
 
 def check_terms(text: str, terms: Sequence[Term], finder: Dimensions,
                 show_term: Callable[[Term], str]) -> EquationCheck:
-    reference: tuple[str, Dimension] | None = None
-    offending, unchecked, conflicts = [], [], []
+    """The dimension most terms share is the equation's (the first such term is named); every
+    other term is offending."""
+    known: list[tuple[str, Dimension]] = []
+    unchecked, conflicts = [], []
     for term in terms:
-        label = show_term(term)
         try:
             found = finder.of(term.value)
         except DimensionConflict as conflict:
             conflicts.append(str(conflict))
             continue
         if found is None:
-            unchecked.append(label)
-        elif reference is None:
-            reference = (label, found)
-        elif found != reference[1]:
-            offending.append((label, found))
-    return EquationCheck(text, reference[1] if reference else None,
-                         reference[0] if reference else "", tuple(offending), tuple(unchecked),
-                         tuple(conflicts))
+            unchecked.append(show_term(term))
+        else:
+            known.append((show_term(term), found))
+    if not known:
+        return EquationCheck(text, None, "", (), tuple(unchecked), tuple(conflicts))
+    counts = [sum(1 for _, d in known if d == dimension) for _, dimension in known]
+    label, dimension = known[counts.index(max(counts))]
+    offending = tuple((t, d) for t, d in known if d != dimension)
+    return EquationCheck(text, dimension, label, offending, tuple(unchecked), tuple(conflicts))
+
+
+def check_equation(model: Model, lhs: sympy.Expr, rhs: sympy.Expr, text: str = "") -> (
+        EquationCheck):
+    """The dimensional verdict of one equation written against a model (a student's answer):
+    its terms must share one dimension."""
+    from ..render.math import ModelPrinter
+
+    show = ModelPrinter(model, display=True)
+    finder = Dimensions(dimension_lookup(model, declared_dimensions(model.spec)), show.expr)
+    variables = [*model.variables.unknown_symbols(), *model.variables.signal_symbols()]
+    terms = [*split_terms(lhs, variables), *split_terms(rhs, variables)]
+    return check_terms(text or f"{show.expr(lhs)} = {show.expr(rhs)}", terms, finder,
+                       lambda term: term_text(term, show.printer)[1])
 
 
 def check_units(model: Model) -> UnitReport:
@@ -218,8 +154,7 @@ def check_units(model: Model) -> UnitReport:
     finder = Dimensions(lookup, show.expr)
 
     def show_term(term: Term) -> str:
-        negative, text = term_text(term, show.printer)
-        return text
+        return term_text(term, show.printer)[1]
 
     checks = []
     for ode in model.odes:

@@ -6,8 +6,19 @@ from typing import TYPE_CHECKING, Annotated
 
 import typer
 
-from .app import (EXIT_OK, EXIT_WRONG, Format, FormatOption, OutputOption, PlainOption,
-                  SpecArgument, app, emit, guarded, show_sections)
+from .app import (
+    EXIT_OK,
+    EXIT_WRONG,
+    Format,
+    FormatOption,
+    OutputOption,
+    PlainOption,
+    SpecArgument,
+    app,
+    emit,
+    guarded,
+    show_sections,
+)
 
 if TYPE_CHECKING:
     from ..analysis.model import Model
@@ -144,7 +155,8 @@ def analog(spec: SpecArgument,
     """Write the analogous spec in another domain (Table 3: m↔J↔L, b↔b_θ↔R, k↔k_θ↔1/C)."""
 
     def action() -> int:
-        from ..analysis.analogy import analog as make, same_structure
+        from ..analysis.analogy import analog as make
+        from ..analysis.analogy import same_structure
         from ..api import build
         from ..render.beyond import structure_lines
 
@@ -182,7 +194,8 @@ def simulate(
     """Simulate the response numerically (needs numpy, scipy, matplotlib: the sim extra)."""
 
     def action() -> int:
-        from ..analysis.simulate import require_sim, simulate as run
+        from ..analysis.simulate import require_sim
+        from ..analysis.simulate import simulate as run
         from ..render.plot import plot_response
 
         require_sim()

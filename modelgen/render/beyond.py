@@ -88,19 +88,20 @@ def linearization_sections(model: Model, linear: Linearization) -> list[Section]
     head.extend(linear.notes)
     blocks: list[Lines | Table] = [Lines(tuple(head))]
     if linear.equilibrium:
-        blocks.append(Lines(("an equilibrium: f(x0, u0) = 0", "linearized equations, in "
-                             "deviations from the point (δθ = θ - θ0, ...):")))
+        blocks.append(Lines(("an equilibrium: f(x0, u0) = 0",
+                             "linearized equations, in deviations from the point:")))
         odes = linear_odes(model, linear)
         blocks.append(Lines(tuple(f"{join_terms(o.lhs, show)} = {join_terms(o.rhs, show)}"
                                   for o in odes), math=True))
     else:
         values = ", ".join(show.doprint(v) for v in linear.f0)
-        blocks.append(Lines((f"not an equilibrium: f(x0, u0) = [{values}]; the linear model "
-                             "holds near this instant only: x' = f(x0, u0) + A δx + B δu + E δd",)))
+        blocks.append(Lines(((f"not an equilibrium: f(x0, u0) = [{values}]; the linear model "
+                              "holds near this instant only: x' = f(x0, u0) + A δx + B δu"
+                              " + E δd"),)))
     names = ", ".join(f"{show.doprint(st.symbol)} = {show.doprint(st.meaning)}"
                       for st in form.states)
-    blocks.append(Lines((f"δx' = A δx + B δu + E δd, δy = C δx + D δu + F δd   with {names} "
-                         "measured from the point",)))
+    blocks.append(Lines(((f"δx' = A δx + B δu + E δd, δy = C δx + D δu + F δd   with {names} "
+                          "measured from the point"),)))
     blocks.append(Lines(tuple(_matrix_lines(linear, show)), math=True))
     return [Section("Linearization", tuple(blocks))]
 
