@@ -50,11 +50,15 @@ class ExprError(ModelgenError):
     """
 
     def __init__(self, message: str, source: str = "", offset: int = 0, end: int | None = None,
-                 location: Location | None = None) -> None:
+                 location: Location | None = None, syntax: bool = True) -> None:
         self.source = source
         self.offset = offset
         self.end = offset + 1 if end is None else max(end, offset + 1)
-        super().__init__(message, location, caret_excerpt(source, offset, self.end))
+        # A syntax error shows its source with a caret; in a spec file, a name error needs
+        # only its line and column.
+        self.syntax = syntax
+        excerpt = caret_excerpt(source, offset, self.end) if syntax or location is None else ""
+        super().__init__(message, location, excerpt)
 
     def at(self, base: Location | None) -> ExprError:
         """The same error, located in a file: ``base`` is where the expression text starts."""
@@ -65,7 +69,7 @@ class ExprError(ModelgenError):
         column = self.offset - line_start
         where = (Location(base.file, base.line + line_no, column + 1) if line_no
                  else base.shifted(column))
-        return ExprError(self.message, self.source, self.offset, self.end, where)
+        return ExprError(self.message, self.source, self.offset, self.end, where, self.syntax)
 
 
 class ErrorList(ModelgenError):
@@ -87,7 +91,7 @@ class ErrorList(ModelgenError):
 def caret_excerpt(source: str, offset: int, end: int) -> str:
     """The source line holding ``offset`` with carets under ``offset..end`` (kept short)."""
     if not source:
-        return ""
+        return "    \n    ^"
     line_start = source.rfind("\n", 0, offset) + 1
     line_end = source.find("\n", offset)
     line_end = len(source) if line_end < 0 else line_end

@@ -83,7 +83,7 @@ def split_term(term: sympy.Expr, is_variable: Callable[[sympy.Basic], bool]) -> 
 
 
 def looks_negative(expr: sympy.Expr) -> bool:
-    """Whether a textbook would write ``expr`` with a leading minus: -k, -k/m, -(a + b).
+    """Whether a textbook would write ``expr`` with a leading minus: -k, -k/m, -(a + b)/m.
 
     A cheap, deterministic stand-in for sympy's could_extract_minus_sign, which is slow on sums.
     """
@@ -97,9 +97,28 @@ def looks_negative(expr: sympy.Expr) -> bool:
     return False
 
 
+def negated(expr: sympy.Expr) -> sympy.Expr:
+    """-expr, keeping the shape a textbook shows: the minus comes off the number or the sum
+    that carries it (-(k_s + k_t)/m_u -> (k_s + k_t)/m_u), nothing is redistributed."""
+    if expr.is_Mul:
+        coefficient, rest = expr.as_coeff_Mul()
+        if coefficient < 0:
+            return rest if coefficient == -1 else sympy.Mul(-coefficient, rest, evaluate=False)
+        factors = list(expr.args)
+        for index, factor in enumerate(factors):
+            if factor.is_Add and looks_negative(factor):
+                factors[index] = sympy.Add(*(negated(arg) for arg in factor.args))
+                return sympy.Mul(*factors, evaluate=False)
+    return -expr
+
+
 def over_one_denominator(coefficient: sympy.Expr) -> sympy.Expr:
     """k_s/m_u + k_t/m_u -> (k_s + k_t)/m_u when every term shares the denominator (cheap,
     unlike together)."""
+    if coefficient.is_Mul and looks_negative(coefficient) and \
+            coefficient.as_coeff_Mul()[0] > 0:
+        # (-k_s - k_t)/m_u: the minus is inside the sum; bring it out front.
+        return sympy.Mul(-1, negated(coefficient))
     if not coefficient.is_Add:
         return coefficient
     parts = [term.as_numer_denom() for term in coefficient.args]
@@ -107,7 +126,11 @@ def over_one_denominator(coefficient: sympy.Expr) -> sympy.Expr:
     if len(denominators) != 1 or denominators == {sympy.S.One}:
         return coefficient
     (denominator,) = denominators
-    return sympy.Mul(sympy.Add(*(n for n, _ in parts)), 1 / denominator)
+    numerators = [n for n, _ in parts]
+    if all(looks_negative(n) for n in numerators):
+        # -(k_s + k_t)/m_u: a product of three factors keeps its minus outside the sum.
+        return sympy.Mul(-1, sympy.Add(*(-n for n in numerators)), 1 / denominator)
+    return sympy.Mul(sympy.Add(*numerators), 1 / denominator)
 
 
 def split_terms(expr: sympy.Expr, order: Rank | Sequence[sympy.Symbol]) -> list[Term]:
@@ -138,18 +161,19 @@ def as_rank(order: Rank | Sequence[sympy.Symbol]) -> Rank:
 
 
 def order_terms(terms: Sequence[Term], order: Rank | Sequence[sympy.Symbol]) -> list[Term]:
-    """Terms in textbook order: linear ones by their variable's rank, then nonlinear ones, then
-    those free of the variables."""
+    """Terms in textbook order: by their variable's rank, a nonlinear term right after the
+    linear term of its first variable, and last the terms free of the variables."""
     rank = as_rank(order)
 
-    def key(term: Term) -> tuple[int, Hashable, str]:
+    def key(term: Term) -> tuple[int, Hashable, int, str]:
         monomial = term.monomial
         if monomial == 1:
-            return (2, (), "")
+            return (1, (), 0, "")
         if isinstance(monomial, sympy.Symbol):
-            return (0, rank(monomial), "")
+            return (0, rank(monomial), 0, "")
+        # A nonlinear term follows the linear term of its first variable: k1 q + k3 q^3.
         ranks = sorted(r for s in monomial.free_symbols if (r := rank(s)) is not None)  # type: ignore[arg-type,type-var]
-        return (1, ranks[0] if ranks else (), str(monomial))
+        return (0, ranks[0] if ranks else (), 1, str(monomial))
 
     return sorted(terms, key=key)
 
@@ -158,15 +182,9 @@ def signed_coefficient(term: Term) -> tuple[bool, sympy.Expr]:
     """(negative, the coefficient written positive): the sign a textbook puts before a term.
     Shared by the text and LaTeX renderers, so that both sign every term alike."""
     coefficient = term.coefficient
-    negative = looks_negative(coefficient) and not coefficient.is_Add
-    if negative:
-        coefficient = -coefficient
-    numerator, denominator = coefficient.as_numer_denom()
-    if numerator.is_Add and looks_negative(numerator):
-        negative = not negative
-        coefficient = sympy.Mul(sympy.Add(*(-a for a in numerator.args)), 1 / denominator,
-                                evaluate=False)
-    return negative, coefficient
+    if coefficient.is_Add or not looks_negative(coefficient):
+        return False, coefficient
+    return True, negated(coefficient)
 
 
 def term_text(term: Term, printer: SyntaxPrinter) -> tuple[bool, str]:

@@ -24,7 +24,7 @@ class Builder:
         self.namespace = namespace
 
     def error(self, message: str, node: Node) -> ExprError:
-        return ExprError(message, self.source, node.start, node.end)
+        return ExprError(message, self.source, node.start, node.end, syntax=False)
 
     def build(self, node: Node) -> sympy.Expr:
         if isinstance(node, Num):
@@ -74,12 +74,12 @@ class Builder:
 
     def unknown(self, name: str, node: Node) -> ExprError:
         known = self.namespace.names()
-        hint = did_you_mean(name, known)
-        if not hint and len(name) > 1:
-            # Students write kq for k*q: say so when the name splits into declared names.
-            split = split_product(name, known)
-            if split:
-                hint = f"; did you mean {'*'.join(split)}?"
+        # Students write kq for k*q: say so when the name splits into declared names.
+        split = split_product(name, known) if len(name) > 1 else None
+        hint = f"; did you mean {'*'.join(split)}?" if split else did_you_mean(name, known)
+        if not hint:
+            hint = ("; declare it in the spec (parameters, inputs, disturbances or "
+                    "coordinates)")
         return self.error(f"unknown name '{name}'{hint}", node)
 
     def binary(self, node: Binary) -> sympy.Expr:

@@ -123,14 +123,6 @@ class SyntaxPrinter(StrPrinter):
         negative = bool(coefficient.is_negative)
         if negative:
             coefficient = -coefficient
-        # -(k_s + k_t)/m_u reads better than (-k_s - k_t)/m_u: pull the sign out of a sum.
-        factors = list(sympy.Mul.make_args(rest))
-        for index, factor in enumerate(factors):
-            if factor.is_Add and all(_leading_minus(arg) for arg in factor.args):
-                factors[index] = sympy.Add(*(-arg for arg in factor.args))
-                negative = not negative
-                rest = sympy.Mul(*factors, evaluate=False)
-                break
         text = self._print_Mul_positive(coefficient, rest)
         return "-" + text if negative else text
 
@@ -161,12 +153,6 @@ class SyntaxPrinter(StrPrinter):
                 below = f"({below})"
             text = f"{text}/{below}"
         return text
-
-
-def _leading_minus(expr: sympy.Expr) -> bool:
-    if expr.is_Number:
-        return bool(expr < 0)
-    return expr.is_Mul and bool(expr.as_coeff_Mul()[0] < 0)
 
 
 def to_text(expr: sympy.Expr, order: Mapping[str, int] | None = None) -> str:

@@ -174,8 +174,9 @@ class Parser:
         if token.kind != "end":
             raise self.error(self._junk_message(node, token), token)
         if isinstance(node, Equation) and form == "expression":
+            at = self.source.index("=", node.left.end)
             raise ExprError("an equation ('=') is not allowed here; write an expression",
-                            self.source, node.left.end, node.right.start)
+                            self.source, at, at + 1)
         if not isinstance(node, Equation) and form == "equation":
             raise ExprError("expected an equation 'left = right'", self.source, 0, len(self.source))
         return node

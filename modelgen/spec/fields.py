@@ -48,6 +48,9 @@ TOP_LEVEL: tuple[Key, ...] = (
         example=["x1", "x2"]),
     Key("method", "choice", "circuit analysis method: loop (mesh) or node", ("loop", "node"),
         "loop"),
+    Key("mistakes", "mistakes", "anticipated wrong answers and the feedback `modelgen check` "
+        "gives for each", example=[{"answer": "m*q'' + k*q = u + d",
+                                    "feedback": "you left out the damper"}]),
 )
 
 # The fields each kind of declaration entry may hold (an entry may also be a bare description).
@@ -83,5 +86,11 @@ ENTRY_FIELDS: dict[str, tuple[Key, ...]] = {
 OUTPUT_FIELDS = (Key("value", "expression", "the output as an expression"),
                  Key("description", "text", "what is measured"),
                  Key("unit", "text", "its unit"))
+MISTAKE_KINDS = ("ode", "state", "output", "A", "B", "C", "D", "E", "F", "classification",
+                 "order", "initial_conditions")
+MISTAKE_FIELDS = (Key("answer", "text", "the wrong answer, as a student would write it"),
+                  Key("feedback", "text", "what to tell a student who gives it"),
+                  Key("kind", "choice", "which answer it is (default: an ODE if it has '=', "
+                      "else a classification)", MISTAKE_KINDS))
 BOUNDARY_FIELDS = (Key("includes", "text_list", "what the model includes"),
                    Key("excludes", "text_list", "what is outside the model"))

@@ -12,9 +12,10 @@ from ..errors import ErrorList, ExprError, Location, ModelgenError, SpecError, d
 from ..expr import symbols
 from ..expr.build import build_equation, build_expression
 from ..expr.namespace import RESERVED, Entry, Namespace, parameter_entry, signal_entry
-from .fields import BOUNDARY_FIELDS, ENTRY_FIELDS, OUTPUT_FIELDS, TOP_LEVEL, Key
-from .model import (DOMAINS, Coordinate, GivenEquation, Output, Parameter, Quantity, Signal,
-                    Spec)
+from .fields import (BOUNDARY_FIELDS, ENTRY_FIELDS, MISTAKE_FIELDS, MISTAKE_KINDS, OUTPUT_FIELDS,
+                     TOP_LEVEL, Key)
+from .model import (DOMAINS, Coordinate, GivenEquation, Mistake, Output, Parameter, Quantity,
+                    Signal, Spec)
 from .yamltree import YNode, read_tree
 
 IDENTIFIER = re.compile(r"[A-Za-z][A-Za-z0-9_]*\Z")
@@ -153,22 +154,26 @@ class SpecLoader:
         outputs = self.outputs(top.get("outputs"), coordinates)
         self.check_references(references, outputs)
         state_names = self.state_names(top.get("states"))
-        if not coordinates and not self.errors.errors:
+        mistakes = self.mistakes(top.get("mistakes"))
+        # A circuit needs none: the Kirchhoff law finds its loops (nodes) itself.
+        if not coordinates and not self.errors.errors and not any(
+                type(e).domain == "electrical" for e in elements):
             self.errors.add("the spec declares no coordinates; add a 'coordinates' section",
                             root.loc)
+        description = self.text(top.get("description"), "description")
+        objective = self.text(top.get("objective"), "objective")
+        includes = self.text_list(boundary_map.get("includes"), "boundary includes")
+        excludes = self.text_list(boundary_map.get("excludes"), "boundary excludes")
+        assumptions = self.text_list(top.get("assumptions"), "assumptions")
         if self.errors.errors:
             raise ErrorList(self.errors.errors)
         return Spec(
-            name=name, file=self.file, description=self.text(top.get("description"),
-                                                              "description"),
-            domain=domain, objective=self.text(top.get("objective"), "objective"),
-            includes=self.text_list(boundary_map.get("includes"), "boundary includes"),
-            excludes=self.text_list(boundary_map.get("excludes"), "boundary excludes"),
-            assumptions=self.text_list(top.get("assumptions"), "assumptions"),
+            name=name, file=self.file, description=description, domain=domain,
+            objective=objective, includes=includes, excludes=excludes, assumptions=assumptions,
             parameters=parameters, inputs=inputs, disturbances=disturbances,
             references=references, coordinates=coordinates, elements=elements,
             equations=equations, outputs=outputs, state_names=state_names,
-            method=method, namespace=self.namespace)
+            method=method, mistakes=mistakes, namespace=self.namespace)
 
     # ----- declarations -------------------------------------------------------------------
     def declare(self, name: str, role: str, loc: Location) -> bool:
@@ -536,6 +541,36 @@ class SpecLoader:
             if node is not None and not self.declare(name, "state", node.loc):
                 return ()
         return names
+
+    def mistakes(self, node: YNode | None) -> tuple[Mistake, ...]:
+        """Anticipated mistakes; their answers are parsed by check, against the model."""
+        if node is None or node.value is None:
+            return ()
+        if not isinstance(node.value, list):
+            self.errors.add(f"mistakes must be a list of {{answer, feedback}}, not "
+                            f"{node.kind()}", node.loc)
+            return ()
+        result = []
+        for item in node.value:
+            if not isinstance(item.value, dict):
+                self.errors.add("each mistake is a mapping with 'answer' and 'feedback'",
+                                item.loc)
+                continue
+            self.check_keys(item, MISTAKE_FIELDS, "a mistake")
+            fields = item.value
+            kind = self.text(fields.get("kind"), "kind")
+            if kind and kind not in MISTAKE_KINDS:
+                self.errors.add(f"unknown kind '{kind}'{did_you_mean(kind, MISTAKE_KINDS)}; use "
+                                f"one of {', '.join(MISTAKE_KINDS)}", fields["kind"].loc)
+            missing = [key for key in ("answer", "feedback") if key not in fields]
+            for key in missing:
+                self.errors.add(f"a mistake needs '{key}'", item.loc)
+            if not missing:
+                answer = fields["answer"]
+                result.append(Mistake(self.text(answer, "answer"),
+                                      self.text(fields["feedback"], "feedback"), kind,
+                                      answer.text_start))
+        return tuple(result)
 
     def mentions_reference(self, expr: sympy.Expr, node: YNode) -> bool:
         for name in self.references:

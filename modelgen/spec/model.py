@@ -74,6 +74,16 @@ class GivenEquation:
 
 
 @dataclass(frozen=True)
+class Mistake:
+    """An anticipated wrong answer and the instructor's feedback for it (used by check)."""
+
+    answer: str
+    feedback: str
+    kind: str = ""  # ode, state, A, classification, ...; "" = inferred from the answer
+    loc: Location = field(default=Location("<spec>"), compare=False)  # where answer starts
+
+
+@dataclass(frozen=True)
 class Spec:
     name: str
     file: str
@@ -93,6 +103,7 @@ class Spec:
     outputs: tuple[Output, ...] = ()
     state_names: tuple[str, ...] = ()
     method: str = ""  # circuits: "loop" or "node"
+    mistakes: tuple[Mistake, ...] = ()
     namespace: Namespace = field(default_factory=Namespace, compare=False)
 
     def coordinate(self, name: str) -> Coordinate:

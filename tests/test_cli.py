@@ -1,0 +1,147 @@
+"""The command line: start-up, exit codes, formats, and the bundled-model commands."""
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+
+import pytest
+
+from tests.conftest import ROOT, model_path
+
+
+def test_help_does_not_import_sympy() -> None:
+    code = ("import sys; sys.argv = ['modelgen', '--help']\n"
+            "from modelgen.cli import app\n"
+            "try:\n    app()\nexcept SystemExit:\n    pass\n"
+            "print('sympy' in sys.modules)")
+    result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                            cwd=ROOT, check=True)
+    assert result.stdout.strip().splitlines()[-1] == "False"
+    assert "derive" in result.stdout
+
+
+def test_python_dash_m(tmp_path) -> None:
+    result = subprocess.run([sys.executable, "-m", "modelgen", "--version"],
+                            capture_output=True, text=True, cwd=ROOT)
+    assert result.returncode == 0
+    assert result.stdout.startswith("modelgen ")
+
+
+def test_every_command_has_help(run) -> None:
+    for command in ("validate", "schema", "derive", "classify", "state", "models", "new"):
+        result = run(command, "--help")
+        assert result.exit_code == 0, command
+        assert "Usage" in result.stdout
+
+
+def test_usage_error_exits_2(run) -> None:
+    result = run("derive")
+    assert result.exit_code == 2
+    assert "Missing argument 'SPEC'" in result.stderr
+
+
+def test_derive_plain_text(run) -> None:
+    result = run("derive", model_path("mass_spring_damper"), "--plain")
+    assert result.exit_code == 0
+    lines = result.stdout.splitlines()
+    at = lines.index("Governing equations")
+    assert lines[at + 2] == "    m q'' + b q' + k q = u + d"
+    assert "    x2' = -(k/m) x1 - (b/m) x2 + u/m + d/m" in lines
+    assert "verdict: order 2, linear, time-invariant (LTI)" in lines
+
+
+def test_derive_json_keys_and_determinism(run) -> None:
+    first = run("derive", model_path("mass_spring_damper"), "--format", "json").stdout
+    second = run("derive", model_path("mass_spring_damper"), "--format", "json").stdout
+    assert first == second
+    data = json.loads(first)
+    assert list(data) == ["model", "quantities", "coordinates", "derivation", "equations",
+                          "classification", "state_space"]
+    assert data["equations"] == [{"unknown": "q", "lhs": "m*q'' + b*q' + k*q", "rhs": "u + d",
+                                  "order": 2}]
+    assert data["state_space"]["A"] == [["0", "1"], ["-k/m", "-b/m"]]
+    assert data["state_space"]["states"] == [{"name": "x1", "meaning": "q"},
+                                             {"name": "x2", "meaning": "q'"}]
+    assert data["classification"]["lti"] is True
+
+
+def test_json_is_identical_across_hash_seeds() -> None:
+    outputs = set()
+    for seed in ("0", "1", "12345"):
+        env = {**os.environ, "PYTHONHASHSEED": seed}
+        result = subprocess.run([sys.executable, "-m", "modelgen", "derive",
+                                 model_path("quarter_car"), "--format", "json"],
+                                capture_output=True, text=True, cwd=ROOT, env=env, check=True)
+        outputs.add(result.stdout)
+    assert len(outputs) == 1
+
+
+def test_classify_and_state_parts(run) -> None:
+    classify = run("classify", model_path("hw3_b"), "--format", "json")
+    data = json.loads(classify.stdout)
+    assert list(data) == ["model", "equations", "classification"]
+    assert data["classification"]["linear"] is False
+    state = run("state", model_path("hw3_b"), "--plain")
+    assert "no A, B, C, D: the model is not linear time-invariant" in state.stdout
+
+
+def test_output_file_is_written_atomically(run, tmp_path) -> None:
+    target = tmp_path / "out.json"
+    result = run("derive", model_path("rotational"), "-f", "json", "-o", str(target))
+    assert result.exit_code == 0
+    assert json.loads(target.read_text())["equations"][0]["rhs"] == "tau"
+    assert [p.name for p in tmp_path.iterdir()] == ["out.json"]
+
+
+def test_failed_run_leaves_existing_output_alone(run, tmp_path, write_spec) -> None:
+    target = tmp_path / "out.json"
+    target.write_text("keep me")
+    bad = write_spec("name: x\nparameters: [\n")
+    result = run("derive", bad, "-f", "json", "-o", str(target))
+    assert result.exit_code == 2
+    assert target.read_text() == "keep me"
+
+
+def test_schema_lists_every_element(run) -> None:
+    result = run("schema")
+    schema = json.loads(result.stdout)
+    titles = {v["title"] for v in schema["properties"]["elements"]["items"]["oneOf"]}
+    assert {"spring", "damper", "coulomb_friction", "force", "torque", "weight"} <= titles
+    assert schema["required"] == ["name"]
+
+
+def test_models_lists_bundled(run) -> None:
+    result = run("models")
+    names = [line.split()[0] for line in result.stdout.splitlines()]
+    bundled = sorted(p[:-5] for p in os.listdir(ROOT / "models") if p.endswith(".yaml"))
+    assert names == bundled
+    assert any(line.startswith("mass_spring_damper ") and "Eq. 8" in line
+               for line in result.stdout.splitlines())
+
+
+def test_new_writes_a_starter(run, tmp_path) -> None:
+    target = tmp_path / "my_model.yaml"
+    result = run("new", "my_model", "--from", "rotational", "-o", str(target))
+    assert result.exit_code == 0
+    assert target.read_text().splitlines()[1] == "name: my_model"
+    assert run("validate", str(target)).exit_code == 0
+    again = run("new", "my_model", "--from", "rotational", "-o", str(target))
+    assert again.exit_code == 2
+    assert again.stderr == f"error: {target} exists; choose another name or remove it first\n"
+
+
+def test_new_unknown_model(run, tmp_path) -> None:
+    result = run("new", "x", "--from", "rotationl", "-o", str(tmp_path / "x.yaml"))
+    assert result.exit_code == 2
+    assert result.stderr == ("error: no bundled model 'rotationl'; did you mean 'rotational'?; "
+                             "see 'modelgen models'\n")
+
+
+@pytest.mark.parametrize("name", sorted(p[:-5] for p in os.listdir(ROOT / "models")
+                                        if p.endswith(".yaml")))
+def test_every_bundled_model_derives(run, name: str) -> None:
+    result = run("derive", model_path(name), "--plain")
+    assert result.exit_code == 0, result.stderr
+    assert "Governing equations" in result.stdout
