@@ -66,9 +66,10 @@ def source_domain(model: Model) -> str:
     if kinds == {"mechanical"} and len(domains) == 1 and domains <= {"translational",
                                                                      "rotational"}:
         return domains.pop()
+    what = (f"coordinates of the domains {', '.join(sorted(domains))}" if kinds else
+            "no elements (it gives its equations directly)")
     raise AnalogyError("an analogue is made from a translational, rotational or series-circuit "
-                       "model of elements (Table 3); this spec has "
-                       f"{', '.join(sorted(domains | kinds)) or 'no elements'}",
+                       f"model of elements (Table 3); this spec has {what}",
                        Location(model.spec.file))
 
 

@@ -17,7 +17,7 @@ from ..expr import symbols
 from ..expr.build import Builder
 from ..expr.syntax import Call, Equation, Name, Node, parse
 from ..spec.model import Spec
-from .substitute import parameter_namespace
+from .substitute import only_parameters, parameter_namespace
 
 # name: (argument names, default arguments); sine's frequency is in rad/s.
 KINDS: dict[str, tuple[tuple[str, ...], tuple[float, ...]]] = {"step": (("amplitude", "start"), (1.0, 0.0)),
@@ -79,6 +79,7 @@ def _signal(name: str, node: Node, text: str, spec: Spec,
         kind = node.name
     elif isinstance(node, Call) and node.function in KINDS:
         kind, args = node.function, node.args
+    only_parameters(node, text, spec, where)
     builder = Builder(text, parameter_namespace(spec))
 
     def number(arg: Node, what: str) -> float:

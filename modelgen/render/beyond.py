@@ -170,6 +170,8 @@ def second_order_text(transfer: Transfer, show: SyntaxPrinter) -> tuple[str, str
     ratio = show.doprint(sympy.cancel(a0 / a2))
     product = (f"{show.doprint(a0)}{times}{show.doprint(a2)}" if _simple(a0) and _simple(a2)
                and a0 != 1 and a2 != 1 else show.doprint(sympy.cancel(a0 * a2)))
+    if a1 == 0:
+        return f"sqrt({ratio})", "0"
     damping = show.doprint(a1)
     if a1.is_Add:
         damping = f"({damping})"

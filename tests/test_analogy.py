@@ -1,0 +1,141 @@
+"""Analogies of Lecture 2, Table 3: the analogue spec derives to the same structure."""
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+import pytest
+from typer.testing import CliRunner
+
+from modelgen.analysis.analogy import AnalogyError, analog, same_structure
+from modelgen.analysis.terms import join_terms
+from modelgen.analysis.units import check_units
+from modelgen.api import build
+from modelgen.expr.printer import SyntaxPrinter
+
+MODELS = Path(__file__).resolve().parent.parent / "models"
+
+
+def model(name: str):  # type: ignore[no-untyped-def]
+    return build(os.fspath(MODELS / f"{name}.yaml"))
+
+
+def cli(*args: str):  # type: ignore[no-untyped-def]
+    from modelgen.cli import app
+
+    return CliRunner().invoke(app, list(args), catch_exceptions=False)
+
+
+def equations(found) -> list[str]:  # type: ignore[no-untyped-def]
+    printer = SyntaxPrinter(found.order_names, display=False)
+    return [f"{join_terms(o.lhs, printer)} = {join_terms(o.rhs, printer)}" for o in found.odes]
+
+
+def derived_analogue(name: str, target: str, tmp_path: Path):  # type: ignore[no-untyped-def]
+    source = model(name)
+    found = analog(source, target)
+    path = tmp_path / f"{name}_{target}.yaml"
+    path.write_text(found.yaml, encoding="utf-8")
+    return source, found, build(os.fspath(path))
+
+
+def test_msd_to_series_rlc(tmp_path: Path) -> None:
+    source, found, twin = derived_analogue("mass_spring_damper", "electrical", tmp_path)
+    assert equations(twin) == ["L*q_e'' + R*q_e' + q_e/C = u + d"]
+    assert same_structure(source, twin, found)
+    assert found.names == {"m": "L", "b": "R", "k": "C", "q": "q_e"}
+    assert "  C: {description: \"capacitance; 1/C is the analogue of k\", unit: F}\n" in (
+        found.yaml)
+    assert check_units(twin).verdict() == "units: consistent"
+
+
+def test_msd_to_rotational_is_eq_15(tmp_path: Path) -> None:
+    source, found, twin = derived_analogue("mass_spring_damper", "rotational", tmp_path)
+    assert equations(twin) == ["J*theta'' + b_theta*theta' + k_theta*theta = u + d"]
+    assert same_structure(source, twin, found)
+    assert check_units(twin).verdict() == "units: consistent"
+
+
+def test_rotational_to_translational_and_electrical(tmp_path: Path) -> None:
+    for target, expected in (("translational", "m*q'' + b*q' + k*q = tau"),
+                             ("electrical", "L*q_e'' + R*q_e' + q_e/C = tau")):
+        source, found, twin = derived_analogue("rotational", target, tmp_path)
+        assert equations(twin) == [expected]
+        assert same_structure(source, twin, found)
+        assert check_units(twin).consistent
+
+
+def test_two_bodies_to_two_meshes(tmp_path: Path) -> None:
+    source, found, twin = derived_analogue("two_inertia_shaft", "electrical", tmp_path)
+    assert equations(twin) == [
+        "L1*q_e1'' + (R + R1)*q_e1' - R*q_e2' + q_e1/C - q_e2/C = tau",
+        "L2*q_e2'' + (R + R2)*q_e2' - R*q_e1' + q_e2/C - q_e1/C = -tau_l"]
+    assert same_structure(source, twin, found)
+    assert check_units(twin).verdict() == "units: consistent"
+
+
+def test_velocity_model_becomes_a_current(tmp_path: Path) -> None:
+    source, found, twin = derived_analogue("cruise_control", "electrical", tmp_path)
+    assert twin.derivation.unknowns == ("i",)
+    assert same_structure(source, twin, found)
+    _, found, twin = derived_analogue("cruise_control", "rotational", tmp_path)
+    assert twin.classification.order == 1
+
+
+def test_quarter_car_rotational_keeps_the_prescribed_motion(tmp_path: Path) -> None:
+    source, found, twin = derived_analogue("quarter_car", "rotational", tmp_path)
+    assert same_structure(source, twin, found)
+    assert "  y_r: {description: \"road height under the tire\", unit: rad}\n" in found.yaml
+
+
+def test_time_varying_parameters_stay_time_varying(tmp_path: Path) -> None:
+    source, found, twin = derived_analogue("time_varying_msd", "electrical", tmp_path)
+    assert not twin.classification.time_invariant
+    assert same_structure(source, twin, found)
+
+
+def test_yaml_is_deterministic() -> None:
+    source = model("mass_spring_damper")
+    assert analog(source, "electrical").yaml == analog(model("mass_spring_damper"),
+                                                       "electrical").yaml
+    assert analog(source, "rotational").yaml.startswith(
+        "# The rotational analogue of mass_spring_damper (Lecture 2, Table 3: force-voltage "
+        "analogy).\n# Written by 'modelgen analog'; m -> J, b -> b_theta, k -> k_theta.\n"
+        "name: mass_spring_damper_rotational\n")
+
+
+@pytest.mark.parametrize(("name", "target", "message"), [
+    ("mass_spring_damper", "translational", ("the model is already translational; choose "
+     "another domain")),
+    ("pendulum", "electrical", ("parameter 'm' has no electrical analogue in Table 3 (only "
+     "inertias, dampers and springs do)")),
+    ("hanging_mass", "rotational", ("a weight has no rotational analogue in Table 3 (a gravity "
+     "torque depends on the geometry: write it as a torque)")),
+    ("quarter_car", "electrical", ("a prescribed motion has no analogue in the force-voltage "
+     "series circuit")),
+    ("first_order", "electrical", ("an analogue is made from a translational, rotational or "
+     "series-circuit model of elements (Table 3); this spec has no elements (it gives its "
+     "equations directly)")),
+    ("mass_spring_damper", "thermal", ("--to must be one of translational, rotational, "
+     "electrical, not 'thermal'")),
+])
+def test_error_analogues(name: str, target: str, message: str) -> None:
+    with pytest.raises(AnalogyError) as caught:
+        analog(model(name), target)
+    assert caught.value.message == message
+
+
+def test_cli_analog(tmp_path: Path) -> None:
+    target = os.fspath(tmp_path / "rlc.yaml")
+    result = cli("analog", os.fspath(MODELS / "mass_spring_damper.yaml"), "--to", "electrical",
+                 "-o", target)
+    assert result.exit_code == 0
+    assert result.stdout == (
+        f"wrote {target}: the electrical analogue of mass_spring_damper\n"
+        "  mass_spring_damper: m q'' + b q' + k q = u + d\n"
+        "  mass_spring_damper_electrical: L q_e'' + R q_e' + q_e/C = u + d\n"
+        "same structure (Lecture 2, Table 3): m -> L, b -> R, k -> 1/C\n")
+    derived = cli("derive", target, "--plain")
+    assert derived.exit_code == 0 and "    L q_e'' + R q_e' + q_e/C = u + d\n" in derived.stdout
+    printed = cli("analog", os.fspath(MODELS / "mass_spring_damper.yaml"), "--to", "rotational")
+    assert printed.stdout == analog(model("mass_spring_damper"), "rotational").yaml

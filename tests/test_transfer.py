@@ -1,0 +1,194 @@
+"""Transfer functions: the MSD's G(s), ωn and ζ; agreement with C (sI - A)^-1 B + D; numeric
+values; exports to sympy.physics.control and python-control."""
+from __future__ import annotations
+
+import json
+import os
+from pathlib import Path
+
+import pytest
+import sympy
+from typer.testing import CliRunner
+
+from modelgen.analysis.control_export import (
+    control_state_space,
+    control_transfer_function,
+    sympy_state_space,
+    sympy_transfer_function,
+)
+from modelgen.analysis.transfer import TransferError, s, transfer_functions
+from modelgen.api import build
+from modelgen.expr import symbols
+
+MODELS = Path(__file__).resolve().parent.parent / "models"
+m, b, k = (symbols.parameter(n) for n in ("m", "b", "k"))
+
+
+def model(name: str):  # type: ignore[no-untyped-def]
+    return build(os.fspath(MODELS / f"{name}.yaml"))
+
+
+def cli(*args: str):  # type: ignore[no-untyped-def]
+    from modelgen.cli import app
+
+    return CliRunner().invoke(app, list(args), catch_exceptions=False)
+
+
+def state_space_transfer(found, row: int, col: int) -> sympy.Expr:  # type: ignore[no-untyped-def]
+    """C (sI - A)^-1 B + D, entry (row, col), with B|E and D|F side by side."""
+    form = found.state_space
+    assert form.matrices is not None
+    a = form.matrices["A"].dense()
+    b_all = sympy.Matrix.hstack(form.matrices["B"].dense(), form.matrices["E"].dense())
+    d_all = sympy.Matrix.hstack(form.matrices["D"].dense(), form.matrices["F"].dense())
+    n = a.rows
+    g = form.matrices["C"].dense() * (s * sympy.eye(n) - a).inv() * b_all + d_all
+    return sympy.cancel(g[row, col])
+
+
+def test_msd_transfer_function() -> None:
+    to_u, to_d = transfer_functions(model("mass_spring_damper"))
+    assert (to_u.output, to_u.signal.name, to_u.role) == ("y", "u", "input")
+    assert (to_d.signal.name, to_d.role) == ("d", "disturbance")
+    assert to_u.expr == 1 / (m * s**2 + b * s + k)
+    assert to_u.dc_gain == 1 / k
+    assert to_u.zeros == ()
+    assert to_u.poles is not None and len(to_u.poles) == 2
+    assert sympy.expand(sympy.prod(s - p for p in to_u.poles) * m) == sympy.expand(
+        m * s**2 + b * s + k)
+    assert to_u.natural_frequency == sympy.sqrt(k / m)
+    assert sympy.simplify(to_u.damping_ratio - b / (2 * sympy.sqrt(k * m))) == 0
+
+
+def test_msd_text_and_json() -> None:
+    result = cli("tf", os.fspath(MODELS / "mass_spring_damper.yaml"), "--input", "u", "--plain")
+    assert result.exit_code == 0
+    assert result.stdout == """\
+Transfer functions (zero initial conditions)
+============================================
+Y(s)/U(s) = 1/(m s^2 + b s + k)   (input u to output y)
+  poles: -b/(2 m) - sqrt(b^2 - 4 m k)/(2 m), sqrt(b^2 - 4 m k)/(2 m) - b/(2 m)
+  zeros: none
+  DC gain G(0): 1/k
+  second order: ωn = sqrt(k/m), ζ = b/(2 sqrt(k m))
+"""
+    data = json.loads(cli("tf", os.fspath(MODELS / "mass_spring_damper.yaml"), "-f",
+                          "json").stdout)
+    assert [(g["from"], g["G"], g["wn"], g["zeta"], g["dc_gain"]) for g in data] == [
+        ("u", "1/(m*s^2 + b*s + k)", "sqrt(k/m)", "b/(2*sqrt(k*m))", "1/k"),
+        ("d", "1/(m*s^2 + b*s + k)", "sqrt(k/m)", "b/(2*sqrt(k*m))", "1/k")]
+
+
+@pytest.mark.parametrize("name", ["mass_spring_damper", "msd_velocity_output", "rotational",
+                                  "cruise_control", "quarter_car", "two_inertia_shaft"])
+def test_agrees_with_the_state_space(name: str) -> None:
+    found = model(name)
+    transfers = transfer_functions(found)
+    signals = [*found.state_space.inputs, *found.state_space.disturbances]
+    outputs = list(found.state_space.outputs)
+    for transfer in transfers:
+        column = signals.index(transfer.signal)
+        row = outputs.index(transfer.output)
+        assert sympy.cancel(transfer.expr - state_space_transfer(found, row, column)) == 0
+
+
+def test_velocity_output_has_a_zero_at_the_origin() -> None:
+    (to_u, _) = transfer_functions(model("msd_velocity_output"))
+    assert to_u.expr == s / (m * s**2 + b * s + k)
+    assert to_u.zeros == (0,) and to_u.dc_gain == 0
+
+
+def test_cruise_control_first_order() -> None:
+    big_b = symbols.parameter("B")
+    (to_u,) = transfer_functions(model("cruise_control"), inputs=["u"])
+    assert to_u.expr == 1 / (m * s + big_b)
+    assert to_u.poles == (-big_b / m,) and to_u.dc_gain == 1 / big_b
+    assert to_u.natural_frequency is None
+
+
+def test_integrator_has_no_dc_gain() -> None:
+    to_tau = transfer_functions(model("two_inertia_shaft"), inputs=["tau"])[0]
+    assert to_tau.dc_gain is None
+    roots, rest = to_tau.factored_poles
+    assert roots == (0,) and len(rest) == 1 and rest[0].degree() == 3
+
+
+def test_lowest_terms() -> None:
+    # Two bodies joined by a spring, forced and measured on the same body: no common factor
+    # may survive, and the degree drops when one is cancelled.
+    found = model("quarter_car")
+    for transfer in transfer_functions(found):
+        assert sympy.gcd(transfer.numerator, transfer.denominator).degree() == 0
+
+
+def test_numeric_values() -> None:
+    values = {m: sympy.Integer(1), k: sympy.Integer(4), b: sympy.Float(0.5)}
+    (to_u,) = transfer_functions(model("mass_spring_damper"), ["u"], ["y"], values)
+    assert to_u.expr == 1 / (s**2 + s / 2 + 4)
+    assert to_u.natural_frequency == 2 and to_u.damping_ratio == sympy.Rational(1, 8)
+    assert to_u.poles is not None
+    assert [complex(p) for p in to_u.poles] == pytest.approx(
+        [complex(-0.25, -1.984313483298443), complex(-0.25, 1.984313483298443)])
+    result = cli("tf", os.fspath(MODELS / "mass_spring_damper.yaml"), "-i", "u", "-p", "m=1",
+                 "-p", "k=4", "-p", "b=0.5", "--plain")
+    assert "  poles: -0.25 - 1.98431j, -0.25 + 1.98431j\n" in result.stdout
+    assert "  second order: ωn = 2, ζ = 1/8\n" in result.stdout
+
+
+def test_set_undamped_limit() -> None:
+    result = cli("tf", os.fspath(MODELS / "mass_spring_damper.yaml"), "-i", "u", "--set",
+                 "b=0", "--plain")
+    assert "Y(s)/U(s) = 1/(m s^2 + k)" in result.stdout
+    assert "  second order: ωn = sqrt(k/m), ζ = 0\n" in result.stdout
+
+
+def test_error_not_lti() -> None:
+    with pytest.raises(TransferError, match="no transfer function: the model is not LTI"):
+        transfer_functions(model("pendulum"))
+    result = cli("tf", os.fspath(MODELS / "pendulum.yaml"))
+    assert result.exit_code == 2
+    assert "linearize it first (modelgen linearize)" in result.stderr
+
+
+def test_error_unknown_input() -> None:
+    with pytest.raises(TransferError) as caught:
+        transfer_functions(model("mass_spring_damper"), inputs=["w"])
+    assert caught.value.render() == ("--input:1:1: error: --input: unknown name 'w'; choose "
+                                     "from u, d")
+
+
+def test_sympy_control_objects() -> None:
+    found = model("mass_spring_damper")
+    system = sympy_state_space(found)
+    assert system.A == sympy.Matrix([[0, 1], [-k / m, -b / m]])
+    assert system.B == sympy.Matrix([[0, 0], [1 / m, 1 / m]])
+    tf = sympy_transfer_function(transfer_functions(found)[0])
+    assert tf.num == 1 and sympy.expand(tf.den - (m * s**2 + b * s + k)) == 0 and tf.var == s
+
+
+def test_python_control_objects_match_the_symbolic_matrices() -> None:
+    control = pytest.importorskip("control")
+    import numpy
+
+    found = model("mass_spring_damper")
+    values = {"m": 1.0, "k": 4.0, "b": 0.5}
+    system = control_state_space(found, values)
+    numbers = {m: 1.0, k: 4.0, b: 0.5}
+    assert found.state_space.matrices is not None
+    symbolic_a = numpy.array(found.state_space.matrices["A"].dense().subs(numbers), dtype=float)
+    assert numpy.allclose(system.A, symbolic_a)
+    assert numpy.allclose(system.B, [[0, 0], [1, 1]])
+    assert numpy.allclose(system.C, [[1, 0]]) and numpy.allclose(system.D, [[0, 0]])
+    tf = control_transfer_function(found, values, "u", "y")
+    assert isinstance(tf, control.TransferFunction)
+    assert numpy.allclose(numpy.squeeze(tf.num), [1.0])
+    assert numpy.allclose(numpy.squeeze(tf.den), [1.0, 0.5, 4.0])
+    assert numpy.allclose(control.dcgain(tf), 0.25)
+
+
+def test_error_python_control_needs_every_value() -> None:
+    pytest.importorskip("control")
+    from modelgen.errors import ModelgenError
+
+    with pytest.raises(ModelgenError, match="no value for b, k"):
+        control_state_space(model("mass_spring_damper"), {"m": 1.0})
