@@ -1,0 +1,58 @@
+"""The docs show the code as it is: schema file, element reference, README example output."""
+from __future__ import annotations
+
+import importlib.util
+import os
+import re
+import sys
+
+from tests.conftest import ROOT
+
+_spec = importlib.util.spec_from_file_location("make_docs", ROOT / "scripts" / "make_docs.py")
+assert _spec is not None and _spec.loader is not None
+make_docs = importlib.util.module_from_spec(_spec)
+sys.modules["make_docs"] = make_docs
+_spec.loader.exec_module(make_docs)
+FIX = "run: python scripts/make_docs.py"
+
+
+def test_schema_file_is_current() -> None:
+    assert (ROOT / "docs" / "spec.schema.json").read_text() == make_docs.schema_text(), FIX
+
+
+def test_element_reference_is_current() -> None:
+    current = (ROOT / "docs" / "spec.md").read_text()
+    assert make_docs.spec_doc(current) == current, FIX
+
+
+def test_readme_output_is_the_real_one(monkeypatch) -> None:
+    monkeypatch.chdir(ROOT)
+    current = (ROOT / "README.md").read_text()
+    assert make_docs.readme(current) == current, FIX
+    assert "    m q'' + b q' + k q = u + d" in current
+
+
+def test_readme_starts_with_two_setup_commands() -> None:
+    text = (ROOT / "README.md").read_text()
+    block = re.search(r"```sh\n(.*?)```", text, re.S)
+    assert block is not None and text.index("```sh") < text.index("\n\n", 12) + 2
+    commands = block.group(1).strip().splitlines()
+    assert len(commands) == 2
+    assert commands[0].endswith("modelgen derive models/mass_spring_damper.yaml")
+    ci = (ROOT / ".ci" / "run").read_text()
+    assert commands[1] in ci, ".ci/run must run the README's test command"
+
+
+def test_every_registered_element_is_documented() -> None:
+    from modelgen.elements.base import element_types
+
+    text = (ROOT / "docs" / "spec.md").read_text()
+    for name in element_types():
+        assert f"`{name}`" in text
+
+
+def test_bundled_models_are_listed_in_readme() -> None:
+    text = (ROOT / "README.md").read_text()
+    for file in os.listdir(ROOT / "models"):
+        if file.endswith(".yaml"):
+            assert f"`{file[:-5]}`" in text, file
