@@ -49,6 +49,41 @@ def test_msd_to_series_rlc(tmp_path: Path) -> None:
     assert check_units(twin).verdict() == "units: consistent"
 
 
+CIRCUITS = (MODELS / "rlc_series.yaml").exists()
+
+
+@pytest.mark.skipif(not CIRCUITS, reason="the circuit models are not bundled")
+def test_msd_becomes_the_series_circuit_of_table_3(tmp_path: Path) -> None:
+    _, found, twin = derived_analogue("mass_spring_damper", "electrical", tmp_path)
+    assert "  - {type: inductor, name: L1, L: L, between: [n3, n4]}\n" in found.yaml
+    assert twin.derivation.law != "given equations"
+    rlc = model("rlc_series")
+    assert equations(rlc) == ["L*q_e'' + R*q_e' + q_e/C = v"]
+    assert [o.lhs for o in rlc.odes] == [o.lhs for o in twin.odes]
+
+
+@pytest.mark.skipif(not CIRCUITS, reason="the circuit models are not bundled")
+@pytest.mark.parametrize(("name", "target", "expected"), [
+    ("rlc_series", "translational", ["m*q'' + b*q' + k*q = v"]),
+    ("rlc_series", "rotational", ["J*theta'' + b_theta*theta' + k_theta*theta = v"]),
+    ("rl_series", "translational", ["m*v_q' + b*v_q = v"]),
+    ("rc_lowpass", "translational", ["b*q' + k*q = v_in"]),
+])
+def test_circuits_to_mechanics(name: str, target: str, expected: list[str],
+                               tmp_path: Path) -> None:
+    source, found, twin = derived_analogue(name, target, tmp_path)
+    assert equations(twin) == expected
+    assert same_structure(source, twin, found)
+    assert check_units(twin).verdict() == "units: consistent"
+
+
+@pytest.mark.skipif(not CIRCUITS, reason="the circuit models are not bundled")
+def test_two_meshes_keep_their_equations(tmp_path: Path) -> None:
+    source, found, twin = derived_analogue("two_mesh", "translational", tmp_path)
+    assert "equations:\n" in found.yaml
+    assert same_structure(source, twin, found)
+
+
 def test_msd_to_rotational_is_eq_15(tmp_path: Path) -> None:
     source, found, twin = derived_analogue("mass_spring_damper", "rotational", tmp_path)
     assert equations(twin) == ["J*theta'' + b_theta*theta' + k_theta*theta = u + d"]
@@ -139,3 +174,12 @@ def test_cli_analog(tmp_path: Path) -> None:
     assert derived.exit_code == 0 and "    L q_e'' + R q_e' + q_e/C = u + d\n" in derived.stdout
     printed = cli("analog", os.fspath(MODELS / "mass_spring_damper.yaml"), "--to", "rotational")
     assert printed.stdout == analog(model("mass_spring_damper"), "rotational").yaml
+
+
+@pytest.mark.skipif(not CIRCUITS, reason="the circuit models are not bundled")
+def test_error_current_source_has_no_twin() -> None:
+    with pytest.raises(AnalogyError) as caught:
+        analog(model("rlc_parallel"), "translational")
+    assert caught.value.message == (
+        "a current_source has no mechanical analogue in the force-voltage analogy of Table 3 "
+        "(only linear R, L, C and voltage sources do)")

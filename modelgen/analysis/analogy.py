@@ -42,7 +42,10 @@ EFFORT = {"translational": ("N", "force"), "rotational": ("N*m", "torque"),
 ELEMENT_NAMES = {"translational": {"spring": "spring", "damper": "damper", "force": "force"},
                  "rotational": {"spring": "torsional_spring", "damper": "rotational_damper",
                                 "force": "torque"}}
-_ROLE_FIELD = {("spring", "k"): "stiffness", ("damper", "b"): "damping"}
+_ROLE_FIELD = {("spring", "k"): "stiffness", ("damper", "b"): "damping",
+               ("inductor", "L"): "inertia", ("resistor", "R"): "damping",
+               ("capacitor", "C"): "stiffness"}
+_CIRCUIT_KINDS = ("resistor", "inductor", "capacitor", "voltage_source")
 
 
 class AnalogyError(ModelgenError):
@@ -81,10 +84,9 @@ def analog(model: Model, target: str) -> Analogy:
     if source == target:
         raise AnalogyError(f"the model is already {target}; choose another domain",
                            Location("--to"))
-    if source == "electrical":
-        raise AnalogyError("analogues of circuits are not available yet: write the circuit's "
-                           "mechanical twin from Table 3", Location(model.spec.file))
     spec = model.spec
+    if source == "electrical":
+        _check_circuit(model)
     roles = _parameter_roles(model)
     names: dict[str, str] = {}
     mapping: dict[sympy.Basic, sympy.Expr] = {}
@@ -104,8 +106,9 @@ def analog(model: Model, target: str) -> Analogy:
         taken.add(new)
         symbol = (symbols.varying_parameter(new) if parameter.time_varying
                   else symbols.parameter(new))
-        mapping[parameter.symbol] = (1 / symbol if role == "stiffness" and target == "electrical"
-                                     else symbol)
+        # k <-> 1/C: the stiffness is inverted whenever one side is the circuit.
+        mapping[parameter.symbol] = (1 / symbol if role == "stiffness" and "electrical" in (
+            source, target) else symbol)
     several = len(spec.coordinates) > 1
     rates = {m.rstrip("'"): r for r, m in model.derivation.meanings.items()}
     for index, coordinate in enumerate(spec.coordinates, 1):
@@ -133,6 +136,16 @@ def analog(model: Model, target: str) -> Analogy:
 
     text = write_spec(model, source, target, names, mapping, roles)
     return Analogy(source, target, names, mapping, text)
+
+
+def _check_circuit(model: Model) -> None:
+    """Only the series-loop elements of Table 3 have mechanical twins."""
+    for element in model.spec.elements:
+        kind = element_kind(element)
+        if kind not in _CIRCUIT_KINDS or getattr(element, "law", None) is not None:
+            raise AnalogyError(f"a {element.type_name} has no mechanical analogue in the "
+                               "force-voltage analogy of Table 3 (only linear R, L, C and "
+                               "voltage sources do)", element.loc)
 
 
 def _parameter_roles(model: Model) -> dict[str, str]:

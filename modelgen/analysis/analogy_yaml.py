@@ -6,6 +6,7 @@ import re
 import sympy
 
 from ..elements.base import Element
+from ..expr import symbols
 from .analogy import (
     COORDINATE,
     EFFORT,
@@ -66,10 +67,35 @@ def write_spec(model: Model, source: str, target: str, names: dict[str, str],
             for signal in signals:
                 lines.append(f"  {signal.name}: "
                              f"{_fields(description=_words(signal.description, source, target), unit=_unit(signal.unit, source, target))}")
-    lines.append("coordinates:")
+    if source == "electrical":
+        lines.extend(_from_circuit(model, target, names, mapping))
+        lines.extend(_outputs(model, mapping))
+        return "\n".join(lines) + "\n"
+    circuit = series_circuit(model, names, mapping) if target == "electrical" else None
+    if circuit is not None:
+        lines.extend(circuit)
+    else:
+        lines.extend(_coordinates(model, source, target, names, mapping))
+    if target == "electrical" and circuit is None:
+        _check_electrical(model)
+        unknowns = [names.get(model.derivation.meanings.get(u, u).rstrip("'"), u)
+                    for u in model.derivation.unknowns]
+        lines.append("equations:")
+        lines.extend(f"  - {quoted(text)}" for text in equations_text(model, mapping,
+                                                                      unknowns))
+    elif target != "electrical":
+        lines.append("elements:")
+        lines.extend(f"  - {_element(e, target, names, mapping)}" for e in spec.elements)
+    lines.extend(_outputs(model, mapping))
+    return "\n".join(lines) + "\n"
+
+
+def _coordinates(model: Model, source: str, target: str, names: dict[str, str],
+                 mapping: dict[sympy.Basic, sympy.Expr]) -> list[str]:
+    lines = ["coordinates:"]
     base_word = COORDINATE[target][3]
     rates = {m.rstrip("'") for m in model.derivation.meanings.values()}
-    for coordinate in spec.coordinates:
+    for coordinate in model.spec.coordinates:
         fields: dict[str, object] = {"description": f"{base_word} (analogue of {coordinate.name})"}
         if target != "electrical":
             fields["body"] = coordinate.body or coordinate.name
@@ -85,22 +111,58 @@ def write_spec(model: Model, source: str, target: str, names: dict[str, str],
         if coordinate.velocity and names[coordinate.velocity] != names[coordinate.name]:
             fields["velocity"] = names[coordinate.velocity]
         lines.append(f"  {names[coordinate.name]}: {_fields(**fields)}")
-    if target == "electrical":
-        _check_electrical(model)
-        unknowns = [names.get(model.derivation.meanings.get(u, u).rstrip("'"), u)
-                    for u in model.derivation.unknowns]
-        lines.append("equations:")
-        lines.extend(f"  - {quoted(text)}" for text in equations_text(model, mapping,
-                                                                      unknowns))
-    else:
-        lines.append("elements:")
-        lines.extend(f"  - {_element(e, target, names, mapping)}" for e in spec.elements)
-    if spec.outputs:
-        lines.append("outputs:")
-        for output in spec.outputs:
-            lines.append(f"  {output.name}: "
-                         f"{_fields(value=expr_text(output.expr, mapping))}")
-    return "\n".join(lines) + "\n"
+    return lines
+
+
+def _outputs(model: Model, mapping: dict[sympy.Basic, sympy.Expr]) -> list[str]:
+    """The derived outputs: element quantities (v_C1) are already written in the unknowns."""
+    if not model.derivation.outputs:
+        return []
+    return ["outputs:", *(f"  {name}: {_fields(value=expr_text(expr, mapping))}"
+                          for name, expr in model.derivation.outputs)]
+
+
+def _from_circuit(model: Model, target: str, names: dict[str, str],
+                  mapping: dict[sympy.Basic, sympy.Expr]) -> list[str]:
+    """A one-loop circuit becomes a body with a spring, a damper and forces, read off its ODE
+    (L q'' + R q' + q/C = v -> m q'' + b q' + k q = v); more loops keep their ODEs."""
+    _base, _, _, word = COORDINATE[target]
+    (coordinate,) = model.spec.coordinates if len(model.spec.coordinates) == 1 else (None,)
+    unknowns = [names.get(model.derivation.meanings.get(u, u).rstrip("'"), u)
+                for u in model.derivation.unknowns]
+    lines = ["coordinates:"]
+    for old in model.spec.coordinates:
+        lines.append(f"  {names[old.name]}: "
+                     f"{_fields(description=f'{word} (analogue of {old.name})')}")
+    if coordinate is None or len(unknowns) != 1:
+        return [*lines, "equations:", *(f"  - {quoted(text)}" for text in equations_text(
+            model, mapping, unknowns))]
+    q = names[coordinate.name]
+    residual = _rates_as_derivatives(model, model.derivation.residuals[0]).xreplace(mapping)
+    position = [symbols.signal(q, k) for k in range(3)]
+    coefficients = [residual.coeff(p) for p in position]
+    rest = sympy.expand(residual - sum(c * p for c, p in zip(coefficients, position)))
+    if rest.has(*position) or any(c.has(*position) for c in coefficients):
+        raise AnalogyError("the circuit's equation is not linear in its charge", None)
+    stiffness, damping, inertia = coefficients
+    body = _fields(description=f"{word} (analogue of {coordinate.name})", body="body",
+                   inertia=expr_text(inertia, {}) if inertia != 0 else None)
+    lines[1] = f"  {q}: {body}"
+    kinds = ELEMENT_NAMES[target]
+    lines.append("elements:")
+    if stiffness != 0:
+        lines.append(f"  - {_fields(type=kinds['spring'], k=expr_text(stiffness, {}), between=[q, 'ground'])}")
+    if damping != 0:
+        lines.append(f"  - {_fields(type=kinds['damper'], b=expr_text(damping, {}), between=[q, 'ground'])}")
+    for term in sympy.Add.make_args(-rest):
+        lines.append(f"  - {_fields(type=kinds['force'], on=q, value=expr_text(term, {}))}")
+    return lines
+
+
+def _rates_as_derivatives(model: Model, expr: sympy.Expr) -> sympy.Expr:
+    from .analogy import _in_coordinates
+
+    return _in_coordinates(model, expr)
 
 
 def _check_electrical(model: Model) -> None:
@@ -185,3 +247,52 @@ def _unit(unit: str, source: str, target: str) -> str:
     if dimension == parse_unit(COORDINATE[source][2]):
         return COORDINATE[target][2]
     return unit
+
+
+def series_circuit(model: Model, names: dict[str, str],
+                   mapping: dict[sympy.Basic, sympy.Expr]) -> list[str] | None:
+    """One body tied to ground by springs and dampers, driven by signals, as the series loop of
+    §9: voltage sources, resistors, an inductor and capacitors in a chain from ground and back.
+    None when the body has any other element (its ODEs are written out instead)."""
+    from ..elements.base import element_types
+
+    spec = model.spec
+    if len(spec.coordinates) != 1 or model.derivation.meanings or not {
+            "voltage_source", "resistor", "inductor", "capacitor"} <= set(element_types()):
+        return None
+    (coordinate,) = spec.coordinates
+    sources: list[sympy.Expr] = []
+    resistors: list[sympy.Expr] = []
+    capacitors: list[sympy.Expr] = []
+    for element in spec.elements:
+        kind = element_kind(element)
+        ends = getattr(element, "between", None)
+        if kind in ("spring", "damper") and ends and ends[1].kind == "ground":
+            value = getattr(element, "k" if kind == "spring" else "b")
+            (capacitors if kind == "spring" else resistors).append(value.xreplace(mapping))
+        elif kind == "force" and element.value.free_symbols <= {  # type: ignore[attr-defined]
+                *(symbols.signal(q.name) for q in (*spec.inputs, *spec.disturbances))}:
+            sign = 1 if element.direction == "positive" else -1  # type: ignore[attr-defined]
+            sources.append(sign * element.value)  # type: ignore[attr-defined]
+        else:
+            return None
+    if coordinate.inertia is None or not capacitors:
+        return None
+    chain: list[tuple[str, str, sympy.Expr]] = [
+        *((f"V{i}", "voltage_source", v) for i, v in enumerate(sources, 1)),
+        *((f"R{i}", "resistor", r) for i, r in enumerate(resistors, 1)),
+        ("L1", "inductor", coordinate.inertia.xreplace(mapping)),
+        *((f"C{i}", "capacitor", 1 / c) for i, c in enumerate(capacitors, 1))]
+    lines = ["coordinates:",
+             (f"  {names[coordinate.name]}: "
+             f"{_fields(description=f'charge of C1 (analogue of {coordinate.name})', body='C1', positive='clockwise loop current')}"),
+             "elements:"]
+    for index, (name, kind, value) in enumerate(chain):
+        # Each element from node n<index> to n<index+1>; the chain closes at ground.
+        start = "ground" if index == 0 else f"n{index}"
+        end = "ground" if index == len(chain) - 1 else f"n{index + 1}"
+        field = {"voltage_source": "value", "resistor": "R", "inductor": "L",
+                 "capacitor": "C"}[kind]
+        ends = [end, start] if kind == "voltage_source" else [start, end]
+        lines.append(f"  - {_fields(type=kind, name=name, **{field: expr_text(value, {})}, between=ends)}")
+    return lines
