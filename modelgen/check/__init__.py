@@ -1,0 +1,1 @@
+"""Check students' answers (ODEs, state form, matrices, classification) against a model."""

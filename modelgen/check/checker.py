@@ -1,0 +1,202 @@
+"""Check one submission against a model: every answer, each under a time limit, then the
+state-space answers as a whole (a different state choice), then the instructor's anticipated
+mistakes."""
+from __future__ import annotations
+
+import time
+from collections.abc import Callable
+from dataclasses import replace
+from typing import TypeVar
+
+import sympy
+
+from ..analysis.model import Model
+from ..errors import Location, ModelgenError
+from .answers import MATRICES, Answer, Submission
+from .compare import compare_odes
+from .context import Reference, reference
+from .limits import DEFAULT_TIME_LIMIT, Deadline, deadline
+from .matrices import Grid, check_matrices, expected_matrices
+from .mistakes import Prepared, matching, prepare
+from .properties import check_classification, check_conditions, check_order
+from .similar import Realisation, compare
+from .statecheck import Checked, check_outputs, check_states, linear_parts
+from .states import Frame, convention, convention_text, frame
+from .verdict import DIFFERENT_STATES, UNDECIDED, WRONG, Fault, Grade, Result, joined
+
+T = TypeVar("T")
+_STATE_SPACE = ("state", "output", *MATRICES)
+
+
+class Checker:
+    """Checks submissions against one model (built once; reused across a batch)."""
+
+    def __init__(self, model: Model, time_limit: float | None = DEFAULT_TIME_LIMIT) -> None:
+        self.ref = reference(model)
+        self.time_limit = time_limit
+        self.convention = convention(self.ref)
+        with deadline(time_limit, "the spec's anticipated mistakes"):
+            self.mistakes: list[Prepared] = prepare(self.ref, self.convention)
+
+    def timed(self, answers: list[Answer], action: Callable[[], T]) -> T:
+        limit = None if self.time_limit is None else self.time_limit * max(1, len(answers))
+        try:
+            with deadline(limit):
+                return action()
+        except Deadline as error:
+            where = answers[0].loc if answers else None
+            raise ModelgenError(error.message, where) from None
+        except RecursionError:
+            where = answers[0].loc if answers else Location("<answer>")
+            raise ModelgenError("answer is nested too deeply to compare", where) from None
+
+    def check(self, submission: Submission) -> Grade:
+        started = time.perf_counter()
+        ref = self.ref
+        results: list[Result] = []
+        definitions = submission.definitions
+        chosen, verdict = self.timed([definitions] if definitions else [],
+                                     lambda: frame(ref, definitions))
+        if verdict is not None:
+            results.append(verdict)
+        odes = submission.of("ode")
+        if odes:
+            results += self.timed(odes, lambda: compare_odes(ref, odes))
+        states = submission.of("state")
+        checked_states = self.timed(states, lambda: check_states(chosen, states))
+        results += checked_states.results
+        outputs = submission.of("output")
+        checked_outputs = self.timed(outputs, lambda: check_outputs(chosen, outputs))
+        results += checked_outputs.results
+        matrices = [a for a in submission.answers if a.kind in MATRICES]
+        matrix_results, grids = self.timed(matrices, lambda: check_matrices(chosen, matrices))
+        results += matrix_results
+        for answer in submission.answers:
+            if answer.kind == "classification":
+                results.append(self.timed([answer], lambda: check_classification(ref, answer)))
+            elif answer.kind == "order":
+                results.append(self.timed([answer], lambda: check_order(ref, answer)))
+            elif answer.kind == "initial_conditions":
+                names = {s.name: s.definition.name if isinstance(s.definition, sympy.Symbol)
+                         else "" for s in chosen.states}
+                results.append(self.timed([answer], lambda: check_conditions(
+                    ref, answer, {k: v for k, v in names.items() if v})))
+        state_answers = [a for a in submission.answers if a.kind in _STATE_SPACE]
+        results = self.timed(state_answers, lambda: self.other_states(
+            chosen, results, checked_states, checked_outputs, grids))
+        results = self.timed(list(submission.answers), lambda: self.anticipated(
+            chosen, submission, results))
+        return Grade(submission.source, submission.student, tuple(results),
+                     seconds=time.perf_counter() - started)
+
+    def other_states(self, chosen: Frame, results: list[Result], states: Checked,
+                     outputs: Checked, grids: dict[str, Grid]) -> list[Result]:
+        """Wrong state-space answers that are right for another choice of states."""
+        ref = self.ref
+        failing = [r for r in results if r.kind in _STATE_SPACE and r.verdict == WRONG]
+        if chosen.explicit or not failing or not ref.model.classification.lti:
+            return results
+        if any(f.kind in ("not_state_form", "non_state", "extra_equation")
+               for r in failing for f in r.faults):
+            return results
+        model = expected_matrices(chosen)
+        if isinstance(model, str) or ref.model.state_space.constant:
+            return results  # (a constant forcing term K would need T K as well)
+        student = _realisation(chosen, states, outputs, grids, model)
+        if student is None:
+            return results
+        G = sympy.Matrix.hstack(sympy.Matrix(model["B"]), sympy.Matrix(model["E"]))
+        H = sympy.Matrix.hstack(sympy.Matrix(model["D"]), sympy.Matrix(model["F"]))
+        mine = Realisation(sympy.Matrix(model["A"]), G, sympy.Matrix(model["C"]), H)
+        if student.G is not None and student.G.cols == sympy.Matrix(model["B"]).cols:
+            mine = Realisation(mine.A, sympy.Matrix(model["B"]), mine.C,
+                               sympy.Matrix(model["D"]))
+        found = compare(chosen, mine, student)
+        if found.holds is False:
+            return results
+        if found.holds is None:
+            message = ("undecided: it may be right for a different choice of states, but the "
+                       "symbolic and numeric checks disagree")
+            return [replace(r, verdict=UNDECIDED, message=message, faults=())
+                    if r in failing else r for r in results]
+        if found.states:
+            message = (f"correct for a different state choice: your states are "
+                       f"{found.states} (the spec's are {convention_text(ref)}); the "
+                       f"characteristic polynomial is the model's, {found.polynomial}")
+        else:
+            message = (f"correct for a different state choice: it has the model's "
+                       f"characteristic polynomial {found.polynomial} (the spec's states are "
+                       f"{convention_text(ref)})")
+        return [replace(r, verdict=DIFFERENT_STATES, message=message, faults=())
+                if r.kind in _STATE_SPACE and r.verdict == WRONG and _covered(r, student)
+                else r for r in results]
+
+    def anticipated(self, chosen: Frame, submission: Submission,
+                    results: list[Result]) -> list[Result]:
+        if not self.mistakes:
+            return results
+        by_label = {a.label: a for a in submission.answers}
+        updated = []
+        for result in results:
+            answer = by_label.get(result.label)
+            feedback = ""
+            if result.verdict == WRONG and answer is not None and answer.kind == result.kind:
+                feedback = matching(self.ref, chosen, answer, self.mistakes)
+            if feedback:
+                faults = (Fault("anticipated", feedback), *result.faults)
+                result = replace(result, faults=faults, message=joined(faults))
+            updated.append(result)
+        return updated
+
+
+def _covered(result: Result, student: Realisation) -> bool:
+    if result.kind in ("output", "C", "D", "F"):
+        return student.C is not None
+    return True
+
+
+def _realisation(chosen: Frame, states: Checked, outputs: Checked, grids: dict[str, Grid],
+                 model: dict[str, Grid]) -> Realisation | None:
+    """The student's A, [B E], C, [D F], from their state equations or their matrices."""
+    n = len(chosen.states)
+    A = G = C = H = None
+    if len(states.values) == n:
+        parts = linear_parts(chosen, [states.values[i] for i in range(n)])
+        if parts is None:
+            return None
+        A = sympy.Matrix(parts["x"])
+        G = sympy.Matrix.hstack(sympy.Matrix(n, len(parts["u"][0]) if parts["u"] else 0,
+                                             lambda i, j: parts["u"][i][j]),
+                                sympy.Matrix(n, len(parts["d"][0]) if parts["d"] else 0,
+                                             lambda i, j: parts["d"][i][j]))
+    elif "A" in grids:
+        A = sympy.Matrix(grids["A"])
+        if "B" in grids:
+            G = sympy.Matrix(grids["B"])
+            if "E" in grids and sympy.Matrix(model["E"]).cols:
+                G = sympy.Matrix.hstack(G, sympy.Matrix(grids["E"]))
+    else:
+        return None
+    outputs_count = len(chosen.ref.outputs)
+    if outputs_count and len(outputs.values) == outputs_count:
+        parts = linear_parts(chosen, [outputs.values[i] for i in range(outputs_count)])
+        if parts is not None:
+            C = sympy.Matrix(parts["x"])
+            H = sympy.Matrix.hstack(*(sympy.Matrix(parts[k]) for k in ("u", "d")
+                                      if parts[k] and parts[k][0]))
+    elif "C" in grids:
+        C = sympy.Matrix(grids["C"])
+    if G is not None and G.rows != n:
+        return None
+    return Realisation(A, G, C, H if H is not None and H.cols else None)
+
+
+def checker_for(path: str, time_limit: float | None = DEFAULT_TIME_LIMIT) -> Checker:
+    from ..api import build
+
+    return Checker(build(path), time_limit)
+
+
+def check_errors(error: ModelgenError) -> str:
+    """A submission's error as one report line."""
+    return error.render().splitlines()[0] if error.render() else str(error)

@@ -1,0 +1,163 @@
+"""Grade a folder of submissions on every core: each file in isolation, under a time limit, so
+one bad or hostile file cannot stop (or stall) the batch.
+
+Workers are forked after the model is built, so each inherits it instead of re-deriving it.
+The parent hands out one file at a time over a pipe, and kills and replaces a worker whose file
+runs past the hard limit (the soft, per-answer limit inside the worker catches nearly all).
+"""
+from __future__ import annotations
+
+import multiprocessing
+import os
+import time
+from collections import deque
+from collections.abc import Callable
+from dataclasses import dataclass
+from multiprocessing.connection import Connection, wait
+
+from ..errors import ModelgenError
+from .answers import read_answers, submission_files
+from .checker import Checker
+from .verdict import Grade
+
+Progress = Callable[[int, int], None]
+MEMORY_LIMIT = 2 * 1024 ** 3  # extra address space a worker may take, in bytes
+_CHECKER: Checker | None = None  # set in the parent before forking
+
+
+@dataclass(frozen=True)
+class Batch:
+    spec: str
+    grades: tuple[Grade, ...]
+    seconds: float
+    jobs: int
+
+    @property
+    def all_right(self) -> bool:
+        return bool(self.grades) and all(g.all_right for g in self.grades)
+
+
+def grade_file(checker: Checker, path: str, latex: bool = False) -> Grade:
+    """One submission; any failure becomes the grade's error, never an exception."""
+    try:
+        return checker.check(read_answers(path, latex))
+    except ModelgenError as error:
+        return Grade(path, error=error.render().splitlines()[0])
+    except MemoryError:
+        return Grade(path, error="too large to grade (out of memory)")
+    except RecursionError:
+        return Grade(path, error="nested too deeply to grade")
+    except Exception as error:  # noqa: BLE001 - one submission must never stop the batch
+        return Grade(path, error=f"internal error: {type(error).__name__}: {error}")
+
+
+def grade_folder(checker: Checker, spec: str, directory: str, latex: bool = False,
+                 jobs: int = 2, progress: Progress | None = None) -> Batch:
+    started = time.perf_counter()
+    paths = submission_files(directory)
+    jobs = max(1, min(jobs, len(paths)))
+    if jobs == 1 or "fork" not in multiprocessing.get_all_start_methods():
+        grades = []
+        for index, path in enumerate(paths):
+            grades.append(grade_file(checker, path, latex))
+            if progress:
+                progress(index + 1, len(paths))
+    else:
+        grades = _parallel(checker, paths, latex, jobs, progress)
+    ordered = tuple(sorted(grades, key=lambda g: g.source))
+    return Batch(spec, ordered, time.perf_counter() - started, jobs)
+
+
+def _serve(connection: Connection, latex: bool) -> None:
+    _limit_memory()
+    assert _CHECKER is not None
+    while True:
+        task = connection.recv()
+        if task is None:
+            return
+        connection.send(grade_file(_CHECKER, task, latex))
+
+
+def _limit_memory() -> None:
+    try:
+        import resource
+
+        with open("/proc/self/statm") as handle:
+            pages = int(handle.read().split()[0])
+        used = pages * os.sysconf("SC_PAGE_SIZE")
+        resource.setrlimit(resource.RLIMIT_AS, (used + MEMORY_LIMIT, used + MEMORY_LIMIT))
+    except (OSError, ValueError, ImportError, AttributeError):
+        pass  # no /proc or no rlimit: the time limits still bound the work
+
+
+class _Worker:
+    def __init__(self, context: multiprocessing.context.BaseContext, latex: bool) -> None:
+        self.connection, child = context.Pipe()
+        self.process = context.Process(target=_serve, args=(child, latex), daemon=True)  # type: ignore[attr-defined]
+        self.process.start()
+        child.close()
+        self.task: str | None = None
+        self.since = 0.0
+
+    def give(self, path: str) -> None:
+        self.task, self.since = path, time.monotonic()
+        self.connection.send(path)
+
+    def stop(self, kill: bool = False) -> None:
+        if kill:
+            self.process.kill()
+        else:
+            try:
+                self.connection.send(None)
+            except OSError:
+                pass
+        self.process.join(timeout=5)
+        self.connection.close()
+
+
+def _parallel(checker: Checker, paths: list[str], latex: bool, jobs: int,
+              progress: Progress | None) -> list[Grade]:
+    global _CHECKER
+    _CHECKER = checker
+    context = multiprocessing.get_context("fork")
+    limit = checker.time_limit or 0.0
+    hard = 10 * limit + 10 if limit else None  # per file, on top of the per-answer limit
+    workers = [_Worker(context, latex) for _ in range(jobs)]
+    pending = deque(paths)
+    grades: list[Grade] = []
+    try:
+        while pending or any(w.task for w in workers):
+            for worker in workers:
+                if worker.task is None and pending:
+                    worker.give(pending.popleft())
+            busy = {w.connection: w for w in workers if w.task}
+            for connection in wait(list(busy), timeout=0.5):
+                worker = busy[connection]  # type: ignore[index]
+                try:
+                    grades.append(connection.recv())  # type: ignore[union-attr]
+                except (EOFError, OSError):
+                    grades.append(Grade(worker.task or "", error="the grader crashed on this "
+                                                                  "file"))
+                    workers[workers.index(worker)] = _replace(worker, context, latex)
+                    continue
+                worker.task = None
+                if progress:
+                    progress(len(grades), len(paths))
+            for index, worker in enumerate(workers):
+                if worker.task and hard and time.monotonic() - worker.since > hard:
+                    grades.append(Grade(worker.task, error=f"too large to grade within "
+                                                           f"{hard:g} s"))
+                    workers[index] = _replace(worker, context, latex)
+                    if progress:
+                        progress(len(grades), len(paths))
+    finally:
+        for worker in workers:
+            worker.stop(kill=worker.task is not None)
+        _CHECKER = None
+    return grades
+
+
+def _replace(worker: _Worker, context: multiprocessing.context.BaseContext,
+             latex: bool) -> _Worker:
+    worker.stop(kill=True)
+    return _Worker(context, latex)

@@ -1,0 +1,180 @@
+"""The check command: grade answers (one submission, or a folder of them) against a spec.
+
+Exit 0 when every answer checked is right, 1 when something is wrong (or undecided, or a file
+of a batch could not be graded), 2 for bad input (a malformed answer, with a caret).
+"""
+from __future__ import annotations
+
+import sys
+from typing import Annotated, Any
+
+import typer
+
+from .app import EXIT_BAD_INPUT, EXIT_OK, EXIT_WRONG, Format, FormatOption, PlainOption, \
+    SpecArgument, app, emit, fail, guarded, styled
+
+_COLOURS = {"correct": "green", "different_states": "green", "wrong": "red",
+            "undecided": "yellow", "invalid": "red"}
+
+
+def _matrix(name: str) -> Any:
+    return Annotated[str | None, typer.Option(f"--{name}", metavar="MATRIX",
+                                              help=f"The matrix {name}, as \\[\\[a, b], \\[c, d]].")]
+
+
+@app.command()
+def check(
+    spec: SpecArgument,
+    ode: Annotated[list[str] | None, typer.Option(
+        "--ode", metavar="EQ", help="A governing ODE (repeat for a system).")] = None,
+    state: Annotated[list[str] | None, typer.Option(
+        "--state", metavar="EQ", help="A state equation x1' = ... (repeat).")] = None,
+    output: Annotated[list[str] | None, typer.Option(
+        "--output", metavar="EQ", help="An output equation y = ... (repeat).")] = None,
+    states: Annotated[str | None, typer.Option(
+        "--states", metavar="DEFS", help="Your state definitions, as \"x1=q, x2=q'\" "
+                                         "(default: the spec's).")] = None,
+    a: _matrix("A") = None, b: _matrix("B") = None, c: _matrix("C") = None,
+    d: _matrix("D") = None, e: _matrix("E") = None, f: _matrix("F") = None,
+    classification: Annotated[str | None, typer.Option(
+        "--classification", metavar="TEXT", help="e.g. \"nonlinear, time-invariant\" or "
+                                                 "LTI.")] = None,
+    order: Annotated[str | None, typer.Option("--order", metavar="N",
+                                              help="The order (2, or second).")] = None,
+    initial_conditions: Annotated[str | None, typer.Option(
+        "--initial-conditions", metavar="LIST", help="e.g. \"q(0), q'(0)\".")] = None,
+    answers: Annotated[str | None, typer.Option(
+        "--answers", metavar="FILE", help="A YAML file of answers (keys: ode, state, output, "
+                                          "states, A..F, classification, order, "
+                                          "initial_conditions).")] = None,
+    answers_dir: Annotated[str | None, typer.Option(
+        "--answers-dir", metavar="DIR", help="Grade every *.yaml answers file in DIR.")] = None,
+    latex: Annotated[bool, typer.Option("--latex", help="Read every answer as LaTeX "
+                                                        "(default: detect).")] = False,
+    fmt: FormatOption = Format.text,
+    report: Annotated[str | None, typer.Option(
+        "--report", metavar="FILE", help="Also write the results to FILE.csv or "
+                                         "FILE.json (atomically).")] = None,
+    jobs: Annotated[int, typer.Option("--jobs", "-j", min=1, help="Worker processes for "
+                                      "--answers-dir.")] = 2,
+    time_limit: Annotated[float, typer.Option(
+        "--time-limit", min=0.0, help="Seconds allowed per answer (0: no limit).")] = 5.0,
+    plain: PlainOption = False,
+) -> None:
+    """Check answers against the model derived from SPEC, naming each fault."""
+    given = {"ode": ode, "state": state, "output": output, "states": states, "A": a, "B": b,
+             "C": c, "D": d, "E": e, "F": f, "classification": classification, "order": order,
+             "initial_conditions": initial_conditions}
+
+    def action() -> int:
+        if report and not report.endswith((".csv", ".json")):
+            fail(f"error: --report {report}: the report file must end in .csv or .json")
+        sources = [bool(answers), bool(answers_dir), any(v for v in given.values())]
+        if sum(sources) > 1:
+            fail("error: give answers one way: options, --answers FILE, or --answers-dir DIR")
+        from ..check.checker import checker_for
+
+        checker = checker_for(spec, time_limit or None)
+        if answers_dir:
+            return _batch(checker, spec, answers_dir, latex, jobs, fmt, report, plain)
+        return _single(checker, spec, answers, given, latex, fmt, report, plain)
+
+    guarded(action)
+
+
+def _single(checker: Any, spec: str, answers: str | None, given: dict[str, Any], latex: bool,
+            fmt: Format, report: str | None, plain: bool) -> int:
+    from ..check import report as reports
+    from ..check.answers import from_options, read_answers
+
+    submission = read_answers(answers, latex) if answers else from_options(given, latex)
+    grade = checker.check(submission)
+    if report:
+        _write_report(report, spec, [grade])
+    if fmt is Format.json:
+        emit(reports.dumps({"spec": spec, **reports.grade_dict(grade)}), None)
+    elif styled(plain):
+        _print_styled(grade)
+    else:
+        emit(reports.grade_text(grade), None)
+    return EXIT_OK if grade.all_right else EXIT_WRONG
+
+
+def _print_styled(grade: Any) -> None:
+    from rich.console import Console
+    from rich.text import Text
+
+    from ..check.verdict import VERDICT_WORDS
+
+    console = Console(highlight=False, soft_wrap=True)
+    for result in grade.results:
+        head = Text(f"{result.label}: ", style="bold")
+        head.append(result.answer)
+        console.print(head)
+        colour = _COLOURS.get(result.verdict, "")
+        if result.faults:
+            console.print(Text(f"  {VERDICT_WORDS[result.verdict]}:", style=colour))
+            for fault in result.faults:
+                console.print(Text(f"    - {fault.message}"))
+        else:
+            console.print(Text(f"  {result.message}", style=colour))
+    console.print(Text(f"score: {grade.passed}/{grade.total} answers right", style="bold"))
+
+
+def _batch(checker: Any, spec: str, folder: str, latex: bool, jobs: int, fmt: Format,
+           report: str | None, plain: bool) -> int:
+    from ..check import report as reports
+    from ..check.grade import grade_folder
+
+    show_progress = not plain and sys.stderr.isatty() and fmt is Format.text
+    if show_progress:
+        from rich.progress import Progress
+
+        with Progress(transient=True) as bar:
+            task = bar.add_task("grading", total=None)
+            batch = grade_folder(checker, spec, folder, latex, jobs,
+                                 lambda done, total: bar.update(task, completed=done,
+                                                                total=total))
+    else:
+        batch = grade_folder(checker, spec, folder, latex, jobs)
+    grades = list(batch.grades)
+    if report:
+        _write_report(report, spec, grades)
+    if fmt is Format.json:
+        emit(reports.batch_json(spec, grades), None)
+    else:
+        if styled(plain):
+            _print_table(grades)
+        else:
+            emit(reports.table_text(grades), None)
+        emit(reports.summary_line(grades) + reports.errors_text(grades), None)
+    if not grades:
+        sys.stderr.write(f"error: {folder}: no answers files (*.yaml) in the folder\n")
+        return EXIT_BAD_INPUT
+    return EXIT_OK if batch.all_right else EXIT_WRONG
+
+
+def _print_table(grades: list[Any]) -> None:
+    from rich.console import Console
+    from rich.table import Table
+    from rich.text import Text
+
+    from ..check import report as reports
+
+    header, rows = reports.table(grades)
+    table = Table(show_edge=False, header_style="bold", pad_edge=False)
+    for column in header:
+        table.add_column(column)
+    styles = {"ok": "green", "ok*": "green", "wrong": "red", "?": "yellow"}
+    for row in rows:
+        table.add_row(*(Text(cell, style=styles.get(cell, "")) for cell in row))
+    Console(highlight=False).print(table)
+
+
+def _write_report(path: str, spec: str, grades: list[Any]) -> None:
+    from ..api import write_atomic
+    from ..check import report as reports
+
+    text = reports.batch_csv(grades) if path.endswith(".csv") else reports.batch_json(spec,
+                                                                                      grades)
+    write_atomic(path, text)
