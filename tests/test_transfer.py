@@ -192,3 +192,10 @@ def test_error_python_control_needs_every_value() -> None:
 
     with pytest.raises(ModelgenError, match="no value for b, k"):
         control_state_space(model("mass_spring_damper"), {"m": 1.0})
+
+
+def test_constant_forcing_is_left_out() -> None:
+    result = cli("tf", os.fspath(MODELS / "hanging_mass.yaml"), "--plain")
+    assert result.stdout.endswith("the constant forcing (a weight) is left out: G(s) relates "
+                                  "deviations from the equilibrium\n")
+    assert "Y(s)/U(s) = 1/(m s^2 + b s + k)" in result.stdout

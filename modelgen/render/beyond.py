@@ -220,6 +220,10 @@ def transfer_sections(model: Model, transfers: Sequence[Transfer]) -> list[Secti
         second = second_order_text(transfer, show)
         if second:
             lines.append(f"  second order: ωn = {second[0]}, ζ = {second[1]}")
+    if model.state_space.constant is not None:
+        lines.append("")
+        lines.append("the constant forcing (a weight) is left out: G(s) relates deviations from "
+                     "the equilibrium")
     return [Section("Transfer functions (zero initial conditions)", (Lines(tuple(lines)),))]
 
 
