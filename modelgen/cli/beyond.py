@@ -93,7 +93,9 @@ def linearize(
             periodic = any(e.has(f) for e in model.state_space.f
                            for f in _trig())
             if fmt is Format.json:
-                _json([{"states": {str(k): None if v is None else str(v)
+                from ..expr.printer import to_text
+
+                _json([{"states": {k.name: None if v is None else to_text(v)
                                    for k, v in e.states},
                         "stability": e.stability,
                         "linearization": beyond.linearization_json(model, e.linearization)}
