@@ -10,7 +10,7 @@ VALID_TAIL = ("parameters: {m: mass, k: stiffness}\ninputs: {u: force}\n"
 
 CASES = {
     "syntax": ("name: x\nparameters: {m: mass\n",
-               ["3:1: error: invalid YAML: expected ',' or '}', but got '<stream end>'"]),
+               ["3:1: error: invalid YAML: did not find expected ',' or '}'"]),
     "unknown_field": ("name: x\nparamters: {m: mass}\n" + VALID_TAIL,
                       ["2:1: error: unknown field 'paramters' in the spec; did you mean "
                        "'parameters'?"]),

@@ -108,8 +108,10 @@ def state_space(odes: Sequence[ODE], variables: Variables,
             f_terms.append((Term(sympy.S.One, symbols.signal(names[position + k + 1])),))
         f_terms.append(tuple(order_terms(solution, rank)))
         position += unknown_order
+    used = {s for _, expr in outputs for s in expr.free_symbols}
+    # Only a highest derivative an output uses (an acceleration sensor) needs its solution.
     substitution = {**to_state, **{h: sympy.Add(*(t.value for t in s))
-                                   for h, s in zip(highest, solved)}}
+                                   for h, s in zip(highest, solved) if h in used}}
     h_terms = []
     for name, expr in outputs:
         value = expr.xreplace(substitution)
@@ -164,8 +166,12 @@ def _solve_highest(odes: Sequence[ODE], highest: Sequence[sympy.Symbol],
         rows.append(row)
         rests.append(rest)
     if all(list(row) == [i] for i, row in enumerate(rows)):
-        return [[Term(over_one_denominator(-t.coefficient / row[i]), t.monomial) for t in rest]
-                for i, (row, rest) in enumerate(zip(rows, rests))]
+        solved = []
+        for i, (row, rest) in enumerate(zip(rows, rests)):
+            # One product per term: c * (-1/m) keeps a sum's sign outside, -(k5 + k6)/m5.
+            scale = -1 / row[i]
+            solved.append([Term(sympy.Mul(t.coefficient, scale), t.monomial) for t in rest])
+        return solved
     n = len(highest)
     mass = sympy.Matrix(n, n, lambda i, j: rows[i].get(j, sympy.S.Zero))
     if mass.rank() < n:

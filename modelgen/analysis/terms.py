@@ -119,7 +119,9 @@ def over_one_denominator(coefficient: sympy.Expr) -> sympy.Expr:
             coefficient.as_coeff_Mul()[0] > 0:
         # (-k_s - k_t)/m_u: the minus is inside the sum; bring it out front.
         return sympy.Mul(-1, negated(coefficient))
-    if not coefficient.is_Add:
+    if not coefficient.is_Add or not any(
+            factor.is_Pow and factor.exp.is_negative
+            for term in coefficient.args for factor in sympy.Mul.make_args(term)):
         return coefficient
     parts = [term.as_numer_denom() for term in coefficient.args]
     denominators = {d for _, d in parts}
@@ -149,8 +151,8 @@ def split_terms(expr: sympy.Expr, order: Rank | Sequence[sympy.Symbol]) -> list[
     for factors in factor_lists(expr):
         coefficient, monomial = split_factors(factors, is_variable)
         collected.setdefault(monomial, []).append(coefficient)
-    terms = [Term(over_one_denominator(sympy.Add(*parts)), monomial)
-             for monomial, parts in collected.items()]
+    terms = [Term(parts[0] if len(parts) == 1 else over_one_denominator(sympy.Add(*parts)),
+                  monomial) for monomial, parts in collected.items()]
     return order_terms([term for term in terms if term.coefficient != 0], rank)
 
 
@@ -187,6 +189,27 @@ def signed_coefficient(term: Term) -> tuple[bool, sympy.Expr]:
     return True, negated(coefficient)
 
 
+def numer_denom(expr: sympy.Expr) -> tuple[sympy.Expr, sympy.Expr]:
+    """Numerator and denominator of a product, read off its negative powers (cheaper than
+    sympy's as_numer_denom, which also looks inside sums)."""
+    if expr.is_Rational:
+        return sympy.Integer(expr.p), sympy.Integer(expr.q)
+    if not (expr.is_Mul or expr.is_Pow):
+        return expr, sympy.S.One
+    top: list[sympy.Expr] = []
+    bottom: list[sympy.Expr] = []
+    for factor in sympy.Mul.make_args(expr):
+        if factor.is_Rational and factor.q != 1:
+            top.append(sympy.Integer(factor.p))
+            bottom.append(sympy.Integer(factor.q))
+        elif factor.is_Pow and factor.exp.is_Number and factor.exp.is_negative:
+            bottom.append(factor.base if factor.exp == -1 else sympy.Pow(factor.base,
+                                                                         -factor.exp))
+        else:
+            top.append(factor)
+    return sympy.Mul(*top), sympy.Mul(*bottom)
+
+
 def term_text(term: Term, printer: SyntaxPrinter) -> tuple[bool, str]:
     """(negative, text) of one term, the coefficient written as a textbook does: (b1 + b2) x1',
     q_e/C, (k/m) x1, m g l sin(θ)."""
@@ -202,7 +225,7 @@ def term_text(term: Term, printer: SyntaxPrinter) -> tuple[bool, str]:
         return negative, mono
     if coefficient.is_Add:
         return negative, f"({printer.doprint(coefficient)}){times}{mono}"
-    numerator, denominator = coefficient.as_numer_denom()
+    numerator, denominator = numer_denom(coefficient)
     if numerator == 1 and denominator != 1:
         below = printer.doprint(denominator)
         if denominator.is_Mul or denominator.is_Add:

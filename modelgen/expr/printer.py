@@ -43,6 +43,7 @@ class SyntaxPrinter(StrPrinter):
         self.name_order = dict(order or {})
         self.display = display
         self.times = " " if display else "*"
+        self._memo: dict[sympy.Expr, str] = {}
 
     def _factor_key(self, factor: sympy.Expr) -> tuple[int, int, str]:
         base = factor.base if factor.is_Pow else factor
@@ -118,6 +119,18 @@ class SyntaxPrinter(StrPrinter):
             exponent_text = f"({exponent_text})"
         return f"{base_text}^{exponent_text}"
 
+    def _factor(self, factor: sympy.Expr) -> str:
+        if factor.is_Symbol:
+            return self._print_Symbol(factor)
+        return self.parenthesize(factor, PRECEDENCE["Mul"], strict=False)
+
+    def doprint(self, expr: sympy.Expr) -> str:
+        # Large models print the same coefficients (1/m, -k/m) many times over.
+        text = self._memo.get(expr)
+        if text is None:
+            text = self._memo[expr] = super().doprint(expr)
+        return text
+
     def _print_Mul(self, expr: sympy.Expr) -> str:
         coefficient, rest = expr.as_coeff_Mul()
         negative = bool(coefficient.is_negative)
@@ -131,14 +144,15 @@ class SyntaxPrinter(StrPrinter):
         denominator: list[sympy.Expr] = []
         for factor in sympy.Mul.make_args(rest):
             if factor.is_Pow and factor.exp.is_Rational and factor.exp.is_negative:
-                denominator.append(sympy.Pow(factor.base, -factor.exp))
+                exponent = factor.exp
+                denominator.append(factor.base if exponent == -1 else
+                                   sympy.Pow(factor.base, -exponent))
             elif factor != 1:
                 numerator.append(factor)
         numerator.sort(key=self._factor_key)
         denominator.sort(key=self._factor_key)
-        top = [self.parenthesize(factor, PRECEDENCE["Mul"], strict=False) for factor in numerator]
-        bottom = [self.parenthesize(factor, PRECEDENCE["Mul"], strict=False)
-                  for factor in denominator]
+        top = [self._factor(factor) for factor in numerator]
+        bottom = [self._factor(factor) for factor in denominator]
         if coefficient.is_Rational:
             if coefficient.p != 1 or not top:
                 top.insert(0, str(coefficient.p))

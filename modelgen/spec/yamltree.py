@@ -106,6 +106,8 @@ def _short(tag: str) -> str:
     return tag.replace("tag:yaml.org,2002:", "!!")
 
 
+# libyaml's parser is ten times faster on large specs; the events (and marks) are the same.
+_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 _constructor = SafeConstructor()
 _resolver = Resolver()
 
@@ -127,7 +129,7 @@ def _scalar(event: yaml.ScalarEvent, file: str) -> YNode:
         raise SpecError(f"invalid value {event.value!r}: {exc}", loc) from None
     if isinstance(value, float) and value != value or value in (float("inf"), float("-inf")):
         value = event.value  # .nan / .inf are not numbers a spec can use; keep the text
-    return YNode(value, loc, style=event.style, raw=event.value)
+    return YNode(value, loc, style=event.style or None, raw=event.value)
 
 
 def load_tree(text: str, file: str) -> YNode:
@@ -136,7 +138,7 @@ def load_tree(text: str, file: str) -> YNode:
     root: YNode | None = None
     documents = 0
     try:
-        for count, event in enumerate(yaml.parse(text, Loader=yaml.SafeLoader)):
+        for count, event in enumerate(yaml.parse(text, Loader=_LOADER)):
             if count > MAX_EVENTS:
                 raise SpecError(f"spec has more than {MAX_EVENTS} YAML nodes",
                                 _mark(event.start_mark, file))
