@@ -237,6 +237,27 @@ def test_standalone_document_compiles(path: pathlib.Path, tmp_path: pathlib.Path
     assert (tmp_path / "model.pdf").stat().st_size > 0
 
 
+def test_equations_fragment_with_twelve_columns_compiles(tmp_path: pathlib.Path) -> None:
+    """A 12-state matrix is printed in full; the fragment raises amsmath's 10-column limit
+    itself, so that it compiles in a plain amsmath document."""
+    bodies = range(1, 7)
+    spec = tmp_path / "chain.yaml"
+    spec.write_text("\n".join([
+        "name: chain", "parameters:", "  m: {description: mass}", "  k: {description: spring}",
+        "inputs:", "  u: {description: force}", "coordinates:",
+        *(f"  x{i}: {{body: mass{i}, inertia: m}}" for i in bodies), "elements:",
+        *(f"  - {{type: spring, k: k, between: [x{i}, {f'x{i - 1}' if i > 1 else 'ground'}]}}"
+          for i in bodies),
+        "  - {type: force, value: u, on: x6}", "outputs:", "  y: x6", ""]), encoding="utf-8")
+    fragment = equations_latex(build(str(spec)))
+    assert "\\setcounter{MaxMatrixCols}{12}\n" in fragment
+    assert fragment.count(" & ") > 12 * 11
+    document = ("\\documentclass{article}\n\\usepackage{amsmath}\n\\begin{document}\n"
+                f"{fragment}\\end{{document}}\n")
+    result = compile_tex(document, tmp_path)
+    assert result.returncode == 0, result.stdout[-3000:]
+
+
 HOSTILE = r"""name: "evil\\input{secret.txt}"
 description: "\\input{secret.txt} \\input{/etc/passwd} ^^5cinput{secret.txt} $x$ & # % _ ~ ^ { } ]["
 objective: "\\csname input\\endcsname{secret.txt} \\catcode`\\^^5c=0"

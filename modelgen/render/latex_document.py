@@ -102,8 +102,13 @@ def equations_latex(model: Model) -> str:
     parts = ["% Governing equations\n", ode_block(model, show),
              "% State form: state vector, state and output equations\n",
              state_vector_block(model, show), state_block(model, show)]
-    if model.state_space.matrices is not None:
-        parts += ["% LTI form and matrices\n", matrices_block(model, show)]
+    matrices = model.state_space.matrices
+    if matrices is not None:
+        parts.append("% LTI form and matrices\n")
+        if any(10 < m.cols <= DENSE_LIMIT for m in matrices.values()):
+            # amsmath's bmatrix takes 10 columns unless told more.
+            parts.append(f"\\setcounter{{MaxMatrixCols}}{{{DENSE_LIMIT}}}\n")
+        parts.append(matrices_block(model, show))
     else:
         parts.append("% Not linear time-invariant: no A, B, C, D matrices\n")
     return "".join(parts)
