@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import os
 import tempfile
+from collections.abc import Sequence
 
 from .analysis.model import Model, analyse
 from .laws import derive
@@ -10,9 +11,12 @@ from .spec.load import load_spec
 from .spec.model import Spec
 
 
-def build(path: str) -> Model:
-    """Load, derive and analyse the spec at ``path``."""
-    return analyse(derive(load_spec(path)))
+def build(path: str, settings: Sequence[str] = ()) -> Model:
+    """Load, derive and analyse the spec at ``path``; ``settings`` (``"b=0"``) put parameters
+    to values first, for limiting cases."""
+    from .analysis.substitute import apply_settings
+
+    return analyse(apply_settings(derive(load_spec(path)), settings))
 
 
 def model_of(spec: Spec) -> Model:

@@ -36,6 +36,10 @@ OutputOption = Annotated[str | None, typer.Option("--output", "-o", metavar="FIL
                                                   help="Write to FILE (atomically) instead "
                                                        "of standard output.")]
 SpecArgument = Annotated[str, typer.Argument(metavar="SPEC", help="The model's YAML spec.")]
+Many = list[str] | None
+SetOption = Annotated[Many, typer.Option(
+    "--set", metavar="NAME=VALUE", help="Put a parameter to a value or an expression of the "
+    "others before deriving (a limiting case: --set b=0). Repeatable.")]
 
 
 def _version(value: bool) -> None:

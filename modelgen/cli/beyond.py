@@ -11,8 +11,10 @@ from .app import (
     EXIT_WRONG,
     Format,
     FormatOption,
+    Many,
     OutputOption,
     PlainOption,
+    SetOption,
     SpecArgument,
     app,
     emit,
@@ -23,22 +25,15 @@ from .app import (
 if TYPE_CHECKING:
     from ..analysis.model import Model
 
-Many = list[str] | None
-SetOption = Annotated[Many, typer.Option(
-    "--set", metavar="NAME=VALUE", help="Put a parameter to a value or an expression of the "
-    "others before deriving (a limiting case: --set b=0). Repeatable.")]
 ParamOption = Annotated[Many, typer.Option(
     "--param", "-p", metavar="NAME=VALUE", help="A number for a parameter (a spec's own "
     "'value' is the default). Repeatable.")]
 
 
 def _model(spec: str, settings: Many) -> Model:
-    from ..analysis.model import analyse
-    from ..analysis.substitute import apply_settings
-    from ..laws import derive
-    from ..spec.load import load_spec
+    from ..api import build
 
-    return analyse(apply_settings(derive(load_spec(spec)), settings or []))
+    return build(spec, settings or ())
 
 
 def _json(data: object, output: str | None) -> None:

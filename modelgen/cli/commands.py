@@ -6,8 +6,8 @@ from typing import Annotated
 
 import typer
 
-from .app import (EXIT_OK, Format, FormatOption, OutputOption, PlainOption, SpecArgument, app,
-                  emit, fail, guarded, show_sections)
+from .app import (EXIT_OK, Format, FormatOption, Many, OutputOption, PlainOption, SetOption,
+                  SpecArgument, app, emit, fail, guarded, show_sections)
 
 
 @app.command()
@@ -40,13 +40,14 @@ def schema(output: OutputOption = None) -> None:
     guarded(action)
 
 
-def _report(spec: str, fmt: Format, plain_flag: bool, output: str | None, part: str) -> None:
+def _report(spec: str, fmt: Format, plain_flag: bool, output: str | None, part: str,
+            settings: Many) -> None:
     def action() -> int:
         from ..api import build
         from ..render import json as json_render
         from ..render import text as text_render
 
-        model = build(spec)
+        model = build(spec, settings or ())
         if fmt is Format.json:
             emit(getattr(json_render, f"{part}_json")(model), output)
         else:
@@ -58,23 +59,26 @@ def _report(spec: str, fmt: Format, plain_flag: bool, output: str | None, part: 
 
 @app.command()
 def derive(spec: SpecArgument, fmt: FormatOption = Format.text, plain: PlainOption = False,
+           settings: SetOption = None,
            output: OutputOption = None) -> None:
     """Derive the model: summary, quantities, forces per body, ODEs, classification, state form."""
-    _report(spec, fmt, plain, output, "derive")
+    _report(spec, fmt, plain, output, "derive", settings)
 
 
 @app.command()
 def classify(spec: SpecArgument, fmt: FormatOption = Format.text, plain: PlainOption = False,
+             settings: SetOption = None,
              output: OutputOption = None) -> None:
     """Classify the model: order, initial conditions, linearity, smoothness, time variance."""
-    _report(spec, fmt, plain, output, "classify")
+    _report(spec, fmt, plain, output, "classify", settings)
 
 
 @app.command()
 def state(spec: SpecArgument, fmt: FormatOption = Format.text, plain: PlainOption = False,
+          settings: SetOption = None,
           output: OutputOption = None) -> None:
     """The first-order state form x' = f(x,u,d), y = h(x,u,d), and A, B, E, C, D, F if LTI."""
-    _report(spec, fmt, plain, output, "state")
+    _report(spec, fmt, plain, output, "state", settings)
 
 
 def models_dir() -> str:
