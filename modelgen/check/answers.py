@@ -74,7 +74,13 @@ def from_options(options: dict[str, Sequence[str] | str | None], latex: bool = F
 
 def read_answers(path: str, latex: bool = False) -> Submission:
     """An answers file (YAML, read with the safe loader): the keys are the answer kinds."""
-    tree = read_tree(path)
+    try:
+        tree = read_tree(path)
+    except SpecError as error:
+        # The YAML reader speaks of specs; this file is a student's answers.
+        message = error.message.replace("a spec", "an answers file").replace(
+            "the spec", "the answers file")
+        raise SpecError(message, error.location) from None
     if not isinstance(tree.value, dict):
         raise SpecError(f"an answers file is a mapping of answers (ode: ..., order: ...), not "
                         f"{tree.kind()}", tree.loc)

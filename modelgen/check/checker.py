@@ -35,8 +35,11 @@ class Checker:
         self.ref = reference(model)
         self.time_limit = time_limit
         self.convention = convention(self.ref)
-        with deadline(time_limit, "the spec's anticipated mistakes"):
-            self.mistakes: list[Prepared] = prepare(self.ref, self.convention)
+        self.mistakes: list[Prepared] = []
+        if model.spec.mistakes:
+            with deadline(time_limit and time_limit * len(model.spec.mistakes),
+                          "an anticipated mistake of the spec"):
+                self.mistakes = prepare(self.ref, self.convention)
 
     def timed(self, answers: list[Answer], action: Callable[[], T]) -> T:
         limit = None if self.time_limit is None else self.time_limit * max(1, len(answers))
@@ -55,7 +58,8 @@ class Checker:
         ref = self.ref
         results: list[Result] = []
         definitions = submission.definitions
-        chosen, verdict = self.timed([definitions] if definitions else [],
+        chosen, verdict = self.timed([definitions] if definitions else
+                                     list(submission.answers[:1]),
                                      lambda: frame(ref, definitions))
         if verdict is not None:
             results.append(verdict)

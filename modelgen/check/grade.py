@@ -52,7 +52,10 @@ def grade_file(checker: Checker, path: str, latex: bool = False) -> Grade:
 
 
 def grade_folder(checker: Checker, spec: str, directory: str, latex: bool = False,
-                 jobs: int = 2, progress: Progress | None = None) -> Batch:
+                 jobs: int = 2, progress: Progress | None = None,
+                 hard_limit: float | None = None) -> Batch:
+    """Grade every answers file of ``directory``; ``hard_limit`` (seconds per file, default
+    ten answers' time limits plus 10 s) is when a worker is killed and replaced."""
     started = time.perf_counter()
     paths = submission_files(directory)
     jobs = max(1, min(jobs, len(paths)))
@@ -63,7 +66,9 @@ def grade_folder(checker: Checker, spec: str, directory: str, latex: bool = Fals
             if progress:
                 progress(index + 1, len(paths))
     else:
-        grades = _parallel(checker, paths, latex, jobs, progress)
+        limit = checker.time_limit or 0.0
+        hard = hard_limit if hard_limit is not None else (10 * limit + 10 if limit else None)
+        grades = _parallel(checker, paths, latex, jobs, progress, hard)
     ordered = tuple(sorted(grades, key=lambda g: g.source))
     return Batch(spec, ordered, time.perf_counter() - started, jobs)
 
@@ -116,12 +121,10 @@ class _Worker:
 
 
 def _parallel(checker: Checker, paths: list[str], latex: bool, jobs: int,
-              progress: Progress | None) -> list[Grade]:
+              progress: Progress | None, hard: float | None) -> list[Grade]:
     global _CHECKER
     _CHECKER = checker
     context = multiprocessing.get_context("fork")
-    limit = checker.time_limit or 0.0
-    hard = 10 * limit + 10 if limit else None  # per file, on top of the per-answer limit
     workers = [_Worker(context, latex) for _ in range(jobs)]
     pending = deque(paths)
     grades: list[Grade] = []
@@ -139,6 +142,8 @@ def _parallel(checker: Checker, paths: list[str], latex: bool, jobs: int,
                     grades.append(Grade(worker.task or "", error="the grader crashed on this "
                                                                   "file"))
                     workers[workers.index(worker)] = _replace(worker, context, latex)
+                    if progress:
+                        progress(len(grades), len(paths))
                     continue
                 worker.task = None
                 if progress:

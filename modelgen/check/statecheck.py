@@ -67,7 +67,8 @@ def _stray(frame: Frame, value: sympy.Expr) -> Fault | None:
                  f"the right-hand side in the states {names} and the inputs")
 
 
-def _faults(frame: Frame, solved: Solved, expected_states: sympy.Expr | None) -> list[Fault]:
+def _faults(frame: Frame, solved: Solved, expected_states: sympy.Expr | None,
+            plain: bool = False) -> list[Fault]:
     if expected_states is None:
         return [Fault("mismatch", "does not hold for the model")]
     expected: Terms = {solved.target: solved.scale}
@@ -84,7 +85,8 @@ def _faults(frame: Frame, solved: Solved, expected_states: sympy.Expr | None) ->
                   {m: v for m, v in solved.sides.right.items() if m not in explained},
                   solved.sides.written)
     remaining = {m: v for m, v in expected.items() if m not in explained}
-    faults += term_faults(frame.ref, sides, remaining, frame.ref.roles)
+    # An output's (or a kinematic row's) terms are no forces: no roles to name them by.
+    faults += term_faults(frame.ref, sides, remaining, {} if plain else frame.ref.roles)
     return faults + dimension_faults(frame.ref, list(solved.sides.written), _state_units(frame))
 
 
@@ -177,7 +179,9 @@ def check_states(frame: Frame, answers: list[Answer]) -> Checked:
         wanted = frame.expected[solved.index]
         symbolic = not terms_of(claimed - wanted, frame.ref.is_signal)
         numeric = equal_everywhere(claimed, wanted, frame.ref.is_signal)
-        faults = [] if symbolic else _faults(frame, solved, frame.in_states(wanted))
+        # A kinematic row (x1' = x2) has no forces in it: its terms have no roles to name.
+        kinematic = wanted in frame.ref.meanings
+        faults = [] if symbolic else _faults(frame, solved, frame.in_states(wanted), kinematic)
         results.append(_verdict(frame, decide(answer.label, answer.kind, answer.text, symbolic,
                                               numeric, _message(frame, solved,
                                                                 "state equation"), faults)))
@@ -214,7 +218,7 @@ def check_outputs(frame: Frame, answers: list[Answer]) -> Checked:
         wanted = ref.outputs[names[solved.index]]
         symbolic = not terms_of(claimed - wanted, ref.is_signal)
         numeric = equal_everywhere(claimed, wanted, ref.is_signal)
-        faults = [] if symbolic else _faults(frame, solved, frame.in_states(wanted))
+        faults = [] if symbolic else _faults(frame, solved, frame.in_states(wanted), True)
         results.append(_verdict(frame, decide(answer.label, answer.kind, answer.text, symbolic,
                                               numeric, _message(frame, solved,
                                                                 "output equation"), faults)))

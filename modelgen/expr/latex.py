@@ -529,6 +529,8 @@ class LatexReader:
                 parts.append(_letter(item.text))
             elif item.kind == "cmd" and item.text[1:] in GREEK_COMMANDS:
                 parts.append(GREEK_COMMANDS[item.text[1:]])
+            elif (item.kind == "cmd" and item.text[1:] in _FONT) or item.text in "{}":
+                continue  # v_{\mathrm{in}} is v_in
             else:
                 raise self.error("a subscript holds letters and digits, as in x_{1} or "
                                  "b_\\theta", item)
