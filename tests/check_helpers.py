@@ -2,7 +2,7 @@
 from __future__ import annotations
 
 import os
-from functools import lru_cache
+from functools import cache
 
 from modelgen.api import build
 from modelgen.check.answers import from_options
@@ -15,7 +15,7 @@ def bundled() -> list[str]:
     return sorted(name[:-5] for name in os.listdir(MODELS) if name.endswith(".yaml"))
 
 
-@lru_cache(maxsize=None)
+@cache
 def checker(name: str) -> Checker:
     return Checker(build(model_path(name)))
 

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import time
+from pathlib import Path
 
 import pytest
 
@@ -114,8 +115,8 @@ HOSTILE = [
     ("lambda: q = u", "unexpected character ':'"),
     ("10^10^10*q = u", "exponent 10000000000 is too large (the limit is 100)"),
     ("((q^100)^100)^100 = u", "exponent 1000000 is too large (the limit is 100)"),
-    ("(q + q' + u + d)^100 = u", "answer is too large to compare: it expands to more than 3000 "
-                                 "terms"),
+    ("(q + q' + u + d)^100 = u", ("answer is too large to compare: it expands to more than 3000 "
+                                 "terms")),
     ("(q+1)^100*(q'+1)^100*(u+1)^100 = u", "answer is too large to compare"),
     ("(" * 10_000 + "q" + ")" * 10_000 + " = u", "expression is 20005 characters long"),
     ("(" * 70 + "q" + ")" * 70 + " = u", "expression is nested more than 60 levels deep"),
@@ -170,7 +171,7 @@ mistakes:
 
 def test_anticipated_mistakes_give_the_instructors_feedback(run, tmp_path) -> None:
     spec = tmp_path / "msd.yaml"
-    spec.write_text(open(MSD, encoding="utf-8").read() + MISTAKES, encoding="utf-8")
+    spec.write_text(Path(MSD).read_text(encoding="utf-8") + MISTAKES, encoding="utf-8")
     result = run("check", str(spec), "--ode", "2*m*q'' + 2*b*q' - 2*k*q = 2*u + 2*d",
                  "--classification", "time-varying linear", "--state", "x1' = x2",
                  "--state", "x2' = -k*x1 - b*x2 + u + d", "--order", "first",
@@ -194,7 +195,7 @@ def test_anticipated_mistakes_give_the_instructors_feedback(run, tmp_path) -> No
 
 def test_error_in_an_anticipated_mistake_points_into_the_spec(run, tmp_path) -> None:
     spec = tmp_path / "msd.yaml"
-    text = open(MSD, encoding="utf-8").read()
+    text = Path(MSD).read_text(encoding="utf-8")
     spec.write_text(text + "mistakes:\n  - {answer: \"m*q'' = w\", feedback: no}\n",
                     encoding="utf-8")
     line = text.count("\n") + 2
@@ -207,7 +208,7 @@ def test_error_in_an_anticipated_mistake_points_into_the_spec(run, tmp_path) -> 
 
 def test_error_bad_mistakes_section(run, tmp_path) -> None:
     spec = tmp_path / "msd.yaml"
-    text = open(MSD, encoding="utf-8").read()
+    text = Path(MSD).read_text(encoding="utf-8")
     spec.write_text(text + "mistakes:\n  - {answer: \"m*q'' = u\", kind: odee}\n",
                     encoding="utf-8")
     line = text.count("\n") + 2

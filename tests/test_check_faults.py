@@ -42,53 +42,53 @@ def test_extra_term_written_beside_the_right_one() -> None:
 
 def test_sign_error_on_either_side() -> None:
     assert faults(MSD, "m*q'' - b*q' + k*q = u + d") == [
-        ("sign_error", "sign error on the damping term: -b q' on the left-hand side should be "
-                       "b q' (the damping force opposes the velocity)")]
+        ("sign_error", ("sign error on the damping term: -b q' on the left-hand side should be "
+                       "b q' (the damping force opposes the velocity)"))]
     assert faults(MSD, "m*q'' + b*q' = u + d + k*q") == [
-        ("sign_error", "sign error on the spring term: k q on the right-hand side should be "
-                       "-k q (the spring force opposes the displacement)")]
+        ("sign_error", ("sign error on the spring term: k q on the right-hand side should be "
+                       "-k q (the spring force opposes the displacement)"))]
     assert faults(MSD, "m*q'' + b*q' + k*q = u - d") == [
-        ("sign_error", "sign error on the disturbance term: -d on the right-hand side should "
-                       "be d")]
+        ("sign_error", ("sign error on the disturbance term: -d on the right-hand side should "
+                       "be d"))]
     assert faults("pendulum", r"J\ddot\theta + b\dot\theta - mgl\sin\theta = u") == [
-        ("sign_error", "sign error on the gravity torque term: -m g l sin(θ) on the left-hand "
-                       "side should be m g l sin(θ)")]
+        ("sign_error", ("sign error on the gravity torque term: -m g l sin(θ) on the left-hand "
+                       "side should be m g l sin(θ)"))]
 
 
 def test_wrong_coefficient_after_normalising() -> None:
     assert faults(MSD, "m*q'' + b*q' + k/m*q = u + d") == [
-        ("wrong_coefficient", "wrong coefficient on the spring term (q): k/m where k is "
-                              "expected"),
+        ("wrong_coefficient", ("wrong coefficient on the spring term (q): k/m where k is "
+                              "expected")),
         ("units", "dimensionally inconsistent: (k/m) q has units m/s^2, not N (kg*m/s^2)")]
     # Divided by m everywhere but the spring term: the scale is the student's (1/m).
     assert faults(MSD, "q'' + b/m*q' + k*q = (u + d)/m") == [
-        ("wrong_coefficient", "wrong coefficient on the spring term (q): k where k/m is "
-                              "expected"),
+        ("wrong_coefficient", ("wrong coefficient on the spring term (q): k where k/m is "
+                              "expected")),
         ("units", "dimensionally inconsistent: k q has units N (kg*m/s^2), not m/s^2")]
 
 
 def test_wrong_order() -> None:
     assert faults(MSD, "b*q' + k*q = u + d") == [
-        ("wrong_order", "wrong order: yours is first order (highest derivative q'), the model "
-                        "is second order (q'')"),
+        ("wrong_order", ("wrong order: yours is first order (highest derivative q'), the model "
+                        "is second order (q'')")),
         ("missing_term", "the inertia term m q'' is missing")]
     assert faults(MSD, "k*q = u + d")[0] == (
-        "wrong_order", "wrong order: yours has no derivative of q (it is algebraic), the model "
-                       "is second order (q'')")
+        "wrong_order", ("wrong order: yours has no derivative of q (it is algebraic), the model "
+                       "is second order (q'')"))
 
 
 def test_linear_answer_to_a_nonlinear_model() -> None:
     assert faults("pendulum", "J*theta'' + b*theta' + m*g*l*theta = u") == [
-        ("linearised", "your equation is linear, but the model is nonlinear: m g l sin(θ) is "
+        ("linearised", ("your equation is linear, but the model is nonlinear: m g l sin(θ) is "
                        "nonlinear in θ; m g l θ is the linearisation of m g l sin(θ) about θ = "
-                       "0, valid only for small θ")]
+                       "0, valid only for small θ"))]
     assert faults("cubic_spring", "m*q'' + b*q' + k1*q = u + d") == [
-        ("linearised", "your equation is linear, but the model is nonlinear: k3 q^3 is cubic "
-                       "in q"),
+        ("linearised", ("your equation is linear, but the model is nonlinear: k3 q^3 is cubic "
+                       "in q")),
         ("missing_term", "the spring term k3 q^3 is missing")]
     assert faults("coulomb_friction", "m*q'' + F0*q' + k*q = u + d")[:3] == [
-        ("linearised", "your equation is linear, but the model is nonlinear: F0 sgn(q') is "
-                       "nonlinear and nonsmooth in q'"),
+        ("linearised", ("your equation is linear, but the model is nonlinear: F0 sgn(q') is "
+                       "nonlinear and nonsmooth in q'")),
         ("extra_term", "extra term F0 q': the model has no such term"),
         ("missing_term", "the friction term F0 sgn(q') is missing")]
 
@@ -109,11 +109,11 @@ def test_missing_and_extra_equations() -> None:
                              "m*q'' = u"])
     assert [(r.verdict, r.message) for r in result.results] == [
         ("correct", "correct: matches the model's equation"),
-        ("correct", "equivalent: yours is the model's equation divided by m (the same equation "
-                    "as ode 1)"),
-        ("wrong", "extra equation: the model has 1 governing equation; the damping term b q' "
+        ("correct", ("equivalent: yours is the model's equation divided by m (the same equation "
+                    "as ode 1)")),
+        ("wrong", ("extra equation: the model has 1 governing equation; the damping term b q' "
                   "is missing; the spring term k q is missing; the disturbance term d is "
-                  "missing")]
+                  "missing"))]
 
 
 def test_undecided_when_symbolic_and_numeric_disagree() -> None:

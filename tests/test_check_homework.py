@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import pytest
 
-from modelgen.errors import ExprError
 from modelgen.check.vocabulary import Claims, parse_classification, parse_order
+from modelgen.errors import ExprError
 from tests.check_helpers import grade, messages, one
 
 
@@ -22,8 +22,8 @@ def test_homework_1_correct(answer: str) -> None:
 
 def test_homework_1_typical_mistakes() -> None:
     assert messages(one("rotational", "ode", "J*theta'' + b_theta*theta' - k_theta*theta = tau")
-                    ) == ["sign error on the spring term: -k_θ θ on the left-hand side should "
-                          "be k_θ θ (the spring force opposes the displacement)"]
+                    ) == [("sign error on the spring term: -k_θ θ on the left-hand side should "
+                          "be k_θ θ (the spring force opposes the displacement)")]
     assert messages(one("rotational", "ode", "J*theta'' + k_theta*theta = tau")) == [
         "the damping term b_θ θ' is missing"]
     assert messages(one("rotational", "ode", "J*theta'' + b_theta*theta' + k_theta*theta' = "
@@ -57,8 +57,8 @@ def test_homework_3_correct(model: str, answer: str) -> None:
      ["the model is nonlinear, not linear: k x^3 is cubic in x"]),
     ("hw3_c", "nonlinear, time-varying",
      ["the model is linear, not nonlinear: every term is linear in x, x', x'', u"]),
-    ("hw3_c", "LTI", ["the model is time-varying, not time-invariant: b(t) depends explicitly "
-                      "on t"]),
+    ("hw3_c", "LTI", [("the model is time-varying, not time-invariant: b(t) depends explicitly "
+                      "on t")]),
     ("hw3_d", "linear, time-invariant",
      ["the model is nonlinear, not linear: m g l sin(θ) is nonlinear in θ"]),
     ("hw3_d", "nonlinear", ["say whether the model is time-invariant or time-varying"]),
@@ -67,8 +67,8 @@ def test_homework_3_correct(model: str, answer: str) -> None:
     ("coulomb_friction", "nonlinear, smooth, time-invariant",
      ["the model is nonsmooth, not smooth: F0 sgn(q') jumps at q' = 0"]),
     ("hw3_a", "linear, time-invariant, first order",
-     ["the model is of order 2, not 1: the highest derivative is x'': second order, 2 initial "
-      "conditions (x(0), x'(0))"]),
+     [("the model is of order 2, not 1: the highest derivative is x'': second order, 2 initial "
+      "conditions (x(0), x'(0))")]),
 ])
 def test_homework_3_mistakes(model: str, answer: str, expected: list[str]) -> None:
     result = one(model, "classification", answer)
@@ -87,8 +87,8 @@ def test_vocabulary() -> None:
 
 
 @pytest.mark.parametrize("text, message", [
-    ("linear, time-variing", "unknown classification term 'time variing'; did you mean 'time "
-                             "varying'?"),
+    ("linear, time-variing", ("unknown classification term 'time variing'; did you mean 'time "
+                             "varying'?")),
     ("linaer", "unknown classification term 'linaer'; did you mean 'linear'?"),
     ("linear, nonlinear", "contradictory classification: 'linear' and 'nonlinear'"),
     ("", "empty classification; say e.g. 'linear, time-invariant'"),
@@ -111,8 +111,8 @@ def test_homework_4_correct() -> None:
 
 def test_homework_4_typical_mistakes() -> None:
     [_, second] = grade("hw4_state_form", state=["x1' = x2", "x2' = -k*x1 - b*x2 + u"]).results
-    assert messages(second) == ["every term of the right-hand side is multiplied by m: divide "
-                                "it by m"]
+    assert messages(second) == [("every term of the right-hand side is multiplied by m: divide "
+                                "it by m")]
     [first, _] = grade("hw4_state_form", state=["x1' = x1", "x2' = -k/m*x1 - b/m*x2 + u/m"]
                        ).results
     assert messages(first) == ["extra term x1: the model has no such term",
@@ -124,8 +124,8 @@ def test_homework_4_typical_mistakes() -> None:
 def test_order_answers() -> None:
     assert one("mass_spring_damper", "order", "second").passed
     assert messages(one("two_inertia_shaft", "order", "2")) == [
-        "the model is of order 4, not 2: highest derivatives θ1'', θ2'': 4 first-order states, 4 "
-        "initial conditions (θ1(0), θ1'(0), θ2(0), θ2'(0))"]
+        ("the model is of order 4, not 2: highest derivatives θ1'', θ2'': 4 first-order states, 4 "
+        "initial conditions (θ1(0), θ1'(0), θ2(0), θ2'(0))")]
 
 
 @pytest.mark.parametrize("model, answer", [

@@ -26,24 +26,24 @@ def test_scaled_state_equation() -> None:
 def test_state_equation_faults() -> None:
     [_, second] = grade(MSD, state=["x1' = x2", "x2' = -k/m*x1 + b/m*x2 + u/m"]).results
     assert messages(second) == [
-        "sign error on the damping term: (b/m) x2 on the right-hand side should be -(b/m) x2 "
-        "(the damping force opposes the velocity)",
+        ("sign error on the damping term: (b/m) x2 on the right-hand side should be -(b/m) x2 "
+        "(the damping force opposes the velocity)"),
         "the disturbance term d/m is missing"]
 
 
 def test_forgetting_to_divide_by_the_mass() -> None:
     [_, second] = grade(MSD, state=["x1' = x2", "x2' = -k*x1 - b*x2 + u + d"]).results
-    assert messages(second) == ["every term of the right-hand side is multiplied by m: divide "
-                                "it by m"]
+    assert messages(second) == [("every term of the right-hand side is multiplied by m: divide "
+                                "it by m")]
 
 
 def test_not_in_state_form() -> None:
     [first, _] = grade(MSD, state=["x1' = q'", X2]).results
-    assert messages(first) == ["uses q', which is not a state: write the right-hand side in the "
-                               "states x1, x2 and the inputs"]
+    assert messages(first) == [("uses q', which is not a state: write the right-hand side in the "
+                               "states x1, x2 and the inputs")]
     [first, _, missing] = grade(MSD, state=["x1' + x2' = x2", X2]).results
-    assert messages(first) == ["a state equation gives exactly one state derivative, as in "
-                               "x2' = ...; yours has x1', x2'"]
+    assert messages(first) == [("a state equation gives exactly one state derivative, as in "
+                               "x2' = ...; yours has x1', x2'")]
     assert missing.message == "the state equation for x1' is missing"
 
 
@@ -80,8 +80,8 @@ def test_explicit_state_definitions() -> None:
                    state=["x1' = -k/m*x2 - b/m*x1 + u/m + d/m", "x2' = x1"],
                    output=["y = x2"], A="[[-b/m, -k/m], [1, 0]]")
     assert verdicts(result) == [
-        ("state definitions", "different_states", "a valid choice of states, different from "
-                                                  "the spec's (x1 = q, x2 = q')"),
+        ("state definitions", "different_states", ("a valid choice of states, different from "
+                                                  "the spec's (x1 = q, x2 = q')")),
         ("state 1", "different_states", "correct for a different state choice"),
         ("state 2", "different_states", "correct for a different state choice"),
         ("output", "different_states", "correct for a different state choice"),
@@ -90,8 +90,8 @@ def test_explicit_state_definitions() -> None:
 
 def test_explicit_definitions_in_other_names_and_latex() -> None:
     result = grade(MSD, states=r"z_1 = q, z_2 = \dot{q}",
-                   state=[r"\dot z_1 = z_2", r"\dot{z}_2 = -\frac{k}{m} z_1 - \frac{b}{m} z_2 + "
-                                             r"\frac{u + d}{m}"])
+                   state=[r"\dot z_1 = z_2", (r"\dot{z}_2 = -\frac{k}{m} z_1 - \frac{b}{m} z_2 + "
+                                             r"\frac{u + d}{m}")])
     assert [r.verdict for r in result.results] == ["correct", "correct", "correct"]
     assert result.results[0].message == "correct: the spec's choice of states"
 
@@ -110,11 +110,11 @@ def test_wrong_equations_for_explicit_definitions() -> None:
 
 def test_invalid_definitions() -> None:
     result = grade(MSD, states="x1 = q, x2 = 2*q", state=["x1' = x2"])
-    assert verdicts(result)[0] == ("state definitions", "wrong", "the states x1, x2 are not "
-                                   "independent: they do not determine q, q'")
+    assert verdicts(result)[0] == ("state definitions", "wrong", ("the states x1, x2 are not "
+                                   "independent: they do not determine q, q'"))
     result = grade(MSD, states="x1 = q, x2 = q''", state=["x1' = x2"])
-    assert messages(result.results[0]) == ["x2 = q'' is not a state: states are made of q, q', "
-                                           "not q''"]
+    assert messages(result.results[0]) == [("x2 = q'' is not a state: states are made of q, q', "
+                                           "not q''")]
     result = grade(MSD, states="x1 = q", state=["x1' = x2"])
     assert messages(result.results[0])[0] == "the model has 2 states (order 2); you defined 1"
 
@@ -128,8 +128,8 @@ def test_matrices_entry_by_entry() -> None:
                                 ("F", "correct", "correct")]
     result = grade(MSD, A="[[0, 1], [-k, b/m]]", B="[[0, 0], [1/m, 1/m]]")
     assert [messages(r) for r in result.results] == [
-        ["A[2,1]: -k where -k/m is expected", "sign error in A[2,2]: b/m where -b/m is "
-                                              "expected"],
+        ["A[2,1]: -k where -k/m is expected", ("sign error in A[2,2]: b/m where -b/m is "
+                                              "expected")],
         ["B is 2 x 1 (one row per state, one column per input); yours is 2 x 2"]]
 
 
@@ -148,8 +148,8 @@ def test_transposed_a_has_the_same_characteristic_polynomial() -> None:
 
 def test_matrices_of_a_nonlinear_model() -> None:
     [result] = grade("pendulum", A="[[0, 1], [-m*g*l/J, -b/J]]").results
-    assert messages(result) == ["the model is not LTI (nonlinear: m g l sin(θ) is nonlinear in "
-                                "θ), so it has no constant A, B, C, D matrices"]
+    assert messages(result) == [("the model is not LTI (nonlinear: m g l sin(θ) is nonlinear in "
+                                "θ), so it has no constant A, B, C, D matrices")]
 
 
 def test_no_disturbance_matrix_without_disturbances() -> None:

@@ -6,6 +6,7 @@ from __future__ import annotations
 import time
 from collections.abc import Callable
 from dataclasses import replace
+from functools import partial
 from typing import TypeVar
 
 import sympy
@@ -14,7 +15,7 @@ from ..analysis.model import Model
 from ..errors import Location, ModelgenError
 from .answers import MATRICES, Answer, Submission
 from .compare import compare_odes
-from .context import Reference, reference
+from .context import reference
 from .limits import DEFAULT_TIME_LIMIT, Deadline, deadline
 from .matrices import Grid, check_matrices, expected_matrices
 from .mistakes import Prepared, matching, prepare
@@ -75,16 +76,16 @@ class Checker:
         matrices = [a for a in submission.answers if a.kind in MATRICES]
         matrix_results, grids = self.timed(matrices, lambda: check_matrices(chosen, matrices))
         results += matrix_results
+        meanings = {s.name: s.definition.name for s in chosen.states
+                    if isinstance(s.definition, sympy.Symbol)}
         for answer in submission.answers:
-            if answer.kind == "classification":
-                results.append(self.timed([answer], lambda: check_classification(ref, answer)))
-            elif answer.kind == "order":
-                results.append(self.timed([answer], lambda: check_order(ref, answer)))
-            elif answer.kind == "initial_conditions":
-                names = {s.name: s.definition.name if isinstance(s.definition, sympy.Symbol)
-                         else "" for s in chosen.states}
-                results.append(self.timed([answer], lambda: check_conditions(
-                    ref, answer, {k: v for k, v in names.items() if v})))
+            single: Callable[[Answer], Result] | None = {
+                "classification": lambda a: check_classification(ref, a),
+                "order": lambda a: check_order(ref, a),
+                "initial_conditions": lambda a: check_conditions(ref, a, meanings),
+            }.get(answer.kind)
+            if single is not None:
+                results.append(self.timed([answer], partial(single, answer)))
         state_answers = [a for a in submission.answers if a.kind in _STATE_SPACE]
         results = self.timed(state_answers, lambda: self.other_states(
             chosen, results, checked_states, checked_outputs, grids))

@@ -10,8 +10,17 @@ import sympy
 
 from .answers import Answer
 from .context import ModelEquation, Reference, Terms, terms_of, written_terms
-from .feedback import (Sides, best_scale, dimension_faults, is_zero, linearised, order_fault,
-                       order_key, relation, term_faults)
+from .feedback import (
+    Sides,
+    best_scale,
+    dimension_faults,
+    is_zero,
+    linearised,
+    order_fault,
+    order_key,
+    relation,
+    term_faults,
+)
 from .numeric import proportional
 from .parse import equation
 from .verdict import Fault, Result, decide, wrong
@@ -88,12 +97,12 @@ def compare_odes(ref: Reference, answers: list[Answer]) -> list[Result]:
     results: list[Result] = []
     used: set[int] = set()
     for index, student in enumerate(students):
-        target = pairing.get(index)
-        if target is None:
+        paired = pairing.get(index)
+        if paired is None:
             results.append(_extra(ref, student, targets, students, pairing))
             continue
-        used.add(target)
-        results.append(compare_one(ref, student, targets[target]))
+        used.add(paired)
+        results.append(compare_one(ref, student, targets[paired]))
     for index, target in enumerate(targets):
         if index not in used:
             results.append(wrong(f"ode for {ref.show(sympy.Symbol(target.unknown))}", "ode",

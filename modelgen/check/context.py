@@ -8,8 +8,8 @@ import sympy
 
 from ..analysis.classify import Classification, classify
 from ..analysis.model import Model
-from ..errors import ModelgenError
 from ..analysis.terms import Term, join_terms, term_text
+from ..errors import ModelgenError
 from ..expr import symbols
 from ..expr.namespace import Namespace, signal_entry
 from ..expr.printer import SyntaxPrinter

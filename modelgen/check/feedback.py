@@ -6,6 +6,7 @@ from __future__ import annotations
 from collections.abc import Callable
 from dataclasses import dataclass
 from functools import cached_property
+from typing import Any
 
 import sympy
 
@@ -232,16 +233,16 @@ def relation(ref: Reference, c: sympy.Expr, rearranged: bool) -> str:
 
 
 def dimension_faults(ref: Reference, terms: list[tuple[sympy.Expr, sympy.Expr]],
-                     extra: dict[sympy.Basic, object] | None = None) -> list[Fault]:
+                     extra: dict[sympy.Basic, Any] | None = None) -> list[Fault]:
     """Terms whose units differ from the rest (only where the spec declares units)."""
     if ref.dimensions is None:
         return []
     from ..analysis.units import DimensionConflict, Dimensions
 
-    base = ref.dimensions
-    finder = Dimensions({**base.lookup, **(extra or {})}, base.show)  # type: ignore[attr-defined]
+    base: Any = ref.dimensions
+    finder = Dimensions({**base.lookup, **(extra or {})}, base.show)
     faults: list[Fault] = []
-    found = []
+    found: list[tuple[sympy.Expr, sympy.Expr, Any]] = []
     written = [(m, c) for m, c in sorted(terms, key=lambda mc: order_key(ref)(mc[0]))]
     for monomial, coefficient in written:
         value = coefficient * monomial
@@ -252,7 +253,7 @@ def dimension_faults(ref: Reference, terms: list[tuple[sympy.Expr, sympy.Expr]],
             continue
         if dimension is not None:
             found.append((monomial, coefficient, dimension))
-    counts: dict[object, int] = {}
+    counts: dict[Any, int] = {}
     for _, _, dimension in found:
         counts[dimension] = counts.get(dimension, 0) + 1
     if len(counts) < 2:

@@ -137,7 +137,7 @@ def _parallel(checker: Checker, paths: list[str], latex: bool, jobs: int,
             for connection in wait(list(busy), timeout=0.5):
                 worker = busy[connection]  # type: ignore[index]
                 try:
-                    grades.append(connection.recv())  # type: ignore[union-attr]
+                    grades.append(worker.connection.recv())
                 except (EOFError, OSError):
                     grades.append(Grade(worker.task or "", error="the grader crashed on this "
                                                                   "file"))

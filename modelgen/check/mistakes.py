@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import re
 from dataclasses import dataclass
+from typing import Any
 
 import sympy
 
@@ -45,7 +46,7 @@ def kind_of(ref: Reference, mistake: Mistake) -> str:
         return "ode"
     if re.search(r"\(\s*0\s*\)", text):
         return "initial_conditions"
-    if re.fullmatch(r"\s*(\d+|first|second|third|fourth)(\s*-?\s*order)?\s*", text, re.I):
+    if re.fullmatch(r"\s*(\d+|first|second|third|fourth)(\s*-?\s*order)?\s*", text, re.IGNORECASE):
         return "order"
     return "classification"
 
@@ -108,14 +109,15 @@ def _same(ref: Reference, kind: str, student: object, mistake: object) -> bool:
         return proportional_terms(student.terms, mistake.terms, c) and proportional(  # type: ignore[attr-defined]
             student.residual, mistake.residual, ref.is_signal) is not False  # type: ignore[attr-defined]
     if kind in ("state", "output"):
-        if student is None or mistake is None:
+        if not isinstance(student, tuple) or not isinstance(mistake, tuple):
             return False
-        (i, a), (j, b) = student, mistake  # type: ignore[misc]
-        return i == j and not terms_of(a - b, ref.is_signal)
+        (i, a), (j, b) = student, mistake
+        return bool(i == j and not terms_of(a - b, ref.is_signal))
     if kind in MATRICES:
-        grid, other = student, mistake
-        return (len(grid), len(grid[0])) == (len(other), len(other[0])) and all(  # type: ignore[arg-type]
-            is_zero(a - b) for ra, rb in zip(grid, other) for a, b in zip(ra, rb))  # type: ignore[call-overload]
+        grid: Any = student
+        other: Any = mistake
+        return (len(grid), len(grid[0])) == (len(other), len(other[0])) and all(
+            is_zero(a - b) for ra, rb in zip(grid, other) for a, b in zip(ra, rb))
     if kind == "classification":
         return all(mistake.get(a) is None or student.get(a) == mistake.get(a)  # type: ignore[attr-defined]
                    for a in ("linear", "time_invariant", "smooth", "order"))

@@ -83,7 +83,7 @@ def check_order(ref: Reference, answer: Answer) -> Result:
                    f"correct: {ref.classification.reasons['order']}")
 
 
-_AT_ZERO = re.compile(r"\(\s*0\s*\)\s*(=.*)?$", re.S)
+_AT_ZERO = re.compile(r"\(\s*0\s*\)\s*(=.*)?$", re.DOTALL)
 
 
 def conditions_of(ref: Reference, answer: Answer, state_names: dict[str, str]) -> list[str]:

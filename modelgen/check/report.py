@@ -10,8 +10,16 @@ from collections.abc import Sequence
 from typing import Any
 
 from .answers import KINDS
-from .verdict import (CORRECT, DIFFERENT_STATES, INVALID, UNDECIDED, VERDICT_WORDS, WRONG, Grade,
-                      Result)
+from .verdict import (
+    CORRECT,
+    DIFFERENT_STATES,
+    INVALID,
+    UNDECIDED,
+    VERDICT_WORDS,
+    WRONG,
+    Grade,
+    Result,
+)
 
 _CELL = {CORRECT: "ok", DIFFERENT_STATES: "ok*", WRONG: "wrong", UNDECIDED: "?",
          INVALID: "invalid"}

@@ -64,7 +64,7 @@ def _pivots(W: sympy.Matrix) -> list[int] | None:
     chooser = random.Random(SEED)
     point = {s: sympy.Rational(chooser.randint(11, 97), chooser.randint(7, 31))
              for s in W.free_symbols}
-    reduced, pivots = W.xreplace(point).rref()
+    _, pivots = W.xreplace(point).rref()
     return list(pivots) if len(pivots) == W.rows else None
 
 

@@ -34,10 +34,11 @@ def _solve(frame: Frame, answer: Answer, targets: list[sympy.Symbol], what: str,
     known = list(namespace.names())
     left, right = equation(answer, namespace, frame.ref, known)
     ref = frame.ref
-    is_signal = ref.is_signal
-    if extra:
-        names = set(extra)
-        is_signal = lambda s: frame.ref.is_signal(s) or getattr(s, "name", "") in names  # noqa
+    names = set(extra or {})
+
+    def is_signal(atom: sympy.Basic) -> bool:
+        return ref.is_signal(atom) or getattr(atom, "name", "") in names
+
     sides = Sides(terms_of(left, is_signal), terms_of(right, is_signal),
                   written_terms(left, right, is_signal))
     residual = sides.residual

@@ -131,7 +131,7 @@ def definitions(ref: Reference, answer: Answer) -> tuple[tuple[StudentState, ...
         node = tree(part, known, "equation", text)
         left = getattr(node, "left", None)
         name = getattr(left, "name", None)
-        if name is None or getattr(left, "primes", 0):
+        if name is None or getattr(left, "primes", None):
             raise item_error(answer, "each definition names a state, as in x1 = q", offset,
                              len(item))
         entry = ref.namespace.get(name)

@@ -10,16 +10,28 @@ from typing import Annotated, Any
 
 import typer
 
-from .app import EXIT_BAD_INPUT, EXIT_OK, EXIT_WRONG, Format, FormatOption, PlainOption, \
-    SpecArgument, app, emit, fail, guarded, styled
+from .app import (
+    EXIT_BAD_INPUT,
+    EXIT_OK,
+    EXIT_WRONG,
+    Format,
+    FormatOption,
+    PlainOption,
+    SpecArgument,
+    app,
+    emit,
+    fail,
+    guarded,
+    styled,
+)
 
 _COLOURS = {"correct": "green", "different_states": "green", "wrong": "red",
             "undecided": "yellow", "invalid": "red"}
 
 
 def _matrix(name: str) -> Any:
-    return Annotated[str | None, typer.Option(f"--{name}", metavar="MATRIX",
-                                              help=f"The matrix {name}, as \\[\\[a, b], \\[c, d]].")]
+    return typer.Option(f"--{name}", metavar="MATRIX",
+                        help=f"The matrix {name}, as \\[\\[a, b], \\[c, d]].")
 
 
 @app.command()
@@ -34,8 +46,12 @@ def check(
     states: Annotated[str | None, typer.Option(
         "--states", metavar="DEFS", help="Your state definitions, as \"x1=q, x2=q'\" "
                                          "(default: the spec's).")] = None,
-    a: _matrix("A") = None, b: _matrix("B") = None, c: _matrix("C") = None,
-    d: _matrix("D") = None, e: _matrix("E") = None, f: _matrix("F") = None,
+    a: Annotated[str | None, _matrix("A")] = None,
+    b: Annotated[str | None, _matrix("B")] = None,
+    c: Annotated[str | None, _matrix("C")] = None,
+    d: Annotated[str | None, _matrix("D")] = None,
+    e: Annotated[str | None, _matrix("E")] = None,
+    f: Annotated[str | None, _matrix("F")] = None,
     classification: Annotated[str | None, typer.Option(
         "--classification", metavar="TEXT", help="e.g. \"nonlinear, time-invariant\" or "
                                                  "LTI.")] = None,

@@ -46,7 +46,7 @@ def looks_like_latex(text: str) -> bool:
 
 
 class _Raw:
-    __slots__ = ("kind", "text", "start", "end")
+    __slots__ = ("end", "kind", "start", "text")
 
     def __init__(self, kind: str, text: str, start: int, end: int) -> None:
         self.kind, self.text, self.start, self.end = kind, text, start, end
