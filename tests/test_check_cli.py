@@ -218,3 +218,32 @@ def test_error_bad_mistakes_section(run, tmp_path) -> None:
         f"{spec}:{line}:5: error: a mistake needs 'feedback'\n"
         f"{spec}:{line}:33: error: unknown kind 'odee'; did you mean 'ode'?; use one of ode, "
         "state, output, A, B, C, D, E, F, classification, order, initial_conditions\n")
+
+
+def test_same_input_same_bytes_across_hash_seeds(tmp_path) -> None:
+    import os
+    import subprocess
+    import sys
+
+    from tests.conftest import ROOT
+
+    args = [sys.executable, "-m", "modelgen", "check", MSD, "--format", "json",
+            "--ode", "m*q'' - b*q' + k*q^3 = u", "--state", "x1' = -k/m*x2 - b/m*x1 + u/m + d/m",
+            "--state", "x2' = x1", "--classification", "nonlinear, time-varying",
+            "--initial-conditions", "q(0)"]
+    outputs = set()
+    for seed in ("0", "1", "12345"):
+        env = {**os.environ, "PYTHONHASHSEED": seed}
+        done = subprocess.run(args, capture_output=True, cwd=ROOT, env=env, check=False)
+        assert done.returncode == 1, done.stderr
+        outputs.add(done.stdout)
+    assert len(outputs) == 1
+
+
+def test_bad_spec_or_folder_exits_2(run, tmp_path) -> None:
+    result = run("check", str(tmp_path / "missing.yaml"), "--ode", RIGHT)
+    assert result.exit_code == 2
+    assert result.stderr == f"{tmp_path / 'missing.yaml'}:1:1: error: no such file\n"
+    result = run("check", MSD, "--answers-dir", str(tmp_path / "nowhere"))
+    assert result.exit_code == 2
+    assert result.stderr == f"{tmp_path / 'nowhere'}:1:1: error: no such folder\n"

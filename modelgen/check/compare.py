@@ -8,6 +8,7 @@ from dataclasses import dataclass, replace
 
 import sympy
 
+from ..errors import ExprError
 from .answers import Answer
 from .context import ModelEquation, Reference, Terms, terms_of, written_terms
 from .feedback import (
@@ -35,7 +36,19 @@ class StudentEquation:
 
 
 def read_equation(ref: Reference, answer: Answer) -> StudentEquation:
-    left, right = equation(answer, ref.namespace, ref)
+    try:
+        left, right = equation(answer, ref.namespace, ref)
+    except ExprError as error:
+        states = {s.name for s in ref.model.state_space.states}
+        name = error.message.split("'")[1] if error.message.startswith("unknown name '") else ""
+        if name not in states:
+            raise
+        # x1' = x2 given as a governing ODE: say where state equations go.
+        hinted = ExprError(f"'{name}' is a state, not a variable of the governing equations; "
+                           "give state equations as --state (state: in an answers file)",
+                           error.source, error.offset, error.end, error.location)
+        hinted.excerpt = hinted.excerpt or error.excerpt
+        raise hinted from None
     sides = Sides(terms_of(left, ref.is_signal), terms_of(right, ref.is_signal),
                   written_terms(left, right, ref.is_signal))
     return StudentEquation(answer, sides, left - right, sides.residual)

@@ -63,7 +63,7 @@ def _pivots(W: sympy.Matrix) -> list[int] | None:
     """Independent columns of W, found at a random rational parameter point."""
     chooser = random.Random(SEED)
     point = {s: sympy.Rational(chooser.randint(11, 97), chooser.randint(7, 31))
-             for s in W.free_symbols}
+             for s in sorted(W.free_symbols, key=sympy.default_sort_key)}
     _, pivots = W.xreplace(point).rref()
     return list(pivots) if len(pivots) == W.rows else None
 
