@@ -96,10 +96,6 @@ def register(cls: type[Element]) -> type[Element]:
 
 def element_types() -> dict[str, type[Element]]:
     """The registered element kinds by every name they answer to (imports all element modules)."""
-    from . import mechanical  # noqa: F401  (registration happens on import)
+    from . import coupling, electrical, mechanical  # noqa: F401  (registration on import)
 
-    try:
-        from . import electrical  # noqa: F401
-    except ImportError:  # pragma: no cover - the electrical module arrives separately
-        pass
     return REGISTRY

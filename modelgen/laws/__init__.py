@@ -13,13 +13,11 @@ __all__ = ["Balance", "Derivation", "derive"]
 
 
 def _laws() -> dict[frozenset[str], Callable[[Spec], Derivation]]:
+    from .kirchhoff import LAWS
+
     table: dict[frozenset[str], Callable[[Spec], Derivation]] = {
         frozenset({"mechanical"}): newton,
     }
-    try:
-        from .kirchhoff import LAWS
-    except ImportError:
-        return table
     table.update(LAWS)
     return table
 

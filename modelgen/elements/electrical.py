@@ -1,0 +1,243 @@
+"""Circuit elements between named nodes: resistor, inductor, capacitor, voltage and current source.
+
+Sign convention (passive, the same for every element): an element ``between: [n1, n2]`` has
+voltage v = e(n1) - e(n2) and current i flowing through it from n1 to n2. So a voltage source
+``between: [plus, minus]`` keeps e(plus) - e(minus) = value, and a current source drives
+i = value through itself from n1 to n2 (``between: [ground, a]`` feeds node a). 'ground' (or 0,
+gnd) is the reference node.
+
+Element quantities an output may name (X is the element's ``name``):
+  v_X  voltage across X, e(n1) - e(n2)     (not for a voltage source: that is its value)
+  i_X  current through X from n1 to n2     (not for a current source: that is its value)
+  q_X  charge of a capacitor, C v_X
+A voltage source's i_X is therefore negative while it delivers power.
+
+A nonlinear resistor or capacitor gives its voltage as a ``law`` in the stretch variables of the
+mechanical laws: delta is the charge that has passed through the element and delta' its rate,
+the current (so a resistor's v = R(i) is written in delta', a capacitor's v = f(q) in delta).
+"""
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+from typing import Any, ClassVar
+
+import sympy
+
+from ..errors import Location, SpecError
+from ..expr import symbols
+from ..expr.printer import to_display
+from .base import Element, FieldSpec, register
+from .mechanical import DELTA
+
+_NAME = re.compile(r"[A-Za-z][A-Za-z0-9_]*\Z")
+_CHARGE = symbols.signal(DELTA, 0)
+_CURRENT = symbols.signal(DELTA, 1)
+
+NAME = FieldSpec("name", "text", "the element's name (R1, L1, C1, V1, ...); outputs use its "
+                 "quantities v_R1, i_R1, q_C1", example="R1")
+NODES = FieldSpec("between", "nodes", "its two nodes [n1, n2] ('ground' is the reference): "
+                  "v = e(n1) - e(n2), and i flows from n1 to n2 through it",
+                  example=["a", "ground"])
+
+
+@dataclass(frozen=True)
+class CircuitElement(Element):
+    """A two-terminal branch of a circuit."""
+
+    domain: ClassVar[str] = "electrical"
+    letter: ClassVar[str]  # R, L, C, V, I: the branch kind the laws act on
+    quantities: ClassVar[tuple[str, ...]] = ("v", "i")
+
+    name: str = ""
+    between: tuple[str, str] = ("", "")
+
+    @classmethod
+    def create(cls, type_name: str, loc: Location, values: dict[str, Any]) -> Element:
+        name = values.get("name", "")
+        if not _NAME.match(name) or len(name) > 24:
+            raise SpecError(f"'{name[:30]}' is not a valid element name: use letters, digits "
+                            "and '_', starting with a letter (R1, L_arm)", loc)
+        element = super().create(type_name, loc, values)
+        assert isinstance(element, CircuitElement)
+        element.check()
+        return element
+
+    def check(self) -> None:
+        """Raise a SpecError if the fields contradict each other (a law in the wrong variable)."""
+
+    def quantity_names(self) -> tuple[str, ...]:
+        return tuple(f"{quantity}_{self.name}" for quantity in self.quantities)
+
+    @property
+    def label(self) -> str:
+        return f"{self.type_name.replace('_', ' ')} {self.name}"
+
+    def voltage(self, charge: sympy.Expr, current: sympy.Expr, rate: sympy.Expr) -> sympy.Expr:
+        """v in terms of the branch charge, its rate (the current) and the current's rate."""
+        raise NotImplementedError  # sources: the laws read their value instead
+
+    def current(self, flux: sympy.Expr, voltage: sympy.Expr, rate: sympy.Expr) -> sympy.Expr:
+        """i in terms of the branch flux linkage (integral of v), v and v' (node method)."""
+        raise NotImplementedError
+
+
+def _law_uses(law: sympy.Expr, allowed: sympy.Symbol, loc: Location, what: str) -> None:
+    other = _CURRENT if allowed == _CHARGE else _CHARGE
+    if law.has(other):
+        raise SpecError(f"{what} is a function of {allowed.name} only "
+                        f"({'the charge' if allowed == _CHARGE else 'the current'}), "
+                        f"not of {other.name}", loc)
+
+
+@register
+@dataclass(frozen=True)
+class Resistor(CircuitElement):
+    kind = "resistor"
+    letter = "R"
+    summary = ("resistor v = R*i, or a nonlinear law v = R(i) written in delta' (the current); "
+               "quantities v_X, i_X")
+    fields = (NAME, NODES,
+              FieldSpec("R", "parameters", "resistance (linear resistor)", required=False,
+                        example="R"),
+              FieldSpec("law", "law", "voltage as a function of the current delta' (nonlinear "
+                        "resistor), e.g. R0*delta' + R3*delta'^3", required=False))
+    example: ClassVar[dict[str, Any]] = {
+        "type": "resistor", "name": "R1", "R": "R", "between": ["a", "b"]}
+    exclusive = ("R", "law")
+
+    R: sympy.Expr | None = None
+    law: sympy.Expr | None = None
+
+    def check(self) -> None:
+        if self.law is not None:
+            _law_uses(self.law, _CURRENT, self.loc, f"the law of resistor {self.name}")
+
+    @property
+    def label(self) -> str:
+        value = self.law if self.law is not None else self.R
+        return f"resistor {self.name} ({to_display(value)})"
+
+    def voltage(self, charge: sympy.Expr, current: sympy.Expr, rate: sympy.Expr) -> sympy.Expr:
+        if self.law is not None:
+            return self.law.xreplace({_CURRENT: current})
+        assert self.R is not None
+        return self.R * current
+
+    def current(self, flux: sympy.Expr, voltage: sympy.Expr, rate: sympy.Expr) -> sympy.Expr:
+        if self.law is not None:
+            raise SpecError(f"resistor {self.name} is given by a law v = R(i), which the node "
+                            "method cannot turn into a current; use method: loop", self.loc)
+        assert self.R is not None
+        return voltage / self.R
+
+
+@register
+@dataclass(frozen=True)
+class Inductor(CircuitElement):
+    kind = "inductor"
+    letter = "L"
+    summary = "inductor v = L*i' (stores magnetic energy); quantities v_X, i_X"
+    fields = (NAME, NODES, FieldSpec("L", "parameters", "inductance", example="L"))
+    example: ClassVar[dict[str, Any]] = {
+        "type": "inductor", "name": "L1", "L": "L", "between": ["b", "c"]}
+
+    L: sympy.Expr = sympy.S.One
+
+    @property
+    def label(self) -> str:
+        return f"inductor {self.name} ({to_display(self.L)})"
+
+    def voltage(self, charge: sympy.Expr, current: sympy.Expr, rate: sympy.Expr) -> sympy.Expr:
+        return self.L * rate
+
+    def current(self, flux: sympy.Expr, voltage: sympy.Expr, rate: sympy.Expr) -> sympy.Expr:
+        # The flux linkage of an inductor is L i.
+        return flux / self.L
+
+
+@register
+@dataclass(frozen=True)
+class Capacitor(CircuitElement):
+    kind = "capacitor"
+    letter = "C"
+    quantities = ("v", "i", "q")
+    summary = ("capacitor v = q/C, or a nonlinear law v = f(q) written in delta (the charge); "
+               "quantities v_X, i_X, q_X")
+    fields = (NAME, NODES,
+              FieldSpec("C", "parameters", "capacitance (linear capacitor)", required=False,
+                        example="C"),
+              FieldSpec("law", "law", "voltage as a function of the charge delta (nonlinear "
+                        "capacitor), e.g. delta/C0 + a*delta^3", required=False))
+    example: ClassVar[dict[str, Any]] = {
+        "type": "capacitor", "name": "C1", "C": "C", "between": ["c", "ground"]}
+    exclusive = ("C", "law")
+
+    C: sympy.Expr | None = None
+    law: sympy.Expr | None = None
+
+    def check(self) -> None:
+        if self.law is not None:
+            _law_uses(self.law, _CHARGE, self.loc, f"the law of capacitor {self.name}")
+
+    @property
+    def label(self) -> str:
+        value = self.law if self.law is not None else self.C
+        return f"capacitor {self.name} ({to_display(value)})"
+
+    def voltage(self, charge: sympy.Expr, current: sympy.Expr, rate: sympy.Expr) -> sympy.Expr:
+        if self.law is not None:
+            return self.law.xreplace({_CHARGE: charge})
+        assert self.C is not None
+        return charge / self.C
+
+    def current(self, flux: sympy.Expr, voltage: sympy.Expr, rate: sympy.Expr) -> sympy.Expr:
+        if self.law is not None:
+            raise SpecError(f"capacitor {self.name} is given by a law v = f(q), which the node "
+                            "method cannot turn into a current; use method: loop", self.loc)
+        assert self.C is not None
+        return self.C * rate
+
+
+@register
+@dataclass(frozen=True)
+class VoltageSource(CircuitElement):
+    kind = "voltage_source"
+    letter = "V"
+    quantities = ("i",)
+    summary = ("ideal voltage source, e(n1) - e(n2) = value (n1 is the + terminal); "
+               "quantity i_X (its current, n1 to n2 through it)")
+    fields = (NAME, FieldSpec("between", "nodes", "[plus, minus]: its + and - terminals",
+                              example=["a", "ground"]),
+              FieldSpec("value", "expression", "its voltage, from an input or disturbance",
+                        example="v"))
+    example: ClassVar[dict[str, Any]] = {
+        "type": "voltage_source", "name": "V1", "value": "v", "between": ["a", "ground"]}
+
+    value: sympy.Expr = sympy.S.Zero
+
+    @property
+    def label(self) -> str:
+        return f"voltage source {self.name} ({to_display(self.value)})"
+
+
+@register
+@dataclass(frozen=True)
+class CurrentSource(CircuitElement):
+    kind = "current_source"
+    letter = "I"
+    quantities = ("v",)
+    summary = ("ideal current source driving value through itself from n1 to n2 "
+               "([ground, a] feeds node a); quantity v_X (the voltage across it)")
+    fields = (NAME, FieldSpec("between", "nodes", "[from, to]: the current flows through the "
+                              "source from the first node to the second", example=["ground", "a"]),
+              FieldSpec("value", "expression", "its current, from an input or disturbance",
+                        example="i"))
+    example: ClassVar[dict[str, Any]] = {
+        "type": "current_source", "name": "I1", "value": "i", "between": ["ground", "a"]}
+
+    value: sympy.Expr = sympy.S.Zero
+
+    @property
+    def label(self) -> str:
+        return f"current source {self.name} ({to_display(self.value)})"

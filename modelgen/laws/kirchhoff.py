@@ -1,0 +1,222 @@
+"""Kirchhoff's laws for circuits, and the coupled law for circuits, motors and drive trains.
+
+The loop method (the default; ``method: loop``) writes KVL around the fundamental loops of a
+normal tree in loop charges — a series RLC circuit gives L q_e'' + R q_e' + q_e/C = v, as in
+Lecture 2 §9 — and the node method (``method: node``) writes KCL at each node in node flux
+linkages. Either way the reduction (circuit_reduce) leaves as many states as there are
+independent energy stores, and says why when a loop of capacitors or a cutset of inductors
+lowers the order. Bodies obey Newton's law with the motor torques; gears and the like
+eliminate coordinates. ``LAWS`` is the table ``laws.derive`` picks from.
+"""
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import replace
+
+import sympy
+
+from ..elements.coupling import Constraint, DcMotor
+from ..elements.electrical import CircuitElement
+from ..errors import SpecError
+from ..expr import symbols
+from ..expr.namespace import RESERVED, Namespace, signal_entry
+from ..spec.model import Coordinate, Spec
+from .circuit_graph import check_bridges, circuit_of, fundamental_loops, normal_tree, order_notes
+from .circuit_loops import loop_part
+from .circuit_mech import constrain, mechanical_part
+from .circuit_nodes import node_part
+from .circuit_part import CircuitPart
+from .circuit_reduce import reduce
+from .circuit_system import System, Unknown, derivatives, family, renaming
+from .derivation import Balance, Derivation
+
+_UNITS = {"charge": "C", "flux linkage": "Wb"}
+
+
+def coupled(spec: Spec) -> Derivation:
+    electrical, mechanical = _split(spec)
+    circuit = circuit_of(spec)
+    method = spec.method or "loop"
+    declared_rates = {c.velocity for c in spec.coordinates if c.velocity}
+    taken = (set(spec.namespace.names()) | set(RESERVED)) - declared_rates
+    notes: list[str] = []
+    part = None
+    if circuit is not None:
+        tree = normal_tree(circuit)
+        loops = fundamental_loops(circuit, tree)
+        check_bridges(circuit, tree, loops)
+        notes += order_notes(circuit, tree, loops)[0]
+        if method == "loop":
+            part = loop_part(circuit, loops, electrical, taken)
+        else:
+            _unused_in_node_method(spec, electrical)
+            part = node_part(circuit, taken)
+            if electrical:
+                notes.append("the node method writes the circuit in node flux linkages and "
+                             "voltages; the declared loop charge"
+                             f"{'s' if len(electrical) > 1 else ''} "
+                             f"{', '.join(c.name for c in electrical)} "
+                             f"{'are' if len(electrical) > 1 else 'is'} not used")
+    elif electrical:
+        raise SpecError(f"coordinate '{electrical[0].name}' is electrical, but the spec has no "
+                        "circuit elements", electrical[0].loc)
+    mech_unknowns, mech_residuals, mech_balances = mechanical_part(
+        spec, mechanical, part.armature if part else {}, taken | _names(part))
+    electrical_first = not spec.coordinates or spec.coordinates[0] in electrical
+    groups = [(list(part.unknowns), list(part.residuals)) if part else ([], []),
+              (mech_unknowns, mech_residuals)]
+    if not electrical_first:
+        groups.reverse()
+    unknowns = [u for group, _ in groups for u in group]
+    residuals = [r for _, group in groups for r in group]
+    system = System(tuple(unknowns), tuple(residuals), (), frozenset(
+        s.name for s in (*spec.inputs, *spec.disturbances)), frozenset(taken | _names(part)),
+        springs=part.springs if part else (), sources=part.sources if part else (),
+        notes=tuple(notes) + (part.notes if part else ()))
+    system = replace(system, outputs=_outputs(spec, part, system))
+    system = constrain(system, [e for e in spec.elements if isinstance(e, Constraint)])
+    system = reduce(system)
+    if not system.unknowns:
+        raise SpecError("the circuit stores no energy (no capacitor or inductor, or none that "
+                        "is independent): every current follows algebraically from the sources, "
+                        "so there is no differential equation", spec.elements[0].loc)
+    known = _known(part, system)
+    circuit_balances = [_settled(b, known) for b in (part.balances if part else ())]
+    balances = ([*circuit_balances, *mech_balances] if electrical_first
+                else [*mech_balances, *circuit_balances])
+    law = (f"Kirchhoff's {'voltage' if method == 'loop' else 'current'} law ({method} method)"
+           if part else "Newton's second law with kinematic constraints")
+    if part and mech_unknowns:
+        law += " and Newton's second law"
+    renames = dict(system.renames)
+    finals = {u.name for u in system.unknowns}
+    meanings = {rate: f"{position}'" for position, rate in renames.items() if rate in finals}
+    return Derivation(_derived_spec(spec, system, mechanical), law,
+                      tuple(u.name for u in system.unknowns), system.residuals,
+                      tuple(_renamed(b, system.renames) for b in balances), system.outputs,
+                      system.notes, meanings)
+
+
+def _split(spec: Spec) -> tuple[list[Coordinate], list[Coordinate]]:
+    """Circuit coordinates: declared electrical, or generic ones no body element uses."""
+    used: set[str] = set()
+    for element in spec.elements:
+        if isinstance(element, DcMotor):
+            used.add(element.shaft)
+        elif not isinstance(element, CircuitElement):
+            used |= {end.name for end in getattr(element, "between", ())}
+            used.add(getattr(element, "on", ""))
+    electrical, mechanical = [], []
+    for coordinate in spec.coordinates:
+        generic = coordinate.domain == "generic" and coordinate.inertia is None
+        if coordinate.domain == "electrical" or (generic and coordinate.name not in used):
+            electrical.append(coordinate)
+        else:
+            mechanical.append(coordinate)
+    return electrical, mechanical
+
+
+def _names(part: CircuitPart | None) -> set[str]:
+    if part is None:
+        return set()
+    return {u.name for u in part.unknowns} | {s.name for s in part.sources}
+
+
+def _unused_in_node_method(spec: Spec, electrical: list[Coordinate]) -> None:
+    for output in spec.outputs:
+        for coordinate in electrical:
+            if any(symbols.split_derivative(s)[0] == coordinate.name
+                   for s in output.expr.free_symbols if isinstance(s, sympy.Symbol)):
+                raise SpecError(f"output '{output.name}' uses the loop charge "
+                                f"'{coordinate.name}', which the node method does not use; "
+                                "name an element quantity instead (v_C1, i_L1, ...)",
+                                output.loc)
+
+
+def _outputs(spec: Spec, part: CircuitPart | None, system: System) -> tuple[
+        tuple[str, sympy.Expr], ...]:
+    """The spec's outputs with element quantities (v_C1, ...) replaced by their values."""
+    quantities = part.quantities if part else {}
+    dynamic = system.dynamic()
+    mapping: dict[sympy.Basic, sympy.Expr] = {}
+    result = []
+    for output in spec.outputs:
+        for symbol in output.expr.free_symbols:
+            base = symbols.split_derivative(symbol)[0] if isinstance(symbol, sympy.Symbol) else ""
+            if base in quantities and symbols.signal(base) not in mapping:
+                rates = derivatives(quantities[base], dynamic, 2)
+                mapping.update(family(base, rates))
+        result.append((output.name, output.expr.xreplace(mapping)))
+    return tuple(result)
+
+
+def _known(part: CircuitPart | None, system: System) -> dict[sympy.Basic, sympy.Expr]:
+    """A source's integral has the source's value as its rate: q_I1' = i."""
+    mapping: dict[sympy.Basic, sympy.Expr] = {}
+    for source in part.sources if part else ():
+        rates = derivatives(source.value, system.dynamic(), 3)
+        mapping.update(family(source.name, rates, start=1))
+    return mapping
+
+
+def _settled(balance: Balance, known: dict[sympy.Basic, sympy.Expr]) -> Balance:
+    if not known:
+        return balance
+    return replace(balance, forces=tuple(replace(f, value=f.value.xreplace(known))
+                                         for f in balance.forces))
+
+
+def _renamed(balance: Balance, renames: tuple[tuple[str, str], ...]) -> Balance:
+    """Write a loop's (node's, body's) steps in a rate where the rate simply replaced it."""
+    exprs = [balance.inertia_term, *(f.value for f in balance.forces)]
+    present = set().union(*(e.free_symbols for e in exprs))
+    bases = {symbols.split_derivative(s)[0] for s in present if isinstance(s, sympy.Symbol)}
+    mapping: dict[sympy.Basic, sympy.Expr] = {}
+    rates = {}
+    for position, rate in renames:
+        if position in bases and symbols.signal(position) not in present:
+            mapping.update(renaming(position, rate))
+            rates[position] = rate
+    if not mapping:
+        return balance
+    return replace(balance, inertia_term=balance.inertia_term.xreplace(mapping),
+                   coordinate=rates.get(balance.coordinate, balance.coordinate),
+                   forces=tuple(replace(f, value=f.value.xreplace(mapping),
+                                        on=rates.get(f.on, f.on)) for f in balance.forces))
+
+
+def _derived_spec(spec: Spec, system: System, mechanical: list[Coordinate]) -> Spec:
+    """The spec with the circuit's actual coordinates (loop charges, node fluxes) declared."""
+    positions = {rate: position for position, rate in system.renames}
+    declared = {c.name: c for c in spec.coordinates}
+    namespace = Namespace(dict(spec.namespace.entries))
+    coordinates = []
+    for unknown in system.unknowns:
+        if unknown.domain != "electrical":
+            continue
+        position = positions.get(unknown.name, unknown.name)
+        rate = unknown.name if position != unknown.name else ""
+        what = _what(unknown, position != unknown.name)
+        coordinate = declared.get(position) or Coordinate(
+            position, "coordinate", unknown.description, _UNITS.get(what, ""), unknown.loc,
+            body=unknown.origin, domain="electrical")
+        coordinates.append(replace(coordinate, velocity=rate or coordinate.velocity))
+        namespace.add(position, signal_entry("coordinate", position, 9))
+        if rate:
+            namespace.add(rate, signal_entry("coordinate", rate, 9, base=position, order=1))
+    ordered = [*coordinates, *mechanical]
+    if spec.coordinates and spec.coordinates[0] in mechanical:
+        ordered = [*mechanical, *coordinates]
+    return replace(spec, coordinates=tuple(ordered), namespace=namespace)
+
+
+def _what(unknown: Unknown, renamed: bool) -> str:
+    if not renamed:
+        return unknown.what
+    return {"current": "charge", "voltage": "flux linkage"}.get(unknown.what, unknown.what)
+
+
+_DOMAINS = ({"electrical"}, {"electrical", "coupling"}, {"electrical", "mechanical"},
+            {"electrical", "coupling", "mechanical"}, {"coupling"}, {"coupling", "mechanical"})
+LAWS: dict[frozenset[str], Callable[[Spec], Derivation]] = {
+    frozenset(domains): coupled for domains in _DOMAINS}
