@@ -233,7 +233,7 @@ def fundamental_loops(circuit: Circuit, tree: Tree) -> list[Loop]:
     return loops
 
 
-def check_bridges(circuit: Circuit, tree: Tree, loops: list[Loop]) -> None:
+def check_bridges(circuit: Circuit, loops: list[Loop]) -> None:
     """A branch no loop passes through carries no current by KCL: almost surely a wiring slip."""
     looped = {branch.index for loop in loops for branch, _ in loop.branches}
     for branch in circuit.branches:
@@ -243,7 +243,7 @@ def check_bridges(circuit: Circuit, tree: Tree, loops: list[Loop]) -> None:
                             branch.element.loc)
 
 
-def order_notes(circuit: Circuit, tree: Tree, loops: list[Loop]) -> tuple[list[str], int]:
+def order_notes(circuit: Circuit, loops: list[Loop]) -> list[str]:
     """Why the circuit has the order it has: its energy stores, less one for each loop of
     capacitors (and voltage sources) and each cutset of inductors (and current sources)."""
     inductors, capacitors = len(circuit.of("L")), len(circuit.of("C"))
@@ -270,7 +270,7 @@ def order_notes(circuit: Circuit, tree: Tree, loops: list[Loop]) -> tuple[list[s
     head = (f"the circuit stores energy in {_count(inductors, 'inductor')} and "
             f"{_count(capacitors, 'capacitor')}")
     head += f"; {drops} of them {'is' if drops == 1 else 'are'} dependent (below)" if drops else ""
-    return [f"{head}: its order is {order}", *notes], order
+    return [f"{head}: its order is {order}", *notes]
 
 
 def _count(n: int, word: str) -> str:

@@ -44,8 +44,8 @@ def coupled(spec: Spec) -> Derivation:
     if circuit is not None:
         tree = normal_tree(circuit)
         loops = fundamental_loops(circuit, tree)
-        check_bridges(circuit, tree, loops)
-        notes += order_notes(circuit, tree, loops)[0]
+        check_bridges(circuit, loops)
+        notes += order_notes(circuit, loops)
         if method == "loop":
             part = loop_part(circuit, loops, electrical, taken)
         else:
@@ -60,6 +60,11 @@ def coupled(spec: Spec) -> Derivation:
     elif electrical:
         raise SpecError(f"coordinate '{electrical[0].name}' is electrical, but the spec has no "
                         "circuit elements", electrical[0].loc)
+    for coordinate in electrical:
+        if coordinate.inertia is not None:
+            raise SpecError(f"coordinate '{coordinate.name}' is a circuit coordinate: its "
+                            "inertia comes from the inductors (capacitors in the node method); "
+                            "leave 'inertia' out", coordinate.loc)
     mech_unknowns, mech_residuals, mech_balances = mechanical_part(
         spec, mechanical, part.armature if part else {}, taken | _names(part))
     electrical_first = not spec.coordinates or spec.coordinates[0] in electrical
