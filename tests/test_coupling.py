@@ -44,7 +44,7 @@ def error_of(text: str, method: str = "") -> str:
 def test_dc_motor_loop_method() -> None:
     model = derived("dc_motor")
     # Armature loop: L i' + R i + Ke w = V; rotor: J w' = Kt i - b w - tl.
-    assert equations(model) == ["L*i' + R*i + Ke*w = V", "J*w' + b*w - Kt*i = -tl"]
+    assert equations(model) == ["L*i' + R*i + Ke*w = V", "J*w' + b*w = Kt*i - tl"]
     i, w, tl = (symbols.signal(n) for n in ("i", "w", "tl"))
     J, b, Kt = (symbols.parameter(n) for n in ("J", "b", "Kt"))
     rotor = J * symbols.signal("w", 1) + b * w - (Kt * i - tl)
@@ -75,7 +75,7 @@ def test_dc_motor_node_method() -> None:
     # KCL at b with the armature flux Ke*theta: phi_La = phi_b - Ke*theta is L times the
     # armature current, so this is the loop equation divided by R.
     assert equations(model) == ["phi_La'/R + phi_La/L + (Ke/R)*w = V/R",
-                                "J*w' + b*w - (Kt/L)*phi_La = -tl"]
+                                "J*w' + b*w = (Kt/L)*phi_La - tl"]
     assert model.classification.order == 2
     assert ModelPrinter(model, display=False).ordered(model.state_space.h[1]) == "x1/L"
 
@@ -180,9 +180,9 @@ def test_motor_gear_and_rack_reduce_to_the_rack_coordinate() -> None:
     # inertia reflected to the rack as Jm n^2 / r^2.
     loop, node = from_text(DRIVE, "loop"), from_text(DRIVE, "node")
     assert equations(loop) == ["L*i' + R*i + (Ke*n/r)*v = V",
-                               "(m + Jm*n^2/r^2)*v' + b*v - (Kt*n/r)*i = -F"]
+                               "(m + Jm*n^2/r^2)*v' + b*v = (Kt*n/r)*i - F"]
     assert equations(node) == ["phi_La'/R + phi_La/L + (Ke*n/(R*r))*v = V/R",
-                               "(m + Jm*n^2/r^2)*v' + b*v - (Kt*n/(L*r))*phi_La = -F"]
+                               "(m + Jm*n^2/r^2)*v' + b*v = (Kt*n/(L*r))*phi_La - F"]
     assert loop.classification.order == node.classification.order == 2
     show = ModelPrinter(loop, display=False)
     assert show.ordered(loop.state_space.h[1]) == "Kt*x1"

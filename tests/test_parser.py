@@ -168,6 +168,28 @@ def test_printing_forms() -> None:
 
 
 # ----- round trip: whatever modelgen prints parses back to the same expression ---------------
+def same_value(parsed: sympy.Expr, value: sympy.Expr) -> bool:
+    """The same expression, or (where sympy re-evaluates a held form such as abs(abs(q)) on
+    parsing) the same value at several points."""
+    if parsed == value:
+        return True
+    import random
+
+    rng = random.Random(7)
+    names = sorted(value.free_symbols | parsed.free_symbols, key=str)
+    functions = sorted(value.atoms(sympy.Function) | parsed.atoms(sympy.Function), key=str)
+    for _ in range(5):
+        point = {s: sympy.Rational(rng.randint(1, 40), 7) * (1 if s.is_positive else
+                                                              rng.choice((-1, 1)))
+                 for s in names}
+        point.update({f: sympy.Rational(rng.randint(1, 40), 7) for f in functions
+                      if f.args == (symbols.t,)})
+        a, b = complex(parsed.xreplace(point).evalf()), complex(value.xreplace(point).evalf())
+        if abs(a - b) > 1e-9 * max(1.0, abs(a)):
+            return False
+    return True
+
+
 _atoms = st.sampled_from([m, b, k, g, k1, q, q1, q2, theta, u, d, symbols.varying_parameter("c"),
                           sympy.Integer(2), sympy.Integer(3), sympy.Rational(1, 2),
                           sympy.Float("0.25"), sympy.pi])
@@ -197,8 +219,7 @@ def test_round_trip_text(value: sympy.Expr) -> None:
             abs(complex(value)) > 1e50:
         return
     parsed = build_expression(to_text(value), namespace())
-    # sympy may hold an unevaluated form (abs(abs(q))) that parsing re-evaluates.
-    assert parsed == value or sympy.simplify(parsed - value) == 0
+    assert same_value(parsed, value)
 
 
 @settings(max_examples=300, deadline=None)
@@ -207,4 +228,4 @@ def test_round_trip_display(value: sympy.Expr) -> None:
     if value.has(sympy.zoo, sympy.nan, sympy.I):
         return
     parsed = build_expression(to_display(value), namespace())
-    assert parsed == value or sympy.simplify(parsed - value) == 0
+    assert same_value(parsed, value)

@@ -39,5 +39,26 @@ def canonical(residual: sympy.Expr, index: int, variables: Variables) -> ODE:
     if lhs and looks_negative(lhs[0].coefficient):
         lhs = [Term(-t.coefficient, t.monomial) for t in lhs]
         rhs = [Term(-t.coefficient, t.monomial) for t in rhs]
+    lhs, rhs = _drives_on_the_right(lhs, rhs, index, variables)
     highest = max(orders_of([residual], variables.unknowns).values(), default=0)
     return ODE(variables.unknowns[index], tuple(lhs), tuple(rhs), highest)
+
+
+def _drives_on_the_right(lhs: list[Term], rhs: list[Term], index: int,
+                         variables: Variables) -> tuple[list[Term], list[Term]]:
+    """A linear term in another physical domain's unknown that drives this equation — the
+    motor torque Kt i on the rotor — goes to the right with the inputs: J w' + b w = Kt i - tl.
+    (The back emf Ke w opposes the armature current, so it stays a drop on the left.)"""
+    families = variables.families
+    if not families or families[index] == "generic":
+        return lhs, rhs
+    moved = []
+    for term in lhs:
+        found = variables.unknown_index(term.monomial)
+        if (found is not None and families[found[0]] not in (families[index], "generic")
+                and looks_negative(term.coefficient)):
+            moved.append(term)
+    if not moved:
+        return lhs, rhs
+    drives = [Term(-t.coefficient, t.monomial) for t in moved]
+    return [t for t in lhs if t not in moved], drives + rhs

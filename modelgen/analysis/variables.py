@@ -17,6 +17,9 @@ class Variables:
     inputs: tuple[str, ...]
     disturbances: tuple[str, ...]
     orders: tuple[int, ...]  # highest derivative of each unknown anywhere in the equations
+    # "electrical", "mechanical" or "generic" for each unknown: coupling terms between the two
+    # physical domains are written as the textbook does (J w' + b w = Kt i - tl).
+    families: tuple[str, ...] = ()
     _index: dict[str, int] = field(default_factory=dict, compare=False, repr=False)
 
     def __post_init__(self) -> None:
@@ -73,9 +76,22 @@ def orders_of(expressions: list[sympy.Expr], unknowns: tuple[str, ...]) -> dict[
     return highest
 
 
+_FAMILY = {"electrical": "electrical", "translational": "mechanical",
+           "rotational": "mechanical"}
+
+
+def family_of(derivation: Derivation, unknown: str) -> str:
+    """The physical domain family of an unknown: its coordinate's, or the coordinate whose
+    rate it is (i = q', w = theta')."""
+    name = derivation.meanings.get(unknown, unknown).rstrip("'")
+    domain = next((c.domain for c in derivation.spec.coordinates if c.name == name), "generic")
+    return _FAMILY.get(domain, "generic")
+
+
 def variables_of(derivation: Derivation) -> Variables:
     spec = derivation.spec
     highest = orders_of(list(derivation.residuals), derivation.unknowns)
     return Variables(derivation.unknowns, tuple(s.name for s in spec.inputs),
                      tuple(s.name for s in spec.disturbances),
-                     tuple(max(highest.get(name, 0), 0) for name in derivation.unknowns))
+                     tuple(max(highest.get(name, 0), 0) for name in derivation.unknowns),
+                     tuple(family_of(derivation, name) for name in derivation.unknowns))

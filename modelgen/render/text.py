@@ -3,6 +3,7 @@ from __future__ import annotations
 
 from ..analysis.classify import classify
 from ..analysis.model import Model
+from ..laws.derivation import Balance
 from .document import Lines, Section, Table
 from .math import ModelPrinter, matrix_block
 
@@ -60,6 +61,37 @@ def roles_section(model: Model, show: ModelPrinter) -> Section:
                    (Table(("role", "symbol", "meaning", "unit"), tuple(rows)),))
 
 
+# What Step 2 lists for each kind of balance: title, and the columns (place, item, value).
+_DIAGRAMS = {
+    "voltage": ("Step 2. Element voltages around each loop (drops along the loop's direction)",
+                ("loop", "element", "voltage")),
+    "current": ("Step 2. Element currents leaving each node", ("node", "element", "current")),
+}
+_LOADS = {("force",): "forces", ("torque",): "torques"}
+
+
+def _diagram_blocks(balances: tuple[Balance, ...], show: ModelPrinter) -> list[Lines | Table]:
+    """Step 2, one table per kind of balance: free bodies, loops, nodes."""
+    blocks: list[Lines | Table] = []
+    kinds = [b.quantity if b.quantity in _DIAGRAMS else "mechanical" for b in balances]
+    for kind in dict.fromkeys(kinds):  # in the order the balances come
+        chosen = [b for b, k in zip(balances, kinds) if k == kind]
+        if kind in _DIAGRAMS:
+            title, header = _DIAGRAMS[kind]
+        else:
+            loads = _LOADS.get(tuple(sorted({b.quantity for b in chosen})), "forces and torques")
+            title = f"Step 2. Free-body diagram: {loads} along each positive direction"
+            header = ("body", "load", "value")
+        rows = []
+        for balance in chosen:
+            place = balance.body or balance.coordinate
+            rows.extend((place, force.label, show.expr(force.value)) for force in balance.forces)
+            if not balance.forces:
+                rows.append((place, "(nothing acts)", "0"))
+        blocks.extend([Lines((title,)), Table(header, tuple(rows))])
+    return blocks
+
+
 def steps_section(model: Model, show: ModelPrinter) -> Section:
     derivation = model.derivation
     spec = model.spec
@@ -73,22 +105,16 @@ def steps_section(model: Model, show: ModelPrinter) -> Section:
     blocks.append(Lines(("Step 1. Coordinates and sign conventions:",
                          *(f"  {line}" for line in coordinate_lines))))
     if derivation.balances:
-        rows = []
-        for balance in derivation.balances:
-            body = balance.body or balance.coordinate
-            for force in balance.forces:
-                rows.append((body, force.label, show.expr(force.value)))
-            if not balance.forces:
-                rows.append((body, "(no forces)", "0"))
-        blocks.append(Lines(("Step 2. Free-body diagram: forces along each positive "
-                             "direction",)))
-        blocks.append(Table(("body", "load", "value"), tuple(rows)))
+        blocks.extend(_diagram_blocks(derivation.balances, show))
         law_lines = [f"Step 3. Apply {derivation.law}:"]
         for balance in derivation.balances:
             total = " + ".join(show.expr(f.value) for f in balance.forces) or "0"
             total = total.replace("+ -", "- ")
             law_lines.append(f"  {balance.law}")
-            law_lines.append(f"    {show.expr(balance.inertia_term)} = {total}")
+            if balance.quantity in _DIAGRAMS and balance.inertia_term == 0:
+                law_lines.append(f"    {total} = 0")  # Kirchhoff: the sum is zero
+            else:
+                law_lines.append(f"    {show.expr(balance.inertia_term)} = {total}")
         blocks.append(Lines(tuple(law_lines)))
     else:
         blocks.append(Lines((f"The spec gives its equations directly ({derivation.law}).",)))
