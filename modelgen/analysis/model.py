@@ -48,7 +48,8 @@ def analyse(derivation: Derivation) -> Model:
                  for index, residual in enumerate(derivation.residuals))
     classification = classify(odes, variables, order_names)
     try:
-        form = state_space(odes, variables, derivation.outputs, spec.state_names,
+        taken = frozenset(spec.namespace.names()) | frozenset(derivation.unknowns)
+        form = state_space(odes, variables, derivation.outputs, spec.state_names, taken=taken,
                            lti=classification.lti)
     except StateFormError as error:
         error.location = error.location or Location(spec.file)

@@ -81,7 +81,7 @@ class StateFormError(ModelgenError):
 
 def state_space(odes: Sequence[ODE], variables: Variables,
                 outputs: Sequence[tuple[str, sympy.Expr]], names: Sequence[str] = (),
-                lti: bool = False) -> StateSpace:
+                lti: bool = False, taken: frozenset[str] = frozenset()) -> StateSpace:
     unknowns, orders = variables.unknowns, variables.orders
     for name, order in zip(unknowns, orders):
         if order == 0:
@@ -92,7 +92,7 @@ def state_space(odes: Sequence[ODE], variables: Variables,
     if names and len(names) != len(meanings):
         raise StateFormError(f"the spec names {len(names)} states but the model has "
                              f"{len(meanings)} ({', '.join(m.name for m in meanings)})")
-    names = list(names) or [f"x{i + 1}" for i in range(len(meanings))]
+    names = list(names) or default_state_names(len(meanings), taken)
     states = tuple(State(n, m) for n, m in zip(names, meanings))
     to_state = {m: symbols.signal(n) for n, m in zip(names, meanings)}
     highest = [symbols.signal(n, order) for n, order in zip(unknowns, orders)]
@@ -130,6 +130,17 @@ def state_space(odes: Sequence[ODE], variables: Variables,
                                        disturbances)
     return StateSpace(states, inputs, disturbances, tuple(n for n, _ in outputs),
                       tuple(f_terms), tuple(h_terms), matrices, constant)
+
+
+def default_state_names(count: int, taken: frozenset[str]) -> list[str]:
+    """x1, x2, ... as the lecture names states — or z1, z2, ... when the spec already uses
+    such names (a chain whose coordinates are x1 ... xN), so that no state is mistaken for a
+    coordinate."""
+    for letter in ("x", "z", "w", "s"):
+        names = [f"{letter}{i + 1}" for i in range(count)]
+        if not taken.intersection(names):
+            return names
+    return [f"state{i + 1}" for i in range(count)]
 
 
 def _signals(names: Sequence[str], present: set[sympy.Basic]) -> tuple[sympy.Symbol, ...]:

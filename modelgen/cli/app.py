@@ -21,6 +21,9 @@ app = typer.Typer(
     help="Derive governing ODEs, classification and state form of lumped physical systems "
          "from a YAML spec.",
     no_args_is_help=True, add_completion=False, pretty_exceptions_enable=False,
+    # Plain click help: typer's rich help imports rich.markdown and pygments, which costs more
+    # than the whole start-up budget of --help.
+    rich_markup_mode=None,
     context_settings={"help_option_names": ["-h", "--help"]},
 )
 

@@ -81,7 +81,13 @@ class ModelLatexPrinter(LatexPrinter):
         if isinstance(expr, AppliedUndef):  # m(t), not m{\left(t \right)}
             tex = f"{latex_name(type(expr).__name__)}({', '.join(map(self._print, expr.args))})"
             return f"{tex}^{{{exp}}}" if exp is not None else tex
+        # \sin\theta, but \operatorname{atan}{\left(b k \right)}: only a lone symbol may go
+        # without brackets, or atan(b k) would read as atan(b) k.
+        self._settings["fold_func_brackets"] = len(expr.args) == 1 and expr.args[0].is_Symbol
         return super()._print_Function(expr, exp)
+
+    def _print_Exp1(self, expr: sympy.Expr) -> str:
+        return r"\exp(1)"  # a bare e would read as a parameter named e
 
     def _print_sign(self, expr: sympy.Expr, exp: str | None = None) -> str:
         tex = rf"\operatorname{{sgn}}({self._print(expr.args[0])})"
@@ -148,7 +154,9 @@ class ModelLatexPrinter(LatexPrinter):
         alone = len(numerator) == 1 and coefficient == 1 and bool(denominator)
         top = [self._print(f) if alone else self.parenthesize(f, PRECEDENCE["Mul"], strict=False)
                for f in numerator]
-        bottom = [self._print(f) if len(denominator) == 1 else
+        # A lone sum under the bar needs no parentheses; beside a number it does: 2 (b + m).
+        single = len(denominator) == 1 and not (coefficient.is_Rational and coefficient.q != 1)
+        bottom = [self._print(f) if single else
                   self.parenthesize(f, PRECEDENCE["Mul"], strict=False) for f in denominator]
         if coefficient.is_Rational:
             if coefficient.p != 1 or not top:
