@@ -1,0 +1,1 @@
+ode: "sympify('m*q'' + b*q'' + k*q') = u + d"

@@ -1,0 +1,2 @@
+latex: true
+ode: '\input{/etc/passwd}'

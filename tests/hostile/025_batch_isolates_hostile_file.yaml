@@ -1,0 +1,1 @@
+ode: "__import__('os').system('touch pwned')"

@@ -1,0 +1,2 @@
+name: msd
+parameters: !!python/name:os.system

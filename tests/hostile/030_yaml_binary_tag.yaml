@@ -1,0 +1,2 @@
+name: msd
+description: !!binary aGVsbG8=

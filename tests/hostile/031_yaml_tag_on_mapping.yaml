@@ -1,0 +1,2 @@
+name: msd
+parameters: !!python/object:os.system {m: 1}

@@ -1,0 +1,5 @@
+name: msd
+base: &base {description: mass}
+parameters:
+  m:
+    <<: *base

@@ -1,0 +1,4 @@
+name: msd
+parameters:
+  m:
+    <<: {description: mass, unit: kg}

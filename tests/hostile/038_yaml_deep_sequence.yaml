@@ -1,0 +1,2 @@
+name: msd
+assumptions: <<<5000*[>>><<<5000*]>>>

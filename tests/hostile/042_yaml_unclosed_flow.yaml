@@ -1,0 +1,2 @@
+name: msd
+parameters: {m: {description: mass}

@@ -1,0 +1,2 @@
+ode: &e "m*q'' + b*q' + k*q = u + d"
+state: *e

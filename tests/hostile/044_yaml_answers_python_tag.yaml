@@ -1,0 +1,1 @@
+ode: !!python/object/apply:os.system ['id']

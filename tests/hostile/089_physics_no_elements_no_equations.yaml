@@ -1,0 +1,3 @@
+name: empty
+coordinates:
+  q: {description: position}

@@ -1,0 +1,2 @@
+name: msd
+assumptions: [<<<200001*0,>>>0]
