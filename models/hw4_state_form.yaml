@@ -18,4 +18,4 @@ elements:
   - {type: force, value: u, on: q, label: control force u}
 states: [x1, x2]
 outputs:
-  y: {value: q, description: position (y = x1)}
+  y: {value: q, description: position of the mass}

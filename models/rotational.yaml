@@ -20,6 +20,6 @@ coordinates:
 elements:
   - {type: torsional_spring, k: k_theta, between: [theta, ground]}
   - {type: rotational_damper, b: b_theta, between: [theta, ground]}
-  - {type: torque, value: tau, on: theta, label: applied torque tau}
+  - {type: torque, value: tau, on: theta, label: applied torque}
 outputs:
   y: theta

@@ -36,7 +36,7 @@ def test_equation(where: str, name: str, equation: str) -> None:
       ("disturbance force d", "d")]),
     ("Table 2, rotational", "rotational",
      [("torsional spring k_θ", "-k_θ θ"), ("rotational damper b_θ", "-b_θ θ'"),
-      ("applied torque tau", "τ")]),
+      ("applied torque", "τ")]),
     ("Eq. (9)", "cubic_spring",
      [("cubic spring", "-k1 q - k3 q^3"), ("damper b", "-b q'"), ("control force u", "u"),
       ("disturbance force d", "d")]),

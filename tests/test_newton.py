@@ -8,8 +8,12 @@ from modelgen.api import build
 from modelgen.render.math import ModelPrinter
 from tests.conftest import model_path
 
-TIME_INVARIANT = ("time-invariant: no coefficient depends explicitly on t (input signals such "
-                  "as u(t) do not make a model time-varying)")
+def time_invariant(signal: str = "u") -> str:
+    return (f"time-invariant: no coefficient depends explicitly on t (input signals such as "
+            f"{signal}(t) do not make a model time-varying)")
+
+
+TIME_INVARIANT = time_invariant()
 
 
 def render(name: str):
@@ -69,7 +73,7 @@ CLASSIFICATION = {
               "linear: every term is linear in x, x', x'', u",
               "time-varying: b(t) depends explicitly on t"),
     "hw3_d": ("order 2, nonlinear (smooth), time-invariant",
-              "nonlinear: m*g*l*sin(theta) is nonlinear in theta", TIME_INVARIANT),
+              "nonlinear: m*g*l*sin(theta) is nonlinear in theta", time_invariant("tau")),
     "cubic_spring": ("order 2, nonlinear (smooth), time-invariant",
                      "nonlinear: k3*q^3 is cubic in q", TIME_INVARIANT),
     "coulomb_friction": ("order 2, nonlinear (nonsmooth), time-invariant",

@@ -94,8 +94,10 @@ def classify(odes: Sequence[ODE], variables: Variables, order_names: Mapping[str
         reasons["time"] = "time-varying: " + "; ".join(
             f"{show(part)} depends explicitly on t" for part in varying)
     else:
+        signal = next(iter(variables.inputs + variables.disturbances), "")
+        example = f" such as {_name(signal, display)}(t)" if signal else ""
         reasons["time"] = ("time-invariant: no coefficient depends explicitly on t (input "
-                           "signals such as u(t) do not make a model time-varying)")
+                           f"signals{example} do not make a model time-varying)")
     return Classification(tuple(ode.order for ode in odes), order, conditions, not nonlinear,
                           not nonsmooth, not varying, constants, reasons)
 

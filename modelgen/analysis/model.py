@@ -52,6 +52,7 @@ def analyse(derivation: Derivation) -> Model:
         form = state_space(odes, variables, derivation.outputs, spec.state_names, taken=taken,
                            lti=classification.lti)
     except StateFormError as error:
-        error.location = error.location or Location(spec.file)
+        about = next((o.loc for o in spec.outputs if o.name == error.output), None)
+        error.location = error.location or about or Location(spec.file)
         raise
     return Model(derivation, variables, odes, classification, form)

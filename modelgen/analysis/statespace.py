@@ -76,7 +76,7 @@ class StateSpace:
 
 
 class StateFormError(ModelgenError):
-    pass
+    output = ""  # the output the error is about, when it is about one
 
 
 def state_space(odes: Sequence[ODE], variables: Variables,
@@ -117,8 +117,13 @@ def state_space(odes: Sequence[ODE], variables: Variables,
         value = expr.xreplace(substitution)
         leftover = [s for s in value.free_symbols if variables.unknown_index(s) is not None]
         if leftover:
-            raise StateFormError(f"output '{name}' uses {leftover[0].name}, a derivative the "
-                                 "state form cannot express")
+            base, order = symbols.split_derivative(leftover[0])
+            highest_order = orders[unknowns.index(base)]
+            error = StateFormError(f"output '{name}' uses {leftover[0].name}, a derivative the "
+                                   f"state form cannot express; use {base} up to "
+                                   f"{symbols.signal(base, highest_order).name}")
+            error.output = name
+            raise error
         h_terms.append(tuple(split_terms(value, rank)))
     present = {s for terms in (*f_terms, *h_terms) for t in terms
                for s in t.monomial.free_symbols if s in signal_set}

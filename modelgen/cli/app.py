@@ -67,9 +67,12 @@ def fail(message: str, code: int = EXIT_BAD_INPUT) -> NoReturn:
 def guarded(action: Callable[[], int | None]) -> None:
     """Run a command: modelgen's errors become one-line messages and exit code 2."""
     from ..errors import ModelgenError
+    from ..limits import bounded
 
     try:
-        code = action()
+        # A time limit and memory cap (MODELGEN_TIME_LIMIT, MODELGEN_MEMORY_LIMIT_MB): no input
+        # may hang a run or exhaust the machine.
+        code = bounded(action)
     except ModelgenError as error:
         fail(error.render())
     except RecursionError:

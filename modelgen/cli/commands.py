@@ -12,12 +12,15 @@ from .app import (EXIT_OK, Format, FormatOption, Many, OutputOption, PlainOption
 
 @app.command()
 def validate(spec: SpecArgument) -> None:
-    """Check a spec: its YAML, fields, names and expressions. Exit 2 with every error found."""
+    """Check a spec: its YAML, fields, names, expressions, and that it derives. Exit 2 with
+    every error found."""
 
     def action() -> int:
+        from ..api import model_of
         from ..spec.load import load_spec
 
         loaded = load_spec(spec)
+        model_of(loaded)  # the physics must hold together too (loops, orders, outputs)
         emit(f"{spec}: ok ({loaded.name}: {len(loaded.coordinates)} coordinate(s), "
              f"{len(loaded.elements) or len(loaded.equations)} "
              f"{'element(s)' if loaded.elements else 'equation(s)'})\n", None)

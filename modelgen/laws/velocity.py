@@ -5,6 +5,7 @@ from dataclasses import replace
 
 from ..expr import symbols
 from ..expr.namespace import RESERVED
+from ..expr.printer import to_display
 from .derivation import Derivation
 
 _DEFAULT_RATE = {"translational": "v", "rotational": "omega", "electrical": "i"}
@@ -39,6 +40,8 @@ def in_velocity(derivation: Derivation) -> Derivation:
         return derivation
     balances = tuple(
         replace(balance, inertia_term=balance.inertia_term.xreplace(mapping),
+                law=balance.law.replace(to_display(balance.inertia_term),
+                                        to_display(balance.inertia_term.xreplace(mapping))),
                 coordinate=unknowns[derivation.unknowns.index(balance.coordinate)],
                 forces=tuple(replace(force, value=force.value.xreplace(mapping))
                              for force in balance.forces))

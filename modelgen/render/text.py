@@ -160,7 +160,9 @@ def state_section(model: Model, show: ModelPrinter) -> Section:
             vectors.append(f"d = [{', '.join(show.expr(s) for s in form.disturbances)}]")
         if form.outputs:
             vectors.append(f"y = [{', '.join(show.symbol(n) for n in form.outputs)}]")
-        blocks.append(Lines((f"LTI: x' = A x + B u + E d, y = C x + D u + F d   with "
+        state_law = "x' = A x + B u + E d" if form.disturbances else "x' = A x + B u"
+        output_law = ", y = C x + D u" + (" + F d" if form.disturbances else "")
+        blocks.append(Lines((f"LTI: {state_law}{output_law if form.outputs else ''}   with "
                              + "; ".join(vectors),)))
         matrix_lines: list[str] = []
         for name, matrix in form.matrices.items():
