@@ -199,6 +199,24 @@ def _lowest(name: str, signal: sympy.Symbol, role: str, numerator: sympy.Expr,
     common = sympy.gcd(top, bottom)
     if common.degree() > 0 or not common.is_one:
         top, bottom = sympy.div(top, common)[0], sympy.div(bottom, common)[0]
+    top, bottom = _cleared(top, bottom)
     if bottom.LC().could_extract_minus_sign():
         top, bottom = -top, -bottom
     return Transfer(name, signal, role, top, bottom)
+
+
+def _cleared(top: sympy.Poly, bottom: sympy.Poly) -> tuple[sympy.Poly, sympy.Poly]:
+    """Both polynomials times the common denominator of their coefficients, so that
+    1/C / (L s^2 + R s + 1/C) reads 1 / (L C s^2 + R C s + 1)."""
+    multiplier = sympy.S.One
+    for coefficient in (*top.all_coeffs(), *bottom.all_coeffs()):
+        multiplier = sympy.lcm(multiplier, sympy.fraction(sympy.together(coefficient))[1])
+    # Only symbols are cleared: numeric models keep their own scaling (s^2 + s/2 + 4).
+    multiplier = multiplier.as_coeff_Mul()[1]
+    if multiplier == 1:
+        return top, bottom
+
+    def scaled(poly: sympy.Poly) -> sympy.Poly:
+        return sympy.Poly([sympy.cancel(c * multiplier) for c in poly.all_coeffs()], s)
+
+    return scaled(top), scaled(bottom)
