@@ -205,7 +205,7 @@ def test_symbolic_denominators_are_cleared() -> None:
     """1/C / (L s^2 + R s + 1/C) is written 1 / (L C s^2 + R C s + 1), as a textbook does."""
     from modelgen.expr.printer import to_text
 
-    (rlc,) = transfer_functions(build(os.fspath(ROOT / "models" / "rlc_series.yaml")))
+    (rlc,) = transfer_functions(build(os.fspath(Path(__file__).parent.parent / "models" / "rlc_series.yaml")))
     assert to_text(rlc.numerator.as_expr()) == "1"
     assert rlc.denominator.all_coeffs() == [symbols.parameter("L") * symbols.parameter("C"),
                                             symbols.parameter("R") * symbols.parameter("C"), 1]
