@@ -90,7 +90,7 @@ class Spring(MechanicalElement):
 @dataclass(frozen=True)
 class Damper(MechanicalElement):
     kind = "damper"
-    aliases = ("rotational_damper",)
+    aliases = ("rotational_damper", "dashpot")
     summary = "viscous damper F = b*delta' (or a law of delta'), delta' = relative velocity"
     fields = (
         ENDS,
