@@ -41,8 +41,8 @@ def test_exit_2_with_a_caret_for_a_malformed_answer(run) -> None:
     result = run("check", MSD, "--ode", RIGHT, "--ode", "m*q'' + b*q' + k*x = u")
     assert result.exit_code == 2
     assert result.stdout == ""
-    assert result.stderr == ("--ode:2:18: error: unknown name 'x'; declare it in the spec "
-                             "(parameters, inputs, disturbances or coordinates)\n"
+    assert result.stderr == ("--ode:2:18: error: unknown name 'x': the model's coordinate is q "
+                             "(its states are x1, x2)\n"
                              "    m*q'' + b*q' + k*x = u\n"
                              "                     ^\n")
 

@@ -116,12 +116,26 @@ def test_missing_and_extra_equations() -> None:
                   "missing"))]
 
 
-def test_undecided_when_symbolic_and_numeric_disagree() -> None:
-    # 2 sin(q/2) cos(q/2) is sin(q): the term-by-term check cannot see it, the numbers can.
+def test_identities_between_functions_are_proved() -> None:
+    # 2 sin(q/2) cos(q/2) is sin(q): the term-by-term check cannot see it, the second symbolic
+    # look (exponentials, expanded) can, so the numbers do not make it undecided.
     result = one(MSD, "ode", "m*q'' + b*q' + k*q + 2*m*sin(q/2)*cos(q/2) = u + d + m*sin(q)")
-    assert result.verdict == "undecided"
-    assert result.message.startswith("undecided: the symbolic check finds it different but "
-                                     "the numeric check")
+    assert (result.verdict, result.message) == ("correct", ("correct: the model's equation "
+                                                            "with its terms rearranged"))
+    [_, result] = grade(MSD, state=["x1' = x2", ("x2' = -k/m*x1 - b/m*x2 + u/m + d/m + "
+                                                 "sin(x1)^2 + cos(x1)^2 - 1")]).results
+    assert (result.verdict, result.message) == ("correct", "correct")
+    [result] = grade(MSD, A="[[0, sin(k)^2 + cos(k)^2], [-k/m, -b/m]]").results
+    assert (result.verdict, result.message) == ("correct", "correct")
+
+
+def test_undecided_when_symbolic_and_numeric_disagree() -> None:
+    # atan(sinh(q)) = asin(tanh(q)) (the Gudermannian function): true, and numerically equal,
+    # but no bounded symbolic step proves it, so no guess is made.
+    result = one(MSD, "ode", "m*q'' + b*q' + k*q + m*atan(sinh(q)) = u + d + m*asin(tanh(q))")
+    assert (result.verdict, result.message) == ("undecided", (
+        "undecided: the symbolic check finds it different but the numeric check at random "
+        "parameter values does not agree; ask your instructor"))
 
 
 def test_expanded_powers_are_compared_exactly() -> None:

@@ -55,8 +55,9 @@ def test_missing_and_repeated_state_equations() -> None:
 
 
 def test_different_state_choice_is_recognised() -> None:
-    result = grade(MSD, state=["x1' = -k/m*x2 - b/m*x1 + u/m + d/m", "x2' = x1"])
-    message = ("correct for a different state choice: your states are x1 = q', x2 = q (the "
+    # States of the student's own names, not defined: what they stand for comes from the answer.
+    result = grade(MSD, state=["z1' = -k/m*z2 - b/m*z1 + u/m + d/m", "z2' = z1"])
+    message = ("correct for a different state choice: your states are z1 = q', z2 = q (the "
                "spec's are x1 = q, x2 = q'); the characteristic polynomial is the model's, "
                "s^2 + (b/m) s + k/m")
     assert verdicts(result) == [("state 1", "different_states", message),
@@ -64,10 +65,19 @@ def test_different_state_choice_is_recognised() -> None:
     assert result.all_right
 
 
+def test_the_specs_state_names_mean_the_specs_states() -> None:
+    # x1, x2 are q, q' (Lecture 2 Eq. 12): swapped meanings are wrong, with the states named.
+    result = grade(MSD, state=["x1' = -k/m*x2 - b/m*x1 + u/m + d/m", "x2' = x1"])
+    assert [r.verdict for r in result.results] == ["wrong", "wrong"]
+    assert [messages(r)[-1] for r in result.results] == [
+        "it would be right for the states x1 = q', x2 = q"] * 2
+    assert not result.all_right
+
+
 def test_momentum_as_a_state() -> None:
-    result = grade(MSD, state=["x1' = x2/m", "x2' = -k*x1 - b/m*x2 + u + d"])
+    result = grade(MSD, state=["z1' = z2/m", "z2' = -k*z1 - b/m*z2 + u + d"])
     assert [r.verdict for r in result.results] == ["different_states", "different_states"]
-    assert "your states are x1 = q, x2 = m q'" in result.results[0].message
+    assert "your states are z1 = q, z2 = m q'" in result.results[0].message
 
 
 def test_wrong_answers_are_not_a_different_choice() -> None:
@@ -130,7 +140,7 @@ def test_matrices_entry_by_entry() -> None:
     assert [messages(r) for r in result.results] == [
         ["A[2,1]: -k where -k/m is expected", ("sign error in A[2,2]: b/m where -b/m is "
                                               "expected")],
-        ["B is 2 x 1 (one row per state, one column per input); yours is 2 x 2"]]
+        ["B has the shape 2x2; it must be 2x1 (a column per input)"]]
 
 
 def test_latex_matrix() -> None:
@@ -139,11 +149,13 @@ def test_latex_matrix() -> None:
 
 
 def test_transposed_a_has_the_same_characteristic_polynomial() -> None:
+    # A matrix answer is in the spec's states; the same polynomial is a hint, not a pass.
     [result] = grade(MSD, A="[[0, -k/m], [1, -b/m]]").results
-    assert result.verdict == "different_states"
-    assert result.message == ("correct for a different state choice: it has the model's "
-                              "characteristic polynomial s^2 + (b/m) s + k/m (the spec's states "
-                              "are x1 = q, x2 = q')")
+    assert result.verdict == "wrong"
+    assert messages(result) == ["A[1,2]: -k/m where 1 is expected",
+                                "A[2,1]: 1 where -k/m is expected",
+                                ("it would be right for another choice of states: it has the "
+                                 "model's characteristic polynomial s^2 + (b/m) s + k/m")]
 
 
 def test_matrices_of_a_nonlinear_model() -> None:
@@ -161,8 +173,8 @@ def test_velocity_output() -> None:
     result = grade("msd_velocity_output", output=["y = x2"], C="[0, 1]")
     assert result.all_right
     [result] = grade("msd_velocity_output", output=["y = x1"]).results
-    assert messages(result) == ["extra term x1: the model has no such term",
-                                "the term x2 is missing"]
+    assert (result.verdict, messages(result)) == ("wrong", [
+        "y = x1 measures q, but this model's output y is q' (= x2)"])
 
 
 def test_nonlinear_state_equations() -> None:

@@ -26,6 +26,7 @@ class Answer:
     label: str  # how a report names it: "ode", "state 2", "A", "initial conditions"
     loc: Location  # where the text starts
     latex: bool = False
+    from_spec: bool = False  # an anticipated mistake the spec lists, not a student's answer
 
 
 @dataclass(frozen=True)
@@ -144,7 +145,10 @@ def _scalar(item: YNode, kind: str, errors: list[ModelgenError]) -> str:
 
 
 def _matrix_text(node: YNode, errors: list[ModelgenError]) -> str:
-    """A matrix written as a YAML list of rows, back into the answer syntax [[a, b], [c, d]]."""
+    """A matrix written as a YAML list of rows, back into the answer syntax [[a, b], [c, d]];
+    a flat list [a, b] stays a vector (read as the row or column expected)."""
+    if not any(isinstance(item.value, list) for item in node.value):
+        return "[" + ", ".join(_scalar(item, "matrix", errors) for item in node.value) + "]"
     rows = []
     for row in node.value:
         items = row.value if isinstance(row.value, list) else [row]

@@ -19,10 +19,11 @@ from .context import reference
 from .limits import DEFAULT_TIME_LIMIT, Deadline, deadline
 from .matrices import Grid, check_matrices, expected_matrices
 from .mistakes import Prepared, matching, prepare
+from .outputs import check_outputs
 from .properties import check_classification, check_conditions, check_order
-from .similar import Realisation, compare
-from .statecheck import Checked, check_outputs, check_states, linear_parts
-from .states import Frame, convention, convention_text, frame
+from .similar import Realisation, Similarity, compare
+from .statecheck import Checked, check_states, linear_parts
+from .states import Frame, convention, convention_text, frame, named
 from .verdict import DIFFERENT_STATES, UNDECIDED, WRONG, Fault, Grade, Result, joined
 
 T = TypeVar("T")
@@ -64,6 +65,11 @@ class Checker:
                                      lambda: frame(ref, definitions))
         if verdict is not None:
             results.append(verdict)
+        elif submission.of("state"):
+            # z1' = ... without --states: states of the student's own, whatever they stand for.
+            renamed = self.timed(submission.of("state"), lambda: named(ref, submission.of(
+                "state")))
+            chosen = renamed or chosen
         odes = submission.of("ode")
         if odes:
             results += self.timed(odes, lambda: compare_odes(ref, odes))
@@ -119,6 +125,10 @@ class Checker:
         found = compare(chosen, mine, student)
         if found.holds is False:
             return results
+        if not chosen.renamed:
+            # The spec's state names mean the spec's states (x1 = q, x2 = q', Lecture 2 Eq. 12):
+            # the answer stays wrong in them; what it would be right for is a hint only.
+            return results if found.holds is None else _hinted(results, failing, student, found)
         if found.holds is None:
             message = ("undecided: it may be right for a different choice of states, but the "
                        "symbolic and numeric checks disagree")
@@ -152,6 +162,21 @@ class Checker:
                 result = replace(result, faults=faults, message=joined(faults))
             updated.append(result)
         return updated
+
+
+def _hinted(results: list[Result], failing: list[Result], student: Realisation,
+            found: Similarity) -> list[Result]:
+    """Wrong answers that would be right for other states, with those states named."""
+    hint = (f"it would be right for the states {found.states}" if found.states else
+            f"it would be right for another choice of states: it has the model's "
+            f"characteristic polynomial {found.polynomial}")
+    hinted = []
+    for result in results:
+        if result in failing and _covered(result, student):
+            faults = (*result.faults, Fault("other_states", hint))
+            result = replace(result, faults=faults, message=joined(faults))
+        hinted.append(result)
+    return hinted
 
 
 def _covered(result: Result, student: Realisation) -> bool:

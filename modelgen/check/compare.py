@@ -22,6 +22,7 @@ from .feedback import (
     relation,
     term_faults,
 )
+from .limits import proves_zero
 from .numeric import proportional
 from .parse import equation
 from .verdict import Fault, Result, decide, wrong
@@ -66,6 +67,9 @@ def compare_one(ref: Reference, student: StudentEquation, target: ModelEquation)
     c = best_scale(student.terms, target.terms, key)
     symbolic = proportional_terms(student.terms, target.terms, c)
     numeric = proportional(student.residual, target.residual, ref.is_signal)
+    if not symbolic and numeric and c is not None and not is_zero(c):
+        # Terms that differ one by one can still sum to the model's (sin^2 + cos^2 = 1).
+        symbolic = proves_zero(student.residual - c * target.residual)
     message, faults = "", []
     if symbolic:
         assert c is not None
@@ -97,7 +101,8 @@ def diagnose(ref: Reference, student: StudentEquation, target: ModelEquation,
                   {m: v for m, v in student.sides.right.items() if m not in explained},
                   student.sides.written)
     remaining = {m: v for m, v in expected.items() if m not in explained}
-    faults.extend(term_faults(ref, sides, remaining, ref.roles))
+    faults.extend(term_faults(ref, sides, remaining, ref.roles,
+                              home=lambda m: not _is_left(ref, target, m)))
     faults.extend(dimension_faults(ref, list(student.sides.written)))
     return faults
 

@@ -97,6 +97,8 @@ def written_terms(left: sympy.Expr, right: sympy.Expr, is_signal  # type: ignore
     found = []
     for side, sign in ((left, 1), (right, -1)):
         for term in sympy.Add.make_args(expand_full(side)):
+            if term == 0:
+                continue  # "... = 0" writes no term
             signals = [s for s in term.free_symbols if is_signal(s)]
             coefficient, monomial = (term.as_independent(*signals, as_Add=False) if signals
                                      else (term, sympy.S.One))

@@ -99,24 +99,31 @@ def order_key(ref: Reference) -> Callable[[sympy.Expr], tuple]:
 
 
 def term_faults(ref: Reference, sides: Sides, expected: Terms, roles: dict[sympy.Expr, Role],
-                prefix: str = "") -> list[Fault]:
+                prefix: str = "", home: Callable[[sympy.Expr], bool] | None = None
+                ) -> list[Fault]:
     """Missing, extra, sign-flipped and wrongly scaled terms (``expected`` is in the student's
-    scale, as lhs - rhs)."""
+    scale, as lhs - rhs). ``home(monomial)``: whether the model has that term on its
+    right-hand side, where a missing term goes when the student's own terms of its kind do not
+    say which side (none written, as in ... = 0); a side left at 0 is then named."""
     student = sides.residual
     key = order_key(ref)
     faults: list[Fault] = []
-    signal_right = any(not _is_unknown_term(ref, m) for m in sides.right)
     for monomial in sorted(set(student) | set(expected), key=key):
         role = roles.get(monomial)
         name = role.name if role else "term"
-        on_right = (monomial in sides.right and monomial not in sides.left) or (
-            monomial not in student and signal_right and not _is_unknown_term(ref, monomial))
+        if monomial not in student:
+            # Shown with the sign it has on the side it goes to; a side left at 0 is named,
+            # since "-u is missing" and "u is missing" differ only in that side.
+            on_right = _missing_side(ref, sides, monomial, home)
+            side = "right" if on_right else "left"
+            term = ref.show_term(monomial, (-1 if on_right else 1) * expected[monomial])
+            empty = not (sides.right if on_right else sides.left)
+            where = f" (on the {side}-hand side)" if empty and home is not None else ""
+            faults.append(Fault("missing_term", f"{prefix}the {name} {term} is missing{where}"))
+            continue
+        on_right = monomial in sides.right and monomial not in sides.left
         side = "right" if on_right else "left"
         sign = -1 if on_right else 1
-        if monomial not in student:
-            term = ref.show_term(monomial, sign * expected[monomial])
-            faults.append(Fault("missing_term", f"{prefix}the {name} {term} is missing"))
-            continue
         if monomial not in expected:
             term = ref.show_term(monomial, sign * student[monomial])
             faults.append(Fault("extra_term", f"{prefix}extra term {term}: the model has no "
@@ -141,6 +148,20 @@ def term_faults(ref: Reference, sides: Sides, expected: Terms, roles: dict[sympy
                             f"({ref.show(monomial)}): {ref.show(yours)} where "
                             f"{ref.show(wanted)} is expected"))
     return faults
+
+
+def _missing_side(ref: Reference, sides: Sides, monomial: sympy.Expr,
+                  home: Callable[[sympy.Expr], bool] | None) -> bool:
+    """Whether a missing term goes on the right: the side of the student's terms of its kind
+    (terms of the unknowns, or the others: inputs, constants), else the model's side."""
+    unknown = _is_unknown_term(ref, monomial)
+    left = sum(_is_unknown_term(ref, m) == unknown for m in sides.left)
+    right = sum(_is_unknown_term(ref, m) == unknown for m in sides.right)
+    if left != right:
+        return right > left
+    if home is not None:
+        return home(monomial)
+    return bool(right) and not unknown
 
 
 def _extra_parts(sides: Sides, monomial: sympy.Expr, wanted: sympy.Expr) -> list[sympy.Expr]:
@@ -246,6 +267,8 @@ def dimension_faults(ref: Reference, terms: list[tuple[sympy.Expr, sympy.Expr]],
     written = [(m, c) for m, c in sorted(terms, key=lambda mc: order_key(ref)(mc[0]))]
     for monomial, coefficient in written:
         value = coefficient * monomial
+        if is_zero(value):
+            continue  # a side written as 0 has whatever units the other side has
         try:
             dimension = finder.of(value)
         except DimensionConflict as conflict:
@@ -257,7 +280,7 @@ def dimension_faults(ref: Reference, terms: list[tuple[sympy.Expr, sympy.Expr]],
     for _, _, dimension in found:
         counts[dimension] = counts.get(dimension, 0) + 1
     if len(counts) < 2:
-        return faults
+        return list(dict.fromkeys(faults))  # m - b inside two terms is one conflict
     # The dimension most terms share is the equation's; the leading term breaks a tie.
     order = [d for _, _, d in found]
     reference = max(counts, key=lambda d: (counts[d], -order.index(d)))
@@ -266,4 +289,4 @@ def dimension_faults(ref: Reference, terms: list[tuple[sympy.Expr, sympy.Expr]],
             faults.append(Fault("units", f"dimensionally inconsistent: "
                                 f"{ref.show_term(monomial, coefficient, signed=False)} has "
                                 f"units {dimension}, not {reference}"))
-    return faults
+    return list(dict.fromkeys(faults))

@@ -8,14 +8,13 @@ deadline (SIGALRM) that turns a runaway computation into an error instead of a s
 from __future__ import annotations
 
 import math
-import signal
-import threading
 from collections.abc import Iterator
 from contextlib import contextmanager
 
 import sympy
 
 from ..errors import ModelgenError
+from ..limits import TimeLimitExceeded, time_limit
 
 MAX_TERMS = 3000  # terms an answer may expand to
 MAX_POWER = 100  # the largest integer exponent anywhere in a built answer
@@ -83,26 +82,49 @@ def expand_full(expr: sympy.Expr) -> sympy.Expr:
                         power_base=False, log=False)
 
 
-class Deadline(ModelgenError):
+class Deadline(TimeLimitExceeded):
     """An answer whose comparison ran past its time limit."""
 
 
 @contextmanager
 def deadline(seconds: float | None, what: str = "answer") -> Iterator[None]:
-    """Raise Deadline in the block after ``seconds`` (main thread on Unix; else unbounded)."""
-    usable = (seconds and seconds > 0 and hasattr(signal, "setitimer")
-              and threading.current_thread() is threading.main_thread())
-    if not usable:
+    """Raise Deadline in the block after ``seconds`` (main thread on Unix; else unbounded).
+    Nested in the run's own limit (modelgen.limits), which keeps running across answers."""
+    with time_limit(seconds, what, Deadline):
         yield
-        return
 
-    def expire(signum: int, frame: object) -> None:
-        raise Deadline(f"{what} is too large to decide within {seconds:g} s")
 
-    previous = signal.signal(signal.SIGALRM, expire)
-    signal.setitimer(signal.ITIMER_REAL, float(seconds or 0))
+MAX_IDENTITY_OPS = 40  # operations a difference may have for the identity look to be tried
+MAX_IDENTITY_TERMS = 500  # terms its numerator may expand to
+
+
+def proves_zero(expr: sympy.Expr) -> bool:
+    """Whether ``expr`` is zero once its functions are written as exponentials and expanded.
+
+    The term-by-term comparison cannot see an identity between functions (sin(q)^2 + cos(q)^2
+    = 1, 2 sin(q/2) cos(q/2) = sin(q), tan = sin/cos); this second symbolic look proves those
+    before the numeric check may disagree with it. sympy's simplify would prove more, but it
+    can take minutes on a 60-operation expression; this is bounded and fast, and a difference
+    it cannot prove stays undecided. Small differences only; deterministic (no timing).
+    """
+    if sympy.count_ops(expr) > MAX_IDENTITY_OPS:
+        return False
     try:
-        yield
-    finally:
-        signal.setitimer(signal.ITIMER_REAL, 0)
-        signal.signal(signal.SIGALRM, previous)
+        rewritten = expr.rewrite(sympy.exp)
+        if max(_estimate(rewritten)) > MAX_IDENTITY_TERMS:
+            return False
+        flat = _expand_exp(rewritten)
+        if flat == 0:
+            return True
+        top = sympy.numer(sympy.together(flat))
+        if max(_estimate(top)) > MAX_IDENTITY_TERMS:
+            return False
+        return bool(_expand_exp(top) == 0)
+    except (TooLarge, ValueError, TypeError, ZeroDivisionError):
+        return False
+
+
+def _expand_exp(expr: sympy.Expr) -> sympy.Expr:
+    """Expand, merging products of exponentials (e^a e^b = e^(a+b)) so that they cancel."""
+    expanded = sympy.expand(expr, power_exp=True)
+    return sympy.expand(sympy.powsimp(expanded, combine="exp"))

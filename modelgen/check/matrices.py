@@ -5,6 +5,7 @@ import sympy
 
 from .answers import Answer
 from .feedback import is_zero
+from .limits import proves_zero
 from .numeric import equal_everywhere
 from .parse import matrix
 from .statecheck import linear_parts
@@ -14,6 +15,10 @@ from .verdict import DIFFERENT_STATES, Fault, Result, decide, wrong
 Grid = list[list[sympy.Expr]]
 _WHAT = {"A": "states", "B": "inputs", "E": "disturbances", "C": "states", "D": "inputs",
          "F": "disturbances"}
+_SHAPE = {"A": "a row and a column per state", "B": "a column per input",
+          "E": "a column per disturbance", "C": "a row per output",
+          "D": "a row per output, a column per input",
+          "F": "a row per output, a column per disturbance"}
 
 
 def expected_matrices(frame: Frame) -> dict[str, Grid] | str:
@@ -46,11 +51,20 @@ def check_matrices(frame: Frame, answers: list[Answer]) -> tuple[list[Result], d
             results.append(wrong(answer.label, answer.kind, answer.text,
                                  [Fault("not_lti", expected)]))
             continue
-        results.append(check_matrix(frame, answer, grid, expected[answer.kind]))
+        results.append(check_matrix(frame, answer, grid, expected[answer.kind],
+                                    flat_vector(answer)))
     return results, grids
 
 
-def check_matrix(frame: Frame, answer: Answer, grid: Grid, wanted: Grid) -> Result:
+def flat_vector(answer: Answer) -> bool:
+    """Written as a bare list [a, b]: a vector, read as the row or column expected. A matrix
+    written with its rows, [[a, b]], or in LaTeX has the shape it is written in."""
+    text = answer.text.strip()
+    return not answer.latex and text.startswith("[") and not text[1:].lstrip().startswith("[")
+
+
+def check_matrix(frame: Frame, answer: Answer, grid: Grid, wanted: Grid,
+                 flat: bool = False) -> Result:
     ref = frame.ref
     name = answer.kind
     rows, cols = len(wanted), len(wanted[0]) if wanted else 0
@@ -60,14 +74,13 @@ def check_matrix(frame: Frame, answer: Answer, grid: Grid, wanted: Grid) -> Resu
             f"has no {name} matrix")])
     note = ""
     shape = (len(grid), len(grid[0]))
-    if shape != (rows, cols) and shape == (cols, rows) and 1 in shape:
+    if flat and shape != (rows, cols) and shape == (cols, rows) and 1 in shape:
         grid = [list(column) for column in zip(*grid)]
         note = " (read as a column)" if cols == 1 else " (read as a row)"
     if (len(grid), len(grid[0])) != (rows, cols):
         return wrong(answer.label, name, answer.text, [Fault(
-            "wrong_shape", f"{name} is {rows} x {cols} (one row per "
-            f"{'state' if name in 'ABE' else 'output'}, one column per {_WHAT[name][:-1]}); "
-            f"yours is {shape[0]} x {shape[1]}")])
+            "wrong_shape", f"{name} has the shape {shape[0]}x{shape[1]}; it must be "
+            f"{rows}x{cols} ({_SHAPE[name]})")])
     stray = [s for row in grid for e in row for s in e.free_symbols if ref.is_signal(s)]
     if stray:
         return wrong(answer.label, name, answer.text, [Fault(
@@ -78,8 +91,8 @@ def check_matrix(frame: Frame, answer: Answer, grid: Grid, wanted: Grid) -> Resu
     for i in range(rows):
         for j in range(cols):
             yours, target = grid[i][j], wanted[i][j]
-            same = is_zero(yours - target)
             agrees = equal_everywhere(yours, target, ref.is_signal)
+            same = is_zero(yours - target) or bool(agrees) and proves_zero(yours - target)
             if agrees is not None and numeric is not None:
                 numeric = numeric and agrees
             if same:

@@ -14,12 +14,12 @@ from ..expr.namespace import Entry
 from ..spec.model import Mistake
 from .answers import MATRICES, Answer
 from .compare import proportional_terms, read_equation
-from .context import Reference, terms_of
+from .context import Reference
 from .feedback import best_scale, is_zero, order_key
 from .numeric import proportional
 from .parse import matrix
 from .properties import claims_of, conditions_of
-from .statecheck import _solve
+from .statecheck import _solve, same
 from .states import Frame
 from .vocabulary import parse_order
 
@@ -57,7 +57,7 @@ def prepare(ref: Reference, frame: Frame) -> list[Prepared]:
     for mistake in ref.model.spec.mistakes:
         kind = kind_of(ref, mistake)
         answer = Answer(kind, mistake.answer, "mistake", mistake.loc,
-                        looks_like_latex(mistake.answer))
+                        looks_like_latex(mistake.answer), from_spec=True)
         prepared.append(Prepared(kind, mistake.feedback, data_of(ref, frame, answer)))
     return prepared
 
@@ -112,7 +112,7 @@ def _same(ref: Reference, kind: str, student: object, mistake: object) -> bool:
         if not isinstance(student, tuple) or not isinstance(mistake, tuple):
             return False
         (i, a), (j, b) = student, mistake
-        return bool(i == j and not terms_of(a - b, ref.is_signal))
+        return bool(i == j and same(a, b, ref.is_signal))
     if kind in MATRICES:
         grid: Any = student
         other: Any = mistake

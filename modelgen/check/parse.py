@@ -52,8 +52,25 @@ def build(answer: Answer, node: Node, namespace: Namespace, ref: Reference,
         raise located(ExprError(error.message, source, node.start, node.end),
                       answer.loc) from None
     except ExprError as error:
-        raise located(error, answer.loc) from None
+        raise located(_for_student(error, answer, ref), answer.loc) from None
     return value
+
+
+def _for_student(error: ExprError, answer: Answer, ref: Reference) -> ExprError:
+    """An unknown name in a student's answer: name the model's variables instead of the
+    parser's advice to declare it in the spec (the student cannot change the spec)."""
+    message = error.message
+    if answer.from_spec or not message.startswith("unknown name '") or \
+            "declare it in the spec" not in message:
+        return error
+    name = message.split("'")[1]
+    unknowns = [ref.show(sympy.Symbol(u)) for u in ref.model.derivation.unknowns]
+    states = [s.name for s in ref.model.state_space.states]
+    coordinates = (f"the model's coordinate is {unknowns[0]}" if len(unknowns) == 1 else
+                   f"the model's coordinates are {', '.join(unknowns)}")
+    also = f" (its states are {', '.join(states)})" if states else ""
+    return ExprError(f"unknown name '{name}': {coordinates}{also}", error.source, error.offset,
+                     error.end, error.location, error.syntax)
 
 
 def equation(answer: Answer, namespace: Namespace, ref: Reference,
@@ -102,4 +119,4 @@ def item_error(answer: Answer, message: str, offset: int, length: int) -> ExprEr
 def sub_answer(answer: Answer, item: str, offset: int) -> tuple[Answer, str]:
     """An item of a list answer as an answer of its own, placed where it sits in the text."""
     loc = answer.loc.shifted(offset) if "\n" not in answer.text[:offset] else answer.loc
-    return Answer(answer.kind, item, answer.label, loc, answer.latex), item
+    return Answer(answer.kind, item, answer.label, loc, answer.latex, answer.from_spec), item

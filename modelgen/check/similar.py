@@ -15,6 +15,7 @@ import sympy
 
 from ..analysis.terms import Term, join_terms
 from .feedback import is_zero
+from .limits import proves_zero
 from .numeric import SEED, equal_everywhere, exact_point
 from .states import Frame
 
@@ -47,16 +48,20 @@ def polynomial_text(frame: Frame, coefficients: list[sympy.Expr]) -> str:
     return join_terms(terms, frame.ref.printer)
 
 
-def _zero(matrix: sympy.Matrix, frame: Frame) -> tuple[bool, bool | None]:
-    """(symbolically zero, numerically zero) for every entry."""
-    symbolic = all(is_zero(entry) for entry in matrix)
-    numeric: bool | None = True
-    for entry in matrix:
-        agrees = equal_everywhere(entry, sympy.S.Zero, frame.ref.is_signal)
-        if agrees is False:
-            numeric = False
-            break
-    return symbolic, numeric
+def _zero(entries: list[sympy.Expr] | sympy.Matrix, frame: Frame) -> bool | None:
+    """Whether every entry is zero: True or False where the symbolic and the numeric check
+    agree (or no point could be evaluated, and the symbolic one stands), None where they
+    disagree on an entry that no identity proves zero."""
+    verdict = True
+    for entry in entries:
+        symbolic = is_zero(entry)
+        numeric = equal_everywhere(entry, sympy.S.Zero, frame.ref.is_signal)
+        if not symbolic and numeric:
+            symbolic = proves_zero(entry)
+        if numeric is not None and numeric != symbolic:
+            return None
+        verdict = verdict and symbolic
+    return verdict
 
 
 def _pivots(W: sympy.Matrix) -> list[int] | None:
@@ -84,13 +89,9 @@ def compare(frame: Frame, model: Realisation, student: Realisation) -> Similarit
         return Similarity(False, "", "")  # exact values differ at a point: not similar
     mine, theirs = characteristic(model.A), characteristic(student.A)
     text = polynomial_text(frame, mine)
-    poly_symbolic = all(is_zero(a - b) for a, b in zip(mine, theirs))
-    poly_numeric = all(equal_everywhere(a, b, frame.ref.is_signal) is not False
-                       for a, b in zip(mine, theirs))
-    if poly_symbolic != poly_numeric:
-        return Similarity(None, "", text)
-    if not poly_symbolic:
-        return Similarity(False, "", text)
+    same = _zero([a - b for a, b in zip(mine, theirs)], frame)
+    if not same:
+        return Similarity(same, "", text)
     if student.G is None or model.G is None or student.G.shape != model.G.shape:
         return Similarity(student.G is None, "", text)
     W = _controllability(model.A, model.G)
@@ -99,21 +100,20 @@ def compare(frame: Frame, model: Realisation, student: Realisation) -> Similarit
         return _markov(frame, model, student, text)
     Ws = _controllability(student.A, student.G)
     T = (W[:, pivots].T.LUsolve(Ws[:, pivots].T)).T.applyfunc(sympy.cancel)
+    # A singular T (a left-out input term makes it 0) is no change of states: not similar.
+    # Folded into the residual checks, it read as a symbolic "no" against a numeric "yes".
+    determinant = sympy.cancel(T.det())
+    if is_zero(determinant):
+        return Similarity(False, "", text)
     checks = [T * model.A - student.A * T, T * model.G - student.G]
     if student.C is not None and model.C is not None and student.C.shape == model.C.shape:
         checks.append(student.C * T - model.C)
     if student.H is not None and model.H is not None and student.H.shape == model.H.shape:
         checks.append(student.H - model.H)
-    symbolic, numeric = True, True
     for residual in checks:
-        s, v = _zero(residual, frame)
-        symbolic, numeric = symbolic and s, bool(numeric and v is not False)
-    if is_zero(T.det()):
-        symbolic = False
-    if symbolic != numeric:
-        return Similarity(None, "", text)
-    if not symbolic:
-        return Similarity(False, "", text)
+        zero = _zero(residual, frame)
+        if not zero:
+            return Similarity(zero, "", text)
     meanings = sympy.Matrix(frame.ref.meanings)
     implied = T * meanings
     states = ", ".join(f"{s.name} = {frame.ref.show(sympy.expand(v))}"
@@ -128,10 +128,8 @@ def _markov(frame: Frame, model: Realisation, student: Realisation, text: str) -
     power_m, power_s = sympy.eye(model.A.rows), sympy.eye(model.A.rows)
     for _ in range(2 * model.A.rows):
         difference = student.C * power_s * student.G - model.C * power_m * model.G
-        symbolic, numeric = _zero(difference, frame)
-        if symbolic != (numeric is not False):
-            return Similarity(None, "", text)
-        if not symbolic:
-            return Similarity(False, "", text)
+        zero = _zero(difference, frame)
+        if not zero:
+            return Similarity(zero, "", text)
         power_m, power_s = model.A * power_m, student.A * power_s
     return Similarity(True, "", text)

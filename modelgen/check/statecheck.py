@@ -1,5 +1,5 @@
-"""Check state equations x' = f(x, u), output equations y = h(x, u) and the matrices A ... F
-against the model, in the student's states (their definitions or the spec's convention)."""
+"""Check state equations x' = f(x, u) against the model, in the student's states (their
+definitions or the spec's convention); the solving and fault naming outputs.py shares."""
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -10,6 +10,7 @@ from ..expr.namespace import Entry
 from .answers import Answer
 from .context import Terms, terms_of, written_terms
 from .feedback import Sides, dimension_faults, is_zero, linearised, term_faults
+from .limits import proves_zero
 from .numeric import equal_everywhere
 from .parse import equation
 from .states import Frame
@@ -87,7 +88,8 @@ def _faults(frame: Frame, solved: Solved, expected_states: sympy.Expr | None,
                   solved.sides.written)
     remaining = {m: v for m, v in expected.items() if m not in explained}
     # An output's (or a kinematic row's) terms are no forces: no roles to name them by.
-    faults += term_faults(frame.ref, sides, remaining, {} if plain else frame.ref.roles)
+    faults += term_faults(frame.ref, sides, remaining, {} if plain else frame.ref.roles,
+                          home=lambda m: m != solved.target)
     return faults + dimension_faults(frame.ref, list(solved.sides.written), _state_units(frame))
 
 
@@ -178,8 +180,8 @@ def check_states(frame: Frame, answers: list[Answer]) -> Checked:
         values[solved.index] = solved.value
         claimed = solved.value.xreplace(frame.to_model)
         wanted = frame.expected[solved.index]
-        symbolic = not terms_of(claimed - wanted, frame.ref.is_signal)
         numeric = equal_everywhere(claimed, wanted, frame.ref.is_signal)
+        symbolic = same(claimed, wanted, frame.ref.is_signal, numeric)
         # A kinematic row (x1' = x2) has no forces in it: its terms have no roles to name.
         kinematic = wanted in frame.ref.meanings
         faults = [] if symbolic else _faults(frame, solved, frame.in_states(wanted), kinematic)
@@ -194,36 +196,14 @@ def check_states(frame: Frame, answers: list[Answer]) -> Checked:
     return Checked(results, values)
 
 
-def check_outputs(frame: Frame, answers: list[Answer]) -> Checked:
-    ref = frame.ref
-    names = list(ref.outputs)
-    targets = [sympy.Symbol(name, real=True) for name in names]
-    extra = {name: Entry("output", symbol) for name, symbol in zip(names, targets)}
-    results: list[Result] = []
-    values: dict[int, sympy.Expr] = {}
-    for answer in answers:
-        if not names:
-            results.append(wrong(answer.label, answer.kind, answer.text, [Fault(
-                "no_outputs", "the spec declares no outputs to compare with")]))
-            continue
-        solved = _solve(frame, answer, targets, "an output equation", extra)
-        if isinstance(solved, Fault):
-            results.append(wrong(answer.label, answer.kind, answer.text, [solved]))
-            continue
-        stray = _stray(frame, solved.value)
-        if stray is not None:
-            results.append(wrong(answer.label, answer.kind, answer.text, [stray]))
-            continue
-        values[solved.index] = solved.value
-        claimed = solved.value.xreplace(frame.to_model)
-        wanted = ref.outputs[names[solved.index]]
-        symbolic = not terms_of(claimed - wanted, ref.is_signal)
-        numeric = equal_everywhere(claimed, wanted, ref.is_signal)
-        faults = [] if symbolic else _faults(frame, solved, frame.in_states(wanted), True)
-        results.append(_verdict(frame, decide(answer.label, answer.kind, answer.text, symbolic,
-                                              numeric, _message(frame, solved,
-                                                                "output equation"), faults)))
-    return Checked(results, values)
+def same(left: sympy.Expr, right: sympy.Expr, is_signal,  # type: ignore[no-untyped-def]
+         numeric: bool | None = None) -> bool:
+    """Equal as functions of the signals: every coefficient of the difference is zero (by
+    is_zero, so (k^2 - b^2)/(k - b) equals k + b here as it does numerically). When the numeric
+    check says equal (``numeric``), identities get a look before the two are said to disagree."""
+    if all(is_zero(c) for c in terms_of(left - right, is_signal).values()):
+        return True
+    return bool(numeric) and proves_zero(left - right)
 
 
 def linear_parts(frame: Frame, exprs: list[sympy.Expr]) -> dict[str, list[list[sympy.Expr]]] | None:

@@ -7,12 +7,15 @@ inverse (when e is affine in q, q') only serves to name the faults in the studen
 """
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass, replace
 
 import sympy
 
+from ..errors import ExprError
 from ..expr import symbols
-from ..expr.namespace import Entry, Namespace
+from ..expr.namespace import RESERVED, Entry, Namespace
+from ..expr.syntax import Name
 from .answers import Answer
 from .context import Reference, Role
 from .numeric import Sampler, atoms_of, evaluate
@@ -40,6 +43,9 @@ class Frame:
     to_model: dict[sympy.Symbol, sympy.Expr]  # z -> e
     expected: tuple[sympy.Expr, ...]  # d/dt e_i, in the model's variables
     to_states: dict[sympy.Symbol, sympy.Expr] | None  # q, q' -> expressions of z (affine e)
+    # The student named states of their own (z1' = ...) without defining them: what they stand
+    # for is found from the answer (a different state choice), not taken from the spec.
+    renamed: bool = False
 
     def in_states(self, expr: sympy.Expr) -> sympy.Expr | None:
         return None if self.to_states is None else expr.xreplace(self.to_states)
@@ -80,7 +86,39 @@ def convention(ref: Reference) -> Frame:
     return make_frame(ref, states, explicit=False)
 
 
-def make_frame(ref: Reference, states: tuple[StudentState, ...], explicit: bool) -> Frame:
+def named(ref: Reference, answers: list[Answer]) -> Frame | None:
+    """State equations in names of the student's own (z1' = z2, z2' = ...), given without
+    definitions: the spec's states under those names, in name order; None when the answers use
+    the spec's names (or do not name exactly one new state each)."""
+    n = len(ref.meanings)
+    if len(answers) != n or not n:
+        return None
+    known = ref.known_names()
+    own = {s.name for s in ref.model.state_space.states}
+    names: list[str] = []
+    for answer in answers:
+        try:
+            node = tree(answer, known, "equation")
+        except ExprError:
+            return None
+        left = getattr(node, "left", None)
+        if not isinstance(left, Name) or left.primes != 1:
+            return None
+        name = left.name
+        if name in own or ref.namespace.get(name) is not None or name in RESERVED or \
+                name in names:
+            return None
+        names.append(name)
+    ordered = sorted(names, key=lambda name: [(0, int(part), "") if part.isdigit() else
+                                                (1, 0, part) for part in
+                                                re.split(r"(\d+)", name)])
+    states = tuple(StudentState(name, symbols.signal(name), symbols.signal(name, 1), meaning)
+                   for name, meaning in zip(ordered, ref.meanings))
+    return make_frame(ref, states, explicit=False, renamed=True)
+
+
+def make_frame(ref: Reference, states: tuple[StudentState, ...], explicit: bool,
+               renamed: bool = False) -> Frame:
     entries = {s.name: Entry("state", s.symbol, s.name, 0, 1) for s in states}
     namespace = ref.namespace.with_entries(entries)
     extended = replace(ref, signals=ref.signals | {s.name for s in states},
@@ -89,7 +127,7 @@ def make_frame(ref: Reference, states: tuple[StudentState, ...], explicit: bool)
     expected = tuple(time_derivative(ref, s.definition) for s in states)
     same = [s.definition for s in states] == list(ref.meanings)
     return Frame(extended, states, explicit, same, namespace, to_model, expected,
-                 _inverse(ref, states))
+                 _inverse(ref, states), renamed)
 
 
 def _state_roles(ref: Reference, states: tuple[StudentState, ...]) -> dict[sympy.Expr, Role]:

@@ -18,7 +18,9 @@ class Fault:
     """One named mistake. ``kind``: missing_term, extra_term, sign_error, wrong_coefficient,
     wrong_order, linearised, wrong_attribute, missing_attribute, not_state_form, non_state,
     missing_equation, extra_equation, wrong_entry, wrong_shape, missing_condition,
-    extra_condition, invalid_definitions, not_lti, anticipated."""
+    extra_condition, invalid_definitions, not_lti, anticipated, other_states (a hint: right
+    for another choice of states), wrong_output, in_states (how an output in the coordinates
+    was read in the states)."""
 
     kind: str
     message: str

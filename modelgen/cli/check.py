@@ -31,7 +31,7 @@ _COLOURS = {"correct": "green", "different_states": "green", "wrong": "red",
 
 def _matrix(name: str) -> Any:
     return typer.Option(f"--{name}", metavar="MATRIX",
-                        help=f"The matrix {name}, as \\[\\[a, b], \\[c, d]].")
+                        help=f"The matrix {name}, as [[a, b], [c, d]].")
 
 
 @app.command()
