@@ -23,7 +23,9 @@ def run_subprocess(args: list[str], cwd: pathlib.Path) -> str:
     result = subprocess.run([sys.executable, "-m", "modelgen", *args], cwd=cwd, check=False,
                             capture_output=True, text=True, timeout=300,
                             env={**os.environ, "NO_COLOR": "1"})
-    if result.returncode != 0:
+    # `check` exits 1 for a wrong answer: that is the output the tutorial shows.
+    wrong_answer = args[:1] == ["check"] and result.returncode == 1
+    if result.returncode != 0 and not wrong_answer:
         raise RuntimeError(f"modelgen {' '.join(args)} exited with {result.returncode}:\n"
                            f"{result.stderr}")
     return result.stdout
@@ -108,6 +110,20 @@ def example_one(run: Runner, scratch: pathlib.Path) -> str:
          "text; `--standalone -o msd.tex` writes a complete document that compiles with "
          "`pdflatex msd.tex`:\n"),
         shell(f"modelgen latex {spec}", run(["latex", spec], ROOT)),
+        "### Checking homework\n",
+        ("A student's answer is checked against the derived model: an equation is right up to "
+         "a nonzero factor and rearrangement, in plain syntax or LaTeX, and a wrong one is "
+         "told what is wrong. Homework 4's state equations, the first with a sign error on "
+         "the input (exit code 1 when anything is wrong):\n"),
+        shell(f"modelgen check models/hw4_state_form.yaml --state \"x1' = x2\" "
+              f"--state \"x2' = -(k/m)*x1 - (b/m)*x2 - u/m\"",
+              run(["check", "models/hw4_state_form.yaml", "--state", "x1' = x2",
+                   "--state", "x2' = -(k/m)*x1 - (b/m)*x2 - u/m"], ROOT)),
+        "and Eq. (8) in LaTeX, divided by m:\n",
+        shell(f"modelgen check {spec} --ode '\\ddot{{q}} + \\frac{{b}}{{m}}\\dot{{q}} + "
+              f"\\frac{{k}}{{m}}q = \\frac{{u + d}}{{m}}'",
+              run(["check", spec, "--ode",
+                   "\\ddot{q} + \\frac{b}{m}\\dot{q} + \\frac{k}{m}q = \\frac{u + d}{m}"], ROOT)),
     ])
 
 
