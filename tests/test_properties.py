@@ -267,24 +267,25 @@ def chains(draw: st.DrawFn) -> tuple[str, int, list[str]]:
     links = draw(st.lists(st.sampled_from(["spring", "damper", "both"]), min_size=n,
                           max_size=n))
     forced = draw(st.lists(st.booleans(), min_size=n, max_size=n))
+    # x and z are also the default state letters: a clash must change nothing.
+    c = draw(st.sampled_from(["p", "x", "z"]))
     lines = ["name: chain", "domain: translational", "parameters:"]
     lines += [f"  {p}{i}: {{description: {p}{i}}}" for i in range(1, n + 1) for p in "mkb"]
     lines += ["inputs:", "  F: {description: force}", "coordinates:"]
-    # Not x1, x2: those are the default state names (see test_coordinate_named_like_a_state).
-    lines += [f"  p{i}: {{body: body{i}, inertia: m{i}}}" for i in range(1, n + 1)]
+    lines += [f"  {c}{i}: {{body: body{i}, inertia: m{i}}}" for i in range(1, n + 1)]
     lines.append("elements:")
     for i, link in enumerate(links, 1):
-        other = f"p{i - 1}" if i > 1 else "ground"
+        other = f"{c}{i - 1}" if i > 1 else "ground"
         if link in ("spring", "both"):
-            lines.append(f"  - {{type: spring, k: k{i}, between: [p{i}, {other}]}}")
+            lines.append(f"  - {{type: spring, k: k{i}, between: [{c}{i}, {other}]}}")
         if link in ("damper", "both"):
-            lines.append(f"  - {{type: damper, b: b{i}, between: [p{i}, {other}]}}")
+            lines.append(f"  - {{type: damper, b: b{i}, between: [{c}{i}, {other}]}}")
     for i, push in enumerate(forced, 1):
         if push or (i == n and not any(forced)):
-            lines.append(f"  - {{type: force, value: F, on: p{i}}}")
+            lines.append(f"  - {{type: force, value: F, on: {c}{i}}}")
     # The last body's velocity: its position as an output would need a state of its own
     # (a free integrator) that no energy store accounts for.
-    lines += ["outputs:", f"  y: \"p{n}'\""]
+    lines += ["outputs:", f"  y: \"{c}{n}'\""]
     return "\n".join(lines) + "\n", n, links
 
 
@@ -380,14 +381,19 @@ def test_ladder_invariants(ladder: tuple[str, int, int]) -> None:
     state_form_reproduces(model)
 
 
-@pytest.mark.xfail(strict=True, reason="analysis/statespace.py: a coordinate x1 is the same "
-                   "symbol as the default state x1, so y = x1 is refused (reported)")
 def test_coordinate_named_like_a_state() -> None:
+    """A coordinate x1 once was the same symbol as the default state x1 (y = x1 refused)."""
     text = ("name: one\nparameters:\n  m: {description: mass}\n  k: {description: k}\n"
             "inputs:\n  F: {description: force}\ncoordinates:\n  x1: {body: b, inertia: m}\n"
             "elements:\n  - {type: spring, k: k, between: [x1, ground]}\n"
             "  - {type: force, value: F, on: x1}\noutputs:\n  y: x1\n")
-    assert derive_text(text).state_space.h == (symbols.signal("x1"),)
+    model = derive_text(text)
+    space = model.state_space
+    assert [state.meaning for state in space.states] == [symbols.signal("x1"),
+                                                         symbols.signal("x1", 1)]
+    assert space.h == (space.states[0].symbol,)
+    assert not {state.symbol for state in space.states} & {symbols.signal("x1")}
+    state_form_reproduces(model)
 
 
 @pytest.mark.parametrize("path", MODELS, ids=[path.stem for path in MODELS])
@@ -450,3 +456,11 @@ def test_latex_reader_stops_at_an_unclosed_brace() -> None:
     with pytest.raises(ModelgenError) as caught:
         parse_latex("\\frac{&", KNOWN, "either")
     assert caught.value.message == "unexpected '&'"
+
+
+def test_power_tower_prints_within_the_depth_limit() -> None:
+    """a^b^c... once printed as a^(b^(c^...)), twice as deep as the parser allows."""
+    source = "^".join(["q", "k"] * 20)
+    value = build_expression(source, NAMESPACE)
+    assert to_text(value) == source
+    assert build_expression(to_text(value), NAMESPACE) == value
