@@ -8,6 +8,7 @@ from __future__ import annotations
 
 from collections.abc import Callable, Hashable, Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import sympy
 
@@ -236,12 +237,15 @@ def term_text(term: Term, printer: SyntaxPrinter) -> tuple[bool, str]:
     return negative, f"{printer.doprint(coefficient)}{times}{mono}"
 
 
-def join_terms(terms: Sequence[Term], printer: SyntaxPrinter) -> str:
+def join_terms(terms: Sequence[Term], printer: Any,
+               render: Callable[[Term, Any], tuple[bool, str]] = term_text) -> str:
+    """The terms as one signed sum, each written by ``render`` (text here; LaTeX passes its
+    own): m*q'' + b*q' + k*q."""
     if not terms:
         return "0"
     parts = []
     for index, term in enumerate(terms):
-        negative, text = term_text(term, printer)
+        negative, text = render(term, printer)
         if index == 0:
             parts.append(f"-{text}" if negative else text)
         else:

@@ -17,7 +17,7 @@ from sympy.printing.precedence import PRECEDENCE, precedence
 from ..analysis.canonical import ODE
 from ..analysis.model import Model
 from ..analysis.statespace import Matrix
-from ..analysis.terms import Term, signed_coefficient, split_terms
+from ..analysis.terms import Term, join_terms, signed_coefficient, split_terms
 from ..expr.printer import SyntaxPrinter
 from ..expr.syntax import GREEK
 from .latex_escape import escape_text
@@ -190,16 +190,7 @@ def term_latex(term: Term, printer: ModelLatexPrinter) -> tuple[bool, str]:
 
 
 def join_terms_latex(terms: Sequence[Term], printer: ModelLatexPrinter) -> str:
-    if not terms:
-        return "0"
-    parts = []
-    for index, term in enumerate(terms):
-        negative, text = term_latex(term, printer)
-        if index == 0:
-            parts.append(f"-{text}" if negative else text)
-        else:
-            parts.append(f" - {text}" if negative else f" + {text}")
-    return "".join(parts)
+    return join_terms(terms, printer, term_latex)
 
 
 def signed_sum(parts: Sequence[str]) -> str:
