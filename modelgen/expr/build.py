@@ -12,10 +12,12 @@ import sympy
 from ..errors import ExprError, did_you_mean
 from . import symbols
 from .namespace import CONSTANTS, FUNCTIONS, Namespace
-from .syntax import Binary, Call, Equation, Matrix, Name, Node, Num, Unary, parse
+from .syntax import MAX_DIGITS, Binary, Call, Equation, Matrix, Name, Node, Num, Unary, parse
 
 MAX_EXPONENT = 100
-MAX_RESULT_DIGITS = 300
+# A number the parser builds must print as text it can read back: no more digits than a
+# literal may have, and a float a Python float can hold (the printer writes repr(float)).
+MAX_RESULT_DIGITS = MAX_DIGITS
 
 
 class Builder:
@@ -28,14 +30,14 @@ class Builder:
 
     def build(self, node: Node) -> sympy.Expr:
         if isinstance(node, Num):
-            return self.number(node)
+            return self.checked(self.number(node), node)
         if isinstance(node, Name):
             return self.name(node)
         if isinstance(node, Unary):
             operand = self.build(node.operand)
             return -operand if node.op == "-" else operand
         if isinstance(node, Binary):
-            return self.binary(node)
+            return self.checked(self.binary(node), node)
         if isinstance(node, Call):
             return self.call(node)
         if isinstance(node, Equation):
@@ -43,6 +45,13 @@ class Builder:
         if isinstance(node, Matrix):
             raise self.error("a matrix is not allowed here", node)
         raise self.error("unsupported expression", node)  # pragma: no cover - exhaustive above
+
+    def checked(self, value: sympy.Expr, node: Node) -> sympy.Expr:
+        """``value`` if it is not a number out of the printable range, else an error."""
+        problem = number_problem(value)
+        if problem:
+            raise self.error(f"{self.source[node.start:node.end]} {problem}", node)
+        return value
 
     def number(self, node: Num) -> sympy.Expr:
         text = node.text
@@ -105,9 +114,11 @@ class Builder:
             if base == 0 and exponent.is_negative:
                 raise self.error("division by zero (0 to a negative power)", node)
             if base.is_Number and base != 0:
-                digits = float(abs(exponent)) * abs(math.log10(abs(float(base))))
-                if digits > MAX_RESULT_DIGITS:
-                    raise self.error(f"{base}^{exponent} has too many digits", node)
+                size = max(abs(base.p), base.q) if base.is_Rational else abs(float(base))
+                digits = float(abs(exponent)) * abs(math.log10(size))
+                if digits > (MAX_RESULT_DIGITS if base.is_Rational else 300):
+                    shown = f"({base})" if base.is_negative or not base.is_Integer else base
+                    raise self.error(f"{shown}^{exponent} has too many digits", node)
         elif exponent.has(sympy.Symbol) or exponent.has(sympy.Function):
             pass
         else:
@@ -138,10 +149,14 @@ class Builder:
         if primes:
             raise self.error("a prime (') may only follow a name, as in q'", node)
         function, arity = FUNCTIONS[name]
-        if len(node.args) != arity:
+        # min and max take any number from two: sympy flattens min(a, min(b, c)) to
+        # Min(a, b, c), and what modelgen prints must parse back.
+        variadic = name in ("min", "max")
+        if len(node.args) != arity and not (variadic and len(node.args) > arity):
             plural = "s" if arity > 1 else ""
-            raise self.error(f"{name}() takes {arity} argument{plural}, got {len(node.args)}",
-                             node)
+            more = " or more" if variadic else ""
+            raise self.error(f"{name}() takes {arity}{more} argument{plural}, got "
+                             f"{len(node.args)}", node)
         args = [self.build(arg) for arg in node.args]
         if name in ("log", "ln") and args[0] == 0:
             raise self.error("log(0) is undefined", node)
@@ -210,8 +225,24 @@ def build_equation(source: str, namespace: Namespace) -> tuple[sympy.Expr, sympy
     return left, right
 
 
+def number_problem(value: sympy.Basic) -> str:
+    """What makes a number unprintable as readable text ('' when nothing does)."""
+    if value.is_Rational:
+        if max(len(str(abs(value.p))), len(str(value.q))) > MAX_RESULT_DIGITS:
+            return f"gives a number with more than {MAX_RESULT_DIGITS} digits"
+    elif value.is_Float:
+        approximate = float(value)
+        if not math.isfinite(approximate) or (approximate == 0) != (value == 0):
+            return "is out of the range of floating-point numbers (about 1e-308 to 1e308)"
+    return ""
+
+
 def _finite(value: sympy.Expr, source: str) -> sympy.Expr:
     if value.has(sympy.zoo, sympy.nan, sympy.oo, -sympy.oo):
         raise ExprError("expression is undefined (division by zero or infinity)", source, 0,
                         len(source))
+    # Numbers combined inside a product or a function (k*1e300*1e300, exp(1e3)).
+    for number in value.atoms(sympy.Number):
+        if number_problem(number):
+            raise ExprError(f"expression {number_problem(number)}", source, 0, len(source))
     return value

@@ -27,7 +27,7 @@ GREEK_COMMANDS.update({"varphi": "phi", "vartheta": "theta", "varepsilon": "epsi
 FUNCTION_COMMANDS = {"sin": "sin", "cos": "cos", "tan": "tan", "arcsin": "asin",
                      "arccos": "acos", "arctan": "atan", "sinh": "sinh", "cosh": "cosh",
                      "tanh": "tanh", "exp": "exp", "log": "log", "ln": "ln", "sgn": "sgn",
-                     "sign": "sign"}
+                     "sign": "sign", "min": "min", "max": "max"}
 TEXT_FUNCTIONS = {"sin", "cos", "tan", "asin", "acos", "atan", "atan2", "sinh", "cosh", "tanh",
                   "exp", "log", "ln", "sqrt", "abs", "sign", "sgn", "heaviside", "min", "max"}
 _DOTS = {"dot": 1, "ddot": 2, "dddot": 3, "ddddot": 4}
@@ -38,6 +38,9 @@ _FONT = {"mathrm", "mathit", "operatorname", "text", "textrm", "mathbf", "boldsy
          "mathsf", "mathnormal"}
 _MATRICES = {"bmatrix", "pmatrix", "Bmatrix", "matrix", "smallmatrix"}
 _CLOSERS = {"(": ")", "[": "]", "{": "}"}
+# Commands that begin a factor (after a number, as in \sin 2\theta).
+_FACTOR_COMMANDS = {*GREEK_COMMANDS, *FUNCTION_COMMANDS, *_DOTS, *_FONT, "frac", "dfrac", "tfrac",
+                    "sqrt"}
 
 
 def looks_like_latex(text: str) -> bool:
@@ -328,10 +331,12 @@ class LatexReader:
         if start.text in ("(", "{") or (start.kind == "cmd" and start.text[1:] in _OPEN):
             argument = self.factor()[1:-1]  # the group without its parentheses
         else:
-            argument = []
-            if start.kind == "num":
-                argument = self.factor() + [Token("op", "*", start.end, start.end)]
-            argument += self.factor()
+            argument = self.factor()
+            following = self.peek()
+            # \sin 2\theta is sin(2 theta); \sin 2 alone (or before + or a closer) is sin(2).
+            if start.kind == "num" and (following.kind == "letter" or following.text == "(" or (
+                    following.kind == "cmd" and following.text[1:] in _FACTOR_COMMANDS)):
+                argument += [Token("op", "*", start.end, start.end), *self.factor()]
             if self.peek().text == "^" and not power:
                 caret = self.advance()
                 argument += [self.op("^", caret), *self.exponent(caret)]

@@ -115,7 +115,12 @@ class SyntaxPrinter(StrPrinter):
                 base.is_Number and base.is_negative) or base.is_Rational and base.q != 1:
             base_text = f"({base_text})"
         exponent_text = self._print(exponent)
-        if not (exponent.is_Integer and exponent >= 0) and not exponent.is_Symbol:
+        # '^' is right-associative and a call binds tighter, so a^b^c and a^sin(q) need no
+        # parentheses; adding them would make a tower of powers print nested deeper than the
+        # parser's depth limit allows.
+        bare = exponent.is_Symbol or exponent.is_Function or (
+            exponent.is_Pow and not (exponent.exp.is_Rational and exponent.exp.is_negative))
+        if not (exponent.is_Integer and exponent >= 0) and not bare:
             exponent_text = f"({exponent_text})"
         return f"{base_text}^{exponent_text}"
 

@@ -160,6 +160,9 @@ class SpecLoader:
                 type(e).domain == "electrical" for e in elements):
             self.errors.add("the spec declares no coordinates; add a 'coordinates' section",
                             root.loc)
+        if not elements and not equations and not self.errors.errors:
+            self.errors.add("the spec has neither elements nor equations; add an 'elements' "
+                            "or an 'equations' section", root.loc)
         description = self.text(top.get("description"), "description")
         objective = self.text(top.get("objective"), "objective")
         includes = self.text_list(boundary_map.get("includes"), "boundary includes")
@@ -297,6 +300,10 @@ class SpecLoader:
             if "inertia" in fields:
                 inertia = self.expression(fields["inertia"], parameters_only,
                                           f"the inertia of '{name}'")
+                if inertia is not None and (inertia.is_zero or inertia.is_negative):
+                    self.errors.add(f"the inertia of '{name}' is {inertia}; an inertia must be "
+                                    "positive (leave 'inertia' out for a massless point)",
+                                    fields["inertia"].loc)
             velocity = self.text(fields.get("velocity"), "velocity")
             if velocity and self.declare(velocity, "velocity of " + name,
                                          fields["velocity"].loc):

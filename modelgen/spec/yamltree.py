@@ -7,6 +7,7 @@ Python or custom tags, aliases and merge keys, duplicate keys, several documents
 from __future__ import annotations
 
 import codecs
+import functools
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -112,19 +113,31 @@ _constructor = SafeConstructor()
 _resolver = Resolver()
 
 
+_STR = "tag:yaml.org,2002:str"
+
+
+@functools.lru_cache(maxsize=1024)
+def _value(tag: str | None, text: str, implicit: tuple[bool, bool]) -> Any:
+    """The value of a scalar with an allowed (or no) tag.
+
+    Calls the tag's constructor directly: ``construct_object`` would remember every node in the
+    module's constructor for ever (a leak across the files of a batch). Cached, because a large
+    spec repeats the same few words and numbers.
+    """
+    if tag in (None, "!"):
+        tag = _resolver.resolve(yaml.ScalarNode, text, implicit)
+    if tag not in _PLAIN_TAGS or tag == _STR:
+        return text  # timestamps and the like stay text
+    return _constructor.yaml_constructors[tag](_constructor, yaml.ScalarNode(tag, text))
+
+
 def _scalar(event: yaml.ScalarEvent, file: str) -> YNode:
     loc = _mark(event.start_mark, file)
     tag = event.tag
-    if tag not in (None, "!"):
-        if tag not in _PLAIN_TAGS:
-            raise SpecError(f"YAML tag '{_short(tag)}' is not allowed; write plain values", loc)
-    else:
-        tag = _resolver.resolve(yaml.ScalarNode, event.value, event.implicit)
-    if tag not in _PLAIN_TAGS:
-        tag = "tag:yaml.org,2002:str"  # timestamps and the like stay text
-    node = yaml.ScalarNode(tag, event.value, event.start_mark, event.end_mark)
+    if tag not in (None, "!") and tag not in _PLAIN_TAGS:
+        raise SpecError(f"YAML tag '{_short(tag)}' is not allowed; write plain values", loc)
     try:
-        value = _constructor.construct_object(node, deep=False)
+        value = _value(tag, event.value, event.implicit)
     except (yaml.YAMLError, ValueError) as exc:
         raise SpecError(f"invalid value {event.value!r}: {exc}", loc) from None
     if isinstance(value, float) and value != value or value in (float("inf"), float("-inf")):
@@ -137,37 +150,43 @@ def load_tree(text: str, file: str) -> YNode:
     stack: list[tuple[str, Location, Any, dict[str, Location], list[Any]]] = []
     root: YNode | None = None
     documents = 0
+    count = 0
+    loader = _LOADER(text)
     try:
-        for count, event in enumerate(yaml.parse(text, Loader=_LOADER)):
+        # The loader's events one by one (yaml.parse adds a generator per event), scalars first:
+        # they are most of a spec, and a 1 MB file of them must be refused in well under 5 s.
+        while (event := loader.get_event()) is not None:
+            count += 1
             if count > MAX_EVENTS:
                 raise SpecError(f"spec has more than {MAX_EVENTS} YAML nodes",
                                 _mark(event.start_mark, file))
-            if isinstance(event, yaml.AliasEvent):
-                raise SpecError("YAML aliases (*name) are not allowed in a spec; write the value "
-                                "out", _mark(event.start_mark, file))
-            if isinstance(event, yaml.DocumentStartEvent):
-                documents += 1
-                if documents > 1:
-                    raise SpecError("a spec holds one YAML document; remove the second '---'",
-                                    _mark(event.start_mark, file))
-                continue
-            if isinstance(event, (yaml.MappingStartEvent, yaml.SequenceStartEvent)):
+            kind_of = type(event)
+            if kind_of is yaml.ScalarEvent:
+                node = _scalar(event, file)
+            elif kind_of is yaml.MappingEndEvent or kind_of is yaml.SequenceEndEvent:
+                _, loc, value, keys, _ = stack.pop()
+                node = YNode(value, loc, keys)
+            elif kind_of is yaml.MappingStartEvent or kind_of is yaml.SequenceStartEvent:
                 loc = _mark(event.start_mark, file)
                 if event.tag not in (None, "!") and event.tag not in _COLLECTION_TAGS:
                     raise SpecError(f"YAML tag '{_short(event.tag)}' is not allowed; write plain "
                                     "values", loc)
                 if len(stack) >= MAX_DEPTH:
                     raise SpecError(f"spec is nested more than {MAX_DEPTH} levels deep", loc)
-                if isinstance(event, yaml.MappingStartEvent):
+                if kind_of is yaml.MappingStartEvent:
                     stack.append(("map", loc, {}, {}, []))
                 else:
                     stack.append(("seq", loc, [], {}, []))
                 continue
-            if isinstance(event, (yaml.MappingEndEvent, yaml.SequenceEndEvent)):
-                kind, loc, value, keys, pending = stack.pop()
-                node = YNode(value, loc, keys)
-            elif isinstance(event, yaml.ScalarEvent):
-                node = _scalar(event, file)
+            elif kind_of is yaml.AliasEvent:
+                raise SpecError("YAML aliases (*name) are not allowed in a spec; write the value "
+                                "out", _mark(event.start_mark, file))
+            elif kind_of is yaml.DocumentStartEvent:
+                documents += 1
+                if documents > 1:
+                    raise SpecError("a spec holds one YAML document; remove the second '---'",
+                                    _mark(event.start_mark, file))
+                continue
             else:
                 continue
             if not stack:
@@ -183,6 +202,8 @@ def load_tree(text: str, file: str) -> YNode:
         position = getattr(exc, "position", 0)
         raise SpecError(f"invalid YAML: {getattr(exc, 'reason', exc)}",
                         _text_location(text, int(position), file)) from None
+    finally:
+        loader.dispose()
     if root is None:
         raise SpecError("the spec is empty", Location(file))
     return root
