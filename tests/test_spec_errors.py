@@ -155,3 +155,25 @@ def test_all_errors_in_one_pass(run, write_spec) -> None:
     assert len(result.stderr.splitlines()) == 4
     assert [line.split(": error")[0] for line in result.stderr.splitlines()] == [
         f"{path}:3:28", f"{path}:5:23", f"{path}:6:12", f"{path}:7:14"]
+
+
+@pytest.mark.parametrize("text, message", [
+    ("name: x\nparameters:\n  m: mass\n   k: stiff\n",
+     "4:5: error: invalid YAML: mapping values are not allowed in this context (check the "
+     "indentation, and quote values that contain ': ')"),
+    ("name: x\nparameters:\n\tm: mass\n",
+     "3:1: error: invalid YAML: found character that cannot start any token (a tab: indent "
+     "with spaces)"),
+])
+def test_error_yaml_hints(text: str, message: str, run, write_spec) -> None:
+    path = write_spec(text)
+    result = run("validate", path)
+    assert result.exit_code == 2
+    assert result.stderr == f"{path}:{message}\n"
+
+
+def test_error_deep_flow_nesting_is_ours(run, write_spec) -> None:
+    """Refused by modelgen's own depth limit, at the same place whatever libyaml's own limit."""
+    path = write_spec("name: x\nassumptions: " + "{a: " * 3000 + "b" + "}" * 3000 + "\n")
+    result = run("validate", path)
+    assert result.stderr == f"{path}:2:170: error: spec is nested more than 40 levels deep\n"

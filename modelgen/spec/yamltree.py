@@ -145,8 +145,49 @@ def _scalar(event: yaml.ScalarEvent, file: str) -> YNode:
     return YNode(value, loc, style=event.style or None, raw=event.value)
 
 
+def _hint(problem: str, text: str, loc: Location) -> str:
+    """What to do about PyYAML's commonest complaints, which name only the symptom."""
+    line = text.splitlines()[loc.line - 1] if 0 < loc.line <= len(text.splitlines()) else ""
+    if "\t" in line[:loc.column] or "cannot start any token" in problem and "\t" in line:
+        return " (a tab: indent with spaces)"
+    if any(words in problem for words in ("expected key", "expected <block end>",
+                                          "expected '-' indicator", "mapping values are not")):
+        return " (check the indentation, and quote values that contain ': ')"
+    return ""
+
+
+def _flow_depth(text: str, file: str) -> None:
+    """Refuse [[[[...]]]] nesting before PyYAML sees it: libyaml has a depth limit of its own
+    (from 6.0.4), and ours must answer first, at the same place, whatever the version."""
+    depth, quote, comment = 0, "", False
+    line, column = 1, 0
+    for ch in text:
+        column += 1
+        if ch == "\n":
+            line, column, comment = line + 1, 0, False
+            continue
+        if comment:
+            continue
+        if quote:
+            if ch == quote:
+                quote = ""
+            continue
+        if ch in "'\"":
+            quote = ch
+        elif ch == "#":
+            comment = True
+        elif ch in "[{":
+            depth += 1
+            if depth >= MAX_DEPTH:
+                raise SpecError(f"spec is nested more than {MAX_DEPTH} levels deep",
+                                Location(file, line, column))
+        elif ch in "]}":
+            depth = max(depth - 1, 0)
+
+
 def load_tree(text: str, file: str) -> YNode:
     """Parse YAML text into a YNode tree, or raise SpecError at the offending place."""
+    _flow_depth(text, file)
     stack: list[tuple[str, Location, Any, dict[str, Location], list[Any]]] = []
     root: YNode | None = None
     documents = 0
@@ -197,7 +238,7 @@ def load_tree(text: str, file: str) -> YNode:
         mark = exc.problem_mark or exc.context_mark
         loc = _mark(mark, file) if mark else Location(file)
         problem = exc.problem or exc.context or "invalid YAML"
-        raise SpecError(f"invalid YAML: {problem}", loc) from None
+        raise SpecError(f"invalid YAML: {problem}{_hint(problem, text, loc)}", loc) from None
     except yaml.YAMLError as exc:  # reader errors: unacceptable characters
         position = getattr(exc, "position", 0)
         raise SpecError(f"invalid YAML: {getattr(exc, 'reason', exc)}",
