@@ -1,0 +1,184 @@
+"""Elements of a spec: each element's fields, validated by the kind its class declares."""
+from __future__ import annotations
+
+from typing import Any
+
+from ..elements.base import Element, FieldSpec, element_types
+from ..elements.mechanical import DELTA, End
+from ..errors import did_you_mean
+from ..expr.namespace import signal_entry
+from .model import Coordinate
+from .reader import IDENTIFIER, Reader
+from .yamltree import YNode
+
+
+class ElementReader(Reader):
+    """Reads the ``elements`` list through the element registry."""
+
+    def elements(self, node: YNode | None, coordinates: tuple[Coordinate, ...]) -> tuple[
+            Element, ...]:
+        if node is None or node.value is None:
+            return ()
+        if not isinstance(node.value, list):
+            self.errors.add(f"elements must be a list, not {node.kind()}", node.loc)
+            return ()
+        types = element_types()
+        result = []
+        for item in node.value:
+            element = self.element(item, types, coordinates)
+            if element is not None:
+                result.append(element)
+                for name in element.quantity_names():
+                    if self.declare(name, f"quantity of a {element.type_name}", element.loc):
+                        self.namespace.add(name, signal_entry("element quantity", name, 1))
+        return tuple(result)
+
+    def element(self, item: YNode, types: dict[str, type[Element]],
+                coordinates: tuple[Coordinate, ...]) -> Element | None:
+        if not isinstance(item.value, dict):
+            self.errors.add(f"each element must be a mapping with a 'type', not {item.kind()}",
+                            item.loc)
+            return None
+        fields = item.value
+        type_node = fields.get("type")
+        if type_node is None:
+            self.errors.add(f"element has no 'type'; known types: {', '.join(sorted(types))}",
+                            item.loc)
+            return None
+        type_name = type_node.raw
+        cls = types.get(type_name)
+        if cls is None:
+            hint = did_you_mean(type_name, list(types)) or (
+                f"; known types: {', '.join(sorted(types))}")
+            self.errors.add(f"unknown element type '{type_name}'{hint}", type_node.loc)
+            return None
+        self.check_keys(item, cls.fields, f"a {type_name}", extra=("type",))
+        values: dict[str, Any] = {}
+        ok = True
+        for spec in cls.fields:
+            field_node = fields.get(spec.name)
+            if field_node is None:
+                if spec.required:
+                    self.errors.add(f"a {type_name} needs '{spec.name}' ({spec.description})",
+                                    item.loc)
+                    ok = False
+                elif spec.default is not None:
+                    values[spec.name] = spec.default
+                continue
+            value = self.field_value(spec, field_node, type_name)
+            if value is None:
+                ok = False
+            else:
+                values[spec.name] = value
+        exclusive = getattr(cls, "exclusive", ())
+        if ok and exclusive:
+            given = [name for name in exclusive if name in values]
+            if len(given) != 1:
+                self.errors.add(f"a {type_name} needs exactly one of "
+                                f"{' or '.join(repr(n) for n in exclusive)}", item.loc)
+                ok = False
+        if ok and cls.kind == "weight" and "mass" not in values:
+            coordinate = next(c for c in coordinates if c.name == values["on"])
+            if coordinate.inertia is None:
+                self.errors.add(f"a weight on '{coordinate.name}' needs 'mass': that body "
+                                "declares no inertia", item.loc)
+                ok = False
+        if not ok:
+            return None
+        return cls.create(type_name, item.loc, values)
+
+    def field_value(self, spec: FieldSpec, node: YNode, type_name: str) -> Any:
+        what = f"'{spec.name}' of a {type_name}"
+        if spec.kind == "parameters":
+            value = self.expression(node, self.parameter_namespace(), what)
+            return value
+        if spec.kind == "expression":
+            value = self.expression(node, self.namespace, what)
+            if value is not None and self.mentions_reference(value, node):
+                return None
+            return value
+        if spec.kind == "law":
+            if self._law_space is None:
+                self._law_space = self.parameter_namespace().with_entries(
+                    {DELTA: signal_entry("stretch", DELTA, 1)})
+            return self.expression(node, self._law_space, what)
+        if spec.kind == "coordinate":
+            return self.coordinate_name(node, what)
+        if spec.kind == "ends":
+            return self.ends(node, what)
+        if spec.kind == "direction":
+            text = self.text(node, what)
+            if text not in ("positive", "negative"):
+                self.errors.add(f"{what} must be 'positive' or 'negative', not '{text}'",
+                                node.loc)
+                return None
+            return text
+        if spec.kind == "nodes":
+            return self.nodes(node, what)
+        if spec.kind == "text":
+            return self.text(node, what)
+        raise AssertionError(f"unknown field kind {spec.kind}")  # pragma: no cover
+
+    def coordinate_name(self, node: YNode, what: str) -> str | None:
+        name = self.text(node, what)
+        entry = self.namespace.get(name)
+        if entry is not None and entry.kind == "coordinate":
+            return entry.base
+        known = [n for n, e in self.namespace.entries.items() if e.kind == "coordinate"]
+        role = self.declared.get(name, ("",))[0]
+        reason = f"'{name}' is a {role}, not a coordinate" if role else (
+            f"unknown coordinate '{name}'{did_you_mean(name, known)}")
+        self.errors.add(f"{what}: {reason}", node.loc)
+        return None
+
+    def ends(self, node: YNode, what: str) -> tuple[End, End] | None:
+        if not isinstance(node.value, list) or len(node.value) != 2:
+            self.errors.add(f"{what} must be a list of two ends, such as [q, ground]", node.loc)
+            return None
+        ends = []
+        for item in node.value:
+            name = self.text(item, what)
+            entry = self.namespace.get(name)
+            if name == "ground" or name == "0":
+                ends.append(End("ground", "ground"))
+            elif entry is not None and entry.kind == "coordinate":
+                ends.append(End(entry.base, "coordinate"))
+            elif entry is not None and entry.kind in ("input", "disturbance"):
+                ends.append(End(name, "signal"))
+            else:
+                known = [n for n, e in self.namespace.entries.items()
+                         if e.kind in ("coordinate", "input", "disturbance")] + ["ground"]
+                role = self.declared.get(name, ("",))[0]
+                reason = (f"'{name}' is a {role}; an end is a coordinate, 'ground', or an "
+                          "input or disturbance that moves it") if role else (
+                    f"unknown end '{name}'{did_you_mean(name, known)}")
+                self.errors.add(f"{what}: {reason}", item.loc)
+                return None
+        first, second = ends
+        if first.kind != "coordinate":
+            first, second = second, first
+        if first.kind != "coordinate":
+            self.errors.add(f"{what}: at least one end must be a coordinate", node.loc)
+            return None
+        if first == second:
+            self.errors.add(f"{what}: both ends are '{first.name}'", node.loc)
+            return None
+        return first, second
+
+    def nodes(self, node: YNode, what: str) -> tuple[str, str] | None:
+        if not isinstance(node.value, list) or len(node.value) != 2:
+            self.errors.add(f"{what} must be a list of two nodes, such as [n1, ground]",
+                            node.loc)
+            return None
+        names = []
+        for item in node.value:
+            name = "ground" if item.raw in ("0", "ground", "gnd") else item.raw
+            if isinstance(item.value, (dict, list)) or item.value is None or (
+                    name != "ground" and not IDENTIFIER.match(name) and not name.isdigit()):
+                self.errors.add(f"{what}: '{item.value}' is not a valid node name", item.loc)
+                return None
+            names.append(name)
+        if names[0] == names[1]:
+            self.errors.add(f"{what}: both ends are node '{names[0]}'", node.loc)
+            return None
+        return names[0], names[1]
