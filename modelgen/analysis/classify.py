@@ -51,8 +51,8 @@ def classify(odes: Sequence[ODE], variables: Variables, order_names: Mapping[str
     """Classify; ``display`` writes the reasons in the textbook form (θ, sgn) instead of the
     parseable syntax form used in JSON; ``show`` prints their math another way (LaTeX)."""
     printer = to_display if display else to_text
-    name_of = show or (lambda symbol: _name(symbol.name, display))  # noqa: E731
-    show = show or (lambda expr: printer(expr, order_names))  # noqa: E731
+    name_of = show or (lambda symbol: _name(symbol.name, display))
+    show = show or (lambda expr: printer(expr, order_names))
     dynamic = set(variables.unknown_symbols()) | set(variables.signal_symbols())
     conditions = tuple(f"{name_of(symbols.signal(name, k))}(0)"
                        for name, n in zip(variables.unknowns, variables.orders) for k in range(n))

@@ -15,7 +15,7 @@ import sympy
 from ..errors import ModelgenError
 from ..expr import symbols
 from .canonical import ODE
-from .terms import Term, order_terms, over_one_denominator, split_terms
+from .terms import Term, order_terms, split_terms
 from .variables import Variables
 
 Sparse = dict[tuple[int, int], sympy.Expr]

@@ -6,8 +6,21 @@ from typing import Annotated
 
 import typer
 
-from .app import (EXIT_OK, Format, FormatOption, Many, OutputOption, PlainOption, SetOption,
-                  SpecArgument, app, emit, fail, guarded, show_sections)
+from .app import (
+    EXIT_OK,
+    Format,
+    FormatOption,
+    Many,
+    OutputOption,
+    PlainOption,
+    SetOption,
+    SpecArgument,
+    app,
+    emit,
+    fail,
+    guarded,
+    show_sections,
+)
 
 
 @app.command()

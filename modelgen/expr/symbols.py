@@ -1,14 +1,14 @@
 """The sympy symbols modelgen works in: plain Symbols for q, q', q'' (fast), and the time t."""
 from __future__ import annotations
 
-from functools import lru_cache
+from functools import cache
 
 import sympy
 
 t = sympy.Symbol("t", real=True)
 
 
-@lru_cache(maxsize=None)
+@cache
 def signal(name: str, order: int = 0) -> sympy.Symbol:
     """The symbol of a signal or coordinate, or of its time derivative of the given order.
 
@@ -17,12 +17,12 @@ def signal(name: str, order: int = 0) -> sympy.Symbol:
     return sympy.Symbol(name + "'" * order, real=True)
 
 
-@lru_cache(maxsize=None)
+@cache
 def parameter(name: str, positive: bool = True) -> sympy.Symbol:
     return sympy.Symbol(name, positive=True) if positive else sympy.Symbol(name, real=True)
 
 
-@lru_cache(maxsize=None)
+@cache
 def varying_parameter(name: str, positive: bool = True) -> sympy.Expr:
     """A parameter that changes with time, m(t)."""
     function = sympy.Function(name, positive=True) if positive else sympy.Function(name, real=True)

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import codecs
 import functools
+import math
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -139,7 +140,7 @@ def _scalar(event: yaml.ScalarEvent, file: str) -> YNode:
         value = _value(tag, event.value, event.implicit)
     except (yaml.YAMLError, ValueError) as exc:
         raise SpecError(f"invalid value {event.value!r}: {exc}", loc) from None
-    if isinstance(value, float) and value != value or value in (float("inf"), float("-inf")):
+    if isinstance(value, float) and not math.isfinite(value):
         value = event.value  # .nan / .inf are not numbers a spec can use; keep the text
     return YNode(value, loc, style=event.style or None, raw=event.value)
 
