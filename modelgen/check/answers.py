@@ -116,6 +116,9 @@ def read_answers(path: str, latex: bool = False) -> Submission:
     return Submission(path, _ordered(answers), student)
 
 
+MAX_ANSWERS = 100
+
+
 def _texts(node: YNode, kind: str, errors: list[ModelgenError]) -> list[tuple[str, Location]]:
     """The answer texts of one key, each with the location where its text starts."""
     value = node.value
@@ -133,6 +136,11 @@ def _texts(node: YNode, kind: str, errors: list[ModelgenError]) -> list[tuple[st
         return [(", ".join(_scalar(item, kind, errors) for item in value), node.loc)]
     if kind not in LISTS:
         errors.append(SpecError(f"'{kind}' takes one answer, not a list", node.loc))
+        return []
+    if len(value) > MAX_ANSWERS:
+        # A homework has a handful of equations; thousands would only stall a batch.
+        errors.append(SpecError(f"the answers file holds {len(value)} answers to '{kind}'; the "
+                                f"limit is {MAX_ANSWERS}", node.loc))
         return []
     return [(_scalar(item, kind, errors), item.text_start) for item in value]
 
