@@ -132,7 +132,7 @@ def _value(expr: sympy.Basic, point: Point) -> mpmath.mpf:
         return _CONTEXT.pi
     if expr is sympy.E:
         return _CONTEXT.e
-    value = sympy.sympify(expr).xreplace({k: sympy.Float(v, DIGITS) for k, v in point.items()}
+    value = (sympy.S.One * expr).xreplace({k: sympy.Float(v, DIGITS) for k, v in point.items()}
                                          ).evalf(DIGITS)
     if not value.is_Number or not value.is_real or value.has(sympy.zoo, sympy.nan):
         raise _Undefined
@@ -142,7 +142,7 @@ def _value(expr: sympy.Basic, point: Point) -> mpmath.mpf:
 def evaluate(expr: sympy.Expr, point: Point) -> mpmath.mpf | None:
     """The real value of ``expr`` at ``point``, or None where it is undefined or complex."""
     try:
-        value = _walk(sympy.sympify(expr), point)
+        value = _walk(sympy.S.One * expr, point)
     except (_Undefined, ZeroDivisionError, OverflowError, ValueError, TypeError,
             ArithmeticError):
         return None

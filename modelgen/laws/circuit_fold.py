@@ -57,7 +57,7 @@ def fold_positions(system: System) -> System:
     others = [s.name for s in system.sources] + [u.name for u in system.unknowns
                                                if u.domain == "mechanical"]
     for name in others:
-        exact = {r: sympy.sympify(s.combo[name]) for r, s in enumerate(springs)
+        exact = {r: sympy.S.One * s.combo[name] for r, s in enumerate(springs)
                  if s.combo.get(name, 0) != 0}
         if not exact:
             continue
