@@ -42,8 +42,8 @@ class Transfer:
     @property
     def dc_gain(self) -> sympy.Expr | None:
         """G(0); None when G has a pole at s = 0 (an integrator)."""
-        below = self.denominator.eval(0)
-        return None if below == 0 else sympy.cancel(self.numerator.eval(0) / below)
+        below = self.denominator.nth(0)
+        return None if below == 0 else sympy.cancel(self.numerator.nth(0) / below)
 
     @property
     def poles(self) -> tuple[sympy.Expr, ...] | None:
