@@ -165,7 +165,10 @@ def state_section(model: Model, show: ModelPrinter) -> Section:
         blocks.append(Lines((f"LTI: {state_law}{output_law if form.outputs else ''}   with "
                              + "; ".join(vectors),)))
         matrix_lines: list[str] = []
-        for name, matrix in form.matrices.items():
+        # A parameter named B or C (cruise control's B, the RLC's C) must not read as a matrix.
+        clash = bool(set(form.matrices) & set(model.spec.namespace.names()))
+        for letter, matrix in form.matrices.items():
+            name = f"matrix {letter}" if clash else letter
             if matrix.rows == 0 or matrix.cols == 0:
                 continue
             if max(matrix.rows, matrix.cols) > DENSE_LIMIT:
