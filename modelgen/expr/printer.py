@@ -33,7 +33,39 @@ def _greek(part: str) -> str:
     return letter + part[len(word):] if letter else part
 
 
-class SyntaxPrinter(StrPrinter):
+class SignedSums:
+    """Sums and products signed the way modelgen writes them, shared by the text and LaTeX
+    printers: a product's sign is its numeric coefficient's, and a sum keeps sympy's fixed
+    argument order with numbers last (x - 1), which avoids the costly as_ordered_terms sort."""
+
+    def _group(self, text: str) -> str:
+        return f"({text})"
+
+    def _positive_product(self, coefficient: sympy.Expr, rest: sympy.Expr) -> str:
+        raise NotImplementedError
+
+    def _print_Add(self, expr: sympy.Expr, order: str | None = None) -> str:
+        parts = []
+        for index, term in enumerate(sorted(expr.args, key=lambda arg: bool(arg.is_Number))):
+            text = self._print(term)  # type: ignore[attr-defined]
+            if precedence(term) < PRECEDENCE["Add"]:
+                text = self._group(text)
+            if text.startswith("-"):
+                parts.append(("-" if index == 0 else " - ") + text[1:])
+            else:
+                parts.append(text if index == 0 else " + " + text)
+        return "".join(parts)
+
+    def _print_Mul(self, expr: sympy.Expr) -> str:
+        coefficient, rest = expr.as_coeff_Mul()
+        negative = bool(coefficient.is_negative)
+        if negative:
+            coefficient = -coefficient
+        text = self._positive_product(coefficient, rest)
+        return "-" + text if negative else text
+
+
+class SyntaxPrinter(SignedSums, StrPrinter):
     """Prints with '^', and orders product factors by the spec's declaration order."""
 
     printmethod = "_modelgen_syntax"
@@ -55,21 +87,6 @@ class SyntaxPrinter(StrPrinter):
         # Anything else keeps its place: sympy's own argument order is fixed and deterministic,
         # and the sort is stable.
         return (1, 0, "")
-
-    def _print_Add(self, expr: sympy.Expr, order: str | None = None) -> str:
-        # sympy keeps an Add's arguments in a fixed canonical order; numbers go last (x - 1),
-        # which avoids the costly as_ordered_terms sort of the default printer.
-        terms = sorted(expr.args, key=lambda arg: bool(arg.is_Number))
-        parts = []
-        for index, term in enumerate(terms):
-            text = self._print(term)
-            if precedence(term) < PRECEDENCE["Add"]:
-                text = f"({text})"
-            if text.startswith("-"):
-                parts.append(("-" if index == 0 else " - ") + text[1:])
-            else:
-                parts.append(text if index == 0 else " + " + text)
-        return "".join(parts)
 
     def _print_Symbol(self, expr: sympy.Symbol) -> str:
         return display_name(expr.name) if self.display else expr.name
@@ -136,15 +153,7 @@ class SyntaxPrinter(StrPrinter):
             text = self._memo[expr] = super().doprint(expr)
         return text
 
-    def _print_Mul(self, expr: sympy.Expr) -> str:
-        coefficient, rest = expr.as_coeff_Mul()
-        negative = bool(coefficient.is_negative)
-        if negative:
-            coefficient = -coefficient
-        text = self._print_Mul_positive(coefficient, rest)
-        return "-" + text if negative else text
-
-    def _print_Mul_positive(self, coefficient: sympy.Expr, rest: sympy.Expr) -> str:
+    def _positive_product(self, coefficient: sympy.Expr, rest: sympy.Expr) -> str:
         numerator: list[sympy.Expr] = []
         denominator: list[sympy.Expr] = []
         for factor in sympy.Mul.make_args(rest):

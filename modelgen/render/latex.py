@@ -12,13 +12,13 @@ from collections.abc import Mapping, Sequence
 import sympy
 from sympy.core.function import AppliedUndef
 from sympy.printing.latex import LatexPrinter
-from sympy.printing.precedence import PRECEDENCE, precedence
+from sympy.printing.precedence import PRECEDENCE
 
 from ..analysis.canonical import ODE
 from ..analysis.model import Model
 from ..analysis.statespace import Matrix
 from ..analysis.terms import Term, join_terms, signed_coefficient, split_terms
-from ..expr.printer import SyntaxPrinter
+from ..expr.printer import SignedSums, SyntaxPrinter
 from ..expr.syntax import GREEK
 from .latex_escape import escape_text
 
@@ -64,7 +64,7 @@ def _subscript(part: str) -> str:
     return part
 
 
-class ModelLatexPrinter(LatexPrinter):
+class ModelLatexPrinter(SignedSums, LatexPrinter):
     """sympy's LaTeX printer with modelgen's names and the spec's factor order (m g l)."""
 
     printmethod = "_modelgen_latex"
@@ -117,28 +117,8 @@ class ModelLatexPrinter(LatexPrinter):
             return rf"{mantissa} \cdot 10^{{{int(exponent)}}}"
         return text
 
-    def _print_Mul(self, expr: sympy.Expr) -> str:
-        coefficient, rest = expr.as_coeff_Mul()
-        # As the text printer: the sign is the numeric coefficient's (analysis.terms.negated
-        # has already moved a sum's minus there: -\frac{k_{s} + k_{t}}{m_{u}}).
-        negative = bool(coefficient.is_negative)
-        if negative:
-            coefficient = -coefficient
-        text = self._positive_product(coefficient, rest)
-        return "-" + text if negative else text
-
-    def _print_Add(self, expr: sympy.Expr, order: str | None = None) -> str:
-        # The text printer's term order (sympy's, numbers last: x - 1), and its signs.
-        parts = []
-        for index, term in enumerate(sorted(expr.args, key=lambda arg: bool(arg.is_Number))):
-            text = self._print(term)
-            if precedence(term) < PRECEDENCE["Add"]:
-                text = rf"\left({text}\right)"
-            if text.startswith("-"):
-                parts.append(("-" if index == 0 else " - ") + text[1:])
-            else:
-                parts.append(text if index == 0 else " + " + text)
-        return "".join(parts)
+    def _group(self, text: str) -> str:
+        return rf"\left({text}\right)"
 
     def _positive_product(self, coefficient: sympy.Expr, rest: sympy.Expr) -> str:
         numerator: list[sympy.Expr] = []
