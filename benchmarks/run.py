@@ -6,6 +6,7 @@ Every measurement is a fresh child process (``peers._run_child``: wall time, pea
 time limit). Exit code: 0 when every target passes, 1 when one fails, 2 when a run crashed or
 gave a wrong result. See benchmarks/README.md for what each row means.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -51,12 +52,17 @@ def _run(args: list[str], timeout: float, ok_codes: tuple[int, ...] = (0,)) -> d
     elif code not in ok_codes:
         lines = stderr.strip().splitlines()
         error = lines[-1] if lines else f"exit code {code}"
-    return {"seconds": round(wall, 3), "peak_mb": round(peak, 1), "ok": error is None,
-            "error": error}
+    return {
+        "seconds": round(wall, 3),
+        "peak_mb": round(peak, 1),
+        "ok": error is None,
+        "error": error,
+    }
 
 
-def _repeated(args: list[str], repeat: int, verify: Any = None,
-              ok_codes: tuple[int, ...] = (0,)) -> dict[str, Any]:
+def _repeated(
+    args: list[str], repeat: int, verify: Any = None, ok_codes: tuple[int, ...] = (0,)
+) -> dict[str, Any]:
     """Median wall and largest peak over ``repeat`` runs; ``verify()`` checks the output of
     the first successful run (it raises AssertionError on a wrong result)."""
     runs: list[dict[str, Any]] = []
@@ -70,9 +76,13 @@ def _repeated(args: list[str], repeat: int, verify: Any = None,
         runs.append(run)
         if not run["ok"]:
             return run | {"runs": [r["seconds"] for r in runs]}
-    return {"seconds": round(statistics.median(r["seconds"] for r in runs), 3),
-            "peak_mb": max(r["peak_mb"] for r in runs), "ok": True, "error": None,
-            "runs": [r["seconds"] for r in runs]}
+    return {
+        "seconds": round(statistics.median(r["seconds"] for r in runs), 3),
+        "peak_mb": max(r["peak_mb"] for r in runs),
+        "ok": True,
+        "error": None,
+        "runs": [r["seconds"] for r in runs],
+    }
 
 
 def modelgen(*args: str) -> list[str]:
@@ -84,19 +94,26 @@ def chain(folder: str, repeat: int) -> dict[str, Any]:
     for n in CHAIN_N:
         spec = specs.write_spec(folder, "chain", n)
         result = os.path.join(folder, f"chain_{n}.json")
-        out["cli"][n] = _repeated(modelgen("derive", spec, "--format", "json", "-o", result),
-                                  repeat, partial(specs.check_chain_json, result, n))
+        out["cli"][n] = _repeated(
+            modelgen("derive", spec, "--format", "json", "-o", result),
+            repeat,
+            partial(specs.check_chain_json, result, n),
+        )
         if n in API_N:
             api = os.path.join(folder, f"chain_{n}.api.json")
-            run = _repeated([str(HERE / "run.py"), "_api", spec, api], repeat,
-                            partial(specs.check_chain_json, api, n))
+            run = _repeated(
+                [str(HERE / "run.py"), "_api", spec, api],
+                repeat,
+                partial(specs.check_chain_json, api, n),
+            )
             if run["ok"]:
                 run["work_seconds"] = float(Path(api + ".time").read_text())
             out["api"][n] = run
         if n in LATEX_N:
             tex = os.path.join(folder, f"chain_{n}.tex")
-            out["latex"][n] = _repeated(modelgen("latex", spec, "-o", tex), repeat,
-                                        partial(specs.check_chain_latex, tex, n))
+            out["latex"][n] = _repeated(
+                modelgen("latex", spec, "-o", tex), repeat, partial(specs.check_chain_latex, tex, n)
+            )
     return out
 
 
@@ -105,17 +122,23 @@ def ladder(folder: str, repeat: int) -> dict[int, Any]:
     for n in LADDER_N:
         spec = specs.write_spec(folder, "ladder", n)
         result = os.path.join(folder, f"ladder_{n}.json")
-        out[n] = _repeated(modelgen("state", spec, "--format", "json", "-o", result), repeat,
-                           partial(specs.check_ladder_json, result, n))
+        out[n] = _repeated(
+            modelgen("state", spec, "--format", "json", "-o", result),
+            repeat,
+            partial(specs.check_ladder_json, result, n),
+        )
     return out
 
 
 def startup() -> dict[str, Any]:
     """Median of STARTUP_RUNS of each command; the commands take turns, so that a change in
     the machine's load during the runs falls on all of them alike."""
-    commands = {"python -c pass": ["-c", "pass"], "import sympy": ["-c", "import sympy"],
-                "modelgen --help": modelgen("--help"),
-                "modelgen derive MSD": modelgen("derive", MSD)}
+    commands = {
+        "python -c pass": ["-c", "pass"],
+        "import sympy": ["-c", "import sympy"],
+        "modelgen --help": modelgen("--help"),
+        "modelgen derive MSD": modelgen("derive", MSD),
+    }
     runs: dict[str, list[dict[str, Any]]] = {name: [] for name in commands}
     for _ in range(STARTUP_RUNS):
         for name, args in commands.items():
@@ -123,10 +146,17 @@ def startup() -> dict[str, Any]:
     out: dict[str, Any] = {}
     for name, done in runs.items():
         failed = [r for r in done if not r["ok"]]
-        out[name] = failed[0] if failed else {
-            "seconds": round(statistics.median(r["seconds"] for r in done), 3),
-            "peak_mb": max(r["peak_mb"] for r in done), "ok": True, "error": None,
-            "runs": [r["seconds"] for r in done]}
+        out[name] = (
+            failed[0]
+            if failed
+            else {
+                "seconds": round(statistics.median(r["seconds"] for r in done), 3),
+                "peak_mb": max(r["peak_mb"] for r in done),
+                "ok": True,
+                "error": None,
+                "runs": [r["seconds"] for r in done],
+            }
+        )
     # --help must not import sympy: ask the interpreter which modules it imported.
     _, _, code, stderr = peers._run_child(["-X", "importtime", *modelgen("--help")], 60)
     out["help_imports_sympy"] = code == 0 and specs.imports_sympy(stderr)
@@ -139,17 +169,33 @@ def grading(folder: str) -> dict[str, Any]:
     expected = specs.write_submissions(answers, SUBMISSIONS)
     report = os.path.join(folder, "grades.json")
     # Exit 1 is the checker's verdict "some answer is wrong", which these submissions have.
-    run = _repeated(modelgen("check", MSD, "--answers-dir", answers, "--jobs", "2",
-                             "--format", "json", "--report", report), 1,
-                    partial(specs.check_grades, report, expected), ok_codes=(0, 1))
+    run = _repeated(
+        modelgen(
+            "check",
+            MSD,
+            "--answers-dir",
+            answers,
+            "--jobs",
+            "2",
+            "--format",
+            "json",
+            "--report",
+            report,
+        ),
+        1,
+        partial(specs.check_grades, report, expected),
+        ok_codes=(0, 1),
+    )
     return run | {"submissions": SUBMISSIONS, "answers": 5 * SUBMISSIONS}
 
 
 def run_peers(quick: bool, timeout: float) -> dict[str, Any]:
     mech = [n for n in MECHANICS_N if not (quick and n == 100)]
     lcap = [n for n in LCAPY_N if not (quick and n == 20)]
-    return {"mechanics": {n: peers.mechanics_chain(n, timeout) for n in mech},
-            "lcapy": {n: peers.lcapy_ladder(n, timeout) for n in lcap}}
+    return {
+        "mechanics": {n: peers.mechanics_chain(n, timeout) for n in mech},
+        "lcapy": {n: peers.lcapy_ladder(n, timeout) for n in lcap},
+    }
 
 
 def _api_child(spec: str, out: str) -> None:
@@ -174,12 +220,22 @@ def machine() -> dict[str, Any]:
         except metadata.PackageNotFoundError:
             return None
 
-    commit = subprocess.run(["git", "-C", str(ROOT), "describe", "--always", "--dirty"],
-                            check=False, capture_output=True, text=True).stdout.strip()
-    return {"python": platform.python_version(), "platform": platform.platform(),
-            "cpus": os.cpu_count(), "sympy": version("sympy"), "lcapy": version("lcapy"),
-            "modelgen": version("modelgen"), "commit": commit or None,
-            "load_average_start": [round(x, 2) for x in os.getloadavg()]}
+    commit = subprocess.run(
+        ["git", "-C", str(ROOT), "describe", "--always", "--dirty"],
+        check=False,
+        capture_output=True,
+        text=True,
+    ).stdout.strip()
+    return {
+        "python": platform.python_version(),
+        "platform": platform.platform(),
+        "cpus": os.cpu_count(),
+        "sympy": version("sympy"),
+        "lcapy": version("lcapy"),
+        "modelgen": version("modelgen"),
+        "commit": commit or None,
+        "load_average_start": [round(x, 2) for x in os.getloadavg()],
+    }
 
 
 def main(argv: list[str]) -> int:
@@ -187,34 +243,61 @@ def main(argv: list[str]) -> int:
         _api_child(argv[1], argv[2])
         return 0
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--quick", action="store_true",
-                        help="skip the slow peers (mechanics N=100, lcapy N=20); one run each")
-    parser.add_argument("--json", default=str(HERE / "results.json"), metavar="FILE",
-                        help="where to write the results (default benchmarks/results.json)")
-    parser.add_argument("--timeout", type=float, default=300.0, metavar="S",
-                        help="time limit per peer run; a timeout gives a lower bound (300)")
-    parser.add_argument("--repeat", type=int, default=None, metavar="R",
-                        help="runs per modelgen measurement, median taken (3; 1 if --quick)")
+    parser.add_argument(
+        "--quick",
+        action="store_true",
+        help="skip the slow peers (mechanics N=100, lcapy N=20); one run each",
+    )
+    parser.add_argument(
+        "--json",
+        default=str(HERE / "results.json"),
+        metavar="FILE",
+        help="where to write the results (default benchmarks/results.json)",
+    )
+    parser.add_argument(
+        "--timeout",
+        type=float,
+        default=300.0,
+        metavar="S",
+        help="time limit per peer run; a timeout gives a lower bound (300)",
+    )
+    parser.add_argument(
+        "--repeat",
+        type=int,
+        default=None,
+        metavar="R",
+        help="runs per modelgen measurement, median taken (3; 1 if --quick)",
+    )
     options = parser.parse_args(argv)
     repeat = options.repeat or (1 if options.quick else 3)
     # The children run this checkout's modelgen, installed or not.
-    os.environ["PYTHONPATH"] = os.pathsep.join(filter(None, [str(ROOT),
-                                                             os.environ.get("PYTHONPATH")]))
+    os.environ["PYTHONPATH"] = os.pathsep.join(
+        filter(None, [str(ROOT), os.environ.get("PYTHONPATH")])
+    )
     started = time.perf_counter()
     info = machine()
     with tempfile.TemporaryDirectory(prefix="modelgen-bench-") as folder:
-        results = {"startup": startup(), "chain": chain(folder, repeat),
-                   "ladder": ladder(folder, repeat), "check": grading(folder),
-                   "peers": run_peers(options.quick, options.timeout)}
+        results = {
+            "startup": startup(),
+            "chain": chain(folder, repeat),
+            "ladder": ladder(folder, repeat),
+            "check": grading(folder),
+            "peers": run_peers(options.quick, options.timeout),
+        }
     info["load_average_end"] = [round(x, 2) for x in os.getloadavg()]
     info["total_seconds"] = round(time.perf_counter() - started, 1)
     rows: list[Row] = targets(results, options.timeout, MECHANICS_N, LCAPY_N)
     print(render(rows))
-    print(f"\n{info['cpus']} cpus, load average {info['load_average_start']} at start, "
-          f"{info['load_average_end']} at end; {info['total_seconds']} s in all")
-    document = {"machine": info, "options": {"quick": options.quick, "repeat": repeat,
-                                             "timeout": options.timeout},
-                "results": results, "table": [asdict(row) for row in rows]}
+    print(
+        f"\n{info['cpus']} cpus, load average {info['load_average_start']} at start, "
+        f"{info['load_average_end']} at end; {info['total_seconds']} s in all"
+    )
+    document = {
+        "machine": info,
+        "options": {"quick": options.quick, "repeat": repeat, "timeout": options.timeout},
+        "results": results,
+        "table": [asdict(row) for row in rows],
+    }
     with open(options.json, "w", encoding="utf-8", newline="\n") as stream:
         stream.write(json.dumps(document, indent=2, default=str) + "\n")
     print(f"results written to {options.json}")

@@ -1,5 +1,6 @@
 """Spec generators for the benchmarks: an N-body spring-damper chain and an N-section RLC ladder,
 each the text of a valid modelgen spec file (the same systems ``peers.py`` builds for its peers)."""
+
 from __future__ import annotations
 
 import json
@@ -15,23 +16,36 @@ def chain_yaml(n: int) -> str:
     force F acts on body n; the output is the last body's position."""
     if n < 1:
         raise ValueError("a chain needs at least one body")
-    lines = [f"name: chain_{n}",
-             f'description: "{n}-body spring-damper chain, force on the last body"',
-             "domain: translational", "parameters:"]
+    lines = [
+        f"name: chain_{n}",
+        f'description: "{n}-body spring-damper chain, force on the last body"',
+        "domain: translational",
+        "parameters:",
+    ]
     for i in range(1, n + 1):
-        lines += [f"  m{i}: {{description: mass {i}, unit: kg}}",
-                  f"  k{i}: {{description: stiffness {i}, unit: N/m}}",
-                  f"  b{i}: {{description: damping {i}, unit: N*s/m}}"]
+        lines += [
+            f"  m{i}: {{description: mass {i}, unit: kg}}",
+            f"  k{i}: {{description: stiffness {i}, unit: N/m}}",
+            f"  b{i}: {{description: damping {i}, unit: N*s/m}}",
+        ]
     lines += ["inputs:", "  F: {description: force on the last body, unit: N}", "coordinates:"]
-    lines += [f"  x{i}: {{body: body {i}, inertia: m{i}, description: displacement of body {i}, "
-              "positive: right}" for i in range(1, n + 1)]
+    lines += [
+        f"  x{i}: {{body: body {i}, inertia: m{i}, description: displacement of body {i}, "
+        "positive: right}"
+        for i in range(1, n + 1)
+    ]
     lines.append("elements:")
     for i in range(1, n + 1):
         other = f"x{i - 1}" if i > 1 else "ground"
-        lines += [f"  - {{type: spring, k: k{i}, between: [x{i}, {other}]}}",
-                  f"  - {{type: damper, b: b{i}, between: [x{i}, {other}]}}"]
-    lines += [f"  - {{type: force, value: F, on: x{n}}}",
-              "outputs:", f"  y: {{value: x{n}, description: position of the last body}}"]
+        lines += [
+            f"  - {{type: spring, k: k{i}, between: [x{i}, {other}]}}",
+            f"  - {{type: damper, b: b{i}, between: [x{i}, {other}]}}",
+        ]
+    lines += [
+        f"  - {{type: force, value: F, on: x{n}}}",
+        "outputs:",
+        f"  y: {{value: x{n}, description: position of the last body}}",
+    ]
     return "\n".join(lines) + "\n"
 
 
@@ -40,19 +54,30 @@ def ladder_yaml(n: int) -> str:
     source V1 drives n0; the output is the last capacitor's voltage (Kirchhoff's loop law)."""
     if n < 1:
         raise ValueError("a ladder needs at least one section")
-    lines = [f"name: rlc_ladder_{n}",
-             f'description: "{n}-section RLC ladder (series R and L, shunt C)"',
-             "domain: electrical", "parameters:"]
+    lines = [
+        f"name: rlc_ladder_{n}",
+        f'description: "{n}-section RLC ladder (series R and L, shunt C)"',
+        "domain: electrical",
+        "parameters:",
+    ]
     for i in range(1, n + 1):
-        lines += [f"  R{i}: {{description: resistance {i}, unit: ohm}}",
-                  f"  L{i}: {{description: inductance {i}, unit: H}}",
-                  f"  C{i}: {{description: capacitance {i}, unit: F}}"]
-    lines += ["inputs:", "  v: {description: source voltage, unit: V}", "elements:",
-              "  - {type: voltage_source, name: V1, value: v, between: [n0, ground]}"]
+        lines += [
+            f"  R{i}: {{description: resistance {i}, unit: ohm}}",
+            f"  L{i}: {{description: inductance {i}, unit: H}}",
+            f"  C{i}: {{description: capacitance {i}, unit: F}}",
+        ]
+    lines += [
+        "inputs:",
+        "  v: {description: source voltage, unit: V}",
+        "elements:",
+        "  - {type: voltage_source, name: V1, value: v, between: [n0, ground]}",
+    ]
     for i in range(1, n + 1):
-        lines += [f"  - {{type: resistor, name: R{i}, R: R{i}, between: [n{i - 1}, m{i}]}}",
-                  f"  - {{type: inductor, name: L{i}, L: L{i}, between: [m{i}, n{i}]}}",
-                  f"  - {{type: capacitor, name: C{i}, C: C{i}, between: [n{i}, ground]}}"]
+        lines += [
+            f"  - {{type: resistor, name: R{i}, R: R{i}, between: [n{i - 1}, m{i}]}}",
+            f"  - {{type: inductor, name: L{i}, L: L{i}, between: [m{i}, n{i}]}}",
+            f"  - {{type: capacitor, name: C{i}, C: C{i}, between: [n{i}, ground]}}",
+        ]
     lines += ["outputs:", f"  y: {{value: v_C{n}, description: output voltage}}"]
     return "\n".join(lines) + "\n"
 
@@ -70,18 +95,30 @@ def write_spec(folder: str, kind: str, n: int) -> str:
 # right: the correct forms a student writes (plain, solved for q'', LaTeX) and the typical
 # mistakes (a sign error, a missing term, swapped derivatives, a wrong order or class).
 MSD_ANSWERS: dict[str, tuple[tuple[str, bool], ...]] = {
-    "ode": (("m*q'' + b*q' + k*q = u + d", True), ("q'' = (u + d - b*q' - k*q)/m", True),
-            ("m \\ddot{q} + b \\dot{q} + k q = u + d", True),
-            ("m*q'' + b*q' - k*q = u + d", False), ("m*q'' + k*q = u + d", False),
-            ("m*q'' + b*q' + k*q = u", False), ("m*q'' + b*q + k*q' = u + d", False)),
-    "A": (("[[0, 1], [-k/m, -b/m]]", True), ("[[0, 1], [k/m, -b/m]]", False),
-          ("[[0, 1], [-k, -b]]", False), ("[[1, 0], [-k/m, -b/m]]", False)),
+    "ode": (
+        ("m*q'' + b*q' + k*q = u + d", True),
+        ("q'' = (u + d - b*q' - k*q)/m", True),
+        ("m \\ddot{q} + b \\dot{q} + k q = u + d", True),
+        ("m*q'' + b*q' - k*q = u + d", False),
+        ("m*q'' + k*q = u + d", False),
+        ("m*q'' + b*q' + k*q = u", False),
+        ("m*q'' + b*q + k*q' = u + d", False),
+    ),
+    "A": (
+        ("[[0, 1], [-k/m, -b/m]]", True),
+        ("[[0, 1], [k/m, -b/m]]", False),
+        ("[[0, 1], [-k, -b]]", False),
+        ("[[1, 0], [-k/m, -b/m]]", False),
+    ),
     "B": (("[[0], [1/m]]", True), ("[[1/m], [0]]", False), ("[[0], [1]]", False)),
-    "classification": (("LTI", True), ("linear, time-invariant", True),
-                       ("nonlinear, time-invariant", False), ("linear, time-varying", False)),
+    "classification": (
+        ("LTI", True),
+        ("linear, time-invariant", True),
+        ("nonlinear, time-invariant", False),
+        ("linear, time-varying", False),
+    ),
     "order": (("2", True), ("second", True), ("1", False), ("3", False)),
-    "initial_conditions": (("q(0), q'(0)", True), ("q(0)", False),
-                           ("q(0), q'(0), q''(0)", False)),
+    "initial_conditions": (("q(0), q'(0)", True), ("q(0)", False), ("q(0), q'(0), q''(0)", False)),
     "output": (("y = x1", True), ("y = x2", False)),
 }
 _ALWAYS = ("ode", "A", "classification", "order")
@@ -110,8 +147,11 @@ def write_submissions(folder: str, count: int, seed: int = 8) -> dict[str, dict[
             truth[kind] = ok
         name = f"student_{index:04d}.yaml"
         with open(os.path.join(folder, name), "w", encoding="utf-8", newline="\n") as stream:
-            stream.write(yaml.safe_dump({"student": f"s{index:04d}", **answers},
-                                        sort_keys=False, allow_unicode=True))
+            stream.write(
+                yaml.safe_dump(
+                    {"student": f"s{index:04d}", **answers}, sort_keys=False, allow_unicode=True
+                )
+            )
         expected[name] = truth
     return expected
 
@@ -125,13 +165,15 @@ def _nonzeros(matrix: Any) -> tuple[tuple[int, int], dict[tuple[int, int], str]]
     if isinstance(matrix, dict):
         entries = {(i, j): value for i, j, value in matrix["nonzeros"]}
         return (matrix["shape"][0], matrix["shape"][1]), entries
-    entries = {(i, j): value for i, row in enumerate(matrix) for j, value in enumerate(row)
-               if value != "0"}
+    entries = {
+        (i, j): value for i, row in enumerate(matrix) for j, value in enumerate(row) if value != "0"
+    }
     return (len(matrix), len(matrix[0]) if matrix else 0), entries
 
 
-def _state_space(path: str, n: int, a_nonzeros: int, b: dict[tuple[int, int], str],
-                 c: dict[tuple[int, int], str]) -> None:
+def _state_space(
+    path: str, n: int, a_nonzeros: int, b: dict[tuple[int, int], str], c: dict[tuple[int, int], str]
+) -> None:
     """A (2n x 2n, with x_odd' = x_even and ``a_nonzeros`` nonzeros), B, C as given, D = 0."""
     with open(path, encoding="utf-8") as stream:
         form = json.load(stream)["state_space"]

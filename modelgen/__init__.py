@@ -6,6 +6,7 @@ The API is imported lazily so that ``modelgen --help`` never pays for importing 
     model = modelgen.build("models/mass_spring_damper.yaml")
     model.odes, model.classification, model.state_space
 """
+
 from __future__ import annotations
 
 from typing import Any
@@ -13,8 +14,13 @@ from typing import Any
 __version__ = "0.1.0"
 __all__ = ["__version__", "analyse", "build", "derive", "load_spec", "model_of"]
 
-_LAZY = {"build": "api", "model_of": "api", "load_spec": "spec.load", "derive": "laws",
-         "analyse": "analysis.model"}
+_LAZY = {
+    "build": "api",
+    "model_of": "api",
+    "load_spec": "spec.load",
+    "derive": "laws",
+    "analyse": "analysis.model",
+}
 
 
 def __getattr__(name: str) -> Any:

@@ -1,4 +1,5 @@
 """python -m modelgen"""
+
 from .cli import main
 
 main()

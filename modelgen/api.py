@@ -1,4 +1,5 @@
 """The Python API: load a spec, derive its model, render it."""
+
 from __future__ import annotations
 
 import os

@@ -1,4 +1,5 @@
 """Errors that point at the user's text: every one carries a Location and prints as FILE:LINE:COL."""
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -49,8 +50,15 @@ class ExprError(ModelgenError):
     a file location once it knows where the expression sits in the file.
     """
 
-    def __init__(self, message: str, source: str = "", offset: int = 0, end: int | None = None,
-                 location: Location | None = None, syntax: bool = True) -> None:
+    def __init__(
+        self,
+        message: str,
+        source: str = "",
+        offset: int = 0,
+        end: int | None = None,
+        location: Location | None = None,
+        syntax: bool = True,
+    ) -> None:
         self.source = source
         self.offset = offset
         self.end = offset + 1 if end is None else max(end, offset + 1)
@@ -67,8 +75,11 @@ class ExprError(ModelgenError):
         line_start = self.source.rfind("\n", 0, self.offset) + 1
         line_no = self.source.count("\n", 0, self.offset)
         column = self.offset - line_start
-        where = (Location(base.file, base.line + line_no, column + 1) if line_no
-                 else base.shifted(column))
+        where = (
+            Location(base.file, base.line + line_no, column + 1)
+            if line_no
+            else base.shifted(column)
+        )
         return ExprError(self.message, self.source, self.offset, self.end, where, self.syntax)
 
 
@@ -81,8 +92,10 @@ class ErrorList(ModelgenError):
             return (loc.file, loc.line, loc.column) if loc else ("", 0, 0)
 
         self.errors = sorted(errors, key=key)
-        super().__init__(self.errors[0].message if self.errors else "no errors",
-                         self.errors[0].location if self.errors else None)
+        super().__init__(
+            self.errors[0].message if self.errors else "no errors",
+            self.errors[0].location if self.errors else None,
+        )
 
     def render(self) -> str:
         return "\n".join(error.render() for error in self.errors)
@@ -101,7 +114,11 @@ def caret_excerpt(source: str, offset: int, end: int) -> str:
     # Long lines are cut to a window around the caret so one error stays readable.
     if len(line) > 100:
         left = max(0, column - 50)
-        line = ("..." if left else "") + line[left:left + 100] + ("..." if left + 100 < len(line) else "")
+        line = (
+            ("..." if left else "")
+            + line[left : left + 100]
+            + ("..." if left + 100 < len(line) else "")
+        )
         column = column - left + (3 if left else 0)
         width = min(width, 100)
     printable = "".join(ch if ch.isprintable() else "?" for ch in line)

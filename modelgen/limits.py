@@ -5,6 +5,7 @@ address-space cap (RLIMIT_AS), set by ``MODELGEN_TIME_LIMIT`` (seconds, default 
 and ``MODELGEN_MEMORY_LIMIT_MB`` (default 2000, 0 for none). Both turn into ModelgenErrors
 (exit 2) instead of a stall or a crash. Standard library only: the CLI imports it before sympy.
 """
+
 from __future__ import annotations
 
 import math
@@ -87,8 +88,11 @@ def _usable() -> bool:
 
 
 @contextmanager
-def time_limit(seconds: float | None, what: str = "the model",
-               error: type[TimeLimitExceeded] = TimeLimitExceeded) -> Iterator[None]:
+def time_limit(
+    seconds: float | None,
+    what: str = "the model",
+    error: type[TimeLimitExceeded] = TimeLimitExceeded,
+) -> Iterator[None]:
     """Raise ``error`` ("WHAT is too large to decide within N s") inside the block once
     ``seconds`` have passed.
 
@@ -146,8 +150,9 @@ def memory_cap(megabytes: float | None) -> Iterator[None]:
     try:
         yield
     except MemoryError:
-        raise MemoryLimitExceeded(f"the model is too large to decide within "
-                                  f"{megabytes:g} MB of memory") from None
+        raise MemoryLimitExceeded(
+            f"the model is too large to decide within {megabytes:g} MB of memory"
+        ) from None
     finally:
         if lowered:
             resource.setrlimit(resource.RLIMIT_AS, (soft, hard))

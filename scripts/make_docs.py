@@ -1,6 +1,7 @@
 """Regenerate what the docs show of the code: docs/spec.schema.json, the element reference in
 docs/spec.md (from the element registry) and the example output in README.md (from a real run).
 tests/test_docs.py checks that all three are current."""
+
 from __future__ import annotations
 
 import json
@@ -38,11 +39,15 @@ def elements_section() -> str:
         lines.append("|---|---|---|---|")
         exclusive = getattr(cls, "exclusive", ())
         for spec in cls.fields:
-            required = "yes" if spec.required else (
-                "one of " + "/".join(exclusive) if spec.name in exclusive else "no")
+            required = (
+                "yes"
+                if spec.required
+                else ("one of " + "/".join(exclusive) if spec.name in exclusive else "no")
+            )
             default = f" (default `{spec.default}`)" if spec.default not in (None, "") else ""
-            lines.append(f"| `{spec.name}` | {spec.kind} | {required} | "
-                         f"{spec.description}{default} |")
+            lines.append(
+                f"| `{spec.name}` | {spec.kind} | {required} | {spec.description}{default} |"
+            )
         lines.append("")
         lines.append("```yaml")
         lines.append("- " + json.dumps(cls.example, ensure_ascii=False).replace('"', ""))
@@ -70,8 +75,10 @@ def derive_output() -> str:
 def readme(current: str) -> str:
     head, rest = current.split(README_START, 1)
     _, tail = rest.split(README_END, 1)
-    block = f"{README_START}\n```\n$ modelgen derive models/mass_spring_damper.yaml\n" \
-            f"{derive_output()}```\n{README_END}"
+    block = (
+        f"{README_START}\n```\n$ modelgen derive models/mass_spring_damper.yaml\n"
+        f"{derive_output()}```\n{README_END}"
+    )
     return head + block + tail
 
 
@@ -84,8 +91,10 @@ def main() -> None:
     doc.write_text(spec_doc(doc.read_text(encoding="utf-8")), encoding="utf-8")
     readme_path = ROOT / "README.md"
     readme_path.write_text(readme(readme_path.read_text(encoding="utf-8")), encoding="utf-8")
-    print("wrote docs/spec.schema.json, the element reference in docs/spec.md and README.md's "
-          "example output")
+    print(
+        "wrote docs/spec.schema.json, the element reference in docs/spec.md and README.md's "
+        "example output"
+    )
 
 
 if __name__ == "__main__":

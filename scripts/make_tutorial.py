@@ -4,6 +4,7 @@ models, with the real output of every command pasted in, so the tutorial cannot 
 ``python scripts/make_tutorial.py`` runs each command as a subprocess (``python -m modelgen``,
 output piped, so plain) and rewrites the file; ``--check`` only reports whether it is current.
 """
+
 from __future__ import annotations
 
 import os
@@ -20,14 +21,21 @@ Runner = Callable[[list[str], pathlib.Path], str]
 
 def run_subprocess(args: list[str], cwd: pathlib.Path) -> str:
     """``modelgen ARGS`` run for real, as a user would, in ``cwd``."""
-    result = subprocess.run([sys.executable, "-m", "modelgen", *args], cwd=cwd, check=False,
-                            capture_output=True, text=True, timeout=300,
-                            env={**os.environ, "NO_COLOR": "1"})
+    result = subprocess.run(
+        [sys.executable, "-m", "modelgen", *args],
+        cwd=cwd,
+        check=False,
+        capture_output=True,
+        text=True,
+        timeout=300,
+        env={**os.environ, "NO_COLOR": "1"},
+    )
     # `check` exits 1 for a wrong answer: that is the output the tutorial shows.
     wrong_answer = args[:1] == ["check"] and result.returncode == 1
     if result.returncode != 0 and not wrong_answer:
-        raise RuntimeError(f"modelgen {' '.join(args)} exited with {result.returncode}:\n"
-                           f"{result.stderr}")
+        raise RuntimeError(
+            f"modelgen {' '.join(args)} exited with {result.returncode}:\n{result.stderr}"
+        )
     return result.stdout
 
 
@@ -35,8 +43,7 @@ def sections(report: str) -> dict[str, str]:
     """The plain derive report split at its section titles (a title over a line of '=')."""
     lines = report.splitlines()
     found: dict[str, str] = {}
-    starts = [i for i in range(len(lines) - 1)
-              if lines[i] and lines[i + 1] == "=" * len(lines[i])]
+    starts = [i for i in range(len(lines) - 1) if lines[i] and lines[i + 1] == "=" * len(lines[i])]
     for index, start in enumerate(starts):
         end = starts[index + 1] if index + 1 < len(starts) else len(lines)
         found[lines[start]] = "\n".join(lines[start:end]).rstrip() + "\n"
@@ -61,115 +68,185 @@ def example_one(run: Runner, scratch: pathlib.Path) -> str:
     derived = run(["derive", spec, "--plain"], ROOT)
     report = sections(derived)
     source = (ROOT / spec).read_text(encoding="utf-8")
-    return "\n".join([
-        "## Example 1: the mass–spring–damper (Lecture 2, §5, Eq. 8)\n",
-        ("A spec is a YAML file that records the modelling decisions of the workflow, one field "
-         "per decision. This is the bundled one; `modelgen new NAME --from mass_spring_damper` "
-         "copies it to start your own:\n"),
-        shell("modelgen new my_msd --from mass_spring_damper",
-              run(["new", "my_msd", "--from", "mass_spring_damper"], scratch)),
-        block(source, "yaml"),
-        ("`modelgen validate` checks the spec before anything is derived: a misspelled name or "
-         "a malformed expression is reported with its file, line and column.\n"),
-        shell(f"modelgen validate {spec}", run(["validate", spec], ROOT)),
-        "### Steps 1 and 2: objective, system boundary and assumptions\n",
-        ("The fields `objective`, `boundary` (what the model includes, what it leaves outside) "
-         "and `assumptions` open the derivation, exactly as the lecture states them before "
-         f"deriving anything. Every block below is a section of `modelgen derive {spec}`:\n"),
-        block(section_of(report, "Model")),
-        "### Step 3: coordinates and sign conventions\n",
-        ("Each coordinate names its body, its inertia and its positive direction. Forces are "
-         "written along that direction, as the free-body diagram of Fig. 3 draws them. The "
-         "Derivation section numbers its steps as the lecture's §5 example does:\n"),
-        block(section_of(report, "Derivation")),
-        "### Step 4: inputs, disturbances, outputs, states and parameters\n",
-        ("Every declared name takes one of the roles of the lecture's Table 1. The states are "
-         "chosen by modelgen (x1 = q, x2 = q', as in Eq. 12); the output is what the sensor "
-         "measures:\n"),
-        block(section_of(report, "Quantities")),
-        "### Steps 5 and 6: apply the physical law, obtain and check the equation\n",
-        ("Newton's second law sums the forces of Step 3 (the Derivation section above); moving "
-         "the unknowns to the left gives the governing equation, Eq. (8). Check it as the "
-         "lecture asks: every term is a force; the spring and damper terms carry a plus sign on "
-         "the left, so they oppose motion; with b = k = 0 it reduces to m q'' = u + d.\n"),
-        block(section_of(report, "Governing")),
-        ("`modelgen units` does the dimensional check term by term, from the units the spec "
-         "declares:\n"),
-        shell(f"modelgen units {spec}", run(["units", spec], ROOT)),
-        ("The classification (§7) gives the order, the initial conditions it needs, and each "
-         "verdict with the term that decides it:\n"),
-        block(section_of(report, "Classification")),
-        ("The first-order state form (§8, Eqs. 13 and 14) and, because the model is linear and "
-         "time-invariant, its matrices:\n"),
-        block(section_of(report, "State form")),
-        "### Step 7: validate, refine, write up\n",
-        ("Refining a model means changing an assumption in the spec and deriving again: a "
-         "cubic spring (`models/cubic_spring.yaml`, Eq. 10) or Coulomb friction "
-         "(`models/coulomb_friction.yaml`) turn the same mass into a nonlinear model. For the "
-         "write-up, `modelgen latex` prints the equations in LaTeX, in the same order as the "
-         "text; `--standalone -o msd.tex` writes a complete document that compiles with "
-         "`pdflatex msd.tex`:\n"),
-        shell(f"modelgen latex {spec}", run(["latex", spec], ROOT)),
-        "### Checking homework\n",
-        ("A student's answer is checked against the derived model: an equation is right up to "
-         "a nonzero factor and rearrangement, in plain syntax or LaTeX, and a wrong one is "
-         "told what is wrong. Homework 4's state equations, the first with a sign error on "
-         "the input (exit code 1 when anything is wrong):\n"),
-        shell(f"modelgen check models/hw4_state_form.yaml --state \"x1' = x2\" "
-              f"--state \"x2' = -(k/m)*x1 - (b/m)*x2 - u/m\"",
-              run(["check", "models/hw4_state_form.yaml", "--state", "x1' = x2",
-                   "--state", "x2' = -(k/m)*x1 - (b/m)*x2 - u/m"], ROOT)),
-        "and Eq. (8) in LaTeX, divided by m:\n",
-        shell(f"modelgen check {spec} --ode '\\ddot{{q}} + \\frac{{b}}{{m}}\\dot{{q}} + "
-              f"\\frac{{k}}{{m}}q = \\frac{{u + d}}{{m}}'",
-              run(["check", spec, "--ode",
-                   "\\ddot{q} + \\frac{b}{m}\\dot{q} + \\frac{k}{m}q = \\frac{u + d}{m}"], ROOT)),
-    ])
+    return "\n".join(
+        [
+            "## Example 1: the mass–spring–damper (Lecture 2, §5, Eq. 8)\n",
+            (
+                "A spec is a YAML file that records the modelling decisions of the workflow, one field "
+                "per decision. This is the bundled one; `modelgen new NAME --from mass_spring_damper` "
+                "copies it to start your own:\n"
+            ),
+            shell(
+                "modelgen new my_msd --from mass_spring_damper",
+                run(["new", "my_msd", "--from", "mass_spring_damper"], scratch),
+            ),
+            block(source, "yaml"),
+            (
+                "`modelgen validate` checks the spec before anything is derived: a misspelled name or "
+                "a malformed expression is reported with its file, line and column.\n"
+            ),
+            shell(f"modelgen validate {spec}", run(["validate", spec], ROOT)),
+            "### Steps 1 and 2: objective, system boundary and assumptions\n",
+            (
+                "The fields `objective`, `boundary` (what the model includes, what it leaves outside) "
+                "and `assumptions` open the derivation, exactly as the lecture states them before "
+                f"deriving anything. Every block below is a section of `modelgen derive {spec}`:\n"
+            ),
+            block(section_of(report, "Model")),
+            "### Step 3: coordinates and sign conventions\n",
+            (
+                "Each coordinate names its body, its inertia and its positive direction. Forces are "
+                "written along that direction, as the free-body diagram of Fig. 3 draws them. The "
+                "Derivation section numbers its steps as the lecture's §5 example does:\n"
+            ),
+            block(section_of(report, "Derivation")),
+            "### Step 4: inputs, disturbances, outputs, states and parameters\n",
+            (
+                "Every declared name takes one of the roles of the lecture's Table 1. The states are "
+                "chosen by modelgen (x1 = q, x2 = q', as in Eq. 12); the output is what the sensor "
+                "measures:\n"
+            ),
+            block(section_of(report, "Quantities")),
+            "### Steps 5 and 6: apply the physical law, obtain and check the equation\n",
+            (
+                "Newton's second law sums the forces of Step 3 (the Derivation section above); moving "
+                "the unknowns to the left gives the governing equation, Eq. (8). Check it as the "
+                "lecture asks: every term is a force; the spring and damper terms carry a plus sign on "
+                "the left, so they oppose motion; with b = k = 0 it reduces to m q'' = u + d.\n"
+            ),
+            block(section_of(report, "Governing")),
+            (
+                "`modelgen units` does the dimensional check term by term, from the units the spec "
+                "declares:\n"
+            ),
+            shell(f"modelgen units {spec}", run(["units", spec], ROOT)),
+            (
+                "The classification (§7) gives the order, the initial conditions it needs, and each "
+                "verdict with the term that decides it:\n"
+            ),
+            block(section_of(report, "Classification")),
+            (
+                "The first-order state form (§8, Eqs. 13 and 14) and, because the model is linear and "
+                "time-invariant, its matrices:\n"
+            ),
+            block(section_of(report, "State form")),
+            "### Step 7: validate, refine, write up\n",
+            (
+                "Refining a model means changing an assumption in the spec and deriving again: a "
+                "cubic spring (`models/cubic_spring.yaml`, Eq. 10) or Coulomb friction "
+                "(`models/coulomb_friction.yaml`) turn the same mass into a nonlinear model. For the "
+                "write-up, `modelgen latex` prints the equations in LaTeX, in the same order as the "
+                "text; `--standalone -o msd.tex` writes a complete document that compiles with "
+                "`pdflatex msd.tex`:\n"
+            ),
+            shell(f"modelgen latex {spec}", run(["latex", spec], ROOT)),
+            "### Checking homework\n",
+            (
+                "A student's answer is checked against the derived model: an equation is right up to "
+                "a nonzero factor and rearrangement, in plain syntax or LaTeX, and a wrong one is "
+                "told what is wrong. Homework 4's state equations, the first with a sign error on "
+                "the input (exit code 1 when anything is wrong):\n"
+            ),
+            shell(
+                f'modelgen check models/hw4_state_form.yaml --state "x1\' = x2" '
+                f'--state "x2\' = -(k/m)*x1 - (b/m)*x2 - u/m"',
+                run(
+                    [
+                        "check",
+                        "models/hw4_state_form.yaml",
+                        "--state",
+                        "x1' = x2",
+                        "--state",
+                        "x2' = -(k/m)*x1 - (b/m)*x2 - u/m",
+                    ],
+                    ROOT,
+                ),
+            ),
+            "and Eq. (8) in LaTeX, divided by m:\n",
+            shell(
+                f"modelgen check {spec} --ode '\\ddot{{q}} + \\frac{{b}}{{m}}\\dot{{q}} + "
+                f"\\frac{{k}}{{m}}q = \\frac{{u + d}}{{m}}'",
+                run(
+                    [
+                        "check",
+                        spec,
+                        "--ode",
+                        "\\ddot{q} + \\frac{b}{m}\\dot{q} + \\frac{k}{m}q = \\frac{u + d}{m}",
+                    ],
+                    ROOT,
+                ),
+            ),
+        ]
+    )
 
 
 def example_two(run: Runner) -> str:
     spec = "models/pendulum.yaml"
     source = (ROOT / spec).read_text(encoding="utf-8")
-    return "\n".join([
-        "## Example 2: the nonlinear pendulum (Lecture 2, §7)\n",
-        ("The same workflow for a rotational body: the coordinate is the angle `theta` with "
-         "inertia `J`, the loads are torques, and gravity enters through `sin(theta)`. The "
-         "spec:\n"),
-        block(source, "yaml"),
-        ("The whole derivation in one command. Read it against the workflow: Model (Steps 1 "
-         "and 2), Quantities (Step 4), Derivation (Steps 3 and 5), Governing equations and "
-         "Classification (Step 6). The sine makes the model nonlinear but smooth, and with "
-         "constant parameters it stays time-invariant; it still has a first-order state form, "
-         "but no A, B, C, D matrices:\n"),
-        shell(f"modelgen derive {spec}", run(["derive", spec], ROOT)),
-        ("Step 7 asks where the model is used. Near the hanging equilibrium θ = 0 the sine is "
-         "close to θ, and `modelgen linearize` gives the linear model that holds there:\n"),
-        shell(f"modelgen linearize {spec} --at theta=0",
-              run(["linearize", spec, "--at", "theta=0"], ROOT)),
-        ("The JSON form carries the same results for scripts and grading; here the "
-         "classification alone:\n"),
-        shell(f"modelgen classify {spec} --format json",
-              run(["classify", spec, "--format", "json"], ROOT)),
-        ("And the LaTeX of the equations, with θ written `\\theta` and θ̇ written "
-         "`\\dot{\\theta}`:\n"),
-        shell(f"modelgen latex {spec}", run(["latex", spec], ROOT)),
-    ])
+    return "\n".join(
+        [
+            "## Example 2: the nonlinear pendulum (Lecture 2, §7)\n",
+            (
+                "The same workflow for a rotational body: the coordinate is the angle `theta` with "
+                "inertia `J`, the loads are torques, and gravity enters through `sin(theta)`. The "
+                "spec:\n"
+            ),
+            block(source, "yaml"),
+            (
+                "The whole derivation in one command. Read it against the workflow: Model (Steps 1 "
+                "and 2), Quantities (Step 4), Derivation (Steps 3 and 5), Governing equations and "
+                "Classification (Step 6). The sine makes the model nonlinear but smooth, and with "
+                "constant parameters it stays time-invariant; it still has a first-order state form, "
+                "but no A, B, C, D matrices:\n"
+            ),
+            shell(f"modelgen derive {spec}", run(["derive", spec], ROOT)),
+            (
+                "Step 7 asks where the model is used. Near the hanging equilibrium θ = 0 the sine is "
+                "close to θ, and `modelgen linearize` gives the linear model that holds there:\n"
+            ),
+            shell(
+                f"modelgen linearize {spec} --at theta=0",
+                run(["linearize", spec, "--at", "theta=0"], ROOT),
+            ),
+            (
+                "The JSON form carries the same results for scripts and grading; here the "
+                "classification alone:\n"
+            ),
+            shell(
+                f"modelgen classify {spec} --format json",
+                run(["classify", spec, "--format", "json"], ROOT),
+            ),
+            (
+                "And the LaTeX of the equations, with θ written `\\theta` and θ̇ written "
+                "`\\dot{\\theta}`:\n"
+            ),
+            shell(f"modelgen latex {spec}", run(["latex", spec], ROOT)),
+        ]
+    )
 
 
 def tutorial(run: Runner = run_subprocess) -> str:
     with tempfile.TemporaryDirectory(prefix="modelgen-tutorial-") as scratch:
         first = example_one(run, pathlib.Path(scratch))
-    return "\n".join([
-        "# Tutorial: Lecture 2's modelling workflow with modelgen\n",
-        ("Lecture 2 (§10) turns a physical system into a dynamic model in seven steps: define "
-         "the objective and the system boundary; state the modelling assumptions; choose "
-         "coordinates and sign conventions; identify inputs, disturbances, outputs, states and "
-         "parameters; apply physical laws; obtain and check the differential equations; "
-         "validate and refine. This tutorial does them with modelgen for two bundled models. "
-         "`modelgen models` lists the others; `docs/cli.md` describes every command.\n"),
-        ("<!-- Generated by scripts/make_tutorial.py from real runs: do not edit by hand. "
-         "Regenerate with `python scripts/make_tutorial.py`. -->\n"),
-        first, example_two(run)])
+    return "\n".join(
+        [
+            "# Tutorial: Lecture 2's modelling workflow with modelgen\n",
+            (
+                "Lecture 2 (§10) turns a physical system into a dynamic model in seven steps: define "
+                "the objective and the system boundary; state the modelling assumptions; choose "
+                "coordinates and sign conventions; identify inputs, disturbances, outputs, states and "
+                "parameters; apply physical laws; obtain and check the differential equations; "
+                "validate and refine. This tutorial does them with modelgen for two bundled models. "
+                "`modelgen models` lists the others; `docs/cli.md` describes every command.\n"
+            ),
+            (
+                "<!-- Generated by scripts/make_tutorial.py from real runs: do not edit by hand. "
+                "Regenerate with `python scripts/make_tutorial.py`. -->\n"
+            ),
+            first,
+            example_two(run),
+        ]
+    )
 
 
 def main(argv: list[str]) -> int:

@@ -3,6 +3,7 @@
 Run from anywhere: ``python scripts/regenerate_golden.py`` (or with model names to regenerate
 only those). Golden files are never edited by hand; review the diff, then commit it.
 """
+
 from __future__ import annotations
 
 import os
@@ -44,8 +45,10 @@ def render(model: str, suffix: str) -> str:
     finally:
         os.chdir(previous)
     if result.exit_code != 0:
-        raise RuntimeError(f"modelgen {' '.join(command(model, suffix))} exited with "
-                           f"{result.exit_code}:\n{result.output}")
+        raise RuntimeError(
+            f"modelgen {' '.join(command(model, suffix))} exited with "
+            f"{result.exit_code}:\n{result.output}"
+        )
     return result.stdout
 
 
@@ -73,8 +76,10 @@ def main(argv: list[str]) -> int:
     bundled = set(bundled_models())
     for stale in sorted(GOLDEN.glob("*.*")):
         if stale.suffix[1:] in FORMATS and stale.stem not in bundled:
-            print(f"note: {stale.relative_to(ROOT)} has no bundled model; remove it if the "
-                  "model was deleted")
+            print(
+                f"note: {stale.relative_to(ROOT)} has no bundled model; remove it if the "
+                "model was deleted"
+            )
     print(f"{changed} golden file(s) changed, {len(models) * len(FORMATS)} checked")
     return 0
 

@@ -1,4 +1,5 @@
 """Helpers for the check tests: one Checker per bundled model, built once per test run."""
+
 from __future__ import annotations
 
 import os
@@ -26,8 +27,9 @@ def grade(name: str, latex: bool = False, **answers: object) -> Grade:
 
 def one(name: str, kind: str, text: str, **more: object) -> Result:
     """The result of a single answer (more: other answers it is given with, e.g. states)."""
-    results = grade(name, **{kind: [text] if kind in ("ode", "state", "output") else text},
-                    **more).results
+    results = grade(
+        name, **{kind: [text] if kind in ("ode", "state", "output") else text}, **more
+    ).results
     return next(r for r in results if r.kind == kind and r.answer == text)
 
 

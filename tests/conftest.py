@@ -1,4 +1,5 @@
 """Shared fixtures: the CLI runner and a helper to write spec files."""
+
 from __future__ import annotations
 
 import os
@@ -27,6 +28,7 @@ def run():
 @pytest.fixture
 def write_spec(tmp_path):
     """Write text (or bytes) to a spec file in tmp_path and return its path as a string."""
+
     def write(text: str | bytes, name: str = "spec.yaml") -> str:
         path = tmp_path / name
         if isinstance(text, bytes):

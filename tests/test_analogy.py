@@ -1,4 +1,5 @@
 """Analogies of Lecture 2, Table 3: the analogue spec derives to the same structure."""
+
 from __future__ import annotations
 
 import os
@@ -44,8 +45,7 @@ def test_msd_to_series_rlc(tmp_path: Path) -> None:
     assert equations(twin) == ["L*q_e'' + R*q_e' + q_e/C = u + d"]
     assert same_structure(source, twin, found)
     assert found.names == {"m": "L", "b": "R", "k": "C", "q": "q_e"}
-    assert "  C: {description: \"capacitance; 1/C is the analogue of k\", unit: F}\n" in (
-        found.yaml)
+    assert '  C: {description: "capacitance; 1/C is the analogue of k", unit: F}\n' in (found.yaml)
     assert check_units(twin).verdict() == "units: consistent"
 
 
@@ -63,14 +63,16 @@ def test_msd_becomes_the_series_circuit_of_table_3(tmp_path: Path) -> None:
 
 
 @pytest.mark.skipif(not CIRCUITS, reason="the circuit models are not bundled")
-@pytest.mark.parametrize(("name", "target", "expected"), [
-    ("rlc_series", "translational", ["m*q'' + b*q' + k*q = v"]),
-    ("rlc_series", "rotational", ["J*theta'' + b_theta*theta' + k_theta*theta = v"]),
-    ("rl_series", "translational", ["m*v_q' + b*v_q = v"]),
-    ("rc_lowpass", "translational", ["b*q' + k*q = v_in"]),
-])
-def test_circuits_to_mechanics(name: str, target: str, expected: list[str],
-                               tmp_path: Path) -> None:
+@pytest.mark.parametrize(
+    ("name", "target", "expected"),
+    [
+        ("rlc_series", "translational", ["m*q'' + b*q' + k*q = v"]),
+        ("rlc_series", "rotational", ["J*theta'' + b_theta*theta' + k_theta*theta = v"]),
+        ("rl_series", "translational", ["m*v_q' + b*v_q = v"]),
+        ("rc_lowpass", "translational", ["b*q' + k*q = v_in"]),
+    ],
+)
+def test_circuits_to_mechanics(name: str, target: str, expected: list[str], tmp_path: Path) -> None:
     source, found, twin = derived_analogue(name, target, tmp_path)
     assert equations(twin) == expected
     assert same_structure(source, twin, found)
@@ -92,8 +94,10 @@ def test_msd_to_rotational_is_eq_15(tmp_path: Path) -> None:
 
 
 def test_rotational_to_translational_and_electrical(tmp_path: Path) -> None:
-    for target, expected in (("translational", "m*q'' + b*q' + k*q = tau"),
-                             ("electrical", "L*q_e'' + R*q_e' + q_e/C = tau")):
+    for target, expected in (
+        ("translational", "m*q'' + b*q' + k*q = tau"),
+        ("electrical", "L*q_e'' + R*q_e' + q_e/C = tau"),
+    ):
         source, found, twin = derived_analogue("rotational", target, tmp_path)
         assert equations(twin) == [expected]
         assert same_structure(source, twin, found)
@@ -104,7 +108,8 @@ def test_two_bodies_to_two_meshes(tmp_path: Path) -> None:
     source, found, twin = derived_analogue("two_inertia_shaft", "electrical", tmp_path)
     assert equations(twin) == [
         "L1*q_e1'' + (R + R1)*q_e1' - R*q_e2' + q_e1/C - q_e2/C = tau",
-        "L2*q_e2'' + (R + R2)*q_e2' - R*q_e1' + q_e2/C - q_e1/C = -tau_l"]
+        "L2*q_e2'' + (R + R2)*q_e2' - R*q_e1' + q_e2/C - q_e1/C = -tau_l",
+    ]
     assert same_structure(source, twin, found)
     assert check_units(twin).verdict() == "units: consistent"
 
@@ -120,7 +125,7 @@ def test_velocity_model_becomes_a_current(tmp_path: Path) -> None:
 def test_quarter_car_rotational_keeps_the_prescribed_motion(tmp_path: Path) -> None:
     source, found, twin = derived_analogue("quarter_car", "rotational", tmp_path)
     assert same_structure(source, twin, found)
-    assert "  y_r: {description: \"road height under the tire\", unit: rad}\n" in found.yaml
+    assert '  y_r: {description: "road height under the tire", unit: rad}\n' in found.yaml
 
 
 def test_time_varying_parameters_stay_time_varying(tmp_path: Path) -> None:
@@ -131,29 +136,61 @@ def test_time_varying_parameters_stay_time_varying(tmp_path: Path) -> None:
 
 def test_yaml_is_deterministic() -> None:
     source = model("mass_spring_damper")
-    assert analog(source, "electrical").yaml == analog(model("mass_spring_damper"),
-                                                       "electrical").yaml
+    assert (
+        analog(source, "electrical").yaml == analog(model("mass_spring_damper"), "electrical").yaml
+    )
     assert analog(source, "rotational").yaml.startswith(
         "# The rotational analogue of mass_spring_damper (Lecture 2, Table 3: force-voltage "
         "analogy).\n# Written by 'modelgen analog'; m -> J, b -> b_theta, k -> k_theta.\n"
-        "name: mass_spring_damper_rotational\n")
+        "name: mass_spring_damper_rotational\n"
+    )
 
 
-@pytest.mark.parametrize(("name", "target", "message"), [
-    ("mass_spring_damper", "translational", ("the model is already translational; choose "
-     "another domain")),
-    ("pendulum", "electrical", ("parameter 'm' has no electrical analogue in Table 3 (only "
-     "inertias, dampers and springs do)")),
-    ("hanging_mass", "rotational", ("a weight has no rotational analogue in Table 3 (a gravity "
-     "torque depends on the geometry: write it as a torque)")),
-    ("quarter_car", "electrical", ("a prescribed motion has no analogue in the force-voltage "
-     "series circuit")),
-    ("first_order", "electrical", ("an analogue is made from a translational, rotational or "
-     "series-circuit model of elements (Table 3); this spec has no elements (it gives its "
-     "equations directly)")),
-    ("mass_spring_damper", "thermal", ("--to must be one of translational, rotational, "
-     "electrical, not 'thermal'")),
-])
+@pytest.mark.parametrize(
+    ("name", "target", "message"),
+    [
+        (
+            "mass_spring_damper",
+            "translational",
+            ("the model is already translational; choose another domain"),
+        ),
+        (
+            "pendulum",
+            "electrical",
+            (
+                "parameter 'm' has no electrical analogue in Table 3 (only "
+                "inertias, dampers and springs do)"
+            ),
+        ),
+        (
+            "hanging_mass",
+            "rotational",
+            (
+                "a weight has no rotational analogue in Table 3 (a gravity "
+                "torque depends on the geometry: write it as a torque)"
+            ),
+        ),
+        (
+            "quarter_car",
+            "electrical",
+            ("a prescribed motion has no analogue in the force-voltage series circuit"),
+        ),
+        (
+            "first_order",
+            "electrical",
+            (
+                "an analogue is made from a translational, rotational or "
+                "series-circuit model of elements (Table 3); this spec has no elements (it gives its "
+                "equations directly)"
+            ),
+        ),
+        (
+            "mass_spring_damper",
+            "thermal",
+            ("--to must be one of translational, rotational, electrical, not 'thermal'"),
+        ),
+    ],
+)
 def test_error_analogues(name: str, target: str, message: str) -> None:
     with pytest.raises(AnalogyError) as caught:
         analog(model(name), target)
@@ -162,14 +199,16 @@ def test_error_analogues(name: str, target: str, message: str) -> None:
 
 def test_cli_analog(tmp_path: Path) -> None:
     target = os.fspath(tmp_path / "rlc.yaml")
-    result = cli("analog", os.fspath(MODELS / "mass_spring_damper.yaml"), "--to", "electrical",
-                 "-o", target)
+    result = cli(
+        "analog", os.fspath(MODELS / "mass_spring_damper.yaml"), "--to", "electrical", "-o", target
+    )
     assert result.exit_code == 0
     assert result.stdout == (
         f"wrote {target}: the electrical analogue of mass_spring_damper\n"
         "  mass_spring_damper: m q'' + b q' + k q = u + d\n"
         "  mass_spring_damper_electrical: L q_e'' + R q_e' + q_e/C = u + d\n"
-        "same structure (Lecture 2, Table 3): m -> L, b -> R, k -> 1/C\n")
+        "same structure (Lecture 2, Table 3): m -> L, b -> R, k -> 1/C\n"
+    )
     derived = cli("derive", target, "--plain")
     assert derived.exit_code == 0 and "    L q_e'' + R q_e' + q_e/C = u + d\n" in derived.stdout
     printed = cli("analog", os.fspath(MODELS / "mass_spring_damper.yaml"), "--to", "rotational")
@@ -182,4 +221,5 @@ def test_error_current_source_has_no_twin() -> None:
         analog(model("rlc_parallel"), "translational")
     assert caught.value.message == (
         "a current_source has no mechanical analogue in the force-voltage analogy of Table 3 "
-        "(only linear R, L, C and voltage sources do)")
+        "(only linear R, L, C and voltage sources do)"
+    )

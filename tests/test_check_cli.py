@@ -1,5 +1,6 @@
 """`modelgen check`: exit codes, text and JSON output, answers files, hostile answers, and the
 instructor's anticipated mistakes."""
+
 from __future__ import annotations
 
 import json
@@ -17,34 +18,41 @@ RIGHT = "m*q'' + b*q' + k*q = u + d"
 def test_exit_0_when_everything_is_right(run) -> None:
     result = run("check", MSD, "--ode", RIGHT, "--order", "2")
     assert result.exit_code == 0
-    assert result.stdout == ("ode: m*q'' + b*q' + k*q = u + d\n"
-                             "  correct: matches the model's equation\n"
-                             "order: 2\n"
-                             "  correct: the highest derivative is q'': second order, 2 initial "
-                             "conditions (q(0), q'(0))\n"
-                             "score: 2/2 answers right\n")
+    assert result.stdout == (
+        "ode: m*q'' + b*q' + k*q = u + d\n"
+        "  correct: matches the model's equation\n"
+        "order: 2\n"
+        "  correct: the highest derivative is q'': second order, 2 initial "
+        "conditions (q(0), q'(0))\n"
+        "score: 2/2 answers right\n"
+    )
 
 
 def test_exit_1_when_something_is_wrong(run) -> None:
-    result = run("check", MSD, "--ode", "m*q'' + k*q = u + d", "--classification",
-                 "linear, time-invariant")
+    result = run(
+        "check", MSD, "--ode", "m*q'' + k*q = u + d", "--classification", "linear, time-invariant"
+    )
     assert result.exit_code == 1
-    assert result.stdout == ("ode: m*q'' + k*q = u + d\n"
-                             "  wrong:\n"
-                             "    - the damping term b q' is missing\n"
-                             "classification: linear, time-invariant\n"
-                             "  correct: order 2, linear, time-invariant (LTI)\n"
-                             "score: 1/2 answers right\n")
+    assert result.stdout == (
+        "ode: m*q'' + k*q = u + d\n"
+        "  wrong:\n"
+        "    - the damping term b q' is missing\n"
+        "classification: linear, time-invariant\n"
+        "  correct: order 2, linear, time-invariant (LTI)\n"
+        "score: 1/2 answers right\n"
+    )
 
 
 def test_exit_2_with_a_caret_for_a_malformed_answer(run) -> None:
     result = run("check", MSD, "--ode", RIGHT, "--ode", "m*q'' + b*q' + k*x = u")
     assert result.exit_code == 2
     assert result.stdout == ""
-    assert result.stderr == ("--ode:2:18: error: unknown name 'x': the model's coordinate is q "
-                             "(its states are x1, x2)\n"
-                             "    m*q'' + b*q' + k*x = u\n"
-                             "                     ^\n")
+    assert result.stderr == (
+        "--ode:2:18: error: unknown name 'x': the model's coordinate is q "
+        "(its states are x1, x2)\n"
+        "    m*q'' + b*q' + k*x = u\n"
+        "                     ^\n"
+    )
 
 
 def test_json_report(run) -> None:
@@ -54,9 +62,15 @@ def test_json_report(run) -> None:
     assert data["verdict"] == "wrong" and data["passed"] == 0 and data["total"] == 1
     [answer] = data["answers"]
     assert answer["verdict"] == "wrong"
-    assert answer["faults"] == [{"kind": "sign_error", "message": (
-        "sign error on the damping term: -b q' on the left-hand side should be b q' (the "
-        "damping force opposes the velocity)")}]
+    assert answer["faults"] == [
+        {
+            "kind": "sign_error",
+            "message": (
+                "sign error on the damping term: -b q' on the left-hand side should be b q' (the "
+                "damping force opposes the velocity)"
+            ),
+        }
+    ]
 
 
 def test_latex_answers_detected_or_forced(run) -> None:
@@ -67,13 +81,16 @@ def test_latex_answers_detected_or_forced(run) -> None:
 
 def test_answers_file(run, tmp_path) -> None:
     path = tmp_path / "alice.yaml"
-    path.write_text("student: Alice\n"
-                    "ode: \"m*q'' + b*q' + k*q = u + d\"\n"
-                    "state:\n  - \"x1' = x2\"\n  - \"x2' = -k/m*x1 - b/m*x2 + (u + d)/m\"\n"
-                    "A: [[0, 1], [-k/m, -b/m]]\n"
-                    "classification: LTI\n"
-                    "order: 2\n"
-                    "initial_conditions: [\"q(0)\", \"q'(0)\"]\n", encoding="utf-8")
+    path.write_text(
+        "student: Alice\n"
+        "ode: \"m*q'' + b*q' + k*q = u + d\"\n"
+        'state:\n  - "x1\' = x2"\n  - "x2\' = -k/m*x1 - b/m*x2 + (u + d)/m"\n'
+        "A: [[0, 1], [-k/m, -b/m]]\n"
+        "classification: LTI\n"
+        "order: 2\n"
+        'initial_conditions: ["q(0)", "q\'(0)"]\n',
+        encoding="utf-8",
+    )
     result = run("check", MSD, "--answers", str(path))
     assert result.exit_code == 0, result.stdout
     assert result.stdout.endswith("score: 7/7 answers right\n")
@@ -87,16 +104,19 @@ def test_answers_file_errors_are_located(run, tmp_path) -> None:
     assert result.stderr == f"{path}:2:1: error: unknown answer 'ordr'; did you mean 'order'?\n"
     path.write_text("ode: \"m*q'' + b*q' + k*q = u + dd\"\n", encoding="utf-8")
     result = run("check", MSD, "--answers", str(path))
-    assert result.stderr == (f"{path}:1:32: error: unknown name 'dd'; did you mean d*d?\n"
-                             "    m*q'' + b*q' + k*q = u + dd\n"
-                             "                             ^^\n")
+    assert result.stderr == (
+        f"{path}:1:32: error: unknown name 'dd'; did you mean d*d?\n"
+        "    m*q'' + b*q' + k*q = u + dd\n"
+        "                             ^^\n"
+    )
 
 
 def test_one_way_of_giving_answers(run, tmp_path) -> None:
     result = run("check", MSD, "--ode", RIGHT, "--answers", str(tmp_path / "a.yaml"))
     assert result.exit_code == 2
-    assert result.stderr == ("error: give answers one way: options, --answers FILE, or "
-                             "--answers-dir DIR\n")
+    assert result.stderr == (
+        "error: give answers one way: options, --answers FILE, or --answers-dir DIR\n"
+    )
     result = run("check", MSD)
     assert result.exit_code == 2
     assert result.stderr.startswith("error: no answer to check")
@@ -105,23 +125,26 @@ def test_one_way_of_giving_answers(run, tmp_path) -> None:
 def test_report_needs_csv_or_json(run) -> None:
     result = run("check", MSD, "--ode", RIGHT, "--report", "out.txt")
     assert result.exit_code == 2
-    assert result.stderr == ("error: --report out.txt: the report file must end in .csv or "
-                             ".json\n")
+    assert result.stderr == ("error: --report out.txt: the report file must end in .csv or .json\n")
 
 
 HOSTILE = [
     ("__import__('os').system('ls') = u", "'__import__' is not a valid name"),
-    ("q = \"x\".join(u)", "unexpected '\"': strings are not part of an expression"),
+    ('q = "x".join(u)', "unexpected '\"': strings are not part of an expression"),
     ("lambda: q = u", "unexpected character ':'"),
     ("10^10^10*q = u", "exponent 10000000000 is too large (the limit is 100)"),
     ("((q^100)^100)^100 = u", "exponent 1000000 is too large (the limit is 100)"),
-    ("(q + q' + u + d)^100 = u", ("answer is too large to compare: it expands to more than 3000 "
-                                 "terms")),
+    (
+        "(q + q' + u + d)^100 = u",
+        ("answer is too large to compare: it expands to more than 3000 terms"),
+    ),
     ("(q+1)^100*(q'+1)^100*(u+1)^100 = u", "answer is too large to compare"),
     ("(" * 10_000 + "q" + ")" * 10_000 + " = u", "expression is 20005 characters long"),
     ("(" * 70 + "q" + ")" * 70 + " = u", "expression is nested more than 60 levels deep"),
-    (" + ".join(f"k*q^{i % 90 + 1}" for i in range(1200)) + " = u",
-     "expression has more than 2000 tokens"),
+    (
+        " + ".join(f"k*q^{i % 90 + 1}" for i in range(1200)) + " = u",
+        "expression has more than 2000 tokens",
+    ),
     (r"\input{/etc/passwd} = u", "unknown LaTeX command '\\input'"),
     (r"\write18{rm -rf /} = u", "unknown LaTeX command '\\write'"),
 ]
@@ -139,12 +162,13 @@ def test_hostile_answers_are_rejected_fast(run, answer: str, message: str) -> No
 
 def test_huge_answers_file_is_rejected(run, tmp_path) -> None:
     path = tmp_path / "huge.yaml"
-    path.write_text("ode: \"" + "q + " * 300_000 + "q = u\"\n", encoding="utf-8")
+    path.write_text('ode: "' + "q + " * 300_000 + 'q = u"\n', encoding="utf-8")
     started = time.perf_counter()
     result = run("check", MSD, "--answers", str(path))
     assert result.exit_code == 2
-    assert result.stderr == (f"{path}:1:1: error: file is larger than 1000000 bytes, the limit "
-                             "for an answers file\n")
+    assert result.stderr == (
+        f"{path}:1:1: error: file is larger than 1000000 bytes, the limit for an answers file\n"
+    )
     assert time.perf_counter() - started < 5
 
 
@@ -172,52 +196,73 @@ mistakes:
 def test_anticipated_mistakes_give_the_instructors_feedback(run, tmp_path) -> None:
     spec = tmp_path / "msd.yaml"
     spec.write_text(Path(MSD).read_text(encoding="utf-8") + MISTAKES, encoding="utf-8")
-    result = run("check", str(spec), "--ode", "2*m*q'' + 2*b*q' - 2*k*q = 2*u + 2*d",
-                 "--classification", "time-varying linear", "--state", "x1' = x2",
-                 "--state", "x2' = -k*x1 - b*x2 + u + d", "--order", "first",
-                 "--format", "json")
+    result = run(
+        "check",
+        str(spec),
+        "--ode",
+        "2*m*q'' + 2*b*q' - 2*k*q = 2*u + 2*d",
+        "--classification",
+        "time-varying linear",
+        "--state",
+        "x1' = x2",
+        "--state",
+        "x2' = -k*x1 - b*x2 + u + d",
+        "--order",
+        "first",
+        "--format",
+        "json",
+    )
     data = json.loads(result.stdout)
     first = {a["label"]: a["faults"][0] for a in data["answers"] if a["faults"]}
     assert first == {
-        "ode": {"kind": "anticipated", "message": "The spring pulls the mass back toward "
-                                                  "equilibrium: redraw the free-body diagram."},
-        "classification": {"kind": "anticipated", "message": "Inputs that change with time do "
-                                                             "not make a model time-varying."},
+        "ode": {
+            "kind": "anticipated",
+            "message": "The spring pulls the mass back toward "
+            "equilibrium: redraw the free-body diagram.",
+        },
+        "classification": {
+            "kind": "anticipated",
+            "message": "Inputs that change with time do not make a model time-varying.",
+        },
         "state 2": {"kind": "anticipated", "message": "Divide by m: x2' is an acceleration."},
         "order": {"kind": "anticipated", "message": "Count the derivatives of q."},
     }
     ode = next(a for a in data["answers"] if a["label"] == "ode")
-    assert ode["message"] == ("The spring pulls the mass back toward equilibrium: redraw the "
-                              "free-body diagram. sign error on the spring term: -2 k q on the "
-                              "left-hand side should be 2 k q (the spring force opposes the "
-                              "displacement)")
+    assert ode["message"] == (
+        "The spring pulls the mass back toward equilibrium: redraw the "
+        "free-body diagram. sign error on the spring term: -2 k q on the "
+        "left-hand side should be 2 k q (the spring force opposes the "
+        "displacement)"
+    )
 
 
 def test_error_in_an_anticipated_mistake_points_into_the_spec(run, tmp_path) -> None:
     spec = tmp_path / "msd.yaml"
     text = Path(MSD).read_text(encoding="utf-8")
-    spec.write_text(text + "mistakes:\n  - {answer: \"m*q'' = w\", feedback: no}\n",
-                    encoding="utf-8")
+    spec.write_text(
+        text + "mistakes:\n  - {answer: \"m*q'' = w\", feedback: no}\n", encoding="utf-8"
+    )
     line = text.count("\n") + 2
     result = run("check", str(spec), "--ode", RIGHT)
     assert result.exit_code == 2
     assert result.stderr.splitlines()[0] == (
         f"{spec}:{line}:23: error: unknown name 'w'; declare it in the spec (parameters, "
-        "inputs, disturbances or coordinates)")
+        "inputs, disturbances or coordinates)"
+    )
 
 
 def test_error_bad_mistakes_section(run, tmp_path) -> None:
     spec = tmp_path / "msd.yaml"
     text = Path(MSD).read_text(encoding="utf-8")
-    spec.write_text(text + "mistakes:\n  - {answer: \"m*q'' = u\", kind: odee}\n",
-                    encoding="utf-8")
+    spec.write_text(text + "mistakes:\n  - {answer: \"m*q'' = u\", kind: odee}\n", encoding="utf-8")
     line = text.count("\n") + 2
     result = run("validate", str(spec))
     assert result.exit_code == 2
     assert result.stderr == (
         f"{spec}:{line}:5: error: a mistake needs 'feedback'\n"
         f"{spec}:{line}:33: error: unknown kind 'odee'; did you mean 'ode'?; use one of ode, "
-        "state, output, A, B, C, D, E, F, classification, order, initial_conditions\n")
+        "state, output, A, B, C, D, E, F, classification, order, initial_conditions\n"
+    )
 
 
 def test_same_input_same_bytes_across_hash_seeds(tmp_path) -> None:
@@ -227,10 +272,25 @@ def test_same_input_same_bytes_across_hash_seeds(tmp_path) -> None:
 
     from tests.conftest import ROOT
 
-    args = [sys.executable, "-m", "modelgen", "check", MSD, "--format", "json",
-            "--ode", "m*q'' - b*q' + k*q^3 = u", "--state", "x1' = -k/m*x2 - b/m*x1 + u/m + d/m",
-            "--state", "x2' = x1", "--classification", "nonlinear, time-varying",
-            "--initial-conditions", "q(0)"]
+    args = [
+        sys.executable,
+        "-m",
+        "modelgen",
+        "check",
+        MSD,
+        "--format",
+        "json",
+        "--ode",
+        "m*q'' - b*q' + k*q^3 = u",
+        "--state",
+        "x1' = -k/m*x2 - b/m*x1 + u/m + d/m",
+        "--state",
+        "x2' = x1",
+        "--classification",
+        "nonlinear, time-varying",
+        "--initial-conditions",
+        "q(0)",
+    ]
     outputs = set()
     for seed in ("0", "1", "12345"):
         env = {**os.environ, "PYTHONHASHSEED": seed}

@@ -1,5 +1,6 @@
 """Every bundled model's own output, fed back as answers, is right: as printed, scaled and
 rearranged, and as the LaTeX modelgen writes."""
+
 from __future__ import annotations
 
 import json
@@ -24,9 +25,12 @@ def own_answers(name: str) -> dict[str, object]:
         "output": [f"{o} = {h}" for o, h in zip(form["outputs"], form["h"])],
         "order": str(data["classification"]["order"]),
         "initial_conditions": ", ".join(data["classification"]["initial_conditions"]),
-        "classification": ", ".join([
-            "linear" if data["classification"]["linear"] else "nonlinear",
-            "time-invariant" if data["classification"]["time_invariant"] else "time-varying"]),
+        "classification": ", ".join(
+            [
+                "linear" if data["classification"]["linear"] else "nonlinear",
+                "time-invariant" if data["classification"]["time_invariant"] else "time-varying",
+            ]
+        ),
     }
     for name_ in "ABCDEF":
         rows = form.get(name_)
@@ -61,8 +65,9 @@ def test_scaled_and_rearranged_odes_are_right(name: str) -> None:
     result = grade(name, ode=answers)
     assert_all_right(result)
     messages = {r.message.split(" (the same")[0] for r in result.results}
-    assert all(m.startswith(("equivalent: yours is the model's equation", "correct:"))
-               for m in messages)
+    assert all(
+        m.startswith(("equivalent: yours is the model's equation", "correct:")) for m in messages
+    )
 
 
 @pytest.mark.parametrize("name", MODELS)
@@ -95,7 +100,11 @@ def test_scaled_message_names_the_factor() -> None:
 
 
 def test_system_in_any_order() -> None:
-    result = grade("two_inertia_shaft", ode=[
-        "J2*theta2'' + (b2 + c)*theta2' - c*theta1' + k*theta2 - k*theta1 = -tau_l",
-        "J1*theta1'' + (b1 + c)*theta1' - c*theta2' + k*theta1 - k*theta2 = tau"])
+    result = grade(
+        "two_inertia_shaft",
+        ode=[
+            "J2*theta2'' + (b2 + c)*theta2' - c*theta1' + k*theta2 - k*theta1 = -tau_l",
+            "J1*theta1'' + (b1 + c)*theta1' - c*theta2' + k*theta1 - k*theta2 = tau",
+        ],
+    )
     assert [r.verdict for r in result.results] == ["correct", "correct"]

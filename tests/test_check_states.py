@@ -1,4 +1,5 @@
 """State equations, output equations, matrices, state definitions and different state choices."""
+
 from __future__ import annotations
 
 from tests.check_helpers import grade, messages
@@ -13,9 +14,11 @@ def verdicts(result) -> list[tuple[str, str, str]]:  # type: ignore[no-untyped-d
 
 def test_spec_convention() -> None:
     result = grade(MSD, state=["x1' = x2", X2], output=["y = x1"])
-    assert verdicts(result) == [("state 1", "correct", "correct"),
-                                ("state 2", "correct", "correct"),
-                                ("output", "correct", "correct")]
+    assert verdicts(result) == [
+        ("state 1", "correct", "correct"),
+        ("state 2", "correct", "correct"),
+        ("output", "correct", "correct"),
+    ]
 
 
 def test_scaled_state_equation() -> None:
@@ -26,24 +29,33 @@ def test_scaled_state_equation() -> None:
 def test_state_equation_faults() -> None:
     [_, second] = grade(MSD, state=["x1' = x2", "x2' = -k/m*x1 + b/m*x2 + u/m"]).results
     assert messages(second) == [
-        ("sign error on the damping term: (b/m) x2 on the right-hand side should be -(b/m) x2 "
-        "(the damping force opposes the velocity)"),
-        "the disturbance term d/m is missing"]
+        (
+            "sign error on the damping term: (b/m) x2 on the right-hand side should be -(b/m) x2 "
+            "(the damping force opposes the velocity)"
+        ),
+        "the disturbance term d/m is missing",
+    ]
 
 
 def test_forgetting_to_divide_by_the_mass() -> None:
     [_, second] = grade(MSD, state=["x1' = x2", "x2' = -k*x1 - b*x2 + u + d"]).results
-    assert messages(second) == [("every term of the right-hand side is multiplied by m: divide "
-                                "it by m")]
+    assert messages(second) == [
+        ("every term of the right-hand side is multiplied by m: divide it by m")
+    ]
 
 
 def test_not_in_state_form() -> None:
     [first, _] = grade(MSD, state=["x1' = q'", X2]).results
-    assert messages(first) == [("uses q', which is not a state: write the right-hand side in the "
-                               "states x1, x2 and the inputs")]
+    assert messages(first) == [
+        (
+            "uses q', which is not a state: write the right-hand side in the "
+            "states x1, x2 and the inputs"
+        )
+    ]
     [first, _, missing] = grade(MSD, state=["x1' + x2' = x2", X2]).results
-    assert messages(first) == [("a state equation gives exactly one state derivative, as in "
-                               "x2' = ...; yours has x1', x2'")]
+    assert messages(first) == [
+        ("a state equation gives exactly one state derivative, as in x2' = ...; yours has x1', x2'")
+    ]
     assert missing.message == "the state equation for x1' is missing"
 
 
@@ -51,17 +63,22 @@ def test_missing_and_repeated_state_equations() -> None:
     result = grade(MSD, state=["x1' = x2", "x1' = x2"])
     assert verdicts(result)[1:] == [
         ("state 2", "wrong", "a second equation for x1' (the first is state 1)"),
-        ("state x2'", "wrong", "the state equation for x2' is missing")]
+        ("state x2'", "wrong", "the state equation for x2' is missing"),
+    ]
 
 
 def test_different_state_choice_is_recognised() -> None:
     # States of the student's own names, not defined: what they stand for comes from the answer.
     result = grade(MSD, state=["z1' = -k/m*z2 - b/m*z1 + u/m + d/m", "z2' = z1"])
-    message = ("correct for a different state choice: your states are z1 = q', z2 = q (the "
-               "spec's are x1 = q, x2 = q'); the characteristic polynomial is the model's, "
-               "s^2 + (b/m) s + k/m")
-    assert verdicts(result) == [("state 1", "different_states", message),
-                                ("state 2", "different_states", message)]
+    message = (
+        "correct for a different state choice: your states are z1 = q', z2 = q (the "
+        "spec's are x1 = q, x2 = q'); the characteristic polynomial is the model's, "
+        "s^2 + (b/m) s + k/m"
+    )
+    assert verdicts(result) == [
+        ("state 1", "different_states", message),
+        ("state 2", "different_states", message),
+    ]
     assert result.all_right
 
 
@@ -70,7 +87,8 @@ def test_the_specs_state_names_mean_the_specs_states() -> None:
     result = grade(MSD, state=["x1' = -k/m*x2 - b/m*x1 + u/m + d/m", "x2' = x1"])
     assert [r.verdict for r in result.results] == ["wrong", "wrong"]
     assert [messages(r)[-1] for r in result.results] == [
-        "it would be right for the states x1 = q', x2 = q"] * 2
+        "it would be right for the states x1 = q', x2 = q"
+    ] * 2
     assert not result.all_right
 
 
@@ -86,61 +104,87 @@ def test_wrong_answers_are_not_a_different_choice() -> None:
 
 
 def test_explicit_state_definitions() -> None:
-    result = grade(MSD, states="x1 = q', x2 = q",
-                   state=["x1' = -k/m*x2 - b/m*x1 + u/m + d/m", "x2' = x1"],
-                   output=["y = x2"], A="[[-b/m, -k/m], [1, 0]]")
+    result = grade(
+        MSD,
+        states="x1 = q', x2 = q",
+        state=["x1' = -k/m*x2 - b/m*x1 + u/m + d/m", "x2' = x1"],
+        output=["y = x2"],
+        A="[[-b/m, -k/m], [1, 0]]",
+    )
     assert verdicts(result) == [
-        ("state definitions", "different_states", ("a valid choice of states, different from "
-                                                  "the spec's (x1 = q, x2 = q')")),
+        (
+            "state definitions",
+            "different_states",
+            ("a valid choice of states, different from the spec's (x1 = q, x2 = q')"),
+        ),
         ("state 1", "different_states", "correct for a different state choice"),
         ("state 2", "different_states", "correct for a different state choice"),
         ("output", "different_states", "correct for a different state choice"),
-        ("A", "different_states", "correct for your states")]
+        ("A", "different_states", "correct for your states"),
+    ]
 
 
 def test_explicit_definitions_in_other_names_and_latex() -> None:
-    result = grade(MSD, states=r"z_1 = q, z_2 = \dot{q}",
-                   state=[r"\dot z_1 = z_2", (r"\dot{z}_2 = -\frac{k}{m} z_1 - \frac{b}{m} z_2 + "
-                                             r"\frac{u + d}{m}")])
+    result = grade(
+        MSD,
+        states=r"z_1 = q, z_2 = \dot{q}",
+        state=[
+            r"\dot z_1 = z_2",
+            (
+                r"\dot{z}_2 = -\frac{k}{m} z_1 - \frac{b}{m} z_2 + "
+                r"\frac{u + d}{m}"
+            ),
+        ],
+    )
     assert [r.verdict for r in result.results] == ["correct", "correct", "correct"]
     assert result.results[0].message == "correct: the spec's choice of states"
 
 
 def test_wrong_equations_for_explicit_definitions() -> None:
-    [_, first, _] = grade(MSD, states="x1 = q', x2 = q",
-                          state=["x1' = x2", "x2' = x1"]).results
+    [_, first, _] = grade(MSD, states="x1 = q', x2 = q", state=["x1' = x2", "x2' = x1"]).results
     assert first.verdict == "wrong"
     # x1 is q' here, so x1' = q'': x2 (= q) enters with -k/m, not 1.
     assert messages(first) == [
         "the damping term -(b/m) x1 is missing",
         "wrong coefficient on the spring term (x2): 1 where -k/m is expected",
-        "the input term u/m is missing", "the disturbance term d/m is missing",
-        "dimensionally inconsistent: x2 has units m, not m/s^2"]
+        "the input term u/m is missing",
+        "the disturbance term d/m is missing",
+        "dimensionally inconsistent: x2 has units m, not m/s^2",
+    ]
 
 
 def test_invalid_definitions() -> None:
     result = grade(MSD, states="x1 = q, x2 = 2*q", state=["x1' = x2"])
-    assert verdicts(result)[0] == ("state definitions", "wrong", ("the states x1, x2 are not "
-                                   "independent: they do not determine q, q'"))
+    assert verdicts(result)[0] == (
+        "state definitions",
+        "wrong",
+        ("the states x1, x2 are not independent: they do not determine q, q'"),
+    )
     result = grade(MSD, states="x1 = q, x2 = q''", state=["x1' = x2"])
-    assert messages(result.results[0]) == [("x2 = q'' is not a state: states are made of q, q', "
-                                           "not q''")]
+    assert messages(result.results[0]) == [
+        ("x2 = q'' is not a state: states are made of q, q', not q''")
+    ]
     result = grade(MSD, states="x1 = q", state=["x1' = x2"])
     assert messages(result.results[0])[0] == "the model has 2 states (order 2); you defined 1"
 
 
 def test_matrices_entry_by_entry() -> None:
-    result = grade(MSD, A="[[0, 1], [-k/m, -b/m]]", B="[[0], [1/m]]", E="[0, 1/m]",
-                   C="[1, 0]", D="[0]", F="0")
-    assert verdicts(result) == [("A", "correct", "correct"), ("B", "correct", "correct"),
-                                ("C", "correct", "correct"), ("D", "correct", "correct"),
-                                ("E", "correct", "correct (read as a column)"),
-                                ("F", "correct", "correct")]
+    result = grade(
+        MSD, A="[[0, 1], [-k/m, -b/m]]", B="[[0], [1/m]]", E="[0, 1/m]", C="[1, 0]", D="[0]", F="0"
+    )
+    assert verdicts(result) == [
+        ("A", "correct", "correct"),
+        ("B", "correct", "correct"),
+        ("C", "correct", "correct"),
+        ("D", "correct", "correct"),
+        ("E", "correct", "correct (read as a column)"),
+        ("F", "correct", "correct"),
+    ]
     result = grade(MSD, A="[[0, 1], [-k, b/m]]", B="[[0, 0], [1/m, 1/m]]")
     assert [messages(r) for r in result.results] == [
-        ["A[2,1]: -k where -k/m is expected", ("sign error in A[2,2]: b/m where -b/m is "
-                                              "expected")],
-        ["B has the shape 2x2; it must be 2x1 (a column per input)"]]
+        ["A[2,1]: -k where -k/m is expected", ("sign error in A[2,2]: b/m where -b/m is expected")],
+        ["B has the shape 2x2; it must be 2x1 (a column per input)"],
+    ]
 
 
 def test_latex_matrix() -> None:
@@ -152,16 +196,24 @@ def test_transposed_a_has_the_same_characteristic_polynomial() -> None:
     # A matrix answer is in the spec's states; the same polynomial is a hint, not a pass.
     [result] = grade(MSD, A="[[0, -k/m], [1, -b/m]]").results
     assert result.verdict == "wrong"
-    assert messages(result) == ["A[1,2]: -k/m where 1 is expected",
-                                "A[2,1]: 1 where -k/m is expected",
-                                ("it would be right for another choice of states: it has the "
-                                 "model's characteristic polynomial s^2 + (b/m) s + k/m")]
+    assert messages(result) == [
+        "A[1,2]: -k/m where 1 is expected",
+        "A[2,1]: 1 where -k/m is expected",
+        (
+            "it would be right for another choice of states: it has the "
+            "model's characteristic polynomial s^2 + (b/m) s + k/m"
+        ),
+    ]
 
 
 def test_matrices_of_a_nonlinear_model() -> None:
     [result] = grade("pendulum", A="[[0, 1], [-m*g*l/J, -b/J]]").results
-    assert messages(result) == [("the model is not LTI (nonlinear: m g l sin(θ) is nonlinear in "
-                                "θ), so it has no constant A, B, C, D matrices")]
+    assert messages(result) == [
+        (
+            "the model is not LTI (nonlinear: m g l sin(θ) is nonlinear in "
+            "θ), so it has no constant A, B, C, D matrices"
+        )
+    ]
 
 
 def test_no_disturbance_matrix_without_disturbances() -> None:
@@ -173,13 +225,14 @@ def test_velocity_output() -> None:
     result = grade("msd_velocity_output", output=["y = x2"], C="[0, 1]")
     assert result.all_right
     [result] = grade("msd_velocity_output", output=["y = x1"]).results
-    assert (result.verdict, messages(result)) == ("wrong", [
-        "y = x1 measures q, but this model's output y is q' (= x2)"])
+    assert (result.verdict, messages(result)) == (
+        "wrong",
+        ["y = x1 measures q, but this model's output y is q' (= x2)"],
+    )
 
 
 def test_nonlinear_state_equations() -> None:
     result = grade("pendulum", state=["x1' = x2", "x2' = -m*g*l/J*sin(x1) - b/J*x2 + u/J"])
     assert result.all_right
-    [_, second] = grade("pendulum", state=["x1' = x2", "x2' = -m*g*l/J*x1 - b/J*x2 + u/J"]
-                        ).results
+    [_, second] = grade("pendulum", state=["x1' = x2", "x2' = -m*g*l/J*x1 - b/J*x2 + u/J"]).results
     assert messages(second)[0].startswith("your equation is linear, but the model is nonlinear")

@@ -1,4 +1,5 @@
 """The command line: start-up, exit codes, formats, and the bundled-model commands."""
+
 from __future__ import annotations
 
 import json
@@ -12,19 +13,23 @@ from tests.conftest import ROOT, model_path
 
 
 def test_help_does_not_import_sympy() -> None:
-    code = ("import sys; sys.argv = ['modelgen', '--help']\n"
-            "from modelgen.cli import app\n"
-            "try:\n    app()\nexcept SystemExit:\n    pass\n"
-            "print('sympy' in sys.modules)")
-    result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
-                            cwd=ROOT, check=True)
+    code = (
+        "import sys; sys.argv = ['modelgen', '--help']\n"
+        "from modelgen.cli import app\n"
+        "try:\n    app()\nexcept SystemExit:\n    pass\n"
+        "print('sympy' in sys.modules)"
+    )
+    result = subprocess.run(
+        [sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT, check=True
+    )
     assert result.stdout.strip().splitlines()[-1] == "False"
     assert "derive" in result.stdout
 
 
 def test_python_dash_m(tmp_path) -> None:
-    result = subprocess.run([sys.executable, "-m", "modelgen", "--version"],
-                            capture_output=True, text=True, cwd=ROOT)
+    result = subprocess.run(
+        [sys.executable, "-m", "modelgen", "--version"], capture_output=True, text=True, cwd=ROOT
+    )
     assert result.returncode == 0
     assert result.stdout.startswith("modelgen ")
 
@@ -57,13 +62,23 @@ def test_derive_json_keys_and_determinism(run) -> None:
     second = run("derive", model_path("mass_spring_damper"), "--format", "json").stdout
     assert first == second
     data = json.loads(first)
-    assert list(data) == ["model", "quantities", "coordinates", "derivation", "equations",
-                          "classification", "state_space"]
-    assert data["equations"] == [{"unknown": "q", "lhs": "m*q'' + b*q' + k*q", "rhs": "u + d",
-                                  "order": 2}]
+    assert list(data) == [
+        "model",
+        "quantities",
+        "coordinates",
+        "derivation",
+        "equations",
+        "classification",
+        "state_space",
+    ]
+    assert data["equations"] == [
+        {"unknown": "q", "lhs": "m*q'' + b*q' + k*q", "rhs": "u + d", "order": 2}
+    ]
     assert data["state_space"]["A"] == [["0", "1"], ["-k/m", "-b/m"]]
-    assert data["state_space"]["states"] == [{"name": "x1", "meaning": "q"},
-                                             {"name": "x2", "meaning": "q'"}]
+    assert data["state_space"]["states"] == [
+        {"name": "x1", "meaning": "q"},
+        {"name": "x2", "meaning": "q'"},
+    ]
     assert data["classification"]["lti"] is True
 
 
@@ -71,9 +86,22 @@ def test_json_is_identical_across_hash_seeds() -> None:
     outputs = set()
     for seed in ("0", "1", "12345"):
         env = {**os.environ, "PYTHONHASHSEED": seed}
-        result = subprocess.run([sys.executable, "-m", "modelgen", "derive",
-                                 model_path("quarter_car"), "--format", "json"],
-                                capture_output=True, text=True, cwd=ROOT, env=env, check=True)
+        result = subprocess.run(
+            [
+                sys.executable,
+                "-m",
+                "modelgen",
+                "derive",
+                model_path("quarter_car"),
+                "--format",
+                "json",
+            ],
+            capture_output=True,
+            text=True,
+            cwd=ROOT,
+            env=env,
+            check=True,
+        )
         outputs.add(result.stdout)
     assert len(outputs) == 1
 
@@ -117,8 +145,10 @@ def test_models_lists_bundled(run) -> None:
     names = [line.split()[0] for line in result.stdout.splitlines()]
     bundled = sorted(p[:-5] for p in os.listdir(ROOT / "models") if p.endswith(".yaml"))
     assert names == bundled
-    assert any(line.startswith("mass_spring_damper ") and "Eq. 8" in line
-               for line in result.stdout.splitlines())
+    assert any(
+        line.startswith("mass_spring_damper ") and "Eq. 8" in line
+        for line in result.stdout.splitlines()
+    )
 
 
 def test_new_writes_a_starter(run, tmp_path) -> None:
@@ -135,12 +165,14 @@ def test_new_writes_a_starter(run, tmp_path) -> None:
 def test_new_unknown_model(run, tmp_path) -> None:
     result = run("new", "x", "--from", "rotationl", "-o", str(tmp_path / "x.yaml"))
     assert result.exit_code == 2
-    assert result.stderr == ("error: no bundled model 'rotationl'; did you mean 'rotational'?; "
-                             "see 'modelgen models'\n")
+    assert result.stderr == (
+        "error: no bundled model 'rotationl'; did you mean 'rotational'?; see 'modelgen models'\n"
+    )
 
 
-@pytest.mark.parametrize("name", sorted(p[:-5] for p in os.listdir(ROOT / "models")
-                                        if p.endswith(".yaml")))
+@pytest.mark.parametrize(
+    "name", sorted(p[:-5] for p in os.listdir(ROOT / "models") if p.endswith(".yaml"))
+)
 def test_every_bundled_model_derives(run, name: str) -> None:
     result = run("derive", model_path(name), "--plain")
     assert result.exit_code == 0, result.stderr

@@ -1,5 +1,6 @@
 """Coupled models against hand derivations: the armature-controlled DC motor in both methods,
 gear trains, rack and pinion and lever reduced to the chosen coordinate, and their errors."""
+
 from __future__ import annotations
 
 import dataclasses
@@ -62,11 +63,16 @@ def test_dc_motor_steps() -> None:
     show = ModelPrinter(model, display=False)
     loop, rotor = model.derivation.balances
     assert [(f.label, show.expr(f.value)) for f in loop.forces] == [
-        ("voltage source Va (V)", "-V"), ("resistor Ra (R)", "R*i"), ("inductor La (L)", "L*i'"),
-        ("back emf of motor M (Ke)", "Ke*w")]
+        ("voltage source Va (V)", "-V"),
+        ("resistor Ra (R)", "R*i"),
+        ("inductor La (L)", "L*i'"),
+        ("back emf of motor M (Ke)", "Ke*w"),
+    ]
     assert [(f.label, show.expr(f.value)) for f in rotor.forces] == [
-        ("torque of motor M (Kt)", "Kt*i"), ("rotational damper b", "-b*w"),
-        ("load torque tl", "-tl")]
+        ("torque of motor M (Kt)", "Kt*i"),
+        ("rotational damper b", "-b*w"),
+        ("load torque tl", "-tl"),
+    ]
     assert (rotor.quantity, show.expr(rotor.inertia_term)) == ("torque", "J*w'")
 
 
@@ -74,8 +80,10 @@ def test_dc_motor_node_method() -> None:
     model = derived("dc_motor", "node")
     # KCL at b with the armature flux Ke*theta: phi_La = phi_b - Ke*theta is L times the
     # armature current, so this is the loop equation divided by R.
-    assert equations(model) == ["phi_La'/R + phi_La/L + (Ke/R)*w = V/R",
-                                "J*w' + b*w = (Kt/L)*phi_La - tl"]
+    assert equations(model) == [
+        "phi_La'/R + phi_La/L + (Ke/R)*w = V/R",
+        "J*w' + b*w = (Kt/L)*phi_La - tl",
+    ]
     assert model.classification.order == 2
     assert ModelPrinter(model, display=False).ordered(model.state_space.h[1]) == "x1/L"
 
@@ -84,12 +92,14 @@ def test_gear_train_reflects_the_input_shaft() -> None:
     model = derived("gear_train")
     # theta1 = n theta2: n (J1 n theta2'' + b1 n theta2' - tau) + J2 theta2'' + b2 theta2'
     # + k theta2 = 0.
-    assert equations(model) == [
-        "(J2 + J1*n^2)*theta2'' + (b2 + b1*n^2)*theta2' + k*theta2 = n*tau"]
+    assert equations(model) == ["(J2 + J1*n^2)*theta2'' + (b2 + b1*n^2)*theta2' + k*theta2 = n*tau"]
     assert model.derivation.law == "Newton's second law with kinematic constraints"
     assert model.derivation.notes == (
-        ("the gear (theta1 = n*theta2) eliminates theta1 = n*theta2, and adds the balance of "
-         "theta1, times n, to that of theta2 (the ideal constraint force does no net work)"),)
+        (
+            "the gear (theta1 = n*theta2) eliminates theta1 = n*theta2, and adds the balance of "
+            "theta1, times n, to that of theta2 (the ideal constraint force does no net work)"
+        ),
+    )
     assert matrix(model, "B") == [["0"], ["n/(J2 + J1*n^2)"]]
 
 
@@ -111,44 +121,63 @@ def test_gear_keeps_the_first_shaft_by_default() -> None:
     # theta2 = theta1/n: its balance divided by n joins theta1's; no spring, so in omega.
     assert equations(model) == ["(J1 + J2/n^2)*omega' + (b2/n^2)*omega = tau"]
     assert model.derivation.notes == (
-        ("the gear (theta1 = n*theta2) eliminates theta2 = theta1/n, and adds the balance of "
-         "theta2, times 1/n, to that of theta1 (the ideal constraint force does no net work)"),
-        ("theta1 never enters the equations (no spring acts on it), so the model is written in "
-         "the rate omega = theta1' and needs no angle state"))
+        (
+            "the gear (theta1 = n*theta2) eliminates theta2 = theta1/n, and adds the balance of "
+            "theta2, times 1/n, to that of theta1 (the ideal constraint force does no net work)"
+        ),
+        (
+            "theta1 never enters the equations (no spring acts on it), so the model is written in "
+            "the rate omega = theta1' and needs no angle state"
+        ),
+    )
 
 
 def test_gear_loop_with_consistent_ratios_is_noted() -> None:
-    model = from_text(GEAR + "  - {type: gear, ratio: n, between: [theta1, theta2]}\n"
-                             "  - {type: gear, ratio: 1/n, between: [theta2, theta1]}\n")
+    model = from_text(
+        GEAR + "  - {type: gear, ratio: n, between: [theta1, theta2]}\n"
+        "  - {type: gear, ratio: 1/n, between: [theta2, theta1]}\n"
+    )
     assert model.classification.order == 1
-    assert ("the gear (theta2 = theta1/n) repeats what the other constraints already fix"
-            in model.derivation.notes)
+    assert (
+        "the gear (theta2 = theta1/n) repeats what the other constraints already fix"
+        in model.derivation.notes
+    )
 
 
 def test_error_gear_loop_whose_ratios_disagree() -> None:
-    text = GEAR + ("  - {type: gear, ratio: n, between: [theta1, theta2]}\n"
-                   "  - {type: gear, ratio: p, between: [theta2, theta1]}\n")
-    assert error_of(text) == ("coupled.yaml:12:5: error: the gear (theta2 = p*theta1) closes a "
-                              "loop of constraints whose ratios disagree: the mechanism cannot "
-                              "move")
+    text = GEAR + (
+        "  - {type: gear, ratio: n, between: [theta1, theta2]}\n"
+        "  - {type: gear, ratio: p, between: [theta2, theta1]}\n"
+    )
+    assert error_of(text) == (
+        "coupled.yaml:12:5: error: the gear (theta2 = p*theta1) closes a "
+        "loop of constraints whose ratios disagree: the mechanism cannot "
+        "move"
+    )
 
 
 def test_error_gear_to_ground() -> None:
     text = GEAR + "  - {type: gear, ratio: n, between: [theta1, ground]}\n"
-    assert error_of(text) == ("coupled.yaml:11:5: error: a gear ties two coordinates; 'ground' "
-                              "is not one")
+    assert error_of(text) == (
+        "coupled.yaml:11:5: error: a gear ties two coordinates; 'ground' is not one"
+    )
 
 
 def test_error_gear_keep_is_not_an_end() -> None:
-    text = GEAR.replace("theta2: {inertia: J2}", "theta2: {inertia: J2}\n  theta3: {inertia: J2}"
-                        ) + "  - {type: gear, ratio: n, between: [theta1, theta2], keep: theta3}\n"
-    assert error_of(text) == ("coupled.yaml:12:5: error: 'keep' of a gear must be one of its "
-                              "ends, theta1 or theta2, not 'theta3'")
+    text = (
+        GEAR.replace("theta2: {inertia: J2}", "theta2: {inertia: J2}\n  theta3: {inertia: J2}")
+        + "  - {type: gear, ratio: n, between: [theta1, theta2], keep: theta3}\n"
+    )
+    assert error_of(text) == (
+        "coupled.yaml:12:5: error: 'keep' of a gear must be one of its "
+        "ends, theta1 or theta2, not 'theta3'"
+    )
 
 
 def test_error_gear_ratio_varies_in_time() -> None:
     text = GEAR.replace("n: {}", "n: {time_varying: true}") + (
-        "  - {type: gear, ratio: n, between: [theta1, theta2]}\n")
+        "  - {type: gear, ratio: n, between: [theta1, theta2]}\n"
+    )
     assert error_of(text) == "coupled.yaml:11:5: error: the ratio of a gear must be constant"
 
 
@@ -179,10 +208,14 @@ def test_motor_gear_and_rack_reduce_to_the_rack_coordinate() -> None:
     # theta_m = n theta_p = n x / r: back emf Ke n v / r, force Kt n i / r, and the motor's
     # inertia reflected to the rack as Jm n^2 / r^2.
     loop, node = from_text(DRIVE, "loop"), from_text(DRIVE, "node")
-    assert equations(loop) == ["L*i' + R*i + (Ke*n/r)*v = V",
-                               "(m + Jm*n^2/r^2)*v' + b*v = (Kt*n/r)*i - F"]
-    assert equations(node) == ["phi_La'/R + phi_La/L + (Ke*n/(R*r))*v = V/R",
-                               "(m + Jm*n^2/r^2)*v' + b*v = (Kt*n/(L*r))*phi_La - F"]
+    assert equations(loop) == [
+        "L*i' + R*i + (Ke*n/r)*v = V",
+        "(m + Jm*n^2/r^2)*v' + b*v = (Kt*n/r)*i - F",
+    ]
+    assert equations(node) == [
+        "phi_La'/R + phi_La/L + (Ke*n/(R*r))*v = V/R",
+        "(m + Jm*n^2/r^2)*v' + b*v = (Kt*n/(L*r))*phi_La - F",
+    ]
     assert loop.classification.order == node.classification.order == 2
     show = ModelPrinter(loop, display=False)
     assert show.ordered(loop.state_space.h[1]) == "Kt*x1"
@@ -231,12 +264,15 @@ outputs: {y: w}
 
 def test_error_motor_shaft_is_not_a_body() -> None:
     text = DRIVE.replace("shaft: theta_m", "shaft: q")
-    assert error_of(text) == ("coupled.yaml:15:5: error: the shaft of motor M, 'q', is not a "
-                              "mechanical coordinate")
+    assert error_of(text) == (
+        "coupled.yaml:15:5: error: the shaft of motor M, 'q', is not a mechanical coordinate"
+    )
 
 
 def test_error_body_element_on_a_circuit_coordinate() -> None:
-    text = DRIVE.replace("{type: damper, b: b, between: [x, ground]}",
-                         "{type: damper, b: b, between: [q, ground]}")
-    assert error_of(text) == ("coupled.yaml:18:5: error: a damper acts on 'q', which is a "
-                              "circuit coordinate, not a body")
+    text = DRIVE.replace(
+        "{type: damper, b: b, between: [x, ground]}", "{type: damper, b: b, between: [q, ground]}"
+    )
+    assert error_of(text) == (
+        "coupled.yaml:18:5: error: a damper acts on 'q', which is a circuit coordinate, not a body"
+    )

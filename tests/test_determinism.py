@@ -5,6 +5,7 @@ runs in its own interpreter: one subprocess per seed renders every bundled model
 formats through the Python API (``python tests/test_determinism.py --render``), and the
 outputs are compared byte for byte.
 """
+
 from __future__ import annotations
 
 import difflib
@@ -47,8 +48,14 @@ def render_all() -> dict[str, dict[str, str]]:
 
 
 def run_seed(seed: str) -> dict[str, dict[str, str]]:
-    done = subprocess.run([sys.executable, __file__, "--render"], capture_output=True, check=False,
-                          timeout=300, cwd=ROOT, env={**os.environ, "PYTHONHASHSEED": seed})
+    done = subprocess.run(
+        [sys.executable, __file__, "--render"],
+        capture_output=True,
+        check=False,
+        timeout=300,
+        cwd=ROOT,
+        env={**os.environ, "PYTHONHASHSEED": seed},
+    )
     assert done.returncode == 0, done.stderr.decode("utf-8", "replace")[-3000:]
     return json.loads(done.stdout.decode("utf-8"))
 
@@ -66,18 +73,28 @@ def test_every_model_rendered(renders: dict[str, dict[str, dict[str, str]]]) -> 
 
 
 @pytest.mark.parametrize("model", [path.stem for path in MODELS])
-def test_byte_identical_across_hash_seeds(model: str,
-                                          renders: dict[str, dict[str, dict[str, str]]]) -> None:
+def test_byte_identical_across_hash_seeds(
+    model: str, renders: dict[str, dict[str, dict[str, str]]]
+) -> None:
     first, *others = SEEDS
     reference = renders[first][model]
     for seed in others:
         for name, text in renders[seed][model].items():
             if text != reference[name]:
-                diff = "\n".join(list(difflib.unified_diff(
-                    reference[name].splitlines(), text.splitlines(), f"seed {first}",
-                    f"seed {seed}", lineterm=""))[:40])
-                pytest.fail(f"{model} {name} differs between PYTHONHASHSEED={first} and "
-                            f"{seed}:\n{diff}")
+                diff = "\n".join(
+                    list(
+                        difflib.unified_diff(
+                            reference[name].splitlines(),
+                            text.splitlines(),
+                            f"seed {first}",
+                            f"seed {seed}",
+                            lineterm="",
+                        )
+                    )[:40]
+                )
+                pytest.fail(
+                    f"{model} {name} differs between PYTHONHASHSEED={first} and {seed}:\n{diff}"
+                )
 
 
 def test_same_interpreter_renders_twice_alike() -> None:
@@ -90,7 +107,8 @@ def test_same_interpreter_renders_twice_alike() -> None:
     first = [derive_json(build(path)), standalone_latex(build(path))]
     again = [derive_json(build(path)), standalone_latex(build(path))]
     assert [hashlib.sha256(t.encode()).hexdigest() for t in first] == [
-        hashlib.sha256(t.encode()).hexdigest() for t in again]
+        hashlib.sha256(t.encode()).hexdigest() for t in again
+    ]
 
 
 if __name__ == "__main__" and sys.argv[1:] == ["--render"]:

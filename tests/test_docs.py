@@ -1,4 +1,5 @@
 """The docs show the code as it is: schema file, element reference, README example output."""
+
 from __future__ import annotations
 
 import importlib.util

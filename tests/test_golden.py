@@ -1,5 +1,6 @@
 """Golden outputs: every bundled model's text, JSON and LaTeX output equals its golden file, and
 the generated docs are current. Regenerate with the scripts named in each failure message."""
+
 from __future__ import annotations
 
 import difflib
@@ -28,8 +29,15 @@ REGENERATE = "python scripts/regenerate_golden.py"
 
 
 def _diff(expected: str, actual: str, name: str) -> str:
-    lines = list(difflib.unified_diff(expected.splitlines(), actual.splitlines(),
-                                      f"{name} (golden)", f"{name} (now)", lineterm=""))
+    lines = list(
+        difflib.unified_diff(
+            expected.splitlines(),
+            actual.splitlines(),
+            f"{name} (golden)",
+            f"{name} (now)",
+            lineterm="",
+        )
+    )
     shown = "\n".join(lines[:60])
     return shown + (f"\n... {len(lines) - 60} more diff lines" if len(lines) > 60 else "")
 
@@ -39,15 +47,20 @@ def test_golden_output(model: str, suffix: str) -> None:
     path = golden.golden_path(model, suffix)
     name = str(path.relative_to(ROOT))
     if not path.exists():
-        pytest.fail(f"{name} is missing for the bundled model models/{model}.yaml: run "
-                    f"'{REGENERATE} {model}', review the new file, and commit it", pytrace=False)
+        pytest.fail(
+            f"{name} is missing for the bundled model models/{model}.yaml: run "
+            f"'{REGENERATE} {model}', review the new file, and commit it",
+            pytrace=False,
+        )
     actual = golden.render(model, suffix)
     expected = path.read_text(encoding="utf-8")
     if actual != expected:
-        pytest.fail(f"modelgen {' '.join(golden.command(model, suffix))} no longer matches "
-                    f"{name}. If the change is intended, run '{REGENERATE} {model}' and "
-                    f"commit the updated golden file.\n{_diff(expected, actual, name)}",
-                    pytrace=False)
+        pytest.fail(
+            f"modelgen {' '.join(golden.command(model, suffix))} no longer matches "
+            f"{name}. If the change is intended, run '{REGENERATE} {model}' and "
+            f"commit the updated golden file.\n{_diff(expected, actual, name)}",
+            pytrace=False,
+        )
 
 
 def test_cli_reference_covers_every_command_and_option() -> None:
@@ -63,10 +76,17 @@ def test_cli_reference_covers_every_command_and_option() -> None:
     missing = [name for name in commands if name not in sections]
     assert not missing, f"docs/cli.md has no '## modelgen NAME' section for {missing}"
     for name, command in commands.items():
-        options = [opt for param in command.params for opt in (*param.opts, *param.secondary_opts)
-                   if opt.startswith("-")]
-        undocumented = [opt for opt in options if f"`{opt}" not in sections[name]
-                        and f" {opt}" not in sections[name]]
+        options = [
+            opt
+            for param in command.params
+            for opt in (*param.opts, *param.secondary_opts)
+            if opt.startswith("-")
+        ]
+        undocumented = [
+            opt
+            for opt in options
+            if f"`{opt}" not in sections[name] and f" {opt}" not in sections[name]
+        ]
         assert not undocumented, f"docs/cli.md, modelgen {name}: document {undocumented}"
 
 
@@ -95,5 +115,8 @@ def test_tutorial_is_current() -> None:
     path = ROOT / "docs" / "tutorial.md"
     actual = path.read_text(encoding="utf-8") if path.exists() else ""
     if actual != expected:
-        pytest.fail("docs/tutorial.md is out of date: run 'python scripts/make_tutorial.py' and "
-                    f"commit it.\n{_diff(actual, expected, 'docs/tutorial.md')}", pytrace=False)
+        pytest.fail(
+            "docs/tutorial.md is out of date: run 'python scripts/make_tutorial.py' and "
+            f"commit it.\n{_diff(actual, expected, 'docs/tutorial.md')}",
+            pytrace=False,
+        )

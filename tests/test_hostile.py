@@ -30,6 +30,7 @@ a time, as children forked from one interpreter that has imported modelgen (the 
 as `python -m modelgen`, without a second of imports per case); `test_cold_start` runs two
 cases as real `python -m modelgen` processes to show that the two agree.
 """
+
 from __future__ import annotations
 
 import contextlib
@@ -99,11 +100,17 @@ def read_case(expected: Path) -> Case:
     inputs = [p for p in expected.parent.glob(expected.stem + ".*") if p.suffix != ".expected"]
     assert len(inputs) <= 1, f"{expected.name}: several input files"
     return Case(
-        name=expected.stem, input_file=inputs[0] if inputs else None,
-        args=values["args"][0], exit_code=int(values.get("exit", ["2"])[0]), stderr=stderr,
-        generate=values.get("generate", [""])[0], env=tuple(values.get("env", [])),
+        name=expected.stem,
+        input_file=inputs[0] if inputs else None,
+        args=values["args"][0],
+        exit_code=int(values.get("exit", ["2"])[0]),
+        stderr=stderr,
+        generate=values.get("generate", [""])[0],
+        env=tuple(values.get("env", [])),
         stdout_has=tuple(values.get("stdout-has", [])),
-        stdout_lacks=tuple(values.get("stdout-lacks", [])), xfail=values.get("xfail", [""])[0])
+        stdout_lacks=tuple(values.get("stdout-lacks", [])),
+        xfail=values.get("xfail", [""])[0],
+    )
 
 
 CASES = [read_case(path) for path in sorted(CORPUS.glob("*.expected"))]
@@ -119,7 +126,7 @@ def _generate(case: Case, path: Path) -> None:
     if kind == "pad":  # comment lines up to the given size in bytes
         size = int(argument)
         line = b"# " + b"x" * 97 + b"\n"
-        data = (data + line * ((size - len(data)) // len(line) + 1))[:size - 1] + b"\n"
+        data = (data + line * ((size - len(data)) // len(line) + 1))[: size - 1] + b"\n"
     elif kind == "expand":  # <<<N*TEXT>>> stands for TEXT repeated N times
         data = _REPEAT.sub(lambda match: match.group(2) * int(match.group(1)), data)
     else:
@@ -194,8 +201,13 @@ def serve(jobs: list[dict[str, Any]]) -> dict[str, dict[str, Any]]:
 
     from modelgen.cli import app
 
-    for module in ("modelgen.api", "modelgen.check.checker", "modelgen.render.latex_document",
-                   "modelgen.render.text", "modelgen.render.json"):
+    for module in (
+        "modelgen.api",
+        "modelgen.check.checker",
+        "modelgen.render.latex_document",
+        "modelgen.render.text",
+        "modelgen.render.json",
+    ):
         with contextlib.suppress(Exception):  # a module that fails to import fails its cases
             importlib.import_module(module)
     # One real command imports what typer loads lazily when it parses arguments.
@@ -214,8 +226,10 @@ def serve(jobs: list[dict[str, Any]]) -> dict[str, dict[str, Any]]:
         now = time.perf_counter()
         if pid:
             job, started = running.pop(pid)
-            results[job["name"]] = {"code": os.waitstatus_to_exitcode(status),
-                                    "seconds": now - started}
+            results[job["name"]] = {
+                "code": os.waitstatus_to_exitcode(status),
+                "seconds": now - started,
+            }
             continue
         for pid, (job, started) in list(running.items()):
             if now - started > TIME_LIMIT:
@@ -233,13 +247,27 @@ def run_all(cases: list[Case]) -> dict[str, Outcome]:
     try:
         prepared = [prepare(case, root) for case in cases]
         env = {"NO_COLOR": "1", "COLUMNS": "100"}
-        jobs = [{"name": job.case.name, "cwd": job.folder, "args": list(job.args),
-                 "env": {**env, **dict(item.split("=", 1) for item in job.case.env)},
-                 "stdout": os.fspath(captures / f"{job.case.name}.out"),
-                 "stderr": os.fspath(captures / f"{job.case.name}.err")} for job in prepared]
-        done = subprocess.run([sys.executable, __file__, "--serve"], input=json.dumps(jobs),
-                              capture_output=True, text=True, timeout=600, check=False, cwd=root,
-                              env={**os.environ, "PYTHONHASHSEED": "0"})
+        jobs = [
+            {
+                "name": job.case.name,
+                "cwd": job.folder,
+                "args": list(job.args),
+                "env": {**env, **dict(item.split("=", 1) for item in job.case.env)},
+                "stdout": os.fspath(captures / f"{job.case.name}.out"),
+                "stderr": os.fspath(captures / f"{job.case.name}.err"),
+            }
+            for job in prepared
+        ]
+        done = subprocess.run(
+            [sys.executable, __file__, "--serve"],
+            input=json.dumps(jobs),
+            capture_output=True,
+            text=True,
+            timeout=600,
+            check=False,
+            cwd=root,
+            env={**os.environ, "PYTHONHASHSEED": "0"},
+        )
         assert done.returncode == 0, done.stderr[-3000:]
         results = json.loads(done.stdout)
         outcomes = {}
@@ -247,10 +275,13 @@ def run_all(cases: list[Case]) -> dict[str, Outcome]:
             name = job.case.name
             result = results[name]
             outcomes[name] = Outcome(
-                job.path, sorted(os.listdir(job.folder)), result["code"],
+                job.path,
+                sorted(os.listdir(job.folder)),
+                result["code"],
                 (captures / f"{name}.out").read_text(encoding="utf-8", errors="replace"),
                 (captures / f"{name}.err").read_text(encoding="utf-8", errors="replace"),
-                result["seconds"])
+                result["seconds"],
+            )
         return outcomes
     finally:
         shutil.rmtree(root, ignore_errors=True)
@@ -279,19 +310,31 @@ def test_cold_start(suffix: str, outcomes: dict[str, Outcome], tmp_path: Path) -
     case = next(case for case in CASES if case.name.endswith(suffix))
     job = prepare(case, tmp_path)
     started = time.perf_counter()
-    done = subprocess.run([sys.executable, "-m", "modelgen", *job.args], cwd=job.folder,
-                          capture_output=True, text=True, timeout=TIME_LIMIT, check=False,
-                          preexec_fn=_limit_memory, env={**os.environ, "NO_COLOR": "1"})
+    done = subprocess.run(
+        [sys.executable, "-m", "modelgen", *job.args],
+        cwd=job.folder,
+        capture_output=True,
+        text=True,
+        timeout=TIME_LIMIT,
+        check=False,
+        preexec_fn=_limit_memory,
+        env={**os.environ, "NO_COLOR": "1"},
+    )
     assert time.perf_counter() - started < TIME_LIMIT
     forked = outcomes[case.name]
     assert (done.returncode, done.stdout) == (forked.code, forked.stdout)
-    assert done.stderr.replace(job.path, "{path}") == forked.stderr.replace(forked.path,
-                                                                            "{path}")
+    assert done.stderr.replace(job.path, "{path}") == forked.stderr.replace(forked.path, "{path}")
 
 
-@pytest.mark.parametrize("case", [
-    pytest.param(case, id=case.name, marks=[pytest.mark.xfail(reason=case.xfail)] if case.xfail
-                 else []) for case in CASES])
+@pytest.mark.parametrize(
+    "case",
+    [
+        pytest.param(
+            case, id=case.name, marks=[pytest.mark.xfail(reason=case.xfail)] if case.xfail else []
+        )
+        for case in CASES
+    ],
+)
 def test_hostile(case: Case, outcomes: dict[str, Outcome]) -> None:
     outcome = outcomes[case.name]
     assert outcome.code is not None, f"no answer within {TIME_LIMIT} s"

@@ -1,5 +1,6 @@
 """LaTeX output: the notation, the exact equations of the mass-spring-damper, escaping of spec
 text, and a real pdflatex compile of every bundled model's standalone document."""
+
 from __future__ import annotations
 
 import os
@@ -74,14 +75,14 @@ def msd() -> LatexModel:
 
 
 def test_mass_spring_damper_ode(msd: LatexModel) -> None:
-    assert [msd.ode(ode) for ode in msd.model.odes] == [
-        (r"m \ddot{q} + b \dot{q} + k q", "u + d")]
+    assert [msd.ode(ode) for ode in msd.model.odes] == [(r"m \ddot{q} + b \dot{q} + k q", "u + d")]
 
 
 def test_mass_spring_damper_state_equations(msd: LatexModel) -> None:
     assert msd.state_equations() == [
         (r"\dot{x}_{1}", "x_{2}"),
-        (r"\dot{x}_{2}", r"-\frac{k}{m} x_{1} - \frac{b}{m} x_{2} + \frac{1}{m} u + \frac{1}{m} d")]
+        (r"\dot{x}_{2}", r"-\frac{k}{m} x_{1} - \frac{b}{m} x_{2} + \frac{1}{m} u + \frac{1}{m} d"),
+    ]
     assert msd.output_equations() == [("y", "x_{1}")]
 
 
@@ -89,9 +90,11 @@ def test_mass_spring_damper_matrices(msd: LatexModel) -> None:
     matrices = msd.model.state_space.matrices
     assert matrices is not None
     assert msd.bmatrix(matrices["A"]) == (
-        "\\begin{bmatrix}\n    0 & 1 \\\\\n    -\\frac{k}{m} & -\\frac{b}{m}\n  \\end{bmatrix}")
+        "\\begin{bmatrix}\n    0 & 1 \\\\\n    -\\frac{k}{m} & -\\frac{b}{m}\n  \\end{bmatrix}"
+    )
     assert msd.bmatrix(matrices["B"]) == (
-        "\\begin{bmatrix}\n    0 \\\\\n    \\frac{1}{m}\n  \\end{bmatrix}")
+        "\\begin{bmatrix}\n    0 \\\\\n    \\frac{1}{m}\n  \\end{bmatrix}"
+    )
     assert msd.bmatrix(matrices["C"]) == "\\begin{bmatrix}\n    1 & 0\n  \\end{bmatrix}"
 
 
@@ -109,16 +112,23 @@ def test_latex_command_writes_a_file(tmp_path: pathlib.Path) -> None:
     text = target.read_text(encoding="utf-8")
     assert text.startswith("\\documentclass[11pt]{article}\n\\usepackage{amsmath}\n")
     assert text.endswith("\\end{document}\n")
-    for title in ("Model", "Assumptions", "Variables (Lecture 2, Table 1)",
-                  "Forces on each body", "Law applied", "Governing equations",
-                  "Classification (Lecture 2, \\ensuremath{\\S}7)",
-                  "State form (Lecture 2, \\ensuremath{\\S}8)"):
+    for title in (
+        "Model",
+        "Assumptions",
+        "Variables (Lecture 2, Table 1)",
+        "Forces on each body",
+        "Law applied",
+        "Governing equations",
+        "Classification (Lecture 2, \\ensuremath{\\S}7)",
+        "State form (Lecture 2, \\ensuremath{\\S}8)",
+    ):
         assert f"\\section{{{title}}}\n" in text
     assert "  m \\ddot{q} &= -k q - b \\dot{q} + u + d && \\text{(mass)}\n" in text
     assert "state & $x_{2}$ & $\\dot{q}$ (time derivative of $q$) &  \\\\\n" in text
     assert "parameter & $b$ & viscous damping coefficient & N*s/m \\\\\n" in text
-    assert ("  \\item Linear: every term is linear in $q$, $\\dot{q}$, $\\ddot{q}$, $u$, $d$.\n"
-            in text)
+    assert (
+        "  \\item Linear: every term is linear in $q$, $\\dot{q}$, $\\ddot{q}$, $u$, $d$.\n" in text
+    )
     assert "  \\item \\textbf{Initial conditions}: $q(0)$, $\\dot{q}(0)$.\n" in text
 
 
@@ -134,29 +144,49 @@ def test_repr_latex_for_jupyter() -> None:
         r"$$\begin{aligned} m \ddot{q} + b \dot{q} + k q &= u + d \\ "
         r"\dot{x}_{1} &= x_{2} \\ "
         r"\dot{x}_{2} &= -\frac{k}{m} x_{1} - \frac{b}{m} x_{2} + \frac{1}{m} u + \frac{1}{m} d"
-        r" \\ y &= x_{1} \end{aligned}$$")
+        r" \\ y &= x_{1} \end{aligned}$$"
+    )
 
 
 def test_classification_reasons_in_latex() -> None:
     model = build(str(ROOT / "models" / "coulomb_friction.yaml"))
     items = reasons_latex(model, LatexModel(model))
     assert items[:2] == [
-        (r"\textbf{Order} 2: the highest derivative is $\ddot{q}$: second order, 2 initial "
-         r"conditions ($q(0)$, $\dot{q}(0)$)."),
-        r"\textbf{Initial conditions}: $q(0)$, $\dot{q}(0)$."]
+        (
+            r"\textbf{Order} 2: the highest derivative is $\ddot{q}$: second order, 2 initial "
+            r"conditions ($q(0)$, $\dot{q}(0)$)."
+        ),
+        r"\textbf{Initial conditions}: $q(0)$, $\dot{q}(0)$.",
+    ]
     assert r"Nonsmooth: $F_{0} \operatorname{sgn}(\dot{q})$ jumps at $\dot{q} = 0$." in items
     assert items[-1] == r"\textbf{Verdict}: order 2, nonlinear (nonsmooth), time-invariant."
 
 
-@pytest.mark.parametrize("name, tex", [
-    ("q", "q"), ("q'", r"\dot{q}"), ("q''", r"\ddot{q}"), ("q'''", "q^{(3)}"),
-    ("theta", r"\theta"), ("theta''", r"\ddot{\theta}"), ("b_theta", r"b_{\theta}"),
-    ("k1", "k_{1}"), ("q_e", "q_{e}"), ("q_e'", r"\dot{q}_{e}"), ("x1'", r"\dot{x}_{1}"),
-    ("theta2'", r"\dot{\theta}_{2}"), ("tau_l", r"\tau_{l}"), ("Omega", r"\Omega"),
-    ("v_in", r"v_{\mathrm{in}}"), ("F0", "F_{0}"), ("Kp", r"\mathit{Kp}"),
-    ("k_theta1", r"k_{\theta1}"), ("x_s''''", "x_{s}^{(4)}"),
-    ("a}b", r"\text{a\}b}"),  # never from a validated spec, but escaped all the same
-])
+@pytest.mark.parametrize(
+    "name, tex",
+    [
+        ("q", "q"),
+        ("q'", r"\dot{q}"),
+        ("q''", r"\ddot{q}"),
+        ("q'''", "q^{(3)}"),
+        ("theta", r"\theta"),
+        ("theta''", r"\ddot{\theta}"),
+        ("b_theta", r"b_{\theta}"),
+        ("k1", "k_{1}"),
+        ("q_e", "q_{e}"),
+        ("q_e'", r"\dot{q}_{e}"),
+        ("x1'", r"\dot{x}_{1}"),
+        ("theta2'", r"\dot{\theta}_{2}"),
+        ("tau_l", r"\tau_{l}"),
+        ("Omega", r"\Omega"),
+        ("v_in", r"v_{\mathrm{in}}"),
+        ("F0", "F_{0}"),
+        ("Kp", r"\mathit{Kp}"),
+        ("k_theta1", r"k_{\theta1}"),
+        ("x_s''''", "x_{s}^{(4)}"),
+        ("a}b", r"\text{a\}b}"),  # never from a validated spec, but escaped all the same
+    ],
+)
 def test_names(name: str, tex: str) -> None:
     assert latex_name(name) == tex
 
@@ -186,10 +216,12 @@ def test_terms_signed_as_the_text_output(path: pathlib.Path) -> None:
     show = LatexModel(model)
     text = SyntaxPrinter(model.order_names, display=True)
     terms = [t for ode in model.odes for t in (*ode.lhs, *ode.rhs)]
-    terms += [t for f in (*model.state_space.f, *model.state_space.h)
-              for t in split_terms(f, show.state_order)]
-    assert [term_latex(t, show.printer)[0] for t in terms] == [
-        term_text(t, text)[0] for t in terms]
+    terms += [
+        t
+        for f in (*model.state_space.f, *model.state_space.h)
+        for t in split_terms(f, show.state_order)
+    ]
+    assert [term_latex(t, show.printer)[0] for t in terms] == [term_text(t, text)[0] for t in terms]
 
 
 @pytest.mark.parametrize("path", MODELS, ids=[p.stem for p in MODELS])
@@ -197,19 +229,25 @@ def test_matrix_entries_signed_as_the_text_output(path: pathlib.Path) -> None:
     model = build(str(path))
     show = LatexModel(model)
     text = SyntaxPrinter(model.order_names, display=True)
-    entries = [value for matrix in (model.state_space.matrices or {}).values()
-               for value in matrix.entries.values()]
+    entries = [
+        value
+        for matrix in (model.state_space.matrices or {}).values()
+        for value in matrix.entries.values()
+    ]
     assert [show.expr(e).startswith("-") for e in entries] == [
-        text.doprint(e).startswith("-") for e in entries]
+        text.doprint(e).startswith("-") for e in entries
+    ]
 
 
 def test_escape_text() -> None:
     assert escape_text(r"\input{/etc/passwd} $x$ & # % _ ~ ^^5c [a] <b>|") == (
         r"\ensuremath{\backslash}input\{/etc/passwd\} \ensuremath{\$}x\ensuremath{\$} \& \# "
-        r"\% \_ \~{} \^{}\^{}5c {[}a{]} \ensuremath{<}b\ensuremath{>}\ensuremath{|}")
+        r"\% \_ \~{} \^{}\^{}5c {[}a{]} \ensuremath{<}b\ensuremath{>}\ensuremath{|}"
+    )
     assert escape_text("line\nbreak\ttab\x00") == "line break tab "
     assert escape_text("θ é – 10°C ☃") == (
-        r"\ensuremath{\theta} \'{e} \textendash{} 10\ensuremath{^{\circ}}C ?")
+        r"\ensuremath{\theta} \'{e} \textendash{} 10\ensuremath{^{\circ}}C ?"
+    )
 
 
 def _pdflatex() -> str:
@@ -225,9 +263,21 @@ def compile_tex(tex: str, folder: pathlib.Path, *flags: str) -> subprocess.Compl
     """Run pdflatex as CI does: halt on the first error, no prompts, paranoid file access."""
     (folder / "model.tex").write_text(tex, encoding="utf-8")
     return subprocess.run(
-        [_pdflatex(), "-halt-on-error", "-interaction=nonstopmode", "-recorder", *flags,
-         "model.tex"], cwd=folder, capture_output=True, text=True, timeout=120, check=False,
-        env={**os.environ, "openin_any": "p"})
+        [
+            _pdflatex(),
+            "-halt-on-error",
+            "-interaction=nonstopmode",
+            "-recorder",
+            *flags,
+            "model.tex",
+        ],
+        cwd=folder,
+        capture_output=True,
+        text=True,
+        timeout=120,
+        check=False,
+        env={**os.environ, "openin_any": "p"},
+    )
 
 
 @pytest.mark.parametrize("path", MODELS, ids=[p.stem for p in MODELS])
@@ -242,18 +292,37 @@ def test_equations_fragment_with_twelve_columns_compiles(tmp_path: pathlib.Path)
     itself, so that it compiles in a plain amsmath document."""
     bodies = range(1, 7)
     spec = tmp_path / "chain.yaml"
-    spec.write_text("\n".join([
-        "name: chain", "parameters:", "  m: {description: mass}", "  k: {description: spring}",
-        "inputs:", "  u: {description: force}", "coordinates:",
-        *(f"  x{i}: {{body: mass{i}, inertia: m}}" for i in bodies), "elements:",
-        *(f"  - {{type: spring, k: k, between: [x{i}, {f'x{i - 1}' if i > 1 else 'ground'}]}}"
-          for i in bodies),
-        "  - {type: force, value: u, on: x6}", "outputs:", "  y: x6", ""]), encoding="utf-8")
+    spec.write_text(
+        "\n".join(
+            [
+                "name: chain",
+                "parameters:",
+                "  m: {description: mass}",
+                "  k: {description: spring}",
+                "inputs:",
+                "  u: {description: force}",
+                "coordinates:",
+                *(f"  x{i}: {{body: mass{i}, inertia: m}}" for i in bodies),
+                "elements:",
+                *(
+                    f"  - {{type: spring, k: k, between: [x{i}, {f'x{i - 1}' if i > 1 else 'ground'}]}}"
+                    for i in bodies
+                ),
+                "  - {type: force, value: u, on: x6}",
+                "outputs:",
+                "  y: x6",
+                "",
+            ]
+        ),
+        encoding="utf-8",
+    )
     fragment = equations_latex(build(str(spec)))
     assert "\\setcounter{MaxMatrixCols}{12}\n" in fragment
     assert fragment.count(" & ") > 12 * 11
-    document = ("\\documentclass{article}\n\\usepackage{amsmath}\n\\begin{document}\n"
-                f"{fragment}\\end{{document}}\n")
+    document = (
+        "\\documentclass{article}\n\\usepackage{amsmath}\n\\begin{document}\n"
+        f"{fragment}\\end{{document}}\n"
+    )
     result = compile_tex(document, tmp_path)
     assert result.returncode == 0, result.stdout[-3000:]
 
@@ -299,8 +368,19 @@ def test_hostile_spec_compiles_and_reads_nothing(tmp_path: pathlib.Path) -> None
     tex = result.stdout
     assert r"\ensuremath{\backslash}input\{secret.txt\}" in tex
     body = tex.split("\\begin{document}")[1]
-    for command in ("input", "include", "write", "openout", "newwrite", "immediate", "csname",
-                    "catcode", "endinput", "par ", "end{document}\n\\"):
+    for command in (
+        "input",
+        "include",
+        "write",
+        "openout",
+        "newwrite",
+        "immediate",
+        "csname",
+        "catcode",
+        "endinput",
+        "par ",
+        "end{document}\n\\",
+    ):
         assert f"\\{command}" not in body
     assert "^^" not in tex and body.count("\\end{document}") == 1
     compiled = compile_tex(tex, tmp_path, "-shell-escape")
@@ -309,5 +389,11 @@ def test_hostile_spec_compiles_and_reads_nothing(tmp_path: pathlib.Path) -> None
     assert "secret" not in opened and "passwd" not in opened
     assert "TOP SECRET" not in (tmp_path / "model.log").read_text(encoding="utf-8")
     assert sorted(p.name for p in tmp_path.iterdir()) == [
-        "hostile.yaml", "model.aux", "model.fls", "model.log", "model.pdf", "model.tex",
-        "secret.txt"]
+        "hostile.yaml",
+        "model.aux",
+        "model.fls",
+        "model.log",
+        "model.pdf",
+        "model.tex",
+        "secret.txt",
+    ]

@@ -1,4 +1,5 @@
 """modelgen.limits: the time limit (SIGALRM) and memory cap (RLIMIT_AS) that bound every run."""
+
 from __future__ import annotations
 
 import os
@@ -35,9 +36,13 @@ def test_time_limit_stops_a_long_computation() -> None:
 
 
 def test_time_limit_names_what_it_bounds() -> None:
-    with pytest.raises(limits.TimeLimitExceeded, match="^error: the answer is too large to "
-                                                       "decide within 0.1 s$"), \
-            limits.time_limit(0.1, "the answer"):
+    with (
+        pytest.raises(
+            limits.TimeLimitExceeded,
+            match="^error: the answer is too large to decide within 0.1 s$",
+        ),
+        limits.time_limit(0.1, "the answer"),
+    ):
         spin(5)
 
 
@@ -69,8 +74,12 @@ def test_finished_block_leaves_no_alarm() -> None:
 def test_nested_limit_keeps_the_outer_one() -> None:
     """A per-answer limit inside a whole-run limit must not cancel the run's timer."""
     started = time.monotonic()
-    with pytest.raises(limits.TimeLimitExceeded, match="the run is too large to decide within "
-                                                       "0.4 s"), limits.time_limit(0.4, "the run"):
+    with (
+        pytest.raises(
+            limits.TimeLimitExceeded, match="the run is too large to decide within 0.4 s"
+        ),
+        limits.time_limit(0.4, "the run"),
+    ):
         with limits.time_limit(5, "the answer"):
             spin(0.1)
         spin(5)
@@ -79,16 +88,21 @@ def test_nested_limit_keeps_the_outer_one() -> None:
 
 def test_outer_limit_cuts_a_longer_inner_one() -> None:
     started = time.monotonic()
-    with pytest.raises(limits.TimeLimitExceeded, match="the run is too large"), \
-            limits.time_limit(0.2, "the run"), limits.time_limit(30, "the answer"):
+    with (
+        pytest.raises(limits.TimeLimitExceeded, match="the run is too large"),
+        limits.time_limit(0.2, "the run"),
+        limits.time_limit(30, "the answer"),
+    ):
         spin(5)
     assert time.monotonic() - started < 1.5
 
 
 def test_inner_limit_fires_first_and_outer_continues() -> None:
     with limits.time_limit(5, "the run"):
-        with pytest.raises(limits.TimeLimitExceeded, match="the answer is too large"), \
-                limits.time_limit(0.1, "the answer"):
+        with (
+            pytest.raises(limits.TimeLimitExceeded, match="the answer is too large"),
+            limits.time_limit(0.1, "the answer"),
+        ):
             spin(5)
         remaining = signal.getitimer(signal.ITIMER_REAL)[0]
         assert 3.5 < remaining <= 5
@@ -116,18 +130,23 @@ def test_outside_the_main_thread_runs_unbounded() -> None:
     assert outcome == ["done"]
 
 
-@pytest.mark.parametrize("variable, value, expected", [
-    ("MODELGEN_TIME_LIMIT", "", 60.0),
-    ("MODELGEN_TIME_LIMIT", "2.5", 2.5),
-    ("MODELGEN_TIME_LIMIT", "0", 0.0),
-    ("MODELGEN_MEMORY_LIMIT_MB", "", 2000.0),
-    ("MODELGEN_MEMORY_LIMIT_MB", " 750 ", 750.0),
-])
-def test_configuration(monkeypatch: pytest.MonkeyPatch, variable: str, value: str,
-                       expected: float) -> None:
+@pytest.mark.parametrize(
+    "variable, value, expected",
+    [
+        ("MODELGEN_TIME_LIMIT", "", 60.0),
+        ("MODELGEN_TIME_LIMIT", "2.5", 2.5),
+        ("MODELGEN_TIME_LIMIT", "0", 0.0),
+        ("MODELGEN_MEMORY_LIMIT_MB", "", 2000.0),
+        ("MODELGEN_MEMORY_LIMIT_MB", " 750 ", 750.0),
+    ],
+)
+def test_configuration(
+    monkeypatch: pytest.MonkeyPatch, variable: str, value: str, expected: float
+) -> None:
     monkeypatch.setenv(variable, value)
-    read = limits.time_limit_seconds if variable == "MODELGEN_TIME_LIMIT" else \
-        limits.memory_limit_mb
+    read = (
+        limits.time_limit_seconds if variable == "MODELGEN_TIME_LIMIT" else limits.memory_limit_mb
+    )
     assert read() == expected
 
 
@@ -136,8 +155,9 @@ def test_error_bad_configuration(monkeypatch: pytest.MonkeyPatch, value: str) ->
     monkeypatch.setenv("MODELGEN_TIME_LIMIT", value)
     with pytest.raises(ModelgenError) as caught:
         limits.bounded(lambda: None)
-    assert caught.value.render() == (f"error: MODELGEN_TIME_LIMIT must be a number >= 0 (0 for "
-                                     f"no limit), not {value!r}")
+    assert caught.value.render() == (
+        f"error: MODELGEN_TIME_LIMIT must be a number >= 0 (0 for no limit), not {value!r}"
+    )
 
 
 def test_bounded_returns_the_result(monkeypatch: pytest.MonkeyPatch) -> None:
@@ -147,8 +167,7 @@ def test_bounded_returns_the_result(monkeypatch: pytest.MonkeyPatch) -> None:
     assert signal.getitimer(signal.ITIMER_REAL) == (0.0, 0.0)
 
 
-def test_bounded_stops_a_large_derivation(monkeypatch: pytest.MonkeyPatch,
-                                          tmp_path: Path) -> None:
+def test_bounded_stops_a_large_derivation(monkeypatch: pytest.MonkeyPatch, tmp_path: Path) -> None:
     """A real derivation (a 400-body chain takes seconds) is cut at the configured limit."""
     sys.path.insert(0, os.fspath(ROOT / "benchmarks"))
     try:
@@ -169,8 +188,15 @@ def test_bounded_stops_a_large_derivation(monkeypatch: pytest.MonkeyPatch,
 
 
 def _python(script: str, **env: str) -> subprocess.CompletedProcess[str]:
-    return subprocess.run([sys.executable, "-c", textwrap.dedent(script)], capture_output=True,
-                          text=True, timeout=60, cwd=ROOT, check=False, env={**os.environ, **env})
+    return subprocess.run(
+        [sys.executable, "-c", textwrap.dedent(script)],
+        capture_output=True,
+        text=True,
+        timeout=60,
+        cwd=ROOT,
+        check=False,
+        env={**os.environ, **env},
+    )
 
 
 def test_memory_cap_turns_exhaustion_into_an_error() -> None:
@@ -189,8 +215,9 @@ def test_memory_cap_turns_exhaustion_into_an_error() -> None:
         print("allocated", len(block) >> 20)
     """)
     assert done.returncode == 0, done.stderr
-    assert done.stdout == ("error: the model is too large to decide within 400 MB of memory\n"
-                           "allocated 600\n")
+    assert done.stdout == (
+        "error: the model is too large to decide within 400 MB of memory\nallocated 600\n"
+    )
 
 
 def test_memory_cap_never_raises_a_lower_limit() -> None:
@@ -207,13 +234,16 @@ def test_memory_cap_never_raises_a_lower_limit() -> None:
 
 
 def test_bounded_applies_the_configured_memory_cap() -> None:
-    done = _python("""
+    done = _python(
+        """
         from modelgen import limits
         try:
             limits.bounded(lambda: bytearray(900 * 2**20))
         except limits.MemoryLimitExceeded as error:
             print(error.render())
-    """, MODELGEN_MEMORY_LIMIT_MB="500")
+    """,
+        MODELGEN_MEMORY_LIMIT_MB="500",
+    )
     assert done.returncode == 0, done.stderr
     assert done.stdout == "error: the model is too large to decide within 500 MB of memory\n"
 
@@ -225,8 +255,10 @@ def _guarded_is_bounded() -> bool:
     return "bounded" in inspect.getsource(importlib.import_module("modelgen.cli.app").guarded)
 
 
-@pytest.mark.skipif(not _guarded_is_bounded(), reason="modelgen/cli/app.py:guarded does not "
-                    "apply modelgen.limits.bounded yet")
+@pytest.mark.skipif(
+    not _guarded_is_bounded(),
+    reason="modelgen/cli/app.py:guarded does not apply modelgen.limits.bounded yet",
+)
 def test_cli_reports_the_time_limit(tmp_path: Path) -> None:
     sys.path.insert(0, os.fspath(ROOT / "benchmarks"))
     try:
@@ -235,19 +267,30 @@ def test_cli_reports_the_time_limit(tmp_path: Path) -> None:
         sys.path.remove(os.fspath(ROOT / "benchmarks"))
     path = tmp_path / "chain.yaml"
     path.write_text(specs.chain_yaml(400), encoding="utf-8")
-    done = subprocess.run([sys.executable, "-m", "modelgen", "derive", os.fspath(path),
-                           "--plain"], capture_output=True, text=True, timeout=60, check=False,
-                          env={**os.environ, "MODELGEN_TIME_LIMIT": "0.5"})
+    done = subprocess.run(
+        [sys.executable, "-m", "modelgen", "derive", os.fspath(path), "--plain"],
+        capture_output=True,
+        text=True,
+        timeout=60,
+        check=False,
+        env={**os.environ, "MODELGEN_TIME_LIMIT": "0.5"},
+    )
     assert (done.returncode, done.stdout, done.stderr) == (
-        2, "", "error: the model is too large to decide within 0.5 s\n")
+        2,
+        "",
+        "error: the model is too large to decide within 0.5 s\n",
+    )
 
 
 def test_time_limit_raises_a_given_error_class() -> None:
     """check's per-answer Deadline can be its own subclass and still nest in the run's limit."""
+
     class Deadline(limits.TimeLimitExceeded):
         pass
 
-    with limits.time_limit(5, "the run"), \
-            pytest.raises(Deadline, match="^error: answer is too large to decide within 0.05 s$"), \
-            limits.time_limit(0.05, "answer", Deadline):
+    with (
+        limits.time_limit(5, "the run"),
+        pytest.raises(Deadline, match="^error: answer is too large to decide within 0.05 s$"),
+        limits.time_limit(0.05, "answer", Deadline),
+    ):
         spin(5)

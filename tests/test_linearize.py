@@ -1,5 +1,6 @@
 """Linearization and equilibria: the pendulum about θ = 0 and θ = π, nonsmooth models, and the
 operating-point syntax; --set limiting cases."""
+
 from __future__ import annotations
 
 import os
@@ -43,9 +44,14 @@ def cli(*args: str):  # type: ignore[no-untyped-def]
 
 def no_leftovers(matrix: sympy.MatrixBase) -> bool:
     """No Derivative objects, no time, no state or signal symbols left in a linear matrix."""
-    return all(not entry.has(sympy.Derivative) and not entry.has(symbols.t) and not any(
-        "'" in s.name or s.name in ("theta", "x1", "x2", "u") for s in entry.free_symbols)
-        for entry in matrix)
+    return all(
+        not entry.has(sympy.Derivative)
+        and not entry.has(symbols.t)
+        and not any(
+            "'" in s.name or s.name in ("theta", "x1", "x2", "u") for s in entry.free_symbols
+        )
+        for entry in matrix
+    )
 
 
 def test_pendulum_at_zero() -> None:
@@ -69,7 +75,8 @@ def test_pendulum_at_pi() -> None:
     printer = SyntaxPrinter(pendulum.order_names, display=True)
     (ode,) = linear_odes(pendulum, linear)
     assert f"{join_terms(ode.lhs, printer)} = {join_terms(ode.rhs, printer)}" == (
-        "J δθ'' + b δθ' - m g l δθ = δu")
+        "J δθ'' + b δθ' - m g l δθ = δu"
+    )
 
 
 def test_not_an_equilibrium() -> None:
@@ -86,11 +93,14 @@ def test_holding_torque_makes_an_equilibrium() -> None:
 
 def test_pendulum_equilibria() -> None:
     found = equilibria(model("pendulum"), ["u=0"])
-    assert [e.states for e in found] == [((theta, 0), (theta_rate, 0)),
-                                         ((theta, sympy.pi), (theta_rate, 0))]
+    assert [e.states for e in found] == [
+        ((theta, 0), (theta_rate, 0)),
+        ((theta, sympy.pi), (theta_rate, 0)),
+    ]
     assert found[0].stability == "asymptotically stable"
-    assert found[1].stability == ("unstable (a coefficient of the characteristic polynomial is "
-                                  "negative)")
+    assert found[1].stability == (
+        "unstable (a coefficient of the characteristic polynomial is negative)"
+    )
     assert found[1].linearization.matrices["A"] == sympy.Matrix([[0, 1], [m * g * l / J, -b / J]])
 
 
@@ -111,11 +121,13 @@ def test_hanging_mass_equilibrium_is_the_static_sag() -> None:
 def test_stability_of_small_systems() -> None:
     a, c = sympy.symbols("a c", positive=True)
     assert stability(sympy.ImmutableMatrix([[0, 1], [-a, 0]])) == (
-        "not asymptotically stable (a coefficient of the characteristic polynomial is 0)")
+        "not asymptotically stable (a coefficient of the characteristic polynomial is 0)"
+    )
     assert stability(sympy.ImmutableMatrix([[-a]])) == "asymptotically stable"
     assert stability(sympy.ImmutableMatrix([[a]])).startswith("unstable")
     assert stability(sympy.ImmutableMatrix([[0, 1, 0], [0, 0, 1], [-1, -3, -3]])) == (
-        "asymptotically stable")
+        "asymptotically stable"
+    )
     assert stability(sympy.ImmutableMatrix([[0, 1], [-a, c - a]])).startswith("unknown")
 
 
@@ -127,8 +139,10 @@ def test_error_coulomb_friction_kink() -> None:
     lines = (MODELS / "coulomb_friction.yaml").read_text().splitlines()
     line = next(i for i, text in enumerate(lines, 1) if "type: coulomb_friction" in text)
     assert caught.value.location is not None and caught.value.location.line == line
-    assert "has a kink or jump where q' = 0, and q' = 0 at this point, so it has no " \
-           "derivative there (a nonsmooth model, Lecture 2 §6)" in message
+    assert (
+        "has a kink or jump where q' = 0, and q' = 0 at this point, so it has no "
+        "derivative there (a nonsmooth model, Lecture 2 §6)" in message
+    )
     assert message.startswith("cannot linearize at q = 0, q' = 0")
 
 
@@ -143,16 +157,34 @@ def test_error_equilibria_of_a_nonsmooth_model() -> None:
         equilibria(model("coulomb_friction"), [])
 
 
-@pytest.mark.parametrize(("at", "message"), [
-    (["x=0"], ("--at:1:1: error: unknown name 'x'; did you mean 'x2'?; --at takes one of "
-              "theta, theta', u, x1, x2")),
-    (["theta''=0"], ("--at:1:1: error: 'theta''' cannot be set here; --at takes one of theta, "
-                    "theta', u, x1, x2")),
-    (["theta"], "--at:1:1: error: --at takes NAME=VALUE, not 'theta'"),
-    (["theta=u"], ("--at:1:7: error: 'u' is an input; a value here may use parameters, numbers, "
-                  "pi and t only")),
-    (["theta=0", "x1=1"], "--at:1:1: error: --at gives 'x1' twice"),
-])
+@pytest.mark.parametrize(
+    ("at", "message"),
+    [
+        (
+            ["x=0"],
+            (
+                "--at:1:1: error: unknown name 'x'; did you mean 'x2'?; --at takes one of "
+                "theta, theta', u, x1, x2"
+            ),
+        ),
+        (
+            ["theta''=0"],
+            (
+                "--at:1:1: error: 'theta''' cannot be set here; --at takes one of theta, "
+                "theta', u, x1, x2"
+            ),
+        ),
+        (["theta"], "--at:1:1: error: --at takes NAME=VALUE, not 'theta'"),
+        (
+            ["theta=u"],
+            (
+                "--at:1:7: error: 'u' is an input; a value here may use parameters, numbers, "
+                "pi and t only"
+            ),
+        ),
+        (["theta=0", "x1=1"], "--at:1:1: error: --at gives 'x1' twice"),
+    ],
+)
 def test_error_operating_point(at: list[str], message: str) -> None:
     with pytest.raises(ModelgenError) as caught:
         linearize(model("pendulum"), at)
@@ -160,13 +192,15 @@ def test_error_operating_point(at: list[str], message: str) -> None:
 
 
 def test_set_limiting_case_undamped() -> None:
-    derivation = apply_settings(derive(load_spec(os.fspath(MODELS / "mass_spring_damper.yaml"))),
-                                ["b=0"])
+    derivation = apply_settings(
+        derive(load_spec(os.fspath(MODELS / "mass_spring_damper.yaml"))), ["b=0"]
+    )
     undamped = analyse(derivation)
     printer = SyntaxPrinter(undamped.order_names, display=False)
     (ode,) = undamped.odes
     assert f"{join_terms(ode.lhs, printer)} = {join_terms(ode.rhs, printer)}" == (
-        "m*q'' + k*q = u + d")
+        "m*q'' + k*q = u + d"
+    )
     assert derivation.notes[-1] == "limiting case: b = 0 (set before deriving)"
     assert [f.label for f in derivation.balances[0].forces if f.element == "damper"] == []
 
@@ -179,15 +213,23 @@ def test_set_expression_of_other_parameters() -> None:
     assert critical.state_space.matrices["A"].get(1, 1) == -2 * sympy.sqrt(k * mass) / mass
 
 
-@pytest.mark.parametrize(("setting", "message"), [
-    ("x=0", "--set:1:1: error: unknown parameter 'x'"),
-    ("u=0", "--set:1:1: error: 'u' is an input, not a parameter"),
-    ("b", "--set:1:1: error: --set takes NAME=VALUE (b=0, k=4*m), not 'b'"),
-    ("b=q", ("--set:1:3: error: 'q' is a coordinate; a value here may use parameters, numbers, "
-            "pi and t only")),
-    ("b=1/0", "--set:1:5: error: division by zero"),
-    ("b=b+1", "--set:1:3: error: the value of 'b' may not use 'b' itself"),
-])
+@pytest.mark.parametrize(
+    ("setting", "message"),
+    [
+        ("x=0", "--set:1:1: error: unknown parameter 'x'"),
+        ("u=0", "--set:1:1: error: 'u' is an input, not a parameter"),
+        ("b", "--set:1:1: error: --set takes NAME=VALUE (b=0, k=4*m), not 'b'"),
+        (
+            "b=q",
+            (
+                "--set:1:3: error: 'q' is a coordinate; a value here may use parameters, numbers, "
+                "pi and t only"
+            ),
+        ),
+        ("b=1/0", "--set:1:5: error: division by zero"),
+        ("b=b+1", "--set:1:3: error: the value of 'b' may not use 'b' itself"),
+    ],
+)
 def test_error_set(setting: str, message: str) -> None:
     spec = load_spec(os.fspath(MODELS / "mass_spring_damper.yaml"))
     with pytest.raises(ModelgenError) as caught:
@@ -196,15 +238,16 @@ def test_error_set(setting: str, message: str) -> None:
 
 
 def test_cli_linearize() -> None:
-    result = cli("linearize", os.fspath(MODELS / "pendulum.yaml"), "--at", "theta=pi",
-                 "--plain")
+    result = cli("linearize", os.fspath(MODELS / "pendulum.yaml"), "--at", "theta=pi", "--plain")
     assert result.exit_code == 0
     assert "    J δθ'' + b δθ' - m g l δθ = δu\n" in result.stdout
     assert "    A = [ 0        1    ]\n        [ m g l/J  -b/J ]\n" in result.stdout
-    listed = cli("linearize", os.fspath(MODELS / "pendulum.yaml"), "--equilibrium", "u=0",
-                 "--plain")
-    assert listed.stdout.startswith("Equilibria for u=0\n==================\n"
-                                    "1. θ = 0, θ' = 0: asymptotically stable\n")
+    listed = cli(
+        "linearize", os.fspath(MODELS / "pendulum.yaml"), "--equilibrium", "u=0", "--plain"
+    )
+    assert listed.stdout.startswith(
+        "Equilibria for u=0\n==================\n1. θ = 0, θ' = 0: asymptotically stable\n"
+    )
     assert "2. θ = π, θ' = 0: unstable" in listed.stdout
     kink = cli("linearize", os.fspath(MODELS / "coulomb_friction.yaml"))
     assert kink.exit_code == 2 and "has a kink or jump" in kink.stderr
@@ -213,8 +256,9 @@ def test_cli_linearize() -> None:
 def test_cli_linearize_json() -> None:
     import json
 
-    result = cli("linearize", os.fspath(MODELS / "pendulum.yaml"), "--at", "theta=pi",
-                 "--format", "json")
+    result = cli(
+        "linearize", os.fspath(MODELS / "pendulum.yaml"), "--at", "theta=pi", "--format", "json"
+    )
     data = json.loads(result.stdout)
     assert data["matrices"]["A"] == [["0", "1"], ["m*g*l/J", "-b/J"]]
     assert data["point"] == {"theta": "pi", "theta'": "0", "u": "0"}

@@ -1,5 +1,6 @@
 """Newton derivations of the lecture's models: exact equations, classification with reasons,
 state form and matrices, as Lecture 2 writes them (Eqs. 1, 8, 10, 11, 13-15; homework 1-4)."""
+
 from __future__ import annotations
 
 import pytest
@@ -8,9 +9,12 @@ from modelgen.api import build
 from modelgen.render.math import ModelPrinter
 from tests.conftest import model_path
 
+
 def time_invariant(signal: str = "u") -> str:
-    return (f"time-invariant: no coefficient depends explicitly on t (input signals such as "
-            f"{signal}(t) do not make a model time-varying)")
+    return (
+        f"time-invariant: no coefficient depends explicitly on t (input signals such as "
+        f"{signal}(t) do not make a model time-varying)"
+    )
 
 
 TIME_INVARIANT = time_invariant()
@@ -40,14 +44,15 @@ EQUATIONS = {
     "hanging_mass": ["m*z'' + b*z' + k*z = u - m*g"],
     # Hand derivation: m_s x_s'' = -k_s (x_s - x_u) - b_s (x_s' - x_u') + u, and
     # m_u x_u'' = k_s (x_s - x_u) + b_s (x_s' - x_u') - k_t (x_u - y_r) - u.
-    "quarter_car": ["m_s*x_s'' + b_s*x_s' - b_s*x_u' + k_s*x_s - k_s*x_u = u",
-                    "m_u*x_u'' + b_s*x_u' - b_s*x_s' + (k_s + k_t)*x_u - k_s*x_s = "
-                    "-u + k_t*y_r"],
+    "quarter_car": [
+        "m_s*x_s'' + b_s*x_s' - b_s*x_u' + k_s*x_s - k_s*x_u = u",
+        "m_u*x_u'' + b_s*x_u' - b_s*x_s' + (k_s + k_t)*x_u - k_s*x_s = -u + k_t*y_r",
+    ],
     # J1 θ1'' = -k (θ1 - θ2) - c (θ1' - θ2') - b1 θ1' + τ ; J2 θ2'' = k (θ1 - θ2) + ... - τ_l
-    "two_inertia_shaft": ["J1*theta1'' + (b1 + c)*theta1' - c*theta2' + k*theta1 - k*theta2 = "
-                          "tau",
-                          "J2*theta2'' + (b2 + c)*theta2' - c*theta1' + k*theta2 - k*theta1 = "
-                          "-tau_l"],
+    "two_inertia_shaft": [
+        "J1*theta1'' + (b1 + c)*theta1' - c*theta2' + k*theta1 - k*theta2 = tau",
+        "J2*theta2'' + (b2 + c)*theta2' - c*theta1' + k*theta2 - k*theta1 = -tau_l",
+    ],
 }
 
 
@@ -65,32 +70,58 @@ def test_display_form_of_eq8() -> None:
 
 # Homework 3 (a)-(d) and the lecture's other examples: verdict and the term that decides it.
 CLASSIFICATION = {
-    "hw3_a": ("order 2, linear, time-invariant (LTI)",
-              "linear: every term is linear in x, x', x'', u", TIME_INVARIANT),
-    "hw3_b": ("order 2, nonlinear (smooth), time-invariant",
-              "nonlinear: k*x^3 is cubic in x", TIME_INVARIANT),
-    "hw3_c": ("order 2, linear, time-varying",
-              "linear: every term is linear in x, x', x'', u",
-              "time-varying: b(t) depends explicitly on t"),
-    "hw3_d": ("order 2, nonlinear (smooth), time-invariant",
-              "nonlinear: m*g*l*sin(theta) is nonlinear in theta", time_invariant("tau")),
-    "cubic_spring": ("order 2, nonlinear (smooth), time-invariant",
-                     "nonlinear: k3*q^3 is cubic in q", TIME_INVARIANT),
-    "coulomb_friction": ("order 2, nonlinear (nonsmooth), time-invariant",
-                         "nonlinear: F0*sign(q') is nonlinear and nonsmooth in q'",
-                         TIME_INVARIANT),
-    "time_varying_msd": ("order 2, linear, time-varying",
-                         "linear: every term is linear in q, q', q'', u",
-                         "time-varying: m(t) depends explicitly on t; b(t) depends explicitly "
-                         "on t; k(t) depends explicitly on t"),
-    "first_order": ("order 1, linear, time-invariant (LTI)",
-                    "linear: every term is linear in y, y', u", TIME_INVARIANT),
-    "cruise_control": ("order 1, linear, time-invariant (LTI)",
-                       "linear: every term is linear in v, v', u, d", TIME_INVARIANT),
-    "hanging_mass": ("order 2, linear, time-invariant (LTI)",
-                     "linear: every term is linear in z, z', z'', u; -m*g is a constant forcing "
-                     "term (shift the coordinates to the equilibrium to remove it)",
-                     TIME_INVARIANT),
+    "hw3_a": (
+        "order 2, linear, time-invariant (LTI)",
+        "linear: every term is linear in x, x', x'', u",
+        TIME_INVARIANT,
+    ),
+    "hw3_b": (
+        "order 2, nonlinear (smooth), time-invariant",
+        "nonlinear: k*x^3 is cubic in x",
+        TIME_INVARIANT,
+    ),
+    "hw3_c": (
+        "order 2, linear, time-varying",
+        "linear: every term is linear in x, x', x'', u",
+        "time-varying: b(t) depends explicitly on t",
+    ),
+    "hw3_d": (
+        "order 2, nonlinear (smooth), time-invariant",
+        "nonlinear: m*g*l*sin(theta) is nonlinear in theta",
+        time_invariant("tau"),
+    ),
+    "cubic_spring": (
+        "order 2, nonlinear (smooth), time-invariant",
+        "nonlinear: k3*q^3 is cubic in q",
+        TIME_INVARIANT,
+    ),
+    "coulomb_friction": (
+        "order 2, nonlinear (nonsmooth), time-invariant",
+        "nonlinear: F0*sign(q') is nonlinear and nonsmooth in q'",
+        TIME_INVARIANT,
+    ),
+    "time_varying_msd": (
+        "order 2, linear, time-varying",
+        "linear: every term is linear in q, q', q'', u",
+        "time-varying: m(t) depends explicitly on t; b(t) depends explicitly "
+        "on t; k(t) depends explicitly on t",
+    ),
+    "first_order": (
+        "order 1, linear, time-invariant (LTI)",
+        "linear: every term is linear in y, y', u",
+        TIME_INVARIANT,
+    ),
+    "cruise_control": (
+        "order 1, linear, time-invariant (LTI)",
+        "linear: every term is linear in v, v', u, d",
+        TIME_INVARIANT,
+    ),
+    "hanging_mass": (
+        "order 2, linear, time-invariant (LTI)",
+        "linear: every term is linear in z, z', z'', u; -m*g is a constant forcing "
+        "term (shift the coordinates to the equilibrium to remove it)",
+        TIME_INVARIANT,
+    ),
 }
 
 
@@ -105,17 +136,22 @@ def test_classification(name: str) -> None:
 
 def test_smoothness_reasons() -> None:
     assert render("coulomb_friction")[0].classification.reasons["smoothness"] == (
-        "nonsmooth: F0*sign(q') jumps at q' = 0")
+        "nonsmooth: F0*sign(q') jumps at q' = 0"
+    )
     assert render("cubic_spring")[0].classification.reasons["smoothness"] == (
-        "smooth: every nonlinear term is differentiable")
+        "smooth: every nonlinear term is differentiable"
+    )
 
 
-@pytest.mark.parametrize("name, order, conditions", [
-    ("first_order", 1, ["y(0)"]),
-    ("mass_spring_damper", 2, ["q(0)", "q'(0)"]),
-    ("cruise_control", 1, ["v(0)"]),
-    ("quarter_car", 4, ["x_s(0)", "x_s'(0)", "x_u(0)", "x_u'(0)"]),
-])
+@pytest.mark.parametrize(
+    "name, order, conditions",
+    [
+        ("first_order", 1, ["y(0)"]),
+        ("mass_spring_damper", 2, ["q(0)", "q'(0)"]),
+        ("cruise_control", 1, ["v(0)"]),
+        ("quarter_car", 4, ["x_s(0)", "x_s'(0)", "x_u(0)", "x_u'(0)"]),
+    ],
+)
 def test_order_and_initial_conditions(name: str, order: int, conditions: list[str]) -> None:
     model, _ = render(name)
     assert model.classification.order == order
@@ -125,14 +161,17 @@ def test_order_and_initial_conditions(name: str, order: int, conditions: list[st
 def test_order_reason() -> None:
     model, _ = render("mass_spring_damper")
     assert model.classification.reasons["order"] == (
-        "the highest derivative is q'': second order, 2 initial conditions (q(0), q'(0))")
+        "the highest derivative is q'': second order, 2 initial conditions (q(0), q'(0))"
+    )
 
 
 def test_state_form_eq13_14() -> None:
     """Homework 4: x1 = q, x2 = q' give x1' = x2, x2' = -(k/m) x1 - (b/m) x2 + (1/m) u."""
     model, show = render("hw4_state_form")
     assert [(s.name, s.meaning.name) for s in model.state_space.states] == [
-        ("x1", "q"), ("x2", "q'")]
+        ("x1", "q"),
+        ("x2", "q'"),
+    ]
     assert show.state_equations() == ["x1' = x2", "x2' = -(k/m)*x1 - (b/m)*x2 + u/m"]
     assert show.output_equations() == ["y = x1"]
     matrices = model.state_space.matrices
@@ -147,8 +186,11 @@ def test_velocity_output_changes_h_and_c_not_f() -> None:
     """Homework 2: measuring velocity changes the output equation, never the plant dynamics."""
     position, show_position = render("mass_spring_damper")
     velocity, show_velocity = render("msd_velocity_output")
-    assert show_velocity.state_equations() == show_position.state_equations() == [
-        "x1' = x2", "x2' = -(k/m)*x1 - (b/m)*x2 + u/m + d/m"]
+    assert (
+        show_velocity.state_equations()
+        == show_position.state_equations()
+        == ["x1' = x2", "x2' = -(k/m)*x1 - (b/m)*x2 + u/m + d/m"]
+    )
     assert show_position.output_equations() == ["y = x1"]
     assert show_velocity.output_equations() == ["y = x2"]
     assert show_velocity.matrix_rows(velocity.state_space.matrices["C"]) == [["0", "1"]]
@@ -169,7 +211,8 @@ def test_cruise_control_in_velocity() -> None:
     assert model.derivation.unknowns == ("v",)
     assert model.derivation.notes == (
         "x never enters the equations (no spring acts on it), so the model is written in the "
-        "velocity v = x' and needs no position state",)
+        "velocity v = x' and needs no position state",
+    )
     assert show.matrix_rows(model.state_space.matrices["A"]) == [["-B/m"]]
 
 
@@ -180,12 +223,15 @@ def test_quarter_car_matrices_hand_derived() -> None:
         ["0", "1", "0", "0"],
         ["-k_s/m_s", "-b_s/m_s", "k_s/m_s", "b_s/m_s"],
         ["0", "0", "0", "1"],
-        ["k_s/m_u", "b_s/m_u", "-(k_s + k_t)/m_u", "-b_s/m_u"]]
+        ["k_s/m_u", "b_s/m_u", "-(k_s + k_t)/m_u", "-b_s/m_u"],
+    ]
     assert show.matrix_rows(matrices["B"]) == [["0"], ["1/m_s"], ["0"], ["-1/m_u"]]
     assert show.matrix_rows(matrices["E"]) == [["0"], ["0"], ["0"], ["k_t/m_u"]]
     # The body acceleration output feeds the actuator force straight through (D != 0).
     assert show.matrix_rows(matrices["C"]) == [
-        ["-k_s/m_s", "-b_s/m_s", "k_s/m_s", "b_s/m_s"], ["1", "0", "-1", "0"]]
+        ["-k_s/m_s", "-b_s/m_s", "k_s/m_s", "b_s/m_s"],
+        ["1", "0", "-1", "0"],
+    ]
     assert show.matrix_rows(matrices["D"]) == [["1/m_s"], ["0"]]
 
 
@@ -195,15 +241,15 @@ def test_two_inertias_matrices() -> None:
         ["0", "1", "0", "0"],
         ["-k/J1", "-(b1 + c)/J1", "k/J1", "c/J1"],
         ["0", "0", "0", "1"],
-        ["k/J2", "c/J2", "-k/J2", "-(b2 + c)/J2"]]
+        ["k/J2", "c/J2", "-k/J2", "-(b2 + c)/J2"],
+    ]
     assert show.matrix_rows(model.state_space.matrices["E"]) == [["0"], ["0"], ["0"], ["-1/J2"]]
 
 
 def test_nonlinear_state_form_has_no_matrices() -> None:
     model, show = render("pendulum")
     assert model.state_space.matrices is None
-    assert show.state_equations() == ["x1' = x2",
-                                      "x2' = -(m*g*l/J)*sin(x1) - (b/J)*x2 + u/J"]
+    assert show.state_equations() == ["x1' = x2", "x2' = -(m*g*l/J)*sin(x1) - (b/J)*x2 + u/J"]
 
 
 def test_constant_forcing_is_reported() -> None:
@@ -216,8 +262,11 @@ def test_free_body_forces_of_fig3() -> None:
     model, show = render("mass_spring_damper")
     (balance,) = model.derivation.balances
     assert [(f.label, show.expr(f.value)) for f in balance.forces] == [
-        ("spring k", "-k*q"), ("damper b", "-b*q'"), ("control force u", "u"),
-        ("disturbance force d", "d")]
+        ("spring k", "-k*q"),
+        ("damper b", "-b*q'"),
+        ("control force u", "u"),
+        ("disturbance force d", "d"),
+    ]
     assert balance.law == "Newton's second law: sum of forces = m q''"
 
 
@@ -239,9 +288,11 @@ def test_chain_scales_linearly(tmp_path) -> None:
     model = build(str(path))
     show = ModelPrinter(model, display=False)
     assert " = ".join(show.ode(model.odes[4])) == (
-        "m5*x5'' + (b5 + b6)*x5' - b5*x4' - b6*x6' + (k5 + k6)*x5 - k5*x4 - k6*x6 = 0")
+        "m5*x5'' + (b5 + b6)*x5' - b5*x4' - b6*x6' + (k5 + k6)*x5 - k5*x4 - k6*x6 = 0"
+    )
     a = model.state_space.matrices["A"]
     assert (a.rows, a.cols, len(a.entries)) == (2 * n, 2 * n, n + 6 * n - 4)
     assert show.expr(a.get(9, 8)) == "-(k5 + k6)/m5"
     assert " = ".join(show.ode(model.odes[-1])) == (
-        f"m{n}*x{n}'' + b{n}*x{n}' - b{n}*x{n - 1}' + k{n}*x{n} - k{n}*x{n - 1} = F")
+        f"m{n}*x{n}'' + b{n}*x{n}' - b{n}*x{n - 1}' + k{n}*x{n} - k{n}*x{n - 1} = F"
+    )

@@ -1,4 +1,5 @@
 """The expression parser: valid forms, every error class, hostile strings, the print round trip."""
+
 from __future__ import annotations
 
 import time
@@ -46,35 +47,38 @@ def error(text: str, equation: bool = False) -> ExprError:
     return caught.value
 
 
-@pytest.mark.parametrize("text, expected", [
-    ("m*q'' + b*q' + k*q", m * q2 + b * q1 + k * q),
-    ("m q'' + b q' + k q", m * q2 + b * q1 + k * q),
-    ("diff(q, t, 2)", q2),
-    ("diff(q, t)", q1),
-    ("diff(q(t), t)", q1),
-    ("q(t)", q),
-    ("v", q1),
-    ("v'", q2),
-    ("k1*q + k3*q^3", k1 * q + k3 * q**3),
-    ("k3*q**3", k3 * q**3),
-    ("-x^2".replace("x", "q"), -q**2),
-    ("2^-1", sympy.Rational(1, 2)),
-    ("1/2*k", k / 2),
-    ("m*g*l*sin(theta)", m * g * l * sympy.sin(theta)),
-    ("m*g*l*sin(θ)", m * g * l * sympy.sin(theta)),
-    ("sgn(q')", sympy.sign(q1)),
-    ("abs(q)", sympy.Abs(q)),
-    ("c(t)*q", symbols.varying_parameter("c") * q),
-    ("c*q", symbols.varying_parameter("c") * q),
-    ("cos(2*pi*t)", sympy.cos(2 * sympy.pi * symbols.t)),
-    ("0.5*k", sympy.Float("0.5") * k),
-    ("1e3*k", sympy.Float(1000) * k),
-    ("u + d", u + d),
-    ("(b + k)*(q - 1)", (b + k) * (q - 1)),
-    ("sqrt(k/m)", sympy.sqrt(k / m)),
-    ("q′", q1),
-    ("q″", q2),
-])
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        ("m*q'' + b*q' + k*q", m * q2 + b * q1 + k * q),
+        ("m q'' + b q' + k q", m * q2 + b * q1 + k * q),
+        ("diff(q, t, 2)", q2),
+        ("diff(q, t)", q1),
+        ("diff(q(t), t)", q1),
+        ("q(t)", q),
+        ("v", q1),
+        ("v'", q2),
+        ("k1*q + k3*q^3", k1 * q + k3 * q**3),
+        ("k3*q**3", k3 * q**3),
+        ("-x^2".replace("x", "q"), -(q**2)),
+        ("2^-1", sympy.Rational(1, 2)),
+        ("1/2*k", k / 2),
+        ("m*g*l*sin(theta)", m * g * l * sympy.sin(theta)),
+        ("m*g*l*sin(θ)", m * g * l * sympy.sin(theta)),
+        ("sgn(q')", sympy.sign(q1)),
+        ("abs(q)", sympy.Abs(q)),
+        ("c(t)*q", symbols.varying_parameter("c") * q),
+        ("c*q", symbols.varying_parameter("c") * q),
+        ("cos(2*pi*t)", sympy.cos(2 * sympy.pi * symbols.t)),
+        ("0.5*k", sympy.Float("0.5") * k),
+        ("1e3*k", sympy.Float(1000) * k),
+        ("u + d", u + d),
+        ("(b + k)*(q - 1)", (b + k) * (q - 1)),
+        ("sqrt(k/m)", sympy.sqrt(k / m)),
+        ("q′", q1),
+        ("q″", q2),
+    ],
+)
 def test_valid_forms(text: str, expected: sympy.Expr) -> None:
     assert expr(text) == expected
 
@@ -84,32 +88,49 @@ def test_equation() -> None:
     assert (lhs, rhs) == (m * q2 + b * q1 + k * q, u + d)
 
 
-@pytest.mark.parametrize("text, message, caret", [
-    ("2k", "missing '*' between 2 and k?", "     ^"),
-    ("k q +", "expected an expression after '+'", "         ^"),
-    ("(k + q", "expected ')', found end of input", "          ^"),
-    ("k + q)", "unmatched ')'", "         ^"),
-    ("kq", "unknown name 'kq'; did you mean k*q?", "    ^^"),
-    ("mass", "unknown name 'mass'; declare it in the spec (parameters, inputs, disturbances or coordinates)", "    ^^^^"),
-    ("sin(q, q)", "sin() takes 1 argument, got 2", "    ^^^^^^^^^"),
-    ("foo(q)", "unknown function 'foo'", "    ^^^^^^"),
-    ("sin", "'sin' is a function; write sin(...)", "    ^^^"),
-    ("k'", "'k' is a parameter and has no time derivative; only coordinates, states and "
-           "signals take a prime", "    ^^"),
-    ("k/0", "division by zero", "      ^"),
-    ("q = u", "an equation ('=') is not allowed here; write an expression", "      ^"),
-    ("", "empty expression", "    ^"),
-    ("()", "empty parentheses", "     ^"),
-    ("q'''''''''''", "q''''''''''' is a derivative of order 11; at most 9 prime(s) are allowed "
-                     "on 'q'", "    ^^^^^^^^^^^^"),
-    ("diff(q, x)", "diff differentiates with respect to t", "            ^"),
-    ("'q", "a prime (') must follow a name, as in q'", "    ^"),
-    ("k @ q", "unexpected character '@'", "      ^"),
-    ("\"k\"", "unexpected '\"': strings are not part of an expression", "    ^"),
-    ("k.q", "unexpected '.': attribute access is not part of an expression", "     ^"),
-    ("kа", "unexpected character 'а' (U+0430): names must be ASCII letters, digits and '_'",
-     "     ^"),
-])
+@pytest.mark.parametrize(
+    "text, message, caret",
+    [
+        ("2k", "missing '*' between 2 and k?", "     ^"),
+        ("k q +", "expected an expression after '+'", "         ^"),
+        ("(k + q", "expected ')', found end of input", "          ^"),
+        ("k + q)", "unmatched ')'", "         ^"),
+        ("kq", "unknown name 'kq'; did you mean k*q?", "    ^^"),
+        (
+            "mass",
+            "unknown name 'mass'; declare it in the spec (parameters, inputs, disturbances or coordinates)",
+            "    ^^^^",
+        ),
+        ("sin(q, q)", "sin() takes 1 argument, got 2", "    ^^^^^^^^^"),
+        ("foo(q)", "unknown function 'foo'", "    ^^^^^^"),
+        ("sin", "'sin' is a function; write sin(...)", "    ^^^"),
+        (
+            "k'",
+            "'k' is a parameter and has no time derivative; only coordinates, states and "
+            "signals take a prime",
+            "    ^^",
+        ),
+        ("k/0", "division by zero", "      ^"),
+        ("q = u", "an equation ('=') is not allowed here; write an expression", "      ^"),
+        ("", "empty expression", "    ^"),
+        ("()", "empty parentheses", "     ^"),
+        (
+            "q'''''''''''",
+            "q''''''''''' is a derivative of order 11; at most 9 prime(s) are allowed on 'q'",
+            "    ^^^^^^^^^^^^",
+        ),
+        ("diff(q, x)", "diff differentiates with respect to t", "            ^"),
+        ("'q", "a prime (') must follow a name, as in q'", "    ^"),
+        ("k @ q", "unexpected character '@'", "      ^"),
+        ('"k"', "unexpected '\"': strings are not part of an expression", "    ^"),
+        ("k.q", "unexpected '.': attribute access is not part of an expression", "     ^"),
+        (
+            "kа",
+            "unexpected character 'а' (U+0430): names must be ASCII letters, digits and '_'",
+            "     ^",
+        ),
+    ],
+)
 def test_error_classes(text: str, message: str, caret: str) -> None:
     caught = error(text)
     assert caught.message == message
@@ -121,26 +142,35 @@ def test_error_equation_required() -> None:
     assert error("a = b = c", equation=True).message == "only one '=' is allowed in an equation"
 
 
-@pytest.mark.parametrize("text, message", [
-    ("__import__('os').system('ls')", "'__import__' is not a valid name: names may not start "
-                                      "with '__'"),
-    ("().__class__", "unexpected '.': attribute access is not part of an expression"),
-    ("()", "empty parentheses"),
-    ("lambda: 0", "unexpected character ':'"),
-    ("f'{q}'", "unexpected '{': LaTeX is accepted only in answers (use --latex)"),
-    ("os.system('rm')", "unexpected '.': attribute access is not part of an expression"),
-    ("10^10^10", "exponent 10000000000 is too large (the limit is 100)"),
-    ("2^1000", "exponent 1000 is too large (the limit is 100)"),
-    ("(10^50)^50", "100000000000000000000000000000000000000000000000000^50 has too many "
-                   "digits"),
-    ("(" * 100 + "q" + ")" * 100, "expression is nested more than 60 levels deep"),
-    ("(" * 10_000 + "q" + ")" * 10_000, "expression is 20001 characters long; the limit is "
-                                        "20000"),
-    ("q+" * 5000 + "q", "expression has more than 2000 tokens; split it or simplify it"),
-    ("1" * 100, "number has more than 60 digits"),
-    ("q" * 30_000, "expression is 30000 characters long; the limit is 20000"),
-    ("q\x00", "unexpected NUL byte in expression"),
-])
+@pytest.mark.parametrize(
+    "text, message",
+    [
+        (
+            "__import__('os').system('ls')",
+            "'__import__' is not a valid name: names may not start with '__'",
+        ),
+        ("().__class__", "unexpected '.': attribute access is not part of an expression"),
+        ("()", "empty parentheses"),
+        ("lambda: 0", "unexpected character ':'"),
+        ("f'{q}'", "unexpected '{': LaTeX is accepted only in answers (use --latex)"),
+        ("os.system('rm')", "unexpected '.': attribute access is not part of an expression"),
+        ("10^10^10", "exponent 10000000000 is too large (the limit is 100)"),
+        ("2^1000", "exponent 1000 is too large (the limit is 100)"),
+        (
+            "(10^50)^50",
+            "100000000000000000000000000000000000000000000000000^50 has too many digits",
+        ),
+        ("(" * 100 + "q" + ")" * 100, "expression is nested more than 60 levels deep"),
+        (
+            "(" * 10_000 + "q" + ")" * 10_000,
+            "expression is 20001 characters long; the limit is 20000",
+        ),
+        ("q+" * 5000 + "q", "expression has more than 2000 tokens; split it or simplify it"),
+        ("1" * 100, "number has more than 60 digits"),
+        ("q" * 30_000, "expression is 30000 characters long; the limit is 20000"),
+        ("q\x00", "unexpected NUL byte in expression"),
+    ],
+)
 def test_error_hostile_rejected_fast(text: str, message: str) -> None:
     started = time.perf_counter()
     caught = error(text)
@@ -153,8 +183,9 @@ def test_error_located_in_file() -> None:
 
     placed = error("m*q'' + 2k").at(Location("spec.yaml", 12, 20))
     assert str(placed.location) == "spec.yaml:12:29"
-    assert placed.render().splitlines()[0] == ("spec.yaml:12:29: error: missing '*' between 2 "
-                                               "and k?")
+    assert placed.render().splitlines()[0] == (
+        "spec.yaml:12:29: error: missing '*' between 2 and k?"
+    )
 
 
 def test_printing_forms() -> None:
@@ -179,20 +210,40 @@ def same_value(parsed: sympy.Expr, value: sympy.Expr) -> bool:
     names = sorted(value.free_symbols | parsed.free_symbols, key=str)
     functions = sorted(value.atoms(sympy.Function) | parsed.atoms(sympy.Function), key=str)
     for _ in range(5):
-        point = {s: sympy.Rational(rng.randint(1, 40), 7) * (1 if s.is_positive else
-                                                              rng.choice((-1, 1)))
-                 for s in names}
-        point.update({f: sympy.Rational(rng.randint(1, 40), 7) for f in functions
-                      if f.args == (symbols.t,)})
+        point = {
+            s: sympy.Rational(rng.randint(1, 40), 7) * (1 if s.is_positive else rng.choice((-1, 1)))
+            for s in names
+        }
+        point.update(
+            {f: sympy.Rational(rng.randint(1, 40), 7) for f in functions if f.args == (symbols.t,)}
+        )
         a, b = complex(parsed.xreplace(point).evalf()), complex(value.xreplace(point).evalf())
         if abs(a - b) > 1e-9 * max(1.0, abs(a)):
             return False
     return True
 
 
-_atoms = st.sampled_from([m, b, k, g, k1, q, q1, q2, theta, u, d, symbols.varying_parameter("c"),
-                          sympy.Integer(2), sympy.Integer(3), sympy.Rational(1, 2),
-                          sympy.Float("0.25"), sympy.pi])
+_atoms = st.sampled_from(
+    [
+        m,
+        b,
+        k,
+        g,
+        k1,
+        q,
+        q1,
+        q2,
+        theta,
+        u,
+        d,
+        symbols.varying_parameter("c"),
+        sympy.Integer(2),
+        sympy.Integer(3),
+        sympy.Rational(1, 2),
+        sympy.Float("0.25"),
+        sympy.pi,
+    ]
+)
 
 
 def _combine(children: st.SearchStrategy) -> st.SearchStrategy:
@@ -201,10 +252,15 @@ def _combine(children: st.SearchStrategy) -> st.SearchStrategy:
         st.tuples(children, children).map(lambda p: p[0] * p[1]),
         st.tuples(children, children).map(lambda p: p[0] - p[1]),
         st.tuples(children, st.sampled_from([m, k, b, sympy.Integer(2)])).map(
-            lambda p: p[0] / p[1]),
+            lambda p: p[0] / p[1]
+        ),
         st.tuples(children, st.integers(-3, 4)).map(lambda p: p[0] ** p[1]),
-        children.map(sympy.sin), children.map(sympy.cos), children.map(sympy.sign),
-        children.map(sympy.Abs), children.map(sympy.exp), children.map(sympy.sqrt),
+        children.map(sympy.sin),
+        children.map(sympy.cos),
+        children.map(sympy.sign),
+        children.map(sympy.Abs),
+        children.map(sympy.exp),
+        children.map(sympy.sqrt),
         children.map(lambda e: -e),
     )
 
@@ -215,8 +271,12 @@ expressions = st.recursive(_atoms, _combine, max_leaves=8)
 @settings(max_examples=300, deadline=None)
 @given(expressions)
 def test_round_trip_text(value: sympy.Expr) -> None:
-    if value.has(sympy.zoo, sympy.nan, sympy.I) or not value.free_symbols and value.is_number and \
-            abs(complex(value)) > 1e50:
+    if (
+        value.has(sympy.zoo, sympy.nan, sympy.I)
+        or not value.free_symbols
+        and value.is_number
+        and abs(complex(value)) > 1e50
+    ):
         return
     parsed = build_expression(to_text(value), namespace())
     assert same_value(parsed, value)

@@ -6,6 +6,7 @@ the state form reproduces the ODEs).
 tests/test_parser.py already round-trips sympy expressions built from atoms; here the inputs
 are source strings, equations and LaTeX, and the structure-level invariants.
 """
+
 from __future__ import annotations
 
 import json
@@ -31,8 +32,11 @@ from modelgen.spec import yamltree
 from modelgen.spec.load import load_spec_tree
 
 MODELS = sorted((Path(__file__).resolve().parent.parent / "models").glob("*.yaml"))
-FAST = settings(max_examples=150, deadline=None,
-                suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
+FAST = settings(
+    max_examples=150,
+    deadline=None,
+    suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large],
+)
 SLOW = settings(max_examples=20, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 
 
@@ -73,12 +77,51 @@ def test_loader_random_bytes(data: bytes) -> None:
     refused_only_by_modelgen(lambda: load_bytes(data))
 
 
-YAML_TOKENS = ["name: x\n", "parameters:\n", "  m: {description: mass}\n", "coordinates:\n",
-               "  q: {body: mass, inertia: m}\n", "elements:\n", "  - ", "{type: spring, ",
-               "k: k, ", "between: [q, ground]}", "on: q", "value: ", "equations:\n",
-               "outputs:\n", "  y: q\n", "&a ", "*a", "<<: ", "!!python/name:os.system ", "---\n",
-               "{", "}", "[", "]", ",", ":", "- ", "\t", "'", '"', "\\", "\x00", "\ufeff", "é",
-               "q''", "1e999", "__import__('os')", "   ", "\n", "#", "? ", "|\n", ">\n"]
+YAML_TOKENS = [
+    "name: x\n",
+    "parameters:\n",
+    "  m: {description: mass}\n",
+    "coordinates:\n",
+    "  q: {body: mass, inertia: m}\n",
+    "elements:\n",
+    "  - ",
+    "{type: spring, ",
+    "k: k, ",
+    "between: [q, ground]}",
+    "on: q",
+    "value: ",
+    "equations:\n",
+    "outputs:\n",
+    "  y: q\n",
+    "&a ",
+    "*a",
+    "<<: ",
+    "!!python/name:os.system ",
+    "---\n",
+    "{",
+    "}",
+    "[",
+    "]",
+    ",",
+    ":",
+    "- ",
+    "\t",
+    "'",
+    '"',
+    "\\",
+    "\x00",
+    "\ufeff",
+    "é",
+    "q''",
+    "1e999",
+    "__import__('os')",
+    "   ",
+    "\n",
+    "#",
+    "? ",
+    "|\n",
+    ">\n",
+]
 _SEEDS = [path.read_bytes() for path in MODELS]
 
 
@@ -91,7 +134,7 @@ def mutated_spec(draw: st.DrawFn) -> bytes:
         if action == "insert":
             data[at:at] = draw(st.sampled_from(YAML_TOKENS)).encode()
         elif action == "delete":
-            del data[at:at + draw(st.integers(1, 40))]
+            del data[at : at + draw(st.integers(1, 40))]
         elif action == "replace" and at < len(data):
             data[at] = draw(st.integers(0, 255))
         elif action == "duplicate":
@@ -111,19 +154,95 @@ def test_loader_mutated_models(data: bytes) -> None:
     refused_only_by_modelgen(lambda: load_bytes(data))
 
 
-_FIELDS = ["name", "description", "domain", "parameters", "inputs", "disturbances",
-           "reference", "coordinates", "elements", "equations", "outputs", "states", "method",
-           "mistakes", "boundary", "assumptions", "version", "type", "k", "b", "law", "between",
-           "on", "value", "body", "inertia", "velocity", "positive", "time_varying", "unit",
-           "answer", "feedback", "kind", "R", "L", "C", "direction", "g", "mass", "tracks"]
-_VALUES = ["m", "k", "q", "u", "ground", "spring", "damper", "force", "resistor", "capacitor",
-           "voltage_source", "a", "b", "q'' + q", "k*delta", "x = 1", "1", "0", "-1", "true",
-           "translational", "electrical", "loop", "t", "sin", "n1", "V1", "9.81", "1e400"]
-_scalars = st.one_of(st.sampled_from(_VALUES), st.integers(-3, 3), st.booleans(), st.none(),
-                     st.floats(allow_nan=True, allow_infinity=True), st.text(max_size=8))
-_trees = st.recursive(_scalars, lambda inner: st.one_of(
-    st.lists(inner, max_size=4),
-    st.dictionaries(st.sampled_from(_FIELDS + _VALUES), inner, max_size=5)), max_leaves=25)
+_FIELDS = [
+    "name",
+    "description",
+    "domain",
+    "parameters",
+    "inputs",
+    "disturbances",
+    "reference",
+    "coordinates",
+    "elements",
+    "equations",
+    "outputs",
+    "states",
+    "method",
+    "mistakes",
+    "boundary",
+    "assumptions",
+    "version",
+    "type",
+    "k",
+    "b",
+    "law",
+    "between",
+    "on",
+    "value",
+    "body",
+    "inertia",
+    "velocity",
+    "positive",
+    "time_varying",
+    "unit",
+    "answer",
+    "feedback",
+    "kind",
+    "R",
+    "L",
+    "C",
+    "direction",
+    "g",
+    "mass",
+    "tracks",
+]
+_VALUES = [
+    "m",
+    "k",
+    "q",
+    "u",
+    "ground",
+    "spring",
+    "damper",
+    "force",
+    "resistor",
+    "capacitor",
+    "voltage_source",
+    "a",
+    "b",
+    "q'' + q",
+    "k*delta",
+    "x = 1",
+    "1",
+    "0",
+    "-1",
+    "true",
+    "translational",
+    "electrical",
+    "loop",
+    "t",
+    "sin",
+    "n1",
+    "V1",
+    "9.81",
+    "1e400",
+]
+_scalars = st.one_of(
+    st.sampled_from(_VALUES),
+    st.integers(-3, 3),
+    st.booleans(),
+    st.none(),
+    st.floats(allow_nan=True, allow_infinity=True),
+    st.text(max_size=8),
+)
+_trees = st.recursive(
+    _scalars,
+    lambda inner: st.one_of(
+        st.lists(inner, max_size=4),
+        st.dictionaries(st.sampled_from(_FIELDS + _VALUES), inner, max_size=5),
+    ),
+    max_leaves=25,
+)
 
 
 @FAST
@@ -135,12 +254,69 @@ def test_loader_structured_specs(tree: dict[str, object]) -> None:
 
 
 # ----- the expression parsers: random and mutated text -------------------------------------
-EXPR_TOKENS = ["m", "k", "q", "q'", "q''", "u", "theta", "v", "c(t)", "t", "pi", "2", "0",
-               "1.5", "1e3", "+", "-", "*", "/", "^", "**", "(", ")", "[", "]", ",", "=", " ",
-               "sin(", "diff(q, t, 2)", "diff(", "sqrt(", "abs(", "atan2(", "min(", "'", "′",
-               "θ", "\\frac{", "}{", "}", "\\dot{", "\\ddot{", "\\sin", "\\left(", "\\right)",
-               "\\cdot", "_{", "_1", "&", "\\\\", "\\begin{bmatrix}", "\\end{bmatrix}", "$",
-               "__import__", ".", "\x00", "а", "10^10^10", "9" * 70, "\\input{x}"]
+EXPR_TOKENS = [
+    "m",
+    "k",
+    "q",
+    "q'",
+    "q''",
+    "u",
+    "theta",
+    "v",
+    "c(t)",
+    "t",
+    "pi",
+    "2",
+    "0",
+    "1.5",
+    "1e3",
+    "+",
+    "-",
+    "*",
+    "/",
+    "^",
+    "**",
+    "(",
+    ")",
+    "[",
+    "]",
+    ",",
+    "=",
+    " ",
+    "sin(",
+    "diff(q, t, 2)",
+    "diff(",
+    "sqrt(",
+    "abs(",
+    "atan2(",
+    "min(",
+    "'",
+    "′",
+    "θ",
+    "\\frac{",
+    "}{",
+    "}",
+    "\\dot{",
+    "\\ddot{",
+    "\\sin",
+    "\\left(",
+    "\\right)",
+    "\\cdot",
+    "_{",
+    "_1",
+    "&",
+    "\\\\",
+    "\\begin{bmatrix}",
+    "\\end{bmatrix}",
+    "$",
+    "__import__",
+    ".",
+    "\x00",
+    "а",
+    "10^10^10",
+    "9" * 70,
+    "\\input{x}",
+]
 _token_soup = st.lists(st.sampled_from(EXPR_TOKENS), max_size=25).map("".join)
 
 
@@ -172,20 +348,48 @@ def test_parser_token_soup(source: str) -> None:
 
 
 # ----- round trips from source text ----------------------------------------------------------
-_leaf = st.sampled_from(["m", "b", "k", "g", "k1", "q", "q'", "q''", "theta", "u", "d", "v",
-                         "c", "c(t)", "t", "pi", "2", "3", "1/2", "0.25", "diff(q, t)"])
+_leaf = st.sampled_from(
+    [
+        "m",
+        "b",
+        "k",
+        "g",
+        "k1",
+        "q",
+        "q'",
+        "q''",
+        "theta",
+        "u",
+        "d",
+        "v",
+        "c",
+        "c(t)",
+        "t",
+        "pi",
+        "2",
+        "3",
+        "1/2",
+        "0.25",
+        "diff(q, t)",
+    ]
+)
 
 
 def _grow(inner: st.SearchStrategy[str]) -> st.SearchStrategy[str]:
     pair = st.tuples(inner, inner)
     return st.one_of(
-        pair.map(lambda p: f"{p[0]} + {p[1]}"), pair.map(lambda p: f"{p[0]} - {p[1]}"),
-        pair.map(lambda p: f"({p[0]})*({p[1]})"), pair.map(lambda p: f"({p[0]})/({p[1]})"),
+        pair.map(lambda p: f"{p[0]} + {p[1]}"),
+        pair.map(lambda p: f"{p[0]} - {p[1]}"),
+        pair.map(lambda p: f"({p[0]})*({p[1]})"),
+        pair.map(lambda p: f"({p[0]})/({p[1]})"),
         st.tuples(inner, st.integers(-3, 4)).map(lambda p: f"({p[0]})^{p[1]}"),
-        st.tuples(st.sampled_from(["sin", "cos", "exp", "sqrt", "abs", "sign", "tanh", "atan"]),
-                  inner).map(lambda p: f"{p[0]}({p[1]})"),
+        st.tuples(
+            st.sampled_from(["sin", "cos", "exp", "sqrt", "abs", "sign", "tanh", "atan"]), inner
+        ).map(lambda p: f"{p[0]}({p[1]})"),
         inner.map(lambda e: f"-({e})"),
-        pair.map(lambda p: f"atan2({p[0]}, {p[1]})"), pair.map(lambda p: f"min({p[0]}, {p[1]})"))
+        pair.map(lambda p: f"atan2({p[0]}, {p[1]})"),
+        pair.map(lambda p: f"min({p[0]}, {p[1]})"),
+    )
 
 
 sources = st.recursive(_leaf, _grow, max_leaves=7)
@@ -213,7 +417,8 @@ def test_source_round_trip_text_and_display(source: str) -> None:
     assert same(build_expression(to_display(value), NAMESPACE), value)
     # Printing is a fixed point after one round: the same text again, byte for byte.
     assert to_text(build_expression(to_text(value), NAMESPACE)) == to_text(value) or same(
-        build_expression(to_text(build_expression(to_text(value), NAMESPACE)), NAMESPACE), value)
+        build_expression(to_text(build_expression(to_text(value), NAMESPACE)), NAMESPACE), value
+    )
 
 
 @FAST
@@ -242,13 +447,21 @@ _b, _k, _m, _q = (NAMESPACE.entries[name].value for name in ("b", "k", "m", "q")
 
 
 # Found by test_latex_round_trip: each once printed LaTeX that reads as another expression.
-@pytest.mark.parametrize("value", [
-    sympy.atan(_b * _k),  # \operatorname{atan}b k read as atan(b)*k
-    sympy.Rational(1, 2) / (_m + _b),  # \frac{1}{2 b + m}
-    sympy.Mul(sympy.Rational(-1, 3), 1 / (-_m - _q)),  # -\frac{1}{3 -q - m}
-    sympy.exp(_k / _k),  # e, a name to the reader
-], ids=["inverse_trig_of_a_product", "sum_beside_a_numeric_denominator",
-        "negative_sum_denominator", "euler_number"])
+@pytest.mark.parametrize(
+    "value",
+    [
+        sympy.atan(_b * _k),  # \operatorname{atan}b k read as atan(b)*k
+        sympy.Rational(1, 2) / (_m + _b),  # \frac{1}{2 b + m}
+        sympy.Mul(sympy.Rational(-1, 3), 1 / (-_m - _q)),  # -\frac{1}{3 -q - m}
+        sympy.exp(_k / _k),  # e, a name to the reader
+    ],
+    ids=[
+        "inverse_trig_of_a_product",
+        "sum_beside_a_numeric_denominator",
+        "negative_sum_denominator",
+        "euler_number",
+    ],
+)
 def test_latex_printer_regressions(value: sympy.Expr) -> None:
     latex_round_trip(value)
 
@@ -264,8 +477,7 @@ def chains(draw: st.DrawFn) -> tuple[str, int, list[str]]:
     """(spec, bodies, springs): n bodies in a line, each link (to the previous body or, for
     the first, to ground) a spring, a damper or both; forces on random bodies."""
     n = draw(st.integers(1, 4))
-    links = draw(st.lists(st.sampled_from(["spring", "damper", "both"]), min_size=n,
-                          max_size=n))
+    links = draw(st.lists(st.sampled_from(["spring", "damper", "both"]), min_size=n, max_size=n))
     forced = draw(st.lists(st.booleans(), min_size=n, max_size=n))
     # x and z are also the default state letters: a clash must change nothing.
     c = draw(st.sampled_from(["p", "x", "z"]))
@@ -285,7 +497,7 @@ def chains(draw: st.DrawFn) -> tuple[str, int, list[str]]:
             lines.append(f"  - {{type: force, value: F, on: {c}{i}}}")
     # The last body's velocity: its position as an output would need a state of its own
     # (a free integrator) that no energy store accounts for.
-    lines += ["outputs:", f"  y: \"{c}{n}'\""]
+    lines += ["outputs:", f'  y: "{c}{n}\'"']
     return "\n".join(lines) + "\n", n, links
 
 
@@ -309,8 +521,7 @@ def state_form_reproduces(model: Model) -> None:
     for state, f in zip(space.states, space.f):
         name = state.meaning.name
         base = name.rstrip("'")
-        rates[symbols.signal(base, len(name) - len(base) + 1)] = f.subs(meaning,
-                                                                       simultaneous=True)
+        rates[symbols.signal(base, len(name) - len(base) + 1)] = f.subs(meaning, simultaneous=True)
     for state in space.states:  # x1' = x2 means q' is the state x2 stands for
         if state.meaning in rates:
             assert sympy.simplify(rates[state.meaning] - state.meaning) == 0
@@ -351,13 +562,19 @@ def ladders(draw: st.DrawFn) -> tuple[str, int, int]:
     lines = ["name: ladder", "domain: electrical", "parameters:"]
     for i in range(1, n + 1):
         lines += [f"  {p}{i}: {{description: {p}{i}}}" for p in ("R", "L", "C", "G")]
-    lines += ["inputs:", "  v: {description: source voltage}", "elements:",
-              "  - {type: voltage_source, name: V1, value: v, between: [n0, ground]}"]
+    lines += [
+        "inputs:",
+        "  v: {description: source voltage}",
+        "elements:",
+        "  - {type: voltage_source, name: V1, value: v, between: [n0, ground]}",
+    ]
     for i, (kind, shunt) in enumerate(zip(series, shunts), 1):
         start, end = f"n{i - 1}", f"n{i}"
         if kind == "RL":
-            lines += [f"  - {{type: resistor, name: RS{i}, R: R{i}, between: [{start}, m{i}]}}",
-                      f"  - {{type: inductor, name: LS{i}, L: L{i}, between: [m{i}, {end}]}}"]
+            lines += [
+                f"  - {{type: resistor, name: RS{i}, R: R{i}, between: [{start}, m{i}]}}",
+                f"  - {{type: inductor, name: LS{i}, L: L{i}, between: [m{i}, {end}]}}",
+            ]
         elif kind == "R":
             lines.append(f"  - {{type: resistor, name: RS{i}, R: R{i}, between: [{start}, {end}]}}")
         else:
@@ -383,14 +600,18 @@ def test_ladder_invariants(ladder: tuple[str, int, int]) -> None:
 
 def test_coordinate_named_like_a_state() -> None:
     """A coordinate x1 once was the same symbol as the default state x1 (y = x1 refused)."""
-    text = ("name: one\nparameters:\n  m: {description: mass}\n  k: {description: k}\n"
-            "inputs:\n  F: {description: force}\ncoordinates:\n  x1: {body: b, inertia: m}\n"
-            "elements:\n  - {type: spring, k: k, between: [x1, ground]}\n"
-            "  - {type: force, value: F, on: x1}\noutputs:\n  y: x1\n")
+    text = (
+        "name: one\nparameters:\n  m: {description: mass}\n  k: {description: k}\n"
+        "inputs:\n  F: {description: force}\ncoordinates:\n  x1: {body: b, inertia: m}\n"
+        "elements:\n  - {type: spring, k: k, between: [x1, ground]}\n"
+        "  - {type: force, value: F, on: x1}\noutputs:\n  y: x1\n"
+    )
     model = derive_text(text)
     space = model.state_space
-    assert [state.meaning for state in space.states] == [symbols.signal("x1"),
-                                                         symbols.signal("x1", 1)]
+    assert [state.meaning for state in space.states] == [
+        symbols.signal("x1"),
+        symbols.signal("x1", 1),
+    ]
     assert space.h == (space.states[0].symbol,)
     assert not {state.symbol for state in space.states} & {symbols.signal("x1")}
     state_form_reproduces(model)
@@ -415,20 +636,29 @@ def test_loader_keeps_nothing_between_files() -> None:
     assert yamltree._constructor.constructed_objects == {}
 
 
-@pytest.mark.parametrize("source, expected", [
-    ("min(m, b, k)", sympy.Min(*(NAMESPACE.entries[n].value for n in ("m", "b", "k")))),
-    ("max(q, u, 0)", sympy.Max(NAMESPACE.entries["q"].value, NAMESPACE.entries["u"].value, 0)),
-])
+@pytest.mark.parametrize(
+    "source, expected",
+    [
+        ("min(m, b, k)", sympy.Min(*(NAMESPACE.entries[n].value for n in ("m", "b", "k")))),
+        ("max(q, u, 0)", sympy.Max(NAMESPACE.entries["q"].value, NAMESPACE.entries["u"].value, 0)),
+    ],
+)
 def test_min_max_take_the_arguments_they_print(source: str, expected: sympy.Expr) -> None:
     assert build_expression(source, NAMESPACE) == expected
     assert build_expression(to_text(expected), NAMESPACE) == expected
 
 
-@pytest.mark.parametrize("text, expected", [
-    (r"\sin 2", "sin(2)"), (r"\tanh 3 + q", "q + tanh(3)"), (r"\sin 2\theta", "sin(2*theta)"),
-    (r"\sin 2q", "sin(2*q)"), (r"\min\left(b, m\right)", "Min(b, m)"), (r"\max(q, 0)",
-                                                                        "Max(0, q)"),
-])
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        (r"\sin 2", "sin(2)"),
+        (r"\tanh 3 + q", "q + tanh(3)"),
+        (r"\sin 2\theta", "sin(2*theta)"),
+        (r"\sin 2q", "sin(2*q)"),
+        (r"\min\left(b, m\right)", "Min(b, m)"),
+        (r"\max(q, 0)", "Max(0, q)"),
+    ],
+)
 def test_latex_function_of_a_number(text: str, expected: str) -> None:
     tree = parse_latex(text, KNOWN, "expression")
     assert str(Builder(text, NAMESPACE).build(tree)) == expected
@@ -437,14 +667,17 @@ def test_latex_function_of_a_number(text: str, expected: str) -> None:
 OUT_OF_RANGE = "is out of the range of floating-point numbers (about 1e-308 to 1e308)"
 
 
-@pytest.mark.parametrize("source, message", [
-    ("62^36/83", "62^36 has too many digits"),
-    ("(9/10)^100", "(9/10)^100 has too many digits"),
-    ("10^40*10^40", "10^40*10^40 gives a number with more than 60 digits"),
-    ("1e999999*k", "1e999999 " + OUT_OF_RANGE),
-    ("k*1e300*1e300", "expression " + OUT_OF_RANGE),
-    ("exp(1000.0)", "expression " + OUT_OF_RANGE),
-])
+@pytest.mark.parametrize(
+    "source, message",
+    [
+        ("62^36/83", "62^36 has too many digits"),
+        ("(9/10)^100", "(9/10)^100 has too many digits"),
+        ("10^40*10^40", "10^40*10^40 gives a number with more than 60 digits"),
+        ("1e999999*k", "1e999999 " + OUT_OF_RANGE),
+        ("k*1e300*1e300", "expression " + OUT_OF_RANGE),
+        ("exp(1000.0)", "expression " + OUT_OF_RANGE),
+    ],
+)
 def test_numbers_stay_printable(source: str, message: str) -> None:
     """Every number the parser builds prints as text the parser reads back."""
     with pytest.raises(ModelgenError) as caught:

@@ -1,5 +1,6 @@
 """Simulation: the MSD's step and impulse responses against their closed forms (to 1e-6),
 initial conditions, a base-excitation jump, CSV and plots, and the missing-extra message."""
+
 from __future__ import annotations
 
 import math
@@ -17,8 +18,9 @@ try:
     import scipy  # noqa: F401
 except ImportError:  # pragma: no cover - exercised only without the sim extra
     if not os.environ.get("CI"):
-        pytest.skip("the sim extra (numpy, scipy, matplotlib) is not installed",
-                    allow_module_level=True)
+        pytest.skip(
+            "the sim extra (numpy, scipy, matplotlib) is not installed", allow_module_level=True
+        )
 
 from modelgen.analysis.simulate import simulate
 
@@ -45,8 +47,7 @@ def test_msd_step_matches_the_closed_form() -> None:
     result = simulate(build(MSD), VALUES, ["u=step"], t_end=10, samples=1001)
     assert result.columns == ("t", "q", "q'", "y")
     assert len(result.rows) == 1001 and result.rows[-1][0] == 10.0
-    error = max(abs(q - step_response(t)) for t, q in zip(result.column("t"),
-                                                           result.column("q")))
+    error = max(abs(q - step_response(t)) for t, q in zip(result.column("t"), result.column("q")))
     assert error < 1e-6
     assert result.column("y") == result.column("q")
 
@@ -61,8 +62,10 @@ def test_msd_impulse_matches_the_closed_form() -> None:
 
 def test_delayed_step_and_initial_condition() -> None:
     result = simulate(build(MSD), VALUES, ["u=step(2, 1)"], ["q=0.5"], t_end=6, samples=601)
-    free = [0.5 * math.exp(-ZETA * WN * t) * (math.cos(WD * t) + ZETA * WN / WD
-                                              * math.sin(WD * t)) for t in result.column("t")]
+    free = [
+        0.5 * math.exp(-ZETA * WN * t) * (math.cos(WD * t) + ZETA * WN / WD * math.sin(WD * t))
+        for t in result.column("t")
+    ]
     forced = [2 * step_response(t - 1) if t >= 1 else 0.0 for t in result.column("t")]
     error = max(abs(q - f - g) for q, f, g in zip(result.column("q"), free, forced))
     assert error < 1e-6
@@ -98,8 +101,14 @@ def test_step_of_a_moving_base_jumps_the_velocity(tmp_path: Path) -> None:
 
 def test_pendulum_swings_about_its_stable_equilibrium() -> None:
     pendulum = os.fspath(MODELS / "pendulum.yaml")
-    result = simulate(build(pendulum), ["J=1", "b=0", "m=1", "l=1", "g=1"], [],
-                      ["theta=0.01"], t_end=2 * math.pi, samples=201)
+    result = simulate(
+        build(pendulum),
+        ["J=1", "b=0", "m=1", "l=1", "g=1"],
+        [],
+        ["theta=0.01"],
+        t_end=2 * math.pi,
+        samples=201,
+    )
     # Small swings have period 2π sqrt(J/(m g l)) = 2π.
     assert result.column("theta")[-1] == pytest.approx(0.01, abs=1e-6)
 
@@ -112,20 +121,33 @@ def test_csv_text() -> None:
     assert len(lines) == 4 and lines[3].startswith("1,")
 
 
-@pytest.mark.parametrize(("kwargs", "message"), [
-    ({"params": ["m=1"]}, "no value for b, k: give each with --param (e.g. --param b=1)"),
-    ({"params": VALUES, "inputs": ["w=step"]}, ("'w' is not an input or disturbance of this "
-     "model; choose from u, d")),
-    ({"params": VALUES, "inputs": ["u=step(1, 2, 3)"]}, ("step takes at most 2 arguments "
-     "(amplitude, start)")),
-    ({"params": VALUES, "inputs": ["u=q"]}, ("'q' is a coordinate; a value here may use "
-     "parameters, numbers, pi and t only")),
-    ({"params": VALUES, "method": "Euler"}, ("unknown method 'Euler'; use one of LSODA, RK45, "
-     "DOP853, Radau, BDF")),
-    ({"params": VALUES, "t_end": -1.0}, "--t must be a positive end time, not -1.0"),
-    ({"params": VALUES, "initial": ["u=1"]}, ("'u' cannot be set here; --ic takes one of q, q', "
-     "x1, x2")),
-])
+@pytest.mark.parametrize(
+    ("kwargs", "message"),
+    [
+        ({"params": ["m=1"]}, "no value for b, k: give each with --param (e.g. --param b=1)"),
+        (
+            {"params": VALUES, "inputs": ["w=step"]},
+            ("'w' is not an input or disturbance of this model; choose from u, d"),
+        ),
+        (
+            {"params": VALUES, "inputs": ["u=step(1, 2, 3)"]},
+            ("step takes at most 2 arguments (amplitude, start)"),
+        ),
+        (
+            {"params": VALUES, "inputs": ["u=q"]},
+            ("'q' is a coordinate; a value here may use parameters, numbers, pi and t only"),
+        ),
+        (
+            {"params": VALUES, "method": "Euler"},
+            ("unknown method 'Euler'; use one of LSODA, RK45, DOP853, Radau, BDF"),
+        ),
+        ({"params": VALUES, "t_end": -1.0}, "--t must be a positive end time, not -1.0"),
+        (
+            {"params": VALUES, "initial": ["u=1"]},
+            ("'u' cannot be set here; --ic takes one of q, q', x1, x2"),
+        ),
+    ],
+)
 def test_error_simulate(kwargs: dict, message: str) -> None:  # type: ignore[type-arg]
     with pytest.raises(ModelgenError) as caught:
         simulate(build(MSD), **kwargs)
@@ -135,8 +157,20 @@ def test_error_simulate(kwargs: dict, message: str) -> None:  # type: ignore[typ
 def test_cli_simulate_writes_csv_and_plots(tmp_path: Path) -> None:
     pytest.importorskip("matplotlib")
     png, svg, csv = (os.fspath(tmp_path / name) for name in ("r.png", "r.svg", "r.csv"))
-    args = ["simulate", MSD, "--param", "m=1", "--param", "k=4", "--param", "b=0.5", "--input",
-            "u=step", "--t", "10"]
+    args = [
+        "simulate",
+        MSD,
+        "--param",
+        "m=1",
+        "--param",
+        "k=4",
+        "--param",
+        "b=0.5",
+        "--input",
+        "u=step",
+        "--t",
+        "10",
+    ]
     result = cli(*args, "--plot", png, "--csv", csv)
     assert result.exit_code == 0, result.stderr
     assert Path(png).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
@@ -158,8 +192,9 @@ def test_error_missing_extra(monkeypatch: pytest.MonkeyPatch) -> None:
     monkeypatch.setitem(sys.modules, "scipy", None)
     with pytest.raises(ModelgenError) as caught:
         module.require_sim()
-    assert caught.value.message == ("simulation needs numpy and scipy: install modelgen[sim] "
-                                    "(pip install 'modelgen[sim]')")
+    assert caught.value.message == (
+        "simulation needs numpy and scipy: install modelgen[sim] (pip install 'modelgen[sim]')"
+    )
     monkeypatch.setitem(sys.modules, "matplotlib", None)
     from modelgen.render.plot import plot_response
 

@@ -1,82 +1,131 @@
 """Every class of bad spec: the exact message, its FILE:LINE:COL, exit code 2, no traceback."""
+
 from __future__ import annotations
 
 import pytest
 
-VALID_TAIL = ("parameters: {m: mass, k: stiffness}\ninputs: {u: force}\n"
-              "coordinates: {q: {inertia: m}}\n"
-              "elements:\n  - {type: spring, k: k, between: [q, ground]}\n"
-              "  - {type: force, value: u, on: q}\n")
+VALID_TAIL = (
+    "parameters: {m: mass, k: stiffness}\ninputs: {u: force}\n"
+    "coordinates: {q: {inertia: m}}\n"
+    "elements:\n  - {type: spring, k: k, between: [q, ground]}\n"
+    "  - {type: force, value: u, on: q}\n"
+)
 
 CASES = {
-    "syntax": ("name: x\nparameters: {m: mass\n",
-               ["3:1: error: invalid YAML: did not find expected ',' or '}'"]),
-    "unknown_field": ("name: x\nparamters: {m: mass}\n" + VALID_TAIL,
-                      ["2:1: error: unknown field 'paramters' in the spec; did you mean "
-                       "'parameters'?"]),
-    "wrong_type": ("name: x\nassumptions: {a: b}\nparameters: [m]\ncoordinates: {q: {}}\n"
-                   "equations: [\"q' = 0\"]\n",
-                   ["2:14: error: assumptions must be a list of text, not a mapping",
-                    "3:13: error: parameters must be a mapping, not a list"]),
-    "unknown_name": ("name: x\nparameters: {mass: kg}\ncoordinates: {q: {inertia: mas}}\n"
-                     "elements:\n  - {type: spring, k: kk, between: [q, gruond]}\n",
-                     ["3:28: error: unknown name 'mas'; did you mean 'mass'?",
-                      "5:23: error: unknown name 'kk'; declare it in the spec (parameters, "
-                      "inputs, disturbances or coordinates)",
-                      "5:40: error: 'between' of a spring: unknown end 'gruond'; did you mean "
-                      "'ground'?"]),
-    "unknown_element": ("name: x\nparameters: {m: mass}\ncoordinates: {q: {inertia: m}}\n"
-                        "elements:\n  - {type: sprung, k: m, between: [q, ground]}\n",
-                        ["5:12: error: unknown element type 'sprung'; did you mean 'spring'?"]),
-    "reserved": ("name: x\nparameters: {t: time, sin: s, ground: g}\ncoordinates: {q: {}}\n"
-                 "equations: [\"q' = 0\"]\n",
-                 ["2:14: error: 't' is reserved (the time); choose another name",
-                  "2:23: error: 'sin' is reserved (a function); choose another name",
-                  "2:31: error: 'ground' is reserved (the fixed ground); choose another name"]),
-    "duplicate_key": ("name: x\nparameters:\n  m: mass\n  m: again\n",
-                      ["4:3: error: duplicate key 'm' (first given at line 3); remove one"]),
-    "duplicate_name": ("name: x\nparameters: {u: gain}\ninputs: {u: force}\n"
-                       "coordinates: {q: {}}\nequations: [\"q' = u\"]\n",
-                       ["3:10: error: 'u' is already declared as a parameter at line 2; names "
-                        "must be unique"]),
-    "python_tag": ("name: !!python/object/apply:os.system [echo hacked]\n",
-                   ["1:7: error: YAML tag '!!python/object/apply:os.system' is not allowed; "
-                    "write plain values"]),
-    "custom_tag": ("name: x\nparameters: !include other.yaml\n",
-                   ["2:13: error: YAML tag '!include' is not allowed; write plain values"]),
-    "alias_bomb": ("a: &a [x, x, x, x, x, x, x, x, x]\nb: &b [*a, *a, *a, *a, *a, *a]\n"
-                   "c: &c [*b, *b, *b, *b, *b, *b]\nd: [*c, *c, *c, *c, *c, *c]\n",
-                   ["2:8: error: YAML aliases (*name) are not allowed in a spec; write the "
-                    "value out"]),
-    "merge_key": ("name: x\nbase: &b {m: mass}\nparameters:\n  <<: {m: mass}\n",
-                  ["4:3: error: YAML merge keys (<<) are not allowed in a spec; write the "
-                   "fields out"]),
-    "two_documents": ("name: x\n---\nname: y\n",
-                      ["2:1: error: a spec holds one YAML document; remove the second '---'"]),
-    "not_a_mapping": ("- a\n- b\n",
-                      ["1:1: error: a spec is a mapping of fields (name, parameters, ...), "
-                       "not a list"]),
-    "expression_syntax": ("name: x\nparameters: {k: stiffness, m: mass}\n"
-                          "coordinates: {q: {inertia: m}}\n"
-                          "elements:\n  - {type: spring, k: \"2k\", between: [q, ground]}\n",
-                          ["5:25: error: missing '*' between 2 and k?", "    2k",
-                           "     ^"]),
-    "hostile_expression": ("name: x\nparameters: {m: mass}\ncoordinates: {q: {inertia: m}}\n"
-                           "elements:\n  - {type: force, on: q, value: \"__import__('os')\"}\n",
-                           ["5:34: error: '__import__' is not a valid name: names may not "
-                            "start with '__'", "    __import__('os')", "    ^^^^^^^^^^"]),
-    "missing_field": ("name: x\nparameters: {m: mass}\ncoordinates: {q: {inertia: m}}\n"
-                      "elements:\n  - {type: spring, between: [q, ground]}\n",
-                      ["5:5: error: a spring needs exactly one of 'k' or 'law'"]),
-    "reference_in_plant": ("name: x\nparameters: {m: mass}\nreference: {r: target}\n"
-                           "coordinates: {q: {inertia: m}}\n"
-                           "elements:\n  - {type: force, on: q, value: r}\n",
-                           ["6:33: error: 'r' is the reference: it specifies the desired "
-                            "behaviour and does not enter the plant equations (Lecture 2 §3)"]),
-    "negative_value": ("name: x\nparameters: {m: {value: -2}}\ncoordinates: {q: {inertia: m}}\n"
-                       "elements:\n  - {type: force, on: q, value: m}\n",
-                       ["2:25: error: parameter 'm' is positive but its value is -2; give a "
-                        "positive value or declare positive: false"]),
+    "syntax": (
+        "name: x\nparameters: {m: mass\n",
+        ["3:1: error: invalid YAML: did not find expected ',' or '}'"],
+    ),
+    "unknown_field": (
+        "name: x\nparamters: {m: mass}\n" + VALID_TAIL,
+        ["2:1: error: unknown field 'paramters' in the spec; did you mean 'parameters'?"],
+    ),
+    "wrong_type": (
+        "name: x\nassumptions: {a: b}\nparameters: [m]\ncoordinates: {q: {}}\n"
+        'equations: ["q\' = 0"]\n',
+        [
+            "2:14: error: assumptions must be a list of text, not a mapping",
+            "3:13: error: parameters must be a mapping, not a list",
+        ],
+    ),
+    "unknown_name": (
+        "name: x\nparameters: {mass: kg}\ncoordinates: {q: {inertia: mas}}\n"
+        "elements:\n  - {type: spring, k: kk, between: [q, gruond]}\n",
+        [
+            "3:28: error: unknown name 'mas'; did you mean 'mass'?",
+            "5:23: error: unknown name 'kk'; declare it in the spec (parameters, "
+            "inputs, disturbances or coordinates)",
+            "5:40: error: 'between' of a spring: unknown end 'gruond'; did you mean 'ground'?",
+        ],
+    ),
+    "unknown_element": (
+        "name: x\nparameters: {m: mass}\ncoordinates: {q: {inertia: m}}\n"
+        "elements:\n  - {type: sprung, k: m, between: [q, ground]}\n",
+        ["5:12: error: unknown element type 'sprung'; did you mean 'spring'?"],
+    ),
+    "reserved": (
+        "name: x\nparameters: {t: time, sin: s, ground: g}\ncoordinates: {q: {}}\n"
+        'equations: ["q\' = 0"]\n',
+        [
+            "2:14: error: 't' is reserved (the time); choose another name",
+            "2:23: error: 'sin' is reserved (a function); choose another name",
+            "2:31: error: 'ground' is reserved (the fixed ground); choose another name",
+        ],
+    ),
+    "duplicate_key": (
+        "name: x\nparameters:\n  m: mass\n  m: again\n",
+        ["4:3: error: duplicate key 'm' (first given at line 3); remove one"],
+    ),
+    "duplicate_name": (
+        "name: x\nparameters: {u: gain}\ninputs: {u: force}\n"
+        'coordinates: {q: {}}\nequations: ["q\' = u"]\n',
+        ["3:10: error: 'u' is already declared as a parameter at line 2; names must be unique"],
+    ),
+    "python_tag": (
+        "name: !!python/object/apply:os.system [echo hacked]\n",
+        [
+            "1:7: error: YAML tag '!!python/object/apply:os.system' is not allowed; "
+            "write plain values"
+        ],
+    ),
+    "custom_tag": (
+        "name: x\nparameters: !include other.yaml\n",
+        ["2:13: error: YAML tag '!include' is not allowed; write plain values"],
+    ),
+    "alias_bomb": (
+        "a: &a [x, x, x, x, x, x, x, x, x]\nb: &b [*a, *a, *a, *a, *a, *a]\n"
+        "c: &c [*b, *b, *b, *b, *b, *b]\nd: [*c, *c, *c, *c, *c, *c]\n",
+        ["2:8: error: YAML aliases (*name) are not allowed in a spec; write the value out"],
+    ),
+    "merge_key": (
+        "name: x\nbase: &b {m: mass}\nparameters:\n  <<: {m: mass}\n",
+        ["4:3: error: YAML merge keys (<<) are not allowed in a spec; write the fields out"],
+    ),
+    "two_documents": (
+        "name: x\n---\nname: y\n",
+        ["2:1: error: a spec holds one YAML document; remove the second '---'"],
+    ),
+    "not_a_mapping": (
+        "- a\n- b\n",
+        ["1:1: error: a spec is a mapping of fields (name, parameters, ...), not a list"],
+    ),
+    "expression_syntax": (
+        "name: x\nparameters: {k: stiffness, m: mass}\n"
+        "coordinates: {q: {inertia: m}}\n"
+        'elements:\n  - {type: spring, k: "2k", between: [q, ground]}\n',
+        ["5:25: error: missing '*' between 2 and k?", "    2k", "     ^"],
+    ),
+    "hostile_expression": (
+        "name: x\nparameters: {m: mass}\ncoordinates: {q: {inertia: m}}\n"
+        "elements:\n  - {type: force, on: q, value: \"__import__('os')\"}\n",
+        [
+            "5:34: error: '__import__' is not a valid name: names may not start with '__'",
+            "    __import__('os')",
+            "    ^^^^^^^^^^",
+        ],
+    ),
+    "missing_field": (
+        "name: x\nparameters: {m: mass}\ncoordinates: {q: {inertia: m}}\n"
+        "elements:\n  - {type: spring, between: [q, ground]}\n",
+        ["5:5: error: a spring needs exactly one of 'k' or 'law'"],
+    ),
+    "reference_in_plant": (
+        "name: x\nparameters: {m: mass}\nreference: {r: target}\n"
+        "coordinates: {q: {inertia: m}}\n"
+        "elements:\n  - {type: force, on: q, value: r}\n",
+        [
+            "6:33: error: 'r' is the reference: it specifies the desired "
+            "behaviour and does not enter the plant equations (Lecture 2 §3)"
+        ],
+    ),
+    "negative_value": (
+        "name: x\nparameters: {m: {value: -2}}\ncoordinates: {q: {inertia: m}}\n"
+        "elements:\n  - {type: force, on: q, value: m}\n",
+        [
+            "2:25: error: parameter 'm' is positive but its value is -2; give a "
+            "positive value or declare positive: false"
+        ],
+    ),
 }
 
 
@@ -97,16 +146,19 @@ def test_error_oversize_file(run, write_spec) -> None:
     path = write_spec("name: x\n" + "#" * 1_100_000 + "\n")
     result = run("validate", path)
     assert result.exit_code == 2
-    assert result.stderr == f"{path}:1:1: error: file is larger than 1000000 bytes, the limit " \
-                            "for a spec\n"
+    assert (
+        result.stderr == f"{path}:1:1: error: file is larger than 1000000 bytes, the limit "
+        "for a spec\n"
+    )
 
 
 def test_error_bad_utf8(run, write_spec) -> None:
     path = write_spec(b"name: x\ndescription: caf\xe9\n")
     result = run("validate", path)
     assert result.exit_code == 2
-    assert result.stderr == f"{path}:2:17: error: invalid UTF-8 (byte 0xe9); save the file as " \
-                            "UTF-8\n"
+    assert (
+        result.stderr == f"{path}:2:17: error: invalid UTF-8 (byte 0xe9); save the file as UTF-8\n"
+    )
 
 
 def test_error_utf16(run, write_spec) -> None:
@@ -117,9 +169,13 @@ def test_error_utf16(run, write_spec) -> None:
 
 
 def test_utf8_bom_is_accepted(run, write_spec) -> None:
-    path = write_spec(b"\xef\xbb\xbf" + (
-        "name: x\nparameters: {T: time constant}\ncoordinates: {y: {}}\n"
-        "equations: [\"T*y' + y = 0\"]\n").encode())
+    path = write_spec(
+        b"\xef\xbb\xbf"
+        + (
+            "name: x\nparameters: {T: time constant}\ncoordinates: {y: {}}\n"
+            'equations: ["T*y\' + y = 0"]\n'
+        ).encode()
+    )
     result = run("validate", path)
     assert result.exit_code == 0, result.stderr
     assert result.stdout == f"{path}: ok (x: 1 coordinate(s), 1 equation(s))\n"
@@ -146,25 +202,38 @@ def test_error_deep_yaml(run, write_spec) -> None:
 
 
 def test_all_errors_in_one_pass(run, write_spec) -> None:
-    path = write_spec("name: x\nparameters: {m: mass}\ncoordinates: {q: {inertia: mm}}\n"
-                      "elements:\n  - {type: spring, k: kk, between: [q, ground]}\n"
-                      "  - {type: dampr, b: m, between: [q, ground]}\n"
-                      "outputs: {y: qq}\n")
+    path = write_spec(
+        "name: x\nparameters: {m: mass}\ncoordinates: {q: {inertia: mm}}\n"
+        "elements:\n  - {type: spring, k: kk, between: [q, ground]}\n"
+        "  - {type: dampr, b: m, between: [q, ground]}\n"
+        "outputs: {y: qq}\n"
+    )
     result = run("validate", path)
     assert result.exit_code == 2
     assert len(result.stderr.splitlines()) == 4
     assert [line.split(": error")[0] for line in result.stderr.splitlines()] == [
-        f"{path}:3:28", f"{path}:5:23", f"{path}:6:12", f"{path}:7:14"]
+        f"{path}:3:28",
+        f"{path}:5:23",
+        f"{path}:6:12",
+        f"{path}:7:14",
+    ]
 
 
-@pytest.mark.parametrize("text, message", [
-    ("name: x\nparameters:\n  m: mass\n   k: stiff\n",
-     "4:5: error: invalid YAML: mapping values are not allowed in this context (check the "
-     "indentation, and quote values that contain ': ')"),
-    ("name: x\nparameters:\n\tm: mass\n",
-     "3:1: error: invalid YAML: found character that cannot start any token (a tab: indent "
-     "with spaces)"),
-])
+@pytest.mark.parametrize(
+    "text, message",
+    [
+        (
+            "name: x\nparameters:\n  m: mass\n   k: stiff\n",
+            "4:5: error: invalid YAML: mapping values are not allowed in this context (check the "
+            "indentation, and quote values that contain ': ')",
+        ),
+        (
+            "name: x\nparameters:\n\tm: mass\n",
+            "3:1: error: invalid YAML: found character that cannot start any token (a tab: indent "
+            "with spaces)",
+        ),
+    ],
+)
 def test_error_yaml_hints(text: str, message: str, run, write_spec) -> None:
     path = write_spec(text)
     result = run("validate", path)

@@ -1,5 +1,6 @@
 """Transfer functions: the MSD's G(s), ωn and ζ; agreement with C (sI - A)^-1 B + D; numeric
 values; exports to sympy.physics.control and python-control."""
+
 from __future__ import annotations
 
 import json
@@ -55,7 +56,8 @@ def test_msd_transfer_function() -> None:
     assert to_u.zeros == ()
     assert to_u.poles is not None and len(to_u.poles) == 2
     assert sympy.expand(sympy.prod(s - p for p in to_u.poles) * m) == sympy.expand(
-        m * s**2 + b * s + k)
+        m * s**2 + b * s + k
+    )
     assert to_u.natural_frequency == sympy.sqrt(k / m)
     assert sympy.simplify(to_u.damping_ratio - b / (2 * sympy.sqrt(k * m))) == 0
 
@@ -63,7 +65,9 @@ def test_msd_transfer_function() -> None:
 def test_msd_text_and_json() -> None:
     result = cli("tf", os.fspath(MODELS / "mass_spring_damper.yaml"), "--input", "u", "--plain")
     assert result.exit_code == 0
-    assert result.stdout == """\
+    assert (
+        result.stdout
+        == """\
 Transfer functions (zero initial conditions)
 ============================================
 Y(s)/U(s) = 1/(m s^2 + b s + k)   (input u to output y)
@@ -72,15 +76,25 @@ Y(s)/U(s) = 1/(m s^2 + b s + k)   (input u to output y)
   DC gain G(0): 1/k
   second order: ωn = sqrt(k/m), ζ = b/(2 sqrt(k m))
 """
-    data = json.loads(cli("tf", os.fspath(MODELS / "mass_spring_damper.yaml"), "-f",
-                          "json").stdout)
+    )
+    data = json.loads(cli("tf", os.fspath(MODELS / "mass_spring_damper.yaml"), "-f", "json").stdout)
     assert [(g["from"], g["G"], g["wn"], g["zeta"], g["dc_gain"]) for g in data] == [
         ("u", "1/(m*s^2 + b*s + k)", "sqrt(k/m)", "b/(2*sqrt(k*m))", "1/k"),
-        ("d", "1/(m*s^2 + b*s + k)", "sqrt(k/m)", "b/(2*sqrt(k*m))", "1/k")]
+        ("d", "1/(m*s^2 + b*s + k)", "sqrt(k/m)", "b/(2*sqrt(k*m))", "1/k"),
+    ]
 
 
-@pytest.mark.parametrize("name", ["mass_spring_damper", "msd_velocity_output", "rotational",
-                                  "cruise_control", "quarter_car", "two_inertia_shaft"])
+@pytest.mark.parametrize(
+    "name",
+    [
+        "mass_spring_damper",
+        "msd_velocity_output",
+        "rotational",
+        "cruise_control",
+        "quarter_car",
+        "two_inertia_shaft",
+    ],
+)
 def test_agrees_with_the_state_space(name: str) -> None:
     found = model(name)
     transfers = transfer_functions(found)
@@ -128,16 +142,29 @@ def test_numeric_values() -> None:
     assert to_u.natural_frequency == 2 and to_u.damping_ratio == sympy.Rational(1, 8)
     assert to_u.poles is not None
     assert [complex(p) for p in to_u.poles] == pytest.approx(
-        [complex(-0.25, -1.984313483298443), complex(-0.25, 1.984313483298443)])
-    result = cli("tf", os.fspath(MODELS / "mass_spring_damper.yaml"), "-i", "u", "-p", "m=1",
-                 "-p", "k=4", "-p", "b=0.5", "--plain")
+        [complex(-0.25, -1.984313483298443), complex(-0.25, 1.984313483298443)]
+    )
+    result = cli(
+        "tf",
+        os.fspath(MODELS / "mass_spring_damper.yaml"),
+        "-i",
+        "u",
+        "-p",
+        "m=1",
+        "-p",
+        "k=4",
+        "-p",
+        "b=0.5",
+        "--plain",
+    )
     assert "  poles: -0.25 - 1.98431j, -0.25 + 1.98431j\n" in result.stdout
     assert "  second order: ωn = 2, ζ = 1/8\n" in result.stdout
 
 
 def test_set_undamped_limit() -> None:
-    result = cli("tf", os.fspath(MODELS / "mass_spring_damper.yaml"), "-i", "u", "--set",
-                 "b=0", "--plain")
+    result = cli(
+        "tf", os.fspath(MODELS / "mass_spring_damper.yaml"), "-i", "u", "--set", "b=0", "--plain"
+    )
     assert "Y(s)/U(s) = 1/(m s^2 + k)" in result.stdout
     assert "  second order: ωn = sqrt(k/m), ζ = 0\n" in result.stdout
 
@@ -153,8 +180,9 @@ def test_error_not_lti() -> None:
 def test_error_unknown_input() -> None:
     with pytest.raises(TransferError) as caught:
         transfer_functions(model("mass_spring_damper"), inputs=["w"])
-    assert caught.value.render() == ("--input:1:1: error: --input: unknown name 'w'; choose "
-                                     "from u, d")
+    assert caught.value.render() == (
+        "--input:1:1: error: --input: unknown name 'w'; choose from u, d"
+    )
 
 
 def test_sympy_control_objects() -> None:
@@ -196,8 +224,10 @@ def test_error_python_control_needs_every_value() -> None:
 
 def test_constant_forcing_is_left_out() -> None:
     result = cli("tf", os.fspath(MODELS / "hanging_mass.yaml"), "--plain")
-    assert result.stdout.endswith("the constant forcing (a weight) is left out: G(s) relates "
-                                  "deviations from the equilibrium\n")
+    assert result.stdout.endswith(
+        "the constant forcing (a weight) is left out: G(s) relates "
+        "deviations from the equilibrium\n"
+    )
     assert "Y(s)/U(s) = 1/(m s^2 + b s + k)" in result.stdout
 
 
@@ -205,7 +235,12 @@ def test_symbolic_denominators_are_cleared() -> None:
     """1/C / (L s^2 + R s + 1/C) is written 1 / (L C s^2 + R C s + 1), as a textbook does."""
     from modelgen.expr.printer import to_text
 
-    (rlc,) = transfer_functions(build(os.fspath(Path(__file__).parent.parent / "models" / "rlc_series.yaml")))
+    (rlc,) = transfer_functions(
+        build(os.fspath(Path(__file__).parent.parent / "models" / "rlc_series.yaml"))
+    )
     assert to_text(rlc.numerator.as_expr()) == "1"
-    assert rlc.denominator.all_coeffs() == [symbols.parameter("L") * symbols.parameter("C"),
-                                            symbols.parameter("R") * symbols.parameter("C"), 1]
+    assert rlc.denominator.all_coeffs() == [
+        symbols.parameter("L") * symbols.parameter("C"),
+        symbols.parameter("R") * symbols.parameter("C"),
+        1,
+    ]

@@ -1,5 +1,6 @@
 """Units: the unit parser, the dimension of expressions, and the verdict on every bundled model
 and on deliberately broken ones."""
+
 from __future__ import annotations
 
 import os
@@ -38,18 +39,38 @@ def write(tmp_path: Path, text: str, name: str = "spec.yaml") -> str:
     return os.fspath(path)
 
 
-@pytest.mark.parametrize(("text", "expected"), [
-    ("kg", dim(kg=1)), ("N", dim(kg=1, m=1, s=-2)), ("N*s/m", dim(kg=1, s=-1)),
-    ("N*m/rad", dim(kg=1, m=2, s=-2)), ("ohm", dim(kg=1, m=2, s=-3, a=-2)),
-    ("H", dim(kg=1, m=2, s=-2, a=-2)), ("F", dim(kg=-1, m=-2, s=4, a=2)),
-    ("V", dim(kg=1, m=2, s=-3, a=-1)), ("A", dim(a=1)), ("C", dim(s=1, a=1)),
-    ("m/s^2", dim(m=1, s=-2)), ("kg*m^2", dim(kg=1, m=2)), ("N m", dim(kg=1, m=2, s=-2)),
-    ("kg·m²", dim(kg=1, m=2)), ("s⁻¹", dim(s=-1)), ("N/(m*s)", dim(kg=1, s=-3)),
-    ("kg/m/s", dim(kg=1, m=-1, s=-1)), ("m**2", dim(m=2)), ("m^-1", dim(m=-1)),
-    ("kohm", dim(kg=1, m=2, s=-3, a=-2)), ("uF", dim(kg=-1, m=-2, s=4, a=2)), ("mm", dim(m=1)),
-    ("Ω", dim(kg=1, m=2, s=-3, a=-2)), ("rad", dim()), ("rad/s", dim(s=-1)), ("1", dim()),
-    ("N*m*s/rad", dim(kg=1, m=2, s=-1)),
-])
+@pytest.mark.parametrize(
+    ("text", "expected"),
+    [
+        ("kg", dim(kg=1)),
+        ("N", dim(kg=1, m=1, s=-2)),
+        ("N*s/m", dim(kg=1, s=-1)),
+        ("N*m/rad", dim(kg=1, m=2, s=-2)),
+        ("ohm", dim(kg=1, m=2, s=-3, a=-2)),
+        ("H", dim(kg=1, m=2, s=-2, a=-2)),
+        ("F", dim(kg=-1, m=-2, s=4, a=2)),
+        ("V", dim(kg=1, m=2, s=-3, a=-1)),
+        ("A", dim(a=1)),
+        ("C", dim(s=1, a=1)),
+        ("m/s^2", dim(m=1, s=-2)),
+        ("kg*m^2", dim(kg=1, m=2)),
+        ("N m", dim(kg=1, m=2, s=-2)),
+        ("kg·m²", dim(kg=1, m=2)),
+        ("s⁻¹", dim(s=-1)),
+        ("N/(m*s)", dim(kg=1, s=-3)),
+        ("kg/m/s", dim(kg=1, m=-1, s=-1)),
+        ("m**2", dim(m=2)),
+        ("m^-1", dim(m=-1)),
+        ("kohm", dim(kg=1, m=2, s=-3, a=-2)),
+        ("uF", dim(kg=-1, m=-2, s=4, a=2)),
+        ("mm", dim(m=1)),
+        ("Ω", dim(kg=1, m=2, s=-3, a=-2)),
+        ("rad", dim()),
+        ("rad/s", dim(s=-1)),
+        ("1", dim()),
+        ("N*m*s/rad", dim(kg=1, m=2, s=-1)),
+    ],
+)
 def test_parse_unit(text: str, expected: Dimension) -> None:
     assert parse_unit(text) == expected
 
@@ -60,21 +81,30 @@ def test_fractional_exponent() -> None:
     assert parse_unit("m^(1/2)").exponents[1] == Fraction(1, 2)
 
 
-@pytest.mark.parametrize(("text", "message", "offset"), [
-    ("Ns/m", "unknown unit 'Ns'; did you mean N*s?", 0),
-    ("Nm", "unknown unit 'Nm'; did you mean N*m?", 0),
-    ("Ohms", "unknown unit 'Ohms'; did you mean ohm?", 0),
-    ("KG", "unknown unit 'KG'; did you mean kg?", 0),
-    ("nwton", "unknown unit 'nwton'; did you mean newton?", 0),
-    ("N*", "unit ends early", 2),
-    ("(m", "expected ')'", 0),
-    ("m)", "unmatched ')'", 1),
-    ("2", "a number (2) is not a unit; write 1 for dimensionless", 0),
-    ("m^x", ("an exponent must be a whole number (m^2, s^-1) or a fraction in parentheses "
-            "(m^(1/2))"), 2),
-    ("", "empty unit", 0),
-    ("kg$", "unexpected character '$'", 2),
-])
+@pytest.mark.parametrize(
+    ("text", "message", "offset"),
+    [
+        ("Ns/m", "unknown unit 'Ns'; did you mean N*s?", 0),
+        ("Nm", "unknown unit 'Nm'; did you mean N*m?", 0),
+        ("Ohms", "unknown unit 'Ohms'; did you mean ohm?", 0),
+        ("KG", "unknown unit 'KG'; did you mean kg?", 0),
+        ("nwton", "unknown unit 'nwton'; did you mean newton?", 0),
+        ("N*", "unit ends early", 2),
+        ("(m", "expected ')'", 0),
+        ("m)", "unmatched ')'", 1),
+        ("2", "a number (2) is not a unit; write 1 for dimensionless", 0),
+        (
+            "m^x",
+            (
+                "an exponent must be a whole number (m^2, s^-1) or a fraction in parentheses "
+                "(m^(1/2))"
+            ),
+            2,
+        ),
+        ("", "empty unit", 0),
+        ("kg$", "unexpected character '$'", 2),
+    ],
+)
 def test_error_parse_unit(text: str, message: str, offset: int) -> None:
     with pytest.raises(UnitError) as caught:
         parse_unit(text)
@@ -98,8 +128,11 @@ def test_expression_dimensions() -> None:
     assert finder.of(sympy.exp(-symbols.t * sympy.sqrt(k / m))) == dim()
     assert finder.of(sympy.Abs(q)) == dim(m=1)
     assert finder.of(symbols.signal("w")) is None
-    with pytest.raises(DimensionConflict, match=r"sin\(q\) needs a dimensionless argument, "
-                                                r"but q is m"):
+    with pytest.raises(
+        DimensionConflict,
+        match=r"sin\(q\) needs a dimensionless argument, "
+        r"but q is m",
+    ):
         finder.of(sympy.sin(q))
     with pytest.raises(DimensionConflict, match="combines"):
         finder.of(q + m)
@@ -150,39 +183,54 @@ outputs:
 def test_error_inconsistent_stiffness(tmp_path: Path) -> None:
     report = check_units(build(write(tmp_path, BROKEN)))
     assert not report.consistent
-    assert report.verdict() == ("units: inconsistent: in m q'' + b q' + k q = u, the term k q "
-                                "is kg*m/s but m q'' is N (kg*m/s^2)")
+    assert report.verdict() == (
+        "units: inconsistent: in m q'' + b q' + k q = u, the term k q "
+        "is kg*m/s but m q'' is N (kg*m/s^2)"
+    )
     assert report.equations[1].offending == (("q'", dim(m=1, s=-1)),)
 
 
 def test_error_transcendental_argument(tmp_path: Path) -> None:
-    spec = write(tmp_path, """\
+    spec = write(
+        tmp_path,
+        """\
 name: trig
 domain: translational
 parameters: {m: {unit: kg}, F: {unit: N}}
 coordinates: {q: {body: mass, inertia: m}}
 elements: [{type: force, value: F*sin(q), on: q}]
-""")
+""",
+    )
     assert check_units(build(spec)).verdict() == (
         "units: inconsistent: in m q'' - F sin(q) = 0: sin(q) needs a dimensionless argument, "
-        "but q is m")
+        "but q is m"
+    )
 
 
 def test_error_unknown_unit_is_located(tmp_path: Path) -> None:
-    spec = write(tmp_path, BROKEN.replace("b: {unit: N*s/m}", "b: {unit: Ns/m}").replace(
-        "k: {unit: N*s/m}", "k: {unit: N/mm^x}"))
+    spec = write(
+        tmp_path,
+        BROKEN.replace("b: {unit: N*s/m}", "b: {unit: Ns/m}").replace(
+            "k: {unit: N*s/m}", "k: {unit: N/mm^x}"
+        ),
+    )
     with pytest.raises(ErrorList) as caught:
         check_units(build(spec))
     assert caught.value.render() == (
         f"{spec}:5:3: error: the unit 'Ns/m' of parameter 'b': unknown unit 'Ns'; did you "
         "mean N*s?\n"
         f"{spec}:6:3: error: the unit 'N/mm^x' of parameter 'k': an exponent must be a whole "
-        "number (m^2, s^-1) or a fraction in parentheses (m^(1/2))")
+        "number (m^2, s^-1) or a fraction in parentheses (m^(1/2))"
+    )
 
 
 def test_missing_units_are_listed_and_inferred(tmp_path: Path) -> None:
-    spec = write(tmp_path, BROKEN.replace("  b: {unit: N*s/m}\n", "  b: damping\n").replace(
-        "k: {unit: N*s/m}", "k: {unit: N/m}").replace("q + q'", "q"))
+    spec = write(
+        tmp_path,
+        BROKEN.replace("  b: {unit: N*s/m}\n", "  b: damping\n")
+        .replace("k: {unit: N*s/m}", "k: {unit: N/m}")
+        .replace("q + q'", "q"),
+    )
     report = check_units(build(spec))
     assert report.verdict() == "units: consistent where declared; no unit for b"
     assert report.inferred == (("b", parse_unit("N*s/m")),)
@@ -207,7 +255,9 @@ def test_check_equation_for_an_answer() -> None:
 def test_cli_units(tmp_path: Path) -> None:
     result = cli("units", os.fspath(MODELS / "mass_spring_damper.yaml"), "--plain")
     assert result.exit_code == 0
-    assert result.stdout == """\
+    assert (
+        result.stdout
+        == """\
 Units (Lecture 2, §10: check units)
 ===================================
 declared: m [kg], b [N*s/m], k [N/m], u [N], d [N], q [m]
@@ -217,22 +267,32 @@ m q'' + b q' + k q = u + d  every term N (kg*m/s^2)
 y = q                       every term m
 units: consistent
 """
+    )
     broken = cli("units", write(tmp_path, BROKEN), "--plain")
     assert broken.exit_code == 1
-    assert broken.stdout.endswith("units: inconsistent: in m q'' + b q' + k q = u, the term "
-                                  "k q is kg*m/s but m q'' is N (kg*m/s^2)\n")
+    assert broken.stdout.endswith(
+        "units: inconsistent: in m q'' + b q' + k q = u, the term "
+        "k q is kg*m/s but m q'' is N (kg*m/s^2)\n"
+    )
     bad = cli("units", write(tmp_path, BROKEN.replace("kg", "kgg"), "bad.yaml"))
     assert bad.exit_code == 2
     assert "bad.yaml:4:3: error: the unit 'kgg' of parameter 'm': unknown unit 'kgg'" in (
-        bad.stderr)
+        bad.stderr
+    )
 
 
 def test_cli_units_json_and_set(tmp_path: Path) -> None:
     import json
 
-    result = cli("units", os.fspath(MODELS / "mass_spring_damper.yaml"), "--set", "b=0",
-                 "--format", "json")
+    result = cli(
+        "units", os.fspath(MODELS / "mass_spring_damper.yaml"), "--set", "b=0", "--format", "json"
+    )
     data = json.loads(result.stdout)
     assert data["consistent"] is True
-    assert data["equations"][0] == {"equation": "m q'' + k q = u + d", "dimension": "kg*m/s^2",
-                                    "offending": [], "unchecked": [], "conflicts": []}
+    assert data["equations"][0] == {
+        "equation": "m q'' + k q = u + d",
+        "dimension": "kg*m/s^2",
+        "offending": [],
+        "unchecked": [],
+        "conflicts": [],
+    }

@@ -1,4 +1,5 @@
 """Pure analyses of derived equations: canonical form, classification, state form."""
+
 from .model import Model, analyse
 
 __all__ = ["Model", "analyse"]

@@ -1,4 +1,5 @@
 """The governing ODEs in canonical textbook form: unknowns on the left, inputs on the right."""
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -44,8 +45,9 @@ def canonical(residual: sympy.Expr, index: int, variables: Variables) -> ODE:
     return ODE(variables.unknowns[index], tuple(lhs), tuple(rhs), highest)
 
 
-def _drives_on_the_right(lhs: list[Term], rhs: list[Term], index: int,
-                         variables: Variables) -> tuple[list[Term], list[Term]]:
+def _drives_on_the_right(
+    lhs: list[Term], rhs: list[Term], index: int, variables: Variables
+) -> tuple[list[Term], list[Term]]:
     """A linear term in another physical domain's unknown that drives this equation — the
     motor torque Kt i on the rotor — goes to the right with the inputs: J w' + b w = Kt i - tl.
     (The back emf Ke w opposes the armature current, so it stays a drop on the left.)"""
@@ -55,8 +57,11 @@ def _drives_on_the_right(lhs: list[Term], rhs: list[Term], index: int,
     moved = []
     for term in lhs:
         found = variables.unknown_index(term.monomial)
-        if (found is not None and families[found[0]] not in (families[index], "generic")
-                and looks_negative(term.coefficient)):
+        if (
+            found is not None
+            and families[found[0]] not in (families[index], "generic")
+            and looks_negative(term.coefficient)
+        ):
             moved.append(term)
     if not moved:
         return lhs, rhs

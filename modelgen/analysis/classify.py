@@ -1,5 +1,6 @@
 """Classify a model (Lecture 2 §7): order and initial conditions, linear or nonlinear (smooth or
 not), time-invariant or time-varying — each verdict with the term that decides it."""
+
 from __future__ import annotations
 
 from collections.abc import Callable, Mapping, Sequence
@@ -13,8 +14,16 @@ from .canonical import ODE
 from .terms import Term
 from .variables import Variables
 
-NONSMOOTH = (sympy.sign, sympy.Abs, sympy.Heaviside, sympy.Min, sympy.Max, sympy.Piecewise,
-             sympy.floor, sympy.ceiling)
+NONSMOOTH = (
+    sympy.sign,
+    sympy.Abs,
+    sympy.Heaviside,
+    sympy.Min,
+    sympy.Max,
+    sympy.Piecewise,
+    sympy.floor,
+    sympy.ceiling,
+)
 _DEGREE = {2: "quadratic", 3: "cubic", 4: "quartic", 5: "quintic"}
 
 
@@ -34,8 +43,11 @@ class Classification:
         return self.linear and self.time_invariant
 
     def summary(self) -> str:
-        linear = "linear" if self.linear else (
-            "nonlinear (smooth)" if self.smooth else "nonlinear (nonsmooth)")
+        linear = (
+            "linear"
+            if self.linear
+            else ("nonlinear (smooth)" if self.smooth else "nonlinear (nonsmooth)")
+        )
         time = "time-invariant" if self.time_invariant else "time-varying"
         lti = " (LTI)" if self.lti else ""
         return f"order {self.order}, {linear}, {time}{lti}"
@@ -45,61 +57,91 @@ def _ordinal(n: int) -> str:
     return {1: "first", 2: "second", 3: "third", 4: "fourth"}.get(n, f"{n}th")
 
 
-def classify(odes: Sequence[ODE], variables: Variables, order_names: Mapping[str, int],
-             display: bool = False,
-             show: Callable[[sympy.Expr], str] | None = None) -> Classification:
+def classify(
+    odes: Sequence[ODE],
+    variables: Variables,
+    order_names: Mapping[str, int],
+    display: bool = False,
+    show: Callable[[sympy.Expr], str] | None = None,
+) -> Classification:
     """Classify; ``display`` writes the reasons in the textbook form (θ, sgn) instead of the
     parseable syntax form used in JSON; ``show`` prints their math another way (LaTeX)."""
     printer = to_display if display else to_text
     name_of = show or (lambda symbol: _name(symbol.name, display))
     show = show or (lambda expr: printer(expr, order_names))
     dynamic = set(variables.unknown_symbols()) | set(variables.signal_symbols())
-    conditions = tuple(f"{name_of(symbols.signal(name, k))}(0)"
-                       for name, n in zip(variables.unknowns, variables.orders) for k in range(n))
+    conditions = tuple(
+        f"{name_of(symbols.signal(name, k))}(0)"
+        for name, n in zip(variables.unknowns, variables.orders)
+        for k in range(n)
+    )
     order = sum(variables.orders)
     reasons: dict[str, str] = {}
     if len(odes) == 1:
         highest = symbols.signal(variables.unknowns[0], variables.orders[0]).name
-        reasons["order"] = (f"the highest derivative is {show(sympy.Symbol(highest))}: "
-                            f"{_ordinal(order)} order, {order} initial condition"
-                            f"{'s' if order != 1 else ''} ({', '.join(conditions)})")
+        reasons["order"] = (
+            f"the highest derivative is {show(sympy.Symbol(highest))}: "
+            f"{_ordinal(order)} order, {order} initial condition"
+            f"{'s' if order != 1 else ''} ({', '.join(conditions)})"
+        )
     else:
-        parts = [f"{show(sympy.Symbol(symbols.signal(n, k).name))}"
-                 for n, k in zip(variables.unknowns, variables.orders)]
-        reasons["order"] = (f"highest derivatives {', '.join(parts)}: {order} first-order states,"
-                            f" {order} initial conditions ({', '.join(conditions)})")
+        parts = [
+            f"{show(sympy.Symbol(symbols.signal(n, k).name))}"
+            for n, k in zip(variables.unknowns, variables.orders)
+        ]
+        reasons["order"] = (
+            f"highest derivatives {', '.join(parts)}: {order} first-order states,"
+            f" {order} initial conditions ({', '.join(conditions)})"
+        )
 
     terms = [term for ode in odes for term in (*ode.lhs, *ode.rhs)]
     nonlinear = [(term, why) for term in terms if (why := _nonlinearity(term, dynamic, show))]
     nonsmooth = [(term, why) for term, why in nonlinear if _is_nonsmooth(term.monomial, dynamic)]
-    constants = tuple(show(term.value) for term in terms
-                      if term.monomial == 1 and not term.coefficient.has(symbols.t))
+    constants = tuple(
+        show(term.value)
+        for term in terms
+        if term.monomial == 1 and not term.coefficient.has(symbols.t)
+    )
     if nonlinear:
         reasons["linearity"] = "nonlinear: " + "; ".join(why for _, why in nonlinear)
         if nonsmooth:
             reasons["smoothness"] = "nonsmooth: " + "; ".join(
-                f"{show(term.value)} {_kink(term.monomial, dynamic, show)}"
-                for term, _ in nonsmooth)
+                f"{show(term.value)} {_kink(term.monomial, dynamic, show)}" for term, _ in nonsmooth
+            )
         else:
             reasons["smoothness"] = "smooth: every nonlinear term is differentiable"
     else:
-        names = ", ".join(show(s) for s in [*variables.unknown_symbols(),
-                                            *_present_signals(terms, variables)])
+        names = ", ".join(
+            show(s) for s in [*variables.unknown_symbols(), *_present_signals(terms, variables)]
+        )
         reasons["linearity"] = f"linear: every term is linear in {names}"
         if constants:
-            reasons["linearity"] += (f"; {', '.join(constants)} is a constant forcing term "
-                                     "(shift the coordinates to the equilibrium to remove it)")
+            reasons["linearity"] += (
+                f"; {', '.join(constants)} is a constant forcing term "
+                "(shift the coordinates to the equilibrium to remove it)"
+            )
     varying = _time_dependence(terms)
     if varying:
         reasons["time"] = "time-varying: " + "; ".join(
-            f"{show(part)} depends explicitly on t" for part in varying)
+            f"{show(part)} depends explicitly on t" for part in varying
+        )
     else:
         signal = next(iter(variables.inputs + variables.disturbances), "")
         example = f" such as {_name(signal, display)}(t)" if signal else ""
-        reasons["time"] = ("time-invariant: no coefficient depends explicitly on t (input "
-                           f"signals{example} do not make a model time-varying)")
-    return Classification(tuple(ode.order for ode in odes), order, conditions, not nonlinear,
-                          not nonsmooth, not varying, constants, reasons)
+        reasons["time"] = (
+            "time-invariant: no coefficient depends explicitly on t (input "
+            f"signals{example} do not make a model time-varying)"
+        )
+    return Classification(
+        tuple(ode.order for ode in odes),
+        order,
+        conditions,
+        not nonlinear,
+        not nonsmooth,
+        not varying,
+        constants,
+        reasons,
+    )
 
 
 def _name(name: str, display: bool) -> str:
@@ -130,8 +172,11 @@ def _nonlinearity(term: Term, dynamic: set[sympy.Symbol], show) -> str:  # type:
 
 
 def _kink(monomial: sympy.Expr, dynamic: set[sympy.Symbol], show) -> str:  # type: ignore[no-untyped-def]
-    atom = next(a for a in sorted(monomial.atoms(*NONSMOOTH), key=sympy.default_sort_key)
-                if a.free_symbols & dynamic)
+    atom = next(
+        a
+        for a in sorted(monomial.atoms(*NONSMOOTH), key=sympy.default_sort_key)
+        if a.free_symbols & dynamic
+    )
     jumps = isinstance(atom, (sympy.sign, sympy.Heaviside, sympy.floor, sympy.ceiling))
     where = " = ".join([show(atom.args[0]), "0"]) if len(atom.args) == 1 else "its switch points"
     return f"{'jumps' if jumps else 'has a kink'} at {where}"

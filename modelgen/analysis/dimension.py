@@ -9,6 +9,7 @@ Unit strings are parsed here (never by sympify): products with '*', '.', '·' or
 quotients with '/', powers with '^' or '**' (integers, or a fraction in parentheses), parentheses,
 superscripts (m², s⁻¹) and SI prefixes on the units that take them (mm, kN, uF, kohm).
 """
+
 from __future__ import annotations
 
 import re
@@ -41,6 +42,7 @@ class Dimension:
 
     def base_text(self) -> str:
         """kg*m/s^2: positive exponents above, negative below, in the order kg m s A K."""
+
         def factor(unit: str, exponent: Fraction) -> str:
             if exponent == 1:
                 return unit
@@ -77,26 +79,83 @@ _V = _dim(kg=1, m=2, s=-3, a=-1)
 
 # Every unit a spec may write, by its symbol. Scale factors do not matter to a dimension check.
 UNITS: dict[str, Dimension] = {
-    "1": ONE, "kg": _dim(kg=1), "g": _dim(kg=1), "m": _dim(m=1), "s": TIME, "A": _dim(a=1),
-    "K": _dim(k=1), "rad": ONE, "deg": ONE, "rev": ONE, "sr": ONE, "min": TIME, "h": TIME,
-    "N": _N, "J": _N * _dim(m=1), "W": _N * _dim(m=1, s=-1), "Pa": _N / _dim(m=2),
-    "Hz": _dim(s=-1), "rpm": _dim(s=-1), "C": _dim(a=1, s=1), "V": _V, "ohm": _V / _dim(a=1),
-    "S": _dim(a=1) / _V, "F": _dim(a=1, s=1) / _V, "H": _V * TIME / _dim(a=1), "Wb": _V * TIME,
+    "1": ONE,
+    "kg": _dim(kg=1),
+    "g": _dim(kg=1),
+    "m": _dim(m=1),
+    "s": TIME,
+    "A": _dim(a=1),
+    "K": _dim(k=1),
+    "rad": ONE,
+    "deg": ONE,
+    "rev": ONE,
+    "sr": ONE,
+    "min": TIME,
+    "h": TIME,
+    "N": _N,
+    "J": _N * _dim(m=1),
+    "W": _N * _dim(m=1, s=-1),
+    "Pa": _N / _dim(m=2),
+    "Hz": _dim(s=-1),
+    "rpm": _dim(s=-1),
+    "C": _dim(a=1, s=1),
+    "V": _V,
+    "ohm": _V / _dim(a=1),
+    "S": _dim(a=1) / _V,
+    "F": _dim(a=1, s=1) / _V,
+    "H": _V * TIME / _dim(a=1),
+    "Wb": _V * TIME,
     "T": _V * TIME / _dim(m=2),
 }
-ALIASES = {"Ω": "ohm", "Ohm": "ohm", "ohms": "ohm", "°": "deg", "sec": "s", "kilogram": "kg",
-           "meter": "m", "metre": "m", "second": "s", "newton": "N", "volt": "V", "amp": "A",
-           "radian": "rad", "henry": "H", "farad": "F", "coulomb": "C", "mho": "S"}
+ALIASES = {
+    "Ω": "ohm",
+    "Ohm": "ohm",
+    "ohms": "ohm",
+    "°": "deg",
+    "sec": "s",
+    "kilogram": "kg",
+    "meter": "m",
+    "metre": "m",
+    "second": "s",
+    "newton": "N",
+    "volt": "V",
+    "amp": "A",
+    "radian": "rad",
+    "henry": "H",
+    "farad": "F",
+    "coulomb": "C",
+    "mho": "S",
+}
 # Units that take an SI prefix, and the prefixes (scale is irrelevant here).
-PREFIXED = ("m", "s", "g", "A", "N", "J", "W", "Pa", "Hz", "C", "V", "ohm", "S", "F", "H",
-            "Wb", "T", "rad")
+PREFIXED = (
+    "m",
+    "s",
+    "g",
+    "A",
+    "N",
+    "J",
+    "W",
+    "Pa",
+    "Hz",
+    "C",
+    "V",
+    "ohm",
+    "S",
+    "F",
+    "H",
+    "Wb",
+    "T",
+    "rad",
+)
 PREFIXES = ("p", "n", "u", "µ", "μ", "m", "c", "d", "k", "M", "G")
 # Names a derived dimension is shown by (first match wins): a force, a torque, a voltage...
 DISPLAY = ("N", "N*m", "N/m", "N*s/m", "N*m*s", "V", "ohm", "H", "F", "C", "W", "Wb", "Pa")
 
 _SUPERSCRIPTS = str.maketrans("⁰¹²³⁴⁵⁶⁷⁸⁹⁻", "0123456789-")
-_TOKEN = re.compile(r"(?P<ws>\s+)|(?P<num>\d+)|(?P<name>[A-Za-zΩµμ°]+)"
-                    r"|(?P<sup>[⁰¹²³⁴⁵⁶⁷⁸⁹⁻]+)|(?P<op>\*\*|[*/^().·()-])")
+_TOKEN = re.compile(
+    r"(?P<ws>\s+)|(?P<num>\d+)|(?P<name>[A-Za-zΩµμ°]+)"
+    r"|(?P<sup>[⁰¹²³⁴⁵⁶⁷⁸⁹⁻]+)|(?P<op>\*\*|[*/^().·()-])"
+)
 
 
 class UnitError(ValueError):
@@ -117,7 +176,7 @@ def lookup_unit(name: str) -> Dimension | None:
     if name in UNITS:
         return UNITS[name]
     for prefix in PREFIXES:
-        rest = ALIASES.get(name[len(prefix):], name[len(prefix):])
+        rest = ALIASES.get(name[len(prefix) :], name[len(prefix) :])
         if name.startswith(prefix) and rest in PREFIXED:
             return UNITS[rest]
     return None
@@ -167,8 +226,11 @@ class _Parser:
             else:
                 self.tokens.append((kind, match.group(), pos))
             pos = match.end()
-        self.tokens = [tok for i, tok in enumerate(self.tokens)
-                       if tok[0] != "space" or self._between_factors(i)]
+        self.tokens = [
+            tok
+            for i, tok in enumerate(self.tokens)
+            if tok[0] != "space" or self._between_factors(i)
+        ]
         self.tokens.append(("end", "", len(text)))
         self.index = 0
 
@@ -177,7 +239,8 @@ class _Parser:
             return False
         before, after = self.tokens[i - 1], self.tokens[i + 1]
         return (before[0] in ("name", "num", "sup") or before[1] == ")") and (
-            after[0] in ("name", "num") or after[1] == "(")
+            after[0] in ("name", "num") or after[1] == "("
+        )
 
     def peek(self) -> tuple[str, str, int]:
         return self.tokens[self.index]
@@ -237,8 +300,11 @@ class _Parser:
         sign = -1 if text.startswith("-") else 1
         digits = text.lstrip("-")
         if not digits.isdigit() or len(digits) > 3:
-            raise UnitError("an exponent must be a whole number (m^2, s^-1) or a fraction "
-                            "in parentheses (m^(1/2))", pos)
+            raise UnitError(
+                "an exponent must be a whole number (m^2, s^-1) or a fraction "
+                "in parentheses (m^(1/2))",
+                pos,
+            )
         return sign * int(digits)
 
     def atom(self) -> Dimension:
@@ -250,8 +316,7 @@ class _Parser:
             return inner
         if kind == "num":
             if text != "1":
-                raise UnitError(f"a number ({text}) is not a unit; write 1 for dimensionless",
-                                pos)
+                raise UnitError(f"a number ({text}) is not a unit; write 1 for dimensionless", pos)
             return ONE
         if kind == "name":
             found = lookup_unit(text)

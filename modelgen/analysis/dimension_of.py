@@ -1,4 +1,5 @@
 """The dimension of a sympy expression from the dimensions of its symbols."""
+
 from __future__ import annotations
 
 from collections.abc import Callable, Mapping, Sequence
@@ -10,8 +11,19 @@ from ..expr import symbols
 from .dimension import ONE, TIME, Dimension
 
 Lookup = Mapping[sympy.Basic, Dimension]
-_TRANSCENDENTAL = (sympy.sin, sympy.cos, sympy.tan, sympy.asin, sympy.acos, sympy.atan,
-                   sympy.sinh, sympy.cosh, sympy.tanh, sympy.exp, sympy.log)
+_TRANSCENDENTAL = (
+    sympy.sin,
+    sympy.cos,
+    sympy.tan,
+    sympy.asin,
+    sympy.acos,
+    sympy.atan,
+    sympy.sinh,
+    sympy.cosh,
+    sympy.tanh,
+    sympy.exp,
+    sympy.log,
+)
 _DIMENSIONLESS_RESULT = (sympy.sign, sympy.Heaviside)
 
 
@@ -33,9 +45,11 @@ class Dimensions:
             return self.lookup[expr]
         if expr == symbols.t:
             return TIME
-        if isinstance(expr, sympy.Symbol) or (isinstance(expr, sympy.Function)
-                                              and expr.args == (symbols.t,)
-                                              and not isinstance(expr, _TRANSCENDENTAL)):
+        if isinstance(expr, sympy.Symbol) or (
+            isinstance(expr, sympy.Function)
+            and expr.args == (symbols.t,)
+            and not isinstance(expr, _TRANSCENDENTAL)
+        ):
             return None
         if expr.is_Add:
             return self.common(expr.args, expr)
@@ -74,8 +88,10 @@ class Dimensions:
     def dimensionless(self, argument: sympy.Expr, whole: sympy.Expr) -> None:
         found = self.of(argument)
         if found is not None and not found.dimensionless:
-            raise DimensionConflict(f"{self.show(whole)} needs a dimensionless argument, but "
-                                    f"{self.show(argument)} is {found}")
+            raise DimensionConflict(
+                f"{self.show(whole)} needs a dimensionless argument, but "
+                f"{self.show(argument)} is {found}"
+            )
 
     def common(self, parts: Sequence[sympy.Expr], whole: sympy.Expr) -> Dimension | None:
         known: tuple[sympy.Expr, Dimension] | None = None
@@ -86,6 +102,8 @@ class Dimensions:
             if known is None:
                 known = (part, found)
             elif found != known[1]:
-                raise DimensionConflict(f"{self.show(whole)} combines {self.show(known[0])} "
-                                        f"({known[1]}) with {self.show(part)} ({found})")
+                raise DimensionConflict(
+                    f"{self.show(whole)} combines {self.show(known[0])} "
+                    f"({known[1]}) with {self.show(part)} ({found})"
+                )
         return known[1] if known else None

@@ -6,6 +6,7 @@ D (the bugs of sympy's own linearizer, sympy issues 20486 and 9506). A nonsmooth
 replaced by its smooth branch on the side of its kink where the operating point lies; at the
 kink itself there is no derivative, and that is an error that says so.
 """
+
 from __future__ import annotations
 
 import signal
@@ -83,13 +84,24 @@ def linearize_about(model: Model, given: Mapping[sympy.Symbol, sympy.Expr]) -> L
         rows = [[_at(sympy.diff(e, v), at) for v in wrt] for e in exprs]
         return sympy.ImmutableMatrix(len(exprs), len(wrt), [c for row in rows for c in row])
 
-    matrices = {"A": jacobian(f, x), "B": jacobian(f, u), "E": jacobian(f, d),
-                "C": jacobian(h, x), "D": jacobian(h, u), "F": jacobian(h, d)}
+    matrices = {
+        "A": jacobian(f, x),
+        "B": jacobian(f, u),
+        "E": jacobian(f, d),
+        "C": jacobian(h, x),
+        "D": jacobian(h, u),
+        "F": jacobian(h, d),
+    }
     if any(e.has(symbols.t) for m in matrices.values() for e in m):
         notes.append("the model is time-varying: the matrices depend on t")
-    return Linearization(tuple(point.items()), tuple(defaulted), matrices,
-                         tuple(_at(e, at) for e in f), tuple(_at(e, at) for e in h),
-                         tuple(notes))
+    return Linearization(
+        tuple(point.items()),
+        tuple(defaulted),
+        matrices,
+        tuple(_at(e, at) for e in f),
+        tuple(_at(e, at) for e in h),
+        tuple(notes),
+    )
 
 
 def _at(expr: sympy.Expr, at: Mapping[sympy.Symbol, sympy.Expr]) -> sympy.Expr:
@@ -97,9 +109,13 @@ def _at(expr: sympy.Expr, at: Mapping[sympy.Symbol, sympy.Expr]) -> sympy.Expr:
     return expr.xreplace(at)
 
 
-def _smooth_branch(expr: sympy.Expr, at: Mapping[sympy.Symbol, sympy.Expr],
-                   point: Mapping[sympy.Symbol, sympy.Expr], model: Model,
-                   notes: list[str]) -> sympy.Expr:
+def _smooth_branch(
+    expr: sympy.Expr,
+    at: Mapping[sympy.Symbol, sympy.Expr],
+    point: Mapping[sympy.Symbol, sympy.Expr],
+    model: Model,
+    notes: list[str],
+) -> sympy.Expr:
     """Replace sgn, abs, Heaviside, min, max by the smooth branch the point lies on."""
     order = model.order_names
     meanings = {s.symbol: s.meaning for s in model.state_space.states}
@@ -112,8 +128,12 @@ def _smooth_branch(expr: sympy.Expr, at: Mapping[sympy.Symbol, sympy.Expr],
         if not atom.free_symbols & set(at):
             continue
         if isinstance(atom, (sympy.Min, sympy.Max)):
-            first, second = atom.args[0], sympy.Max(*atom.args[1:]) if isinstance(
-                atom, sympy.Max) else sympy.Min(*atom.args[1:])
+            first, second = (
+                atom.args[0],
+                sympy.Max(*atom.args[1:])
+                if isinstance(atom, sympy.Max)
+                else sympy.Min(*atom.args[1:]),
+            )
             argument = first - second
         elif isinstance(atom, (sympy.sign, sympy.Abs, sympy.Heaviside)):
             argument = atom.args[0]
@@ -128,12 +148,16 @@ def _smooth_branch(expr: sympy.Expr, at: Mapping[sympy.Symbol, sympy.Expr],
                 f"and {state} = 0 at this point, so it has no derivative there (a nonsmooth "
                 f"model, Lecture 2 §6); linearize about a point with {state} ≠ 0, or model "
                 "the effect smoothly (e.g. viscous instead of Coulomb friction)",
-                _element_location(model, atom.xreplace(meanings)))
+                _element_location(model, atom.xreplace(meanings)),
+            )
         side = 1 if value.is_positive else -1 if value.is_negative else 0
         if side == 0:
-            raise LinearizeError(f"cannot linearize at {where}: the sign of {show(argument)} "
-                                 f"= {show(value)} is unknown, so the side of the kink of "
-                                 f"{show(atom)} is unknown", Location(model.spec.file))
+            raise LinearizeError(
+                f"cannot linearize at {where}: the sign of {show(argument)} "
+                f"= {show(value)} is unknown, so the side of the kink of "
+                f"{show(atom)} is unknown",
+                Location(model.spec.file),
+            )
         if isinstance(atom, sympy.sign):
             replacements[atom] = sympy.Integer(side)
         elif isinstance(atom, sympy.Abs):
@@ -144,8 +168,10 @@ def _smooth_branch(expr: sympy.Expr, at: Mapping[sympy.Symbol, sympy.Expr],
             larger = side > 0
             keep_first = larger if isinstance(atom, sympy.Max) else not larger
             replacements[atom] = first if keep_first else second
-        notes.append(f"{show(atom)} is smooth near the point ({show(argument)} "
-                     f"{'>' if side > 0 else '<'} 0): it is {show(replacements[atom])} there")
+        notes.append(
+            f"{show(atom)} is smooth near the point ({show(argument)} "
+            f"{'>' if side > 0 else '<'} 0): it is {show(replacements[atom])} there"
+        )
     return expr.xreplace(replacements) if replacements else expr
 
 
@@ -168,8 +194,10 @@ def bounded(seconds: int) -> Iterator[None]:
         return
 
     def stop(signum: int, frame: object) -> None:
-        raise LinearizeError(f"solving for the equilibria took longer than {seconds} s; give "
-                             "numeric parameter values with --set")
+        raise LinearizeError(
+            f"solving for the equilibria took longer than {seconds} s; give "
+            "numeric parameter values with --set"
+        )
 
     previous = signal.signal(signal.SIGALRM, stop)
     signal.alarm(seconds)
@@ -180,8 +208,9 @@ def bounded(seconds: int) -> Iterator[None]:
         signal.signal(signal.SIGALRM, previous)
 
 
-def equilibria(model: Model, inputs: Sequence[str] = (),
-               option: str = "--equilibrium") -> tuple[Equilibrium, ...]:
+def equilibria(
+    model: Model, inputs: Sequence[str] = (), option: str = "--equilibrium"
+) -> tuple[Equilibrium, ...]:
     """The states where f(x, u0, d0) = 0 for the constant inputs given (the rest 0)."""
     form = model.state_space
     signals = [*form.inputs, *form.disturbances]
@@ -190,9 +219,12 @@ def equilibria(model: Model, inputs: Sequence[str] = (),
     x = [s.symbol for s in form.states]
     f = [e.xreplace(constant) for e in form.f]
     if any(atom.free_symbols & set(x) for e in f for atom in e.atoms(*NONSMOOTH)):
-        raise LinearizeError("the model is nonsmooth: its equilibria are not isolated roots "
-                             "(friction can hold a body anywhere in its stiction band); "
-                             "linearize with --at instead", Location(model.spec.file))
+        raise LinearizeError(
+            "the model is nonsmooth: its equilibria are not isolated roots "
+            "(friction can hold a body anywhere in its stiction band); "
+            "linearize with --at instead",
+            Location(model.spec.file),
+        )
     known: dict[sympy.Symbol, sympy.Expr] = {}
     # x1' = x2 forces x2 = 0: the rate states are found without solving.
     for expr in f:
@@ -202,16 +234,19 @@ def equilibria(model: Model, inputs: Sequence[str] = (),
     rest = [e for e in rest if e != 0]
     unknown = [s for s in x if s not in known]
     if len(unknown) > MAX_SOLVE_STATES:
-        raise LinearizeError(f"{len(unknown)} states to solve for: more than "
-                             f"{MAX_SOLVE_STATES}; linearize with --at at a point you know")
+        raise LinearizeError(
+            f"{len(unknown)} states to solve for: more than "
+            f"{MAX_SOLVE_STATES}; linearize with --at at a point you know"
+        )
     with bounded(SOLVE_SECONDS):
         solutions = sympy.solve(rest, unknown, dict=True) if rest else [{}]
     if rest and not solutions:
         return ()
     meaning = {s.symbol: s.meaning for s in form.states}
     result = []
-    for solution in sorted(solutions, key=lambda s: [sympy.default_sort_key(s.get(v, v))
-                                                     for v in unknown]):
+    for solution in sorted(
+        solutions, key=lambda s: [sympy.default_sort_key(s.get(v, v)) for v in unknown]
+    ):
         values = {**known, **solution}
         states = tuple((meaning[s], values.get(s)) for s in x)
         point = {**{meaning[s]: v for s, v in values.items()}, **constant}
@@ -260,10 +295,15 @@ def linear_odes(model: Model, linear: Linearization) -> tuple[ODE, ...]:
     residuals = []
     for residual in model.derivation.residuals:
         smooth = _smooth_branch(residual, at, point, model, notes)
-        residuals.append(sympy.Add(*(_at(sympy.diff(smooth, v), at) * rename[v]
-                                     for v in dynamic if smooth.has(v))))
-    deviations = Variables(tuple("δ" + display_name(n) for n in variables.unknowns),
-                           tuple("δ" + display_name(n) for n in variables.inputs),
-                           tuple("δ" + display_name(n) for n in variables.disturbances),
-                           variables.orders)
+        residuals.append(
+            sympy.Add(
+                *(_at(sympy.diff(smooth, v), at) * rename[v] for v in dynamic if smooth.has(v))
+            )
+        )
+    deviations = Variables(
+        tuple("δ" + display_name(n) for n in variables.unknowns),
+        tuple("δ" + display_name(n) for n in variables.inputs),
+        tuple("δ" + display_name(n) for n in variables.disturbances),
+        variables.orders,
+    )
     return tuple(canonical(r, i, deviations) for i, r in enumerate(residuals))

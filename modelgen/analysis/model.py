@@ -1,4 +1,5 @@
 """The analysed model: canonical ODEs, classification and state form of one derivation."""
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -44,13 +45,20 @@ def analyse(derivation: Derivation) -> Model:
     order_names = spec.declaration_order()
     for name in derivation.unknowns:
         order_names.setdefault(name, len(order_names))
-    odes = tuple(canonical(residual, index, variables)
-                 for index, residual in enumerate(derivation.residuals))
+    odes = tuple(
+        canonical(residual, index, variables) for index, residual in enumerate(derivation.residuals)
+    )
     classification = classify(odes, variables, order_names)
     try:
         taken = frozenset(spec.namespace.names()) | frozenset(derivation.unknowns)
-        form = state_space(odes, variables, derivation.outputs, spec.state_names, taken=taken,
-                           lti=classification.lti)
+        form = state_space(
+            odes,
+            variables,
+            derivation.outputs,
+            spec.state_names,
+            taken=taken,
+            lti=classification.lti,
+        )
     except StateFormError as error:
         about = next((o.loc for o in spec.outputs if o.name == error.output), None)
         error.location = error.location or about or Location(spec.file)

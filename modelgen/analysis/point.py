@@ -1,5 +1,6 @@
 """Assignments to a model's states and signals from the command line: ``theta=pi``, ``q'=0``,
 ``u=m*g*l``; names resolve against the model, values are parsed by modelgen's own parser."""
+
 from __future__ import annotations
 
 from collections.abc import Sequence
@@ -25,21 +26,24 @@ def assignable(model: Model) -> dict[str, sympy.Symbol]:
     for name, entry in model.spec.namespace.entries.items():
         if entry.kind == "coordinate" and entry.base:
             for primes in range(3):
-                names.setdefault(name + "'" * primes, symbols.signal(entry.base,
-                                                                     entry.order + primes))
+                names.setdefault(
+                    name + "'" * primes, symbols.signal(entry.base, entry.order + primes)
+                )
     for signal in (*form.inputs, *form.disturbances):
         names[signal.name] = signal
     return names
 
 
-def parse_assignments(model: Model, texts: Sequence[str], option: str,
-                      allowed: Sequence[sympy.Symbol] | None = None
-                      ) -> dict[sympy.Symbol, sympy.Expr]:
+def parse_assignments(
+    model: Model, texts: Sequence[str], option: str, allowed: Sequence[sympy.Symbol] | None = None
+) -> dict[sympy.Symbol, sympy.Expr]:
     """``NAME=VALUE`` each; ``allowed`` limits which symbols may be assigned."""
     where = Location(option)
     names = assignable(model)
     default = [s.meaning for s in model.state_space.states] + [
-        *model.state_space.inputs, *model.state_space.disturbances]
+        *model.state_space.inputs,
+        *model.state_space.disturbances,
+    ]
     targets = set(allowed if allowed is not None else default)
     result: dict[sympy.Symbol, sympy.Expr] = {}
     for text in texts:
@@ -52,26 +56,33 @@ def parse_assignments(model: Model, texts: Sequence[str], option: str,
         assert isinstance(tree, Equation)
         left = tree.left
         if not isinstance(left, Name):
-            raise ExprError(f"{option}: the left side must be a name", text, left.start,
-                            left.end).at(where)
+            raise ExprError(
+                f"{option}: the left side must be a name", text, left.start, left.end
+            ).at(where)
         written = left.name + "'" * left.primes
         symbol = names.get(written)
         if symbol is None or symbol not in targets:
             choices = sorted(n for n, s in names.items() if s in targets)
-            reason = (f"'{written}' cannot be set here" if symbol is not None else
-                      f"unknown name '{written}'{did_you_mean(written, choices)}")
-            raise ExprError(f"{reason}; {option} takes one of {', '.join(choices)}", text,
-                            left.start, left.end).at(where)
+            reason = (
+                f"'{written}' cannot be set here"
+                if symbol is not None
+                else f"unknown name '{written}'{did_you_mean(written, choices)}"
+            )
+            raise ExprError(
+                f"{reason}; {option} takes one of {', '.join(choices)}", text, left.start, left.end
+            ).at(where)
         if symbol in result:
-            raise ExprError(f"{option} gives '{written}' twice", text, left.start,
-                            left.end).at(where)
+            raise ExprError(f"{option} gives '{written}' twice", text, left.start, left.end).at(
+                where
+            )
         only_parameters(tree.right, text, model.spec, where)
         try:
             value = Builder(text, parameter_namespace(model.spec)).build(tree.right)
         except ExprError as error:
             raise error.at(where) from None
         if value.has(sympy.zoo, sympy.nan, sympy.oo, -sympy.oo):
-            raise ExprError("the value is undefined", text, tree.right.start,
-                            tree.right.end).at(where)
+            raise ExprError("the value is undefined", text, tree.right.start, tree.right.end).at(
+                where
+            )
         result[symbol] = value
     return result

@@ -5,6 +5,7 @@ A signal is a smooth expression of t on each side of its one breakpoint (a step'
 impulse's instant); the simulator turns a jump into a jump of the states where a derivative of
 the signal (or the impulse itself) enters the state equations.
 """
+
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
@@ -20,10 +21,12 @@ from ..spec.model import Spec
 from .substitute import only_parameters, parameter_namespace
 
 # name: (argument names, default arguments); sine's frequency is in rad/s.
-KINDS: dict[str, tuple[tuple[str, ...], tuple[float, ...]]] = {"step": (("amplitude", "start"), (1.0, 0.0)),
-         "impulse": (("area", "start"), (1.0, 0.0)),
-         "sine": (("amplitude", "frequency", "phase"), (1.0, 1.0, 0.0)),
-         "constant": (("value",), (1.0,))}
+KINDS: dict[str, tuple[tuple[str, ...], tuple[float, ...]]] = {
+    "step": (("amplitude", "start"), (1.0, 0.0)),
+    "impulse": (("area", "start"), (1.0, 0.0)),
+    "sine": (("amplitude", "frequency", "phase"), (1.0, 1.0, 0.0)),
+    "constant": (("value",), (1.0,)),
+}
 
 
 @dataclass(frozen=True)
@@ -44,8 +47,12 @@ class InputSignal:
         return float((self.after - self.before).subs(symbols.t, self.start))
 
 
-def parse_inputs(spec: Spec, texts: Sequence[str], values: Mapping[sympy.Basic, sympy.Expr],
-                 option: str = "--input") -> dict[str, InputSignal]:
+def parse_inputs(
+    spec: Spec,
+    texts: Sequence[str],
+    values: Mapping[sympy.Basic, sympy.Expr],
+    option: str = "--input",
+) -> dict[str, InputSignal]:
     where = Location(option)
     names = [q.name for q in (*spec.inputs, *spec.disturbances)]
     result: dict[str, InputSignal] = {}
@@ -54,25 +61,37 @@ def parse_inputs(spec: Spec, texts: Sequence[str], values: Mapping[sympy.Basic, 
             tree = parse(text, "equation")
         except ExprError as error:
             if "expected an equation" in error.message:
-                raise ModelgenError(f"{option} takes NAME=SIGNAL (u=step, u=sine(1, 2)), not "
-                                    f"'{text}'", where) from None
+                raise ModelgenError(
+                    f"{option} takes NAME=SIGNAL (u=step, u=sine(1, 2)), not '{text}'", where
+                ) from None
             raise error.at(where) from None
         assert isinstance(tree, Equation)
         left = tree.left
         if not isinstance(left, Name) or left.primes or left.name not in names:
-            shown = text[left.start:left.end]
-            raise ExprError(f"'{shown}' is not an input or disturbance of this model; choose "
-                            f"from {', '.join(names) or '(none)'}", text, left.start,
-                            left.end).at(where)
+            shown = text[left.start : left.end]
+            raise ExprError(
+                f"'{shown}' is not an input or disturbance of this model; choose "
+                f"from {', '.join(names) or '(none)'}",
+                text,
+                left.start,
+                left.end,
+            ).at(where)
         if left.name in result:
-            raise ExprError(f"{option} gives '{left.name}' twice", text, left.start,
-                            left.end).at(where)
+            raise ExprError(f"{option} gives '{left.name}' twice", text, left.start, left.end).at(
+                where
+            )
         result[left.name] = _signal(left.name, tree.right, text, spec, values, where)
     return result
 
 
-def _signal(name: str, node: Node, text: str, spec: Spec,
-            values: Mapping[sympy.Basic, sympy.Expr], where: Location) -> InputSignal:
+def _signal(
+    name: str,
+    node: Node,
+    text: str,
+    spec: Spec,
+    values: Mapping[sympy.Basic, sympy.Expr],
+    where: Location,
+) -> InputSignal:
     kind = ""
     args: tuple[Node, ...] = ()
     if isinstance(node, Name) and node.name in KINDS and not node.primes:
@@ -88,8 +107,12 @@ def _signal(name: str, node: Node, text: str, spec: Spec,
         except ExprError as error:
             raise error.at(where) from None
         if not value.is_number or not value.is_real:
-            raise ExprError(f"the {what} of {kind} must be a number (give the parameters it "
-                            "uses with --param)", text, arg.start, arg.end).at(where)
+            raise ExprError(
+                f"the {what} of {kind} must be a number (give the parameters it uses with --param)",
+                text,
+                arg.start,
+                arg.end,
+            ).at(where)
         return float(value)
 
     t = symbols.t
@@ -99,19 +122,29 @@ def _signal(name: str, node: Node, text: str, spec: Spec,
         except ExprError as error:
             raise error.at(where) from None
         if expr.free_symbols - {t}:
-            raise ExprError("a signal may use t, numbers and parameters with values only",
-                            text, node.start, node.end).at(where)
-        return InputSignal(name, "constant" if expr.is_number else "expression", expr, expr,
-                           text=text)
+            raise ExprError(
+                "a signal may use t, numbers and parameters with values only",
+                text,
+                node.start,
+                node.end,
+            ).at(where)
+        return InputSignal(
+            name, "constant" if expr.is_number else "expression", expr, expr, text=text
+        )
     labels, defaults = KINDS[kind]
     if len(args) > len(labels):
-        raise ExprError(f"{kind} takes at most {len(labels)} arguments "
-                        f"({', '.join(labels)})", text, node.start, node.end).at(where)
+        raise ExprError(
+            f"{kind} takes at most {len(labels)} arguments ({', '.join(labels)})",
+            text,
+            node.start,
+            node.end,
+        ).at(where)
     given = [number(arg, label) for arg, label in zip(args, labels)]
-    a = [*given, *defaults[len(given):]]
+    a = [*given, *defaults[len(given) :]]
     if kind in ("step", "impulse") and a[1] < 0:
-        raise ExprError(f"the start of {kind} must be at t >= 0", text, node.start,
-                        node.end).at(where)
+        raise ExprError(f"the start of {kind} must be at t >= 0", text, node.start, node.end).at(
+            where
+        )
     if kind == "step":
         return InputSignal(name, kind, sympy.S.Zero, sympy.Float(a[0]), a[1], text=text)
     if kind == "impulse":

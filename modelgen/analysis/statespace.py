@@ -4,6 +4,7 @@ models the matrices A, B, E, C, D, F read straight off the coefficients (no solv
 f and h are held as ordered Terms, computed once from the canonical ODEs' collected terms, so a
 1000-body chain never rebuilds or re-expands its expressions.
 """
+
 from __future__ import annotations
 
 from collections.abc import Sequence
@@ -79,19 +80,28 @@ class StateFormError(ModelgenError):
     output = ""  # the output the error is about, when it is about one
 
 
-def state_space(odes: Sequence[ODE], variables: Variables,
-                outputs: Sequence[tuple[str, sympy.Expr]], names: Sequence[str] = (),
-                lti: bool = False, taken: frozenset[str] = frozenset()) -> StateSpace:
+def state_space(
+    odes: Sequence[ODE],
+    variables: Variables,
+    outputs: Sequence[tuple[str, sympy.Expr]],
+    names: Sequence[str] = (),
+    lti: bool = False,
+    taken: frozenset[str] = frozenset(),
+) -> StateSpace:
     unknowns, orders = variables.unknowns, variables.orders
     for name, order in zip(unknowns, orders):
         if order == 0:
-            raise StateFormError(f"the equation of '{name}' is algebraic (no derivative of "
-                                 f"{name} appears): it has no state; give the body an inertia "
-                                 "or a damper, or eliminate it")
+            raise StateFormError(
+                f"the equation of '{name}' is algebraic (no derivative of "
+                f"{name} appears): it has no state; give the body an inertia "
+                "or a damper, or eliminate it"
+            )
     meanings = [symbols.signal(n, k) for n, order in zip(unknowns, orders) for k in range(order)]
     if names and len(names) != len(meanings):
-        raise StateFormError(f"the spec names {len(names)} states but the model has "
-                             f"{len(meanings)} ({', '.join(m.name for m in meanings)})")
+        raise StateFormError(
+            f"the spec names {len(names)} states but the model has "
+            f"{len(meanings)} ({', '.join(m.name for m in meanings)})"
+        )
     names = list(names) or default_state_names(len(meanings), taken)
     states = tuple(State(n, m) for n, m in zip(names, meanings))
     to_state = {m: symbols.signal(n) for n, m in zip(names, meanings)}
@@ -110,8 +120,10 @@ def state_space(odes: Sequence[ODE], variables: Variables,
         position += unknown_order
     used = {s for _, expr in outputs for s in expr.free_symbols}
     # Only a highest derivative an output uses (an acceleration sensor) needs its solution.
-    substitution = {**to_state, **{h: sympy.Add(*(t.value for t in s))
-                                   for h, s in zip(highest, solved) if h in used}}
+    substitution = {
+        **to_state,
+        **{h: sympy.Add(*(t.value for t in s)) for h, s in zip(highest, solved) if h in used},
+    }
     h_terms = []
     for name, expr in outputs:
         value = expr.xreplace(substitution)
@@ -119,22 +131,38 @@ def state_space(odes: Sequence[ODE], variables: Variables,
         if leftover:
             base, order = symbols.split_derivative(leftover[0])
             highest_order = orders[unknowns.index(base)]
-            error = StateFormError(f"output '{name}' uses {leftover[0].name}, a derivative the "
-                                   f"state form cannot express; use {base} up to "
-                                   f"{symbols.signal(base, highest_order).name}")
+            error = StateFormError(
+                f"output '{name}' uses {leftover[0].name}, a derivative the "
+                f"state form cannot express; use {base} up to "
+                f"{symbols.signal(base, highest_order).name}"
+            )
             error.output = name
             raise error
         h_terms.append(tuple(split_terms(value, rank)))
-    present = {s for terms in (*f_terms, *h_terms) for t in terms
-               for s in t.monomial.free_symbols if s in signal_set}
+    present = {
+        s
+        for terms in (*f_terms, *h_terms)
+        for t in terms
+        for s in t.monomial.free_symbols
+        if s in signal_set
+    }
     inputs = _signals(variables.inputs, present)
     disturbances = _signals(variables.disturbances, present)
     matrices, constant = None, None
     if lti:
-        matrices, constant = _matrices(f_terms, h_terms, [s.symbol for s in states], inputs,
-                                       disturbances)
-    return StateSpace(states, inputs, disturbances, tuple(n for n, _ in outputs),
-                      tuple(f_terms), tuple(h_terms), matrices, constant)
+        matrices, constant = _matrices(
+            f_terms, h_terms, [s.symbol for s in states], inputs, disturbances
+        )
+    return StateSpace(
+        states,
+        inputs,
+        disturbances,
+        tuple(n for n, _ in outputs),
+        tuple(f_terms),
+        tuple(h_terms),
+        matrices,
+        constant,
+    )
 
 
 def default_state_names(count: int, taken: frozenset[str]) -> list[str]:
@@ -157,8 +185,9 @@ def _signals(names: Sequence[str], present: set[sympy.Basic]) -> tuple[sympy.Sym
     return tuple(result)
 
 
-def _solve_highest(odes: Sequence[ODE], highest: Sequence[sympy.Symbol],
-                   to_state: dict[sympy.Symbol, sympy.Symbol]) -> list[list[Term]]:
+def _solve_highest(
+    odes: Sequence[ODE], highest: Sequence[sympy.Symbol], to_state: dict[sympy.Symbol, sympy.Symbol]
+) -> list[list[Term]]:
     """Solve M h = -R for the highest derivatives h, from the ODEs' collected terms.
 
     A diagonal M (one body per equation, the usual case) is divided row by row; anything else
@@ -175,8 +204,10 @@ def _solve_highest(odes: Sequence[ODE], highest: Sequence[sympy.Symbol],
             if term.monomial in index:
                 row[index[term.monomial]] = term.coefficient
             elif term.monomial.free_symbols & index.keys():
-                raise StateFormError(f"{term.monomial} enters nonlinearly, so the equations "
-                                     "cannot be written as x' = f(x, u)")
+                raise StateFormError(
+                    f"{term.monomial} enters nonlinearly, so the equations "
+                    "cannot be written as x' = f(x, u)"
+                )
             else:
                 rest.append(Term(term.coefficient, term.monomial.xreplace(to_state)))
         rows.append(row)
@@ -191,18 +222,24 @@ def _solve_highest(odes: Sequence[ODE], highest: Sequence[sympy.Symbol],
     n = len(highest)
     mass = sympy.Matrix(n, n, lambda i, j: rows[i].get(j, sympy.S.Zero))
     if mass.rank() < n:
-        raise StateFormError("the equations cannot be solved for the highest derivatives "
-                             f"({', '.join(h.name for h in highest)}): their coefficient matrix "
-                             "is singular")
+        raise StateFormError(
+            "the equations cannot be solved for the highest derivatives "
+            f"({', '.join(h.name for h in highest)}): their coefficient matrix "
+            "is singular"
+        )
     right = sympy.Matrix([-sympy.Add(*(t.value for t in rest)) for rest in rests])
     solution = mass.LUsolve(right)
     variables = {m for rest in rests for t in rest for m in t.monomial.free_symbols}
     return [split_terms(sympy.cancel(entry), sorted(variables, key=str)) for entry in solution]
 
 
-def _matrices(f_terms: Sequence[Sequence[Term]], h_terms: Sequence[Sequence[Term]],
-              x: Sequence[sympy.Symbol], u: Sequence[sympy.Symbol], d: Sequence[sympy.Symbol]
-              ) -> tuple[dict[str, Matrix], tuple[sympy.Expr, ...] | None]:
+def _matrices(
+    f_terms: Sequence[Sequence[Term]],
+    h_terms: Sequence[Sequence[Term]],
+    x: Sequence[sympy.Symbol],
+    u: Sequence[sympy.Symbol],
+    d: Sequence[sympy.Symbol],
+) -> tuple[dict[str, Matrix], tuple[sympy.Expr, ...] | None]:
     columns = {s: ("x", i) for i, s in enumerate(x)}
     columns.update({s: ("u", i) for i, s in enumerate(u)})
     columns.update({s: ("d", i) for i, s in enumerate(d)})
@@ -225,9 +262,12 @@ def _matrices(f_terms: Sequence[Sequence[Term]], h_terms: Sequence[Sequence[Term
     output_parts, _ = split(h_terms)
     n, m, p, r = len(x), len(u), len(d), len(h_terms)
     matrices = {
-        "A": Matrix(n, n, state_parts["x"]), "B": Matrix(n, m, state_parts["u"]),
-        "E": Matrix(n, p, state_parts["d"]), "C": Matrix(r, n, output_parts["x"]),
-        "D": Matrix(r, m, output_parts["u"]), "F": Matrix(r, p, output_parts["d"]),
+        "A": Matrix(n, n, state_parts["x"]),
+        "B": Matrix(n, m, state_parts["u"]),
+        "E": Matrix(n, p, state_parts["d"]),
+        "C": Matrix(r, n, output_parts["x"]),
+        "D": Matrix(r, m, output_parts["u"]),
+        "F": Matrix(r, p, output_parts["d"]),
     }
     constant = tuple(state_constants) if any(c != 0 for c in state_constants) else None
     return matrices, constant

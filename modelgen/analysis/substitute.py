@@ -1,5 +1,6 @@
 """Limiting cases (Lecture 2 §10): ``--set b=0`` puts a parameter to a value or an expression of
 the other parameters before the model is analysed, e.g. the undamped oscillator."""
+
 from __future__ import annotations
 
 from collections.abc import Sequence
@@ -20,8 +21,9 @@ SET_LOCATION = Location("--set")
 
 def parameter_namespace(spec: Spec) -> Namespace:
     """The names a setting's value may use: the spec's parameters (and pi, t)."""
-    return Namespace({name: entry for name, entry in spec.namespace.entries.items()
-                      if entry.kind == "parameter"})
+    return Namespace(
+        {name: entry for name, entry in spec.namespace.entries.items() if entry.kind == "parameter"}
+    )
 
 
 def parse_setting(text: str, spec: Spec, option: str = "--set") -> tuple[Parameter, sympy.Expr]:
@@ -35,22 +37,36 @@ def parse_setting(text: str, spec: Spec, option: str = "--set") -> tuple[Paramet
         raise error.at(where)
     assert isinstance(tree, Equation)
     if not isinstance(tree.left, Name) or tree.left.primes:
-        raise ExprError(f"{option} sets a parameter: write NAME=VALUE", text, tree.left.start,
-                        tree.left.end).at(where)
+        raise ExprError(
+            f"{option} sets a parameter: write NAME=VALUE", text, tree.left.start, tree.left.end
+        ).at(where)
     name = tree.left.name
     parameter = next((p for p in spec.parameters if p.name == name), None)
     if parameter is None:
         known = [p.name for p in spec.parameters]
-        role = next((q.role for q in (*spec.inputs, *spec.disturbances, *spec.coordinates)
-                     if q.name == name), "")
+        role = next(
+            (
+                q.role
+                for q in (*spec.inputs, *spec.disturbances, *spec.coordinates)
+                if q.name == name
+            ),
+            "",
+        )
         article = "an" if role[:1] in ("a", "e", "i", "o", "u") else "a"
-        reason = (f"'{name}' is {article} {role}, not a parameter" if role else
-                  f"unknown parameter '{name}'{did_you_mean(name, known)}")
+        reason = (
+            f"'{name}' is {article} {role}, not a parameter"
+            if role
+            else f"unknown parameter '{name}'{did_you_mean(name, known)}"
+        )
         raise ExprError(reason, text, tree.left.start, tree.left.end).at(where)
     if parameter.definition is not None and not parameter.time_varying:
-        raise ExprError(f"'{name}' is defined by its value {to_display(parameter.definition)}; "
-                        "set the parameters it is made of", text, tree.left.start,
-                        tree.left.end).at(where)
+        raise ExprError(
+            f"'{name}' is defined by its value {to_display(parameter.definition)}; "
+            "set the parameters it is made of",
+            text,
+            tree.left.start,
+            tree.left.end,
+        ).at(where)
     only_parameters(tree.right, text, spec, where)
     builder = Builder(text, parameter_namespace(spec))
     try:
@@ -58,11 +74,14 @@ def parse_setting(text: str, spec: Spec, option: str = "--set") -> tuple[Paramet
     except ExprError as error:
         raise error.at(where)
     if value.has(sympy.zoo, sympy.nan, sympy.oo):
-        raise ExprError("the value is undefined", text, tree.right.start,
-                        tree.right.end).at(where)
+        raise ExprError("the value is undefined", text, tree.right.start, tree.right.end).at(where)
     if value.has(parameter.symbol):
-        raise ExprError(f"the value of '{name}' may not use '{name}' itself", text,
-                        tree.right.start, tree.right.end).at(where)
+        raise ExprError(
+            f"the value of '{name}' may not use '{name}' itself",
+            text,
+            tree.right.start,
+            tree.right.end,
+        ).at(where)
     return parameter, value
 
 
@@ -75,20 +94,26 @@ def only_parameters(node: Node, text: str, spec: Spec, where: Location) -> None:
             entry = spec.namespace.get(current.name)
             if entry is not None and entry.kind != "parameter":
                 article = "an" if entry.kind[:1] in "aeiou" else "a"
-                raise ExprError(f"'{current.name}' is {article} {entry.kind}; a value here may use "
-                                "parameters, numbers, pi and t only", text, current.start,
-                                current.end).at(where)
+                raise ExprError(
+                    f"'{current.name}' is {article} {entry.kind}; a value here may use "
+                    "parameters, numbers, pi and t only",
+                    text,
+                    current.start,
+                    current.end,
+                ).at(where)
         for value in vars(current).values():
             if isinstance(value, Node):
                 stack.append(value)
             elif isinstance(value, tuple):
                 stack.extend(v for v in value if isinstance(v, Node))
-                stack.extend(w for v in value if isinstance(v, tuple) for w in v
-                             if isinstance(w, Node))
+                stack.extend(
+                    w for v in value if isinstance(v, tuple) for w in v if isinstance(w, Node)
+                )
 
 
-def settings_map(spec: Spec, settings: Sequence[str],
-                 option: str = "--set") -> dict[sympy.Basic, sympy.Expr]:
+def settings_map(
+    spec: Spec, settings: Sequence[str], option: str = "--set"
+) -> dict[sympy.Basic, sympy.Expr]:
     mapping: dict[sympy.Basic, sympy.Expr] = {}
     seen: set[str] = set()
     for text in settings:
@@ -109,39 +134,55 @@ def apply_settings(derivation: Derivation, settings: Sequence[str]) -> Derivatio
     if not settings:
         return derivation
     mapping = settings_map(derivation.spec, settings)
+
     # subs, not xreplace: m(t) is replaced as a whole, and the result re-evaluates (0*q' -> 0).
     def put(expr: sympy.Expr) -> sympy.Expr:
         return expr.subs(mapping) if expr.has(*mapping) else expr
 
     balances = tuple(
-        replace(balance, inertia_term=put(balance.inertia_term),
-                forces=tuple(replace(force, value=put(force.value)) for force in balance.forces
-                             if put(force.value) != 0))
-        for balance in derivation.balances)
-    words = ", ".join(f"{to_display(key)} = {to_display(value)}"
-                      for key, value in mapping.items())
-    return replace(derivation, residuals=tuple(put(r) for r in derivation.residuals),
-                   outputs=tuple((name, put(expr)) for name, expr in derivation.outputs),
-                   balances=balances,
-                   notes=(*derivation.notes, f"limiting case: {words} (set before deriving)"))
+        replace(
+            balance,
+            inertia_term=put(balance.inertia_term),
+            forces=tuple(
+                replace(force, value=put(force.value))
+                for force in balance.forces
+                if put(force.value) != 0
+            ),
+        )
+        for balance in derivation.balances
+    )
+    words = ", ".join(f"{to_display(key)} = {to_display(value)}" for key, value in mapping.items())
+    return replace(
+        derivation,
+        residuals=tuple(put(r) for r in derivation.residuals),
+        outputs=tuple((name, put(expr)) for name, expr in derivation.outputs),
+        balances=balances,
+        notes=(*derivation.notes, f"limiting case: {words} (set before deriving)"),
+    )
 
 
-def parameter_values(spec: Spec, texts: Sequence[str] = (),
-                     option: str = "--param") -> dict[sympy.Basic, sympy.Expr]:
+def parameter_values(
+    spec: Spec, texts: Sequence[str] = (), option: str = "--param"
+) -> dict[sympy.Basic, sympy.Expr]:
     """Numbers for parameters: the spec's nominal ``value``s, overridden by NAME=VALUE texts
     (a value may use other parameters: b=2*sqrt(k*m))."""
     values: dict[sympy.Basic, sympy.Expr] = {
-        p.symbol: sympy.Float(p.value, 15) for p in spec.parameters
-        if p.value is not None and p.definition is None}
+        p.symbol: sympy.Float(p.value, 15)
+        for p in spec.parameters
+        if p.value is not None and p.definition is None
+    }
     values.update(settings_map(spec, texts, option))
     for _ in range(len(values) + 1):
-        values = {key: value.subs(values) if value.free_symbols else value
-                  for key, value in values.items()}
+        values = {
+            key: value.subs(values) if value.free_symbols else value
+            for key, value in values.items()
+        }
     return values
 
 
-def unvalued(spec: Spec, values: dict[sympy.Basic, sympy.Expr],
-             exprs: Sequence[sympy.Expr]) -> list[str]:
+def unvalued(
+    spec: Spec, values: dict[sympy.Basic, sympy.Expr], exprs: Sequence[sympy.Expr]
+) -> list[str]:
     """The parameters the expressions use that still have no number."""
     names = []
     for parameter in spec.parameters:

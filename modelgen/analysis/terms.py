@@ -4,6 +4,7 @@
 t) times a monomial in them; terms with the same monomial are collected ((b1 + b2) x1').
 Everything here is linear in the number of terms: it runs on 1000-body chains.
 """
+
 from __future__ import annotations
 
 from collections.abc import Callable, Hashable, Sequence
@@ -58,14 +59,16 @@ def factor_lists(expr: sympy.Expr) -> list[tuple[sympy.Expr, ...]]:
             continue
         pieces = factor_lists(factor)
         if len(products) * len(pieces) > MAX_EXPANDED_TERMS:
-            raise ExpansionTooLarge(f"expression too large: expanding it gives more than "
-                                    f"{MAX_EXPANDED_TERMS} terms")
+            raise ExpansionTooLarge(
+                f"expression too large: expanding it gives more than {MAX_EXPANDED_TERMS} terms"
+            )
         products = [p + piece for p in products for piece in pieces]
     return products
 
 
-def split_factors(factors: Sequence[sympy.Expr], is_variable: Callable[[sympy.Basic], bool]
-                  ) -> tuple[sympy.Expr, sympy.Expr]:
+def split_factors(
+    factors: Sequence[sympy.Expr], is_variable: Callable[[sympy.Basic], bool]
+) -> tuple[sympy.Expr, sympy.Expr]:
     """(coefficient, monomial): the product of the factors free of variables, and of the rest."""
     coefficient: list[sympy.Expr] = []
     monomial: list[sympy.Expr] = []
@@ -77,8 +80,9 @@ def split_factors(factors: Sequence[sympy.Expr], is_variable: Callable[[sympy.Ba
     return sympy.Mul(*coefficient), sympy.Mul(*monomial)
 
 
-def split_term(term: sympy.Expr, is_variable: Callable[[sympy.Basic], bool]) -> tuple[
-        sympy.Expr, sympy.Expr]:
+def split_term(
+    term: sympy.Expr, is_variable: Callable[[sympy.Basic], bool]
+) -> tuple[sympy.Expr, sympy.Expr]:
     """(coefficient, monomial) of one product."""
     return split_factors(sympy.Mul.make_args(term), is_variable)
 
@@ -92,7 +96,8 @@ def looks_negative(expr: sympy.Expr) -> bool:
         return bool(expr < 0)
     if expr.is_Mul:
         return bool(expr.as_coeff_Mul()[0] < 0) or any(
-            factor.is_Add and looks_negative(factor) for factor in expr.args)
+            factor.is_Add and looks_negative(factor) for factor in expr.args
+        )
     if expr.is_Add:
         return all(looks_negative(arg) for arg in expr.args)
     return False
@@ -116,13 +121,14 @@ def negated(expr: sympy.Expr) -> sympy.Expr:
 def over_one_denominator(coefficient: sympy.Expr) -> sympy.Expr:
     """k_s/m_u + k_t/m_u -> (k_s + k_t)/m_u when every term shares the denominator (cheap,
     unlike together)."""
-    if coefficient.is_Mul and looks_negative(coefficient) and \
-            coefficient.as_coeff_Mul()[0] > 0:
+    if coefficient.is_Mul and looks_negative(coefficient) and coefficient.as_coeff_Mul()[0] > 0:
         # (-k_s - k_t)/m_u: the minus is inside the sum; bring it out front.
         return sympy.Mul(-1, negated(coefficient))
     if not coefficient.is_Add or not any(
-            factor.is_Pow and factor.exp.is_negative
-            for term in coefficient.args for factor in sympy.Mul.make_args(term)):
+        factor.is_Pow and factor.exp.is_negative
+        for term in coefficient.args
+        for factor in sympy.Mul.make_args(term)
+    ):
         return coefficient
     parts = [term.as_numer_denom() for term in coefficient.args]
     denominators = {d for _, d in parts}
@@ -152,8 +158,10 @@ def split_terms(expr: sympy.Expr, order: Rank | Sequence[sympy.Symbol]) -> list[
     for factors in factor_lists(expr):
         coefficient, monomial = split_factors(factors, is_variable)
         collected.setdefault(monomial, []).append(coefficient)
-    terms = [Term(parts[0] if len(parts) == 1 else over_one_denominator(sympy.Add(*parts)),
-                  monomial) for monomial, parts in collected.items()]
+    terms = [
+        Term(parts[0] if len(parts) == 1 else over_one_denominator(sympy.Add(*parts)), monomial)
+        for monomial, parts in collected.items()
+    ]
     return order_terms([term for term in terms if term.coefficient != 0], rank)
 
 
@@ -204,8 +212,7 @@ def numer_denom(expr: sympy.Expr) -> tuple[sympy.Expr, sympy.Expr]:
             top.append(sympy.Integer(factor.p))
             bottom.append(sympy.Integer(factor.q))
         elif factor.is_Pow and factor.exp.is_Number and factor.exp.is_negative:
-            bottom.append(factor.base if factor.exp == -1 else sympy.Pow(factor.base,
-                                                                         -factor.exp))
+            bottom.append(factor.base if factor.exp == -1 else sympy.Pow(factor.base, -factor.exp))
         else:
             top.append(factor)
     return sympy.Mul(*top), sympy.Mul(*bottom)
@@ -237,8 +244,9 @@ def term_text(term: Term, printer: SyntaxPrinter) -> tuple[bool, str]:
     return negative, f"{printer.doprint(coefficient)}{times}{mono}"
 
 
-def join_terms(terms: Sequence[Term], printer: Any,
-               render: Callable[[Term, Any], tuple[bool, str]] = term_text) -> str:
+def join_terms(
+    terms: Sequence[Term], printer: Any, render: Callable[[Term, Any], tuple[bool, str]] = term_text
+) -> str:
     """The terms as one signed sum, each written by ``render`` (text here; LaTeX passes its
     own): m*q'' + b*q' + k*q."""
     if not terms:

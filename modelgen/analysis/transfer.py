@@ -6,6 +6,7 @@ of unknowns (one for a single body), and G = c(s)ᵀ adj P(s) R(s) / det P(s) + 
 same G as C (sI - A)⁻¹ B + D, without inverting sI - A. The ratio is cancelled to lowest terms
 by a polynomial gcd in s; nothing is ever passed to simplify.
 """
+
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
@@ -111,40 +112,47 @@ def _sorted(values: Sequence[sympy.Expr]) -> tuple[sympy.Expr, ...]:
     return tuple(sorted(values, key=lambda v: (float(sympy.re(v)), float(sympy.im(v)))))
 
 
-def transfer_functions(model: Model, inputs: Sequence[str] = (), outputs: Sequence[str] = (),
-                       values: Mapping[sympy.Basic, sympy.Expr] | None = None
-                       ) -> tuple[Transfer, ...]:
+def transfer_functions(
+    model: Model,
+    inputs: Sequence[str] = (),
+    outputs: Sequence[str] = (),
+    values: Mapping[sympy.Basic, sympy.Expr] | None = None,
+) -> tuple[Transfer, ...]:
     """G(s) from each input and disturbance (or those named) to each output (or those named);
     ``values`` puts numbers for parameters first (then poles and zeros are numeric)."""
     spec = model.spec
     where = Location(spec.file)
     if not model.classification.lti:
-        raise TransferError(f"no transfer function: the model is not LTI "
-                            f"({model.classification.summary()}); linearize it first "
-                            "(modelgen linearize)", where)
+        raise TransferError(
+            f"no transfer function: the model is not LTI "
+            f"({model.classification.summary()}); linearize it first "
+            "(modelgen linearize)",
+            where,
+        )
     if not model.derivation.outputs:
         raise TransferError("no transfer function: the spec declares no outputs", where)
     signals = [(symbols.signal(q.name), q.role) for q in (*spec.inputs, *spec.disturbances)]
     chosen_signals = _choose(signals, inputs, "--input", lambda p: p[0].name)
-    chosen_outputs = _choose(list(model.derivation.outputs), outputs, "--output",
-                             lambda p: p[0])
+    chosen_outputs = _choose(list(model.derivation.outputs), outputs, "--output", lambda p: p[0])
     exact = {k: sympy.nsimplify(v, rational=True) for k, v in (values or {}).items()}
     unknowns = model.derivation.unknowns
     numeric = bool(values) and not any(
-        (r.xreplace(exact).free_symbols - _dynamic(model)) for r in model.derivation.residuals)
+        (r.xreplace(exact).free_symbols - _dynamic(model)) for r in model.derivation.residuals
+    )
     limit = MAX_NUMERIC_UNKNOWNS if numeric else MAX_SYMBOLIC_UNKNOWNS
     if len(unknowns) > limit:
-        raise TransferError(f"{len(unknowns)} coupled unknowns: a symbolic transfer function "
-                            f"is limited to {MAX_SYMBOLIC_UNKNOWNS} (give all parameter values "
-                            f"with --param for up to {MAX_NUMERIC_UNKNOWNS})", where)
+        raise TransferError(
+            f"{len(unknowns)} coupled unknowns: a symbolic transfer function "
+            f"is limited to {MAX_SYMBOLIC_UNKNOWNS} (give all parameter values "
+            f"with --param for up to {MAX_NUMERIC_UNKNOWNS})",
+            where,
+        )
     residuals = [expand_linear(r.xreplace(exact)) for r in model.derivation.residuals]
     plant = sympy.Matrix([[_laplace(r, name) for name in unknowns] for r in residuals])
-    determinant = sympy.expand(plant.det(method="berkowitz") if len(unknowns) > 1
-                               else plant[0, 0])
+    determinant = sympy.expand(plant.det(method="berkowitz") if len(unknowns) > 1 else plant[0, 0])
     if determinant == 0:
         raise TransferError("the equations are singular in s: no transfer function", where)
-    adjugate = (plant.adjugate(method="berkowitz") if len(unknowns) > 1
-                else sympy.Matrix([[1]]))
+    adjugate = plant.adjugate(method="berkowitz") if len(unknowns) > 1 else sympy.Matrix([[1]])
     result = []
     for name, expr in chosen_outputs:
         output = expand_linear(expr.xreplace(exact))
@@ -152,15 +160,18 @@ def transfer_functions(model: Model, inputs: Sequence[str] = (), outputs: Sequen
         row = pick * adjugate
         for signal, role in chosen_signals:
             forcing = sympy.Matrix([-_laplace(r, signal.name) for r in residuals])
-            numerator = sympy.expand((row * forcing)[0, 0] + _laplace(output, signal.name)
-                                     * determinant)
+            numerator = sympy.expand(
+                (row * forcing)[0, 0] + _laplace(output, signal.name) * determinant
+            )
             result.append(_lowest(name, signal, role, numerator, determinant))
     return tuple(result)
 
 
 def _dynamic(model: Model) -> set[sympy.Basic]:
-    names = [*model.derivation.unknowns, *(q.name for q in (*model.spec.inputs,
-                                                             *model.spec.disturbances))]
+    names = [
+        *model.derivation.unknowns,
+        *(q.name for q in (*model.spec.inputs, *model.spec.disturbances)),
+    ]
     return {symbols.signal(n, k) for n in names for k in range(10)}
 
 
@@ -173,8 +184,11 @@ def _choose(items: list, names: Sequence[str], option: str, name_of) -> list:  #
         if name not in known:
             from ..errors import did_you_mean
 
-            raise TransferError(f"{option}: unknown name '{name}'{did_you_mean(name, known)}; "
-                                f"choose from {', '.join(known) or '(none)'}", Location(option))
+            raise TransferError(
+                f"{option}: unknown name '{name}'{did_you_mean(name, known)}; "
+                f"choose from {', '.join(known) or '(none)'}",
+                Location(option),
+            )
         chosen.append(items[known.index(name)])
     return chosen
 
@@ -187,13 +201,14 @@ def _laplace(expr: sympy.Expr, name: str) -> sympy.Expr:
         for order in range(10):
             symbol = symbols.signal(name, order)
             if term.has(symbol):
-                total += term.xreplace({symbol: sympy.S.One}) * s ** order
+                total += term.xreplace({symbol: sympy.S.One}) * s**order
                 break
     return total
 
 
-def _lowest(name: str, signal: sympy.Symbol, role: str, numerator: sympy.Expr,
-            denominator: sympy.Expr) -> Transfer:
+def _lowest(
+    name: str, signal: sympy.Symbol, role: str, numerator: sympy.Expr, denominator: sympy.Expr
+) -> Transfer:
     top = sympy.Poly(numerator, s)
     bottom = sympy.Poly(denominator, s)
     common = sympy.gcd(top, bottom)

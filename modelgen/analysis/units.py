@@ -1,5 +1,6 @@
 """Dimensional consistency (Lecture 2 §10, "check units"): every term of every derived equation
 has one dimension, computed from the units the spec declares (see ``dimension.py``)."""
+
 from __future__ import annotations
 
 from collections.abc import Callable, Mapping, Sequence
@@ -53,12 +54,14 @@ class UnitReport:
                 return f"units: inconsistent: in {equation.text}: {equation.conflicts[0]}"
             if equation.offending:
                 term, dimension = equation.offending[0]
-                return (f"units: inconsistent: in {equation.text}, the term {term} is "
-                        f"{dimension} but {equation.reference} is {equation.dimension}")
+                return (
+                    f"units: inconsistent: in {equation.text}, the term {term} is "
+                    f"{dimension} but {equation.reference} is {equation.dimension}"
+                )
         if self.problems:
             return f"units: inconsistent: {self.problems[0]}"
         if self.missing:
-            return (f"units: consistent where declared; no unit for {', '.join(self.missing)}")
+            return f"units: consistent where declared; no unit for {', '.join(self.missing)}"
         return "units: consistent"
 
 
@@ -66,16 +69,27 @@ def declared_dimensions(spec: Spec) -> tuple[Declared, ...]:
     """Every unit the spec declares, parsed; all unreadable units raised together."""
     errors: list[ModelgenError] = []
     result = []
-    for quantity in (*spec.parameters, *spec.inputs, *spec.disturbances, *spec.references,
-                     *spec.coordinates):
+    for quantity in (
+        *spec.parameters,
+        *spec.inputs,
+        *spec.disturbances,
+        *spec.references,
+        *spec.coordinates,
+    ):
         if not quantity.unit:
             continue
         try:
-            result.append(Declared(quantity.name, quantity.role, quantity.unit,
-                                   parse_unit(quantity.unit)))
+            result.append(
+                Declared(quantity.name, quantity.role, quantity.unit, parse_unit(quantity.unit))
+            )
         except UnitError as error:
-            errors.append(SpecError(f"the unit '{quantity.unit}' of {quantity.role} "
-                                    f"'{quantity.name}': {error.message}", quantity.loc))
+            errors.append(
+                SpecError(
+                    f"the unit '{quantity.unit}' of {quantity.role} "
+                    f"'{quantity.name}': {error.message}",
+                    quantity.loc,
+                )
+            )
     if errors:
         raise ErrorList(errors)
     return tuple(result)
@@ -88,14 +102,16 @@ def dimension_lookup(model: Model, declared: Sequence[Declared]) -> dict[sympy.B
     units = {d.name: d.dimension for d in declared}
     lookup: dict[sympy.Basic, Dimension] = {}
     for parameter in spec.parameters:
-        if parameter.name in units and parameter.definition is None or (
-                parameter.name in units and parameter.time_varying):
+        if (
+            parameter.name in units
+            and parameter.definition is None
+            or (parameter.name in units and parameter.time_varying)
+        ):
             lookup[parameter.symbol] = units[parameter.name]
     for quantity in (*spec.inputs, *spec.disturbances, *spec.coordinates):
         if quantity.name in units:
             for order in range(10):
-                lookup[symbols.signal(quantity.name, order)] = units[quantity.name] / (
-                    TIME ** order)
+                lookup[symbols.signal(quantity.name, order)] = units[quantity.name] / (TIME**order)
     for rate, meaning in model.derivation.meanings.items():
         base, order = meaning.rstrip("'"), len(meaning) - len(meaning.rstrip("'"))
         if base in units:
@@ -104,8 +120,9 @@ def dimension_lookup(model: Model, declared: Sequence[Declared]) -> dict[sympy.B
     return lookup
 
 
-def check_terms(text: str, terms: Sequence[Term], finder: Dimensions,
-                show_term: Callable[[Term], str]) -> EquationCheck:
+def check_terms(
+    text: str, terms: Sequence[Term], finder: Dimensions, show_term: Callable[[Term], str]
+) -> EquationCheck:
     """The dimension most terms share is the equation's (the first such term is named); every
     other term is offending."""
     known: list[tuple[str, Dimension]] = []
@@ -128,8 +145,7 @@ def check_terms(text: str, terms: Sequence[Term], finder: Dimensions,
     return EquationCheck(text, dimension, label, offending, tuple(unchecked), tuple(conflicts))
 
 
-def check_equation(model: Model, lhs: sympy.Expr, rhs: sympy.Expr, text: str = "") -> (
-        EquationCheck):
+def check_equation(model: Model, lhs: sympy.Expr, rhs: sympy.Expr, text: str = "") -> EquationCheck:
     """The dimensional verdict of one equation written against a model (a student's answer):
     its terms must share one dimension."""
     from ..render.math import ModelPrinter
@@ -138,8 +154,12 @@ def check_equation(model: Model, lhs: sympy.Expr, rhs: sympy.Expr, text: str = "
     finder = Dimensions(dimension_lookup(model, declared_dimensions(model.spec)), show.expr)
     variables = [*model.variables.unknown_symbols(), *model.variables.signal_symbols()]
     terms = [*split_terms(lhs, variables), *split_terms(rhs, variables)]
-    return check_terms(text or f"{show.expr(lhs)} = {show.expr(rhs)}", terms, finder,
-                       lambda term: term_text(term, show.printer)[1])
+    return check_terms(
+        text or f"{show.expr(lhs)} = {show.expr(rhs)}",
+        terms,
+        finder,
+        lambda term: term_text(term, show.printer)[1],
+    )
 
 
 def check_units(model: Model) -> UnitReport:
@@ -162,11 +182,22 @@ def check_units(model: Model) -> UnitReport:
         checks.append(check_terms(f"{lhs} = {rhs}", (*ode.lhs, *ode.rhs), finder, show_term))
     variables = [*model.variables.unknown_symbols(), *model.variables.signal_symbols()]
     for name, expr in model.derivation.outputs:
-        checks.append(check_terms(f"{show.symbol(name)} = {show.expr(expr)}",
-                                  split_terms(expr, variables), finder, show_term))
+        checks.append(
+            check_terms(
+                f"{show.symbol(name)} = {show.expr(expr)}",
+                split_terms(expr, variables),
+                finder,
+                show_term,
+            )
+        )
     missing = sorted({_name_of(atom) for atom in _atoms(model) if atom not in lookup})
-    return UnitReport(declared, tuple(checks), tuple(missing),
-                      tuple((n, d) for n, d in inferred if n in missing), tuple(problems))
+    return UnitReport(
+        declared,
+        tuple(checks),
+        tuple(missing),
+        tuple((n, d) for n, d in inferred if n in missing),
+        tuple(problems),
+    )
 
 
 def _name_of(atom: sympy.Basic) -> str:
@@ -184,8 +215,7 @@ def _atoms(model: Model) -> list[sympy.Basic]:
     return sorted(found, key=str)
 
 
-def _definition_problems(spec: Spec, declared: Sequence[Declared],
-                         finder: Dimensions) -> list[str]:
+def _definition_problems(spec: Spec, declared: Sequence[Declared], finder: Dimensions) -> list[str]:
     """A parameter defined by a value (k = k0*(1 + e*cos(w*t))) must have its declared unit."""
     units = {d.name: d for d in declared}
     problems = []
@@ -199,8 +229,10 @@ def _definition_problems(spec: Spec, declared: Sequence[Declared],
             continue
         wanted = units[parameter.name].dimension
         if found is not None and found != wanted:
-            problems.append(f"the value of '{parameter.name}' is {found}, but its unit "
-                            f"{units[parameter.name].unit} is {wanted}")
+            problems.append(
+                f"the value of '{parameter.name}' is {found}, but its unit "
+                f"{units[parameter.name].unit} is {wanted}"
+            )
     return problems
 
 

@@ -1,4 +1,5 @@
 """Which symbols of a derivation are unknowns, which are signals, and in what order they print."""
+
 from __future__ import annotations
 
 from collections.abc import Hashable
@@ -27,13 +28,19 @@ class Variables:
 
     def unknown_symbols(self) -> list[sympy.Symbol]:
         """All derivatives of the unknowns present up to each one's order."""
-        return [symbols.signal(name, k) for name, n in zip(self.unknowns, self.orders)
-                for k in range(n + 1)]
+        return [
+            symbols.signal(name, k)
+            for name, n in zip(self.unknowns, self.orders)
+            for k in range(n + 1)
+        ]
 
     def signal_symbols(self, orders: int = 2) -> list[sympy.Symbol]:
         """Inputs then disturbances, each with its derivatives (highest first: b y' + k y)."""
-        return [symbols.signal(name, k) for name in (*self.inputs, *self.disturbances)
-                for k in range(orders, -1, -1)]
+        return [
+            symbols.signal(name, k)
+            for name in (*self.inputs, *self.disturbances)
+            for k in range(orders, -1, -1)
+        ]
 
     @cached_property
     def _signal_rank(self) -> dict[sympy.Symbol, int]:
@@ -76,8 +83,7 @@ def orders_of(expressions: list[sympy.Expr], unknowns: tuple[str, ...]) -> dict[
     return highest
 
 
-_FAMILY = {"electrical": "electrical", "translational": "mechanical",
-           "rotational": "mechanical"}
+_FAMILY = {"electrical": "electrical", "translational": "mechanical", "rotational": "mechanical"}
 
 
 def family_of(derivation: Derivation, unknown: str) -> str:
@@ -91,7 +97,10 @@ def family_of(derivation: Derivation, unknown: str) -> str:
 def variables_of(derivation: Derivation) -> Variables:
     spec = derivation.spec
     highest = orders_of(list(derivation.residuals), derivation.unknowns)
-    return Variables(derivation.unknowns, tuple(s.name for s in spec.inputs),
-                     tuple(s.name for s in spec.disturbances),
-                     tuple(max(highest.get(name, 0), 0) for name in derivation.unknowns),
-                     tuple(family_of(derivation, name) for name in derivation.unknowns))
+    return Variables(
+        derivation.unknowns,
+        tuple(s.name for s in spec.inputs),
+        tuple(s.name for s in spec.disturbances),
+        tuple(max(highest.get(name, 0), 0) for name in derivation.unknowns),
+        tuple(family_of(derivation, name) for name in derivation.unknowns),
+    )

@@ -1,5 +1,6 @@
 """A student's answers, read from command-line options or an answers file, each with where it
 was written (so an error's caret lands in the student's own text)."""
+
 from __future__ import annotations
 
 import os
@@ -12,8 +13,16 @@ from ..spec.yamltree import YNode, read_tree
 
 MATRICES = ("A", "B", "C", "D", "E", "F")
 # The kinds of answer, in the order a report lists them.
-KINDS = ("states", "ode", "state", "output", *MATRICES, "classification", "order",
-         "initial_conditions")
+KINDS = (
+    "states",
+    "ode",
+    "state",
+    "output",
+    *MATRICES,
+    "classification",
+    "order",
+    "initial_conditions",
+)
 LISTS = ("ode", "state", "output")  # kinds that may be given several times
 FILE_KEYS = ("student", "latex", *KINDS)
 _TITLES = {"states": "state definitions", "initial_conditions": "initial conditions"}
@@ -53,8 +62,7 @@ def _ordered(answers: list[Answer]) -> tuple[Answer, ...]:
     return tuple(sorted(answers, key=lambda a: KINDS.index(a.kind)))
 
 
-def from_options(options: dict[str, Sequence[str] | str | None], latex: bool = False
-                 ) -> Submission:
+def from_options(options: dict[str, Sequence[str] | str | None], latex: bool = False) -> Submission:
     """Answers given on the command line: ``{"ode": [...], "A": "...", "order": "2"}``."""
     answers: list[Answer] = []
     for kind in KINDS:
@@ -64,12 +72,20 @@ def from_options(options: dict[str, Sequence[str] | str | None], latex: bool = F
         texts = [given] if isinstance(given, str) else list(given)
         option = "--" + kind.replace("_", "-")
         for index, text in enumerate(texts):
-            answers.append(Answer(kind, text, _label(kind, index, len(texts)),
-                                  Location(option, index + 1, 1),
-                                  latex or looks_like_latex(text)))
+            answers.append(
+                Answer(
+                    kind,
+                    text,
+                    _label(kind, index, len(texts)),
+                    Location(option, index + 1, 1),
+                    latex or looks_like_latex(text),
+                )
+            )
     if not answers:
-        raise ModelgenError("no answer to check: give --ode, --state, --output, --A ... "
-                            "--classification, --order, --initial-conditions, or --answers FILE")
+        raise ModelgenError(
+            "no answer to check: give --ode, --state, --output, --A ... "
+            "--classification, --order, --initial-conditions, or --answers FILE"
+        )
     return Submission("<command line>", _ordered(answers))
 
 
@@ -80,11 +96,14 @@ def read_answers(path: str, latex: bool = False) -> Submission:
     except SpecError as error:
         # The YAML reader speaks of specs; this file is a student's answers.
         message = error.message.replace("a spec", "an answers file").replace(
-            "the spec", "the answers file")
+            "the spec", "the answers file"
+        )
         raise SpecError(message, error.location) from None
     if not isinstance(tree.value, dict):
-        raise SpecError(f"an answers file is a mapping of answers (ode: ..., order: ...), not "
-                        f"{tree.kind()}", tree.loc)
+        raise SpecError(
+            f"an answers file is a mapping of answers (ode: ..., order: ...), not {tree.kind()}",
+            tree.loc,
+        )
     errors: list[ModelgenError] = []
     for key, loc in tree.keys.items():
         if key not in FILE_KEYS:
@@ -106,13 +125,23 @@ def read_answers(path: str, latex: bool = False) -> Submission:
             continue
         items = _texts(node, kind, errors)
         for index, (text, loc) in enumerate(items):
-            answers.append(Answer(kind, text, _label(kind, index, len(items)), loc,
-                                  force or looks_like_latex(text)))
+            answers.append(
+                Answer(
+                    kind,
+                    text,
+                    _label(kind, index, len(items)),
+                    loc,
+                    force or looks_like_latex(text),
+                )
+            )
     if errors:
         raise ErrorList(errors)
     if not answers:
-        raise SpecError("the answers file holds no answer (ode, state, output, A, ..., "
-                        "classification, order, initial_conditions)", tree.loc)
+        raise SpecError(
+            "the answers file holds no answer (ode, state, output, A, ..., "
+            "classification, order, initial_conditions)",
+            tree.loc,
+        )
     return Submission(path, _ordered(answers), student)
 
 
@@ -139,8 +168,13 @@ def _texts(node: YNode, kind: str, errors: list[ModelgenError]) -> list[tuple[st
         return []
     if len(value) > MAX_ANSWERS:
         # A homework has a handful of equations; thousands would only stall a batch.
-        errors.append(SpecError(f"the answers file holds {len(value)} answers to '{kind}'; the "
-                                f"limit is {MAX_ANSWERS}", node.loc))
+        errors.append(
+            SpecError(
+                f"the answers file holds {len(value)} answers to '{kind}'; the "
+                f"limit is {MAX_ANSWERS}",
+                node.loc,
+            )
+        )
         return []
     return [(_scalar(item, kind, errors), item.text_start) for item in value]
 
@@ -167,8 +201,13 @@ def _matrix_text(node: YNode, errors: list[ModelgenError]) -> str:
 def submission_files(directory: str) -> list[str]:
     """The answers files in a folder (*.yaml, *.yml), sorted by name; not recursive."""
     if not os.path.isdir(directory):
-        raise ModelgenError("no such folder" if not os.path.exists(directory)
-                            else "is not a folder", Location(directory))
-    names = sorted(name for name in os.listdir(directory)
-                   if name.endswith((".yaml", ".yml")) and not name.startswith("."))
+        raise ModelgenError(
+            "no such folder" if not os.path.exists(directory) else "is not a folder",
+            Location(directory),
+        )
+    names = sorted(
+        name
+        for name in os.listdir(directory)
+        if name.endswith((".yaml", ".yml")) and not name.startswith(".")
+    )
     return [os.path.join(directory, name) for name in names]

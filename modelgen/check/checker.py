@@ -1,6 +1,7 @@
 """Check one submission against a model: every answer, each under a time limit, then the
 state-space answers as a whole (a different state choice), then the instructor's anticipated
 mistakes."""
+
 from __future__ import annotations
 
 import time
@@ -39,8 +40,10 @@ class Checker:
         self.convention = convention(self.ref)
         self.mistakes: list[Prepared] = []
         if model.spec.mistakes:
-            with deadline(time_limit and time_limit * len(model.spec.mistakes),
-                          "an anticipated mistake of the spec"):
+            with deadline(
+                time_limit and time_limit * len(model.spec.mistakes),
+                "an anticipated mistake of the spec",
+            ):
                 self.mistakes = prepare(self.ref, self.convention)
 
     def timed(self, answers: list[Answer], action: Callable[[], T]) -> T:
@@ -60,15 +63,15 @@ class Checker:
         ref = self.ref
         results: list[Result] = []
         definitions = submission.definitions
-        chosen, verdict = self.timed([definitions] if definitions else
-                                     list(submission.answers[:1]),
-                                     lambda: frame(ref, definitions))
+        chosen, verdict = self.timed(
+            [definitions] if definitions else list(submission.answers[:1]),
+            lambda: frame(ref, definitions),
+        )
         if verdict is not None:
             results.append(verdict)
         elif submission.of("state"):
             # z1' = ... without --states: states of the student's own, whatever they stand for.
-            renamed = self.timed(submission.of("state"), lambda: named(ref, submission.of(
-                "state")))
+            renamed = self.timed(submission.of("state"), lambda: named(ref, submission.of("state")))
             chosen = renamed or chosen
         odes = submission.of("ode")
         if odes:
@@ -82,8 +85,11 @@ class Checker:
         matrices = [a for a in submission.answers if a.kind in MATRICES]
         matrix_results, grids = self.timed(matrices, lambda: check_matrices(chosen, matrices))
         results += matrix_results
-        meanings = {s.name: s.definition.name for s in chosen.states
-                    if isinstance(s.definition, sympy.Symbol)}
+        meanings = {
+            s.name: s.definition.name
+            for s in chosen.states
+            if isinstance(s.definition, sympy.Symbol)
+        }
         for answer in submission.answers:
             single: Callable[[Answer], Result] | None = {
                 "classification": lambda a: check_classification(ref, a),
@@ -93,22 +99,38 @@ class Checker:
             if single is not None:
                 results.append(self.timed([answer], partial(single, answer)))
         state_answers = [a for a in submission.answers if a.kind in _STATE_SPACE]
-        results = self.timed(state_answers, lambda: self.other_states(
-            chosen, results, checked_states, checked_outputs, grids))
-        results = self.timed(list(submission.answers), lambda: self.anticipated(
-            chosen, submission, results))
-        return Grade(submission.source, submission.student, tuple(results),
-                     seconds=time.perf_counter() - started)
+        results = self.timed(
+            state_answers,
+            lambda: self.other_states(chosen, results, checked_states, checked_outputs, grids),
+        )
+        results = self.timed(
+            list(submission.answers), lambda: self.anticipated(chosen, submission, results)
+        )
+        return Grade(
+            submission.source,
+            submission.student,
+            tuple(results),
+            seconds=time.perf_counter() - started,
+        )
 
-    def other_states(self, chosen: Frame, results: list[Result], states: Checked,
-                     outputs: Checked, grids: dict[str, Grid]) -> list[Result]:
+    def other_states(
+        self,
+        chosen: Frame,
+        results: list[Result],
+        states: Checked,
+        outputs: Checked,
+        grids: dict[str, Grid],
+    ) -> list[Result]:
         """Wrong state-space answers that are right for another choice of states."""
         ref = self.ref
         failing = [r for r in results if r.kind in _STATE_SPACE and r.verdict == WRONG]
         if chosen.explicit or not failing or not ref.model.classification.lti:
             return results
-        if any(f.kind in ("not_state_form", "non_state", "extra_equation")
-               for r in failing for f in r.faults):
+        if any(
+            f.kind in ("not_state_form", "non_state", "extra_equation")
+            for r in failing
+            for f in r.faults
+        ):
             return results
         model = expected_matrices(chosen)
         if isinstance(model, str) or ref.model.state_space.constant:
@@ -120,8 +142,7 @@ class Checker:
         H = sympy.Matrix.hstack(sympy.Matrix(model["D"]), sympy.Matrix(model["F"]))
         mine = Realisation(sympy.Matrix(model["A"]), G, sympy.Matrix(model["C"]), H)
         if student.G is not None and student.G.cols == sympy.Matrix(model["B"]).cols:
-            mine = Realisation(mine.A, sympy.Matrix(model["B"]), mine.C,
-                               sympy.Matrix(model["D"]))
+            mine = Realisation(mine.A, sympy.Matrix(model["B"]), mine.C, sympy.Matrix(model["D"]))
         found = compare(chosen, mine, student)
         if found.holds is False:
             return results
@@ -130,24 +151,36 @@ class Checker:
             # the answer stays wrong in them; what it would be right for is a hint only.
             return results if found.holds is None else _hinted(results, failing, student, found)
         if found.holds is None:
-            message = ("undecided: it may be right for a different choice of states, but the "
-                       "symbolic and numeric checks disagree")
-            return [replace(r, verdict=UNDECIDED, message=message, faults=())
-                    if r in failing else r for r in results]
+            message = (
+                "undecided: it may be right for a different choice of states, but the "
+                "symbolic and numeric checks disagree"
+            )
+            return [
+                replace(r, verdict=UNDECIDED, message=message, faults=()) if r in failing else r
+                for r in results
+            ]
         if found.states:
-            message = (f"correct for a different state choice: your states are "
-                       f"{found.states} (the spec's are {convention_text(ref)}); the "
-                       f"characteristic polynomial is the model's, {found.polynomial}")
+            message = (
+                f"correct for a different state choice: your states are "
+                f"{found.states} (the spec's are {convention_text(ref)}); the "
+                f"characteristic polynomial is the model's, {found.polynomial}"
+            )
         else:
-            message = (f"correct for a different state choice: it has the model's "
-                       f"characteristic polynomial {found.polynomial} (the spec's states are "
-                       f"{convention_text(ref)})")
-        return [replace(r, verdict=DIFFERENT_STATES, message=message, faults=())
-                if r.kind in _STATE_SPACE and r.verdict == WRONG and _covered(r, student)
-                else r for r in results]
+            message = (
+                f"correct for a different state choice: it has the model's "
+                f"characteristic polynomial {found.polynomial} (the spec's states are "
+                f"{convention_text(ref)})"
+            )
+        return [
+            replace(r, verdict=DIFFERENT_STATES, message=message, faults=())
+            if r.kind in _STATE_SPACE and r.verdict == WRONG and _covered(r, student)
+            else r
+            for r in results
+        ]
 
-    def anticipated(self, chosen: Frame, submission: Submission,
-                    results: list[Result]) -> list[Result]:
+    def anticipated(
+        self, chosen: Frame, submission: Submission, results: list[Result]
+    ) -> list[Result]:
         if not self.mistakes:
             return results
         by_label = {a.label: a for a in submission.answers}
@@ -164,12 +197,16 @@ class Checker:
         return updated
 
 
-def _hinted(results: list[Result], failing: list[Result], student: Realisation,
-            found: Similarity) -> list[Result]:
+def _hinted(
+    results: list[Result], failing: list[Result], student: Realisation, found: Similarity
+) -> list[Result]:
     """Wrong answers that would be right for other states, with those states named."""
-    hint = (f"it would be right for the states {found.states}" if found.states else
-            f"it would be right for another choice of states: it has the model's "
-            f"characteristic polynomial {found.polynomial}")
+    hint = (
+        f"it would be right for the states {found.states}"
+        if found.states
+        else f"it would be right for another choice of states: it has the model's "
+        f"characteristic polynomial {found.polynomial}"
+    )
     hinted = []
     for result in results:
         if result in failing and _covered(result, student):
@@ -185,8 +222,9 @@ def _covered(result: Result, student: Realisation) -> bool:
     return True
 
 
-def _realisation(chosen: Frame, states: Checked, outputs: Checked, grids: dict[str, Grid],
-                 model: dict[str, Grid]) -> Realisation | None:
+def _realisation(
+    chosen: Frame, states: Checked, outputs: Checked, grids: dict[str, Grid], model: dict[str, Grid]
+) -> Realisation | None:
     """The student's A, [B E], C, [D F], from their state equations or their matrices."""
     n = len(chosen.states)
     A = G = C = H = None
@@ -195,10 +233,10 @@ def _realisation(chosen: Frame, states: Checked, outputs: Checked, grids: dict[s
         if parts is None:
             return None
         A = sympy.Matrix(parts["x"])
-        G = sympy.Matrix.hstack(sympy.Matrix(n, len(parts["u"][0]) if parts["u"] else 0,
-                                             lambda i, j: parts["u"][i][j]),
-                                sympy.Matrix(n, len(parts["d"][0]) if parts["d"] else 0,
-                                             lambda i, j: parts["d"][i][j]))
+        G = sympy.Matrix.hstack(
+            sympy.Matrix(n, len(parts["u"][0]) if parts["u"] else 0, lambda i, j: parts["u"][i][j]),
+            sympy.Matrix(n, len(parts["d"][0]) if parts["d"] else 0, lambda i, j: parts["d"][i][j]),
+        )
     elif "A" in grids:
         A = sympy.Matrix(grids["A"])
         if "B" in grids:
@@ -212,8 +250,9 @@ def _realisation(chosen: Frame, states: Checked, outputs: Checked, grids: dict[s
         parts = linear_parts(chosen, [outputs.values[i] for i in range(outputs_count)])
         if parts is not None:
             C = sympy.Matrix(parts["x"])
-            H = sympy.Matrix.hstack(*(sympy.Matrix(parts[k]) for k in ("u", "d")
-                                      if parts[k] and parts[k][0]))
+            H = sympy.Matrix.hstack(
+                *(sympy.Matrix(parts[k]) for k in ("u", "d") if parts[k] and parts[k][0])
+            )
     elif "C" in grids:
         C = sympy.Matrix(grids["C"])
     if G is not None and G.rows != n:

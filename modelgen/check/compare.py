@@ -1,6 +1,7 @@
 """Compare governing-equation answers with the model: equal up to a nonzero factor (which may
 hold parameters), with terms on either side of '=', in any order; a system up to reordering.
 Each symbolic decision is cross-checked numerically at random points."""
+
 from __future__ import annotations
 
 import itertools
@@ -45,13 +46,21 @@ def read_equation(ref: Reference, answer: Answer) -> StudentEquation:
         if name not in states:
             raise
         # x1' = x2 given as a governing ODE: say where state equations go.
-        hinted = ExprError(f"'{name}' is a state, not a variable of the governing equations; "
-                           "give state equations as --state (state: in an answers file)",
-                           error.source, error.offset, error.end, error.location)
+        hinted = ExprError(
+            f"'{name}' is a state, not a variable of the governing equations; "
+            "give state equations as --state (state: in an answers file)",
+            error.source,
+            error.offset,
+            error.end,
+            error.location,
+        )
         hinted.excerpt = hinted.excerpt or error.excerpt
         raise hinted from None
-    sides = Sides(terms_of(left, ref.is_signal), terms_of(right, ref.is_signal),
-                  written_terms(left, right, ref.is_signal))
+    sides = Sides(
+        terms_of(left, ref.is_signal),
+        terms_of(right, ref.is_signal),
+        written_terms(left, right, ref.is_signal),
+    )
     return StudentEquation(answer, sides, left - right, sides.residual)
 
 
@@ -73,8 +82,9 @@ def compare_one(ref: Reference, student: StudentEquation, target: ModelEquation)
     message, faults = "", []
     if symbolic:
         assert c is not None
-        rearranged = (set(student.sides.left) != {m for m, v in target.terms.items()
-                                                  if _is_left(ref, target, m)})
+        rearranged = set(student.sides.left) != {
+            m for m, v in target.terms.items() if _is_left(ref, target, m)
+        }
         message = relation(ref, c, rearranged)
     else:
         faults = diagnose(ref, student, target, c)
@@ -86,8 +96,9 @@ def _is_left(ref: Reference, target: ModelEquation, monomial: sympy.Expr) -> boo
     return any(monomial == term.monomial for term in ode.lhs)
 
 
-def diagnose(ref: Reference, student: StudentEquation, target: ModelEquation,
-             c: sympy.Expr | None) -> list[Fault]:
+def diagnose(
+    ref: Reference, student: StudentEquation, target: ModelEquation, c: sympy.Expr | None
+) -> list[Fault]:
     faults: list[Fault] = []
     order = order_fault(ref, student.terms, target.unknown, target.order)
     if order is not None:
@@ -97,12 +108,15 @@ def diagnose(ref: Reference, student: StudentEquation, target: ModelEquation,
     fault, explained = linearised(ref, student.terms, expected)
     if fault is not None:
         faults.append(fault)
-    sides = Sides({m: v for m, v in student.sides.left.items() if m not in explained},
-                  {m: v for m, v in student.sides.right.items() if m not in explained},
-                  student.sides.written)
+    sides = Sides(
+        {m: v for m, v in student.sides.left.items() if m not in explained},
+        {m: v for m, v in student.sides.right.items() if m not in explained},
+        student.sides.written,
+    )
     remaining = {m: v for m, v in expected.items() if m not in explained}
-    faults.extend(term_faults(ref, sides, remaining, ref.roles,
-                              home=lambda m: not _is_left(ref, target, m)))
+    faults.extend(
+        term_faults(ref, sides, remaining, ref.roles, home=lambda m: not _is_left(ref, target, m))
+    )
     faults.extend(dimension_faults(ref, list(student.sides.written)))
     return faults
 
@@ -123,34 +137,57 @@ def compare_odes(ref: Reference, answers: list[Answer]) -> list[Result]:
         results.append(compare_one(ref, student, targets[paired]))
     for index, target in enumerate(targets):
         if index not in used:
-            results.append(wrong(f"ode for {ref.show(sympy.Symbol(target.unknown))}", "ode",
-                                 "", [Fault(
-                "missing_equation", f"the equation of {ref.show(sympy.Symbol(target.unknown))} "
-                "is missing")]))
+            results.append(
+                wrong(
+                    f"ode for {ref.show(sympy.Symbol(target.unknown))}",
+                    "ode",
+                    "",
+                    [
+                        Fault(
+                            "missing_equation",
+                            f"the equation of {ref.show(sympy.Symbol(target.unknown))} is missing",
+                        )
+                    ],
+                )
+            )
     return results
 
 
-def _extra(ref: Reference, student: StudentEquation, targets: list[ModelEquation],
-           students: list[StudentEquation], pairing: dict[int, int]) -> Result:
+def _extra(
+    ref: Reference,
+    student: StudentEquation,
+    targets: list[ModelEquation],
+    students: list[StudentEquation],
+    pairing: dict[int, int],
+) -> Result:
     """An equation beyond the model's count: right if it restates one already given."""
     key = order_key(ref)
-    best = max(range(len(targets)), key=lambda j: (_agreement(student.terms, targets[j].terms,
-                                                              key), -j))
+    best = max(
+        range(len(targets)), key=lambda j: (_agreement(student.terms, targets[j].terms, key), -j)
+    )
     result = compare_one(ref, student, targets[best])
     owner = next((students[i].answer.label for i, j in pairing.items() if j == best), "")
     if result.passed:
         note = f" (the same equation as {owner})" if owner else ""
         return replace(result, message=result.message + note)
     plural = "s" if len(targets) != 1 else ""
-    return replace(result, faults=(Fault("extra_equation", f"extra equation: the model has "
-                                         f"{len(targets)} governing equation{plural}"),
-                                   *result.faults),
-                   message=f"extra equation: the model has {len(targets)} governing "
-                           f"equation{plural}; " + result.message)
+    return replace(
+        result,
+        faults=(
+            Fault(
+                "extra_equation",
+                f"extra equation: the model has {len(targets)} governing equation{plural}",
+            ),
+            *result.faults,
+        ),
+        message=f"extra equation: the model has {len(targets)} governing "
+        f"equation{plural}; " + result.message,
+    )
 
 
-def _pair(ref: Reference, students: list[StudentEquation],
-          targets: list[ModelEquation]) -> dict[int, int]:
+def _pair(
+    ref: Reference, students: list[StudentEquation], targets: list[ModelEquation]
+) -> dict[int, int]:
     """The student-to-model assignment that agrees on the most terms."""
     if not students or not targets:
         return {}
@@ -163,8 +200,10 @@ def _pair(ref: Reference, students: list[StudentEquation],
         if n <= m:
             options = (dict(enumerate(chosen)) for chosen in itertools.permutations(range(m), n))
         else:
-            options = ({i: j for j, i in enumerate(chosen)}
-                       for chosen in itertools.permutations(range(n), m))
+            options = (
+                {i: j for j, i in enumerate(chosen)}
+                for chosen in itertools.permutations(range(n), m)
+            )
         for option in options:
             total = sum(score[i][j] for i, j in option.items())
             if total > best_score:

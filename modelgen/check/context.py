@@ -1,5 +1,6 @@
 """What answers are checked against: the model's equations as term tables, the names an answer
 may use, and the role of each term (the damping term b q') for feedback. Built once per spec."""
+
 from __future__ import annotations
 
 from dataclasses import dataclass, field
@@ -15,11 +16,17 @@ from ..expr.namespace import Namespace, signal_entry
 from ..expr.printer import SyntaxPrinter
 from .limits import expand_full
 
-_ROLE = {"spring": "spring term", "damper": "damping term", "coulomb_friction": "friction term",
-         "weight": "weight term"}
-_OPPOSES = {"spring": "the spring force opposes the displacement",
-            "damper": "the damping force opposes the velocity",
-            "coulomb_friction": "friction opposes the motion"}
+_ROLE = {
+    "spring": "spring term",
+    "damper": "damping term",
+    "coulomb_friction": "friction term",
+    "weight": "weight term",
+}
+_OPPOSES = {
+    "spring": "the spring force opposes the displacement",
+    "damper": "the damping force opposes the velocity",
+    "coulomb_friction": "friction opposes the motion",
+}
 Terms = dict[sympy.Expr, sympy.Expr]  # monomial -> coefficient
 
 
@@ -62,8 +69,7 @@ class Reference:
     def show(self, expr: sympy.Expr) -> str:
         return self.printer.doprint(expr)
 
-    def show_term(self, monomial: sympy.Expr, coefficient: sympy.Expr,
-                  signed: bool = True) -> str:
+    def show_term(self, monomial: sympy.Expr, coefficient: sympy.Expr, signed: bool = True) -> str:
         negative, text = term_text(Term(coefficient, monomial), self.printer)
         return f"-{text}" if negative and signed else text
 
@@ -90,8 +96,11 @@ def terms_of(expr: sympy.Expr, is_signal) -> Terms:  # type: ignore[no-untyped-d
     return {m: c for m, c in collected.items() if c != 0}
 
 
-def written_terms(left: sympy.Expr, right: sympy.Expr, is_signal  # type: ignore[no-untyped-def]
-                  ) -> tuple[tuple[sympy.Expr, sympy.Expr], ...]:
+def written_terms(
+    left: sympy.Expr,
+    right: sympy.Expr,
+    is_signal,  # type: ignore[no-untyped-def]
+) -> tuple[tuple[sympy.Expr, sympy.Expr], ...]:
     """Each term as the student wrote it (not collected), as (monomial, coefficient) of
     lhs - rhs: m q'' and b q'' stay two terms."""
     found = []
@@ -100,8 +109,9 @@ def written_terms(left: sympy.Expr, right: sympy.Expr, is_signal  # type: ignore
             if term == 0:
                 continue  # "... = 0" writes no term
             signals = [s for s in term.free_symbols if is_signal(s)]
-            coefficient, monomial = (term.as_independent(*signals, as_Add=False) if signals
-                                     else (term, sympy.S.One))
+            coefficient, monomial = (
+                term.as_independent(*signals, as_Add=False) if signals else (term, sympy.S.One)
+            )
             found.append((monomial, sign * coefficient))
     return tuple(found)
 
@@ -117,9 +127,16 @@ def reference(model: Model) -> Reference:
             rates[symbols.signal(base, order)] = symbols.signal(rate, order - 1)
         if namespace.get(rate) is None:
             namespace.add(rate, signal_entry("coordinate", rate, 9))
-    signals = frozenset({
-        *(entry.base or name for name, entry in namespace.entries.items()
-          if entry.kind != "parameter"), *derivation.unknowns})
+    signals = frozenset(
+        {
+            *(
+                entry.base or name
+                for name, entry in namespace.entries.items()
+                if entry.kind != "parameter"
+            ),
+            *derivation.unknowns,
+        }
+    )
     printer = SyntaxPrinter(model.order_names, display=True)
 
     def is_signal(atom: sympy.Basic) -> bool:
@@ -131,16 +148,29 @@ def reference(model: Model) -> Reference:
     for ode in model.odes:
         residual = ode.lhs_expr - ode.rhs_expr
         text = f"{join_terms(ode.lhs, printer)} = {join_terms(ode.rhs, printer)}"
-        odes.append(ModelEquation(ode.unknown, residual, terms_of(residual, is_signal),
-                                  ode.order, text))
+        odes.append(
+            ModelEquation(ode.unknown, residual, terms_of(residual, is_signal), ode.order, text)
+        )
     form = model.state_space
     meanings = tuple(state.meaning for state in form.states)
     to_meaning = {state.symbol: state.meaning for state in form.states}
     f = tuple(expr.xreplace(to_meaning) for expr in form.f)
     outputs = {name: expr.xreplace(to_meaning) for name, expr in zip(form.outputs, form.h)}
     shown = classify(model.odes, model.variables, model.order_names, display=True)
-    return Reference(model, namespace, signals, rates, tuple(odes), roles, meanings, f,
-                     outputs, shown, _dimensions(model, printer), printer)
+    return Reference(
+        model,
+        namespace,
+        signals,
+        rates,
+        tuple(odes),
+        roles,
+        meanings,
+        f,
+        outputs,
+        shown,
+        _dimensions(model, printer),
+        printer,
+    )
 
 
 def _dimensions(model: Model, printer: SyntaxPrinter) -> object | None:
@@ -156,8 +186,11 @@ def _dimensions(model: Model, printer: SyntaxPrinter) -> object | None:
     return Dimensions(lookup, printer.doprint) if lookup else None
 
 
-def _roles(model: Model, is_signal, rates: dict[sympy.Symbol, sympy.Symbol]  # type: ignore[no-untyped-def]
-           ) -> dict[sympy.Expr, Role]:
+def _roles(
+    model: Model,
+    is_signal,
+    rates: dict[sympy.Symbol, sympy.Symbol],  # type: ignore[no-untyped-def]
+) -> dict[sympy.Expr, Role]:
     """The role of each monomial of the equations, read off the free-body diagrams."""
     roles: dict[sympy.Expr, Role] = {}
     inputs = {s.name for s in model.spec.inputs}
@@ -176,9 +209,13 @@ def _roles(model: Model, is_signal, rates: dict[sympy.Symbol, sympy.Symbol]  # t
                 name = _ROLE.get(force.element)
                 if name is None:
                     names = {s.name.rstrip("'") for s in dynamic}
-                    name = ("input term" if names <= inputs else "disturbance term"
-                            if names <= disturbances else
-                            f"{force.label or force.element.replace('_', ' ')} term")
+                    name = (
+                        "input term"
+                        if names <= inputs
+                        else "disturbance term"
+                        if names <= disturbances
+                        else f"{force.label or force.element.replace('_', ' ')} term"
+                    )
                 roles.setdefault(monomial, Role(name, _OPPOSES.get(force.element, "")))
     for name in inputs:
         roles.setdefault(symbols.signal(name), Role("input term"))

@@ -1,6 +1,7 @@
 """Name what is wrong with an equation, term by term, in the student's own scale and sides:
 "the damping term b q' is missing", "sign error on the spring term", "k/m where k is expected",
 a wrong order, a linear answer to a nonlinear model."""
+
 from __future__ import annotations
 
 from collections.abc import Callable
@@ -15,8 +16,7 @@ from .context import Reference, Role, Terms
 from .numeric import Sampler, atoms_of, evaluate
 from .verdict import Fault
 
-_ORDINAL = {1: "first order", 2: "second order",
-            3: "third order", 4: "fourth order"}
+_ORDINAL = {1: "first order", 2: "second order", 3: "third order", 4: "fourth order"}
 
 
 @dataclass(frozen=True)
@@ -45,8 +45,9 @@ def is_zero(expr: sympy.Expr) -> bool:
         return True
     if not expanded.is_Add:
         return False  # one product of nonzero factors
-    if all(not (p.exp.is_negative or not p.exp.is_Integer) for p in expanded.atoms(sympy.Pow)) \
-            and not expanded.atoms(sympy.Function):
+    if all(
+        not (p.exp.is_negative or not p.exp.is_Integer) for p in expanded.atoms(sympy.Pow)
+    ) and not expanded.atoms(sympy.Function):
         return False
     # A quotient: a clearly nonzero value at a sample point settles it without cancelling.
     point = Sampler(lambda _: False).draws(atoms_of([expanded]), 1, 1)[0][0]
@@ -60,8 +61,9 @@ def ratio(a: sympy.Expr, b: sympy.Expr) -> sympy.Expr:
     return sympy.cancel(a / b)
 
 
-def best_scale(student: Terms, model: Terms, key: Callable[[sympy.Expr], tuple]) -> (
-        sympy.Expr | None):
+def best_scale(
+    student: Terms, model: Terms, key: Callable[[sympy.Expr], tuple]
+) -> sympy.Expr | None:
     """The factor c making the most student terms equal c times the model's; ties go to the
     term that leads the model's equation (its highest derivative)."""
     rank = {monomial: index for index, monomial in enumerate(sorted(model, key=key))}
@@ -81,8 +83,9 @@ def order_key(ref: Reference) -> Callable[[sympy.Expr], tuple]:
     names = ref.model.order_names
 
     def key(monomial: sympy.Expr) -> tuple:
-        dynamic = sorted((s for s in monomial.free_symbols if ref.is_signal(s)),
-                         key=lambda s: s.name)
+        dynamic = sorted(
+            (s for s in monomial.free_symbols if ref.is_signal(s)), key=lambda s: s.name
+        )
         if not dynamic:
             return (3, 0, 0, sympy.srepr(monomial))
         orders = [symbols.split_derivative(s) for s in dynamic]
@@ -98,9 +101,14 @@ def order_key(ref: Reference) -> Callable[[sympy.Expr], tuple]:
     return key
 
 
-def term_faults(ref: Reference, sides: Sides, expected: Terms, roles: dict[sympy.Expr, Role],
-                prefix: str = "", home: Callable[[sympy.Expr], bool] | None = None
-                ) -> list[Fault]:
+def term_faults(
+    ref: Reference,
+    sides: Sides,
+    expected: Terms,
+    roles: dict[sympy.Expr, Role],
+    prefix: str = "",
+    home: Callable[[sympy.Expr], bool] | None = None,
+) -> list[Fault]:
     """Missing, extra, sign-flipped and wrongly scaled terms (``expected`` is in the student's
     scale, as lhs - rhs). ``home(monomial)``: whether the model has that term on its
     right-hand side, where a missing term goes when the student's own terms of its kind do not
@@ -126,32 +134,50 @@ def term_faults(ref: Reference, sides: Sides, expected: Terms, roles: dict[sympy
         sign = -1 if on_right else 1
         if monomial not in expected:
             term = ref.show_term(monomial, sign * student[monomial])
-            faults.append(Fault("extra_term", f"{prefix}extra term {term}: the model has no "
-                                              "such term"))
+            faults.append(
+                Fault("extra_term", f"{prefix}extra term {term}: the model has no such term")
+            )
             continue
         yours, wanted = sign * student[monomial], sign * expected[monomial]
         if is_zero(yours - wanted):
             continue
         extra = _extra_parts(sides, monomial, expected[monomial])
         if extra:
-            faults.extend(Fault("extra_term", f"{prefix}extra term "
-                                f"{ref.show_term(monomial, sign * c)}: the model has no such "
-                                "term") for c in extra)
+            faults.extend(
+                Fault(
+                    "extra_term",
+                    f"{prefix}extra term "
+                    f"{ref.show_term(monomial, sign * c)}: the model has no such "
+                    "term",
+                )
+                for c in extra
+            )
             continue
         if is_zero(yours + wanted):
             why = f" ({role.why})" if role and role.why else ""
-            faults.append(Fault("sign_error", f"{prefix}sign error on the {name}: "
-                                f"{ref.show_term(monomial, yours)} on the {side}-hand side "
-                                f"should be {ref.show_term(monomial, wanted)}{why}"))
+            faults.append(
+                Fault(
+                    "sign_error",
+                    f"{prefix}sign error on the {name}: "
+                    f"{ref.show_term(monomial, yours)} on the {side}-hand side "
+                    f"should be {ref.show_term(monomial, wanted)}{why}",
+                )
+            )
             continue
-        faults.append(Fault("wrong_coefficient", f"{prefix}wrong coefficient on the {name} "
-                            f"({ref.show(monomial)}): {ref.show(yours)} where "
-                            f"{ref.show(wanted)} is expected"))
+        faults.append(
+            Fault(
+                "wrong_coefficient",
+                f"{prefix}wrong coefficient on the {name} "
+                f"({ref.show(monomial)}): {ref.show(yours)} where "
+                f"{ref.show(wanted)} is expected",
+            )
+        )
     return faults
 
 
-def _missing_side(ref: Reference, sides: Sides, monomial: sympy.Expr,
-                  home: Callable[[sympy.Expr], bool] | None) -> bool:
+def _missing_side(
+    ref: Reference, sides: Sides, monomial: sympy.Expr, home: Callable[[sympy.Expr], bool] | None
+) -> bool:
     """Whether a missing term goes on the right: the side of the student's terms of its kind
     (terms of the unknowns, or the others: inputs, constants), else the model's side."""
     unknown = _is_unknown_term(ref, monomial)
@@ -172,19 +198,22 @@ def _extra_parts(sides: Sides, monomial: sympy.Expr, wanted: sympy.Expr) -> list
         return []
     for index, coefficient in enumerate(written):
         if is_zero(coefficient - wanted):
-            return written[:index] + written[index + 1:]
+            return written[:index] + written[index + 1 :]
     return []
 
 
 def _is_unknown_term(ref: Reference, monomial: sympy.Expr) -> bool:
     unknowns = set(ref.model.derivation.unknowns)
-    return any(ref.is_signal(s) and s.name.rstrip("'") in unknowns
-               for s in monomial.free_symbols)
+    return any(ref.is_signal(s) and s.name.rstrip("'") in unknowns for s in monomial.free_symbols)
 
 
 def highest(ref: Reference, terms: Terms, unknown: str) -> int:
-    orders = [symbols.split_derivative(s)[1] for m in terms for s in m.free_symbols
-              if isinstance(s, sympy.Symbol) and s.name.rstrip("'") == unknown]
+    orders = [
+        symbols.split_derivative(s)[1]
+        for m in terms
+        for s in m.free_symbols
+        if isinstance(s, sympy.Symbol) and s.name.rstrip("'") == unknown
+    ]
     return max(orders, default=-1)
 
 
@@ -194,14 +223,21 @@ def order_fault(ref: Reference, student: Terms, unknown: str, order: int) -> Fau
         return None
     mine = ref.show(symbols.signal(unknown, order))
     theirs = ref.show(symbols.signal(unknown, yours))
-    yours_text = (f"has no derivative of {theirs} (it is algebraic)" if yours == 0 else
-                  f"is {_ORDINAL.get(yours, f'of order {yours}')} (highest derivative {theirs})")
-    return Fault("wrong_order", f"wrong order: yours {yours_text}, the model is "
-                 f"{_ORDINAL.get(order, f'of order {order}')} ({mine})")
+    yours_text = (
+        f"has no derivative of {theirs} (it is algebraic)"
+        if yours == 0
+        else f"is {_ORDINAL.get(yours, f'of order {yours}')} (highest derivative {theirs})"
+    )
+    return Fault(
+        "wrong_order",
+        f"wrong order: yours {yours_text}, the model is "
+        f"{_ORDINAL.get(order, f'of order {order}')} ({mine})",
+    )
 
 
-def linearised(ref: Reference, student: Terms, expected: Terms) -> tuple[Fault | None,
-                                                                         set[sympy.Expr]]:
+def linearised(
+    ref: Reference, student: Terms, expected: Terms
+) -> tuple[Fault | None, set[sympy.Expr]]:
     """A linear answer to a nonlinear model; names the linearisation when that is what it is.
 
     Returns the fault and the monomials it explains (not reported again as missing/extra).
@@ -227,9 +263,11 @@ def linearised(ref: Reference, student: Terms, expected: Terms) -> tuple[Fault |
             explained |= {monomial}
             if model_linear == 0:
                 explained.add(variable)
-            hints.append(f"{ref.show_term(variable, slope)} is the linearisation of "
-                         f"{ref.show_term(monomial, expected[monomial])} about "
-                         f"{ref.show(variable)} = 0, valid only for small {ref.show(variable)}")
+            hints.append(
+                f"{ref.show_term(variable, slope)} is the linearisation of "
+                f"{ref.show_term(monomial, expected[monomial])} about "
+                f"{ref.show(variable)} = 0, valid only for small {ref.show(variable)}"
+            )
     reason = ref.classification.reasons.get("linearity", "nonlinear")
     message = f"your equation is linear, but the model is {reason}"
     if hints:
@@ -240,8 +278,11 @@ def linearised(ref: Reference, student: Terms, expected: Terms) -> tuple[Fault |
 def relation(ref: Reference, c: sympy.Expr, rearranged: bool) -> str:
     """How a correct equation relates to the model's: identical, rearranged, or scaled."""
     if c == 1:
-        return ("correct: matches the model's equation" if not rearranged else
-                "correct: the model's equation with its terms rearranged")
+        return (
+            "correct: matches the model's equation"
+            if not rearranged
+            else "correct: the model's equation with its terms rearranged"
+        )
     if c == -1:
         return "equivalent: yours is the model's equation multiplied by -1"
     inverse = sympy.cancel(1 / c)
@@ -253,8 +294,11 @@ def relation(ref: Reference, c: sympy.Expr, rearranged: bool) -> str:
     return f"equivalent: yours is the model's equation multiplied by {ref.show(c)}"
 
 
-def dimension_faults(ref: Reference, terms: list[tuple[sympy.Expr, sympy.Expr]],
-                     extra: dict[sympy.Basic, Any] | None = None) -> list[Fault]:
+def dimension_faults(
+    ref: Reference,
+    terms: list[tuple[sympy.Expr, sympy.Expr]],
+    extra: dict[sympy.Basic, Any] | None = None,
+) -> list[Fault]:
     """Terms whose units differ from the rest (only where the spec declares units)."""
     if ref.dimensions is None:
         return []
@@ -286,7 +330,12 @@ def dimension_faults(ref: Reference, terms: list[tuple[sympy.Expr, sympy.Expr]],
     reference = max(counts, key=lambda d: (counts[d], -order.index(d)))
     for monomial, coefficient, dimension in found:
         if dimension != reference:
-            faults.append(Fault("units", f"dimensionally inconsistent: "
-                                f"{ref.show_term(monomial, coefficient, signed=False)} has "
-                                f"units {dimension}, not {reference}"))
+            faults.append(
+                Fault(
+                    "units",
+                    f"dimensionally inconsistent: "
+                    f"{ref.show_term(monomial, coefficient, signed=False)} has "
+                    f"units {dimension}, not {reference}",
+                )
+            )
     return list(dict.fromkeys(faults))

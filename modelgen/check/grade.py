@@ -5,6 +5,7 @@ Workers are forked after the model is built, so each inherits it instead of re-d
 The parent hands out one file at a time over a pipe, and kills and replaces a worker whose file
 runs past the hard limit (the soft, per-answer limit inside the worker catches nearly all).
 """
+
 from __future__ import annotations
 
 import multiprocessing
@@ -21,7 +22,7 @@ from .checker import Checker
 from .verdict import Grade
 
 Progress = Callable[[int, int], None]
-MEMORY_LIMIT = 2 * 1024 ** 3  # extra address space a worker may take, in bytes
+MEMORY_LIMIT = 2 * 1024**3  # extra address space a worker may take, in bytes
 _CHECKER: Checker | None = None  # set in the parent before forking
 
 
@@ -51,9 +52,15 @@ def grade_file(checker: Checker, path: str, latex: bool = False) -> Grade:
         return Grade(path, error=f"internal error: {type(error).__name__}: {error}")
 
 
-def grade_folder(checker: Checker, spec: str, directory: str, latex: bool = False,
-                 jobs: int = 2, progress: Progress | None = None,
-                 hard_limit: float | None = None) -> Batch:
+def grade_folder(
+    checker: Checker,
+    spec: str,
+    directory: str,
+    latex: bool = False,
+    jobs: int = 2,
+    progress: Progress | None = None,
+    hard_limit: float | None = None,
+) -> Batch:
     """Grade every answers file of ``directory``; ``hard_limit`` (seconds per file, default
     ten answers' time limits plus 10 s) is when a worker is killed and replaced."""
     started = time.perf_counter()
@@ -120,8 +127,14 @@ class _Worker:
         self.connection.close()
 
 
-def _parallel(checker: Checker, paths: list[str], latex: bool, jobs: int,
-              progress: Progress | None, hard: float | None) -> list[Grade]:
+def _parallel(
+    checker: Checker,
+    paths: list[str],
+    latex: bool,
+    jobs: int,
+    progress: Progress | None,
+    hard: float | None,
+) -> list[Grade]:
     global _CHECKER
     _CHECKER = checker
     context = multiprocessing.get_context("fork")
@@ -139,8 +152,7 @@ def _parallel(checker: Checker, paths: list[str], latex: bool, jobs: int,
                 try:
                     grades.append(worker.connection.recv())
                 except (EOFError, OSError):
-                    grades.append(Grade(worker.task or "", error="the grader crashed on this "
-                                                                  "file"))
+                    grades.append(Grade(worker.task or "", error="the grader crashed on this file"))
                     workers[workers.index(worker)] = _replace(worker, context, latex)
                     if progress:
                         progress(len(grades), len(paths))
@@ -150,8 +162,7 @@ def _parallel(checker: Checker, paths: list[str], latex: bool, jobs: int,
                     progress(len(grades), len(paths))
             for index, worker in enumerate(workers):
                 if worker.task and hard and time.monotonic() - worker.since > hard:
-                    grades.append(Grade(worker.task, error=f"too large to grade within "
-                                                           f"{hard:g} s"))
+                    grades.append(Grade(worker.task, error=f"too large to grade within {hard:g} s"))
                     workers[index] = _replace(worker, context, latex)
                     if progress:
                         progress(len(grades), len(paths))
@@ -162,7 +173,6 @@ def _parallel(checker: Checker, paths: list[str], latex: bool, jobs: int,
     return grades
 
 
-def _replace(worker: _Worker, context: multiprocessing.context.BaseContext,
-             latex: bool) -> _Worker:
+def _replace(worker: _Worker, context: multiprocessing.context.BaseContext, latex: bool) -> _Worker:
     worker.stop(kill=True)
     return _Worker(context, latex)

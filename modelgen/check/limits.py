@@ -5,6 +5,7 @@ ask for ``(q + q' + u)^100`` or ``((q^100)^100)^100``, so before any expansion t
 expansion would reach is estimated and refused past a limit, and each answer runs under a
 deadline (SIGALRM) that turns a runaway computation into an error instead of a stall.
 """
+
 from __future__ import annotations
 
 import math
@@ -29,8 +30,7 @@ def guard_size(expr: sympy.Basic, what: str = "answer") -> None:
     """Refuse an expression whose full expansion would exceed MAX_TERMS terms."""
     terms, inner = _estimate(expr)
     if terms > MAX_TERMS or inner > MAX_TERMS:
-        raise TooLarge(f"{what} is too large to compare: it expands to more than {MAX_TERMS} "
-                       "terms")
+        raise TooLarge(f"{what} is too large to compare: it expands to more than {MAX_TERMS} terms")
 
 
 def _estimate(expr: sympy.Basic) -> tuple[int, int]:
@@ -78,8 +78,9 @@ def _estimate(expr: sympy.Basic) -> tuple[int, int]:
 def expand_full(expr: sympy.Expr) -> sympy.Expr:
     """Distribute products and integer powers (bounded by ``guard_size`` first)."""
     guard_size(expr)
-    return sympy.expand(expr, deep=True, mul=True, multinomial=True, power_exp=False,
-                        power_base=False, log=False)
+    return sympy.expand(
+        expr, deep=True, mul=True, multinomial=True, power_exp=False, power_base=False, log=False
+    )
 
 
 class Deadline(TimeLimitExceeded):

@@ -1,6 +1,7 @@
 """Anticipated mistakes: wrong answers an instructor lists in the spec, each with the feedback
 to give (as STACK's response trees and WeBWorK's answer hints do). A wrong answer equivalent to
 one of them gets the instructor's words first."""
+
 from __future__ import annotations
 
 import re
@@ -56,8 +57,14 @@ def prepare(ref: Reference, frame: Frame) -> list[Prepared]:
     prepared = []
     for mistake in ref.model.spec.mistakes:
         kind = kind_of(ref, mistake)
-        answer = Answer(kind, mistake.answer, "mistake", mistake.loc,
-                        looks_like_latex(mistake.answer), from_spec=True)
+        answer = Answer(
+            kind,
+            mistake.answer,
+            "mistake",
+            mistake.loc,
+            looks_like_latex(mistake.answer),
+            from_spec=True,
+        )
         prepared.append(Prepared(kind, mistake.feedback, data_of(ref, frame, answer)))
     return prepared
 
@@ -84,8 +91,13 @@ def _target(frame: Frame, answer: Answer) -> tuple[int, sympy.Expr] | None:
     else:
         names = list(frame.ref.outputs)
         targets = [sympy.Symbol(n, real=True) for n in names]
-        solved = _solve(frame, answer, targets, "an output equation",
-                        {n: Entry("output", s) for n, s in zip(names, targets)})
+        solved = _solve(
+            frame,
+            answer,
+            targets,
+            "an output equation",
+            {n: Entry("output", s) for n, s in zip(names, targets)},
+        )
     if not hasattr(solved, "value"):
         return None
     return solved.index, solved.value.xreplace(frame.to_model)  # type: ignore[union-attr]
@@ -106,8 +118,13 @@ def matching(ref: Reference, frame: Frame, answer: Answer, prepared: list[Prepar
 def _same(ref: Reference, kind: str, student: object, mistake: object) -> bool:
     if kind == "ode":
         c = best_scale(student.terms, mistake.terms, order_key(ref))  # type: ignore[attr-defined]
-        return proportional_terms(student.terms, mistake.terms, c) and proportional(  # type: ignore[attr-defined]
-            student.residual, mistake.residual, ref.is_signal) is not False  # type: ignore[attr-defined]
+        return (
+            proportional_terms(student.terms, mistake.terms, c)
+            and proportional(  # type: ignore[attr-defined]
+                student.residual, mistake.residual, ref.is_signal
+            )
+            is not False
+        )  # type: ignore[attr-defined]
     if kind in ("state", "output"):
         if not isinstance(student, tuple) or not isinstance(mistake, tuple):
             return False
@@ -117,8 +134,11 @@ def _same(ref: Reference, kind: str, student: object, mistake: object) -> bool:
         grid: Any = student
         other: Any = mistake
         return (len(grid), len(grid[0])) == (len(other), len(other[0])) and all(
-            is_zero(a - b) for ra, rb in zip(grid, other) for a, b in zip(ra, rb))
+            is_zero(a - b) for ra, rb in zip(grid, other) for a, b in zip(ra, rb)
+        )
     if kind == "classification":
-        return all(mistake.get(a) is None or student.get(a) == mistake.get(a)  # type: ignore[attr-defined]
-                   for a in ("linear", "time_invariant", "smooth", "order"))
+        return all(
+            mistake.get(a) is None or student.get(a) == mistake.get(a)  # type: ignore[attr-defined]
+            for a in ("linear", "time_invariant", "smooth", "order")
+        )
     return student == mistake

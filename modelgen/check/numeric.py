@@ -4,6 +4,7 @@ Points come from a fixed seed, so a verdict never depends on the run. Values are
 at 30 digits, computed by walking the sympy tree (sympy's own evalf is the fallback for what
 the walk does not know); huge powers stay cheap and the work stays interruptible.
 """
+
 from __future__ import annotations
 
 import random
@@ -43,21 +44,24 @@ class Sampler:
         self.random = random.Random(SEED)
 
     def value(self, atom: sympy.Basic, signal: bool) -> mpmath.mpf:
-        negative = signal or (isinstance(atom, sympy.Symbol) and not atom.is_positive
-                              and atom != symbols.t)
+        negative = signal or (
+            isinstance(atom, sympy.Symbol) and not atom.is_positive and atom != symbols.t
+        )
         low, high = (-2.0, 2.0) if negative else (0.5, 3.0)
         return _CONTEXT.mpf(round(self.random.uniform(low, high), 12))
 
-    def draws(self, atoms: Sequence[sympy.Basic], parameter_draws: int = 2,
-              signal_draws: int = 3) -> list[list[Point]]:
+    def draws(
+        self, atoms: Sequence[sympy.Basic], parameter_draws: int = 2, signal_draws: int = 3
+    ) -> list[list[Point]]:
         """``parameter_draws`` groups of ``signal_draws`` points each."""
         fixed = [a for a in atoms if not self.is_signal(a)]
         varied = [a for a in atoms if self.is_signal(a)]
         groups = []
         for _ in range(parameter_draws):
             base = {a: self.value(a, False) for a in fixed}
-            groups.append([{**base, **{a: self.value(a, True) for a in varied}}
-                           for _ in range(signal_draws)])
+            groups.append(
+                [{**base, **{a: self.value(a, True) for a in varied}} for _ in range(signal_draws)]
+            )
         return groups
 
 
@@ -66,14 +70,25 @@ class _Undefined(Exception):
 
 
 _FUNCTIONS: dict[type, Callable[..., mpmath.mpf]] = {
-    sympy.sin: _CONTEXT.sin, sympy.cos: _CONTEXT.cos, sympy.tan: _CONTEXT.tan,
-    sympy.asin: _CONTEXT.asin, sympy.acos: _CONTEXT.acos, sympy.atan: _CONTEXT.atan,
-    sympy.sinh: _CONTEXT.sinh, sympy.cosh: _CONTEXT.cosh, sympy.tanh: _CONTEXT.tanh,
-    sympy.exp: _CONTEXT.exp, sympy.log: _CONTEXT.log, sympy.Abs: abs,
-    sympy.sign: _CONTEXT.sign, sympy.atan2: _CONTEXT.atan2,
-    sympy.Heaviside: lambda x, *rest: _CONTEXT.mpf(1) if x > 0 else _CONTEXT.mpf(
-        0) if x < 0 else _CONTEXT.mpf("0.5"),
-    sympy.Min: lambda *args: min(args), sympy.Max: lambda *args: max(args),
+    sympy.sin: _CONTEXT.sin,
+    sympy.cos: _CONTEXT.cos,
+    sympy.tan: _CONTEXT.tan,
+    sympy.asin: _CONTEXT.asin,
+    sympy.acos: _CONTEXT.acos,
+    sympy.atan: _CONTEXT.atan,
+    sympy.sinh: _CONTEXT.sinh,
+    sympy.cosh: _CONTEXT.cosh,
+    sympy.tanh: _CONTEXT.tanh,
+    sympy.exp: _CONTEXT.exp,
+    sympy.log: _CONTEXT.log,
+    sympy.Abs: abs,
+    sympy.sign: _CONTEXT.sign,
+    sympy.atan2: _CONTEXT.atan2,
+    sympy.Heaviside: lambda x, *rest: (
+        _CONTEXT.mpf(1) if x > 0 else _CONTEXT.mpf(0) if x < 0 else _CONTEXT.mpf("0.5")
+    ),
+    sympy.Min: lambda *args: min(args),
+    sympy.Max: lambda *args: max(args),
 }
 
 
@@ -117,7 +132,7 @@ def _value(expr: sympy.Basic, point: Point) -> mpmath.mpf:
             raise _Undefined  # complex or infinite
         if base and abs(power * _CONTEXT.log(abs(base), 2)) > MAX_MAGNITUDE:
             raise _Undefined
-        return base ** power
+        return base**power
     function = _FUNCTIONS.get(type(expr))
     if function is not None:
         args = [_walk(arg, point) for arg in expr.args]
@@ -132,8 +147,11 @@ def _value(expr: sympy.Basic, point: Point) -> mpmath.mpf:
         return _CONTEXT.pi
     if expr is sympy.E:
         return _CONTEXT.e
-    value = (sympy.S.One * expr).xreplace({k: sympy.Float(v, DIGITS) for k, v in point.items()}
-                                         ).evalf(DIGITS)
+    value = (
+        (sympy.S.One * expr)
+        .xreplace({k: sympy.Float(v, DIGITS) for k, v in point.items()})
+        .evalf(DIGITS)
+    )
     if not value.is_Number or not value.is_real or value.has(sympy.zoo, sympy.nan):
         raise _Undefined
     return _CONTEXT.mpf(value)
@@ -143,8 +161,7 @@ def evaluate(expr: sympy.Expr, point: Point) -> mpmath.mpf | None:
     """The real value of ``expr`` at ``point``, or None where it is undefined or complex."""
     try:
         value = _walk(sympy.S.One * expr, point)
-    except (_Undefined, ZeroDivisionError, OverflowError, ValueError, TypeError,
-            ArithmeticError):
+    except (_Undefined, ZeroDivisionError, OverflowError, ValueError, TypeError, ArithmeticError):
         return None
     if not isinstance(value, type(_CONTEXT.mpf(0))) or not _CONTEXT.isfinite(value):
         return None
@@ -204,5 +221,7 @@ def exact_point(exprs: Iterable[sympy.Expr]) -> dict[sympy.Basic, sympy.Rational
     """A random point of rational numbers: an exact value there that is nonzero proves an
     expression nonzero."""
     chooser = random.Random(SEED)
-    return {atom: sympy.Rational(chooser.randint(11, 97), chooser.randint(7, 31))
-            for atom in atoms_of(exprs)}
+    return {
+        atom: sympy.Rational(chooser.randint(11, 97), chooser.randint(7, 31))
+        for atom in atoms_of(exprs)
+    }

@@ -1,5 +1,6 @@
 """Check output equations y = h(x, u) against the model, in the student's states; an output
 written in the coordinates (y = q') is read in the states first."""
+
 from __future__ import annotations
 
 import sympy
@@ -23,8 +24,14 @@ def check_outputs(frame: Frame, answers: list[Answer]) -> Checked:
     values: dict[int, sympy.Expr] = {}
     for answer in answers:
         if not names:
-            results.append(wrong(answer.label, answer.kind, answer.text, [Fault(
-                "no_outputs", "the spec declares no outputs to compare with")]))
+            results.append(
+                wrong(
+                    answer.label,
+                    answer.kind,
+                    answer.text,
+                    [Fault("no_outputs", "the spec declares no outputs to compare with")],
+                )
+            )
             continue
         solved = _solve(frame, answer, targets, "an output equation", extra)
         if isinstance(solved, Fault):
@@ -42,15 +49,31 @@ def check_outputs(frame: Frame, answers: list[Answer]) -> Checked:
         wanted = ref.outputs[names[solved.index]]
         numeric = equal_everywhere(claimed, wanted, ref.is_signal)
         symbolic = same(claimed, wanted, ref.is_signal, numeric)
-        faults = [] if symbolic else (_other_signal(frame, solved, written, claimed, wanted)
-                                      or _faults(frame, solved, frame.in_states(wanted), True))
+        faults = (
+            []
+            if symbolic
+            else (
+                _other_signal(frame, solved, written, claimed, wanted)
+                or _faults(frame, solved, frame.in_states(wanted), True)
+            )
+        )
         if faults and reading and faults[0].kind != "wrong_output":
             # The faults name the states' terms (x2): say how the answer was read in them.
             faults.insert(0, Fault("in_states", f"read in the states as {reading}"))
-        results.append(_verdict(frame, decide(answer.label, answer.kind, answer.text, symbolic,
-                                              numeric, _message(frame, solved,
-                                                                "output equation") + hint,
-                                              faults)))
+        results.append(
+            _verdict(
+                frame,
+                decide(
+                    answer.label,
+                    answer.kind,
+                    answer.text,
+                    symbolic,
+                    numeric,
+                    _message(frame, solved, "output equation") + hint,
+                    faults,
+                ),
+            )
+        )
     return Checked(results, values)
 
 
@@ -69,14 +92,16 @@ def _output_in_states(frame: Frame, solved: Solved) -> tuple[Solved, str]:
 
     left = sympy.Add(*(m * c for m, c in solved.sides.left.items())).xreplace(frame.to_states)
     right = sympy.Add(*(m * c for m, c in solved.sides.right.items())).xreplace(frame.to_states)
-    sides = Sides(terms_of(left, is_signal), terms_of(right, is_signal),
-                  written_terms(left, right, is_signal))
+    sides = Sides(
+        terms_of(left, is_signal), terms_of(right, is_signal), written_terms(left, right, is_signal)
+    )
     moved = Solved(solved.answer, solved.target, solved.index, solved.scale, value, sides)
     return moved, f"{ref.show(solved.target)} = {ref.show(value)}"
 
 
-def _other_signal(frame: Frame, solved: Solved, written: sympy.Expr, claimed: sympy.Expr,
-                  wanted: sympy.Expr) -> list[Fault]:
+def _other_signal(
+    frame: Frame, solved: Solved, written: sympy.Expr, claimed: sympy.Expr, wanted: sympy.Expr
+) -> list[Fault]:
     """y = x1 where the output is q': the answer measures another signal of the model."""
     ref = frame.ref
     if claimed not in ref.meanings or not isinstance(written, sympy.Symbol):
@@ -84,7 +109,11 @@ def _other_signal(frame: Frame, solved: Solved, written: sympy.Expr, claimed: sy
     target = ref.show(solved.target)
     measures = f" measures {ref.show(claimed)}" if written != claimed else ""
     in_states = frame.in_states(wanted)
-    also = (f" (= {ref.show(in_states)})" if in_states is not None and in_states != wanted
-            else "")
-    return [Fault("wrong_output", f"{target} = {ref.show(written)}{measures}, but this model's "
-                  f"output {target} is {ref.show(wanted)}{also}")]
+    also = f" (= {ref.show(in_states)})" if in_states is not None and in_states != wanted else ""
+    return [
+        Fault(
+            "wrong_output",
+            f"{target} = {ref.show(written)}{measures}, but this model's "
+            f"output {target} is {ref.show(wanted)}{also}",
+        )
+    ]

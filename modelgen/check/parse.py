@@ -2,6 +2,7 @@
 
 Every error is placed at the answer's own location, with a caret under the offending text.
 """
+
 from __future__ import annotations
 
 from collections.abc import Iterable
@@ -37,20 +38,24 @@ def tree(answer: Answer, known: Iterable[str], form: str, text: str | None = Non
         raise located(error, answer.loc) from None
 
 
-def build(answer: Answer, node: Node, namespace: Namespace, ref: Reference,
-          text: str | None = None) -> sympy.Expr:
+def build(
+    answer: Answer, node: Node, namespace: Namespace, ref: Reference, text: str | None = None
+) -> sympy.Expr:
     """One expression node, normalised (velocity names, exact decimals) and size-checked."""
     source = answer.text if text is None else text
     try:
         value = Builder(source, namespace).build(node)
         if value.has(sympy.zoo, sympy.nan, sympy.oo, -sympy.oo):
-            raise ExprError("expression is undefined (division by zero or infinity)", source,
-                            node.start, node.end)
+            raise ExprError(
+                "expression is undefined (division by zero or infinity)",
+                source,
+                node.start,
+                node.end,
+            )
         value = ref.normalise(value)
         guard_size(value)
     except TooLarge as error:
-        raise located(ExprError(error.message, source, node.start, node.end),
-                      answer.loc) from None
+        raise located(ExprError(error.message, source, node.start, node.end), answer.loc) from None
     except ExprError as error:
         raise located(_for_student(error, answer, ref), answer.loc) from None
     return value
@@ -60,21 +65,34 @@ def _for_student(error: ExprError, answer: Answer, ref: Reference) -> ExprError:
     """An unknown name in a student's answer: name the model's variables instead of the
     parser's advice to declare it in the spec (the student cannot change the spec)."""
     message = error.message
-    if answer.from_spec or not message.startswith("unknown name '") or \
-            "declare it in the spec" not in message:
+    if (
+        answer.from_spec
+        or not message.startswith("unknown name '")
+        or "declare it in the spec" not in message
+    ):
         return error
     name = message.split("'")[1]
     unknowns = [ref.show(sympy.Symbol(u)) for u in ref.model.derivation.unknowns]
     states = [s.name for s in ref.model.state_space.states]
-    coordinates = (f"the model's coordinate is {unknowns[0]}" if len(unknowns) == 1 else
-                   f"the model's coordinates are {', '.join(unknowns)}")
+    coordinates = (
+        f"the model's coordinate is {unknowns[0]}"
+        if len(unknowns) == 1
+        else f"the model's coordinates are {', '.join(unknowns)}"
+    )
     also = f" (its states are {', '.join(states)})" if states else ""
-    return ExprError(f"unknown name '{name}': {coordinates}{also}", error.source, error.offset,
-                     error.end, error.location, error.syntax)
+    return ExprError(
+        f"unknown name '{name}': {coordinates}{also}",
+        error.source,
+        error.offset,
+        error.end,
+        error.location,
+        error.syntax,
+    )
 
 
-def equation(answer: Answer, namespace: Namespace, ref: Reference,
-             known: Iterable[str] | None = None) -> tuple[sympy.Expr, sympy.Expr]:
+def equation(
+    answer: Answer, namespace: Namespace, ref: Reference, known: Iterable[str] | None = None
+) -> tuple[sympy.Expr, sympy.Expr]:
     node = tree(answer, ref.known_names() if known is None else known, "equation")
     assert isinstance(node, Equation)
     return build(answer, node.left, namespace, ref), build(answer, node.right, namespace, ref)

@@ -6,6 +6,7 @@ the controllability matrices (T W = W_s), so it is computed, verified, and shown
 as the states their answer implies. Otherwise equal characteristic polynomials (and Markov
 parameters C A^k G, when outputs are given) stand as the evidence.
 """
+
 from __future__ import annotations
 
 import random
@@ -67,8 +68,10 @@ def _zero(entries: list[sympy.Expr] | sympy.Matrix, frame: Frame) -> bool | None
 def _pivots(W: sympy.Matrix) -> list[int] | None:
     """Independent columns of W, found at a random rational parameter point."""
     chooser = random.Random(SEED)
-    point = {s: sympy.Rational(chooser.randint(11, 97), chooser.randint(7, 31))
-             for s in sorted(W.free_symbols, key=sympy.default_sort_key)}
+    point = {
+        s: sympy.Rational(chooser.randint(11, 97), chooser.randint(7, 31))
+        for s in sorted(W.free_symbols, key=sympy.default_sort_key)
+    }
     _, pivots = W.xreplace(point).rref()
     return list(pivots) if len(pivots) == W.rows else None
 
@@ -116,8 +119,9 @@ def compare(frame: Frame, model: Realisation, student: Realisation) -> Similarit
             return Similarity(zero, "", text)
     meanings = sympy.Matrix(frame.ref.meanings)
     implied = T * meanings
-    states = ", ".join(f"{s.name} = {frame.ref.show(sympy.expand(v))}"
-                       for s, v in zip(frame.states, implied))
+    states = ", ".join(
+        f"{s.name} = {frame.ref.show(sympy.expand(v))}" for s, v in zip(frame.states, implied)
+    )
     return Similarity(True, states, text)
 
 

@@ -1,5 +1,6 @@
 """Check state equations x' = f(x, u) against the model, in the student's states (their
 definitions or the spec's convention); the solving and fault naming outputs.py shares."""
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -29,8 +30,13 @@ class Solved:
     sides: Sides
 
 
-def _solve(frame: Frame, answer: Answer, targets: list[sympy.Symbol], what: str,
-           extra: dict[str, Entry] | None = None) -> Solved | Fault:
+def _solve(
+    frame: Frame,
+    answer: Answer,
+    targets: list[sympy.Symbol],
+    what: str,
+    extra: dict[str, Entry] | None = None,
+) -> Solved | Fault:
     namespace = frame.namespace.with_entries(extra or {})
     known = list(namespace.names())
     left, right = equation(answer, namespace, frame.ref, known)
@@ -40,16 +46,23 @@ def _solve(frame: Frame, answer: Answer, targets: list[sympy.Symbol], what: str,
     def is_signal(atom: sympy.Basic) -> bool:
         return ref.is_signal(atom) or getattr(atom, "name", "") in names
 
-    sides = Sides(terms_of(left, is_signal), terms_of(right, is_signal),
-                  written_terms(left, right, is_signal))
+    sides = Sides(
+        terms_of(left, is_signal), terms_of(right, is_signal), written_terms(left, right, is_signal)
+    )
     residual = sides.residual
     present = [t for t in targets if any(m.has(t) for m in residual)]
-    if len(present) != 1 or present[0] not in residual or any(
-            m.has(present[0]) for m in residual if m != present[0]):
+    if (
+        len(present) != 1
+        or present[0] not in residual
+        or any(m.has(present[0]) for m in residual if m != present[0])
+    ):
         found = ", ".join(ref.show(t) for t in present) or "none"
-        return Fault("not_state_form", f"{what} gives exactly one "
-                     f"{'state derivative' if what == 'a state equation' else 'output'}, as in "
-                     f"{ref.show(targets[-1])} = ...; yours has {found}")
+        return Fault(
+            "not_state_form",
+            f"{what} gives exactly one "
+            f"{'state derivative' if what == 'a state equation' else 'output'}, as in "
+            f"{ref.show(targets[-1])} = ...; yours has {found}",
+        )
     target = present[0]
     scale = residual[target]
     value = -sympy.Add(*(m * c for m, c in residual.items() if m != target)) / scale
@@ -60,17 +73,23 @@ def _stray(frame: Frame, value: sympy.Expr) -> Fault | None:
     """A right-hand side must use states and inputs only (not q'' or q when states are x)."""
     form = frame.ref.model.state_space
     allowed = {s.symbol for s in frame.states} | set(form.inputs) | set(form.disturbances)
-    stray = sorted((s for s in value.free_symbols if frame.ref.is_signal(s) and s not in allowed),
-                   key=lambda s: s.name)
+    stray = sorted(
+        (s for s in value.free_symbols if frame.ref.is_signal(s) and s not in allowed),
+        key=lambda s: s.name,
+    )
     if not stray:
         return None
     names = ", ".join(s.name for s in frame.states)
-    return Fault("non_state", f"uses {frame.ref.show(stray[0])}, which is not a state: write "
-                 f"the right-hand side in the states {names} and the inputs")
+    return Fault(
+        "non_state",
+        f"uses {frame.ref.show(stray[0])}, which is not a state: write "
+        f"the right-hand side in the states {names} and the inputs",
+    )
 
 
-def _faults(frame: Frame, solved: Solved, expected_states: sympy.Expr | None,
-            plain: bool = False) -> list[Fault]:
+def _faults(
+    frame: Frame, solved: Solved, expected_states: sympy.Expr | None, plain: bool = False
+) -> list[Fault]:
     if expected_states is None:
         return [Fault("mismatch", "does not hold for the model")]
     expected: Terms = {solved.target: solved.scale}
@@ -83,18 +102,26 @@ def _faults(frame: Frame, solved: Solved, expected_states: sympy.Expr | None,
         return [scaled]
     fault, explained = linearised(frame.ref, student, expected)
     faults = [fault] if fault else []
-    sides = Sides({m: v for m, v in solved.sides.left.items() if m not in explained},
-                  {m: v for m, v in solved.sides.right.items() if m not in explained},
-                  solved.sides.written)
+    sides = Sides(
+        {m: v for m, v in solved.sides.left.items() if m not in explained},
+        {m: v for m, v in solved.sides.right.items() if m not in explained},
+        solved.sides.written,
+    )
     remaining = {m: v for m, v in expected.items() if m not in explained}
     # An output's (or a kinematic row's) terms are no forces: no roles to name them by.
-    faults += term_faults(frame.ref, sides, remaining, {} if plain else frame.ref.roles,
-                          home=lambda m: m != solved.target)
+    faults += term_faults(
+        frame.ref,
+        sides,
+        remaining,
+        {} if plain else frame.ref.roles,
+        home=lambda m: m != solved.target,
+    )
     return faults + dimension_faults(frame.ref, list(solved.sides.written), _state_units(frame))
 
 
-def _common_factor(frame: Frame, student: Terms, expected: Terms,
-                   target: sympy.Symbol) -> Fault | None:
+def _common_factor(
+    frame: Frame, student: Terms, expected: Terms, target: sympy.Symbol
+) -> Fault | None:
     """Every term of the right-hand side off by one factor (forgot to divide by m)."""
     mine = {m: c for m, c in student.items() if m != target}
     wanted = {m: c for m, c in expected.items() if m != target}
@@ -105,14 +132,23 @@ def _common_factor(frame: Frame, student: Terms, expected: Terms,
         return None
     factor = factors.pop()
     if factor == 1 or factor == -1:
-        return None if factor == 1 else Fault("sign_error", "every term of the right-hand side "
-                                                            "has the wrong sign")
+        return (
+            None
+            if factor == 1
+            else Fault("sign_error", "every term of the right-hand side has the wrong sign")
+        )
     top, bottom = sympy.fraction(factor)
-    fix = (f"divide it by {frame.ref.show(factor)}" if bottom == 1 else
-           f"multiply it by {frame.ref.show(bottom)}" if top == 1 else
-           f"multiply it by {frame.ref.show(sympy.cancel(1 / factor))}")
-    return Fault("wrong_coefficient", f"every term of the right-hand side is multiplied by "
-                 f"{frame.ref.show(factor)}: {fix}")
+    fix = (
+        f"divide it by {frame.ref.show(factor)}"
+        if bottom == 1
+        else f"multiply it by {frame.ref.show(bottom)}"
+        if top == 1
+        else f"multiply it by {frame.ref.show(sympy.cancel(1 / factor))}"
+    )
+    return Fault(
+        "wrong_coefficient",
+        f"every term of the right-hand side is multiplied by {frame.ref.show(factor)}: {fix}",
+    )
 
 
 def _state_units(frame: Frame) -> dict[sympy.Basic, object]:
@@ -135,8 +171,11 @@ def _state_units(frame: Frame) -> dict[sympy.Basic, object]:
 
 
 def _message(frame: Frame, solved: Solved, what: str) -> str:
-    head = ("correct for a different state choice" if frame.explicit and not frame.same_as_spec
-            else "correct")
+    head = (
+        "correct for a different state choice"
+        if frame.explicit and not frame.same_as_spec
+        else "correct"
+    )
     if solved.scale != 1:
         head += f" (yours is the {what} multiplied by {frame.ref.show(solved.scale)})"
     return head
@@ -144,8 +183,14 @@ def _message(frame: Frame, solved: Solved, what: str) -> str:
 
 def _verdict(frame: Frame, result: Result) -> Result:
     if result.passed and frame.explicit and not frame.same_as_spec:
-        return Result(result.label, result.kind, result.answer, DIFFERENT_STATES,
-                      result.message, result.faults)
+        return Result(
+            result.label,
+            result.kind,
+            result.answer,
+            DIFFERENT_STATES,
+            result.message,
+            result.faults,
+        )
     return result
 
 
@@ -168,9 +213,20 @@ def check_states(frame: Frame, answers: list[Answer]) -> Checked:
             results.append(wrong(answer.label, answer.kind, answer.text, [solved]))
             continue
         if solved.index in seen:
-            results.append(wrong(answer.label, answer.kind, answer.text, [Fault(
-                "extra_equation", f"a second equation for {frame.ref.show(solved.target)} "
-                f"(the first is {seen[solved.index]})")]))
+            results.append(
+                wrong(
+                    answer.label,
+                    answer.kind,
+                    answer.text,
+                    [
+                        Fault(
+                            "extra_equation",
+                            f"a second equation for {frame.ref.show(solved.target)} "
+                            f"(the first is {seen[solved.index]})",
+                        )
+                    ],
+                )
+            )
             continue
         seen[solved.index] = answer.label
         stray = _stray(frame, solved.value)
@@ -185,19 +241,44 @@ def check_states(frame: Frame, answers: list[Answer]) -> Checked:
         # A kinematic row (x1' = x2) has no forces in it: its terms have no roles to name.
         kinematic = wanted in frame.ref.meanings
         faults = [] if symbolic else _faults(frame, solved, frame.in_states(wanted), kinematic)
-        results.append(_verdict(frame, decide(answer.label, answer.kind, answer.text, symbolic,
-                                              numeric, _message(frame, solved,
-                                                                "state equation"), faults)))
+        results.append(
+            _verdict(
+                frame,
+                decide(
+                    answer.label,
+                    answer.kind,
+                    answer.text,
+                    symbolic,
+                    numeric,
+                    _message(frame, solved, "state equation"),
+                    faults,
+                ),
+            )
+        )
     for index, state in enumerate(frame.states):
         if answers and index not in seen:
-            results.append(wrong(f"state {state.name}'", "state", "", [Fault(
-                "missing_equation", f"the state equation for {frame.ref.show(state.rate)} is "
-                "missing")]))
+            results.append(
+                wrong(
+                    f"state {state.name}'",
+                    "state",
+                    "",
+                    [
+                        Fault(
+                            "missing_equation",
+                            f"the state equation for {frame.ref.show(state.rate)} is missing",
+                        )
+                    ],
+                )
+            )
     return Checked(results, values)
 
 
-def same(left: sympy.Expr, right: sympy.Expr, is_signal,  # type: ignore[no-untyped-def]
-         numeric: bool | None = None) -> bool:
+def same(
+    left: sympy.Expr,
+    right: sympy.Expr,
+    is_signal,  # type: ignore[no-untyped-def]
+    numeric: bool | None = None,
+) -> bool:
     """Equal as functions of the signals: every coefficient of the difference is zero (by
     is_zero, so (k^2 - b^2)/(k - b) equals k + b here as it does numerically). When the numeric
     check says equal (``numeric``), identities get a look before the two are said to disagree."""
@@ -210,8 +291,11 @@ def linear_parts(frame: Frame, exprs: list[sympy.Expr]) -> dict[str, list[list[s
     """Coefficient matrices of expressions of the student's states: x, u, d, and the constant
     column k; None when a term is not linear in them."""
     form = frame.ref.model.state_space
-    columns = {"x": [s.symbol for s in frame.states], "u": list(form.inputs),
-               "d": list(form.disturbances)}
+    columns = {
+        "x": [s.symbol for s in frame.states],
+        "u": list(form.inputs),
+        "d": list(form.disturbances),
+    }
     parts = {key: [[sympy.S.Zero] * len(cols) for _ in exprs] for key, cols in columns.items()}
     parts["k"] = [[sympy.S.Zero] for _ in exprs]  # a constant term: x' = A x + B u + K
     for row, expr in enumerate(exprs):

@@ -5,6 +5,7 @@ A definition z = e(q, q', u, ...) turns a state equation z' = F(z, u) into a cla
 model: F(e) must equal d/dt e along the model's solutions. That check needs no inverse; the
 inverse (when e is affine in q, q') only serves to name the faults in the student's states.
 """
+
 from __future__ import annotations
 
 import re
@@ -81,8 +82,10 @@ def frame(ref: Reference, answer: Answer | None) -> tuple[Frame, Result | None]:
 
 
 def convention(ref: Reference) -> Frame:
-    states = tuple(StudentState(s.name, s.symbol, symbols.signal(s.name, 1), s.meaning)
-                   for s in ref.model.state_space.states)
+    states = tuple(
+        StudentState(s.name, s.symbol, symbols.signal(s.name, 1), s.meaning)
+        for s in ref.model.state_space.states
+    )
     return make_frame(ref, states, explicit=False)
 
 
@@ -105,29 +108,45 @@ def named(ref: Reference, answers: list[Answer]) -> Frame | None:
         if not isinstance(left, Name) or left.primes != 1:
             return None
         name = left.name
-        if name in own or ref.namespace.get(name) is not None or name in RESERVED or \
-                name in names:
+        if name in own or ref.namespace.get(name) is not None or name in RESERVED or name in names:
             return None
         names.append(name)
-    ordered = sorted(names, key=lambda name: [(0, int(part), "") if part.isdigit() else
-                                                (1, 0, part) for part in
-                                                re.split(r"(\d+)", name)])
-    states = tuple(StudentState(name, symbols.signal(name), symbols.signal(name, 1), meaning)
-                   for name, meaning in zip(ordered, ref.meanings))
+    ordered = sorted(
+        names,
+        key=lambda name: [
+            (0, int(part), "") if part.isdigit() else (1, 0, part)
+            for part in re.split(r"(\d+)", name)
+        ],
+    )
+    states = tuple(
+        StudentState(name, symbols.signal(name), symbols.signal(name, 1), meaning)
+        for name, meaning in zip(ordered, ref.meanings)
+    )
     return make_frame(ref, states, explicit=False, renamed=True)
 
 
-def make_frame(ref: Reference, states: tuple[StudentState, ...], explicit: bool,
-               renamed: bool = False) -> Frame:
+def make_frame(
+    ref: Reference, states: tuple[StudentState, ...], explicit: bool, renamed: bool = False
+) -> Frame:
     entries = {s.name: Entry("state", s.symbol, s.name, 0, 1) for s in states}
     namespace = ref.namespace.with_entries(entries)
-    extended = replace(ref, signals=ref.signals | {s.name for s in states},
-                       roles=_state_roles(ref, states))
+    extended = replace(
+        ref, signals=ref.signals | {s.name for s in states}, roles=_state_roles(ref, states)
+    )
     to_model = {s.symbol: s.definition for s in states}
     expected = tuple(time_derivative(ref, s.definition) for s in states)
     same = [s.definition for s in states] == list(ref.meanings)
-    return Frame(extended, states, explicit, same, namespace, to_model, expected,
-                 _inverse(ref, states), renamed)
+    return Frame(
+        extended,
+        states,
+        explicit,
+        same,
+        namespace,
+        to_model,
+        expected,
+        _inverse(ref, states),
+        renamed,
+    )
 
 
 def _state_roles(ref: Reference, states: tuple[StudentState, ...]) -> dict[sympy.Expr, Role]:
@@ -139,8 +158,9 @@ def _state_roles(ref: Reference, states: tuple[StudentState, ...]) -> dict[sympy
     return roles
 
 
-def _inverse(ref: Reference, states: tuple[StudentState, ...]
-             ) -> dict[sympy.Symbol, sympy.Expr] | None:
+def _inverse(
+    ref: Reference, states: tuple[StudentState, ...]
+) -> dict[sympy.Symbol, sympy.Expr] | None:
     """q, q' as expressions of the student's states, when the definitions are affine."""
     meanings = list(ref.meanings)
     if [s.definition for s in states] == meanings:
@@ -159,8 +179,7 @@ def _inverse(ref: Reference, states: tuple[StudentState, ...]
     return {m: sympy.cancel(v) for m, v in zip(meanings, solved)}
 
 
-def definitions(ref: Reference, answer: Answer) -> tuple[tuple[StudentState, ...] | None,
-                                                         Result]:
+def definitions(ref: Reference, answer: Answer) -> tuple[tuple[StudentState, ...] | None, Result]:
     """Read "x1 = q, x2 = q'" and judge whether it is a valid choice of states."""
     known = set(ref.known_names()) | {s.name for s in ref.model.state_space.states}
     states: list[StudentState] = []
@@ -170,12 +189,17 @@ def definitions(ref: Reference, answer: Answer) -> tuple[tuple[StudentState, ...
         left = getattr(node, "left", None)
         name = getattr(left, "name", None)
         if name is None or getattr(left, "primes", None):
-            raise item_error(answer, "each definition names a state, as in x1 = q", offset,
-                             len(item))
+            raise item_error(
+                answer, "each definition names a state, as in x1 = q", offset, len(item)
+            )
         entry = ref.namespace.get(name)
         if entry is not None and entry.kind in ("parameter", "input", "disturbance"):
-            raise item_error(answer, f"'{name}' is a {entry.kind}; choose another name for the "
-                             "state", offset, len(item))
+            raise item_error(
+                answer,
+                f"'{name}' is a {entry.kind}; choose another name for the state",
+                offset,
+                len(item),
+            )
         if any(s.name == name for s in states):
             raise item_error(answer, f"state '{name}' is defined twice", offset, len(item))
         value = build(part, node.right, ref.namespace, ref, text)  # type: ignore[attr-defined]
@@ -187,38 +211,62 @@ def definitions(ref: Reference, answer: Answer) -> tuple[tuple[StudentState, ...
     chosen = tuple(states)
     same = [s.definition for s in chosen] == list(ref.meanings)
     if same:
-        return chosen, Result(answer.label, result_kind, answer.text, CORRECT,
-                              "correct: the spec's choice of states")
-    return chosen, Result(answer.label, result_kind, answer.text, DIFFERENT_STATES,
-                          "a valid choice of states, different from the spec's "
-                          f"({convention_text(ref)})")
+        return chosen, Result(
+            answer.label, result_kind, answer.text, CORRECT, "correct: the spec's choice of states"
+        )
+    return chosen, Result(
+        answer.label,
+        result_kind,
+        answer.text,
+        DIFFERENT_STATES,
+        f"a valid choice of states, different from the spec's ({convention_text(ref)})",
+    )
 
 
 def _validity(ref: Reference, states: list[StudentState]) -> list[Fault]:
     n = len(ref.meanings)
     meanings = set(ref.meanings)
-    allowed = meanings | {s for s in ref.model.state_space.inputs} | set(
-        ref.model.state_space.disturbances)
+    allowed = (
+        meanings
+        | {s for s in ref.model.state_space.inputs}
+        | set(ref.model.state_space.disturbances)
+    )
     faults = []
     if len(states) != n:
-        faults.append(Fault("invalid_definitions", f"the model has {n} state"
-                            f"{'s' if n != 1 else ''} (order {n}); you defined {len(states)}"))
+        faults.append(
+            Fault(
+                "invalid_definitions",
+                f"the model has {n} state"
+                f"{'s' if n != 1 else ''} (order {n}); you defined {len(states)}",
+            )
+        )
     for state in states:
-        stray = sorted((s for s in state.definition.free_symbols
-                        if ref.is_signal(s) and s not in allowed), key=lambda s: s.name)
+        stray = sorted(
+            (s for s in state.definition.free_symbols if ref.is_signal(s) and s not in allowed),
+            key=lambda s: s.name,
+        )
         if stray:
-            faults.append(Fault("invalid_definitions", f"{state.name} = "
-                                f"{ref.show(state.definition)} is not a state: states are made "
-                                f"of {', '.join(ref.show(m) for m in ref.meanings)}, not "
-                                f"{ref.show(stray[0])}"))
+            faults.append(
+                Fault(
+                    "invalid_definitions",
+                    f"{state.name} = "
+                    f"{ref.show(state.definition)} is not a state: states are made "
+                    f"of {', '.join(ref.show(m) for m in ref.meanings)}, not "
+                    f"{ref.show(stray[0])}",
+                )
+            )
     if faults:
         return faults
-    jacobian = sympy.Matrix(n, n, lambda i, j: sympy.diff(states[i].definition,
-                                                          ref.meanings[j]))
+    jacobian = sympy.Matrix(n, n, lambda i, j: sympy.diff(states[i].definition, ref.meanings[j]))
     point = Sampler(ref.is_signal).draws(atoms_of(list(jacobian)), 1, 1)[0][0]
     determinant = evaluate(jacobian.xreplace(point).det(), point) if n else sympy.Float(1)
     if determinant is not None and abs(determinant) < 1e-12:
-        faults.append(Fault("invalid_definitions", f"the states {', '.join(s.name for s in states)}"
-                            " are not independent: they do not determine "
-                            f"{', '.join(ref.show(m) for m in ref.meanings)}"))
+        faults.append(
+            Fault(
+                "invalid_definitions",
+                f"the states {', '.join(s.name for s in states)}"
+                " are not independent: they do not determine "
+                f"{', '.join(ref.show(m) for m in ref.meanings)}",
+            )
+        )
     return faults

@@ -1,4 +1,5 @@
 """What checking says about an answer: a verdict, the faults found, one line on how it relates."""
+
 from __future__ import annotations
 
 from dataclasses import dataclass, field
@@ -9,8 +10,13 @@ WRONG = "wrong"
 UNDECIDED = "undecided"  # symbolic and numeric checks disagree: no guess is made
 INVALID = "invalid"  # the answer could not be read (batch grading only; the CLI exits 2)
 PASSING = (CORRECT, DIFFERENT_STATES)
-VERDICT_WORDS = {CORRECT: "correct", DIFFERENT_STATES: "correct for a different state choice",
-                 WRONG: "wrong", UNDECIDED: "undecided", INVALID: "invalid"}
+VERDICT_WORDS = {
+    CORRECT: "correct",
+    DIFFERENT_STATES: "correct for a different state choice",
+    WRONG: "wrong",
+    UNDECIDED: "undecided",
+    INVALID: "invalid",
+}
 
 
 @dataclass(frozen=True)
@@ -57,15 +63,27 @@ def wrong(label: str, kind: str, answer: str, faults: list[Fault]) -> Result:
     return Result(label, kind, answer, WRONG, message, tuple(faults))
 
 
-def decide(label: str, kind: str, answer: str, symbolic: bool, numeric: bool | None,
-           message: str, faults: list[Fault]) -> Result:
+def decide(
+    label: str,
+    kind: str,
+    answer: str,
+    symbolic: bool,
+    numeric: bool | None,
+    message: str,
+    faults: list[Fault],
+) -> Result:
     """Combine the symbolic and the numeric decision; they must agree (None: no numeric point
     could be evaluated, and the symbolic decision stands)."""
     if numeric is not None and numeric != symbolic:
         said = "equal" if symbolic else "different"
-        return Result(label, kind, answer, UNDECIDED,
-                      f"undecided: the symbolic check finds it {said} but the numeric check at "
-                      "random parameter values does not agree; ask your instructor")
+        return Result(
+            label,
+            kind,
+            answer,
+            UNDECIDED,
+            f"undecided: the symbolic check finds it {said} but the numeric check at "
+            "random parameter values does not agree; ask your instructor",
+        )
     if symbolic:
         return correct(label, kind, answer, message)
     return wrong(label, kind, answer, faults)

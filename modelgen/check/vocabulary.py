@@ -3,6 +3,7 @@
 "nonlinear, time-invariant", "LTI", "linear time-varying", "non-smooth nonlinear", "second
 order": each phrase sets attributes; a word outside the vocabulary is an error with a caret.
 """
+
 from __future__ import annotations
 
 import re
@@ -39,11 +40,40 @@ PHRASES: dict[str, dict[str, object]] = {
     "discontinuous": {"smooth": False},
     "piecewise": {"smooth": False},
 }
-ORDINALS = {"first": 1, "second": 2, "third": 3, "fourth": 4, "fifth": 5, "sixth": 6,
-            "1st": 1, "2nd": 2, "3rd": 3, "4th": 4, "5th": 5, "6th": 6, "one": 1, "two": 2,
-            "three": 3, "four": 4}
-FILLER = {"and", "model", "system", "ode", "equation", "it", "is", "a", "an", "the", "but",
-          "order", "ordinary", "differential"}
+ORDINALS = {
+    "first": 1,
+    "second": 2,
+    "third": 3,
+    "fourth": 4,
+    "fifth": 5,
+    "sixth": 6,
+    "1st": 1,
+    "2nd": 2,
+    "3rd": 3,
+    "4th": 4,
+    "5th": 5,
+    "6th": 6,
+    "one": 1,
+    "two": 2,
+    "three": 3,
+    "four": 4,
+}
+FILLER = {
+    "and",
+    "model",
+    "system",
+    "ode",
+    "equation",
+    "it",
+    "is",
+    "a",
+    "an",
+    "the",
+    "but",
+    "order",
+    "ordinary",
+    "differential",
+}
 ATTRIBUTES = ("linear", "time_invariant", "smooth", "order")
 _WORD = re.compile(r"[A-Za-z0-9]+")
 _LONGEST = max(len(p.split()) for p in PHRASES)
@@ -66,14 +96,15 @@ class Claims:
 def parse_classification(text: str) -> Claims:
     words = [(m.group().lower(), m.start(), m.end()) for m in _WORD.finditer(text)]
     if not words:
-        raise ExprError("empty classification; say e.g. 'linear, time-invariant'", text, 0,
-                        max(1, len(text)))
+        raise ExprError(
+            "empty classification; say e.g. 'linear, time-invariant'", text, 0, max(1, len(text))
+        )
     claims: dict[str, object] = {}
     where: dict[str, tuple[int, int]] = {}
     index = 0
     while index < len(words):
         for size in range(min(_LONGEST, len(words) - index), 0, -1):
-            phrase = " ".join(w for w, _, _ in words[index:index + size])
+            phrase = " ".join(w for w, _, _ in words[index : index + size])
             if phrase in PHRASES:
                 span = (words[index][1], words[index + size - 1][2])
                 for attribute, value in PHRASES[phrase].items():
@@ -92,18 +123,30 @@ def parse_classification(text: str) -> Claims:
                     word, end = f"{word} {words[index + 1][0]}", words[index + 1][2]
                 hint = did_you_mean(word, known) or (
                     "; use words such as linear, nonlinear, time-invariant, time-varying, "
-                    "smooth, nonsmooth, LTI")
+                    "smooth, nonsmooth, LTI"
+                )
                 raise ExprError(f"unknown classification term '{word}'{hint}", text, start, end)
             index += 1
     return Claims(**claims)  # type: ignore[arg-type]
 
 
-def _claim(claims: dict[str, object], where: dict[str, tuple[int, int]], attribute: str,
-           value: object, span: tuple[int, int], text: str) -> None:
+def _claim(
+    claims: dict[str, object],
+    where: dict[str, tuple[int, int]],
+    attribute: str,
+    value: object,
+    span: tuple[int, int],
+    text: str,
+) -> None:
     if attribute in claims and claims[attribute] != value:
         first = where[attribute]
-        raise ExprError(f"contradictory classification: '{text[first[0]:first[1]]}' and "
-                        f"'{text[span[0]:span[1]]}'", text, span[0], span[1])
+        raise ExprError(
+            f"contradictory classification: '{text[first[0] : first[1]]}' and "
+            f"'{text[span[0] : span[1]]}'",
+            text,
+            span[0],
+            span[1],
+        )
     claims[attribute] = value
     where.setdefault(attribute, span)
 
@@ -111,8 +154,11 @@ def _claim(claims: dict[str, object], where: dict[str, tuple[int, int]], attribu
 def parse_order(text: str) -> int:
     """'2', 'second', '2nd order', 'second-order' -> 2."""
     words = [(m.group().lower(), m.start(), m.end()) for m in _WORD.finditer(text)]
-    values = [ORDINALS.get(w) or (int(w[:3]) if w.isdigit() else None) for w, _, _ in words
-              if w not in FILLER]
+    values = [
+        ORDINALS.get(w) or (int(w[:3]) if w.isdigit() else None)
+        for w, _, _ in words
+        if w not in FILLER
+    ]
     if len(values) == 1 and values[0] is not None:
         return values[0]
     return _bad_order(text, words)

@@ -1,4 +1,5 @@
 """The command-line interface: the one place where errors become messages and exit codes."""
+
 from __future__ import annotations
 
 from . import (

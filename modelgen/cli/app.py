@@ -2,6 +2,7 @@
 
 Nothing here imports sympy at module level: ``modelgen --help`` stays fast.
 """
+
 from __future__ import annotations
 
 import os
@@ -19,8 +20,10 @@ EXIT_OK, EXIT_WRONG, EXIT_BAD_INPUT, EXIT_INTERNAL = 0, 1, 2, 3
 app = typer.Typer(
     name="modelgen",
     help="Derive governing ODEs, classification and state form of lumped physical systems "
-         "from a YAML spec.",
-    no_args_is_help=True, add_completion=False, pretty_exceptions_enable=False,
+    "from a YAML spec.",
+    no_args_is_help=True,
+    add_completion=False,
+    pretty_exceptions_enable=False,
     # Plain click help: typer's rich help imports rich.markdown and pygments, which costs more
     # than the whole start-up budget of --help.
     rich_markup_mode=None,
@@ -35,14 +38,26 @@ class Format(str, Enum):
 
 FormatOption = Annotated[Format, typer.Option("--format", "-f", help="Output format.")]
 PlainOption = Annotated[bool, typer.Option("--plain", help="Plain text, no colour or styling.")]
-OutputOption = Annotated[str | None, typer.Option("--output", "-o", metavar="FILE",
-                                                  help="Write to FILE (atomically) instead "
-                                                       "of standard output.")]
+OutputOption = Annotated[
+    str | None,
+    typer.Option(
+        "--output",
+        "-o",
+        metavar="FILE",
+        help="Write to FILE (atomically) instead of standard output.",
+    ),
+]
 SpecArgument = Annotated[str, typer.Argument(metavar="SPEC", help="The model's YAML spec.")]
 Many = list[str] | None
-SetOption = Annotated[Many, typer.Option(
-    "--set", metavar="NAME=VALUE", help="Put a parameter to a value or an expression of the "
-    "others before deriving (a limiting case: --set b=0). Repeatable.")]
+SetOption = Annotated[
+    Many,
+    typer.Option(
+        "--set",
+        metavar="NAME=VALUE",
+        help="Put a parameter to a value or an expression of the "
+        "others before deriving (a limiting case: --set b=0). Repeatable.",
+    ),
+]
 
 
 def _version(value: bool) -> None:
@@ -52,10 +67,14 @@ def _version(value: bool) -> None:
 
 
 @app.callback()
-def _root(version: Annotated[bool, typer.Option("--version", callback=_version,
-                                                is_eager=True,
-                                                help="Show the version and exit.")] = False,
-          ) -> None:
+def _root(
+    version: Annotated[
+        bool,
+        typer.Option(
+            "--version", callback=_version, is_eager=True, help="Show the version and exit."
+        ),
+    ] = False,
+) -> None:
     """modelgen: from a physical system to a dynamic model (Lecture 2's workflow)."""
 
 
@@ -84,8 +103,11 @@ def guarded(action: Callable[[], int | None]) -> None:
     except (typer.Exit, typer.Abort, SystemExit):
         raise
     except Exception as error:  # noqa: BLE001 - the boundary: never a traceback for a user
-        fail(f"internal error: {type(error).__name__}: {error} (please report this with the "
-             "spec that caused it)", EXIT_INTERNAL)
+        fail(
+            f"internal error: {type(error).__name__}: {error} (please report this with the "
+            "spec that caused it)",
+            EXIT_INTERNAL,
+        )
     raise typer.Exit(code or EXIT_OK)
 
 

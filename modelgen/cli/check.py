@@ -3,6 +3,7 @@
 Exit 0 when every answer checked is right, 1 when something is wrong (or undecided, or a file
 of a batch could not be graded), 2 for bad input (a malformed answer, with a caret).
 """
+
 from __future__ import annotations
 
 import sys
@@ -25,62 +26,116 @@ from .app import (
     styled,
 )
 
-_COLOURS = {"correct": "green", "different_states": "green", "wrong": "red",
-            "undecided": "yellow", "invalid": "red"}
+_COLOURS = {
+    "correct": "green",
+    "different_states": "green",
+    "wrong": "red",
+    "undecided": "yellow",
+    "invalid": "red",
+}
 
 
 def _matrix(name: str) -> Any:
-    return typer.Option(f"--{name}", metavar="MATRIX",
-                        help=f"The matrix {name}, as [[a, b], [c, d]].")
+    return typer.Option(
+        f"--{name}", metavar="MATRIX", help=f"The matrix {name}, as [[a, b], [c, d]]."
+    )
 
 
 @app.command()
 def check(
     spec: SpecArgument,
-    ode: Annotated[list[str] | None, typer.Option(
-        "--ode", metavar="EQ", help="A governing ODE (repeat for a system).")] = None,
-    state: Annotated[list[str] | None, typer.Option(
-        "--state", metavar="EQ", help="A state equation x1' = ... (repeat).")] = None,
-    output: Annotated[list[str] | None, typer.Option(
-        "--output", metavar="EQ", help="An output equation y = ... (repeat).")] = None,
-    states: Annotated[str | None, typer.Option(
-        "--states", metavar="DEFS", help="Your state definitions, as \"x1=q, x2=q'\" "
-                                         "(default: the spec's).")] = None,
+    ode: Annotated[
+        list[str] | None,
+        typer.Option("--ode", metavar="EQ", help="A governing ODE (repeat for a system)."),
+    ] = None,
+    state: Annotated[
+        list[str] | None,
+        typer.Option("--state", metavar="EQ", help="A state equation x1' = ... (repeat)."),
+    ] = None,
+    output: Annotated[
+        list[str] | None,
+        typer.Option("--output", metavar="EQ", help="An output equation y = ... (repeat)."),
+    ] = None,
+    states: Annotated[
+        str | None,
+        typer.Option(
+            "--states",
+            metavar="DEFS",
+            help="Your state definitions, as \"x1=q, x2=q'\" (default: the spec's).",
+        ),
+    ] = None,
     a: Annotated[str | None, _matrix("A")] = None,
     b: Annotated[str | None, _matrix("B")] = None,
     c: Annotated[str | None, _matrix("C")] = None,
     d: Annotated[str | None, _matrix("D")] = None,
     e: Annotated[str | None, _matrix("E")] = None,
     f: Annotated[str | None, _matrix("F")] = None,
-    classification: Annotated[str | None, typer.Option(
-        "--classification", metavar="TEXT", help="e.g. \"nonlinear, time-invariant\" or "
-                                                 "LTI.")] = None,
-    order: Annotated[str | None, typer.Option("--order", metavar="N",
-                                              help="The order (2, or second).")] = None,
-    initial_conditions: Annotated[str | None, typer.Option(
-        "--initial-conditions", metavar="LIST", help="e.g. \"q(0), q'(0)\".")] = None,
-    answers: Annotated[str | None, typer.Option(
-        "--answers", metavar="FILE", help="A YAML file of answers (keys: ode, state, output, "
-                                          "states, A..F, classification, order, "
-                                          "initial_conditions).")] = None,
-    answers_dir: Annotated[str | None, typer.Option(
-        "--answers-dir", metavar="DIR", help="Grade every *.yaml answers file in DIR.")] = None,
-    latex: Annotated[bool, typer.Option("--latex", help="Read every answer as LaTeX "
-                                                        "(default: detect).")] = False,
+    classification: Annotated[
+        str | None,
+        typer.Option(
+            "--classification", metavar="TEXT", help='e.g. "nonlinear, time-invariant" or LTI.'
+        ),
+    ] = None,
+    order: Annotated[
+        str | None, typer.Option("--order", metavar="N", help="The order (2, or second).")
+    ] = None,
+    initial_conditions: Annotated[
+        str | None,
+        typer.Option("--initial-conditions", metavar="LIST", help='e.g. "q(0), q\'(0)".'),
+    ] = None,
+    answers: Annotated[
+        str | None,
+        typer.Option(
+            "--answers",
+            metavar="FILE",
+            help="A YAML file of answers (keys: ode, state, output, "
+            "states, A..F, classification, order, "
+            "initial_conditions).",
+        ),
+    ] = None,
+    answers_dir: Annotated[
+        str | None,
+        typer.Option(
+            "--answers-dir", metavar="DIR", help="Grade every *.yaml answers file in DIR."
+        ),
+    ] = None,
+    latex: Annotated[
+        bool, typer.Option("--latex", help="Read every answer as LaTeX (default: detect).")
+    ] = False,
     fmt: FormatOption = Format.text,
-    report: Annotated[str | None, typer.Option(
-        "--report", metavar="FILE", help="Also write the results to FILE.csv or "
-                                         "FILE.json (atomically).")] = None,
-    jobs: Annotated[int, typer.Option("--jobs", "-j", min=1, help="Worker processes for "
-                                      "--answers-dir.")] = 2,
-    time_limit: Annotated[float, typer.Option(
-        "--time-limit", min=0.0, help="Seconds allowed per answer (0: no limit).")] = 5.0,
+    report: Annotated[
+        str | None,
+        typer.Option(
+            "--report",
+            metavar="FILE",
+            help="Also write the results to FILE.csv or FILE.json (atomically).",
+        ),
+    ] = None,
+    jobs: Annotated[
+        int, typer.Option("--jobs", "-j", min=1, help="Worker processes for --answers-dir.")
+    ] = 2,
+    time_limit: Annotated[
+        float,
+        typer.Option("--time-limit", min=0.0, help="Seconds allowed per answer (0: no limit)."),
+    ] = 5.0,
     plain: PlainOption = False,
 ) -> None:
     """Check answers against the model derived from SPEC, naming each fault."""
-    given = {"ode": ode, "state": state, "output": output, "states": states, "A": a, "B": b,
-             "C": c, "D": d, "E": e, "F": f, "classification": classification, "order": order,
-             "initial_conditions": initial_conditions}
+    given = {
+        "ode": ode,
+        "state": state,
+        "output": output,
+        "states": states,
+        "A": a,
+        "B": b,
+        "C": c,
+        "D": d,
+        "E": e,
+        "F": f,
+        "classification": classification,
+        "order": order,
+        "initial_conditions": initial_conditions,
+    }
 
     def action() -> int:
         if report and not report.endswith((".csv", ".json")):
@@ -98,8 +153,16 @@ def check(
     guarded(action)
 
 
-def _single(checker: Any, spec: str, answers: str | None, given: dict[str, Any], latex: bool,
-            fmt: Format, report: str | None, plain: bool) -> int:
+def _single(
+    checker: Any,
+    spec: str,
+    answers: str | None,
+    given: dict[str, Any],
+    latex: bool,
+    fmt: Format,
+    report: str | None,
+    plain: bool,
+) -> int:
     from ..check import report as reports
     from ..check.answers import from_options, read_answers
 
@@ -137,8 +200,16 @@ def _print_styled(grade: Any) -> None:
     console.print(Text(f"score: {grade.passed}/{grade.total} answers right", style="bold"))
 
 
-def _batch(checker: Any, spec: str, folder: str, latex: bool, jobs: int, fmt: Format,
-           report: str | None, plain: bool) -> int:
+def _batch(
+    checker: Any,
+    spec: str,
+    folder: str,
+    latex: bool,
+    jobs: int,
+    fmt: Format,
+    report: str | None,
+    plain: bool,
+) -> int:
     from ..check import report as reports
     from ..check.grade import grade_folder
 
@@ -148,9 +219,14 @@ def _batch(checker: Any, spec: str, folder: str, latex: bool, jobs: int, fmt: Fo
 
         with Progress(transient=True) as bar:
             task = bar.add_task("grading", total=None)
-            batch = grade_folder(checker, spec, folder, latex, jobs,
-                                 lambda done, total: bar.update(task, completed=done,
-                                                                total=total))
+            batch = grade_folder(
+                checker,
+                spec,
+                folder,
+                latex,
+                jobs,
+                lambda done, total: bar.update(task, completed=done, total=total),
+            )
     else:
         batch = grade_folder(checker, spec, folder, latex, jobs)
     grades = list(batch.grades)
@@ -191,6 +267,5 @@ def _write_report(path: str, spec: str, grades: list[Any]) -> None:
     from ..api import write_atomic
     from ..check import report as reports
 
-    text = reports.batch_csv(grades) if path.endswith(".csv") else reports.batch_json(spec,
-                                                                                      grades)
+    text = reports.batch_csv(grades) if path.endswith(".csv") else reports.batch_json(spec, grades)
     write_atomic(path, text)

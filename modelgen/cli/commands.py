@@ -1,4 +1,5 @@
 """The spec commands: validate, schema, derive, classify, state, models, new."""
+
 from __future__ import annotations
 
 import os
@@ -34,9 +35,12 @@ def validate(spec: SpecArgument) -> None:
 
         loaded = load_spec(spec)
         model_of(loaded)  # the physics must hold together too (loops, orders, outputs)
-        emit(f"{spec}: ok ({loaded.name}: {len(loaded.coordinates)} coordinate(s), "
-             f"{len(loaded.elements) or len(loaded.equations)} "
-             f"{'element(s)' if loaded.elements else 'equation(s)'})\n", None)
+        emit(
+            f"{spec}: ok ({loaded.name}: {len(loaded.coordinates)} coordinate(s), "
+            f"{len(loaded.elements) or len(loaded.equations)} "
+            f"{'element(s)' if loaded.elements else 'equation(s)'})\n",
+            None,
+        )
         return EXIT_OK
 
     guarded(action)
@@ -56,8 +60,9 @@ def schema(output: OutputOption = None) -> None:
     guarded(action)
 
 
-def _report(spec: str, fmt: Format, plain_flag: bool, output: str | None, part: str,
-            settings: Many) -> None:
+def _report(
+    spec: str, fmt: Format, plain_flag: bool, output: str | None, part: str, settings: Many
+) -> None:
     def action() -> int:
         from ..api import build
         from ..render import json as json_render
@@ -74,25 +79,37 @@ def _report(spec: str, fmt: Format, plain_flag: bool, output: str | None, part: 
 
 
 @app.command()
-def derive(spec: SpecArgument, fmt: FormatOption = Format.text, plain: PlainOption = False,
-           settings: SetOption = None,
-           output: OutputOption = None) -> None:
+def derive(
+    spec: SpecArgument,
+    fmt: FormatOption = Format.text,
+    plain: PlainOption = False,
+    settings: SetOption = None,
+    output: OutputOption = None,
+) -> None:
     """Derive the model: summary, quantities, forces per body, ODEs, classification, state form."""
     _report(spec, fmt, plain, output, "derive", settings)
 
 
 @app.command()
-def classify(spec: SpecArgument, fmt: FormatOption = Format.text, plain: PlainOption = False,
-             settings: SetOption = None,
-             output: OutputOption = None) -> None:
+def classify(
+    spec: SpecArgument,
+    fmt: FormatOption = Format.text,
+    plain: PlainOption = False,
+    settings: SetOption = None,
+    output: OutputOption = None,
+) -> None:
     """Classify the model: order, initial conditions, linearity, smoothness, time variance."""
     _report(spec, fmt, plain, output, "classify", settings)
 
 
 @app.command()
-def state(spec: SpecArgument, fmt: FormatOption = Format.text, plain: PlainOption = False,
-          settings: SetOption = None,
-          output: OutputOption = None) -> None:
+def state(
+    spec: SpecArgument,
+    fmt: FormatOption = Format.text,
+    plain: PlainOption = False,
+    settings: SetOption = None,
+    output: OutputOption = None,
+) -> None:
     """The first-order state form x' = f(x,u,d), y = h(x,u,d), and A, B, E, C, D, F if LTI."""
     _report(spec, fmt, plain, output, "state", settings)
 
@@ -100,8 +117,7 @@ def state(spec: SpecArgument, fmt: FormatOption = Format.text, plain: PlainOptio
 def models_dir() -> str:
     """The bundled models: beside the package in a checkout, or installed with it."""
     here = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-    for candidate in (os.path.join(here, "models"), os.path.join(os.path.dirname(here),
-                                                                  "models")):
+    for candidate in (os.path.join(here, "models"), os.path.join(os.path.dirname(here), "models")):
         if os.path.isdir(candidate):
             return candidate
     fail("error: the bundled models folder was not found")
@@ -133,18 +149,23 @@ def models(fmt: FormatOption = Format.text) -> None:
             emit(dumps([{"name": n, "description": d} for n, d in bundled]), None)
         else:
             width = max(len(name) for name, _ in bundled)
-            emit("".join(f"{name.ljust(width)}  {description}\n"
-                         for name, description in bundled), None)
+            emit(
+                "".join(f"{name.ljust(width)}  {description}\n" for name, description in bundled),
+                None,
+            )
         return EXIT_OK
 
     guarded(action)
 
 
 @app.command()
-def new(name: Annotated[str, typer.Argument(help="Name of the new model (also its file).")],
-        from_model: Annotated[str, typer.Option("--from", help="A bundled model to start "
-                                                "from.")] = "mass_spring_damper",
-        output: OutputOption = None) -> None:
+def new(
+    name: Annotated[str, typer.Argument(help="Name of the new model (also its file).")],
+    from_model: Annotated[
+        str, typer.Option("--from", help="A bundled model to start from.")
+    ] = "mass_spring_damper",
+    output: OutputOption = None,
+) -> None:
     """Write a starter spec, copied from a bundled model, to NAME.yaml (or -o FILE)."""
 
     def action() -> int:
@@ -156,8 +177,10 @@ def new(name: Annotated[str, typer.Argument(help="Name of the new model (also it
             fail(f"error: '{name}' is not a valid model name: use letters, digits and '_'")
         known = [n for n, _ in _bundled()]
         if from_model not in known:
-            fail(f"error: no bundled model '{from_model}'{did_you_mean(from_model, known)}; "
-                 "see 'modelgen models'")
+            fail(
+                f"error: no bundled model '{from_model}'{did_you_mean(from_model, known)}; "
+                "see 'modelgen models'"
+            )
         target = output or f"{name}.yaml"
         if os.path.exists(target):
             fail(f"error: {target} exists; choose another name or remove it first")
@@ -165,8 +188,10 @@ def new(name: Annotated[str, typer.Argument(help="Name of the new model (also it
             text = source.read()
         text = re.sub(r"(?m)^name:.*$", f"name: {name}", text, count=1)
         emit(text, target)
-        emit(f"wrote {target} (from {from_model}); edit it, then run "
-             f"'modelgen derive {target}'\n", None)
+        emit(
+            f"wrote {target} (from {from_model}); edit it, then run 'modelgen derive {target}'\n",
+            None,
+        )
         return EXIT_OK
 
     guarded(action)

@@ -1,4 +1,5 @@
 """Rich styling of a rendered document for a terminal."""
+
 from __future__ import annotations
 
 from rich.console import Console

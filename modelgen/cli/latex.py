@@ -1,4 +1,5 @@
 """The latex command: the model's equations, or with --standalone a complete write-up, as LaTeX."""
+
 from __future__ import annotations
 
 from typing import Annotated
@@ -7,15 +8,21 @@ import typer
 
 from .app import EXIT_OK, OutputOption, SpecArgument, app, emit, guarded
 
-StandaloneOption = Annotated[bool, typer.Option(
-    "--standalone", help="Write a complete amsmath document (model, assumptions, variables, "
-                         "forces, law, ODEs, classification, state form) instead of the "
-                         "equations alone.")]
+StandaloneOption = Annotated[
+    bool,
+    typer.Option(
+        "--standalone",
+        help="Write a complete amsmath document (model, assumptions, variables, "
+        "forces, law, ODEs, classification, state form) instead of the "
+        "equations alone.",
+    ),
+]
 
 
 @app.command()
-def latex(spec: SpecArgument, output: OutputOption = None,
-          standalone: StandaloneOption = False) -> None:
+def latex(
+    spec: SpecArgument, output: OutputOption = None, standalone: StandaloneOption = False
+) -> None:
     """LaTeX of the model: ODEs (align), state equations, and matrices (bmatrix) if LTI."""
 
     def action() -> int:

@@ -3,6 +3,7 @@
 The registry drives everything else about elements: the spec schema, the docs listing and the
 validation of each element's fields come from the ``fields`` an element class declares.
 """
+
 from __future__ import annotations
 
 from abc import ABC, abstractmethod

@@ -14,6 +14,7 @@ x = l*theta (small angles). The law eliminates one coordinate (``keep`` names th
 default the first end is kept) and adds its balance, scaled by the ratio, to the kept one's:
 the ideal constraint force does no net work.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -37,15 +38,25 @@ class DcMotor(CircuitElement):
     domain: ClassVar[str] = "coupling"
     letter = "M"
     quantities = ("i", "v", "tau")
-    summary = ("armature of a DC motor: back emf Ke*theta' in the circuit, torque Kt*i on the "
-               "shaft; quantities i_X, v_X, tau_X")
-    fields = (NAME, NODES,
-              FieldSpec("shaft", "coordinate", "the rotor's angle coordinate", example="theta"),
-              FieldSpec("Ke", "parameters", "back-emf constant (V*s/rad)", example="Ke"),
-              FieldSpec("Kt", "parameters", "torque constant (N*m/A)", example="Kt"))
+    summary = (
+        "armature of a DC motor: back emf Ke*theta' in the circuit, torque Kt*i on the "
+        "shaft; quantities i_X, v_X, tau_X"
+    )
+    fields = (
+        NAME,
+        NODES,
+        FieldSpec("shaft", "coordinate", "the rotor's angle coordinate", example="theta"),
+        FieldSpec("Ke", "parameters", "back-emf constant (V*s/rad)", example="Ke"),
+        FieldSpec("Kt", "parameters", "torque constant (N*m/A)", example="Kt"),
+    )
     example: ClassVar[dict[str, Any]] = {
-        "type": "dc_motor", "name": "M1", "between": ["c", "ground"], "shaft": "theta",
-               "Ke": "Ke", "Kt": "Kt"}
+        "type": "dc_motor",
+        "name": "M1",
+        "between": ["c", "ground"],
+        "shaft": "theta",
+        "Ke": "Ke",
+        "Kt": "Kt",
+    }
 
     shaft: str = ""
     Ke: sympy.Expr = sympy.S.One
@@ -79,11 +90,13 @@ class Constraint(Element):
         assert isinstance(element, Constraint)
         first, second = element.between
         if second.kind != "coordinate":
-            raise SpecError(f"a {type_name} ties two coordinates; '{second.name}' is not one",
-                            loc)
+            raise SpecError(f"a {type_name} ties two coordinates; '{second.name}' is not one", loc)
         if element.keep is not None and element.keep not in (first.name, second.name):
-            raise SpecError(f"'keep' of a {type_name} must be one of its ends, {first.name} "
-                            f"or {second.name}, not '{element.keep}'", loc)
+            raise SpecError(
+                f"'keep' of a {type_name} must be one of its ends, {first.name} "
+                f"or {second.name}, not '{element.keep}'",
+                loc,
+            )
         if element.factor().has(symbols.t):
             raise SpecError(f"the {cls.ratio_field} of a {type_name} must be constant", loc)
         return element
@@ -105,10 +118,15 @@ class Constraint(Element):
         return f"{a} = {to_text(g * symbols.signal(b))}"
 
 
-_ENDS_ROTATION = FieldSpec("between", "ends", "[theta, x]: the angle and the translation it "
-                           "drives", example=["theta", "x"])
-_KEEP = FieldSpec("keep", "coordinate", "the coordinate the model keeps (default: the first "
-                  "end); the other is eliminated", required=False)
+_ENDS_ROTATION = FieldSpec(
+    "between", "ends", "[theta, x]: the angle and the translation it drives", example=["theta", "x"]
+)
+_KEEP = FieldSpec(
+    "keep",
+    "coordinate",
+    "the coordinate the model keeps (default: the first end); the other is eliminated",
+    required=False,
+)
 
 
 @register
@@ -118,12 +136,21 @@ class Gear(Constraint):
     aliases = ("ideal_gear",)
     ratio_field = "ratio"
     summary = "ideal gear pair: theta1 = ratio*theta2 (ratio = N2/N1, the speed reduction)"
-    fields = (FieldSpec("between", "ends", "[theta1, theta2]: the driving and driven shaft "
-                        "angles", example=["theta1", "theta2"]),
-              FieldSpec("ratio", "parameters", "gear ratio n: theta1 = n*theta2", example="n"),
-              _KEEP)
+    fields = (
+        FieldSpec(
+            "between",
+            "ends",
+            "[theta1, theta2]: the driving and driven shaft angles",
+            example=["theta1", "theta2"],
+        ),
+        FieldSpec("ratio", "parameters", "gear ratio n: theta1 = n*theta2", example="n"),
+        _KEEP,
+    )
     example: ClassVar[dict[str, Any]] = {
-        "type": "gear", "ratio": "n", "between": ["theta1", "theta2"]}
+        "type": "gear",
+        "ratio": "n",
+        "between": ["theta1", "theta2"],
+    }
 
     ratio: sympy.Expr = sympy.S.One
 
@@ -137,11 +164,16 @@ class RackAndPinion(Constraint):
     kind = "rack_and_pinion"
     ratio_field = "radius"
     summary = "rack and pinion: x = radius*theta (pinion angle theta, rack displacement x)"
-    fields = (_ENDS_ROTATION,
-              FieldSpec("radius", "parameters", "pitch radius r of the pinion", example="r"),
-              _KEEP)
+    fields = (
+        _ENDS_ROTATION,
+        FieldSpec("radius", "parameters", "pitch radius r of the pinion", example="r"),
+        _KEEP,
+    )
     example: ClassVar[dict[str, Any]] = {
-        "type": "rack_and_pinion", "radius": "r", "between": ["theta", "x"]}
+        "type": "rack_and_pinion",
+        "radius": "r",
+        "between": ["theta", "x"],
+    }
 
     radius: sympy.Expr = sympy.S.One
 
@@ -155,10 +187,16 @@ class Lever(Constraint):
     kind = "lever"
     ratio_field = "arm"
     summary = "rigid lever about a pivot: x = arm*theta at the arm's end (small angles)"
-    fields = (_ENDS_ROTATION,
-              FieldSpec("arm", "parameters", "distance l from the pivot to the point that "
-                        "moves by x", example="l"),
-              _KEEP)
+    fields = (
+        _ENDS_ROTATION,
+        FieldSpec(
+            "arm",
+            "parameters",
+            "distance l from the pivot to the point that moves by x",
+            example="l",
+        ),
+        _KEEP,
+    )
     example: ClassVar[dict[str, Any]] = {"type": "lever", "arm": "l", "between": ["theta", "x"]}
 
     arm: sympy.Expr = sympy.S.One

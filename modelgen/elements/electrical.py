@@ -16,6 +16,7 @@ A nonlinear resistor or capacitor gives its voltage as a ``law`` in the stretch 
 mechanical laws: delta is the charge that has passed through the element and delta' its rate,
 the current (so a resistor's v = R(i) is written in delta', a capacitor's v = f(q) in delta).
 """
+
 from __future__ import annotations
 
 import re
@@ -34,11 +35,19 @@ _NAME = re.compile(r"[A-Za-z][A-Za-z0-9_]*\Z")
 _CHARGE = symbols.signal(DELTA, 0)
 _CURRENT = symbols.signal(DELTA, 1)
 
-NAME = FieldSpec("name", "text", "the element's name (R1, L1, C1, V1, ...); outputs use its "
-                 "quantities v_R1, i_R1, q_C1", example="R1")
-NODES = FieldSpec("between", "nodes", "its two nodes [n1, n2] ('ground' is the reference): "
-                  "v = e(n1) - e(n2), and i flows from n1 to n2 through it",
-                  example=["a", "ground"])
+NAME = FieldSpec(
+    "name",
+    "text",
+    "the element's name (R1, L1, C1, V1, ...); outputs use its quantities v_R1, i_R1, q_C1",
+    example="R1",
+)
+NODES = FieldSpec(
+    "between",
+    "nodes",
+    "its two nodes [n1, n2] ('ground' is the reference): "
+    "v = e(n1) - e(n2), and i flows from n1 to n2 through it",
+    example=["a", "ground"],
+)
 
 
 @dataclass(frozen=True)
@@ -56,8 +65,11 @@ class CircuitElement(Element):
     def create(cls, type_name: str, loc: Location, values: dict[str, Any]) -> Element:
         name = values.get("name", "")
         if not _NAME.match(name) or len(name) > 24:
-            raise SpecError(f"'{name[:30]}' is not a valid element name: use letters, digits "
-                            "and '_', starting with a letter (R1, L_arm)", loc)
+            raise SpecError(
+                f"'{name[:30]}' is not a valid element name: use letters, digits "
+                "and '_', starting with a letter (R1, L_arm)",
+                loc,
+            )
         element = super().create(type_name, loc, values)
         assert isinstance(element, CircuitElement)
         element.check()
@@ -85,9 +97,12 @@ class CircuitElement(Element):
 def _law_uses(law: sympy.Expr, allowed: sympy.Symbol, loc: Location, what: str) -> None:
     other = _CURRENT if allowed == _CHARGE else _CHARGE
     if law.has(other):
-        raise SpecError(f"{what} is a function of {allowed.name} only "
-                        f"({'the charge' if allowed == _CHARGE else 'the current'}), "
-                        f"not of {other.name}", loc)
+        raise SpecError(
+            f"{what} is a function of {allowed.name} only "
+            f"({'the charge' if allowed == _CHARGE else 'the current'}), "
+            f"not of {other.name}",
+            loc,
+        )
 
 
 @register
@@ -95,15 +110,28 @@ def _law_uses(law: sympy.Expr, allowed: sympy.Symbol, loc: Location, what: str) 
 class Resistor(CircuitElement):
     kind = "resistor"
     letter = "R"
-    summary = ("resistor v = R*i, or a nonlinear law v = R(i) written in delta' (the current); "
-               "quantities v_X, i_X")
-    fields = (NAME, NODES,
-              FieldSpec("R", "parameters", "resistance (linear resistor)", required=False,
-                        example="R"),
-              FieldSpec("law", "law", "voltage as a function of the current delta' (nonlinear "
-                        "resistor), e.g. R0*delta' + R3*delta'^3", required=False))
+    summary = (
+        "resistor v = R*i, or a nonlinear law v = R(i) written in delta' (the current); "
+        "quantities v_X, i_X"
+    )
+    fields = (
+        NAME,
+        NODES,
+        FieldSpec("R", "parameters", "resistance (linear resistor)", required=False, example="R"),
+        FieldSpec(
+            "law",
+            "law",
+            "voltage as a function of the current delta' (nonlinear "
+            "resistor), e.g. R0*delta' + R3*delta'^3",
+            required=False,
+        ),
+    )
     example: ClassVar[dict[str, Any]] = {
-        "type": "resistor", "name": "R1", "R": "R", "between": ["a", "b"]}
+        "type": "resistor",
+        "name": "R1",
+        "R": "R",
+        "between": ["a", "b"],
+    }
     exclusive = ("R", "law")
 
     R: sympy.Expr | None = None
@@ -126,8 +154,11 @@ class Resistor(CircuitElement):
 
     def current(self, flux: sympy.Expr, voltage: sympy.Expr, rate: sympy.Expr) -> sympy.Expr:
         if self.law is not None:
-            raise SpecError(f"resistor {self.name} is given by a law v = R(i), which the node "
-                            "method cannot turn into a current; use method: loop", self.loc)
+            raise SpecError(
+                f"resistor {self.name} is given by a law v = R(i), which the node "
+                "method cannot turn into a current; use method: loop",
+                self.loc,
+            )
         assert self.R is not None
         return voltage / self.R
 
@@ -140,7 +171,11 @@ class Inductor(CircuitElement):
     summary = "inductor v = L*i' (stores magnetic energy); quantities v_X, i_X"
     fields = (NAME, NODES, FieldSpec("L", "parameters", "inductance", example="L"))
     example: ClassVar[dict[str, Any]] = {
-        "type": "inductor", "name": "L1", "L": "L", "between": ["b", "c"]}
+        "type": "inductor",
+        "name": "L1",
+        "L": "L",
+        "between": ["b", "c"],
+    }
 
     L: sympy.Expr = sympy.S.One
 
@@ -162,15 +197,28 @@ class Capacitor(CircuitElement):
     kind = "capacitor"
     letter = "C"
     quantities = ("v", "i", "q")
-    summary = ("capacitor v = q/C, or a nonlinear law v = f(q) written in delta (the charge); "
-               "quantities v_X, i_X, q_X")
-    fields = (NAME, NODES,
-              FieldSpec("C", "parameters", "capacitance (linear capacitor)", required=False,
-                        example="C"),
-              FieldSpec("law", "law", "voltage as a function of the charge delta (nonlinear "
-                        "capacitor), e.g. delta/C0 + a*delta^3", required=False))
+    summary = (
+        "capacitor v = q/C, or a nonlinear law v = f(q) written in delta (the charge); "
+        "quantities v_X, i_X, q_X"
+    )
+    fields = (
+        NAME,
+        NODES,
+        FieldSpec("C", "parameters", "capacitance (linear capacitor)", required=False, example="C"),
+        FieldSpec(
+            "law",
+            "law",
+            "voltage as a function of the charge delta (nonlinear "
+            "capacitor), e.g. delta/C0 + a*delta^3",
+            required=False,
+        ),
+    )
     example: ClassVar[dict[str, Any]] = {
-        "type": "capacitor", "name": "C1", "C": "C", "between": ["c", "ground"]}
+        "type": "capacitor",
+        "name": "C1",
+        "C": "C",
+        "between": ["c", "ground"],
+    }
     exclusive = ("C", "law")
 
     C: sympy.Expr | None = None
@@ -193,8 +241,11 @@ class Capacitor(CircuitElement):
 
     def current(self, flux: sympy.Expr, voltage: sympy.Expr, rate: sympy.Expr) -> sympy.Expr:
         if self.law is not None:
-            raise SpecError(f"capacitor {self.name} is given by a law v = f(q), which the node "
-                            "method cannot turn into a current; use method: loop", self.loc)
+            raise SpecError(
+                f"capacitor {self.name} is given by a law v = f(q), which the node "
+                "method cannot turn into a current; use method: loop",
+                self.loc,
+            )
         assert self.C is not None
         return self.C * rate
 
@@ -205,14 +256,23 @@ class VoltageSource(CircuitElement):
     kind = "voltage_source"
     letter = "V"
     quantities = ("i",)
-    summary = ("ideal voltage source, e(n1) - e(n2) = value (n1 is the + terminal); "
-               "quantity i_X (its current, n1 to n2 through it)")
-    fields = (NAME, FieldSpec("between", "nodes", "[plus, minus]: its + and - terminals",
-                              example=["a", "ground"]),
-              FieldSpec("value", "expression", "its voltage, from an input or disturbance",
-                        example="v"))
+    summary = (
+        "ideal voltage source, e(n1) - e(n2) = value (n1 is the + terminal); "
+        "quantity i_X (its current, n1 to n2 through it)"
+    )
+    fields = (
+        NAME,
+        FieldSpec(
+            "between", "nodes", "[plus, minus]: its + and - terminals", example=["a", "ground"]
+        ),
+        FieldSpec("value", "expression", "its voltage, from an input or disturbance", example="v"),
+    )
     example: ClassVar[dict[str, Any]] = {
-        "type": "voltage_source", "name": "V1", "value": "v", "between": ["a", "ground"]}
+        "type": "voltage_source",
+        "name": "V1",
+        "value": "v",
+        "between": ["a", "ground"],
+    }
 
     value: sympy.Expr = sympy.S.Zero
 
@@ -227,14 +287,26 @@ class CurrentSource(CircuitElement):
     kind = "current_source"
     letter = "I"
     quantities = ("v",)
-    summary = ("ideal current source driving value through itself from n1 to n2 "
-               "([ground, a] feeds node a); quantity v_X (the voltage across it)")
-    fields = (NAME, FieldSpec("between", "nodes", "[from, to]: the current flows through the "
-                              "source from the first node to the second", example=["ground", "a"]),
-              FieldSpec("value", "expression", "its current, from an input or disturbance",
-                        example="i"))
+    summary = (
+        "ideal current source driving value through itself from n1 to n2 "
+        "([ground, a] feeds node a); quantity v_X (the voltage across it)"
+    )
+    fields = (
+        NAME,
+        FieldSpec(
+            "between",
+            "nodes",
+            "[from, to]: the current flows through the source from the first node to the second",
+            example=["ground", "a"],
+        ),
+        FieldSpec("value", "expression", "its current, from an input or disturbance", example="i"),
+    )
     example: ClassVar[dict[str, Any]] = {
-        "type": "current_source", "name": "I1", "value": "i", "between": ["ground", "a"]}
+        "type": "current_source",
+        "name": "I1",
+        "value": "i",
+        "between": ["ground", "a"],
+    }
 
     value: sympy.Expr = sympy.S.Zero
 

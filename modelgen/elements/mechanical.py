@@ -5,6 +5,7 @@ ends (the first end's motion minus the second's); the force on the first end opp
 second end feels the reaction. A torsional spring or rotational damper is the same element in
 angle and angular velocity.
 """
+
 from __future__ import annotations
 
 from collections.abc import Mapping
@@ -30,12 +31,18 @@ class End:
         return sympy.S.Zero if self.kind == "ground" else symbols.signal(self.name, order)
 
 
-ENDS = FieldSpec("between", "ends", "the two ends: coordinates, 'ground', or an input or "
-                 "disturbance that prescribes the motion of that end", example=["q", "ground"])
+ENDS = FieldSpec(
+    "between",
+    "ends",
+    "the two ends: coordinates, 'ground', or an input or "
+    "disturbance that prescribes the motion of that end",
+    example=["q", "ground"],
+)
 
 
-def _reactions(ends: tuple[End, End], opposing: sympy.Expr, label: str,
-               kind: str) -> tuple[Force, ...]:
+def _reactions(
+    ends: tuple[End, End], opposing: sympy.Expr, label: str, kind: str
+) -> tuple[Force, ...]:
     """-F on the first end and +F on the second (when it is a body)."""
     first, second = ends
     forces = [Force(first.name, -opposing, label, kind)]
@@ -49,8 +56,9 @@ def _stretch(ends: tuple[End, End], order: int) -> sympy.Expr:
 
 
 def _law_value(law: sympy.Expr, ends: tuple[End, End]) -> sympy.Expr:
-    return law.xreplace({symbols.signal(DELTA, 0): _stretch(ends, 0),
-                         symbols.signal(DELTA, 1): _stretch(ends, 1)})
+    return law.xreplace(
+        {symbols.signal(DELTA, 0): _stretch(ends, 0), symbols.signal(DELTA, 1): _stretch(ends, 1)}
+    )
 
 
 @register
@@ -58,13 +66,20 @@ def _law_value(law: sympy.Expr, ends: tuple[End, End]) -> sympy.Expr:
 class Spring(MechanicalElement):
     kind = "spring"
     aliases = ("torsional_spring",)
-    summary = "linear or nonlinear spring F = k*delta (or a law of delta), delta = relative displacement"
+    summary = (
+        "linear or nonlinear spring F = k*delta (or a law of delta), delta = relative displacement"
+    )
     fields = (
         ENDS,
         FieldSpec("k", "parameters", "stiffness (linear spring)", required=False, example="k"),
-        FieldSpec("law", "law", "restoring force as a function of the stretch delta "
-                  "(nonlinear spring), e.g. k1*delta + k3*delta^3", required=False,
-                  example="k1*delta + k3*delta^3"),
+        FieldSpec(
+            "law",
+            "law",
+            "restoring force as a function of the stretch delta "
+            "(nonlinear spring), e.g. k1*delta + k3*delta^3",
+            required=False,
+            example="k1*delta + k3*delta^3",
+        ),
         FieldSpec("label", "text", "what the element is, in words", required=False, default=""),
     )
     example = {"type": "spring", "k": "k", "between": ["q", "ground"]}
@@ -95,8 +110,13 @@ class Damper(MechanicalElement):
     fields = (
         ENDS,
         FieldSpec("b", "parameters", "viscous damping coefficient", required=False, example="b"),
-        FieldSpec("law", "law", "damping force as a function of the relative velocity delta' "
-                  "(nonlinear damper), e.g. c*delta'*abs(delta')", required=False),
+        FieldSpec(
+            "law",
+            "law",
+            "damping force as a function of the relative velocity delta' "
+            "(nonlinear damper), e.g. c*delta'*abs(delta')",
+            required=False,
+        ),
         FieldSpec("label", "text", "what the element is, in words", required=False, default=""),
     )
     example = {"type": "damper", "b": "b", "between": ["q", "ground"]}
@@ -126,8 +146,7 @@ class CoulombFriction(MechanicalElement):
     summary = "idealized Coulomb friction F = F0*sgn(delta'), opposing the relative velocity"
     fields = (
         ENDS,
-        FieldSpec("F0", "parameters", "friction force magnitude at nonzero velocity",
-                  example="F0"),
+        FieldSpec("F0", "parameters", "friction force magnitude at nonzero velocity", example="F0"),
         FieldSpec("label", "text", "what the element is, in words", required=False, default=""),
     )
     example = {"type": "coulomb_friction", "F0": "F0", "between": ["q", "ground"]}
@@ -150,10 +169,16 @@ class Load(MechanicalElement):
     summary = "a force (torque) on a body: a source from an input or disturbance, or any law"
     fields = (
         FieldSpec("on", "coordinate", "the coordinate of the body it acts on", example="q"),
-        FieldSpec("value", "expression", "the force, as an expression of any declared names",
-                  example="u"),
-        FieldSpec("direction", "direction", "'positive' (along the coordinate) or 'negative'",
-                  required=False, default="positive"),
+        FieldSpec(
+            "value", "expression", "the force, as an expression of any declared names", example="u"
+        ),
+        FieldSpec(
+            "direction",
+            "direction",
+            "'positive' (along the coordinate) or 'negative'",
+            required=False,
+            default="positive",
+        ),
         FieldSpec("label", "text", "what the force is, in words", required=False, default=""),
     )
     example = {"type": "force", "value": "u", "on": "q"}
@@ -179,8 +204,13 @@ class Weight(MechanicalElement):
         FieldSpec("on", "coordinate", "the coordinate of the body", example="q"),
         FieldSpec("g", "parameters", "gravitational acceleration", example="g"),
         FieldSpec("mass", "parameters", "the mass (default: the body's inertia)", required=False),
-        FieldSpec("direction", "direction", "the direction of gravity along the coordinate",
-                  required=False, default="negative"),
+        FieldSpec(
+            "direction",
+            "direction",
+            "the direction of gravity along the coordinate",
+            required=False,
+            default="negative",
+        ),
     )
     example = {"type": "weight", "on": "q", "g": "g"}
 
@@ -192,5 +222,6 @@ class Weight(MechanicalElement):
     def forces(self, inertias: Mapping[str, sympy.Expr]) -> tuple[Force, ...]:
         sign = 1 if self.direction == "positive" else -1
         mass = self.mass if self.mass is not None else inertias[self.on]
-        return (Force(self.on, sign * mass * self.g, f"weight {to_display(mass * self.g)}",
-                      self.kind),)
+        return (
+            Force(self.on, sign * mass * self.g, f"weight {to_display(mass * self.g)}", self.kind),
+        )

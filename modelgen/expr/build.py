@@ -3,6 +3,7 @@
 Every bound that keeps later algebra from hanging (exponent size, division by zero) is checked
 here, where the offending text is still known.
 """
+
 from __future__ import annotations
 
 import math
@@ -50,7 +51,7 @@ class Builder:
         """``value`` if it is not a number out of the printable range, else an error."""
         problem = number_problem(value)
         if problem:
-            raise self.error(f"{self.source[node.start:node.end]} {problem}", node)
+            raise self.error(f"{self.source[node.start : node.end]} {problem}", node)
         return value
 
     def number(self, node: Num) -> sympy.Expr:
@@ -71,13 +72,19 @@ class Builder:
             raise self.unknown(node.name, node)
         if node.primes:
             if entry.max_order == 0 and not entry.base:
-                raise self.error(f"'{node.name}' is a {entry.kind} and has no time derivative; "
-                                 "only coordinates, states and signals take a prime", node)
+                raise self.error(
+                    f"'{node.name}' is a {entry.kind} and has no time derivative; "
+                    "only coordinates, states and signals take a prime",
+                    node,
+                )
             if entry.max_order and entry.order + node.primes > entry.max_order:
-                raise self.error(f"{node.name}{chr(39) * node.primes} is a derivative of order "
-                                 f"{entry.order + node.primes}; at most "
-                                 f"{entry.max_order - entry.order} prime(s) are allowed on "
-                                 f"'{node.name}'", node)
+                raise self.error(
+                    f"{node.name}{chr(39) * node.primes} is a derivative of order "
+                    f"{entry.order + node.primes}; at most "
+                    f"{entry.max_order - entry.order} prime(s) are allowed on "
+                    f"'{node.name}'",
+                    node,
+                )
             return entry.derivative(node.primes)
         return entry.value
 
@@ -87,8 +94,7 @@ class Builder:
         split = split_product(name, known) if len(name) > 1 else None
         hint = f"; did you mean {'*'.join(split)}?" if split else did_you_mean(name, known)
         if not hint:
-            hint = ("; declare it in the spec (parameters, inputs, disturbances or "
-                    "coordinates)")
+            hint = "; declare it in the spec (parameters, inputs, disturbances or coordinates)"
         return self.error(f"unknown name '{name}'{hint}", node)
 
     def binary(self, node: Binary) -> sympy.Expr:
@@ -109,8 +115,9 @@ class Builder:
     def power(self, base: sympy.Expr, exponent: sympy.Expr, node: Binary) -> sympy.Expr:
         if exponent.is_Number:
             if abs(exponent) > MAX_EXPONENT:
-                raise self.error(f"exponent {exponent} is too large (the limit is "
-                                 f"{MAX_EXPONENT})", node.right)
+                raise self.error(
+                    f"exponent {exponent} is too large (the limit is {MAX_EXPONENT})", node.right
+                )
             if base == 0 and exponent.is_negative:
                 raise self.error("division by zero (0 to a negative power)", node)
             if base.is_Number and base != 0:
@@ -122,8 +129,9 @@ class Builder:
         elif exponent.has(sympy.Symbol) or exponent.has(sympy.Function):
             pass
         else:
-            raise self.error("exponent must be a number or an expression of declared names",
-                             node.right)
+            raise self.error(
+                "exponent must be a number or an expression of declared names", node.right
+            )
         return sympy.Pow(base, exponent)
 
     def call(self, node: Call) -> sympy.Expr:
@@ -135,11 +143,14 @@ class Builder:
         entry = self.namespace.get(name)
         if entry is not None:
             # m(t), q(t), u(t): a declared quantity written with its time argument.
-            if len(node.args) != 1 or not (isinstance(node.args[0], Name)
-                                           and node.args[0].name == "t"
-                                           and not node.args[0].primes):
-                raise self.error(f"'{name}' is a {entry.kind}, not a function; write {name} or "
-                                 f"{name}(t)", node)
+            if len(node.args) != 1 or not (
+                isinstance(node.args[0], Name)
+                and node.args[0].name == "t"
+                and not node.args[0].primes
+            ):
+                raise self.error(
+                    f"'{name}' is a {entry.kind}, not a function; write {name} or {name}(t)", node
+                )
             if primes:
                 return self.name(Name(node.start, node.end, name, primes))
             return entry.value
@@ -155,8 +166,9 @@ class Builder:
         if len(node.args) != arity and not (variadic and len(node.args) > arity):
             plural = "s" if arity > 1 else ""
             more = " or more" if variadic else ""
-            raise self.error(f"{name}() takes {arity}{more} argument{plural}, got "
-                             f"{len(node.args)}", node)
+            raise self.error(
+                f"{name}() takes {arity}{more} argument{plural}, got {len(node.args)}", node
+            )
         args = [self.build(arg) for arg in node.args]
         if name in ("log", "ln") and args[0] == 0:
             raise self.error("log(0) is undefined", node)
@@ -197,7 +209,7 @@ def split_product(name: str, known: list[str]) -> list[str] | None:
         found = None
         for candidate in names:
             if rest.startswith(candidate):
-                tail = split(rest[len(candidate):])
+                tail = split(rest[len(candidate) :])
                 if tail is not None:
                     found = [candidate, *tail]
                     break
@@ -239,8 +251,9 @@ def number_problem(value: sympy.Basic) -> str:
 
 def _finite(value: sympy.Expr, source: str) -> sympy.Expr:
     if value.has(sympy.zoo, sympy.nan, sympy.oo, -sympy.oo):
-        raise ExprError("expression is undefined (division by zero or infinity)", source, 0,
-                        len(source))
+        raise ExprError(
+            "expression is undefined (division by zero or infinity)", source, 0, len(source)
+        )
     # Numbers combined inside a product or a function (k*1e300*1e300, exp(1e3)).
     for number in value.atoms(sympy.Number):
         if number_problem(number):

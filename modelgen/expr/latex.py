@@ -6,6 +6,7 @@ error's caret points at what the student wrote; the Pratt parser of ``syntax.py`
 the tree and ``build.py`` the sympy objects. Juxtaposed letters (``kq``, ``mgl``) are split into
 the declared names they spell. Nothing is ever evaluated.
 """
+
 from __future__ import annotations
 
 import re
@@ -22,25 +23,85 @@ _RAW = re.compile(
     r"|(?P<sym>[-+*/=()\[\]{}^_',&|]|′|″)"
 )
 GREEK_COMMANDS = {name.rstrip("_"): name for name in GREEK.values()}
-GREEK_COMMANDS.update({"varphi": "phi", "vartheta": "theta", "varepsilon": "epsilon",
-                       "varrho": "rho", "varsigma": "sigma", "varpi": "pi"})
-FUNCTION_COMMANDS = {"sin": "sin", "cos": "cos", "tan": "tan", "arcsin": "asin",
-                     "arccos": "acos", "arctan": "atan", "sinh": "sinh", "cosh": "cosh",
-                     "tanh": "tanh", "exp": "exp", "log": "log", "ln": "ln", "sgn": "sgn",
-                     "sign": "sign", "min": "min", "max": "max"}
-TEXT_FUNCTIONS = {"sin", "cos", "tan", "asin", "acos", "atan", "atan2", "sinh", "cosh", "tanh",
-                  "exp", "log", "ln", "sqrt", "abs", "sign", "sgn", "heaviside", "min", "max"}
+GREEK_COMMANDS.update(
+    {
+        "varphi": "phi",
+        "vartheta": "theta",
+        "varepsilon": "epsilon",
+        "varrho": "rho",
+        "varsigma": "sigma",
+        "varpi": "pi",
+    }
+)
+FUNCTION_COMMANDS = {
+    "sin": "sin",
+    "cos": "cos",
+    "tan": "tan",
+    "arcsin": "asin",
+    "arccos": "acos",
+    "arctan": "atan",
+    "sinh": "sinh",
+    "cosh": "cosh",
+    "tanh": "tanh",
+    "exp": "exp",
+    "log": "log",
+    "ln": "ln",
+    "sgn": "sgn",
+    "sign": "sign",
+    "min": "min",
+    "max": "max",
+}
+TEXT_FUNCTIONS = {
+    "sin",
+    "cos",
+    "tan",
+    "asin",
+    "acos",
+    "atan",
+    "atan2",
+    "sinh",
+    "cosh",
+    "tanh",
+    "exp",
+    "log",
+    "ln",
+    "sqrt",
+    "abs",
+    "sign",
+    "sgn",
+    "heaviside",
+    "min",
+    "max",
+}
 _DOTS = {"dot": 1, "ddot": 2, "dddot": 3, "ddddot": 4}
 _TIMES = {"cdot", "times", "ast"}
 _OPEN = {"left", "bigl", "Bigl", "biggl", "Biggl", "big", "Big", "bigg", "Bigg"}
 _CLOSE = {"right", "bigr", "Bigr", "biggr", "Biggr"}
-_FONT = {"mathrm", "mathit", "operatorname", "text", "textrm", "mathbf", "boldsymbol", "bm",
-         "mathsf", "mathnormal"}
+_FONT = {
+    "mathrm",
+    "mathit",
+    "operatorname",
+    "text",
+    "textrm",
+    "mathbf",
+    "boldsymbol",
+    "bm",
+    "mathsf",
+    "mathnormal",
+}
 _MATRICES = {"bmatrix", "pmatrix", "Bmatrix", "matrix", "smallmatrix"}
 _CLOSERS = {"(": ")", "[": "]", "{": "}"}
 # Commands that begin a factor (after a number, as in \sin 2\theta).
-_FACTOR_COMMANDS = {*GREEK_COMMANDS, *FUNCTION_COMMANDS, *_DOTS, *_FONT, "frac", "dfrac", "tfrac",
-                    "sqrt"}
+_FACTOR_COMMANDS = {
+    *GREEK_COMMANDS,
+    *FUNCTION_COMMANDS,
+    *_DOTS,
+    *_FONT,
+    "frac",
+    "dfrac",
+    "tfrac",
+    "sqrt",
+}
 
 
 def looks_like_latex(text: str) -> bool:
@@ -67,8 +128,12 @@ def _lex(source: str) -> list[_Raw]:
         raws.append(_Raw(kind, match.group(), pos, match.end()))
         pos = match.end()
         if len(raws) > 4 * MAX_TOKENS:
-            raise ExprError(f"expression has more than {MAX_TOKENS} tokens; split it or "
-                            "simplify it", source, match.start(), pos)
+            raise ExprError(
+                f"expression has more than {MAX_TOKENS} tokens; split it or simplify it",
+                source,
+                match.start(),
+                pos,
+            )
     raws.append(_Raw("end", "", len(source), len(source)))
     return raws
 
@@ -79,8 +144,7 @@ Factor = list[Token]
 class LatexReader:
     """Reads raw LaTeX tokens into plain-syntax tokens, making every product explicit."""
 
-    def __init__(self, source: str, known: Iterable[str], raws: list[_Raw] | None = None
-                 ) -> None:
+    def __init__(self, source: str, known: Iterable[str], raws: list[_Raw] | None = None) -> None:
         self.source = source
         self.known = set(known) | {"t", "pi"}
         self.raws = _lex(source) if raws is None else raws
@@ -108,8 +172,12 @@ class LatexReader:
     def token(self, kind: str, text: str, start: int, end: int) -> Token:
         self.count += 1
         if self.count > MAX_TOKENS:
-            raise ExprError(f"expression has more than {MAX_TOKENS} tokens; split it or "
-                            "simplify it", self.source, start, max(end, start + 1))
+            raise ExprError(
+                f"expression has more than {MAX_TOKENS} tokens; split it or simplify it",
+                self.source,
+                start,
+                max(end, start + 1),
+            )
         return Token(kind, text, start, end)
 
     def op(self, text: str, raw: _Raw) -> Token:
@@ -128,14 +196,16 @@ class LatexReader:
         """Tokens up to (not including) a stop; a product sign goes between adjacent factors."""
         self.depth += 1
         if self.depth > MAX_DEPTH:
-            raise self.error(f"expression is nested more than {MAX_DEPTH} levels deep",
-                             self.peek())
+            raise self.error(f"expression is nested more than {MAX_DEPTH} levels deep", self.peek())
         out: list[Token] = []
         previous_factor = False
         while True:
             raw = self.peek()
-            if raw.kind == "end" or raw.text in stops or (
-                    raw.kind == "cmd" and raw.text[1:] in stops):
+            if (
+                raw.kind == "end"
+                or raw.text in stops
+                or (raw.kind == "cmd" and raw.text[1:] in stops)
+            ):
                 break
             operator = self.operator(raw)
             if operator is not None:
@@ -174,8 +244,11 @@ class LatexReader:
         self.close(close)
         if not inner:
             raise self.error("empty group", open_raw)
-        return [self.token("op", "(", open_raw.start, open_raw.end), *inner,
-                self.token("op", ")", end.start, end.end)]
+        return [
+            self.token("op", "(", open_raw.start, open_raw.end),
+            *inner,
+            self.token("op", ")", end.start, end.end),
+        ]
 
     def close(self, close: str) -> None:
         raw = self.advance()
@@ -199,8 +272,9 @@ class LatexReader:
         if raw.kind == "num":
             self.advance()
             if len(raw.text) > 1 and "." not in raw.text:
-                raise self.error(f"LaTeX reads only the first digit here; write "
-                                 f"{{{raw.text}}} in braces", raw)
+                raise self.error(
+                    f"LaTeX reads only the first digit here; write {{{raw.text}}} in braces", raw
+                )
             return [self.token("num", raw.text, raw.start, raw.end)]
         if raw.kind == "letter":
             self.advance()
@@ -221,8 +295,11 @@ class LatexReader:
         tokens = self.braced("'^'")
         if len(tokens) == 1:
             return tokens
-        return [self.token("op", "(", caret.start, caret.end), *tokens,
-                self.token("op", ")", caret.end, caret.end)]
+        return [
+            self.token("op", "(", caret.start, caret.end),
+            *tokens,
+            self.token("op", ")", caret.end, caret.end),
+        ]
 
     # ----- factors ------------------------------------------------------------------------
     def factor(self) -> Factor:
@@ -308,16 +385,34 @@ class LatexReader:
         if name == "{":
             self.advance()
             return self.group(raw, "\\}")
-        known = sorted({*GREEK_COMMANDS, *FUNCTION_COMMANDS, "frac", "sqrt", "dot", "ddot",
-                        "cdot", "left", "right", "operatorname", "mathrm", "begin"})
+        known = sorted(
+            {
+                *GREEK_COMMANDS,
+                *FUNCTION_COMMANDS,
+                "frac",
+                "sqrt",
+                "dot",
+                "ddot",
+                "cdot",
+                "left",
+                "right",
+                "operatorname",
+                "mathrm",
+                "begin",
+            }
+        )
         raise self.error(f"unknown LaTeX command '\\{name}'{did_you_mean(name, known)}", raw)
 
     def call_tokens(self, function: str, start: _Raw, inner: list[Token], end: _Raw) -> Factor:
         if not inner:
             raise self.error(f"{function}() needs an argument", start)
         name = self.token("name", function, start.start, start.end)
-        return [name, self.token("op", "(", start.end, start.end), *inner,
-                self.token("op", ")", end.start, end.end)]
+        return [
+            name,
+            self.token("op", "(", start.end, start.end),
+            *inner,
+            self.token("op", ")", end.start, end.end),
+        ]
 
     def function(self, function: str, raw: _Raw) -> Factor:
         """\\sin\\theta, \\sin(\\theta), \\sin{\\theta}, \\sin^2\\theta, \\sin 2\\theta."""
@@ -334,16 +429,23 @@ class LatexReader:
             argument = self.factor()
             following = self.peek()
             # \sin 2\theta is sin(2 theta); \sin 2 alone (or before + or a closer) is sin(2).
-            if start.kind == "num" and (following.kind == "letter" or following.text == "(" or (
-                    following.kind == "cmd" and following.text[1:] in _FACTOR_COMMANDS)):
+            if start.kind == "num" and (
+                following.kind == "letter"
+                or following.text == "("
+                or (following.kind == "cmd" and following.text[1:] in _FACTOR_COMMANDS)
+            ):
                 argument += [Token("op", "*", start.end, start.end), *self.factor()]
             if self.peek().text == "^" and not power:
                 caret = self.advance()
                 argument += [self.op("^", caret), *self.exponent(caret)]
         call = self.call_tokens(function, raw, argument, self.raws[self.index - 1])
         if power:
-            return [Token("op", "(", raw.start, raw.start), *call,
-                    Token("op", ")", raw.end, raw.end), *power]
+            return [
+                Token("op", "(", raw.start, raw.start),
+                *call,
+                Token("op", ")", raw.end, raw.end),
+                *power,
+            ]
         return call
 
     def fraction(self, raw: _Raw) -> Factor:
@@ -354,8 +456,13 @@ class LatexReader:
         self.index = mark
         top = self.braced("\\frac")
         bottom = self.braced("\\frac")
-        return [self.token("op", "(", raw.start, raw.end), *top, self.op("/", raw), *bottom,
-                self.token("op", ")", raw.end, raw.end)]
+        return [
+            self.token("op", "(", raw.start, raw.end),
+            *top,
+            self.op("/", raw),
+            *bottom,
+            self.token("op", ")", raw.end, raw.end),
+        ]
 
     def derivative(self, raw: _Raw) -> Factor | None:
         """\\frac{dq}{dt}, \\frac{d^2 q}{dt^2}, \\frac{\\mathrm{d} q}{\\mathrm{d} t}: q', q''."""
@@ -366,11 +473,16 @@ class LatexReader:
         top_order, rest = _d_prefix(top)
         if not top_order or not rest or _dt_order(bottom) != top_order:
             return None
-        reader = LatexReader(self.source, self.known,
-                             [*rest, _Raw("end", "", rest[-1].end, rest[-1].end)])
+        reader = LatexReader(
+            self.source, self.known, [*rest, _Raw("end", "", rest[-1].end, rest[-1].end)]
+        )
         factor = reader.factor()
-        if reader.peek().kind != "end" or len(factor) < 1 or factor[0].kind != "name" or any(
-                t.kind not in ("name", "prime") for t in factor):
+        if (
+            reader.peek().kind != "end"
+            or len(factor) < 1
+            or factor[0].kind != "name"
+            or any(t.kind not in ("name", "prime") for t in factor)
+        ):
             return None
         self.count += len(factor) + top_order
         end = self.raws[self.index - 1].end
@@ -406,10 +518,17 @@ class LatexReader:
         argument = self.braced("\\sqrt")
         if not degree:
             return self.call_tokens("sqrt", raw, argument, self.raws[self.index - 1])
-        return [self.token("op", "(", raw.start, raw.end), *argument, self.op("^", raw),
-                self.token("op", "(", raw.end, raw.end), self.token("num", "1", raw.end, raw.end),
-                self.op("/", raw), *degree, self.token("op", ")", raw.end, raw.end),
-                self.token("op", ")", raw.end, raw.end)]
+        return [
+            self.token("op", "(", raw.start, raw.end),
+            *argument,
+            self.op("^", raw),
+            self.token("op", "(", raw.end, raw.end),
+            self.token("num", "1", raw.end, raw.end),
+            self.op("/", raw),
+            *degree,
+            self.token("op", ")", raw.end, raw.end),
+            self.token("op", ")", raw.end, raw.end),
+        ]
 
     def dotted(self, raw: _Raw, dots: int) -> Factor:
         """\\dot{q}, \\ddot q, \\dot{x}_{2}, \\dot{x_2}, \\dot{\\theta}."""
@@ -417,8 +536,7 @@ class LatexReader:
         names = [t for t in inner if t.kind == "name"]
         others = [t for t in inner if t.kind != "name" and t.text not in ("(", ")")]
         if len(names) != 1 or others:
-            raise self.error(f"\\{raw.text[1:]} takes one name, as in \\{raw.text[1:]}{{q}}",
-                             raw)
+            raise self.error(f"\\{raw.text[1:]} takes one name, as in \\{raw.text[1:]}{{q}}", raw)
         name = names[0]
         subscript = self.subscript()
         text = name.text
@@ -426,14 +544,21 @@ class LatexReader:
             text = self.resolve_subscripted(text, subscript)
         primes = [Token("prime", "'", raw.start, raw.end) for _ in range(dots)]
         self.count += dots
-        return [Token("name", text, raw.start, self.raws[self.index - 1].end), *primes,
-                *self.primes(), *self.drop_time()]
+        return [
+            Token("name", text, raw.start, self.raws[self.index - 1].end),
+            *primes,
+            *self.primes(),
+            *self.drop_time(),
+        ]
 
     def font(self, raw: _Raw) -> Factor:
         """\\mathrm{sgn}(x), \\operatorname{sign}, \\text{...}: a name written whole."""
         inside = self._braced_raws()
-        if inside is None or not inside or any(r.kind not in ("letter", "num") and r.text != "_"
-                                               for r in inside):
+        if (
+            inside is None
+            or not inside
+            or any(r.kind not in ("letter", "num") and r.text != "_" for r in inside)
+        ):
             raise self.error(f"\\{raw.text[1:]}{{...}} must hold a name", raw)
         text = "".join(r.text for r in inside)
         if text in TEXT_FUNCTIONS:
@@ -473,8 +598,9 @@ class LatexReader:
                     tokens.append(Token("op", ",", cell[0].start, cell[0].start))
                 tokens.extend(cell)
             tokens.append(Token("op", "]", raw.end, raw.end))
-        tokens.append(self.token("op", "]", self.raws[self.index - 1].start,
-                                 self.raws[self.index - 1].end))
+        tokens.append(
+            self.token("op", "]", self.raws[self.index - 1].start, self.raws[self.index - 1].end)
+        )
         return tokens
 
     # ----- names --------------------------------------------------------------------------
@@ -492,8 +618,7 @@ class LatexReader:
         subscript = self.subscript()
         if text in TEXT_FUNCTIONS and subscript is None and text not in self.known:
             return self.function(text, raws[0])
-        if text == "e" and subscript is None and "e" not in self.known and \
-                self.peek().text == "^":
+        if text == "e" and subscript is None and "e" not in self.known and self.peek().text == "^":
             caret = self.advance()
             power = self.exponent(caret)
             return self.call_tokens("exp", raws[0], power, self.raws[self.index - 1])
@@ -537,8 +662,9 @@ class LatexReader:
             elif (item.kind == "cmd" and item.text[1:] in _FONT) or item.text in "{}":
                 continue  # v_{\mathrm{in}} is v_in
             else:
-                raise self.error("a subscript holds letters and digits, as in x_{1} or "
-                                 "b_\\theta", item)
+                raise self.error(
+                    "a subscript holds letters and digits, as in x_{1} or b_\\theta", item
+                )
         if not parts:
             raise self.error("empty subscript", underscore)
         return "".join(parts)
@@ -600,8 +726,9 @@ def _d_prefix(raws: list[_Raw]) -> tuple[int, list[_Raw]]:
     if rest and rest[0].text == "^":
         if len(rest) > 1 and rest[1].kind == "num":
             order, rest = int(rest[1].text), rest[2:]
-        elif len(rest) > 3 and rest[1].text == "{" and rest[2].kind == "num" and \
-                rest[3].text == "}":
+        elif (
+            len(rest) > 3 and rest[1].text == "{" and rest[2].kind == "num" and rest[3].text == "}"
+        ):
             order, rest = int(rest[2].text), rest[4:]
         else:
             return 0, raws
@@ -620,8 +747,13 @@ def _dt_order(raws: list[_Raw]) -> int:
         return 1
     if len(power) == 2 and power[0] == "^" and power[1].isdigit():
         return int(power[1])
-    if len(power) == 4 and power[0] == "^" and power[1] == "{" and power[2].isdigit() \
-            and power[3] == "}":
+    if (
+        len(power) == 4
+        and power[0] == "^"
+        and power[1] == "{"
+        and power[2].isdigit()
+        and power[3] == "}"
+    ):
         return int(power[2])
     return 0
 
@@ -659,8 +791,9 @@ def _offsets(raws: list[_Raw]) -> list[tuple[int, int]]:
     return spans
 
 
-def _place(pieces: list[str], spans: list[tuple[int, int]],
-           raws: list[_Raw]) -> list[tuple[str, int, int]]:
+def _place(
+    pieces: list[str], spans: list[tuple[int, int]], raws: list[_Raw]
+) -> list[tuple[str, int, int]]:
     placed = []
     position = 0
     for piece in pieces:
@@ -688,8 +821,9 @@ class _TokenParser(Parser):
 def parse_latex(source: str, known: Iterable[str], form: str = "expression") -> Node:
     """Parse a LaTeX answer into a syntax tree; ``known`` are the declared names."""
     if len(source) > MAX_LENGTH:
-        raise ExprError(f"expression is {len(source)} characters long; the limit is {MAX_LENGTH}",
-                        source, 0, 1)
+        raise ExprError(
+            f"expression is {len(source)} characters long; the limit is {MAX_LENGTH}", source, 0, 1
+        )
     stripped = source.strip()
     if stripped.startswith("$") or stripped.endswith("$"):
         offset = source.index("$") if "$" in source else 0

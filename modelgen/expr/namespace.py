@@ -1,4 +1,5 @@
 """What the names in an expression mean: the declared parameters, signals and coordinates."""
+
 from __future__ import annotations
 
 from dataclasses import dataclass, field
@@ -9,12 +10,25 @@ from . import symbols
 
 # Functions an expression may call, with their sympy counterparts and arity.
 FUNCTIONS: dict[str, tuple[type[sympy.Basic] | sympy.FunctionClass, int]] = {
-    "sin": (sympy.sin, 1), "cos": (sympy.cos, 1), "tan": (sympy.tan, 1),
-    "asin": (sympy.asin, 1), "acos": (sympy.acos, 1), "atan": (sympy.atan, 1),
-    "atan2": (sympy.atan2, 2), "sinh": (sympy.sinh, 1), "cosh": (sympy.cosh, 1),
-    "tanh": (sympy.tanh, 1), "exp": (sympy.exp, 1), "log": (sympy.log, 1), "ln": (sympy.log, 1),
-    "sqrt": (sympy.sqrt, 1), "abs": (sympy.Abs, 1), "sign": (sympy.sign, 1),
-    "sgn": (sympy.sign, 1), "heaviside": (sympy.Heaviside, 1), "min": (sympy.Min, 2),
+    "sin": (sympy.sin, 1),
+    "cos": (sympy.cos, 1),
+    "tan": (sympy.tan, 1),
+    "asin": (sympy.asin, 1),
+    "acos": (sympy.acos, 1),
+    "atan": (sympy.atan, 1),
+    "atan2": (sympy.atan2, 2),
+    "sinh": (sympy.sinh, 1),
+    "cosh": (sympy.cosh, 1),
+    "tanh": (sympy.tanh, 1),
+    "exp": (sympy.exp, 1),
+    "log": (sympy.log, 1),
+    "ln": (sympy.log, 1),
+    "sqrt": (sympy.sqrt, 1),
+    "abs": (sympy.Abs, 1),
+    "sign": (sympy.sign, 1),
+    "sgn": (sympy.sign, 1),
+    "heaviside": (sympy.Heaviside, 1),
+    "min": (sympy.Min, 2),
     "max": (sympy.Max, 2),
 }
 CONSTANTS: dict[str, sympy.Expr] = {"pi": sympy.pi}
@@ -56,14 +70,16 @@ class Namespace:
         return Namespace({**self.entries, **extra})
 
 
-def signal_entry(kind: str, name: str, max_order: int, base: str | None = None,
-                 order: int = 0) -> Entry:
+def signal_entry(
+    kind: str, name: str, max_order: int, base: str | None = None, order: int = 0
+) -> Entry:
     base = base or name
     return Entry(kind, symbols.signal(base, order), base, order, max_order)
 
 
-def parameter_entry(name: str, positive: bool = True, varying: bool = False,
-                    value: sympy.Expr | None = None) -> Entry:
+def parameter_entry(
+    name: str, positive: bool = True, varying: bool = False, value: sympy.Expr | None = None
+) -> Entry:
     if value is not None:
         return Entry("parameter", value)
     if varying:

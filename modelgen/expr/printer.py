@@ -4,6 +4,7 @@ The syntax form (``m*q'' + b*q' + k*q``) is what JSON carries and what parses ba
 expression; the display form (``m q'' + b q' + k q``, θ for theta) is the textbook look for a
 terminal. Factors of a product are ordered as the spec declares its names (m g l sin θ).
 """
+
 from __future__ import annotations
 
 from collections.abc import Mapping
@@ -22,7 +23,7 @@ _FUNCTION_NAMES = {"Abs": "abs", "Heaviside": "heaviside", "Min": "min", "Max": 
 def display_name(name: str) -> str:
     """theta -> θ, b_theta -> b_θ, q_e -> q_e: Greek letter names shown as letters."""
     base = name.rstrip("'")
-    primes = name[len(base):]
+    primes = name[len(base) :]
     return "_".join(_greek(part) for part in base.split("_")) + primes
 
 
@@ -30,7 +31,7 @@ def _greek(part: str) -> str:
     """theta -> θ and theta1 -> θ1 (a Greek word, then digits)."""
     word = part.rstrip("0123456789")
     letter = _GREEK_NAMES.get(word)
-    return letter + part[len(word):] if letter else part
+    return letter + part[len(word) :] if letter else part
 
 
 class SignedSums:
@@ -128,15 +129,23 @@ class SyntaxPrinter(SignedSums, StrPrinter):
         if exponent.is_Rational and exponent.is_negative:
             return self._print_Mul(sympy.Mul(sympy.S.One, expr, evaluate=False))
         base_text = self._print(base)
-        if precedence(base) <= PRECEDENCE["Pow"] or base.is_Pow or (
-                base.is_Number and base.is_negative) or base.is_Rational and base.q != 1:
+        if (
+            precedence(base) <= PRECEDENCE["Pow"]
+            or base.is_Pow
+            or (base.is_Number and base.is_negative)
+            or base.is_Rational
+            and base.q != 1
+        ):
             base_text = f"({base_text})"
         exponent_text = self._print(exponent)
         # '^' is right-associative and a call binds tighter, so a^b^c and a^sin(q) need no
         # parentheses; adding them would make a tower of powers print nested deeper than the
         # parser's depth limit allows.
-        bare = exponent.is_Symbol or exponent.is_Function or (
-            exponent.is_Pow and not (exponent.exp.is_Rational and exponent.exp.is_negative))
+        bare = (
+            exponent.is_Symbol
+            or exponent.is_Function
+            or (exponent.is_Pow and not (exponent.exp.is_Rational and exponent.exp.is_negative))
+        )
         if not (exponent.is_Integer and exponent >= 0) and not bare:
             exponent_text = f"({exponent_text})"
         return f"{base_text}^{exponent_text}"
@@ -159,8 +168,9 @@ class SyntaxPrinter(SignedSums, StrPrinter):
         for factor in sympy.Mul.make_args(rest):
             if factor.is_Pow and factor.exp.is_Rational and factor.exp.is_negative:
                 exponent = factor.exp
-                denominator.append(factor.base if exponent == -1 else
-                                   sympy.Pow(factor.base, -exponent))
+                denominator.append(
+                    factor.base if exponent == -1 else sympy.Pow(factor.base, -exponent)
+                )
             elif factor != 1:
                 numerator.append(factor)
         numerator.sort(key=self._factor_key)

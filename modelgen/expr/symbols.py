@@ -1,4 +1,5 @@
 """The sympy symbols modelgen works in: plain Symbols for q, q', q'' (fast), and the time t."""
+
 from __future__ import annotations
 
 from functools import cache

@@ -3,6 +3,7 @@
 Nothing here knows sympy: the tree is turned into sympy objects by ``build.py`` against a
 namespace of declared names, so parsing user text never executes anything.
 """
+
 from __future__ import annotations
 
 import re
@@ -16,11 +17,39 @@ MAX_DEPTH = 60
 MAX_DIGITS = 60
 
 GREEK = {
-    "α": "alpha", "β": "beta", "γ": "gamma", "δ": "delta", "ε": "epsilon", "ζ": "zeta",
-    "η": "eta", "θ": "theta", "ι": "iota", "κ": "kappa", "λ": "lambda_", "μ": "mu", "ν": "nu",
-    "ξ": "xi", "π": "pi", "ρ": "rho", "σ": "sigma", "τ": "tau", "υ": "upsilon", "φ": "phi",
-    "χ": "chi", "ψ": "psi", "ω": "omega", "Γ": "Gamma", "Δ": "Delta", "Θ": "Theta",
-    "Λ": "Lambda", "Ξ": "Xi", "Π": "Pi", "Σ": "Sigma", "Φ": "Phi", "Ψ": "Psi", "Ω": "Omega",
+    "α": "alpha",
+    "β": "beta",
+    "γ": "gamma",
+    "δ": "delta",
+    "ε": "epsilon",
+    "ζ": "zeta",
+    "η": "eta",
+    "θ": "theta",
+    "ι": "iota",
+    "κ": "kappa",
+    "λ": "lambda_",
+    "μ": "mu",
+    "ν": "nu",
+    "ξ": "xi",
+    "π": "pi",
+    "ρ": "rho",
+    "σ": "sigma",
+    "τ": "tau",
+    "υ": "upsilon",
+    "φ": "phi",
+    "χ": "chi",
+    "ψ": "psi",
+    "ω": "omega",
+    "Γ": "Gamma",
+    "Δ": "Delta",
+    "Θ": "Theta",
+    "Λ": "Lambda",
+    "Ξ": "Xi",
+    "Π": "Pi",
+    "Σ": "Sigma",
+    "Φ": "Phi",
+    "Ψ": "Psi",
+    "Ω": "Omega",
 }
 
 
@@ -90,8 +119,9 @@ _TOKEN = re.compile(
 
 def tokenize(source: str) -> list[Token]:
     if len(source) > MAX_LENGTH:
-        raise ExprError(f"expression is {len(source)} characters long; the limit is {MAX_LENGTH}",
-                        source, 0, 1)
+        raise ExprError(
+            f"expression is {len(source)} characters long; the limit is {MAX_LENGTH}", source, 0, 1
+        )
     tokens: list[Token] = []
     pos = 0
     while pos < len(source):
@@ -109,19 +139,27 @@ def tokenize(source: str) -> list[Token]:
             text = "".join(GREEK.get(ch, ch) for ch in text)
         if kind != "ws":
             if kind == "name" and text.startswith("__"):
-                raise ExprError(f"'{text}' is not a valid name: names may not start with '__'",
-                                source, pos, match.end())
+                raise ExprError(
+                    f"'{text}' is not a valid name: names may not start with '__'",
+                    source,
+                    pos,
+                    match.end(),
+                )
             tokens.append(Token(kind, text, pos, match.end()))
             if len(tokens) > MAX_TOKENS:
-                raise ExprError(f"expression has more than {MAX_TOKENS} tokens; "
-                                "split it or simplify it", source, pos, match.end())
+                raise ExprError(
+                    f"expression has more than {MAX_TOKENS} tokens; split it or simplify it",
+                    source,
+                    pos,
+                    match.end(),
+                )
         pos = match.end()
     tokens.append(Token("end", "", len(source), len(source)))
     return tokens
 
 
 def _bad_character(ch: str) -> str:
-    if ch in "\"`":
+    if ch in '"`':
         return f"unexpected {ch!r}: strings are not part of an expression"
     if ch == ".":
         return "unexpected '.': attribute access is not part of an expression"
@@ -130,14 +168,23 @@ def _bad_character(ch: str) -> str:
     if ch == "\x00":
         return "unexpected NUL byte in expression"
     if not ch.isascii():
-        return (f"unexpected character {ch!r} (U+{ord(ch):04X}): names must be ASCII letters, "
-                "digits and '_'")
+        return (
+            f"unexpected character {ch!r} (U+{ord(ch):04X}): names must be ASCII letters, "
+            "digits and '_'"
+        )
     return f"unexpected character {ch!r}"
 
 
 # Binding powers of the infix operators: (left, right). '^' is right-associative.
-_INFIX = {"=": (1, 2), "+": (10, 11), "-": (10, 11), "*": (20, 21), "/": (20, 21),
-          "^": (41, 40), "**": (41, 40)}
+_INFIX = {
+    "=": (1, 2),
+    "+": (10, 11),
+    "-": (10, 11),
+    "*": (20, 21),
+    "/": (20, 21),
+    "^": (41, 40),
+    "**": (41, 40),
+}
 _UNARY_POWER = 30  # -x^2 is -(x^2); -a*b is (-a)*b which is the same product
 
 
@@ -175,8 +222,12 @@ class Parser:
             raise self.error(self._junk_message(node, token), token)
         if isinstance(node, Equation) and form == "expression":
             at = self.source.index("=", node.left.end)
-            raise ExprError("an equation ('=') is not allowed here; write an expression",
-                            self.source, at, at + 1)
+            raise ExprError(
+                "an equation ('=') is not allowed here; write an expression",
+                self.source,
+                at,
+                at + 1,
+            )
         if not isinstance(node, Equation) and form == "equation":
             raise ExprError("expected an equation 'left = right'", self.source, 0, len(self.source))
         return node
@@ -184,7 +235,7 @@ class Parser:
     def _junk_message(self, node: Node, token: Token) -> str:
         previous = self.tokens[self.index - 1]
         if token.kind in ("num", "name") or token.text in ("(", "["):
-            left = self.source[previous.start:previous.end]
+            left = self.source[previous.start : previous.end]
             right = token.text
             return f"missing '*' between {left} and {right}?"
         if token.text == ")":
@@ -311,8 +362,9 @@ class Parser:
             # A single bracketed row [a, b] is a row vector.
         widths = {len(row) for row in rows}
         if len(widths) > 1:
-            raise ExprError("matrix rows have different lengths", self.source,
-                            open_token.start, close.end)
+            raise ExprError(
+                "matrix rows have different lengths", self.source, open_token.start, close.end
+            )
         return Matrix(open_token.start, close.end, tuple(rows))
 
     def _row(self, start: Token) -> tuple[Node, ...]:

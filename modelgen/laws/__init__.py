@@ -1,4 +1,5 @@
 """Physical laws: pick the law from the kinds of element a spec uses, and apply it."""
+
 from __future__ import annotations
 
 from collections.abc import Callable
@@ -31,6 +32,8 @@ def derive(spec: Spec) -> Derivation:
     domains = frozenset(type(element).domain for element in spec.elements)
     law = _laws().get(domains)
     if law is None:
-        raise SpecError(f"no law combines elements of the domains {', '.join(sorted(domains))}",
-                        spec.elements[0].loc)
+        raise SpecError(
+            f"no law combines elements of the domains {', '.join(sorted(domains))}",
+            spec.elements[0].loc,
+        )
     return law(spec)

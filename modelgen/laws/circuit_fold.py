@@ -1,6 +1,7 @@
 """Fold the positions that enter only in fixed combinations into one coordinate each (so the
 order counts independent energy stores, with no spurious integrator), and settle the integrals
 of sources (a current source's charge, a voltage source's flux linkage)."""
+
 from __future__ import annotations
 
 from dataclasses import replace
@@ -39,8 +40,11 @@ def fold_positions(system: System) -> System:
     basis: list[str] = []
     folded: dict[str, dict[str, sympy.Expr]] = {}
     for name in columns:
-        vector = {r: Fraction(int(s.combo[name])) for r, s in enumerate(springs)
-                  if s.combo.get(name, 0) != 0}
+        vector = {
+            r: Fraction(int(s.combo[name]))
+            for r, s in enumerate(springs)
+            if s.combo.get(name, 0) != 0
+        }
         combination = {name: Fraction(1)}
         for pivot, row, made in echelon:
             ratio = vector.get(pivot)
@@ -52,13 +56,20 @@ def fold_positions(system: System) -> System:
             echelon.append((min(vector), vector, combination))
             basis.append(name)
         elif len(combination) > 1:
-            folded[name] = {c: sympy.Rational(-v.numerator, v.denominator)
-                            for c, v in combination.items() if c != name}
-    others = [s.name for s in system.sources] + [u.name for u in system.unknowns
-                                               if u.domain == "mechanical"]
+            folded[name] = {
+                c: sympy.Rational(-v.numerator, v.denominator)
+                for c, v in combination.items()
+                if c != name
+            }
+    others = [s.name for s in system.sources] + [
+        u.name for u in system.unknowns if u.domain == "mechanical"
+    ]
     for name in others:
-        exact = {r: sympy.S.One * s.combo[name] for r, s in enumerate(springs)
-                 if s.combo.get(name, 0) != 0}
+        exact = {
+            r: sympy.S.One * s.combo[name]
+            for r, s in enumerate(springs)
+            if s.combo.get(name, 0) != 0
+        }
         if not exact:
             continue
         made_by: dict[str, sympy.Expr] = {}
@@ -109,29 +120,49 @@ def _fold(system: System, basis: list[str], folded: dict[str, dict[str, sympy.Ex
         taken.add(name)
         renamed[b] = (name, sign)
         rest = {c: v for c, v in parts[b].items() if c != b}
-        mapping.update(family(b, [sign * symbols.signal(name, k) - linear_combination(rest, k)
-                                  for k in range(TOP + 1)]))
+        mapping.update(
+            family(
+                b,
+                [
+                    sign * symbols.signal(name, k) - linear_combination(rest, k)
+                    for k in range(TOP + 1)
+                ],
+            )
+        )
         store = STORE[unknown.what]
-        meaning = (f"{unknown.what} of {store} {spring}" if spring
-                   else f"a combination of the {unknown.what}s")
+        meaning = (
+            f"{unknown.what} of {store} {spring}"
+            if spring
+            else f"a combination of the {unknown.what}s"
+        )
         unknowns[[u.name for u in unknowns].index(b)] = replace(
-            unknown, name=name, description=meaning, rate="")
+            unknown, name=name, description=meaning, rate=""
+        )
         moved = [c for c in rest if c in by_name]
-        note = (f"the {unknown.what}s enter the equations only through the {store} "
-                f"{unknown.what}s, so {name} = {to_text(sign * linear_combination(parts[b]))} "
-                f"({meaning}) replaces {b}")
+        note = (
+            f"the {unknown.what}s enter the equations only through the {store} "
+            f"{unknown.what}s, so {name} = {to_text(sign * linear_combination(parts[b]))} "
+            f"({meaning}) replaces {b}"
+        )
         if moved:
-            note += (f"; {', '.join(moved)} then enter{'s' if len(moved) == 1 else ''} only "
-                     "through a rate, with no spurious state")
+            note += (
+                f"; {', '.join(moved)} then enter{'s' if len(moved) == 1 else ''} only "
+                "through a rate, with no spurious state"
+            )
         notes.append(note)
         labels.append(f"{name} replaces {b}")
     springs = tuple(_respring(s, renamed, absorbed) for s in system.springs)
-    return replace(system.substitute(mapping), unknowns=tuple(unknowns), springs=springs,
-                   notes=(*system.notes, *grouped(notes, labels)))
+    return replace(
+        system.substitute(mapping),
+        unknowns=tuple(unknowns),
+        springs=springs,
+        notes=(*system.notes, *grouped(notes, labels)),
+    )
 
 
-def _name_of(b: str, unknown: Unknown, springs: tuple[Spring, ...], absorbed: set[str],
-             taken: set[str]) -> tuple[str, int, str]:
+def _name_of(
+    b: str, unknown: Unknown, springs: tuple[Spring, ...], absorbed: set[str], taken: set[str]
+) -> tuple[str, int, str]:
     """A spring whose combination is exactly ±z names z after its element (q_C1, phi_L1)."""
     prefix = "q" if unknown.what == "charge" else "phi"
     for spring in springs:
@@ -160,8 +191,9 @@ def settle_sources(system: System) -> System:
     with the equation integral' = value, only where a position needs it."""
     if not system.sources:
         return system
-    present = system.present() | {symbols.signal(n) for s in system.springs
-                                  for n, c in s.combo.items() if c != 0}
+    present = system.present() | {
+        symbols.signal(n) for s in system.springs for n, c in s.combo.items() if c != 0
+    }
     dynamic = system.dynamic()
     mapping: dict[sympy.Basic, sympy.Expr] = {}
     for source in system.sources:
@@ -171,12 +203,20 @@ def settle_sources(system: System) -> System:
     system = replace(system.substitute(mapping), sources=())
     unknowns, residuals, notes = list(system.unknowns), list(system.residuals), list(system.notes)
     for source in kept:
-        unknowns.append(Unknown(source.name, "electrical", source.what, source.origin,
-                                source.loc, f"the {source.what} of {source.origin} "
-                                f"({source.name}' = {to_text(source.value)})"))
+        unknowns.append(
+            Unknown(
+                source.name,
+                "electrical",
+                source.what,
+                source.origin,
+                source.loc,
+                f"the {source.what} of {source.origin} ({source.name}' = {to_text(source.value)})",
+            )
+        )
         residuals.append(symbols.signal(source.name, 1) - source.value)
-        notes.append(f"the {source.what} {source.name} of {source.origin} reaches a "
-                     f"{STORE[source.what]}, so it is a state: {source.name}' = "
-                     f"{to_text(source.value)}")
-    return replace(system, unknowns=tuple(unknowns), residuals=tuple(residuals),
-                   notes=tuple(notes))
+        notes.append(
+            f"the {source.what} {source.name} of {source.origin} reaches a "
+            f"{STORE[source.what]}, so it is a state: {source.name}' = "
+            f"{to_text(source.value)}"
+        )
+    return replace(system, unknowns=tuple(unknowns), residuals=tuple(residuals), notes=tuple(notes))

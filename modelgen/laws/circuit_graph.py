@@ -6,6 +6,7 @@ current source (a "normal tree"): then a capacitor left out of the tree closes a
 capacitors and voltage sources only, and an inductor forced into the tree lies on a cutset of
 inductors and current sources only — exactly the configurations that lower the order.
 """
+
 from __future__ import annotations
 
 from collections import deque
@@ -18,8 +19,14 @@ from ..spec.model import Spec
 
 GROUND = "ground"
 PRIORITY = {"V": 0, "C": 1, "R": 2, "M": 3, "L": 4, "I": 5}
-NAMES = {"V": "voltage source", "C": "capacitor", "R": "resistor", "M": "motor",
-         "L": "inductor", "I": "current source"}
+NAMES = {
+    "V": "voltage source",
+    "C": "capacitor",
+    "R": "resistor",
+    "M": "motor",
+    "L": "inductor",
+    "I": "current source",
+}
 
 
 @dataclass(frozen=True)
@@ -53,8 +60,9 @@ class Loop:
     branches: tuple[tuple[Branch, int], ...]
 
     def names(self) -> str:
-        return ", ".join(branch.name for branch, _ in sorted(self.branches,
-                                                             key=lambda item: item[0].index))
+        return ", ".join(
+            branch.name for branch, _ in sorted(self.branches, key=lambda item: item[0].index)
+        )
 
     def flipped(self) -> Loop:
         return Loop(self.number, self.link, tuple((b, -s) for b, s in self.branches))
@@ -103,17 +111,22 @@ def circuit_of(spec: Spec) -> Circuit | None:
     for branch in branches:
         first = seen.setdefault(branch.name, branch)
         if first is not branch:
-            raise SpecError(f"element name '{branch.name}' is used twice (first at line "
-                            f"{first.element.loc.line}); circuit elements need unique names",
-                            branch.element.loc)
+            raise SpecError(
+                f"element name '{branch.name}' is used twice (first at line "
+                f"{first.element.loc.line}); circuit elements need unique names",
+                branch.element.loc,
+            )
         for node in (branch.n1, branch.n2):
             degree.setdefault(node, []).append(branch)
     for node, touching in degree.items():
         if len(touching) == 1:
             branch = touching[0]
-            raise SpecError(f"node '{node}' of {NAMES[branch.letter]} {branch.name} connects to "
-                            "nothing else: it is floating (every node needs two or more "
-                            "elements)", branch.element.loc)
+            raise SpecError(
+                f"node '{node}' of {NAMES[branch.letter]} {branch.name} connects to "
+                "nothing else: it is floating (every node needs two or more "
+                "elements)",
+                branch.element.loc,
+            )
     circuit = Circuit(branches, tuple(degree))
     _check_voltage_loops(circuit)
     _check_current_cutsets(circuit)
@@ -127,16 +140,19 @@ def _check_voltage_loops(circuit: Circuit) -> None:
         if not forest.union(branch.n1, branch.n2):
             path = _path(adjacency, branch.n2, branch.n1) or []
             names = ", ".join([*(b.name for b in path), branch.name])
-            raise SpecError(f"voltage sources and motor armatures {names} form a loop: KVL "
-                            "fixes the sum of their voltages, so they contradict each other or "
-                            "fix a motor's speed; put a resistor or inductor in the loop",
-                            branch.element.loc)
+            raise SpecError(
+                f"voltage sources and motor armatures {names} form a loop: KVL "
+                "fixes the sum of their voltages, so they contradict each other or "
+                "fix a motor's speed; put a resistor or inductor in the loop",
+                branch.element.loc,
+            )
         adjacency.setdefault(branch.n1, []).append((branch.n2, branch))
         adjacency.setdefault(branch.n2, []).append((branch.n1, branch))
 
 
-def _path(adjacency: dict[str, list[tuple[str, Branch]]], start: str, goal: str) -> list[
-        Branch] | None:
+def _path(
+    adjacency: dict[str, list[tuple[str, Branch]]], start: str, goal: str
+) -> list[Branch] | None:
     previous: dict[str, tuple[str, Branch] | None] = {start: None}
     queue = deque([start])
     while queue:
@@ -163,12 +179,18 @@ def _check_current_cutsets(circuit: Circuit) -> None:
     for branch in circuit.of("I"):
         side = others.find(branch.n1)
         if side != others.find(branch.n2):
-            cut = [b.name for b in circuit.of("I")
-                   if (others.find(b.n1) == side) != (others.find(b.n2) == side)]
+            cut = [
+                b.name
+                for b in circuit.of("I")
+                if (others.find(b.n1) == side) != (others.find(b.n2) == side)
+            ]
             nodes = [n for n in circuit.nodes if others.find(n) == side]
-            raise SpecError(f"current sources {', '.join(cut)} form a cutset (around nodes "
-                            f"{', '.join(nodes)}): KCL forces their currents to sum to zero; "
-                            "connect a resistor across one of them", branch.element.loc)
+            raise SpecError(
+                f"current sources {', '.join(cut)} form a cutset (around nodes "
+                f"{', '.join(nodes)}): KCL forces their currents to sum to zero; "
+                "connect a resistor across one of them",
+                branch.element.loc,
+            )
 
 
 @dataclass(frozen=True)
@@ -200,8 +222,11 @@ class Tree:
 
 def normal_tree(circuit: Circuit) -> Tree:
     forest = UnionFind()
-    chosen = [b for b in sorted(circuit.branches, key=lambda b: (PRIORITY[b.letter], b.index))
-              if forest.union(b.n1, b.n2)]
+    chosen = [
+        b
+        for b in sorted(circuit.branches, key=lambda b: (PRIORITY[b.letter], b.index))
+        if forest.union(b.n1, b.n2)
+    ]
     adjacency: dict[str, list[tuple[str, Branch]]] = {}
     for branch in sorted(chosen, key=lambda b: b.index):
         adjacency.setdefault(branch.n1, []).append((branch.n2, branch))
@@ -238,9 +263,11 @@ def check_bridges(circuit: Circuit, loops: list[Loop]) -> None:
     looped = {branch.index for loop in loops for branch, _ in loop.branches}
     for branch in circuit.branches:
         if branch.index not in looped:
-            raise SpecError(f"no loop passes through {NAMES[branch.letter]} {branch.name}, so it "
-                            "carries no current (KCL); close a loop through it or remove it",
-                            branch.element.loc)
+            raise SpecError(
+                f"no loop passes through {NAMES[branch.letter]} {branch.name}, so it "
+                "carries no current (KCL); close a loop through it or remove it",
+                branch.element.loc,
+            )
 
 
 def order_notes(circuit: Circuit, loops: list[Loop]) -> list[str]:
@@ -251,9 +278,11 @@ def order_notes(circuit: Circuit, loops: list[Loop]) -> list[str]:
     for loop in loops:
         if loop.link.letter == "C":
             sources = any(b.letter == "V" for b, _ in loop.branches)
-            notes.append(f"{_listing(b for b, _ in loop.branches)} form a loop of capacitors"
-                         f"{' and voltage sources' if sources else ''}: KVL ties their voltages, "
-                         "so one capacitor charge is not independent and the order drops by one")
+            notes.append(
+                f"{_listing(b for b, _ in loop.branches)} form a loop of capacitors"
+                f"{' and voltage sources' if sources else ''}: KVL ties their voltages, "
+                "so one capacitor charge is not independent and the order drops by one"
+            )
     cutsets: dict[int, list[Branch]] = {}
     for loop in loops:
         for branch, _ in loop.branches[1:]:
@@ -261,14 +290,18 @@ def order_notes(circuit: Circuit, loops: list[Loop]) -> list[str]:
                 cutsets.setdefault(branch.index, [branch]).append(loop.link)
     for index in sorted(cutsets):
         members = cutsets[index]
-        notes.append(f"{_listing(members)} form a cutset of inductors"
-                     f"{' and current sources' if any(b.letter == 'I' for b in members) else ''}"
-                     ": KCL ties their currents, so one inductor current is not independent and "
-                     "the order drops by one")
+        notes.append(
+            f"{_listing(members)} form a cutset of inductors"
+            f"{' and current sources' if any(b.letter == 'I' for b in members) else ''}"
+            ": KCL ties their currents, so one inductor current is not independent and "
+            "the order drops by one"
+        )
     drops = len(notes)
     order = inductors + capacitors - drops
-    head = (f"the circuit stores energy in {_count(inductors, 'inductor')} and "
-            f"{_count(capacitors, 'capacitor')}")
+    head = (
+        f"the circuit stores energy in {_count(inductors, 'inductor')} and "
+        f"{_count(capacitors, 'capacitor')}"
+    )
     head += f"; {drops} of them {'is' if drops == 1 else 'are'} dependent (below)" if drops else ""
     return [f"{head}: its order is {order}", *notes]
 

@@ -7,6 +7,7 @@ Voltage sources and motor armatures fix the voltage between their nodes: the nod
 form one supernode with a single unknown and one KCL, and their currents follow from KCL over
 the nodes they feed.
 """
+
 from __future__ import annotations
 
 from collections import deque
@@ -41,9 +42,15 @@ def node_part(circuit: Circuit, taken: set[str]) -> CircuitPart:
             name = free_name([f"phi_{branch.name}", f"lambda_{branch.name}"], taken)
             taken.add(name)
             flux_of[branch.index] = {name: sympy.S.One}
-            sources.append(Source(name, branch.element.value,  # type: ignore[attr-defined]
-                                  "flux linkage", f"voltage source {branch.name}",
-                                  branch.element.loc))
+            sources.append(
+                Source(
+                    name,
+                    branch.element.value,  # type: ignore[attr-defined]
+                    "flux linkage",
+                    f"voltage source {branch.name}",
+                    branch.element.loc,
+                )
+            )
     offset: dict[str, dict[str, sympy.Expr]] = {}
     parent: dict[str, tuple[str, Branch] | None] = {}
     root_of: dict[str, str] = {}
@@ -76,14 +83,22 @@ def node_part(circuit: Circuit, taken: set[str]) -> CircuitPart:
         taken.add(name)
         names[root] = name
         origin = _where(root, members[root], fixed, root_of)
-        touching = [b for b in circuit.branches if (root_of[b.n1] == root) != (root_of[b.n2]
-                                                                             == root)]
-        unknowns.append(Unknown(
-            name, "electrical", "flux linkage", origin, touching[0].element.loc,
-            f"flux linkage of {origin}, whose rate is the node voltage",
-            inertial=any(b.letter == "C" for b in touching),
-            rate=free_name([rate_name(name, "phi", "v"), f"e_{root}"], taken | {name}),
-            rate_what="voltage"))
+        touching = [
+            b for b in circuit.branches if (root_of[b.n1] == root) != (root_of[b.n2] == root)
+        ]
+        unknowns.append(
+            Unknown(
+                name,
+                "electrical",
+                "flux linkage",
+                origin,
+                touching[0].element.loc,
+                f"flux linkage of {origin}, whose rate is the node voltage",
+                inertial=any(b.letter == "C" for b in touching),
+                rate=free_name([rate_name(name, "phi", "v"), f"e_{root}"], taken | {name}),
+                rate_what="voltage",
+            )
+        )
 
     def flux(node: str) -> dict[str, sympy.Expr]:
         root = root_of[node]
@@ -91,8 +106,9 @@ def node_part(circuit: Circuit, taken: set[str]) -> CircuitPart:
         return combine((own, 1), (offset[node], 1))
 
     combos = {b.index: combine((flux(b.n1), 1), (flux(b.n2), -1)) for b in circuit.branches}
-    currents = {b.index: _current(b, combos[b.index]) for b in circuit.branches
-                if b.letter not in "VM"}
+    currents = {
+        b.index: _current(b, combos[b.index]) for b in circuit.branches if b.letter not in "VM"
+    }
     residuals, balances = [], []
     leaving: dict[str, list[tuple[Branch, int]]] = {root: [] for root in names}
     for branch in circuit.branches:
@@ -103,22 +119,42 @@ def node_part(circuit: Circuit, taken: set[str]) -> CircuitPart:
             if root_of[node] != root_of[other] and root_of[node] in names:
                 leaving[root_of[node]].append((branch, sign))
     for unknown, root in zip(unknowns, names):
-        forces = tuple(Force(unknown.name, sign * currents[b.index], b.element.label,
-                             b.element.kind) for b, sign in leaving[root])
+        forces = tuple(
+            Force(unknown.name, sign * currents[b.index], b.element.label, b.element.kind)
+            for b, sign in leaving[root]
+        )
         residuals.append(sympy.Add(*(force.value for force in forces)))
-        balances.append(Balance(unknown.name, unknown.origin,
-                                f"Kirchhoff's current law at {unknown.origin}: the currents "
-                                "leaving sum to zero", forces, sympy.S.Zero, "current"))
-    fixed_currents = {b.index: _fixed_current(b, parent, circuit, currents, adjacency)
-                      for b in fixed}
+        balances.append(
+            Balance(
+                unknown.name,
+                unknown.origin,
+                f"Kirchhoff's current law at {unknown.origin}: the currents leaving sum to zero",
+                forces,
+                sympy.S.Zero,
+                "current",
+            )
+        )
+    fixed_currents = {
+        b.index: _fixed_current(b, parent, circuit, currents, adjacency) for b in fixed
+    }
     quantities = _quantities(circuit, combos, currents, fixed_currents)
     armature = {b.name: fixed_currents[b.index] for b in circuit.of("M")}
     springs = tuple(Spring(b.name, "L", combos[b.index]) for b in circuit.of("L"))
-    notes = tuple(f"{s.origin} fixes the voltage across it: its flux linkage {s.name} "
-                  f"({s.name}' = {to_text(s.value)}) stands for that voltage's integral"
-                  for s in sources)
-    return CircuitPart(tuple(unknowns), tuple(residuals), tuple(balances), springs,
-                       tuple(sources), quantities, armature, notes)
+    notes = tuple(
+        f"{s.origin} fixes the voltage across it: its flux linkage {s.name} "
+        f"({s.name}' = {to_text(s.value)}) stands for that voltage's integral"
+        for s in sources
+    )
+    return CircuitPart(
+        tuple(unknowns),
+        tuple(residuals),
+        tuple(balances),
+        springs,
+        tuple(sources),
+        quantities,
+        armature,
+        notes,
+    )
 
 
 def _check_grounded(circuit: Circuit) -> None:
@@ -127,9 +163,12 @@ def _check_grounded(circuit: Circuit) -> None:
         joined.union(branch.n1, branch.n2)
     for branch in circuit.branches:
         if GROUND not in circuit.nodes or joined.find(branch.n1) != joined.find(GROUND):
-            raise SpecError(f"the node method measures node voltages from 'ground', but "
-                            f"{branch.name} is not connected to ground; name one node of "
-                            "each circuit 'ground'", branch.element.loc)
+            raise SpecError(
+                f"the node method measures node voltages from 'ground', but "
+                f"{branch.name} is not connected to ground; name one node of "
+                "each circuit 'ground'",
+                branch.element.loc,
+            )
 
 
 def _where(root: str, members: list[str], fixed: list[Branch], root_of: dict[str, str]) -> str:
@@ -146,9 +185,13 @@ def _current(branch: Branch, combo: dict[str, sympy.Expr]) -> sympy.Expr:
     return branch.element.current(flux, voltage, rate)
 
 
-def _fixed_current(branch: Branch, parent: dict[str, tuple[str, Branch] | None],
-                   circuit: Circuit, currents: dict[int, sympy.Expr],
-                   adjacency: dict[str, list[tuple[str, Branch]]]) -> sympy.Expr:
+def _fixed_current(
+    branch: Branch,
+    parent: dict[str, tuple[str, Branch] | None],
+    circuit: Circuit,
+    currents: dict[int, sympy.Expr],
+    adjacency: dict[str, list[tuple[str, Branch]]],
+) -> sympy.Expr:
     """The current n1 -> n2 through a source or armature: KCL over the nodes it feeds (the side
     of the supernode tree beyond it)."""
     step = parent.get(branch.n1)
@@ -161,15 +204,22 @@ def _fixed_current(branch: Branch, parent: dict[str, tuple[str, Branch] | None],
             if other is not branch and neighbour not in side:
                 side.add(neighbour)
                 queue.append(neighbour)
-    out = sympy.Add(*((1 if b.n1 in side else -1) * currents[b.index]
-                      for b in circuit.branches
-                      if b.letter not in "VM" and (b.n1 in side) != (b.n2 in side)))
+    out = sympy.Add(
+        *(
+            (1 if b.n1 in side else -1) * currents[b.index]
+            for b in circuit.branches
+            if b.letter not in "VM" and (b.n1 in side) != (b.n2 in side)
+        )
+    )
     return -out if child == branch.n1 else out
 
 
-def _quantities(circuit: Circuit, combos: dict[int, dict[str, sympy.Expr]],
-                currents: dict[int, sympy.Expr],
-                fixed: dict[int, sympy.Expr]) -> dict[str, sympy.Expr]:
+def _quantities(
+    circuit: Circuit,
+    combos: dict[int, dict[str, sympy.Expr]],
+    currents: dict[int, sympy.Expr],
+    fixed: dict[int, sympy.Expr],
+) -> dict[str, sympy.Expr]:
     values: dict[str, sympy.Expr] = {}
     for branch in circuit.branches:
         voltage = linear_combination(combos[branch.index], 1)

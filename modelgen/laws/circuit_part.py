@@ -1,5 +1,6 @@
 """What a circuit method hands to the Kirchhoff law: equations in its own unknowns, the steps,
 and the element quantities (v_C1, i_L1, ...) in those unknowns."""
+
 from __future__ import annotations
 
 from collections.abc import Mapping
@@ -37,7 +38,7 @@ def rate_name(name: str, prefix_from: str, prefix_to: str) -> str:
     if name == prefix_from:
         return prefix_to
     if name.startswith(prefix_from):
-        return prefix_to + name[len(prefix_from):]
+        return prefix_to + name[len(prefix_from) :]
     return f"{prefix_to}_{name}"
 
 

@@ -3,6 +3,7 @@ number of independent energy stores and the state form needs no matrix solve: fo
 that enter only in combinations, settle source integrals, write positions that never enter in
 their rates, eliminate what no derivative constrains, and give each equation one highest
 derivative."""
+
 from __future__ import annotations
 
 from dataclasses import replace
@@ -50,19 +51,27 @@ def in_rates(system: System) -> System:
         labels.append(f"{rate} = {unknown.name}'")
     if not mapping:
         return system
-    return replace(system.substitute(mapping), unknowns=tuple(unknowns),
-                   notes=(*system.notes, *grouped(notes, labels)), renames=tuple(renames))
+    return replace(
+        system.substitute(mapping),
+        unknowns=tuple(unknowns),
+        notes=(*system.notes, *grouped(notes, labels)),
+        renames=tuple(renames),
+    )
 
 
 def _rate_note(unknown: Unknown, rate: str) -> str:
     if unknown.domain == "mechanical":
         word = "velocity" if unknown.what == "position" else "rate"
-        return (f"{unknown.name} never enters the equations (no spring acts on it), so the model "
-                f"is written in the {word} {rate} = {unknown.name}' and needs no "
-                f"{unknown.what} state")
-    return (f"no {STORE[unknown.what]} {unknown.what} depends on {unknown.name} "
-            f"({unknown.origin}), so it is written in its {unknown.rate_what} {rate} = "
-            f"{unknown.name}' and needs no {unknown.what} state")
+        return (
+            f"{unknown.name} never enters the equations (no spring acts on it), so the model "
+            f"is written in the {word} {rate} = {unknown.name}' and needs no "
+            f"{unknown.what} state"
+        )
+    return (
+        f"no {STORE[unknown.what]} {unknown.what} depends on {unknown.name} "
+        f"({unknown.origin}), so it is written in its {unknown.rate_what} {rate} = "
+        f"{unknown.name}' and needs no {unknown.what} state"
+    )
 
 
 # ----- one highest derivative per equation ------------------------------------------------------
@@ -72,8 +81,10 @@ def separate_highest(system: System) -> System:
     is what keeps a 100-section ladder fast. Only whole-number multiples are used, so every
     equation still reads as a sum of element voltages or currents."""
     orders = orders_of(system)
-    index = {symbols.signal(u.name, max(orders.get(u.name, 0), 0)): j
-             for j, u in enumerate(system.unknowns)}
+    index = {
+        symbols.signal(u.name, max(orders.get(u.name, 0), 0)): j
+        for j, u in enumerate(system.unknowns)
+    }
     residuals = list(system.residuals)
     # Only an equation holding another's highest derivative needs expanding (none, in a mesh
     # ladder): the rest keep a cheap stand-in row.
@@ -103,14 +114,20 @@ def separate_highest(system: System) -> System:
             break
     if not combined:
         return system
-    note = (f"{combined} equation{'s were' if combined > 1 else ' was'} combined with "
-            "another (a sum of KCL at two nodes, or of KVL around two loops) so that each holds "
-            "a single highest derivative")
+    note = (
+        f"{combined} equation{'s were' if combined > 1 else ' was'} combined with "
+        "another (a sum of KCL at two nodes, or of KVL around two loops) so that each holds "
+        "a single highest derivative"
+    )
     return replace(system, residuals=tuple(residuals)).with_note(note)
 
 
-def _exact_row(j: int, residuals: list[sympy.Expr], rows: list[dict[int, sympy.Expr] | None],
-               index: dict[sympy.Basic, int]) -> dict[int, sympy.Expr] | None:
+def _exact_row(
+    j: int,
+    residuals: list[sympy.Expr],
+    rows: list[dict[int, sympy.Expr] | None],
+    index: dict[sympy.Basic, int],
+) -> dict[int, sympy.Expr] | None:
     row = rows[j]
     if row is not None and all(c is sympy.S.One for c in row.values()):
         residuals[j] = sympy.expand(residuals[j])

@@ -1,5 +1,6 @@
 """The working record of a circuit (or coupled) derivation: unknowns paired with their equations,
 the outputs, and the substitutions every reduction step applies to all of them alike."""
+
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
@@ -72,8 +73,9 @@ class System:
         return self.names() | set(self.signals) | {s.name for s in self.sources}
 
     def present(self) -> set[sympy.Basic]:
-        return set().union(*(e.free_symbols for e in (*self.residuals,
-                                                        *(x for _, x in self.outputs))))
+        return set().union(
+            *(e.free_symbols for e in (*self.residuals, *(x for _, x in self.outputs)))
+        )
 
     def substitute(self, mapping: Mapping[sympy.Basic, sympy.Expr]) -> System:
         if not mapping:
@@ -86,8 +88,9 @@ class System:
         return replace(self, notes=(*self.notes, note))
 
 
-def family(name: str, values: Sequence[sympy.Expr], start: int = 0) -> dict[
-        sympy.Basic, sympy.Expr]:
+def family(
+    name: str, values: Sequence[sympy.Expr], start: int = 0
+) -> dict[sympy.Basic, sympy.Expr]:
     """{name^(start + j): values[j]}: one substitution for a symbol and its rates."""
     return {symbols.signal(name, start + j): value for j, value in enumerate(values)}
 
@@ -135,8 +138,10 @@ def tidy(expr: sympy.Expr, variables: set[str]) -> sympy.Expr:
     for term in sympy.Add.make_args(sympy.expand(expr)):
         coefficient, monomial = sympy.S.One, sympy.S.One
         for factor in sympy.Mul.make_args(term):
-            if any(isinstance(s, sympy.Symbol) and symbols.split_derivative(s)[0] in variables
-                   for s in factor.free_symbols):
+            if any(
+                isinstance(s, sympy.Symbol) and symbols.split_derivative(s)[0] in variables
+                for s in factor.free_symbols
+            ):
                 monomial *= factor
             else:
                 coefficient *= factor

@@ -1,4 +1,5 @@
 """The result of applying a physical law: governing equations plus the steps that led to them."""
+
 from __future__ import annotations
 
 from dataclasses import dataclass, field

@@ -8,6 +8,7 @@ independent energy stores, and says why when a loop of capacitors or a cutset of
 lowers the order. Bodies obey Newton's law with the motor torques; gears and the like
 eliminate coordinates. ``LAWS`` is the table ``laws.derive`` picks from.
 """
+
 from __future__ import annotations
 
 from collections.abc import Callable
@@ -52,54 +53,86 @@ def coupled(spec: Spec) -> Derivation:
             _unused_in_node_method(spec, electrical)
             part = node_part(circuit, taken)
             if electrical:
-                notes.append("the node method writes the circuit in node flux linkages and "
-                             "voltages; the declared loop charge"
-                             f"{'s' if len(electrical) > 1 else ''} "
-                             f"{', '.join(c.name for c in electrical)} "
-                             f"{'are' if len(electrical) > 1 else 'is'} not used")
+                notes.append(
+                    "the node method writes the circuit in node flux linkages and "
+                    "voltages; the declared loop charge"
+                    f"{'s' if len(electrical) > 1 else ''} "
+                    f"{', '.join(c.name for c in electrical)} "
+                    f"{'are' if len(electrical) > 1 else 'is'} not used"
+                )
     elif electrical:
-        raise SpecError(f"coordinate '{electrical[0].name}' is electrical, but the spec has no "
-                        "circuit elements", electrical[0].loc)
+        raise SpecError(
+            f"coordinate '{electrical[0].name}' is electrical, but the spec has no "
+            "circuit elements",
+            electrical[0].loc,
+        )
     for coordinate in electrical:
         if coordinate.inertia is not None:
-            raise SpecError(f"coordinate '{coordinate.name}' is a circuit coordinate: its "
-                            "inertia comes from the inductors (capacitors in the node method); "
-                            "leave 'inertia' out", coordinate.loc)
+            raise SpecError(
+                f"coordinate '{coordinate.name}' is a circuit coordinate: its "
+                "inertia comes from the inductors (capacitors in the node method); "
+                "leave 'inertia' out",
+                coordinate.loc,
+            )
     mech_unknowns, mech_residuals, mech_balances = mechanical_part(
-        spec, mechanical, part.armature if part else {}, taken | _names(part))
+        spec, mechanical, part.armature if part else {}, taken | _names(part)
+    )
     electrical_first = not spec.coordinates or spec.coordinates[0] in electrical
-    groups = [(list(part.unknowns), list(part.residuals)) if part else ([], []),
-              (mech_unknowns, mech_residuals)]
+    groups = [
+        (list(part.unknowns), list(part.residuals)) if part else ([], []),
+        (mech_unknowns, mech_residuals),
+    ]
     if not electrical_first:
         groups.reverse()
     unknowns = [u for group, _ in groups for u in group]
     residuals = [r for _, group in groups for r in group]
-    system = System(tuple(unknowns), tuple(residuals), (), frozenset(
-        s.name for s in (*spec.inputs, *spec.disturbances)), frozenset(taken | _names(part)),
-        springs=part.springs if part else (), sources=part.sources if part else (),
-        notes=tuple(notes) + (part.notes if part else ()))
+    system = System(
+        tuple(unknowns),
+        tuple(residuals),
+        (),
+        frozenset(s.name for s in (*spec.inputs, *spec.disturbances)),
+        frozenset(taken | _names(part)),
+        springs=part.springs if part else (),
+        sources=part.sources if part else (),
+        notes=tuple(notes) + (part.notes if part else ()),
+    )
     system = replace(system, outputs=_outputs(spec, part, system))
     system = constrain(system, [e for e in spec.elements if isinstance(e, Constraint)])
     system = reduce(system)
     if not system.unknowns:
-        raise SpecError("the circuit stores no energy (no capacitor or inductor, or none that "
-                        "is independent): every current follows algebraically from the sources, "
-                        "so there is no differential equation", spec.elements[0].loc)
+        raise SpecError(
+            "the circuit stores no energy (no capacitor or inductor, or none that "
+            "is independent): every current follows algebraically from the sources, "
+            "so there is no differential equation",
+            spec.elements[0].loc,
+        )
     known = _known(part, system)
     circuit_balances = [_settled(b, known) for b in (part.balances if part else ())]
-    balances = ([*circuit_balances, *mech_balances] if electrical_first
-                else [*mech_balances, *circuit_balances])
-    law = (f"Kirchhoff's {'voltage' if method == 'loop' else 'current'} law ({method} method)"
-           if part else "Newton's second law with kinematic constraints")
+    balances = (
+        [*circuit_balances, *mech_balances]
+        if electrical_first
+        else [*mech_balances, *circuit_balances]
+    )
+    law = (
+        f"Kirchhoff's {'voltage' if method == 'loop' else 'current'} law ({method} method)"
+        if part
+        else "Newton's second law with kinematic constraints"
+    )
     if part and mech_unknowns:
         law += " and Newton's second law"
     renames = dict(system.renames)
     finals = {u.name for u in system.unknowns}
     meanings = {rate: f"{position}'" for position, rate in renames.items() if rate in finals}
-    return Derivation(_derived_spec(spec, system, mechanical), law,
-                      tuple(u.name for u in system.unknowns), system.residuals,
-                      tuple(_renamed(b, system.renames) for b in balances), system.outputs,
-                      system.notes, meanings)
+    return Derivation(
+        _derived_spec(spec, system, mechanical),
+        law,
+        tuple(u.name for u in system.unknowns),
+        system.residuals,
+        tuple(_renamed(b, system.renames) for b in balances),
+        system.outputs,
+        system.notes,
+        meanings,
+    )
 
 
 def _split(spec: Spec) -> tuple[list[Coordinate], list[Coordinate]]:
@@ -130,16 +163,22 @@ def _names(part: CircuitPart | None) -> set[str]:
 def _unused_in_node_method(spec: Spec, electrical: list[Coordinate]) -> None:
     for output in spec.outputs:
         for coordinate in electrical:
-            if any(symbols.split_derivative(s)[0] == coordinate.name
-                   for s in output.expr.free_symbols if isinstance(s, sympy.Symbol)):
-                raise SpecError(f"output '{output.name}' uses the loop charge "
-                                f"'{coordinate.name}', which the node method does not use; "
-                                "name an element quantity instead (v_C1, i_L1, ...)",
-                                output.loc)
+            if any(
+                symbols.split_derivative(s)[0] == coordinate.name
+                for s in output.expr.free_symbols
+                if isinstance(s, sympy.Symbol)
+            ):
+                raise SpecError(
+                    f"output '{output.name}' uses the loop charge "
+                    f"'{coordinate.name}', which the node method does not use; "
+                    "name an element quantity instead (v_C1, i_L1, ...)",
+                    output.loc,
+                )
 
 
-def _outputs(spec: Spec, part: CircuitPart | None, system: System) -> tuple[
-        tuple[str, sympy.Expr], ...]:
+def _outputs(
+    spec: Spec, part: CircuitPart | None, system: System
+) -> tuple[tuple[str, sympy.Expr], ...]:
     """The spec's outputs with element quantities (v_C1, ...) replaced by their values."""
     quantities = part.quantities if part else {}
     dynamic = system.dynamic()
@@ -167,8 +206,9 @@ def _known(part: CircuitPart | None, system: System) -> dict[sympy.Basic, sympy.
 def _settled(balance: Balance, known: dict[sympy.Basic, sympy.Expr]) -> Balance:
     if not known:
         return balance
-    return replace(balance, forces=tuple(replace(f, value=f.value.xreplace(known))
-                                         for f in balance.forces))
+    return replace(
+        balance, forces=tuple(replace(f, value=f.value.xreplace(known)) for f in balance.forces)
+    )
 
 
 def _renamed(balance: Balance, renames: tuple[tuple[str, str], ...]) -> Balance:
@@ -184,10 +224,15 @@ def _renamed(balance: Balance, renames: tuple[tuple[str, str], ...]) -> Balance:
             rates[position] = rate
     if not mapping:
         return balance
-    return replace(balance, inertia_term=balance.inertia_term.xreplace(mapping),
-                   coordinate=rates.get(balance.coordinate, balance.coordinate),
-                   forces=tuple(replace(f, value=f.value.xreplace(mapping),
-                                        on=rates.get(f.on, f.on)) for f in balance.forces))
+    return replace(
+        balance,
+        inertia_term=balance.inertia_term.xreplace(mapping),
+        coordinate=rates.get(balance.coordinate, balance.coordinate),
+        forces=tuple(
+            replace(f, value=f.value.xreplace(mapping), on=rates.get(f.on, f.on))
+            for f in balance.forces
+        ),
+    )
 
 
 def _derived_spec(spec: Spec, system: System, mechanical: list[Coordinate]) -> Spec:
@@ -203,8 +248,14 @@ def _derived_spec(spec: Spec, system: System, mechanical: list[Coordinate]) -> S
         rate = unknown.name if position != unknown.name else ""
         what = _what(unknown, position != unknown.name)
         coordinate = declared.get(position) or Coordinate(
-            position, "coordinate", unknown.description, _UNITS.get(what, ""), unknown.loc,
-            body=unknown.origin, domain="electrical")
+            position,
+            "coordinate",
+            unknown.description,
+            _UNITS.get(what, ""),
+            unknown.loc,
+            body=unknown.origin,
+            domain="electrical",
+        )
         coordinates.append(replace(coordinate, velocity=rate or coordinate.velocity))
         namespace.add(position, signal_entry("coordinate", position, 9))
         if rate:
@@ -221,7 +272,14 @@ def _what(unknown: Unknown, renamed: bool) -> str:
     return {"current": "charge", "voltage": "flux linkage"}.get(unknown.what, unknown.what)
 
 
-_DOMAINS = ({"electrical"}, {"electrical", "coupling"}, {"electrical", "mechanical"},
-            {"electrical", "coupling", "mechanical"}, {"coupling"}, {"coupling", "mechanical"})
+_DOMAINS = (
+    {"electrical"},
+    {"electrical", "coupling"},
+    {"electrical", "mechanical"},
+    {"electrical", "coupling", "mechanical"},
+    {"coupling"},
+    {"coupling", "mechanical"},
+)
 LAWS: dict[frozenset[str], Callable[[Spec], Derivation]] = {
-    frozenset(domains): coupled for domains in _DOMAINS}
+    frozenset(domains): coupled for domains in _DOMAINS
+}

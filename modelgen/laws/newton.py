@@ -1,4 +1,5 @@
 """Newton's second law: for each body, the sum of forces (torques) equals m q'' (J θ'')."""
+
 from __future__ import annotations
 
 import sympy
@@ -25,20 +26,32 @@ def newton(spec: Spec) -> Derivation:
         forces = tuple(by_body[coordinate.name])
         inertia = coordinate.inertia
         if inertia is None and not forces:
-            raise SpecError(f"coordinate '{coordinate.name}' has no inertia and no element acts "
-                            "on it: give the body an inertia or connect it", coordinate.loc)
+            raise SpecError(
+                f"coordinate '{coordinate.name}' has no inertia and no element acts "
+                "on it: give the body an inertia or connect it",
+                coordinate.loc,
+            )
         rotational = coordinate.domain == "rotational"
         quantity = "torque" if rotational else "force"
         acceleration = symbols.signal(coordinate.name, 2)
         inertia_term = (inertia or sympy.S.Zero) * acceleration
         sigma = "sum of torques" if rotational else "sum of forces"
-        law = (f"Newton's second law: {sigma} = {to_display(inertia_term)}" if inertia
-               is not None else f"massless point: {sigma} = 0")
-        balances.append(Balance(coordinate.name, coordinate.body, law, forces, inertia_term,
-                                quantity))
+        law = (
+            f"Newton's second law: {sigma} = {to_display(inertia_term)}"
+            if inertia is not None
+            else f"massless point: {sigma} = 0"
+        )
+        balances.append(
+            Balance(coordinate.name, coordinate.body, law, forces, inertia_term, quantity)
+        )
         total = sympy.Add(*(force.value for force in forces))
         residuals.append(inertia_term - total)
-    derivation = Derivation(spec, "Newton's second law", tuple(c.name for c in spec.coordinates),
-                            tuple(residuals), tuple(balances),
-                            tuple((o.name, o.expr) for o in spec.outputs))
+    derivation = Derivation(
+        spec,
+        "Newton's second law",
+        tuple(c.name for c in spec.coordinates),
+        tuple(residuals),
+        tuple(balances),
+        tuple((o.name, o.expr) for o in spec.outputs),
+    )
     return in_velocity(derivation)

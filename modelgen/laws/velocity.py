@@ -1,4 +1,5 @@
 """Write a body in its velocity when its position never enters the model (cruise control)."""
+
 from __future__ import annotations
 
 from dataclasses import replace
@@ -33,24 +34,36 @@ def in_velocity(derivation: Derivation) -> Derivation:
         unknowns[index] = rate
         meanings[rate] = f"{name}'"
         what = {"rotational": "angle", "electrical": "charge"}.get(coordinate.domain, "position")
-        notes.append(f"{name} never enters the equations (no spring acts on it), so the model is "
-                     f"written in the {'rate' if what != 'position' else 'velocity'} "
-                     f"{rate} = {name}' and needs no {what} state")
+        notes.append(
+            f"{name} never enters the equations (no spring acts on it), so the model is "
+            f"written in the {'rate' if what != 'position' else 'velocity'} "
+            f"{rate} = {name}' and needs no {what} state"
+        )
     if not mapping:
         return derivation
     balances = tuple(
-        replace(balance, inertia_term=balance.inertia_term.xreplace(mapping),
-                law=balance.law.replace(to_display(balance.inertia_term),
-                                        to_display(balance.inertia_term.xreplace(mapping))),
-                coordinate=unknowns[derivation.unknowns.index(balance.coordinate)],
-                forces=tuple(replace(force, value=force.value.xreplace(mapping))
-                             for force in balance.forces))
-        for balance in derivation.balances)
+        replace(
+            balance,
+            inertia_term=balance.inertia_term.xreplace(mapping),
+            law=balance.law.replace(
+                to_display(balance.inertia_term), to_display(balance.inertia_term.xreplace(mapping))
+            ),
+            coordinate=unknowns[derivation.unknowns.index(balance.coordinate)],
+            forces=tuple(
+                replace(force, value=force.value.xreplace(mapping)) for force in balance.forces
+            ),
+        )
+        for balance in derivation.balances
+    )
     return replace(
-        derivation, unknowns=tuple(unknowns), balances=balances,
+        derivation,
+        unknowns=tuple(unknowns),
+        balances=balances,
         residuals=tuple(r.xreplace(mapping) for r in derivation.residuals),
         outputs=tuple((n, e.xreplace(mapping)) for n, e in derivation.outputs),
-        meanings=meanings, notes=tuple(notes))
+        meanings=meanings,
+        notes=tuple(notes),
+    )
 
 
 def _rate_name(name: str, domain: str, taken: set[str]) -> str:

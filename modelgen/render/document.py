@@ -1,5 +1,6 @@
 """A rendered report as plain data (sections of lines and tables), so that the CLI can style
 it with rich on a terminal and print it unstyled when piped, from one source."""
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -44,8 +45,9 @@ def plain(sections: list[Section]) -> str:
 
 
 def table_lines(table: Table) -> list[str]:
-    widths = [max(len(row[i]) for row in (table.header, *table.rows))
-              for i in range(len(table.header))]
+    widths = [
+        max(len(row[i]) for row in (table.header, *table.rows)) for i in range(len(table.header))
+    ]
 
     def line(cells: tuple[str, ...]) -> str:
         return "  ".join(cell.ljust(width) for cell, width in zip(cells, widths)).rstrip()

@@ -4,6 +4,7 @@ Expressions are printed by a sympy ``LatexPrinter`` subclass (per-type ``_print_
 no string post-editing); equations keep the canonical term order of ``analysis.terms``, so the
 LaTeX reads like the text output. Every piece of spec text goes through ``escape_text``.
 """
+
 from __future__ import annotations
 
 import re
@@ -37,7 +38,7 @@ def latex_name(name: str) -> str:
     head, *subscripts = [part for part in base.split("_") if part]
     letters = head.rstrip("0123456789")
     if letters != head:  # k1, theta2: trailing digits are a subscript
-        subscripts.insert(0, head[len(letters):])
+        subscripts.insert(0, head[len(letters) :])
     if letters in GREEK_LETTERS:
         head_tex = "\\" + letters
     elif len(letters) == 1:
@@ -56,7 +57,7 @@ def latex_name(name: str) -> str:
 
 def _subscript(part: str) -> str:
     letters = part.rstrip("0123456789")
-    digits = part[len(letters):]
+    digits = part[len(letters) :]
     if letters in GREEK_LETTERS:
         return "\\" + letters + digits
     if len(letters) > 1:  # a word is a label: v_{\mathrm{in}}
@@ -132,12 +133,16 @@ class ModelLatexPrinter(SignedSums, LatexPrinter):
         denominator.sort(key=self._factor_key)
         # A fraction bar groups: \frac{k_{s} + k_{t}}{m_{u}} needs no parentheses.
         alone = len(numerator) == 1 and coefficient == 1 and bool(denominator)
-        top = [self._print(f) if alone else self.parenthesize(f, PRECEDENCE["Mul"], strict=False)
-               for f in numerator]
+        top = [
+            self._print(f) if alone else self.parenthesize(f, PRECEDENCE["Mul"], strict=False)
+            for f in numerator
+        ]
         # A lone sum under the bar needs no parentheses; beside a number it does: 2 (b + m).
         single = len(denominator) == 1 and not (coefficient.is_Rational and coefficient.q != 1)
-        bottom = [self._print(f) if single else
-                  self.parenthesize(f, PRECEDENCE["Mul"], strict=False) for f in denominator]
+        bottom = [
+            self._print(f) if single else self.parenthesize(f, PRECEDENCE["Mul"], strict=False)
+            for f in denominator
+        ]
         if coefficient.is_Rational:
             if coefficient.p != 1 or not top:
                 top.insert(0, str(coefficient.p))
@@ -219,10 +224,15 @@ class LatexModel:
         return [(self.symbol(n), self.ordered(h)) for n, h in zip(form.outputs, form.h)]
 
     def bmatrix(self, matrix: Matrix) -> str:
-        rows = [" & ".join(self.expr(matrix.get(i, j)) for j in range(matrix.cols))
-                for i in range(matrix.rows)]
-        return "\\begin{bmatrix}\n" + " \\\\\n".join(f"    {row}" for row in rows) + (
-            "\n  \\end{bmatrix}")
+        rows = [
+            " & ".join(self.expr(matrix.get(i, j)) for j in range(matrix.cols))
+            for i in range(matrix.rows)
+        ]
+        return (
+            "\\begin{bmatrix}\n"
+            + " \\\\\n".join(f"    {row}" for row in rows)
+            + ("\n  \\end{bmatrix}")
+        )
 
     def column(self, entries: Sequence[str]) -> str:
         return r"\begin{bmatrix} " + r" \\ ".join(entries) + r" \end{bmatrix}"

@@ -1,6 +1,7 @@
 """LaTeX documents: the equations of ``modelgen latex`` and the ``--standalone`` write-up, whose
 sections follow the lecture's workflow (model, assumptions, variables, forces, law, ODE,
 classification, state form). Spec text is escaped; math comes from ``render.latex``."""
+
 from __future__ import annotations
 
 import re
@@ -17,8 +18,12 @@ from .text import DENSE_LIMIT
 
 _ROLE_TITLE = {"reference": "reference", "input": "control input", "disturbance": "disturbance"}
 # The loads of a balance, and where a balance is written: forces on a body, voltages in a loop.
-_LOADS = {"force": ("forces", "on each body"), "torque": ("torques", "on each body"),
-          "voltage": ("voltages", "around each loop"), "current": ("currents", "at each node")}
+_LOADS = {
+    "force": ("forces", "on each body"),
+    "torque": ("torques", "on each body"),
+    "voltage": ("voltages", "around each loop"),
+    "current": ("currents", "at each node"),
+}
 _MULTIPLIES = {"A": "x", "B": "u", "E": "d", "C": "x", "D": "u", "F": "d"}
 # A math piece of a classification reason, with what follows it and belongs in the same
 # formula: q(0), and q' = 0.
@@ -70,8 +75,11 @@ def matrices_block(model: Model, show: LatexModel) -> str:
     matrices = form.matrices
     if matrices is None:
         return ""
-    vector = {"x": r"\mathbf{x}", "u": _vector("u", len(form.inputs)),
-              "d": _vector("d", len(form.disturbances))}
+    vector = {
+        "x": r"\mathbf{x}",
+        "u": _vector("u", len(form.inputs)),
+        "d": _vector("d", len(form.disturbances)),
+    }
     laws: list[tuple[str, str]] = []
     rows: list[str] = []
     for target, names in ((r"\dot{\mathbf{x}}", "ABE"), (_vector("y", len(form.outputs)), "CDF")):
@@ -91,17 +99,23 @@ def matrices_block(model: Model, show: LatexModel) -> str:
 
 def _matrix(name: str, matrix: Matrix, show: LatexModel) -> str:
     if max(matrix.rows, matrix.cols) > DENSE_LIMIT:
-        return (rf"{name} \ (\text{{{matrix.rows} $\times$ {matrix.cols}, "
-                rf"{len(matrix.entries)} nonzero entries: see the JSON output}})")
+        return (
+            rf"{name} \ (\text{{{matrix.rows} $\times$ {matrix.cols}, "
+            rf"{len(matrix.entries)} nonzero entries: see the JSON output}})"
+        )
     return f"{name} = {show.bmatrix(matrix)}"
 
 
 def equations_latex(model: Model) -> str:
     """The equations alone, to paste into a document that loads amsmath."""
     show = LatexModel(model)
-    parts = ["% Governing equations\n", ode_block(model, show),
-             "% State form: state vector, state and output equations\n",
-             state_vector_block(model, show), state_block(model, show)]
+    parts = [
+        "% Governing equations\n",
+        ode_block(model, show),
+        "% State form: state vector, state and output equations\n",
+        state_vector_block(model, show),
+        state_block(model, show),
+    ]
     matrices = model.state_space.matrices
     if matrices is not None:
         parts.append("% LTI form and matrices\n")
@@ -127,15 +141,20 @@ def reasons_latex(model: Model, show: LatexModel) -> list[str]:
     def tex(text: str) -> str:
         out, last = [], 0
         for match in _MARK.finditer(text):
-            out.append(escape_text(text[last:match.start()]))
+            out.append(escape_text(text[last : match.start()]))
             out.append(f"${pieces[int(match.group(1))]}{match.group(2)}$")
             last = match.end()
         return "".join(out) + escape_text(text[last:])
 
-    items = [rf"\textbf{{Order}} {c.order}: {tex(c.reasons['order'])}.",
-             rf"\textbf{{Initial conditions}}: {tex(', '.join(c.initial_conditions))}."]
-    items += [tex(c.reasons[key][0].upper() + c.reasons[key][1:]) + "."
-              for key in ("linearity", "smoothness", "time") if key in c.reasons]
+    items = [
+        rf"\textbf{{Order}} {c.order}: {tex(c.reasons['order'])}.",
+        rf"\textbf{{Initial conditions}}: {tex(', '.join(c.initial_conditions))}.",
+    ]
+    items += [
+        tex(c.reasons[key][0].upper() + c.reasons[key][1:]) + "."
+        for key in ("linearity", "smoothness", "time")
+        if key in c.reasons
+    ]
     items.append(rf"\textbf{{Verdict}}: {escape_text(c.summary())}.")
     return items
 
@@ -145,28 +164,40 @@ def _section(title: str, *body: str) -> str:
 
 
 def _itemize(items: list[str]) -> str:
-    return "\\begin{itemize}\n" + "".join(f"  \\item {item}\n" for item in items) + (
-        "\\end{itemize}\n")
+    return (
+        "\\begin{itemize}\n"
+        + "".join(f"  \\item {item}\n" for item in items)
+        + ("\\end{itemize}\n")
+    )
 
 
-def _table(header: tuple[str, ...], widths: tuple[float, ...],
-           rows: Sequence[tuple[str, ...]]) -> str:
+def _table(
+    header: tuple[str, ...], widths: tuple[float, ...], rows: Sequence[tuple[str, ...]]
+) -> str:
     """A longtable (it breaks across pages) of fixed-width columns, so that one pdflatex run
     lays it out (natural-width columns need a second run to line up)."""
     spec = "".join(rf">{{\raggedright\arraybackslash}}p{{{w}\linewidth}}" for w in widths)
     head = " & ".join(rf"\textbf{{{h}}}" for h in header)
     lines = "".join(" & ".join(row) + " \\\\\n" for row in rows)
-    return (f"\\begin{{longtable}}{{{spec}}}\n{head} \\\\\n\\hline\n\\endhead\n{lines}"
-            "\\end{longtable}\n")
+    return (
+        f"\\begin{{longtable}}{{{spec}}}\n{head} \\\\\n\\hline\n\\endhead\n{lines}"
+        "\\end{longtable}\n"
+    )
 
 
 def model_section(model: Model) -> str:
     spec = model.spec
-    facts = [(label, escape_text(value)) for label, value in (
-        ("Description", spec.description), ("Objective", spec.objective),
-        ("Domain", spec.domain if spec.domain != "generic" else ""),
-        ("Boundary includes", ", ".join(spec.includes)),
-        ("Boundary excludes", ", ".join(spec.excludes))) if value]
+    facts = [
+        (label, escape_text(value))
+        for label, value in (
+            ("Description", spec.description),
+            ("Objective", spec.objective),
+            ("Domain", spec.domain if spec.domain != "generic" else ""),
+            ("Boundary includes", ", ".join(spec.includes)),
+            ("Boundary excludes", ", ".join(spec.excludes)),
+        )
+        if value
+    ]
     if not facts:  # an empty description list is a LaTeX error
         return _section("Model", "The spec gives no description.\n")
     items = "".join(f"  \\item[{label}] {value}\n" for label, value in facts)
@@ -175,8 +206,9 @@ def model_section(model: Model) -> str:
 
 def assumptions_section(model: Model) -> str:
     assumptions = [escape_text(a) for a in model.spec.assumptions]
-    return _section("Assumptions", _itemize(assumptions) if assumptions else
-                    "The spec states no assumptions.\n")
+    return _section(
+        "Assumptions", _itemize(assumptions) if assumptions else "The spec states no assumptions.\n"
+    )
 
 
 def variables_section(model: Model, show: LatexModel) -> str:
@@ -187,31 +219,57 @@ def variables_section(model: Model, show: LatexModel) -> str:
     for state in model.state_space.states:
         base = state.meaning.name.rstrip("'")
         order = len(state.meaning.name) - len(base)
-        described = escape_text(next((c.description for c in spec.coordinates
-                                      if c.name == base), ""))
+        described = escape_text(
+            next((c.description for c in spec.coordinates if c.name == base), "")
+        )
         if base in meanings:
-            described = (f"${show.symbol(meanings[base])}$, rate of "
-                         f"${show.symbol(meanings[base].rstrip(chr(39)))}$")
+            described = (
+                f"${show.symbol(meanings[base])}$, rate of "
+                f"${show.symbol(meanings[base].rstrip(chr(39)))}$"
+            )
         if order:
-            described = (f"time derivative of ${show.symbol(base)}$" if order == 1 else
-                         f"derivative {order} of ${show.symbol(base)}$")
+            described = (
+                f"time derivative of ${show.symbol(base)}$"
+                if order == 1
+                else f"derivative {order} of ${show.symbol(base)}$"
+            )
         meaning = f"${show.expr(state.meaning)}$" + (f" ({described})" if described else "")
         rows.append(("state", f"${show.symbol(state.name)}$", meaning, ""))
     for quantity in (*spec.references, *spec.inputs, *spec.disturbances):
-        rows.append((_ROLE_TITLE[quantity.role], f"${show.symbol(quantity.name)}$",
-                     escape_text(quantity.description), escape_text(quantity.unit)))
+        rows.append(
+            (
+                _ROLE_TITLE[quantity.role],
+                f"${show.symbol(quantity.name)}$",
+                escape_text(quantity.description),
+                escape_text(quantity.unit),
+            )
+        )
     for output in spec.outputs:
         described = f" ({escape_text(output.description)})" if output.description else ""
-        rows.append(("output", f"${show.symbol(output.name)}$", f"${show.expr(output.expr)}$"
-                     + described, ""))
+        rows.append(
+            (
+                "output",
+                f"${show.symbol(output.name)}$",
+                f"${show.expr(output.expr)}$" + described,
+                "",
+            )
+        )
     for parameter in spec.parameters:
         symbol = show.expr(parameter.symbol)
         if parameter.definition is not None:
             symbol += f" = {show.expr(parameter.definition)}"
-        rows.append(("parameter", f"${symbol}$", escape_text(parameter.description),
-                     escape_text(parameter.unit)))
-    return _section("Variables (Lecture 2, Table 1)", _table(
-        ("Role", "Symbol", "Meaning", "Unit"), (0.15, 0.15, 0.42, 0.16), rows))
+        rows.append(
+            (
+                "parameter",
+                f"${symbol}$",
+                escape_text(parameter.description),
+                escape_text(parameter.unit),
+            )
+        )
+    return _section(
+        "Variables (Lecture 2, Table 1)",
+        _table(("Role", "Symbol", "Meaning", "Unit"), (0.15, 0.15, 0.42, 0.16), rows),
+    )
 
 
 def forces_section(model: Model, show: LatexModel) -> str:
@@ -219,7 +277,8 @@ def forces_section(model: Model, show: LatexModel) -> str:
     coordinates = []
     for coordinate in model.spec.coordinates:
         text = f"${show.symbol(coordinate.name)}$: " + escape_text(
-            coordinate.description or coordinate.name)
+            coordinate.description or coordinate.name
+        )
         if coordinate.positive:
             text += f"; positive {escape_text(coordinate.positive)}"
         coordinates.append(text)
@@ -230,13 +289,21 @@ def forces_section(model: Model, show: LatexModel) -> str:
         places.setdefault(where, []).append(loads)
     title = "; ".join(f"{' and '.join(loads)} {where}" for where, loads in places.items())
     if derivation.balances:
-        rows = [(escape_text(b.body or b.coordinate), escape_text(f.label),
-                 f"${show.expr(f.value)}$") for b in derivation.balances for f in b.forces]
-        rows += [(escape_text(b.body or b.coordinate), "(none)", "$0$")
-                 for b in derivation.balances if not b.forces]
+        rows = [
+            (escape_text(b.body or b.coordinate), escape_text(f.label), f"${show.expr(f.value)}$")
+            for b in derivation.balances
+            for f in b.forces
+        ]
+        rows += [
+            (escape_text(b.body or b.coordinate), "(none)", "$0$")
+            for b in derivation.balances
+            if not b.forces
+        ]
         header = ("Body" if set(places) == {"on each body"} else "Body or loop", "Load", "Value")
-        body += ["Free-body diagram: each load along the positive direction of its coordinate.\n",
-                 _table(header, (0.22, 0.38, 0.28), rows)]
+        body += [
+            "Free-body diagram: each load along the positive direction of its coordinate.\n",
+            _table(header, (0.22, 0.38, 0.28), rows),
+        ]
     title = title or "loads on each body"
     return _section(title[0].upper() + title[1:], *body)
 
@@ -245,11 +312,18 @@ def law_section(model: Model, show: LatexModel) -> str:
     derivation = model.derivation
     body = []
     if derivation.balances:
-        rows = [(show.expr(b.inertia_term), signed_sum([show.expr(f.value) for f in b.forces])
-                 + rf" && \text{{({escape_text(b.body or b.coordinate)})}}")
-                for b in derivation.balances]
-        body += [f"{escape_text(derivation.law)}, summing the loads on each body:\n",
-                 align(rows, False)]
+        rows = [
+            (
+                show.expr(b.inertia_term),
+                signed_sum([show.expr(f.value) for f in b.forces])
+                + rf" && \text{{({escape_text(b.body or b.coordinate)})}}",
+            )
+            for b in derivation.balances
+        ]
+        body += [
+            f"{escape_text(derivation.law)}, summing the loads on each body:\n",
+            align(rows, False),
+        ]
     else:
         body.append(f"The spec gives its equations directly ({escape_text(derivation.law)}).\n")
     body += [f"\n\\noindent Note: {escape_text(note)}\n" for note in derivation.notes]
@@ -261,20 +335,32 @@ def state_section(model: Model, show: LatexModel) -> str:
     if model.state_space.matrices is not None:
         body += ["The model is linear time-invariant:\n", matrices_block(model, show)]
     else:
-        body.append("The model is not linear time-invariant, so it has no $A$, $B$, $C$, $D$ "
-                    "matrices.\n")
+        body.append(
+            "The model is not linear time-invariant, so it has no $A$, $B$, $C$, $D$ matrices.\n"
+        )
     return _section("State form (Lecture 2, \\ensuremath{\\S}8)", *body)
 
 
 def standalone_latex(model: Model) -> str:
     """A complete amsmath document: the derivation written up, ready to compile."""
     show = LatexModel(model)
-    return "".join([
-        PREAMBLE, "\n\\begin{document}\n",
-        rf"\begin{{center}}{{\Large\bfseries {escape_text(model.spec.name)}}}\end{{center}}",
-        "\n", model_section(model), assumptions_section(model),
-        variables_section(model, show), forces_section(model, show), law_section(model, show),
-        _section("Governing equations", ode_block(model, show)),
-        _section("Classification (Lecture 2, \\ensuremath{\\S}7)",
-                 _itemize(reasons_latex(model, show))),
-        state_section(model, show), "\n\\end{document}\n"])
+    return "".join(
+        [
+            PREAMBLE,
+            "\n\\begin{document}\n",
+            rf"\begin{{center}}{{\Large\bfseries {escape_text(model.spec.name)}}}\end{{center}}",
+            "\n",
+            model_section(model),
+            assumptions_section(model),
+            variables_section(model, show),
+            forces_section(model, show),
+            law_section(model, show),
+            _section("Governing equations", ode_block(model, show)),
+            _section(
+                "Classification (Lecture 2, \\ensuremath{\\S}7)",
+                _itemize(reasons_latex(model, show)),
+            ),
+            state_section(model, show),
+            "\n\\end{document}\n",
+        ]
+    )

@@ -1,4 +1,5 @@
 """Equations of a model as text: canonical ODEs, state equations, matrices, in either form."""
+
 from __future__ import annotations
 
 from collections.abc import Sequence
@@ -39,21 +40,24 @@ class ModelPrinter:
 
     def state_equations(self) -> list[str]:
         form = self.model.state_space
-        return [f"{self.symbol(s.name + chr(39))} = {self.terms(f)}"
-                for s, f in zip(form.states, form.f_terms)]
+        return [
+            f"{self.symbol(s.name + chr(39))} = {self.terms(f)}"
+            for s, f in zip(form.states, form.f_terms)
+        ]
 
     def output_equations(self) -> list[str]:
         form = self.model.state_space
         return [f"{self.symbol(n)} = {self.terms(h)}" for n, h in zip(form.outputs, form.h_terms)]
 
     def matrix_rows(self, matrix: Matrix) -> list[list[str]]:
-        return [[self.expr(matrix.get(i, j)) for j in range(matrix.cols)]
-                for i in range(matrix.rows)]
+        return [
+            [self.expr(matrix.get(i, j)) for j in range(matrix.cols)] for i in range(matrix.rows)
+        ]
 
 
 def matrix_block(name: str, rows: Sequence[Sequence[str]]) -> list[str]:
     """A = [ 0     1    ]
-           [ -k/m  -b/m ]"""
+    [ -k/m  -b/m ]"""
     if not rows or not rows[0]:
         return [f"{name} = [] (empty)"]
     widths = [max(len(row[j]) for row in rows) for j in range(len(rows[0]))]

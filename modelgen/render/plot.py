@@ -3,6 +3,7 @@
 The files are made reproducible: no creation date or software version in their metadata, and a
 fixed salt for SVG element ids, so the same run writes the same bytes.
 """
+
 from __future__ import annotations
 
 import io
@@ -16,20 +17,27 @@ from ..expr.printer import display_name
 FORMATS = ("png", "svg")
 
 
-def plot_response(columns: Sequence[str], rows: Sequence[Sequence[float]], path: str,
-                  curves: Sequence[str], title: str) -> None:
+def plot_response(
+    columns: Sequence[str],
+    rows: Sequence[Sequence[float]],
+    path: str,
+    curves: Sequence[str],
+    title: str,
+) -> None:
     """Plot ``curves`` (column names) against t and write the figure to ``path``."""
     extension = os.path.splitext(path)[1].lower().lstrip(".")
     if extension not in FORMATS:
-        raise ModelgenError(f"--plot writes .png or .svg files, not '{os.path.basename(path)}'",
-                            Location("--plot"))
+        raise ModelgenError(
+            f"--plot writes .png or .svg files, not '{os.path.basename(path)}'", Location("--plot")
+        )
     try:
         import matplotlib
         from matplotlib.backends.backend_agg import FigureCanvasAgg
         from matplotlib.figure import Figure
     except ImportError:
-        raise ModelgenError("plotting needs matplotlib: install modelgen[sim] "
-                            "(pip install 'modelgen[sim]')") from None
+        raise ModelgenError(
+            "plotting needs matplotlib: install modelgen[sim] (pip install 'modelgen[sim]')"
+        ) from None
     times = [row[0] for row in rows]
     with matplotlib.rc_context({"svg.hashsalt": "modelgen", "svg.fonttype": "path"}):
         figure = Figure(figsize=(7, 4), dpi=100)

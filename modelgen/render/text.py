@@ -1,4 +1,5 @@
 """The derive report as text sections, in the order of the lecture's workflow (§5, §10)."""
+
 from __future__ import annotations
 
 from ..analysis.classify import classify
@@ -7,8 +8,12 @@ from ..laws.derivation import Balance
 from .document import Lines, Section, Table
 from .math import ModelPrinter, matrix_block
 
-_ROLE_TITLE = {"reference": "reference", "input": "control input", "disturbance": "disturbance",
-               "parameter": "parameter"}
+_ROLE_TITLE = {
+    "reference": "reference",
+    "input": "control input",
+    "disturbance": "disturbance",
+    "parameter": "parameter",
+}
 DENSE_LIMIT = 12  # matrices with more rows or columns are summarised, not printed in full
 
 
@@ -42,29 +47,57 @@ def roles_section(model: Model, show: ModelPrinter) -> Section:
         if base in meanings:
             described = f"{show.symbol(meanings[base])}, rate of {meanings[base].rstrip(chr(39))}"
         if order:
-            described = f"time derivative of {show.symbol(base)}" if order == 1 else (
-                f"derivative {order} of {show.symbol(base)}")
-        rows.append(("state", show.symbol(state.name), f"{meaning}" + (
-            f" ({described})" if described else ""), ""))
+            described = (
+                f"time derivative of {show.symbol(base)}"
+                if order == 1
+                else (f"derivative {order} of {show.symbol(base)}")
+            )
+        rows.append(
+            (
+                "state",
+                show.symbol(state.name),
+                f"{meaning}" + (f" ({described})" if described else ""),
+                "",
+            )
+        )
     for quantity in (*spec.references, *spec.inputs, *spec.disturbances):
-        rows.append((_ROLE_TITLE[quantity.role], show.symbol(quantity.name),
-                     quantity.description, quantity.unit))
+        rows.append(
+            (
+                _ROLE_TITLE[quantity.role],
+                show.symbol(quantity.name),
+                quantity.description,
+                quantity.unit,
+            )
+        )
     for output in spec.outputs:
-        rows.append(("output", show.symbol(output.name),
-                     f"{show.expr(output.expr)}" + (f" ({output.description})"
-                                                    if output.description else ""), ""))
+        rows.append(
+            (
+                "output",
+                show.symbol(output.name),
+                f"{show.expr(output.expr)}"
+                + (f" ({output.description})" if output.description else ""),
+                "",
+            )
+        )
     for parameter in spec.parameters:
-        symbol = show.expr(parameter.symbol) if parameter.definition is None else (
-            f"{show.expr(parameter.symbol)} = {show.expr(parameter.definition)}")
+        symbol = (
+            show.expr(parameter.symbol)
+            if parameter.definition is None
+            else (f"{show.expr(parameter.symbol)} = {show.expr(parameter.definition)}")
+        )
         rows.append(("parameter", symbol, parameter.description, parameter.unit))
-    return Section("Quantities (Lecture 2, Table 1)",
-                   (Table(("role", "symbol", "meaning", "unit"), tuple(rows)),))
+    return Section(
+        "Quantities (Lecture 2, Table 1)",
+        (Table(("role", "symbol", "meaning", "unit"), tuple(rows)),),
+    )
 
 
 # What Step 2 lists for each kind of balance: title, and the columns (place, item, value).
 _DIAGRAMS = {
-    "voltage": ("Step 2. Element voltages around each loop (drops along the loop's direction)",
-                ("loop", "element", "voltage")),
+    "voltage": (
+        "Step 2. Element voltages around each loop (drops along the loop's direction)",
+        ("loop", "element", "voltage"),
+    ),
     "current": ("Step 2. Element currents leaving each node", ("node", "element", "current")),
 }
 _LOADS = {("force",): "forces", ("torque",): "torques"}
@@ -102,8 +135,14 @@ def steps_section(model: Model, show: ModelPrinter) -> Section:
         if coordinate.positive:
             text += f"; positive {coordinate.positive}"
         coordinate_lines.append(text)
-    blocks.append(Lines(("Step 1. Coordinates and sign conventions:",
-                         *(f"  {line}" for line in coordinate_lines))))
+    blocks.append(
+        Lines(
+            (
+                "Step 1. Coordinates and sign conventions:",
+                *(f"  {line}" for line in coordinate_lines),
+            )
+        )
+    )
     if derivation.balances:
         blocks.extend(_diagram_blocks(derivation.balances, show))
         law_lines = [f"Step 3. Apply {derivation.law}:"]
@@ -133,9 +172,11 @@ def equations_section(model: Model, show: ModelPrinter) -> Section:
 
 def classification_section(model: Model) -> Section:
     c = classify(model.odes, model.variables, model.order_names, display=True)
-    lines = [f"order: {c.order} ({c.reasons['order']})",
-             f"initial conditions: {', '.join(c.initial_conditions)}",
-             c.reasons["linearity"]]
+    lines = [
+        f"order: {c.order} ({c.reasons['order']})",
+        f"initial conditions: {', '.join(c.initial_conditions)}",
+        c.reasons["linearity"],
+    ]
     if "smoothness" in c.reasons:
         lines.append(c.reasons["smoothness"])
     lines.append(c.reasons["time"])
@@ -148,8 +189,12 @@ def state_section(model: Model, show: ModelPrinter) -> Section:
     state_vector = ", ".join(show.expr(s.meaning) for s in form.states)
     names = ", ".join(show.symbol(s.name) for s in form.states)
     blocks: list[Lines | Table] = [
-        Lines((f"x = [{names}] = [{state_vector}]",
-               *(f"{show.symbol(s.name)} = {show.expr(s.meaning)}" for s in form.states))),
+        Lines(
+            (
+                f"x = [{names}] = [{state_vector}]",
+                *(f"{show.symbol(s.name)} = {show.expr(s.meaning)}" for s in form.states),
+            )
+        ),
         Lines(tuple(show.state_equations()), math=True),
     ]
     if form.outputs:
@@ -162,8 +207,14 @@ def state_section(model: Model, show: ModelPrinter) -> Section:
             vectors.append(f"y = [{', '.join(show.symbol(n) for n in form.outputs)}]")
         state_law = "x' = A x + B u + E d" if form.disturbances else "x' = A x + B u"
         output_law = ", y = C x + D u" + (" + F d" if form.disturbances else "")
-        blocks.append(Lines((f"LTI: {state_law}{output_law if form.outputs else ''}   with "
-                             + "; ".join(vectors),)))
+        blocks.append(
+            Lines(
+                (
+                    f"LTI: {state_law}{output_law if form.outputs else ''}   with "
+                    + "; ".join(vectors),
+                )
+            )
+        )
         matrix_lines: list[str] = []
         # A parameter named B or C (cruise control's B, the RLC's C) must not read as a matrix.
         clash = bool(set(form.matrices) & set(model.spec.namespace.names()))
@@ -172,14 +223,22 @@ def state_section(model: Model, show: ModelPrinter) -> Section:
             if matrix.rows == 0 or matrix.cols == 0:
                 continue
             if max(matrix.rows, matrix.cols) > DENSE_LIMIT:
-                matrix_lines.append(f"{name}: {matrix.rows}x{matrix.cols}, "
-                                    f"{len(matrix.entries)} nonzero entries (see --format json)")
+                matrix_lines.append(
+                    f"{name}: {matrix.rows}x{matrix.cols}, "
+                    f"{len(matrix.entries)} nonzero entries (see --format json)"
+                )
             else:
                 matrix_lines.extend(matrix_block(name, show.matrix_rows(matrix)))
         blocks.append(Lines(tuple(matrix_lines), math=True))
         if form.constant is not None:
-            blocks.append(Lines(("constant forcing K (x' = A x + B u + E d + K): "
-                                 + ", ".join(show.expr(k) for k in form.constant),)))
+            blocks.append(
+                Lines(
+                    (
+                        "constant forcing K (x' = A x + B u + E d + K): "
+                        + ", ".join(show.expr(k) for k in form.constant),
+                    )
+                )
+            )
     else:
         blocks.append(Lines(("no A, B, C, D: the model is not linear time-invariant",)))
     return Section("State form (Lecture 2, §8)", tuple(blocks))
@@ -187,9 +246,14 @@ def state_section(model: Model, show: ModelPrinter) -> Section:
 
 def derive_sections(model: Model, display: bool = True) -> list[Section]:
     show = ModelPrinter(model, display)
-    return [summary_section(model), roles_section(model, show), steps_section(model, show),
-            equations_section(model, show), classification_section(model),
-            state_section(model, show)]
+    return [
+        summary_section(model),
+        roles_section(model, show),
+        steps_section(model, show),
+        equations_section(model, show),
+        classification_section(model),
+        state_section(model, show),
+    ]
 
 
 def classify_sections(model: Model, display: bool = True) -> list[Section]:

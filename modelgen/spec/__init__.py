@@ -1,4 +1,5 @@
 """Spec loading: YAML text to a validated, located Spec."""
+
 from .load import load_spec
 from .model import Coordinate, GivenEquation, Output, Parameter, Signal, Spec
 

@@ -1,4 +1,5 @@
 """Elements of a spec: each element's fields, validated by the kind its class declares."""
+
 from __future__ import annotations
 
 from typing import Any
@@ -15,8 +16,9 @@ from .yamltree import YNode
 class ElementReader(Reader):
     """Reads the ``elements`` list through the element registry."""
 
-    def elements(self, node: YNode | None, coordinates: tuple[Coordinate, ...]) -> tuple[
-            Element, ...]:
+    def elements(
+        self, node: YNode | None, coordinates: tuple[Coordinate, ...]
+    ) -> tuple[Element, ...]:
         if node is None or node.value is None:
             return ()
         if not isinstance(node.value, list):
@@ -33,23 +35,27 @@ class ElementReader(Reader):
                         self.namespace.add(name, signal_entry("element quantity", name, 1))
         return tuple(result)
 
-    def element(self, item: YNode, types: dict[str, type[Element]],
-                coordinates: tuple[Coordinate, ...]) -> Element | None:
+    def element(
+        self, item: YNode, types: dict[str, type[Element]], coordinates: tuple[Coordinate, ...]
+    ) -> Element | None:
         if not isinstance(item.value, dict):
-            self.errors.add(f"each element must be a mapping with a 'type', not {item.kind()}",
-                            item.loc)
+            self.errors.add(
+                f"each element must be a mapping with a 'type', not {item.kind()}", item.loc
+            )
             return None
         fields = item.value
         type_node = fields.get("type")
         if type_node is None:
-            self.errors.add(f"element has no 'type'; known types: {', '.join(sorted(types))}",
-                            item.loc)
+            self.errors.add(
+                f"element has no 'type'; known types: {', '.join(sorted(types))}", item.loc
+            )
             return None
         type_name = type_node.raw
         cls = types.get(type_name)
         if cls is None:
             hint = did_you_mean(type_name, list(types)) or (
-                f"; known types: {', '.join(sorted(types))}")
+                f"; known types: {', '.join(sorted(types))}"
+            )
             self.errors.add(f"unknown element type '{type_name}'{hint}", type_node.loc)
             return None
         self.check_keys(item, cls.fields, f"a {type_name}", extra=("type",))
@@ -59,8 +65,9 @@ class ElementReader(Reader):
             field_node = fields.get(spec.name)
             if field_node is None:
                 if spec.required:
-                    self.errors.add(f"a {type_name} needs '{spec.name}' ({spec.description})",
-                                    item.loc)
+                    self.errors.add(
+                        f"a {type_name} needs '{spec.name}' ({spec.description})", item.loc
+                    )
                     ok = False
                 elif spec.default is not None:
                     values[spec.name] = spec.default
@@ -74,14 +81,18 @@ class ElementReader(Reader):
         if ok and exclusive:
             given = [name for name in exclusive if name in values]
             if len(given) != 1:
-                self.errors.add(f"a {type_name} needs exactly one of "
-                                f"{' or '.join(repr(n) for n in exclusive)}", item.loc)
+                self.errors.add(
+                    f"a {type_name} needs exactly one of {' or '.join(repr(n) for n in exclusive)}",
+                    item.loc,
+                )
                 ok = False
         if ok and cls.kind == "weight" and "mass" not in values:
             coordinate = next(c for c in coordinates if c.name == values["on"])
             if coordinate.inertia is None:
-                self.errors.add(f"a weight on '{coordinate.name}' needs 'mass': that body "
-                                "declares no inertia", item.loc)
+                self.errors.add(
+                    f"a weight on '{coordinate.name}' needs 'mass': that body declares no inertia",
+                    item.loc,
+                )
                 ok = False
         if not ok:
             return None
@@ -100,7 +111,8 @@ class ElementReader(Reader):
         if spec.kind == "law":
             if self._law_space is None:
                 self._law_space = self.parameter_namespace().with_entries(
-                    {DELTA: signal_entry("stretch", DELTA, 1)})
+                    {DELTA: signal_entry("stretch", DELTA, 1)}
+                )
             return self.expression(node, self._law_space, what)
         if spec.kind == "coordinate":
             return self.coordinate_name(node, what)
@@ -109,8 +121,7 @@ class ElementReader(Reader):
         if spec.kind == "direction":
             text = self.text(node, what)
             if text not in ("positive", "negative"):
-                self.errors.add(f"{what} must be 'positive' or 'negative', not '{text}'",
-                                node.loc)
+                self.errors.add(f"{what} must be 'positive' or 'negative', not '{text}'", node.loc)
                 return None
             return text
         if spec.kind == "nodes":
@@ -126,8 +137,11 @@ class ElementReader(Reader):
             return entry.base
         known = [n for n, e in self.namespace.entries.items() if e.kind == "coordinate"]
         role = self.declared.get(name, ("",))[0]
-        reason = f"'{name}' is a {role}, not a coordinate" if role else (
-            f"unknown coordinate '{name}'{did_you_mean(name, known)}")
+        reason = (
+            f"'{name}' is a {role}, not a coordinate"
+            if role
+            else (f"unknown coordinate '{name}'{did_you_mean(name, known)}")
+        )
         self.errors.add(f"{what}: {reason}", node.loc)
         return None
 
@@ -146,12 +160,20 @@ class ElementReader(Reader):
             elif entry is not None and entry.kind in ("input", "disturbance"):
                 ends.append(End(name, "signal"))
             else:
-                known = [n for n, e in self.namespace.entries.items()
-                         if e.kind in ("coordinate", "input", "disturbance")] + ["ground"]
+                known = [
+                    n
+                    for n, e in self.namespace.entries.items()
+                    if e.kind in ("coordinate", "input", "disturbance")
+                ] + ["ground"]
                 role = self.declared.get(name, ("",))[0]
-                reason = (f"'{name}' is a {role}; an end is a coordinate, 'ground', or an "
-                          "input or disturbance that moves it") if role else (
-                    f"unknown end '{name}'{did_you_mean(name, known)}")
+                reason = (
+                    (
+                        f"'{name}' is a {role}; an end is a coordinate, 'ground', or an "
+                        "input or disturbance that moves it"
+                    )
+                    if role
+                    else (f"unknown end '{name}'{did_you_mean(name, known)}")
+                )
                 self.errors.add(f"{what}: {reason}", item.loc)
                 return None
         first, second = ends
@@ -167,14 +189,16 @@ class ElementReader(Reader):
 
     def nodes(self, node: YNode, what: str) -> tuple[str, str] | None:
         if not isinstance(node.value, list) or len(node.value) != 2:
-            self.errors.add(f"{what} must be a list of two nodes, such as [n1, ground]",
-                            node.loc)
+            self.errors.add(f"{what} must be a list of two nodes, such as [n1, ground]", node.loc)
             return None
         names = []
         for item in node.value:
             name = "ground" if item.raw in ("0", "ground", "gnd") else item.raw
-            if isinstance(item.value, (dict, list)) or item.value is None or (
-                    name != "ground" and not IDENTIFIER.match(name) and not name.isdigit()):
+            if (
+                isinstance(item.value, (dict, list))
+                or item.value is None
+                or (name != "ground" and not IDENTIFIER.match(name) and not name.isdigit())
+            ):
                 self.errors.add(f"{what}: '{item.value}' is not a valid node name", item.loc)
                 return None
             names.append(name)

@@ -3,6 +3,7 @@
 This table is the single source of the JSON Schema (``schema.py``), the docs, and the checks
 of unknown keys in ``load.py``.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -22,35 +23,84 @@ TOP_LEVEL: tuple[Key, ...] = (
     Key("version", "integer", "spec format version (1)", example=1),
     Key("name", "text", "the model's name (required)", example="mass_spring_damper"),
     Key("description", "text", "one line on what the model is", example="Lecture 2, Eq. (8)"),
-    Key("domain", "choice", "the physical domain",
-        ("translational", "rotational", "electrical", "mixed", "generic"), "translational"),
+    Key(
+        "domain",
+        "choice",
+        "the physical domain",
+        ("translational", "rotational", "electrical", "mixed", "generic"),
+        "translational",
+    ),
     Key("objective", "text", "what behaviour the model must predict (Lecture 2 §10, step 1)"),
-    Key("boundary", "boundary", "what is inside the model and what is left out",
-        example={"includes": ["mass", "spring"], "excludes": ["actuator dynamics"]}),
-    Key("assumptions", "text_list", "the modelling assumptions, in words",
-        example=["linear spring", "viscous damper"]),
-    Key("parameters", "declarations", "the parameters θ: physical constants",
-        example={"m": {"description": "mass", "unit": "kg"}}),
-    Key("inputs", "declarations", "control inputs u: what the controller manipulates",
-        example={"u": {"description": "control force", "unit": "N"}}),
-    Key("disturbances", "declarations", "disturbances d: inputs not commanded by the controller",
-        example={"d": {"description": "disturbance force", "unit": "N"}}),
-    Key("reference", "declarations", "references r: desired outputs; outside the plant",
-        example={"r": {"description": "desired position", "tracks": "y"}}),
-    Key("coordinates", "declarations", "generalized coordinates with their sign conventions",
-        example={"q": {"body": "mass", "inertia": "m", "positive": "right"}}),
+    Key(
+        "boundary",
+        "boundary",
+        "what is inside the model and what is left out",
+        example={"includes": ["mass", "spring"], "excludes": ["actuator dynamics"]},
+    ),
+    Key(
+        "assumptions",
+        "text_list",
+        "the modelling assumptions, in words",
+        example=["linear spring", "viscous damper"],
+    ),
+    Key(
+        "parameters",
+        "declarations",
+        "the parameters θ: physical constants",
+        example={"m": {"description": "mass", "unit": "kg"}},
+    ),
+    Key(
+        "inputs",
+        "declarations",
+        "control inputs u: what the controller manipulates",
+        example={"u": {"description": "control force", "unit": "N"}},
+    ),
+    Key(
+        "disturbances",
+        "declarations",
+        "disturbances d: inputs not commanded by the controller",
+        example={"d": {"description": "disturbance force", "unit": "N"}},
+    ),
+    Key(
+        "reference",
+        "declarations",
+        "references r: desired outputs; outside the plant",
+        example={"r": {"description": "desired position", "tracks": "y"}},
+    ),
+    Key(
+        "coordinates",
+        "declarations",
+        "generalized coordinates with their sign conventions",
+        example={"q": {"body": "mass", "inertia": "m", "positive": "right"}},
+    ),
     Key("elements", "elements", "the physical elements (springs, dampers, sources, ...)"),
-    Key("equations", "text_list", "ODEs written out directly instead of elements",
-        example=["T*y' + y = K*u"]),
-    Key("outputs", "outputs", "outputs y: measured or of interest, as expressions",
-        example={"y": "q"}),
-    Key("states", "states", "names for the state variables, in order (default x1, x2, ...)",
-        example=["x1", "x2"]),
-    Key("method", "choice", "circuit analysis method: loop (mesh) or node", ("loop", "node"),
-        "loop"),
-    Key("mistakes", "mistakes", "anticipated wrong answers and the feedback `modelgen check` "
-        "gives for each", example=[{"answer": "m*q'' + k*q = u + d",
-                                    "feedback": "you left out the damper"}]),
+    Key(
+        "equations",
+        "text_list",
+        "ODEs written out directly instead of elements",
+        example=["T*y' + y = K*u"],
+    ),
+    Key(
+        "outputs",
+        "outputs",
+        "outputs y: measured or of interest, as expressions",
+        example={"y": "q"},
+    ),
+    Key(
+        "states",
+        "states",
+        "names for the state variables, in order (default x1, x2, ...)",
+        example=["x1", "x2"],
+    ),
+    Key(
+        "method", "choice", "circuit analysis method: loop (mesh) or node", ("loop", "node"), "loop"
+    ),
+    Key(
+        "mistakes",
+        "mistakes",
+        "anticipated wrong answers and the feedback `modelgen check` gives for each",
+        example=[{"answer": "m*q'' + k*q = u + d", "feedback": "you left out the damper"}],
+    ),
 )
 
 # The fields each kind of declaration entry may hold (an entry may also be a bare description).
@@ -58,39 +108,74 @@ ENTRY_FIELDS: dict[str, tuple[Key, ...]] = {
     "parameters": (
         Key("description", "text", "what the parameter is"),
         Key("unit", "text", "its SI unit, e.g. N*s/m"),
-        Key("value", "number_or_expression", "a nominal number, or a definition in terms of "
-            "other parameters and t (k0*(1 + e*cos(w*t)))"),
+        Key(
+            "value",
+            "number_or_expression",
+            "a nominal number, or a definition in terms of "
+            "other parameters and t (k0*(1 + e*cos(w*t)))",
+        ),
         Key("time_varying", "bool", "true when the parameter changes with time: m(t)"),
-        Key("positive", "bool", "false when the parameter may be zero or negative "
-            "(default true)"),
+        Key("positive", "bool", "false when the parameter may be zero or negative (default true)"),
     ),
-    "inputs": (Key("description", "text", "what the input is"),
-               Key("unit", "text", "its SI unit")),
-    "disturbances": (Key("description", "text", "what the disturbance is"),
-                     Key("unit", "text", "its SI unit")),
-    "reference": (Key("description", "text", "what the reference is"),
-                  Key("unit", "text", "its SI unit"),
-                  Key("tracks", "name", "the output it is the desired value of")),
+    "inputs": (Key("description", "text", "what the input is"), Key("unit", "text", "its SI unit")),
+    "disturbances": (
+        Key("description", "text", "what the disturbance is"),
+        Key("unit", "text", "its SI unit"),
+    ),
+    "reference": (
+        Key("description", "text", "what the reference is"),
+        Key("unit", "text", "its SI unit"),
+        Key("tracks", "name", "the output it is the desired value of"),
+    ),
     "coordinates": (
         Key("description", "text", "what the coordinate measures"),
         Key("body", "text", "the body (or loop) it belongs to"),
         Key("inertia", "expression", "the body's mass or inertia (m, J, m(t))"),
         Key("positive", "text", "its positive direction: right, up, counterclockwise, ..."),
         Key("unit", "text", "its unit (default m, rad or C by domain)"),
-        Key("velocity", "name", "a name for its rate (v, omega, i), used when the model is "
-            "written in velocity"),
-        Key("domain", "choice", "translational, rotational, electrical or generic",
-            ("translational", "rotational", "electrical", "generic")),
+        Key(
+            "velocity",
+            "name",
+            "a name for its rate (v, omega, i), used when the model is written in velocity",
+        ),
+        Key(
+            "domain",
+            "choice",
+            "translational, rotational, electrical or generic",
+            ("translational", "rotational", "electrical", "generic"),
+        ),
     ),
 }
-OUTPUT_FIELDS = (Key("value", "expression", "the output as an expression"),
-                 Key("description", "text", "what is measured"),
-                 Key("unit", "text", "its unit"))
-MISTAKE_KINDS = ("ode", "state", "output", "A", "B", "C", "D", "E", "F", "classification",
-                 "order", "initial_conditions")
-MISTAKE_FIELDS = (Key("answer", "text", "the wrong answer, as a student would write it"),
-                  Key("feedback", "text", "what to tell a student who gives it"),
-                  Key("kind", "choice", "which answer it is (default: an ODE if it has '=', "
-                      "else a classification)", MISTAKE_KINDS))
-BOUNDARY_FIELDS = (Key("includes", "text_list", "what the model includes"),
-                   Key("excludes", "text_list", "what is outside the model"))
+OUTPUT_FIELDS = (
+    Key("value", "expression", "the output as an expression"),
+    Key("description", "text", "what is measured"),
+    Key("unit", "text", "its unit"),
+)
+MISTAKE_KINDS = (
+    "ode",
+    "state",
+    "output",
+    "A",
+    "B",
+    "C",
+    "D",
+    "E",
+    "F",
+    "classification",
+    "order",
+    "initial_conditions",
+)
+MISTAKE_FIELDS = (
+    Key("answer", "text", "the wrong answer, as a student would write it"),
+    Key("feedback", "text", "what to tell a student who gives it"),
+    Key(
+        "kind",
+        "choice",
+        "which answer it is (default: an ODE if it has '=', else a classification)",
+        MISTAKE_KINDS,
+    ),
+)
+BOUNDARY_FIELDS = (
+    Key("includes", "text_list", "what the model includes"),
+    Key("excludes", "text_list", "what is outside the model"),
+)

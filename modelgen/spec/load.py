@@ -1,4 +1,5 @@
 """Validate a YAML tree into a Spec, gathering every error of the spec in one pass."""
+
 from __future__ import annotations
 
 from ..errors import ErrorList, Location, SpecError, did_you_mean
@@ -27,8 +28,13 @@ from .model import (
 from .yamltree import YNode, read_tree
 
 MAX_DERIVATIVE = 9
-_SECTION_ROLE = {"parameters": "parameter", "inputs": "input", "disturbances": "disturbance",
-                 "reference": "reference", "coordinates": "coordinate"}
+_SECTION_ROLE = {
+    "parameters": "parameter",
+    "inputs": "input",
+    "disturbances": "disturbance",
+    "reference": "reference",
+    "coordinates": "coordinate",
+}
 _DEFAULT_UNITS = {"translational": "m", "rotational": "rad", "electrical": "C"}
 
 
@@ -47,8 +53,10 @@ class SpecLoader(ElementReader):
     def load(self) -> Spec:
         root = self.tree
         if not isinstance(root.value, dict):
-            raise SpecError(f"a spec is a mapping of fields (name, parameters, ...), not "
-                            f"{root.kind()}", root.loc)
+            raise SpecError(
+                f"a spec is a mapping of fields (name, parameters, ...), not {root.kind()}",
+                root.loc,
+            )
         top = root.value
         self.check_keys(root, TOP_LEVEL, "the spec")
         version = top.get("version")
@@ -59,8 +67,11 @@ class SpecLoader(ElementReader):
             self.errors.add("the spec needs a 'name'", root.loc)
         domain = self.text(top.get("domain"), "domain") or "generic"
         if domain not in DOMAINS:
-            self.errors.add(f"unknown domain '{domain}'{did_you_mean(domain, DOMAINS)}; "
-                            f"use one of {', '.join(DOMAINS)}", top["domain"].loc)
+            self.errors.add(
+                f"unknown domain '{domain}'{did_you_mean(domain, DOMAINS)}; "
+                f"use one of {', '.join(DOMAINS)}",
+                top["domain"].loc,
+            )
             domain = "generic"
         boundary = top.get("boundary")
         boundary_map = self.mapping(boundary, "boundary")
@@ -68,8 +79,7 @@ class SpecLoader(ElementReader):
             self.check_keys(boundary, BOUNDARY_FIELDS, "boundary")
         method = self.text(top.get("method"), "method")
         if method and method not in ("loop", "node"):
-            self.errors.add(f"unknown method '{method}'; use 'loop' or 'node'",
-                            top["method"].loc)
+            self.errors.add(f"unknown method '{method}'; use 'loop' or 'node'", top["method"].loc)
 
         parameters = self.parameters(top.get("parameters"))
         inputs = self.signals(top.get("inputs"), "inputs")
@@ -79,20 +89,26 @@ class SpecLoader(ElementReader):
         elements = self.elements(top.get("elements"), coordinates)
         equations = self.equations(top.get("equations"))
         if elements and equations:
-            self.errors.add("give either elements or equations, not both",
-                            top["equations"].loc)
+            self.errors.add("give either elements or equations, not both", top["equations"].loc)
         outputs = self.outputs(top.get("outputs"), coordinates)
         self.check_references(references, outputs)
         state_names = self.state_names(top.get("states"))
         mistakes = self.mistakes(top.get("mistakes"))
         # A circuit needs none: the Kirchhoff law finds its loops (nodes) itself.
-        if not coordinates and not self.errors.errors and not any(
-                type(e).domain == "electrical" for e in elements):
-            self.errors.add("the spec declares no coordinates; add a 'coordinates' section",
-                            root.loc)
+        if (
+            not coordinates
+            and not self.errors.errors
+            and not any(type(e).domain == "electrical" for e in elements)
+        ):
+            self.errors.add(
+                "the spec declares no coordinates; add a 'coordinates' section", root.loc
+            )
         if not elements and not equations and not self.errors.errors:
-            self.errors.add("the spec has neither elements nor equations; add an 'elements' "
-                            "or an 'equations' section", root.loc)
+            self.errors.add(
+                "the spec has neither elements nor equations; add an 'elements' "
+                "or an 'equations' section",
+                root.loc,
+            )
         description = self.text(top.get("description"), "description")
         objective = self.text(top.get("objective"), "objective")
         includes = self.text_list(boundary_map.get("includes"), "boundary includes")
@@ -101,15 +117,31 @@ class SpecLoader(ElementReader):
         if self.errors.errors:
             raise ErrorList(self.errors.errors)
         return Spec(
-            name=name, file=self.file, description=description, domain=domain,
-            objective=objective, includes=includes, excludes=excludes, assumptions=assumptions,
-            parameters=parameters, inputs=inputs, disturbances=disturbances,
-            references=references, coordinates=coordinates, elements=elements,
-            equations=equations, outputs=outputs, state_names=state_names,
-            method=method, mistakes=mistakes, namespace=self.namespace)
+            name=name,
+            file=self.file,
+            description=description,
+            domain=domain,
+            objective=objective,
+            includes=includes,
+            excludes=excludes,
+            assumptions=assumptions,
+            parameters=parameters,
+            inputs=inputs,
+            disturbances=disturbances,
+            references=references,
+            coordinates=coordinates,
+            elements=elements,
+            equations=equations,
+            outputs=outputs,
+            state_names=state_names,
+            method=method,
+            mistakes=mistakes,
+            namespace=self.namespace,
+        )
 
-    def entries(self, node: YNode | None, section: str) -> list[tuple[str, Location, dict[str,
-                                                                                   YNode]]]:
+    def entries(
+        self, node: YNode | None, section: str
+    ) -> list[tuple[str, Location, dict[str, YNode]]]:
         """The (name, location, fields) of each entry of a declaration section."""
         result = []
         for name, entry in self.mapping(node, section).items():
@@ -125,8 +157,11 @@ class SpecLoader(ElementReader):
                 self.check_keys(entry, ENTRY_FIELDS[section], f"{section} entry '{name}'")
                 fields = entry.value
             else:
-                self.errors.add(f"{section} entry '{name}' must be a mapping of fields or a "
-                                f"description, not {entry.kind()}", entry.loc)
+                self.errors.add(
+                    f"{section} entry '{name}' must be a mapping of fields or a "
+                    f"description, not {entry.kind()}",
+                    entry.loc,
+                )
                 continue
             result.append((name, loc, fields))
         return result
@@ -148,12 +183,16 @@ class SpecLoader(ElementReader):
             value_node = fields.get("value")
             if value_node is not None:
                 if isinstance(value_node.value, (int, float)) and not isinstance(
-                        value_node.value, bool):
+                    value_node.value, bool
+                ):
                     value = float(value_node.value)
                     if positive and value <= 0:
-                        self.errors.add(f"parameter '{name}' is positive but its value is "
-                                        f"{value_node.value}; give a positive value or declare "
-                                        "positive: false", value_node.loc)
+                        self.errors.add(
+                            f"parameter '{name}' is positive but its value is "
+                            f"{value_node.value}; give a positive value or declare "
+                            "positive: false",
+                            value_node.loc,
+                        )
                 else:
                     own = base.with_entries({})
                     own.entries.pop(name, None)
@@ -171,10 +210,20 @@ class SpecLoader(ElementReader):
                 self.namespace.add(name, parameter_entry(name, positive, True))
             else:
                 symbol = symbols.parameter(name, positive)
-            result.append(Parameter(
-                name, "parameter", self.text(fields.get("description"), "description"),
-                self.text(fields.get("unit"), "unit"), loc, symbol, positive, varying, value,
-                definition))
+            result.append(
+                Parameter(
+                    name,
+                    "parameter",
+                    self.text(fields.get("description"), "description"),
+                    self.text(fields.get("unit"), "unit"),
+                    loc,
+                    symbol,
+                    positive,
+                    varying,
+                    value,
+                    definition,
+                )
+            )
         return tuple(result)
 
     def signals(self, node: YNode | None, section: str) -> tuple[Signal, ...]:
@@ -182,9 +231,14 @@ class SpecLoader(ElementReader):
         role = _SECTION_ROLE[section]
         for name, loc, fields in self.entries(node, section):
             self.namespace.add(name, signal_entry(role, name, 2))
-            signal = Signal(name, role, self.text(fields.get("description"), "description"),
-                            self.text(fields.get("unit"), "unit"), loc,
-                            tracks=self.text(fields.get("tracks"), "tracks"))
+            signal = Signal(
+                name,
+                role,
+                self.text(fields.get("description"), "description"),
+                self.text(fields.get("unit"), "unit"),
+                loc,
+                tracks=self.text(fields.get("tracks"), "tracks"),
+            )
             if role == "reference":
                 self.references[name] = signal
             result.append(signal)
@@ -199,25 +253,38 @@ class SpecLoader(ElementReader):
         for name, loc, fields in declared:
             inertia = None
             if "inertia" in fields:
-                inertia = self.expression(fields["inertia"], parameters_only,
-                                          f"the inertia of '{name}'")
+                inertia = self.expression(
+                    fields["inertia"], parameters_only, f"the inertia of '{name}'"
+                )
                 if inertia is not None and (inertia.is_zero or inertia.is_negative):
-                    self.errors.add(f"the inertia of '{name}' is {inertia}; an inertia must be "
-                                    "positive (leave 'inertia' out for a massless point)",
-                                    fields["inertia"].loc)
+                    self.errors.add(
+                        f"the inertia of '{name}' is {inertia}; an inertia must be "
+                        "positive (leave 'inertia' out for a massless point)",
+                        fields["inertia"].loc,
+                    )
             velocity = self.text(fields.get("velocity"), "velocity")
-            if velocity and self.declare(velocity, "velocity of " + name,
-                                         fields["velocity"].loc):
-                self.namespace.add(velocity, signal_entry("coordinate", velocity,
-                                                          MAX_DERIVATIVE, base=name, order=1))
+            if velocity and self.declare(velocity, "velocity of " + name, fields["velocity"].loc):
+                self.namespace.add(
+                    velocity,
+                    signal_entry("coordinate", velocity, MAX_DERIVATIVE, base=name, order=1),
+                )
             own_domain = self.text(fields.get("domain"), "domain") or (
-                domain if domain in ("translational", "rotational", "electrical") else "generic")
-            result.append(Coordinate(
-                name, "coordinate", self.text(fields.get("description"), "description"),
-                self.text(fields.get("unit"), "unit") or _DEFAULT_UNITS.get(own_domain, ""),
-                loc, body=self.text(fields.get("body"), "body"),
-                positive=self.text(fields.get("positive"), "positive"), inertia=inertia,
-                velocity=velocity, domain=own_domain))
+                domain if domain in ("translational", "rotational", "electrical") else "generic"
+            )
+            result.append(
+                Coordinate(
+                    name,
+                    "coordinate",
+                    self.text(fields.get("description"), "description"),
+                    self.text(fields.get("unit"), "unit") or _DEFAULT_UNITS.get(own_domain, ""),
+                    loc,
+                    body=self.text(fields.get("body"), "body"),
+                    positive=self.text(fields.get("positive"), "positive"),
+                    inertia=inertia,
+                    velocity=velocity,
+                    domain=own_domain,
+                )
+            )
         return tuple(result)
 
     # ----- equations, outputs, states -------------------------------------------------------
@@ -236,8 +303,9 @@ class SpecLoader(ElementReader):
             result.append(GivenEquation(lhs, rhs, item.raw, item.loc))
         return tuple(result)
 
-    def outputs(self, node: YNode | None, coordinates: tuple[Coordinate, ...]) -> tuple[
-            Output, ...]:
+    def outputs(
+        self, node: YNode | None, coordinates: tuple[Coordinate, ...]
+    ) -> tuple[Output, ...]:
         result = []
         coordinate_names = {c.name for c in coordinates}
         for name, entry in self.mapping(node, "outputs").items():
@@ -276,39 +344,49 @@ class SpecLoader(ElementReader):
         if node is None or node.value is None:
             return ()
         if not isinstance(node.value, list):
-            self.errors.add(f"mistakes must be a list of {{answer, feedback}}, not "
-                            f"{node.kind()}", node.loc)
+            self.errors.add(
+                f"mistakes must be a list of {{answer, feedback}}, not {node.kind()}", node.loc
+            )
             return ()
         result = []
         for item in node.value:
             if not isinstance(item.value, dict):
-                self.errors.add("each mistake is a mapping with 'answer' and 'feedback'",
-                                item.loc)
+                self.errors.add("each mistake is a mapping with 'answer' and 'feedback'", item.loc)
                 continue
             self.check_keys(item, MISTAKE_FIELDS, "a mistake")
             fields = item.value
             kind = self.text(fields.get("kind"), "kind")
             if kind and kind not in MISTAKE_KINDS:
-                self.errors.add(f"unknown kind '{kind}'{did_you_mean(kind, MISTAKE_KINDS)}; use "
-                                f"one of {', '.join(MISTAKE_KINDS)}", fields["kind"].loc)
+                self.errors.add(
+                    f"unknown kind '{kind}'{did_you_mean(kind, MISTAKE_KINDS)}; use "
+                    f"one of {', '.join(MISTAKE_KINDS)}",
+                    fields["kind"].loc,
+                )
             missing = [key for key in ("answer", "feedback") if key not in fields]
             for key in missing:
                 self.errors.add(f"a mistake needs '{key}'", item.loc)
             if not missing:
                 answer = fields["answer"]
-                result.append(Mistake(self.text(answer, "answer"),
-                                      self.text(fields["feedback"], "feedback"), kind,
-                                      answer.text_start))
+                result.append(
+                    Mistake(
+                        self.text(answer, "answer"),
+                        self.text(fields["feedback"], "feedback"),
+                        kind,
+                        answer.text_start,
+                    )
+                )
         return tuple(result)
 
-    def check_references(self, references: tuple[Signal, ...],
-                         outputs: tuple[Output, ...]) -> None:
+    def check_references(self, references: tuple[Signal, ...], outputs: tuple[Output, ...]) -> None:
         output_names = {o.name for o in outputs}
         for reference in references:
             if reference.tracks and reference.tracks not in output_names:
-                self.errors.add(f"reference '{reference.name}' tracks '{reference.tracks}', "
-                                f"which is not an output"
-                                f"{did_you_mean(reference.tracks, output_names)}", reference.loc)
+                self.errors.add(
+                    f"reference '{reference.name}' tracks '{reference.tracks}', "
+                    f"which is not an output"
+                    f"{did_you_mean(reference.tracks, output_names)}",
+                    reference.loc,
+                )
 
 
 def quantity_roles(spec: Spec) -> list[Quantity]:

@@ -1,4 +1,5 @@
 """The validated spec: frozen records of everything a user declared, each with its location."""
+
 from __future__ import annotations
 
 from dataclasses import dataclass, field

@@ -1,5 +1,6 @@
 """The typed readers a spec loader is built from: text, lists, mappings, expressions and
 declared names, each recording its error (with the place in the file) and going on."""
+
 from __future__ import annotations
 
 import re
@@ -76,19 +77,28 @@ class Reader:
             return {}
         return node.value
 
-    def check_keys(self, node: YNode, allowed: tuple[Key, ...] | tuple[FieldSpec, ...],
-                   what: str, extra: tuple[str, ...] = ()) -> None:
+    def check_keys(
+        self,
+        node: YNode,
+        allowed: tuple[Key, ...] | tuple[FieldSpec, ...],
+        what: str,
+        extra: tuple[str, ...] = (),
+    ) -> None:
         names = [key.name for key in allowed] + list(extra)
         for key, loc in node.keys.items():
             if key not in names:
                 hint = did_you_mean(key, names) or f"; known fields: {', '.join(names)}"
                 self.errors.add(f"unknown field '{key}' in {what}{hint}", loc)
 
-    def expression(self, node: YNode, namespace: Namespace, what: str,
-                   form: str = "expression") -> Any:
+    def expression(
+        self, node: YNode, namespace: Namespace, what: str, form: str = "expression"
+    ) -> Any:
         """Parse an expression-valued node; returns None (and records the error) on failure."""
-        if isinstance(node.value, bool) or node.value is None or isinstance(node.value,
-                                                                            (dict, list)):
+        if (
+            isinstance(node.value, bool)
+            or node.value is None
+            or isinstance(node.value, (dict, list))
+        ):
             self.errors.add(f"{what} must be an expression, not {node.kind()}", node.loc)
             return None
         source = node.raw
@@ -102,19 +112,29 @@ class Reader:
 
     def declare(self, name: str, role: str, loc: Location) -> bool:
         if len(name) > MAX_NAME or not IDENTIFIER.match(name):
-            self.errors.add(f"'{name[:40]}' is not a valid name: use ASCII letters, digits and "
-                            f"'_', starting with a letter, at most {MAX_NAME} characters", loc)
+            self.errors.add(
+                f"'{name[:40]}' is not a valid name: use ASCII letters, digits and "
+                f"'_', starting with a letter, at most {MAX_NAME} characters",
+                loc,
+            )
             return False
         if name in RESERVED or name == DELTA:
-            what = {"t": "the time", "ground": "the fixed ground",
-                    DELTA: "the stretch in force laws", "pi": "the constant pi",
-                    "diff": "the derivative"}.get(name, "a function")
+            what = {
+                "t": "the time",
+                "ground": "the fixed ground",
+                DELTA: "the stretch in force laws",
+                "pi": "the constant pi",
+                "diff": "the derivative",
+            }.get(name, "a function")
             self.errors.add(f"'{name}' is reserved ({what}); choose another name", loc)
             return False
         if name in self.declared:
             first_role, first = self.declared[name]
-            self.errors.add(f"'{name}' is already declared as a {first_role} at line "
-                            f"{first.line}; names must be unique", loc)
+            self.errors.add(
+                f"'{name}' is already declared as a {first_role} at line "
+                f"{first.line}; names must be unique",
+                loc,
+            )
             return False
         self.declared[name] = (role, loc)
         return True
@@ -133,16 +153,23 @@ class Reader:
         for it once per element."""
         count = len(self.namespace.entries)
         if self._parameters is None or self._parameters[0] != count:
-            only = Namespace({name: entry for name, entry in self.namespace.entries.items()
-                              if entry.kind == "parameter"})
+            only = Namespace(
+                {
+                    name: entry
+                    for name, entry in self.namespace.entries.items()
+                    if entry.kind == "parameter"
+                }
+            )
             self._parameters = (count, only)
         return self._parameters[1]
 
     def mentions_reference(self, expr: sympy.Expr, node: YNode) -> bool:
         for name in self.references:
             if expr.has(symbols.signal(name)):
-                self.errors.add(f"'{name}' is the reference: it specifies the desired behaviour "
-                                "and does not enter the plant equations (Lecture 2 §3)",
-                                node.loc)
+                self.errors.add(
+                    f"'{name}' is the reference: it specifies the desired behaviour "
+                    "and does not enter the plant equations (Lecture 2 §3)",
+                    node.loc,
+                )
                 return True
         return False

@@ -1,4 +1,5 @@
 """The JSON Schema of the spec format, generated from the field tables and element registry."""
+
 from __future__ import annotations
 
 from typing import Any
@@ -20,8 +21,12 @@ _KIND_SCHEMA: dict[str, dict[str, Any]] = {
     "coordinate": {"type": "string", "pattern": NAME_PATTERN},
     "direction": {"enum": ["positive", "negative"]},
     "ends": {"type": "array", "items": {"type": "string"}, "minItems": 2, "maxItems": 2},
-    "nodes": {"type": "array", "items": {"type": ["string", "integer"]}, "minItems": 2,
-              "maxItems": 2},
+    "nodes": {
+        "type": "array",
+        "items": {"type": ["string", "integer"]},
+        "minItems": 2,
+        "maxItems": 2,
+    },
 }
 
 
@@ -36,14 +41,20 @@ def _key(key: Key) -> dict[str, Any]:
 
 
 def _object(keys: tuple[Key, ...]) -> dict[str, Any]:
-    return {"type": "object", "additionalProperties": False,
-            "properties": {key.name: _key(key) for key in keys}}
+    return {
+        "type": "object",
+        "additionalProperties": False,
+        "properties": {key.name: _key(key) for key in keys},
+    }
 
 
 def _entries(section: str) -> dict[str, Any]:
     entry = {"oneOf": [{"type": "null"}, {"type": "string"}, _object(ENTRY_FIELDS[section])]}
-    return {"type": "object", "propertyNames": {"pattern": NAME_PATTERN},
-            "additionalProperties": entry}
+    return {
+        "type": "object",
+        "propertyNames": {"pattern": NAME_PATTERN},
+        "additionalProperties": entry,
+    }
 
 
 def _field(spec: FieldSpec) -> dict[str, Any]:
@@ -61,11 +72,16 @@ def _elements() -> dict[str, Any]:
     for name, cls in sorted(element_types().items()):
         properties = {"type": {"const": name}}
         properties.update({f.name: _field(f) for f in cls.fields})
-        variants.append({
-            "title": name, "description": cls.summary, "type": "object",
-            "additionalProperties": False, "properties": properties,
-            "required": ["type", *(f.name for f in cls.fields if f.required)],
-        })
+        variants.append(
+            {
+                "title": name,
+                "description": cls.summary,
+                "type": "object",
+                "additionalProperties": False,
+                "properties": properties,
+                "required": ["type", *(f.name for f in cls.fields if f.required)],
+            }
+        )
     return {"type": "array", "items": {"oneOf": variants}}
 
 
@@ -80,12 +96,17 @@ def spec_schema() -> dict[str, Any]:
         elif key.kind == "elements":
             schema = {**_elements(), "description": key.description}
         elif key.kind == "outputs":
-            schema = {"type": "object", "description": key.description,
-                      "additionalProperties": {"oneOf": [{"type": "string"},
-                                                         _object(OUTPUT_FIELDS)]}}
+            schema = {
+                "type": "object",
+                "description": key.description,
+                "additionalProperties": {"oneOf": [{"type": "string"}, _object(OUTPUT_FIELDS)]},
+            }
         elif key.kind == "states":
-            schema = {"type": "array", "items": {"type": "string", "pattern": NAME_PATTERN},
-                      "description": key.description}
+            schema = {
+                "type": "array",
+                "items": {"type": "string", "pattern": NAME_PATTERN},
+                "description": key.description,
+            }
         else:
             schema = _key(key)
         properties[key.name] = schema
@@ -93,6 +114,8 @@ def spec_schema() -> dict[str, Any]:
         "$schema": "https://json-schema.org/draft/2020-12/schema",
         "title": "modelgen spec (version 1)",
         "description": "A lumped physical system for modelgen to derive equations from.",
-        "type": "object", "additionalProperties": False, "required": ["name"],
+        "type": "object",
+        "additionalProperties": False,
+        "required": ["name"],
         "properties": properties,
     }

@@ -4,6 +4,7 @@ The tree is built from PyYAML's event stream with an explicit stack (no recursio
 nesting cannot overflow), and refuses what a spec never needs and an attacker would use:
 Python or custom tags, aliases and merge keys, duplicate keys, several documents, huge files.
 """
+
 from __future__ import annotations
 
 import codecs
@@ -23,8 +24,11 @@ MAX_DEPTH = 40
 MAX_EVENTS = 200_000
 
 _PLAIN_TAGS = {
-    "tag:yaml.org,2002:str", "tag:yaml.org,2002:int", "tag:yaml.org,2002:float",
-    "tag:yaml.org,2002:bool", "tag:yaml.org,2002:null",
+    "tag:yaml.org,2002:str",
+    "tag:yaml.org,2002:int",
+    "tag:yaml.org,2002:float",
+    "tag:yaml.org,2002:bool",
+    "tag:yaml.org,2002:null",
 }
 _COLLECTION_TAGS = {"tag:yaml.org,2002:map", "tag:yaml.org,2002:seq"}
 
@@ -68,22 +72,28 @@ def type_name(value: Any) -> str:
 
 def decode(data: bytes, file: str) -> str:
     if len(data) > MAX_BYTES:
-        raise SpecError(f"file is {len(data)} bytes; the limit for a spec is {MAX_BYTES} bytes",
-                        Location(file))
-    for bom, name in ((codecs.BOM_UTF32_LE, "UTF-32"), (codecs.BOM_UTF32_BE, "UTF-32"),
-                      (codecs.BOM_UTF16_LE, "UTF-16"), (codecs.BOM_UTF16_BE, "UTF-16")):
+        raise SpecError(
+            f"file is {len(data)} bytes; the limit for a spec is {MAX_BYTES} bytes", Location(file)
+        )
+    for bom, name in (
+        (codecs.BOM_UTF32_LE, "UTF-32"),
+        (codecs.BOM_UTF32_BE, "UTF-32"),
+        (codecs.BOM_UTF16_LE, "UTF-16"),
+        (codecs.BOM_UTF16_BE, "UTF-16"),
+    ):
         if data.startswith(bom):
             raise SpecError(f"file is {name}-encoded; save it as UTF-8", Location(file))
     data = data.removeprefix(codecs.BOM_UTF8)
     try:
         text = data.decode("utf-8")
     except UnicodeDecodeError as exc:
-        raise SpecError(f"invalid UTF-8 (byte 0x{data[exc.start]:02x}); save the file as UTF-8",
-                        _offset_location(data, exc.start, file)) from None
+        raise SpecError(
+            f"invalid UTF-8 (byte 0x{data[exc.start]:02x}); save the file as UTF-8",
+            _offset_location(data, exc.start, file),
+        ) from None
     nul = text.find("\x00")
     if nul >= 0:
-        raise SpecError("NUL byte in file; a spec is a text file",
-                        _text_location(text, nul, file))
+        raise SpecError("NUL byte in file; a spec is a text file", _text_location(text, nul, file))
     return text
 
 
@@ -148,10 +158,17 @@ def _scalar(event: yaml.ScalarEvent, file: str) -> YNode:
 def _hint(problem: str, text: str, loc: Location) -> str:
     """What to do about PyYAML's commonest complaints, which name only the symptom."""
     line = text.splitlines()[loc.line - 1] if 0 < loc.line <= len(text.splitlines()) else ""
-    if "\t" in line[:loc.column] or "cannot start any token" in problem and "\t" in line:
+    if "\t" in line[: loc.column] or "cannot start any token" in problem and "\t" in line:
         return " (a tab: indent with spaces)"
-    if any(words in problem for words in ("expected key", "expected <block end>",
-                                          "expected '-' indicator", "mapping values are not")):
+    if any(
+        words in problem
+        for words in (
+            "expected key",
+            "expected <block end>",
+            "expected '-' indicator",
+            "mapping values are not",
+        )
+    ):
         return " (check the indentation, and quote values that contain ': ')"
     return ""
 
@@ -179,8 +196,10 @@ def _flow_depth(text: str, file: str) -> None:
         elif ch in "[{":
             depth += 1
             if depth >= MAX_DEPTH:
-                raise SpecError(f"spec is nested more than {MAX_DEPTH} levels deep",
-                                Location(file, line, column))
+                raise SpecError(
+                    f"spec is nested more than {MAX_DEPTH} levels deep",
+                    Location(file, line, column),
+                )
         elif ch in "]}":
             depth = max(depth - 1, 0)
 
@@ -199,8 +218,9 @@ def load_tree(text: str, file: str) -> YNode:
         while (event := loader.get_event()) is not None:
             count += 1
             if count > MAX_EVENTS:
-                raise SpecError(f"spec has more than {MAX_EVENTS} YAML nodes",
-                                _mark(event.start_mark, file))
+                raise SpecError(
+                    f"spec has more than {MAX_EVENTS} YAML nodes", _mark(event.start_mark, file)
+                )
             kind_of = type(event)
             if kind_of is yaml.ScalarEvent:
                 node = _scalar(event, file)
@@ -210,8 +230,9 @@ def load_tree(text: str, file: str) -> YNode:
             elif kind_of is yaml.MappingStartEvent or kind_of is yaml.SequenceStartEvent:
                 loc = _mark(event.start_mark, file)
                 if event.tag not in (None, "!") and event.tag not in _COLLECTION_TAGS:
-                    raise SpecError(f"YAML tag '{_short(event.tag)}' is not allowed; write plain "
-                                    "values", loc)
+                    raise SpecError(
+                        f"YAML tag '{_short(event.tag)}' is not allowed; write plain values", loc
+                    )
                 if len(stack) >= MAX_DEPTH:
                     raise SpecError(f"spec is nested more than {MAX_DEPTH} levels deep", loc)
                 if kind_of is yaml.MappingStartEvent:
@@ -220,13 +241,17 @@ def load_tree(text: str, file: str) -> YNode:
                     stack.append(("seq", loc, [], {}, []))
                 continue
             elif kind_of is yaml.AliasEvent:
-                raise SpecError("YAML aliases (*name) are not allowed in a spec; write the value "
-                                "out", _mark(event.start_mark, file))
+                raise SpecError(
+                    "YAML aliases (*name) are not allowed in a spec; write the value out",
+                    _mark(event.start_mark, file),
+                )
             elif kind_of is yaml.DocumentStartEvent:
                 documents += 1
                 if documents > 1:
-                    raise SpecError("a spec holds one YAML document; remove the second '---'",
-                                    _mark(event.start_mark, file))
+                    raise SpecError(
+                        "a spec holds one YAML document; remove the second '---'",
+                        _mark(event.start_mark, file),
+                    )
                 continue
             else:
                 continue
@@ -241,8 +266,10 @@ def load_tree(text: str, file: str) -> YNode:
         raise SpecError(f"invalid YAML: {problem}{_hint(problem, text, loc)}", loc) from None
     except yaml.YAMLError as exc:  # reader errors: unacceptable characters
         position = getattr(exc, "position", 0)
-        raise SpecError(f"invalid YAML: {getattr(exc, 'reason', exc)}",
-                        _text_location(text, int(position), file)) from None
+        raise SpecError(
+            f"invalid YAML: {getattr(exc, 'reason', exc)}",
+            _text_location(text, int(position), file),
+        ) from None
     finally:
         loader.dispose()
     if root is None:
@@ -250,8 +277,7 @@ def load_tree(text: str, file: str) -> YNode:
     return root
 
 
-def _attach(parent: tuple[str, Location, Any, dict[str, Location], list[Any]],
-            node: YNode) -> None:
+def _attach(parent: tuple[str, Location, Any, dict[str, Location], list[Any]], node: YNode) -> None:
     kind, _, value, keys, pending = parent
     if kind == "seq":
         value.append(node)
@@ -261,12 +287,14 @@ def _attach(parent: tuple[str, Location, Any, dict[str, Location], list[Any]],
             raise SpecError("a mapping key must be a plain name", node.loc)
         key = node.raw
         if key == "<<":
-            raise SpecError("YAML merge keys (<<) are not allowed in a spec; write the fields "
-                            "out", node.loc)
+            raise SpecError(
+                "YAML merge keys (<<) are not allowed in a spec; write the fields out", node.loc
+            )
         if key in value:
             first = keys[key]
-            raise SpecError(f"duplicate key '{key}' (first given at line {first.line}); remove "
-                            "one", node.loc)
+            raise SpecError(
+                f"duplicate key '{key}' (first given at line {first.line}); remove one", node.loc
+            )
         pending.append((key, node.loc))
         return
     key, key_loc = pending.pop()
@@ -286,6 +314,7 @@ def read_tree(path: str) -> YNode:
     except OSError as exc:
         raise SpecError(f"cannot read file: {exc.strerror}", Location(path)) from None
     if len(data) > MAX_BYTES:
-        raise SpecError(f"file is larger than {MAX_BYTES} bytes, the limit for a spec",
-                        Location(path))
+        raise SpecError(
+            f"file is larger than {MAX_BYTES} bytes, the limit for a spec", Location(path)
+        )
     return load_tree(decode(data, path), path)

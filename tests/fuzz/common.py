@@ -3,6 +3,7 @@
 Run by the fuzzers only (``fuzz_*.py``, ``common.py``): pytest collects ``test_*.py`` and
 ``tests/conftest.py`` ignores this folder.
 """
+
 from __future__ import annotations
 
 import os

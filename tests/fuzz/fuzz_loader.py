@@ -6,6 +6,7 @@ Seeded from the bundled models. Any exception other than a ModelgenError, or any
 than FUZZ_SLOW_SECONDS, is a crash. With FUZZ_DERIVE=1, a spec that loads is also derived and
 analysed (under modelgen.limits, so only real defects, not slow algebra, stop the run).
 """
+
 from __future__ import annotations
 
 import os

@@ -5,6 +5,7 @@
 Any exception other than a ModelgenError, any input slower than FUZZ_SLOW_SECONDS, and any
 successful parse whose text form does not parse back to the same expression is a crash.
 """
+
 from __future__ import annotations
 
 import sys
