@@ -202,7 +202,7 @@ def _api_child(spec: str, out: str) -> None:
     """In the child: the Python API from import to JSON text; also records the time after
     imports, which gives the growth of the work itself."""
     from modelgen.api import build
-    from modelgen.render.json import derive_json
+    from modelgen.render.json_output import derive_json
 
     start = time.perf_counter()
     text = derive_json(build(spec))

@@ -1,5 +1,5 @@
 """python -m modelgen"""
 
-from .cli import main
+from modelgen.cli import main
 
 main()

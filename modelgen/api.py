@@ -6,16 +6,16 @@ import os
 import tempfile
 from collections.abc import Sequence
 
-from .analysis.model import Model, analyse
-from .laws import derive
-from .spec.load import load_spec
-from .spec.model import Spec
+from modelgen.analysis.model import Model, analyse
+from modelgen.laws import derive
+from modelgen.spec.load import load_spec
+from modelgen.spec.model import Spec
 
 
 def build(path: str, settings: Sequence[str] = ()) -> Model:
     """Load, derive and analyse the spec at ``path``; ``settings`` (``"b=0"``) put parameters
     to values first, for limiting cases."""
-    from .analysis.substitute import apply_settings
+    from modelgen.analysis.substitute import apply_settings
 
     return analyse(apply_settings(derive(load_spec(path)), settings))
 

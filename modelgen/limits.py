@@ -17,7 +17,7 @@ from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from typing import TypeVar
 
-from .errors import ModelgenError
+from modelgen.errors import ModelgenError
 
 TIME_VARIABLE = "MODELGEN_TIME_LIMIT"
 MEMORY_VARIABLE = "MODELGEN_MEMORY_LIMIT_MB"

@@ -6,8 +6,8 @@ import os
 from functools import cache
 
 from modelgen.api import build
-from modelgen.check.answers import from_options
 from modelgen.check.checker import Checker
+from modelgen.check.read.answers import from_options
 from modelgen.check.verdict import Grade, Result
 from tests.conftest import MODELS, model_path
 

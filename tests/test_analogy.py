@@ -8,9 +8,9 @@ from pathlib import Path
 import pytest
 from typer.testing import CliRunner
 
-from modelgen.analysis.analogy import AnalogyError, analog, same_structure
+from modelgen.analysis.analogy.table import AnalogyError, analog, same_structure
 from modelgen.analysis.terms import join_terms
-from modelgen.analysis.units import check_units
+from modelgen.analysis.units.consistency import check_units
 from modelgen.api import build
 from modelgen.expr.printer import SyntaxPrinter
 

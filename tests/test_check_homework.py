@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import pytest
 
-from modelgen.check.vocabulary import Claims, parse_classification, parse_order
+from modelgen.check.read.vocabulary import Claims, parse_classification, parse_order
 from modelgen.errors import ExprError
 from tests.check_helpers import grade, messages, one
 

@@ -8,8 +8,8 @@ import json
 import pytest
 
 from modelgen.expr.printer import to_text
-from modelgen.render.json import model_dict
-from modelgen.render.latex import LatexModel
+from modelgen.render.json_output import model_dict
+from modelgen.render.latex_printer import LatexModel
 from tests.check_helpers import bundled, checker, grade
 
 MODELS = bundled()

@@ -11,7 +11,7 @@ import sympy
 from modelgen.api import model_of
 from modelgen.errors import ModelgenError
 from modelgen.expr import symbols
-from modelgen.render.math import ModelPrinter
+from modelgen.render.equations import ModelPrinter
 from modelgen.spec.load import load_spec, load_spec_tree
 from modelgen.spec.yamltree import load_tree
 from tests.conftest import model_path

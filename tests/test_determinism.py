@@ -27,7 +27,7 @@ SEEDS = ("0", "1", "2718281828")
 def render_all() -> dict[str, dict[str, str]]:
     """Every bundled model in every output format (the CLI's renderers, no terminal)."""
     from modelgen.api import build
-    from modelgen.render import json as json_render
+    from modelgen.render import json_output as json_render
     from modelgen.render import text as text_render
     from modelgen.render.document import plain
     from modelgen.render.latex_document import equations_latex, standalone_latex
@@ -100,7 +100,7 @@ def test_byte_identical_across_hash_seeds(
 def test_same_interpreter_renders_twice_alike() -> None:
     """Within one run, rendering again (caches warm) changes nothing either."""
     from modelgen.api import build
-    from modelgen.render.json import derive_json
+    from modelgen.render.json_output import derive_json
     from modelgen.render.latex_document import standalone_latex
 
     path = os.fspath(ROOT / "models" / "quarter_car.yaml")

@@ -206,7 +206,7 @@ def serve(jobs: list[dict[str, Any]]) -> dict[str, dict[str, Any]]:
         "modelgen.check.checker",
         "modelgen.render.latex_document",
         "modelgen.render.text",
-        "modelgen.render.json",
+        "modelgen.render.json_output",
     ):
         with contextlib.suppress(Exception):  # a module that fails to import fails its cases
             importlib.import_module(module)

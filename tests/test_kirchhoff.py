@@ -9,13 +9,13 @@ import time
 
 import pytest
 import sympy
+from ladder import ladder_yaml
 
 from modelgen.api import build, model_of
 from modelgen.errors import ModelgenError
 from modelgen.expr import symbols
-from modelgen.laws.circuit_ladder import ladder_yaml
-from modelgen.render.json import model_dict
-from modelgen.render.math import ModelPrinter
+from modelgen.render.equations import ModelPrinter
+from modelgen.render.json_output import model_dict
 from modelgen.spec.load import load_spec, load_spec_tree
 from modelgen.spec.yamltree import load_tree
 from tests.conftest import model_path
@@ -437,7 +437,7 @@ def test_hundred_section_ladder_derives_in_seconds(method: str, sections: int) -
 
 
 def test_same_circuit_derives_to_byte_identical_json() -> None:
-    from modelgen.render.json import derive_json
+    from modelgen.render.json_output import derive_json
 
     assert derive_json(derived("two_mesh", "node")) == derive_json(derived("two_mesh", "node"))
 

@@ -17,9 +17,15 @@ from modelgen.api import build
 from modelgen.cli import app
 from modelgen.expr import symbols
 from modelgen.expr.printer import SyntaxPrinter
-from modelgen.render.latex import LatexModel, ModelLatexPrinter, escape_text, latex_name, term_latex
 from modelgen.render.latex_document import equations_latex, reasons_latex, standalone_latex
 from modelgen.render.latex_escape import _UNICODE_TEXT as UNICODE_TEXT
+from modelgen.render.latex_printer import (
+    LatexModel,
+    ModelLatexPrinter,
+    escape_text,
+    latex_name,
+    term_latex,
+)
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 MODELS = sorted((ROOT / "models").glob("*.yaml"))

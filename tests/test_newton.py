@@ -6,7 +6,7 @@ from __future__ import annotations
 import pytest
 
 from modelgen.api import build
-from modelgen.render.math import ModelPrinter
+from modelgen.render.equations import ModelPrinter
 from tests.conftest import model_path
 
 

@@ -22,7 +22,7 @@ except ImportError:  # pragma: no cover - exercised only without the sim extra
             "the sim extra (numpy, scipy, matplotlib) is not installed", allow_module_level=True
         )
 
-from modelgen.analysis.simulate import simulate
+from modelgen.analysis.simulate.response import simulate
 
 MODELS = Path(__file__).resolve().parent.parent / "models"
 MSD = os.fspath(MODELS / "mass_spring_damper.yaml")
@@ -187,7 +187,7 @@ def test_cli_simulate_writes_csv_and_plots(tmp_path: Path) -> None:
 
 
 def test_error_missing_extra(monkeypatch: pytest.MonkeyPatch) -> None:
-    from modelgen.analysis import simulate as module
+    from modelgen.analysis.simulate import response as module
 
     monkeypatch.setitem(sys.modules, "scipy", None)
     with pytest.raises(ModelgenError) as caught:

@@ -10,9 +10,9 @@ import pytest
 import sympy
 from typer.testing import CliRunner
 
-from modelgen.analysis.dimension import Dimension, UnitError, parse_unit
-from modelgen.analysis.dimension_of import DimensionConflict, Dimensions
-from modelgen.analysis.units import check_equation, check_units
+from modelgen.analysis.units.consistency import check_equation, check_units
+from modelgen.analysis.units.dimension import Dimension, UnitError, parse_unit
+from modelgen.analysis.units.dimension_of import DimensionConflict, Dimensions
 from modelgen.api import build
 from modelgen.errors import ErrorList
 from modelgen.expr import symbols

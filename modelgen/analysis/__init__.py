@@ -1,5 +1,5 @@
 """Pure analyses of derived equations: canonical form, classification, state form."""
 
-from .model import Model, analyse
+from modelgen.analysis.model import Model, analyse
 
 __all__ = ["Model", "analyse"]

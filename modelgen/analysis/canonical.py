@@ -6,8 +6,8 @@ from dataclasses import dataclass
 
 import sympy
 
-from .terms import Term, looks_negative, split_terms
-from .variables import Variables, orders_of
+from modelgen.analysis.terms import Term, looks_negative, split_terms
+from modelgen.analysis.variables import Variables, orders_of
 
 
 @dataclass(frozen=True)

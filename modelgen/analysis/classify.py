@@ -8,11 +8,11 @@ from dataclasses import dataclass
 
 import sympy
 
-from ..expr import symbols
-from ..expr.printer import display_name, to_display, to_text
-from .canonical import ODE
-from .terms import Term
-from .variables import Variables
+from modelgen.analysis.canonical import ODE
+from modelgen.analysis.terms import Term
+from modelgen.analysis.variables import Variables
+from modelgen.expr import symbols
+from modelgen.expr.printer import display_name, to_display, to_text
 
 NONSMOOTH = (
     sympy.sign,

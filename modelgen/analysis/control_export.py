@@ -11,10 +11,10 @@ from typing import Any
 
 import sympy
 
-from ..errors import Location, ModelgenError
-from .model import Model
-from .substitute import parameter_values, unvalued
-from .transfer import Transfer, s, transfer_functions
+from modelgen.analysis.model import Model
+from modelgen.analysis.substitute import parameter_values, unvalued
+from modelgen.analysis.transfer import Transfer, s, transfer_functions
+from modelgen.errors import Location, ModelgenError
 
 
 def _lti_matrices(model: Model) -> tuple[sympy.Matrix, sympy.Matrix, sympy.Matrix, sympy.Matrix]:

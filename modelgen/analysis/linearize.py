@@ -17,14 +17,14 @@ from dataclasses import dataclass
 
 import sympy
 
-from ..errors import Location, ModelgenError
-from ..expr import symbols
-from ..expr.printer import display_name, to_display
-from .canonical import ODE, canonical
-from .classify import NONSMOOTH
-from .model import Model
-from .point import parse_assignments
-from .variables import Variables
+from modelgen.analysis.canonical import ODE, canonical
+from modelgen.analysis.classify import NONSMOOTH
+from modelgen.analysis.model import Model
+from modelgen.analysis.point import parse_assignments
+from modelgen.analysis.variables import Variables
+from modelgen.errors import Location, ModelgenError
+from modelgen.expr import symbols
+from modelgen.expr.printer import display_name, to_display
 
 SOLVE_SECONDS = 10
 MAX_SOLVE_STATES = 6

@@ -4,13 +4,13 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from ..errors import Location
-from ..laws.derivation import Derivation
-from ..spec.model import Spec
-from .canonical import ODE, canonical
-from .classify import Classification, classify
-from .statespace import StateFormError, StateSpace, state_space
-from .variables import Variables, variables_of
+from modelgen.analysis.canonical import ODE, canonical
+from modelgen.analysis.classify import Classification, classify
+from modelgen.analysis.statespace import StateFormError, StateSpace, state_space
+from modelgen.analysis.variables import Variables, variables_of
+from modelgen.errors import Location
+from modelgen.laws.derivation import Derivation
+from modelgen.spec.model import Spec
 
 
 @dataclass(frozen=True)
@@ -34,7 +34,7 @@ class Model:
 
     def _repr_latex_(self) -> str:
         """The ODEs and state equations, so that Jupyter shows the model as math."""
-        from ..render.latex import repr_latex
+        from modelgen.render.latex_printer import repr_latex
 
         return repr_latex(self)
 

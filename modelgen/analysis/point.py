@@ -7,12 +7,12 @@ from collections.abc import Sequence
 
 import sympy
 
-from ..errors import ExprError, Location, SpecError, did_you_mean
-from ..expr import symbols
-from ..expr.build import Builder
-from ..expr.syntax import Equation, Name, parse
-from .model import Model
-from .substitute import only_parameters, parameter_namespace
+from modelgen.analysis.model import Model
+from modelgen.analysis.substitute import only_parameters, parameter_namespace
+from modelgen.errors import ExprError, Location, SpecError, did_you_mean
+from modelgen.expr import symbols
+from modelgen.expr.build import Builder
+from modelgen.expr.syntax import Equation, Name, parse
 
 
 def assignable(model: Model) -> dict[str, sympy.Symbol]:

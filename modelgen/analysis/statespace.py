@@ -13,11 +13,11 @@ from functools import cached_property
 
 import sympy
 
-from ..errors import ModelgenError
-from ..expr import symbols
-from .canonical import ODE
-from .terms import Term, order_terms, split_terms
-from .variables import Variables
+from modelgen.analysis.canonical import ODE
+from modelgen.analysis.terms import Term, order_terms, split_terms
+from modelgen.analysis.variables import Variables
+from modelgen.errors import ModelgenError
+from modelgen.expr import symbols
 
 Sparse = dict[tuple[int, int], sympy.Expr]
 

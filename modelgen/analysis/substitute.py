@@ -8,13 +8,13 @@ from dataclasses import replace
 
 import sympy
 
-from ..errors import ExprError, Location, SpecError, did_you_mean
-from ..expr.build import Builder
-from ..expr.namespace import Namespace
-from ..expr.printer import to_display
-from ..expr.syntax import Equation, Name, Node, parse
-from ..laws.derivation import Derivation
-from ..spec.model import Parameter, Spec
+from modelgen.errors import ExprError, Location, SpecError, did_you_mean
+from modelgen.expr.build import Builder
+from modelgen.expr.namespace import Namespace
+from modelgen.expr.printer import to_display
+from modelgen.expr.syntax import Equation, Name, Node, parse
+from modelgen.laws.derivation import Derivation
+from modelgen.spec.model import Parameter, Spec
 
 SET_LOCATION = Location("--set")
 

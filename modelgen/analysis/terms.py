@@ -13,8 +13,8 @@ from typing import Any
 
 import sympy
 
-from ..errors import ModelgenError
-from ..expr.printer import SyntaxPrinter
+from modelgen.errors import ModelgenError
+from modelgen.expr.printer import SyntaxPrinter
 
 MAX_EXPANDED_TERMS = 20_000
 Rank = Callable[[sympy.Symbol], Hashable | None]  # a variable's place in the order, or None

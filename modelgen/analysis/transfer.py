@@ -14,10 +14,10 @@ from dataclasses import dataclass
 
 import sympy
 
-from ..errors import Location, ModelgenError
-from ..expr import symbols
-from .model import Model
-from .terms import expand_linear
+from modelgen.analysis.model import Model
+from modelgen.analysis.terms import expand_linear
+from modelgen.errors import Location, ModelgenError
+from modelgen.expr import symbols
 
 s = sympy.Symbol("s")
 MAX_SYMBOLIC_UNKNOWNS = 4
@@ -182,7 +182,7 @@ def _choose(items: list, names: Sequence[str], option: str, name_of) -> list:  #
     chosen = []
     for name in names:
         if name not in known:
-            from ..errors import did_you_mean
+            from modelgen.errors import did_you_mean
 
             raise TransferError(
                 f"{option}: unknown name '{name}'{did_you_mean(name, known)}; "

@@ -8,8 +8,8 @@ from functools import cached_property
 
 import sympy
 
-from ..expr import symbols
-from ..laws.derivation import Derivation
+from modelgen.expr import symbols
+from modelgen.laws.derivation import Derivation
 
 
 @dataclass(frozen=True)

@@ -12,20 +12,20 @@ from typing import TypeVar
 
 import sympy
 
-from ..analysis.model import Model
-from ..errors import Location, ModelgenError
-from .answers import MATRICES, Answer, Submission
-from .compare import compare_odes
-from .context import reference
-from .limits import DEFAULT_TIME_LIMIT, Deadline, deadline
-from .matrices import Grid, check_matrices, expected_matrices
-from .mistakes import Prepared, matching, prepare
-from .outputs import check_outputs
-from .properties import check_classification, check_conditions, check_order
-from .similar import Realisation, Similarity, compare
-from .statecheck import Checked, check_states, linear_parts
-from .states import Frame, convention, convention_text, frame, named
-from .verdict import DIFFERENT_STATES, UNDECIDED, WRONG, Fault, Grade, Result, joined
+from modelgen.analysis.model import Model
+from modelgen.check.compare.equations import compare_odes
+from modelgen.check.compare.limits import DEFAULT_TIME_LIMIT, Deadline, deadline
+from modelgen.check.compare.reference import reference
+from modelgen.check.compare.similarity import Realisation, Similarity, compare
+from modelgen.check.kinds.classification import check_classification, check_conditions, check_order
+from modelgen.check.kinds.matrices import Grid, check_matrices, expected_matrices
+from modelgen.check.kinds.mistakes import Prepared, matching, prepare
+from modelgen.check.kinds.outputs import check_outputs
+from modelgen.check.kinds.state_equations import Checked, check_states, linear_parts
+from modelgen.check.read.answers import MATRICES, Answer, Submission
+from modelgen.check.read.state_choice import Frame, convention, convention_text, frame, named
+from modelgen.check.verdict import DIFFERENT_STATES, UNDECIDED, WRONG, Fault, Grade, Result, joined
+from modelgen.errors import Location, ModelgenError
 
 T = TypeVar("T")
 _STATE_SPACE = ("state", "output", *MATRICES)
@@ -261,7 +261,7 @@ def _realisation(
 
 
 def checker_for(path: str, time_limit: float | None = DEFAULT_TIME_LIMIT) -> Checker:
-    from ..api import build
+    from modelgen.api import build
 
     return Checker(build(path), time_limit)
 

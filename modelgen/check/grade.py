@@ -16,10 +16,10 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from multiprocessing.connection import Connection, wait
 
-from ..errors import ModelgenError
-from .answers import read_answers, submission_files
-from .checker import Checker
-from .verdict import Grade
+from modelgen.check.checker import Checker
+from modelgen.check.read.answers import read_answers, submission_files
+from modelgen.check.verdict import Grade
+from modelgen.errors import ModelgenError
 
 Progress = Callable[[int, int], None]
 MEMORY_LIMIT = 2 * 1024**3  # extra address space a worker may take, in bytes

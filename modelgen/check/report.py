@@ -10,8 +10,8 @@ import os
 from collections.abc import Sequence
 from typing import Any
 
-from .answers import KINDS
-from .verdict import (
+from modelgen.check.read.answers import KINDS
+from modelgen.check.verdict import (
     CORRECT,
     DIFFERENT_STATES,
     INVALID,

@@ -2,12 +2,12 @@
 
 from __future__ import annotations
 
-from . import (
-    beyond,  # noqa: F401  (registers units, linearize, tf, analog, simulate)
+from modelgen.cli import (
+    analyses,  # noqa: F401  (registers units, linearize, tf, analog, simulate)
     check,  # noqa: F401  (registers `modelgen check`)
     commands,  # noqa: F401  (registers the commands on app)
-    latex,  # noqa: F401  (registers `modelgen latex`)
+    latex_command,  # noqa: F401  (registers `modelgen latex`)
 )
-from .app import app, main
+from modelgen.cli.app import app, main
 
 __all__ = ["app", "main"]

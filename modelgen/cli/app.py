@@ -13,7 +13,7 @@ from typing import Annotated, Any, NoReturn
 
 import typer
 
-from .. import __version__
+from modelgen import __version__
 
 EXIT_OK, EXIT_WRONG, EXIT_BAD_INPUT, EXIT_INTERNAL = 0, 1, 2, 3
 
@@ -85,8 +85,8 @@ def fail(message: str, code: int = EXIT_BAD_INPUT) -> NoReturn:
 
 def guarded(action: Callable[[], int | None]) -> None:
     """Run a command: modelgen's errors become one-line messages and exit code 2."""
-    from ..errors import ModelgenError
-    from ..limits import bounded
+    from modelgen.errors import ModelgenError
+    from modelgen.limits import bounded
 
     try:
         # A time limit and memory cap (MODELGEN_TIME_LIMIT, MODELGEN_MEMORY_LIMIT_MB): no input
@@ -118,7 +118,7 @@ def styled(plain_flag: bool) -> bool:
 
 def emit(text: str, output: str | None) -> None:
     if output:
-        from ..api import write_atomic
+        from modelgen.api import write_atomic
 
         write_atomic(output, text)
     else:
@@ -127,12 +127,12 @@ def emit(text: str, output: str | None) -> None:
 
 
 def show_sections(sections: list[Any], plain_flag: bool, output: str | None) -> None:
-    from ..render.document import plain
+    from modelgen.render.document import plain
 
     if output or not styled(plain_flag):
         emit(plain(sections), output)
         return
-    from .console import print_sections
+    from modelgen.cli.console import print_sections
 
     print_sections(sections)
 

@@ -11,7 +11,7 @@ from typing import Annotated, Any
 
 import typer
 
-from .app import (
+from modelgen.cli.app import (
     EXIT_BAD_INPUT,
     EXIT_OK,
     EXIT_WRONG,
@@ -143,7 +143,7 @@ def check(
         sources = [bool(answers), bool(answers_dir), any(v for v in given.values())]
         if sum(sources) > 1:
             fail("error: give answers one way: options, --answers FILE, or --answers-dir DIR")
-        from ..check.checker import checker_for
+        from modelgen.check.checker import checker_for
 
         checker = checker_for(spec, time_limit or None)
         if answers_dir:
@@ -163,8 +163,8 @@ def _single(
     report: str | None,
     plain: bool,
 ) -> int:
-    from ..check import report as reports
-    from ..check.answers import from_options, read_answers
+    from modelgen.check import report as reports
+    from modelgen.check.read.answers import from_options, read_answers
 
     submission = read_answers(answers, latex) if answers else from_options(given, latex)
     grade = checker.check(submission)
@@ -183,7 +183,7 @@ def _print_styled(grade: Any) -> None:
     from rich.console import Console
     from rich.text import Text
 
-    from ..check.verdict import VERDICT_WORDS
+    from modelgen.check.verdict import VERDICT_WORDS
 
     console = Console(highlight=False, soft_wrap=True)
     for result in grade.results:
@@ -210,8 +210,8 @@ def _batch(
     report: str | None,
     plain: bool,
 ) -> int:
-    from ..check import report as reports
-    from ..check.grade import grade_folder
+    from modelgen.check import report as reports
+    from modelgen.check.grade import grade_folder
 
     show_progress = not plain and sys.stderr.isatty() and fmt is Format.text
     if show_progress:
@@ -251,7 +251,7 @@ def _print_table(grades: list[Any]) -> None:
     from rich.table import Table
     from rich.text import Text
 
-    from ..check import report as reports
+    from modelgen.check import report as reports
 
     header, rows = reports.table(grades)
     table = Table(show_edge=False, header_style="bold", pad_edge=False)
@@ -264,8 +264,8 @@ def _print_table(grades: list[Any]) -> None:
 
 
 def _write_report(path: str, spec: str, grades: list[Any]) -> None:
-    from ..api import write_atomic
-    from ..check import report as reports
+    from modelgen.api import write_atomic
+    from modelgen.check import report as reports
 
     text = reports.batch_csv(grades) if path.endswith(".csv") else reports.batch_json(spec, grades)
     write_atomic(path, text)

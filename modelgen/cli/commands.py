@@ -7,7 +7,7 @@ from typing import Annotated
 
 import typer
 
-from .app import (
+from modelgen.cli.app import (
     EXIT_OK,
     Format,
     FormatOption,
@@ -30,8 +30,8 @@ def validate(spec: SpecArgument) -> None:
     every error found."""
 
     def action() -> int:
-        from ..api import model_of
-        from ..spec.load import load_spec
+        from modelgen.api import model_of
+        from modelgen.spec.load import load_spec
 
         loaded = load_spec(spec)
         model_of(loaded)  # the physics must hold together too (loops, orders, outputs)
@@ -51,8 +51,8 @@ def schema(output: OutputOption = None) -> None:
     """Print the JSON Schema of the spec format (for yaml-language-server and editors)."""
 
     def action() -> int:
-        from ..render.json import dumps
-        from ..spec.schema import spec_schema
+        from modelgen.render.json_output import dumps
+        from modelgen.spec.schema import spec_schema
 
         emit(dumps(spec_schema()), output)
         return EXIT_OK
@@ -64,9 +64,9 @@ def _report(
     spec: str, fmt: Format, plain_flag: bool, output: str | None, part: str, settings: Many
 ) -> None:
     def action() -> int:
-        from ..api import build
-        from ..render import json as json_render
-        from ..render import text as text_render
+        from modelgen.api import build
+        from modelgen.render import json_output as json_render
+        from modelgen.render import text as text_render
 
         model = build(spec, settings or ())
         if fmt is Format.json:
@@ -125,7 +125,7 @@ def models_dir() -> str:
 
 def _bundled() -> list[tuple[str, str]]:
     """(name, description) of each bundled model, read from the YAML without deriving it."""
-    from ..spec.yamltree import read_tree
+    from modelgen.spec.yamltree import read_tree
 
     folder = models_dir()
     result = []
@@ -144,7 +144,7 @@ def models(fmt: FormatOption = Format.text) -> None:
     def action() -> int:
         bundled = _bundled()
         if fmt is Format.json:
-            from ..render.json import dumps
+            from modelgen.render.json_output import dumps
 
             emit(dumps([{"name": n, "description": d} for n, d in bundled]), None)
         else:
@@ -171,7 +171,7 @@ def new(
     def action() -> int:
         import re
 
-        from ..errors import did_you_mean
+        from modelgen.errors import did_you_mean
 
         if not re.fullmatch(r"[A-Za-z][A-Za-z0-9_]*", name):
             fail(f"error: '{name}' is not a valid model name: use letters, digits and '_'")

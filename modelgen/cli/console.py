@@ -6,7 +6,7 @@ from rich.console import Console
 from rich.table import Table as RichTable
 from rich.text import Text
 
-from ..render.document import Lines, Section, Table
+from modelgen.render.document import Lines, Section, Table
 
 
 def print_sections(sections: list[Section]) -> None:

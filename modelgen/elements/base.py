@@ -13,7 +13,7 @@ from typing import Any, ClassVar
 
 import sympy
 
-from ..errors import Location
+from modelgen.errors import Location
 
 
 @dataclass(frozen=True)
@@ -97,6 +97,6 @@ def register(cls: type[Element]) -> type[Element]:
 
 def element_types() -> dict[str, type[Element]]:
     """The registered element kinds by every name they answer to (imports all element modules)."""
-    from . import coupling, electrical, mechanical  # noqa: F401  (registration on import)
+    from modelgen.elements import coupling, electrical, mechanical  # noqa: F401  (registration on import)
 
     return REGISTRY

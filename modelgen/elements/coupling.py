@@ -22,12 +22,12 @@ from typing import Any, ClassVar
 
 import sympy
 
-from ..errors import Location, SpecError
-from ..expr import symbols
-from ..expr.printer import to_display, to_text
-from .base import Element, FieldSpec, register
-from .electrical import NAME, NODES, CircuitElement
-from .mechanical import End
+from modelgen.elements.base import Element, FieldSpec, register
+from modelgen.elements.electrical import NAME, NODES, CircuitElement
+from modelgen.elements.mechanical import End
+from modelgen.errors import Location, SpecError
+from modelgen.expr import symbols
+from modelgen.expr.printer import to_display, to_text
 
 
 @register

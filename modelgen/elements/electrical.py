@@ -25,11 +25,11 @@ from typing import Any, ClassVar
 
 import sympy
 
-from ..errors import Location, SpecError
-from ..expr import symbols
-from ..expr.printer import to_display
-from .base import Element, FieldSpec, register
-from .mechanical import DELTA
+from modelgen.elements.base import Element, FieldSpec, register
+from modelgen.elements.mechanical import DELTA
+from modelgen.errors import Location, SpecError
+from modelgen.expr import symbols
+from modelgen.expr.printer import to_display
 
 _NAME = re.compile(r"[A-Za-z][A-Za-z0-9_]*\Z")
 _CHARGE = symbols.signal(DELTA, 0)

@@ -13,9 +13,9 @@ from dataclasses import dataclass
 
 import sympy
 
-from ..expr import symbols
-from ..expr.printer import to_display
-from .base import FieldSpec, Force, MechanicalElement, register
+from modelgen.elements.base import FieldSpec, Force, MechanicalElement, register
+from modelgen.expr import symbols
+from modelgen.expr.printer import to_display
 
 DELTA = "delta"  # the relative displacement in a force law; delta' is its rate
 

@@ -10,10 +10,21 @@ import math
 
 import sympy
 
-from ..errors import ExprError, did_you_mean
-from . import symbols
-from .namespace import CONSTANTS, FUNCTIONS, Namespace
-from .syntax import MAX_DIGITS, Binary, Call, Equation, Matrix, Name, Node, Num, Unary, parse
+from modelgen.errors import ExprError, did_you_mean
+from modelgen.expr import symbols
+from modelgen.expr.namespace import CONSTANTS, FUNCTIONS, Namespace
+from modelgen.expr.syntax import (
+    MAX_DIGITS,
+    Binary,
+    Call,
+    Equation,
+    Matrix,
+    Name,
+    Node,
+    Num,
+    Unary,
+    parse,
+)
 
 MAX_EXPONENT = 100
 # A number the parser builds must print as text it can read back: no more digits than a

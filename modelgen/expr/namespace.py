@@ -6,7 +6,7 @@ from dataclasses import dataclass, field
 
 import sympy
 
-from . import symbols
+from modelgen.expr import symbols
 
 # Functions an expression may call, with their sympy counterparts and arity.
 FUNCTIONS: dict[str, tuple[type[sympy.Basic] | sympy.FunctionClass, int]] = {

@@ -13,8 +13,8 @@ import sympy
 from sympy.printing.precedence import PRECEDENCE, precedence
 from sympy.printing.str import StrPrinter
 
-from . import symbols
-from .syntax import GREEK
+from modelgen.expr import symbols
+from modelgen.expr.syntax import GREEK
 
 _GREEK_NAMES = {name: letter for letter, name in GREEK.items()}
 _FUNCTION_NAMES = {"Abs": "abs", "Heaviside": "heaviside", "Min": "min", "Max": "max"}

@@ -9,7 +9,7 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 
-from ..errors import ExprError
+from modelgen.errors import ExprError
 
 MAX_LENGTH = 20_000
 MAX_TOKENS = 2_000

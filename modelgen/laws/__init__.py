@@ -4,17 +4,17 @@ from __future__ import annotations
 
 from collections.abc import Callable
 
-from ..errors import SpecError
-from ..spec.model import Spec
-from .derivation import Balance, Derivation
-from .given import given
-from .newton import newton
+from modelgen.errors import SpecError
+from modelgen.laws.derivation import Balance, Derivation
+from modelgen.laws.given import given
+from modelgen.laws.newton import newton
+from modelgen.spec.model import Spec
 
 __all__ = ["Balance", "Derivation", "derive"]
 
 
 def _laws() -> dict[frozenset[str], Callable[[Spec], Derivation]]:
-    from .kirchhoff import LAWS
+    from modelgen.laws.kirchhoff import LAWS
 
     table: dict[frozenset[str], Callable[[Spec], Derivation]] = {
         frozenset({"mechanical"}): newton,

@@ -6,8 +6,8 @@ from dataclasses import dataclass, field
 
 import sympy
 
-from ..elements.base import Force
-from ..spec.model import Spec
+from modelgen.elements.base import Force
+from modelgen.spec.model import Spec
 
 
 @dataclass(frozen=True)

@@ -2,10 +2,10 @@
 
 from __future__ import annotations
 
-from ..errors import SpecError
-from ..expr import symbols
-from ..spec.model import Spec
-from .derivation import Derivation
+from modelgen.errors import SpecError
+from modelgen.expr import symbols
+from modelgen.laws.derivation import Derivation
+from modelgen.spec.model import Spec
 
 
 def given(spec: Spec) -> Derivation:

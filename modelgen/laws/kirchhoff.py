@@ -16,20 +16,26 @@ from dataclasses import replace
 
 import sympy
 
-from ..elements.coupling import Constraint, DcMotor
-from ..elements.electrical import CircuitElement
-from ..errors import SpecError
-from ..expr import symbols
-from ..expr.namespace import RESERVED, Namespace, signal_entry
-from ..spec.model import Coordinate, Spec
-from .circuit_graph import check_bridges, circuit_of, fundamental_loops, normal_tree, order_notes
-from .circuit_loops import loop_part
-from .circuit_mech import constrain, mechanical_part
-from .circuit_nodes import node_part
-from .circuit_part import CircuitPart
-from .circuit_reduce import reduce
-from .circuit_system import System, Unknown, derivatives, family, renaming
-from .derivation import Balance, Derivation
+from modelgen.elements.coupling import Constraint, DcMotor
+from modelgen.elements.electrical import CircuitElement
+from modelgen.errors import SpecError
+from modelgen.expr import symbols
+from modelgen.expr.namespace import RESERVED, Namespace, signal_entry
+from modelgen.laws.circuit.graph import (
+    check_bridges,
+    circuit_of,
+    fundamental_loops,
+    normal_tree,
+    order_notes,
+)
+from modelgen.laws.circuit.loops import loop_part
+from modelgen.laws.circuit.mech import constrain, mechanical_part
+from modelgen.laws.circuit.nodes import node_part
+from modelgen.laws.circuit.part import CircuitPart
+from modelgen.laws.circuit.reduce import reduce
+from modelgen.laws.circuit.system import System, Unknown, derivatives, family, renaming
+from modelgen.laws.derivation import Balance, Derivation
+from modelgen.spec.model import Coordinate, Spec
 
 _UNITS = {"charge": "C", "flux linkage": "Wb"}
 

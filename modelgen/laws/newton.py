@@ -4,13 +4,13 @@ from __future__ import annotations
 
 import sympy
 
-from ..elements.base import Force, MechanicalElement
-from ..errors import SpecError
-from ..expr import symbols
-from ..expr.printer import to_display
-from ..spec.model import Spec
-from .derivation import Balance, Derivation
-from .velocity import in_velocity
+from modelgen.elements.base import Force, MechanicalElement
+from modelgen.errors import SpecError
+from modelgen.expr import symbols
+from modelgen.expr.printer import to_display
+from modelgen.laws.derivation import Balance, Derivation
+from modelgen.laws.velocity import in_velocity
+from modelgen.spec.model import Spec
 
 
 def newton(spec: Spec) -> Derivation:

@@ -4,10 +4,10 @@ from __future__ import annotations
 
 from dataclasses import replace
 
-from ..expr import symbols
-from ..expr.namespace import RESERVED
-from ..expr.printer import to_display
-from .derivation import Derivation
+from modelgen.expr import symbols
+from modelgen.expr.namespace import RESERVED
+from modelgen.expr.printer import to_display
+from modelgen.laws.derivation import Derivation
 
 _DEFAULT_RATE = {"translational": "v", "rotational": "omega", "electrical": "i"}
 

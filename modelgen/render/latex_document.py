@@ -9,12 +9,12 @@ from collections.abc import Sequence
 
 import sympy
 
-from ..analysis.classify import classify
-from ..analysis.model import Model
-from ..analysis.statespace import Matrix
-from .latex import LatexModel, signed_sum
-from .latex_escape import escape_text
-from .text import DENSE_LIMIT
+from modelgen.analysis.classify import classify
+from modelgen.analysis.model import Model
+from modelgen.analysis.statespace import Matrix
+from modelgen.render.latex_escape import escape_text
+from modelgen.render.latex_printer import LatexModel, signed_sum
+from modelgen.render.text import DENSE_LIMIT
 
 _ROLE_TITLE = {"reference": "reference", "input": "control input", "disturbance": "disturbance"}
 # The loads of a balance, and where a balance is written: forces on a body, voltages in a loop.

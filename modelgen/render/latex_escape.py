@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import unicodedata
 
-from ..expr.syntax import GREEK
+from modelgen.expr.syntax import GREEK
 
 # Only OT1 glyphs and math: \textbackslash and friends would pull in TS1 fonts, which a
 # minimal TeX installation (texlive-latex-base) has only as metafont sources.

@@ -11,8 +11,8 @@ import os
 import tempfile
 from collections.abc import Sequence
 
-from ..errors import Location, ModelgenError
-from ..expr.printer import display_name
+from modelgen.errors import Location, ModelgenError
+from modelgen.expr.printer import display_name
 
 FORMATS = ("png", "svg")
 

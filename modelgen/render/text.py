@@ -2,11 +2,11 @@
 
 from __future__ import annotations
 
-from ..analysis.classify import classify
-from ..analysis.model import Model
-from ..laws.derivation import Balance
-from .document import Lines, Section, Table
-from .math import ModelPrinter, matrix_block
+from modelgen.analysis.classify import classify
+from modelgen.analysis.model import Model
+from modelgen.laws.derivation import Balance
+from modelgen.render.document import Lines, Section, Table
+from modelgen.render.equations import ModelPrinter, matrix_block
 
 _ROLE_TITLE = {
     "reference": "reference",

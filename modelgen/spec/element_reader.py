@@ -4,13 +4,13 @@ from __future__ import annotations
 
 from typing import Any
 
-from ..elements.base import Element, FieldSpec, element_types
-from ..elements.mechanical import DELTA, End
-from ..errors import did_you_mean
-from ..expr.namespace import signal_entry
-from .model import Coordinate
-from .reader import IDENTIFIER, Reader
-from .yamltree import YNode
+from modelgen.elements.base import Element, FieldSpec, element_types
+from modelgen.elements.mechanical import DELTA, End
+from modelgen.errors import did_you_mean
+from modelgen.expr.namespace import signal_entry
+from modelgen.spec.model import Coordinate
+from modelgen.spec.reader import IDENTIFIER, Reader
+from modelgen.spec.yamltree import YNode
 
 
 class ElementReader(Reader):

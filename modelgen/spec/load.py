@@ -2,11 +2,11 @@
 
 from __future__ import annotations
 
-from ..errors import ErrorList, Location, SpecError, did_you_mean
-from ..expr import symbols
-from ..expr.namespace import Entry, Namespace, parameter_entry, signal_entry
-from .element_reader import ElementReader
-from .fields import (
+from modelgen.errors import ErrorList, Location, SpecError, did_you_mean
+from modelgen.expr import symbols
+from modelgen.expr.namespace import Entry, Namespace, parameter_entry, signal_entry
+from modelgen.spec.element_reader import ElementReader
+from modelgen.spec.fields import (
     BOUNDARY_FIELDS,
     ENTRY_FIELDS,
     MISTAKE_FIELDS,
@@ -14,7 +14,7 @@ from .fields import (
     OUTPUT_FIELDS,
     TOP_LEVEL,
 )
-from .model import (
+from modelgen.spec.model import (
     DOMAINS,
     Coordinate,
     GivenEquation,
@@ -25,7 +25,7 @@ from .model import (
     Signal,
     Spec,
 )
-from .yamltree import YNode, read_tree
+from modelgen.spec.yamltree import YNode, read_tree
 
 MAX_DERIVATIVE = 9
 _SECTION_ROLE = {

@@ -7,11 +7,11 @@ from typing import TYPE_CHECKING
 
 import sympy
 
-from ..errors import Location
-from ..expr.namespace import Namespace
+from modelgen.errors import Location
+from modelgen.expr.namespace import Namespace
 
 if TYPE_CHECKING:
-    from ..elements.base import Element
+    from modelgen.elements.base import Element
 
 DOMAINS = ("translational", "rotational", "electrical", "mixed", "generic")
 ROLES = ("parameter", "input", "disturbance", "reference", "coordinate", "output")

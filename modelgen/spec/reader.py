@@ -8,15 +8,15 @@ from typing import Any
 
 import sympy
 
-from ..elements.base import FieldSpec
-from ..elements.mechanical import DELTA
-from ..errors import ErrorList, ExprError, Location, ModelgenError, SpecError, did_you_mean
-from ..expr import symbols
-from ..expr.build import build_equation, build_expression
-from ..expr.namespace import RESERVED, Namespace
-from .fields import Key
-from .model import Signal
-from .yamltree import YNode
+from modelgen.elements.base import FieldSpec
+from modelgen.elements.mechanical import DELTA
+from modelgen.errors import ErrorList, ExprError, Location, ModelgenError, SpecError, did_you_mean
+from modelgen.expr import symbols
+from modelgen.expr.build import build_equation, build_expression
+from modelgen.expr.namespace import RESERVED, Namespace
+from modelgen.spec.fields import Key
+from modelgen.spec.model import Signal
+from modelgen.spec.yamltree import YNode
 
 IDENTIFIER = re.compile(r"[A-Za-z][A-Za-z0-9_]*\Z")
 MAX_NAME = 32

@@ -4,8 +4,8 @@ from __future__ import annotations
 
 from typing import Any
 
-from ..elements.base import FieldSpec, element_types
-from .fields import BOUNDARY_FIELDS, ENTRY_FIELDS, OUTPUT_FIELDS, TOP_LEVEL, Key
+from modelgen.elements.base import FieldSpec, element_types
+from modelgen.spec.fields import BOUNDARY_FIELDS, ENTRY_FIELDS, OUTPUT_FIELDS, TOP_LEVEL, Key
 
 NAME_PATTERN = "^[A-Za-z][A-Za-z0-9_]*$"
 _KIND_SCHEMA: dict[str, dict[str, Any]] = {

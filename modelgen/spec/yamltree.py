@@ -17,7 +17,7 @@ import yaml
 from yaml.constructor import SafeConstructor
 from yaml.resolver import Resolver
 
-from ..errors import Location, SpecError
+from modelgen.errors import Location, SpecError
 
 MAX_BYTES = 1_000_000
 MAX_DEPTH = 40

@@ -1,0 +1,376 @@
+"""Write the analogue of a model as spec YAML text (see ``analogy.py``), deterministically."""
+
+from __future__ import annotations
+
+import re
+
+import sympy
+
+from modelgen.analysis.analogy.table import (
+    COORDINATE,
+    EFFORT,
+    ELEMENT_NAMES,
+    ROLES,
+    AnalogyError,
+    element_kind,
+    equations_text,
+    expr_text,
+    quoted,
+)
+from modelgen.analysis.model import Model
+from modelgen.analysis.units.dimension import UnitError, parse_unit
+from modelgen.elements.base import Element
+from modelgen.expr import symbols
+
+_WORDS = {
+    "translational": ("force", "forces"),
+    "rotational": ("torque", "torques"),
+    "electrical": ("voltage", "voltages"),
+}
+_ARROW = "->"
+
+
+def write_spec(
+    model: Model,
+    source: str,
+    target: str,
+    names: dict[str, str],
+    mapping: dict[sympy.Basic, sympy.Expr],
+    roles: dict[str, str],
+) -> str:
+    spec = model.spec
+    by_name = {p.name: p.symbol for p in spec.parameters}
+    pairs = ", ".join(
+        f"{old} {_ARROW} {expr_text(by_name[old], mapping)}" for old in names if old in roles
+    )
+    lines = [
+        (f"# The {target} analogue of {spec.name} (Lecture 2, Table 3: force-voltage analogy)."),
+        f"# Written by 'modelgen analog'; {pairs or 'names unchanged'}.",
+        f"name: {spec.name}_{target}",
+        f"description: {quoted(f'{target.capitalize()} analogue of {spec.name}')}",
+        f"domain: {target}",
+        "assumptions:",
+        f"  - {quoted(f'the {target} analogue of {spec.name} under Lecture 2, Table 3')}",
+    ]
+    for kind in ("inertia", "damping", "stiffness"):
+        chosen = [names[p] for p, r in roles.items() if r == kind]
+        if chosen:
+            what = ROLES[kind][target][2]
+            lines.append(f"  - {quoted(f'linear, constant {what}: ' + ', '.join(chosen))}")
+    lines.append("parameters:")
+    for parameter in spec.parameters:
+        role = roles.get(parameter.name)
+        varying = True if parameter.time_varying else None
+        value = (
+            expr_text(parameter.definition, mapping)
+            if parameter.definition is not None
+            else _number(parameter.value)
+        )
+        if role is None:
+            # Its unit is left out: the dimension of a law's coefficient changes with the domain.
+            entry = _fields(description=parameter.description, value=value, time_varying=varying)
+            lines.append(f"  {parameter.name}: {entry}")
+            continue
+        _, unit, what = ROLES[role][target]
+        analogue = expr_text(parameter.symbol, mapping)
+        description = f"{what}; {analogue} is the analogue of {parameter.name}"
+        lines.append(
+            f"  {names[parameter.name]}: "
+            f"{_fields(description=description, unit=unit, value=value, time_varying=varying)}"
+        )
+    for section, signals in (("inputs", spec.inputs), ("disturbances", spec.disturbances)):
+        if signals:
+            lines.append(f"{section}:")
+            for signal in signals:
+                lines.append(
+                    f"  {signal.name}: "
+                    f"{_fields(description=_words(signal.description, source, target), unit=_unit(signal.unit, source, target))}"
+                )
+    if source == "electrical":
+        lines.extend(_from_circuit(model, target, names, mapping))
+        lines.extend(_outputs(model, mapping))
+        return "\n".join(lines) + "\n"
+    circuit = series_circuit(model, names, mapping) if target == "electrical" else None
+    if circuit is not None:
+        lines.extend(circuit)
+    else:
+        lines.extend(_coordinates(model, source, target, names, mapping))
+    if target == "electrical" and circuit is None:
+        _check_electrical(model)
+        unknowns = [
+            names.get(model.derivation.meanings.get(u, u).rstrip("'"), u)
+            for u in model.derivation.unknowns
+        ]
+        lines.append("equations:")
+        lines.extend(f"  - {quoted(text)}" for text in equations_text(model, mapping, unknowns))
+    elif target != "electrical":
+        lines.append("elements:")
+        lines.extend(f"  - {_element(e, target, names, mapping)}" for e in spec.elements)
+    lines.extend(_outputs(model, mapping))
+    return "\n".join(lines) + "\n"
+
+
+def _coordinates(
+    model: Model,
+    source: str,
+    target: str,
+    names: dict[str, str],
+    mapping: dict[sympy.Basic, sympy.Expr],
+) -> list[str]:
+    lines = ["coordinates:"]
+    base_word = COORDINATE[target][3]
+    rates = {m.rstrip("'") for m in model.derivation.meanings.values()}
+    for coordinate in model.spec.coordinates:
+        fields: dict[str, object] = {"description": f"{base_word} (analogue of {coordinate.name})"}
+        if target != "electrical":
+            fields["body"] = coordinate.body or coordinate.name
+            if coordinate.inertia is not None:
+                fields["inertia"] = expr_text(coordinate.inertia, mapping)
+            fields["positive"] = (
+                coordinate.positive
+                if target == source
+                else ("counterclockwise" if target == "rotational" else "right")
+            )
+        else:
+            fields["domain"] = "electrical"
+            if coordinate.name in rates:
+                fields.update(
+                    description=f"loop current (analogue of {coordinate.name}')", unit="A"
+                )
+        if coordinate.velocity and names[coordinate.velocity] != names[coordinate.name]:
+            fields["velocity"] = names[coordinate.velocity]
+        lines.append(f"  {names[coordinate.name]}: {_fields(**fields)}")
+    return lines
+
+
+def _outputs(model: Model, mapping: dict[sympy.Basic, sympy.Expr]) -> list[str]:
+    """The derived outputs: element quantities (v_C1) are already written in the unknowns."""
+    if not model.derivation.outputs:
+        return []
+    return [
+        "outputs:",
+        *(
+            f"  {name}: {_fields(value=expr_text(expr, mapping))}"
+            for name, expr in model.derivation.outputs
+        ),
+    ]
+
+
+def _from_circuit(
+    model: Model, target: str, names: dict[str, str], mapping: dict[sympy.Basic, sympy.Expr]
+) -> list[str]:
+    """A one-loop circuit becomes a body with a spring, a damper and forces, read off its ODE
+    (L q'' + R q' + q/C = v -> m q'' + b q' + k q = v); more loops keep their ODEs."""
+    _base, _, _, word = COORDINATE[target]
+    (coordinate,) = model.spec.coordinates if len(model.spec.coordinates) == 1 else (None,)
+    unknowns = [
+        names.get(model.derivation.meanings.get(u, u).rstrip("'"), u)
+        for u in model.derivation.unknowns
+    ]
+    lines = ["coordinates:"]
+    for old in model.spec.coordinates:
+        lines.append(
+            f"  {names[old.name]}: {_fields(description=f'{word} (analogue of {old.name})')}"
+        )
+    if coordinate is None or len(unknowns) != 1:
+        return [
+            *lines,
+            "equations:",
+            *(f"  - {quoted(text)}" for text in equations_text(model, mapping, unknowns)),
+        ]
+    q = names[coordinate.name]
+    residual = _rates_as_derivatives(model, model.derivation.residuals[0]).xreplace(mapping)
+    position = [symbols.signal(q, k) for k in range(3)]
+    coefficients = [residual.coeff(p) for p in position]
+    rest = sympy.expand(residual - sum(c * p for c, p in zip(coefficients, position)))
+    if rest.has(*position) or any(c.has(*position) for c in coefficients):
+        raise AnalogyError("the circuit's equation is not linear in its charge", None)
+    stiffness, damping, inertia = coefficients
+    body = _fields(
+        description=f"{word} (analogue of {coordinate.name})",
+        body="body",
+        inertia=expr_text(inertia, {}) if inertia != 0 else None,
+    )
+    lines[1] = f"  {q}: {body}"
+    kinds = ELEMENT_NAMES[target]
+    lines.append("elements:")
+    if stiffness != 0:
+        lines.append(
+            f"  - {_fields(type=kinds['spring'], k=expr_text(stiffness, {}), between=[q, 'ground'])}"
+        )
+    if damping != 0:
+        lines.append(
+            f"  - {_fields(type=kinds['damper'], b=expr_text(damping, {}), between=[q, 'ground'])}"
+        )
+    for term in sympy.Add.make_args(-rest):
+        lines.append(f"  - {_fields(type=kinds['force'], on=q, value=expr_text(term, {}))}")
+    return lines
+
+
+def _rates_as_derivatives(model: Model, expr: sympy.Expr) -> sympy.Expr:
+    from modelgen.analysis.analogy.table import _in_coordinates
+
+    return _in_coordinates(model, expr)
+
+
+def _check_electrical(model: Model) -> None:
+    for element in model.spec.elements:
+        kind = element_kind(element)
+        ends = getattr(element, "between", ())
+        if kind not in ("spring", "damper", "force") or getattr(element, "law", None) is not None:
+            raise AnalogyError(
+                f"a {element.type_name} has no electrical analogue in Table 3 "
+                "(only linear masses, dampers, springs and forces do)",
+                element.loc,
+            )
+        if any(end.kind == "signal" for end in ends):
+            raise AnalogyError(
+                "a prescribed motion has no analogue in the force-voltage series circuit",
+                element.loc,
+            )
+
+
+def _element(
+    element: Element, target: str, names: dict[str, str], mapping: dict[sympy.Basic, sympy.Expr]
+) -> str:
+    kind = element_kind(element)
+    type_name = ELEMENT_NAMES[target].get(kind, kind)
+    if kind == "weight" and target == "rotational":
+        raise AnalogyError(
+            "a weight has no rotational analogue in Table 3 (a gravity torque "
+            "depends on the geometry: write it as a torque)",
+            element.loc,
+        )
+    fields: dict[str, object] = {"type": type_name}
+    for field in type(element).fields:
+        value = getattr(element, field.name, None)
+        if value is None or field.name == "label" or value == field.default:
+            continue
+        if field.kind in ("parameters", "expression", "law"):
+            fields[field.name] = expr_text(value, mapping)
+        elif field.kind == "ends":
+            fields[field.name] = [names.get(end.name, end.name) for end in value]
+        elif field.kind == "coordinate":
+            fields[field.name] = names.get(value, value)
+        else:
+            fields[field.name] = value
+    return _fields(**fields)
+
+
+def _fields(**values: object) -> str:
+    parts = []
+    for key, value in values.items():
+        if value in (None, ""):
+            continue
+        if value is True:
+            parts.append(f"{key}: true")
+        elif isinstance(value, list):
+            parts.append(f"{key}: [{', '.join(_scalar(str(v)) for v in value)}]")
+        else:
+            parts.append(f"{key}: {_scalar(str(value))}")
+    return "{" + ", ".join(parts) + "}"
+
+
+def _scalar(text: str) -> str:
+    """Plain when it is a simple name or number, double-quoted otherwise."""
+    if re.fullmatch(r"[A-Za-z][A-Za-z0-9_]*|-?\d+(\.\d+)?", text) and text not in (
+        "true",
+        "false",
+        "yes",
+        "no",
+        "on",
+        "off",
+        "null",
+        "y",
+        "n",
+    ):
+        return text
+    return quoted(text)
+
+
+def _number(value: float | None) -> str | None:
+    return None if value is None else repr(value)
+
+
+def _words(text: str, source: str, target: str) -> str:
+    old, olds = _WORDS[source]
+    new, news = _WORDS[target]
+    return re.sub(rf"\b{olds}\b", news, re.sub(rf"\b{old}\b", new, text))
+
+
+def _unit(unit: str, source: str, target: str) -> str:
+    """An effort signal (N) becomes the target's effort (N*m, V); a prescribed motion (m) the
+    target's coordinate unit; anything else keeps its unit."""
+    if not unit:
+        return EFFORT[target][0]
+    try:
+        dimension = parse_unit(unit)
+    except UnitError:
+        return unit
+    if dimension == parse_unit(EFFORT[source][0]):
+        return EFFORT[target][0]
+    if dimension == parse_unit(COORDINATE[source][2]):
+        return COORDINATE[target][2]
+    return unit
+
+
+def series_circuit(
+    model: Model, names: dict[str, str], mapping: dict[sympy.Basic, sympy.Expr]
+) -> list[str] | None:
+    """One body tied to ground by springs and dampers, driven by signals, as the series loop of
+    §9: voltage sources, resistors, an inductor and capacitors in a chain from ground and back.
+    None when the body has any other element (its ODEs are written out instead)."""
+    from modelgen.elements.base import element_types
+
+    spec = model.spec
+    if (
+        len(spec.coordinates) != 1
+        or model.derivation.meanings
+        or not {"voltage_source", "resistor", "inductor", "capacitor"} <= set(element_types())
+    ):
+        return None
+    (coordinate,) = spec.coordinates
+    sources: list[sympy.Expr] = []
+    resistors: list[sympy.Expr] = []
+    capacitors: list[sympy.Expr] = []
+    for element in spec.elements:
+        kind = element_kind(element)
+        ends = getattr(element, "between", None)
+        if kind in ("spring", "damper") and ends and ends[1].kind == "ground":
+            value = getattr(element, "k" if kind == "spring" else "b")
+            (capacitors if kind == "spring" else resistors).append(value.xreplace(mapping))
+        elif kind == "force" and element.value.free_symbols <= {  # type: ignore[attr-defined]
+            *(symbols.signal(q.name) for q in (*spec.inputs, *spec.disturbances))
+        }:
+            sign = 1 if element.direction == "positive" else -1  # type: ignore[attr-defined]
+            sources.append(sign * element.value)  # type: ignore[attr-defined]
+        else:
+            return None
+    if coordinate.inertia is None or not capacitors:
+        return None
+    chain: list[tuple[str, str, sympy.Expr]] = [
+        *((f"V{i}", "voltage_source", v) for i, v in enumerate(sources, 1)),
+        *((f"R{i}", "resistor", r) for i, r in enumerate(resistors, 1)),
+        ("L1", "inductor", coordinate.inertia.xreplace(mapping)),
+        *((f"C{i}", "capacitor", 1 / c) for i, c in enumerate(capacitors, 1)),
+    ]
+    lines = [
+        "coordinates:",
+        (
+            f"  {names[coordinate.name]}: "
+            f"{_fields(description=f'charge of C1 (analogue of {coordinate.name})', body='C1', positive='clockwise loop current')}"
+        ),
+        "elements:",
+    ]
+    for index, (name, kind, value) in enumerate(chain):
+        # Each element from node n<index> to n<index+1>; the chain closes at ground.
+        start = "ground" if index == 0 else f"n{index}"
+        end = "ground" if index == len(chain) - 1 else f"n{index + 1}"
+        field = {"voltage_source": "value", "resistor": "R", "inductor": "L", "capacitor": "C"}[
+            kind
+        ]
+        ends = [end, start] if kind == "voltage_source" else [start, end]
+        lines.append(
+            f"  - {_fields(type=kind, name=name, **{field: expr_text(value, {})}, between=ends)}"
+        )
+    return lines

@@ -1,0 +1,220 @@
+"""Numerical response of a model (optional extra ``modelgen[sim]``: numpy, scipy, matplotlib).
+
+The right-hand side is lambdified from modelgen's own state form f(x, u, d, t) and outputs h,
+with numbers put in for the parameters; no user text reaches lambdify. The run is cut into a
+fixed number of pieces (and at each step or impulse), so that a progress callback can report
+and the samples are the same on every run. A step in a signal whose derivative enters f, or an
+impulse in a signal that enters f, becomes a jump of the states (x(t+) = x(t-) + area ∂f/∂w).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass
+from itertools import pairwise
+from typing import Any
+
+import sympy
+
+from modelgen.analysis.model import Model
+from modelgen.analysis.point import parse_assignments
+from modelgen.analysis.simulate.signals import InputSignal, parse_inputs
+from modelgen.analysis.substitute import parameter_values, unvalued
+from modelgen.errors import Location, ModelgenError
+from modelgen.expr import symbols
+
+PIECES = 20
+MAX_SAMPLES = 1_000_000
+METHODS = ("LSODA", "RK45", "DOP853", "Radau", "BDF")
+
+
+def require_sim() -> tuple[Any, Any]:
+    try:
+        import numpy
+        from scipy import integrate
+    except ImportError:
+        raise ModelgenError(
+            "simulation needs numpy and scipy: install modelgen[sim] (pip install 'modelgen[sim]')"
+        ) from None
+    return numpy, integrate
+
+
+@dataclass(frozen=True)
+class Simulation:
+    columns: tuple[str, ...]  # t, the states by meaning (q, q'), the outputs
+    rows: tuple[tuple[float, ...], ...]
+    notes: tuple[str, ...] = ()
+
+    def column(self, name: str) -> list[float]:
+        index = self.columns.index(name)
+        return [row[index] for row in self.rows]
+
+    def csv(self) -> str:
+        lines = [",".join(self.columns)]
+        lines += [",".join(f"{value:.12g}" for value in row) for row in self.rows]
+        return "\n".join(lines) + "\n"
+
+
+def simulate(
+    model: Model,
+    params: Sequence[str] = (),
+    inputs: Sequence[str] = (),
+    initial: Sequence[str] = (),
+    t_end: float = 10.0,
+    samples: int = 501,
+    method: str = "LSODA",
+    progress: Callable[[float], None] | None = None,
+) -> Simulation:
+    numpy, integrate = require_sim()
+    spec, form = model.spec, model.state_space
+    where = Location(spec.file)
+    if not (t_end > 0 and t_end < 1e12):
+        raise ModelgenError(f"--t must be a positive end time, not {t_end}", Location("--t"))
+    if not 2 <= samples <= MAX_SAMPLES:
+        raise ModelgenError(f"--samples must be from 2 to {MAX_SAMPLES}", Location("--samples"))
+    if method not in METHODS:
+        raise ModelgenError(
+            f"unknown method '{method}'; use one of {', '.join(METHODS)}", Location("--method")
+        )
+    values = parameter_values(spec, params)
+    for parameter in spec.parameters:
+        if parameter.time_varying and parameter.definition is not None:
+            values.setdefault(parameter.symbol, parameter.definition.subs(values))
+    f = [e.subs(values) for e in form.f]
+    h = [e.subs(values) for e in form.h]
+    missing = unvalued(spec, values, [*form.f, *form.h])
+    if missing:
+        raise ModelgenError(
+            f"no value for {', '.join(missing)}: give each with --param "
+            f"(e.g. --param {missing[0]}=1)",
+            where,
+        )
+    x = [state.symbol for state in form.states]
+    w = [*form.inputs, *form.disturbances]
+    stray = set().union(*(e.free_symbols for e in (*f, *h))) - set(x) - set(w) - {symbols.t}
+    if stray:
+        raise ModelgenError(
+            f"cannot simulate: {', '.join(sorted(map(str, stray)))} has no value", where
+        )
+    signals = parse_inputs(spec, inputs, values)
+    start = parse_assignments(
+        model, initial, "--ic", allowed=[state.meaning for state in form.states]
+    )
+    x0 = []
+    for state in form.states:
+        value = start.get(state.meaning, sympy.S.Zero).subs(values)
+        if not value.is_number:
+            raise ModelgenError(
+                f"--ic {state.meaning.name}: the value must be a number", Location("--ic")
+            )
+        x0.append(float(value))
+    notes: list[str] = []
+    jumps = _jumps(f, x, w, signals, notes)
+    rhs = sympy.lambdify([symbols.t, x, w], f, modules="numpy", dummify=True)
+    jac = sympy.lambdify(
+        [symbols.t, x, w], sympy.Matrix(f).jacobian(x), modules="numpy", dummify=True
+    )
+    out = sympy.lambdify([symbols.t, x, w], h, modules="numpy", dummify=True)
+    times = numpy.linspace(0.0, t_end, samples)
+    breaks = sorted(
+        {
+            0.0,
+            t_end,
+            *(t_end * k / PIECES for k in range(1, PIECES)),
+            *(sig.start for sig in signals.values() if 0 < sig.start < t_end),
+        }
+    )
+    state = numpy.array(x0, dtype=float)
+    rows: list[tuple[float, ...]] = []
+    for index, (left, right) in enumerate(pairwise(breaks)):
+        state = state + sum((jump for at, jump in jumps if at == left), numpy.zeros(len(x)))
+        drive = _drive(w, signals, left)
+        last = index == len(breaks) - 2
+        inside = times[(times >= left) & ((times <= right) if last else (times < right))]
+        # The piece's end is evaluated too: it is where the next piece starts.
+        wanted = numpy.append(inside, right) if not len(inside) or inside[-1] < right else inside
+        solution = integrate.solve_ivp(
+            lambda t, y, drive=drive: rhs(t, y, drive(t)),
+            (left, right),
+            state,
+            method=method,
+            t_eval=wanted,
+            rtol=1e-10,
+            atol=1e-12,
+            jac=(lambda t, y, drive=drive: jac(t, y, drive(t)))
+            if method in ("LSODA", "Radau", "BDF")
+            else None,
+        )
+        if not solution.success:
+            raise ModelgenError(f"the solver stopped near t = {left:g}: {solution.message}", where)
+        for k, t in enumerate(solution.t[: len(inside)]):
+            point = solution.y[:, k]
+            rows.append(
+                (float(t), *map(float, point), *(float(v) for v in out(t, point, drive(t))))
+            )
+        state = solution.y[:, -1]
+        if progress is not None:
+            progress(right / t_end)
+    columns = ["t", *(state.meaning.name for state in form.states)]
+    columns += [n if n not in columns else f"{n}_output" for n in form.outputs]
+    return Simulation(tuple(columns), tuple(rows), tuple(notes))
+
+
+def _drive(
+    w: Sequence[sympy.Symbol], signals: Mapping[str, InputSignal], left: float
+) -> Callable[[float], list[float]]:
+    """The value of every signal symbol (u, and u' where it enters) on one piece."""
+    exprs = []
+    for symbol in w:
+        name, order = symbols.split_derivative(symbol)
+        signal = signals.get(name)
+        if signal is None:
+            exprs.append(sympy.S.Zero)
+            continue
+        piece = signal.value(left >= signal.start)
+        exprs.append(sympy.diff(piece, symbols.t, order) if order else piece)
+    function = sympy.lambdify([symbols.t], exprs, modules="math")
+    return lambda t: function(t)
+
+
+def _jumps(
+    f: Sequence[sympy.Expr],
+    x: Sequence[sympy.Symbol],
+    w: Sequence[sympy.Symbol],
+    signals: Mapping[str, InputSignal],
+    notes: list[str],
+) -> list[tuple[float, Any]]:
+    """State jumps at steps (where the signal's derivative enters f) and impulses."""
+    import numpy
+
+    result = []
+    present = set().union(*(e.free_symbols for e in f)) if f else set()
+    for name, signal in signals.items():
+        jump = signal.jump() if signal.kind == "step" else 0.0
+        for order in (0, 1, 2):
+            symbol = symbols.signal(name, order)
+            if symbol not in present:
+                continue
+            # An impulse enters through w itself; a step's jump through w'.
+            area = (signal.area if order == 0 else 0.0) + (jump if order == 1 else 0.0)
+            if signal.kind == "impulse" and order >= 1 or signal.kind == "step" and order == 2:
+                raise ModelgenError(
+                    f"{symbol.name} enters the state equations, so a "
+                    f"{signal.kind} in {name} would need a derivative of an "
+                    "impulse; use a smooth signal (sine or an expression)",
+                    Location("--input"),
+                )
+            if not area:
+                continue
+            gain = [sympy.diff(e, symbol) for e in f]
+            if any(g.free_symbols for g in gain):
+                raise ModelgenError(
+                    f"{symbol.name} enters the state equations nonlinearly; "
+                    f"a {signal.kind} in {name} has no defined response",
+                    Location("--input"),
+                )
+            result.append((signal.start, numpy.array([float(g) * area for g in gain])))
+            notes.append(
+                f"the {signal.kind} in {name} at t = {signal.start:g} makes the states jump"
+            )
+    return result

@@ -1,0 +1,1 @@
+"""Comparing an answer with the model: the reference, equality up to factor, numeric cross-check, feedback."""

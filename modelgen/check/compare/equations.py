@@ -1,0 +1,232 @@
+"""Compare governing-equation answers with the model: equal up to a nonzero factor (which may
+hold parameters), with terms on either side of '=', in any order; a system up to reordering.
+Each symbolic decision is cross-checked numerically at random points."""
+
+from __future__ import annotations
+
+import itertools
+from dataclasses import dataclass, replace
+
+import sympy
+
+from modelgen.check.compare.feedback import (
+    Sides,
+    best_scale,
+    dimension_faults,
+    is_zero,
+    linearised,
+    order_fault,
+    order_key,
+    relation,
+    term_faults,
+)
+from modelgen.check.compare.limits import proves_zero
+from modelgen.check.compare.numeric import proportional
+from modelgen.check.compare.reference import (
+    ModelEquation,
+    Reference,
+    Terms,
+    terms_of,
+    written_terms,
+)
+from modelgen.check.read.answers import Answer
+from modelgen.check.read.parse import equation
+from modelgen.check.verdict import Fault, Result, decide, wrong
+from modelgen.errors import ExprError
+
+
+@dataclass(frozen=True)
+class StudentEquation:
+    answer: Answer
+    sides: Sides
+    residual: sympy.Expr
+    terms: Terms
+
+
+def read_equation(ref: Reference, answer: Answer) -> StudentEquation:
+    try:
+        left, right = equation(answer, ref.namespace, ref)
+    except ExprError as error:
+        states = {s.name for s in ref.model.state_space.states}
+        name = error.message.split("'")[1] if error.message.startswith("unknown name '") else ""
+        if name not in states:
+            raise
+        # x1' = x2 given as a governing ODE: say where state equations go.
+        hinted = ExprError(
+            f"'{name}' is a state, not a variable of the governing equations; "
+            "give state equations as --state (state: in an answers file)",
+            error.source,
+            error.offset,
+            error.end,
+            error.location,
+        )
+        hinted.excerpt = hinted.excerpt or error.excerpt
+        raise hinted from None
+    sides = Sides(
+        terms_of(left, ref.is_signal),
+        terms_of(right, ref.is_signal),
+        written_terms(left, right, ref.is_signal),
+    )
+    return StudentEquation(answer, sides, left - right, sides.residual)
+
+
+def proportional_terms(student: Terms, model: Terms, c: sympy.Expr | None) -> bool:
+    if c is None or is_zero(c) or set(student) != set(model):
+        return False
+    return all(is_zero(student[m] - c * model[m]) for m in model)
+
+
+def compare_one(ref: Reference, student: StudentEquation, target: ModelEquation) -> Result:
+    answer = student.answer
+    key = order_key(ref)
+    c = best_scale(student.terms, target.terms, key)
+    symbolic = proportional_terms(student.terms, target.terms, c)
+    numeric = proportional(student.residual, target.residual, ref.is_signal)
+    if not symbolic and numeric and c is not None and not is_zero(c):
+        # Terms that differ one by one can still sum to the model's (sin^2 + cos^2 = 1).
+        symbolic = proves_zero(student.residual - c * target.residual)
+    message, faults = "", []
+    if symbolic:
+        assert c is not None
+        rearranged = set(student.sides.left) != {
+            m for m, v in target.terms.items() if _is_left(ref, target, m)
+        }
+        message = relation(ref, c, rearranged)
+    else:
+        faults = diagnose(ref, student, target, c)
+    return decide(answer.label, answer.kind, answer.text, symbolic, numeric, message, faults)
+
+
+def _is_left(ref: Reference, target: ModelEquation, monomial: sympy.Expr) -> bool:
+    ode = ref.model.odes[[e.unknown for e in ref.odes].index(target.unknown)]
+    return any(monomial == term.monomial for term in ode.lhs)
+
+
+def diagnose(
+    ref: Reference, student: StudentEquation, target: ModelEquation, c: sympy.Expr | None
+) -> list[Fault]:
+    faults: list[Fault] = []
+    order = order_fault(ref, student.terms, target.unknown, target.order)
+    if order is not None:
+        faults.append(order)
+    scale = c if c is not None and not is_zero(c) else sympy.S.One
+    expected = {m: sympy.cancel(scale * v) for m, v in target.terms.items()}
+    fault, explained = linearised(ref, student.terms, expected)
+    if fault is not None:
+        faults.append(fault)
+    sides = Sides(
+        {m: v for m, v in student.sides.left.items() if m not in explained},
+        {m: v for m, v in student.sides.right.items() if m not in explained},
+        student.sides.written,
+    )
+    remaining = {m: v for m, v in expected.items() if m not in explained}
+    faults.extend(
+        term_faults(ref, sides, remaining, ref.roles, home=lambda m: not _is_left(ref, target, m))
+    )
+    faults.extend(dimension_faults(ref, list(student.sides.written)))
+    return faults
+
+
+def compare_odes(ref: Reference, answers: list[Answer]) -> list[Result]:
+    """Match the student's equations to the model's (any order) and compare each pair."""
+    students = [read_equation(ref, answer) for answer in answers]
+    targets = list(ref.odes)
+    pairing = _pair(ref, students, targets)
+    results: list[Result] = []
+    used: set[int] = set()
+    for index, student in enumerate(students):
+        paired = pairing.get(index)
+        if paired is None:
+            results.append(_extra(ref, student, targets, students, pairing))
+            continue
+        used.add(paired)
+        results.append(compare_one(ref, student, targets[paired]))
+    for index, target in enumerate(targets):
+        if index not in used:
+            results.append(
+                wrong(
+                    f"ode for {ref.show(sympy.Symbol(target.unknown))}",
+                    "ode",
+                    "",
+                    [
+                        Fault(
+                            "missing_equation",
+                            f"the equation of {ref.show(sympy.Symbol(target.unknown))} is missing",
+                        )
+                    ],
+                )
+            )
+    return results
+
+
+def _extra(
+    ref: Reference,
+    student: StudentEquation,
+    targets: list[ModelEquation],
+    students: list[StudentEquation],
+    pairing: dict[int, int],
+) -> Result:
+    """An equation beyond the model's count: right if it restates one already given."""
+    key = order_key(ref)
+    best = max(
+        range(len(targets)), key=lambda j: (_agreement(student.terms, targets[j].terms, key), -j)
+    )
+    result = compare_one(ref, student, targets[best])
+    owner = next((students[i].answer.label for i, j in pairing.items() if j == best), "")
+    if result.passed:
+        note = f" (the same equation as {owner})" if owner else ""
+        return replace(result, message=result.message + note)
+    plural = "s" if len(targets) != 1 else ""
+    return replace(
+        result,
+        faults=(
+            Fault(
+                "extra_equation",
+                f"extra equation: the model has {len(targets)} governing equation{plural}",
+            ),
+            *result.faults,
+        ),
+        message=f"extra equation: the model has {len(targets)} governing "
+        f"equation{plural}; " + result.message,
+    )
+
+
+def _pair(
+    ref: Reference, students: list[StudentEquation], targets: list[ModelEquation]
+) -> dict[int, int]:
+    """The student-to-model assignment that agrees on the most terms."""
+    if not students or not targets:
+        return {}
+    key = order_key(ref)
+    score = [[_agreement(s.terms, t.terms, key) for t in targets] for s in students]
+    n, m = len(students), len(targets)
+    if max(n, m) <= 6:
+        best: dict[int, int] = {}
+        best_score = -1
+        if n <= m:
+            options = (dict(enumerate(chosen)) for chosen in itertools.permutations(range(m), n))
+        else:
+            options = (
+                {i: j for j, i in enumerate(chosen)}
+                for chosen in itertools.permutations(range(n), m)
+            )
+        for option in options:
+            total = sum(score[i][j] for i, j in option.items())
+            if total > best_score:
+                best, best_score = option, total
+        return best
+    pairs: dict[int, int] = {}
+    for i in range(n):  # greedy for large systems: each in turn takes its best free match
+        free = [j for j in range(m) if j not in pairs.values()]
+        if free:
+            pairs[i] = max(free, key=lambda j: (score[i][j], -j))
+    return pairs
+
+
+def _agreement(student: Terms, model: Terms, key) -> int:  # type: ignore[no-untyped-def]
+    c = best_scale(student, model, key)
+    shared = set(student) & set(model)
+    if c is None:
+        return 0
+    same = sum(1 for m in shared if is_zero(student[m] - c * model[m]))
+    return 2 * same + len(shared)

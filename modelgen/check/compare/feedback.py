@@ -1,0 +1,341 @@
+"""Name what is wrong with an equation, term by term, in the student's own scale and sides:
+"the damping term b q' is missing", "sign error on the spring term", "k/m where k is expected",
+a wrong order, a linear answer to a nonlinear model."""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+from functools import cached_property
+from typing import Any
+
+import sympy
+
+from modelgen.check.compare.numeric import Sampler, atoms_of, evaluate
+from modelgen.check.compare.reference import Reference, Role, Terms
+from modelgen.check.verdict import Fault
+from modelgen.expr import symbols
+
+_ORDINAL = {1: "first order", 2: "second order", 3: "third order", 4: "fourth order"}
+
+
+@dataclass(frozen=True)
+class Sides:
+    """An equation as the student wrote it: the terms of each side."""
+
+    left: Terms
+    right: Terms
+    written: tuple[tuple[sympy.Expr, sympy.Expr], ...] = ()  # each term as written, lhs - rhs
+
+    @cached_property
+    def residual(self) -> Terms:
+        merged = dict(self.left)
+        for monomial, coefficient in self.right.items():
+            merged[monomial] = merged.get(monomial, sympy.S.Zero) - coefficient
+        return {m: c for m, c in merged.items() if not is_zero(c)}
+
+
+def is_zero(expr: sympy.Expr) -> bool:
+    """Exactly zero as a function of the parameters. Expanding first settles most cases
+    cheaply: a nonzero polynomial is nonzero; only quotients need cancelling."""
+    if expr == 0:
+        return True
+    expanded = sympy.expand(expr)
+    if expanded == 0:
+        return True
+    if not expanded.is_Add:
+        return False  # one product of nonzero factors
+    if all(
+        not (p.exp.is_negative or not p.exp.is_Integer) for p in expanded.atoms(sympy.Pow)
+    ) and not expanded.atoms(sympy.Function):
+        return False
+    # A quotient: a clearly nonzero value at a sample point settles it without cancelling.
+    point = Sampler(lambda _: False).draws(atoms_of([expanded]), 1, 1)[0][0]
+    value = evaluate(expanded, point)
+    if value is not None and abs(value) > 1e-9:
+        return False
+    return sympy.cancel(expanded) == 0
+
+
+def ratio(a: sympy.Expr, b: sympy.Expr) -> sympy.Expr:
+    return sympy.cancel(a / b)
+
+
+def best_scale(
+    student: Terms, model: Terms, key: Callable[[sympy.Expr], tuple]
+) -> sympy.Expr | None:
+    """The factor c making the most student terms equal c times the model's; ties go to the
+    term that leads the model's equation (its highest derivative)."""
+    rank = {monomial: index for index, monomial in enumerate(sorted(model, key=key))}
+    votes: dict[sympy.Expr, list[int]] = {}
+    for monomial in set(student) & set(model):
+        c = ratio(student[monomial], model[monomial])
+        votes.setdefault(c, []).append(rank[monomial])
+    if not votes:
+        return None
+    return max(votes, key=lambda c: (len(votes[c]), -min(votes[c])))
+
+
+def order_key(ref: Reference) -> Callable[[sympy.Expr], tuple]:
+    """Textbook order: unknowns by derivative (highest first), then inputs, then constants."""
+    spec = ref.model.spec
+    inputs = {s.name for s in (*spec.inputs, *spec.disturbances)}
+    names = ref.model.order_names
+
+    def key(monomial: sympy.Expr) -> tuple:
+        dynamic = sorted(
+            (s for s in monomial.free_symbols if ref.is_signal(s)), key=lambda s: s.name
+        )
+        if not dynamic:
+            return (3, 0, 0, sympy.srepr(monomial))
+        orders = [symbols.split_derivative(s) for s in dynamic]
+        # Unknowns and states first (by derivative, highest first), then the inputs.
+        unknown = [order for base, order in orders if base not in inputs]
+        group = 0 if unknown else 1
+        if not monomial.is_Symbol:
+            group = 2 if not unknown else 0
+        top = max(order for _, order in orders)
+        first = min(names.get(base, 999) for base, _ in orders)
+        return (group, -top, first, sympy.srepr(monomial))
+
+    return key
+
+
+def term_faults(
+    ref: Reference,
+    sides: Sides,
+    expected: Terms,
+    roles: dict[sympy.Expr, Role],
+    prefix: str = "",
+    home: Callable[[sympy.Expr], bool] | None = None,
+) -> list[Fault]:
+    """Missing, extra, sign-flipped and wrongly scaled terms (``expected`` is in the student's
+    scale, as lhs - rhs). ``home(monomial)``: whether the model has that term on its
+    right-hand side, where a missing term goes when the student's own terms of its kind do not
+    say which side (none written, as in ... = 0); a side left at 0 is then named."""
+    student = sides.residual
+    key = order_key(ref)
+    faults: list[Fault] = []
+    for monomial in sorted(set(student) | set(expected), key=key):
+        role = roles.get(monomial)
+        name = role.name if role else "term"
+        if monomial not in student:
+            # Shown with the sign it has on the side it goes to; a side left at 0 is named,
+            # since "-u is missing" and "u is missing" differ only in that side.
+            on_right = _missing_side(ref, sides, monomial, home)
+            side = "right" if on_right else "left"
+            term = ref.show_term(monomial, (-1 if on_right else 1) * expected[monomial])
+            empty = not (sides.right if on_right else sides.left)
+            where = f" (on the {side}-hand side)" if empty and home is not None else ""
+            faults.append(Fault("missing_term", f"{prefix}the {name} {term} is missing{where}"))
+            continue
+        on_right = monomial in sides.right and monomial not in sides.left
+        side = "right" if on_right else "left"
+        sign = -1 if on_right else 1
+        if monomial not in expected:
+            term = ref.show_term(monomial, sign * student[monomial])
+            faults.append(
+                Fault("extra_term", f"{prefix}extra term {term}: the model has no such term")
+            )
+            continue
+        yours, wanted = sign * student[monomial], sign * expected[monomial]
+        if is_zero(yours - wanted):
+            continue
+        extra = _extra_parts(sides, monomial, expected[monomial])
+        if extra:
+            faults.extend(
+                Fault(
+                    "extra_term",
+                    f"{prefix}extra term "
+                    f"{ref.show_term(monomial, sign * c)}: the model has no such "
+                    "term",
+                )
+                for c in extra
+            )
+            continue
+        if is_zero(yours + wanted):
+            why = f" ({role.why})" if role and role.why else ""
+            faults.append(
+                Fault(
+                    "sign_error",
+                    f"{prefix}sign error on the {name}: "
+                    f"{ref.show_term(monomial, yours)} on the {side}-hand side "
+                    f"should be {ref.show_term(monomial, wanted)}{why}",
+                )
+            )
+            continue
+        faults.append(
+            Fault(
+                "wrong_coefficient",
+                f"{prefix}wrong coefficient on the {name} "
+                f"({ref.show(monomial)}): {ref.show(yours)} where "
+                f"{ref.show(wanted)} is expected",
+            )
+        )
+    return faults
+
+
+def _missing_side(
+    ref: Reference, sides: Sides, monomial: sympy.Expr, home: Callable[[sympy.Expr], bool] | None
+) -> bool:
+    """Whether a missing term goes on the right: the side of the student's terms of its kind
+    (terms of the unknowns, or the others: inputs, constants), else the model's side."""
+    unknown = _is_unknown_term(ref, monomial)
+    left = sum(_is_unknown_term(ref, m) == unknown for m in sides.left)
+    right = sum(_is_unknown_term(ref, m) == unknown for m in sides.right)
+    if left != right:
+        return right > left
+    if home is not None:
+        return home(monomial)
+    return bool(right) and not unknown
+
+
+def _extra_parts(sides: Sides, monomial: sympy.Expr, wanted: sympy.Expr) -> list[sympy.Expr]:
+    """When the student wrote several terms in one monomial (m q'' + b q'') and one of them is
+    the expected term, the others are extra terms, not a wrong coefficient."""
+    written = [c for m, c in sides.written if m == monomial]
+    if len(written) < 2:
+        return []
+    for index, coefficient in enumerate(written):
+        if is_zero(coefficient - wanted):
+            return written[:index] + written[index + 1 :]
+    return []
+
+
+def _is_unknown_term(ref: Reference, monomial: sympy.Expr) -> bool:
+    unknowns = set(ref.model.derivation.unknowns)
+    return any(ref.is_signal(s) and s.name.rstrip("'") in unknowns for s in monomial.free_symbols)
+
+
+def highest(ref: Reference, terms: Terms, unknown: str) -> int:
+    orders = [
+        symbols.split_derivative(s)[1]
+        for m in terms
+        for s in m.free_symbols
+        if isinstance(s, sympy.Symbol) and s.name.rstrip("'") == unknown
+    ]
+    return max(orders, default=-1)
+
+
+def order_fault(ref: Reference, student: Terms, unknown: str, order: int) -> Fault | None:
+    yours = highest(ref, student, unknown)
+    if yours == order or yours < 0:
+        return None
+    mine = ref.show(symbols.signal(unknown, order))
+    theirs = ref.show(symbols.signal(unknown, yours))
+    yours_text = (
+        f"has no derivative of {theirs} (it is algebraic)"
+        if yours == 0
+        else f"is {_ORDINAL.get(yours, f'of order {yours}')} (highest derivative {theirs})"
+    )
+    return Fault(
+        "wrong_order",
+        f"wrong order: yours {yours_text}, the model is "
+        f"{_ORDINAL.get(order, f'of order {order}')} ({mine})",
+    )
+
+
+def linearised(
+    ref: Reference, student: Terms, expected: Terms
+) -> tuple[Fault | None, set[sympy.Expr]]:
+    """A linear answer to a nonlinear model; names the linearisation when that is what it is.
+
+    Returns the fault and the monomials it explains (not reported again as missing/extra).
+    """
+    if ref.model.classification.linear:
+        return None, set()
+    if any(not (m == 1 or (m.is_Symbol and ref.is_signal(m))) for m in student):
+        return None, set()
+    explained: set[sympy.Expr] = set()
+    hints = []
+    for monomial in expected:
+        if monomial in student:
+            continue
+        dynamic = [s for s in monomial.free_symbols if ref.is_signal(s)]
+        if len(dynamic) != 1:
+            continue
+        variable = dynamic[0]
+        slope = sympy.diff(expected[monomial] * monomial, variable).xreplace({variable: 0})
+        if slope.has(sympy.DiracDelta, sympy.zoo, sympy.nan) or slope == 0:
+            continue
+        model_linear = expected.get(variable, sympy.S.Zero)
+        if variable in student and is_zero(student[variable] - model_linear - slope):
+            explained |= {monomial}
+            if model_linear == 0:
+                explained.add(variable)
+            hints.append(
+                f"{ref.show_term(variable, slope)} is the linearisation of "
+                f"{ref.show_term(monomial, expected[monomial])} about "
+                f"{ref.show(variable)} = 0, valid only for small {ref.show(variable)}"
+            )
+    reason = ref.classification.reasons.get("linearity", "nonlinear")
+    message = f"your equation is linear, but the model is {reason}"
+    if hints:
+        message += "; " + "; ".join(hints)
+    return Fault("linearised", message), explained
+
+
+def relation(ref: Reference, c: sympy.Expr, rearranged: bool) -> str:
+    """How a correct equation relates to the model's: identical, rearranged, or scaled."""
+    if c == 1:
+        return (
+            "correct: matches the model's equation"
+            if not rearranged
+            else "correct: the model's equation with its terms rearranged"
+        )
+    if c == -1:
+        return "equivalent: yours is the model's equation multiplied by -1"
+    inverse = sympy.cancel(1 / c)
+    numerator, _ = c.as_numer_denom()
+    if numerator in (1, -1) or (inverse.is_Symbol or inverse.is_Mul and c.is_Pow):
+        sign = "-" if c.could_extract_minus_sign() else ""
+        shown = ref.show(-inverse if sign else inverse)
+        return f"equivalent: yours is the model's equation divided by {sign}{shown}"
+    return f"equivalent: yours is the model's equation multiplied by {ref.show(c)}"
+
+
+def dimension_faults(
+    ref: Reference,
+    terms: list[tuple[sympy.Expr, sympy.Expr]],
+    extra: dict[sympy.Basic, Any] | None = None,
+) -> list[Fault]:
+    """Terms whose units differ from the rest (only where the spec declares units)."""
+    if ref.dimensions is None:
+        return []
+    from modelgen.analysis.units.consistency import DimensionConflict, Dimensions
+
+    base: Any = ref.dimensions
+    finder = Dimensions({**base.lookup, **(extra or {})}, base.show)
+    faults: list[Fault] = []
+    found: list[tuple[sympy.Expr, sympy.Expr, Any]] = []
+    written = [(m, c) for m, c in sorted(terms, key=lambda mc: order_key(ref)(mc[0]))]
+    for monomial, coefficient in written:
+        value = coefficient * monomial
+        if is_zero(value):
+            continue  # a side written as 0 has whatever units the other side has
+        try:
+            dimension = finder.of(value)
+        except DimensionConflict as conflict:
+            faults.append(Fault("units", f"dimensionally inconsistent: {conflict}"))
+            continue
+        if dimension is not None:
+            found.append((monomial, coefficient, dimension))
+    counts: dict[Any, int] = {}
+    for _, _, dimension in found:
+        counts[dimension] = counts.get(dimension, 0) + 1
+    if len(counts) < 2:
+        return list(dict.fromkeys(faults))  # m - b inside two terms is one conflict
+    # The dimension most terms share is the equation's; the leading term breaks a tie.
+    order = [d for _, _, d in found]
+    reference = max(counts, key=lambda d: (counts[d], -order.index(d)))
+    for monomial, coefficient, dimension in found:
+        if dimension != reference:
+            faults.append(
+                Fault(
+                    "units",
+                    f"dimensionally inconsistent: "
+                    f"{ref.show_term(monomial, coefficient, signed=False)} has "
+                    f"units {dimension}, not {reference}",
+                )
+            )
+    return list(dict.fromkeys(faults))

@@ -1,0 +1,1 @@
+"""Per-kind checkers: state equations, outputs, matrices, classification, instructor mistakes."""

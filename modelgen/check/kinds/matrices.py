@@ -1,0 +1,170 @@
+"""Check matrix answers A, B, E, C, D, F entry by entry, in the student's states."""
+
+from __future__ import annotations
+
+import sympy
+
+from modelgen.check.compare.feedback import is_zero
+from modelgen.check.compare.limits import proves_zero
+from modelgen.check.compare.numeric import equal_everywhere
+from modelgen.check.kinds.state_equations import linear_parts
+from modelgen.check.read.answers import Answer
+from modelgen.check.read.parse import matrix
+from modelgen.check.read.state_choice import Frame
+from modelgen.check.verdict import DIFFERENT_STATES, Fault, Result, decide, wrong
+
+Grid = list[list[sympy.Expr]]
+_WHAT = {
+    "A": "states",
+    "B": "inputs",
+    "E": "disturbances",
+    "C": "states",
+    "D": "inputs",
+    "F": "disturbances",
+}
+_SHAPE = {
+    "A": "a row and a column per state",
+    "B": "a column per input",
+    "E": "a column per disturbance",
+    "C": "a row per output",
+    "D": "a row per output, a column per input",
+    "F": "a row per output, a column per disturbance",
+}
+
+
+def expected_matrices(frame: Frame) -> dict[str, Grid] | str:
+    """The model's A ... F in the student's states, or why the model has none."""
+    ref = frame.ref
+    classification = ref.classification
+    if not classification.lti:
+        reason = classification.reasons["linearity" if not classification.linear else "time"]
+        return f"the model is not LTI ({reason}), so it has no constant A, B, C, D matrices"
+    states = [frame.in_states(e) for e in frame.expected]
+    outputs = [frame.in_states(h) for h in ref.outputs.values()]
+    if any(e is None for e in (*states, *outputs)):
+        return "your state definitions are not linear in the model's variables"
+    dynamics = linear_parts(frame, states)  # type: ignore[arg-type]
+    measured = linear_parts(frame, outputs)  # type: ignore[arg-type]
+    if dynamics is None or measured is None:
+        return "your state definitions make the model nonlinear in your states"
+    return {
+        "A": dynamics["x"],
+        "B": dynamics["u"],
+        "E": dynamics["d"],
+        "C": measured["x"],
+        "D": measured["u"],
+        "F": measured["d"],
+    }
+
+
+def check_matrices(frame: Frame, answers: list[Answer]) -> tuple[list[Result], dict[str, Grid]]:
+    expected = expected_matrices(frame) if answers else {}
+    results = []
+    grids: dict[str, Grid] = {}
+    for answer in answers:
+        grid = matrix(answer, frame.ref.namespace, frame.ref)
+        grids[answer.kind] = grid
+        if isinstance(expected, str):
+            results.append(
+                wrong(answer.label, answer.kind, answer.text, [Fault("not_lti", expected)])
+            )
+            continue
+        results.append(
+            check_matrix(frame, answer, grid, expected[answer.kind], flat_vector(answer))
+        )
+    return results, grids
+
+
+def flat_vector(answer: Answer) -> bool:
+    """Written as a bare list [a, b]: a vector, read as the row or column expected. A matrix
+    written with its rows, [[a, b]], or in LaTeX has the shape it is written in."""
+    text = answer.text.strip()
+    return not answer.latex and text.startswith("[") and not text[1:].lstrip().startswith("[")
+
+
+def check_matrix(
+    frame: Frame, answer: Answer, grid: Grid, wanted: Grid, flat: bool = False
+) -> Result:
+    ref = frame.ref
+    name = answer.kind
+    rows, cols = len(wanted), len(wanted[0]) if wanted else 0
+    if not rows or not cols:
+        return wrong(
+            answer.label,
+            name,
+            answer.text,
+            [
+                Fault(
+                    "wrong_shape",
+                    f"the model has no {_WHAT[name] if not cols else 'outputs'}, so it "
+                    f"has no {name} matrix",
+                )
+            ],
+        )
+    note = ""
+    shape = (len(grid), len(grid[0]))
+    if flat and shape != (rows, cols) and shape == (cols, rows) and 1 in shape:
+        grid = [list(column) for column in zip(*grid)]
+        note = " (read as a column)" if cols == 1 else " (read as a row)"
+    if (len(grid), len(grid[0])) != (rows, cols):
+        return wrong(
+            answer.label,
+            name,
+            answer.text,
+            [
+                Fault(
+                    "wrong_shape",
+                    f"{name} has the shape {shape[0]}x{shape[1]}; it must be "
+                    f"{rows}x{cols} ({_SHAPE[name]})",
+                )
+            ],
+        )
+    stray = [s for row in grid for e in row for s in e.free_symbols if ref.is_signal(s)]
+    if stray:
+        return wrong(
+            answer.label,
+            name,
+            answer.text,
+            [
+                Fault(
+                    "wrong_entry",
+                    f"{name} holds {ref.show(stray[0])}: matrix entries are parameters",
+                )
+            ],
+        )
+    faults = []
+    symbolic = True
+    numeric: bool | None = True
+    for i in range(rows):
+        for j in range(cols):
+            yours, target = grid[i][j], wanted[i][j]
+            agrees = equal_everywhere(yours, target, ref.is_signal)
+            same = is_zero(yours - target) or bool(agrees) and proves_zero(yours - target)
+            if agrees is not None and numeric is not None:
+                numeric = numeric and agrees
+            if same:
+                continue
+            symbolic = False
+            where = f"{name}[{i + 1},{j + 1}]"
+            if is_zero(yours + target):
+                faults.append(
+                    Fault(
+                        "sign_error",
+                        f"sign error in {where}: {ref.show(yours)} "
+                        f"where {ref.show(target)} is expected",
+                    )
+                )
+            else:
+                faults.append(
+                    Fault(
+                        "wrong_entry",
+                        f"{where}: {ref.show(yours)} where {ref.show(target)} is expected",
+                    )
+                )
+    message = "correct" + note
+    if frame.explicit and not frame.same_as_spec:
+        message = "correct for your states" + note
+    result = decide(answer.label, name, answer.text, symbolic, numeric, message, faults)
+    if result.passed and frame.explicit and not frame.same_as_spec:
+        return Result(result.label, name, answer.text, DIFFERENT_STATES, result.message)
+    return result

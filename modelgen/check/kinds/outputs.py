@@ -1,0 +1,128 @@
+"""Check output equations y = h(x, u) against the model, in the student's states; an output
+written in the coordinates (y = q') is read in the states first."""
+
+from __future__ import annotations
+
+import sympy
+
+from modelgen.check.compare.feedback import Sides
+from modelgen.check.compare.numeric import equal_everywhere
+from modelgen.check.compare.reference import terms_of, written_terms
+from modelgen.check.kinds.state_equations import (
+    Checked,
+    Solved,
+    _faults,
+    _message,
+    _solve,
+    _stray,
+    _verdict,
+    same,
+)
+from modelgen.check.read.answers import Answer
+from modelgen.check.read.state_choice import Frame
+from modelgen.check.verdict import Fault, Result, decide, wrong
+from modelgen.expr.namespace import Entry
+
+
+def check_outputs(frame: Frame, answers: list[Answer]) -> Checked:
+    ref = frame.ref
+    names = list(ref.outputs)
+    targets = [sympy.Symbol(name, real=True) for name in names]
+    extra = {name: Entry("output", symbol) for name, symbol in zip(names, targets)}
+    results: list[Result] = []
+    values: dict[int, sympy.Expr] = {}
+    for answer in answers:
+        if not names:
+            results.append(
+                wrong(
+                    answer.label,
+                    answer.kind,
+                    answer.text,
+                    [Fault("no_outputs", "the spec declares no outputs to compare with")],
+                )
+            )
+            continue
+        solved = _solve(frame, answer, targets, "an output equation", extra)
+        if isinstance(solved, Fault):
+            results.append(wrong(answer.label, answer.kind, answer.text, [solved]))
+            continue
+        written = solved.value
+        solved, reading = _output_in_states(frame, solved)
+        hint = f" (in the states: {reading})" if reading else ""
+        stray = _stray(frame, solved.value)
+        if stray is not None:
+            results.append(wrong(answer.label, answer.kind, answer.text, [stray]))
+            continue
+        values[solved.index] = solved.value
+        claimed = solved.value.xreplace(frame.to_model)
+        wanted = ref.outputs[names[solved.index]]
+        numeric = equal_everywhere(claimed, wanted, ref.is_signal)
+        symbolic = same(claimed, wanted, ref.is_signal, numeric)
+        faults = (
+            []
+            if symbolic
+            else (
+                _other_signal(frame, solved, written, claimed, wanted)
+                or _faults(frame, solved, frame.in_states(wanted), True)
+            )
+        )
+        if faults and reading and faults[0].kind != "wrong_output":
+            # The faults name the states' terms (x2): say how the answer was read in them.
+            faults.insert(0, Fault("in_states", f"read in the states as {reading}"))
+        results.append(
+            _verdict(
+                frame,
+                decide(
+                    answer.label,
+                    answer.kind,
+                    answer.text,
+                    symbolic,
+                    numeric,
+                    _message(frame, solved, "output equation") + hint,
+                    faults,
+                ),
+            )
+        )
+    return Checked(results, values)
+
+
+def _output_in_states(frame: Frame, solved: Solved) -> tuple[Solved, str]:
+    """An output written in the coordinates (y = q', as the lecture writes y = q-dot) read in
+    the states (y = x2), with that reading ("y = x2"); other answers unchanged (and "")."""
+    if frame.to_states is None or _stray(frame, solved.value) is None:
+        return solved, ""
+    value = solved.value.xreplace(frame.to_states)
+    if _stray(frame, value) is not None:
+        return solved, ""
+    ref = frame.ref
+
+    def is_signal(atom: sympy.Basic) -> bool:
+        return ref.is_signal(atom) or getattr(atom, "name", "") in ref.outputs
+
+    left = sympy.Add(*(m * c for m, c in solved.sides.left.items())).xreplace(frame.to_states)
+    right = sympy.Add(*(m * c for m, c in solved.sides.right.items())).xreplace(frame.to_states)
+    sides = Sides(
+        terms_of(left, is_signal), terms_of(right, is_signal), written_terms(left, right, is_signal)
+    )
+    moved = Solved(solved.answer, solved.target, solved.index, solved.scale, value, sides)
+    return moved, f"{ref.show(solved.target)} = {ref.show(value)}"
+
+
+def _other_signal(
+    frame: Frame, solved: Solved, written: sympy.Expr, claimed: sympy.Expr, wanted: sympy.Expr
+) -> list[Fault]:
+    """y = x1 where the output is q': the answer measures another signal of the model."""
+    ref = frame.ref
+    if claimed not in ref.meanings or not isinstance(written, sympy.Symbol):
+        return []
+    target = ref.show(solved.target)
+    measures = f" measures {ref.show(claimed)}" if written != claimed else ""
+    in_states = frame.in_states(wanted)
+    also = f" (= {ref.show(in_states)})" if in_states is not None and in_states != wanted else ""
+    return [
+        Fault(
+            "wrong_output",
+            f"{target} = {ref.show(written)}{measures}, but this model's "
+            f"output {target} is {ref.show(wanted)}{also}",
+        )
+    ]

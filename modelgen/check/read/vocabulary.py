@@ -1,0 +1,169 @@
+"""The closed vocabulary of classification answers (Lecture 2, §7), with its synonyms.
+
+"nonlinear, time-invariant", "LTI", "linear time-varying", "non-smooth nonlinear", "second
+order": each phrase sets attributes; a word outside the vocabulary is an error with a caret.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+
+from modelgen.errors import ExprError, did_you_mean
+
+# phrase (words joined by one space, lower case) -> attributes it states
+PHRASES: dict[str, dict[str, object]] = {
+    "lti": {"linear": True, "time_invariant": True},
+    "linear time invariant": {"linear": True, "time_invariant": True},
+    "ltv": {"linear": True, "time_invariant": False},
+    "linear time varying": {"linear": True, "time_invariant": False},
+    "linear time variant": {"linear": True, "time_invariant": False},
+    "linear": {"linear": True},
+    "nonlinear": {"linear": False},
+    "non linear": {"linear": False},
+    "time invariant": {"time_invariant": True},
+    "invariant": {"time_invariant": True},
+    "time independent": {"time_invariant": True},
+    "stationary": {"time_invariant": True},
+    "constant coefficient": {"time_invariant": True},
+    "constant coefficients": {"time_invariant": True},
+    "autonomous": {"time_invariant": True},
+    "time varying": {"time_invariant": False},
+    "time variant": {"time_invariant": False},
+    "time dependent": {"time_invariant": False},
+    "nonstationary": {"time_invariant": False},
+    "non stationary": {"time_invariant": False},
+    "varying coefficient": {"time_invariant": False},
+    "smooth": {"smooth": True},
+    "nonsmooth": {"smooth": False},
+    "non smooth": {"smooth": False},
+    "discontinuous": {"smooth": False},
+    "piecewise": {"smooth": False},
+}
+ORDINALS = {
+    "first": 1,
+    "second": 2,
+    "third": 3,
+    "fourth": 4,
+    "fifth": 5,
+    "sixth": 6,
+    "1st": 1,
+    "2nd": 2,
+    "3rd": 3,
+    "4th": 4,
+    "5th": 5,
+    "6th": 6,
+    "one": 1,
+    "two": 2,
+    "three": 3,
+    "four": 4,
+}
+FILLER = {
+    "and",
+    "model",
+    "system",
+    "ode",
+    "equation",
+    "it",
+    "is",
+    "a",
+    "an",
+    "the",
+    "but",
+    "order",
+    "ordinary",
+    "differential",
+}
+ATTRIBUTES = ("linear", "time_invariant", "smooth", "order")
+_WORD = re.compile(r"[A-Za-z0-9]+")
+_LONGEST = max(len(p.split()) for p in PHRASES)
+_LEADING = {p.split()[0] for p in PHRASES if " " in p} - set(PHRASES)
+
+
+@dataclass(frozen=True)
+class Claims:
+    """What a classification answer states; None where it says nothing."""
+
+    linear: bool | None = None
+    time_invariant: bool | None = None
+    smooth: bool | None = None
+    order: int | None = None
+
+    def get(self, attribute: str) -> object:
+        return getattr(self, attribute)
+
+
+def parse_classification(text: str) -> Claims:
+    words = [(m.group().lower(), m.start(), m.end()) for m in _WORD.finditer(text)]
+    if not words:
+        raise ExprError(
+            "empty classification; say e.g. 'linear, time-invariant'", text, 0, max(1, len(text))
+        )
+    claims: dict[str, object] = {}
+    where: dict[str, tuple[int, int]] = {}
+    index = 0
+    while index < len(words):
+        for size in range(min(_LONGEST, len(words) - index), 0, -1):
+            phrase = " ".join(w for w, _, _ in words[index : index + size])
+            if phrase in PHRASES:
+                span = (words[index][1], words[index + size - 1][2])
+                for attribute, value in PHRASES[phrase].items():
+                    _claim(claims, where, attribute, value, span, text)
+                index += size
+                break
+        else:
+            word, start, end = words[index]
+            if word in ORDINALS or word.isdigit():
+                order = ORDINALS.get(word) or int(word[:3])
+                _claim(claims, where, "order", order, (start, end), text)
+            elif word not in FILLER:
+                known = sorted({*PHRASES, *ORDINALS})
+                if word in _LEADING and index + 1 < len(words):
+                    # "time variing": the misspelling is in the phrase, so judge it whole.
+                    word, end = f"{word} {words[index + 1][0]}", words[index + 1][2]
+                hint = did_you_mean(word, known) or (
+                    "; use words such as linear, nonlinear, time-invariant, time-varying, "
+                    "smooth, nonsmooth, LTI"
+                )
+                raise ExprError(f"unknown classification term '{word}'{hint}", text, start, end)
+            index += 1
+    return Claims(**claims)  # type: ignore[arg-type]
+
+
+def _claim(
+    claims: dict[str, object],
+    where: dict[str, tuple[int, int]],
+    attribute: str,
+    value: object,
+    span: tuple[int, int],
+    text: str,
+) -> None:
+    if attribute in claims and claims[attribute] != value:
+        first = where[attribute]
+        raise ExprError(
+            f"contradictory classification: '{text[first[0] : first[1]]}' and "
+            f"'{text[span[0] : span[1]]}'",
+            text,
+            span[0],
+            span[1],
+        )
+    claims[attribute] = value
+    where.setdefault(attribute, span)
+
+
+def parse_order(text: str) -> int:
+    """'2', 'second', '2nd order', 'second-order' -> 2."""
+    words = [(m.group().lower(), m.start(), m.end()) for m in _WORD.finditer(text)]
+    values = [
+        ORDINALS.get(w) or (int(w[:3]) if w.isdigit() else None)
+        for w, _, _ in words
+        if w not in FILLER
+    ]
+    if len(values) == 1 and values[0] is not None:
+        return values[0]
+    return _bad_order(text, words)
+
+
+def _bad_order(text: str, words: list[tuple[str, int, int]]) -> int:
+    start, end = (words[0][1], words[-1][2]) if words else (0, max(1, len(text)))
+    raise ExprError("an order is a whole number (2) or a word (second)", text, start, end)

@@ -1,0 +1,334 @@
+"""Commands beyond the lecture: units, linearize, tf, analog, simulate."""
+
+from __future__ import annotations
+
+import sys
+from typing import TYPE_CHECKING, Annotated
+
+import typer
+
+from modelgen.cli.app import (
+    EXIT_OK,
+    EXIT_WRONG,
+    Format,
+    FormatOption,
+    Many,
+    OutputOption,
+    PlainOption,
+    SetOption,
+    SpecArgument,
+    app,
+    emit,
+    guarded,
+    show_sections,
+)
+
+if TYPE_CHECKING:
+    from modelgen.analysis.model import Model
+
+ParamOption = Annotated[
+    Many,
+    typer.Option(
+        "--param",
+        "-p",
+        metavar="NAME=VALUE",
+        help="A number for a parameter (a spec's own 'value' is the default). Repeatable.",
+    ),
+]
+
+
+def _model(spec: str, settings: Many) -> Model:
+    from modelgen.api import build
+
+    return build(spec, settings or ())
+
+
+def _json(data: object, output: str | None) -> None:
+    from modelgen.render.json_output import dumps
+
+    emit(dumps(data), output)
+
+
+@app.command()
+def units(
+    spec: SpecArgument,
+    settings: SetOption = None,
+    fmt: FormatOption = Format.text,
+    plain: PlainOption = False,
+    output: OutputOption = None,
+) -> None:
+    """Check units: every term of every equation must have the same dimension (exit 1 if not)."""
+
+    def action() -> int:
+        from modelgen.analysis.units.consistency import check_units
+        from modelgen.render.analyses import units_json, units_sections
+
+        model = _model(spec, settings)
+        report = check_units(model)
+        if fmt is Format.json:
+            _json(units_json(report), output)
+        else:
+            show_sections(units_sections(model, report), plain, output)
+        return EXIT_OK if report.consistent else EXIT_WRONG
+
+    guarded(action)
+
+
+@app.command()
+def linearize(
+    spec: SpecArgument,
+    at: Annotated[
+        Many,
+        typer.Option(
+            "--at",
+            metavar="NAME=VALUE",
+            help=(
+                "The operating point: a state, rate or input (theta=pi, u=0); the rest are 0. "
+                "Repeatable."
+            ),
+        ),
+    ] = None,
+    equilibrium: Annotated[
+        Many,
+        typer.Option(
+            "--equilibrium",
+            metavar="NAME=VALUE",
+            help=(
+                "List the equilibria for these constant inputs (u=0), each with its linear model "
+                "and stability. Repeatable."
+            ),
+        ),
+    ] = None,
+    equilibria: Annotated[
+        bool, typer.Option("--equilibria", help=("List the equilibria with every input at 0."))
+    ] = False,
+    settings: SetOption = None,
+    fmt: FormatOption = Format.text,
+    plain: PlainOption = False,
+    output: OutputOption = None,
+) -> None:
+    """Linearize a smooth model about an operating point, or list its equilibria."""
+
+    def action() -> int:
+        from modelgen.analysis import linearize as lin
+        from modelgen.render import analyses as beyond
+
+        model = _model(spec, settings)
+        if equilibrium or equilibria:
+            found = lin.equilibria(model, equilibrium or [])
+            given = ", ".join(equilibrium or []) or "every input 0"
+            periodic = any(e.has(f) for e in model.state_space.f for f in _trig())
+            if fmt is Format.json:
+                from modelgen.expr.printer import to_text
+
+                _json(
+                    [
+                        {
+                            "states": {
+                                k.name: None if v is None else to_text(v) for k, v in e.states
+                            },
+                            "stability": e.stability,
+                            "linearization": beyond.linearization_json(model, e.linearization),
+                        }
+                        for e in found
+                    ],
+                    output,
+                )
+            else:
+                show_sections(
+                    beyond.equilibria_sections(model, found, given, periodic), plain, output
+                )
+            return EXIT_OK
+        linear = lin.linearize(model, at or [])
+        if fmt is Format.json:
+            _json(beyond.linearization_json(model, linear), output)
+        else:
+            show_sections(beyond.linearization_sections(model, linear), plain, output)
+        return EXIT_OK
+
+    guarded(action)
+
+
+def _trig() -> tuple[object, ...]:
+    import sympy
+
+    return (sympy.sin, sympy.cos, sympy.tan)
+
+
+@app.command()
+def tf(
+    spec: SpecArgument,
+    inputs: Annotated[
+        Many,
+        typer.Option(
+            "--input",
+            "-i",
+            metavar="NAME",
+            help=("Only from this input or disturbance. Repeatable."),
+        ),
+    ] = None,
+    outputs: Annotated[
+        Many, typer.Option("--output", metavar="NAME", help=("Only to this output. Repeatable."))
+    ] = None,
+    params: ParamOption = None,
+    settings: SetOption = None,
+    fmt: FormatOption = Format.text,
+    plain: PlainOption = False,
+    output: Annotated[
+        str | None,
+        typer.Option(
+            "--file",
+            "-o",
+            metavar="FILE",
+            help=("Write to FILE (atomically) instead of standard output."),
+        ),
+    ] = None,
+) -> None:
+    """Transfer functions G(s) of an LTI model: lowest terms, poles, zeros, DC gain, ωn, ζ."""
+
+    def action() -> int:
+        from modelgen.analysis.substitute import settings_map
+        from modelgen.analysis.transfer import transfer_functions
+        from modelgen.render import analyses as beyond
+
+        model = _model(spec, settings)
+        values = settings_map(model.spec, params or [], "--param") if params else None
+        found = transfer_functions(model, inputs or [], outputs or [], values)
+        if fmt is Format.json:
+            _json(beyond.transfer_json(model, found), output)
+        else:
+            show_sections(beyond.transfer_sections(model, found), plain, output)
+        return EXIT_OK
+
+    guarded(action)
+
+
+@app.command()
+def analog(
+    spec: SpecArgument,
+    to: Annotated[
+        str,
+        typer.Option(
+            "--to",
+            metavar="DOMAIN",
+            help=("translational, rotational or electrical (Lecture 2, Table 3)"),
+        ),
+    ],
+    output: OutputOption = None,
+) -> None:
+    """Write the analogous spec in another domain (Table 3: m↔J↔L, b↔b_θ↔R, k↔k_θ↔1/C)."""
+
+    def action() -> int:
+        from modelgen.analysis.analogy.table import analog as make
+        from modelgen.analysis.analogy.table import same_structure
+        from modelgen.api import build
+        from modelgen.render.analyses import structure_lines
+
+        model = _model(spec, [])
+        found = make(model, to)
+        emit(found.yaml, output)
+        if output:
+            twin = build(output)
+            same = same_structure(model, twin, found)
+            emit(
+                "".join(line + "\n" for line in structure_lines(model, twin, found, same, output)),
+                None,
+            )
+            return EXIT_OK if same else EXIT_WRONG
+        return EXIT_OK
+
+    guarded(action)
+
+
+@app.command()
+def simulate(
+    spec: SpecArgument,
+    params: ParamOption = None,
+    inputs: Annotated[
+        Many,
+        typer.Option(
+            "--input",
+            "-i",
+            metavar="NAME=SIGNAL",
+            help=(
+                "step, step(A, t0), impulse(area, t0), sine(A, w, phase), constant(c), a number, "
+                "or an expression of t; unset signals are 0. Repeatable."
+            ),
+        ),
+    ] = None,
+    initial: Annotated[
+        Many,
+        typer.Option(
+            "--ic",
+            metavar="NAME=VALUE",
+            help=("An initial condition (q=0.1, q'=0); the rest are 0. Repeatable."),
+        ),
+    ] = None,
+    t_end: Annotated[float, typer.Option("--t", help="End time, in seconds.")] = 10.0,
+    samples: Annotated[int, typer.Option("--samples", help="Number of samples.")] = 501,
+    method: Annotated[
+        str, typer.Option("--method", help=("solve_ivp method: LSODA, RK45, DOP853, Radau, BDF."))
+    ] = "LSODA",
+    csv: Annotated[
+        str | None,
+        typer.Option(
+            "--csv", metavar="FILE", help=("Write the samples as CSV (default: standard output).")
+        ),
+    ] = None,
+    plot: Annotated[
+        str | None,
+        typer.Option(
+            "--plot",
+            metavar="FILE",
+            help=("Plot the outputs (or the states) to a .png or .svg file."),
+        ),
+    ] = None,
+    settings: SetOption = None,
+) -> None:
+    """Simulate the response numerically (needs numpy, scipy, matplotlib: the sim extra)."""
+
+    def action() -> int:
+        from modelgen.analysis.simulate.response import require_sim
+        from modelgen.analysis.simulate.response import simulate as run
+        from modelgen.render.plot import plot_response
+
+        require_sim()
+        model = _model(spec, settings)
+        with _progress() as report:
+            result = run(
+                model, params or [], inputs or [], initial or [], t_end, samples, method, report
+            )
+        if csv or not plot:
+            emit(result.csv(), csv)
+        if plot:
+            form = model.state_space
+            curves = result.columns[1 + len(form.states) :] or result.columns[1:]
+            title = f"{model.spec.name}: {', '.join(inputs or []) or 'free response'}"
+            plot_response(result.columns, result.rows, plot, curves, title)
+        for note in result.notes:
+            sys.stderr.write(f"note: {note}\n")
+        return EXIT_OK
+
+    guarded(action)
+
+
+class _progress:
+    """A rich progress bar on a terminal's standard error; nothing when it is not a terminal."""
+
+    def __enter__(self):  # type: ignore[no-untyped-def]
+        self.bar = None
+        if sys.stderr.isatty():
+            from rich.progress import Progress
+
+            self.bar = Progress(transient=True)
+            self.bar.start()
+            self.task = self.bar.add_task("simulating", total=1.0)
+        return self.update if self.bar else None
+
+    def update(self, fraction: float) -> None:
+        assert self.bar is not None
+        self.bar.update(self.task, completed=fraction)
+
+    def __exit__(self, *exc: object) -> None:
+        if self.bar is not None:
+            self.bar.stop()

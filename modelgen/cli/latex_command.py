@@ -1,0 +1,36 @@
+"""The latex command: the model's equations, or with --standalone a complete write-up, as LaTeX."""
+
+from __future__ import annotations
+
+from typing import Annotated
+
+import typer
+
+from modelgen.cli.app import EXIT_OK, OutputOption, SpecArgument, app, emit, guarded
+
+StandaloneOption = Annotated[
+    bool,
+    typer.Option(
+        "--standalone",
+        help="Write a complete amsmath document (model, assumptions, variables, "
+        "forces, law, ODEs, classification, state form) instead of the "
+        "equations alone.",
+    ),
+]
+
+
+@app.command()
+def latex(
+    spec: SpecArgument, output: OutputOption = None, standalone: StandaloneOption = False
+) -> None:
+    """LaTeX of the model: ODEs (align), state equations, and matrices (bmatrix) if LTI."""
+
+    def action() -> int:
+        from modelgen.api import build
+        from modelgen.render.latex_document import equations_latex, standalone_latex
+
+        model = build(spec)
+        emit(standalone_latex(model) if standalone else equations_latex(model), output)
+        return EXIT_OK
+
+    guarded(action)

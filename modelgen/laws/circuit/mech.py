@@ -1,0 +1,174 @@
+"""The mechanical side of a coupled model: Newton's law for each body (with the motor torques
+on the rotors), and the kinematic constraints (gears, rack and pinion, lever) that eliminate a
+coordinate by adding its balance, scaled by the ratio, to the coordinate it is tied to."""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import replace
+
+import sympy
+
+from modelgen.elements.base import Force, MechanicalElement
+from modelgen.elements.coupling import Constraint, DcMotor
+from modelgen.errors import SpecError
+from modelgen.expr import symbols
+from modelgen.expr.printer import to_display, to_text
+from modelgen.laws.circuit.system import System, Unknown, scaled
+from modelgen.laws.derivation import Balance
+from modelgen.laws.velocity import _rate_name
+from modelgen.spec.model import Coordinate, Spec
+
+
+def mechanical_part(
+    spec: Spec, coordinates: list[Coordinate], armature: Mapping[str, sympy.Expr], taken: set[str]
+) -> tuple[list[Unknown], list[sympy.Expr], list[Balance]]:
+    inertias = {c.name: c.inertia for c in coordinates}
+    by_body: dict[str, list[Force]] = {c.name: [] for c in coordinates}
+    constrained = {
+        end.name for e in spec.elements if isinstance(e, Constraint) for end in e.between
+    }
+    for element in spec.elements:
+        if isinstance(element, DcMotor):
+            if element.shaft not in by_body:
+                raise SpecError(
+                    f"the shaft of motor {element.name}, '{element.shaft}', is not "
+                    "a mechanical coordinate",
+                    element.loc,
+                )
+            torque = element.Kt * armature[element.name]
+            by_body[element.shaft].append(
+                Force(
+                    element.shaft,
+                    torque,
+                    f"torque of motor {element.name} ({to_display(element.Kt)})",
+                    element.kind,
+                )
+            )
+        elif isinstance(element, MechanicalElement):
+            for force in element.forces(inertias):
+                if force.on not in by_body:
+                    raise SpecError(
+                        f"a {element.type_name} acts on '{force.on}', which is a "
+                        "circuit coordinate, not a body",
+                        element.loc,
+                    )
+                by_body[force.on].append(force)
+    unknowns, residuals, balances = [], [], []
+    taken = set(taken)
+    for coordinate in coordinates:
+        forces = tuple(by_body[coordinate.name])
+        inertia = coordinate.inertia
+        if inertia is None and not forces and coordinate.name not in constrained:
+            raise SpecError(
+                f"coordinate '{coordinate.name}' has no inertia and no element acts "
+                "on it: give the body an inertia or connect it",
+                coordinate.loc,
+            )
+        rotational = coordinate.domain == "rotational"
+        sigma = "sum of torques" if rotational else "sum of forces"
+        inertia_term = (inertia or sympy.S.Zero) * symbols.signal(coordinate.name, 2)
+        law = (
+            f"Newton's second law: {sigma} = {to_display(inertia_term)}"
+            if inertia is not None
+            else f"massless point: {sigma} = 0"
+        )
+        balances.append(
+            Balance(
+                coordinate.name,
+                coordinate.body,
+                law,
+                forces,
+                inertia_term,
+                "torque" if rotational else "force",
+            )
+        )
+        residuals.append(inertia_term - sympy.Add(*(force.value for force in forces)))
+        rate = coordinate.velocity or _rate_name(coordinate.name, coordinate.domain, taken)
+        taken.add(rate)
+        unknowns.append(
+            Unknown(
+                coordinate.name,
+                "mechanical",
+                "angle" if rotational else "position",
+                coordinate.body or coordinate.name,
+                coordinate.loc,
+                coordinate.description,
+                inertial=inertia is not None,
+                rate=rate,
+                rate_what="angular velocity" if rotational else "velocity",
+                declared_rate=bool(coordinate.velocity),
+            )
+        )
+    return unknowns, residuals, balances
+
+
+def constrain(system: System, constraints: list[Constraint]) -> System:
+    """Eliminate one coordinate per constraint: x = c*y turns x's balance, times c, into part of
+    y's (virtual work: the ideal constraint's internal force does no net work)."""
+    tied: dict[str, tuple[sympy.Expr, str]] = {}
+
+    def resolve(name: str) -> tuple[sympy.Expr, str]:
+        factor: sympy.Expr = sympy.S.One
+        while name in tied:
+            step, name = tied[name]
+            factor *= step
+        return factor, name
+
+    for element in constraints:
+        a, b, ratio = element.relation()
+        kept = element.kept()
+        gone, factor = (a, ratio) if kept == b else (b, 1 / ratio)
+        for end in (a, b):
+            if end not in system.names() and end not in tied:
+                raise SpecError(
+                    f"a {element.type_name} ties body coordinates; '{end}' is not one", element.loc
+                )
+        f_gone, root_gone = resolve(gone)
+        f_kept, root_kept = resolve(kept)
+        scale = sympy.simplify(factor * f_kept / f_gone)
+        if root_gone == root_kept:
+            if sympy.simplify(scale - 1) != 0:
+                raise SpecError(
+                    f"the {element.type_name} ({element.describe()}) closes a loop of "
+                    "constraints whose ratios disagree: the mechanism cannot move",
+                    element.loc,
+                )
+            system = system.with_note(
+                f"the {element.type_name} ({element.describe()}) repeats "
+                "what the other constraints already fix"
+            )
+            continue
+        tied[root_gone] = (scale, root_kept)
+        names = [u.name for u in system.unknowns]
+        gone_index, kept_index = names.index(root_gone), names.index(root_kept)
+        residuals = list(system.residuals)
+        residuals[kept_index] = residuals[kept_index] + scale * residuals[gone_index]
+        del residuals[gone_index]
+        unknowns = [u for u in system.unknowns if u.name != root_gone]
+        # A motor's armature flux Ke*theta (node method) follows the shaft it is tied to.
+        springs = tuple(
+            replace(spring, combo=_retied(spring.combo, root_gone, scale, root_kept))
+            for spring in system.springs
+        )
+        system = replace(
+            system, unknowns=tuple(unknowns), residuals=tuple(residuals), springs=springs
+        )
+        system = system.substitute(scaled(root_gone, scale, root_kept))
+        relation = to_text(scale * symbols.signal(root_kept))
+        system = system.with_note(
+            f"the {element.type_name.replace('_', ' ')} ({element.describe()}) eliminates "
+            f"{root_gone} = {relation}, and adds the balance of {root_gone}, times "
+            f"{to_text(scale)}, to that of {root_kept} (the ideal constraint force does no net "
+            "work)"
+        )
+    return system
+
+
+def _retied(
+    combo: Mapping[str, sympy.Expr], gone: str, scale: sympy.Expr, kept: str
+) -> dict[str, sympy.Expr]:
+    result = {name: c for name, c in combo.items() if name != gone}
+    if gone in combo:
+        result[kept] = result.get(kept, 0) + scale * combo[gone]
+    return {name: c for name, c in result.items() if c != 0}

@@ -1,0 +1,362 @@
+"""Reports beyond the lecture as sections and JSON: units, linearization, equilibria, transfer
+functions. Expressions print in display form for text and in syntax form for JSON."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from typing import Any
+
+import sympy
+
+from modelgen.analysis.analogy.table import Analogy
+from modelgen.analysis.linearize import Equilibrium, Linearization, linear_odes
+from modelgen.analysis.model import Model
+from modelgen.analysis.terms import Term, join_terms
+from modelgen.analysis.transfer import Transfer, s
+from modelgen.analysis.units.consistency import UnitReport
+from modelgen.expr.printer import SyntaxPrinter
+from modelgen.render.document import Lines, Section, Table
+from modelgen.render.equations import matrix_block
+
+
+def _printer(model: Model, display: bool) -> SyntaxPrinter:
+    return SyntaxPrinter(model.order_names, display=display)
+
+
+def units_sections(model: Model, report: UnitReport) -> list[Section]:
+    declared = ", ".join(f"{d.name} [{d.unit}]" for d in report.declared) or "(none)"
+    rows = []
+    for check in report.equations:
+        if check.conflicts:
+            verdict = check.conflicts[0]
+        elif check.offending:
+            term, dimension = check.offending[0]
+            verdict = (
+                f"INCONSISTENT: {term} is {dimension}, but {check.reference} is {check.dimension}"
+            )
+        elif check.dimension is None:
+            verdict = "not checked (no units)"
+        else:
+            verdict = (
+                f"every term {check.dimension}"
+                if not check.unchecked
+                else (f"{check.dimension}; not checked: {', '.join(check.unchecked)}")
+            )
+        rows.append((check.text, verdict))
+    lines = [f"declared: {declared}"]
+    blocks: list[Lines | Table] = [
+        Lines(tuple(lines)),
+        Table(("equation", "dimension"), tuple(rows)),
+    ]
+    extra = [f"value: {problem}" for problem in report.problems]
+    if report.missing:
+        extra.append(f"no unit declared for: {', '.join(report.missing)}")
+    for name, dimension in report.inferred:
+        extra.append(f"  {name} would need {dimension} for its equation to be consistent")
+    extra.append(report.verdict())
+    blocks.append(Lines(tuple(extra)))
+    return [Section("Units (Lecture 2, §10: check units)", tuple(blocks))]
+
+
+def units_json(report: UnitReport) -> dict[str, Any]:
+    return {
+        "consistent": report.consistent,
+        "verdict": report.verdict(),
+        "declared": [
+            {"name": d.name, "unit": d.unit, "dimension": d.dimension.base_text()}
+            for d in report.declared
+        ],
+        "equations": [
+            {
+                "equation": c.text,
+                "dimension": c.dimension.base_text() if c.dimension else None,
+                "offending": [{"term": t, "dimension": d.base_text()} for t, d in c.offending],
+                "unchecked": list(c.unchecked),
+                "conflicts": list(c.conflicts),
+            }
+            for c in report.equations
+        ],
+        "missing": list(report.missing),
+        "problems": list(report.problems),
+    }
+
+
+def _point_text(model: Model, linear: Linearization, show: SyntaxPrinter) -> str:
+    return ", ".join(f"{show.doprint(k)} = {show.doprint(v)}" for k, v in linear.point)
+
+
+def _matrix_lines(linear: Linearization, show: SyntaxPrinter) -> list[str]:
+    lines: list[str] = []
+    for name, matrix in linear.matrices.items():
+        if matrix.rows and matrix.cols:
+            lines.extend(
+                matrix_block(
+                    name,
+                    [
+                        [show.doprint(matrix[i, j]) for j in range(matrix.cols)]
+                        for i in range(matrix.rows)
+                    ],
+                )
+            )
+    return lines
+
+
+def linearization_sections(model: Model, linear: Linearization) -> list[Section]:
+    show = _printer(model, True)
+    form = model.state_space
+    head = [f"operating point: {_point_text(model, linear, show)}"]
+    if linear.defaulted:
+        head.append(
+            f"(not given, taken as 0: {', '.join(show.doprint(d) for d in linear.defaulted)})"
+        )
+    head.extend(linear.notes)
+    blocks: list[Lines | Table] = [Lines(tuple(head))]
+    if linear.equilibrium:
+        blocks.append(
+            Lines(
+                (
+                    "an equilibrium: f(x0, u0) = 0",
+                    "linearized equations, in deviations from the point:",
+                )
+            )
+        )
+        odes = linear_odes(model, linear)
+        blocks.append(
+            Lines(
+                tuple(f"{join_terms(o.lhs, show)} = {join_terms(o.rhs, show)}" for o in odes),
+                math=True,
+            )
+        )
+    else:
+        values = ", ".join(show.doprint(v) for v in linear.f0)
+        blocks.append(
+            Lines(
+                (
+                    (
+                        f"not an equilibrium: f(x0, u0) = [{values}]; the linear model "
+                        "holds near this instant only: x' = f(x0, u0) + A δx + B δu"
+                        " + E δd"
+                    ),
+                )
+            )
+        )
+    names = ", ".join(
+        f"{show.doprint(st.symbol)} = {show.doprint(st.meaning)}" for st in form.states
+    )
+    blocks.append(
+        Lines(
+            (
+                (
+                    f"δx' = A δx + B δu + E δd, δy = C δx + D δu + F δd   with {names} "
+                    "measured from the point"
+                ),
+            )
+        )
+    )
+    blocks.append(Lines(tuple(_matrix_lines(linear, show)), math=True))
+    return [Section("Linearization", tuple(blocks))]
+
+
+def linearization_json(model: Model, linear: Linearization) -> dict[str, Any]:
+    show = _printer(model, False)
+    return {
+        "point": {show.doprint(k): show.doprint(v) for k, v in linear.point},
+        "defaulted": [show.doprint(d) for d in linear.defaulted],
+        "equilibrium": linear.equilibrium,
+        "f0": [show.doprint(v) for v in linear.f0],
+        "matrices": {
+            name: [[show.doprint(m[i, j]) for j in range(m.cols)] for i in range(m.rows)]
+            for name, m in linear.matrices.items()
+        },
+        "notes": list(linear.notes),
+    }
+
+
+def equilibria_sections(
+    model: Model, found: Sequence[Equilibrium], given: str, periodic: bool
+) -> list[Section]:
+    show = _printer(model, True)
+    lines: list[str] = []
+    if not found:
+        lines.append("no equilibrium: f(x, u0) = 0 has no solution")
+    for index, equilibrium in enumerate(found, 1):
+        where = ", ".join(
+            f"{show.doprint(k)} = {'any' if v is None else show.doprint(v)}"
+            for k, v in equilibrium.states
+        )
+        lines.append(f"{index}. {where}: {equilibrium.stability}")
+        a = equilibrium.linearization.matrices["A"]
+        lines.extend(
+            "   " + line
+            for line in matrix_block(
+                "A", [[show.doprint(a[i, j]) for j in range(a.cols)] for i in range(a.rows)]
+            )
+        )
+    if periodic and found:
+        lines.append("(angles repeat every 2π: each equilibrium stands for its 2π shifts)")
+    return [Section(f"Equilibria for {given}", (Lines(tuple(lines)),))]
+
+
+def poly_text(poly: sympy.Poly, show: SyntaxPrinter) -> str:
+    """m s^2 + b s + k: descending powers of s, coefficients as a textbook writes them."""
+    terms = [Term(c, s**k) for (k,), c in poly.terms() if c != 0]
+    return join_terms(terms, show)
+
+
+def ratio_text(transfer: Transfer, show: SyntaxPrinter) -> str:
+    top, bottom = poly_text(transfer.numerator, show), poly_text(transfer.denominator, show)
+    if transfer.denominator.degree() == 0 and transfer.denominator.LC() == 1:
+        return top
+    if len(transfer.numerator.terms()) > 1:
+        top = f"({top})"
+    return f"{top}/({bottom})"
+
+
+def _simple(expr: sympy.Expr) -> bool:
+    return all(
+        f.is_Symbol or f.is_Function or f.is_Pow and f.exp.is_positive
+        for f in sympy.Mul.make_args(expr)
+    )
+
+
+def second_order_text(transfer: Transfer, show: SyntaxPrinter) -> tuple[str, str] | None:
+    """('sqrt(k/m)', 'b/(2*sqrt(k*m))'): ωn = sqrt(a0/a2), ζ = a1/(2 sqrt(a0 a2))."""
+    found = transfer.second_order
+    if found is None:
+        return None
+    a2, a1, a0 = found
+    if all(c.is_number for c in found):
+        wn, zeta = transfer.natural_frequency, transfer.damping_ratio
+        assert wn is not None and zeta is not None
+        return (
+            show.doprint(wn) if wn.is_Rational else f"{float(wn):.6g}",
+            show.doprint(zeta) if zeta.is_Rational else f"{float(zeta):.6g}",
+        )
+    times = show.times
+    ratio = show.doprint(sympy.cancel(a0 / a2))
+    product = (
+        f"{show.doprint(a0)}{times}{show.doprint(a2)}"
+        if _simple(a0) and _simple(a2) and a0 != 1 and a2 != 1
+        else show.doprint(sympy.cancel(a0 * a2))
+    )
+    if a1 == 0:
+        return f"sqrt({ratio})", "0"
+    damping = show.doprint(a1)
+    if a1.is_Add:
+        damping = f"({damping})"
+    return f"sqrt({ratio})", f"{damping}/(2{times}sqrt({product}))"
+
+
+def _roots_text(
+    found: tuple[tuple[sympy.Expr, ...], tuple[sympy.Poly, ...]], show: SyntaxPrinter
+) -> str:
+    roots, rest = found
+    parts = [_root_text(r, show) for r in roots]
+    parts += [f"the roots of {poly_text(p, show)}" for p in rest]
+    return ", ".join(parts) or "none"
+
+
+def _root_text(root: sympy.Expr, show: SyntaxPrinter) -> str:
+    """A numeric root as a decimal (complex ones as a ± bj); a symbolic one as it stands."""
+    if not root.is_number or root.is_Rational:
+        return show.doprint(root)
+    value = complex(root)
+    if value.imag == 0:
+        return f"{value.real:.6g}"
+    sign = "+" if value.imag > 0 else "-"
+    return f"{value.real:.6g} {sign} {abs(value.imag):.6g}j"
+
+
+def _signal_name(symbol: sympy.Symbol, show: SyntaxPrinter) -> str:
+    """Y(s), U(s) for one-letter ASCII names, as the textbook writes them; θ(s) otherwise."""
+    name = show.doprint(symbol)
+    return f"{name.upper() if len(name) == 1 and name.isascii() else name}(s)"
+
+
+def transfer_sections(model: Model, transfers: Sequence[Transfer]) -> list[Section]:
+    show = _printer(model, True)
+    lines: list[str] = []
+    for transfer in transfers:
+        if lines:
+            lines.append("")
+        output, signal = sympy.Symbol(transfer.output), transfer.signal
+        lines.append(
+            f"{_signal_name(output, show)}/{_signal_name(signal, show)} = "
+            f"{ratio_text(transfer, show)}   ({transfer.role} {show.doprint(signal)} "
+            f"to output {show.doprint(output)})"
+        )
+        lines.append(f"  poles: {_roots_text(transfer.factored_poles, show)}")
+        lines.append(f"  zeros: {_roots_text(transfer.factored_zeros, show)}")
+        gain = transfer.dc_gain
+        lines.append(
+            f"  DC gain G(0): {show.doprint(gain) if gain is not None else 'infinite (a pole at s = 0)'}"
+        )
+        second = second_order_text(transfer, show)
+        if second:
+            lines.append(f"  second order: ωn = {second[0]}, ζ = {second[1]}")
+    if model.state_space.constant is not None:
+        lines.append("")
+        lines.append(
+            "the constant forcing (a weight) is left out: G(s) relates deviations from "
+            "the equilibrium"
+        )
+    return [Section("Transfer functions (zero initial conditions)", (Lines(tuple(lines)),))]
+
+
+def transfer_json(model: Model, transfers: Sequence[Transfer]) -> list[dict[str, Any]]:
+    show = _printer(model, False)
+
+    def roots(found: tuple[tuple[sympy.Expr, ...], tuple[sympy.Poly, ...]]) -> dict[str, Any]:
+        return {
+            "roots": [_root_text(r, show) for r in found[0]],
+            "unsolved_factors": [poly_text(p, show) for p in found[1]],
+        }
+
+    result = []
+    for transfer in transfers:
+        second = second_order_text(transfer, show)
+        gain = transfer.dc_gain
+        result.append(
+            {
+                "output": transfer.output,
+                "from": transfer.signal.name,
+                "role": transfer.role,
+                "numerator": poly_text(transfer.numerator, show),
+                "denominator": poly_text(transfer.denominator, show),
+                "G": ratio_text(transfer, show),
+                "poles": roots(transfer.factored_poles),
+                "zeros": roots(transfer.factored_zeros),
+                "dc_gain": show.doprint(gain) if gain is not None else None,
+                "wn": second[0] if second else None,
+                "zeta": second[1] if second else None,
+            }
+        )
+    return result
+
+
+def structure_lines(
+    source: Model, analogue: Model, analogy: Analogy, same: bool, path: str
+) -> list[str]:
+    """What the analogue is, its equations beside the source's, and the verdict."""
+    lines = [f"wrote {path}: the {analogy.target} analogue of {source.spec.name}"]
+    for model in (source, analogue):
+        show = _printer(model, True)
+        for ode in model.odes:
+            lines.append(
+                f"  {model.spec.name}: {join_terms(ode.lhs, show)} = {join_terms(ode.rhs, show)}"
+            )
+    show = _printer(analogue, True)
+    pairs = ", ".join(
+        f"{old} -> {show.doprint(new)}"
+        for old, new in (
+            (p.name, analogy.symbols[p.symbol])
+            for p in source.spec.parameters
+            if p.symbol in analogy.symbols
+        )
+    )
+    lines.append(
+        f"same structure (Lecture 2, Table 3): {pairs}"
+        if same
+        else "the structure differs: please report this with the spec"
+    )
+    return lines

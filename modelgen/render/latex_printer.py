@@ -1,0 +1,247 @@
+"""LaTeX in the course's notation: \\dot{q}, \\theta, b_{\\theta}, k_{1}; aligned ODEs; bmatrix.
+
+Expressions are printed by a sympy ``LatexPrinter`` subclass (per-type ``_print_X`` methods,
+no string post-editing); equations keep the canonical term order of ``analysis.terms``, so the
+LaTeX reads like the text output. Every piece of spec text goes through ``escape_text``.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Mapping, Sequence
+
+import sympy
+from sympy.core.function import AppliedUndef
+from sympy.printing.latex import LatexPrinter
+from sympy.printing.precedence import PRECEDENCE
+
+from modelgen.analysis.canonical import ODE
+from modelgen.analysis.model import Model
+from modelgen.analysis.statespace import Matrix
+from modelgen.analysis.terms import Term, join_terms, signed_coefficient, split_terms
+from modelgen.expr.printer import SignedSums, SyntaxPrinter
+from modelgen.expr.syntax import GREEK
+from modelgen.render.latex_escape import escape_text
+
+# The Greek words the parser turns θ into (its table spells λ "lambda_"): each is a TeX command.
+GREEK_LETTERS = frozenset(name.rstrip("_") for name in GREEK.values())
+_NAME = re.compile(r"[A-Za-z][A-Za-z0-9_]*'*\Z")
+
+
+def latex_name(name: str) -> str:
+    """theta -> \\theta, b_theta -> b_{\\theta}, k1 -> k_{1}, x1'' -> \\ddot{x}_{1},
+    q''' -> q^{(3)}."""
+    if not _NAME.match(name):
+        return rf"\text{{{escape_text(name)}}}"
+    base = name.rstrip("'")
+    order = len(name) - len(base)
+    head, *subscripts = [part for part in base.split("_") if part]
+    letters = head.rstrip("0123456789")
+    if letters != head:  # k1, theta2: trailing digits are a subscript
+        subscripts.insert(0, head[len(letters) :])
+    if letters in GREEK_LETTERS:
+        head_tex = "\\" + letters
+    elif len(letters) == 1:
+        head_tex = letters
+    else:
+        head_tex = rf"\mathit{{{letters}}}"
+    if order in (1, 2):
+        head_tex = rf"\{'d' * (order - 1)}dot{{{head_tex}}}"
+    tex = head_tex
+    if subscripts:
+        tex += "_{" + ",".join(_subscript(part) for part in subscripts) + "}"
+    if order > 2:
+        tex += f"^{{({order})}}"
+    return tex
+
+
+def _subscript(part: str) -> str:
+    letters = part.rstrip("0123456789")
+    digits = part[len(letters) :]
+    if letters in GREEK_LETTERS:
+        return "\\" + letters + digits
+    if len(letters) > 1:  # a word is a label: v_{\mathrm{in}}
+        return rf"\mathrm{{{letters}}}" + digits
+    return part
+
+
+class ModelLatexPrinter(SignedSums, LatexPrinter):
+    """sympy's LaTeX printer with modelgen's names and the spec's factor order (m g l)."""
+
+    printmethod = "_modelgen_latex"
+
+    def __init__(self, order: Mapping[str, int] | None = None) -> None:
+        super().__init__({"order": "none", "fold_func_brackets": True})
+        # The text printer's factor order, so that LaTeX and text products read alike.
+        self._factor_key = SyntaxPrinter(order)._factor_key
+
+    def _print_Symbol(self, expr: sympy.Symbol, style: str = "plain") -> str:
+        return latex_name(expr.name)
+
+    def _print_Function(self, expr: sympy.Function, exp: str | None = None) -> str:
+        if isinstance(expr, AppliedUndef):  # m(t), not m{\left(t \right)}
+            tex = f"{latex_name(type(expr).__name__)}({', '.join(map(self._print, expr.args))})"
+            return f"{tex}^{{{exp}}}" if exp is not None else tex
+        # \sin\theta, but \operatorname{atan}{\left(b k \right)}: only a lone symbol may go
+        # without brackets, or atan(b k) would read as atan(b) k.
+        self._settings["fold_func_brackets"] = len(expr.args) == 1 and expr.args[0].is_Symbol
+        return super()._print_Function(expr, exp)
+
+    def _print_Exp1(self, expr: sympy.Expr) -> str:
+        return r"\exp(1)"  # a bare e would read as a parameter named e
+
+    def _print_sign(self, expr: sympy.Expr, exp: str | None = None) -> str:
+        tex = rf"\operatorname{{sgn}}({self._print(expr.args[0])})"
+        return f"{tex}^{{{exp}}}" if exp is not None else tex
+
+    def _print_Heaviside(self, expr: sympy.Expr, exp: str | None = None) -> str:
+        # sympy writes \theta(x), which would read as our angle theta.
+        tex = rf"\operatorname{{H}}({self._print(expr.args[0])})"
+        return f"{tex}^{{{exp}}}" if exp is not None else tex
+
+    def _print_atan2(self, expr: sympy.Expr, exp: str | None = None) -> str:
+        tex = rf"\operatorname{{atan2}}({', '.join(map(self._print, expr.args))})"
+        return f"{tex}^{{{exp}}}" if exp is not None else tex
+
+    def _print_Pi(self, expr: sympy.Expr) -> str:
+        return r"\pi"
+
+    def _print_Rational(self, expr: sympy.Rational) -> str:
+        if expr.q == 1:
+            return str(expr.p)
+        return ("-" if expr.p < 0 else "") + rf"\frac{{{abs(expr.p)}}}{{{expr.q}}}"
+
+    def _print_Float(self, expr: sympy.Float) -> str:
+        text = repr(float(expr))
+        if "e" in text:
+            mantissa, exponent = text.split("e")
+            return rf"{mantissa} \cdot 10^{{{int(exponent)}}}"
+        return text
+
+    def _group(self, text: str) -> str:
+        return rf"\left({text}\right)"
+
+    def _positive_product(self, coefficient: sympy.Expr, rest: sympy.Expr) -> str:
+        numerator: list[sympy.Expr] = []
+        denominator: list[sympy.Expr] = []
+        for factor in sympy.Mul.make_args(rest):
+            if factor.is_Pow and factor.exp.is_Rational and factor.exp.is_negative:
+                denominator.append(sympy.Pow(factor.base, -factor.exp))
+            elif factor != 1:
+                numerator.append(factor)
+        numerator.sort(key=self._factor_key)
+        denominator.sort(key=self._factor_key)
+        # A fraction bar groups: \frac{k_{s} + k_{t}}{m_{u}} needs no parentheses.
+        alone = len(numerator) == 1 and coefficient == 1 and bool(denominator)
+        top = [
+            self._print(f) if alone else self.parenthesize(f, PRECEDENCE["Mul"], strict=False)
+            for f in numerator
+        ]
+        # A lone sum under the bar needs no parentheses; beside a number it does: 2 (b + m).
+        single = len(denominator) == 1 and not (coefficient.is_Rational and coefficient.q != 1)
+        bottom = [
+            self._print(f) if single else self.parenthesize(f, PRECEDENCE["Mul"], strict=False)
+            for f in denominator
+        ]
+        if coefficient.is_Rational:
+            if coefficient.p != 1 or not top:
+                top.insert(0, str(coefficient.p))
+            if coefficient.q != 1:
+                bottom.insert(0, str(coefficient.q))
+        elif coefficient != 1:
+            top.insert(0, self._print(coefficient))
+        text = " ".join(top)
+        return rf"\frac{{{text}}}{{{' '.join(bottom)}}}" if bottom else text
+
+
+def term_latex(term: Term, printer: ModelLatexPrinter) -> tuple[bool, str]:
+    """(negative, LaTeX) of one term, split as ``terms.term_text`` splits it: a coefficient
+    free of the variables, then the monomial; (b_{1} + b_{2}) \\dot{x}_{1}, \\frac{1}{C} q_{e}."""
+    negative, coefficient = signed_coefficient(term)
+    monomial = term.monomial
+    if monomial == 1:
+        return negative, printer.doprint(coefficient)
+    mono = printer.parenthesize(monomial, PRECEDENCE["Mul"], strict=False)
+    if monomial.is_Add:
+        mono = rf"\left({printer.doprint(monomial)}\right)"
+    if coefficient == 1:
+        return negative, mono
+    if coefficient.is_Add:
+        return negative, rf"\left({printer.doprint(coefficient)}\right) {mono}"
+    numerator, denominator = coefficient.as_numer_denom()
+    if numerator == 1 and denominator != 1:
+        return negative, rf"\frac{{1}}{{{printer.doprint(denominator)}}} {mono}"
+    return negative, f"{printer.doprint(coefficient)} {mono}"
+
+
+def join_terms_latex(terms: Sequence[Term], printer: ModelLatexPrinter) -> str:
+    return join_terms(terms, printer, term_latex)
+
+
+def signed_sum(parts: Sequence[str]) -> str:
+    """Join printed terms with + and -, each already carrying its own sign."""
+    out = ""
+    for index, part in enumerate(parts):
+        if index == 0:
+            out = part
+        elif part.startswith("-"):
+            out += f" - {part[1:]}"
+        else:
+            out += f" + {part}"
+    return out or "0"
+
+
+class LatexModel:
+    """A model's expressions, equations and matrices in LaTeX (the counterpart of
+    ``render.math.ModelPrinter``)."""
+
+    def __init__(self, model: Model) -> None:
+        self.model = model
+        self.printer = ModelLatexPrinter(model.order_names)
+        form = model.state_space
+        order = [s.symbol for s in form.states] + list(form.inputs) + list(form.disturbances)
+        self.state_order = {symbol: index for index, symbol in enumerate(order)}.get
+
+    def expr(self, expr: sympy.Expr) -> str:
+        return self.printer.doprint(expr)
+
+    def symbol(self, name: str) -> str:
+        return latex_name(name)
+
+    def ode(self, ode: ODE) -> tuple[str, str]:
+        return join_terms_latex(ode.lhs, self.printer), join_terms_latex(ode.rhs, self.printer)
+
+    def ordered(self, expr: sympy.Expr) -> str:
+        """An expression of the states and inputs, terms in state order (x1, x2, u, d)."""
+        return join_terms_latex(split_terms(expr, self.state_order), self.printer)
+
+    def state_equations(self) -> list[tuple[str, str]]:
+        form = self.model.state_space
+        return [(self.symbol(s.name + "'"), self.ordered(f)) for s, f in zip(form.states, form.f)]
+
+    def output_equations(self) -> list[tuple[str, str]]:
+        form = self.model.state_space
+        return [(self.symbol(n), self.ordered(h)) for n, h in zip(form.outputs, form.h)]
+
+    def bmatrix(self, matrix: Matrix) -> str:
+        rows = [
+            " & ".join(self.expr(matrix.get(i, j)) for j in range(matrix.cols))
+            for i in range(matrix.rows)
+        ]
+        return (
+            "\\begin{bmatrix}\n"
+            + " \\\\\n".join(f"    {row}" for row in rows)
+            + ("\n  \\end{bmatrix}")
+        )
+
+    def column(self, entries: Sequence[str]) -> str:
+        return r"\begin{bmatrix} " + r" \\ ".join(entries) + r" \end{bmatrix}"
+
+
+def repr_latex(model: Model) -> str:
+    """The ODEs, then the state and output equations, as one aligned display for Jupyter."""
+    show = LatexModel(model)
+    rows = [show.ode(ode) for ode in model.odes]
+    rows += show.state_equations() + show.output_equations()
+    body = r" \\ ".join(f"{lhs} &= {rhs}" for lhs, rhs in rows)
+    return f"$$\\begin{{aligned}} {body} \\end{{aligned}}$$"
