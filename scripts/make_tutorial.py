@@ -148,8 +148,8 @@ def example_one(run: Runner, scratch: pathlib.Path) -> str:
                 "the input (exit code 1 when anything is wrong):\n"
             ),
             shell(
-                f'modelgen check models/hw4_state_form.yaml --state "x1\' = x2" '
-                f'--state "x2\' = -(k/m)*x1 - (b/m)*x2 - u/m"',
+                'modelgen check models/hw4_state_form.yaml --state "x1\' = x2" '
+                '--state "x2\' = -(k/m)*x1 - (b/m)*x2 - u/m"',
                 run(
                     [
                         "check",

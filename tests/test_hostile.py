@@ -186,7 +186,7 @@ def _child(job: dict[str, Any]) -> None:
                 code = done.code or 0
             else:
                 sys.stderr.write(f"{done.code}\n")
-        except BaseException:  # noqa: BLE001 - reported as a traceback, which the test refuses
+        except BaseException:
             traceback.print_exc()
     finally:
         for stream in (sys.stdout, sys.stderr):

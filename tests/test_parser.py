@@ -273,9 +273,9 @@ expressions = st.recursive(_atoms, _combine, max_leaves=8)
 def test_round_trip_text(value: sympy.Expr) -> None:
     if (
         value.has(sympy.zoo, sympy.nan, sympy.I)
-        or not value.free_symbols
+        or (not value.free_symbols
         and value.is_number
-        and abs(complex(value)) > 1e50
+        and abs(complex(value)) > 1e50)
     ):
         return
     parsed = build_expression(to_text(value), namespace())

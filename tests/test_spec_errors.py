@@ -172,9 +172,9 @@ def test_utf8_bom_is_accepted(run, write_spec) -> None:
     path = write_spec(
         b"\xef\xbb\xbf"
         + (
-            "name: x\nparameters: {T: time constant}\ncoordinates: {y: {}}\n"
-            'equations: ["T*y\' + y = 0"]\n'
-        ).encode()
+            b"name: x\nparameters: {T: time constant}\ncoordinates: {y: {}}\n"
+            b'equations: ["T*y\' + y = 0"]\n'
+        )
     )
     result = run("validate", path)
     assert result.exit_code == 0, result.stderr

@@ -188,8 +188,8 @@ def test_error_unknown_input() -> None:
 def test_sympy_control_objects() -> None:
     found = model("mass_spring_damper")
     system = sympy_state_space(found)
-    assert system.A == sympy.Matrix([[0, 1], [-k / m, -b / m]])
-    assert system.B == sympy.Matrix([[0, 0], [1 / m, 1 / m]])
+    assert sympy.Matrix([[0, 1], [-k / m, -b / m]]) == system.A
+    assert sympy.Matrix([[0, 0], [1 / m, 1 / m]]) == system.B
     tf = sympy_transfer_function(transfer_functions(found)[0])
     assert tf.num == 1 and sympy.expand(tf.den - (m * s**2 + b * s + k)) == 0 and tf.var == s
 

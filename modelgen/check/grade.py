@@ -48,7 +48,7 @@ def grade_file(checker: Checker, path: str, latex: bool = False) -> Grade:
         return Grade(path, error="too large to grade (out of memory)")
     except RecursionError:
         return Grade(path, error="nested too deeply to grade")
-    except Exception as error:  # noqa: BLE001 - one submission must never stop the batch
+    except Exception as error:
         return Grade(path, error=f"internal error: {type(error).__name__}: {error}")
 
 

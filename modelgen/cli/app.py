@@ -102,7 +102,7 @@ def guarded(action: Callable[[], int | None]) -> None:
         fail("interrupted", 130)
     except (typer.Exit, typer.Abort, SystemExit):
         raise
-    except Exception as error:  # noqa: BLE001 - the boundary: never a traceback for a user
+    except Exception as error:
         fail(
             f"internal error: {type(error).__name__}: {error} (please report this with the "
             "spec that caused it)",

@@ -214,7 +214,7 @@ def ratio_text(transfer: Transfer, show: SyntaxPrinter) -> str:
 
 def _simple(expr: sympy.Expr) -> bool:
     return all(
-        f.is_Symbol or f.is_Function or f.is_Pow and f.exp.is_positive
+        f.is_Symbol or f.is_Function or (f.is_Pow and f.exp.is_positive)
         for f in sympy.Mul.make_args(expr)
     )
 

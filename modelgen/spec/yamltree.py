@@ -158,7 +158,7 @@ def _scalar(event: yaml.ScalarEvent, file: str) -> YNode:
 def _hint(problem: str, text: str, loc: Location) -> str:
     """What to do about PyYAML's commonest complaints, which name only the symptom."""
     line = text.splitlines()[loc.line - 1] if 0 < loc.line <= len(text.splitlines()) else ""
-    if "\t" in line[: loc.column] or "cannot start any token" in problem and "\t" in line:
+    if "\t" in line[: loc.column] or ("cannot start any token" in problem and "\t" in line):
         return " (a tab: indent with spaces)"
     if any(
         words in problem

@@ -197,7 +197,7 @@ def _jumps(
                 continue
             # An impulse enters through w itself; a step's jump through w'.
             area = (signal.area if order == 0 else 0.0) + (jump if order == 1 else 0.0)
-            if signal.kind == "impulse" and order >= 1 or signal.kind == "step" and order == 2:
+            if (signal.kind == "impulse" and order >= 1) or (signal.kind == "step" and order == 2):
                 raise ModelgenError(
                     f"{symbol.name} enters the state equations, so a "
                     f"{signal.kind} in {name} would need a derivative of an "

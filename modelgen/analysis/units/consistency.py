@@ -103,8 +103,8 @@ def dimension_lookup(model: Model, declared: Sequence[Declared]) -> dict[sympy.B
     lookup: dict[sympy.Basic, Dimension] = {}
     for parameter in spec.parameters:
         if (
-            parameter.name in units
-            and parameter.definition is None
+            (parameter.name in units
+            and parameter.definition is None)
             or (parameter.name in units and parameter.time_varying)
         ):
             lookup[parameter.symbol] = units[parameter.name]

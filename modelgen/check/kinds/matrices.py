@@ -139,7 +139,7 @@ def check_matrix(
         for j in range(cols):
             yours, target = grid[i][j], wanted[i][j]
             agrees = equal_everywhere(yours, target, ref.is_signal)
-            same = is_zero(yours - target) or bool(agrees) and proves_zero(yours - target)
+            same = is_zero(yours - target) or (bool(agrees) and proves_zero(yours - target))
             if agrees is not None and numeric is not None:
                 numeric = numeric and agrees
             if same:
