@@ -78,9 +78,12 @@ def test_batch_isolates_bad_files_and_reports(tmp_path, run) -> None:
     assert by_name["broken.yaml"].error.startswith(
         f"{folder / 'broken.yaml'}:2:1: error: invalid YAML"
     )
-    assert by_name["hostile.yaml"].error == (
+    # An answer too large to compare is that item's error; the file itself was read.
+    [hostile] = by_name["hostile.yaml"].results
+    assert (hostile.verdict, hostile.message) == (
+        "invalid",
         f"{folder / 'hostile.yaml'}:1:8: error: answer is too large to compare: it expands to "
-        "more than 3000 terms"
+        "more than 3000 terms",
     )
     assert by_name["empty.yaml"].error == (
         f"{folder / 'empty.yaml'}:1:1: error: the answers file is empty"
@@ -133,7 +136,7 @@ def test_batch_isolates_bad_files_and_reports(tmp_path, run) -> None:
         "score",
     ]
     assert (
-        "24 submissions: 2 all right; 58/102 answers right; 3 could not be graded" in result.stdout
+        "24 submissions: 2 all right; 58/103 answers right; 2 could not be graded" in result.stdout
     )
 
     report = tmp_path / "grades.json"
@@ -167,8 +170,10 @@ def test_per_answer_time_limit(tmp_path) -> None:
     (tmp_path / "a.yaml").write_text("ode: \"m*q'' + b*q' + k*q = u + d\"\n", encoding="utf-8")
     tight = Checker(checker("mass_spring_damper").ref.model, time_limit=1e-6)
     batch = grade_folder(tight, MSD, str(tmp_path), jobs=1)
-    assert batch.grades[0].error == (
-        f"{tmp_path / 'a.yaml'}:1:7: error: answer is too large to decide within 1e-06 s"
+    [result] = batch.grades[0].results
+    assert (result.verdict, result.message) == (
+        "invalid",
+        f"{tmp_path / 'a.yaml'}:1:7: error: answer is too large to decide within 1e-06 s",
     )
 
 

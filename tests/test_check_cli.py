@@ -43,15 +43,23 @@ def test_exit_1_when_something_is_wrong(run) -> None:
     )
 
 
-def test_exit_2_with_a_caret_for_a_malformed_answer(run) -> None:
-    result = run("check", MSD, "--ode", RIGHT, "--ode", "m*q'' + b*q' + k*x = u")
-    assert result.exit_code == 2
-    assert result.stdout == ""
-    assert result.stderr == (
-        "--ode:2:18: error: unknown name 'x': the model's coordinate is q "
+def test_a_malformed_answer_is_that_items_error_with_a_caret(run) -> None:
+    # One bad flag does not stop the others: the readable ODE is graded, the run exits 1.
+    result = run("check", MSD, "--ode", RIGHT, "--ode", "m*q'' + b*q' + k*x = u", "--order", "2")
+    assert result.exit_code == 1
+    assert result.stderr == ""
+    assert result.stdout == (
+        f"ode 1: {RIGHT}\n"
+        "  correct: matches the model's equation\n"
+        "ode 2: m*q'' + b*q' + k*x = u\n"
+        "  invalid: --ode:2:18: error: unknown name 'x': the model's coordinate is q "
         "(its states are x1, x2)\n"
-        "    m*q'' + b*q' + k*x = u\n"
-        "                     ^\n"
+        "      m*q'' + b*q' + k*x = u\n"
+        "                       ^\n"
+        "order: 2\n"
+        "  correct: the highest derivative is q'': second order, 2 initial conditions "
+        "(q(0), q'(0))\n"
+        "score: 2/3 answers right\n"
     )
 
 
@@ -100,14 +108,15 @@ def test_answers_file_errors_are_located(run, tmp_path) -> None:
     path = tmp_path / "bob.yaml"
     path.write_text("ode: \"m*q'' + b*q' + k*q = u + dd\"\nordr: 2\n", encoding="utf-8")
     result = run("check", MSD, "--answers", str(path))
-    assert result.exit_code == 2
-    assert result.stderr == f"{path}:2:1: error: unknown answer 'ordr'; did you mean 'order'?\n"
-    path.write_text("ode: \"m*q'' + b*q' + k*q = u + dd\"\n", encoding="utf-8")
-    result = run("check", MSD, "--answers", str(path))
-    assert result.stderr == (
-        f"{path}:1:32: error: unknown name 'dd'; did you mean d*d?\n"
-        "    m*q'' + b*q' + k*q = u + dd\n"
-        "                             ^^\n"
+    assert result.exit_code == 1
+    assert result.stdout == (
+        "ode: m*q'' + b*q' + k*q = u + dd\n"
+        f"  invalid: {path}:1:32: error: unknown name 'dd'; did you mean d*d?\n"
+        "      m*q'' + b*q' + k*q = u + dd\n"
+        "                               ^^\n"
+        "ordr: 2\n"
+        f"  invalid: {path}:2:1: error: unknown answer 'ordr'; did you mean 'order'?\n"
+        "score: 0/2 answers right\n"
     )
 
 
@@ -154,9 +163,10 @@ HOSTILE = [
 def test_hostile_answers_are_rejected_fast(run, answer: str, message: str) -> None:
     started = time.perf_counter()
     result = run("check", MSD, "--ode", answer)
-    assert result.exit_code == 2
-    assert message in result.stderr.splitlines()[0]
-    assert "Traceback" not in result.stderr
+    assert result.exit_code == 1
+    assert message in result.stdout.splitlines()[1]
+    assert result.stdout.splitlines()[1].startswith("  invalid: --ode:1:")
+    assert "Traceback" not in result.stderr + result.stdout
     assert time.perf_counter() - started < 5
 
 

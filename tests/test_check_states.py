@@ -61,6 +61,10 @@ def test_not_in_state_form() -> None:
 
 def test_missing_and_repeated_state_equations() -> None:
     result = grade(MSD, state=["x1' = x2", "x1' = x2"])
+    # The same answer twice is graded once.
+    assert verdicts(result)[1:] == [("state x2'", "wrong", "the state equation for x2' is missing")]
+    assert [r.label for r in result.results] == ["state", "state x2'"]
+    result = grade(MSD, state=["x1' = x2", "x1' = x2 + 0"])
     assert verdicts(result)[1:] == [
         ("state 2", "wrong", "a second equation for x1' (the first is state 1)"),
         ("state x2'", "wrong", "the state equation for x2' is missing"),

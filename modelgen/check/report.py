@@ -27,6 +27,9 @@ _CELL = {CORRECT: "ok", DIFFERENT_STATES: "ok*", WRONG: "wrong", UNDECIDED: "?",
 
 def result_lines(result: Result) -> list[str]:
     head = f"{result.label}: {result.answer}" if result.answer else f"{result.label}:"
+    if result.verdict == INVALID:
+        excerpt = [f"  {line}" for line in result.excerpt.splitlines()]
+        return [head, f"  invalid: {result.message}", *excerpt]
     if result.faults:
         word = VERDICT_WORDS[result.verdict]
         return [head, f"  {word}:", *(f"    - {fault.message}" for fault in result.faults)]

@@ -8,7 +8,7 @@ CORRECT = "correct"
 DIFFERENT_STATES = "different_states"  # correct for a different choice of state variables
 WRONG = "wrong"
 UNDECIDED = "undecided"  # symbolic and numeric checks disagree: no guess is made
-INVALID = "invalid"  # the answer could not be read (batch grading only; the CLI exits 2)
+INVALID = "invalid"  # the answer could not be read: that item's error; the others are graded
 PASSING = (CORRECT, DIFFERENT_STATES)
 VERDICT_WORDS = {
     CORRECT: "correct",
@@ -24,7 +24,7 @@ class Fault:
     """One named mistake. ``kind``: missing_term, extra_term, sign_error, wrong_coefficient,
     wrong_order, linearised, wrong_attribute, missing_attribute, not_state_form, non_state,
     missing_equation, extra_equation, wrong_entry, wrong_shape, missing_condition,
-    extra_condition, invalid_definitions, not_lti, anticipated, other_states (a hint: right
+    extra_condition, invalid_definitions, not_lti, unreadable, anticipated, other_states (a hint: right
     for another choice of states), wrong_output, in_states (how an output in the coordinates
     was read in the states)."""
 
@@ -40,6 +40,7 @@ class Result:
     verdict: str
     message: str
     faults: tuple[Fault, ...] = ()
+    excerpt: str = ""  # an unreadable answer's line with a caret under the offending text
 
     @property
     def passed(self) -> bool:

@@ -102,10 +102,8 @@ def dimension_lookup(model: Model, declared: Sequence[Declared]) -> dict[sympy.B
     units = {d.name: d.dimension for d in declared}
     lookup: dict[sympy.Basic, Dimension] = {}
     for parameter in spec.parameters:
-        if (
-            (parameter.name in units
-            and parameter.definition is None)
-            or (parameter.name in units and parameter.time_varying)
+        if (parameter.name in units and parameter.definition is None) or (
+            parameter.name in units and parameter.time_varying
         ):
             lookup[parameter.symbol] = units[parameter.name]
     for quantity in (*spec.inputs, *spec.disturbances, *spec.coordinates):

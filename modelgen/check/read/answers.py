@@ -7,7 +7,7 @@ import os
 from collections.abc import Sequence
 from dataclasses import dataclass
 
-from modelgen.errors import ErrorList, Location, ModelgenError, SpecError, did_you_mean
+from modelgen.errors import Location, ModelgenError, SpecError, did_you_mean
 from modelgen.expr.latex_reader import looks_like_latex
 from modelgen.spec.yamltree import YNode, read_tree
 
@@ -39,10 +39,25 @@ class Answer:
 
 
 @dataclass(frozen=True)
+class Unreadable:
+    """An answer that could not be read: graded as that item's error, the others still graded."""
+
+    label: str
+    kind: str  # one of KINDS, or the unknown key as written
+    text: str
+    error: str  # "FILE:LINE:COL: error: MESSAGE" (what is wrong and what to do)
+    excerpt: str = ""  # the answer's line with a caret under the offending text
+
+
+@dataclass(frozen=True)
 class Submission:
     source: str  # the answers file, or "<command line>"
     answers: tuple[Answer, ...]
     student: str = ""
+    unreadable: tuple[Unreadable, ...] = ()
+    duplicates: tuple[Answer, ...] = ()  # a second copy of an answer, graded once
+    texts: tuple[Answer, ...] = ()  # free-text answers (kind "text"), kept for manual grading
+    student_id: str = ""  # an id the gradebook matches on (login, e-mail, SIS id)
 
     def of(self, kind: str) -> list[Answer]:
         return [answer for answer in self.answers if answer.kind == kind]
@@ -51,6 +66,12 @@ class Submission:
     def definitions(self) -> Answer | None:
         found = self.of("states")
         return found[0] if found else None
+
+
+def unreadable(error: ModelgenError, label: str, kind: str, text: str) -> Unreadable:
+    """A reading error as an item's verdict: its first line, and the caret under it if any."""
+    head, _, excerpt = error.render().partition("\n")
+    return Unreadable(label, kind, text, head, excerpt)
 
 
 def _label(kind: str, index: int, count: int) -> str:
@@ -62,87 +83,164 @@ def _ordered(answers: list[Answer]) -> tuple[Answer, ...]:
     return tuple(sorted(answers, key=lambda a: KINDS.index(a.kind)))
 
 
+def _distinct(
+    kind: str, items: list[tuple[str, Location]]
+) -> tuple[list[tuple[str, Location]], list[tuple[str, Location]]]:
+    """The answers of one kind without repeats (the same text, spaces aside): a copy is graded
+    once, so two copies of one ODE do not count twice."""
+    seen: set[str] = set()
+    kept, repeated = [], []
+    for text, loc in items:
+        key = "".join(text.split())
+        (repeated if key in seen else kept).append((text, loc))
+        seen.add(key)
+    return kept, repeated
+
+
+def _answers(
+    kind: str, items: list[tuple[str, Location]], latex: bool
+) -> tuple[list[Answer], list[Answer]]:
+    kept, repeated = _distinct(kind, items)
+    answers = [
+        Answer(kind, text, _label(kind, index, len(kept)), loc, latex or looks_like_latex(text))
+        for index, (text, loc) in enumerate(kept)
+    ]
+    copies = [
+        Answer(kind, text, f"{_TITLES.get(kind, kind)} (repeated)", loc, latex)
+        for text, loc in repeated
+    ]
+    return answers, copies
+
+
 def from_options(options: dict[str, Sequence[str] | str | None], latex: bool = False) -> Submission:
     """Answers given on the command line: ``{"ode": [...], "A": "...", "order": "2"}``."""
     answers: list[Answer] = []
+    duplicates: list[Answer] = []
     for kind in KINDS:
         given = options.get(kind)
         if given is None or given == [] or given == ():
             continue
         texts = [given] if isinstance(given, str) else list(given)
         option = "--" + kind.replace("_", "-")
-        for index, text in enumerate(texts):
-            answers.append(
-                Answer(
-                    kind,
-                    text,
-                    _label(kind, index, len(texts)),
-                    Location(option, index + 1, 1),
-                    latex or looks_like_latex(text),
-                )
-            )
+        items = [(text, Location(option, index + 1, 1)) for index, text in enumerate(texts)]
+        kept, copies = _answers(kind, items, latex)
+        answers += kept
+        duplicates += copies
     if not answers:
         raise ModelgenError(
             "no answer to check: give --ode, --state, --output, --A ... "
             "--classification, --order, --initial-conditions, or --answers FILE"
         )
-    return Submission("<command line>", _ordered(answers))
+    return Submission("<command line>", _ordered(answers), duplicates=tuple(duplicates))
 
 
 def read_answers(path: str, latex: bool = False) -> Submission:
     """An answers file (YAML, read with the safe loader): the keys are the answer kinds."""
+    return answers_of(_answers_tree(path), path, latex)
+
+
+def _answers_tree(path: str) -> YNode:
     try:
-        tree = read_tree(path)
+        return read_tree(path)
     except SpecError as error:
-        # The YAML reader speaks of specs; this file is a student's answers.
-        message = error.message.replace("a spec", "an answers file").replace(
-            "the spec", "the answers file"
-        )
-        raise SpecError(message, error.location) from None
+        raise as_answers_error(error) from None
+
+
+def as_answers_error(error: SpecError) -> SpecError:
+    """The YAML reader speaks of specs; this file is a student's answers."""
+    message = error.message.replace("a spec", "an answers file").replace(
+        "the spec", "the answers file"
+    )
+    return SpecError(message, error.location, error.excerpt)
+
+
+def answers_of(
+    tree: YNode,
+    source: str,
+    latex: bool = False,
+    free_text: Sequence[str] = (),
+    allow_empty: bool = False,
+    student: str = "",
+    student_id: str = "",
+) -> Submission:
+    """The answers of one mapping (a whole answers file, or one problem of it). Each key is read
+    on its own: a key that cannot be read is that item's error, and the others are still read.
+    ``free_text`` names the keys kept as free text for manual grading."""
     if not isinstance(tree.value, dict):
         raise SpecError(
             f"an answers file is a mapping of answers (ode: ..., order: ...), not {tree.kind()}",
             tree.loc,
         )
-    errors: list[ModelgenError] = []
-    for key, loc in tree.keys.items():
-        if key not in FILE_KEYS:
-            hint = did_you_mean(key, FILE_KEYS) or f"; known keys: {', '.join(FILE_KEYS)}"
-            errors.append(SpecError(f"unknown answer '{key}'{hint}", loc))
     fields = tree.value
-    student = fields["student"].raw if "student" in fields else ""
+    bad: list[Unreadable] = []
+    known = (*FILE_KEYS, "id", *free_text)
+    for key, loc in tree.keys.items():
+        if key not in known:
+            hint = did_you_mean(key, known) or f"; known keys: {', '.join(known)}"
+            node = fields[key]
+            bad.append(
+                unreadable(SpecError(f"unknown answer '{key}'{hint}", loc), key, key, node.raw)
+            )
+    if "student" in fields:
+        student = fields["student"].raw or student
+    if "id" in fields:
+        student_id = fields["id"].raw or student_id
     force = latex
     if "latex" in fields:
         flag = fields["latex"]
         if not isinstance(flag.value, bool):
-            errors.append(SpecError("'latex' must be true or false", flag.loc))
+            error = SpecError("'latex' must be true or false", flag.loc)
+            bad.append(unreadable(error, "latex", "latex", flag.raw))
         else:
             force = force or flag.value
     answers: list[Answer] = []
+    duplicates: list[Answer] = []
     for kind in KINDS:
         node = fields.get(kind)
         if node is None:
             continue
+        errors: list[ModelgenError] = []
         items = _texts(node, kind, errors)
-        for index, (text, loc) in enumerate(items):
-            answers.append(
-                Answer(
-                    kind,
-                    text,
-                    _label(kind, index, len(items)),
-                    loc,
-                    force or looks_like_latex(text),
-                )
-            )
-    if errors:
-        raise ErrorList(errors)
-    if not answers:
+        if errors:
+            first = sorted(errors, key=lambda e: _place(e.location))[0]
+            bad.append(unreadable(first, _TITLES.get(kind, kind), kind, node.raw))
+            continue
+        kept, copies = _answers(kind, items, force)
+        answers += kept
+        duplicates += copies
+    texts = [
+        Answer("text", _free_text(fields[key]), key, fields[key].text_start)
+        for key in free_text
+        if key in fields
+    ]
+    if not answers and not bad and not texts and not allow_empty:
         raise SpecError(
             "the answers file holds no answer (ode, state, output, A, ..., "
             "classification, order, initial_conditions)",
             tree.loc,
         )
-    return Submission(path, _ordered(answers), student)
+    return Submission(
+        source,
+        _ordered(answers),
+        student,
+        tuple(sorted(bad, key=lambda u: u.error)),
+        tuple(duplicates),
+        tuple(texts),
+        student_id,
+    )
+
+
+def _place(loc: Location | None) -> tuple[int, int]:
+    return (loc.line, loc.column) if loc else (0, 0)
+
+
+def _free_text(node: YNode) -> str:
+    """A free-text answer as written (a list of lines is joined)."""
+    if isinstance(node.value, list):
+        return "\n".join(item.raw for item in node.value)
+    if isinstance(node.value, dict):
+        return "\n".join(f"{key}: {value.raw}" for key, value in node.value.items())
+    return node.raw
 
 
 MAX_ANSWERS = 100
