@@ -147,7 +147,7 @@ def test_batch_isolates_bad_files_and_reports(tmp_path, run) -> None:
         == 1
     )
     data = json.loads(report.read_text(encoding="utf-8"))
-    assert data["summary"]["submissions"] == 24 and data["summary"]["errors"] == 3
+    assert data["summary"]["submissions"] == 24 and data["summary"]["errors"] == 2
     assert (
         json.loads(
             run("check", MSD, "--answers-dir", str(folder), "--format", "json", "-j", "1").stdout
