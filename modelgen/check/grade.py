@@ -1,29 +1,23 @@
-"""Grade a folder of submissions on every core: each file in isolation, under a time limit, so
-one bad or hostile file cannot stop (or stall) the batch.
-
-Workers are forked after the model is built, so each inherits it instead of re-deriving it.
-The parent hands out one file at a time over a pipe, and kills and replaces a worker whose file
-runs past the hard limit (the soft, per-answer limit inside the worker catches nearly all).
+"""Grade a folder of answers files against one spec (``modelgen check --answers-dir``): each
+file in isolation, under its own time limit and memory cap (see check/pool.py), so one bad or
+hostile file cannot stop or stall the batch.
 """
 
 from __future__ import annotations
 
-import multiprocessing
 import os
 import time
-from collections import deque
-from collections.abc import Callable
 from dataclasses import dataclass
-from multiprocessing.connection import Connection, wait
 
+from modelgen.check import pool
 from modelgen.check.checker import Checker
-from modelgen.check.read.answers import read_answers, submission_files
+from modelgen.check.read.answers import answers_of, as_answers_error
+from modelgen.check.read.files import list_folder, read_yaml
 from modelgen.check.verdict import Grade
-from modelgen.errors import ModelgenError
+from modelgen.errors import ModelgenError, SpecError
 
-Progress = Callable[[int, int], None]
-MEMORY_LIMIT = 2 * 1024**3  # extra address space a worker may take, in bytes
-_CHECKER: Checker | None = None  # set in the parent before forking
+Progress = pool.Progress
+MEMORY_LIMIT_MB = pool.DEFAULT_MEMORY_MB
 
 
 @dataclass(frozen=True)
@@ -32,16 +26,20 @@ class Batch:
     grades: tuple[Grade, ...]
     seconds: float
     jobs: int
+    notes: tuple[str, ...] = ()  # entries of the folder that were skipped, and why
+    stopped: str = ""  # why the batch stopped before the end ("" if it did not)
 
     @property
     def all_right(self) -> bool:
-        return bool(self.grades) and all(g.all_right for g in self.grades)
+        return bool(self.grades) and not self.stopped and all(g.all_right for g in self.grades)
 
 
-def grade_file(checker: Checker, path: str, latex: bool = False) -> Grade:
-    """One submission; any failure becomes the grade's error, never an exception."""
+def guarded(path: str, action: object) -> Grade:
+    """Any failure of grading one file becomes the grade's error, never an exception."""
     try:
-        return checker.check(read_answers(path, latex))
+        return action()  # type: ignore[operator, no-any-return]
+    except SpecError as error:
+        return Grade(path, error=as_answers_error(error).render().splitlines()[0])
     except ModelgenError as error:
         return Grade(path, error=error.render().splitlines()[0])
     except MemoryError:
@@ -50,6 +48,20 @@ def grade_file(checker: Checker, path: str, latex: bool = False) -> Grade:
         return Grade(path, error="nested too deeply to grade")
     except Exception as error:
         return Grade(path, error=f"internal error: {type(error).__name__}: {error}")
+
+
+def grade_file(checker: Checker, path: str, latex: bool = False) -> Grade:
+    """One submission (only a regular file is read); a failure is the grade's error."""
+    return guarded(path, lambda: checker.check(answers_of(read_yaml(path), path, latex)))
+
+
+def count_files(directory: str) -> int:
+    """How many answers files a folder holds (0 if it cannot be listed): what the run's
+    overall time limit scales with."""
+    try:
+        return sum(name.endswith((".yaml", ".yml")) for name in os.listdir(directory))
+    except OSError:
+        return 0
 
 
 def grade_folder(
@@ -64,115 +76,24 @@ def grade_folder(
     """Grade every answers file of ``directory``; ``hard_limit`` (seconds per file, default
     ten answers' time limits plus 10 s) is when a worker is killed and replaced."""
     started = time.perf_counter()
-    paths = submission_files(directory)
-    jobs = max(1, min(jobs, len(paths)))
-    if jobs == 1 or "fork" not in multiprocessing.get_all_start_methods():
-        grades = []
-        for index, path in enumerate(paths):
-            grades.append(grade_file(checker, path, latex))
-            if progress:
-                progress(index + 1, len(paths))
-    else:
-        limit = checker.time_limit or 0.0
-        hard = hard_limit if hard_limit is not None else (10 * limit + 10 if limit else None)
-        grades = _parallel(checker, paths, latex, jobs, progress, hard)
-    ordered = tuple(sorted(grades, key=lambda g: g.source))
-    return Batch(spec, ordered, time.perf_counter() - started, jobs)
-
-
-def _serve(connection: Connection, latex: bool) -> None:
-    _limit_memory()
-    assert _CHECKER is not None
-    while True:
-        task = connection.recv()
-        if task is None:
-            return
-        connection.send(grade_file(_CHECKER, task, latex))
-
-
-def _limit_memory() -> None:
-    try:
-        import resource
-
-        with open("/proc/self/statm") as handle:
-            pages = int(handle.read().split()[0])
-        used = pages * os.sysconf("SC_PAGE_SIZE")
-        resource.setrlimit(resource.RLIMIT_AS, (used + MEMORY_LIMIT, used + MEMORY_LIMIT))
-    except (OSError, ValueError, ImportError, AttributeError):
-        pass  # no /proc or no rlimit: the time limits still bound the work
-
-
-class _Worker:
-    def __init__(self, context: multiprocessing.context.BaseContext, latex: bool) -> None:
-        self.connection, child = context.Pipe()
-        self.process = context.Process(target=_serve, args=(child, latex), daemon=True)  # type: ignore[attr-defined]
-        self.process.start()
-        child.close()
-        self.task: str | None = None
-        self.since = 0.0
-
-    def give(self, path: str) -> None:
-        self.task, self.since = path, time.monotonic()
-        self.connection.send(path)
-
-    def stop(self, kill: bool = False) -> None:
-        if kill:
-            self.process.kill()
-        else:
-            try:
-                self.connection.send(None)
-            except OSError:
-                pass
-        self.process.join(timeout=5)
-        self.connection.close()
-
-
-def _parallel(
-    checker: Checker,
-    paths: list[str],
-    latex: bool,
-    jobs: int,
-    progress: Progress | None,
-    hard: float | None,
-) -> list[Grade]:
-    global _CHECKER
-    _CHECKER = checker
-    context = multiprocessing.get_context("fork")
-    workers = [_Worker(context, latex) for _ in range(jobs)]
-    pending = deque(paths)
-    grades: list[Grade] = []
-    try:
-        while pending or any(w.task for w in workers):
-            for worker in workers:
-                if worker.task is None and pending:
-                    worker.give(pending.popleft())
-            busy = {w.connection: w for w in workers if w.task}
-            for connection in wait(list(busy), timeout=0.5):
-                worker = busy[connection]  # type: ignore[index]
-                try:
-                    grades.append(worker.connection.recv())
-                except (EOFError, OSError):
-                    grades.append(Grade(worker.task or "", error="the grader crashed on this file"))
-                    workers[workers.index(worker)] = _replace(worker, context, latex)
-                    if progress:
-                        progress(len(grades), len(paths))
-                    continue
-                worker.task = None
-                if progress:
-                    progress(len(grades), len(paths))
-            for index, worker in enumerate(workers):
-                if worker.task and hard and time.monotonic() - worker.since > hard:
-                    grades.append(Grade(worker.task, error=f"too large to grade within {hard:g} s"))
-                    workers[index] = _replace(worker, context, latex)
-                    if progress:
-                        progress(len(grades), len(paths))
-    finally:
-        for worker in workers:
-            worker.stop(kill=worker.task is not None)
-        _CHECKER = None
-    return grades
-
-
-def _replace(worker: _Worker, context: multiprocessing.context.BaseContext, latex: bool) -> _Worker:
-    worker.stop(kill=True)
-    return _Worker(context, latex)
+    listing = list_folder(directory)
+    paths = [entry.path for entry in listing.entries]
+    limit = checker.time_limit or 0.0
+    hard = hard_limit if hard_limit is not None else (10 * limit + 10 if limit else None)
+    done = pool.run(
+        paths,
+        lambda path: grade_file(checker, path, latex),
+        lambda path, reason: Grade(path, error=reason),
+        jobs,
+        progress,
+        hard,
+    )
+    ordered = tuple(sorted(done.results, key=lambda g: g.source))
+    return Batch(
+        spec,
+        ordered,
+        time.perf_counter() - started,
+        pool.worker_count(jobs, len(paths)),
+        listing.notes,
+        done.reason,
+    )

@@ -19,6 +19,35 @@ VERDICT_WORDS = {
 }
 
 
+# The fault kinds checking names (an assignment's partial credit is given per kind).
+FAULT_KINDS = (
+    "missing_term",
+    "extra_term",
+    "sign_error",
+    "wrong_coefficient",
+    "wrong_order",
+    "linearised",
+    "units",
+    "mismatch",
+    "wrong_attribute",
+    "missing_attribute",
+    "not_lti",
+    "not_state_form",
+    "non_state",
+    "missing_equation",
+    "extra_equation",
+    "wrong_entry",
+    "wrong_shape",
+    "wrong_output",
+    "no_outputs",
+    "missing_condition",
+    "extra_condition",
+    "invalid_definitions",
+)
+# Faults that only say more about others (a hint, the instructor's remark): they cost nothing.
+HINT_FAULTS = ("anticipated", "other_states", "in_states")
+
+
 @dataclass(frozen=True)
 class Fault:
     """One named mistake. ``kind``: missing_term, extra_term, sign_error, wrong_coefficient,

@@ -3,7 +3,6 @@ was written (so an error's caret lands in the student's own text)."""
 
 from __future__ import annotations
 
-import os
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -294,18 +293,3 @@ def _matrix_text(node: YNode, errors: list[ModelgenError]) -> str:
         items = row.value if isinstance(row.value, list) else [row]
         rows.append("[" + ", ".join(_scalar(item, "matrix", errors) for item in items) + "]")
     return "[" + ", ".join(rows) + "]"
-
-
-def submission_files(directory: str) -> list[str]:
-    """The answers files in a folder (*.yaml, *.yml), sorted by name; not recursive."""
-    if not os.path.isdir(directory):
-        raise ModelgenError(
-            "no such folder" if not os.path.exists(directory) else "is not a folder",
-            Location(directory),
-        )
-    names = sorted(
-        name
-        for name in os.listdir(directory)
-        if name.endswith((".yaml", ".yml")) and not name.startswith(".")
-    )
-    return [os.path.join(directory, name) for name in names]
