@@ -158,8 +158,12 @@ def memory_cap(megabytes: float | None) -> Iterator[None]:
             resource.setrlimit(resource.RLIMIT_AS, (soft, hard))
 
 
-def bounded(action: Callable[[], Result], what: str = "the model") -> Result:
-    """Run ``action`` under the configured time limit and memory cap."""
-    seconds, megabytes = time_limit_seconds(), memory_limit_mb()
+def bounded(
+    action: Callable[[], Result], what: str = "the model", seconds: float | None = None
+) -> Result:
+    """Run ``action`` under the configured time limit (or ``seconds``: a batch's limit scales
+    with it, 0 for none) and memory cap."""
+    seconds = time_limit_seconds() if seconds is None else seconds
+    megabytes = memory_limit_mb()
     with memory_cap(megabytes), time_limit(seconds, what):
         return action()

@@ -100,6 +100,19 @@ class Checker:
                 )
                 left = tuple(a for a in remaining.answers if a is not culprit)
                 remaining = replace(remaining, answers=left)
+        # An answer that could not be read is not also "missing" from the equations.
+        unread = {r.kind for r in invalid}
+        written = {a.label for a in submission.answers}
+        results = tuple(
+            r
+            for r in results
+            if not (
+                r.kind in unread
+                and r.label not in written
+                and r.faults
+                and all(f.kind == "missing_equation" for f in r.faults)
+            )
+        )
         # The unreadable answers among the graded ones, in the order of the answer kinds.
         order = {answer.label: index for index, answer in enumerate(submission.answers)}
         merged = sorted(

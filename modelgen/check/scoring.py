@@ -39,6 +39,7 @@ NOT_GRADED = "not graded"  # the file could not be read, or ran out of time
 class ItemScore:
     problem: str
     key: str
+    kind: str  # an answer kind, or "text" (free text, graded by hand)
     title: str
     points: float  # what the item is worth
     earned: float | None  # None: for the instructor (free text, undecided)
@@ -54,8 +55,9 @@ class ItemScore:
 
     @property
     def possible(self) -> float:
-        """Points possible: an optional item is extra credit, never in the total possible."""
-        return self.points if self.required else 0.0
+        """Points checking can award: an optional item is extra credit, never in the points
+        possible, and a free-text item is the instructor's to grade."""
+        return self.points if self.required and self.kind != TEXT else 0.0
 
 
 @dataclass(frozen=True)
@@ -65,6 +67,7 @@ class StudentGrade:
     sources: tuple[str, ...]
     items: tuple[ItemScore, ...]
     notes: tuple[str, ...] = ()
+    key: str = ""  # the file's or folder's name: what per-student reports are named after
 
     @property
     def earned(self) -> float:
@@ -73,6 +76,11 @@ class StudentGrade:
     @property
     def possible(self) -> float:
         return round(sum(item.possible for item in self.items), 4)
+
+    @property
+    def extra(self) -> float:
+        """Points earned on extra-credit (optional) items."""
+        return round(sum(item.earned or 0.0 for item in self.items if not item.required), 4)
 
     @property
     def score(self) -> float:
@@ -134,6 +142,7 @@ def _scored(
     return ItemScore(
         problem.name,
         item.key,
+        item.kind,
         item.title,
         item.points,
         earned,

@@ -83,15 +83,16 @@ def fail(message: str, code: int = EXIT_BAD_INPUT) -> NoReturn:
     raise typer.Exit(code)
 
 
-def guarded(action: Callable[[], int | None]) -> None:
-    """Run a command: modelgen's errors become one-line messages and exit code 2."""
+def guarded(action: Callable[[], int | None], seconds: float | None = None) -> None:
+    """Run a command: modelgen's errors become one-line messages and exit code 2. ``seconds``
+    replaces the configured time limit of the run (a batch's scales with it; 0: none)."""
     from modelgen.errors import ModelgenError
     from modelgen.limits import bounded
 
     try:
         # A time limit and memory cap (MODELGEN_TIME_LIMIT, MODELGEN_MEMORY_LIMIT_MB): no input
         # may hang a run or exhaust the machine.
-        code = bounded(action)
+        code = bounded(action, seconds=seconds)
     except ModelgenError as error:
         fail(error.render())
     except RecursionError:

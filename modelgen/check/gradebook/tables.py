@@ -1,0 +1,154 @@
+"""Gradebooks as CSV, one row per student and one column per item plus the total, in the
+layouts the LMSs import (docs/grading.md has their column conventions), and the summary table
+the terminal shows.
+
+Canvas: the columns Student, ID, SIS User ID, SIS Login ID and Section come first, then one
+column per item; the second row, "Points Possible", gives each column's points. Moodle: the
+identity columns, one column per item and one feedback column; no points row (Moodle would
+take it for a student it cannot find). A blank cell is an item left for the instructor (free
+text, or an answer checking could not decide): both LMSs leave a blank cell ungraded.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+
+from modelgen.check.homework import ClassGrade
+from modelgen.check.scoring import StudentGrade
+
+CANVAS_IDENTITY = ("Student", "ID", "SIS User ID", "SIS Login ID", "Section")
+MOODLE_IDENTITY = ("Full name", "ID number")
+
+
+def points(value: float | None) -> str:
+    """4 -> "4", 2.5 -> "2.5", 4/3 -> "1.33"; None (for the instructor) -> ""."""
+    if value is None:
+        return ""
+    text = f"{value:.2f}".rstrip("0").rstrip(".")
+    return "0" if text in ("", "-0") else text
+
+
+def item_columns(grades: ClassGrade) -> list[str]:
+    return [
+        f"{problem.name} {item.title}"
+        for problem in grades.assignment.problems
+        for item in problem.items
+    ]
+
+
+def total_column(grades: ClassGrade) -> str:
+    return f"{grades.assignment.title} (auto-graded total)"
+
+
+def auto_possible(grades: ClassGrade) -> float:
+    """The points checking can award: required items that are not free text."""
+    return sum(
+        item.points
+        for problem in grades.assignment.problems
+        for item in problem.items
+        if item.required and item.kind != "text"
+    )
+
+
+def _csv(rows: list[list[str]]) -> str:
+    out = io.StringIO()
+    csv.writer(out, lineterminator="\n").writerows(rows)
+    return out.getvalue()
+
+
+def _cells(student: StudentGrade) -> list[str]:
+    return [points(item.earned) for item in student.items]
+
+
+def canvas(grades: ClassGrade) -> str:
+    header = [*CANVAS_IDENTITY, *item_columns(grades), total_column(grades)]
+    possible = [
+        "    Points Possible",
+        "",
+        "",
+        "",
+        "",
+        *(points(item.points) for problem in grades.assignment.problems for item in problem.items),
+        points(auto_possible(grades)),
+    ]
+    rows = [header, possible]
+    for student in grades.students:
+        rows.append(
+            [
+                student.student,
+                "",
+                "",
+                student.student_id,
+                "",
+                *_cells(student),
+                points(student.earned),
+            ]
+        )
+    return _csv(rows)
+
+
+def feedback_line(student: StudentGrade) -> str:
+    """What is not right, in one line (Moodle's feedback cell)."""
+    parts = []
+    for item in student.items:
+        if item.status == "correct":
+            continue
+        head = f"{item.column}: {item.status}"
+        faults = [f.message for r in item.results for f in r.faults if r.verdict != "correct"]
+        if item.note:
+            faults.append(item.note)
+        parts.append(f"{head} ({'; '.join(faults)})" if faults else head)
+    return " | ".join(parts) if parts else "all correct"
+
+
+def moodle(grades: ClassGrade) -> str:
+    header = [*MOODLE_IDENTITY, *item_columns(grades), total_column(grades), "Feedback"]
+    rows = [header]
+    for student in grades.students:
+        rows.append(
+            [
+                student.student,
+                student.student_id,
+                *_cells(student),
+                points(student.earned),
+                feedback_line(student),
+            ]
+        )
+    return _csv(rows)
+
+
+def summary(grades: ClassGrade) -> str:
+    """The terminal's table: per student, points per problem and the total, then the notes."""
+    problems = grades.assignment.problems
+    header = ["student", *(p.name for p in problems), "total", "by hand"]
+    rows = [header]
+    for student in grades.students:
+        cells = []
+        for problem in problems:
+            own = [i for i in student.items if i.problem == problem.name]
+            earned = sum(i.earned or 0.0 for i in own)
+            possible = sum(i.possible for i in own)
+            cells.append(f"{points(earned)}/{points(possible)}")
+        review = ", ".join(i.column for i in student.to_review)
+        rows.append(
+            [
+                student.student,
+                *cells,
+                f"{points(student.earned)}/{points(student.possible)}",
+                review,
+            ]
+        )
+    widths = [max(len(row[i]) for row in rows) for i in range(len(header))]
+    lines = ["  ".join(c.ljust(w) for c, w in zip(row, widths)).rstrip() for row in rows]
+    lines.insert(1, "  ".join("-" * w for w in widths))
+    count = len(grades.students)
+    mean = sum(s.score for s in grades.students) / count if count else 0.0
+    lines.append(
+        f"{count} student{'s' if count != 1 else ''}; mean score {100 * mean:.1f} % of the "
+        f"points possible; {sum(s.all_right for s in grades.students)} all right"
+    )
+    notes = [*grades.notes, *(n for s in grades.students for n in s.notes)]
+    if grades.stopped:
+        notes.append(f"the run stopped early ({grades.stopped}): the rest is listed as not graded")
+    return "\n".join(lines + notes) + "\n"

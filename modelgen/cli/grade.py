@@ -1,0 +1,211 @@
+"""The grade command: grade a class's submissions (or one student's, as an autograder) against
+an assignment file, and write the gradebooks, autograder results and feedback files.
+
+Exit 0 when every required item of every student is right, 1 when something is wrong,
+missing, unreadable or left for the instructor, 2 when the run cannot start (a bad assignment,
+bad flags, no submissions), 130 when interrupted (what was graded is still written).
+"""
+
+from __future__ import annotations
+
+import os
+import sys
+from typing import Annotated, Any
+
+import typer
+
+from modelgen.cli.app import (
+    EXIT_BAD_INPUT,
+    EXIT_OK,
+    EXIT_WRONG,
+    PlainOption,
+    app,
+    emit,
+    fail,
+    guarded,
+)
+
+_FORMATS = "text, canvas, moodle, json, gradescope, prairielearn, markdown, latex, feedback"
+
+
+@app.command()
+def grade(
+    assignment: Annotated[
+        str, typer.Argument(metavar="ASSIGNMENT", help="The assignment file (YAML).")
+    ],
+    submissions: Annotated[
+        str,
+        typer.Argument(
+            metavar="SUBMISSIONS",
+            help="A folder of submissions: a file per student (all problems), or a folder per "
+            "student (a file per problem). With --submission: one student's file or folder.",
+        ),
+    ],
+    fmt: Annotated[
+        str, typer.Option("--format", "-f", metavar="NAME", help=f"Standard output: {_FORMATS}.")
+    ] = "text",
+    report: Annotated[
+        list[str] | None,
+        typer.Option(
+            "--report",
+            metavar="NAME=PATH",
+            help="Also write a report (repeatable): canvas=grades.csv, json=report.json; a "
+            "per-student one (markdown, latex, gradescope, ...) into the folder PATH, or the "
+            "file PATH with --submission.",
+        ),
+    ] = None,
+    one: Annotated[
+        bool,
+        typer.Option(
+            "--submission",
+            help="SUBMISSIONS is one student's submission (an autograder: Gradescope, "
+            "PrairieLearn).",
+        ),
+    ] = False,
+    jobs: Annotated[
+        int,
+        typer.Option("--jobs", "-j", min=1, help="Worker processes (at most the cores)."),
+    ] = os.cpu_count() or 1,
+    file_time_limit: Annotated[
+        float,
+        typer.Option("--file-time-limit", min=0.0, help="Seconds allowed per file (0: none)."),
+    ] = 5.0,
+    file_memory_limit: Annotated[
+        float,
+        typer.Option(
+            "--file-memory-limit", min=0.0, help="Megabytes a worker may use per file (0: none)."
+        ),
+    ] = 1500.0,
+    time_limit: Annotated[
+        float,
+        typer.Option("--time-limit", min=0.0, help="Seconds allowed per answer (0: no limit)."),
+    ] = 5.0,
+    latex: Annotated[
+        bool, typer.Option("--latex", help="Read every answer as LaTeX (default: detect).")
+    ] = False,
+    plain: PlainOption = False,
+) -> None:
+    """Grade every submission against ASSIGNMENT: points per item, gradebooks, feedback."""
+
+    def action() -> int:
+        from modelgen.check.gradebook import RENDERERS
+
+        targets = _targets(report or [], RENDERERS)
+        if fmt not in RENDERERS:
+            fail(f"error: --format {fmt}: no such format; the formats are {_FORMATS}")
+        _refuse_inputs(targets, assignment, submissions)
+        grades = _grade(
+            assignment,
+            submissions,
+            one,
+            jobs,
+            file_time_limit,
+            file_memory_limit,
+            time_limit,
+            latex,
+            plain,
+        )
+        from modelgen.check.gradebook import render_each
+
+        for name, path in targets:
+            renderer = RENDERERS[name]
+            _write(renderer, path, grades, one, render_each)
+        renderer = RENDERERS[fmt]
+        if renderer.per_student:
+            for text in render_each(renderer, grades).values():
+                emit(text, None)
+        else:
+            emit(renderer.whole(grades), None)  # type: ignore[misc]
+        if grades.stopped == "interrupted":
+            sys.stderr.write("interrupted: the reports hold what was graded before\n")
+            return 130
+        if grades.stopped:
+            sys.stderr.write(f"{grades.stopped}: the reports hold what was graded before\n")
+        if not grades.students:
+            sys.stderr.write(f"error: {submissions}: no submissions (*.yaml files or folders)\n")
+            return EXIT_BAD_INPUT
+        return EXIT_OK if grades.all_right else EXIT_WRONG
+
+    # No overall time limit: each file has its own, and a class may take as long as it takes.
+    guarded(action, seconds=0)
+
+
+def _targets(reports: list[str], renderers: dict[str, Any]) -> list[tuple[str, str]]:
+    targets = []
+    for given in reports:
+        name, _, path = given.partition("=")
+        if not path or name not in renderers:
+            fail(f"error: --report {given}: give NAME=PATH, NAME one of {_FORMATS}")
+        targets.append((name, path))
+    return targets
+
+
+def _refuse_inputs(targets: list[tuple[str, str]], assignment: str, submissions: str) -> None:
+    """No report may be written over the assignment or into the submissions."""
+    inputs = os.path.realpath(submissions)
+    for name, path in targets:
+        real = os.path.realpath(path)
+        if (
+            real == os.path.realpath(assignment)
+            or real == inputs
+            or real.startswith(inputs + os.sep)
+        ):
+            fail(f"error: --report {name}={path}: would write over the input; write elsewhere")
+
+
+def _grade(
+    assignment: str,
+    submissions: str,
+    one: bool,
+    jobs: int,
+    file_time_limit: float,
+    file_memory_limit: float,
+    time_limit: float,
+    latex: bool,
+    plain: bool,
+) -> Any:
+    from modelgen.api import build
+    from modelgen.check.assignment import read_assignment
+    from modelgen.check.checker import Checker
+    from modelgen.check.homework import Grader, grade_class
+    from modelgen.limits import time_limit_seconds
+    from modelgen.limits import time_limit as bounded_time
+
+    chosen = read_assignment(assignment)
+    # The specs are the instructor's; they still get the configured limit to be derived.
+    with bounded_time(time_limit_seconds(), "the assignment's specs"):
+        checkers = {p.name: Checker(build(p.spec), time_limit or None) for p in chosen.problems}
+    grader = Grader(chosen, checkers, latex, file_time_limit)
+    if plain or not sys.stderr.isatty():
+        return grade_class(grader, submissions, one, jobs, None, file_memory_limit)
+    from rich.progress import Progress
+
+    with Progress(transient=True) as bar:
+        task = bar.add_task("grading", total=None)
+        return grade_class(
+            grader,
+            submissions,
+            one,
+            jobs,
+            lambda done, total: bar.update(task, completed=done, total=total),
+            file_memory_limit,
+        )
+
+
+def _write(renderer: Any, path: str, grades: Any, one: bool, render_each: Any) -> None:
+    from modelgen.api import write_atomic
+
+    if not renderer.per_student:
+        write_atomic(path, renderer.whole(grades))
+        return
+    files = render_each(renderer, grades)
+    if one and len(files) == 1 and not os.path.isdir(path):
+        write_atomic(path, next(iter(files.values())))
+        return
+    if os.path.exists(path) and not os.path.isdir(path):
+        fail(
+            f"error: --report {renderer.name}={path}: is a file; per-student reports go in a folder"
+        )
+    os.makedirs(path, exist_ok=True)
+    for name, text in files.items():
+        write_atomic(os.path.join(path, name), text)

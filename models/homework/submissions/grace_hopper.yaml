@@ -1,0 +1,20 @@
+# The same ODE pasted twice: graded once.
+student: Grace Hopper
+id: grace.hopper@example.edu
+hw1:
+  ode:
+    - "J*theta'' + b_theta*theta' + k_theta*theta = tau"
+    - "J*theta'' + b_theta*theta' + k_theta*theta = tau"
+  order: 2
+  initial_conditions: "theta(0), theta'(0)"
+  free_body: "Spring, damper, applied torque."
+hw2:
+  ode: "m*q'' + b*q' + k*q = u + d"
+  output: "y = x2"
+  dynamics: "No"
+hw3a: {classification: "linear, time-invariant"}
+hw3b: {classification: "nonlinear, time-invariant"}
+hw3c: {classification: "linear, time-varying"}
+hw3d: {classification: "nonlinear, time-invariant"}
+hw4:
+  state: ["x1' = x2", "x2' = (u - b*x2 - k*x1)/m"]

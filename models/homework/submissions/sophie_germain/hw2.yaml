@@ -1,0 +1,3 @@
+ode: "m*q'' + b*q' + k*q = u + d"
+output: "y = x2"
+dynamics: "No."

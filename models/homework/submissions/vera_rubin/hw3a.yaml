@@ -1,0 +1,1 @@
+classification: "linear, time-invariant"
