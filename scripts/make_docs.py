@@ -1,4 +1,5 @@
-"""Regenerate what the docs show of the code: docs/spec.schema.json, the element reference in
+"""Regenerate what the docs show of the code: docs/spec.schema.json and
+docs/assignment.schema.json, the element reference in
 docs/spec.md (from the element registry) and the example output in README.md (from a real run).
 tests/test_docs.py checks that all three are current."""
 
@@ -19,6 +20,12 @@ def schema_text() -> str:
     from modelgen.spec.schema import spec_schema
 
     return json.dumps(spec_schema(), indent=2, ensure_ascii=False) + "\n"
+
+
+def assignment_schema_text() -> str:
+    from modelgen.check.assignment_schema import assignment_schema
+
+    return json.dumps(assignment_schema(), indent=2, ensure_ascii=False) + "\n"
 
 
 def elements_section() -> str:
@@ -87,12 +94,15 @@ def main() -> None:
 
     os.chdir(ROOT)
     (ROOT / "docs" / "spec.schema.json").write_text(schema_text(), encoding="utf-8")
+    (ROOT / "docs" / "assignment.schema.json").write_text(
+        assignment_schema_text(), encoding="utf-8"
+    )
     doc = ROOT / "docs" / "spec.md"
     doc.write_text(spec_doc(doc.read_text(encoding="utf-8")), encoding="utf-8")
     readme_path = ROOT / "README.md"
     readme_path.write_text(readme(readme_path.read_text(encoding="utf-8")), encoding="utf-8")
     print(
-        "wrote docs/spec.schema.json, the element reference in docs/spec.md and README.md's "
+        "wrote docs/spec.schema.json, docs/assignment.schema.json, the element reference in docs/spec.md and README.md's "
         "example output"
     )
 

@@ -17,6 +17,11 @@ _spec.loader.exec_module(make_docs)
 FIX = "run: python scripts/make_docs.py"
 
 
+def test_assignment_schema_file_is_current() -> None:
+    current = (ROOT / "docs" / "assignment.schema.json").read_text(encoding="utf-8")
+    assert current == make_docs.assignment_schema_text(), FIX
+
+
 def test_schema_file_is_current() -> None:
     assert (ROOT / "docs" / "spec.schema.json").read_text() == make_docs.schema_text(), FIX
 

@@ -99,6 +99,7 @@ class Grader:
         for answer in submission.answers:
             if answer.kind not in asked:
                 notes.append(f"{answer.label}: not asked in {problem.name}, not graded")
+        notes += [u.error for u in submission.unreadable if u.kind not in asked]
         submission = replace(
             submission, answers=tuple(a for a in submission.answers if a.kind in asked)
         )

@@ -26,6 +26,7 @@ from modelgen.cli.app import (
     styled,
 )
 
+BATCH_SECONDS_PER_FILE = 0.5
 _COLOURS = {
     "correct": "green",
     "different_states": "green",
@@ -150,7 +151,16 @@ def check(
             return _batch(checker, spec, answers_dir, latex, jobs, fmt, report, plain)
         return _single(checker, spec, answers, given, latex, fmt, report, plain)
 
-    guarded(action)
+    seconds = None
+    if answers_dir:
+        from modelgen.check.grade import count_files
+        from modelgen.limits import time_limit_seconds
+
+        # The run's limit scales with the batch (each file also has its own limit); what was
+        # graded before it passes is still reported.
+        configured = time_limit_seconds()
+        seconds = configured and configured + BATCH_SECONDS_PER_FILE * count_files(answers_dir)
+    guarded(action, seconds)
 
 
 def _single(
@@ -232,6 +242,10 @@ def _batch(
     grades = list(batch.grades)
     if report:
         _write_report(report, spec, grades)
+    for note in batch.notes:
+        sys.stderr.write(note + "\n")
+    if batch.stopped:
+        sys.stderr.write(f"{batch.stopped}: the files not reached are listed as not graded\n")
     if fmt is Format.json:
         emit(reports.batch_json(spec, grades), None)
     else:
@@ -240,6 +254,8 @@ def _batch(
         else:
             emit(reports.table_text(grades), None)
         emit(reports.summary_line(grades) + reports.errors_text(grades), None)
+    if batch.stopped == "interrupted":
+        return 130
     if not grades:
         sys.stderr.write(f"error: {folder}: no answers files (*.yaml) in the folder\n")
         return EXIT_BAD_INPUT

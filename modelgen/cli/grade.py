@@ -168,8 +168,8 @@ def _grade(
     from modelgen.check.assignment import read_assignment
     from modelgen.check.checker import Checker
     from modelgen.check.homework import Grader, grade_class
-    from modelgen.limits import time_limit_seconds
     from modelgen.limits import time_limit as bounded_time
+    from modelgen.limits import time_limit_seconds
 
     chosen = read_assignment(assignment)
     # The specs are the instructor's; they still get the configured limit to be derived.

@@ -130,13 +130,12 @@ def summary(grades: ClassGrade) -> str:
             earned = sum(i.earned or 0.0 for i in own)
             possible = sum(i.possible for i in own)
             cells.append(f"{points(earned)}/{points(possible)}")
-        review = ", ".join(i.column for i in student.to_review)
         rows.append(
             [
                 student.student,
                 *cells,
                 f"{points(student.earned)}/{points(student.possible)}",
-                review,
+                str(len(student.to_review)),
             ]
         )
     widths = [max(len(row[i]) for row in rows) for i in range(len(header))]
