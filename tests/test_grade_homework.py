@@ -16,7 +16,9 @@ import pytest
 
 from tests.conftest import ROOT
 
-_spec = importlib.util.spec_from_file_location("make_homework", ROOT / "scripts" / "make_homework.py")
+_spec = importlib.util.spec_from_file_location(
+    "make_homework", ROOT / "scripts" / "make_homework.py"
+)
 assert _spec and _spec.loader
 make_homework = importlib.util.module_from_spec(_spec)
 sys.modules["make_homework"] = make_homework

@@ -174,7 +174,9 @@ class _Reader:
         )
         return ""
 
-    def item(self, key: str, node: YNode, problem: str, defaults: dict[str, float]) -> Item | None:
+    def item(
+        self, key: str, node: YNode, problem: str, defaults: dict[str, float], at: Location
+    ) -> Item | None:
         what = f"item '{key}' of problem '{problem}'"
         if isinstance(node.value, dict):
             fields = self.mapping(node, what, _ITEM)
@@ -186,10 +188,10 @@ class _Reader:
             hint = did_you_mean(key, ITEM_KINDS) or (
                 f"; an item is one of {', '.join(ITEM_KINDS)}, or free text (give 'text:')"
             )
-            self.error(f"unknown item '{key}' in problem '{problem}'{hint}", node.loc)
+            self.error(f"unknown item '{key}' in problem '{problem}'{hint}", at)
             return None
         if kind == TEXT and key in KINDS:
-            self.error(f"a free-text item needs a name of its own, not '{key}'", node.loc)
+            self.error(f"a free-text item needs a name of its own, not '{key}'", at)
             return None
         points = (
             self.number(fields["points"], f"the points of {what}") if "points" in fields else 1.0
@@ -225,7 +227,7 @@ class _Reader:
             for key, value in self.mapping(
                 items_node, f"the items of problem '{name}'", None
             ).items():
-                item = self.item(key, value, name, shares)
+                item = self.item(key, value, name, shares, items_node.keys[key])
                 if item is not None:
                     items.append(item)
         return Problem(

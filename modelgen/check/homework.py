@@ -34,7 +34,7 @@ from modelgen.check.scoring import (
 )
 from modelgen.check.verdict import Grade
 from modelgen.errors import Location, ModelgenError
-from modelgen.limits import time_limit
+from modelgen.limits import TimeLimitExceeded, time_limit
 from modelgen.spec.yamltree import YNode
 
 DEFAULT_FILE_TIME_LIMIT = 5.0
@@ -135,9 +135,13 @@ class Grader:
         if task.problem:
             problems = tuple(p for p in problems if p.name == task.problem)
 
-        def graded() -> Part:
-            with time_limit(self.file_time_limit, "the file"):
-                return self._read(task, problems)
+        def graded() -> Part | Grade:
+            try:
+                with time_limit(self.file_time_limit, "the file"):
+                    return self._read(task, problems)
+            except TimeLimitExceeded as error:
+                reason = f"{task.path}: not graded: {error.message} (--file-time-limit)"
+                return Grade(task.path, error=reason)
 
         result = guarded(task.path, graded)
         if isinstance(result, Grade):  # the file could not be read or graded in time
