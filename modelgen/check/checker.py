@@ -4,7 +4,6 @@ mistakes."""
 
 from __future__ import annotations
 
-import time
 from collections.abc import Callable
 from dataclasses import replace
 from functools import partial
@@ -22,18 +21,11 @@ from modelgen.check.kinds.matrices import Grid, check_matrices, expected_matrice
 from modelgen.check.kinds.mistakes import Prepared, matching, prepare
 from modelgen.check.kinds.outputs import check_outputs
 from modelgen.check.kinds.state_equations import Checked, check_states, linear_parts
-from modelgen.check.read.answers import (
-    KINDS,
-    MATRICES,
-    Answer,
-    Submission,
-    Unreadable,
-    unreadable,
-)
+from modelgen.check.per_item import check_errors, each_answer
+from modelgen.check.read.answers import MATRICES, Answer, Submission
 from modelgen.check.read.state_choice import Frame, convention, convention_text, frame, named
 from modelgen.check.verdict import (
     DIFFERENT_STATES,
-    INVALID,
     UNDECIDED,
     WRONG,
     Fault,
@@ -41,9 +33,10 @@ from modelgen.check.verdict import (
     Result,
     joined,
 )
-from modelgen.errors import ErrorList, Location, ModelgenError
+from modelgen.errors import Location, ModelgenError
 
 T = TypeVar("T")
+__all__ = ["Checker", "check_errors", "checker_for"]
 _STATE_SPACE = ("state", "output", *MATRICES)
 
 
@@ -75,80 +68,8 @@ class Checker:
             raise ModelgenError("answer is nested too deeply to compare", where) from None
 
     def check(self, submission: Submission) -> Grade:
-        """Every answer of the submission; an answer that cannot be read (or decided in time) is
-        that item's error, and the others are graded without it."""
-        started = time.perf_counter()
-        invalid = [_invalid(u) for u in submission.unreadable]
-        remaining = submission
-        results: tuple[Result, ...] = ()
-        while remaining.answers:
-            try:
-                results = self._check(remaining)
-                break
-            except ModelgenError as error:
-                culprit = self._culprit(remaining, error)
-                if culprit is None:
-                    return Grade(
-                        submission.source,
-                        submission.student,
-                        tuple(invalid),
-                        error=check_errors(error),
-                        seconds=time.perf_counter() - started,
-                    )
-                invalid.append(
-                    _invalid(unreadable(error, culprit.label, culprit.kind, culprit.text))
-                )
-                left = tuple(a for a in remaining.answers if a is not culprit)
-                remaining = replace(remaining, answers=left)
-        # An answer that could not be read is not also "missing" from the equations.
-        unread = {r.kind for r in invalid}
-        written = {a.label for a in submission.answers}
-        results = tuple(
-            r
-            for r in results
-            if not (
-                r.kind in unread
-                and r.label not in written
-                and r.faults
-                and all(f.kind == "missing_equation" for f in r.faults)
-            )
-        )
-        # The unreadable answers among the graded ones, in the order of the answer kinds.
-        order = {answer.label: index for index, answer in enumerate(submission.answers)}
-        merged = sorted(
-            [*results, *invalid], key=lambda r: (_kind_rank(r.kind), order.get(r.label, len(order)))
-        )
-        return Grade(
-            submission.source,
-            submission.student,
-            tuple(merged),
-            seconds=time.perf_counter() - started,
-        )
-
-    def _culprit(self, submission: Submission, error: ModelgenError) -> Answer | None:
-        """The answer an error belongs to: the one written where the error points, else the
-        one that fails when checked alone (with the state definitions)."""
-        where = _first_location(error)
-        if where is not None:
-            placed = [
-                a
-                for a in submission.answers
-                if a.loc.file == where.file
-                and a.loc.line <= where.line <= a.loc.line + a.text.count("\n")
-                and (a.loc.line < where.line or a.loc.column <= where.column)
-            ]
-            if placed:
-                return max(placed, key=lambda a: (a.loc.line, a.loc.column))
-        definitions = submission.definitions
-        for answer in submission.answers:
-            alone = (
-                (answer,) if answer is definitions or definitions is None else (definitions, answer)
-            )
-            try:
-                self._check(replace(submission, answers=alone))
-            except ModelgenError:
-                return answer
-        return None
+        """Every answer of the submission, each on its own (see check/per_item.py)."""
+        return each_answer(self._check, submission)
 
     def _check(self, submission: Submission) -> tuple[Result, ...]:
         ref = self.ref
@@ -346,34 +267,7 @@ def _realisation(
     return Realisation(A, G, C, H if H is not None and H.cols else None)
 
 
-def _invalid(item: Unreadable) -> Result:
-    return Result(
-        item.label,
-        item.kind,
-        item.text,
-        INVALID,
-        item.error,
-        (Fault("unreadable", item.error),),
-        item.excerpt,
-    )
-
-
-def _kind_rank(kind: str) -> int:
-    return KINDS.index(kind) if kind in KINDS else len(KINDS)
-
-
-def _first_location(error: ModelgenError) -> Location | None:
-    if isinstance(error, ErrorList) and error.errors:
-        return error.errors[0].location
-    return error.location
-
-
 def checker_for(path: str, time_limit: float | None = DEFAULT_TIME_LIMIT) -> Checker:
     from modelgen.api import build
 
     return Checker(build(path), time_limit)
-
-
-def check_errors(error: ModelgenError) -> str:
-    """A submission's error as one report line."""
-    return error.render().splitlines()[0] if error.render() else str(error)
