@@ -173,20 +173,20 @@ def _parallel(
             busy = {w.connection: w for w in workers if w.task is not None}
             for connection in wait(list(busy), timeout=0.5):
                 worker = busy[connection]  # type: ignore[index]
-                index = worker.task
-                assert index is not None
+                given = worker.task
+                assert given is not None
                 try:
                     _, result = worker.connection.recv()
                 except (EOFError, OSError):
-                    record(index, failed(tasks[index], "the grader crashed on this file"))
+                    record(given, failed(tasks[given], "the grader crashed on this file"))
                     workers[workers.index(worker)] = _replace(worker, context, memory_mb)
                     continue
                 worker.task = None
-                record(index, result)
+                record(given, result)
             for position, worker in enumerate(workers):
-                index = worker.task
-                if index is not None and hard and time.monotonic() - worker.since > hard:
-                    record(index, failed(tasks[index], f"too large to grade within {hard:g} s"))
+                running = worker.task
+                if running is not None and hard and time.monotonic() - worker.since > hard:
+                    record(running, failed(tasks[running], f"too large to grade within {hard:g} s"))
                     workers[position] = _replace(worker, context, memory_mb)
     except (KeyboardInterrupt, LimitExceeded) as error:
         reason = _reason(error)

@@ -88,7 +88,8 @@ def _distinct(
     """The answers of one kind without repeats (the same text, spaces aside): a copy is graded
     once, so two copies of one ODE do not count twice."""
     seen: set[str] = set()
-    kept, repeated = [], []
+    kept: list[tuple[str, Location]] = []
+    repeated: list[tuple[str, Location]] = []
     for text, loc in items:
         key = "".join(text.split())
         (repeated if key in seen else kept).append((text, loc))
