@@ -30,8 +30,8 @@ def run_subprocess(args: list[str], cwd: pathlib.Path) -> str:
         timeout=300,
         env={**os.environ, "NO_COLOR": "1"},
     )
-    # `check` exits 1 for a wrong answer: that is the output the tutorial shows.
-    wrong_answer = args[:1] == ["check"] and result.returncode == 1
+    # `check` and `grade` exit 1 for a wrong answer: that is the output the tutorial shows.
+    wrong_answer = args[:1] in (["check"], ["grade"]) and result.returncode == 1
     if result.returncode != 0 and not wrong_answer:
         raise RuntimeError(
             f"modelgen {' '.join(args)} exited with {result.returncode}:\n{result.stderr}"
@@ -225,6 +225,54 @@ def example_two(run: Runner) -> str:
     )
 
 
+def grading(run: Runner) -> str:
+    assignment = "models/homework/assignment.yaml"
+    folder = "models/homework/submissions"
+    one = f"{folder}/claude_shannon.yaml"
+    return "\n".join(
+        [
+            "## Grading a homework\n",
+            (
+                "`modelgen grade` grades a whole class against an assignment file written once: "
+                "the problems, each with its spec, the items asked for, their points, and the "
+                "partial credit a fault keeps (`docs/grading.md` describes it all). The lecture's "
+                "homework 1-4, as the bundled example has it:\n"
+            ),
+            block((ROOT / assignment).read_text(encoding="utf-8"), "yaml"),
+            (
+                "A student hands in one file with every problem, or a folder with a file per "
+                "problem (`ramanujan/hw1.yaml`, ...). This one has three answers that cannot be "
+                "read; each is that item's error, and the rest is graded:\n"
+            ),
+            block((ROOT / one).read_text(encoding="utf-8"), "yaml"),
+            (
+                "The whole class, 21 submissions in both layouts: points per problem over the "
+                "points possible (extra credit can pass them), the items left for the instructor "
+                "(free text), and notes on what was not graded:\n"
+            ),
+            shell(f"modelgen grade {assignment} {folder}", run(["grade", assignment, folder], ROOT)),
+            (
+                "Each student gets feedback (here as Markdown; `latex` writes a document that "
+                "pdflatex compiles): every answer quoted, with what is wrong and the points:\n"
+            ),
+            shell(
+                f"modelgen grade {assignment} {one} --submission -f markdown",
+                run(["grade", assignment, one, "--submission", "-f", "markdown"], ROOT),
+            ),
+            (
+                "The gradebook Canvas imports (Moodle's is `-f moodle`): one row per student, one "
+                "column per item and the total, and the points possible. `--report "
+                "canvas=grades.csv` writes it beside the summary; `--report gradescope=...` or "
+                "`prairielearn=...` with `--submission` is an autograder's `results.json`:\n"
+            ),
+            shell(
+                f"modelgen grade {assignment} {folder} -f canvas",
+                run(["grade", assignment, folder, "-f", "canvas"], ROOT),
+            ),
+        ]
+    )
+
+
 def tutorial(run: Runner = run_subprocess) -> str:
     with tempfile.TemporaryDirectory(prefix="modelgen-tutorial-") as scratch:
         first = example_one(run, pathlib.Path(scratch))
@@ -245,6 +293,7 @@ def tutorial(run: Runner = run_subprocess) -> str:
             ),
             first,
             example_two(run),
+            grading(run),
         ]
     )
 

@@ -106,8 +106,8 @@ def test_tutorial_is_current() -> None:
             result = CliRunner().invoke(app, args, env={"NO_COLOR": "1"})
         finally:
             os.chdir(previous)
-        # As in the script: `check` shows a wrong answer with exit code 1.
-        allowed = (0, 1) if args[:1] == ["check"] else (0,)
+        # As in the script: `check` and `grade` show wrong answers with exit code 1.
+        allowed = (0, 1) if args[:1] in (["check"], ["grade"]) else (0,)
         assert result.exit_code in allowed, f"modelgen {' '.join(args)}: {result.output}"
         return result.stdout
 

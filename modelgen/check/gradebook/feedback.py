@@ -63,7 +63,7 @@ def _result_markdown(result: Result) -> list[str]:
     if result.verdict == INVALID:
         lines = [f"- **{result.label}**{answer}: could not be read: {result.message}"]
         if result.excerpt:
-            lines += ["", "  ```", *(f"  {line}" for line in result.excerpt.splitlines()), "  ```"]
+            lines += ["", "  ~~~", *(f"  {line}" for line in result.excerpt.splitlines()), "  ~~~"]
         return lines
     word = VERDICT_WORDS[result.verdict]
     if not result.faults:
