@@ -29,7 +29,7 @@ sys.path.insert(0, str(HERE))
 
 import peers
 import specs
-from table import Row, render, targets
+from table import Row, grade_row, render, targets
 
 MSD = str(ROOT / "models" / "mass_spring_damper.yaml")
 CHAIN_N = (10, 50, 100, 1000)  # 50: the peer's middle size, so every peer N has a ratio
@@ -40,6 +40,7 @@ MECHANICS_N = (10, 50, 100)
 LCAPY_N = (5, 10, 20)
 STARTUP_RUNS = 7
 SUBMISSIONS = 500
+GRADE_STUDENTS = 2000
 MODELGEN_LIMIT = 900.0  # seconds; far beyond any target, so only a hang trips it
 
 
@@ -189,6 +190,29 @@ def grading(folder: str) -> dict[str, Any]:
     return run | {"submissions": SUBMISSIONS, "answers": 5 * SUBMISSIONS}
 
 
+def grade_class(folder: str) -> dict[str, Any]:
+    """`modelgen grade` on a class of GRADE_STUDENTS x 10 items, writing the Canvas gradebook."""
+    workdir = os.path.join(folder, "grade")
+    os.mkdir(workdir)
+    assignment, expected = specs.write_class(workdir, GRADE_STUDENTS)
+    gradebook = os.path.join(workdir, "gradebook.csv")
+    run = _repeated(
+        modelgen(
+            "grade",
+            assignment,
+            os.path.join(workdir, "class"),
+            "--jobs",
+            "2",
+            "--report",
+            f"canvas={gradebook}",
+        ),
+        1,
+        partial(specs.check_gradebook, gradebook, expected),
+        ok_codes=(0, 1),
+    )
+    return run | {"students": GRADE_STUDENTS, "items": 10 * GRADE_STUDENTS}
+
+
 def run_peers(quick: bool, timeout: float) -> dict[str, Any]:
     mech = [n for n in MECHANICS_N if not (quick and n == 100)]
     lcap = [n for n in LCAPY_N if not (quick and n == 20)]
@@ -238,6 +262,39 @@ def machine() -> dict[str, Any]:
     }
 
 
+def _only(name: str, json_path: str) -> int:
+    """One row alone, for checking it without the whole run."""
+    os.environ["PYTHONPATH"] = os.pathsep.join(
+        filter(None, [str(ROOT), os.environ.get("PYTHONPATH")])
+    )
+    if json_path == str(HERE / "results.json"):
+        json_path = str(HERE / f"results_{name}.json")
+    import resource
+
+    info = machine()
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
+    with tempfile.TemporaryDirectory(prefix="modelgen-bench-") as folder:
+        result = grade_class(folder)
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    # CPU time of every process of the run: on a shared machine it shows what free cores need.
+    result["cpu_seconds"] = round(
+        after.ru_utime + after.ru_stime - before.ru_utime - before.ru_stime, 1
+    )
+    info["load_average_end"] = [round(x, 2) for x in os.getloadavg()]
+    row = grade_row(result)
+    print(render([row]))
+    print(
+        f"\n{info['cpus']} cpus, load average {info['load_average_start']} at start, "
+        f"{info['load_average_end']} at end; {result['cpu_seconds']} s of CPU in all"
+    )
+    with open(json_path, "w", encoding="utf-8") as stream:
+        json.dump(
+            {"machine": info, "results": {name: result}, "table": [asdict(row)]}, stream, indent=2
+        )
+        stream.write("\n")
+    return 0 if row.result == "PASS" else (2 if not result["ok"] else 1)
+
+
 def main(argv: list[str]) -> int:
     if argv[:1] == ["_api"]:
         _api_child(argv[1], argv[2])
@@ -268,7 +325,14 @@ def main(argv: list[str]) -> int:
         metavar="R",
         help="runs per modelgen measurement, median taken (3; 1 if --quick)",
     )
+    parser.add_argument(
+        "--only",
+        choices=["grade"],
+        help="run one row alone (its JSON goes to benchmarks/results_NAME.json unless --json)",
+    )
     options = parser.parse_args(argv)
+    if options.only:
+        return _only(options.only, options.json)
     repeat = options.repeat or (1 if options.quick else 3)
     # The children run this checkout's modelgen, installed or not.
     os.environ["PYTHONPATH"] = os.pathsep.join(
@@ -282,6 +346,7 @@ def main(argv: list[str]) -> int:
             "chain": chain(folder, repeat),
             "ladder": ladder(folder, repeat),
             "check": grading(folder),
+            "grade": grade_class(folder),
             "peers": run_peers(options.quick, options.timeout),
         }
     info["load_average_end"] = [round(x, 2) for x in os.getloadavg()]

@@ -226,3 +226,89 @@ def check_grades(path: str, expected: dict[str, dict[str, bool]]) -> None:
 def imports_sympy(importtime: str) -> bool:
     """Whether ``python -X importtime`` output lists the sympy package."""
     return any(line.rsplit("|", 1)[-1].strip() == "sympy" for line in importtime.splitlines())
+
+
+# --- a class for `modelgen grade` (issue 17) -------------------------------------------------
+GRADE_ITEMS = (
+    "ode",
+    "state",
+    "output",
+    "A",
+    "B",
+    "C",
+    "D",
+    "classification",
+    "order",
+    "initial_conditions",
+)
+_STATE_PAIRS: tuple[tuple[tuple[str, str], float], ...] = (
+    (("x1' = x2", "x2' = (u + d - b*x2 - k*x1)/m"), 1.0),
+    (("x1' = x2", "x2' = -k/m*x1 - b/m*x2 + u/m + d/m"), 1.0),
+    (("x1' = x2", "x2' = (u + d - b*x2 + k*x1)/m"), 0.5),
+    (("x1' = x1", "x2' = (u + d - b*x2 - k*x1)/m"), 0.5),
+)
+_MORE: dict[str, tuple[tuple[str, bool], ...]] = {
+    "C": (("[[1, 0]]", True), ("[[0, 1]]", False)),
+    "D": (("[[0]]", True), ("[[1]]", False)),
+}
+
+
+def write_class(folder: str, count: int, seed: int = 17) -> tuple[str, dict[str, list[float]]]:
+    """An assignment of 10 one-point items on the mass-spring-damper and ``count`` students
+    answering all ten (about 60% right); return the assignment's path and, per student, the
+    points each item must earn."""
+    import random
+
+    import yaml
+
+    assignment = os.path.join(folder, "assignment.yaml")
+    root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    spec = os.path.join(root, "models", "mass_spring_damper.yaml")
+    with open(assignment, "w", encoding="utf-8") as stream:
+        yaml.safe_dump(
+            {
+                "title": "bench",
+                "problems": {"msd": {"spec": spec, "items": dict.fromkeys(GRADE_ITEMS, 1)}},
+            },
+            stream,
+            sort_keys=False,
+        )
+    students = os.path.join(folder, "class")
+    os.mkdir(students)
+    rng = random.Random(seed)
+    pools = {**MSD_ANSWERS, **_MORE}
+    expected: dict[str, list[float]] = {}
+    for index in range(count):
+        answers: dict[str, Any] = {}
+        earned: list[float] = []
+        for kind in GRADE_ITEMS:
+            if kind == "state":
+                pair, points = rng.choice(_STATE_PAIRS)
+                answers[kind] = list(pair)
+                earned.append(points)
+                continue
+            right = [item for item in pools[kind] if item[1]]
+            wrong = [item for item in pools[kind] if not item[1]]
+            text, ok = rng.choice(right if rng.random() < 0.6 else wrong)
+            answers[kind] = text
+            earned.append(1.0 if ok else 0.0)
+        name = f"s{index:04d}"
+        with open(os.path.join(students, f"{name}.yaml"), "w", encoding="utf-8") as stream:
+            stream.write(yaml.safe_dump({"msd": answers}, sort_keys=False, allow_unicode=True))
+        expected[name] = earned
+    return assignment, expected
+
+
+def check_gradebook(path: str, expected: dict[str, list[float]]) -> None:
+    """The Canvas gradebook has one row per student with the points each item must earn."""
+    import csv
+
+    with open(path, encoding="utf-8", newline="") as stream:
+        rows = list(csv.reader(stream))
+    assert len(rows) == 2 + len(expected), f"{len(rows) - 2} rows for {len(expected)} students"
+    assert rows[1][0].strip() == "Points Possible"
+    for row in rows[2:]:
+        want = expected[row[0]]
+        got = [float(cell) for cell in row[5:-1]]
+        assert got == want, f"{row[0]}: earned {got}, expected {want}"
+        assert float(row[-1]) == sum(want), f"{row[0]}: total {row[-1]}"

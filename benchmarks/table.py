@@ -167,6 +167,18 @@ def _startup(start: dict[str, Any]) -> list[Row]:
     return rows
 
 
+def grade_row(grade: dict[str, Any]) -> Row:
+    """`modelgen grade`: 2,000 students x 10 items with the gradebook, < 60 s and < 1 GB."""
+    return Row(
+        "grade: 2000 x 10 items, gradebook, --jobs 2",
+        str(grade["students"]),
+        _s(grade),
+        _mb(grade),
+        target="< 60 s, < 1 GB",
+        result=_verdict(grade["ok"] and grade["seconds"] < 60 and grade["peak_mb"] < 1024, grade),
+    )
+
+
 def targets(
     results: dict[str, Any], timeout: float, mechanics_n: tuple[int, ...], lcapy_n: tuple[int, ...]
 ) -> list[Row]:
@@ -209,6 +221,8 @@ def targets(
         for n in lcapy_n
     ]
     rows += _startup(results["startup"])
+    if "grade" in results:
+        rows.append(grade_row(results["grade"]))
     check = results["check"]
     rows.append(
         Row(
