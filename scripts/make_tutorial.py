@@ -250,7 +250,9 @@ def grading(run: Runner) -> str:
                 "points possible (extra credit can pass them), the items left for the instructor "
                 "(free text), and notes on what was not graded:\n"
             ),
-            shell(f"modelgen grade {assignment} {folder}", run(["grade", assignment, folder], ROOT)),
+            shell(
+                f"modelgen grade {assignment} {folder}", run(["grade", assignment, folder], ROOT)
+            ),
             (
                 "Each student gets feedback (here as Markdown; `latex` writes a document that "
                 "pdflatex compiles): every answer quoted, with what is wrong and the points:\n"

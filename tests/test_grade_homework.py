@@ -132,6 +132,7 @@ def test_the_latex_feedback_compiles(tmp_path, student: str) -> None:
     run = subprocess.run(
         ["pdflatex", "-interaction=nonstopmode", "-halt-on-error", "-no-shell-escape", source.name],
         cwd=tmp_path,
+        check=False,
         capture_output=True,
         text=True,
         timeout=120,
