@@ -1,6 +1,8 @@
 """The hostile-input corpus: every case in tests/hostile/ runs the CLI in its own process, under
-500 MB and 5 s, and must fail cleanly (exit 2, one located error) or, for the few cases that
-must succeed (a UTF-8 BOM, LaTeX injection that comes out escaped), succeed safely.
+500 MB and 5 s, and must fail cleanly (exit 2, one located error; for an answer `check` cannot
+read, exit 1 with that answer's located error in the report, the other answers graded) or, for
+the few cases that must succeed (a UTF-8 BOM, LaTeX injection that comes out escaped), succeed
+safely.
 
 Categories (the file names say which): code injection in every place an expression goes (spec
 values, element fields, laws, inertias, outputs, equations, every `check` option and answers

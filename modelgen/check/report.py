@@ -131,7 +131,14 @@ def summary_line(grades: Sequence[Grade]) -> str:
 
 
 def errors_text(grades: Sequence[Grade]) -> str:
-    return "".join(f"{os.path.basename(g.source)}: {g.error}\n" for g in grades if g.error)
+    """The files that could not be read, and the answers that could not be, one a line."""
+    lines = []
+    for grade in grades:
+        name = os.path.basename(grade.source)
+        if grade.error:
+            lines.append(f"{name}: {grade.error}\n")
+        lines += [f"{name}: {r.message}\n" for r in grade.results if r.verdict == INVALID]
+    return "".join(lines)
 
 
 def batch_csv(grades: Sequence[Grade]) -> str:
