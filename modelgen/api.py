@@ -5,11 +5,15 @@ from __future__ import annotations
 import os
 import tempfile
 from collections.abc import Sequence
+from typing import TYPE_CHECKING
 
 from modelgen.analysis.model import Model, analyse
 from modelgen.laws import derive
 from modelgen.spec.load import load_spec
 from modelgen.spec.model import Spec
+
+if TYPE_CHECKING:
+    from modelgen.check.checker import Checker
 
 
 def build(path: str, settings: Sequence[str] = ()) -> Model:
@@ -22,6 +26,14 @@ def build(path: str, settings: Sequence[str] = ()) -> Model:
 
 def model_of(spec: Spec) -> Model:
     return analyse(derive(spec))
+
+
+def checker_for(path: str, time_limit: float | None) -> Checker:
+    """A checker of students' answers against the model of the spec at ``path``, with at most
+    ``time_limit`` seconds per answer (None: no limit)."""
+    from modelgen.check.checker import Checker
+
+    return Checker(build(path), time_limit)
 
 
 def write_atomic(path: str, text: str) -> None:

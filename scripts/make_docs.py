@@ -22,7 +22,7 @@ def schema_text() -> str:
 
 
 def elements_section() -> str:
-    from modelgen.elements.base import element_types
+    from modelgen.elements import element_types
 
     lines = [START, ""]
     kinds: dict[type, list[str]] = {}

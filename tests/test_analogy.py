@@ -8,11 +8,13 @@ from pathlib import Path
 import pytest
 from typer.testing import CliRunner
 
-from modelgen.analysis.analogy.table import AnalogyError, analog, same_structure
+from modelgen.analysis.analogy.analogue import analog, same_structure
+from modelgen.analysis.analogy.table import AnalogyError
 from modelgen.analysis.terms import join_terms
 from modelgen.analysis.units.consistency import check_units
 from modelgen.api import build
 from modelgen.expr.printer import SyntaxPrinter
+from modelgen.spec.writer import spec_yaml
 
 MODELS = Path(__file__).resolve().parent.parent / "models"
 
@@ -36,7 +38,7 @@ def derived_analogue(name: str, target: str, tmp_path: Path):  # type: ignore[no
     source = model(name)
     found = analog(source, target)
     path = tmp_path / f"{name}_{target}.yaml"
-    path.write_text(found.yaml, encoding="utf-8")
+    path.write_text(spec_yaml(found.spec), encoding="utf-8")
     return source, found, build(os.fspath(path))
 
 
@@ -45,7 +47,9 @@ def test_msd_to_series_rlc(tmp_path: Path) -> None:
     assert equations(twin) == ["L*q_e'' + R*q_e' + q_e/C = u + d"]
     assert same_structure(source, twin, found)
     assert found.names == {"m": "L", "b": "R", "k": "C", "q": "q_e"}
-    assert '  C: {description: "capacitance; 1/C is the analogue of k", unit: F}\n' in (found.yaml)
+    assert '  C: {description: "capacitance; 1/C is the analogue of k", unit: F}\n' in (
+        spec_yaml(found.spec)
+    )
     assert check_units(twin).verdict() == "units: consistent"
 
 
@@ -55,7 +59,7 @@ CIRCUITS = (MODELS / "rlc_series.yaml").exists()
 @pytest.mark.skipif(not CIRCUITS, reason="the circuit models are not bundled")
 def test_msd_becomes_the_series_circuit_of_table_3(tmp_path: Path) -> None:
     _, found, twin = derived_analogue("mass_spring_damper", "electrical", tmp_path)
-    assert "  - {type: inductor, name: L1, L: L, between: [n3, n4]}\n" in found.yaml
+    assert "  - {type: inductor, name: L1, L: L, between: [n3, n4]}\n" in spec_yaml(found.spec)
     assert twin.derivation.law != "given equations"
     rlc = model("rlc_series")
     assert equations(rlc) == ["L*q_e'' + R*q_e' + q_e/C = v"]
@@ -82,7 +86,7 @@ def test_circuits_to_mechanics(name: str, target: str, expected: list[str], tmp_
 @pytest.mark.skipif(not CIRCUITS, reason="the circuit models are not bundled")
 def test_two_meshes_keep_their_equations(tmp_path: Path) -> None:
     source, found, twin = derived_analogue("two_mesh", "translational", tmp_path)
-    assert "equations:\n" in found.yaml
+    assert "equations:\n" in spec_yaml(found.spec)
     assert same_structure(source, twin, found)
 
 
@@ -125,7 +129,9 @@ def test_velocity_model_becomes_a_current(tmp_path: Path) -> None:
 def test_quarter_car_rotational_keeps_the_prescribed_motion(tmp_path: Path) -> None:
     source, found, twin = derived_analogue("quarter_car", "rotational", tmp_path)
     assert same_structure(source, twin, found)
-    assert '  y_r: {description: "road height under the tire", unit: rad}\n' in found.yaml
+    assert '  y_r: {description: "road height under the tire", unit: rad}\n' in spec_yaml(
+        found.spec
+    )
 
 
 def test_time_varying_parameters_stay_time_varying(tmp_path: Path) -> None:
@@ -136,10 +142,10 @@ def test_time_varying_parameters_stay_time_varying(tmp_path: Path) -> None:
 
 def test_yaml_is_deterministic() -> None:
     source = model("mass_spring_damper")
-    assert (
-        analog(source, "electrical").yaml == analog(model("mass_spring_damper"), "electrical").yaml
+    assert spec_yaml(analog(source, "electrical").spec) == spec_yaml(
+        analog(model("mass_spring_damper"), "electrical").spec
     )
-    assert analog(source, "rotational").yaml.startswith(
+    assert spec_yaml(analog(source, "rotational").spec).startswith(
         "# The rotational analogue of mass_spring_damper (Lecture 2, Table 3: force-voltage "
         "analogy).\n# Written by 'modelgen analog'; m -> J, b -> b_theta, k -> k_theta.\n"
         "name: mass_spring_damper_rotational\n"
@@ -212,7 +218,7 @@ def test_cli_analog(tmp_path: Path) -> None:
     derived = cli("derive", target, "--plain")
     assert derived.exit_code == 0 and "    L q_e'' + R q_e' + q_e/C = u + d\n" in derived.stdout
     printed = cli("analog", os.fspath(MODELS / "mass_spring_damper.yaml"), "--to", "rotational")
-    assert printed.stdout == analog(model("mass_spring_damper"), "rotational").yaml
+    assert printed.stdout == spec_yaml(analog(model("mass_spring_damper"), "rotational").spec)
 
 
 @pytest.mark.skipif(not CIRCUITS, reason="the circuit models are not bundled")

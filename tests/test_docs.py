@@ -41,11 +41,16 @@ def test_readme_starts_with_two_setup_commands() -> None:
     assert len(commands) == 2
     assert commands[0].endswith("modelgen derive models/mass_spring_damper.yaml")
     ci = (ROOT / ".ci" / "run").read_text()
-    assert commands[1] in ci, ".ci/run must run the README's test command"
+    # The same steps in the same order; .ci/run may run checks (lint-imports) between them.
+    steps = [step.strip() for step in commands[1].split("&&")]
+    places = [ci.find(step) for step in steps]
+    assert -1 not in places and places == sorted(places), (
+        ".ci/run must run the README's test command"
+    )
 
 
 def test_every_registered_element_is_documented() -> None:
-    from modelgen.elements.base import element_types
+    from modelgen.elements import element_types
 
     text = (ROOT / "docs" / "spec.md").read_text()
     for name in element_types():

@@ -7,6 +7,7 @@ import pytest
 
 from modelgen.api import build
 from modelgen.render.equations import ModelPrinter
+from modelgen.render.reasons import printed_reasons
 from tests.conftest import model_path
 
 
@@ -18,6 +19,11 @@ def time_invariant(signal: str = "u") -> str:
 
 
 TIME_INVARIANT = time_invariant()
+
+
+def reasons_of(model) -> dict[str, str]:  # type: ignore[no-untyped-def]
+    """The reasons in the syntax form, as the JSON output writes them."""
+    return printed_reasons(model.classification, model.order_names, display=False)[1]
 
 
 def render(name: str):
@@ -130,15 +136,15 @@ def test_classification(name: str) -> None:
     model, _ = render(name)
     summary, linearity, time = CLASSIFICATION[name]
     assert model.classification.summary() == summary
-    assert model.classification.reasons["linearity"] == linearity
-    assert model.classification.reasons["time"] == time
+    assert reasons_of(model)["linearity"] == linearity
+    assert reasons_of(model)["time"] == time
 
 
 def test_smoothness_reasons() -> None:
-    assert render("coulomb_friction")[0].classification.reasons["smoothness"] == (
+    assert reasons_of(render("coulomb_friction")[0])["smoothness"] == (
         "nonsmooth: F0*sign(q') jumps at q' = 0"
     )
-    assert render("cubic_spring")[0].classification.reasons["smoothness"] == (
+    assert reasons_of(render("cubic_spring")[0])["smoothness"] == (
         "smooth: every nonlinear term is differentiable"
     )
 
@@ -160,7 +166,7 @@ def test_order_and_initial_conditions(name: str, order: int, conditions: list[st
 
 def test_order_reason() -> None:
     model, _ = render("mass_spring_damper")
-    assert model.classification.reasons["order"] == (
+    assert reasons_of(model)["order"] == (
         "the highest derivative is q'': second order, 2 initial conditions (q(0), q'(0))"
     )
 

@@ -1,10 +1,12 @@
 """Classify a model (Lecture 2 §7): order and initial conditions, linear or nonlinear (smooth or
-not), time-invariant or time-varying — each verdict with the term that decides it."""
+not), time-invariant or time-varying — each verdict with the terms that decide it, as records;
+``render.reasons`` words them."""
 
 from __future__ import annotations
 
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import Literal
 
 import sympy
 
@@ -12,7 +14,6 @@ from modelgen.analysis.canonical import ODE
 from modelgen.analysis.terms import Term
 from modelgen.analysis.variables import Variables
 from modelgen.expr import symbols
-from modelgen.expr.printer import display_name, to_display, to_text
 
 NONSMOOTH = (
     sympy.sign,
@@ -24,23 +25,58 @@ NONSMOOTH = (
     sympy.floor,
     sympy.ceiling,
 )
-_DEGREE = {2: "quadratic", 3: "cubic", 4: "quartic", 5: "quintic"}
+
+
+@dataclass(frozen=True)
+class Kink:
+    """Where a nonsmooth term is not differentiable: ``at`` = 0 (None: at its switch points);
+    ``jumps`` for a sign, step or rounding, a kink for an absolute value, min or max."""
+
+    at: sympy.Expr | None
+    jumps: bool
+
+
+@dataclass(frozen=True)
+class Nonlinearity:
+    """A term that makes a model nonlinear and what decides it: a product of the factors
+    ``of``, a power ``degree`` of ``of[0]``, or a function of the signals ``of``."""
+
+    value: sympy.Expr  # the whole term, coefficient included
+    how: Literal["product", "power", "function"]
+    of: tuple[sympy.Expr, ...]
+    degree: int = 0
+    kink: Kink | None = None  # where it is not differentiable, when it is nonsmooth
 
 
 @dataclass(frozen=True)
 class Classification:
+    """The verdicts of Lecture 2 §7 and the terms that decide them (``render.reasons`` words
+    them)."""
+
     orders: tuple[int, ...]  # of each equation
     order: int  # of the system: the number of first-order states
-    initial_conditions: tuple[str, ...]
+    highest: tuple[sympy.Symbol, ...]  # the highest derivative of each unknown: q''
+    conditions: tuple[sympy.Symbol, ...]  # the signals whose values at 0 are needed: q, q'
     linear: bool
     smooth: bool  # a linear model is smooth
     time_invariant: bool
-    constant_forcing: tuple[str, ...]
-    reasons: dict[str, str]
+    nonlinear_terms: tuple[Nonlinearity, ...]
+    linear_in: tuple[sympy.Symbol, ...]  # the unknowns and the signals present
+    forcing: tuple[sympy.Expr, ...]  # constant terms (-m g): a shifted equilibrium
+    time_parts: tuple[sympy.Expr, ...]  # the pieces of coefficients that depend on t
+    first_signal: str  # an input or disturbance, for the time-invariance reason ("" if none)
 
     @property
     def lti(self) -> bool:
         return self.linear and self.time_invariant
+
+    @property
+    def initial_conditions(self) -> tuple[str, ...]:
+        return tuple(f"{signal.name}(0)" for signal in self.conditions)
+
+    @property
+    def nonsmooth_terms(self) -> tuple[Nonlinearity, ...]:
+        return tuple(term for term in self.nonlinear_terms if term.kink is not None)
 
     def summary(self) -> str:
         linear = (
@@ -53,99 +89,34 @@ class Classification:
         return f"order {self.order}, {linear}, {time}{lti}"
 
 
-def _ordinal(n: int) -> str:
-    return {1: "first", 2: "second", 3: "third", 4: "fourth"}.get(n, f"{n}th")
-
-
-def classify(
-    odes: Sequence[ODE],
-    variables: Variables,
-    order_names: Mapping[str, int],
-    display: bool = False,
-    show: Callable[[sympy.Expr], str] | None = None,
-) -> Classification:
-    """Classify; ``display`` writes the reasons in the textbook form (θ, sgn) instead of the
-    parseable syntax form used in JSON; ``show`` prints their math another way (LaTeX)."""
-    printer = to_display if display else to_text
-    name_of = show or (lambda symbol: _name(symbol.name, display))
-    show = show or (lambda expr: printer(expr, order_names))
+def classify(odes: Sequence[ODE], variables: Variables) -> Classification:
+    """Classify the canonical ODEs of a model in its variables."""
     dynamic = set(variables.unknown_symbols()) | set(variables.signal_symbols())
-    conditions = tuple(
-        f"{name_of(symbols.signal(name, k))}(0)"
-        for name, n in zip(variables.unknowns, variables.orders)
-        for k in range(n)
-    )
-    order = sum(variables.orders)
-    reasons: dict[str, str] = {}
-    if len(odes) == 1:
-        highest = symbols.signal(variables.unknowns[0], variables.orders[0]).name
-        reasons["order"] = (
-            f"the highest derivative is {show(sympy.Symbol(highest))}: "
-            f"{_ordinal(order)} order, {order} initial condition"
-            f"{'s' if order != 1 else ''} ({', '.join(conditions)})"
-        )
-    else:
-        parts = [
-            f"{show(sympy.Symbol(symbols.signal(n, k).name))}"
-            for n, k in zip(variables.unknowns, variables.orders)
-        ]
-        reasons["order"] = (
-            f"highest derivatives {', '.join(parts)}: {order} first-order states,"
-            f" {order} initial conditions ({', '.join(conditions)})"
-        )
-
     terms = [term for ode in odes for term in (*ode.lhs, *ode.rhs)]
-    nonlinear = [(term, why) for term in terms if (why := _nonlinearity(term, dynamic, show))]
-    nonsmooth = [(term, why) for term, why in nonlinear if _is_nonsmooth(term.monomial, dynamic)]
-    constants = tuple(
-        show(term.value)
-        for term in terms
-        if term.monomial == 1 and not term.coefficient.has(symbols.t)
-    )
-    if nonlinear:
-        reasons["linearity"] = "nonlinear: " + "; ".join(why for _, why in nonlinear)
-        if nonsmooth:
-            reasons["smoothness"] = "nonsmooth: " + "; ".join(
-                f"{show(term.value)} {_kink(term.monomial, dynamic, show)}" for term, _ in nonsmooth
-            )
-        else:
-            reasons["smoothness"] = "smooth: every nonlinear term is differentiable"
-    else:
-        names = ", ".join(
-            show(s) for s in [*variables.unknown_symbols(), *_present_signals(terms, variables)]
-        )
-        reasons["linearity"] = f"linear: every term is linear in {names}"
-        if constants:
-            reasons["linearity"] += (
-                f"; {', '.join(constants)} is a constant forcing term "
-                "(shift the coordinates to the equilibrium to remove it)"
-            )
+    nonlinear = tuple(n for term in terms if (n := _nonlinearity(term, dynamic)) is not None)
     varying = _time_dependence(terms)
-    if varying:
-        reasons["time"] = "time-varying: " + "; ".join(
-            f"{show(part)} depends explicitly on t" for part in varying
-        )
-    else:
-        signal = next(iter(variables.inputs + variables.disturbances), "")
-        example = f" such as {_name(signal, display)}(t)" if signal else ""
-        reasons["time"] = (
-            "time-invariant: no coefficient depends explicitly on t (input "
-            f"signals{example} do not make a model time-varying)"
-        )
     return Classification(
-        tuple(ode.order for ode in odes),
-        order,
-        conditions,
-        not nonlinear,
-        not nonsmooth,
-        not varying,
-        constants,
-        reasons,
+        orders=tuple(ode.order for ode in odes),
+        order=sum(variables.orders),
+        highest=tuple(symbols.signal(n, k) for n, k in zip(variables.unknowns, variables.orders)),
+        conditions=tuple(
+            symbols.signal(name, k)
+            for name, n in zip(variables.unknowns, variables.orders)
+            for k in range(n)
+        ),
+        linear=not nonlinear,
+        smooth=all(n.kink is None for n in nonlinear),
+        time_invariant=not varying,
+        nonlinear_terms=nonlinear,
+        linear_in=(*variables.unknown_symbols(), *_present_signals(terms, variables)),
+        forcing=tuple(
+            term.value
+            for term in terms
+            if term.monomial == 1 and not term.coefficient.has(symbols.t)
+        ),
+        time_parts=tuple(varying),
+        first_signal=next(iter(variables.inputs + variables.disturbances), ""),
     )
-
-
-def _name(name: str, display: bool) -> str:
-    return display_name(name) if display else name
 
 
 def _present_signals(terms: Sequence[Term], variables: Variables) -> list[sympy.Symbol]:
@@ -153,33 +124,28 @@ def _present_signals(terms: Sequence[Term], variables: Variables) -> list[sympy.
     return [s for s in variables.signal_symbols() if s in present]
 
 
-def _nonlinearity(term: Term, dynamic: set[sympy.Symbol], show) -> str:  # type: ignore[no-untyped-def]
+def _nonlinearity(term: Term, dynamic: set[sympy.Symbol]) -> Nonlinearity | None:
     monomial = term.monomial
     if monomial == 1 or monomial in dynamic:
-        return ""
-    text = show(term.value)
+        return None
+    kink = _kink(monomial, dynamic) if _is_nonsmooth(monomial, dynamic) else None
     factors = sympy.Mul.make_args(monomial)
     if len(factors) > 1:
-        names = [show(f) for f in factors]
-        return f"{text} is a product of {' and '.join(names)}"
+        return Nonlinearity(term.value, "product", factors, kink=kink)
     if monomial.is_Pow and monomial.base in dynamic and monomial.exp.is_Integer:
-        degree = int(monomial.exp)
-        word = _DEGREE.get(degree, f"of degree {degree}") if degree > 0 else f"of power {degree}"
-        return f"{text} is {word} in {show(monomial.base)}"
+        return Nonlinearity(term.value, "power", (monomial.base,), int(monomial.exp), kink)
     inside = sorted((s for s in monomial.free_symbols if s in dynamic), key=lambda s: s.name)
-    kind = "nonlinear and nonsmooth" if _is_nonsmooth(monomial, dynamic) else "nonlinear"
-    return f"{text} is {kind} in {', '.join(show(s) for s in inside)}"
+    return Nonlinearity(term.value, "function", tuple(inside), kink=kink)
 
 
-def _kink(monomial: sympy.Expr, dynamic: set[sympy.Symbol], show) -> str:  # type: ignore[no-untyped-def]
+def _kink(monomial: sympy.Expr, dynamic: set[sympy.Symbol]) -> Kink:
     atom = next(
         a
         for a in sorted(monomial.atoms(*NONSMOOTH), key=sympy.default_sort_key)
         if a.free_symbols & dynamic
     )
     jumps = isinstance(atom, (sympy.sign, sympy.Heaviside, sympy.floor, sympy.ceiling))
-    where = " = ".join([show(atom.args[0]), "0"]) if len(atom.args) == 1 else "its switch points"
-    return f"{'jumps' if jumps else 'has a kink'} at {where}"
+    return Kink(atom.args[0] if len(atom.args) == 1 else None, jumps)
 
 
 def _is_nonsmooth(monomial: sympy.Expr, dynamic: set[sympy.Symbol]) -> bool:

@@ -27,28 +27,35 @@ class Model:
 
     @property
     def order_names(self) -> dict[str, int]:
-        order = self.spec.declaration_order()
-        for name in self.derivation.unknowns:
-            order.setdefault(name, len(order))
-        return order
+        return order_names(self.derivation)
 
     def _repr_latex_(self) -> str:
-        """The ODEs and state equations, so that Jupyter shows the model as math."""
+        """The ODEs and state equations, so that Jupyter shows the model as math.
+
+        The one import against the layers (analysis below render), declared in pyproject's
+        import-linter contract: Jupyter looks the hook up on the object's class, so it lives
+        here and calls the renderer lazily (sympy's Basic._repr_latex_ does the same).
+        """
         from modelgen.render.latex_printer import repr_latex
 
         return repr_latex(self)
 
 
+def order_names(derivation: Derivation) -> dict[str, int]:
+    """The order names are printed in: the spec's declarations, then derived unknowns."""
+    order = derivation.spec.declaration_order()
+    for name in derivation.unknowns:
+        order.setdefault(name, len(order))
+    return order
+
+
 def analyse(derivation: Derivation) -> Model:
     variables = variables_of(derivation)
     spec = derivation.spec
-    order_names = spec.declaration_order()
-    for name in derivation.unknowns:
-        order_names.setdefault(name, len(order_names))
     odes = tuple(
         canonical(residual, index, variables) for index, residual in enumerate(derivation.residuals)
     )
-    classification = classify(odes, variables, order_names)
+    classification = classify(odes, variables)
     try:
         taken = frozenset(spec.namespace.names()) | frozenset(derivation.unknowns)
         form = state_space(

@@ -260,12 +260,6 @@ def _realisation(
     return Realisation(A, G, C, H if H is not None and H.cols else None)
 
 
-def checker_for(path: str, time_limit: float | None = DEFAULT_TIME_LIMIT) -> Checker:
-    from modelgen.api import build
-
-    return Checker(build(path), time_limit)
-
-
 def check_errors(error: ModelgenError) -> str:
     """A submission's error as one report line."""
     return error.render().splitlines()[0] if error.render() else str(error)

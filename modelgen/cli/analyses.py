@@ -219,14 +219,15 @@ def analog(
     """Write the analogous spec in another domain (Table 3: m↔J↔L, b↔b_θ↔R, k↔k_θ↔1/C)."""
 
     def action() -> int:
-        from modelgen.analysis.analogy.table import analog as make
-        from modelgen.analysis.analogy.table import same_structure
+        from modelgen.analysis.analogy.analogue import analog as make
+        from modelgen.analysis.analogy.analogue import same_structure
         from modelgen.api import build
         from modelgen.render.analyses import structure_lines
+        from modelgen.spec.writer import spec_yaml
 
         model = _model(spec, [])
         found = make(model, to)
-        emit(found.yaml, output)
+        emit(spec_yaml(found.spec), output)
         if output:
             twin = build(output)
             same = same_structure(model, twin, found)

@@ -143,7 +143,7 @@ def check(
         sources = [bool(answers), bool(answers_dir), any(v for v in given.values())]
         if sum(sources) > 1:
             fail("error: give answers one way: options, --answers FILE, or --answers-dir DIR")
-        from modelgen.check.checker import checker_for
+        from modelgen.api import checker_for
 
         checker = checker_for(spec, time_limit or None)
         if answers_dir:

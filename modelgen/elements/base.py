@@ -93,10 +93,3 @@ def register(cls: type[Element]) -> type[Element]:
             raise ValueError(f"element type {name!r} registered twice")
         REGISTRY[name] = cls
     return cls
-
-
-def element_types() -> dict[str, type[Element]]:
-    """The registered element kinds by every name they answer to (imports all element modules)."""
-    from modelgen.elements import coupling, electrical, mechanical  # noqa: F401  (registration on import)
-
-    return REGISTRY

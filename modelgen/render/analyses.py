@@ -8,7 +8,7 @@ from typing import Any
 
 import sympy
 
-from modelgen.analysis.analogy.table import Analogy
+from modelgen.analysis.analogy.analogue import Analogy
 from modelgen.analysis.linearize import Equilibrium, Linearization, linear_odes
 from modelgen.analysis.model import Model
 from modelgen.analysis.terms import Term, join_terms

@@ -8,6 +8,7 @@ from typing import Any
 from modelgen.analysis.model import Model
 from modelgen.analysis.statespace import Matrix
 from modelgen.render.equations import ModelPrinter
+from modelgen.render.reasons import printed_reasons
 
 SPARSE_LIMIT = 2500  # matrices with more entries than this are written as nonzero triples
 
@@ -24,6 +25,7 @@ def model_dict(model: Model) -> dict[str, Any]:
     spec = model.spec
     derivation = model.derivation
     classification = model.classification
+    _, reasons = printed_reasons(classification, model.order_names, display=False)
     form = model.state_space
 
     def quantity(q: Any) -> dict[str, Any]:
@@ -117,9 +119,9 @@ def model_dict(model: Model) -> dict[str, Any]:
             "smooth": classification.smooth,
             "time_invariant": classification.time_invariant,
             "lti": classification.lti,
-            "constant_forcing": list(classification.constant_forcing),
+            "constant_forcing": [show.expr(f) for f in classification.forcing],
             "summary": classification.summary(),
-            "reasons": dict(sorted(classification.reasons.items())),
+            "reasons": dict(sorted(reasons.items())),
         },
         "state_space": state_space,
     }

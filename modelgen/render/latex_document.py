@@ -9,11 +9,11 @@ from collections.abc import Sequence
 
 import sympy
 
-from modelgen.analysis.classify import classify
 from modelgen.analysis.model import Model
 from modelgen.analysis.statespace import Matrix
 from modelgen.render.latex_escape import escape_text
 from modelgen.render.latex_printer import LatexModel, signed_sum
+from modelgen.render.reasons import classification_reasons
 from modelgen.render.text import DENSE_LIMIT
 
 _ROLE_TITLE = {"reference": "reference", "input": "control input", "disturbance": "disturbance"}
@@ -136,7 +136,8 @@ def reasons_latex(model: Model, show: LatexModel) -> list[str]:
         pieces.append(show.expr(expr))
         return f"\ue000{len(pieces) - 1}\ue001"
 
-    c = classify(model.odes, model.variables, model.order_names, show=mark)
+    c = model.classification
+    conditions, reasons = classification_reasons(c, mark, mark, str)
 
     def tex(text: str) -> str:
         out, last = [], 0
@@ -147,13 +148,13 @@ def reasons_latex(model: Model, show: LatexModel) -> list[str]:
         return "".join(out) + escape_text(text[last:])
 
     items = [
-        rf"\textbf{{Order}} {c.order}: {tex(c.reasons['order'])}.",
-        rf"\textbf{{Initial conditions}}: {tex(', '.join(c.initial_conditions))}.",
+        rf"\textbf{{Order}} {c.order}: {tex(reasons['order'])}.",
+        rf"\textbf{{Initial conditions}}: {tex(', '.join(conditions))}.",
     ]
     items += [
-        tex(c.reasons[key][0].upper() + c.reasons[key][1:]) + "."
+        tex(reasons[key][0].upper() + reasons[key][1:]) + "."
         for key in ("linearity", "smoothness", "time")
-        if key in c.reasons
+        if key in reasons
     ]
     items.append(rf"\textbf{{Verdict}}: {escape_text(c.summary())}.")
     return items

@@ -2,11 +2,11 @@
 
 from __future__ import annotations
 
-from modelgen.analysis.classify import classify
 from modelgen.analysis.model import Model
 from modelgen.laws.derivation import Balance
 from modelgen.render.document import Lines, Section, Table
 from modelgen.render.equations import ModelPrinter, matrix_block
+from modelgen.render.reasons import printed_reasons
 
 _ROLE_TITLE = {
     "reference": "reference",
@@ -171,15 +171,16 @@ def equations_section(model: Model, show: ModelPrinter) -> Section:
 
 
 def classification_section(model: Model) -> Section:
-    c = classify(model.odes, model.variables, model.order_names, display=True)
+    c = model.classification
+    conditions, reasons = printed_reasons(c, model.order_names, display=True)
     lines = [
-        f"order: {c.order} ({c.reasons['order']})",
-        f"initial conditions: {', '.join(c.initial_conditions)}",
-        c.reasons["linearity"],
+        f"order: {c.order} ({reasons['order']})",
+        f"initial conditions: {', '.join(conditions)}",
+        reasons["linearity"],
     ]
-    if "smoothness" in c.reasons:
-        lines.append(c.reasons["smoothness"])
-    lines.append(c.reasons["time"])
+    if "smoothness" in reasons:
+        lines.append(reasons["smoothness"])
+    lines.append(reasons["time"])
     lines.append(f"verdict: {c.summary()}")
     return Section("Classification (Lecture 2, §7)", (Lines(tuple(lines)),))
 

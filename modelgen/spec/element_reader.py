@@ -4,7 +4,8 @@ from __future__ import annotations
 
 from typing import Any
 
-from modelgen.elements.base import Element, FieldSpec, element_types
+from modelgen.elements import element_types
+from modelgen.elements.base import Element, FieldSpec
 from modelgen.elements.mechanical import DELTA, End
 from modelgen.errors import did_you_mean
 from modelgen.expr.namespace import signal_entry

@@ -4,7 +4,8 @@ from __future__ import annotations
 
 from typing import Any
 
-from modelgen.elements.base import FieldSpec, element_types
+from modelgen.elements import element_types
+from modelgen.elements.base import FieldSpec
 from modelgen.spec.fields import BOUNDARY_FIELDS, ENTRY_FIELDS, OUTPUT_FIELDS, TOP_LEVEL, Key
 
 NAME_PATTERN = "^[A-Za-z][A-Za-z0-9_]*$"

@@ -10,11 +10,12 @@ from fractions import Fraction
 import sympy
 
 from modelgen.analysis.model import Model
-from modelgen.analysis.terms import Term, split_terms, term_text
+from modelgen.analysis.terms import Term, join_terms, split_terms, term_text
 from modelgen.analysis.units.dimension import TIME, Dimension, UnitError, parse_unit
 from modelgen.analysis.units.dimension_of import DimensionConflict, Dimensions
 from modelgen.errors import ErrorList, ModelgenError, SpecError
 from modelgen.expr import symbols
+from modelgen.expr.printer import SyntaxPrinter
 from modelgen.spec.model import Spec
 
 
@@ -102,10 +103,8 @@ def dimension_lookup(model: Model, declared: Sequence[Declared]) -> dict[sympy.B
     units = {d.name: d.dimension for d in declared}
     lookup: dict[sympy.Basic, Dimension] = {}
     for parameter in spec.parameters:
-        if (
-            (parameter.name in units
-            and parameter.definition is None)
-            or (parameter.name in units and parameter.time_varying)
+        if (parameter.name in units and parameter.definition is None) or (
+            parameter.name in units and parameter.time_varying
         ):
             lookup[parameter.symbol] = units[parameter.name]
     for quantity in (*spec.inputs, *spec.disturbances, *spec.coordinates):
@@ -148,43 +147,39 @@ def check_terms(
 def check_equation(model: Model, lhs: sympy.Expr, rhs: sympy.Expr, text: str = "") -> EquationCheck:
     """The dimensional verdict of one equation written against a model (a student's answer):
     its terms must share one dimension."""
-    from modelgen.render.equations import ModelPrinter
-
-    show = ModelPrinter(model, display=True)
-    finder = Dimensions(dimension_lookup(model, declared_dimensions(model.spec)), show.expr)
+    printer = SyntaxPrinter(model.order_names, display=True)
+    finder = Dimensions(dimension_lookup(model, declared_dimensions(model.spec)), printer.doprint)
     variables = [*model.variables.unknown_symbols(), *model.variables.signal_symbols()]
     terms = [*split_terms(lhs, variables), *split_terms(rhs, variables)]
     return check_terms(
-        text or f"{show.expr(lhs)} = {show.expr(rhs)}",
+        text or f"{printer.doprint(lhs)} = {printer.doprint(rhs)}",
         terms,
         finder,
-        lambda term: term_text(term, show.printer)[1],
+        lambda term: term_text(term, printer)[1],
     )
 
 
 def check_units(model: Model) -> UnitReport:
     """The dimensional verdict of every ODE and output of a model."""
-    from modelgen.render.equations import ModelPrinter
-
     declared = declared_dimensions(model.spec)
     lookup = dimension_lookup(model, declared)
-    show = ModelPrinter(model, display=True)
-    problems = _definition_problems(model.spec, declared, Dimensions(lookup, show.expr))
+    printer = SyntaxPrinter(model.order_names, display=True)
+    problems = _definition_problems(model.spec, declared, Dimensions(lookup, printer.doprint))
     inferred = _infer(model, lookup)
-    finder = Dimensions(lookup, show.expr)
+    finder = Dimensions(lookup, printer.doprint)
 
     def show_term(term: Term) -> str:
-        return term_text(term, show.printer)[1]
+        return term_text(term, printer)[1]
 
     checks = []
     for ode in model.odes:
-        lhs, rhs = show.ode(ode)
+        lhs, rhs = join_terms(ode.lhs, printer), join_terms(ode.rhs, printer)
         checks.append(check_terms(f"{lhs} = {rhs}", (*ode.lhs, *ode.rhs), finder, show_term))
     variables = [*model.variables.unknown_symbols(), *model.variables.signal_symbols()]
     for name, expr in model.derivation.outputs:
         checks.append(
             check_terms(
-                f"{show.symbol(name)} = {show.expr(expr)}",
+                f"{printer.doprint(sympy.Symbol(name))} = {printer.doprint(expr)}",
                 split_terms(expr, variables),
                 finder,
                 show_term,

@@ -268,7 +268,7 @@ def linearised(
                 f"{ref.show_term(monomial, expected[monomial])} about "
                 f"{ref.show(variable)} = 0, valid only for small {ref.show(variable)}"
             )
-    reason = ref.classification.reasons.get("linearity", "nonlinear")
+    reason = ref.reasons.get("linearity", "nonlinear")
     message = f"your equation is linear, but the model is {reason}"
     if hints:
         message += "; " + "; ".join(hints)

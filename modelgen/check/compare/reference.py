@@ -7,7 +7,7 @@ from dataclasses import dataclass, field
 
 import sympy
 
-from modelgen.analysis.classify import Classification, classify
+from modelgen.analysis.classify import Classification
 from modelgen.analysis.model import Model
 from modelgen.analysis.terms import Term, join_terms, term_text
 from modelgen.check.compare.limits import expand_full
@@ -15,6 +15,7 @@ from modelgen.errors import ModelgenError
 from modelgen.expr import symbols
 from modelgen.expr.namespace import Namespace, signal_entry
 from modelgen.expr.printer import SyntaxPrinter
+from modelgen.render.reasons import printed_reasons
 
 _ROLE = {
     "spring": "spring term",
@@ -56,7 +57,8 @@ class Reference:
     meanings: tuple[sympy.Symbol, ...]  # what each model state stands for: q, q'
     f: tuple[sympy.Expr, ...]  # the state equations in the meanings: q' , -(k/m) q - ...
     outputs: dict[str, sympy.Expr]  # each output in the meanings
-    classification: Classification  # the model's, its reasons in display notation
+    classification: Classification  # the model's
+    reasons: dict[str, str]  # its reasons in display notation, by key (render.reasons)
     dimensions: object | None  # analysis.units.Dimensions when the spec declares units
     printer: SyntaxPrinter = field(compare=False)
 
@@ -156,7 +158,7 @@ def reference(model: Model) -> Reference:
     to_meaning = {state.symbol: state.meaning for state in form.states}
     f = tuple(expr.xreplace(to_meaning) for expr in form.f)
     outputs = {name: expr.xreplace(to_meaning) for name, expr in zip(form.outputs, form.h)}
-    shown = classify(model.odes, model.variables, model.order_names, display=True)
+    _, reasons = printed_reasons(model.classification, model.order_names, display=True)
     return Reference(
         model,
         namespace,
@@ -167,7 +169,8 @@ def reference(model: Model) -> Reference:
         meanings,
         f,
         outputs,
-        shown,
+        model.classification,
+        reasons,
         _dimensions(model, printer),
         printer,
     )

@@ -1,5 +1,5 @@
 """Check classification, order and initial-condition answers; a wrong attribute is explained
-with the reason the derivation gives (Classification.reasons)."""
+with the reason the derivation gives (Reference.reasons)."""
 
 from __future__ import annotations
 
@@ -42,7 +42,7 @@ def truth(ref: Reference) -> Claims:
 def check_classification(ref: Reference, answer: Answer) -> Result:
     claims = claims_of(answer)
     actual = truth(ref)
-    reasons = ref.classification.reasons
+    reasons = ref.reasons
     faults = []
     for attribute in ("linear", "time_invariant", "smooth"):
         said = claims.get(attribute)
@@ -74,7 +74,7 @@ def _order_fault(ref: Reference, order: int) -> Fault:
     actual = ref.model.classification.order
     return Fault(
         "wrong_order",
-        f"the model is of order {actual}, not {order}: {ref.classification.reasons['order']}",
+        f"the model is of order {actual}, not {order}: {ref.reasons['order']}",
     )
 
 
@@ -85,9 +85,7 @@ def check_order(ref: Reference, answer: Answer) -> Result:
         raise _located(answer, error) from None
     if order != ref.model.classification.order:
         return wrong(answer.label, answer.kind, answer.text, [_order_fault(ref, order)])
-    return correct(
-        answer.label, answer.kind, answer.text, f"correct: {ref.classification.reasons['order']}"
-    )
+    return correct(answer.label, answer.kind, answer.text, f"correct: {ref.reasons['order']}")
 
 
 _AT_ZERO = re.compile(r"\(\s*0\s*\)\s*(=.*)?$", re.DOTALL)

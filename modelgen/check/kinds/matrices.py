@@ -37,7 +37,7 @@ def expected_matrices(frame: Frame) -> dict[str, Grid] | str:
     ref = frame.ref
     classification = ref.classification
     if not classification.lti:
-        reason = classification.reasons["linearity" if not classification.linear else "time"]
+        reason = ref.reasons["linearity" if not classification.linear else "time"]
         return f"the model is not LTI ({reason}), so it has no constant A, B, C, D matrices"
     states = [frame.in_states(e) for e in frame.expected]
     outputs = [frame.in_states(h) for h in ref.outputs.values()]

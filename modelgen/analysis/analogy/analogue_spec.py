@@ -1,8 +1,10 @@
-"""Write the analogue of a model as spec YAML text (see ``analogy.py``), deterministically."""
+"""Build the analogue of a model as a spec record (see ``analogue.py``), deterministically;
+``spec.writer`` writes it as YAML."""
 
 from __future__ import annotations
 
 import re
+from collections.abc import Sequence
 
 import sympy
 
@@ -15,12 +17,14 @@ from modelgen.analysis.analogy.table import (
     element_kind,
     equations_text,
     expr_text,
-    quoted,
+    in_coordinates,
 )
 from modelgen.analysis.model import Model
 from modelgen.analysis.units.dimension import UnitError, parse_unit
 from modelgen.elements.base import Element
 from modelgen.expr import symbols
+from modelgen.spec.model import Signal
+from modelgen.spec.writer import Entry, Fields, SpecDocument, fields
 
 _WORDS = {
     "translational": ("force", "forces"),
@@ -30,35 +34,73 @@ _WORDS = {
 _ARROW = "->"
 
 
-def write_spec(
+def analogue_document(
     model: Model,
     source: str,
     target: str,
     names: dict[str, str],
     mapping: dict[sympy.Basic, sympy.Expr],
     roles: dict[str, str],
-) -> str:
+) -> SpecDocument:
     spec = model.spec
     by_name = {p.name: p.symbol for p in spec.parameters}
     pairs = ", ".join(
         f"{old} {_ARROW} {expr_text(by_name[old], mapping)}" for old in names if old in roles
     )
-    lines = [
-        (f"# The {target} analogue of {spec.name} (Lecture 2, Table 3: force-voltage analogy)."),
-        f"# Written by 'modelgen analog'; {pairs or 'names unchanged'}.",
-        f"name: {spec.name}_{target}",
-        f"description: {quoted(f'{target.capitalize()} analogue of {spec.name}')}",
-        f"domain: {target}",
-        "assumptions:",
-        f"  - {quoted(f'the {target} analogue of {spec.name} under Lecture 2, Table 3')}",
-    ]
+    assumptions = [f"the {target} analogue of {spec.name} under Lecture 2, Table 3"]
     for kind in ("inertia", "damping", "stiffness"):
         chosen = [names[p] for p, r in roles.items() if r == kind]
         if chosen:
             what = ROLES[kind][target][2]
-            lines.append(f"  - {quoted(f'linear, constant {what}: ' + ', '.join(chosen))}")
-    lines.append("parameters:")
-    for parameter in spec.parameters:
+            assumptions.append(f"linear, constant {what}: " + ", ".join(chosen))
+    coordinates: tuple[Entry, ...]
+    elements: tuple[Fields, ...] | None = None
+    equations: tuple[str, ...] | None = None
+    if source == "electrical":
+        coordinates, elements, equations = _from_circuit(model, target, names, mapping)
+    else:
+        circuit = series_circuit(model, names, mapping) if target == "electrical" else None
+        if circuit is not None:
+            coordinates, elements = circuit
+        else:
+            coordinates = _coordinates(model, source, target, names, mapping)
+        if target == "electrical" and circuit is None:
+            _check_electrical(model)
+            unknowns = [
+                names.get(model.derivation.meanings.get(u, u).rstrip("'"), u)
+                for u in model.derivation.unknowns
+            ]
+            equations = tuple(equations_text(model, mapping, unknowns))
+        elif target != "electrical":
+            elements = tuple(_element(e, target, names, mapping) for e in spec.elements)
+    return SpecDocument(
+        comments=(
+            f"The {target} analogue of {spec.name} (Lecture 2, Table 3: force-voltage analogy).",
+            f"Written by 'modelgen analog'; {pairs or 'names unchanged'}.",
+        ),
+        name=f"{spec.name}_{target}",
+        description=f"{target.capitalize()} analogue of {spec.name}",
+        domain=target,
+        assumptions=tuple(assumptions),
+        parameters=_parameters(model, target, names, mapping, roles),
+        inputs=_signals(spec.inputs, source, target),
+        disturbances=_signals(spec.disturbances, source, target),
+        coordinates=coordinates,
+        elements=elements,
+        equations=equations,
+        outputs=_outputs(model, mapping),
+    )
+
+
+def _parameters(
+    model: Model,
+    target: str,
+    names: dict[str, str],
+    mapping: dict[sympy.Basic, sympy.Expr],
+    roles: dict[str, str],
+) -> tuple[Entry, ...]:
+    entries: list[Entry] = []
+    for parameter in model.spec.parameters:
         role = roles.get(parameter.name)
         varying = True if parameter.time_varying else None
         value = (
@@ -68,46 +110,36 @@ def write_spec(
         )
         if role is None:
             # Its unit is left out: the dimension of a law's coefficient changes with the domain.
-            entry = _fields(description=parameter.description, value=value, time_varying=varying)
-            lines.append(f"  {parameter.name}: {entry}")
+            entries.append(
+                (
+                    parameter.name,
+                    fields(description=parameter.description, value=value, time_varying=varying),
+                )
+            )
             continue
         _, unit, what = ROLES[role][target]
         analogue = expr_text(parameter.symbol, mapping)
         description = f"{what}; {analogue} is the analogue of {parameter.name}"
-        lines.append(
-            f"  {names[parameter.name]}: "
-            f"{_fields(description=description, unit=unit, value=value, time_varying=varying)}"
+        entries.append(
+            (
+                names[parameter.name],
+                fields(description=description, unit=unit, value=value, time_varying=varying),
+            )
         )
-    for section, signals in (("inputs", spec.inputs), ("disturbances", spec.disturbances)):
-        if signals:
-            lines.append(f"{section}:")
-            for signal in signals:
-                lines.append(
-                    f"  {signal.name}: "
-                    f"{_fields(description=_words(signal.description, source, target), unit=_unit(signal.unit, source, target))}"
-                )
-    if source == "electrical":
-        lines.extend(_from_circuit(model, target, names, mapping))
-        lines.extend(_outputs(model, mapping))
-        return "\n".join(lines) + "\n"
-    circuit = series_circuit(model, names, mapping) if target == "electrical" else None
-    if circuit is not None:
-        lines.extend(circuit)
-    else:
-        lines.extend(_coordinates(model, source, target, names, mapping))
-    if target == "electrical" and circuit is None:
-        _check_electrical(model)
-        unknowns = [
-            names.get(model.derivation.meanings.get(u, u).rstrip("'"), u)
-            for u in model.derivation.unknowns
-        ]
-        lines.append("equations:")
-        lines.extend(f"  - {quoted(text)}" for text in equations_text(model, mapping, unknowns))
-    elif target != "electrical":
-        lines.append("elements:")
-        lines.extend(f"  - {_element(e, target, names, mapping)}" for e in spec.elements)
-    lines.extend(_outputs(model, mapping))
-    return "\n".join(lines) + "\n"
+    return tuple(entries)
+
+
+def _signals(signals: Sequence[Signal], source: str, target: str) -> tuple[Entry, ...]:
+    return tuple(
+        (
+            signal.name,
+            fields(
+                description=_words(signal.description, source, target),
+                unit=_unit(signal.unit, source, target),
+            ),
+        )
+        for signal in signals
+    )
 
 
 def _coordinates(
@@ -116,49 +148,43 @@ def _coordinates(
     target: str,
     names: dict[str, str],
     mapping: dict[sympy.Basic, sympy.Expr],
-) -> list[str]:
-    lines = ["coordinates:"]
+) -> tuple[Entry, ...]:
+    entries: list[Entry] = []
     base_word = COORDINATE[target][3]
     rates = {m.rstrip("'") for m in model.derivation.meanings.values()}
     for coordinate in model.spec.coordinates:
-        fields: dict[str, object] = {"description": f"{base_word} (analogue of {coordinate.name})"}
+        values: dict[str, object] = {"description": f"{base_word} (analogue of {coordinate.name})"}
         if target != "electrical":
-            fields["body"] = coordinate.body or coordinate.name
+            values["body"] = coordinate.body or coordinate.name
             if coordinate.inertia is not None:
-                fields["inertia"] = expr_text(coordinate.inertia, mapping)
-            fields["positive"] = (
+                values["inertia"] = expr_text(coordinate.inertia, mapping)
+            values["positive"] = (
                 coordinate.positive
                 if target == source
                 else ("counterclockwise" if target == "rotational" else "right")
             )
         else:
-            fields["domain"] = "electrical"
+            values["domain"] = "electrical"
             if coordinate.name in rates:
-                fields.update(
+                values.update(
                     description=f"loop current (analogue of {coordinate.name}')", unit="A"
                 )
         if coordinate.velocity and names[coordinate.velocity] != names[coordinate.name]:
-            fields["velocity"] = names[coordinate.velocity]
-        lines.append(f"  {names[coordinate.name]}: {_fields(**fields)}")
-    return lines
+            values["velocity"] = names[coordinate.velocity]
+        entries.append((names[coordinate.name], tuple(values.items())))
+    return tuple(entries)
 
 
-def _outputs(model: Model, mapping: dict[sympy.Basic, sympy.Expr]) -> list[str]:
+def _outputs(model: Model, mapping: dict[sympy.Basic, sympy.Expr]) -> tuple[Entry, ...]:
     """The derived outputs: element quantities (v_C1) are already written in the unknowns."""
-    if not model.derivation.outputs:
-        return []
-    return [
-        "outputs:",
-        *(
-            f"  {name}: {_fields(value=expr_text(expr, mapping))}"
-            for name, expr in model.derivation.outputs
-        ),
-    ]
+    return tuple(
+        (name, fields(value=expr_text(expr, mapping))) for name, expr in model.derivation.outputs
+    )
 
 
 def _from_circuit(
     model: Model, target: str, names: dict[str, str], mapping: dict[sympy.Basic, sympy.Expr]
-) -> list[str]:
+) -> tuple[tuple[Entry, ...], tuple[Fields, ...] | None, tuple[str, ...] | None]:
     """A one-loop circuit becomes a body with a spring, a damper and forces, read off its ODE
     (L q'' + R q' + q/C = v -> m q'' + b q' + k q = v); more loops keep their ODEs."""
     _base, _, _, word = COORDINATE[target]
@@ -167,50 +193,41 @@ def _from_circuit(
         names.get(model.derivation.meanings.get(u, u).rstrip("'"), u)
         for u in model.derivation.unknowns
     ]
-    lines = ["coordinates:"]
-    for old in model.spec.coordinates:
-        lines.append(
-            f"  {names[old.name]}: {_fields(description=f'{word} (analogue of {old.name})')}"
-        )
+    coordinates = [
+        (names[old.name], fields(description=f"{word} (analogue of {old.name})"))
+        for old in model.spec.coordinates
+    ]
     if coordinate is None or len(unknowns) != 1:
-        return [
-            *lines,
-            "equations:",
-            *(f"  - {quoted(text)}" for text in equations_text(model, mapping, unknowns)),
-        ]
+        return tuple(coordinates), None, tuple(equations_text(model, mapping, unknowns))
     q = names[coordinate.name]
-    residual = _rates_as_derivatives(model, model.derivation.residuals[0]).xreplace(mapping)
+    residual = in_coordinates(model, model.derivation.residuals[0]).xreplace(mapping)
     position = [symbols.signal(q, k) for k in range(3)]
     coefficients = [residual.coeff(p) for p in position]
     rest = sympy.expand(residual - sum(c * p for c, p in zip(coefficients, position)))
     if rest.has(*position) or any(c.has(*position) for c in coefficients):
         raise AnalogyError("the circuit's equation is not linear in its charge", None)
     stiffness, damping, inertia = coefficients
-    body = _fields(
-        description=f"{word} (analogue of {coordinate.name})",
-        body="body",
-        inertia=expr_text(inertia, {}) if inertia != 0 else None,
+    coordinates[0] = (
+        q,
+        fields(
+            description=f"{word} (analogue of {coordinate.name})",
+            body="body",
+            inertia=expr_text(inertia, {}) if inertia != 0 else None,
+        ),
     )
-    lines[1] = f"  {q}: {body}"
     kinds = ELEMENT_NAMES[target]
-    lines.append("elements:")
+    elements: list[Fields] = []
     if stiffness != 0:
-        lines.append(
-            f"  - {_fields(type=kinds['spring'], k=expr_text(stiffness, {}), between=[q, 'ground'])}"
+        elements.append(
+            fields(type=kinds["spring"], k=expr_text(stiffness, {}), between=[q, "ground"])
         )
     if damping != 0:
-        lines.append(
-            f"  - {_fields(type=kinds['damper'], b=expr_text(damping, {}), between=[q, 'ground'])}"
+        elements.append(
+            fields(type=kinds["damper"], b=expr_text(damping, {}), between=[q, "ground"])
         )
     for term in sympy.Add.make_args(-rest):
-        lines.append(f"  - {_fields(type=kinds['force'], on=q, value=expr_text(term, {}))}")
-    return lines
-
-
-def _rates_as_derivatives(model: Model, expr: sympy.Expr) -> sympy.Expr:
-    from modelgen.analysis.analogy.table import _in_coordinates
-
-    return _in_coordinates(model, expr)
+        elements.append(fields(type=kinds["force"], on=q, value=expr_text(term, {})))
+    return tuple(coordinates), tuple(elements), None
 
 
 def _check_electrical(model: Model) -> None:
@@ -232,7 +249,7 @@ def _check_electrical(model: Model) -> None:
 
 def _element(
     element: Element, target: str, names: dict[str, str], mapping: dict[sympy.Basic, sympy.Expr]
-) -> str:
+) -> Fields:
     kind = element_kind(element)
     type_name = ELEMENT_NAMES[target].get(kind, kind)
     if kind == "weight" and target == "rotational":
@@ -241,51 +258,20 @@ def _element(
             "depends on the geometry: write it as a torque)",
             element.loc,
         )
-    fields: dict[str, object] = {"type": type_name}
+    values: dict[str, object] = {"type": type_name}
     for field in type(element).fields:
         value = getattr(element, field.name, None)
         if value is None or field.name == "label" or value == field.default:
             continue
         if field.kind in ("parameters", "expression", "law"):
-            fields[field.name] = expr_text(value, mapping)
+            values[field.name] = expr_text(value, mapping)
         elif field.kind == "ends":
-            fields[field.name] = [names.get(end.name, end.name) for end in value]
+            values[field.name] = [names.get(end.name, end.name) for end in value]
         elif field.kind == "coordinate":
-            fields[field.name] = names.get(value, value)
+            values[field.name] = names.get(value, value)
         else:
-            fields[field.name] = value
-    return _fields(**fields)
-
-
-def _fields(**values: object) -> str:
-    parts = []
-    for key, value in values.items():
-        if value in (None, ""):
-            continue
-        if value is True:
-            parts.append(f"{key}: true")
-        elif isinstance(value, list):
-            parts.append(f"{key}: [{', '.join(_scalar(str(v)) for v in value)}]")
-        else:
-            parts.append(f"{key}: {_scalar(str(value))}")
-    return "{" + ", ".join(parts) + "}"
-
-
-def _scalar(text: str) -> str:
-    """Plain when it is a simple name or number, double-quoted otherwise."""
-    if re.fullmatch(r"[A-Za-z][A-Za-z0-9_]*|-?\d+(\.\d+)?", text) and text not in (
-        "true",
-        "false",
-        "yes",
-        "no",
-        "on",
-        "off",
-        "null",
-        "y",
-        "n",
-    ):
-        return text
-    return quoted(text)
+            values[field.name] = value
+    return tuple(values.items())
 
 
 def _number(value: float | None) -> str | None:
@@ -316,11 +302,11 @@ def _unit(unit: str, source: str, target: str) -> str:
 
 def series_circuit(
     model: Model, names: dict[str, str], mapping: dict[sympy.Basic, sympy.Expr]
-) -> list[str] | None:
+) -> tuple[tuple[Entry, ...], tuple[Fields, ...]] | None:
     """One body tied to ground by springs and dampers, driven by signals, as the series loop of
     §9: voltage sources, resistors, an inductor and capacitors in a chain from ground and back.
     None when the body has any other element (its ODEs are written out instead)."""
-    from modelgen.elements.base import element_types
+    from modelgen.elements import element_types
 
     spec = model.spec
     if (
@@ -354,14 +340,17 @@ def series_circuit(
         ("L1", "inductor", coordinate.inertia.xreplace(mapping)),
         *((f"C{i}", "capacitor", 1 / c) for i, c in enumerate(capacitors, 1)),
     ]
-    lines = [
-        "coordinates:",
+    coordinates = (
         (
-            f"  {names[coordinate.name]}: "
-            f"{_fields(description=f'charge of C1 (analogue of {coordinate.name})', body='C1', positive='clockwise loop current')}"
+            names[coordinate.name],
+            fields(
+                description=f"charge of C1 (analogue of {coordinate.name})",
+                body="C1",
+                positive="clockwise loop current",
+            ),
         ),
-        "elements:",
-    ]
+    )
+    elements: list[Fields] = []
     for index, (name, kind, value) in enumerate(chain):
         # Each element from node n<index> to n<index+1>; the chain closes at ground.
         start = "ground" if index == 0 else f"n{index}"
@@ -370,7 +359,5 @@ def series_circuit(
             kind
         ]
         ends = [end, start] if kind == "voltage_source" else [start, end]
-        lines.append(
-            f"  - {_fields(type=kind, name=name, **{field: expr_text(value, {})}, between=ends)}"
-        )
-    return lines
+        elements.append(fields(type=kind, name=name, **{field: expr_text(value, {})}, between=ends))
+    return coordinates, tuple(elements)
