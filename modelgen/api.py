@@ -16,12 +16,14 @@ if TYPE_CHECKING:
     from modelgen.check.checker import Checker
 
 
-def build(path: str, settings: Sequence[str] = ()) -> Model:
+def build(path: str, settings: Sequence[str] = (), source: str = "settings") -> Model:
     """Load, derive and analyse the spec at ``path``; ``settings`` (``"b=0"``) put parameters
-    to values first, for limiting cases."""
-    from modelgen.analysis.substitute import apply_settings
+    to values first, for limiting cases (``source`` names them in errors: the CLI's flag)."""
+    from modelgen.analysis.substitute import apply_settings, settings_map
 
-    return analyse(apply_settings(derive(load_spec(path)), settings))
+    derivation = derive(load_spec(path))
+    mapping = settings_map(derivation.spec, settings, source) if settings else {}
+    return analyse(apply_settings(derivation, mapping))
 
 
 def model_of(spec: Spec) -> Model:

@@ -193,7 +193,9 @@ def test_yaml_is_deterministic() -> None:
         (
             "mass_spring_damper",
             "thermal",
-            ("--to must be one of translational, rotational, electrical, not 'thermal'"),
+            (
+                "the target domain must be one of translational, rotational, electrical, not 'thermal'"
+            ),
         ),
     ],
 )

@@ -18,13 +18,14 @@ from modelgen.analysis.linearize import (
     stability,
 )
 from modelgen.analysis.model import analyse
-from modelgen.analysis.substitute import apply_settings
+from modelgen.analysis.substitute import apply_settings, settings_map
 from modelgen.analysis.terms import join_terms
 from modelgen.api import build
 from modelgen.errors import ModelgenError
 from modelgen.expr import symbols
 from modelgen.expr.printer import SyntaxPrinter
 from modelgen.laws import derive
+from modelgen.laws.derivation import Derivation
 from modelgen.spec.load import load_spec
 
 MODELS = Path(__file__).resolve().parent.parent / "models"
@@ -187,14 +188,17 @@ def test_error_equilibria_of_a_nonsmooth_model() -> None:
 )
 def test_error_operating_point(at: list[str], message: str) -> None:
     with pytest.raises(ModelgenError) as caught:
-        linearize(model("pendulum"), at)
+        linearize(model("pendulum"), at, "--at")
     assert caught.value.render().split("\n")[0] == message
 
 
+def settled(derivation: Derivation, texts: list[str]) -> Derivation:
+    """The derivation with ``--set`` texts read and put in, as the CLI does."""
+    return apply_settings(derivation, settings_map(derivation.spec, texts, "--set"))
+
+
 def test_set_limiting_case_undamped() -> None:
-    derivation = apply_settings(
-        derive(load_spec(os.fspath(MODELS / "mass_spring_damper.yaml"))), ["b=0"]
-    )
+    derivation = settled(derive(load_spec(os.fspath(MODELS / "mass_spring_damper.yaml"))), ["b=0"])
     undamped = analyse(derivation)
     printer = SyntaxPrinter(undamped.order_names, display=False)
     (ode,) = undamped.odes
@@ -207,7 +211,7 @@ def test_set_limiting_case_undamped() -> None:
 
 def test_set_expression_of_other_parameters() -> None:
     spec = load_spec(os.fspath(MODELS / "mass_spring_damper.yaml"))
-    critical = analyse(apply_settings(derive(spec), ["b=2*sqrt(k*m)"]))
+    critical = analyse(settled(derive(spec), ["b=2*sqrt(k*m)"]))
     k, mass = symbols.parameter("k"), symbols.parameter("m")
     assert critical.state_space.matrices is not None
     assert critical.state_space.matrices["A"].get(1, 1) == -2 * sympy.sqrt(k * mass) / mass
@@ -233,7 +237,7 @@ def test_set_expression_of_other_parameters() -> None:
 def test_error_set(setting: str, message: str) -> None:
     spec = load_spec(os.fspath(MODELS / "mass_spring_damper.yaml"))
     with pytest.raises(ModelgenError) as caught:
-        apply_settings(derive(spec), [setting])
+        settled(derive(spec), [setting])
     assert caught.value.render().split("\n")[0] == message
 
 

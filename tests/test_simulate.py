@@ -9,10 +9,12 @@ import sys
 from pathlib import Path
 
 import pytest
+import sympy
 from typer.testing import CliRunner
 
 from modelgen.api import build
 from modelgen.errors import ModelgenError
+from modelgen.expr import symbols
 
 try:
     import scipy  # noqa: F401
@@ -22,7 +24,8 @@ except ImportError:  # pragma: no cover - exercised only without the sim extra
             "the sim extra (numpy, scipy, matplotlib) is not installed", allow_module_level=True
         )
 
-from modelgen.analysis.simulate.response import simulate
+from modelgen.analysis.simulate.response import MissingValues, simulate
+from modelgen.cli.flags import simulate_flags
 
 MODELS = Path(__file__).resolve().parent.parent / "models"
 MSD = os.fspath(MODELS / "mass_spring_damper.yaml")
@@ -44,7 +47,7 @@ def step_response(t: float) -> float:
 
 
 def test_msd_step_matches_the_closed_form() -> None:
-    result = simulate(build(MSD), VALUES, ["u=step"], t_end=10, samples=1001)
+    result = simulate_flags(build(MSD), VALUES, ["u=step"], t_end=10, samples=1001)
     assert result.columns == ("t", "q", "q'", "y")
     assert len(result.rows) == 1001 and result.rows[-1][0] == 10.0
     error = max(abs(q - step_response(t)) for t, q in zip(result.column("t"), result.column("q")))
@@ -53,7 +56,7 @@ def test_msd_step_matches_the_closed_form() -> None:
 
 
 def test_msd_impulse_matches_the_closed_form() -> None:
-    result = simulate(build(MSD), VALUES, ["u=impulse"], t_end=10, samples=501)
+    result = simulate_flags(build(MSD), VALUES, ["u=impulse"], t_end=10, samples=501)
     expected = [math.exp(-ZETA * WN * t) * math.sin(WD * t) / WD for t in result.column("t")]
     assert max(abs(q - e) for q, e in zip(result.column("q"), expected)) < 1e-6
     assert result.rows[0][2] == pytest.approx(1.0)  # q'(0+) = area/m
@@ -61,7 +64,7 @@ def test_msd_impulse_matches_the_closed_form() -> None:
 
 
 def test_delayed_step_and_initial_condition() -> None:
-    result = simulate(build(MSD), VALUES, ["u=step(2, 1)"], ["q=0.5"], t_end=6, samples=601)
+    result = simulate_flags(build(MSD), VALUES, ["u=step(2, 1)"], ["q=0.5"], t_end=6, samples=601)
     free = [
         0.5 * math.exp(-ZETA * WN * t) * (math.cos(WD * t) + ZETA * WN / WD * math.sin(WD * t))
         for t in result.column("t")
@@ -73,8 +76,8 @@ def test_delayed_step_and_initial_condition() -> None:
 
 def test_sine_and_expression_inputs_agree() -> None:
     model = build(MSD)
-    sine = simulate(model, VALUES, ["u=sine(1, 2)"], t_end=5, samples=101)
-    written = simulate(model, VALUES, ["u=sin(2*t)"], t_end=5, samples=101)
+    sine = simulate_flags(model, VALUES, ["u=sine(1, 2)"], t_end=5, samples=101)
+    written = simulate_flags(model, VALUES, ["u=sin(2*t)"], t_end=5, samples=101)
     assert max(abs(a - b) for a, b in zip(sine.column("q"), written.column("q"))) < 1e-9
 
 
@@ -92,7 +95,9 @@ outputs: {z: x}
 def test_step_of_a_moving_base_jumps_the_velocity(tmp_path: Path) -> None:
     path = tmp_path / "base.yaml"
     path.write_text(BASE, encoding="utf-8")
-    result = simulate(build(os.fspath(path)), ["m=2", "b=4"], ["y=step"], t_end=3, samples=301)
+    result = simulate_flags(
+        build(os.fspath(path)), ["m=2", "b=4"], ["y=step"], t_end=3, samples=301
+    )
     # m x'' = -b (x' - y'): the step in y is an impulse b of force, x'(0+) = b/m.
     expected = [1 - math.exp(-2 * t) for t in result.column("t")]
     assert max(abs(x - e) for x, e in zip(result.column("x"), expected)) < 1e-6
@@ -101,7 +106,7 @@ def test_step_of_a_moving_base_jumps_the_velocity(tmp_path: Path) -> None:
 
 def test_pendulum_swings_about_its_stable_equilibrium() -> None:
     pendulum = os.fspath(MODELS / "pendulum.yaml")
-    result = simulate(
+    result = simulate_flags(
         build(pendulum),
         ["J=1", "b=0", "m=1", "l=1", "g=1"],
         [],
@@ -114,7 +119,7 @@ def test_pendulum_swings_about_its_stable_equilibrium() -> None:
 
 
 def test_csv_text() -> None:
-    result = simulate(build(MSD), VALUES, ["u=step"], t_end=1, samples=3)
+    result = simulate_flags(build(MSD), VALUES, ["u=step"], t_end=1, samples=3)
     lines = result.csv().splitlines()
     assert lines[0] == "t,q,q',y"
     assert lines[1] == "0,0,0,0"
@@ -150,8 +155,23 @@ def test_csv_text() -> None:
 )
 def test_error_simulate(kwargs: dict, message: str) -> None:  # type: ignore[type-arg]
     with pytest.raises(ModelgenError) as caught:
-        simulate(build(MSD), **kwargs)
+        simulate_flags(build(MSD), **kwargs)
     assert caught.value.message == message
+
+
+def test_core_takes_mappings_and_names_quantities() -> None:
+    model = build(MSD)
+    m, k, b = (symbols.parameter(n) for n in ("m", "k", "b"))
+    values = {m: sympy.Integer(1), k: sympy.Integer(4), b: sympy.Rational(1, 2)}
+    free = simulate(model, values, initial={symbols.signal("q"): sympy.Float(0.5)}, t_end=1)
+    assert free.column("q")[0] == 0.5
+    with pytest.raises(MissingValues) as caught:
+        simulate(model, {m: sympy.Integer(1)})
+    assert caught.value.names == ("b", "k")
+    assert caught.value.message == "no value for b, k: give each parameter a number"
+    with pytest.raises(ModelgenError) as caught:
+        simulate(model, values, t_end=-1.0)
+    assert caught.value.render() == "error: the end time must be positive (below 1e12 s), not -1.0"
 
 
 def test_cli_simulate_writes_csv_and_plots(tmp_path: Path) -> None:

@@ -180,9 +180,10 @@ def test_error_not_lti() -> None:
 def test_error_unknown_input() -> None:
     with pytest.raises(TransferError) as caught:
         transfer_functions(model("mass_spring_damper"), inputs=["w"])
-    assert caught.value.render() == (
-        "--input:1:1: error: --input: unknown name 'w'; choose from u, d"
-    )
+    assert caught.value.render() == "error: unknown input 'w'; choose from u, d"
+    result = cli("tf", os.fspath(MODELS / "mass_spring_damper.yaml"), "--input", "w")
+    assert result.exit_code == 2
+    assert result.stderr == "--input:1:1: error: --input: unknown name 'w'; choose from u, d\n"
 
 
 def test_sympy_control_objects() -> None:

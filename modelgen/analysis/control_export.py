@@ -12,7 +12,7 @@ from typing import Any
 import sympy
 
 from modelgen.analysis.model import Model
-from modelgen.analysis.substitute import parameter_values, unvalued
+from modelgen.analysis.substitute import parameter_values, settings_map, unvalued
 from modelgen.analysis.transfer import Transfer, s, transfer_functions
 from modelgen.errors import Location, ModelgenError
 
@@ -54,7 +54,7 @@ def _numbers(
     texts = (
         [f"{k}={v!r}" for k, v in values.items()] if isinstance(values, Mapping) else list(values)
     )
-    return parameter_values(model.spec, texts)
+    return parameter_values(model.spec, settings_map(model.spec, texts, "values"))
 
 
 def _control() -> Any:

@@ -57,7 +57,7 @@ class Equilibrium:
     stability: str
 
 
-def linearize(model: Model, at: Sequence[str] = (), option: str = "--at") -> Linearization:
+def linearize(model: Model, at: Sequence[str] = (), option: str = "point") -> Linearization:
     """Linearize about the point given as NAME=VALUE texts (the rest at 0)."""
     return linearize_about(model, parse_assignments(model, at, option))
 
@@ -196,7 +196,7 @@ def bounded(seconds: int) -> Iterator[None]:
     def stop(signum: int, frame: object) -> None:
         raise LinearizeError(
             f"solving for the equilibria took longer than {seconds} s; give "
-            "numeric parameter values with --set"
+            "the parameters numeric values"
         )
 
     previous = signal.signal(signal.SIGALRM, stop)
@@ -209,7 +209,7 @@ def bounded(seconds: int) -> Iterator[None]:
 
 
 def equilibria(
-    model: Model, inputs: Sequence[str] = (), option: str = "--equilibrium"
+    model: Model, inputs: Sequence[str] = (), option: str = "inputs"
 ) -> tuple[Equilibrium, ...]:
     """The states where f(x, u0, d0) = 0 for the constant inputs given (the rest 0)."""
     form = model.state_space
@@ -222,7 +222,7 @@ def equilibria(
         raise LinearizeError(
             "the model is nonsmooth: its equilibria are not isolated roots "
             "(friction can hold a body anywhere in its stiction band); "
-            "linearize with --at instead",
+            "linearize about an operating point instead",
             Location(model.spec.file),
         )
     known: dict[sympy.Symbol, sympy.Expr] = {}
@@ -236,7 +236,7 @@ def equilibria(
     if len(unknown) > MAX_SOLVE_STATES:
         raise LinearizeError(
             f"{len(unknown)} states to solve for: more than "
-            f"{MAX_SOLVE_STATES}; linearize with --at at a point you know"
+            f"{MAX_SOLVE_STATES}; linearize about an operating point you know"
         )
     with bounded(SOLVE_SECONDS):
         solutions = sympy.solve(rest, unknown, dict=True) if rest else [{}]

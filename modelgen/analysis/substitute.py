@@ -1,9 +1,13 @@
-"""Limiting cases (Lecture 2 §10): ``--set b=0`` puts a parameter to a value or an expression of
-the other parameters before the model is analysed, e.g. the undamped oscillator."""
+"""Limiting cases (Lecture 2 §10): b = 0 puts a parameter to a value or an expression of the
+other parameters before the model is analysed, e.g. the undamped oscillator.
+
+``settings_map`` reads NAME=VALUE texts into the mapping the rest takes; ``source`` names where
+the texts come from (the CLI passes its flag) and labels their errors.
+"""
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import replace
 
 import sympy
@@ -16,8 +20,6 @@ from modelgen.expr.syntax import Equation, Name, Node, parse
 from modelgen.laws.derivation import Derivation
 from modelgen.spec.model import Parameter, Spec
 
-SET_LOCATION = Location("--set")
-
 
 def parameter_namespace(spec: Spec) -> Namespace:
     """The names a setting's value may use: the spec's parameters (and pi, t)."""
@@ -26,7 +28,7 @@ def parameter_namespace(spec: Spec) -> Namespace:
     )
 
 
-def parse_setting(text: str, spec: Spec, option: str = "--set") -> tuple[Parameter, sympy.Expr]:
+def parse_setting(text: str, spec: Spec, option: str) -> tuple[Parameter, sympy.Expr]:
     """'b=0' -> (the parameter b, 0); the value is parsed by modelgen's own parser."""
     where = Location(option)
     try:
@@ -111,9 +113,8 @@ def only_parameters(node: Node, text: str, spec: Spec, where: Location) -> None:
                 )
 
 
-def settings_map(
-    spec: Spec, settings: Sequence[str], option: str = "--set"
-) -> dict[sympy.Basic, sympy.Expr]:
+def settings_map(spec: Spec, settings: Sequence[str], option: str) -> dict[sympy.Basic, sympy.Expr]:
+    """Each NAME=VALUE of ``settings`` as parameter symbol -> value (``option`` labels errors)."""
     mapping: dict[sympy.Basic, sympy.Expr] = {}
     seen: set[str] = set()
     for text in settings:
@@ -128,12 +129,11 @@ def settings_map(
     return mapping
 
 
-def apply_settings(derivation: Derivation, settings: Sequence[str]) -> Derivation:
-    """The derivation with each NAME=VALUE of ``settings`` substituted into its residuals,
+def apply_settings(derivation: Derivation, mapping: Mapping[sympy.Basic, sympy.Expr]) -> Derivation:
+    """The derivation with each parameter of ``mapping`` put to its value in its residuals,
     outputs and free-body forces (a force that becomes zero drops out of its balance)."""
-    if not settings:
+    if not mapping:
         return derivation
-    mapping = settings_map(derivation.spec, settings)
 
     # subs, not xreplace: m(t) is replaced as a whole, and the result re-evaluates (0*q' -> 0).
     def put(expr: sympy.Expr) -> sympy.Expr:
@@ -162,16 +162,16 @@ def apply_settings(derivation: Derivation, settings: Sequence[str]) -> Derivatio
 
 
 def parameter_values(
-    spec: Spec, texts: Sequence[str] = (), option: str = "--param"
+    spec: Spec, given: Mapping[sympy.Basic, sympy.Expr] | None = None
 ) -> dict[sympy.Basic, sympy.Expr]:
-    """Numbers for parameters: the spec's nominal ``value``s, overridden by NAME=VALUE texts
-    (a value may use other parameters: b=2*sqrt(k*m))."""
+    """Numbers for parameters: the spec's nominal ``value``s, overridden by ``given`` (read by
+    ``settings_map``; a value may use other parameters: b = 2 sqrt(k m))."""
     values: dict[sympy.Basic, sympy.Expr] = {
         p.symbol: sympy.Float(p.value, 15)
         for p in spec.parameters
         if p.value is not None and p.definition is None
     }
-    values.update(settings_map(spec, texts, option))
+    values.update(given or {})
     for _ in range(len(values) + 1):
         values = {
             key: value.subs(values) if value.free_symbols else value

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
+from typing import Literal
 
 import sympy
 
@@ -132,8 +133,8 @@ def transfer_functions(
     if not model.derivation.outputs:
         raise TransferError("no transfer function: the spec declares no outputs", where)
     signals = [(symbols.signal(q.name), q.role) for q in (*spec.inputs, *spec.disturbances)]
-    chosen_signals = _choose(signals, inputs, "--input", lambda p: p[0].name)
-    chosen_outputs = _choose(list(model.derivation.outputs), outputs, "--output", lambda p: p[0])
+    chosen_signals = _choose(signals, inputs, "input", lambda p: p[0].name)
+    chosen_outputs = _choose(list(model.derivation.outputs), outputs, "output", lambda p: p[0])
     exact = {k: sympy.nsimplify(v, rational=True) for k, v in (values or {}).items()}
     unknowns = model.derivation.unknowns
     numeric = bool(values) and not any(
@@ -144,7 +145,7 @@ def transfer_functions(
         raise TransferError(
             f"{len(unknowns)} coupled unknowns: a symbolic transfer function "
             f"is limited to {MAX_SYMBOLIC_UNKNOWNS} (give all parameter values "
-            f"with --param for up to {MAX_NUMERIC_UNKNOWNS})",
+            f"for up to {MAX_NUMERIC_UNKNOWNS})",
             where,
         )
     residuals = [expand_linear(r.xreplace(exact)) for r in model.derivation.residuals]
@@ -175,20 +176,25 @@ def _dynamic(model: Model) -> set[sympy.Basic]:
     return {symbols.signal(n, k) for n in names for k in range(10)}
 
 
-def _choose(items: list, names: Sequence[str], option: str, name_of) -> list:  # type: ignore[no-untyped-def]
+class UnknownChoice(TransferError):
+    """An input or output named for a transfer function that the model does not have."""
+
+    def __init__(self, what: Literal["input", "output"], name: str, known: Sequence[str]) -> None:
+        from modelgen.errors import did_you_mean
+
+        self.what, self.name, self.known = what, name, tuple(known)
+        self.hint = f"{did_you_mean(name, known)}; choose from {', '.join(known) or '(none)'}"
+        super().__init__(f"unknown {what} '{name}'{self.hint}")
+
+
+def _choose(items: list, names: Sequence[str], what: Literal["input", "output"], name_of) -> list:  # type: ignore[no-untyped-def]
     if not names:
         return items
     known = [name_of(item) for item in items]
     chosen = []
     for name in names:
         if name not in known:
-            from modelgen.errors import did_you_mean
-
-            raise TransferError(
-                f"{option}: unknown name '{name}'{did_you_mean(name, known)}; "
-                f"choose from {', '.join(known) or '(none)'}",
-                Location(option),
-            )
+            raise UnknownChoice(what, name, known)
         chosen.append(items[known.index(name)])
     return chosen
 

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 import sys
 from typing import TYPE_CHECKING, Annotated
 
@@ -22,6 +23,7 @@ from modelgen.cli.app import (
     guarded,
     show_sections,
 )
+from modelgen.errors import Location, ModelgenError
 
 if TYPE_CHECKING:
     from modelgen.analysis.model import Model
@@ -38,9 +40,9 @@ ParamOption = Annotated[
 
 
 def _model(spec: str, settings: Many) -> Model:
-    from modelgen.api import build
+    from modelgen.cli.flags import model_with_settings
 
-    return build(spec, settings or ())
+    return model_with_settings(spec, settings or ())
 
 
 def _json(data: object, output: str | None) -> None:
@@ -115,7 +117,7 @@ def linearize(
 
         model = _model(spec, settings)
         if equilibrium or equilibria:
-            found = lin.equilibria(model, equilibrium or [])
+            found = lin.equilibria(model, equilibrium or [], "--equilibrium")
             given = ", ".join(equilibrium or []) or "every input 0"
             periodic = any(e.has(f) for e in model.state_space.f for f in _trig())
             if fmt is Format.json:
@@ -139,7 +141,7 @@ def linearize(
                     beyond.equilibria_sections(model, found, given, periodic), plain, output
                 )
             return EXIT_OK
-        linear = lin.linearize(model, at or [])
+        linear = lin.linearize(model, at or [], "--at")
         if fmt is Format.json:
             _json(beyond.linearization_json(model, linear), output)
         else:
@@ -188,12 +190,18 @@ def tf(
 
     def action() -> int:
         from modelgen.analysis.substitute import settings_map
-        from modelgen.analysis.transfer import transfer_functions
+        from modelgen.analysis.transfer import UnknownChoice, transfer_functions
         from modelgen.render import analyses as beyond
 
         model = _model(spec, settings)
         values = settings_map(model.spec, params or [], "--param") if params else None
-        found = transfer_functions(model, inputs or [], outputs or [], values)
+        try:
+            found = transfer_functions(model, inputs or [], outputs or [], values)
+        except UnknownChoice as error:
+            flag = f"--{error.what}"
+            raise ModelgenError(
+                f"{flag}: unknown name '{error.name}'{error.hint}", Location(flag)
+            ) from None
         if fmt is Format.json:
             _json(beyond.transfer_json(model, found), output)
         else:
@@ -219,14 +227,22 @@ def analog(
     """Write the analogous spec in another domain (Table 3: m↔J↔L, b↔b_θ↔R, k↔k_θ↔1/C)."""
 
     def action() -> int:
+        from modelgen.analysis.analogy.analogue import TargetError, same_structure
         from modelgen.analysis.analogy.analogue import analog as make
-        from modelgen.analysis.analogy.analogue import same_structure
+        from modelgen.analysis.analogy.table import DOMAINS
         from modelgen.api import build
         from modelgen.render.analyses import structure_lines
         from modelgen.spec.writer import spec_yaml
 
         model = _model(spec, [])
-        found = make(model, to)
+        if to not in DOMAINS:
+            raise ModelgenError(
+                f"--to must be one of {', '.join(DOMAINS)}, not '{to}'", Location("--to")
+            )
+        try:
+            found = make(model, to)
+        except TargetError as error:
+            raise ModelgenError(error.message, Location("--to")) from None
         emit(spec_yaml(found.spec), output)
         if output:
             twin = build(output)
@@ -290,13 +306,18 @@ def simulate(
 
     def action() -> int:
         from modelgen.analysis.simulate.response import require_sim
-        from modelgen.analysis.simulate.response import simulate as run
-        from modelgen.render.plot import plot_response
+        from modelgen.cli.flags import simulate_flags
+        from modelgen.render.plot import plot_format, plot_response
 
+        if plot and not plot_format(plot):
+            name = os.path.basename(plot)
+            raise ModelgenError(
+                f"--plot writes .png or .svg files, not '{name}'", Location("--plot")
+            )
         require_sim()
         model = _model(spec, settings)
         with _progress() as report:
-            result = run(
+            result = simulate_flags(
                 model, params or [], inputs or [], initial or [], t_end, samples, method, report
             )
         if csv or not plot:

@@ -64,11 +64,11 @@ def _report(
     spec: str, fmt: Format, plain_flag: bool, output: str | None, part: str, settings: Many
 ) -> None:
     def action() -> int:
-        from modelgen.api import build
+        from modelgen.cli.flags import model_with_settings
         from modelgen.render import json_output as json_render
         from modelgen.render import text as text_render
 
-        model = build(spec, settings or ())
+        model = model_with_settings(spec, settings or ())
         if fmt is Format.json:
             emit(getattr(json_render, f"{part}_json")(model), output)
         else:

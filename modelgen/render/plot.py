@@ -17,6 +17,12 @@ from modelgen.expr.printer import display_name
 FORMATS = ("png", "svg")
 
 
+def plot_format(path: str) -> str:
+    """The figure format a path asks for (png, svg), or "" when it is neither."""
+    extension = os.path.splitext(path)[1].lower().lstrip(".")
+    return extension if extension in FORMATS else ""
+
+
 def plot_response(
     columns: Sequence[str],
     rows: Sequence[Sequence[float]],
@@ -25,10 +31,11 @@ def plot_response(
     title: str,
 ) -> None:
     """Plot ``curves`` (column names) against t and write the figure to ``path``."""
-    extension = os.path.splitext(path)[1].lower().lstrip(".")
-    if extension not in FORMATS:
+    extension = plot_format(path)
+    if not extension:
         raise ModelgenError(
-            f"--plot writes .png or .svg files, not '{os.path.basename(path)}'", Location("--plot")
+            f"a plot is written as a .png or .svg file, not '{os.path.basename(path)}'",
+            Location(path),
         )
     try:
         import matplotlib

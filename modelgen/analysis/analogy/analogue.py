@@ -40,6 +40,11 @@ class Analogy:
     spec: SpecDocument  # the analogue, as a spec to write (spec.writer.spec_yaml)
 
 
+class TargetError(AnalogyError):
+    """A target domain the model has no analogue in (no location: the caller knows where the
+    target was written)."""
+
+
 def source_domain(model: Model) -> str:
     kinds = {type(e).domain for e in model.spec.elements}
     if kinds == {"electrical"}:
@@ -61,14 +66,10 @@ def source_domain(model: Model) -> str:
 
 def analog(model: Model, target: str) -> Analogy:
     if target not in DOMAINS:
-        raise AnalogyError(
-            f"--to must be one of {', '.join(DOMAINS)}, not '{target}'", Location("--to")
-        )
+        raise TargetError(f"the target domain must be one of {', '.join(DOMAINS)}, not '{target}'")
     source = source_domain(model)
     if source == target:
-        raise AnalogyError(
-            f"the model is already {target}; choose another domain", Location("--to")
-        )
+        raise TargetError(f"the model is already {target}; choose another domain")
     spec = model.spec
     if source == "electrical":
         check_circuit(model)

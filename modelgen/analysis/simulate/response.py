@@ -17,11 +17,11 @@ from typing import Any
 import sympy
 
 from modelgen.analysis.model import Model
-from modelgen.analysis.point import parse_assignments
-from modelgen.analysis.simulate.signals import InputSignal, parse_inputs
+from modelgen.analysis.simulate.signals import InputSignal
 from modelgen.analysis.substitute import parameter_values, unvalued
 from modelgen.errors import Location, ModelgenError
 from modelgen.expr import symbols
+from modelgen.spec.model import Spec
 
 PIECES = 20
 MAX_SAMPLES = 1_000_000
@@ -55,58 +55,96 @@ class Simulation:
         return "\n".join(lines) + "\n"
 
 
+class MissingValues(ModelgenError):
+    """Parameters the run needs that have no number (``names``)."""
+
+    def __init__(self, names: Sequence[str], location: Location | None) -> None:
+        super().__init__(f"no value for {', '.join(names)}: give each parameter a number", location)
+        self.names = tuple(names)
+
+
+class InitialValueError(ModelgenError):
+    """An initial condition that is not a number once the parameters have theirs."""
+
+    def __init__(self, name: str) -> None:
+        super().__init__(f"the initial value of {name} must be a number")
+        self.name = name
+
+
+def run_problem(t_end: float, samples: int, method: str) -> tuple[str, str] | None:
+    """Which of a run's end time ("t_end"), sample count ("samples") or method ("method")
+    cannot be used, and why; None when all can."""
+    if not (t_end > 0 and t_end < 1e12):
+        return "t_end", f"the end time must be positive (below 1e12 s), not {t_end}"
+    if not 2 <= samples <= MAX_SAMPLES:
+        return "samples", f"the number of samples must be from 2 to {MAX_SAMPLES}"
+    if method not in METHODS:
+        return "method", f"unknown method '{method}'; use one of {', '.join(METHODS)}"
+    return None
+
+
+def run_values(
+    spec: Spec, params: Mapping[sympy.Basic, sympy.Expr] | None
+) -> dict[sympy.Basic, sympy.Expr]:
+    """The parameters' numbers for a run: ``params`` over the spec's values, and each
+    time-varying parameter's definition in them."""
+    values = parameter_values(spec, params)
+    for parameter in spec.parameters:
+        if parameter.time_varying and parameter.definition is not None:
+            values.setdefault(parameter.symbol, parameter.definition.subs(values))
+    return values
+
+
+def valued_equations(
+    model: Model, values: Mapping[sympy.Basic, sympy.Expr]
+) -> tuple[list[sympy.Expr], list[sympy.Expr]]:
+    """f and h with the parameters' numbers in; MissingValues when some have none."""
+    spec, form = model.spec, model.state_space
+    where = Location(spec.file)
+    f = [e.subs(values) for e in form.f]
+    h = [e.subs(values) for e in form.h]
+    missing = unvalued(spec, values, [*form.f, *form.h])
+    if missing:
+        raise MissingValues(missing, where)
+    known = {state.symbol for state in form.states} | {*form.inputs, *form.disturbances}
+    stray = set().union(*(e.free_symbols for e in (*f, *h))) - known - {symbols.t}
+    if stray:
+        raise ModelgenError(
+            f"cannot simulate: {', '.join(sorted(map(str, stray)))} has no value", where
+        )
+    return f, h
+
+
 def simulate(
     model: Model,
-    params: Sequence[str] = (),
-    inputs: Sequence[str] = (),
-    initial: Sequence[str] = (),
+    params: Mapping[sympy.Basic, sympy.Expr] | None = None,
+    inputs: Mapping[str, InputSignal] | None = None,
+    initial: Mapping[sympy.Symbol, sympy.Expr] | None = None,
     t_end: float = 10.0,
     samples: int = 501,
     method: str = "LSODA",
     progress: Callable[[float], None] | None = None,
 ) -> Simulation:
+    """The response from ``initial`` (state meaning -> value; the rest 0) to ``inputs`` (by
+    name; the rest 0), with ``params`` over the spec's values (``settings_map``,
+    ``parse_inputs`` and ``parse_assignments`` read them from NAME=VALUE texts)."""
     numpy, integrate = require_sim()
     spec, form = model.spec, model.state_space
     where = Location(spec.file)
-    if not (t_end > 0 and t_end < 1e12):
-        raise ModelgenError(f"--t must be a positive end time, not {t_end}", Location("--t"))
-    if not 2 <= samples <= MAX_SAMPLES:
-        raise ModelgenError(f"--samples must be from 2 to {MAX_SAMPLES}", Location("--samples"))
-    if method not in METHODS:
-        raise ModelgenError(
-            f"unknown method '{method}'; use one of {', '.join(METHODS)}", Location("--method")
-        )
-    values = parameter_values(spec, params)
-    for parameter in spec.parameters:
-        if parameter.time_varying and parameter.definition is not None:
-            values.setdefault(parameter.symbol, parameter.definition.subs(values))
-    f = [e.subs(values) for e in form.f]
-    h = [e.subs(values) for e in form.h]
-    missing = unvalued(spec, values, [*form.f, *form.h])
-    if missing:
-        raise ModelgenError(
-            f"no value for {', '.join(missing)}: give each with --param "
-            f"(e.g. --param {missing[0]}=1)",
-            where,
-        )
+    problem = run_problem(t_end, samples, method)
+    if problem is not None:
+        raise ModelgenError(problem[1])
+    values = run_values(spec, params)
+    f, h = valued_equations(model, values)
     x = [state.symbol for state in form.states]
     w = [*form.inputs, *form.disturbances]
-    stray = set().union(*(e.free_symbols for e in (*f, *h))) - set(x) - set(w) - {symbols.t}
-    if stray:
-        raise ModelgenError(
-            f"cannot simulate: {', '.join(sorted(map(str, stray)))} has no value", where
-        )
-    signals = parse_inputs(spec, inputs, values)
-    start = parse_assignments(
-        model, initial, "--ic", allowed=[state.meaning for state in form.states]
-    )
+    signals = dict(inputs or {})
+    start = dict(initial or {})
     x0 = []
     for state in form.states:
         value = start.get(state.meaning, sympy.S.Zero).subs(values)
         if not value.is_number:
-            raise ModelgenError(
-                f"--ic {state.meaning.name}: the value must be a number", Location("--ic")
-            )
+            raise InitialValueError(state.meaning.name)
         x0.append(float(value))
     notes: list[str] = []
     jumps = _jumps(f, x, w, signals, notes)
@@ -202,7 +240,7 @@ def _jumps(
                     f"{symbol.name} enters the state equations, so a "
                     f"{signal.kind} in {name} would need a derivative of an "
                     "impulse; use a smooth signal (sine or an expression)",
-                    Location("--input"),
+                    signal.where,
                 )
             if not area:
                 continue
@@ -211,7 +249,7 @@ def _jumps(
                 raise ModelgenError(
                     f"{symbol.name} enters the state equations nonlinearly; "
                     f"a {signal.kind} in {name} has no defined response",
-                    Location("--input"),
+                    signal.where,
                 )
             result.append((signal.start, numpy.array([float(g) * area for g in gain])))
             notes.append(

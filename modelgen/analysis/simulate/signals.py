@@ -38,6 +38,7 @@ class InputSignal:
     start: float = 0.0
     area: float = 0.0  # of an impulse at ``start``
     text: str = ""
+    where: Location | None = None  # where it was written (the CLI's flag), for its errors
 
     def value(self, t_after: bool) -> sympy.Expr:
         return self.after if t_after else self.before
@@ -51,8 +52,9 @@ def parse_inputs(
     spec: Spec,
     texts: Sequence[str],
     values: Mapping[sympy.Basic, sympy.Expr],
-    option: str = "--input",
+    option: str,
 ) -> dict[str, InputSignal]:
+    """Each NAME=SIGNAL of ``texts`` by input name (``option`` labels errors: the CLI's flag)."""
     where = Location(option)
     names = [q.name for q in (*spec.inputs, *spec.disturbances)]
     result: dict[str, InputSignal] = {}
@@ -108,7 +110,7 @@ def _signal(
             raise error.at(where) from None
         if not value.is_number or not value.is_real:
             raise ExprError(
-                f"the {what} of {kind} must be a number (give the parameters it uses with --param)",
+                f"the {what} of {kind} must be a number (give the parameters it uses values)",
                 text,
                 arg.start,
                 arg.end,
@@ -129,7 +131,7 @@ def _signal(
                 node.end,
             ).at(where)
         return InputSignal(
-            name, "constant" if expr.is_number else "expression", expr, expr, text=text
+            name, "constant" if expr.is_number else "expression", expr, expr, text=text, where=where
         )
     labels, defaults = KINDS[kind]
     if len(args) > len(labels):
@@ -146,10 +148,14 @@ def _signal(
             where
         )
     if kind == "step":
-        return InputSignal(name, kind, sympy.S.Zero, sympy.Float(a[0]), a[1], text=text)
+        return InputSignal(
+            name, kind, sympy.S.Zero, sympy.Float(a[0]), a[1], text=text, where=where
+        )
     if kind == "impulse":
-        return InputSignal(name, kind, sympy.S.Zero, sympy.S.Zero, a[1], a[0], text=text)
+        return InputSignal(
+            name, kind, sympy.S.Zero, sympy.S.Zero, a[1], a[0], text=text, where=where
+        )
     if kind == "sine":
         wave = sympy.Float(a[0]) * sympy.sin(sympy.Float(a[1]) * t + sympy.Float(a[2]))
-        return InputSignal(name, kind, wave, wave, text=text)
-    return InputSignal(name, kind, sympy.Float(a[0]), sympy.Float(a[0]), text=text)
+        return InputSignal(name, kind, wave, wave, text=text, where=where)
+    return InputSignal(name, kind, sympy.Float(a[0]), sympy.Float(a[0]), text=text, where=where)
