@@ -65,14 +65,14 @@ def _report(
 ) -> None:
     def action() -> int:
         from modelgen.cli.flags import model_with_settings
-        from modelgen.render import json_output as json_render
-        from modelgen.render import text as text_render
+        from modelgen.render.formats import FORMATS
 
         model = model_with_settings(spec, settings or ())
-        if fmt is Format.json:
-            emit(getattr(json_render, f"{part}_json")(model), output)
+        rendered = FORMATS[fmt.value].render(model, part)
+        if isinstance(rendered, str):
+            emit(rendered, output)
         else:
-            show_sections(getattr(text_render, f"{part}_sections")(model), plain_flag, output)
+            show_sections(rendered, plain_flag, output)
         return EXIT_OK
 
     guarded(action)

@@ -27,10 +27,10 @@ def latex(
 
     def action() -> int:
         from modelgen.api import build
-        from modelgen.render.latex_document import equations_latex, standalone_latex
+        from modelgen.render.formats import FORMATS
 
         model = build(spec)
-        emit(standalone_latex(model) if standalone else equations_latex(model), output)
+        emit(FORMATS["latex"].render(model, "document" if standalone else "equations"), output)
         return EXIT_OK
 
     guarded(action)
