@@ -181,7 +181,7 @@ def parameter_values(
 
 
 def unvalued(
-    spec: Spec, values: dict[sympy.Basic, sympy.Expr], exprs: Sequence[sympy.Expr]
+    spec: Spec, values: Mapping[sympy.Basic, sympy.Expr], exprs: Sequence[sympy.Expr]
 ) -> list[str]:
     """The parameters the expressions use that still have no number."""
     names = []

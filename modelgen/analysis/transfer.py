@@ -19,6 +19,7 @@ from modelgen.analysis.model import Model
 from modelgen.analysis.terms import expand_linear
 from modelgen.errors import Location, ModelgenError
 from modelgen.expr import symbols
+from modelgen.spec.model import Role
 
 s = sympy.Symbol("s")
 MAX_SYMBOLIC_UNKNOWNS = 4
@@ -33,7 +34,7 @@ class TransferError(ModelgenError):
 class Transfer:
     output: str
     signal: sympy.Symbol  # the input or disturbance
-    role: str  # "input" or "disturbance"
+    role: Role  # "input" or "disturbance"
     numerator: sympy.Poly
     denominator: sympy.Poly
 
@@ -183,7 +184,7 @@ class UnknownChoice(TransferError):
         from modelgen.errors import did_you_mean
 
         self.what, self.name, self.known = what, name, tuple(known)
-        self.hint = f"{did_you_mean(name, known)}; choose from {', '.join(known) or '(none)'}"
+        self.hint = f"{did_you_mean(name, list(known))}; choose from {', '.join(known) or '(none)'}"
         super().__init__(f"unknown {what} '{name}'{self.hint}")
 
 
@@ -213,7 +214,7 @@ def _laplace(expr: sympy.Expr, name: str) -> sympy.Expr:
 
 
 def _lowest(
-    name: str, signal: sympy.Symbol, role: str, numerator: sympy.Expr, denominator: sympy.Expr
+    name: str, signal: sympy.Symbol, role: Role, numerator: sympy.Expr, denominator: sympy.Expr
 ) -> Transfer:
     top = sympy.Poly(numerator, s)
     bottom = sympy.Poly(denominator, s)

@@ -30,7 +30,7 @@ def latex(
         from modelgen.render.formats import FORMATS
 
         model = build(spec)
-        emit(FORMATS["latex"].render(model, "document" if standalone else "equations"), output)
+        emit(FORMATS["latex"].text(model, "document" if standalone else "equations"), output)
         return EXIT_OK
 
     guarded(action)

@@ -27,6 +27,12 @@ class OutputFormat:
         """The part of the model in this format (a KeyError names a part it lacks)."""
         return self.parts[part](model)
 
+    def text(self, model: Model, part: str) -> str:
+        """A part that is finished text (every part of json and latex)."""
+        rendered = self.render(model, part)
+        assert isinstance(rendered, str), f"{self.name} {part} is sections, not text"
+        return rendered
+
 
 FORMATS: dict[str, OutputFormat] = {
     "text": OutputFormat(

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from typing import cast
+
 from modelgen.errors import ErrorList, Location, SpecError, did_you_mean
 from modelgen.expr import symbols
 from modelgen.expr.namespace import Entry, Namespace, parameter_entry, signal_entry
@@ -17,18 +19,20 @@ from modelgen.spec.fields import (
 from modelgen.spec.model import (
     DOMAINS,
     Coordinate,
+    Domain,
     GivenEquation,
     Mistake,
     Output,
     Parameter,
     Quantity,
+    Role,
     Signal,
     Spec,
 )
 from modelgen.spec.yamltree import YNode, read_tree
 
 MAX_DERIVATIVE = 9
-_SECTION_ROLE = {
+_SECTION_ROLE: dict[str, Role] = {
     "parameters": "parameter",
     "inputs": "input",
     "disturbances": "disturbance",
@@ -120,7 +124,7 @@ class SpecLoader(ElementReader):
             name=name,
             file=self.file,
             description=description,
-            domain=domain,
+            domain=cast(Domain, domain),  # checked against DOMAINS above
             objective=objective,
             includes=includes,
             excludes=excludes,
@@ -282,7 +286,7 @@ class SpecLoader(ElementReader):
                     positive=self.text(fields.get("positive"), "positive"),
                     inertia=inertia,
                     velocity=velocity,
-                    domain=own_domain,
+                    domain=cast(Domain, own_domain),  # a choice of the coordinate's schema
                 )
             )
         return tuple(result)

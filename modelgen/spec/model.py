@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Literal
 
 import sympy
 
@@ -14,6 +14,9 @@ if TYPE_CHECKING:
     from modelgen.elements.base import Element
 
 DOMAINS = ("translational", "rotational", "electrical", "mixed", "generic")
+Domain = Literal["translational", "rotational", "electrical", "mixed", "generic"]
+# The roles of the lecture's Table 1 a declared name plays.
+Role = Literal["parameter", "input", "disturbance", "reference", "coordinate"]
 ROLES = ("parameter", "input", "disturbance", "reference", "coordinate", "output")
 
 
@@ -22,7 +25,7 @@ class Quantity:
     """A declared name in one of the roles of the lecture's Table 1."""
 
     name: str
-    role: str
+    role: Role
     description: str = ""
     unit: str = ""
     loc: Location = field(default=Location("<spec>"), compare=False)
@@ -52,7 +55,7 @@ class Coordinate(Quantity):
     positive: str = ""  # the sign convention, in words (right, up, counterclockwise)
     inertia: sympy.Expr | None = None
     velocity: str = ""  # the name of its rate (v, omega, i), used when modelled in velocity
-    domain: str = "generic"
+    domain: Domain = "generic"
 
 
 @dataclass(frozen=True)
@@ -89,7 +92,7 @@ class Spec:
     name: str
     file: str
     description: str = ""
-    domain: str = "generic"
+    domain: Domain = "generic"
     objective: str = ""
     includes: tuple[str, ...] = ()
     excludes: tuple[str, ...] = ()

@@ -11,6 +11,8 @@ import json
 import re
 from dataclasses import dataclass
 
+from modelgen.spec.model import Domain
+
 # A field's value is text, True or a list of names; None (or "") leaves the field out.
 Fields = tuple[tuple[str, object], ...]
 Entry = tuple[str, Fields]  # a named entry of a section: (name, its fields)
@@ -28,7 +30,7 @@ class SpecDocument:
     comments: tuple[str, ...]
     name: str
     description: str
-    domain: str
+    domain: Domain
     assumptions: tuple[str, ...]
     parameters: tuple[Entry, ...]
     inputs: tuple[Entry, ...]

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import re
 from collections.abc import Sequence
+from typing import cast
 
 import sympy
 
@@ -23,7 +24,7 @@ from modelgen.analysis.model import Model
 from modelgen.analysis.units.dimension import UnitError, parse_unit
 from modelgen.elements.base import Element
 from modelgen.expr import symbols
-from modelgen.spec.model import Signal
+from modelgen.spec.model import Domain, Signal
 from modelgen.spec.writer import Entry, Fields, SpecDocument, fields
 
 _WORDS = {
@@ -80,7 +81,7 @@ def analogue_document(
         ),
         name=f"{spec.name}_{target}",
         description=f"{target.capitalize()} analogue of {spec.name}",
-        domain=target,
+        domain=cast(Domain, target),  # one of DOMAINS (analogue.analog checks it)
         assumptions=tuple(assumptions),
         parameters=_parameters(model, target, names, mapping, roles),
         inputs=_signals(spec.inputs, source, target),

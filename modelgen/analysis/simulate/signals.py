@@ -10,6 +10,7 @@ from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
+from typing import Literal
 
 import sympy
 
@@ -29,10 +30,13 @@ KINDS: dict[str, tuple[tuple[str, ...], tuple[float, ...]]] = {
 }
 
 
+SignalKind = Literal["step", "impulse", "sine", "constant", "expression"]
+
+
 @dataclass(frozen=True)
 class InputSignal:
     name: str
-    kind: str  # step, impulse, sine, constant, expression
+    kind: SignalKind
     before: sympy.Expr  # the signal for t < start
     after: sympy.Expr  # and for t >= start
     start: float = 0.0
@@ -149,13 +153,15 @@ def _signal(
         )
     if kind == "step":
         return InputSignal(
-            name, kind, sympy.S.Zero, sympy.Float(a[0]), a[1], text=text, where=where
+            name, "step", sympy.S.Zero, sympy.Float(a[0]), a[1], text=text, where=where
         )
     if kind == "impulse":
         return InputSignal(
-            name, kind, sympy.S.Zero, sympy.S.Zero, a[1], a[0], text=text, where=where
+            name, "impulse", sympy.S.Zero, sympy.S.Zero, a[1], a[0], text=text, where=where
         )
     if kind == "sine":
         wave = sympy.Float(a[0]) * sympy.sin(sympy.Float(a[1]) * t + sympy.Float(a[2]))
-        return InputSignal(name, kind, wave, wave, text=text, where=where)
-    return InputSignal(name, kind, sympy.Float(a[0]), sympy.Float(a[0]), text=text, where=where)
+        return InputSignal(name, "sine", wave, wave, text=text, where=where)
+    return InputSignal(
+        name, "constant", sympy.Float(a[0]), sympy.Float(a[0]), text=text, where=where
+    )

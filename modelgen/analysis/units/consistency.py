@@ -16,13 +16,13 @@ from modelgen.analysis.units.dimension_of import DimensionConflict, Dimensions
 from modelgen.errors import ErrorList, ModelgenError, SpecError
 from modelgen.expr import symbols
 from modelgen.expr.printer import SyntaxPrinter
-from modelgen.spec.model import Spec
+from modelgen.spec.model import Role, Spec
 
 
 @dataclass(frozen=True)
 class Declared:
     name: str
-    role: str
+    role: Role
     unit: str
     dimension: Dimension
 
