@@ -42,8 +42,54 @@ class SignedSums:
     def _group(self, text: str) -> str:
         return f"({text})"
 
-    def _positive_product(self, coefficient: sympy.Expr, rest: sympy.Expr) -> str:
+    name_order: dict[str, int]
+
+    def _factor_key(self, factor: sympy.Expr) -> tuple[int, int, str]:
+        """Factors in the spec's declaration order (m g l), text and LaTeX alike."""
+        base = factor.base if factor.is_Pow else factor
+        if isinstance(base, sympy.Symbol):
+            name = base.name.rstrip("'")
+            return (0, self.name_order.get(name, 10_000), base.name)
+        if isinstance(base, sympy.Function) and base.args == (symbols.t,):
+            return (0, self.name_order.get(type(base).__name__, 10_000), str(base))
+        # Anything else keeps its place: sympy's own argument order is fixed and deterministic,
+        # and the sort is stable.
+        return (1, 0, "")
+
+    def _product_parts(
+        self, coefficient: sympy.Expr, numerator: list[sympy.Expr], denominator: list[sympy.Expr]
+    ) -> tuple[list[str], list[str]]:
+        """The printed factors above and below the bar (the coefficient not yet in)."""
         raise NotImplementedError
+
+    def _join_product(self, top: list[str], bottom: list[str]) -> str:
+        raise NotImplementedError
+
+    def _positive_product(self, coefficient: sympy.Expr, rest: sympy.Expr) -> str:
+        """A product with a positive coefficient: the factors with negative powers go below the
+        bar, each side in declaration order, the coefficient's numerator and denominator first
+        on each side (k/m, 2 g/l); subclasses print the factors and the bar."""
+        numerator: list[sympy.Expr] = []
+        denominator: list[sympy.Expr] = []
+        for factor in sympy.Mul.make_args(rest):
+            if factor.is_Pow and factor.exp.is_Rational and factor.exp.is_negative:
+                exponent = factor.exp
+                denominator.append(
+                    factor.base if exponent == -1 else sympy.Pow(factor.base, -exponent)
+                )
+            elif factor != 1:
+                numerator.append(factor)
+        numerator.sort(key=self._factor_key)
+        denominator.sort(key=self._factor_key)
+        top, bottom = self._product_parts(coefficient, numerator, denominator)
+        if coefficient.is_Rational:
+            if coefficient.p != 1 or not top:
+                top.insert(0, str(coefficient.p))
+            if coefficient.q != 1:
+                bottom.insert(0, str(coefficient.q))
+        elif coefficient != 1:
+            top.insert(0, self._print(coefficient))  # type: ignore[attr-defined]
+        return self._join_product(top, bottom)
 
     def _print_Add(self, expr: sympy.Expr, order: str | None = None) -> str:
         parts = []
@@ -77,17 +123,6 @@ class SyntaxPrinter(SignedSums, StrPrinter):
         self.display = display
         self.times = " " if display else "*"
         self._memo: dict[sympy.Expr, str] = {}
-
-    def _factor_key(self, factor: sympy.Expr) -> tuple[int, int, str]:
-        base = factor.base if factor.is_Pow else factor
-        if isinstance(base, sympy.Symbol):
-            name = base.name.rstrip("'")
-            return (0, self.name_order.get(name, 10_000), base.name)
-        if isinstance(base, sympy.Function) and base.args == (symbols.t,):
-            return (0, self.name_order.get(type(base).__name__, 10_000), str(base))
-        # Anything else keeps its place: sympy's own argument order is fixed and deterministic,
-        # and the sort is stable.
-        return (1, 0, "")
 
     def _print_Symbol(self, expr: sympy.Symbol) -> str:
         return display_name(expr.name) if self.display else expr.name
@@ -162,28 +197,12 @@ class SyntaxPrinter(SignedSums, StrPrinter):
             text = self._memo[expr] = super().doprint(expr)
         return text
 
-    def _positive_product(self, coefficient: sympy.Expr, rest: sympy.Expr) -> str:
-        numerator: list[sympy.Expr] = []
-        denominator: list[sympy.Expr] = []
-        for factor in sympy.Mul.make_args(rest):
-            if factor.is_Pow and factor.exp.is_Rational and factor.exp.is_negative:
-                exponent = factor.exp
-                denominator.append(
-                    factor.base if exponent == -1 else sympy.Pow(factor.base, -exponent)
-                )
-            elif factor != 1:
-                numerator.append(factor)
-        numerator.sort(key=self._factor_key)
-        denominator.sort(key=self._factor_key)
-        top = [self._factor(factor) for factor in numerator]
-        bottom = [self._factor(factor) for factor in denominator]
-        if coefficient.is_Rational:
-            if coefficient.p != 1 or not top:
-                top.insert(0, str(coefficient.p))
-            if coefficient.q != 1:
-                bottom.insert(0, str(coefficient.q))
-        elif coefficient != 1:
-            top.insert(0, self._print(coefficient))
+    def _product_parts(
+        self, coefficient: sympy.Expr, numerator: list[sympy.Expr], denominator: list[sympy.Expr]
+    ) -> tuple[list[str], list[str]]:
+        return [self._factor(f) for f in numerator], [self._factor(f) for f in denominator]
+
+    def _join_product(self, top: list[str], bottom: list[str]) -> str:
         text = self.times.join(top)
         if bottom:
             below = self.times.join(bottom)

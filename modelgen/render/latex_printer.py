@@ -19,7 +19,7 @@ from modelgen.analysis.canonical import ODE
 from modelgen.analysis.model import Model
 from modelgen.analysis.statespace import Matrix
 from modelgen.analysis.terms import Term, join_terms, signed_coefficient, split_terms
-from modelgen.expr.printer import SignedSums, SyntaxPrinter
+from modelgen.expr.printer import SignedSums
 from modelgen.expr.syntax import GREEK
 from modelgen.render.latex_escape import escape_text
 
@@ -72,8 +72,7 @@ class ModelLatexPrinter(SignedSums, LatexPrinter):
 
     def __init__(self, order: Mapping[str, int] | None = None) -> None:
         super().__init__({"order": "none", "fold_func_brackets": True})
-        # The text printer's factor order, so that LaTeX and text products read alike.
-        self._factor_key = SyntaxPrinter(order)._factor_key
+        self.name_order = dict(order or {})  # the factor order, shared with the text printer
 
     def _print_Symbol(self, expr: sympy.Symbol, style: str = "plain") -> str:
         return latex_name(expr.name)
@@ -121,16 +120,9 @@ class ModelLatexPrinter(SignedSums, LatexPrinter):
     def _group(self, text: str) -> str:
         return rf"\left({text}\right)"
 
-    def _positive_product(self, coefficient: sympy.Expr, rest: sympy.Expr) -> str:
-        numerator: list[sympy.Expr] = []
-        denominator: list[sympy.Expr] = []
-        for factor in sympy.Mul.make_args(rest):
-            if factor.is_Pow and factor.exp.is_Rational and factor.exp.is_negative:
-                denominator.append(sympy.Pow(factor.base, -factor.exp))
-            elif factor != 1:
-                numerator.append(factor)
-        numerator.sort(key=self._factor_key)
-        denominator.sort(key=self._factor_key)
+    def _product_parts(
+        self, coefficient: sympy.Expr, numerator: list[sympy.Expr], denominator: list[sympy.Expr]
+    ) -> tuple[list[str], list[str]]:
         # A fraction bar groups: \frac{k_{s} + k_{t}}{m_{u}} needs no parentheses.
         alone = len(numerator) == 1 and coefficient == 1 and bool(denominator)
         top = [
@@ -143,13 +135,9 @@ class ModelLatexPrinter(SignedSums, LatexPrinter):
             self._print(f) if single else self.parenthesize(f, PRECEDENCE["Mul"], strict=False)
             for f in denominator
         ]
-        if coefficient.is_Rational:
-            if coefficient.p != 1 or not top:
-                top.insert(0, str(coefficient.p))
-            if coefficient.q != 1:
-                bottom.insert(0, str(coefficient.q))
-        elif coefficient != 1:
-            top.insert(0, self._print(coefficient))
+        return top, bottom
+
+    def _join_product(self, top: list[str], bottom: list[str]) -> str:
         text = " ".join(top)
         return rf"\frac{{{text}}}{{{' '.join(bottom)}}}" if bottom else text
 
