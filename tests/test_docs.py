@@ -57,3 +57,14 @@ def test_bundled_models_are_listed_in_readme() -> None:
     for file in os.listdir(ROOT / "models"):
         if file.endswith(".yaml"):
             assert f"`{file[:-5]}`" in text, file
+
+
+def test_architecture_page_is_current() -> None:
+    spec = importlib.util.spec_from_file_location(
+        "make_architecture", ROOT / "scripts" / "make_architecture.py"
+    )
+    assert spec is not None and spec.loader is not None
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    current = (ROOT / "docs" / "architecture.md").read_text(encoding="utf-8")
+    assert module.page() == current, "run: python scripts/make_architecture.py"
