@@ -20,7 +20,9 @@ LAYERS = (
     ("spec", ("modelgen.spec",)),
     ("laws", ("modelgen.laws",)),
     ("analysis", ("modelgen.analysis",)),
-    ("render | check", ("modelgen.render", "modelgen.check")),
+    ("render", ("modelgen.render",)),
+    # check words its feedback with render's phrasing of the classification (render.reasons).
+    ("check", ("modelgen.check",)),
     ("api", ("modelgen.api",)),
     ("cli", ("modelgen.cli",)),
 )
