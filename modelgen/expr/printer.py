@@ -168,8 +168,7 @@ class SyntaxPrinter(SignedSums, StrPrinter):
             precedence(base) <= PRECEDENCE["Pow"]
             or base.is_Pow
             or (base.is_Number and base.is_negative)
-            or (base.is_Rational
-            and base.q != 1)
+            or (base.is_Rational and base.q != 1)
         ):
             base_text = f"({base_text})"
         exponent_text = self._print(exponent)
