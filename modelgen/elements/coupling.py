@@ -24,7 +24,7 @@ import sympy
 
 from modelgen.elements.base import Element, FieldSpec, register
 from modelgen.elements.electrical import NAME, NODES, CircuitElement
-from modelgen.elements.mechanical import End
+from modelgen.elements.pathway import End
 from modelgen.errors import Location, SpecError
 from modelgen.expr import symbols
 from modelgen.expr.printer import to_display, to_text

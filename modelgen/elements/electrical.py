@@ -26,7 +26,7 @@ from typing import Any, ClassVar
 import sympy
 
 from modelgen.elements.base import Element, FieldSpec, register
-from modelgen.elements.mechanical import DELTA
+from modelgen.elements.pathway import DELTA
 from modelgen.errors import Location, SpecError
 from modelgen.expr import symbols
 from modelgen.expr.printer import to_display
@@ -94,20 +94,72 @@ class CircuitElement(Element):
         raise NotImplementedError
 
 
-def _law_uses(law: sympy.Expr, allowed: sympy.Symbol, loc: Location, what: str) -> None:
-    other = _CURRENT if allowed == _CHARGE else _CHARGE
-    if law.has(other):
-        raise SpecError(
-            f"{what} is a function of {allowed.name} only "
-            f"({'the charge' if allowed == _CHARGE else 'the current'}), "
-            f"not of {other.name}",
-            loc,
-        )
+@dataclass(frozen=True)
+class LinearOrLawBranch(CircuitElement):
+    """A resistor or capacitor: a linear value, or a nonlinear voltage ``law``.
+
+    The law is written in one stretch variable (see the module docstring): delta' for a
+    resistor, delta for a capacitor. The node method needs the current from the voltage, which
+    only the linear element gives.
+    """
+
+    coefficient: ClassVar[str]  # the field of the linear value: "R" or "C"
+    law_order: ClassVar[int]  # 0: v = f(delta), the charge; 1: v = R(delta'), the current
+    law_form: ClassVar[str]  # the law in words: "v = R(i)"
+    exclusive: ClassVar[tuple[str, ...]]
+
+    law: sympy.Expr | None = None
+
+    def check(self) -> None:
+        if self.law is None:
+            return
+        allowed, other = (_CHARGE, _CURRENT) if self.law_order == 0 else (_CURRENT, _CHARGE)
+        if self.law.has(other):
+            raise SpecError(
+                f"the law of {self.kind} {self.name} is a function of {allowed.name} only "
+                f"({'the charge' if self.law_order == 0 else 'the current'}), "
+                f"not of {other.name}",
+                self.loc,
+            )
+
+    def characteristic(self) -> sympy.Expr:
+        """The linear value (R or C) or the law."""
+        value = self.law if self.law is not None else getattr(self, self.coefficient)
+        assert isinstance(value, sympy.Expr)
+        return value
+
+    @property
+    def label(self) -> str:
+        return f"{self.kind} {self.name} ({to_display(self.characteristic())})"
+
+    def voltage(self, charge: sympy.Expr, current: sympy.Expr, rate: sympy.Expr) -> sympy.Expr:
+        if self.law is not None:
+            return self.law.xreplace(
+                {symbols.signal(DELTA, self.law_order): (charge, current)[self.law_order]}
+            )
+        return self.linear_voltage(self.characteristic(), charge, current)
+
+    def current(self, flux: sympy.Expr, voltage: sympy.Expr, rate: sympy.Expr) -> sympy.Expr:
+        if self.law is not None:
+            raise SpecError(
+                f"{self.kind} {self.name} is given by a law {self.law_form}, which the node "
+                "method cannot turn into a current; use method: loop",
+                self.loc,
+            )
+        return self.linear_current(self.characteristic(), voltage, rate)
+
+    @staticmethod
+    def linear_voltage(value: sympy.Expr, charge: sympy.Expr, current: sympy.Expr) -> sympy.Expr:
+        raise NotImplementedError
+
+    @staticmethod
+    def linear_current(value: sympy.Expr, voltage: sympy.Expr, rate: sympy.Expr) -> sympy.Expr:
+        raise NotImplementedError
 
 
 @register
 @dataclass(frozen=True)
-class Resistor(CircuitElement):
+class Resistor(LinearOrLawBranch):
     kind = "resistor"
     letter = "R"
     summary = (
@@ -133,34 +185,19 @@ class Resistor(CircuitElement):
         "between": ["a", "b"],
     }
     exclusive = ("R", "law")
+    coefficient = "R"
+    law_order = 1
+    law_form = "v = R(i)"
 
     R: sympy.Expr | None = None
-    law: sympy.Expr | None = None
 
-    def check(self) -> None:
-        if self.law is not None:
-            _law_uses(self.law, _CURRENT, self.loc, f"the law of resistor {self.name}")
+    @staticmethod
+    def linear_voltage(value: sympy.Expr, charge: sympy.Expr, current: sympy.Expr) -> sympy.Expr:
+        return value * current
 
-    @property
-    def label(self) -> str:
-        value = self.law if self.law is not None else self.R
-        return f"resistor {self.name} ({to_display(value)})"
-
-    def voltage(self, charge: sympy.Expr, current: sympy.Expr, rate: sympy.Expr) -> sympy.Expr:
-        if self.law is not None:
-            return self.law.xreplace({_CURRENT: current})
-        assert self.R is not None
-        return self.R * current
-
-    def current(self, flux: sympy.Expr, voltage: sympy.Expr, rate: sympy.Expr) -> sympy.Expr:
-        if self.law is not None:
-            raise SpecError(
-                f"resistor {self.name} is given by a law v = R(i), which the node "
-                "method cannot turn into a current; use method: loop",
-                self.loc,
-            )
-        assert self.R is not None
-        return voltage / self.R
+    @staticmethod
+    def linear_current(value: sympy.Expr, voltage: sympy.Expr, rate: sympy.Expr) -> sympy.Expr:
+        return voltage / value
 
 
 @register
@@ -193,7 +230,7 @@ class Inductor(CircuitElement):
 
 @register
 @dataclass(frozen=True)
-class Capacitor(CircuitElement):
+class Capacitor(LinearOrLawBranch):
     kind = "capacitor"
     letter = "C"
     quantities = ("v", "i", "q")
@@ -220,34 +257,19 @@ class Capacitor(CircuitElement):
         "between": ["c", "ground"],
     }
     exclusive = ("C", "law")
+    coefficient = "C"
+    law_order = 0
+    law_form = "v = f(q)"
 
     C: sympy.Expr | None = None
-    law: sympy.Expr | None = None
 
-    def check(self) -> None:
-        if self.law is not None:
-            _law_uses(self.law, _CHARGE, self.loc, f"the law of capacitor {self.name}")
+    @staticmethod
+    def linear_voltage(value: sympy.Expr, charge: sympy.Expr, current: sympy.Expr) -> sympy.Expr:
+        return charge / value
 
-    @property
-    def label(self) -> str:
-        value = self.law if self.law is not None else self.C
-        return f"capacitor {self.name} ({to_display(value)})"
-
-    def voltage(self, charge: sympy.Expr, current: sympy.Expr, rate: sympy.Expr) -> sympy.Expr:
-        if self.law is not None:
-            return self.law.xreplace({_CHARGE: charge})
-        assert self.C is not None
-        return charge / self.C
-
-    def current(self, flux: sympy.Expr, voltage: sympy.Expr, rate: sympy.Expr) -> sympy.Expr:
-        if self.law is not None:
-            raise SpecError(
-                f"capacitor {self.name} is given by a law v = f(q), which the node "
-                "method cannot turn into a current; use method: loop",
-                self.loc,
-            )
-        assert self.C is not None
-        return self.C * rate
+    @staticmethod
+    def linear_current(value: sympy.Expr, voltage: sympy.Expr, rate: sympy.Expr) -> sympy.Expr:
+        return value * rate
 
 
 @register

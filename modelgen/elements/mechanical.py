@@ -1,69 +1,27 @@
 """Translational and rotational elements (Lecture 2, Table 2) and their loads on the bodies.
 
-Springs, dampers and friction act on the *relative* displacement and velocity of their two
-ends (the first end's motion minus the second's); the force on the first end opposes it and the
-second end feels the reaction. A torsional spring or rotational damper is the same element in
-angle and angular velocity.
+Springs, dampers, friction and the inerter act on the *relative* displacement, velocity or
+acceleration of their two ends (see ``pathway``: the first end's motion minus the second's);
+the force on the first end opposes it and the second end feels the reaction. A torsional
+spring or rotational damper is the same element in angle and angular velocity.
 """
 
 from __future__ import annotations
 
 from collections.abc import Mapping
 from dataclasses import dataclass
+from typing import Any, ClassVar
 
 import sympy
 
 from modelgen.elements.base import FieldSpec, Force, MechanicalElement, register
-from modelgen.expr import symbols
+from modelgen.elements.pathway import ENDS, LABEL, LinearOrLaw, TwoEnded
 from modelgen.expr.printer import to_display
-
-DELTA = "delta"  # the relative displacement in a force law; delta' is its rate
-
-
-@dataclass(frozen=True)
-class End:
-    """One end of a two-terminal element: a coordinate, the ground, or a prescribed motion."""
-
-    name: str
-    kind: str  # "coordinate", "ground" or "signal"
-
-    def position(self, order: int = 0) -> sympy.Expr:
-        return sympy.S.Zero if self.kind == "ground" else symbols.signal(self.name, order)
-
-
-ENDS = FieldSpec(
-    "between",
-    "ends",
-    "the two ends: coordinates, 'ground', or an input or "
-    "disturbance that prescribes the motion of that end",
-    example=["q", "ground"],
-)
-
-
-def _reactions(
-    ends: tuple[End, End], opposing: sympy.Expr, label: str, kind: str
-) -> tuple[Force, ...]:
-    """-F on the first end and +F on the second (when it is a body)."""
-    first, second = ends
-    forces = [Force(first.name, -opposing, label, kind)]
-    if second.kind == "coordinate":
-        forces.append(Force(second.name, opposing, label, kind))
-    return tuple(forces)
-
-
-def _stretch(ends: tuple[End, End], order: int) -> sympy.Expr:
-    return ends[0].position(order) - ends[1].position(order)
-
-
-def _law_value(law: sympy.Expr, ends: tuple[End, End]) -> sympy.Expr:
-    return law.xreplace(
-        {symbols.signal(DELTA, 0): _stretch(ends, 0), symbols.signal(DELTA, 1): _stretch(ends, 1)}
-    )
 
 
 @register
 @dataclass(frozen=True)
-class Spring(MechanicalElement):
+class Spring(LinearOrLaw):
     kind = "spring"
     aliases = ("torsional_spring",)
     summary = (
@@ -80,30 +38,19 @@ class Spring(MechanicalElement):
             required=False,
             example="k1*delta + k3*delta^3",
         ),
-        FieldSpec("label", "text", "what the element is, in words", required=False, default=""),
+        LABEL,
     )
-    example = {"type": "spring", "k": "k", "between": ["q", "ground"]}
+    example: ClassVar[dict[str, Any]] = {"type": "spring", "k": "k", "between": ["q", "ground"]}
     exclusive = ("k", "law")
+    coefficient = "k"
+    order = 0
 
-    between: tuple[End, End] = (End("", "ground"), End("", "ground"))
     k: sympy.Expr | None = None
-    law: sympy.Expr | None = None
-    label: str = ""
-
-    def forces(self, inertias: Mapping[str, sympy.Expr]) -> tuple[Force, ...]:
-        if self.law is not None:
-            value = _law_value(self.law, self.between)
-            label = f"{self.type_name.replace('_', ' ')} {to_display(self.law)}"
-        else:
-            assert self.k is not None
-            value = self.k * _stretch(self.between, 0)
-            label = f"{self.type_name.replace('_', ' ')} {to_display(self.k)}"
-        return _reactions(self.between, value, self.label or label, self.kind)
 
 
 @register
 @dataclass(frozen=True)
-class Damper(MechanicalElement):
+class Damper(LinearOrLaw):
     kind = "damper"
     aliases = ("rotational_damper", "dashpot")
     summary = "viscous damper F = b*delta' (or a law of delta'), delta' = relative velocity"
@@ -117,48 +64,38 @@ class Damper(MechanicalElement):
             "(nonlinear damper), e.g. c*delta'*abs(delta')",
             required=False,
         ),
-        FieldSpec("label", "text", "what the element is, in words", required=False, default=""),
+        LABEL,
     )
-    example = {"type": "damper", "b": "b", "between": ["q", "ground"]}
+    example: ClassVar[dict[str, Any]] = {"type": "damper", "b": "b", "between": ["q", "ground"]}
     exclusive = ("b", "law")
+    coefficient = "b"
+    order = 1
 
-    between: tuple[End, End] = (End("", "ground"), End("", "ground"))
     b: sympy.Expr | None = None
-    law: sympy.Expr | None = None
-    label: str = ""
-
-    def forces(self, inertias: Mapping[str, sympy.Expr]) -> tuple[Force, ...]:
-        if self.law is not None:
-            value = _law_value(self.law, self.between)
-            label = f"{self.type_name.replace('_', ' ')} {to_display(self.law)}"
-        else:
-            assert self.b is not None
-            value = self.b * _stretch(self.between, 1)
-            label = f"{self.type_name.replace('_', ' ')} {to_display(self.b)}"
-        return _reactions(self.between, value, self.label or label, self.kind)
 
 
 @register
 @dataclass(frozen=True)
-class CoulombFriction(MechanicalElement):
+class CoulombFriction(TwoEnded):
     kind = "coulomb_friction"
     aliases = ("friction",)
     summary = "idealized Coulomb friction F = F0*sgn(delta'), opposing the relative velocity"
     fields = (
         ENDS,
         FieldSpec("F0", "parameters", "friction force magnitude at nonzero velocity", example="F0"),
-        FieldSpec("label", "text", "what the element is, in words", required=False, default=""),
+        LABEL,
     )
-    example = {"type": "coulomb_friction", "F0": "F0", "between": ["q", "ground"]}
+    example: ClassVar[dict[str, Any]] = {
+        "type": "coulomb_friction",
+        "F0": "F0",
+        "between": ["q", "ground"],
+    }
 
-    between: tuple[End, End] = (End("", "ground"), End("", "ground"))
     F0: sympy.Expr = sympy.S.Zero
-    label: str = ""
 
-    def forces(self, inertias: Mapping[str, sympy.Expr]) -> tuple[Force, ...]:
-        value = self.F0 * sympy.sign(_stretch(self.between, 1))
-        label = self.label or f"Coulomb friction {to_display(self.F0)}"
-        return _reactions(self.between, value, label, self.kind)
+    def force_law(self) -> tuple[sympy.Expr, str]:
+        value = self.F0 * sympy.sign(self.pathway.stretch(1))
+        return value, f"Coulomb friction {to_display(self.F0)}"
 
 
 @register
@@ -181,7 +118,7 @@ class Load(MechanicalElement):
         ),
         FieldSpec("label", "text", "what the force is, in words", required=False, default=""),
     )
-    example = {"type": "force", "value": "u", "on": "q"}
+    example: ClassVar[dict[str, Any]] = {"type": "force", "value": "u", "on": "q"}
 
     on: str = ""
     value: sympy.Expr = sympy.S.Zero
@@ -212,7 +149,7 @@ class Weight(MechanicalElement):
             default="negative",
         ),
     )
-    example = {"type": "weight", "on": "q", "g": "g"}
+    example: ClassVar[dict[str, Any]] = {"type": "weight", "on": "q", "g": "g"}
 
     on: str = ""
     g: sympy.Expr = sympy.S.Zero

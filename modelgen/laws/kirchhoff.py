@@ -98,7 +98,7 @@ def coupled(spec: Spec) -> Derivation:
         (),
         frozenset(s.name for s in (*spec.inputs, *spec.disturbances)),
         frozenset(taken | _names(part)),
-        springs=part.springs if part else (),
+        stores=part.stores if part else (),
         sources=part.sources if part else (),
         notes=tuple(notes) + (part.notes if part else ()),
     )

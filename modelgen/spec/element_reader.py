@@ -5,7 +5,7 @@ from __future__ import annotations
 from typing import Any
 
 from modelgen.elements.base import Element, FieldSpec, element_types
-from modelgen.elements.mechanical import DELTA, End
+from modelgen.elements.pathway import DELTA, End
 from modelgen.errors import did_you_mean
 from modelgen.expr.namespace import signal_entry
 from modelgen.spec.model import Coordinate

@@ -9,7 +9,7 @@ from typing import Any
 import sympy
 
 from modelgen.elements.base import FieldSpec
-from modelgen.elements.mechanical import DELTA
+from modelgen.elements.pathway import DELTA
 from modelgen.errors import ErrorList, ExprError, Location, ModelgenError, SpecError, did_you_mean
 from modelgen.expr import symbols
 from modelgen.expr.build import build_equation, build_expression

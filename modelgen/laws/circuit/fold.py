@@ -14,7 +14,7 @@ from modelgen.expr.printer import to_text
 from modelgen.laws.circuit.system import (
     STORE,
     TOP,
-    Spring,
+    Store,
     System,
     Unknown,
     derivatives,
@@ -26,12 +26,12 @@ from modelgen.laws.circuit.system import (
 
 # ----- positions entering only in combinations ------------------------------------------------
 def fold_positions(system: System) -> System:
-    """Positions enter the equations only through the springs' combinations X = K y. When the
+    """Positions enter the equations only through the stores' combinations X = K y. When the
     columns of K are dependent, X = K_B z_B with z_B = y_B + M y_N: z_B replaces y_B, and y_N
     (and any source integral or shaft angle in the span) then enters only through its rate."""
-    springs = system.springs
+    stores = system.stores
     electrical = [u for u in system.unknowns if u.domain == "electrical"]
-    if not springs or not electrical:
+    if not stores or not electrical:
         return system
     # Loops without an inductor (nodes without a capacitor) become charges first, so that the
     # ones with one keep only their rate: that keeps the highest derivatives independent.
@@ -42,7 +42,7 @@ def fold_positions(system: System) -> System:
     for name in columns:
         vector = {
             r: Fraction(int(s.combo[name]))
-            for r, s in enumerate(springs)
+            for r, s in enumerate(stores)
             if s.combo.get(name, 0) != 0
         }
         combination = {name: Fraction(1)}
@@ -67,7 +67,7 @@ def fold_positions(system: System) -> System:
     for name in others:
         exact = {
             r: sympy.S.One * s.combo[name]
-            for r, s in enumerate(springs)
+            for r, s in enumerate(stores)
             if s.combo.get(name, 0) != 0
         }
         if not exact:
@@ -116,7 +116,7 @@ def _fold(system: System, basis: list[str], folded: dict[str, dict[str, sympy.Ex
         if len(parts[b]) == 1:
             continue
         unknown = by_name[b]
-        name, sign, spring = _name_of(b, unknown, system.springs, absorbed, taken)
+        name, sign, store = _name_of(b, unknown, system.stores, absorbed, taken)
         taken.add(name)
         renamed[b] = (name, sign)
         rest = {c: v for c, v in parts[b].items() if c != b}
@@ -129,10 +129,10 @@ def _fold(system: System, basis: list[str], folded: dict[str, dict[str, sympy.Ex
                 ],
             )
         )
-        store = STORE[unknown.what]
+        store_kind = STORE[unknown.what]
         meaning = (
-            f"{unknown.what} of {store} {spring}"
-            if spring
+            f"{unknown.what} of {store_kind} {store}"
+            if store
             else f"a combination of the {unknown.what}s"
         )
         unknowns[[u.name for u in unknowns].index(b)] = replace(
@@ -140,7 +140,7 @@ def _fold(system: System, basis: list[str], folded: dict[str, dict[str, sympy.Ex
         )
         moved = [c for c in rest if c in by_name]
         note = (
-            f"the {unknown.what}s enter the equations only through the {store} "
+            f"the {unknown.what}s enter the equations only through the {store_kind} "
             f"{unknown.what}s, so {name} = {to_text(sign * linear_combination(parts[b]))} "
             f"({meaning}) replaces {b}"
         )
@@ -151,38 +151,38 @@ def _fold(system: System, basis: list[str], folded: dict[str, dict[str, sympy.Ex
             )
         notes.append(note)
         labels.append(f"{name} replaces {b}")
-    springs = tuple(_respring(s, renamed, absorbed) for s in system.springs)
+    stores = tuple(_renamed_store(s, renamed, absorbed) for s in system.stores)
     return replace(
         system.substitute(mapping),
         unknowns=tuple(unknowns),
-        springs=springs,
+        stores=stores,
         notes=(*system.notes, *grouped(notes, labels)),
     )
 
 
 def _name_of(
-    b: str, unknown: Unknown, springs: tuple[Spring, ...], absorbed: set[str], taken: set[str]
+    b: str, unknown: Unknown, stores: tuple[Store, ...], absorbed: set[str], taken: set[str]
 ) -> tuple[str, int, str]:
-    """A spring whose combination is exactly ±z names z after its element (q_C1, phi_L1)."""
+    """A store whose combination is exactly ±z names z after its element (q_C1, phi_L1)."""
     prefix = "q" if unknown.what == "charge" else "phi"
-    for spring in springs:
-        live = {n: c for n, c in spring.combo.items() if n not in absorbed and c != 0}
+    for store in stores:
+        live = {n: c for n, c in store.combo.items() if n not in absorbed and c != 0}
         if list(live) == [b] and live[b] in (1, -1):
-            name = f"{prefix}_{spring.element}"
+            name = f"{prefix}_{store.element}"
             own_quantity = prefix == "q"  # the loader declared q_C1 as C1's charge: it is this
             if own_quantity or name not in taken:
-                return name, int(live[b]), spring.element
+                return name, int(live[b]), store.element
     return b, 1, ""
 
 
-def _respring(spring: Spring, renamed: dict[str, tuple[str, int]], absorbed: set[str]) -> Spring:
+def _renamed_store(store: Store, renamed: dict[str, tuple[str, int]], absorbed: set[str]) -> Store:
     combo: dict[str, sympy.Expr] = {}
-    for name, coefficient in spring.combo.items():
+    for name, coefficient in store.combo.items():
         if name in absorbed or coefficient == 0:
             continue
         new, sign = renamed.get(name, (name, 1))
         combo[new] = combo.get(new, 0) + sign * coefficient
-    return replace(spring, combo=combo)
+    return replace(store, combo=combo)
 
 
 # ----- integrals of sources ---------------------------------------------------------------------
@@ -192,7 +192,7 @@ def settle_sources(system: System) -> System:
     if not system.sources:
         return system
     present = system.present() | {
-        symbols.signal(n) for s in system.springs for n, c in s.combo.items() if c != 0
+        symbols.signal(n) for s in system.stores for n, c in s.combo.items() if c != 0
     }
     dynamic = system.dynamic()
     mapping: dict[sympy.Basic, sympy.Expr] = {}

@@ -17,7 +17,7 @@ from modelgen.errors import SpecError
 from modelgen.expr.printer import to_text
 from modelgen.laws.circuit.graph import Branch, Circuit, Loop
 from modelgen.laws.circuit.part import CircuitPart, free_name, rate_name
-from modelgen.laws.circuit.system import Source, Spring, Unknown, linear_combination
+from modelgen.laws.circuit.system import Source, Store, Unknown, linear_combination
 from modelgen.laws.derivation import Balance
 from modelgen.spec.model import Coordinate
 
@@ -101,7 +101,7 @@ def loop_part(
                 "voltage",
             )
         )
-    springs = tuple(Spring(b.name, "C", combos.get(b.index, {})) for b in circuit.of("C"))
+    stores = tuple(Store(b.name, "C", combos.get(b.index, {})) for b in circuit.of("C"))
     quantities = _quantities(circuit, combos, drops, [loop for _, loop, _ in sources])
     armature = {b.name: linear_combination(combos.get(b.index, {}), 1) for b in circuit.of("M")}
     notes = tuple(
@@ -114,7 +114,7 @@ def loop_part(
         tuple(unknowns),
         tuple(residuals),
         tuple(balances),
-        springs,
+        stores,
         tuple(source for _, _, source in sources),
         quantities,
         armature,

@@ -147,12 +147,12 @@ def constrain(system: System, constraints: list[Constraint]) -> System:
         del residuals[gone_index]
         unknowns = [u for u in system.unknowns if u.name != root_gone]
         # A motor's armature flux Ke*theta (node method) follows the shaft it is tied to.
-        springs = tuple(
-            replace(spring, combo=_retied(spring.combo, root_gone, scale, root_kept))
-            for spring in system.springs
+        stores = tuple(
+            replace(store, combo=_retied(store.combo, root_gone, scale, root_kept))
+            for store in system.stores
         )
         system = replace(
-            system, unknowns=tuple(unknowns), residuals=tuple(residuals), springs=springs
+            system, unknowns=tuple(unknowns), residuals=tuple(residuals), stores=stores
         )
         system = system.substitute(scaled(root_gone, scale, root_kept))
         relation = to_text(scale * symbols.signal(root_kept))

@@ -20,7 +20,7 @@ from modelgen.errors import SpecError
 from modelgen.expr.printer import to_text
 from modelgen.laws.circuit.graph import GROUND, Branch, Circuit, UnionFind
 from modelgen.laws.circuit.part import CircuitPart, combine, free_name, rate_name
-from modelgen.laws.circuit.system import Source, Spring, Unknown, linear_combination
+from modelgen.laws.circuit.system import Source, Store, Unknown, linear_combination
 from modelgen.laws.derivation import Balance
 
 
@@ -139,7 +139,7 @@ def node_part(circuit: Circuit, taken: set[str]) -> CircuitPart:
     }
     quantities = _quantities(circuit, combos, currents, fixed_currents)
     armature = {b.name: fixed_currents[b.index] for b in circuit.of("M")}
-    springs = tuple(Spring(b.name, "L", combos[b.index]) for b in circuit.of("L"))
+    springs = tuple(Store(b.name, "L", combos[b.index]) for b in circuit.of("L"))
     notes = tuple(
         f"{s.origin} fixes the voltage across it: its flux linkage {s.name} "
         f"({s.name}' = {to_text(s.value)}) stands for that voltage's integral"

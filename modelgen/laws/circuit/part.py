@@ -8,7 +8,7 @@ from dataclasses import dataclass
 
 import sympy
 
-from modelgen.laws.circuit.system import Source, Spring, Unknown
+from modelgen.laws.circuit.system import Source, Store, Unknown
 from modelgen.laws.derivation import Balance
 
 
@@ -17,7 +17,7 @@ class CircuitPart:
     unknowns: tuple[Unknown, ...]
     residuals: tuple[sympy.Expr, ...]
     balances: tuple[Balance, ...]
-    springs: tuple[Spring, ...]
+    stores: tuple[Store, ...]
     sources: tuple[Source, ...]
     quantities: Mapping[str, sympy.Expr]  # element quantity name -> its value
     armature: Mapping[str, sympy.Expr]  # motor name -> armature current

@@ -32,9 +32,10 @@ class Unknown:
 
 
 @dataclass(frozen=True)
-class Spring:
-    """An element whose effort depends on a position: a capacitor's charge (loop method) or an
-    inductor's flux linkage (node method), as a linear combination of positions."""
+class Store:
+    """An energy store whose effort depends on a position (the circuit's analogue of a spring):
+    a capacitor's charge (loop method) or an inductor's flux linkage (node method), as a linear
+    combination of positions."""
 
     element: str
     letter: str
@@ -60,7 +61,7 @@ class System:
     outputs: tuple[tuple[str, sympy.Expr], ...]
     signals: frozenset[str]  # inputs and disturbances: their derivatives are known signals
     taken: frozenset[str]  # names a new unknown may not take
-    springs: tuple[Spring, ...] = ()
+    stores: tuple[Store, ...] = ()
     sources: tuple[Source, ...] = ()
     notes: tuple[str, ...] = ()
     renames: tuple[tuple[str, str], ...] = ()  # position -> the rate that replaced it
