@@ -7,7 +7,7 @@ import pytest
 from modelgen.api import build
 from modelgen.errors import ExprError
 from modelgen.expr.build import Builder
-from modelgen.expr.latex_reader import looks_like_latex, parse_latex
+from modelgen.expr.latex import looks_like_latex, parse_latex
 from modelgen.expr.namespace import signal_entry
 from modelgen.expr.syntax import Equation, Matrix, parse
 from tests.conftest import model_path

@@ -22,7 +22,7 @@ from modelgen.analysis.model import Model, analyse
 from modelgen.errors import ModelgenError
 from modelgen.expr import symbols
 from modelgen.expr.build import Builder, build_equation, build_expression
-from modelgen.expr.latex_reader import parse_latex
+from modelgen.expr.latex import parse_latex
 from modelgen.expr.namespace import Namespace, parameter_entry, signal_entry
 from modelgen.expr.printer import to_display, to_text
 from modelgen.expr.syntax import Equation, Matrix, parse

@@ -14,7 +14,7 @@ from sympy.printing.precedence import PRECEDENCE, precedence
 from sympy.printing.str import StrPrinter
 
 from modelgen.expr import symbols
-from modelgen.expr.syntax import GREEK
+from modelgen.expr.tokens import GREEK
 
 _GREEK_NAMES = {name: letter for letter, name in GREEK.items()}
 _FUNCTION_NAMES = {"Abs": "abs", "Heaviside": "heaviside", "Min": "min", "Max": "max"}
@@ -133,8 +133,7 @@ class SyntaxPrinter(SignedSums, StrPrinter):
             precedence(base) <= PRECEDENCE["Pow"]
             or base.is_Pow
             or (base.is_Number and base.is_negative)
-            or (base.is_Rational
-            and base.q != 1)
+            or (base.is_Rational and base.q != 1)
         ):
             base_text = f"({base_text})"
         exponent_text = self._print(exponent)

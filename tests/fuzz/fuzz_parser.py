@@ -18,8 +18,7 @@ import yaml  # noqa: F401
 with atheris.instrument_imports(include=["modelgen"]):
     import common
 
-    from modelgen.expr import latex_reader as latex
-    from modelgen.expr import syntax
+    from modelgen.expr import latex, syntax
     from modelgen.expr.build import Builder, build_equation, build_expression
     from modelgen.expr.printer import to_text
 

@@ -20,7 +20,7 @@ from modelgen.check.read.answers import MATRICES, Answer
 from modelgen.check.read.parse import matrix
 from modelgen.check.read.state_choice import Frame
 from modelgen.check.read.vocabulary import parse_order
-from modelgen.expr.latex_reader import looks_like_latex
+from modelgen.expr.latex import looks_like_latex
 from modelgen.expr.namespace import Entry
 from modelgen.spec.model import Mistake
 

@@ -8,7 +8,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 from modelgen.errors import ErrorList, Location, ModelgenError, SpecError, did_you_mean
-from modelgen.expr.latex_reader import looks_like_latex
+from modelgen.expr.latex import looks_like_latex
 from modelgen.spec.yamltree import YNode, read_tree
 
 MATRICES = ("A", "B", "C", "D", "E", "F")

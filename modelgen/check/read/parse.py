@@ -14,7 +14,7 @@ from modelgen.check.compare.reference import Reference
 from modelgen.check.read.answers import Answer
 from modelgen.errors import ExprError, Location, caret_excerpt
 from modelgen.expr.build import Builder
-from modelgen.expr.latex_reader import parse_latex
+from modelgen.expr.latex import parse_latex
 from modelgen.expr.namespace import Namespace
 from modelgen.expr.syntax import Equation, Matrix, Node, parse
 

@@ -1,0 +1,244 @@
+"""The Pratt parser of the plain expression syntax, from ``tokens`` to a ``tree``.
+
+The grammar (EBNF; ``tokens`` defines NUMBER, NAME and PRIME; spaces are skipped):
+
+    input      = expression | equation ;          (the caller's form picks which, or either)
+    equation   = expression "=" expression ;      (one '=' at most)
+    expression = term { ("+" | "-") term } ;
+    term       = unary { ("*" | "/") unary | SPACE unary } ;
+    unary      = ("-" | "+") unary | power ;
+    power      = postfix [ ("^" | "**") power ] ;  (right-associative: a^b^c = a^(b^c))
+    postfix    = primary { PRIME } ;              (q'' is q's second derivative)
+    primary    = NUMBER
+               | NAME [ "(" arguments ")" ]       (a call: no space before '(')
+               | "(" expression ")"
+               | matrix ;
+    arguments  = expression { "," expression } ;
+    matrix     = "[" row { [","] row } "]"        (rows of equal length)
+               | "[" [ items ] "]" ;              (one row: [a, b] is a row vector)
+    row        = "[" [ items ] "]" ;
+    items      = expression { "," expression } ;
+
+Notes the EBNF leaves out. SPACE is the implicit product of the textbook form ``m q''``: a
+number, name or '(' after whitespace that follows a number, name, prime or ')' (``2k`` and
+``kq`` with no space stay errors, being far more often typos). A unary sign binds tighter than
+'*' and '/' but looser than '^' (-x^2 is -(x^2)), so ``-a*b`` is ``(-a)*b``. A prime may follow
+a name or a one-argument call (``q(t)'``); an argument or matrix item is an expression without
+'='. The limits of ``tokens`` (length, tokens, nesting depth, digits) apply throughout.
+"""
+
+from __future__ import annotations
+
+from modelgen.errors import ExprError
+from modelgen.expr.tokens import MAX_DEPTH, MAX_DIGITS, Token, tokenize
+from modelgen.expr.tree import Binary, Call, Equation, Matrix, Name, Node, Num, Unary
+
+# Binding powers of the infix operators: (left, right). '^' is right-associative.
+_INFIX = {
+    "=": (1, 2),
+    "+": (10, 11),
+    "-": (10, 11),
+    "*": (20, 21),
+    "/": (20, 21),
+    "^": (41, 40),
+    "**": (41, 40),
+}
+_UNARY_POWER = 30  # -x^2 is -(x^2); -a*b is (-a)*b which is the same product
+
+
+class Parser:
+    def __init__(self, source: str) -> None:
+        self.source = source
+        self.tokens = tokenize(source)
+        self.index = 0
+        self.depth = 0
+
+    def error(self, message: str, token: Token) -> ExprError:
+        return ExprError(message, self.source, token.start, token.end)
+
+    def peek(self) -> Token:
+        return self.tokens[self.index]
+
+    def advance(self) -> Token:
+        token = self.tokens[self.index]
+        self.index += 1
+        return token
+
+    def expect(self, text: str, what: str) -> Token:
+        token = self.peek()
+        if token.text != text:
+            found = "end of input" if token.kind == "end" else f"'{token.text}'"
+            raise self.error(f"expected {what}, found {found}", token)
+        return self.advance()
+
+    def parse(self, form: str) -> Node:
+        if self.peek().kind == "end":
+            raise self.error("empty expression", self.peek())
+        node = self.expression(0)
+        token = self.peek()
+        if token.kind != "end":
+            raise self.error(self._junk_message(node, token), token)
+        if isinstance(node, Equation) and form == "expression":
+            at = self.source.index("=", node.left.end)
+            raise ExprError(
+                "an equation ('=') is not allowed here; write an expression",
+                self.source,
+                at,
+                at + 1,
+            )
+        if not isinstance(node, Equation) and form == "equation":
+            raise ExprError("expected an equation 'left = right'", self.source, 0, len(self.source))
+        return node
+
+    def _junk_message(self, node: Node, token: Token) -> str:
+        previous = self.tokens[self.index - 1]
+        if token.kind in ("num", "name") or token.text in ("(", "["):
+            left = self.source[previous.start : previous.end]
+            right = token.text
+            return f"missing '*' between {left} and {right}?"
+        if token.text == ")":
+            return "unmatched ')'"
+        return f"unexpected '{token.text}'"
+
+    def expression(self, min_power: int) -> Node:
+        self.depth += 1
+        if self.depth > MAX_DEPTH:
+            raise self.error(f"expression is nested more than {MAX_DEPTH} levels deep", self.peek())
+        left = self.prefix()
+        while True:
+            token = self.peek()
+            op = token.text if token.kind == "op" else ""
+            if op not in _INFIX:
+                if self._implicit_product(token):
+                    power = _INFIX["*"]
+                    if power[0] < min_power:
+                        break
+                    right = self.expression(power[1])
+                    left = Binary(left.start, right.end, "*", left, right)
+                    continue
+                break
+            left_power, right_power = _INFIX[op]
+            if left_power < min_power:
+                break
+            self.advance()
+            if op == "=":
+                if isinstance(left, Equation):
+                    raise self.error("only one '=' is allowed in an equation", token)
+                right = self.expression(right_power)
+                left = Equation(left.start, right.end, left, right)
+                continue
+            if self.peek().kind == "end":
+                raise self.error(f"expected an expression after '{op}'", self.peek())
+            right = self.expression(right_power)
+            left = Binary(left.start, right.end, "^" if op == "**" else op, left, right)
+        self.depth -= 1
+        return left
+
+    def _implicit_product(self, token: Token) -> bool:
+        """Whitespace between two factors multiplies them, as in the textbook form `m q''`.
+
+        A factor written right against another (`2k`, `kq`) stays an error, because it is far
+        more often a typo than a product.
+        """
+        if token.kind not in ("num", "name") and token.text != "(":
+            return False
+        previous = self.tokens[self.index - 1]
+        if previous.end == token.start:
+            return False
+        return previous.kind in ("num", "name", "prime") or previous.text == ")"
+
+    def prefix(self) -> Node:
+        token = self.advance()
+        if token.kind == "num":
+            digits = len(token.text.replace(".", ""))
+            if digits > MAX_DIGITS:
+                raise self.error(f"number has more than {MAX_DIGITS} digits", token)
+            return self.postfix(Num(token.start, token.end, token.text))
+        if token.kind == "name":
+            if self.peek().text == "(" and self.peek().start == token.end:
+                return self.postfix(self.call(token))
+            return self.postfix(Name(token.start, token.end, token.text))
+        if token.text in ("-", "+"):
+            operand = self.expression(_UNARY_POWER)
+            return Unary(token.start, operand.end, token.text, operand)
+        if token.text == "(":
+            if self.peek().text == ")":
+                raise self.error("empty parentheses", self.peek())
+            inner = self.expression(0)
+            close = self.expect(")", "')'")
+            del close
+            return self.postfix(inner)
+        if token.text == "[":
+            return self.matrix(token)
+        if token.kind == "end":
+            raise self.error("unexpected end of expression", token)
+        if token.kind == "prime":
+            raise self.error("a prime (') must follow a name, as in q'", token)
+        raise self.error(f"unexpected '{token.text}'", token)
+
+    def postfix(self, node: Node) -> Node:
+        primes = 0
+        end = node.end
+        while self.peek().kind == "prime":
+            token = self.advance()
+            primes += len(token.text)
+            end = token.end
+        if not primes:
+            return node
+        if isinstance(node, Name):
+            return Name(node.start, end, node.name, node.primes + primes)
+        if isinstance(node, Call) and len(node.args) == 1:
+            # q(t)' or m(t)' : the derivative of a signal written with its argument.
+            return Call(node.start, end, node.function + "'" * primes, node.args)
+        raise ExprError("a prime (') may only follow a name, as in q'", self.source, node.end, end)
+
+    def call(self, name: Token) -> Call:
+        self.advance()  # '('
+        args: list[Node] = []
+        if self.peek().text == ")":
+            raise self.error(f"{name.text}() needs an argument", self.peek())
+        while True:
+            args.append(self.expression(2))
+            if self.peek().text == ",":
+                self.advance()
+                continue
+            close = self.expect(")", f"',' or ')' to close {name.text}(")
+            return Call(name.start, close.end, name.text, tuple(args))
+
+    def matrix(self, open_token: Token) -> Matrix:
+        rows: list[tuple[Node, ...]] = []
+        if self.peek().text == "[":
+            while self.peek().text == "[":
+                start = self.advance()
+                rows.append(self._row(start))
+                if self.peek().text == ",":
+                    self.advance()
+            close = self.expect("]", "']' to close the matrix")
+        else:
+            rows.append(self._row(open_token))
+            close = self.tokens[self.index - 1]
+            # A single bracketed row [a, b] is a row vector.
+        widths = {len(row) for row in rows}
+        if len(widths) > 1:
+            raise ExprError(
+                "matrix rows have different lengths", self.source, open_token.start, close.end
+            )
+        return Matrix(open_token.start, close.end, tuple(rows))
+
+    def _row(self, start: Token) -> tuple[Node, ...]:
+        items: list[Node] = []
+        if self.peek().text == "]":
+            self.advance()
+            return ()
+        while True:
+            items.append(self.expression(2))
+            if self.peek().text == ",":
+                self.advance()
+                continue
+            self.expect("]", "',' or ']'")
+            return tuple(items)
+
+
+def parse(source: str, form: str = "expression") -> Node:
+    """Parse plain-text syntax into a tree; ``form`` is "expression", "equation" or "either"."""
+    return Parser(source).parse(form)

@@ -1,0 +1,128 @@
+"""The tokenizer of the plain expression syntax: numbers, names, operators and primes.
+
+A Greek letter in a name stands for its name (θ is theta); ″ is two primes. The limits here
+(length, tokens, nesting, digits) bound the work any one expression can ask for.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+
+from modelgen.errors import ExprError
+
+MAX_LENGTH = 20_000
+MAX_TOKENS = 2_000
+MAX_DEPTH = 60
+MAX_DIGITS = 60
+
+GREEK = {
+    "α": "alpha",
+    "β": "beta",
+    "γ": "gamma",
+    "δ": "delta",
+    "ε": "epsilon",
+    "ζ": "zeta",
+    "η": "eta",
+    "θ": "theta",
+    "ι": "iota",
+    "κ": "kappa",
+    "λ": "lambda_",
+    "μ": "mu",
+    "ν": "nu",
+    "ξ": "xi",
+    "π": "pi",
+    "ρ": "rho",
+    "σ": "sigma",
+    "τ": "tau",
+    "υ": "upsilon",
+    "φ": "phi",
+    "χ": "chi",
+    "ψ": "psi",
+    "ω": "omega",
+    "Γ": "Gamma",
+    "Δ": "Delta",
+    "Θ": "Theta",
+    "Λ": "Lambda",
+    "Ξ": "Xi",
+    "Π": "Pi",
+    "Σ": "Sigma",
+    "Φ": "Phi",
+    "Ψ": "Psi",
+    "Ω": "Omega",
+}
+
+
+@dataclass(frozen=True)
+class Token:
+    kind: str  # num, name, op, prime, end
+    text: str
+    start: int
+    end: int
+
+
+_TOKEN = re.compile(
+    r"(?P<ws>\s+)"
+    r"|(?P<num>(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?)"
+    r"|(?P<name>[A-Za-z_α-ωΑ-Ω][A-Za-z0-9_α-ωΑ-Ω]*)"
+    r"|(?P<op>\*\*|[-+*/^(),=\[\]])"
+    r"|(?P<prime>['′″])"
+)
+
+
+def tokenize(source: str) -> list[Token]:
+    if len(source) > MAX_LENGTH:
+        raise ExprError(
+            f"expression is {len(source)} characters long; the limit is {MAX_LENGTH}", source, 0, 1
+        )
+    tokens: list[Token] = []
+    pos = 0
+    while pos < len(source):
+        ch = source[pos]
+        match = _TOKEN.match(source, pos)
+        if match is None:
+            raise ExprError(_bad_character(ch), source, pos, pos + 1)
+        kind = match.lastgroup or ""
+        text = match.group()
+        if kind == "prime":
+            # ″ is a double prime; normalise both to ASCII apostrophes.
+            text = "''" if text == "″" else "'"
+        if kind == "name":
+            # Greek letters stand for their names: θ is theta, b_θ is b_theta.
+            text = "".join(GREEK.get(ch, ch) for ch in text)
+        if kind != "ws":
+            if kind == "name" and text.startswith("__"):
+                raise ExprError(
+                    f"'{text}' is not a valid name: names may not start with '__'",
+                    source,
+                    pos,
+                    match.end(),
+                )
+            tokens.append(Token(kind, text, pos, match.end()))
+            if len(tokens) > MAX_TOKENS:
+                raise ExprError(
+                    f"expression has more than {MAX_TOKENS} tokens; split it or simplify it",
+                    source,
+                    pos,
+                    match.end(),
+                )
+        pos = match.end()
+    tokens.append(Token("end", "", len(source), len(source)))
+    return tokens
+
+
+def _bad_character(ch: str) -> str:
+    if ch in '"`':
+        return f"unexpected {ch!r}: strings are not part of an expression"
+    if ch == ".":
+        return "unexpected '.': attribute access is not part of an expression"
+    if ch in "{}\\":
+        return f"unexpected {ch!r}: LaTeX is accepted only in answers (use --latex)"
+    if ch == "\x00":
+        return "unexpected NUL byte in expression"
+    if not ch.isascii():
+        return (
+            f"unexpected character {ch!r} (U+{ord(ch):04X}): names must be ASCII letters, "
+            "digits and '_'"
+        )
+    return f"unexpected character {ch!r}"
