@@ -2,29 +2,29 @@
 
 The grammar (EBNF; ``tokens`` defines NUMBER, NAME and PRIME; spaces are skipped):
 
-    input      = expression | equation ;          (the caller's form picks which, or either)
-    equation   = expression "=" expression ;      (one '=' at most)
-    expression = term { ("+" | "-") term } ;
+    input      = sum [ "=" sum ] ;              (the caller's form: expression, equation or either)
+    sum        = term { ("+" | "-") term } ;
     term       = unary { ("*" | "/") unary | SPACE unary } ;
     unary      = ("-" | "+") unary | power ;
-    power      = postfix [ ("^" | "**") power ] ;  (right-associative: a^b^c = a^(b^c))
+    power      = postfix [ ("^" | "**") unary ] ;  (right-associative: a^b^c = a^(b^c))
     postfix    = primary { PRIME } ;              (q'' is q's second derivative)
     primary    = NUMBER
-               | NAME [ "(" arguments ")" ]       (a call: no space before '(')
-               | "(" expression ")"
+               | NAME [ "(" items ")" ]           (a call: no space before '(')
+               | "(" input ")"
                | matrix ;
-    arguments  = expression { "," expression } ;
-    matrix     = "[" row { [","] row } "]"        (rows of equal length)
+    matrix     = "[" row [ "," ] { row [ "," ] } "]"   (rows of equal length)
                | "[" [ items ] "]" ;              (one row: [a, b] is a row vector)
     row        = "[" [ items ] "]" ;
-    items      = expression { "," expression } ;
+    items      = sum { "," sum } ;
 
 Notes the EBNF leaves out. SPACE is the implicit product of the textbook form ``m q''``: a
 number, name or '(' after whitespace that follows a number, name, prime or ')' (``2k`` and
 ``kq`` with no space stay errors, being far more often typos). A unary sign binds tighter than
 '*' and '/' but looser than '^' (-x^2 is -(x^2)), so ``-a*b`` is ``(-a)*b``. A prime may follow
-a name or a one-argument call (``q(t)'``); an argument or matrix item is an expression without
-'='. The limits of ``tokens`` (length, tokens, nesting depth, digits) apply throughout.
+a name or a one-argument call (``q(t)'``), also in parentheses. A call needs at least one
+argument. One '=' at most: a second one is an error, and ``build`` rejects an equation where
+an expression belongs (inside parentheses). The limits of ``tokens`` (length, tokens, nesting
+depth, digits) apply throughout.
 """
 
 from __future__ import annotations
