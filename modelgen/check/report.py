@@ -5,7 +5,6 @@ from __future__ import annotations
 
 import csv
 import io
-import json
 import os
 from collections.abc import Sequence
 from typing import Any
@@ -21,6 +20,7 @@ from modelgen.check.verdict import (
     Grade,
     Result,
 )
+from modelgen.jsontext import dumps
 
 _CELL = {CORRECT: "ok", DIFFERENT_STATES: "ok*", WRONG: "wrong", UNDECIDED: "?", INVALID: "invalid"}
 
@@ -67,10 +67,6 @@ def grade_dict(grade: Grade) -> dict[str, Any]:
         "error": grade.error or None,
         "answers": [result_dict(r) for r in grade.results],
     }
-
-
-def dumps(data: Any) -> str:
-    return json.dumps(data, indent=2, ensure_ascii=False) + "\n"
 
 
 def columns(grades: Sequence[Grade]) -> list[str]:

@@ -2,11 +2,11 @@
 
 from __future__ import annotations
 
-import json
 from typing import Any
 
 from modelgen.analysis.model import Model
 from modelgen.analysis.statespace import Matrix
+from modelgen.jsontext import dumps
 from modelgen.render.equations import ModelPrinter
 
 SPARSE_LIMIT = 2500  # matrices with more entries than this are written as nonzero triples
@@ -123,10 +123,6 @@ def model_dict(model: Model) -> dict[str, Any]:
         },
         "state_space": state_space,
     }
-
-
-def dumps(data: Any) -> str:
-    return json.dumps(data, indent=2, ensure_ascii=False) + "\n"
 
 
 def derive_json(model: Model) -> str:

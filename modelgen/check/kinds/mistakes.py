@@ -15,7 +15,7 @@ from modelgen.check.compare.feedback import best_scale, is_zero, order_key
 from modelgen.check.compare.numeric import proportional
 from modelgen.check.compare.reference import Reference
 from modelgen.check.kinds.classification import claims_of, conditions_of
-from modelgen.check.kinds.state_equations import _solve, same
+from modelgen.check.kinds.state_equations import same, solve_answer
 from modelgen.check.read.answers import MATRICES, Answer
 from modelgen.check.read.parse import matrix
 from modelgen.check.read.state_choice import Frame
@@ -87,11 +87,11 @@ def data_of(ref: Reference, frame: Frame, answer: Answer) -> object:
 
 def _target(frame: Frame, answer: Answer) -> tuple[int, sympy.Expr] | None:
     if answer.kind == "state":
-        solved = _solve(frame, answer, [s.rate for s in frame.states], "a state equation")
+        solved = solve_answer(frame, answer, [s.rate for s in frame.states], "a state equation")
     else:
         names = list(frame.ref.outputs)
         targets = [sympy.Symbol(n, real=True) for n in names]
-        solved = _solve(
+        solved = solve_answer(
             frame,
             answer,
             targets,

@@ -11,12 +11,12 @@ from modelgen.check.compare.reference import terms_of, written_terms
 from modelgen.check.kinds.state_equations import (
     Checked,
     Solved,
-    _faults,
-    _message,
-    _solve,
-    _stray,
-    _verdict,
+    final_verdict,
+    find_faults,
     same,
+    solve_answer,
+    solved_message,
+    stray_signal,
 )
 from modelgen.check.read.answers import Answer
 from modelgen.check.read.state_choice import Frame
@@ -42,14 +42,14 @@ def check_outputs(frame: Frame, answers: list[Answer]) -> Checked:
                 )
             )
             continue
-        solved = _solve(frame, answer, targets, "an output equation", extra)
+        solved = solve_answer(frame, answer, targets, "an output equation", extra)
         if isinstance(solved, Fault):
             results.append(wrong(answer.label, answer.kind, answer.text, [solved]))
             continue
         written = solved.value
         solved, reading = _output_in_states(frame, solved)
         hint = f" (in the states: {reading})" if reading else ""
-        stray = _stray(frame, solved.value)
+        stray = stray_signal(frame, solved.value)
         if stray is not None:
             results.append(wrong(answer.label, answer.kind, answer.text, [stray]))
             continue
@@ -63,14 +63,14 @@ def check_outputs(frame: Frame, answers: list[Answer]) -> Checked:
             if symbolic
             else (
                 _other_signal(frame, solved, written, claimed, wanted)
-                or _faults(frame, solved, frame.in_states(wanted), True)
+                or find_faults(frame, solved, frame.in_states(wanted), True)
             )
         )
         if faults and reading and faults[0].kind != "wrong_output":
             # The faults name the states' terms (x2): say how the answer was read in them.
             faults.insert(0, Fault("in_states", f"read in the states as {reading}"))
         results.append(
-            _verdict(
+            final_verdict(
                 frame,
                 decide(
                     answer.label,
@@ -78,7 +78,7 @@ def check_outputs(frame: Frame, answers: list[Answer]) -> Checked:
                     answer.text,
                     symbolic,
                     numeric,
-                    _message(frame, solved, "output equation") + hint,
+                    solved_message(frame, solved, "output equation") + hint,
                     faults,
                 ),
             )
@@ -89,10 +89,10 @@ def check_outputs(frame: Frame, answers: list[Answer]) -> Checked:
 def _output_in_states(frame: Frame, solved: Solved) -> tuple[Solved, str]:
     """An output written in the coordinates (y = q', as the lecture writes y = q-dot) read in
     the states (y = x2), with that reading ("y = x2"); other answers unchanged (and "")."""
-    if frame.to_states is None or _stray(frame, solved.value) is None:
+    if frame.to_states is None or stray_signal(frame, solved.value) is None:
         return solved, ""
     value = solved.value.xreplace(frame.to_states)
-    if _stray(frame, value) is not None:
+    if stray_signal(frame, value) is not None:
         return solved, ""
     ref = frame.ref
 

@@ -36,7 +36,7 @@ class Solved:
     sides: Sides
 
 
-def _solve(
+def solve_answer(
     frame: Frame,
     answer: Answer,
     targets: list[sympy.Symbol],
@@ -75,7 +75,7 @@ def _solve(
     return Solved(answer, target, targets.index(target), scale, value, sides)
 
 
-def _stray(frame: Frame, value: sympy.Expr) -> Fault | None:
+def stray_signal(frame: Frame, value: sympy.Expr) -> Fault | None:
     """A right-hand side must use states and inputs only (not q'' or q when states are x)."""
     form = frame.ref.model.state_space
     allowed = {s.symbol for s in frame.states} | set(form.inputs) | set(form.disturbances)
@@ -93,7 +93,7 @@ def _stray(frame: Frame, value: sympy.Expr) -> Fault | None:
     )
 
 
-def _faults(
+def find_faults(
     frame: Frame, solved: Solved, expected_states: sympy.Expr | None, plain: bool = False
 ) -> list[Fault]:
     if expected_states is None:
@@ -176,7 +176,7 @@ def _state_units(frame: Frame) -> dict[sympy.Basic, object]:
     return units
 
 
-def _message(frame: Frame, solved: Solved, what: str) -> str:
+def solved_message(frame: Frame, solved: Solved, what: str) -> str:
     head = (
         "correct for a different state choice"
         if frame.explicit and not frame.same_as_spec
@@ -187,7 +187,7 @@ def _message(frame: Frame, solved: Solved, what: str) -> str:
     return head
 
 
-def _verdict(frame: Frame, result: Result) -> Result:
+def final_verdict(frame: Frame, result: Result) -> Result:
     if result.passed and frame.explicit and not frame.same_as_spec:
         return Result(
             result.label,
@@ -214,7 +214,7 @@ def check_states(frame: Frame, answers: list[Answer]) -> Checked:
     values: dict[int, sympy.Expr] = {}
     seen: dict[int, str] = {}
     for answer in answers:
-        solved = _solve(frame, answer, rates, "a state equation")
+        solved = solve_answer(frame, answer, rates, "a state equation")
         if isinstance(solved, Fault):
             results.append(wrong(answer.label, answer.kind, answer.text, [solved]))
             continue
@@ -235,7 +235,7 @@ def check_states(frame: Frame, answers: list[Answer]) -> Checked:
             )
             continue
         seen[solved.index] = answer.label
-        stray = _stray(frame, solved.value)
+        stray = stray_signal(frame, solved.value)
         if stray is not None:
             results.append(wrong(answer.label, answer.kind, answer.text, [stray]))
             continue
@@ -246,9 +246,9 @@ def check_states(frame: Frame, answers: list[Answer]) -> Checked:
         symbolic = same(claimed, wanted, frame.ref.is_signal, numeric)
         # A kinematic row (x1' = x2) has no forces in it: its terms have no roles to name.
         kinematic = wanted in frame.ref.meanings
-        faults = [] if symbolic else _faults(frame, solved, frame.in_states(wanted), kinematic)
+        faults = [] if symbolic else find_faults(frame, solved, frame.in_states(wanted), kinematic)
         results.append(
-            _verdict(
+            final_verdict(
                 frame,
                 decide(
                     answer.label,
@@ -256,7 +256,7 @@ def check_states(frame: Frame, answers: list[Answer]) -> Checked:
                     answer.text,
                     symbolic,
                     numeric,
-                    _message(frame, solved, "state equation"),
+                    solved_message(frame, solved, "state equation"),
                     faults,
                 ),
             )
