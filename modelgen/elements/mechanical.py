@@ -100,6 +100,26 @@ class CoulombFriction(TwoEnded):
 
 @register
 @dataclass(frozen=True)
+class Inerter(TwoEnded):
+    kind = "inerter"
+    summary = "inerter F = b*delta'', proportional to the relative acceleration of its two ends"
+    fields = (
+        ENDS,
+        FieldSpec(
+            "b", "parameters", "inertance (kg; kg*m^2 for a rotational inerter)", example="b"
+        ),
+        LABEL,
+    )
+    example: ClassVar[dict[str, Any]] = {"type": "inerter", "b": "b", "between": ["q", "ground"]}
+
+    b: sympy.Expr = sympy.S.Zero
+
+    def force_law(self) -> tuple[sympy.Expr, str]:
+        return self.b * self.pathway.stretch(2), f"inerter {to_display(self.b)}"
+
+
+@register
+@dataclass(frozen=True)
 class Load(MechanicalElement):
     kind = "force"
     aliases = ("torque",)
