@@ -42,44 +42,11 @@ _UNITS = {"charge": "C", "flux linkage": "Wb"}
 
 def coupled(spec: Spec) -> Derivation:
     electrical, mechanical = _split(spec)
-    circuit = circuit_of(spec)
     method = spec.method or "loop"
     declared_rates = {c.velocity for c in spec.coordinates if c.velocity}
     taken = (set(spec.namespace.names()) | set(RESERVED)) - declared_rates
-    notes: list[str] = []
-    part = None
-    if circuit is not None:
-        tree = normal_tree(circuit)
-        loops = fundamental_loops(circuit, tree)
-        check_bridges(circuit, loops)
-        notes += order_notes(circuit, loops)
-        if method == "loop":
-            part = loop_part(circuit, loops, electrical, taken)
-        else:
-            _unused_in_node_method(spec, electrical)
-            part = node_part(circuit, taken)
-            if electrical:
-                notes.append(
-                    "the node method writes the circuit in node flux linkages and "
-                    "voltages; the declared loop charge"
-                    f"{'s' if len(electrical) > 1 else ''} "
-                    f"{', '.join(c.name for c in electrical)} "
-                    f"{'are' if len(electrical) > 1 else 'is'} not used"
-                )
-    elif electrical:
-        raise SpecError(
-            f"coordinate '{electrical[0].name}' is electrical, but the spec has no "
-            "circuit elements",
-            electrical[0].loc,
-        )
-    for coordinate in electrical:
-        if coordinate.inertia is not None:
-            raise SpecError(
-                f"coordinate '{coordinate.name}' is a circuit coordinate: its "
-                "inertia comes from the inductors (capacitors in the node method); "
-                "leave 'inertia' out",
-                coordinate.loc,
-            )
+    part, notes = _circuit_part(spec, electrical, method, taken)
+    _no_circuit_inertia(electrical)
     mech_unknowns, mech_residuals, mech_balances = mechanical_part(
         spec, mechanical, part.armature if part else {}, taken | _names(part)
     )
@@ -90,19 +57,96 @@ def coupled(spec: Spec) -> Derivation:
     ]
     if not electrical_first:
         groups.reverse()
-    unknowns = [u for group, _ in groups for u in group]
-    residuals = [r for _, group in groups for r in group]
+    system = _system(spec, part, groups, frozenset(taken | _names(part)), notes)
+    system = _reduced(spec, system)
+    known = _known(part, system)
+    circuit_balances = [_settled(b, known) for b in (part.balances if part else ())]
+    balances = (
+        [*circuit_balances, *mech_balances]
+        if electrical_first
+        else [*mech_balances, *circuit_balances]
+    )
+    renames = dict(system.renames)
+    finals = {u.name for u in system.unknowns}
+    meanings = {rate: f"{position}'" for position, rate in renames.items() if rate in finals}
+    return Derivation(
+        _derived_spec(spec, system, mechanical),
+        _law_name(method, part is not None, bool(mech_unknowns)),
+        tuple(u.name for u in system.unknowns),
+        system.residuals,
+        tuple(_renamed(b, system.renames) for b in balances),
+        system.outputs,
+        system.notes,
+        meanings,
+    )
+
+
+def _system(
+    spec: Spec,
+    part: CircuitPart | None,
+    groups: list[tuple[list[Unknown], list[sympy.Expr]]],
+    taken: frozenset[str],
+    notes: list[str],
+) -> System:
+    """The circuit's and the bodies' equations in one system, in the order of ``groups``."""
     system = System(
-        tuple(unknowns),
-        tuple(residuals),
+        tuple(u for group, _ in groups for u in group),
+        tuple(r for _, group in groups for r in group),
         (),
         frozenset(s.name for s in (*spec.inputs, *spec.disturbances)),
-        frozenset(taken | _names(part)),
+        taken,
         stores=part.stores if part else (),
         sources=part.sources if part else (),
         notes=tuple(notes) + (part.notes if part else ()),
     )
-    system = replace(system, outputs=_outputs(spec, part, system))
+    return replace(system, outputs=_outputs(spec, part, system))
+
+
+def _circuit_part(
+    spec: Spec, electrical: list[Coordinate], method: str, taken: set[str]
+) -> tuple[CircuitPart | None, list[str]]:
+    """The circuit's equations by the loop or node method (None without a circuit), and notes."""
+    circuit = circuit_of(spec)
+    if circuit is None:
+        if electrical:
+            raise SpecError(
+                f"coordinate '{electrical[0].name}' is electrical, but the spec has no "
+                "circuit elements",
+                electrical[0].loc,
+            )
+        return None, []
+    tree = normal_tree(circuit)
+    loops = fundamental_loops(circuit, tree)
+    check_bridges(circuit, loops)
+    notes = order_notes(circuit, loops)
+    if method == "loop":
+        return loop_part(circuit, loops, electrical, taken), notes
+    _unused_in_node_method(spec, electrical)
+    part = node_part(circuit, taken)
+    if electrical:
+        notes.append(
+            "the node method writes the circuit in node flux linkages and "
+            "voltages; the declared loop charge"
+            f"{'s' if len(electrical) > 1 else ''} "
+            f"{', '.join(c.name for c in electrical)} "
+            f"{'are' if len(electrical) > 1 else 'is'} not used"
+        )
+    return part, notes
+
+
+def _no_circuit_inertia(electrical: list[Coordinate]) -> None:
+    for coordinate in electrical:
+        if coordinate.inertia is not None:
+            raise SpecError(
+                f"coordinate '{coordinate.name}' is a circuit coordinate: its "
+                "inertia comes from the inductors (capacitors in the node method); "
+                "leave 'inertia' out",
+                coordinate.loc,
+            )
+
+
+def _reduced(spec: Spec, system: System) -> System:
+    """Constraints applied, then the reduction to independent stores; an error if none is left."""
     system = constrain(system, [e for e in spec.elements if isinstance(e, Constraint)])
     system = reduce(system)
     if not system.unknowns:
@@ -112,33 +156,14 @@ def coupled(spec: Spec) -> Derivation:
             "so there is no differential equation",
             spec.elements[0].loc,
         )
-    known = _known(part, system)
-    circuit_balances = [_settled(b, known) for b in (part.balances if part else ())]
-    balances = (
-        [*circuit_balances, *mech_balances]
-        if electrical_first
-        else [*mech_balances, *circuit_balances]
-    )
-    law = (
-        f"Kirchhoff's {'voltage' if method == 'loop' else 'current'} law ({method} method)"
-        if part
-        else "Newton's second law with kinematic constraints"
-    )
-    if part and mech_unknowns:
-        law += " and Newton's second law"
-    renames = dict(system.renames)
-    finals = {u.name for u in system.unknowns}
-    meanings = {rate: f"{position}'" for position, rate in renames.items() if rate in finals}
-    return Derivation(
-        _derived_spec(spec, system, mechanical),
-        law,
-        tuple(u.name for u in system.unknowns),
-        system.residuals,
-        tuple(_renamed(b, system.renames) for b in balances),
-        system.outputs,
-        system.notes,
-        meanings,
-    )
+    return system
+
+
+def _law_name(method: str, circuit: bool, bodies: bool) -> str:
+    if not circuit:
+        return "Newton's second law with kinematic constraints"
+    law = f"Kirchhoff's {'voltage' if method == 'loop' else 'current'} law ({method} method)"
+    return law + " and Newton's second law" if bodies else law
 
 
 def _split(spec: Spec) -> tuple[list[Coordinate], list[Coordinate]]:

@@ -85,21 +85,35 @@ def flat_vector(answer: Answer) -> bool:
 def check_matrix(
     frame: Frame, answer: Answer, grid: Grid, wanted: Grid, flat: bool = False
 ) -> Result:
-    ref = frame.ref
     name = answer.kind
+    grid, note, fault = _fitted(frame, name, grid, wanted, flat)
+    if fault is not None:
+        return wrong(answer.label, name, answer.text, [fault])
+    faults, symbolic, numeric = _entries(frame, name, grid, wanted)
+    message = "correct" + note
+    if frame.explicit and not frame.same_as_spec:
+        message = "correct for your states" + note
+    result = decide(answer.label, name, answer.text, symbolic, numeric, message, faults)
+    if result.passed and frame.explicit and not frame.same_as_spec:
+        return Result(result.label, name, answer.text, DIFFERENT_STATES, result.message)
+    return result
+
+
+def _fitted(
+    frame: Frame, name: str, grid: Grid, wanted: Grid, flat: bool
+) -> tuple[Grid, str, Fault | None]:
+    """The answer in the model's shape (a flat vector read as a row or a column, said in the
+    note), or the fault that it cannot be: no such matrix, a wrong shape, a signal inside."""
     rows, cols = len(wanted), len(wanted[0]) if wanted else 0
     if not rows or not cols:
-        return wrong(
-            answer.label,
-            name,
-            answer.text,
-            [
-                Fault(
-                    "wrong_shape",
-                    f"the model has no {_WHAT[name] if not cols else 'outputs'}, so it "
-                    f"has no {name} matrix",
-                )
-            ],
+        return (
+            grid,
+            "",
+            Fault(
+                "wrong_shape",
+                f"the model has no {_WHAT[name] if not cols else 'outputs'}, so it "
+                f"has no {name} matrix",
+            ),
         )
     note = ""
     shape = (len(grid), len(grid[0]))
@@ -107,37 +121,39 @@ def check_matrix(
         grid = [list(column) for column in zip(*grid)]
         note = " (read as a column)" if cols == 1 else " (read as a row)"
     if (len(grid), len(grid[0])) != (rows, cols):
-        return wrong(
-            answer.label,
-            name,
-            answer.text,
-            [
-                Fault(
-                    "wrong_shape",
-                    f"{name} has the shape {shape[0]}x{shape[1]}; it must be "
-                    f"{rows}x{cols} ({_SHAPE[name]})",
-                )
-            ],
+        return (
+            grid,
+            note,
+            Fault(
+                "wrong_shape",
+                f"{name} has the shape {shape[0]}x{shape[1]}; it must be "
+                f"{rows}x{cols} ({_SHAPE[name]})",
+            ),
         )
+    ref = frame.ref
     stray = [s for row in grid for e in row for s in e.free_symbols if ref.is_signal(s)]
     if stray:
-        return wrong(
-            answer.label,
-            name,
-            answer.text,
-            [
-                Fault(
-                    "wrong_entry",
-                    f"{name} holds {ref.show(stray[0])}: matrix entries are parameters",
-                )
-            ],
+        return (
+            grid,
+            note,
+            Fault(
+                "wrong_entry", f"{name} holds {ref.show(stray[0])}: matrix entries are parameters"
+            ),
         )
+    return grid, note, None
+
+
+def _entries(
+    frame: Frame, name: str, grid: Grid, wanted: Grid
+) -> tuple[list[Fault], bool, bool | None]:
+    """Entry by entry: the faults, whether every entry is proved equal, and whether they agree
+    numerically (None when that cannot be decided)."""
+    ref = frame.ref
     faults = []
     symbolic = True
     numeric: bool | None = True
-    for i in range(rows):
-        for j in range(cols):
-            yours, target = grid[i][j], wanted[i][j]
+    for i, (row, target_row) in enumerate(zip(grid, wanted)):
+        for j, (yours, target) in enumerate(zip(row, target_row)):
             agrees = equal_everywhere(yours, target, ref.is_signal)
             same = is_zero(yours - target) or (bool(agrees) and proves_zero(yours - target))
             if agrees is not None and numeric is not None:
@@ -161,10 +177,4 @@ def check_matrix(
                         f"{where}: {ref.show(yours)} where {ref.show(target)} is expected",
                     )
                 )
-    message = "correct" + note
-    if frame.explicit and not frame.same_as_spec:
-        message = "correct for your states" + note
-    result = decide(answer.label, name, answer.text, symbolic, numeric, message, faults)
-    if result.passed and frame.explicit and not frame.same_as_spec:
-        return Result(result.label, name, answer.text, DIFFERENT_STATES, result.message)
-    return result
+    return faults, symbolic, numeric

@@ -23,8 +23,10 @@ from modelgen.laws.circuit.system import (
     linear_combination,
 )
 
-
 # ----- positions entering only in combinations ------------------------------------------------
+Echelon = list[tuple[int, dict[int, Fraction], dict[str, Fraction]]]  # (pivot, row, made of)
+
+
 def fold_positions(system: System) -> System:
     """Positions enter the equations only through the stores' combinations X = K y. When the
     columns of K are dependent, X = K_B z_B with z_B = y_B + M y_N: z_B replaces y_B, and y_N
@@ -36,7 +38,23 @@ def fold_positions(system: System) -> System:
     # Loops without an inductor (nodes without a capacitor) become charges first, so that the
     # ones with one keep only their rate: that keeps the highest derivatives independent.
     columns = [u.name for u in sorted(electrical, key=lambda u: u.inertial)]
-    echelon: list[tuple[int, dict[int, Fraction], dict[str, Fraction]]] = []
+    echelon, basis, folded = _echelon(columns, stores)
+    others = [s.name for s in system.sources] + [
+        u.name for u in system.unknowns if u.domain == "mechanical"
+    ]
+    for name in others:
+        made_by = _in_span(name, stores, echelon)
+        if made_by is not None:
+            folded[name] = made_by
+    return _fold(system, basis, folded) if folded else system
+
+
+def _echelon(
+    columns: list[str], stores: tuple[Store, ...]
+) -> tuple[Echelon, list[str], dict[str, dict[str, sympy.Expr]]]:
+    """Row-reduce the columns of K in order (exact fractions): the independent ones form the
+    basis; each dependent one is folded into the basis columns it is made of."""
+    echelon: Echelon = []
     basis: list[str] = []
     folded: dict[str, dict[str, sympy.Expr]] = {}
     for name in columns:
@@ -61,29 +79,31 @@ def fold_positions(system: System) -> System:
                 for c, v in combination.items()
                 if c != name
             }
-    others = [s.name for s in system.sources] + [
-        u.name for u in system.unknowns if u.domain == "mechanical"
-    ]
-    for name in others:
-        exact = {
-            r: sympy.S.One * s.combo[name]
-            for r, s in enumerate(stores)
-            if s.combo.get(name, 0) != 0
-        }
-        if not exact:
-            continue
-        made_by: dict[str, sympy.Expr] = {}
-        for pivot, row, made in echelon:
-            ratio = exact.get(pivot)
-            if ratio is not None and ratio != 0:
-                ratio = ratio / _rational(row[pivot])
-                for r, v in row.items():
-                    exact[r] = sympy.expand(exact.get(r, 0) - ratio * _rational(v))
-                for c, v in made.items():
-                    made_by[c] = made_by.get(c, 0) - ratio * _rational(v)
-        if all(v == 0 for v in exact.values()):
-            folded[name] = {c: -v for c, v in made_by.items() if v != 0}
-    return _fold(system, basis, folded) if folded else system
+    return echelon, basis, folded
+
+
+def _in_span(
+    name: str, stores: tuple[Store, ...], echelon: Echelon
+) -> dict[str, sympy.Expr] | None:
+    """A source integral's or shaft angle's column (symbolic coefficients) as a combination of
+    the basis columns, when it lies in their span; None when it does not (or is absent)."""
+    exact = {
+        r: sympy.S.One * s.combo[name] for r, s in enumerate(stores) if s.combo.get(name, 0) != 0
+    }
+    if not exact:
+        return None
+    made_by: dict[str, sympy.Expr] = {}
+    for pivot, row, made in echelon:
+        ratio = exact.get(pivot)
+        if ratio is not None and ratio != 0:
+            ratio = ratio / _rational(row[pivot])
+            for r, v in row.items():
+                exact[r] = sympy.expand(exact.get(r, 0) - ratio * _rational(v))
+            for c, v in made.items():
+                made_by[c] = made_by.get(c, 0) - ratio * _rational(v)
+    if all(v == 0 for v in exact.values()):
+        return {c: -v for c, v in made_by.items() if v != 0}
+    return None
 
 
 def _rational(value: Fraction) -> sympy.Rational:
