@@ -128,25 +128,44 @@ def test_report_needs_csv_or_json(run) -> None:
     assert result.stderr == ("error: --report out.txt: the report file must end in .csv or .json\n")
 
 
+# (answer, the whole first line of the error): the flag, the column, what is wrong.
 HOSTILE = [
-    ("__import__('os').system('ls') = u", "'__import__' is not a valid name"),
-    ('q = "x".join(u)', "unexpected '\"': strings are not part of an expression"),
-    ("lambda: q = u", "unexpected character ':'"),
-    ("10^10^10*q = u", "exponent 10000000000 is too large (the limit is 100)"),
-    ("((q^100)^100)^100 = u", "exponent 1000000 is too large (the limit is 100)"),
+    (
+        "__import__('os').system('ls') = u",
+        "--ode:1:1: error: '__import__' is not a valid name: names may not start with '__'",
+    ),
+    (
+        'q = "x".join(u)',
+        "--ode:1:5: error: unexpected '\"': strings are not part of an expression",
+    ),
+    ("lambda: q = u", "--ode:1:7: error: unexpected character ':'"),
+    ("10^10^10*q = u", "--ode:1:4: error: exponent 10000000000 is too large (the limit is 100)"),
+    ("((q^100)^100)^100 = u", "--ode:1:3: error: exponent 1000000 is too large (the limit is 100)"),
     (
         "(q + q' + u + d)^100 = u",
-        ("answer is too large to compare: it expands to more than 3000 terms"),
+        "--ode:1:2: error: answer is too large to compare: it expands to more than 3000 terms",
     ),
-    ("(q+1)^100*(q'+1)^100*(u+1)^100 = u", "answer is too large to compare"),
-    ("(" * 10_000 + "q" + ")" * 10_000 + " = u", "expression is 20005 characters long"),
-    ("(" * 70 + "q" + ")" * 70 + " = u", "expression is nested more than 60 levels deep"),
+    (
+        "(q+1)^100*(q'+1)^100*(u+1)^100 = u",
+        "--ode:1:2: error: answer is too large to compare: it expands to more than 3000 terms",
+    ),
+    (
+        "(" * 10_000 + "q" + ")" * 10_000 + " = u",
+        "--ode:1:1: error: expression is 20005 characters long; the limit is 20000",
+    ),
+    (
+        "(" * 70 + "q" + ")" * 70 + " = u",
+        "--ode:1:61: error: expression is nested more than 60 levels deep",
+    ),
     (
         " + ".join(f"k*q^{i % 90 + 1}" for i in range(1200)) + " = u",
-        "expression has more than 2000 tokens",
+        "--ode:1:2964: error: expression has more than 2000 tokens; split it or simplify it",
     ),
-    (r"\input{/etc/passwd} = u", "unknown LaTeX command '\\input'"),
-    (r"\write18{rm -rf /} = u", "unknown LaTeX command '\\write'"),
+    (r"\input{/etc/passwd} = u", "--ode:1:1: error: unknown LaTeX command '\\input'"),
+    (
+        r"\write18{rm -rf /} = u",
+        "--ode:1:1: error: unknown LaTeX command '\\write'; did you mean 'right'?",
+    ),
 ]
 
 
@@ -155,8 +174,15 @@ def test_hostile_answers_are_rejected_fast(run, answer: str, message: str) -> No
     started = time.perf_counter()
     result = run("check", MSD, "--ode", answer)
     assert result.exit_code == 2
-    assert message in result.stderr.splitlines()[0]
-    assert "Traceback" not in result.stderr
+    first, source, caret = result.stderr.splitlines()
+    assert first == message
+    # The answer (or the window of it around the fault) and a caret under the fault.
+    column = int(message.split(":")[2])
+    shown = source.strip()
+    assert shown.strip(".") in answer
+    assert caret.strip() and set(caret.strip()) == {"^"}
+    if not shown.startswith("..."):  # a long answer is shown as a window around the fault
+        assert caret.index("^") - source.index(shown) == column - 1
     assert time.perf_counter() - started < 5
 
 

@@ -34,11 +34,79 @@ def test_python_dash_m(tmp_path) -> None:
     assert result.stdout.startswith("modelgen ")
 
 
-def test_every_command_has_help(run) -> None:
-    for command in ("validate", "schema", "derive", "classify", "state", "models", "new"):
-        result = run(command, "--help")
-        assert result.exit_code == 0, command
-        assert "Usage" in result.stdout
+# Every command: its usage line and the summary its help opens with (wrapped lines joined).
+HELP = {
+    "validate": (
+        "{SPEC}",
+        "Check a spec: its YAML, fields, names, expressions, and that it derives. "
+        "Exit 2 with every error found.",
+    ),
+    "schema": (
+        "",
+        "Print the JSON Schema of the spec format (for yaml-language-server and editors).",
+    ),
+    "derive": (
+        "{SPEC}",
+        "Derive the model: summary, quantities, forces per body, ODEs, classification, state form.",
+    ),
+    "classify": (
+        "{SPEC}",
+        "Classify the model: order, initial conditions, linearity, smoothness, time variance.",
+    ),
+    "state": (
+        "{SPEC}",
+        "The first-order state form x' = f(x,u,d), y = h(x,u,d), and A, B, E, C, D, F if LTI.",
+    ),
+    "latex": (
+        "{SPEC}",
+        "LaTeX of the model: ODEs (align), state equations, and matrices (bmatrix) if LTI.",
+    ),
+    "units": (
+        "{SPEC}",
+        "Check units: every term of every equation must have the same dimension (exit 1 if not).",
+    ),
+    "linearize": (
+        "{SPEC}",
+        "Linearize a smooth model about an operating point, or list its equilibria.",
+    ),
+    "tf": (
+        "{SPEC}",
+        "Transfer functions G(s) of an LTI model: lowest terms, poles, zeros, DC gain, ωn, ζ.",
+    ),
+    "analog": (
+        "{SPEC}",
+        "Write the analogous spec in another domain (Table 3: m↔J↔L, b↔b_θ↔R, k↔k_θ↔1/C).",
+    ),
+    "simulate": (
+        "{SPEC}",
+        "Simulate the response numerically (needs numpy, scipy, matplotlib: the sim extra).",
+    ),
+    "check": ("{SPEC}", "Check answers against the model derived from SPEC, naming each fault."),
+    "models": ("", "List the bundled models with a one-line description each."),
+    "new": (
+        "{name}",
+        "Write a starter spec, copied from a bundled model, to NAME.yaml (or -o FILE).",
+    ),
+}
+
+
+def test_help_covers_every_command(run) -> None:
+    listing = run("--help").stdout.split("Commands:\n")[1].splitlines()
+    commands = [line.split()[0] for line in listing if line.startswith("  ") and line.split()]
+    assert sorted(commands) == sorted(HELP)
+
+
+@pytest.mark.parametrize("command", sorted(HELP))
+def test_every_command_has_help(run, command: str) -> None:
+    arguments, summary = HELP[command]
+    result = run(command, "--help")
+    assert result.exit_code == 0
+    assert result.stderr == ""
+    lines = result.stdout.splitlines()
+    assert lines[0] == f"Usage: modelgen {command} [OPTIONS] {arguments}".rstrip()
+    paragraph = lines[2 : lines.index("", 2)]
+    assert " ".join(line.strip() for line in paragraph) == summary
+    assert "  -h, --help" in result.stdout
 
 
 def test_usage_error_exits_2(run) -> None:
@@ -136,7 +204,31 @@ def test_schema_lists_every_element(run) -> None:
     result = run("schema")
     schema = json.loads(result.stdout)
     titles = {v["title"] for v in schema["properties"]["elements"]["items"]["oneOf"]}
-    assert {"spring", "damper", "coulomb_friction", "force", "torque", "weight"} <= titles
+    assert sorted(titles) == [
+        "capacitor",
+        "coulomb_friction",
+        "current_source",
+        "damper",
+        "dashpot",
+        "dc_motor",
+        "force",
+        "friction",
+        "gear",
+        "gravity",
+        "ideal_gear",
+        "inductor",
+        "inerter",
+        "lever",
+        "motor",
+        "rack_and_pinion",
+        "resistor",
+        "rotational_damper",
+        "spring",
+        "torque",
+        "torsional_spring",
+        "voltage_source",
+        "weight",
+    ]
     assert schema["required"] == ["name"]
 
 
@@ -174,6 +266,16 @@ def test_new_unknown_model(run, tmp_path) -> None:
     "name", sorted(p[:-5] for p in os.listdir(ROOT / "models") if p.endswith(".yaml"))
 )
 def test_every_bundled_model_derives(run, name: str) -> None:
+    from modelgen.api import build
+    from modelgen.render.equations import ModelPrinter
+
     result = run("derive", model_path(name), "--plain")
     assert result.exit_code == 0, result.stderr
-    assert "Governing equations" in result.stdout
+    assert result.stderr == ""
+    # The CLI prints the very equations the library derives, in display form.
+    model = build(model_path(name))
+    show = ModelPrinter(model, display=True)
+    lines = result.stdout.splitlines()
+    at = lines.index("Governing equations")
+    printed = lines[at + 2 : lines.index("", at)]
+    assert printed == [f"    {' = '.join(show.ode(ode))}" for ode in model.odes]

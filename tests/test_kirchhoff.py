@@ -606,9 +606,10 @@ def test_error_exit_code_and_message_at_the_cli(run, write_spec) -> None:  # typ
     )
     result = run("derive", path)
     assert result.exit_code == 2
-    assert "Traceback" not in result.output
-    assert f"{path}:7:5: error: node 'b' of resistor R1 connects to nothing else" in (
-        result.stderr or result.output
+    assert result.stdout == ""
+    assert result.stderr == (
+        f"{path}:7:5: error: node 'b' of resistor R1 connects to nothing else: it is floating "
+        "(every node needs two or more elements)\n"
     )
 
 
