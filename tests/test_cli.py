@@ -28,7 +28,11 @@ def test_help_does_not_import_sympy() -> None:
 
 def test_python_dash_m(tmp_path) -> None:
     result = subprocess.run(
-        [sys.executable, "-m", "modelgen", "--version"], capture_output=True, text=True, cwd=ROOT
+        [sys.executable, "-m", "modelgen", "--version"],
+        capture_output=True,
+        text=True,
+        cwd=ROOT,
+        check=False,
     )
     assert result.returncode == 0
     assert result.stdout.startswith("modelgen ")
