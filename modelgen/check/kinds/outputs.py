@@ -6,21 +6,20 @@ from __future__ import annotations
 import sympy
 
 from modelgen.check.compare.feedback import Sides
-from modelgen.check.compare.numeric import equal_everywhere
 from modelgen.check.compare.reference import terms_of, written_terms
 from modelgen.check.kinds.state_equations import (
     Checked,
     Solved,
-    final_verdict,
+    compared,
     find_faults,
-    same,
+    graded,
     solve_answer,
     solved_message,
     stray_signal,
 )
 from modelgen.check.read.answers import Answer
 from modelgen.check.read.state_choice import Frame
-from modelgen.check.verdict import Fault, Result, decide, wrong
+from modelgen.check.verdict import Fault, Result, wrong
 from modelgen.expr.namespace import Entry
 
 
@@ -56,8 +55,7 @@ def check_outputs(frame: Frame, answers: list[Answer]) -> Checked:
         values[solved.index] = solved.value
         claimed = solved.value.xreplace(frame.to_model)
         wanted = ref.outputs[names[solved.index]]
-        numeric = equal_everywhere(claimed, wanted, ref.is_signal)
-        symbolic = same(claimed, wanted, ref.is_signal, numeric)
+        symbolic, numeric = compared(frame, claimed, wanted)
         faults = (
             []
             if symbolic
@@ -69,20 +67,8 @@ def check_outputs(frame: Frame, answers: list[Answer]) -> Checked:
         if faults and reading and faults[0].kind != "wrong_output":
             # The faults name the states' terms (x2): say how the answer was read in them.
             faults.insert(0, Fault("in_states", f"read in the states as {reading}"))
-        results.append(
-            final_verdict(
-                frame,
-                decide(
-                    answer.label,
-                    answer.kind,
-                    answer.text,
-                    symbolic,
-                    numeric,
-                    solved_message(frame, solved, "output equation") + hint,
-                    faults,
-                ),
-            )
-        )
+        message = solved_message(frame, solved, "output equation") + hint
+        results.append(graded(frame, answer, symbolic, numeric, message, faults))
     return Checked(results, values)
 
 

@@ -242,25 +242,12 @@ def check_states(frame: Frame, answers: list[Answer]) -> Checked:
         values[solved.index] = solved.value
         claimed = solved.value.xreplace(frame.to_model)
         wanted = frame.expected[solved.index]
-        numeric = equal_everywhere(claimed, wanted, frame.ref.is_signal)
-        symbolic = same(claimed, wanted, frame.ref.is_signal, numeric)
+        symbolic, numeric = compared(frame, claimed, wanted)
         # A kinematic row (x1' = x2) has no forces in it: its terms have no roles to name.
         kinematic = wanted in frame.ref.meanings
         faults = [] if symbolic else find_faults(frame, solved, frame.in_states(wanted), kinematic)
-        results.append(
-            final_verdict(
-                frame,
-                decide(
-                    answer.label,
-                    answer.kind,
-                    answer.text,
-                    symbolic,
-                    numeric,
-                    solved_message(frame, solved, "state equation"),
-                    faults,
-                ),
-            )
-        )
+        message = solved_message(frame, solved, "state equation")
+        results.append(graded(frame, answer, symbolic, numeric, message, faults))
     for index, state in enumerate(frame.states):
         if answers and index not in seen:
             results.append(
@@ -277,6 +264,26 @@ def check_states(frame: Frame, answers: list[Answer]) -> Checked:
                 )
             )
     return Checked(results, values)
+
+
+def compared(frame: Frame, claimed: sympy.Expr, wanted: sympy.Expr) -> tuple[bool, bool | None]:
+    """Whether the answer is proved equal to the model's, and whether they agree numerically."""
+    numeric = equal_everywhere(claimed, wanted, frame.ref.is_signal)
+    return same(claimed, wanted, frame.ref.is_signal, numeric), numeric
+
+
+def graded(
+    frame: Frame,
+    answer: Answer,
+    symbolic: bool,
+    numeric: bool | None,
+    message: str,
+    faults: list[Fault],
+) -> Result:
+    """The verdict on one solved answer, settled for the student's choice of states."""
+    return final_verdict(
+        frame, decide(answer.label, answer.kind, answer.text, symbolic, numeric, message, faults)
+    )
 
 
 def same(
