@@ -14,7 +14,7 @@ TARGET = ROOT / "docs" / "architecture.md"
 
 # The pipeline, bottom layer first (the order of [tool.importlinter] in pyproject.toml).
 LAYERS = (
-    ("errors, limits", ("modelgen.errors", "modelgen.limits")),
+    ("errors, limits, jsontext", ("modelgen.errors", "modelgen.limits", "modelgen.jsontext")),
     ("expr", ("modelgen.expr",)),
     ("elements", ("modelgen.elements",)),
     ("spec", ("modelgen.spec",)),
