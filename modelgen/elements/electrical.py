@@ -20,6 +20,7 @@ the current (so a resistor's v = R(i) is written in delta', a capacitor's v = f(
 from __future__ import annotations
 
 import re
+from abc import abstractmethod
 from dataclasses import dataclass
 from typing import Any, ClassVar
 
@@ -149,12 +150,14 @@ class LinearOrLawBranch(CircuitElement):
         return self.linear_current(self.characteristic(), voltage, rate)
 
     @staticmethod
+    @abstractmethod
     def linear_voltage(value: sympy.Expr, charge: sympy.Expr, current: sympy.Expr) -> sympy.Expr:
-        raise NotImplementedError
+        """v of the linear element of this value (R i, q/C)."""
 
     @staticmethod
+    @abstractmethod
     def linear_current(value: sympy.Expr, voltage: sympy.Expr, rate: sympy.Expr) -> sympy.Expr:
-        raise NotImplementedError
+        """i of the linear element of this value from v and v' (v/R, C v')."""
 
 
 @register
