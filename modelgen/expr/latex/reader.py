@@ -197,25 +197,9 @@ class LatexReader(Constructs):
         if name in DOTS:
             self.advance()
             return self.dotted(raw, DOTS[name])
-        if name in OPEN:
+        if name in (*OPEN, "lvert", "vert"):
             self.advance()
-            delimiter = self.advance()
-            if delimiter.text in ("(", "[", "\\{"):
-                close = {"(": ")", "[": "]", "\\{": "\\}"}[delimiter.text]
-                return self.after_group(self.group(delimiter, close))
-            if delimiter.text in ("|", "\\|", "\\lvert"):
-                inner = self.sequence(frozenset({"right", "rvert", "bigr", "Bigr"}))
-                self.advance()
-                end = self.advance()
-                return self.call_tokens("abs", raw, inner, end)
-            raise self.error(f"unsupported delimiter after \\{name}", delimiter)
-        if name in ("lvert", "vert"):
-            self.advance()
-            inner = self.sequence(frozenset({"rvert", "vert"}))
-            end = self.advance()
-            if end.text not in ("\\rvert", "\\vert"):
-                raise self.error("expected \\rvert to close the absolute value", end)
-            return self.call_tokens("abs", raw, inner, end)
+            return self.delimited(name, raw)
         if name in FONT:
             self.advance()
             return self.font(raw)
@@ -245,3 +229,22 @@ class LatexReader(Constructs):
             }
         )
         raise self.error(f"unknown LaTeX command '\\{name}'{did_you_mean(name, known)}", raw)
+
+    def delimited(self, name: str, raw: Raw) -> Factor:
+        """\\left( ... \\right), \\bigl[ ... \\bigr], \\left| ... \\right|, \\lvert ... \\rvert."""
+        if name in ("lvert", "vert"):
+            inner = self.sequence(frozenset({"rvert", "vert"}))
+            end = self.advance()
+            if end.text not in ("\\rvert", "\\vert"):
+                raise self.error("expected \\rvert to close the absolute value", end)
+            return self.call_tokens("abs", raw, inner, end)
+        delimiter = self.advance()
+        if delimiter.text in ("(", "[", "\\{"):
+            close = {"(": ")", "[": "]", "\\{": "\\}"}[delimiter.text]
+            return self.after_group(self.group(delimiter, close))
+        if delimiter.text in ("|", "\\|", "\\lvert"):
+            inner = self.sequence(frozenset({"right", "rvert", "bigr", "Bigr"}))
+            self.advance()
+            end = self.advance()
+            return self.call_tokens("abs", raw, inner, end)
+        raise self.error(f"unsupported delimiter after \\{name}", delimiter)
