@@ -14,7 +14,7 @@ from sympy.printing.precedence import PRECEDENCE, precedence
 from sympy.printing.str import StrPrinter
 
 from modelgen.expr import symbols
-from modelgen.expr.syntax import GREEK
+from modelgen.expr.tokens import GREEK
 
 _GREEK_NAMES = {name: letter for letter, name in GREEK.items()}
 _FUNCTION_NAMES = {"Abs": "abs", "Heaviside": "heaviside", "Min": "min", "Max": "max"}

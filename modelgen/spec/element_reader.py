@@ -6,7 +6,7 @@ from typing import Any
 
 from modelgen.elements import element_types
 from modelgen.elements.base import Element, FieldSpec
-from modelgen.elements.mechanical import DELTA, End
+from modelgen.elements.pathway import DELTA, End
 from modelgen.errors import did_you_mean
 from modelgen.expr.namespace import signal_entry
 from modelgen.spec.model import Coordinate
