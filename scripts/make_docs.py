@@ -29,7 +29,7 @@ def assignment_schema_text() -> str:
 
 
 def elements_section() -> str:
-    from modelgen.elements.base import element_types
+    from modelgen.elements import element_types
 
     lines = [START, ""]
     kinds: dict[type, list[str]] = {}

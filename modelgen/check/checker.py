@@ -36,7 +36,7 @@ from modelgen.check.verdict import (
 from modelgen.errors import Location, ModelgenError
 
 T = TypeVar("T")
-__all__ = ["Checker", "check_errors", "checker_for"]
+__all__ = ["Checker", "check_errors"]
 _STATE_SPACE = ("state", "output", *MATRICES)
 
 
@@ -265,9 +265,3 @@ def _realisation(
     if G is not None and G.rows != n:
         return None
     return Realisation(A, G, C, H if H is not None and H.cols else None)
-
-
-def checker_for(path: str, time_limit: float | None = DEFAULT_TIME_LIMIT) -> Checker:
-    from modelgen.api import build
-
-    return Checker(build(path), time_limit)

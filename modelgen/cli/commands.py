@@ -64,15 +64,15 @@ def _report(
     spec: str, fmt: Format, plain_flag: bool, output: str | None, part: str, settings: Many
 ) -> None:
     def action() -> int:
-        from modelgen.api import build
-        from modelgen.render import json_output as json_render
-        from modelgen.render import text as text_render
+        from modelgen.cli.flags import model_with_settings
+        from modelgen.render.formats import FORMATS
 
-        model = build(spec, settings or ())
-        if fmt is Format.json:
-            emit(getattr(json_render, f"{part}_json")(model), output)
+        model = model_with_settings(spec, settings or ())
+        rendered = FORMATS[fmt.value].render(model, part)
+        if isinstance(rendered, str):
+            emit(rendered, output)
         else:
-            show_sections(getattr(text_render, f"{part}_sections")(model), plain_flag, output)
+            show_sections(rendered, plain_flag, output)
         return EXIT_OK
 
     guarded(action)

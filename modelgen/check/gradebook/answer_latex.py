@@ -11,7 +11,7 @@ from __future__ import annotations
 import re
 
 from modelgen.errors import ModelgenError
-from modelgen.expr.latex_reader import parse_latex
+from modelgen.expr.latex import parse_latex
 from modelgen.expr.syntax import Binary, Call, Equation, Matrix, Name, Node, Num, Unary, parse
 from modelgen.render.latex_escape import escape_text
 from modelgen.render.latex_printer import latex_name

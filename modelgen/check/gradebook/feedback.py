@@ -9,7 +9,7 @@ from modelgen.check.gradebook.tables import points
 from modelgen.check.homework import ClassGrade
 from modelgen.check.scoring import MANUAL, REVIEW, ItemScore, StudentGrade
 from modelgen.check.verdict import INVALID, VERDICT_WORDS, Result
-from modelgen.expr.latex_reader import looks_like_latex
+from modelgen.expr.latex import looks_like_latex
 from modelgen.render.latex_escape import escape_text
 
 _STATUS = {

@@ -5,7 +5,6 @@ results.json) documents.
 
 from __future__ import annotations
 
-import json
 import os
 from typing import Any
 
@@ -13,12 +12,9 @@ from modelgen.check.assignment import TEXT
 from modelgen.check.homework import ClassGrade
 from modelgen.check.scoring import MANUAL, NOT_GRADED, REVIEW, RIGHT, ItemScore, StudentGrade
 from modelgen.check.verdict import VERDICT_WORDS, Result
+from modelgen.jsontext import dumps
 
 _TOP = 4  # decimals kept in scores
-
-
-def dumps(data: Any) -> str:
-    return json.dumps(data, indent=2, ensure_ascii=False) + "\n"
 
 
 def result_json(result: Result) -> dict[str, Any]:
