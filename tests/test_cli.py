@@ -86,6 +86,10 @@ HELP = {
         "Simulate the response numerically (needs numpy, scipy, matplotlib: the sim extra).",
     ),
     "check": ("{SPEC}", "Check answers against the model derived from SPEC, naming each fault."),
+    "grade": (
+        "{ASSIGNMENT} {SUBMISSIONS}",
+        "Grade every submission against ASSIGNMENT: points per item, gradebooks, feedback.",
+    ),
     "models": ("", "List the bundled models with a one-line description each."),
     "new": (
         "{name}",
