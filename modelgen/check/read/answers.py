@@ -223,7 +223,7 @@ def answers_of(
         source,
         _ordered(answers),
         student,
-        tuple(sorted(bad, key=lambda u: u.error)),
+        tuple(bad),
         tuple(duplicates),
         tuple(texts),
         student_id,
