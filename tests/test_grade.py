@@ -386,3 +386,26 @@ def test_jobs_are_capped_at_the_cores() -> None:
     assert pool.worker_count(64, 1000) == pool.usable_cores()
     assert pool.worker_count(64, 3) == min(3, pool.usable_cores())
     assert pool.worker_count(1, 1000) == 1
+
+
+def test_check_grades_the_rest_of_a_file_with_bad_keys(run, tmp_path) -> None:
+    path = write(
+        tmp_path,
+        "a.yaml",
+        f'latex: maybe\node: "{RIGHT_HW1}"\nexplanation: "torques"\norder: [2, 3]\n',
+    )
+    result = run("check", "models/rotational.yaml", "--answers", str(path))
+    assert result.exit_code == 1
+    assert result.stdout == (
+        f"ode: {RIGHT_HW1}\n"
+        "  correct: matches the model's equation\n"
+        "order:\n"
+        f"  invalid: {path}:4:8: error: 'order' takes one answer, not a list\n"
+        "explanation: torques\n"
+        f"  invalid: {path}:3:1: error: unknown answer 'explanation'; known keys: student, "
+        "latex, states, ode, state, output, A, B, C, D, E, F, classification, order, "
+        "initial_conditions, id\n"
+        "latex: maybe\n"
+        f"  invalid: {path}:1:8: error: 'latex' must be true or false\n"
+        "score: 1/4 answers right\n"
+    )
