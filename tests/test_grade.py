@@ -291,6 +291,13 @@ def test_error_bad_flags(run, quiz, tmp_path) -> None:
     assert result.stderr == (
         f"error: --report json={tmp_path}/x.json: would write over the input; write elsewhere\n"
     )
+    spec = ROOT / "models" / "rotational.yaml"
+    before = spec.read_bytes()
+    result = run("grade", str(quiz), str(tmp_path / "none"), "--report", f"json={spec}")
+    assert (result.exit_code, spec.read_bytes()) == (2, before)
+    assert result.stderr == (
+        f"error: --report json={spec}: would write over the input; write elsewhere\n"
+    )
 
 
 def test_one_submission_as_an_autograder(run, tmp_path) -> None:

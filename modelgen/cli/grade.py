@@ -93,9 +93,12 @@ def grade(
         targets = _targets(report or [], RENDERERS)
         if fmt not in RENDERERS:
             fail(f"error: --format {fmt}: no such format; the formats are {_FORMATS}")
-        _refuse_inputs(targets, assignment, submissions)
+        from modelgen.check.assignment import read_assignment
+
+        chosen = read_assignment(assignment)
+        _refuse_inputs(targets, [assignment, *(p.spec for p in chosen.problems)], submissions)
         grades = _grade(
-            assignment,
+            chosen,
             submissions,
             one,
             jobs,
@@ -140,21 +143,18 @@ def _targets(reports: list[str], renderers: dict[str, Any]) -> list[tuple[str, s
     return targets
 
 
-def _refuse_inputs(targets: list[tuple[str, str]], assignment: str, submissions: str) -> None:
-    """No report may be written over the assignment or into the submissions."""
+def _refuse_inputs(targets: list[tuple[str, str]], files: list[str], submissions: str) -> None:
+    """No report may be written over the assignment, its specs, or into the submissions."""
     inputs = os.path.realpath(submissions)
+    read = {os.path.realpath(path) for path in files}
     for name, path in targets:
         real = os.path.realpath(path)
-        if (
-            real == os.path.realpath(assignment)
-            or real == inputs
-            or real.startswith(inputs + os.sep)
-        ):
+        if real in read or real == inputs or real.startswith(inputs + os.sep):
             fail(f"error: --report {name}={path}: would write over the input; write elsewhere")
 
 
 def _grade(
-    assignment: str,
+    chosen: Any,
     submissions: str,
     one: bool,
     jobs: int,
@@ -165,13 +165,11 @@ def _grade(
     plain: bool,
 ) -> Any:
     from modelgen.api import build
-    from modelgen.check.assignment import read_assignment
     from modelgen.check.checker import Checker
     from modelgen.check.homework import Grader, grade_class
     from modelgen.limits import time_limit as bounded_time
     from modelgen.limits import time_limit_seconds
 
-    chosen = read_assignment(assignment)
     # The specs are the instructor's; they still get the configured limit to be derived.
     with bounded_time(time_limit_seconds(), "the assignment's specs"):
         checkers = {p.name: Checker(build(p.spec), time_limit or None) for p in chosen.problems}
