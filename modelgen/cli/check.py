@@ -225,9 +225,11 @@ def _batch(
 
     show_progress = not plain and sys.stderr.isatty() and fmt is Format.text
     if show_progress:
+        from rich.console import Console
         from rich.progress import Progress
 
-        with Progress(transient=True) as bar:
+        # On standard error: standard output holds the report, which may be redirected.
+        with Progress(console=Console(stderr=True), transient=True) as bar:
             task = bar.add_task("grading", total=None)
             batch = grade_folder(
                 checker,

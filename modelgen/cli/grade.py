@@ -176,9 +176,11 @@ def _grade(
     grader = Grader(chosen, checkers, latex, file_time_limit)
     if plain or not sys.stderr.isatty():
         return grade_class(grader, submissions, one, jobs, None, file_memory_limit)
+    from rich.console import Console
     from rich.progress import Progress
 
-    with Progress(transient=True) as bar:
+    # On standard error: standard output holds the report, which may be redirected.
+    with Progress(console=Console(stderr=True), transient=True) as bar:
         task = bar.add_task("grading", total=None)
         return grade_class(
             grader,
