@@ -416,3 +416,26 @@ def test_check_grades_the_rest_of_a_file_with_bad_keys(run, tmp_path) -> None:
         f"  invalid: {path}:1:8: error: 'latex' must be true or false\n"
         "score: 1/4 answers right\n"
     )
+
+
+def test_the_share_a_verdict_earns() -> None:
+    from modelgen.check.assignment import Item
+    from modelgen.check.scoring import credit
+    from modelgen.check.verdict import Fault, Result
+
+    item = Item("ode", "ode", 4, True, (("missing_term", 0.25), ("sign_error", 0.5)), "ode")
+
+    def result(verdict: str, *kinds: str) -> Result:
+        return Result("ode", "ode", "...", verdict, "", tuple(Fault(k, k) for k in kinds))
+
+    assert credit(result("correct"), item, False) == 1.0
+    assert credit(result("wrong", "sign_error"), item, False) == 0.5
+    assert credit(result("wrong", "sign_error", "missing_term"), item, False) == 0.25
+    assert credit(result("wrong", "sign_error", "other_states", "anticipated"), item, False) == 0.5
+    assert credit(result("wrong", "extra_term"), item, False) == 0.0
+    assert credit(result("wrong"), item, False) == 0.0
+    assert credit(result("wrong", "anticipated"), item, False) == 0.0
+    assert credit(result("invalid", "unreadable"), item, False) == 0.0
+    assert credit(result("undecided"), item, False) is None
+    assert credit(result("different_states"), item, False) == 1.0
+    assert credit(result("different_states"), item, True) == 0.0
