@@ -124,6 +124,46 @@ def sympy_import_floor(runs: int) -> float:
 # --- work done inside the child (peer imports stay in here) -------------------------------
 
 
+def lean_chain(n: int) -> tuple[Any, Any, list[Any]]:
+    """The floor for the chain: the same A, B (states [x1, v1, ..., xn, vn], input [F]) and the
+    n force balances, assembled by hand the leanest way sympy allows: each balance an ``Add`` of
+    coefficient-monomial products built once, A and B from per-row coefficient dicts. No
+    parsing, no checking, no canonical form, no printing: what any tool must at least do."""
+    import sympy as sm
+
+    x = [sm.Symbol(f"x{i}") for i in range(1, n + 1)]
+    v = [sm.Symbol(f"x{i}'") for i in range(1, n + 1)]
+    a = [sm.Symbol(f"x{i}''") for i in range(1, n + 1)]
+    m = [sm.Symbol(f"m{i}", positive=True) for i in range(1, n + 1)]
+    k = [sm.Symbol(f"k{i}", positive=True) for i in range(1, n + 1)]
+    b = [sm.Symbol(f"b{i}", positive=True) for i in range(1, n + 1)]
+    F = sm.Symbol("F")
+    column = {s: 2 * i for i, s in enumerate(x)} | {s: 2 * i + 1 for i, s in enumerate(v)}
+    balances: list[Any] = []
+    a_rows: dict[tuple[int, int], Any] = {}
+    for i in range(n):
+        coefficients: dict[Any, Any] = {x[i]: k[i], v[i]: b[i]}
+        if i:
+            coefficients[x[i - 1]] = -k[i]
+            coefficients[v[i - 1]] = -b[i]
+        if i + 1 < n:
+            coefficients[x[i]] = coefficients[x[i]] + k[i + 1]
+            coefficients[v[i]] = coefficients[v[i]] + b[i + 1]
+            coefficients[x[i + 1]] = -k[i + 1]
+            coefficients[v[i + 1]] = -b[i + 1]
+        terms = [sm.Mul(m[i], a[i])]
+        terms += [sm.Mul(c, s) for s, c in coefficients.items()]
+        if i == n - 1:
+            terms.append(-F)
+        balances.append(sm.Add(*terms, evaluate=False))
+        a_rows[(2 * i, 2 * i + 1)] = sm.S.One
+        for symbol, c in coefficients.items():
+            a_rows[(2 * i + 1, column[symbol])] = -c / m[i]
+    A = sm.SparseMatrix(2 * n, 2 * n, a_rows)
+    B = sm.SparseMatrix(2 * n, 1, {(2 * n - 1, 0): 1 / m[-1]})
+    return A, B, balances
+
+
 def _mechanics_build(n: int) -> tuple[Any, Any]:
     """A and B of the linearized chain, states ordered [q1..qn, u1..un], input [F]."""
     import sympy as sm

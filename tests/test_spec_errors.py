@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import os
+
 import pytest
 
 VALID_TAIL = (
@@ -142,13 +144,38 @@ def test_error_spec(case: str, run, write_spec) -> None:
     assert "Traceback" not in result.stderr
 
 
-def test_error_oversize_file(run, write_spec) -> None:
+def test_error_oversize_file(run, write_spec, monkeypatch) -> None:
+    monkeypatch.setenv("MODELGEN_MAX_SPEC_MB", "1")
     path = write_spec("name: x\n" + "#" * 1_100_000 + "\n")
     result = run("validate", path)
     assert result.exit_code == 2
     assert (
         result.stderr == f"{path}:1:1: error: file is larger than 1000000 bytes, the limit "
-        "for a spec\n"
+        "for a spec; set MODELGEN_MAX_SPEC_MB to raise it\n"
+    )
+
+
+def test_a_large_spec_is_read_under_the_default_limits(run, write_spec) -> None:
+    """A spec of a few MB (a 10,000-body chain is 2.4 MB) is work, not an attack."""
+    names = "\n".join(f"  m{i}: {{description: mass {i}}}" for i in range(60_000))
+    path = write_spec(f"name: big\nparameters:\n{names}\n")
+    assert os.path.getsize(path) > 2_000_000
+    result = run("validate", path)
+    # Read whole and validated: the error is the spec's own, past every size limit.
+    assert result.exit_code == 2
+    assert result.stderr == (
+        f"{path}:1:1: error: the spec declares no coordinates; add a 'coordinates' section\n"
+    )
+
+
+@pytest.mark.parametrize("value", ["x", "-1", "0", "2000", "nan", "１"])
+def test_error_bad_spec_size_variable(run, write_spec, monkeypatch, value: str) -> None:
+    monkeypatch.setenv("MODELGEN_MAX_SPEC_MB", value)
+    result = run("validate", write_spec("name: x\n"))
+    assert result.exit_code == 2
+    assert result.stderr == (
+        "error: MODELGEN_MAX_SPEC_MB must be a number of megabytes above 0 and at most 1024, "
+        f"not {value!r}\n"
     )
 
 

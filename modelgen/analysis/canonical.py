@@ -7,7 +7,7 @@ from dataclasses import dataclass
 import sympy
 
 from modelgen.analysis.terms import Term, looks_negative, split_terms
-from modelgen.analysis.variables import Variables, orders_of
+from modelgen.analysis.variables import Variables
 
 
 @dataclass(frozen=True)
@@ -41,7 +41,15 @@ def canonical(residual: sympy.Expr, index: int, variables: Variables) -> ODE:
         lhs = [Term(-t.coefficient, t.monomial) for t in lhs]
         rhs = [Term(-t.coefficient, t.monomial) for t in rhs]
     lhs, rhs = _drives_on_the_right(lhs, rhs, index, variables)
-    highest = max(orders_of([residual], variables.unknowns).values(), default=0)
+    # The unknowns' index (not a set rebuilt per equation: that was quadratic in the bodies).
+    highest = max(
+        (
+            found[1]
+            for s in residual.free_symbols
+            if (found := variables.unknown_index(s)) is not None
+        ),
+        default=0,
+    )
     return ODE(variables.unknowns[index], tuple(lhs), tuple(rhs), highest)
 
 

@@ -14,7 +14,15 @@ from dataclasses import dataclass
 from typing import Literal
 
 import sympy
+from sympy.polys.rings import PolyElement, PolyRing
 
+from modelgen.analysis.determinant import (
+    TermBudgetExceeded,
+    cleared_rows,
+    polynomial_ring,
+    sparse_det,
+    to_ring,
+)
 from modelgen.analysis.model import Model
 from modelgen.analysis.terms import expand_linear
 from modelgen.errors import Location, ModelgenError
@@ -22,8 +30,13 @@ from modelgen.expr import symbols
 from modelgen.spec.model import Role
 
 s = sympy.Symbol("s")
-MAX_SYMBOLIC_UNKNOWNS = 4
-MAX_NUMERIC_UNKNOWNS = 12
+# The determinant is expanded sparsely (analysis/determinant.py), so size is bounded by how large
+# the result is: a 5-body chain (10 states) has 683 terms in its denominator, an 8-body chain
+# 43,691. Past TERM_BUDGET terms a polynomial is refused as unreadable.
+MAX_SYMBOLIC_UNKNOWNS = 12
+MAX_NUMERIC_UNKNOWNS = 150
+TERM_BUDGET = 20_000
+FACTOR_TERMS = 12  # symbolic polynomials with more terms are not factored for roots
 
 
 class TransferError(ModelgenError):
@@ -100,6 +113,10 @@ def _roots(poly: sympy.Poly) -> tuple[tuple[sympy.Expr, ...], tuple[sympy.Poly, 
         if all(c.is_Rational for c in poly.all_coeffs()) and poly.degree() <= 2:
             return _sorted(sympy.roots(poly, multiple=True)), ()
         return _sorted([sympy.Float(r, 12) if r.is_real else r for r in poly.nroots(n=15)]), ()
+    if poly.degree() > 2 and len(poly.terms()) > FACTOR_TERMS:
+        # Symbolic factoring of a large polynomial costs minutes and rarely finds a factor a
+        # student could use: its roots are stated as the roots of the polynomial.
+        return (), (poly,)
     found: list[sympy.Expr] = []
     rest: list[sympy.Poly] = []
     for factor, multiplicity in sympy.factor_list(poly)[1]:
@@ -150,23 +167,58 @@ def transfer_functions(
             where,
         )
     residuals = [expand_linear(r.xreplace(exact)) for r in model.derivation.residuals]
-    plant = sympy.Matrix([[_laplace(r, name) for name in unknowns] for r in residuals])
-    determinant = sympy.expand(plant.det(method="berkowitz") if len(unknowns) > 1 else plant[0, 0])
-    if determinant == 0:
-        raise TransferError("the equations are singular in s: no transfer function", where)
-    adjugate = plant.adjugate(method="berkowitz") if len(unknowns) > 1 else sympy.Matrix([[1]])
-    result = []
+    rows = [
+        [_laplace(r, name) for name in unknowns]
+        + [-_laplace(r, signal.name) for signal, _ in chosen_signals]
+        for r in residuals
+    ]
+    # Rows scaled to polynomials (L s + R + 1/(C s) -> C-scaled): x = P^-1 r is unchanged.
+    rows = cleared_rows(rows)[0]
+    size = len(unknowns)
+    entries = [e for row in rows for e in row]
+    outputs_rows = []
     for name, expr in chosen_outputs:
         output = expand_linear(expr.xreplace(exact))
-        pick = sympy.Matrix([[_laplace(output, unknown) for unknown in unknowns]])
-        row = pick * adjugate
-        for signal, role in chosen_signals:
-            forcing = sympy.Matrix([-_laplace(r, signal.name) for r in residuals])
-            numerator = sympy.expand(
-                (row * forcing)[0, 0] + _laplace(output, signal.name) * determinant
-            )
-            result.append(_lowest(name, signal, role, numerator, determinant))
+        picked, scale = cleared_rows([[_laplace(output, unknown) for unknown in unknowns]])
+        outputs_rows.append((name, output, picked[0], scale[0]))
+        entries.extend(picked[0])
+    polys = polynomial_ring(entries, s)
+    ring_rows = [{j: to_ring(e, polys) for j, e in enumerate(row) if e != 0} for row in rows]
+    plant = [{j: e for j, e in row.items() if j < size} for row in ring_rows]
+    determinant = _det(plant, polys, where)
+    if not determinant:
+        raise TransferError("the equations are singular in s: no transfer function", where)
+    result = []
+    for name, output, pick, scale in outputs_rows:
+        picked = {j: to_ring(e, polys) for j, e in enumerate(pick) if e != 0}
+        for index, (signal, role) in enumerate(chosen_signals):
+            # c adj(P) r = -det [[P, r], [c, 0]]: one determinant of the bordered matrix.
+            bordered = [
+                {
+                    **row,
+                    **({size: ring_rows[i][size + index]} if size + index in ring_rows[i] else {}),
+                }
+                for i, row in enumerate(plant)
+            ]
+            bordered.append(picked)
+            through = -_det(bordered, polys, where)
+            # G = through / (scale det) + direct: one fraction of ring elements, no Expr.
+            scaled = to_ring(scale, polys) * determinant
+            numerator = through + to_ring(_laplace(output, signal.name), polys) * scaled
+            result.append(lowest_terms(name, signal, role, numerator, scaled, polys))
     return tuple(result)
+
+
+def _det(rows: list[dict[int, PolyElement]], polys: PolyRing, where: Location) -> PolyElement:
+    try:
+        return sparse_det(rows, polys, TERM_BUDGET)
+    except TermBudgetExceeded:
+        raise TransferError(
+            f"the transfer function's expanded polynomials would have more than {TERM_BUDGET} "
+            "terms, too many to read; give the parameters values (--set or value: in the "
+            "spec) for a numeric transfer function",
+            where,
+        ) from None
 
 
 def _dynamic(model: Model) -> set[sympy.Basic]:
@@ -213,32 +265,70 @@ def _laplace(expr: sympy.Expr, name: str) -> sympy.Expr:
     return total
 
 
-def _lowest(
-    name: str, signal: sympy.Symbol, role: Role, numerator: sympy.Expr, denominator: sympy.Expr
+def lowest_terms(
+    name: str,
+    signal: sympy.Symbol,
+    role: Role,
+    top: PolyElement,
+    bottom: PolyElement,
+    polys: PolyRing,
 ) -> Transfer:
-    top = sympy.Poly(numerator, s)
-    bottom = sympy.Poly(denominator, s)
-    common = sympy.gcd(top, bottom)
-    if common.degree() > 0 or not common.is_one:
-        top, bottom = sympy.div(top, common)[0], sympy.div(bottom, common)[0]
-    top, bottom = _cleared(top, bottom)
-    if bottom.LC().could_extract_minus_sign():
-        top, bottom = -top, -bottom
-    return Transfer(name, signal, role, top, bottom)
+    """top/bottom in lowest terms: a common factor in s found by the full gcd unless one point
+    of the parameters proves there is none; a common factor of the parameters alone (the
+    content) divided out; the leading coefficient of the denominator made positive."""
+    if not coprime_in_s(top, bottom, polys):
+        common = top.gcd(bottom).monic()  # monic: the model's own scale stays (s^2 + s/2 + 4)
+        top, bottom = top.exquo(common), bottom.exquo(common)
+    else:
+        common = _content(top, polys).gcd(_content(bottom, polys))
+        if common != 1:
+            top, bottom = top.exquo(common), bottom.exquo(common)
+    numerator, denominator = _in_s(top, polys), _in_s(bottom, polys)
+    if denominator.LC().could_extract_minus_sign():
+        numerator, denominator = -numerator, -denominator
+    return Transfer(name, signal, role, numerator, denominator)
 
 
-def _cleared(top: sympy.Poly, bottom: sympy.Poly) -> tuple[sympy.Poly, sympy.Poly]:
-    """Both polynomials times the common denominator of their coefficients, so that
-    1/C / (L s^2 + R s + 1/C) reads 1 / (L C s^2 + R C s + 1)."""
-    multiplier = sympy.S.One
-    for coefficient in (*top.all_coeffs(), *bottom.all_coeffs()):
-        multiplier = sympy.lcm(multiplier, sympy.fraction(sympy.together(coefficient))[1])
-    # Only symbols are cleared: numeric models keep their own scaling (s^2 + s/2 + 4).
-    multiplier = multiplier.as_coeff_Mul()[1]
-    if multiplier == 1:
-        return top, bottom
+def coprime_in_s(top: PolyElement, bottom: PolyElement, polys: PolyRing) -> bool:
+    """True when the two polynomials share no factor of positive degree in s, proved at one
+    point of the parameters: such a factor would survive the substitution (its leading
+    coefficient in s divides the denominator's, checked nonzero there), so a constant gcd of
+    the substituted polynomials rules it out. False means "not proved": the caller then takes
+    the full gcd."""
+    others = polys.gens[1:]
+    if not others:
+        return False  # no parameters: the exact gcd is cheap
+    # Fixed, distinct primes: deterministic, and unlikely to be a root of a leading coefficient.
+    point = list(zip(others, sympy.sieve.primerange(101, 10**6)))
+    low, high = top.evaluate(point), bottom.evaluate(point)
+    if high.degree() != bottom.degree(polys.gens[0]):
+        return False
+    return low.gcd(high).degree() <= 0
 
-    def scaled(poly: sympy.Poly) -> sympy.Poly:
-        return sympy.Poly([sympy.cancel(c * multiplier) for c in poly.all_coeffs()], s)
 
-    return scaled(top), scaled(bottom)
+def _by_power(poly: PolyElement, polys: PolyRing) -> dict[int, PolyElement]:
+    """The coefficients of each power of s, as polynomials of the parameters (in ``polys``)."""
+    found: dict[int, dict[tuple[int, ...], object]] = {}
+    for monomial, coefficient in poly.terms():
+        found.setdefault(monomial[0], {})[(0, *monomial[1:])] = coefficient
+    return {power: polys.from_dict(terms) for power, terms in found.items()}
+
+
+def _content(poly: PolyElement, polys: PolyRing) -> PolyElement:
+    """The gcd of the coefficients in s, starting from the shortest (a monomial ends it soon)."""
+    found = polys.zero
+    for coefficient in sorted(_by_power(poly, polys).values(), key=len):
+        found = coefficient if not found else found.gcd(coefficient)
+        if found.is_ground:
+            return polys.one
+    return found
+
+
+def _in_s(poly: PolyElement, polys: PolyRing) -> sympy.Poly:
+    """A ring element as a sympy Poly in s whose coefficients are expressions of parameters."""
+    powers = _by_power(poly, polys)
+    degree = max(powers, default=0)
+    coefficients = [
+        powers[k].as_expr() if k in powers else sympy.S.Zero for k in range(degree, -1, -1)
+    ]
+    return sympy.Poly(coefficients, s)

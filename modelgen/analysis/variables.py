@@ -86,12 +86,15 @@ def orders_of(expressions: list[sympy.Expr], unknowns: tuple[str, ...]) -> dict[
 _FAMILY = {"electrical": "electrical", "translational": "mechanical", "rotational": "mechanical"}
 
 
-def family_of(derivation: Derivation, unknown: str) -> str:
-    """The physical domain family of an unknown: its coordinate's, or the coordinate whose
-    rate it is (i = q', w = theta')."""
-    name = derivation.meanings.get(unknown, unknown).rstrip("'")
-    domain = next((c.domain for c in derivation.spec.coordinates if c.name == name), "generic")
-    return _FAMILY.get(domain, "generic")
+def families_of(derivation: Derivation) -> tuple[str, ...]:
+    """The physical domain family of each unknown: its coordinate's, or the coordinate whose
+    rate it is (i = q', w = theta'); one lookup table, not a scan of the coordinates per
+    unknown."""
+    domains = {c.name: c.domain for c in derivation.spec.coordinates}
+    return tuple(
+        _FAMILY.get(domains.get(derivation.meanings.get(u, u).rstrip("'"), ""), "generic")
+        for u in derivation.unknowns
+    )
 
 
 def variables_of(derivation: Derivation) -> Variables:
@@ -102,5 +105,5 @@ def variables_of(derivation: Derivation) -> Variables:
         tuple(s.name for s in spec.inputs),
         tuple(s.name for s in spec.disturbances),
         tuple(max(highest.get(name, 0), 0) for name in derivation.unknowns),
-        tuple(family_of(derivation, name) for name in derivation.unknowns),
+        families_of(derivation),
     )

@@ -10,6 +10,7 @@ from __future__ import annotations
 import codecs
 import functools
 import math
+import os
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -17,11 +18,38 @@ import yaml
 from yaml.constructor import SafeConstructor
 from yaml.resolver import Resolver
 
-from modelgen.errors import Location, SpecError
+from modelgen.errors import Location, ModelgenError, SpecError
 
-MAX_BYTES = 1_000_000
+# A spec may be up to 16 MB (a 10,000-body chain is about 2.4 MB) with 125,000 YAML nodes per
+# MB; MODELGEN_MAX_SPEC_MB raises or lowers both. Answers files keep their own 1 MB.
+SIZE_VARIABLE = "MODELGEN_MAX_SPEC_MB"
+DEFAULT_SPEC_MB = 16
+NODES_PER_MB = 125_000
+MAX_SPEC_MB = 1024  # the largest value SIZE_VARIABLE may take
+MAX_BYTES = DEFAULT_SPEC_MB * 1_000_000
 MAX_DEPTH = 40
-MAX_EVENTS = 200_000
+MAX_EVENTS = DEFAULT_SPEC_MB * NODES_PER_MB
+
+
+def spec_limits() -> tuple[int, int]:
+    """(bytes, YAML nodes) a spec may have: the defaults, or MODELGEN_MAX_SPEC_MB megabytes."""
+    text = os.environ.get(SIZE_VARIABLE, "").strip()
+    if not text:
+        return MAX_BYTES, MAX_EVENTS
+    try:
+        megabytes = float(text) if text.isascii() else math.nan
+    except ValueError:
+        megabytes = math.nan
+    if not (0 < megabytes <= MAX_SPEC_MB):
+        raise ModelgenError(
+            f"{SIZE_VARIABLE} must be a number of megabytes above 0 and at most {MAX_SPEC_MB}, "
+            f"not {text[:40]!r}"
+        )
+    return int(megabytes * 1_000_000), int(megabytes * NODES_PER_MB)
+
+
+def _size_hint(kind: str) -> str:
+    return f"; set {SIZE_VARIABLE} to raise it" if kind == "spec" else ""
 
 _PLAIN_TAGS = {
     "tag:yaml.org,2002:str",
@@ -70,10 +98,11 @@ def type_name(value: Any) -> str:
     return "a string"
 
 
-def decode(data: bytes, file: str) -> str:
-    if len(data) > MAX_BYTES:
+def decode(data: bytes, file: str, max_bytes: int | None = None) -> str:
+    limit = spec_limits()[0] if max_bytes is None else max_bytes
+    if len(data) > limit:
         raise SpecError(
-            f"file is {len(data)} bytes; the limit for a spec is {MAX_BYTES} bytes", Location(file)
+            f"file is {len(data)} bytes; the limit for a spec is {limit} bytes", Location(file)
         )
     for bom, name in (
         (codecs.BOM_UTF32_LE, "UTF-32"),
@@ -204,9 +233,10 @@ def _flow_depth(text: str, file: str) -> None:
             depth = max(depth - 1, 0)
 
 
-def load_tree(text: str, file: str) -> YNode:
+def load_tree(text: str, file: str, max_nodes: int | None = None) -> YNode:
     """Parse YAML text into a YNode tree, or raise SpecError at the offending place."""
     _flow_depth(text, file)
+    limit = spec_limits()[1] if max_nodes is None else max_nodes
     stack: list[tuple[str, Location, Any, dict[str, Location], list[Any]]] = []
     root: YNode | None = None
     documents = 0
@@ -217,9 +247,11 @@ def load_tree(text: str, file: str) -> YNode:
         # they are most of a spec, and a 1 MB file of them must be refused in well under 5 s.
         while (event := loader.get_event()) is not None:
             count += 1
-            if count > MAX_EVENTS:
+            if count > limit:
                 raise SpecError(
-                    f"spec has more than {MAX_EVENTS} YAML nodes", _mark(event.start_mark, file)
+                    f"spec has more than {limit} YAML nodes"
+                    + _size_hint("spec" if max_nodes is None else ""),
+                    _mark(event.start_mark, file),
                 )
             kind_of = type(event)
             if kind_of is yaml.ScalarEvent:
@@ -302,19 +334,23 @@ def _attach(parent: tuple[str, Location, Any, dict[str, Location], list[Any]], n
     keys[key] = key_loc
 
 
-def read_tree(path: str) -> YNode:
-    """Read a spec file into a YNode tree."""
+def read_tree(path: str, limits: tuple[int, int] | None = None) -> YNode:
+    """Read a spec file into a YNode tree; ``limits`` (bytes, YAML nodes) bound another kind of
+    file (an answers file) instead of a spec's."""
+    limit, nodes = spec_limits() if limits is None else limits
     try:
         with open(path, "rb") as handle:
-            data = handle.read(MAX_BYTES + 1)
+            data = handle.read(limit + 1)
     except FileNotFoundError:
         raise SpecError("no such file", Location(path)) from None
     except IsADirectoryError:
         raise SpecError("is a directory, not a spec file", Location(path)) from None
     except OSError as exc:
         raise SpecError(f"cannot read file: {exc.strerror}", Location(path)) from None
-    if len(data) > MAX_BYTES:
+    if len(data) > limit:
         raise SpecError(
-            f"file is larger than {MAX_BYTES} bytes, the limit for a spec", Location(path)
+            f"file is larger than {limit} bytes, the limit for a spec"
+            + _size_hint("spec" if limits is None else ""),
+            Location(path),
         )
-    return load_tree(decode(data, path), path)
+    return load_tree(decode(data, path, limit), path, nodes)

@@ -11,6 +11,9 @@ from modelgen.errors import ErrorList, Location, ModelgenError, SpecError, did_y
 from modelgen.expr.latex import looks_like_latex
 from modelgen.spec.yamltree import YNode, read_tree
 
+# (bytes, YAML nodes): a student's answers file is a few KB; a spec may be 16 MB.
+ANSWERS_LIMITS = (1_000_000, 200_000)
+
 MATRICES = ("A", "B", "C", "D", "E", "F")
 # The kinds of answer, in the order a report lists them.
 KINDS = (
@@ -92,7 +95,7 @@ def from_options(options: dict[str, Sequence[str] | str | None], latex: bool = F
 def read_answers(path: str, latex: bool = False) -> Submission:
     """An answers file (YAML, read with the safe loader): the keys are the answer kinds."""
     try:
-        tree = read_tree(path)
+        tree = read_tree(path, ANSWERS_LIMITS)
     except SpecError as error:
         # The YAML reader speaks of specs; this file is a student's answers.
         message = error.message.replace("a spec", "an answers file").replace(
