@@ -62,9 +62,7 @@ def measure(n: int) -> dict[str, float]:
         variables = variables_of(derivation)
         odes = timed(
             "canonical",
-            lambda: tuple(
-                canonical(r, i, variables) for i, r in enumerate(derivation.residuals)
-            ),
+            lambda: tuple(canonical(r, i, variables) for i, r in enumerate(derivation.residuals)),
         )
         classification = timed("classify", lambda: classify(odes, variables))
         taken = frozenset(spec.namespace.names()) | frozenset(derivation.unknowns)
@@ -105,9 +103,7 @@ def table(sizes: list[int], runs: dict[int, dict[str, float]]) -> str:
         head.append(f"growth {sizes[0]}->{sizes[-1]}")
     rows = [head]
     for phase in (*PHASES, "total"):
-        values = [
-            runs[n][phase] if phase != "total" else sum(runs[n].values()) for n in sizes
-        ]
+        values = [runs[n][phase] if phase != "total" else sum(runs[n].values()) for n in sizes]
         row = [phase, *(f"{v:.3f}" for v in values)]
         if len(sizes) >= 2:
             row.append(f"N^{growth(values[0], values[-1], sizes[0], sizes[-1]):.2f}")

@@ -17,7 +17,7 @@ from modelgen.api import build
 from modelgen.expr import symbols
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "benchmarks"))
-import specs  # noqa: E402  (the benchmark's spec generators)
+import specs
 
 
 def _built(tmp_path: Path, kind: str, n: int):  # type: ignore[no-untyped-def]
