@@ -29,8 +29,16 @@ sys.path.insert(0, str(HERE))
 PHASES = ("yaml", "spec", "law", "canonical", "classify", "state", "json")
 
 
+def tune_gc() -> None:
+    """As the CLI runs (cli/app.guarded): imports frozen, the young generation collected less
+    often."""
+    gc.freeze()
+    gc.set_threshold(50_000, 20, 100)
+
+
 def measure(n: int) -> dict[str, float]:
     """CPU seconds per phase for the chain of ``n`` bodies."""
+    tune_gc()
     import specs
 
     from modelgen.analysis.canonical import canonical
@@ -48,7 +56,6 @@ def measure(n: int) -> dict[str, float]:
         path = os.path.join(folder, f"chain{n}.yaml")
         Path(path).write_text(text, encoding="utf-8")
         times: dict[str, float] = {}
-        gc.collect()
 
         def timed(phase: str, work: Any) -> Any:
             started = time.process_time()

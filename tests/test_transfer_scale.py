@@ -4,6 +4,7 @@ exact rational points; the sparse determinant against sympy's; the term budget's
 
 from __future__ import annotations
 
+import os
 import random
 import sys
 from pathlib import Path
@@ -91,3 +92,26 @@ def test_error_term_budget(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> N
         "to read; give the parameters values (--set or value: in the spec) for a numeric "
         "transfer function"
     )
+
+
+@pytest.mark.slow
+def test_ten_thousand_bodies_derive_under_the_default_limits(tmp_path: Path) -> None:
+    """The 10,000-body chain as a user runs it: one process, the default time and memory limits
+    and spec size limits, every state and the last body's equation in the JSON."""
+    import json
+    import subprocess
+
+    path = tmp_path / "chain10000.yaml"
+    path.write_text(specs.chain_yaml(10_000), encoding="utf-8")
+    env = {k: v for k, v in os.environ.items() if not k.startswith("MODELGEN_")}  # the defaults
+    done = subprocess.run(
+        [sys.executable, "-m", "modelgen", "state", "--format", "json", str(path)],
+        capture_output=True,
+        text=True,
+        check=False,
+        env=env,
+        timeout=600,
+    )
+    assert done.returncode == 0, done.stderr
+    found = json.loads(done.stdout)
+    assert len(found["state_space"]["states"]) == 20_000

@@ -37,6 +37,7 @@ MAX_SYMBOLIC_UNKNOWNS = 12
 MAX_NUMERIC_UNKNOWNS = 150
 TERM_BUDGET = 20_000
 FACTOR_TERMS = 12  # symbolic polynomials with more terms are not factored for roots
+NUMERIC_ROOT_DEGREE = 24  # numeric polynomials of higher degree are not solved for roots
 
 
 class TransferError(ModelgenError):
@@ -110,6 +111,10 @@ def _roots(poly: sympy.Poly) -> tuple[tuple[sympy.Expr, ...], tuple[sympy.Poly, 
     if poly.degree() <= 0:
         return (), ()
     if all(c.is_number for c in poly.all_coeffs()):
+        if poly.degree() > NUMERIC_ROOT_DEGREE:
+            # The roots of a long polynomial are ill-conditioned in its coefficients (and
+            # mpmath's search takes minutes): they are stated as the roots of the polynomial.
+            return (), (poly,)
         if all(c.is_Rational for c in poly.all_coeffs()) and poly.degree() <= 2:
             return _sorted(sympy.roots(poly, multiple=True)), ()
         return _sorted([sympy.Float(r, 12) if r.is_real else r for r in poly.nroots(n=15)]), ()

@@ -5,6 +5,7 @@ Nothing here imports sympy at module level: ``modelgen --help`` stays fast.
 
 from __future__ import annotations
 
+import gc
 import os
 import sys
 from collections.abc import Callable
@@ -88,6 +89,11 @@ def guarded(action: Callable[[], int | None]) -> None:
     from modelgen.errors import ModelgenError
     from modelgen.limits import bounded
 
+    # A run builds many small, long-lived objects (tree nodes, sympy terms): freeze what the
+    # imports made and collect the young generation less often, or the collector's full passes
+    # make a 10,000-body chain 20 % slower and its growth superlinear (benchmarks/phases.py).
+    gc.freeze()
+    gc.set_threshold(50_000, 20, 100)
     try:
         # A time limit and memory cap (MODELGEN_TIME_LIMIT, MODELGEN_MEMORY_LIMIT_MB): no input
         # may hang a run or exhaust the machine.
