@@ -14,9 +14,9 @@ from functools import cached_property
 import sympy
 
 from modelgen.analysis.canonical import ODE
+from modelgen.analysis.inverse import Inversion, StateFormError, invert, linear_factor
 from modelgen.analysis.terms import Term, order_terms, split_terms
 from modelgen.analysis.variables import Variables
-from modelgen.errors import ModelgenError
 from modelgen.expr import symbols
 
 Sparse = dict[tuple[int, int], sympy.Expr]
@@ -57,6 +57,8 @@ class StateSpace:
     h_terms: tuple[tuple[Term, ...], ...]
     matrices: dict[str, Matrix] | None  # A, B, E, C, D, F when the model is LTI
     constant: tuple[sympy.Expr, ...] | None = None  # x' = A x + ... + K, when K != 0
+    # When the highest derivatives were solved from a coefficient matrix M(x): what it is.
+    inversion: Inversion | None = None
 
     @cached_property
     def f(self) -> tuple[sympy.Expr, ...]:
@@ -74,10 +76,6 @@ class StateSpace:
     def _ranks(self) -> dict[sympy.Symbol, int]:
         order = [s.symbol for s in self.states] + list(self.inputs) + list(self.disturbances)
         return {symbol: index for index, symbol in enumerate(order)}
-
-
-class StateFormError(ModelgenError):
-    output = ""  # the output the error is about, when it is about one
 
 
 def state_space(
@@ -106,7 +104,7 @@ def state_space(
     states = tuple(State(n, m) for n, m in zip(names, meanings))
     to_state = {m: symbols.signal(n) for n, m in zip(names, meanings)}
     highest = [symbols.signal(n, order) for n, order in zip(unknowns, orders)]
-    solved = _solve_highest(odes, highest, to_state)
+    solved, inversion = solve_highest(odes, highest, to_state)
 
     signal_set = set(variables.signal_symbols())
     order = [s.symbol for s in states] + [s for s in variables.signal_symbols()]
@@ -162,6 +160,7 @@ def state_space(
         tuple(h_terms),
         matrices,
         constant,
+        inversion,
     )
 
 
@@ -185,13 +184,22 @@ def _signals(names: Sequence[str], present: set[sympy.Basic]) -> tuple[sympy.Sym
     return tuple(result)
 
 
-def _solve_highest(
+def solve_highest(
     odes: Sequence[ODE], highest: Sequence[sympy.Symbol], to_state: dict[sympy.Symbol, sympy.Symbol]
-) -> list[list[Term]]:
+) -> tuple[list[list[Term]], Inversion | None]:
     """Solve M h = -R for the highest derivatives h, from the ODEs' collected terms.
 
-    A diagonal M (one body per equation, the usual case) is divided row by row; anything else
-    is solved by LU on the (small) coupled system.
+    The general path for any set of ODEs whose highest derivatives enter linearly, each term
+    ``c(x, t) * h_j`` with a coefficient free of the highest derivatives: a 1-D inertia that
+    depends on a coordinate (``m r^2 θ''``), a mass matrix M(q) from Lagrange's equations, or
+    given ``equations:`` coupled through their accelerations. Call it with the canonical ODEs,
+    the symbols of the highest derivatives (q'', θ'') and the map from q, q' to the state
+    symbols; it returns each highest derivative's solution as terms in the states, and, when
+    M depends on the states, the ``Inversion`` that says what was inverted and where that
+    holds (det M ≠ 0), which the state form keeps and the renderers show.
+
+    A diagonal M (one body per equation, the usual case) is divided row by row; a constant
+    coupled M is solved by LU; an M(x) of up to MAX_INVERTED rows by its adjugate over det M.
     """
     index = {h: i for i, h in enumerate(highest)}
     rows: list[dict[int, sympy.Expr]] = []
@@ -202,23 +210,26 @@ def _solve_highest(
         residual = [*ode.lhs, *(Term(-t.coefficient, t.monomial) for t in ode.rhs)]
         for term in residual:
             if term.monomial in index:
-                row[index[term.monomial]] = term.coefficient
+                j = index[term.monomial]
+                row[j] = row.get(j, sympy.S.Zero) + term.coefficient
             elif term.monomial.free_symbols & index.keys():
-                raise StateFormError(
-                    f"{term.monomial} enters nonlinearly, so the equations "
-                    "cannot be written as x' = f(x, u)"
-                )
+                j, factor = linear_factor(term.monomial, index)
+                row[j] = row.get(j, sympy.S.Zero) + term.coefficient * factor.xreplace(to_state)
             else:
                 rest.append(Term(term.coefficient, term.monomial.xreplace(to_state)))
         rows.append(row)
         rests.append(rest)
+    states = frozenset(to_state.values())
+    varying = any(entry.free_symbols & states for row in rows for entry in row.values())
+    if varying:
+        return invert(rows, rests, highest, states)
     if all(list(row) == [i] for i, row in enumerate(rows)):
         solved = []
         for i, (row, rest) in enumerate(zip(rows, rests)):
             # One product per term: c * (-1/m) keeps a sum's sign outside, -(k5 + k6)/m5.
             scale = -1 / row[i]
             solved.append([Term(sympy.Mul(t.coefficient, scale), t.monomial) for t in rest])
-        return solved
+        return solved, None
     n = len(highest)
     mass = sympy.Matrix(n, n, lambda i, j: rows[i].get(j, sympy.S.Zero))
     if mass.rank() < n:
@@ -230,7 +241,9 @@ def _solve_highest(
     right = sympy.Matrix([-sympy.Add(*(t.value for t in rest)) for rest in rests])
     solution = mass.LUsolve(right)
     variables = {m for rest in rests for t in rest for m in t.monomial.free_symbols}
-    return [split_terms(sympy.cancel(entry), sorted(variables, key=str)) for entry in solution]
+    return [
+        split_terms(sympy.cancel(entry), sorted(variables, key=str)) for entry in solution
+    ], None
 
 
 def _matrices(

@@ -218,6 +218,25 @@ def numer_denom(expr: sympy.Expr) -> tuple[sympy.Expr, sympy.Expr]:
     return sympy.Mul(*top), sympy.Mul(*bottom)
 
 
+def plain_product(monomial: sympy.Expr) -> list[sympy.Expr] | None:
+    """The factors of a monomial that is a plain product (no sum, no quotient), functions
+    first as a textbook writes them: cos(θ) θ'', sin(θ) θ'^2; None for anything else."""
+    if not monomial.is_Mul or any(
+        f.is_Add or f.is_Number or (f.is_Pow and (f.exp.is_negative or not f.exp.is_Integer))
+        for f in monomial.args
+    ):
+        return None
+
+    def is_signal(factor: sympy.Expr) -> bool:
+        base = factor.base if factor.is_Pow else factor
+        return isinstance(base, sympy.Symbol)
+
+    functions = [f for f in monomial.args if not is_signal(f)]
+    if not functions:
+        return None
+    return functions + [f for f in monomial.args if is_signal(f)]
+
+
 def term_text(term: Term, printer: SyntaxPrinter) -> tuple[bool, str]:
     """(negative, text) of one term, the coefficient written as a textbook does: (b1 + b2) x1',
     q_e/C, (k/m) x1, m g l sin(θ)."""
@@ -227,6 +246,9 @@ def term_text(term: Term, printer: SyntaxPrinter) -> tuple[bool, str]:
     if monomial == 1:
         return negative, printer.doprint(coefficient)
     mono = printer.parenthesize(monomial, 50, strict=False)
+    product = plain_product(monomial)
+    if product is not None:
+        mono = times.join(printer.parenthesize(f, 50, strict=False) for f in product)
     if monomial.is_Add:
         mono = f"({printer.doprint(monomial)})"
     if coefficient == 1:

@@ -13,6 +13,13 @@ from modelgen.spec.model import Spec
 __all__ = ["Balance", "Derivation", "derive"]
 
 
+def _forms() -> dict[str, Callable[[Spec], Derivation]]:
+    """The law of each spec form that does not depend on its elements' domains."""
+    from modelgen.laws.lagrange import lagrange
+
+    return {"equations": given, "planar": lagrange}
+
+
 def _laws() -> dict[frozenset[str], Callable[[Spec], Derivation]]:
     from modelgen.laws.kirchhoff import LAWS
 
@@ -24,9 +31,11 @@ def _laws() -> dict[frozenset[str], Callable[[Spec], Derivation]]:
 
 
 def derive(spec: Spec) -> Derivation:
-    """Apply the law the spec's elements call for (or take its given equations)."""
-    if spec.equations:
-        return given(spec)
+    """Apply the law the spec's form calls for (given equations, planar bodies), or for a
+    spec of 1-D elements the law of its elements' domains."""
+    by_form = _forms().get(spec.form)
+    if by_form is not None:
+        return by_form(spec)
     if not spec.elements:
         raise SpecError("the spec has neither elements nor equations", None)
     domains = frozenset(type(element).domain for element in spec.elements)

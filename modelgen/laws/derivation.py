@@ -3,11 +3,15 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 import sympy
 
 from modelgen.elements.base import Force
 from modelgen.spec.model import Spec
+
+if TYPE_CHECKING:
+    from modelgen.laws.lagrange import LagrangeSteps
 
 
 @dataclass(frozen=True)
@@ -43,3 +47,5 @@ class Derivation:
     notes: tuple[str, ...] = ()
     # Meaning of each unknown when it is not a declared coordinate (v = x', i = q_e').
     meanings: dict[str, str] = field(default_factory=dict)
+    # The energy method's steps (T, V, D, Q, each equation's terms), for a planar spec.
+    energy: LagrangeSteps | None = None

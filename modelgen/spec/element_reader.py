@@ -9,11 +9,12 @@ from modelgen.elements.mechanical import DELTA, End
 from modelgen.errors import did_you_mean
 from modelgen.expr.namespace import signal_entry
 from modelgen.spec.model import Coordinate
-from modelgen.spec.reader import IDENTIFIER, Reader
+from modelgen.spec.planar_reader import PLANAR_FIELD_KINDS, PlanarReader
+from modelgen.spec.reader import IDENTIFIER
 from modelgen.spec.yamltree import YNode
 
 
-class ElementReader(Reader):
+class ElementReader(PlanarReader):
     """Reads the ``elements`` list through the element registry."""
 
     def elements(
@@ -100,6 +101,8 @@ class ElementReader(Reader):
 
     def field_value(self, spec: FieldSpec, node: YNode, type_name: str) -> Any:
         what = f"'{spec.name}' of a {type_name}"
+        if spec.kind in PLANAR_FIELD_KINDS:
+            return self.planar_field(spec, node, what)
         if spec.kind == "parameters":
             value = self.expression(node, self.parameter_namespace(), what)
             return value

@@ -73,6 +73,20 @@ TOP_LEVEL: tuple[Key, ...] = (
         "generalized coordinates with their sign conventions",
         example={"q": {"body": "mass", "inertia": "m", "positive": "right"}},
     ),
+    Key(
+        "bodies",
+        "bodies",
+        "a planar spec's bodies: point masses or rigid bodies whose centre [x, y] and angle "
+        "are expressions of the coordinates (modelgen then applies Lagrange's equations)",
+        example={"bob": {"mass": "m", "position": ["x + l*sin(theta)", "-l*cos(theta)"]}},
+    ),
+    Key(
+        "gravity",
+        "gravity",
+        "uniform gravity of a planar spec: its strength (pointing down, -y), or "
+        "{value, direction} with a unit direction vector",
+        example={"value": "g", "direction": [0, -1]},
+    ),
     Key("elements", "elements", "the physical elements (springs, dampers, sources, ...)"),
     Key(
         "equations",
@@ -146,6 +160,26 @@ ENTRY_FIELDS: dict[str, tuple[Key, ...]] = {
         ),
     ),
 }
+BODY_FIELDS = (
+    Key("description", "text", "what the body is"),
+    Key("mass", "expression", "its mass (m, or m(t) when it changes with time)"),
+    Key(
+        "inertia",
+        "expression",
+        "its moment of inertia about the centre of mass (default 0: a point mass)",
+    ),
+    Key(
+        "position",
+        "vector",
+        "the centre of mass [x, y], as expressions of the coordinates, parameters, inputs and t",
+        example=["x + l*sin(theta)", "-l*cos(theta)"],
+    ),
+    Key("angle", "expression", "the body's angle, counterclockwise (needed with an inertia)"),
+)
+GRAVITY_FIELDS = (
+    Key("value", "expression", "the gravitational acceleration (a parameter expression)"),
+    Key("direction", "vector", "the unit vector gravity points along (default [0, -1])"),
+)
 OUTPUT_FIELDS = (
     Key("value", "expression", "the output as an expression"),
     Key("description", "text", "what is measured"),

@@ -86,6 +86,16 @@ class SpecLoader(ElementReader):
         disturbances = self.signals(top.get("disturbances"), "disturbances")
         references = self.signals(top.get("reference"), "reference")
         coordinates = self.coordinates(top.get("coordinates"), domain)
+        bodies = self.bodies(top.get("bodies"), coordinates)
+        gravity = self.gravity(top.get("gravity"))
+        if gravity is not None and not bodies and "bodies" not in top:
+            self.errors.add(
+                "'gravity' belongs to a planar spec (one with 'bodies'); in a 1-D spec "
+                "use a weight element",
+                top["gravity"].loc,
+            )
+        if bodies:
+            self.planar_coordinates(coordinates, top.get("coordinates"))
         elements = self.elements(top.get("elements"), coordinates)
         equations = self.equations(top.get("equations"))
         if elements and equations:
@@ -136,6 +146,8 @@ class SpecLoader(ElementReader):
             state_names=state_names,
             method=method,
             mistakes=mistakes,
+            bodies=bodies,
+            gravity=gravity,
             namespace=self.namespace,
         )
 
@@ -286,6 +298,18 @@ class SpecLoader(ElementReader):
                 )
             )
         return tuple(result)
+
+    def planar_coordinates(self, coordinates: tuple[Coordinate, ...], node: YNode | None) -> None:
+        """In a planar spec the bodies carry the inertia, not the coordinates."""
+        assert node is not None
+        for coordinate in coordinates:
+            entry = node.value[coordinate.name] if isinstance(node.value, dict) else None
+            if entry is not None and isinstance(entry.value, dict) and "inertia" in entry.value:
+                self.errors.add(
+                    f"coordinate '{coordinate.name}' has an inertia, but in a spec with "
+                    "'bodies' the bodies carry mass and inertia: move it to a body",
+                    entry.value["inertia"].loc,
+                )
 
     # ----- equations, outputs, states -------------------------------------------------------
     def equations(self, node: YNode | None) -> tuple[GivenEquation, ...]:

@@ -85,6 +85,32 @@ class Mistake:
 
 
 @dataclass(frozen=True)
+class Body:
+    """A body of a planar spec: a point mass, or a rigid body with an inertia about its centre.
+
+    ``position`` is the centre's (x, y) and ``angle`` the body's rotation, both expressions of
+    the coordinates (and of parameters, inputs and t); the Lagrange law differentiates them.
+    """
+
+    name: str
+    mass: sympy.Expr
+    position: tuple[sympy.Expr, sympy.Expr]
+    inertia: sympy.Expr = sympy.S.Zero  # about the centre of mass; 0 for a point mass
+    angle: sympy.Expr = sympy.S.Zero
+    description: str = ""
+    loc: Location = field(default=Location("<spec>"), compare=False)
+
+
+@dataclass(frozen=True)
+class Gravity:
+    """Uniform gravity of strength ``value`` along the unit vector ``direction`` (down: (0, -1))."""
+
+    value: sympy.Expr
+    direction: tuple[sympy.Expr, sympy.Expr] = (sympy.S.Zero, sympy.S.NegativeOne)
+    loc: Location = field(default=Location("<spec>"), compare=False)
+
+
+@dataclass(frozen=True)
 class Spec:
     name: str
     file: str
@@ -105,7 +131,19 @@ class Spec:
     state_names: tuple[str, ...] = ()
     method: str = ""  # circuits: "loop" or "node"
     mistakes: tuple[Mistake, ...] = ()
+    bodies: tuple[Body, ...] = ()  # a planar spec: its bodies move in the plane
+    gravity: Gravity | None = None
     namespace: Namespace = field(default_factory=Namespace, compare=False)
+
+    @property
+    def form(self) -> str:
+        """How the spec describes its system, which picks the law: "equations" (given ODEs),
+        "planar" (bodies in the plane: Lagrange's equations) or "elements" (1-D elements)."""
+        if self.equations:
+            return "equations"
+        if self.bodies:
+            return "planar"
+        return "elements"
 
     def coordinate(self, name: str) -> Coordinate:
         return next(c for c in self.coordinates if c.name == name)

@@ -5,7 +5,15 @@ from __future__ import annotations
 from typing import Any
 
 from modelgen.elements.base import FieldSpec, element_types
-from modelgen.spec.fields import BOUNDARY_FIELDS, ENTRY_FIELDS, OUTPUT_FIELDS, TOP_LEVEL, Key
+from modelgen.spec.fields import (
+    BODY_FIELDS,
+    BOUNDARY_FIELDS,
+    ENTRY_FIELDS,
+    GRAVITY_FIELDS,
+    OUTPUT_FIELDS,
+    TOP_LEVEL,
+    Key,
+)
 
 NAME_PATTERN = "^[A-Za-z][A-Za-z0-9_]*$"
 _KIND_SCHEMA: dict[str, dict[str, Any]] = {
@@ -21,6 +29,24 @@ _KIND_SCHEMA: dict[str, dict[str, Any]] = {
     "coordinate": {"type": "string", "pattern": NAME_PATTERN},
     "direction": {"enum": ["positive", "negative"]},
     "ends": {"type": "array", "items": {"type": "string"}, "minItems": 2, "maxItems": 2},
+    "vector": {
+        "type": "array",
+        "items": {"type": ["string", "number"]},
+        "minItems": 2,
+        "maxItems": 2,
+    },
+    "point": {
+        "oneOf": [
+            {"type": "string"},
+            {
+                "type": "array",
+                "items": {"type": ["string", "number"]},
+                "minItems": 2,
+                "maxItems": 2,
+            },
+        ]
+    },
+    "body": {"type": "string", "pattern": NAME_PATTERN},
     "nodes": {
         "type": "array",
         "items": {"type": ["string", "integer"]},
@@ -93,6 +119,19 @@ def spec_schema() -> dict[str, Any]:
             schema["description"] = key.description
         elif key.kind == "boundary":
             schema = {**_object(BOUNDARY_FIELDS), "description": key.description}
+        elif key.kind == "bodies":
+            schema = {
+                "type": "object",
+                "description": key.description,
+                "propertyNames": {"pattern": NAME_PATTERN},
+                "additionalProperties": {**_object(BODY_FIELDS), "required": ["mass", "position"]},
+            }
+        elif key.kind == "gravity":
+            schema = {
+                "description": key.description,
+                "oneOf": [{"type": ["string", "number"]}, _object(GRAVITY_FIELDS)],
+                "examples": [key.example],
+            }
         elif key.kind == "elements":
             schema = {**_elements(), "description": key.description}
         elif key.kind == "outputs":

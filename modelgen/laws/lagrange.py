@@ -1,0 +1,143 @@
+"""Lagrange's equations for a planar spec: d/dt(∂L/∂q') - ∂L/∂q + ∂D/∂q' = Q for each coordinate,
+with L = T - V, and the mass-matrix form M(q) q'' + c(q, q') + g(q) = B u they gather into."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import sympy
+
+from modelgen.errors import SpecError
+from modelgen.expr import symbols
+from modelgen.laws.derivation import Derivation
+from modelgen.laws.energy import Energies, EnergyTerm, Motion, energies
+from modelgen.spec.model import Spec
+
+LAW = "Lagrange's equations"
+
+
+@dataclass(frozen=True)
+class LagrangeEquation:
+    """The terms of one coordinate's equation d/dt(∂T/∂q') - ∂T/∂q + ∂V/∂q + ∂D/∂q' = Q."""
+
+    coordinate: str
+    momentum_rate: sympy.Expr  # d/dt(∂L/∂q') = d/dt(∂T/∂q')
+    kinetic_slope: sympy.Expr  # ∂T/∂q
+    potential_slope: sympy.Expr  # ∂V/∂q
+    dissipation_slope: sympy.Expr  # ∂D/∂q'
+    force: sympy.Expr  # Q, the generalized force of the elements that do work
+
+
+@dataclass(frozen=True)
+class MassMatrixForm:
+    """M(q) q'' + c(q, q', t) + g(q, t) = B u (+ E d): the equations gathered by kind of term.
+
+    c holds every term with a velocity (Coriolis and centripetal C(q, q') q', damping,
+    friction), g the terms of the position and time alone (gravity, springs). ``inputs`` are
+    the signals of B's columns; ``rest`` is what does not read as B u (a signal inside a
+    nonlinear term), kept on the left.
+    """
+
+    mass: tuple[tuple[sympy.Expr, ...], ...]
+    velocity: tuple[sympy.Expr, ...]
+    position: tuple[sympy.Expr, ...]
+    inputs: tuple[sympy.Symbol, ...]
+    input_matrix: tuple[tuple[sympy.Expr, ...], ...]
+    rest: tuple[sympy.Expr, ...]
+
+
+@dataclass(frozen=True)
+class LagrangeSteps:
+    """What the derivation shows of the energy method: T, V, D, Q, each equation's terms and
+    the mass-matrix form."""
+
+    energies: Energies
+    equations: tuple[LagrangeEquation, ...]
+    form: MassMatrixForm
+
+
+def lagrange(spec: Spec) -> Derivation:
+    if not spec.coordinates:
+        raise SpecError("a spec with 'bodies' needs its generalized coordinates", None)
+    found = energies(spec)
+    motion = Motion(spec)
+    T, V, D = found.T, found.V, found.D
+    equations = []
+    residuals = []
+    for index, coordinate in enumerate(spec.coordinates):
+        q, q_dot = symbols.signal(coordinate.name), symbols.signal(coordinate.name, 1)
+        momentum_rate = sympy.expand(motion.rate(sympy.diff(T, q_dot)))
+        equation = LagrangeEquation(
+            coordinate.name,
+            momentum_rate,
+            sympy.expand(sympy.diff(T, q)),
+            sympy.expand(sympy.diff(V, q)),
+            sympy.expand(sympy.diff(D, q_dot)),
+            sympy.Add(*(term.value for term in found.forces[index])),
+        )
+        equations.append(equation)
+        residual = (
+            equation.momentum_rate
+            - equation.kinetic_slope
+            + equation.potential_slope
+            + equation.dissipation_slope
+            - equation.force
+        )
+        residuals.append(sympy.expand(residual))
+    for coordinate, residual in zip(spec.coordinates, residuals):
+        if residual == 0:
+            raise SpecError(
+                f"coordinate '{coordinate.name}' has no equation: no body moves with it "
+                "and no element acts on it",
+                coordinate.loc,
+            )
+    steps = LagrangeSteps(found, tuple(equations), mass_matrix_form(spec, found, residuals))
+    return Derivation(
+        spec,
+        LAW,
+        tuple(c.name for c in spec.coordinates),
+        tuple(residuals),
+        outputs=tuple((o.name, o.expr) for o in spec.outputs),
+        energy=steps,
+    )
+
+
+def mass_matrix_form(spec: Spec, found: Energies, residuals: list[sympy.Expr]) -> MassMatrixForm:
+    accelerations = {symbols.signal(c.name, 2): sympy.S.Zero for c in spec.coordinates}
+    velocities = {symbols.signal(c.name, k) for c in spec.coordinates for k in (1,)}
+    signals = [
+        symbols.signal(s.name, k) for s in (*spec.inputs, *spec.disturbances) for k in (0, 1, 2)
+    ]
+    present = set().union(*(r.free_symbols for r in residuals))
+    inputs = tuple(s for s in signals if s in present)
+    velocity, position, rest, columns = [], [], [], []
+    for residual in residuals:
+        kinds: dict[str, list[sympy.Expr]] = {"velocity": [], "position": [], "rest": []}
+        row = dict.fromkeys(inputs, sympy.S.Zero)
+        for term in sympy.Add.make_args(residual.xreplace(accelerations)):
+            used = term.free_symbols
+            driven = [s for s in inputs if s in used]
+            if len(driven) == 1 and sympy.diff(term, driven[0], 2) == 0 and not (used & velocities):
+                row[driven[0]] -= term / driven[0]
+            elif driven:
+                kinds["rest"].append(term)
+            elif used & velocities:
+                kinds["velocity"].append(term)
+            else:
+                kinds["position"].append(term)
+        velocity.append(sympy.Add(*kinds["velocity"]))
+        position.append(sympy.Add(*kinds["position"]))
+        rest.append(sympy.Add(*kinds["rest"]))
+        columns.append(tuple(row[s] for s in inputs))
+    return MassMatrixForm(
+        found.mass_matrix,
+        tuple(velocity),
+        tuple(position),
+        inputs,
+        tuple(columns),
+        tuple(rest),
+    )
+
+
+def energy_terms(terms: tuple[EnergyTerm, ...]) -> sympy.Expr:
+    return sympy.Add(*(term.value for term in terms))
