@@ -52,10 +52,15 @@ def tidy_determinant(determinant: sympy.Expr) -> sympy.Expr:
 
 
 def _tidy_factor(factor: sympy.Expr) -> sympy.Expr:
+    """The shortest of the factor, and of it with cos² = 1 - sin² (or sin² = 1 - cos²)."""
     if not factor.has(sympy.sin, sympy.cos):
         return factor
-    simpler = sympy.trigsimp(factor)
-    return simpler if sympy.count_ops(simpler) <= sympy.count_ops(factor) else factor
+    wild = sympy.Wild("a")
+    candidates = [factor]
+    for square, other in ((sympy.cos, sympy.sin), (sympy.sin, sympy.cos)):
+        rewritten = factor.replace(square(wild) ** 2, 1 - other(wild) ** 2)
+        candidates.append(sympy.factor_terms(sympy.expand(rewritten)))
+    return min(candidates, key=sympy.count_ops)
 
 
 def invert(

@@ -159,7 +159,7 @@ def split_terms(expr: sympy.Expr, order: Rank | Sequence[sympy.Symbol]) -> list[
         coefficient, monomial = split_factors(factors, is_variable)
         collected.setdefault(monomial, []).append(coefficient)
     terms = [
-        Term(parts[0] if len(parts) == 1 else over_one_denominator(sympy.Add(*parts)), monomial)
+        Term(parts[0] if len(parts) == 1 else _collected(parts), monomial)
         for monomial, parts in collected.items()
     ]
     return order_terms([term for term in terms if term.coefficient != 0], rank)
@@ -219,22 +219,22 @@ def numer_denom(expr: sympy.Expr) -> tuple[sympy.Expr, sympy.Expr]:
 
 
 def plain_product(monomial: sympy.Expr) -> list[sympy.Expr] | None:
-    """The factors of a monomial that is a plain product (no sum, no quotient), functions
-    first as a textbook writes them: cos(θ) θ'', sin(θ) θ'^2; None for anything else."""
+    """The factors of a monomial that is a plain product (no sum, no quotient), in the order
+    a textbook writes them; None for anything else."""
     if not monomial.is_Mul or any(
         f.is_Add or f.is_Number or (f.is_Pow and (f.exp.is_negative or not f.exp.is_Integer))
         for f in monomial.args
     ):
         return None
 
-    def is_signal(factor: sympy.Expr) -> bool:
+    def place(factor: sympy.Expr) -> int:
         base = factor.base if factor.is_Pow else factor
-        return isinstance(base, sympy.Symbol)
+        if not isinstance(base, sympy.Symbol):
+            return 1
+        return 2 if base.name.endswith("'") else 0
 
-    functions = [f for f in monomial.args if not is_signal(f)]
-    if not functions:
-        return None
-    return functions + [f for f in monomial.args if is_signal(f)]
+    # Positions, then functions, then rates: s sin(θ), cos(θ) θ'', sin(θ) θ'^2, s s' θ'.
+    return sorted(monomial.args, key=place)
 
 
 def term_text(term: Term, printer: SyntaxPrinter) -> tuple[bool, str]:
@@ -281,3 +281,13 @@ def join_terms(
         else:
             parts.append(f" - {text}" if negative else f" + {text}")
     return "".join(parts)
+
+
+def _collected(parts: Sequence[sympy.Expr]) -> sympy.Expr:
+    """The coefficients of one monomial summed, a factor common to all of them taken out as a
+    textbook does ((m1 + m2) l1^2, not m1 l1^2 + m2 l1^2), over one denominator."""
+    total = over_one_denominator(sympy.Add(*parts))
+    if not total.is_Add:
+        return total
+    common = sympy.factor_terms(total)
+    return common if common.is_Mul and not common.as_coeff_Mul()[0] < 0 else total
