@@ -209,6 +209,9 @@ def test_schema_lists_every_element(run) -> None:
     schema = json.loads(result.stdout)
     titles = {v["title"] for v in schema["properties"]["elements"]["items"]["oneOf"]}
     assert sorted(titles) == [
+        "angle_damper",
+        "angle_spring",
+        "body_torque",
         "capacitor",
         "coulomb_friction",
         "current_source",
@@ -224,6 +227,9 @@ def test_schema_lists_every_element(run) -> None:
         "inerter",
         "lever",
         "motor",
+        "point_damper",
+        "point_force",
+        "point_spring",
         "rack_and_pinion",
         "resistor",
         "rotational_damper",

@@ -47,14 +47,14 @@ def peer_equations(coordinates, bodies, potential, forces, dissipation=0):  # ty
             body_frame = frame.orientnew(f"F{index}", "Axis", (angle, frame.z))
             body_frame.set_ang_vel(frame, sympy.diff(angle, t) * frame.z)
             central = mechanics.inertia(body_frame, 0, 0, inertia)
-            particles.append(mechanics.RigidBody(f"B{index}", point, body_frame, mass, (central, point)))
+            particles.append(
+                mechanics.RigidBody(f"B{index}", point, body_frame, mass, (central, point))
+            )
     lagrangian = mechanics.Lagrangian(frame, *particles) - potential
     method = mechanics.LagrangesMethod(lagrangian, coordinates)
     equations = method.form_lagranges_equations()
     speeds = [sympy.diff(q, t) for q in coordinates]
-    extra = sympy.Matrix(
-        [sympy.diff(dissipation, v) - force for v, force in zip(speeds, forces)]
-    )
+    extra = sympy.Matrix([sympy.diff(dissipation, v) - force for v, force in zip(speeds, forces)])
     residuals = equations + extra
     plain = {}
     for q in coordinates:
@@ -83,8 +83,23 @@ def assert_same(ours, theirs) -> None:  # type: ignore[no-untyped-def]
         assert canonical_trig(mine - peer) == 0, (mine, peer)
 
 
-VALUES = {"M": 1.3, "m": 0.4, "l": 0.7, "b": 0.2, "g": 9.81, "m1": 0.9, "m2": 0.6, "l1": 1.1,
-          "l2": 0.8, "k": 30.0, "L0": 0.5, "R": 0.05, "J_b": 0.0002, "m_beam": 0.3, "J": 0.02}
+VALUES = {
+    "M": 1.3,
+    "m": 0.4,
+    "l": 0.7,
+    "b": 0.2,
+    "g": 9.81,
+    "m1": 0.9,
+    "m2": 0.6,
+    "l1": 1.1,
+    "l2": 0.8,
+    "k": 30.0,
+    "L0": 0.5,
+    "R": 0.05,
+    "J_b": 0.0002,
+    "m_beam": 0.3,
+    "J": 0.02,
+}
 
 
 def assert_same_linearization(model, theirs, point) -> None:  # type: ignore[no-untyped-def]
@@ -157,9 +172,12 @@ def test_cart_pendulum_upright_linearization_is_ogatas() -> None:
     linear = linearize(model_of("cart_pendulum"))
     A = linear.matrices["A"].xreplace({b: 0})
     B = linear.matrices["B"]
-    assert sympy.simplify(A - sympy.Matrix(
-        [[0, 1, 0, 0], [0, 0, -m * g / M, 0], [0, 0, 0, 1], [0, 0, (M + m) * g / (M * l), 0]]
-    )) == sympy.zeros(4, 4)
+    assert sympy.simplify(
+        A
+        - sympy.Matrix(
+            [[0, 1, 0, 0], [0, 0, -m * g / M, 0], [0, 0, 0, 1], [0, 0, (M + m) * g / (M * l), 0]]
+        )
+    ) == sympy.zeros(4, 4)
     assert sympy.simplify(B - sympy.Matrix([0, 1 / M, 0, -1 / (M * l)])) == sympy.zeros(4, 1)
     assert linear.equilibrium
 

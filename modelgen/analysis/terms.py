@@ -287,7 +287,9 @@ def _collected(parts: Sequence[sympy.Expr]) -> sympy.Expr:
     """The coefficients of one monomial summed, a factor common to all of them taken out as a
     textbook does ((m1 + m2) l1^2, not m1 l1^2 + m2 l1^2), over one denominator."""
     total = over_one_denominator(sympy.Add(*parts))
-    if not total.is_Add:
+    if not total.is_Add or any(
+        f.is_Pow and f.exp.is_negative for t in total.args for f in sympy.Mul.make_args(t)
+    ):
         return total
     common = sympy.factor_terms(total)
     return common if common.is_Mul and not common.as_coeff_Mul()[0] < 0 else total

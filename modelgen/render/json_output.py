@@ -7,6 +7,7 @@ from typing import Any
 from modelgen.analysis.model import Model
 from modelgen.analysis.statespace import Matrix
 from modelgen.jsontext import dumps
+from modelgen.render.energy import energy_json, inversion_json
 from modelgen.render.equations import ModelPrinter
 
 SPARSE_LIMIT = 2500  # matrices with more entries than this are written as nonzero triples
@@ -61,6 +62,11 @@ def model_dict(model: Model) -> dict[str, Any]:
             for name in ("A", "B", "E", "C", "D", "F")
         },
         "constant": [show.expr(k) for k in form.constant] if form.constant else None,
+        **(
+            {"inversion": inversion_json(form.inversion, show.expr)}
+            if form.inversion is not None
+            else {}
+        ),
     }
     return {
         "model": {
@@ -107,6 +113,11 @@ def model_dict(model: Model) -> dict[str, Any]:
             "unknowns": list(derivation.unknowns),
             "balances": balances,
             "notes": list(derivation.notes),
+            **(
+                {"energy": energy_json(derivation.energy, show.expr)}
+                if derivation.energy is not None
+                else {}
+            ),
         },
         "equations": equations,
         "classification": {

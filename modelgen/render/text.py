@@ -6,6 +6,7 @@ from modelgen.analysis.classify import classify
 from modelgen.analysis.model import Model
 from modelgen.laws.derivation import Balance
 from modelgen.render.document import Lines, Section, Table
+from modelgen.render.energy import energy_blocks, inversion_line
 from modelgen.render.equations import ModelPrinter, matrix_block
 
 _ROLE_TITLE = {
@@ -143,7 +144,9 @@ def steps_section(model: Model, show: ModelPrinter) -> Section:
             )
         )
     )
-    if derivation.balances:
+    if derivation.energy is not None:
+        blocks.extend(energy_blocks(derivation.energy, show.expr, show.symbol))
+    elif derivation.balances:
         blocks.extend(_diagram_blocks(derivation.balances, show))
         law_lines = [f"Step 3. Apply {derivation.law}:"]
         for balance in derivation.balances:
@@ -197,6 +200,8 @@ def state_section(model: Model, show: ModelPrinter) -> Section:
         ),
         Lines(tuple(show.state_equations()), math=True),
     ]
+    if form.inversion is not None:
+        blocks.insert(1, Lines((inversion_line(form.inversion, show.expr),)))
     if form.outputs:
         blocks.append(Lines(tuple(show.output_equations()), math=True))
     if form.matrices is not None:

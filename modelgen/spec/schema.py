@@ -47,6 +47,22 @@ _KIND_SCHEMA: dict[str, dict[str, Any]] = {
         ]
     },
     "body": {"type": "string", "pattern": NAME_PATTERN},
+    "points": {
+        "type": "array",
+        "items": {
+            "oneOf": [
+                {"type": "string"},
+                {
+                    "type": "array",
+                    "items": {"type": ["string", "number"]},
+                    "minItems": 2,
+                    "maxItems": 2,
+                },
+            ]
+        },
+        "minItems": 2,
+        "maxItems": 2,
+    },
     "nodes": {
         "type": "array",
         "items": {"type": ["string", "integer"]},
