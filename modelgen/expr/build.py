@@ -81,6 +81,9 @@ class Builder:
             if node.name in FUNCTIONS:
                 raise self.error(f"'{node.name}' is a function; write {node.name}(...)", node)
             raise self.unknown(node.name, node)
+        if node.primes and entry.varying and node.primes <= 2:
+            # l'(t) of a parameter l(t) that changes with time (a cable reeled in).
+            return sympy.diff(entry.value, symbols.t, node.primes)
         if node.primes:
             if entry.max_order == 0 and not entry.base:
                 raise self.error(

@@ -99,6 +99,16 @@ class SyntaxPrinter(SignedSums, StrPrinter):
             name = "sgn" if name == "sign" else display_name(name)
         return f"{name}({', '.join(self._print(arg) for arg in expr.args)})"
 
+    def _print_Derivative(self, expr: sympy.Derivative) -> str:
+        """l'(t): the rate of a parameter l(t) that changes with time (parses back)."""
+        function = expr.expr
+        order = sum(count for _, count in expr.variable_count)
+        if isinstance(function, sympy.Function) and function.args == (symbols.t,):
+            name = type(function).__name__
+            name = display_name(name) if self.display else name
+            return f"{name}{chr(39) * order}(t)"
+        return super()._print_Derivative(expr)
+
     _print_Abs = _print_Function
     _print_Heaviside = _print_Function
     _print_sign = _print_Function

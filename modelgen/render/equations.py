@@ -9,7 +9,7 @@ import sympy
 from modelgen.analysis.canonical import ODE
 from modelgen.analysis.model import Model
 from modelgen.analysis.statespace import Matrix
-from modelgen.analysis.terms import Term, join_terms, split_terms
+from modelgen.analysis.terms import Term, join_terms, numer_denom, split_terms
 from modelgen.expr.printer import SyntaxPrinter
 
 
@@ -40,10 +40,24 @@ class ModelPrinter:
 
     def state_equations(self) -> list[str]:
         form = self.model.state_space
+        show = self.over_common_denominator if form.inversion is not None else self.terms
         return [
-            f"{self.symbol(s.name + chr(39))} = {self.terms(f)}"
-            for s, f in zip(form.states, form.f_terms)
+            f"{self.symbol(s.name + chr(39))} = {show(f)}" for s, f in zip(form.states, form.f_terms)
         ]
+
+    def over_common_denominator(self, terms: Sequence[Term]) -> str:
+        """x2' = (F - b x2 + m l sin(x3) x4^2)/(M + m sin(x3)^2): the terms of a row solved
+        from M(x) over det M, written as one fraction when they share its denominator."""
+        parts = [numer_denom(term.monomial) for term in terms]
+        below = {denominator for _, denominator in parts}
+        if len(below) != 1 or below == {sympy.S.One}:
+            return self.terms(terms)
+        (denominator,) = below
+        above = [Term(term.coefficient, top) for term, (top, _) in zip(terms, parts)]
+        text = self.expr(denominator)
+        if denominator.is_Add or denominator.is_Mul:
+            text = f"({text})"
+        return f"({self.terms(above)})/{text}"
 
     def output_equations(self) -> list[str]:
         form = self.model.state_space

@@ -308,10 +308,40 @@ def forces_section(model: Model, show: LatexModel) -> str:
     return _section(title[0].upper() + title[1:], *body)
 
 
+def _energy_body(model: Model, show: LatexModel) -> list[str]:
+    """The energy method: T, V, D and each coordinate's Lagrange equation, term by term."""
+    steps = model.derivation.energy
+    assert steps is not None
+    found = steps.energies
+    rows = [("T", show.expr(found.T)), ("V", show.expr(found.V)), ("D", show.expr(found.D))]
+    for equation in steps.equations:
+        q = show.symbol(equation.coordinate)
+        dq = show.expr(sympy.Symbol(equation.coordinate + "'"))
+        slope = sympy.expand(equation.kinetic_slope - equation.potential_slope)
+        rows += [
+            (
+                rf"\frac{{d}}{{dt}} \frac{{\partial L}}{{\partial {dq}}}",
+                show.expr(equation.momentum_rate),
+            ),
+            (rf"\frac{{\partial L}}{{\partial {q}}}", show.expr(slope)),
+            (rf"\frac{{\partial D}}{{\partial {dq}}}", show.expr(equation.dissipation_slope)),
+            (rf"Q_{{{q}}}", show.expr(equation.force)),
+        ]
+    return [
+        "Lagrange's equations "
+        r"$\frac{d}{dt}\frac{\partial L}{\partial \dot{q}} - \frac{\partial L}{\partial q}"
+        r" + \frac{\partial D}{\partial \dot{q}} = Q$ with $L = T - V$, from the kinetic "
+        "energy $T$, the potential energy $V$ and the dissipation function $D$:\n",
+        align(rows, False),
+    ]
+
+
 def law_section(model: Model, show: LatexModel) -> str:
     derivation = model.derivation
     body = []
-    if derivation.balances:
+    if derivation.energy is not None:
+        body += _energy_body(model, show)
+    elif derivation.balances:
         rows = [
             (
                 show.expr(b.inertia_term),

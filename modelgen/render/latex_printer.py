@@ -87,6 +87,15 @@ class ModelLatexPrinter(SignedSums, LatexPrinter):
         self._settings["fold_func_brackets"] = len(expr.args) == 1 and expr.args[0].is_Symbol
         return super()._print_Function(expr, exp)
 
+    def _print_Derivative(self, expr: sympy.Derivative) -> str:
+        """\dot{l}(t): the rate of a parameter l(t) that changes with time."""
+        function = expr.expr
+        order = sum(count for _, count in expr.variable_count)
+        if isinstance(function, AppliedUndef) and order <= 2:
+            accent = r"\dot" if order == 1 else r"\ddot"
+            return f"{accent}{{{latex_name(type(function).__name__)}}}(t)"
+        return super()._print_Derivative(expr)
+
     def _print_Exp1(self, expr: sympy.Expr) -> str:
         return r"\exp(1)"  # a bare e would read as a parameter named e
 
