@@ -34,3 +34,10 @@ elements:
 outputs:
   y1: x
   y2: theta
+mistakes:
+  - answer: "(M + m)*x'' + m*l*sin(theta)*theta'' - m*l*sin(theta)*theta'^2 + b*x' = F"
+    feedback: "cos vs sin: the bob's horizontal position x + l sin(θ) moves at x' + l cos(θ) θ', so the coupling term is m l cos(θ) θ''"
+  - answer: "(M + m)*x'' + m*l*cos(theta)*theta'' + b*x' = F"
+    feedback: "the centripetal term -m l sin(θ) θ'^2 is missing: differentiate the bob's velocity l cos(θ) θ' by the product rule"
+  - answer: "m*l^2*theta'' + m*l*cos(theta)*x'' + m*g*l*sin(theta) = 0"
+    feedback: "the sign of gravity: measured from the upright, gravity tips the pendulum further over (V = m g l cos(θ)), so its term is -m g l sin(θ)"

@@ -109,7 +109,7 @@ def proves_zero(expr: sympy.Expr) -> bool:
     it cannot prove stays undecided. Small differences only; deterministic (no timing).
     """
     if sympy.count_ops(expr) > MAX_IDENTITY_OPS:
-        return False
+        return proves_trig_zero(expr)
     try:
         rewritten = expr.rewrite(sympy.exp)
         if max(_estimate(rewritten)) > MAX_IDENTITY_TERMS:
@@ -122,6 +122,40 @@ def proves_zero(expr: sympy.Expr) -> bool:
             return False
         return bool(_expand_exp(top) == 0)
     except (TooLarge, ValueError, TypeError, ZeroDivisionError):
+        return False
+
+
+MAX_TRIG_OPS = 400  # a mass-matrix solution of two or three coordinates fits
+
+
+def proves_trig_zero(expr: sympy.Expr) -> bool:
+    """Whether ``expr``, a rational function of parameters, signals and the sines and cosines
+    of their sums (a mass matrix M(q) solved), is zero: its numerator is a polynomial in
+    sin(a), cos(a) of single angles (after expand_trig), and reducing it modulo
+    sin(a)^2 + cos(a)^2 - 1 (these are a Groebner basis) gives 0 exactly when it is zero."""
+    if sympy.count_ops(expr) > MAX_TRIG_OPS or not expr.has(sympy.sin, sympy.cos):
+        return False
+    try:
+        top = sympy.numer(sympy.together(sympy.expand_trig(expr)))
+        top = sympy.expand(top)
+        if max(_estimate(top)) > MAX_IDENTITY_TERMS:
+            return False
+        angles = sorted(
+            {f.args[0] for f in top.atoms(sympy.sin, sympy.cos)}, key=sympy.default_sort_key
+        )
+        if not angles or top.atoms(sympy.tan, sympy.exp):
+            return bool(top == 0)
+        sines = [sympy.Dummy(f"s{i}") for i in range(len(angles))]
+        cosines = [sympy.Dummy(f"c{i}") for i in range(len(angles))]
+        table = {sympy.sin(a): s for a, s in zip(angles, sines)}
+        table.update({sympy.cos(a): c for a, c in zip(angles, cosines)})
+        polynomial = top.xreplace(table)
+        if polynomial.has(*angles):
+            return False  # an angle outside a sine or cosine: not this kind of identity
+        basis = [s**2 + c**2 - 1 for s, c in zip(sines, cosines)]
+        _, remainder = sympy.reduced(polynomial, basis, *sines, *cosines)
+        return bool(sympy.expand(remainder) == 0)
+    except (TooLarge, ValueError, TypeError, ZeroDivisionError, sympy.PolynomialError):
         return False
 
 

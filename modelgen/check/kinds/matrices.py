@@ -7,6 +7,7 @@ import sympy
 from modelgen.check.compare.feedback import is_zero
 from modelgen.check.compare.limits import proves_zero
 from modelgen.check.compare.numeric import equal_everywhere
+from modelgen.check.kinds.linearized import check_linearized
 from modelgen.check.kinds.state_equations import linear_parts
 from modelgen.check.read.answers import Answer
 from modelgen.check.read.parse import matrix
@@ -65,6 +66,10 @@ def check_matrices(frame: Frame, answers: list[Answer]) -> tuple[list[Result], d
         grid = matrix(answer, frame.ref.namespace, frame.ref)
         grids[answer.kind] = grid
         if isinstance(expected, str):
+            linearized = check_linearized(frame, answer, grid, check_matrix)
+            if linearized is not None:
+                results.append(linearized)
+                continue
             results.append(
                 wrong(answer.label, answer.kind, answer.text, [Fault("not_lti", expected)])
             )
