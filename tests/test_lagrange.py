@@ -110,7 +110,7 @@ def assert_same_linearization(model, theirs, point) -> None:  # type: ignore[no-
     values = {p(n): v for n, v in VALUES.items()}
     numeric = sympy.Matrix([r.xreplace(values) for r in theirs])
     mass = numeric.jacobian(accelerations)
-    rest = numeric.xreplace({a: 0 for a in accelerations})
+    rest = numeric.xreplace(dict.fromkeys(accelerations, 0))
     solution = mass.LUsolve(-rest)
     solved = dict(zip(accelerations, solution))
     meanings = [s.meaning for s in model.state_space.states]
@@ -121,7 +121,7 @@ def assert_same_linearization(model, theirs, point) -> None:  # type: ignore[no-
     inputs = list(model.state_space.inputs)
     given = {symbols.signal(k): v for k, v in point.items()}
     at = {meaning: given.get(meaning, 0) for meaning in meanings}
-    at.update({u: 0 for u in [*inputs, *model.state_space.disturbances]})
+    at.update(dict.fromkeys([*inputs, *model.state_space.disturbances], 0))
     peer_A = sympy.Matrix(f).jacobian(meanings).xreplace(at).xreplace(values)
     peer_B = (
         sympy.Matrix(f).jacobian(inputs).xreplace(at).xreplace(values)
