@@ -13,6 +13,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 import sympy
+from sympy.simplify.fu import TR10i
 
 from modelgen.elements.base import MechanicalElement
 from modelgen.elements.mechanical import Damper, Spring, Weight
@@ -42,7 +43,9 @@ class Energies:
     potential: tuple[EnergyTerm, ...]
     dissipation: tuple[EnergyTerm, ...]
     forces: tuple[tuple[EnergyTerm, ...], ...]  # Q of each coordinate, by source
-    mass_matrix: tuple[tuple[sympy.Expr, ...], ...]  # of T = ½ q'ᵀ M q' + ...
+    mass_matrix: tuple[tuple[sympy.Expr, ...], ...]  # of T = ½ q'ᵀ M q' + bᵀ q' + T0
+    linear: tuple[sympy.Expr, ...] = ()  # b: from explicit time and prescribed motion
+    constant: sympy.Expr = sympy.S.Zero  # T0
 
     @property
     def T(self) -> sympy.Expr:
@@ -87,15 +90,27 @@ class Motion:
 
 
 def _tidy(expr: sympy.Expr) -> sympy.Expr:
-    """One small energy coefficient simplified: l^2 m (sin² + cos²) -> l^2 m."""
+    """One small energy coefficient simplified by two cheap identities (trigsimp took 3.6 s of
+    a 4-link chain): sin² + cos² = 1, and cos a cos b + sin a sin b = cos(a - b) (fu's TR10i).
+    l^2 m (sin² + cos²) -> l^2 m; m l1 l2 (cos θ1 cos θ2 + sin θ1 sin θ2) -> m l1 l2 cos(θ1 - θ2).
+    """
     expanded = sympy.expand(expr)
     if not expanded.has(sympy.sin, sympy.cos):
         return expanded
-    return sympy.factor_terms(sympy.trigsimp(expanded))
+    angle = sympy.Wild("angle")
+    pythagoras = sympy.expand(expanded.replace(sympy.sin(angle) ** 2, 1 - sympy.cos(angle) ** 2))
+    shorter = min((expanded, pythagoras), key=sympy.count_ops)
+    result = sympy.factor_terms(TR10i(shorter))
+    # What is left a polynomial (sin² + cos² gone): m (s + L0)^2, not m (s^2 + 2 L0 s + L0^2).
+    return result if result.has(sympy.sin, sympy.cos) else sympy.factor(result)
 
 
-def kinetic(body: Body, motion: Motion) -> tuple[tuple[tuple[sympy.Expr, ...], ...], sympy.Expr]:
-    """(M_b, T_b): the body's mass matrix and its kinetic energy ½ m v² + ½ J ω²."""
+Kinetic = tuple[tuple[tuple[sympy.Expr, ...], ...], tuple[sympy.Expr, ...], sympy.Expr]
+
+
+def kinetic(body: Body, motion: Motion) -> tuple[Kinetic, sympy.Expr]:
+    """((M_b, b_b, T0_b), T_b): the body's kinetic energy ½ m v² + ½ J ω² as the quadratic
+    form ½ q'ᵀ M_b q' + b_bᵀ q' + T0_b (b and T0 from explicit time and prescribed motion)."""
     n = len(motion.coordinates)
 
     def rates(expr: sympy.Expr) -> list[sympy.Expr]:
@@ -117,11 +132,13 @@ def kinetic(body: Body, motion: Motion) -> tuple[tuple[tuple[sympy.Expr, ...], .
     for i in range(n):
         for j in range(i, n):
             matrix[i][j] = matrix[j][i] = entry(i, j)
+    linear = tuple(entry(i, n) for i in range(n))
+    constant = HALF * entry(n, n)
     terms = [HALF * matrix[i][i] * q_dot[i] ** 2 for i in range(n)]
     terms += [matrix[i][j] * q_dot[i] * q_dot[j] for i in range(n) for j in range(i + 1, n)]
-    terms += [entry(i, n) * q_dot[i] for i in range(n)]
-    terms.append(HALF * entry(n, n))
-    return tuple(tuple(row) for row in matrix), sympy.Add(*terms)
+    terms += [linear[i] * q_dot[i] for i in range(n)]
+    terms.append(constant)
+    return (tuple(tuple(row) for row in matrix), linear, constant), sympy.Add(*terms)
 
 
 def energies(spec: Spec) -> Energies:
@@ -131,21 +148,23 @@ def energies(spec: Spec) -> Energies:
     bodies = {body.name: body for body in spec.bodies}
     kinetic_terms, potential, dissipation = [], [], []
     total = [[sympy.S.Zero] * n for _ in range(n)]
+    linear = [sympy.S.Zero] * n
+    constant = sympy.S.Zero
     for body in spec.bodies:
-        matrix, energy = kinetic(body, motion)
+        (matrix, own_linear, own_constant), energy = kinetic(body, motion)
         kinetic_terms.append(EnergyTerm(body.name, energy))
         for i in range(n):
+            linear[i] += own_linear[i]
             for j in range(n):
                 total[i][j] += matrix[i][j]
+        constant += own_constant
     if spec.gravity is not None:
         down = spec.gravity.direction
         for body in spec.bodies:
             height = -(down[0] * body.position[0] + down[1] * body.position[1])
-            potential.append(
-                EnergyTerm(
-                    f"gravity on {body.name}", _tidy(body.mass * spec.gravity.value * height)
-                )
-            )
+            energy = _tidy(body.mass * spec.gravity.value * height)
+            if energy != 0:
+                potential.append(EnergyTerm(f"gravity on {body.name}", energy))
 
     def where(point: Point) -> Pair:
         if point.body:
@@ -172,6 +191,8 @@ def energies(spec: Spec) -> Energies:
         tuple(dissipation),
         tuple(tuple(f) for f in forces),
         tuple(tuple(row) for row in total),
+        tuple(linear),
+        constant,
     )
 
 

@@ -10,7 +10,7 @@ import sympy
 from modelgen.errors import SpecError
 from modelgen.expr import symbols
 from modelgen.laws.derivation import Derivation
-from modelgen.laws.energy import Energies, EnergyTerm, Motion, energies
+from modelgen.laws.energy import HALF, Energies, EnergyTerm, Motion, energies
 from modelgen.spec.model import Spec
 
 LAW = "Lagrange's equations"
@@ -61,16 +61,37 @@ def lagrange(spec: Spec) -> Derivation:
         raise SpecError("a spec with 'bodies' needs its generalized coordinates", None)
     found = energies(spec)
     motion = Motion(spec)
-    T, V, D = found.T, found.V, found.D
+    V, D = found.V, found.D
+    mass = found.mass_matrix
+    rates = [symbols.signal(c.name, 1) for c in spec.coordinates]
+    accelerations = [symbols.signal(c.name, 2) for c in spec.coordinates]
+    positions = [symbols.signal(c.name) for c in spec.coordinates]
+    n = len(positions)
+    # T = ½ q'ᵀ M(q, t) q' + b(q, t)ᵀ q' + T0(q, t): its derivatives term by term from M, b and
+    # T0, each entry small, never the whole energy.
+    mass_rate = [[motion.rate(mass[i][j]) for j in range(n)] for i in range(n)]
     equations = []
     residuals = []
     for index, coordinate in enumerate(spec.coordinates):
-        q, q_dot = symbols.signal(coordinate.name), symbols.signal(coordinate.name, 1)
-        momentum_rate = sympy.expand(motion.rate(sympy.diff(T, q_dot)))
+        q, q_dot = positions[index], rates[index]
+        momentum_rate = sympy.Add(
+            *(mass[index][j] * accelerations[j] + mass_rate[index][j] * rates[j] for j in range(n)),
+            motion.rate(found.linear[index]),
+        )
+        kinetic_slope = sympy.Add(
+            *(
+                HALF * sympy.diff(mass[j][k], q) * rates[j] * rates[k]
+                for j in range(n)
+                for k in range(n)
+                if mass[j][k].has(q)
+            ),
+            *(sympy.diff(found.linear[j], q) * rates[j] for j in range(n)),
+            sympy.diff(found.constant, q),
+        )
         equation = LagrangeEquation(
             coordinate.name,
-            momentum_rate,
-            sympy.expand(sympy.diff(T, q)),
+            sympy.expand(momentum_rate),
+            sympy.expand(kinetic_slope),
             sympy.expand(sympy.diff(V, q)),
             sympy.expand(sympy.diff(D, q_dot)),
             sympy.Add(*(term.value for term in found.forces[index])),
