@@ -88,16 +88,16 @@ def mechanics_work(n: int) -> float:
     l = sympy.symbols(f"l1:{n + 1}", positive=True)
     g, u = sympy.symbols("g u")
     frame = mechanics.ReferenceFrame("N")
-    point = mechanics.Point("O")
-    point.set_vel(frame, 0)
+    origin = point = mechanics.Point("O")
+    origin.set_vel(frame, 0)
     particles, potential = [], 0
     for i in range(n):
         point = point.locatenew(
             f"P{i}", l[i] * sympy.sin(q[i]) * frame.x - l[i] * sympy.cos(q[i]) * frame.y
         )
-        point.set_vel(frame, point.pos_from(mechanics.Point("O")).dt(frame))
+        point.set_vel(frame, point.pos_from(origin).dt(frame))
         particles.append(mechanics.Particle(f"B{i}", point, m[i]))
-        potential += m[i] * g * point.pos_from(mechanics.Point("O")).dot(frame.y)
+        potential += m[i] * g * point.pos_from(origin).dot(frame.y)
     lagrangian = mechanics.Lagrangian(frame, *particles) - potential
     pivot = frame.orientnew("A", "Axis", (q[0], frame.z))
     method = mechanics.LagrangesMethod(

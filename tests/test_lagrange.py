@@ -248,3 +248,79 @@ def test_ball_beam_equals_lagranges_method() -> None:
     model = model_of("ball_beam")
     assert_same(model.derivation.residuals, theirs)
     assert_same_linearization(model, theirs, {})
+
+
+def test_reeled_pendulum_equals_lagranges_method() -> None:
+    """A cable of length l(t): the peer's equations have the 2 m l l' θ' term too."""
+    theta = mechanics.dynamicsymbols("theta")
+    m, g, b = (p(n) for n in ("m", "g", "b"))
+    length = symbols.varying_parameter("l")
+    t = mechanics.dynamicsymbols._t  # the peer's own time symbol, not modelgen's t
+    cable = sympy.Function("l", positive=True)(t)
+    theirs = peer_equations(
+        [theta],
+        [(m, 0, (cable * sympy.sin(theta), -cable * sympy.cos(theta)), 0)],
+        -m * g * cable * sympy.cos(theta),
+        [symbols.signal("u")],
+        dissipation=b * sympy.diff(theta, t) ** 2 / 2,
+    )
+    to_ours = {sympy.diff(cable, t): sympy.diff(length, symbols.t), cable: length}
+    theirs = [r.xreplace(to_ours) for r in theirs]
+    (residual,) = model_of("reeled_pendulum").derivation.residuals
+    assert_same([residual], theirs)
+    rate = sympy.diff(length, symbols.t)
+    assert 2 * m * length * rate * symbols.signal("theta", 1) in sympy.Add.make_args(residual)
+
+
+BALANCE = """name: balance_system
+parameters: {M: cart, m: pendulum, J: inertia, l: length, c: cart friction, gamma: pivot friction, g: gravity}
+inputs: {F: force}
+coordinates:
+  p: {domain: translational}
+  theta: {domain: rotational}
+bodies:
+  cart: {mass: M, position: [p, 0]}
+  pendulum: {mass: m, inertia: J, position: ["p - l*sin(theta)", "l*cos(theta)"], angle: theta}
+gravity: g
+elements:
+  - {type: damper, b: c, between: [p, ground]}
+  - {type: rotational_damper, b: gamma, between: [theta, ground]}
+  - {type: force, on: p, value: F}
+"""
+
+
+def test_balance_system_is_astrom_and_murrays(tmp_path) -> None:  # type: ignore[no-untyped-def]
+    """Åström & Murray, Feedback Systems, Example 2.1 (Eqs. 2.9, and its linearization at
+    the upright with μ = M_t J_t - m^2 l^2, M_t = M + m, J_t = J + m l^2)."""
+    path = tmp_path / "balance.yaml"
+    path.write_text(BALANCE)
+    model = analyse(derive(load_spec(str(path))))
+    M, m, J, l, c, gamma, g = (p(n) for n in ("M", "m", "J", "l", "c", "gamma", "g"))
+    pp, th = symbols.signal("p"), symbols.signal("theta")
+    d1 = symbols.signal
+    expected = [
+        (M + m) * d1("p", 2)
+        - m * l * sympy.cos(th) * d1("theta", 2)
+        + c * d1("p", 1)
+        + m * l * sympy.sin(th) * d1("theta", 1) ** 2
+        - symbols.signal("F"),
+        (J + m * l**2) * d1("theta", 2)
+        - m * l * sympy.cos(th) * d1("p", 2)
+        + gamma * d1("theta", 1)
+        - m * g * l * sympy.sin(th),
+    ]
+    assert_same(model.derivation.residuals, expected)
+    assert pp not in model.derivation.residuals[0].free_symbols
+    mu = (M + m) * (J + m * l**2) - m**2 * l**2
+    A = sympy.Matrix(
+        [
+            [0, 1, 0, 0],
+            [0, -c * (J + m * l**2) / mu, m**2 * l**2 * g / mu, -gamma * l * m / mu],
+            [0, 0, 0, 1],
+            [0, -c * l * m / mu, (M + m) * m * g * l / mu, -gamma * (M + m) / mu],
+        ]
+    )
+    B = sympy.Matrix([0, (J + m * l**2) / mu, 0, l * m / mu])
+    linear = linearize(model)
+    assert sympy.simplify(linear.matrices["A"] - A) == sympy.zeros(4, 4)
+    assert sympy.simplify(linear.matrices["B"] - B) == sympy.zeros(4, 1)
