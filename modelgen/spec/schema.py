@@ -4,7 +4,8 @@ from __future__ import annotations
 
 from typing import Any
 
-from modelgen.elements.base import FieldSpec, element_types
+from modelgen.elements import element_types
+from modelgen.elements.base import FieldSpec
 from modelgen.spec.fields import (
     BODY_FIELDS,
     BOUNDARY_FIELDS,
