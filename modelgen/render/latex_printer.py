@@ -18,7 +18,13 @@ from sympy.printing.precedence import PRECEDENCE
 from modelgen.analysis.canonical import ODE
 from modelgen.analysis.model import Model
 from modelgen.analysis.statespace import Matrix
-from modelgen.analysis.terms import Term, join_terms, signed_coefficient, split_terms
+from modelgen.analysis.terms import (
+    Term,
+    join_terms,
+    plain_product,
+    signed_coefficient,
+    split_terms,
+)
 from modelgen.expr.printer import SignedSums
 from modelgen.expr.syntax import GREEK
 from modelgen.render.latex_escape import escape_text
@@ -159,6 +165,9 @@ def term_latex(term: Term, printer: ModelLatexPrinter) -> tuple[bool, str]:
     if monomial == 1:
         return negative, printer.doprint(coefficient)
     mono = printer.parenthesize(monomial, PRECEDENCE["Mul"], strict=False)
+    product = plain_product(monomial)
+    if product is not None:
+        mono = " ".join(printer.parenthesize(f, PRECEDENCE["Mul"], strict=False) for f in product)
     if monomial.is_Add:
         mono = rf"\left({printer.doprint(monomial)}\right)"
     if coefficient == 1:
