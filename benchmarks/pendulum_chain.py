@@ -69,7 +69,7 @@ def modelgen_work(n: int) -> float:
     else:
         variables = variables_of(derivation)
         odes = [canonical(r, i, variables) for i, r in enumerate(derivation.residuals)]
-        classify(odes, variables, derivation.spec.declaration_order())
+        classify(odes, variables)
         assert derivation.energy is not None and len(derivation.energy.form.mass) == n
     elapsed = time.perf_counter() - start
     os.unlink(handle.name)

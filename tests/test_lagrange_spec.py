@@ -138,3 +138,29 @@ elements:
     first, second = equations(write_spec, text)
     assert F * sympy.sin(q("theta")) in sympy.Add.make_args(-first)
     assert not second.has(F)
+
+
+POLAR = """name: polar
+parameters: {m: mass}
+inputs: {F: radial force, tau: torque}
+coordinates:
+  r: radius
+  theta: angle
+equations:
+  - "m*r'' - m*r*theta'^2 = F"
+  - "m*r^2*theta'' + 2*m*r*r'*theta' = tau"
+"""
+
+
+def test_given_equations_with_a_coefficient_depending_on_the_state(run, write_spec) -> None:
+    """The general path of the state form: m r^2 θ'' is divided by m x1^2, and the output says
+    where that holds."""
+    result = run("state", write_spec(POLAR), "--plain")
+    assert result.exit_code == 0, result.output
+    lines = result.stdout.splitlines()
+    assert (
+        "r'', θ'' solved from their coefficient matrix M = [m, 0; 0, m x1^2]: det M = m^2 x1^2, "
+        "M is inverted where det M ≠ 0"
+    ) in lines
+    assert "    x4' = (τ/x1^2)/m - 2 (x2 x4/x1)" in lines
+    assert "    x2' = x1 x4^2 + F/m" in lines
