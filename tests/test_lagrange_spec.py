@@ -89,6 +89,16 @@ def test_error_gravity_without_bodies(run, write_spec) -> None:
     ]
 
 
+def test_error_bodies_and_equations(run, write_spec) -> None:
+    text = """bodies:
+  bob: {mass: m, position: ["l*sin(theta)", "x"]}
+equations: ["x'' = F", "theta'' = 0"]
+"""
+    assert errors(run, write_spec, text) == [
+        "spec.yaml:9:12: error: give either bodies or equations, not both",
+    ]
+
+
 def test_error_planar_element_needs_bodies(run, write_spec) -> None:
     text = "elements:\n  - {type: point_force, at: cart, value: F, direction: [1, 0]}\n"
     assert errors(run, write_spec, text) == [

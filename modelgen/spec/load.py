@@ -102,6 +102,8 @@ class SpecLoader(ElementReader):
             self.planar_coordinates(coordinates, top.get("coordinates"))
         elements = self.elements(top.get("elements"), coordinates)
         equations = self.equations(top.get("equations"))
+        if bodies and equations:
+            self.errors.add("give either bodies or equations, not both", top["equations"].loc)
         if elements and equations:
             self.errors.add("give either elements or equations, not both", top["equations"].loc)
         outputs = self.outputs(top.get("outputs"), coordinates)
