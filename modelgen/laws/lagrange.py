@@ -104,7 +104,7 @@ def lagrange(spec: Spec) -> Derivation:
             + equation.dissipation_slope
             - equation.force
         )
-        residuals.append(sympy.expand(residual))
+        residuals.append(residual)  # a sum of expanded sums: already expanded
     for coordinate, residual in zip(spec.coordinates, residuals):
         if residual == 0:
             raise SpecError(
