@@ -13,7 +13,6 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 import sympy
-from sympy.simplify.fu import TR10i
 
 from modelgen.elements.base import MechanicalElement
 from modelgen.elements.mechanical import Damper, Spring, Weight
@@ -71,10 +70,10 @@ class Motion:
         self.coordinates = [symbols.signal(c.name) for c in spec.coordinates]
         self.velocities = [symbols.signal(c.name, 1) for c in spec.coordinates]
 
-    def rate(self, expr: sympy.Expr) -> sympy.Expr:
+    def rate(self, expr: sympy.Expr, skip: frozenset[sympy.Symbol] = frozenset()) -> sympy.Expr:
         total = sympy.diff(expr, symbols.t) if expr.has(symbols.t) else sympy.S.Zero
         for symbol in sorted(expr.free_symbols, key=lambda s: s.name):
-            if not isinstance(symbol, sympy.Symbol):
+            if not isinstance(symbol, sympy.Symbol) or symbol in skip:
                 continue
             base, order = symbols.split_derivative(symbol)
             if base in self.names and symbol != symbols.t:
@@ -85,24 +84,106 @@ class Motion:
         """d/dt expr = Σ_i parts[i] q_i' + rest: its Jacobian in the coordinates, and the rest
         (the rate from t and from the signals: a prescribed motion)."""
         parts = [sympy.diff(expr, q) for q in self.coordinates]
-        rest = self.rate(expr) - sympy.Add(*(p * v for p, v in zip(parts, self.velocities)))
+        rest = self.rate(expr, skip=frozenset(self.coordinates))
         return parts, sympy.expand(rest)
 
 
 def _tidy(expr: sympy.Expr) -> sympy.Expr:
-    """One small energy coefficient simplified by two cheap identities (trigsimp took 3.6 s of
-    a 4-link chain): sin² + cos² = 1, and cos a cos b + sin a sin b = cos(a - b) (fu's TR10i).
-    l^2 m (sin² + cos²) -> l^2 m; m l1 l2 (cos θ1 cos θ2 + sin θ1 sin θ2) -> m l1 l2 cos(θ1 - θ2).
-    """
+    """One small energy coefficient simplified by two exact identities, paired term by term
+    (trigsimp took 3.6 s of a 4-link chain): c sin(a)^2 + c cos(a)^2 = c, and
+    c cos(a) cos(b) + c sin(a) sin(b) = c cos(a - b), c sin(a) cos(b) - c cos(a) sin(b) =
+    c sin(a - b). l^2 m (sin² + cos²) -> l^2 m; m l1 l2 (cos θ1 cos θ2 + sin θ1 sin θ2) ->
+    m l1 l2 cos(θ1 - θ2)."""
     expanded = sympy.expand(expr)
     if not expanded.has(sympy.sin, sympy.cos):
         return expanded
-    angle = sympy.Wild("angle")
-    pythagoras = sympy.expand(expanded.replace(sympy.sin(angle) ** 2, 1 - sympy.cos(angle) ** 2))
-    shorter = min((expanded, pythagoras), key=sympy.count_ops)
-    result = sympy.factor_terms(TR10i(shorter))
+    result = sympy.factor_terms(_paired(expanded))
     # What is left a polynomial (sin² + cos² gone): m (s + L0)^2, not m (s^2 + 2 L0 s + L0^2).
     return result if result.has(sympy.sin, sympy.cos) else sympy.factor(result)
+
+
+def _trig_key(factors: list[sympy.Expr]) -> tuple[str, tuple[sympy.Expr, ...]] | None:
+    """What pairs with what: ('cc', (a, b)) for cos(a) cos(b), ('ss', ...), ('sc', (a, b))
+    for sin(a) cos(b), ('c2', (a,)) for cos(a)^2, ('s2', (a,))."""
+    if len(factors) == 1 and factors[0].is_Pow and factors[0].exp == 2:
+        base = factors[0].base
+        return ("c2" if isinstance(base, sympy.cos) else "s2", (base.args[0],))
+    if len(factors) != 2 or any(f.is_Pow for f in factors):
+        return None
+    first, second = factors
+    if isinstance(first, sympy.cos) and isinstance(second, sympy.sin):
+        first, second = second, first
+    kinds = (type(first).__name__, type(second).__name__)
+    a, b = first.args[0], second.args[0]
+    if kinds == ("sin", "cos"):
+        return ("sc", (a, b))
+    ordered = tuple(sorted((a, b), key=sympy.default_sort_key))
+    return ("cc" if kinds == ("cos", "cos") else "ss", ordered)
+
+
+def _paired(expanded: sympy.Expr) -> sympy.Expr:
+    groups: dict[tuple[str, tuple[sympy.Expr, ...]], list[sympy.Expr]] = {}
+    rest: list[sympy.Expr] = []
+    for term in sympy.Add.make_args(expanded):
+        trig = [f for f in sympy.Mul.make_args(term) if f.has(sympy.sin, sympy.cos)]
+        key = (
+            _trig_key(trig)
+            if all(
+                isinstance(f, (sympy.sin, sympy.cos))
+                or (f.is_Pow and isinstance(f.base, (sympy.sin, sympy.cos)))
+                for f in trig
+            )
+            else None
+        )
+        if key is None:
+            rest.append(term)
+        else:
+            coefficient = sympy.Mul(*(f for f in sympy.Mul.make_args(term) if f not in trig))
+            groups.setdefault(key, []).append(coefficient)
+    total = {key: sympy.Add(*parts) for key, parts in groups.items()}
+    out = list(rest)
+    done: set[tuple[str, tuple[sympy.Expr, ...]]] = set()
+    for key, c in total.items():
+        if key in done:
+            continue
+        kind, angles = key
+        partner = {
+            "c2": ("s2", angles),
+            "s2": ("c2", angles),
+            "cc": ("ss", angles),
+            "ss": ("cc", angles),
+            "sc": ("sc", angles[::-1]),
+        }[kind]
+        other = total.get(partner)
+        done.add(key)
+        if other is not None and partner not in done:
+            if kind in ("c2", "s2") and other == c:
+                out.append(c)
+                done.add(partner)
+                continue
+            if kind in ("cc", "ss") and other == c:
+                out.append(c * sympy.cos(angles[0] - angles[1]))
+                done.add(partner)
+                continue
+            if kind == "sc" and other == -c:
+                out.append(c * sympy.sin(angles[0] - angles[1]))
+                done.add(partner)
+                continue
+        out.append(c * _trig_value(key))
+    return sympy.Add(*out)
+
+
+def _trig_value(key: tuple[str, tuple[sympy.Expr, ...]]) -> sympy.Expr:
+    kind, angles = key
+    if kind == "c2":
+        return sympy.cos(angles[0]) ** 2
+    if kind == "s2":
+        return sympy.sin(angles[0]) ** 2
+    if kind == "cc":
+        return sympy.cos(angles[0]) * sympy.cos(angles[1])
+    if kind == "ss":
+        return sympy.sin(angles[0]) * sympy.sin(angles[1])
+    return sympy.sin(angles[0]) * sympy.cos(angles[1])
 
 
 Kinetic = tuple[tuple[tuple[sympy.Expr, ...], ...], tuple[sympy.Expr, ...], sympy.Expr]

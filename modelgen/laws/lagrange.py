@@ -69,7 +69,25 @@ def lagrange(spec: Spec) -> Derivation:
     n = len(positions)
     # T = ½ q'ᵀ M(q, t) q' + b(q, t)ᵀ q' + T0(q, t): its derivatives term by term from M, b and
     # T0, each entry small, never the whole energy.
-    mass_rate = [[motion.rate(mass[i][j]) for j in range(n)] for i in range(n)]
+    skip = frozenset(positions)
+    # ∂M_jk/∂q_i once for every entry, shared by d/dt M and by ∂T/∂q.
+    slopes = [
+        [
+            {i: sympy.diff(mass[j][k], q) for i, q in enumerate(positions) if mass[j][k].has(q)}
+            for k in range(n)
+        ]
+        for j in range(n)
+    ]
+    mass_rate = [
+        [
+            sympy.Add(
+                *(slope * rates[i] for i, slope in slopes[j][k].items()),
+                motion.rate(mass[j][k], skip),
+            )
+            for k in range(n)
+        ]
+        for j in range(n)
+    ]
     equations = []
     residuals = []
     for index, coordinate in enumerate(spec.coordinates):
@@ -80,10 +98,10 @@ def lagrange(spec: Spec) -> Derivation:
         )
         kinetic_slope = sympy.Add(
             *(
-                HALF * sympy.diff(mass[j][k], q) * rates[j] * rates[k]
+                HALF * slopes[j][k][index] * rates[j] * rates[k]
                 for j in range(n)
                 for k in range(n)
-                if mass[j][k].has(q)
+                if index in slopes[j][k]
             ),
             *(sympy.diff(found.linear[j], q) * rates[j] for j in range(n)),
             sympy.diff(found.constant, q),
