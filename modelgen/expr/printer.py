@@ -135,13 +135,15 @@ class SyntaxPrinter(SignedSums, StrPrinter):
         return f"{name}({', '.join(self._print(arg) for arg in expr.args)})"
 
     def _print_Derivative(self, expr: sympy.Derivative) -> str:
-        """l'(t): the rate of a parameter l(t) that changes with time (parses back)."""
+        """l'(t) (display) or diff(l(t), t) (parses back): the rate of a parameter l(t) that
+        changes with time."""
         function = expr.expr
         order = sum(count for _, count in expr.variable_count)
         if isinstance(function, sympy.Function) and function.args == (symbols.t,):
             name = type(function).__name__
-            name = display_name(name) if self.display else name
-            return f"{name}{chr(39) * order}(t)"
+            if not self.display:  # the parseable form
+                return f"diff({name}(t), t{'' if order == 1 else f', {order}'})"
+            return f"{display_name(name)}{chr(39) * order}(t)"
         return super()._print_Derivative(expr)
 
     _print_Abs = _print_Function

@@ -59,7 +59,8 @@ def check_linearized(
     """The result against the first equilibrium whose linearization the answer matches; if
     none matches, the faults against the first equilibrium's (the one a course linearizes
     about: the origin of the coordinates)."""
-    if frame.explicit and not frame.same_as_spec:
+    # Planar models only, for now: a 1-D model's matrices keep their not-LTI verdict.
+    if frame.ref.model.derivation.energy is None or (frame.explicit and not frame.same_as_spec):
         return None
     first: Result | None = None
     for where, linear in equilibrium_points(frame.ref.model):
