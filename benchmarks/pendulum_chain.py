@@ -100,15 +100,13 @@ def mechanics_work(n: int) -> float:
         potential += m[i] * g * point.pos_from(origin).dot(frame.y)
     lagrangian = mechanics.Lagrangian(frame, *particles) - potential
     pivot = frame.orientnew("A", "Axis", (q[0], frame.z))
-    method = mechanics.LagrangesMethod(
-        lagrangian, q, forcelist=[(pivot, u * frame.z)], frame=frame
-    )
+    method = mechanics.LagrangesMethod(lagrangian, q, forcelist=[(pivot, u * frame.z)], frame=frame)
     method.form_lagranges_equations()
     if n <= INVERTED:
         method.rhs()
     else:
-        method.mass_matrix_full
-        method.forcing_full
+        full = (method.mass_matrix_full, method.forcing_full)  # properties: computed on access
+        assert full[0].shape == (2 * n, 2 * n)
     return time.perf_counter() - start
 
 
@@ -153,7 +151,9 @@ def main(argv: list[str]) -> int:
         peer = f"{theirs:11.2f}" if theirs is not None else f">= {options.timeout:.0f}".rjust(11)
         shown = f"{ratio:6.1f}x" if ratio is not None else "   n/a"
         print(f"{n:>3}  {form:<18}  {mine:10.3f}  {peer}  {shown}")
-        rows.append({"n": n, "form": form, "modelgen_s": mine, "mechanics_s": theirs, "ratio": ratio})
+        rows.append(
+            {"n": n, "form": form, "modelgen_s": mine, "mechanics_s": theirs, "ratio": ratio}
+        )
     at_four = next(r for r in rows if r["n"] == 4)
     met = at_four["ratio"] is None or at_four["ratio"] >= GOAL
     print(f"goal: >= {GOAL:.0f}x at N = 4: {'met' if met else 'NOT met'}")
