@@ -10,7 +10,7 @@ import sympy
 from modelgen.errors import SpecError
 from modelgen.expr import symbols
 from modelgen.laws.derivation import Derivation
-from modelgen.laws.energy import HALF, Energies, EnergyTerm, Motion, energies
+from modelgen.laws.energy import HALF, Energies, Motion, energies
 from modelgen.spec.model import Spec
 
 LAW = "Lagrange's equations"
@@ -112,7 +112,7 @@ def lagrange(spec: Spec) -> Derivation:
             sympy.expand(kinetic_slope),
             sympy.expand(sympy.diff(V, q)),
             sympy.expand(sympy.diff(D, q_dot)),
-            sympy.Add(*(term.value for term in found.forces[index])),
+            sympy.expand(sympy.Add(*(term.value for term in found.forces[index]))),
         )
         equations.append(equation)
         residual = (
@@ -177,6 +177,3 @@ def mass_matrix_form(spec: Spec, found: Energies, residuals: list[sympy.Expr]) -
         tuple(rest),
     )
 
-
-def energy_terms(terms: tuple[EnergyTerm, ...]) -> sympy.Expr:
-    return sympy.Add(*(term.value for term in terms))
