@@ -11,7 +11,7 @@ from modelgen.elements.base import Force
 from modelgen.spec.model import Spec
 
 if TYPE_CHECKING:
-    from modelgen.laws.lagrange import LagrangeSteps
+    from modelgen.laws.energy_steps import LagrangeSteps
 
 
 @dataclass(frozen=True)

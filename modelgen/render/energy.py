@@ -10,7 +10,7 @@ from typing import Any
 import sympy
 
 from modelgen.analysis.inverse import Inversion
-from modelgen.laws.lagrange import LagrangeSteps
+from modelgen.laws.energy_steps import LagrangeSteps
 from modelgen.render.document import Lines, Table
 
 Show = Callable[[sympy.Expr], str]
