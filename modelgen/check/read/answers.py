@@ -10,6 +10,9 @@ from modelgen.errors import Location, ModelgenError, SpecError, did_you_mean
 from modelgen.expr.latex import looks_like_latex
 from modelgen.spec.yamltree import YNode, read_tree
 
+# (bytes, YAML nodes): a student's answers file is a few KB; a spec may be 16 MB.
+ANSWERS_LIMITS = (1_000_000, 200_000)
+
 MATRICES = ("A", "B", "C", "D", "E", "F")
 # The kinds of answer, in the order a report lists them.
 KINDS = (
@@ -141,7 +144,7 @@ def read_answers(path: str, latex: bool = False) -> Submission:
 
 def _answers_tree(path: str) -> YNode:
     try:
-        return read_tree(path)
+        return read_tree(path, ANSWERS_LIMITS)
     except SpecError as error:
         raise as_answers_error(error) from None
 

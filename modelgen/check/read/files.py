@@ -13,8 +13,11 @@ import os
 import stat
 from dataclasses import dataclass
 
+from modelgen.check.read.answers import ANSWERS_LIMITS
 from modelgen.errors import Location, ModelgenError, SpecError
-from modelgen.spec.yamltree import MAX_BYTES, YNode, decode, load_tree
+from modelgen.spec.yamltree import YNode, decode, load_tree
+
+MAX_BYTES, MAX_NODES = ANSWERS_LIMITS  # an answers or assignment file is a few KB
 
 ANSWER_SUFFIXES = (".yaml", ".yml")
 
@@ -126,4 +129,4 @@ def read_yaml(path: str) -> YNode:
     data = read_regular(path)
     if len(data) > MAX_BYTES:
         raise SpecError(f"file is larger than {MAX_BYTES} bytes, the limit", Location(path))
-    return load_tree(decode(data, path), path)
+    return load_tree(decode(data, path, MAX_BYTES), path, MAX_NODES)
