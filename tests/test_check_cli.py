@@ -185,7 +185,7 @@ def test_hostile_answers_are_rejected_fast(run, answer: str, message: str) -> No
     # The answer is that item's error (exit 1), with the whole located line and a caret.
     assert result.exit_code == 1
     assert result.stderr == ""
-    head, first, source, caret, score = result.stdout.splitlines()
+    _, first, source, caret, score = result.stdout.splitlines()
     assert first == f"  invalid: {message}"
     assert score == "score: 0/1 answer right"
     # The answer (or the window of it around the fault) and a caret under the fault.
