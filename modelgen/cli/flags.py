@@ -79,3 +79,85 @@ def simulate_flags(
         raise ModelgenError(
             f"--ic {error.name}: the value must be a number", Location("--ic")
         ) from None
+
+
+def names_list(text: str | None, flag: str) -> list[str] | None:
+    """``--estimate m,b,k`` -> ["m", "b", "k"]; None when the flag is not given."""
+    if text is None:
+        return None
+    names = [name.strip() for name in text.split(",")]
+    if not all(names):
+        raise ModelgenError(
+            f"{flag} takes names separated by commas (m,b,k), not '{text}'", Location(flag)
+        )
+    return names
+
+
+def pairs(texts: Sequence[str], flag: str, example: str) -> dict[str, str]:
+    """NAME=TEXT flags into a mapping; a flag without '=' or given twice is an error."""
+    result: dict[str, str] = {}
+    for text in texts:
+        name, sign, value = text.partition("=")
+        name, value = name.strip(), value.strip()
+        if not sign or not name or not value:
+            raise ModelgenError(f"{flag} takes {example}, not '{text}'", Location(flag))
+        if name in result:
+            raise ModelgenError(f"{flag} gives '{name}' twice", Location(flag))
+        result[name] = value
+    return result
+
+
+def flag_number(text: str, flag: str, what: str) -> float:
+    import math
+
+    try:
+        value = float(text)
+    except ValueError:
+        raise ModelgenError(f"{flag}: {what} '{text}' is not a number", Location(flag)) from None
+    if math.isnan(value):
+        raise ModelgenError(f"{flag}: {what} must be a number, not NaN", Location(flag))
+    return value
+
+
+def bounds_map(texts: Sequence[str]) -> dict[str, tuple[float, float]]:
+    """``--bound b=0:10`` (either side may be left out: ``b=:10``, ``b=0:``)."""
+    import math
+
+    result = {}
+    for name, text in pairs(texts, "--bound", "NAME=LOW:HIGH (b=0:10)").items():
+        low_text, colon, high_text = text.partition(":")
+        if not colon:
+            raise ModelgenError(
+                f"--bound takes NAME=LOW:HIGH (b=0:10), not '{name}={text}'", Location("--bound")
+            )
+        low = flag_number(low_text, "--bound", "the lower bound") if low_text.strip() else -math.inf
+        high = (
+            flag_number(high_text, "--bound", "the upper bound") if high_text.strip() else math.inf
+        )
+        if not low < high:
+            raise ModelgenError(
+                f"--bound {name}: the lower bound must be below the upper", Location("--bound")
+            )
+        result[name] = (low, high)
+    return result
+
+
+def guesses_map(texts: Sequence[str]) -> dict[str, float]:
+    return {
+        name: flag_number(text, "--guess", f"the guess of {name}")
+        for name, text in pairs(texts, "--guess", "NAME=VALUE (m=1.5)").items()
+    }
+
+
+def initial_map(model: Model, texts: Sequence[str]) -> dict[object, float]:
+    """``--ic q=0.1`` by state meaning; each value must be a number."""
+    from modelgen.analysis.point import parse_assignments
+
+    meanings = [state.meaning for state in model.state_space.states]
+    start = parse_assignments(model, texts, "--ic", allowed=meanings)
+    result: dict[object, float] = {}
+    for symbol, value in start.items():
+        if not value.is_number or not value.is_real:
+            raise ModelgenError(f"--ic {symbol}: the value must be a number", Location("--ic"))
+        result[symbol] = float(value)
+    return result
