@@ -14,6 +14,7 @@ a seeded generator: the same files on every run. Run from the repository root:
 
 from __future__ import annotations
 
+import itertools
 import math
 import sys
 from collections.abc import Callable
@@ -87,49 +88,114 @@ DATASETS = {
     d.name: d
     for d in (
         Dataset(
-            "msd_step", "mass_spring_damper", MSD, {}, {"y": 0.002}, 5.0, 501, (0.0, 0.0),
-            lambda t, x, p: _msd(t, x, p, _step(5.0, 0.5)), {"u": _step(5.0, 0.5)},
-            {"y": lambda x, p: x[0]}, seed=1, breaks=(0.5,),
+            "msd_step",
+            "mass_spring_damper",
+            MSD,
+            {},
+            {"y": 0.002},
+            5.0,
+            501,
+            (0.0, 0.0),
+            lambda t, x, p: _msd(t, x, p, _step(5.0, 0.5)),
+            {"u": _step(5.0, 0.5)},
+            {"y": lambda x, p: x[0]},
+            seed=1,
+            breaks=(0.5,),
             note="a 5 N step of the control force u at t = 0.5 s, the mass at rest at q = 0",
         ),
         Dataset(
-            "msd_free", "mass_spring_damper", MSD, {}, {"y": 0.0005}, 5.0, 501, (0.1, 0.0),
-            lambda t, x, p: _msd(t, x, p, lambda s: 0.0), {"u": lambda t: 0.0},
-            {"y": lambda x, p: x[0]}, seed=2,
+            "msd_free",
+            "mass_spring_damper",
+            MSD,
+            {},
+            {"y": 0.0005},
+            5.0,
+            501,
+            (0.1, 0.0),
+            lambda t, x, p: _msd(t, x, p, lambda s: 0.0),
+            {"u": lambda t: 0.0},
+            {"y": lambda x, p: x[0]},
+            seed=2,
             note="released from rest at q = 0.1 m, no force applied (u = 0)",
         ),
         Dataset(
-            "msd_step_validation", "mass_spring_damper", MSD, {}, {"y": 0.002}, 4.0, 301,
+            "msd_step_validation",
+            "mass_spring_damper",
+            MSD,
+            {},
+            {"y": 0.002},
+            4.0,
+            301,
             (0.0, 0.0),
             lambda t, x, p: _msd(t, x, p, _stairs),
-            {"u": _stairs}, {"y": lambda x, p: x[0]}, seed=3, uneven=True, breaks=(1.0, 2.5),
+            {"u": _stairs},
+            {"y": lambda x, p: x[0]},
+            seed=3,
+            uneven=True,
+            breaks=(1.0, 2.5),
             note="held-out data: u = 3 N from t = 1 s, -2 N from t = 2.5 s; sampled unevenly",
         ),
         Dataset(
-            "dc_motor_speed", "dc_motor",
-            {"R": 1.0, "L": 0.5, "Ke": 0.01, "Kt": 0.01, "J": 0.01, "b": 0.1},
-            {"R": 1.0, "L": 0.5, "J": 0.01}, {"y": 0.005}, 3.0, 601, (0.0, 0.0), _motor,
-            {"V": _step(12.0, 0.2)}, {"y": lambda x, p: x[1]}, seed=4, breaks=(0.2,),
+            "dc_motor_speed",
+            "dc_motor",
+            {"R": 1.0, "L": 0.5, "Ke": 0.05, "Kt": 0.05, "J": 0.01, "b": 0.01},
+            {"R": 1.0, "L": 0.5, "J": 0.01},
+            {"y": 0.02},
+            3.0,
+            601,
+            (0.0, 0.0),
+            _motor,
+            {"V": _step(12.0, 0.2)},
+            {"y": lambda x, p: x[1]},
+            seed=14,
+            breaks=(0.2,),
             note="a 12 V armature step at t = 0.2 s; R, L (measured on the bench) and J "
             "(from the data sheet) known",
         ),
         Dataset(
-            "rc_charging", "rc_lowpass", {"R": 10e3, "C": 100e-6}, {"C": 100e-6},
-            {"v_out": 0.02}, 5.0, 251, (0.0,), _rc, {"v_in": lambda t: 5.0},
-            {"v_out": lambda x, p: x[0]}, seed=5,
+            "rc_charging",
+            "rc_lowpass",
+            {"R": 10e3, "C": 100e-6},
+            {"C": 100e-6},
+            {"v_out": 0.02},
+            5.0,
+            251,
+            (0.0,),
+            _rc,
+            {"v_in": lambda t: 5.0},
+            {"v_out": lambda x, p: x[0]},
+            seed=5,
             note="charging through R from 0 V to a 5 V source; C = 100 uF known",
         ),
         Dataset(
-            "coulomb_stop", "coulomb_friction", {"m": 1.0, "k": 4.0, "F0": 0.5},
-            {"m": 1.0}, {"y": 0.002}, 4.5, 451, (0.6, 0.0), _coulomb,
-            {"u": lambda t: 0.0}, {"y": lambda x, p: x[0]}, seed=6,
+            "coulomb_stop",
+            "coulomb_friction",
+            {"m": 1.0, "k": 4.0, "F0": 0.5},
+            {"m": 1.0},
+            {"y": 0.002},
+            4.5,
+            451,
+            (0.6, 0.0),
+            _coulomb,
+            {"u": lambda t: 0.0},
+            {"y": lambda x, p: x[0]},
+            seed=6,
             note="released at q = 0.6 m; the oscillation decays linearly and the mass stops "
             "before the spring can pull it back; m known",
         ),
         Dataset(
-            "pendulum_swing", "pendulum", {"J": 0.045, "b": 0.01, "m": 0.5, "l": 0.3},
-            {"m": 0.5, "l": 0.3}, {"y": 0.002}, 6.0, 601, (1.2, 0.0), _pendulum,
-            {"u": lambda t: 0.0}, {"y": lambda x, p: x[0]}, seed=7,
+            "pendulum_swing",
+            "pendulum",
+            {"J": 0.045, "b": 0.01, "m": 0.5, "l": 0.3},
+            {"m": 0.5, "l": 0.3},
+            {"y": 0.002},
+            6.0,
+            601,
+            (1.2, 0.0),
+            _pendulum,
+            {"u": lambda t: 0.0},
+            {"y": lambda x, p: x[0]},
+            seed=7,
             note="a free swing released at 1.2 rad (far from linear); m and l known",
         ),
     )
@@ -161,7 +227,7 @@ def _integrate(data: Dataset, p: dict[str, float], times: numpy.ndarray) -> list
         states: list[object] = []
         edges = [0.0, *data.breaks, data.t_end]
         state = numpy.array(data.x0, dtype=float)
-        for k, (left, right) in enumerate(zip(edges[:-1], edges[1:])):
+        for k, (left, right) in enumerate(itertools.pairwise(edges)):
             last = k == len(edges) - 2
             inside = times[(times >= left) & ((times <= right) if last else (times < right))]
             # Inside a piece the input is the piece's own (a jump at its end is the next one's).
@@ -171,8 +237,14 @@ def _integrate(data: Dataset, p: dict[str, float], times: numpy.ndarray) -> list
                 return data.rhs(min(t, end), x, p)
 
             solution = solve_ivp(
-                rhs, (left, right), state, args=(p,), t_eval=inside if last else [*inside, right],
-                rtol=1e-11, atol=1e-13, method="DOP853",
+                rhs,
+                (left, right),
+                state,
+                args=(p,),
+                t_eval=inside if last else [*inside, right],
+                rtol=1e-11,
+                atol=1e-13,
+                method="DOP853",
             )
             states.extend(solution.y.T[: len(inside)])
             state = solution.y[:, -1]
@@ -188,14 +260,22 @@ def _integrate(data: Dataset, p: dict[str, float], times: numpy.ndarray) -> list
             q, v = x  # type: ignore[misc]
             return [v, (-p["k"] * q - p["F0"] * s) / p["m"]]
 
-        def stop(t: float, x: object, p: dict[str, float], s: float = sign) -> float:
-            return x[1] * s + (1.0 if t == start else 0.0)  # type: ignore[index]
+        def stop(
+            t: float, x: object, p: dict[str, float], s: float = sign, at: float = start
+        ) -> float:
+            return x[1] * s + (1.0 if t == at else 0.0)  # type: ignore[index]
 
         stop.terminal, stop.direction = True, -1  # type: ignore[attr-defined]
         wanted = times[len(result) :]
         solution = solve_ivp(
-            rhs, (start, data.t_end), state, args=(p,), t_eval=wanted, events=stop,
-            rtol=1e-12, atol=1e-14,
+            rhs,
+            (start, data.t_end),
+            state,
+            args=(p,),
+            t_eval=wanted,
+            events=stop,
+            rtol=1e-12,
+            atol=1e-14,
         )
         result.extend(solution.y.T)
         if solution.status != 1:

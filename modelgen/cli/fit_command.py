@@ -101,8 +101,7 @@ def fit(
     """Estimate parameters from measured data (exit 1 if not identifiable or not validated)."""
 
     def action() -> int:
-        from modelgen.analysis.fit.predictor import HOLDS
-        from modelgen.analysis.simulate.response import require_sim
+        from modelgen.analysis.fit.predictor import HOLDS, require_fit
         from modelgen.render.plot import plot_format
 
         if hold not in HOLDS:
@@ -120,7 +119,7 @@ def fit(
         ):
             if path:
                 _refuse_inputs(path, inputs, flag)
-        require_sim()
+        require_fit()
         return _run(
             spec,
             data,

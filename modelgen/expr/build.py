@@ -255,7 +255,8 @@ def number_problem(value: sympy.Basic) -> str:
             return f"gives a number with more than {MAX_RESULT_DIGITS} digits"
     elif value.is_Float:
         approximate = float(value)
-        if not math.isfinite(approximate) or (approximate == 0) != (value == 0):
+        # is_zero, not == 0: sympy (>= 1.13) holds Float(0.0) != 0.
+        if not math.isfinite(approximate) or (approximate == 0) != bool(value.is_zero):
             return "is out of the range of floating-point numbers (about 1e-308 to 1e308)"
     return ""
 

@@ -15,6 +15,7 @@ from modelgen.analysis.fit.validate import Validation
 from modelgen.render.document import Lines, Section, Table
 
 DIGITS = 6
+WEAK = 0.5  # a relative standard error above this is "poorly determined"
 PATHS = {
     "exact": "exact discretisation of the LTI state form (matrix exponential)",
     "ode": "the state form integrated by solve_ivp (LSODA)",
@@ -49,8 +50,22 @@ def identifiability_sentence(result: FitResult) -> str:
     names = list(result.setup.names)
     if ident.identifiable:
         if len(names) == 1:
-            return f"{names[0]} is identifiable from this data"
-        return f"{listed(names)} are all identifiable from this data"
+            sentence = f"{names[0]} is identifiable from this data"
+        else:
+            every = "both" if len(names) == 2 else "all"
+            sentence = f"{listed(names)} are {every} identifiable from this data"
+        weak = [
+            e.name
+            for e in result.estimates
+            if e.error is not None and (e.value == 0 or abs(e.error / e.value) > WEAK)
+        ]
+        if weak:
+            sentence += (
+                f", but {listed(weak)} {'is' if len(weak) == 1 else 'are'} poorly determined "
+                f"(standard error above {WEAK:.0%} of the value): excite the system more, or "
+                "measure longer"
+            )
+        return sentence
     remedy = f"fix {listed(list(ident.fixed))}"
     for name, unit in result.unexcited:
         word = _input_word(unit)
@@ -91,7 +106,7 @@ def fit_sections(result: FitResult, validation: Validation | None = None) -> lis
     rows = tuple(
         (
             e.name,
-            number(e.value),
+            number(e.value) if e.error is not None else "undecided",
             number(e.error),
             f"{number(e.low)} to {number(e.high)}" if e.low is not None else "undecided",
             e.unit,
@@ -151,7 +166,7 @@ def fit_sections(result: FitResult, validation: Validation | None = None) -> lis
 
 def _quality_table(qualities: tuple[Quality, ...], units: tuple[str, ...]) -> Table:
     return Table(
-        ("output", "samples", "RMS residual", "fit (NRMSE)", "R²"),
+        ("output", "samples", "RMS residual", "fit (NRMSE)", "R²", "white (Ljung-Box p)"),
         tuple(
             (
                 q.output,
@@ -159,6 +174,7 @@ def _quality_table(qualities: tuple[Quality, ...], units: tuple[str, ...]) -> Ta
                 f"{number(q.rms)} {unit}".rstrip(),
                 f"{q.fit_percent:.2f} %" if q.fit_percent is not None else "undecided",
                 f"{q.r_squared:.6f}" if q.r_squared is not None else "undecided",
+                f"{q.whiteness:.3g}" if q.whiteness is not None else "undecided",
             )
             for q, unit in zip(qualities, units)
         ),
@@ -228,4 +244,5 @@ def _quality_json(q: Quality, unit: str) -> dict[str, Any]:
         "rms_residual": _json_number(q.rms),
         "fit_percent": _json_number(q.fit_percent),
         "r_squared": _json_number(q.r_squared),
+        "ljung_box_p": _json_number(q.whiteness),
     }

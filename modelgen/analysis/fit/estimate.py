@@ -18,11 +18,10 @@ import sympy
 
 from modelgen.analysis.fit.data import DataError, Measured
 from modelgen.analysis.fit.identifiability import Identifiability, analyse
-from modelgen.analysis.fit.predictor import Hold, Predictor, Start
+from modelgen.analysis.fit.predictor import Hold, Predictor, Start, require_fit
 from modelgen.analysis.fit.quality import Quality, quality
 from modelgen.analysis.fit.setup import Unknowns, unknowns
 from modelgen.analysis.model import Model
-from modelgen.analysis.simulate.response import require_sim
 from modelgen.errors import Location, ModelgenError
 
 STEP = {"exact": 1e-5, "ode": 1e-4}  # central-difference step at the optimum (in ln p)
@@ -82,7 +81,7 @@ def fit(
     hold: Hold = "zoh",
 ) -> FitResult:
     """Fit ``estimate`` (default: every parameter without a value) to ``measured``."""
-    numpy, _ = require_sim()
+    numpy, _ = require_fit()
     from scipy.optimize import least_squares
     from scipy.stats import t as student
 
@@ -113,6 +112,11 @@ def fit(
         return numpy.where(numpy.isfinite(r), r, 1e150)
 
     z0 = numpy.where(log, numpy.log(numpy.where(log, start, 1.0)), start)
+    unguessed = [
+        i
+        for i, parameter in enumerate(setup.parameters)
+        if parameter.value is None and parameter.name not in (guesses or {})
+    ]
     low = numpy.array([_z(lo, lg) for (lo, _), lg in zip(setup.bounds, setup.logarithmic)])
     high = numpy.array([_z(hi, lg) for (_, hi), lg in zip(setup.bounds, setup.logarithmic)])
     with numpy.errstate(invalid="ignore"):
@@ -120,6 +124,7 @@ def fit(
         outer = numpy.where(numpy.isfinite(high), high - 1e-9 * (1 + abs(high)), high)
     z0 = numpy.clip(z0, inner, outer)
     path = "exact" if predictor.lti else "ode"
+    z0 = _scan(lambda z: residuals(z, spread), z0, unguessed, inner, outer, numpy)
     solution = least_squares(
         residuals,
         z0,
@@ -240,6 +245,21 @@ def _start(predictor: Predictor, setup: Unknowns, spread: Any, numpy: Any) -> tu
     return guess, scales
 
 
+def _scan(cost: Any, z0: Any, indices: Sequence[int], low: Any, high: Any, numpy: Any) -> Any:
+    """A first guess for the parameters with none: each in turn over the decades 1e-6 to 1e6
+    (the others held), the best kept, so that the local search starts in the right decade."""
+    z = z0.copy()
+    best = float(numpy.sum(cost(z) ** 2))
+    for i in indices:
+        for exponent in range(-6, 7):
+            trial = z.copy()
+            trial[i] = numpy.clip(exponent * numpy.log(10.0), low[i], high[i])
+            value = float(numpy.sum(cost(trial) ** 2))
+            if value < best:
+                best, z = value, trial
+    return z
+
+
 def _spread(column: Any) -> float:
     import numpy
 
@@ -285,7 +305,8 @@ def _uncertainty(
             continue
         se_z = float(numpy.sqrt(max(covariance[i, i], 0.0)))
         if setup.logarithmic[i]:
-            low, high = value * numpy.exp(-t_value * se_z), value * numpy.exp(t_value * se_z)
+            spread = min(t_value * se_z, 700.0)
+            low, high = value * numpy.exp(-spread), value * numpy.exp(spread)
             error = value * se_z
         else:
             low, high, error = value - t_value * se_z, value + t_value * se_z, se_z

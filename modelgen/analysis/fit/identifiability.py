@@ -90,7 +90,8 @@ def analyse(
             for j, f in enumerate(fixed):
                 if reduced[j, i] != 0:
                     powers.append((names[f], _rational(-float(reduced[j, i]))))
-            combinations.append(Combination(tuple(powers)))
+            order = {name: k for k, name in enumerate(names)}
+            combinations.append(Combination(tuple(sorted(powers, key=lambda e: order[e[0]]))))
     null = tuple(
         tuple(float(v) for v in row / row[numpy.argmax(numpy.abs(row))]) for row in reduced
     )

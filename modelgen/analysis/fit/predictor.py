@@ -18,8 +18,8 @@ from typing import Any, Literal
 
 import sympy
 
+from modelgen.analysis.fit.switching import Switching
 from modelgen.analysis.model import Model
-from modelgen.analysis.simulate.response import require_sim
 from modelgen.errors import Location, ModelgenError
 from modelgen.expr import symbols
 
@@ -35,6 +35,18 @@ class Start:
     given: Mapping[int, float]
     estimated: Mapping[int, int]
     from_sample: tuple[int, ...]
+
+
+def require_fit() -> tuple[Any, Any]:
+    """numpy and scipy, or the error that says what to install."""
+    try:
+        import numpy
+        from scipy import integrate
+    except ImportError:
+        raise ModelgenError(
+            "fit needs numpy and scipy: install modelgen[sim] (pip install 'modelgen[sim]')"
+        ) from None
+    return numpy, integrate
 
 
 class Predictor:
@@ -53,7 +65,7 @@ class Predictor:
         start: Start,
         hold: Hold,
     ) -> None:
-        numpy, _ = require_sim()
+        numpy, _ = require_fit()
         self.np = numpy
         form = model.state_space
         self.model, self.free, self.hold = model, tuple(free), hold
@@ -98,12 +110,8 @@ class Predictor:
         if self.lti:
             self._lti_setup(f, h)
         else:
-            self.f_of = sympy.lambdify(args, f, modules="numpy", dummify=True)
-            # sign(v)' is 0 but at v = 0: the solver gets the Jacobian of the smooth pieces.
-            jac = sympy.Matrix(f).jacobian(self.x).replace(
-                lambda e: isinstance(e, sympy.DiracDelta), lambda e: sympy.S.Zero
-            )
-            self.jac_of = sympy.lambdify(args, jac, modules="numpy", dummify=True)
+            self.switching = Switching(f, self.x, self.w_symbols, self.free)
+            self.f_of, self.jac_of = self.switching.f_of, self.switching.jac_of
 
     # -- initial states --------------------------------------------------------------------
 
@@ -192,8 +200,6 @@ class Predictor:
     # -- the ODE path ----------------------------------------------------------------------
 
     def _ode(self, theta: Any, x0: Any) -> Any:
-        from scipy import integrate
-
         np = self.np
         p = list(theta[: len(self.free)])
         t, w = self.t, self.w
@@ -207,28 +213,61 @@ class Predictor:
         for left, right in itertools.pairwise(breaks):
             if right <= left:
                 continue
-            drive = self._drive(left)
-            solution = integrate.solve_ivp(
-                lambda s, y, drive=drive: self.f_of(s, y, drive(s), p),
-                (t[left], t[right]),
-                state,
-                method="LSODA",
-                t_eval=t[left : right + 1],
-                rtol=1e-10,
-                atol=1e-12,
-                jac=lambda s, y, drive=drive: self.jac_of(s, y, drive(s), p),
-            )
-            if not solution.success:
-                raise ModelgenError(
-                    f"the solver stopped near t = {t[left]:g}: {solution.message}",
-                    Location(self.model.spec.file),
-                )
+            states, state = self._piece(left, right, state, p)
             for j, k in enumerate(range(left, right + 1)):
-                out[k] = self.h_of(t[k], solution.y[:, j], w[k], p)
-            state = solution.y[:, -1]
+                out[k] = self.h_of(t[k], states[j], w[k], p)
         if len(t) == 1:
             out[0] = self.h_of(t[0], state, w[0], p)
         return out
+
+    def _piece(self, left: int, right: int, state: Any, p: list[Any]) -> tuple[list[Any], Any]:
+        """The states at samples left..right, integrated mode by mode (see switching.py)."""
+        from scipy import integrate
+
+        np = self.np
+        t, switching = self.t, self.switching
+        drive = self._drive(left)
+        states: list[Any] = []
+        now = float(t[left])
+        modes: list[Any] = [0.0] * switching.count
+        for _ in range(10_000):
+            modes = switching.choose(now, state, drive(now), p, modes)
+            values = switching.values(modes)
+            wanted = t[left + len(states) : right + 1]
+            solution = integrate.solve_ivp(
+                lambda s, y, drive=drive, values=values: self.f_of(
+                    s, y, drive(s), p, values(s, y, drive(s), p)
+                ),
+                (now, float(t[right])),
+                state,
+                method="LSODA",
+                t_eval=wanted,
+                rtol=1e-10,
+                atol=1e-12,
+                jac=lambda s, y, drive=drive, values=values: self.jac_of(
+                    s, y, drive(s), p, values(s, y, drive(s), p)
+                ),
+                events=switching.events(modes, drive, p) or None,
+            )
+            if not solution.success:
+                raise ModelgenError(
+                    f"the solver stopped near t = {now:g}: {solution.message}",
+                    Location(self.model.spec.file),
+                )
+            if len(wanted):
+                states.extend(np.asarray(solution.y).T)
+            if solution.status != 1:
+                return states, solution.y[:, -1]
+            now, state = next(
+                (float(times[0]), found[0])
+                for times, found in zip(solution.t_events, solution.y_events)
+                if len(times)
+            )
+        raise ModelgenError(
+            f"the model switches too often near t = {now:g} (more than 10000 times in one "
+            "sample interval)",
+            Location(self.model.spec.file),
+        )
 
     def _drive(self, left: int) -> Any:
         np = self.np

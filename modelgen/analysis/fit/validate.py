@@ -3,8 +3,10 @@
 The parameters stay at their estimates. The initial states are those of the fit (given, or read
 off the first sample); estimated initial states are estimated again on the validation data,
 with the parameters fixed, since they belong to an experiment, not to the model. The verdict
-compares the prediction's RMS residual with the fit's: within ``RATIO`` times it, the model
-predicts the new data as well as it fits the old; beyond, it misses something.
+compares the prediction's RMS residual with the fit's and tests the prediction error for
+whiteness: within ``RATIO`` times the fit's and white (Ljung-Box p >= ``WHITE``), the model
+predicts the new data to the noise; otherwise it misses something (a model that fits badly
+fits its own data badly too, so the ratio alone would pass it: the correlated error does not).
 """
 
 from __future__ import annotations
@@ -19,6 +21,7 @@ from modelgen.analysis.model import Model
 from modelgen.errors import Location, ModelgenError
 
 RATIO = 1.5
+WHITE = 0.01  # a validation residual whose Ljung-Box p is below this is not noise
 
 
 @dataclass(frozen=True)
@@ -33,6 +36,14 @@ class Validation:
     units: tuple[str, ...]
 
     def verdict(self) -> str:
+        white = [q.whiteness for q in self.quality if q.whiteness is not None]
+        worst = min(white) if white else None
+        if worst is not None and worst < WHITE and self.ratio <= RATIO:
+            return (
+                f"the model does not explain the validation data: its prediction error is not "
+                f"noise (Ljung-Box p = {worst:.2g} over the first lags, below {WHITE:g}); it "
+                "may miss dynamics, or the parameters may depend on the operating point"
+            )
         if self.passed:
             return (
                 f"the model predicts the validation data as well as it fits: RMS residual "
@@ -76,11 +87,12 @@ def validate(model: Model, result: FitResult, measured: Measured) -> Validation:
         v.rms / f.rms if f.rms > 0 else float("inf") for v, f in zip(qualities, result.quality)
     ]
     ratio = max(ratios)
+    white = all(q.whiteness is None or q.whiteness >= WHITE for q in qualities)
     return Validation(
         measured.source,
         qualities,
         ratio,
-        bool(ratio <= RATIO),
+        bool(ratio <= RATIO and white),
         measured.t,
         tuple(tuple(map(float, target[:, j])) for j in range(len(fitted))),
         tuple(tuple(map(float, predicted[:, j])) for j in range(len(fitted))),
