@@ -2,7 +2,8 @@
 models, with the real output of every command pasted in, so the tutorial cannot drift.
 
 ``python scripts/make_tutorial.py`` runs each command as a subprocess (``python -m modelgen``,
-output piped, so plain) and rewrites the file; ``--check`` only reports whether it is current.
+output piped, so plain) and rewrites the file (and docs/fit_msd_step.png, the plot of the fit
+it runs); ``--check`` only reports whether they are current.
 """
 
 from __future__ import annotations
@@ -16,6 +17,8 @@ from collections.abc import Callable
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 TUTORIAL = ROOT / "docs" / "tutorial.md"
+FIGURE = ROOT / "docs" / "fit_msd_step.png"  # the fit's plot, written by the tutorial's run
+_figure: dict[str, bytes] = {}
 Runner = Callable[[list[str], pathlib.Path], str]
 
 
@@ -140,6 +143,7 @@ def example_one(run: Runner, scratch: pathlib.Path) -> str:
                 "`pdflatex msd.tex`:\n"
             ),
             shell(f"modelgen latex {spec}", run(["latex", spec], ROOT)),
+            fit_section(run, scratch, spec),
             "### Checking homework\n",
             (
                 "A student's answer is checked against the derived model: an equation is right up to "
@@ -175,6 +179,52 @@ def example_one(run: Runner, scratch: pathlib.Path) -> str:
                     ],
                     ROOT,
                 ),
+            ),
+        ]
+    )
+
+
+def fit_section(run: Runner, scratch: pathlib.Path, spec: str) -> str:
+    """Step 7 with data: fit m, b, k to a measured step response, validate on held-out data."""
+    data, held_out = "models/data/msd_step.csv", "models/data/msd_step_validation.csv"
+    flags = ["--ic", "q=0", "--ic", "q'=0", "--validate", held_out]
+    plot = scratch / "fit.png"
+    output = run(["fit", spec, data, *flags, "--plot", os.fspath(plot)], ROOT)
+    if plot.exists():
+        _figure["png"] = plot.read_bytes()
+    head = (ROOT / data).read_text(encoding="utf-8").splitlines()[:8]
+    return "\n".join(
+        [
+            "### Fit the model to lab data\n",
+            (
+                "Step 7 compares predicted and measured behaviour. `models/data/msd_step.csv` is a "
+                "step response of the cart: a 5 N step of u at t = 0.5 s, the position y sampled "
+                "every 10 ms. (It is synthetic, made by `scripts/make_fit_data.py` from known "
+                "parameters with stated noise, so the fit can be checked.) The spec gives m, b "
+                "and k no `value:`, so `modelgen fit` estimates all three, by least squares on the "
+                "exact discretisation of the state form; the cart starts at rest (`--ic`), and a "
+                "second experiment, not used in the fit, checks the model (`--validate`):\n"
+            ),
+            block("\n".join(head)),
+            shell(
+                f'modelgen fit {spec} {data} --ic q=0 --ic "q\'=0" --validate {held_out} '
+                "--plot fit.png",
+                output,
+            ),
+            (
+                "Every estimate comes with its standard error and 95 % interval; the intervals "
+                "hold the values the data was made from (m = 2 kg, b = 3 N s/m, k = 20 N/m). The "
+                "residual is white (Ljung-Box p well above 0.01), and the held-out experiment is "
+                "predicted to the noise. `fit.png` shows measured and predicted output with the "
+                "residual beneath, for both experiments:\n"
+            ),
+            "![measured and predicted position of the cart, and the residuals](fit_msd_step.png)\n",
+            (
+                "`--write-values fitted.yaml` writes the spec with the estimates as `value:`s. A "
+                "free response alone (no force applied) cannot tell the mass from the stiffness: "
+                '`fit` says so, "only b/m and k/m can be estimated from this data; fix m or add '
+                'a measured force u", and prints those two combinations with their intervals '
+                "(`docs/fit.md`).\n"
             ),
         ]
     )
@@ -252,14 +302,19 @@ def tutorial(run: Runner = run_subprocess) -> str:
 def main(argv: list[str]) -> int:
     text = tutorial()
     current = TUTORIAL.read_text(encoding="utf-8") if TUTORIAL.exists() else None
+    figure = _figure.get("png", b"")
+    old_figure = FIGURE.read_bytes() if FIGURE.exists() else b""
     if "--check" in argv:
-        if current != text:
+        if current != text or figure != old_figure:
             sys.stderr.write(f"{TUTORIAL} is out of date: run python scripts/make_tutorial.py\n")
             return 1
         return 0
     if current != text:
         TUTORIAL.write_text(text, encoding="utf-8", newline="\n")
         print(f"wrote {TUTORIAL.relative_to(ROOT)}")
+    if figure and figure != old_figure:
+        FIGURE.write_bytes(figure)
+        print(f"wrote {FIGURE.relative_to(ROOT)}")
     return 0
 
 

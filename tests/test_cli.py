@@ -85,6 +85,10 @@ HELP = {
         "{SPEC}",
         "Simulate the response numerically (needs numpy, scipy, matplotlib: the sim extra).",
     ),
+    "fit": (
+        "{SPEC} {DATA.csv}",
+        "Estimate parameters from measured data (exit 1 if not identifiable or not validated).",
+    ),
     "check": ("{SPEC}", "Check answers against the model derived from SPEC, naming each fault."),
     "models": ("", "List the bundled models with a one-line description each."),
     "new": (

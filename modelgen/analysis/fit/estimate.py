@@ -19,7 +19,7 @@ import sympy
 from modelgen.analysis.fit.data import DataError, Measured
 from modelgen.analysis.fit.identifiability import Identifiability, analyse
 from modelgen.analysis.fit.predictor import Hold, Predictor, Start, require_fit
-from modelgen.analysis.fit.quality import Quality, quality
+from modelgen.analysis.fit.quality import Quality, quality, student_quantile
 from modelgen.analysis.fit.setup import Unknowns, unknowns
 from modelgen.analysis.model import Model
 from modelgen.errors import Location, ModelgenError
@@ -83,7 +83,6 @@ def fit(
     """Fit ``estimate`` (default: every parameter without a value) to ``measured``."""
     numpy, _ = require_fit()
     from scipy.optimize import least_squares
-    from scipy.stats import t as student
 
     setup = unknowns(
         model, estimate, bounds or {}, guesses or {}, params, initial or {}, estimate_initial
@@ -124,20 +123,32 @@ def fit(
         outer = numpy.where(numpy.isfinite(high), high - 1e-9 * (1 + abs(high)), high)
     z0 = numpy.clip(z0, inner, outer)
     path = "exact" if predictor.lti else "ode"
-    z0 = _scan(lambda z: residuals(z, spread), z0, unguessed, inner, outer, numpy)
-    solution = least_squares(
-        residuals,
-        z0,
-        bounds=(low, high),
-        method="trf",
-        x_scale=scales,
-        ftol=1e-12,
-        xtol=1e-12,
-        gtol=1e-12,
-        max_nfev=100 * (count + 1),
-        diff_step=1e-7 if path == "exact" else 1e-5,
-        args=(spread,),
-    )
+
+    def search(start: Any) -> Any:
+        return least_squares(
+            residuals,
+            start,
+            bounds=(low, high),
+            method="trf",
+            x_scale=scales,
+            ftol=1e-12,
+            xtol=1e-12,
+            gtol=1e-12,
+            max_nfev=100 * (count + 1),
+            diff_step=1e-7 if path == "exact" else 1e-5,
+            args=(spread,),
+        )
+
+    solution = search(z0)
+    evaluations = int(solution.nfev)
+    if unguessed and _poor(solution.fun, len(fitted), numpy):
+        # A poor fit from a guess of 1: start again from the best decade of each unguessed
+        # parameter, and keep the better of the two.
+        scanned = _scan(lambda z: residuals(z, spread), z0, unguessed, inner, outer, numpy)
+        second = search(scanned)
+        evaluations += int(second.nfev) + 13 * len(unguessed)
+        if second.cost < solution.cost:
+            solution = second
     theta = theta_of(solution.x)
     with numpy.errstate(all="ignore"):
         predicted = predictor.predict(theta)
@@ -153,7 +164,7 @@ def fit(
     jac = _jacobian(residuals, solution.x, noise, STEP[path], scales, numpy)
     scaled = jac * numpy.where(log, 1.0, scales)
     ident = analyse(scaled, setup.names, setup.logarithmic, path)
-    t_value = float(student.ppf(0.975, dof))
+    t_value = student_quantile(0.975, dof)
     estimates, correlation, combos = _uncertainty(setup, theta, jac, ident, t_value, numpy)
     qualities = tuple(quality(name, target[:, j], predicted[:, j]) for j, name in enumerate(fitted))
     return FitResult(
@@ -167,8 +178,8 @@ def fit(
         combos,
         qualities,
         samples,
-        int(solution.nfev),
-        _start_notes(model, setup, predictor),
+        evaluations,
+        (*_start_notes(model, setup, predictor), *_far(setup, start, theta)),
         measured.t,
         tuple(tuple(map(float, target[:, j])) for j in range(len(fitted))),
         tuple(tuple(map(float, predicted[:, j])) for j in range(len(fitted))),
@@ -260,6 +271,12 @@ def _scan(cost: Any, z0: Any, indices: Sequence[int], low: Any, high: Any, numpy
     return z
 
 
+def _poor(residual: Any, outputs: int, numpy: Any) -> bool:
+    """A fit that leaves more than 10 % of some output's spread (NRMSE fit below 90 %)."""
+    per_output = residual.reshape(-1, outputs)
+    return bool(numpy.any(numpy.sqrt(numpy.mean(per_output**2, axis=0)) > 0.1))
+
+
 def _spread(column: Any) -> float:
     import numpy
 
@@ -347,6 +364,21 @@ def _start_notes(model: Model, setup: Unknowns, predictor: Predictor) -> tuple[s
     if unread:
         names = ", ".join(states[i].meaning.name for i in unread)
         notes.append(f"initial {names} = 0: the outputs do not measure it (give it or estimate it)")
+    return tuple(notes)
+
+
+def _far(setup: Unknowns, start: Any, theta: Any) -> tuple[str, ...]:
+    """A note for each parameter the search took more than six decades from where it began:
+    often a flat end of a local minimum (a stiffness run to rigid), rarely the answer."""
+    import math
+
+    notes = []
+    for i, parameter in enumerate(setup.parameters):
+        if start[i] > 0 and theta[i] > 0 and abs(math.log10(theta[i] / start[i])) > 6:
+            notes.append(
+                f"the search took {parameter.name} from {start[i]:.3g} to {theta[i]:.3g}; if "
+                "that is implausible, give a guess near the expected value"
+            )
     return tuple(notes)
 
 

@@ -88,8 +88,9 @@ def analyse(
                 continue
             powers: list[tuple[str, Fraction | float]] = [(names[i], Fraction(1))]
             for j, f in enumerate(fixed):
-                if reduced[j, i] != 0:
-                    powers.append((names[f], _rational(-float(reduced[j, i]))))
+                power = _rational(-float(reduced[j, i]))
+                if power != 0:
+                    powers.append((names[f], power))
             order = {name: k for k, name in enumerate(names)}
             combinations.append(Combination(tuple(sorted(powers, key=lambda e: order[e[0]]))))
     null = tuple(

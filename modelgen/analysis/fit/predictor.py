@@ -41,12 +41,12 @@ def require_fit() -> tuple[Any, Any]:
     """numpy and scipy, or the error that says what to install."""
     try:
         import numpy
-        from scipy import integrate
+        import scipy
     except ImportError:
         raise ModelgenError(
             "fit needs numpy and scipy: install modelgen[sim] (pip install 'modelgen[sim]')"
         ) from None
-    return numpy, integrate
+    return numpy, scipy
 
 
 class Predictor:
