@@ -335,8 +335,12 @@ def test_column_mapping_and_flag_errors(tmp_path: Path) -> None:
         ),
         (["--hold", "cubic"], "--hold:1:1: error: --hold is zoh or linear, not 'cubic'"),
         (
+            ["--estimate", "m,b", "--guess", "k=3"],
+            "--guess:1:1: error: --guess: 'k' has a guess but is not estimated",
+        ),
+        (
             ["--estimate", "m,x"],
-            "models/mass_spring_damper.yaml:1:1: error: 'x' is not a parameter of mass_spring_damper",
+            "--estimate:1:1: error: --estimate: 'x' is not a parameter of mass_spring_damper",
         ),
     ]
     for flags, message in cases:

@@ -188,17 +188,24 @@ def _run(
             path, read_text(path), "t", signals, list(form.outputs), columns, optional
         )
 
-    result = fit(
-        model,
-        measured(data),
-        flags.names_list(estimate, "--estimate"),
-        flags.bounds_map(bound),
-        flags.guesses_map(guess),
-        settings_map(model.spec, params, "--param"),
-        flags.initial_map(model, initial),  # type: ignore[arg-type]
-        estimate_ic,
-        hold,  # type: ignore[arg-type]
-    )
+    from modelgen.analysis.fit.setup import ChoiceError
+
+    try:
+        result = fit(
+            model,
+            measured(data),
+            flags.names_list(estimate, "--estimate"),
+            flags.bounds_map(bound),
+            flags.guesses_map(guess),
+            settings_map(model.spec, params, "--param"),
+            flags.initial_map(model, initial),  # type: ignore[arg-type]
+            estimate_ic,
+            hold,  # type: ignore[arg-type]
+        )
+    except ChoiceError as error:
+        # Said in the words of the flag that made the choice.
+        flag = f"--{error.about}"
+        raise ModelgenError(f"{flag}: {error.message}", Location(flag)) from None
     checked = validate_fit(model, result, measured(validate)) if validate else None
     if fmt is Format.json:
         from modelgen.render.json_output import dumps
@@ -225,10 +232,25 @@ def _run(
             )
         with open(spec, encoding="utf-8") as stream:
             text = stream.read()
-        estimates = {e.name: e.value for e in result.estimates if not e.initial_state}
-        emit(with_values(text, spec, estimates), write_values)
+        # The known numbers of the fit (-p) too, so that the written spec reproduces it.
+        given = settings_map(model.spec, params, "--param")
+        values = {
+            p.name: float(given[p.symbol])
+            for p in model.spec.parameters
+            if p.symbol in given and given[p.symbol].is_number
+        }
+        values.update({e.name: e.value for e in result.estimates if not e.initial_state})
+        written = with_values(text, spec, values)
+        _write(write_values, written)
     passed = result.identifiability.identifiable and (checked is None or checked.passed)
     return EXIT_OK if passed else EXIT_WRONG
+
+
+def _write(path: str, text: str) -> None:
+    """Through a temporary file and a rename, with the mode an ordinary new file gets."""
+    from modelgen.render.plot import write_bytes
+
+    write_bytes(path, text.encode("utf-8"))
 
 
 def _refuse_inputs(path: str, inputs: list[str], flag: str) -> None:

@@ -99,11 +99,11 @@ def read_measured(
         raise missing("t", "time")
     wanted: dict[str, int] = {}
     for name in signals:
-        index = column_of(name)
-        if index is None and name not in optional:
+        found = column_of(name)
+        if found is None and name not in optional:
             raise missing(name, "input")
-        if index is not None:
-            wanted[name] = index
+        if found is not None:
+            wanted[name] = found
     measured_outputs = {name: column_of(name) for name in outputs}
     present = {name: index for name, index in measured_outputs.items() if index is not None}
     if not present:

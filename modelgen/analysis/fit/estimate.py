@@ -18,32 +18,15 @@ import sympy
 
 from modelgen.analysis.fit.data import DataError, Measured
 from modelgen.analysis.fit.identifiability import Identifiability, analyse
+from modelgen.analysis.fit.notes import far_moves, output_unit, start_notes, unexcited
 from modelgen.analysis.fit.predictor import Hold, Predictor, Start, require_fit
 from modelgen.analysis.fit.quality import Quality, quality, student_quantile
 from modelgen.analysis.fit.setup import Unknowns, unknowns
+from modelgen.analysis.fit.uncertainty import CombinationEstimate, Estimate, uncertainty
 from modelgen.analysis.model import Model
 from modelgen.errors import Location, ModelgenError
 
 STEP = {"exact": 1e-5, "ode": 1e-4}  # central-difference step at the optimum (in ln p)
-
-
-@dataclass(frozen=True)
-class Estimate:
-    name: str
-    unit: str
-    value: float
-    error: float | None  # standard error; None when the data cannot determine it
-    low: float | None
-    high: float | None
-    initial_state: bool = False
-
-
-@dataclass(frozen=True)
-class CombinationEstimate:
-    text: str
-    value: float
-    low: float
-    high: float
 
 
 @dataclass(frozen=True)
@@ -165,7 +148,7 @@ def fit(
     scaled = jac * numpy.where(log, 1.0, scales)
     ident = analyse(scaled, setup.names, setup.logarithmic, path)
     t_value = student_quantile(0.975, dof)
-    estimates, correlation, combos = _uncertainty(setup, theta, jac, ident, t_value, numpy)
+    estimates, correlation, combos = uncertainty(setup, theta, jac, ident, t_value, numpy)
     qualities = tuple(quality(name, target[:, j], predicted[:, j]) for j, name in enumerate(fitted))
     return FitResult(
         model.spec.name,
@@ -179,26 +162,15 @@ def fit(
         qualities,
         samples,
         evaluations,
-        (*_start_notes(model, setup, predictor), *_far(setup, start, theta)),
+        (*start_notes(model, setup, predictor), *far_moves(setup, start, theta)),
         measured.t,
         tuple(tuple(map(float, target[:, j])) for j in range(len(fitted))),
         tuple(tuple(map(float, predicted[:, j])) for j in range(len(fitted))),
         tuple(output_unit(model, name) for name in fitted),
         tuple(map(float, theta)),
-        _unexcited(model, measured),
+        unexcited(model, measured),
         setup,
     )
-
-
-def _unexcited(model: Model, measured: Measured) -> tuple[tuple[str, str], ...]:
-    spec = model.spec
-    units = {q.name: q.unit for q in (*spec.inputs, *spec.disturbances)}
-    quiet = []
-    for symbol in model.state_space.inputs:
-        column = measured.signals.get(symbol.name)
-        if column is None or not any(column):
-            quiet.append((symbol.name, units.get(symbol.name, "")))
-    return tuple(quiet)
 
 
 def predictor_for(
@@ -302,98 +274,3 @@ def _jacobian(residuals: Any, z: Any, noise: Any, step: float, scales: Any, nump
         down[i] -= h
         columns.append((residuals(up, noise) - residuals(down, noise)) / (2 * h))
     return numpy.array(columns).T
-
-
-def _uncertainty(
-    setup: Unknowns, theta: Any, jac: Any, ident: Identifiability, t_value: float, numpy: Any
-) -> tuple[
-    tuple[Estimate, ...], tuple[tuple[float, ...], ...] | None, tuple[CombinationEstimate, ...]
-]:
-    """Standard errors and 95 % intervals from (J'J)^-1 in z; a positive parameter's interval
-    is exp(ln p ± t se) (never below 0), its standard error p se(ln p) to first order."""
-    covariance = numpy.linalg.pinv(jac.T @ jac)
-    undetermined = set(ident.undetermined)
-    estimates = []
-    for i, name in enumerate(setup.names):
-        value = float(theta[i])
-        initial_state = i >= len(setup.parameters)
-        if name in undetermined:
-            estimates.append(Estimate(name, setup.units[i], value, None, None, None, initial_state))
-            continue
-        se_z = float(numpy.sqrt(max(covariance[i, i], 0.0)))
-        if setup.logarithmic[i]:
-            spread = min(t_value * se_z, 700.0)
-            low, high = value * numpy.exp(-spread), value * numpy.exp(spread)
-            error = value * se_z
-        else:
-            low, high, error = value - t_value * se_z, value + t_value * se_z, se_z
-        estimates.append(
-            Estimate(name, setup.units[i], value, error, float(low), float(high), initial_state)
-        )
-    correlation = None
-    if ident.identifiable:
-        d = numpy.sqrt(numpy.diag(covariance))
-        matrix = covariance / numpy.outer(d, d)
-        correlation = tuple(tuple(float(v) for v in row) for row in matrix)
-    combos = []
-    index = {name: i for i, name in enumerate(setup.names)}
-    for combination in ident.combinations:
-        a = numpy.zeros(len(setup.names))
-        for name, power in combination.powers:
-            a[index[name]] = float(power)
-        log_value = float(a @ numpy.log(numpy.where(setup.logarithmic, theta, 1.0)))
-        se = float(numpy.sqrt(max(a @ covariance @ a, 0.0)))
-        combos.append(
-            CombinationEstimate(
-                combination.text(),
-                float(numpy.exp(log_value)),
-                float(numpy.exp(log_value - t_value * se)),
-                float(numpy.exp(log_value + t_value * se)),
-            )
-        )
-    return tuple(estimates), correlation, tuple(combos)
-
-
-def _start_notes(model: Model, setup: Unknowns, predictor: Predictor) -> tuple[str, ...]:
-    states = model.state_space.states
-    unread = [i for i in setup.other_states if i not in predictor.start.from_sample]
-    notes = []
-    read = [states[i].meaning.name for i in predictor.start.from_sample]
-    if read:
-        notes.append(f"initial {', '.join(read)} from the first sample")
-    if unread:
-        names = ", ".join(states[i].meaning.name for i in unread)
-        notes.append(f"initial {names} = 0: the outputs do not measure it (give it or estimate it)")
-    return tuple(notes)
-
-
-def _far(setup: Unknowns, start: Any, theta: Any) -> tuple[str, ...]:
-    """A note for each parameter the search took more than six decades from where it began:
-    often a flat end of a local minimum (a stiffness run to rigid), rarely the answer."""
-    import math
-
-    notes = []
-    for i, parameter in enumerate(setup.parameters):
-        if start[i] > 0 and theta[i] > 0 and abs(math.log10(theta[i] / start[i])) > 6:
-            notes.append(
-                f"the search took {parameter.name} from {start[i]:.3g} to {theta[i]:.3g}; if "
-                "that is implausible, give a guess near the expected value"
-            )
-    return tuple(notes)
-
-
-def output_unit(model: Model, name: str) -> str:
-    """The unit of an output from the units the spec declares ("" when it has none)."""
-    from modelgen.analysis.units.consistency import declared_dimensions, dimension_lookup
-    from modelgen.analysis.units.dimension_of import DimensionConflict, Dimensions
-
-    expr = dict(model.derivation.outputs).get(name)
-    try:
-        lookup = dimension_lookup(model, declared_dimensions(model.spec))
-        dimension = Dimensions(lookup).of(sympy.sympify(expr)) if expr is not None else None
-    except (ModelgenError, DimensionConflict):
-        return ""
-    if dimension is None:
-        return ""
-    text = str(dimension)
-    return text.split(" (")[0] if not dimension.dimensionless else ""

@@ -18,6 +18,7 @@ from typing import Any, Literal
 
 import sympy
 
+from modelgen.analysis.fit.discrete import expm, recurrence
 from modelgen.analysis.fit.switching import Switching
 from modelgen.analysis.model import Model
 from modelgen.errors import Location, ModelgenError
@@ -71,6 +72,7 @@ class Predictor:
         self.model, self.free, self.hold = model, tuple(free), hold
         self.t, self.w, self.rows, self.first = times, signals, list(outputs), first
         self.start = start
+        self.readable_estimated: tuple[int, ...] = ()  # estimated states the first sample reads
         self.n = len(form.states)
         self.x = [state.symbol for state in form.states]
         self.w_symbols = [*form.inputs, *form.disturbances]
@@ -280,50 +282,3 @@ class Predictor:
     def predict(self, theta: Any) -> Any:
         x0 = self.initial(theta)
         return self._lti(theta, x0) if self.lti else self._ode(theta, x0)
-
-
-def expm(matrix: Any, np: Any) -> Any:
-    """e^M by scaling and squaring of the Taylor series (to double precision once the norm is
-    at most 1/2). numpy's matrix products only: scipy's expm calls threaded LAPACK, whose start-up
-    costs a hundred times the work on matrices this small."""
-    norm = float(np.abs(matrix).sum(axis=0).max()) if matrix.size else 0.0
-    squarings = max(0, int(np.ceil(np.log2(norm))) + 1) if norm > 0 else 0
-    scaled = matrix / 2.0**squarings
-    result = np.eye(len(matrix))
-    term = np.eye(len(matrix))
-    for k in range(1, 40):
-        term = term @ scaled / k
-        result = result + term
-        if np.abs(term).max() <= 1e-18 * np.abs(result).max():
-            break
-    for _ in range(squarings):
-        result = result @ result
-    return result
-
-
-def recurrence(phis: Any, index: Any, drive: Any, x0: Any, np: Any) -> Any:
-    """x_0 = x0, x_k+1 = Φ_k x_k + drive_k for every k at once: a prefix scan in log2 N
-    vectorised steps (Hillis-Steele) instead of N small products in Python. Each step adds the
-    contribution from ``step`` samples back, carried by the product of the Φs between."""
-    count = len(drive) + 1
-    z = np.empty((count, len(x0)))
-    z[0] = x0
-    z[1:] = drive
-    if len(phis) == 1:
-        power = phis[0]
-        step = 1
-        while step < count:
-            z[step:] = z[step:] + z[:-step] @ power.T
-            power = power @ power
-            step *= 2
-        return z
-    # Φ of the interval ending at each sample; the first sample has none.
-    carry = np.empty((count, len(x0), len(x0)))
-    carry[0] = np.eye(len(x0))
-    carry[1:] = phis[index]
-    step = 1
-    while step < count:
-        z[step:] = z[step:] + np.einsum("kij,kj->ki", carry[step:], z[:-step])
-        carry[step:] = np.einsum("kij,kjl->kil", carry[step:], carry[:-step])
-        step *= 2
-    return z

@@ -20,6 +20,15 @@ from modelgen.errors import Location, ModelgenError, did_you_mean
 from modelgen.spec.model import Parameter
 
 
+class ChoiceError(ModelgenError):
+    """A choice of what to estimate that cannot be used; ``about`` says which choice: the
+    estimated parameters ("estimate"), a bound ("bound") or a guess ("guess")."""
+
+    def __init__(self, message: str, about: str, location: Location) -> None:
+        super().__init__(message, location)
+        self.about = about
+
+
 @dataclass(frozen=True)
 class Unknowns:
     parameters: tuple[Parameter, ...]  # estimated, in the order asked
@@ -49,24 +58,25 @@ def unknowns(
     by_name = {p.name: p for p in spec.parameters}
     fittable = [p.name for p in spec.parameters if p.definition is None and not p.time_varying]
     if estimate is None:
-        given = set(params or {})
+        valued = set(params or {})
         chosen = [
             p
             for p in spec.parameters
-            if p.value is None and p.symbol not in given and p.name in fittable
+            if p.value is None and p.symbol not in valued and p.name in fittable
         ]
         chosen = [p for p in chosen if _used(model, p) or _in_definitions(spec.parameters, p)]
         if not chosen and not estimate_initial:
-            raise ModelgenError(
-                "every parameter has a value: name the parameters to estimate", where
+            raise ChoiceError(
+                "every parameter has a value: name the parameters to estimate", "estimate", where
             )
     else:
         chosen = []
         for name in estimate:
             parameter = by_name.get(name)
             if parameter is None:
-                raise ModelgenError(
+                raise ChoiceError(
                     f"'{name}' is not a parameter of {spec.name}{did_you_mean(name, list(by_name))}",
+                    "estimate",
                     where,
                 )
             if name not in fittable:
@@ -75,37 +85,44 @@ def unknowns(
                     if parameter.time_varying
                     else "is defined by other parameters; estimate those"
                 )
-                raise ModelgenError(f"'{name}' {why}", where)
+                raise ChoiceError(f"'{name}' {why}", "estimate", where)
             if parameter in chosen:
-                raise ModelgenError(f"'{name}' is named twice among the estimated", where)
+                raise ChoiceError(f"'{name}' is named twice among the estimated", "estimate", where)
             chosen.append(parameter)
     clash = [p.name for p in chosen if p.symbol in (params or {})]
     if clash:
-        raise ModelgenError(f"'{clash[0]}' is given a value and also estimated", where)
-    for name in (*bounds, *guesses):
-        if name not in {p.name for p in chosen}:
-            raise ModelgenError(f"'{name}' has a bound or guess but is not estimated", where)
+        raise ChoiceError(f"'{clash[0]}' is given a value and also estimated", "estimate", where)
+    for about, names in (("bound", bounds), ("guess", guesses)):
+        for name in names:
+            if name not in {p.name for p in chosen}:
+                raise ChoiceError(f"'{name}' has a {about} but is not estimated", about, where)
     free = {p.symbol for p in chosen}
     values = {k: v for k, v in parameter_values(spec, params).items() if k not in free}
     for parameter in spec.parameters:
         if parameter.time_varying and parameter.definition is not None:
             values[parameter.symbol] = parameter.definition.subs(values)
-    names, units, logs, limits, starts = [], [], [], [], []
+    names: list[str] = []
+    units: list[str] = []
+    logs: list[bool] = []
+    limits: list[tuple[float, float]] = []
+    starts: list[float | None] = []
     for parameter in chosen:
         low, high = bounds.get(parameter.name, (0.0 if parameter.positive else -math.inf, math.inf))
         if parameter.positive and low < 0:
-            raise ModelgenError(
+            raise ChoiceError(
                 f"the lower bound of '{parameter.name}' is negative, but it is a positive "
                 "parameter",
+                "bound",
                 where,
             )
         guess = guesses.get(parameter.name, parameter.value)
         if guess is None:
             guess = _inside(low, high)
         if not low <= guess <= high or (parameter.positive and guess <= 0):
-            raise ModelgenError(
+            raise ChoiceError(
                 f"the guess {guess:g} of '{parameter.name}' is outside its bounds "
                 f"{low:g} to {high:g}",
+                "guess",
                 where,
             )
         names.append(parameter.name)

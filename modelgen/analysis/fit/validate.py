@@ -15,7 +15,8 @@ from dataclasses import dataclass
 from typing import Any
 
 from modelgen.analysis.fit.data import Measured
-from modelgen.analysis.fit.estimate import FitResult, output_unit, predictor_for
+from modelgen.analysis.fit.estimate import FitResult, predictor_for
+from modelgen.analysis.fit.notes import output_unit
 from modelgen.analysis.fit.quality import Quality, quality
 from modelgen.analysis.model import Model
 from modelgen.errors import Location, ModelgenError
