@@ -456,3 +456,14 @@ def test_missing_extra_says_what_to_install(monkeypatch: pytest.MonkeyPatch) -> 
 
 def test_data_error_is_a_modelgen_error() -> None:
     assert issubclass(DataError, ModelgenError)
+
+
+def test_data_file_size_is_bounded(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    from modelgen.analysis.fit import data
+
+    monkeypatch.setattr(data, "MAX_BYTES", 1024 * 1024)
+    path = tmp_path / "huge.csv"
+    path.write_text("t,u,y\n" + "0,0,0\n" * 200_000)
+    result = cli("fit", spec_of("msd_step"), os.fspath(path))
+    assert result.exit_code == 2
+    assert result.stderr.strip() == f"{path}:1:1: error: the data file is larger than 1 MB"
