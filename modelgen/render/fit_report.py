@@ -57,12 +57,14 @@ def identifiability_sentence(result: FitResult) -> str:
         weak = [
             e.name
             for e in result.estimates
-            if e.error is not None and (e.value == 0 or abs(e.error / e.value) > WEAK)
+            if not e.initial_state
+            and e.error is not None
+            and (e.value == 0 or abs(e.error / e.value) > WEAK)
         ]
         if weak:
             sentence += (
                 f", but {listed(weak)} {'is' if len(weak) == 1 else 'are'} poorly determined "
-                f"(standard error above {WEAK:.0%} of the value): excite the system more, or "
+                f"(standard error above {WEAK * 100:.0f} % of the value): excite the system more, or "
                 "measure longer"
             )
         return sentence

@@ -31,7 +31,10 @@ def start_notes(model: Model, setup: Unknowns, predictor: Predictor) -> tuple[st
     notes = []
     read = [states[i].meaning.name for i in predictor.start.from_sample]
     if read:
-        notes.append(f"initial {', '.join(read)} from the first sample")
+        notes.append(
+            f"initial {', '.join(read)} from the first sample, noise included (give it or "
+            "estimate it when the noise matters)"
+        )
     if unread:
         names = ", ".join(states[i].meaning.name for i in unread)
         notes.append(f"initial {names} = 0: the outputs do not measure it (give it or estimate it)")
