@@ -18,7 +18,7 @@ import sympy
 
 from modelgen.analysis.fit.data import DataError, Measured
 from modelgen.analysis.fit.identifiability import Identifiability, analyse
-from modelgen.analysis.fit.notes import far_moves, output_unit, start_notes, unexcited
+from modelgen.analysis.fit.notes import absent, far_moves, output_unit, start_notes, unexcited
 from modelgen.analysis.fit.predictor import Hold, Predictor, Start, require_fit
 from modelgen.analysis.fit.quality import Quality, quality, student_quantile
 from modelgen.analysis.fit.setup import Unknowns, unknowns
@@ -162,7 +162,11 @@ def fit(
         qualities,
         samples,
         evaluations,
-        (*start_notes(model, setup, predictor), *far_moves(setup, start, theta)),
+        (
+            *absent(model, measured),
+            *start_notes(model, setup, predictor),
+            *far_moves(setup, start, theta),
+        ),
         measured.t,
         tuple(tuple(map(float, target[:, j])) for j in range(len(fitted))),
         tuple(tuple(map(float, predicted[:, j])) for j in range(len(fitted))),

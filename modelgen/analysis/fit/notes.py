@@ -71,3 +71,12 @@ def output_unit(model: Model, name: str) -> str:
         return ""
     text = str(dimension)
     return text.split(" (")[0] if not dimension.dimensionless else ""
+
+
+def absent(model: Model, measured: Measured) -> tuple[str, ...]:
+    """A note for the disturbances the data has no column for: taken as 0."""
+    names = [s.name for s in model.state_space.disturbances if s.name not in measured.signals]
+    if not names:
+        return ()
+    verb = "is" if len(names) == 1 else "are"
+    return (f"{', '.join(names)} {verb} not in the data: taken as 0 throughout",)
