@@ -134,6 +134,18 @@ class SyntaxPrinter(SignedSums, StrPrinter):
             name = "sgn" if name == "sign" else display_name(name)
         return f"{name}({', '.join(self._print(arg) for arg in expr.args)})"
 
+    def _print_Derivative(self, expr: sympy.Derivative) -> str:
+        """l'(t) (display) or diff(l(t), t) (parses back): the rate of a parameter l(t) that
+        changes with time."""
+        function = expr.expr
+        order = sum(count for _, count in expr.variable_count)
+        if isinstance(function, sympy.Function) and function.args == (symbols.t,):
+            name = type(function).__name__
+            if not self.display:  # the parseable form
+                return f"diff({name}(t), t{'' if order == 1 else f', {order}'})"
+            return f"{display_name(name)}{chr(39) * order}(t)"
+        return super()._print_Derivative(expr)
+
     _print_Abs = _print_Function
     _print_Heaviside = _print_Function
     _print_sign = _print_Function
