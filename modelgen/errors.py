@@ -7,17 +7,22 @@ from dataclasses import dataclass
 
 @dataclass(frozen=True)
 class Location:
-    """A place in the user's text; line and column count from 1."""
+    """A place in the user's text; line and column count from 1. Line 0 is the file as a whole
+    (it is missing, unreadable or too large): it prints as the file's name alone."""
 
     file: str
     line: int = 1
     column: int = 1
 
+    @classmethod
+    def whole(cls, file: str) -> Location:
+        return cls(file, 0, 0)
+
     def shifted(self, columns: int) -> Location:
         return Location(self.file, self.line, self.column + columns)
 
     def __str__(self) -> str:
-        return f"{self.file}:{self.line}:{self.column}"
+        return f"{self.file}:{self.line}:{self.column}" if self.line else self.file
 
 
 class ModelgenError(Exception):

@@ -193,7 +193,7 @@ def test_huge_answers_file_is_rejected(run, tmp_path) -> None:
     result = run("check", MSD, "--answers", str(path))
     assert result.exit_code == 2
     assert result.stderr == (
-        f"{path}:1:1: error: file is larger than 1000000 bytes, the limit for an answers file\n"
+        f"{path}: error: file is larger than 1000000 bytes, the limit for an answers file\n"
     )
     assert time.perf_counter() - started < 5
 
@@ -329,7 +329,7 @@ def test_same_input_same_bytes_across_hash_seeds(tmp_path) -> None:
 def test_bad_spec_or_folder_exits_2(run, tmp_path) -> None:
     result = run("check", str(tmp_path / "missing.yaml"), "--ode", RIGHT)
     assert result.exit_code == 2
-    assert result.stderr == f"{tmp_path / 'missing.yaml'}:1:1: error: no such file\n"
+    assert result.stderr == f"{tmp_path / 'missing.yaml'}: error: no such file\n"
     result = run("check", MSD, "--answers-dir", str(tmp_path / "nowhere"))
     assert result.exit_code == 2
     assert result.stderr == f"{tmp_path / 'nowhere'}:1:1: error: no such folder\n"

@@ -86,6 +86,10 @@ HELP = {
         "Simulate the response numerically (needs numpy, scipy, matplotlib: the sim extra).",
     ),
     "check": ("{SPEC}", "Check answers against the model derived from SPEC, naming each fault."),
+    "completion": (
+        "{SHELL}",
+        "Print the shell completion script (commands, options, spec files, bundled names).",
+    ),
     "models": ("", "List the bundled models with a one-line description each."),
     "new": (
         "{name}",
@@ -261,8 +265,10 @@ def test_new_writes_a_starter(run, tmp_path) -> None:
 def test_new_unknown_model(run, tmp_path) -> None:
     result = run("new", "x", "--from", "rotationl", "-o", str(tmp_path / "x.yaml"))
     assert result.exit_code == 2
+    names = ", ".join(sorted(p[:-5] for p in os.listdir(ROOT / "models") if p.endswith(".yaml")))
     assert result.stderr == (
-        "error: no bundled model 'rotationl'; did you mean 'rotational'?; see 'modelgen models'\n"
+        "rotationl: error: no such file, nor a bundled model; did you mean 'rotational'? "
+        f"(bundled: {names})\n"
     )
 
 

@@ -348,7 +348,8 @@ def test_hostile(case: Case, outcomes: dict[str, Outcome]) -> None:
     if case.exit_code == 2:
         assert outcome.stdout == ""
         lines = expected.splitlines()
-        assert re.match(r"\S+:\d+:\d+: error: ", lines[0]), lines[0]
+        # FILE:LINE:COL, or FILE alone for an error of the whole file (too large, missing).
+        assert re.match(r"\S+(:\d+:\d+)?: error: ", lines[0]), lines[0]
         # One error, with at most the answer's source line and caret under it.
         assert len(lines) in (1, 3) and all(line.startswith("    ") for line in lines[1:])
     for pattern in case.stdout_has:

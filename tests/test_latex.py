@@ -142,7 +142,7 @@ def test_error_latex_command_missing_spec(tmp_path: pathlib.Path) -> None:
     missing = tmp_path / "missing.yaml"
     result = CliRunner().invoke(app, ["latex", str(missing)])
     assert result.exit_code == 2
-    assert result.stderr == f"{missing}:1:1: error: no such file\n"
+    assert result.stderr == f"{missing}: error: no such file\n"
 
 
 def test_repr_latex_for_jupyter() -> None:

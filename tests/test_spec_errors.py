@@ -147,7 +147,7 @@ def test_error_oversize_file(run, write_spec) -> None:
     result = run("validate", path)
     assert result.exit_code == 2
     assert (
-        result.stderr == f"{path}:1:1: error: file is larger than 1000000 bytes, the limit "
+        result.stderr == f"{path}: error: file is larger than 1000000 bytes, the limit "
         "for a spec\n"
     )
 
@@ -191,7 +191,7 @@ def test_error_nul_byte(run, write_spec) -> None:
 def test_error_missing_file(run, tmp_path) -> None:
     result = run("validate", str(tmp_path / "nope.yaml"))
     assert result.exit_code == 2
-    assert result.stderr == f"{tmp_path / 'nope.yaml'}:1:1: error: no such file\n"
+    assert result.stderr == f"{tmp_path / 'nope.yaml'}: error: no such file\n"
 
 
 def test_error_deep_yaml(run, write_spec) -> None:

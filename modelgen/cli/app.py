@@ -47,7 +47,33 @@ OutputOption = Annotated[
         help="Write to FILE (atomically) instead of standard output.",
     ),
 ]
-SpecArgument = Annotated[str, typer.Argument(metavar="SPEC", help="The model's YAML spec.")]
+
+
+def _spec_file(value: str) -> str:
+    """SPEC as a file: a path wins over a bundled model's name (``modelgen derive pendulum``)."""
+    from modelgen.cli.specs import resolve
+
+    try:
+        return resolve(value)
+    except LookupError as error:
+        fail(str(error))
+
+
+def _complete_spec(incomplete: str) -> list[str]:
+    from modelgen.cli.specs import complete
+
+    return complete(incomplete)
+
+
+SpecArgument = Annotated[
+    str,
+    typer.Argument(
+        metavar="SPEC",
+        help="The model's YAML spec: a file, or a bundled model's name (see 'modelgen models').",
+        callback=_spec_file,
+        autocompletion=_complete_spec,
+    ),
+]
 Many = list[str] | None
 SetOption = Annotated[
     Many,
@@ -137,5 +163,14 @@ def show_sections(sections: list[Any], plain_flag: bool, output: str | None) -> 
     print_sections(sections)
 
 
+COMPLETE_VAR = "_MODELGEN_COMPLETE"
+
+
 def main() -> None:
+    """The ``modelgen`` command. The shell's completion script calls it with _MODELGEN_COMPLETE
+    set; only then are the completion classes loaded, so ``--help`` does not pay for them."""
+    if os.environ.get(COMPLETE_VAR):
+        from typer.completion import completion_init
+
+        completion_init()
     app()

@@ -115,25 +115,26 @@ def state(
 
 
 def models_dir() -> str:
-    """The bundled models: beside the package in a checkout, or installed with it."""
-    here = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-    for candidate in (os.path.join(here, "models"), os.path.join(os.path.dirname(here), "models")):
-        if os.path.isdir(candidate):
-            return candidate
-    fail("error: the bundled models folder was not found")
+    """The bundled models' folder (package data of an installed wheel, or the checkout's)."""
+    from modelgen.bundled import models_dir as folder
+
+    found = folder()
+    if found is None:
+        fail("error: this installation has no bundled models (reinstall modelgen)")
+    return found
 
 
 def _bundled() -> list[tuple[str, str]]:
     """(name, description) of each bundled model, read from the YAML without deriving it."""
+    from modelgen.bundled import model_names
     from modelgen.spec.yamltree import read_tree
 
     folder = models_dir()
     result = []
-    for file in sorted(os.listdir(folder)):
-        if file.endswith(".yaml"):
-            tree = read_tree(os.path.join(folder, file))
-            description = tree.value.get("description") if isinstance(tree.value, dict) else None
-            result.append((file[:-5], description.raw if description is not None else ""))
+    for name in model_names():
+        tree = read_tree(os.path.join(folder, f"{name}.yaml"))
+        description = tree.value.get("description") if isinstance(tree.value, dict) else None
+        result.append((name, description.raw if description is not None else ""))
     return result
 
 
@@ -158,33 +159,54 @@ def models(fmt: FormatOption = Format.text) -> None:
     guarded(action)
 
 
+def _complete_model(incomplete: str) -> list[str]:
+    from modelgen.cli.specs import complete
+
+    return complete(incomplete)
+
+
 @app.command()
 def new(
     name: Annotated[str, typer.Argument(help="Name of the new model (also its file).")],
     from_model: Annotated[
-        str, typer.Option("--from", help="A bundled model to start from.")
+        str,
+        typer.Option(
+            "--from",
+            metavar="SPEC",
+            help="The spec to start from: a bundled model's name or a spec file.",
+            autocompletion=_complete_model,
+        ),
     ] = "mass_spring_damper",
-    output: OutputOption = None,
+    output: Annotated[
+        str | None,
+        typer.Option(
+            "--output",
+            "-o",
+            metavar="FILE",
+            help="Write the new spec to FILE instead of NAME.yaml (never over an existing file).",
+        ),
+    ] = None,
 ) -> None:
     """Write a starter spec, copied from a bundled model, to NAME.yaml (or -o FILE)."""
 
     def action() -> int:
         import re
 
-        from modelgen.errors import did_you_mean
+        from modelgen.cli.specs import resolve
 
         if not re.fullmatch(r"[A-Za-z][A-Za-z0-9_]*", name):
             fail(f"error: '{name}' is not a valid model name: use letters, digits and '_'")
-        known = [n for n, _ in _bundled()]
-        if from_model not in known:
-            fail(
-                f"error: no bundled model '{from_model}'{did_you_mean(from_model, known)}; "
-                "see 'modelgen models'"
-            )
+        try:
+            source_path = resolve(from_model)
+        except LookupError as error:
+            fail(str(error))
         target = output or f"{name}.yaml"
         if os.path.exists(target):
             fail(f"error: {target} exists; choose another name or remove it first")
-        with open(os.path.join(models_dir(), f"{from_model}.yaml"), encoding="utf-8") as source:
+        from modelgen.spec.yamltree import read_tree
+
+        read_tree(source_path)  # a missing or unreadable --from is reported as a spec is
+        with open(source_path, encoding="utf-8") as source:
             text = source.read()
         text = re.sub(r"(?m)^name:.*$", f"name: {name}", text, count=1)
         emit(text, target)
@@ -195,3 +217,33 @@ def new(
         return EXIT_OK
 
     guarded(action)
+
+
+SHELLS = ("bash", "zsh", "fish")
+
+
+@app.command()
+def completion(
+    shell: Annotated[str, typer.Argument(metavar="SHELL", help="bash, zsh or fish.")],
+) -> None:
+    """Print the shell completion script (commands, options, spec files, bundled names).
+
+    \b
+    bash: eval "$(modelgen completion bash)" in ~/.bashrc
+    zsh:  modelgen completion zsh > ~/.zfunc/_modelgen
+          (with fpath+=~/.zfunc before compinit in ~/.zshrc)
+    fish: modelgen completion fish > ~/.config/fish/completions/modelgen.fish
+    """
+    from modelgen.cli.app import COMPLETE_VAR
+
+    if shell not in SHELLS:
+        from modelgen.errors import did_you_mean
+
+        fail(
+            f"error: no completion for the shell '{shell}'{did_you_mean(shell, SHELLS)}; "
+            "modelgen completes bash, zsh and fish"
+        )
+    from typer._completion_shared import get_completion_script
+
+    emit(get_completion_script(prog_name="modelgen", complete_var=COMPLETE_VAR, shell=shell), None)
+    raise typer.Exit(EXIT_OK)

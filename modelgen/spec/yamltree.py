@@ -308,13 +308,13 @@ def read_tree(path: str) -> YNode:
         with open(path, "rb") as handle:
             data = handle.read(MAX_BYTES + 1)
     except FileNotFoundError:
-        raise SpecError("no such file", Location(path)) from None
+        raise SpecError("no such file", Location.whole(path)) from None
     except IsADirectoryError:
-        raise SpecError("is a directory, not a spec file", Location(path)) from None
+        raise SpecError("is a directory, not a spec file", Location.whole(path)) from None
     except OSError as exc:
-        raise SpecError(f"cannot read file: {exc.strerror}", Location(path)) from None
+        raise SpecError(f"cannot read file: {exc.strerror}", Location.whole(path)) from None
     if len(data) > MAX_BYTES:
         raise SpecError(
-            f"file is larger than {MAX_BYTES} bytes, the limit for a spec", Location(path)
+            f"file is larger than {MAX_BYTES} bytes, the limit for a spec", Location.whole(path)
         )
     return load_tree(decode(data, path), path)
