@@ -173,4 +173,5 @@ def main() -> None:
         from typer.completion import completion_init
 
         completion_init()
-    app()
+    # The name the completion variable is made from, whether run as modelgen or python -m.
+    app(prog_name="modelgen")
