@@ -99,9 +99,33 @@ HELP = {
 
 
 def test_help_covers_every_command(run) -> None:
-    listing = run("--help").stdout.split("Commands:\n")[1].splitlines()
-    commands = [line.split()[0] for line in listing if line.startswith("  ") and line.split()]
+    from modelgen.cli.groups import GROUPS
+
+    listing = run("--help").stdout.split("-h, --help  Show this message and exit.\n")[1]
+    commands = [line.split()[0] for line in listing.splitlines() if line.startswith("  ")]
     assert sorted(commands) == sorted(HELP)
+    # In the workflow's order (derive ... | check ... | units ... | models ...), by the table.
+    table = [name for _, rows in GROUPS for name, _ in rows if name in HELP]
+    assert commands == table
+    headings = [line for line in listing.splitlines() if line and not line.startswith(" ")]
+    assert headings == [
+        f"{heading}:" for heading, rows in GROUPS if {n for n, _ in rows} & set(HELP)
+    ]
+    # Each description fits the 80-column help on one line.
+    assert all(len(line) <= 80 for line in listing.splitlines())
+
+
+def test_a_command_outside_the_table_is_listed_last() -> None:
+    from modelgen.cli.groups import ordered
+
+    assert ordered(["new", "zeta", "derive"]) == [
+        (
+            "Derive the model",
+            [("derive", "ODEs with their derivation, classification, state form")],
+        ),
+        ("Specs", [("new", "start a spec from a bundled model")]),
+        ("Other", [("zeta", None)]),
+    ]
 
 
 @pytest.mark.parametrize("command", sorted(HELP))

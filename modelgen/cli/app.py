@@ -14,11 +14,13 @@ from typing import Annotated, Any, NoReturn
 import typer
 
 from modelgen import __version__
+from modelgen.cli.groups import WorkflowGroup
 
 EXIT_OK, EXIT_WRONG, EXIT_BAD_INPUT, EXIT_INTERNAL = 0, 1, 2, 3
 
 app = typer.Typer(
     name="modelgen",
+    cls=WorkflowGroup,
     help="Derive governing ODEs, classification and state form of lumped physical systems "
     "from a YAML spec.",
     no_args_is_help=True,
