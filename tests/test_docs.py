@@ -73,3 +73,30 @@ def test_architecture_page_is_current() -> None:
     spec.loader.exec_module(module)
     current = (ROOT / "docs" / "architecture.md").read_text(encoding="utf-8")
     assert module.page() == current, "run: python scripts/make_architecture.py"
+
+
+def test_cli_md_is_generated_from_the_app() -> None:
+    import subprocess
+    import sys
+
+    result = subprocess.run(
+        [sys.executable, "scripts/make_cli_docs.py", "--check"],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        check=False,
+    )
+    assert (result.returncode, result.stdout) == (0, "")
+
+
+def test_readme_names_every_extra_after_the_setup_commands() -> None:
+    import tomllib
+
+    extras = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"][
+        "optional-dependencies"
+    ]
+    text = (ROOT / "README.md").read_text()
+    table = text[text.index("Extras, installed as") : text.index("A plain `pip install .`")]
+    assert text.index("Extras, installed as") < text.index("\n## ")
+    names = re.findall(r"^\| `(\w+)` \|", table, re.M)
+    assert sorted(names) == sorted(extras)
