@@ -207,7 +207,8 @@ def test_printer_notation() -> None:
     assert printer.doprint(-symbols.parameter("k") / m) == r"-\frac{k}{m}"
     assert printer.doprint(symbols.signal("q") ** 3) == "q^{3}"
     assert printer.doprint(sympy.Heaviside(q1)) == r"\operatorname{H}(\dot{q})"
-    assert printer.doprint(sympy.Float(1.5e-5) * m) == r"1.5 \cdot 10^{-5} m"
+    # Positional: 1.5 \cdot 10^{-5} would read back as a product of two rounded floats.
+    assert printer.doprint(sympy.Float(1.5e-5) * m) == r"0.000015 m"
     assert printer.doprint(sympy.Rational(1, 2) * m) == r"\frac{m}{2}"
     assert printer.doprint(sympy.Rational(-1, 2)) == r"-\frac{1}{2}"
     assert printer.doprint(2 * sympy.pi * m) == r"2 m \pi"

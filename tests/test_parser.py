@@ -271,15 +271,25 @@ expressions = st.recursive(_atoms, _combine, max_leaves=8)
 @settings(max_examples=300, deadline=None)
 @given(expressions)
 def test_round_trip_text(value: sympy.Expr) -> None:
-    if (
-        value.has(sympy.zoo, sympy.nan, sympy.I)
-        or (not value.free_symbols
-        and value.is_number
-        and abs(complex(value)) > 1e50)
+    if value.has(sympy.zoo, sympy.nan, sympy.I) or (
+        not value.free_symbols and value.is_number and abs(complex(value)) > 1e50
     ):
         return
     parsed = build_expression(to_text(value), namespace())
     assert same_value(parsed, value)
+
+
+def test_round_trip_of_a_real_part() -> None:
+    """Found by test_round_trip_text: sympy writes abs(exp(z)) as exp(re(z)) for a z that may
+    be complex (sign(sqrt(q)) is i for q < 0), and the parser once refused re."""
+    value = sympy.Abs(sympy.exp(sympy.sign(sympy.sqrt(q))))
+    assert to_text(value) == "exp(re(sign(sqrt(q))))"
+    assert build_expression(to_text(value), namespace()) == value
+    assert build_expression("im(sqrt(q)) + re(q)", namespace()) == sympy.im(sympy.sqrt(q)) + q
+    # Not reserved: a spec may still call a parameter Re or re (a Reynolds number).
+    from modelgen.expr.namespace import RESERVED
+
+    assert not {"re", "im"} & RESERVED
 
 
 @settings(max_examples=300, deadline=None)

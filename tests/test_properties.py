@@ -454,16 +454,38 @@ _b, _k, _m, _q = (NAMESPACE.entries[name].value for name in ("b", "k", "m", "q")
         sympy.Rational(1, 2) / (_m + _b),  # \frac{1}{2 b + m}
         sympy.Mul(sympy.Rational(-1, 3), 1 / (-_m - _q)),  # -\frac{1}{3 -q - m}
         sympy.exp(_k / _k),  # e, a name to the reader
+        # -(((0.25)/(3))^4): once -4.82253086419753 \cdot 10^{-5}, read back as a product
+        # rounded twice, one unit in the last place off the float.
+        build_expression("-(((0.25)/(3))^4)", NAMESPACE),
     ],
     ids=[
         "inverse_trig_of_a_product",
         "sum_beside_a_numeric_denominator",
         "negative_sum_denominator",
         "euler_number",
+        "float_times_a_power_of_ten",
     ],
 )
 def test_latex_printer_regressions(value: sympy.Expr) -> None:
     latex_round_trip(value)
+
+
+def test_a_float_prints_its_own_digits_in_latex() -> None:
+    from modelgen.render.latex_printer import float_latex
+
+    value = build_expression("-(((0.25)/(3))^4)", NAMESPACE)
+    assert ModelLatexPrinter().doprint(value) == "-0.0000482253086419753"
+    assert float(value) == -0.0000482253086419753
+    # Beyond 10^16 an integer mantissa: read back exactly, not as a rounded product.
+    assert [float_latex(x) for x in (6.626e-34, 1.5e17, 1.5e-5, 2.0, 0.1)] == [
+        r"6626 \cdot 10^{-37}",
+        r"15 \cdot 10^{16}",
+        "0.000015",
+        "2.0",
+        "0.1",
+    ]
+    for number in (6.626e-34, 1.5e17, 1.5e-5, 4.822530864197531e-05, 1.2345678901234567e-40):
+        latex_round_trip(sympy.Float(number))
 
 
 # ----- derivation invariants: random chains and ladders --------------------------------------

@@ -30,10 +30,16 @@ FUNCTIONS: dict[str, tuple[type[sympy.Basic] | sympy.FunctionClass, int]] = {
     "heaviside": (sympy.Heaviside, 1),
     "min": (sympy.Min, 2),
     "max": (sympy.Max, 2),
+    # sympy writes these itself (abs(exp(z)) is exp(re(z)) for a z that may be complex), so
+    # whatever modelgen prints reads back; they stay free for a spec to declare (below).
+    "re": (sympy.re, 1),
+    "im": (sympy.im, 1),
 }
+# Functions only because sympy's results hold them: a spec may still declare the name (Re).
+UNRESERVED_FUNCTIONS = frozenset({"re", "im"})
 CONSTANTS: dict[str, sympy.Expr] = {"pi": sympy.pi}
 # Names no spec may declare: the time, the ground node/body, and the parser's own words.
-RESERVED = frozenset({"t", "ground", "diff", *FUNCTIONS, *CONSTANTS})
+RESERVED = frozenset({"t", "ground", "diff", *FUNCTIONS, *CONSTANTS}) - UNRESERVED_FUNCTIONS
 
 
 @dataclass(frozen=True)

@@ -7,6 +7,8 @@ LaTeX reads like the text output. Every piece of spec text goes through ``escape
 
 from __future__ import annotations
 
+from decimal import Decimal
+
 import re
 from collections.abc import Mapping, Sequence
 
@@ -65,6 +67,25 @@ def _subscript(part: str) -> str:
     return part
 
 
+# Beyond 10^±POSITIONAL a float prints in scientific form.
+POSITIONAL = 16
+
+
+def float_latex(value: float) -> str:
+    """A float as LaTeX that reads back as the same float: the digits of its shortest repr,
+    positionally (0.000015, -0.0000482253086419753), or beyond 10^±16 as an integer times a
+    power of ten (6626 \cdot 10^{-37}), which reads back exactly. A decimal mantissa times
+    10^e (1.5 \cdot 10^{-5}) would be read as a product of two rounded floats."""
+    text = repr(value)
+    if "e" not in text:
+        return text
+    sign, digits, power = Decimal(text).as_tuple()
+    lead = "-" if sign else ""
+    if -POSITIONAL <= int(power) + len(digits) <= POSITIONAL:
+        return lead + format(Decimal(text).copy_abs(), "f")
+    return rf"{lead}{''.join(map(str, digits))} \cdot 10^{{{power}}}"
+
+
 class ModelLatexPrinter(SignedSums, LatexPrinter):
     """sympy's LaTeX printer with modelgen's names and the spec's factor order (m g l)."""
 
@@ -111,11 +132,7 @@ class ModelLatexPrinter(SignedSums, LatexPrinter):
         return ("-" if expr.p < 0 else "") + rf"\frac{{{abs(expr.p)}}}{{{expr.q}}}"
 
     def _print_Float(self, expr: sympy.Float) -> str:
-        text = repr(float(expr))
-        if "e" in text:
-            mantissa, exponent = text.split("e")
-            return rf"{mantissa} \cdot 10^{{{int(exponent)}}}"
-        return text
+        return float_latex(float(expr))
 
     def _group(self, text: str) -> str:
         return rf"\left({text}\right)"

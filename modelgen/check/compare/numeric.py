@@ -89,6 +89,9 @@ _FUNCTIONS: dict[type, Callable[..., mpmath.mpf]] = {
     ),
     sympy.Min: lambda *args: min(args),
     sympy.Max: lambda *args: max(args),
+    # Samples are real, so an argument that evaluates is real: re(x) = x, im(x) = 0.
+    sympy.re: lambda x: x,
+    sympy.im: lambda x: _CONTEXT.mpf(0),
 }
 
 
