@@ -7,10 +7,9 @@ LaTeX reads like the text output. Every piece of spec text goes through ``escape
 
 from __future__ import annotations
 
-from decimal import Decimal
-
 import re
 from collections.abc import Mapping, Sequence
+from decimal import Decimal
 
 import sympy
 from sympy.core.function import AppliedUndef
@@ -72,7 +71,7 @@ POSITIONAL = 16
 
 
 def float_latex(value: float) -> str:
-    """A float as LaTeX that reads back as the same float: the digits of its shortest repr,
+    r"""A float as LaTeX that reads back as the same float: the digits of its shortest repr,
     positionally (0.000015, -0.0000482253086419753), or beyond 10^±16 as an integer times a
     power of ten (6626 \cdot 10^{-37}), which reads back exactly. A decimal mantissa times
     10^e (1.5 \cdot 10^{-5}) would be read as a product of two rounded floats."""
