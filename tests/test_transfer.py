@@ -245,3 +245,48 @@ def test_symbolic_denominators_are_cleared() -> None:
         symbols.parameter("R") * symbols.parameter("C"),
         1,
     ]
+
+
+def _msd_with_values(tmp_path) -> str:
+    text = (MODELS / "mass_spring_damper.yaml").read_text("utf-8")
+    for name, unit, value in (("mass", "kg", 1), ("viscous damping coefficient", "N*s/m", 2)):
+        text = text.replace(
+            f"{{description: {name}, unit: {unit}}}",
+            f"{{description: {name}, unit: {unit}, value: {value}}}",
+        )
+    text = text.replace(
+        "{description: spring stiffness, unit: N/m}",
+        "{description: spring stiffness, unit: N/m, value: 4}",
+    )
+    path = tmp_path / "msd_values.yaml"
+    path.write_text(text, "utf-8")
+    return os.fspath(path)
+
+
+def test_tf_uses_the_spec_values_unless_symbolic(tmp_path) -> None:
+    spec = _msd_with_values(tmp_path)
+    numeric = cli("tf", spec, "-i", "u", "--plain").stdout.splitlines()
+    assert numeric[2] == "Y(s)/U(s) = 1/(s^2 + 2 s + 4)   (input u to output y)"
+    assert numeric[6] == "  second order: ωn = 2, ζ = 1/2"
+    symbolic = cli("tf", spec, "-i", "u", "--plain", "--symbolic").stdout.splitlines()
+    assert symbolic[2] == "Y(s)/U(s) = 1/(m s^2 + b s + k)   (input u to output y)"
+    # -p overrides a spec value, with or without --symbolic.
+    assert cli("tf", spec, "-i", "u", "--plain", "-p", "k=1").stdout.splitlines()[6] == (
+        "  second order: ωn = 1, ζ = 1"
+    )
+    # A parameter --set puts is not given its spec value.
+    put = cli("tf", spec, "-i", "u", "--plain", "--set", "b=0").stdout.splitlines()
+    assert put[2] == "Y(s)/U(s) = 1/(s^2 + 4)   (input u to output y)"
+
+
+def test_critical_damping_simplifies_to_one() -> None:
+    result = cli(
+        "tf",
+        os.fspath(MODELS / "mass_spring_damper.yaml"),
+        "-i",
+        "u",
+        "--set",
+        "b=2*sqrt(k*m)",
+        "--plain",
+    )
+    assert result.stdout.splitlines()[6] == "  second order: ωn = sqrt(k/m), ζ = 1"

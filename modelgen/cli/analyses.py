@@ -26,6 +26,10 @@ from modelgen.cli.app import (
 from modelgen.errors import Location, ModelgenError
 
 if TYPE_CHECKING:
+    from collections.abc import Sequence
+
+    import sympy
+
     from modelgen.analysis.model import Model
 
 ParamOption = Annotated[
@@ -43,6 +47,18 @@ def _model(spec: str, settings: Many) -> Model:
     from modelgen.cli.flags import model_with_settings
 
     return model_with_settings(spec, settings or ())
+
+
+def spec_values(model: Model, settings: Sequence[str]) -> dict[sympy.Basic, sympy.Expr]:
+    """The spec's own 'value' of each parameter (the default of -p), except those --set puts."""
+    import sympy
+
+    put = {text.split("=", 1)[0].strip() for text in settings}
+    return {
+        parameter.symbol: sympy.Float(parameter.value)
+        for parameter in model.spec.parameters
+        if parameter.value is not None and parameter.name not in put
+    }
 
 
 def _json(data: object, output: str | None) -> None:
@@ -174,6 +190,13 @@ def tf(
     ] = None,
     params: ParamOption = None,
     settings: SetOption = None,
+    symbolic: Annotated[
+        bool,
+        typer.Option(
+            "--symbolic",
+            help="Keep every parameter a symbol: ignore the spec's 'value's (-p still applies).",
+        ),
+    ] = False,
     fmt: FormatOption = Format.text,
     plain: PlainOption = False,
     output: Annotated[
@@ -194,9 +217,10 @@ def tf(
         from modelgen.render import analyses as beyond
 
         model = _model(spec, settings)
-        values = settings_map(model.spec, params or [], "--param") if params else None
+        given = settings_map(model.spec, params or [], "--param") if params else {}
+        values = given if symbolic else {**spec_values(model, settings or ()), **given}
         try:
-            found = transfer_functions(model, inputs or [], outputs or [], values)
+            found = transfer_functions(model, inputs or [], outputs or [], values or None)
         except UnknownChoice as error:
             flag = f"--{error.what}"
             raise ModelgenError(

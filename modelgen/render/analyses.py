@@ -239,12 +239,21 @@ def second_order_text(transfer: Transfer, show: SyntaxPrinter) -> tuple[str, str
         if _simple(a0) and _simple(a2) and a0 != 1 and a2 != 1
         else show.doprint(sympy.cancel(a0 * a2))
     )
-    if a1 == 0:
-        return f"sqrt({ratio})", "0"
+    wn, zeta = transfer.natural_frequency, transfer.damping_ratio
+    assert wn is not None and zeta is not None
+    # Parameters are positive, so sympy's sqrt(a0/a2) and a1/(2 sqrt(a0 a2)) have cancelled
+    # what they can (b = 2 sqrt(k m) gives ζ = 1); a root left is printed the textbook way.
+    natural = show.doprint(wn) if not _has_root(wn) else f"sqrt({ratio})"
+    if a1 == 0 or not _has_root(zeta):
+        return natural, show.doprint(zeta)
     damping = show.doprint(a1)
     if a1.is_Add:
         damping = f"({damping})"
-    return f"sqrt({ratio})", f"{damping}/(2{times}sqrt({product}))"
+    return natural, f"{damping}/(2{times}sqrt({product}))"
+
+
+def _has_root(expr: sympy.Expr) -> bool:
+    return any(p.exp.is_Rational and p.exp.q != 1 for p in expr.atoms(sympy.Pow))
 
 
 def _roots_text(
