@@ -46,29 +46,29 @@ MSD_EQUATIONS = r"""% Governing equations
 \end{align}
 % LTI form and matrices
 \begin{align*}
-  \dot{\mathbf{x}} &= A \mathbf{x} + B u + E d \\
-  y &= C \mathbf{x} + D u + F d
+  \dot{\mathbf{x}} &= \mathbf{A} \mathbf{x} + \mathbf{B} u + \mathbf{E} d \\
+  y &= \mathbf{C} \mathbf{x} + \mathbf{D} u + \mathbf{F} d
 \end{align*}
 \begin{gather*}
-  A = \begin{bmatrix}
+  \mathbf{A} = \begin{bmatrix}
     0 & 1 \\
     -\frac{k}{m} & -\frac{b}{m}
   \end{bmatrix}, \quad
-  B = \begin{bmatrix}
+  \mathbf{B} = \begin{bmatrix}
     0 \\
     \frac{1}{m}
   \end{bmatrix}, \quad
-  E = \begin{bmatrix}
+  \mathbf{E} = \begin{bmatrix}
     0 \\
     \frac{1}{m}
   \end{bmatrix} \\
-  C = \begin{bmatrix}
+  \mathbf{C} = \begin{bmatrix}
     1 & 0
   \end{bmatrix}, \quad
-  D = \begin{bmatrix}
+  \mathbf{D} = \begin{bmatrix}
     0
   \end{bmatrix}, \quad
-  F = \begin{bmatrix}
+  \mathbf{F} = \begin{bmatrix}
     0
   \end{bmatrix}
 \end{gather*}
@@ -102,6 +102,14 @@ def test_mass_spring_damper_matrices(msd: LatexModel) -> None:
         "\\begin{bmatrix}\n    0 \\\\\n    \\frac{1}{m}\n  \\end{bmatrix}"
     )
     assert msd.bmatrix(matrices["C"]) == "\\begin{bmatrix}\n    1 & 0\n  \\end{bmatrix}"
+
+
+def test_matrices_are_bold_and_the_vectors_stated() -> None:
+    """The RLC's capacitance C is no matrix C: matrices print bold, and u = [v] is said."""
+    text = equations_latex(build(str(ROOT / "models" / "rlc_series.yaml")))
+    assert "  y &= \\mathbf{C} \\mathbf{x} + \\mathbf{D} u\n" in text
+    assert "  u = \\begin{bmatrix} v \\end{bmatrix} \\\\\n" in text
+    assert "  \\mathbf{C} = \\begin{bmatrix}\n    \\frac{1}{C} & 0\n  \\end{bmatrix}" in text
 
 
 def test_latex_command_prints_the_equations() -> None:

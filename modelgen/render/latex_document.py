@@ -86,13 +86,28 @@ def matrices_block(model: Model, show: LatexModel) -> str:
         present = [n for n in names if matrices[n].rows and matrices[n].cols]
         if not present:
             continue
-        terms = [f"{n} {vector[_MULTIPLIES[n]]}" for n in present]
-        shown = [_matrix(n, matrices[n], show) for n in present]
+        # Bold, as a matrix is written: a parameter C or B (the RLC's C) stays a plain C.
+        terms = [rf"\mathbf{{{n}}} {vector[_MULTIPLIES[n]]}" for n in present]
+        shown = [_matrix(rf"\mathbf{{{n}}}", matrices[n], show) for n in present]
         if names == "ABE" and form.constant is not None:
             terms.append("K")
             shown.append(f"K = {show.column([show.expr(k) for k in form.constant])}")
         laws.append((target, " + ".join(terms)))
         rows.append(", \\quad\n  ".join(shown))
+    # What the matrices multiply: u = [v], d = [...], y = [...] (the text output says the same).
+    # A lone signal named as its vector (u = [u]) goes without saying.
+    named = [
+        ("u", [show.expr(s) for s in form.inputs]),
+        ("d", [show.expr(s) for s in form.disturbances]),
+        ("y", [show.symbol(n) for n in form.outputs]),
+    ]
+    signals = [
+        f"{_vector(letter, len(entries))} = {show.column(entries)}"
+        for letter, entries in named
+        if entries and entries != [letter]
+    ]
+    if signals:
+        rows.insert(0, ", \\quad ".join(signals))
     body = " \\\\\n  ".join(rows)
     return align(laws, False) + f"\\begin{{gather*}}\n  {body}\n\\end{{gather*}}\n"
 
