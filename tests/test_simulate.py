@@ -220,3 +220,17 @@ def test_error_missing_extra(monkeypatch: pytest.MonkeyPatch) -> None:
 
     with pytest.raises(ModelgenError, match="plotting needs matplotlib"):
         plot_response(("t", "y"), ((0.0, 0.0),), "out.png", ["y"], "title")
+
+
+def test_plot_axes_are_labelled_with_units() -> None:
+    from modelgen.analysis.units.consistency import quantity_units
+    from modelgen.api import build
+    from modelgen.render.plot import curve_label, y_label
+
+    root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    units = quantity_units(build(os.path.join(root, "models", "rlc_series.yaml")))
+    assert units == {"x1": "C", "x2": "A", "y": "V"}
+    assert (curve_label("x2", units), y_label(["y"], units)) == ("x2 [A]", "y [V]")
+    assert y_label(["x1", "x2"], units) == "value (units in the legend)"
+    assert y_label(["x1", "x2"], {"x1": "m", "x2": "m"}) == "x1, x2 [m]"
+    assert curve_label("theta", {}) == "θ"

@@ -350,7 +350,10 @@ def simulate(
             form = model.state_space
             curves = result.columns[1 + len(form.states) :] or result.columns[1:]
             title = f"{model.spec.name}: {', '.join(inputs or []) or 'free response'}"
-            plot_response(result.columns, result.rows, plot, curves, title)
+            from modelgen.analysis.units.consistency import quantity_units
+
+            units = quantity_units(model)
+            plot_response(result.columns, result.rows, plot, curves, title, units)
         for note in result.notes:
             sys.stderr.write(f"note: {note}\n")
         return EXIT_OK

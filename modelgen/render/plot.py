@@ -9,7 +9,7 @@ from __future__ import annotations
 import io
 import os
 import tempfile
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 
 from modelgen.errors import Location, ModelgenError
 from modelgen.expr.printer import display_name
@@ -29,8 +29,10 @@ def plot_response(
     path: str,
     curves: Sequence[str],
     title: str,
+    units: Mapping[str, str] | None = None,
 ) -> None:
-    """Plot ``curves`` (column names) against t and write the figure to ``path``."""
+    """Plot ``curves`` (column names) against t and write the figure to ``path``; ``units``
+    (a column's unit, from the spec's declared units) label the legend and the y axis."""
     extension = plot_format(path)
     if not extension:
         raise ModelgenError(
@@ -52,8 +54,9 @@ def plot_response(
         axes = figure.add_subplot()
         for name in curves:
             index = list(columns).index(name)
-            axes.plot(times, [row[index] for row in rows], label=display_name(name))
+            axes.plot(times, [row[index] for row in rows], label=curve_label(name, units or {}))
         axes.set_xlabel("t [s]")
+        axes.set_ylabel(y_label(curves, units or {}))
         axes.set_title(title)
         axes.grid(True, alpha=0.3)
         axes.legend(loc="best")
@@ -62,6 +65,23 @@ def plot_response(
         metadata = {"Date": None, "Creator": None} if extension == "svg" else {"Software": None}
         figure.savefig(buffer, format=extension, metadata=metadata)
     write_bytes(path, buffer.getvalue())
+
+
+def curve_label(name: str, units: Mapping[str, str]) -> str:
+    """x2 [m/s]: the curve's name and its unit when known."""
+    unit = units.get(name)
+    return f"{display_name(name)} [{unit}]" if unit else display_name(name)
+
+
+def y_label(curves: Sequence[str], units: Mapping[str, str]) -> str:
+    """The y axis: the curve itself when alone (y [m]), the shared unit of several ([m]), or
+    a pointer to the legend when their units differ or are not all known."""
+    if len(curves) == 1:
+        return curve_label(curves[0], units)
+    found = {units.get(name) for name in curves}
+    if len(found) == 1 and None not in found:
+        return f"{', '.join(map(display_name, curves))} [{found.pop()}]"
+    return "value (units in the legend)"
 
 
 def write_bytes(path: str, data: bytes) -> None:

@@ -261,3 +261,26 @@ def _infer(model: Model, lookup: Mapping[sympy.Basic, Dimension]) -> list[tuple[
             finder.lookup[unknown[0]] = found  # type: ignore[index]
             result.append((_name_of(unknown[0]), found))
     return result
+
+
+def quantity_units(model: Model) -> dict[str, str]:
+    """The unit of each state (x1: m, x2: m/s) and output, from the declared units, for axis
+    labels: a named unit when one fits (N), else in base units (kg*m/s^2); a quantity whose
+    dimension is unknown (an undeclared unit) is left out."""
+    lookup = dimension_lookup(model, declared_dimensions(model.spec))
+    finder = Dimensions(lookup)
+    found: dict[str, str] = {}
+    quantities = [(s.name, s.meaning) for s in model.state_space.states]
+    for name, expr in (*quantities, *model.derivation.outputs):
+        try:
+            dimension = finder.of(expr)
+        except DimensionConflict:
+            dimension = None
+        if dimension is not None:
+            found[name] = "1" if dimension.dimensionless else _short(dimension)
+    return found
+
+
+def _short(dimension: Dimension) -> str:
+    """N, not N (kg*m/s^2): the named unit alone when one fits."""
+    return str(dimension).split(" (", 1)[0]
