@@ -412,3 +412,47 @@ def test_hostile_spec_compiles_and_reads_nothing(tmp_path: pathlib.Path) -> None
         "model.tex",
         "secret.txt",
     ]
+
+
+LATEX_FIELD_SPEC = r"""name: sled
+parameters:
+  ms: {description: mass of the sled, unit: kg, latex: "m_{s}"}
+  mu: {description: viscous friction coefficient, unit: N*s/m, latex: "\\mathit{mu}"}
+inputs:
+  u: {description: pull, unit: N}
+coordinates:
+  q: {body: sled, inertia: ms, positive: right, latex: "x"}
+elements:
+  - {type: damper, b: mu, between: [q, ground]}
+  - {type: force, value: u, on: q}
+outputs:
+  y: {value: q}
+"""
+
+
+def test_a_spec_names_a_symbol_in_latex(write_spec) -> None:
+    """mu stays Latin, ms is m_{s}, a coordinate q written x (its dots follow)."""
+    text = equations_latex(build(write_spec(LATEX_FIELD_SPEC)))
+    assert "  m_{s} \\ddot{x} + \\mathit{mu} \\dot{x} &= u\n" in text
+    assert r"\begin{bmatrix} x \\ \dot{x} \end{bmatrix}" in text
+    assert r"-\frac{\mathit{mu}}{m_{s}} x_{2} + \frac{1}{m_{s}} u" in text
+
+
+@pytest.mark.parametrize(
+    ("latex", "message"),
+    [
+        (
+            r"\\input{/etc/passwd}",
+            r"uses \input; a name's LaTeX may use Greek letters, accents and fonts",
+        ),
+        ("m_{s", "has an unclosed brace"),
+        ("a$b", r"may not hold '$' (letters, digits, _ ^ { } and \commands)"),
+    ],
+)
+def test_a_latex_field_is_safe_latex(run, write_spec, latex: str, message: str) -> None:
+    path = write_spec(LATEX_FIELD_SPEC.replace('latex: "m_{s}"', f'latex: "{latex}"'))
+    result = run("validate", path)
+    assert (result.exit_code, result.stderr) == (
+        2,
+        f"{path}:3:56: error: the latex of 'ms' {message}\n",
+    )

@@ -29,9 +29,16 @@ GREEK_LETTERS = frozenset(name.rstrip("_") for name in GREEK.values())
 _NAME = re.compile(r"[A-Za-z][A-Za-z0-9_]*'*\Z")
 
 
-def latex_name(name: str) -> str:
+def latex_name(name: str, names: Mapping[str, str] | None = None) -> str:
     """theta -> \\theta, b_theta -> b_{\\theta}, k1 -> k_{1}, x1'' -> \\ddot{x}_{1},
-    q''' -> q^{(3)}."""
+    q''' -> q^{(3)}; ``names`` holds the spec's own LaTeX of a name (mu: \\mathit{mu})."""
+    stem = name.rstrip("'")
+    if names and stem in names:
+        primes = len(name) - len(stem)
+        tex = names[stem]
+        if primes in (1, 2):
+            return rf"\{'d' * (primes - 1)}dot{{{tex}}}"
+        return f"{{{tex}}}^{{({primes})}}" if primes else tex
     if not _NAME.match(name):
         return rf"\text{{{escape_text(name)}}}"
     base = name.rstrip("'")
@@ -90,16 +97,19 @@ class ModelLatexPrinter(SignedSums, LatexPrinter):
 
     printmethod = "_modelgen_latex"
 
-    def __init__(self, order: Mapping[str, int] | None = None) -> None:
+    def __init__(
+        self, order: Mapping[str, int] | None = None, names: Mapping[str, str] | None = None
+    ) -> None:
         super().__init__({"order": "none", "fold_func_brackets": True})
         self.name_order = dict(order or {})  # the factor order, shared with the text printer
+        self.names = dict(names or {})  # the spec's latex field of each name that has one
 
     def _print_Symbol(self, expr: sympy.Symbol, style: str = "plain") -> str:
-        return latex_name(expr.name)
+        return latex_name(expr.name, self.names)
 
     def _print_Function(self, expr: sympy.Function, exp: str | None = None) -> str:
         if isinstance(expr, AppliedUndef):  # m(t), not m{\left(t \right)}
-            tex = f"{latex_name(type(expr).__name__)}({', '.join(map(self._print, expr.args))})"
+            tex = f"{latex_name(type(expr).__name__, self.names)}({', '.join(map(self._print, expr.args))})"
             return f"{tex}^{{{exp}}}" if exp is not None else tex
         # \sin\theta, but \operatorname{atan}{\left(b k \right)}: only a lone symbol may go
         # without brackets, or atan(b k) would read as atan(b) k.
@@ -201,7 +211,7 @@ class LatexModel:
 
     def __init__(self, model: Model) -> None:
         self.model = model
-        self.printer = ModelLatexPrinter(model.order_names)
+        self.printer = ModelLatexPrinter(model.order_names, dict(model.spec.latex_names))
         form = model.state_space
         order = [s.symbol for s in form.states] + list(form.inputs) + list(form.disturbances)
         self.state_order = {symbol: index for index, symbol in enumerate(order)}.get
@@ -210,7 +220,7 @@ class LatexModel:
         return self.printer.doprint(expr)
 
     def symbol(self, name: str) -> str:
-        return latex_name(name)
+        return latex_name(name, self.printer.names)
 
     def ode(self, ode: ODE) -> tuple[str, str]:
         return join_terms_latex(ode.lhs, self.printer), join_terms_latex(ode.rhs, self.printer)

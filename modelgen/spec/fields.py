@@ -104,6 +104,10 @@ TOP_LEVEL: tuple[Key, ...] = (
 )
 
 # The fields each kind of declaration entry may hold (an entry may also be a bare description).
+# A declared name's LaTeX, when the default from its name is not what the course writes: mu
+# stays Latin (\mathit{mu}), ms is m_{s}. Letters, digits, _ ^ { } ' and the commands of
+# LATEX_COMMANDS only (checked by the loader): nothing that could run or read a file.
+LATEX_HELP = "its LaTeX, when not the default from the name: m_{s}, \\mathit{mu}, \\hat{x}"
 ENTRY_FIELDS: dict[str, tuple[Key, ...]] = {
     "parameters": (
         Key("description", "text", "what the parameter is"),
@@ -116,16 +120,23 @@ ENTRY_FIELDS: dict[str, tuple[Key, ...]] = {
         ),
         Key("time_varying", "bool", "true when the parameter changes with time: m(t)"),
         Key("positive", "bool", "false when the parameter may be zero or negative (default true)"),
+        Key("latex", "text", LATEX_HELP),
     ),
-    "inputs": (Key("description", "text", "what the input is"), Key("unit", "text", "its SI unit")),
+    "inputs": (
+        Key("description", "text", "what the input is"),
+        Key("unit", "text", "its SI unit"),
+        Key("latex", "text", LATEX_HELP),
+    ),
     "disturbances": (
         Key("description", "text", "what the disturbance is"),
         Key("unit", "text", "its SI unit"),
+        Key("latex", "text", LATEX_HELP),
     ),
     "reference": (
         Key("description", "text", "what the reference is"),
         Key("unit", "text", "its SI unit"),
         Key("tracks", "name", "the output it is the desired value of"),
+        Key("latex", "text", LATEX_HELP),
     ),
     "coordinates": (
         Key("description", "text", "what the coordinate measures"),
@@ -144,6 +155,7 @@ ENTRY_FIELDS: dict[str, tuple[Key, ...]] = {
             "translational, rotational, electrical or generic",
             ("translational", "rotational", "electrical", "generic"),
         ),
+        Key("latex", "text", LATEX_HELP),
     ),
 }
 OUTPUT_FIELDS = (

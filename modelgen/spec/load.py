@@ -141,6 +141,7 @@ class SpecLoader(ElementReader):
             method=method,
             mistakes=mistakes,
             namespace=self.namespace,
+            latex_names=tuple(sorted(self.latex_names.items())),
         )
 
     def entries(
@@ -160,6 +161,7 @@ class SpecLoader(ElementReader):
             elif isinstance(entry.value, dict):
                 self.check_keys(entry, ENTRY_FIELDS[section], f"{section} entry '{name}'")
                 fields = entry.value
+                self.latex(name, fields.get("latex"))
             else:
                 self.errors.add(
                     f"{section} entry '{name}' must be a mapping of fields or a "

@@ -109,6 +109,8 @@ class Spec:
     method: str = ""  # circuits: "loop" or "node"
     mistakes: tuple[Mistake, ...] = ()
     namespace: Namespace = field(default_factory=Namespace, compare=False)
+    # (name, LaTeX) of each declaration with a latex field: mu stays \mathit{mu}, ms is m_{s}.
+    latex_names: tuple[tuple[str, str], ...] = ()
 
     def coordinate(self, name: str) -> Coordinate:
         return next(c for c in self.coordinates if c.name == name)

@@ -45,6 +45,7 @@ class Reader:
         self.tree = tree
         self.file = file
         self.errors = Collector()
+        self.latex_names: dict[str, str] = {}  # a declared name -> its LaTeX (the latex field)
         self.namespace = Namespace()
         self.declared: dict[str, tuple[str, Location]] = {}
         self.references: dict[str, Signal] = {}
@@ -58,6 +59,18 @@ class Reader:
             self.errors.add(f"{what} must be text, not {node.kind()}", node.loc)
             return ""
         return node.raw
+
+    def latex(self, name: str, node: YNode | None) -> None:
+        """A declaration's ``latex`` field: safe LaTeX for the name (letters, digits, _ ^ { } '
+        and a fixed set of commands), or an error at the field."""
+        text = self.text(node, f"the latex of '{name}'").strip()
+        if node is None or not text:
+            return
+        problem = latex_problem(text)
+        if problem:
+            self.errors.add(f"the latex of '{name}' {problem}", node.loc)
+        else:
+            self.latex_names[name] = text
 
     def text_list(self, node: YNode | None, what: str) -> tuple[str, ...]:
         if node is None or node.value is None:
@@ -173,3 +186,82 @@ class Reader:
                 )
                 return True
         return False
+
+
+# The commands a declared name's LaTeX may use: letters, accents and fonts, nothing else.
+LATEX_COMMANDS = frozenset(
+    {
+        *[
+            "alpha",
+            "beta",
+            "gamma",
+            "delta",
+            "epsilon",
+            "varepsilon",
+            "zeta",
+            "eta",
+            "theta",
+            "vartheta",
+            "iota",
+            "kappa",
+            "lambda",
+            "mu",
+            "nu",
+            "xi",
+            "pi",
+            "rho",
+            "sigma",
+            "tau",
+            "upsilon",
+            "phi",
+            "varphi",
+            "chi",
+            "psi",
+            "omega",
+            "Gamma",
+            "Delta",
+            "Theta",
+            "Lambda",
+            "Xi",
+            "Pi",
+            "Sigma",
+            "Phi",
+            "Psi",
+            "Omega",
+        ],
+        *[
+            "mathit",
+            "mathrm",
+            "mathbf",
+            "mathsf",
+            "mathcal",
+            "boldsymbol",
+            "hat",
+            "bar",
+            "tilde",
+            "vec",
+            "check",
+            "breve",
+        ],
+    }
+)
+_LATEX_TOKEN = re.compile(r"\\([A-Za-z]+)|[A-Za-z0-9_^{}' ,.]")
+
+
+def latex_problem(text: str) -> str:
+    """What makes ``text`` unsafe or unbalanced as a name's LaTeX ('' when nothing does)."""
+    if len(text) > 80:
+        return "is longer than 80 characters"
+    position, depth = 0, 0
+    while position < len(text):
+        match = _LATEX_TOKEN.match(text, position)
+        if match is None:
+            return f"may not hold '{text[position]}' (letters, digits, _ ^ {{ }} and \\commands)"
+        command = match.group(1)
+        if command is not None and command not in LATEX_COMMANDS:
+            return f"uses \\{command}; a name's LaTeX may use Greek letters, accents and fonts"
+        depth += {"{": 1, "}": -1}.get(match.group(0), 0)
+        if depth < 0:
+            return "closes a brace it never opened"
+        position = match.end()
+    return "has an unclosed brace" if depth else ""
