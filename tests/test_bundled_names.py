@@ -97,6 +97,8 @@ def test_completion_in_each_shell() -> None:
     assert "--format\n--plain\n--set\n--output\n" in _complete("bash", "modelgen derive --")
     assert _complete("zsh", "modelgen derive pend") == "_arguments '*: :((\"pendulum\"))'\n"
     assert _complete("fish", "modelgen new x --from pend") == "pendulum\n"
+    # A spec typed so far (not yet a name) does not stop the completion of what follows it.
+    assert _complete("bash", "modelgen derive pend --f") == "--format\n"
 
 
 def test_completion_scripts(run) -> None:
@@ -127,4 +129,15 @@ def test_help_does_not_import_sympy() -> None:
 def test_dir_lists_the_api() -> None:
     assert {"build", "derive", "load_spec", "model_of", "analyse", "__version__"} <= set(
         dir(modelgen)
+    )
+
+
+def test_a_name_beside_its_file_points_to_the_file(run, tmp_path, monkeypatch) -> None:
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "mine.yaml").write_text("name: mine\n", "utf-8")
+    result = run("derive", "mine")
+    assert result.exit_code == 2
+    assert result.stderr == (
+        "mine: error: no such file, nor a bundled model; did you mean the file 'mine.yaml'? "
+        f"(bundled: {', '.join(NAMES)})\n"
     )

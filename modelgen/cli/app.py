@@ -51,17 +51,21 @@ OutputOption = Annotated[
 ]
 
 
-def _spec_file(value: str) -> str:
-    """SPEC as a file: a path wins over a bundled model's name (``modelgen derive pendulum``)."""
+def _spec_file(context: typer.Context, value: str) -> str:
+    """SPEC as a file: a path wins over a bundled model's name (``modelgen derive pendulum``).
+    While the shell completes a line, a SPEC typed so far is left as it is."""
     from modelgen.cli.specs import resolve
 
+    if context.resilient_parsing:
+        return value
     try:
         return resolve(value)
     except LookupError as error:
         fail(str(error))
 
 
-def _complete_spec(incomplete: str) -> list[str]:
+def complete_spec(incomplete: str) -> list[str]:
+    """Shell completion of a spec: files and folders, then bundled names."""
     from modelgen.cli.specs import complete
 
     return complete(incomplete)
@@ -73,7 +77,7 @@ SpecArgument = Annotated[
         metavar="SPEC",
         help="The model's YAML spec: a file, or a bundled model's name (see 'modelgen models').",
         callback=_spec_file,
-        autocompletion=_complete_spec,
+        autocompletion=complete_spec,
     ),
 ]
 Many = list[str] | None

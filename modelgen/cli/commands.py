@@ -17,6 +17,7 @@ from modelgen.cli.app import (
     SetOption,
     SpecArgument,
     app,
+    complete_spec,
     emit,
     fail,
     guarded,
@@ -159,12 +160,6 @@ def models(fmt: FormatOption = Format.text) -> None:
     guarded(action)
 
 
-def _complete_model(incomplete: str) -> list[str]:
-    from modelgen.cli.specs import complete
-
-    return complete(incomplete)
-
-
 @app.command()
 def new(
     name: Annotated[str, typer.Argument(help="Name of the new model (also its file).")],
@@ -174,7 +169,7 @@ def new(
             "--from",
             metavar="SPEC",
             help="The spec to start from: a bundled model's name or a spec file.",
-            autocompletion=_complete_model,
+            autocompletion=complete_spec,
         ),
     ] = "mass_spring_damper",
     output: Annotated[

@@ -35,7 +35,6 @@ GROUPS: tuple[tuple[str, tuple[tuple[str, str], ...]], ...] = (
             ("tf", "transfer functions: poles, zeros, DC gain, ωn, ζ"),
             ("analog", "the analogous spec in another domain (Table 3)"),
             ("simulate", "the response in time (CSV, plots; the sim extra)"),
-            ("draw", "a figure of the system (SVG, PNG or TikZ)"),
         ),
     ),
     (

@@ -34,7 +34,8 @@ def unknown_spec(value: str) -> str:
     from modelgen.errors import did_you_mean
 
     names = bundled.model_names()
-    hint = did_you_mean(value, names)
+    files = [value + suffix for suffix in SPEC_SUFFIXES if os.path.isfile(value + suffix)]
+    hint = f"; did you mean the file '{files[0]}'?" if files else did_you_mean(value, names)
     listing = f" (bundled: {', '.join(names)})" if names else ""
     return f"{value}: error: no such file, nor a bundled model{hint}{listing}"
 
