@@ -17,8 +17,10 @@ SUFFIX = ".yaml"
 def _folder(name: str) -> str | None:
     """The bundled folder ``name`` as a path: package data first, then the checkout's."""
     packaged = resources.files("modelgen") / name
-    if packaged.is_dir():
-        return os.fspath(packaged)  # type: ignore[arg-type]  # a folder on disk (not a zip)
+    # A wheel installs to a folder on disk, where the Traversable is a Path; in a zip import
+    # (not how pip installs) it is not a folder of files, and the checkout's is looked for.
+    if packaged.is_dir() and os.path.isdir(str(packaged)):
+        return str(packaged)
     checkout = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), name)
     return checkout if os.path.isdir(checkout) else None
 
