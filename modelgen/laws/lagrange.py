@@ -1,0 +1,137 @@
+"""Lagrange's equations for a planar spec: d/dt(∂L/∂q') - ∂L/∂q + ∂D/∂q' = Q for each coordinate,
+with L = T - V, and the mass-matrix form M(q) q'' + c(q, q') + g(q) = B u they gather into."""
+
+from __future__ import annotations
+
+import sympy
+
+from modelgen.errors import SpecError
+from modelgen.expr import symbols
+from modelgen.laws.derivation import Derivation
+from modelgen.laws.energy import HALF, Energies, Motion, energies
+from modelgen.laws.energy_steps import LagrangeEquation, LagrangeSteps, MassMatrixForm
+from modelgen.spec.model import Spec
+
+LAW = "Lagrange's equations"
+
+
+def lagrange(spec: Spec) -> Derivation:
+    if not spec.coordinates:
+        raise SpecError("a spec with 'bodies' needs its generalized coordinates", None)
+    found = energies(spec)
+    motion = Motion(spec)
+    V, D = found.V, found.D
+    mass = found.mass_matrix
+    rates = [symbols.signal(c.name, 1) for c in spec.coordinates]
+    accelerations = [symbols.signal(c.name, 2) for c in spec.coordinates]
+    positions = [symbols.signal(c.name) for c in spec.coordinates]
+    n = len(positions)
+    # T = ½ q'ᵀ M(q, t) q' + b(q, t)ᵀ q' + T0(q, t): its derivatives term by term from M, b and
+    # T0, each entry small, never the whole energy.
+    skip = frozenset(positions)
+    # ∂M_jk/∂q_i once for every entry, shared by d/dt M and by ∂T/∂q.
+    slopes = [
+        [
+            {i: sympy.diff(mass[j][k], q) for i, q in enumerate(positions) if mass[j][k].has(q)}
+            for k in range(n)
+        ]
+        for j in range(n)
+    ]
+    mass_rate = [
+        [
+            sympy.Add(
+                *(slope * rates[i] for i, slope in slopes[j][k].items()),
+                motion.rate(mass[j][k], skip),
+            )
+            for k in range(n)
+        ]
+        for j in range(n)
+    ]
+    equations = []
+    residuals = []
+    for index, coordinate in enumerate(spec.coordinates):
+        q, q_dot = positions[index], rates[index]
+        momentum_rate = sympy.Add(
+            *(mass[index][j] * accelerations[j] + mass_rate[index][j] * rates[j] for j in range(n)),
+            motion.rate(found.linear[index]),
+        )
+        kinetic_slope = sympy.Add(
+            *(
+                HALF * slopes[j][k][index] * rates[j] * rates[k]
+                for j in range(n)
+                for k in range(n)
+                if index in slopes[j][k]
+            ),
+            *(sympy.diff(found.linear[j], q) * rates[j] for j in range(n)),
+            sympy.diff(found.constant, q),
+        )
+        equation = LagrangeEquation(
+            coordinate.name,
+            sympy.expand(momentum_rate),
+            sympy.expand(kinetic_slope),
+            sympy.expand(sympy.diff(V, q)),
+            sympy.expand(sympy.diff(D, q_dot)),
+            sympy.expand(sympy.Add(*(term.value for term in found.forces[index]))),
+        )
+        equations.append(equation)
+        residual = (
+            equation.momentum_rate
+            - equation.kinetic_slope
+            + equation.potential_slope
+            + equation.dissipation_slope
+            - equation.force
+        )
+        residuals.append(residual)  # a sum of expanded sums: already expanded
+    for coordinate, residual in zip(spec.coordinates, residuals):
+        if residual == 0:
+            raise SpecError(
+                f"coordinate '{coordinate.name}' has no equation: no body moves with it "
+                "and no element acts on it",
+                coordinate.loc,
+            )
+    steps = LagrangeSteps(found, tuple(equations), mass_matrix_form(spec, found, residuals))
+    return Derivation(
+        spec,
+        LAW,
+        tuple(c.name for c in spec.coordinates),
+        tuple(residuals),
+        outputs=tuple((o.name, o.expr) for o in spec.outputs),
+        energy=steps,
+    )
+
+
+def mass_matrix_form(spec: Spec, found: Energies, residuals: list[sympy.Expr]) -> MassMatrixForm:
+    accelerations = {symbols.signal(c.name, 2): sympy.S.Zero for c in spec.coordinates}
+    velocities = {symbols.signal(c.name, k) for c in spec.coordinates for k in (1,)}
+    signals = [
+        symbols.signal(s.name, k) for s in (*spec.inputs, *spec.disturbances) for k in (0, 1, 2)
+    ]
+    present = set().union(*(r.free_symbols for r in residuals))
+    inputs = tuple(s for s in signals if s in present)
+    velocity, position, rest, columns = [], [], [], []
+    for residual in residuals:
+        kinds: dict[str, list[sympy.Expr]] = {"velocity": [], "position": [], "rest": []}
+        row = dict.fromkeys(inputs, sympy.S.Zero)
+        for term in sympy.Add.make_args(residual.xreplace(accelerations)):
+            used = term.free_symbols
+            driven = [s for s in inputs if s in used]
+            if len(driven) == 1 and sympy.diff(term, driven[0], 2) == 0 and not (used & velocities):
+                row[driven[0]] -= term / driven[0]
+            elif driven:
+                kinds["rest"].append(term)
+            elif used & velocities:
+                kinds["velocity"].append(term)
+            else:
+                kinds["position"].append(term)
+        velocity.append(sympy.Add(*kinds["velocity"]))
+        position.append(sympy.Add(*kinds["position"]))
+        rest.append(sympy.Add(*kinds["rest"]))
+        columns.append(tuple(row[s] for s in inputs))
+    return MassMatrixForm(
+        found.mass_matrix,
+        tuple(velocity),
+        tuple(position),
+        inputs,
+        tuple(columns),
+        tuple(rest),
+    )
