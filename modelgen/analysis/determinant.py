@@ -22,12 +22,18 @@ class TermBudgetExceeded(Exception):
 
 
 def polynomial_ring(entries: Sequence[sympy.Expr], first: sympy.Symbol) -> PolyRing:
-    """QQ[first, the other symbols of the entries in name order]."""
-    names: set[sympy.Symbol] = set()
+    """QQ[first, the other symbols of the entries in name order, then any other generator]:
+    a root of a parameter (--set b=2*sqrt(k*m) gives sqrt(k) s) is a generator of its own, which
+    the identities of a determinant hold for; converted back, sqrt(k)^2 is k again."""
+    names: set[sympy.Expr] = set()
     for entry in entries:
         names |= entry.free_symbols
+        if entry != 0 and not entry.is_polynomial(*entry.free_symbols):
+            names |= set(sympy.Poly(entry).gens)
     names.discard(first)
-    return ring([first, *sorted(names, key=str)], QQ)[0]
+    ordered = sorted(names, key=lambda g: (not g.is_Symbol, sympy.default_sort_key(g)))
+    symbols_first = sorted((g for g in ordered if g.is_Symbol), key=str)
+    return ring([first, *symbols_first, *(g for g in ordered if not g.is_Symbol)], QQ)[0]
 
 
 def to_ring(entry: sympy.Expr, polys: PolyRing) -> PolyElement:
