@@ -35,6 +35,7 @@ GROUPS: tuple[tuple[str, tuple[tuple[str, str], ...]], ...] = (
             ("tf", "transfer functions: poles, zeros, DC gain, ωn, ζ"),
             ("analog", "the analogous spec in another domain (Table 3)"),
             ("simulate", "the response in time (CSV, plots; the sim extra)"),
+            ("fit", "estimate parameters from measured data"),
         ),
     ),
     (
