@@ -185,6 +185,16 @@ def _signals(names: Sequence[str], present: set[sympy.Basic]) -> tuple[sympy.Sym
     return tuple(result)
 
 
+def _lowest(coefficient: sympy.Expr, scale: sympy.Expr) -> sympy.Expr:
+    """coefficient * scale; cancelled when the scale is a sum, so that (1/R2 + 1/R3) over
+    (1/R2 + 1/R3) reads 1."""
+    product = sympy.Mul(coefficient, scale)
+    if not scale.has(sympy.Add):
+        return product
+    cancelled = sympy.factor(sympy.cancel(product))
+    return cancelled if sympy.count_ops(cancelled) < sympy.count_ops(product) else product
+
+
 def _solve_highest(
     odes: Sequence[ODE], highest: Sequence[sympy.Symbol], to_state: dict[sympy.Symbol, sympy.Symbol]
 ) -> list[list[Term]]:
@@ -217,7 +227,7 @@ def _solve_highest(
         for i, (row, rest) in enumerate(zip(rows, rests)):
             # One product per term: c * (-1/m) keeps a sum's sign outside, -(k5 + k6)/m5.
             scale = -1 / row[i]
-            solved.append([Term(sympy.Mul(t.coefficient, scale), t.monomial) for t in rest])
+            solved.append([Term(_lowest(t.coefficient, scale), t.monomial) for t in rest])
         return solved
     n = len(highest)
     mass = sympy.Matrix(n, n, lambda i, j: rows[i].get(j, sympy.S.Zero))

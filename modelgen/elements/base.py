@@ -23,7 +23,7 @@ class FieldSpec:
     kinds: "parameters" (an expression of parameters and t), "expression" (of any declared
     name), "law" (an expression of the stretch delta and its rate delta'), "ends" (two of:
     coordinate, ground, input or disturbance), "coordinate", "direction", "nodes" (two circuit
-    node names), "text".
+    node names), "elements" (two element names), "text".
     """
 
     name: str
@@ -97,6 +97,12 @@ def register(cls: type[Element]) -> type[Element]:
 
 def element_types() -> dict[str, type[Element]]:
     """The registered element kinds by every name they answer to (imports all element modules)."""
-    from modelgen.elements import coupling, electrical, mechanical  # noqa: F401  (registration on import)
+    from modelgen.elements import (  # noqa: F401  (registration on import)
+        controlled,
+        coupling,
+        electrical,
+        magnetic,
+        mechanical,
+    )
 
     return REGISTRY

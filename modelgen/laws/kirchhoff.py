@@ -30,14 +30,23 @@ from modelgen.laws.circuit.graph import (
 )
 from modelgen.laws.circuit.loops import loop_part
 from modelgen.laws.circuit.mech import constrain, mechanical_part
+from modelgen.laws.circuit.network import refuse_in_charges
 from modelgen.laws.circuit.nodes import node_part
 from modelgen.laws.circuit.part import CircuitPart
 from modelgen.laws.circuit.reduce import reduce
 from modelgen.laws.circuit.system import System, Unknown, derivatives, family, renaming
+from modelgen.laws.circuit.variables import (
+    LAW_NAMES,
+    UNITS,
+    order_note,
+    tidied,
+    variables_part,
+    with_node_voltages,
+)
 from modelgen.laws.derivation import Balance, Derivation
 from modelgen.spec.model import Coordinate, Spec
 
-_UNITS = {"charge": "C", "flux linkage": "Wb"}
+_UNITS = {"charge": "C", "flux linkage": "Wb", **UNITS}
 
 
 def coupled(spec: Spec) -> Derivation:
@@ -45,15 +54,21 @@ def coupled(spec: Spec) -> Derivation:
     circuit = circuit_of(spec)
     method = spec.method or "loop"
     declared_rates = {c.velocity for c in spec.coordinates if c.velocity}
-    taken = (set(spec.namespace.names()) | set(RESERVED)) - declared_rates
+    # a node's voltage v_<node> is what the node method names the rate of its flux linkage
+    nodes = {n for n, e in spec.namespace.entries.items() if e.kind == "node voltage"}
+    taken = (set(spec.namespace.names()) | set(RESERVED)) - declared_rates - nodes
     notes: list[str] = []
     part = None
     if circuit is not None:
+        if spec.variables not in ("element", "node"):
+            refuse_in_charges(spec)
         tree = normal_tree(circuit)
         loops = fundamental_loops(circuit, tree)
         check_bridges(circuit, loops)
         notes += order_notes(circuit, loops)
-        if method == "loop":
+        if spec.variables in ("element", "node"):
+            part = variables_part(spec, circuit, electrical, taken)
+        elif method == "loop":
             part = loop_part(circuit, loops, electrical, taken)
         else:
             _unused_in_node_method(spec, electrical)
@@ -66,6 +81,8 @@ def coupled(spec: Spec) -> Derivation:
                     f"{', '.join(c.name for c in electrical)} "
                     f"{'are' if len(electrical) > 1 else 'is'} not used"
                 )
+        if spec.variables not in ("element", "node"):
+            part = with_node_voltages(part, circuit)
     elif electrical:
         raise SpecError(
             f"coordinate '{electrical[0].name}' is electrical, but the spec has no "
@@ -105,6 +122,9 @@ def coupled(spec: Spec) -> Derivation:
     system = replace(system, outputs=_outputs(spec, part, system))
     system = constrain(system, [e for e in spec.elements if isinstance(e, Constraint)])
     system = reduce(system)
+    if spec.variables in ("element", "node"):
+        system = tidied(system)
+        system = replace(system, notes=(*system.notes, *order_note(notes, system)))
     if not system.unknowns:
         raise SpecError(
             "the circuit stores no energy (no capacitor or inductor, or none that "
@@ -124,6 +144,7 @@ def coupled(spec: Spec) -> Derivation:
         if part
         else "Newton's second law with kinematic constraints"
     )
+    law = LAW_NAMES.get(spec.variables, law) if part else law
     if part and mech_unknowns:
         law += " and Newton's second law"
     renames = dict(system.renames)

@@ -23,6 +23,9 @@ _LOADS = {
     "torque": ("torques", "on each body"),
     "voltage": ("voltages", "around each loop"),
     "current": ("currents", "at each node"),
+    "cutset current": ("currents", "through each tree branch's cutset"),
+    "loop voltage": ("voltages", "around each link's loop"),
+    "inductor voltage": ("voltages", "across each inductor"),
 }
 _MULTIPLIES = {"A": "x", "B": "u", "E": "d", "C": "x", "D": "u", "F": "d"}
 # A math piece of a classification reason, with what follows it and belongs in the same

@@ -99,6 +99,18 @@ _DIAGRAMS = {
         ("loop", "element", "voltage"),
     ),
     "current": ("Step 2. Element currents leaving each node", ("node", "element", "current")),
+    "cutset current": (
+        "Step 2. Link currents through each tree branch's cutset (into the capacitor, resistor)",
+        ("cutset", "element", "current"),
+    ),
+    "loop voltage": (
+        "Step 2. Tree voltages around each link's loop (across the inductor)",
+        ("loop", "element", "voltage"),
+    ),
+    "inductor voltage": (
+        "Step 2. Node voltages across each inductor",
+        ("inductor", "node", "voltage"),
+    ),
 }
 _LOADS = {("force",): "forces", ("torque",): "torques"}
 

@@ -9,7 +9,7 @@ from modelgen.elements.mechanical import DELTA, End
 from modelgen.errors import did_you_mean
 from modelgen.expr.namespace import signal_entry
 from modelgen.spec.model import Coordinate
-from modelgen.spec.reader import IDENTIFIER, Reader
+from modelgen.spec.reader import IDENTIFIER, MAX_NAME, Reader
 from modelgen.spec.yamltree import YNode
 
 
@@ -33,7 +33,24 @@ class ElementReader(Reader):
                 for name in element.quantity_names():
                     if self.declare(name, f"quantity of a {element.type_name}", element.loc):
                         self.namespace.add(name, signal_entry("element quantity", name, 1))
+        self.node_voltages(result)
         return tuple(result)
+
+    def node_voltages(self, elements: list[Element]) -> None:
+        """v_<node>, the voltage of each circuit node from ground, unless the name is taken."""
+        for element in elements:
+            if type(element).domain != "electrical":
+                continue
+            for spec in element.fields:
+                if spec.kind != "nodes" or spec.name == "sense":
+                    continue
+                for node in getattr(element, spec.name, ()):
+                    name = f"v_{node}"
+                    taken = name in self.declared or name in getattr(self, "output_names", ())
+                    if node == "ground" or taken or len(name) > MAX_NAME:
+                        continue
+                    self.declare(name, "node voltage", element.loc)
+                    self.namespace.add(name, signal_entry("node voltage", name, 1))
 
     def element(
         self, item: YNode, types: dict[str, type[Element]], coordinates: tuple[Coordinate, ...]
@@ -128,6 +145,8 @@ class ElementReader(Reader):
             return self.nodes(node, what)
         if spec.kind == "text":
             return self.text(node, what)
+        if spec.kind == "elements":
+            return self.element_pair(node, what)
         raise AssertionError(f"unknown field kind {spec.kind}")  # pragma: no cover
 
     def coordinate_name(self, node: YNode, what: str) -> str | None:
@@ -186,6 +205,19 @@ class ElementReader(Reader):
             self.errors.add(f"{what}: both ends are '{first.name}'", node.loc)
             return None
         return first, second
+
+    def element_pair(self, node: YNode, what: str) -> tuple[str, str] | None:
+        items = node.value if isinstance(node.value, list) else []
+        names = [item.raw for item in items if isinstance(item.raw, str)]
+        if len(items) != 2 or len(names) != 2 or not all(IDENTIFIER.match(n) for n in names):
+            self.errors.add(
+                f"{what} must be a list of two element names, such as [L1, L2]", node.loc
+            )
+            return None
+        if names[0] == names[1]:
+            self.errors.add(f"{what}: both are element '{names[0]}'", node.loc)
+            return None
+        return names[0], names[1]
 
     def nodes(self, node: YNode, what: str) -> tuple[str, str] | None:
         if not isinstance(node.value, list) or len(node.value) != 2:

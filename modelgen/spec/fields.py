@@ -96,6 +96,15 @@ TOP_LEVEL: tuple[Key, ...] = (
         "method", "choice", "circuit analysis method: loop (mesh) or node", ("loop", "node"), "loop"
     ),
     Key(
+        "variables",
+        "choice",
+        "circuit variables: charge (loop charges or node flux linkages, the lecture's), "
+        "element (capacitor voltages and inductor currents) or node (node voltages and "
+        "inductor currents)",
+        ("charge", "element", "node"),
+        "charge",
+    ),
+    Key(
         "mistakes",
         "mistakes",
         "anticipated wrong answers and the feedback `modelgen check` gives for each",

@@ -80,12 +80,25 @@ class SpecLoader(ElementReader):
         method = self.text(top.get("method"), "method")
         if method and method not in ("loop", "node"):
             self.errors.add(f"unknown method '{method}'; use 'loop' or 'node'", top["method"].loc)
+        variables = self.text(top.get("variables"), "variables")
+        if variables and variables not in ("charge", "element", "node"):
+            self.errors.add(
+                f"unknown variables '{variables}'; use 'charge', 'element' or 'node'",
+                top["variables"].loc,
+            )
 
         parameters = self.parameters(top.get("parameters"))
         inputs = self.signals(top.get("inputs"), "inputs")
         disturbances = self.signals(top.get("disturbances"), "disturbances")
         references = self.signals(top.get("reference"), "reference")
         coordinates = self.coordinates(top.get("coordinates"), domain)
+        outputs_node = top.get("outputs")
+        # an output may take a name a node voltage v_<node> would have had
+        self.output_names = (
+            set(outputs_node.value)
+            if isinstance(outputs_node, YNode) and isinstance(outputs_node.value, dict)
+            else set()
+        )
         elements = self.elements(top.get("elements"), coordinates)
         equations = self.equations(top.get("equations"))
         if elements and equations:
@@ -135,6 +148,7 @@ class SpecLoader(ElementReader):
             outputs=outputs,
             state_names=state_names,
             method=method,
+            variables=variables,
             mistakes=mistakes,
             namespace=self.namespace,
         )

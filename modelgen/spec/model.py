@@ -104,6 +104,7 @@ class Spec:
     outputs: tuple[Output, ...] = ()
     state_names: tuple[str, ...] = ()
     method: str = ""  # circuits: "loop" or "node"
+    variables: str = ""  # circuits: "charge" (default), "element" or "node"
     mistakes: tuple[Mistake, ...] = ()
     namespace: Namespace = field(default_factory=Namespace, compare=False)
 

@@ -21,6 +21,7 @@ _KIND_SCHEMA: dict[str, dict[str, Any]] = {
     "coordinate": {"type": "string", "pattern": NAME_PATTERN},
     "direction": {"enum": ["positive", "negative"]},
     "ends": {"type": "array", "items": {"type": "string"}, "minItems": 2, "maxItems": 2},
+    "elements": {"type": "array", "items": {"type": "string"}, "minItems": 2, "maxItems": 2},
     "nodes": {
         "type": "array",
         "items": {"type": ["string", "integer"]},

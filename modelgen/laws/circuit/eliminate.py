@@ -13,6 +13,14 @@ from modelgen.expr import symbols
 from modelgen.expr.printer import to_text
 from modelgen.laws.circuit.system import System, Unknown, derivatives, family, tidy
 
+# What fixes the algebraic unknowns of the element and node variables.
+_STORELESS = {
+    "source current": "KCL",
+    "source voltage": "the source's law",
+    "resistor voltage": "KCL over its cutset",
+    "resistor current": "its law and KCL",
+}
+
 
 # ----- unknowns no derivative constrains ------------------------------------------------------
 def eliminate_algebraic(system: System) -> System:
@@ -119,6 +127,11 @@ def _solve_linear(residual: sympy.Expr, symbol: sympy.Symbol, names: set[str]) -
 
 def _algebraic_note(unknown: Unknown, solution: sympy.Expr) -> str:
     value = f"{unknown.name} = {to_text(solution)}"
+    if unknown.what in _STORELESS:
+        return (
+            f"{unknown.origin} stores no energy: {_STORELESS[unknown.what]} fixes its "
+            f"{unknown.what.split()[-1]} without a derivative, so {value} is eliminated"
+        )
     if unknown.what == "charge":
         return (
             f"KVL around {unknown.origin} ties the capacitor charges without a derivative, "

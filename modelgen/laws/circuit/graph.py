@@ -13,13 +13,22 @@ from collections import deque
 from collections.abc import Iterable
 from dataclasses import dataclass
 
+from modelgen.elements.controlled import ControlledSource, Opamp, Port
 from modelgen.elements.electrical import CircuitElement
+from modelgen.elements.magnetic import Transformer
 from modelgen.errors import SpecError
 from modelgen.spec.model import Spec
 
 GROUND = "ground"
-PRIORITY = {"V": 0, "C": 1, "R": 2, "M": 3, "L": 4, "I": 5}
+# E: a voltage fixed by the circuit (controlled source, transformer secondary, op-amp output of
+# finite gain); N: an ideal op-amp's inputs (nullator); F: a current fixed by the circuit; O: an
+# ideal op-amp's output (norator).
+PRIORITY = {"V": 0, "E": 0, "N": 0, "C": 1, "R": 2, "M": 3, "L": 4, "I": 5, "F": 5, "O": 6}
 NAMES = {
+    "E": "controlled voltage source",
+    "N": "op-amp input",
+    "F": "controlled current source",
+    "O": "op-amp output",
     "V": "voltage source",
     "C": "capacitor",
     "R": "resistor",
@@ -31,24 +40,27 @@ NAMES = {
 
 @dataclass(frozen=True)
 class Branch:
+    """One two-terminal branch: an element, or one port of an op-amp or transformer."""
+
     index: int
     element: CircuitElement
+    port: Port | None = None
 
     @property
     def name(self) -> str:
-        return self.element.name
+        return self.port.name if self.port else self.element.name
 
     @property
     def letter(self) -> str:
-        return self.element.letter
+        return self.port.letter if self.port else self.element.letter
 
     @property
     def n1(self) -> str:
-        return self.element.between[0]
+        return self.port.n1 if self.port else self.element.between[0]
 
     @property
     def n2(self) -> str:
-        return self.element.between[1]
+        return self.port.n2 if self.port else self.element.between[1]
 
 
 @dataclass(frozen=True)
@@ -105,12 +117,18 @@ def circuit_of(spec: Spec) -> Circuit | None:
     elements = [e for e in spec.elements if isinstance(e, CircuitElement)]
     if not elements:
         return None
-    branches = tuple(Branch(i, e) for i, e in enumerate(elements))
+    pieces: list[tuple[CircuitElement, Port | None]] = []
+    for element in elements:
+        ports = (
+            element.ports() if isinstance(element, (ControlledSource, Opamp, Transformer)) else ()
+        )
+        pieces.extend([(element, port) for port in ports] or [(element, None)])
+    branches = tuple(Branch(i, e, p) for i, (e, p) in enumerate(pieces))
     seen: dict[str, Branch] = {}
     degree: dict[str, list[Branch]] = {}
     for branch in branches:
         first = seen.setdefault(branch.name, branch)
-        if first is not branch:
+        if first is not branch and first.element is not branch.element:
             raise SpecError(
                 f"element name '{branch.name}' is used twice (first at line "
                 f"{first.element.loc.line}); circuit elements need unique names",
@@ -220,11 +238,16 @@ class Tree:
         return up + down[::-1]
 
 
-def normal_tree(circuit: Circuit) -> Tree:
+def normal_tree(circuit: Circuit, prefer: frozenset[int] = frozenset()) -> Tree:
+    """``prefer``: resistors to take into the tree before the others (a law v = R(i) is
+    explicit in a tree branch's current)."""
     forest = UnionFind()
     chosen = [
         b
-        for b in sorted(circuit.branches, key=lambda b: (PRIORITY[b.letter], b.index))
+        for b in sorted(
+            circuit.branches,
+            key=lambda b: (PRIORITY[b.letter] - 0.5 * (b.index in prefer), b.index),
+        )
         if forest.union(b.n1, b.n2)
     ]
     adjacency: dict[str, list[tuple[str, Branch]]] = {}
@@ -262,7 +285,7 @@ def check_bridges(circuit: Circuit, loops: list[Loop]) -> None:
     """A branch no loop passes through carries no current by KCL: almost surely a wiring slip."""
     looped = {branch.index for loop in loops for branch, _ in loop.branches}
     for branch in circuit.branches:
-        if branch.index not in looped:
+        if branch.index not in looped and branch.letter != "N":
             raise SpecError(
                 f"no loop passes through {NAMES[branch.letter]} {branch.name}, so it "
                 "carries no current (KCL); close a loop through it or remove it",

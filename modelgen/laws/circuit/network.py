@@ -1,0 +1,139 @@
+"""What the element and node variables share: the circuit's elements read as branch kinds, the
+controls of controlled sources, the mutual inductances, and the refusals of the lecture's
+charge variables for elements it has no loop charge for."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import sympy
+
+from modelgen.elements.controlled import ControlledSource, Opamp
+from modelgen.elements.electrical import Capacitor, Resistor
+from modelgen.elements.magnetic import MutualInductance, Transformer
+from modelgen.errors import SpecError
+from modelgen.laws.circuit.graph import GROUND, Branch, Circuit
+from modelgen.spec.model import Spec
+
+NEW_KINDS = (ControlledSource, Opamp, Transformer, MutualInductance)
+
+
+def refuse_in_charges(spec: Spec) -> None:
+    """Loop charges and node fluxes have no place for a controlled source, an op-amp or a
+    coupled winding: those need the element or node variables."""
+    for element in spec.elements:
+        if isinstance(element, NEW_KINDS):
+            raise SpecError(
+                f"{element.label} needs 'variables: element' or 'variables: node' "
+                "(the charge variables write only R, L, C, sources and motors)",
+                element.loc,
+            )
+
+
+def has_law(branch: Branch) -> bool:
+    element = branch.element
+    return isinstance(element, (Resistor, Capacitor)) and element.law is not None
+
+
+@dataclass(frozen=True)
+class Coupling:
+    """A mutual inductance M between two inductor branches (signed by the dots)."""
+
+    first: Branch
+    second: Branch
+    M: sympy.Expr
+    label: str
+
+
+def couplings(spec: Spec, circuit: Circuit) -> list[Coupling]:
+    by_name = {b.name: b for b in circuit.branches}
+    result = []
+    pairs: set[frozenset[str]] = set()
+    for element in spec.elements:
+        if not isinstance(element, MutualInductance):
+            continue
+        found = []
+        for name in element.inductors:
+            branch = by_name.get(name)
+            if branch is None or branch.letter != "L":
+                raise SpecError(
+                    f"mutual inductance {element.name} couples '{name}', which is not an "
+                    "inductor of the circuit; name two inductors",
+                    element.loc,
+                )
+            found.append(branch)
+        pair = frozenset(element.inductors)
+        if pair in pairs:
+            raise SpecError(
+                f"mutual inductance {element.name} couples {' and '.join(element.inductors)} "
+                "a second time; give one M per pair",
+                element.loc,
+            )
+        pairs.add(pair)
+        l1, l2 = (b.element.L for b in found)  # type: ignore[attr-defined]
+        result.append(Coupling(found[0], found[1], element.mutual(l1, l2), element.label))
+    return result
+
+
+def sensed_branch(circuit: Circuit, source: Branch) -> Branch:
+    """The branch whose current a current-controlled source senses."""
+    element = source.element
+    assert isinstance(element, ControlledSource)
+    for branch in circuit.branches:
+        if branch.name == element.sense and branch.letter != "N":
+            if branch is source:
+                break
+            return branch
+    names = [b.name for b in circuit.branches if b is not source and b.letter != "N"]
+    raise SpecError(
+        f"{element.label} senses the current of '{element.sense}', which is not "
+        f"another element of the circuit (elements: {', '.join(names)})",
+        element.loc,
+    )
+
+
+def check_sense_nodes(circuit: Circuit) -> None:
+    nodes = set(circuit.nodes) | {GROUND}
+    for branch in circuit.branches:
+        element = branch.element
+        if isinstance(element, ControlledSource) and element.sensed == "voltage":
+            for node in element.sense:
+                if node not in nodes:
+                    raise SpecError(
+                        f"{element.label} senses node '{node}', which no element of the "
+                        f"circuit touches (nodes: {', '.join(circuit.nodes)})",
+                        element.loc,
+                    )
+        if isinstance(element, Opamp):
+            for node in element.inputs:
+                if node not in nodes:
+                    raise SpecError(
+                        f"{element.label}: input node '{node}' connects to nothing else",
+                        element.loc,
+                    )
+
+
+def node_voltages(circuit: Circuit, quantities: dict[str, sympy.Expr]) -> dict[str, sympy.Expr]:
+    """v_<node> from the element voltages: walk from ground, e(n2) = e(n1) - v_X."""
+    if GROUND not in circuit.nodes:
+        return {}
+    voltage: dict[str, sympy.Expr] = {GROUND: sympy.S.Zero}
+    queue = [GROUND]
+    while queue:
+        node = queue.pop(0)
+        for branch in circuit.branches:
+            if node not in (branch.n1, branch.n2):
+                continue
+            across = (
+                branch.element.value  # type: ignore[attr-defined]
+                if branch.letter == "V"
+                else quantities.get(f"v_{branch.name}")
+            )
+            other = branch.n2 if branch.n1 == node else branch.n1
+            if across is None or other in voltage:
+                continue
+            voltage[other] = (
+                voltage[node] - across if other == branch.n2 else voltage[node] + across
+            )
+            queue.append(other)
+    return {f"v_{n}": v for n, v in voltage.items() if n != GROUND}

@@ -1,0 +1,357 @@
+"""The element variables (``variables: element``): capacitor voltages and inductor currents, the
+textbook's state choice, written by the normal tree.
+
+Each tree capacitor gives KCL over its fundamental cutset (C v_C' is the sum of the link
+currents through it); each link inductor gives KVL around its fundamental loop (L i_L' is the
+sum of the tree voltages around it). A tree resistor adds its voltage as an unknown fixed by
+its cutset (eliminated later); so do controlled sources and op-amp outputs. A capacitor out of
+the tree (a loop of capacitors) and an inductor in it (a cutset of inductors) carry no state:
+their currents and voltages are derivatives of the others', and the order drops.
+"""
+
+from __future__ import annotations
+
+import sympy
+
+from modelgen.elements.base import Force
+from modelgen.elements.controlled import ControlledSource, Opamp
+from modelgen.elements.magnetic import Transformer
+from modelgen.elements.mechanical import DELTA
+from modelgen.errors import SpecError
+from modelgen.expr import symbols
+from modelgen.expr.printer import to_text
+from modelgen.laws.circuit.graph import GROUND, Branch, Circuit, Loop, Tree
+from modelgen.laws.circuit.network import Coupling, has_law, sensed_branch
+from modelgen.laws.circuit.part import CircuitPart, free_name
+from modelgen.laws.circuit.system import Unknown, derivative
+from modelgen.laws.derivation import Balance
+
+_CHARGE = symbols.signal(DELTA, 0)
+_CURRENT = symbols.signal(DELTA, 1)
+WHAT = {
+    "v": "capacitor voltage",
+    "q": "capacitor charge",
+    "i": "inductor current",
+}
+
+
+class TreeCircuit:
+    """Branch voltages and currents of a circuit in tree voltages and link currents."""
+
+    def __init__(
+        self,
+        circuit: Circuit,
+        tree: Tree,
+        loops: list[Loop],
+        couplings: list[Coupling],
+        signals: set[str],
+    ) -> None:
+        self.circuit, self.tree, self.couplings = circuit, tree, couplings
+        self.loop_of = {loop.link.index: loop for loop in loops}
+        self.cutset: dict[int, list[tuple[Branch, int]]] = {}
+        for loop in loops:
+            for branch, sign in loop.branches[1:]:
+                self.cutset.setdefault(branch.index, []).append((loop.link, sign))
+        self.symbol: dict[int, sympy.Symbol] = {}  # the unknown a branch is written in
+        self.dynamic = set(signals)
+
+    def in_tree(self, branch: Branch) -> bool:
+        return branch.index in self.tree.branches
+
+    def ddt(self, expr: sympy.Expr) -> sympy.Expr:
+        return derivative(expr, self.dynamic)
+
+    def voltage(self, branch: Branch) -> sympy.Expr:
+        if not self.in_tree(branch):
+            loop = self.loop_of[branch.index]
+            return -sympy.Add(*(s * self.voltage(b) for b, s in loop.branches[1:]))
+        letter, element = branch.letter, branch.element
+        if letter == "V":
+            return element.value  # type: ignore[attr-defined,no-any-return]
+        if letter == "N":
+            return sympy.S.Zero
+        if letter == "L":
+            return self.inductor_voltage(branch)
+        unknown = self.symbol[branch.index]
+        if has_law(branch):  # a capacitor's v = f(q), a resistor's v = R(i)
+            variable = _CHARGE if letter == "C" else _CURRENT
+            return element.law.xreplace({variable: unknown})  # type: ignore[attr-defined,no-any-return]
+        return unknown
+
+    def current(self, branch: Branch) -> sympy.Expr:
+        if self.in_tree(branch):
+            return sympy.Add(*(s * self.current(b) for b, s in self.cutset.get(branch.index, [])))
+        letter, element = branch.letter, branch.element
+        if letter == "I":
+            return element.value  # type: ignore[attr-defined,no-any-return]
+        if letter == "N":
+            return sympy.S.Zero
+        if letter == "R" and not has_law(branch):
+            return self.voltage(branch) / element.R  # type: ignore[attr-defined,no-any-return]
+        if letter == "C":
+            return element.C * self.ddt(self.voltage(branch))  # type: ignore[attr-defined,no-any-return]
+        return self.symbol[branch.index]
+
+    def inductor_voltage(self, branch: Branch, own: sympy.Expr | None = None) -> sympy.Expr:
+        """L i' plus the mutual terms M i_other' (own: the branch's own current)."""
+        current = self.current(branch) if own is None else own
+        total = branch.element.L * self.ddt(current)  # type: ignore[attr-defined]
+        for coupling in self.couplings:
+            if branch in (coupling.first, coupling.second):
+                other = coupling.second if branch is coupling.first else coupling.first
+                total += coupling.M * self.ddt(self.current(other))
+        return total  # type: ignore[no-any-return]
+
+    def between(self, a: str, b: str, what: str, where: Branch) -> sympy.Expr:
+        """e(a) - e(b): the tree voltages along the path from a to b."""
+        if self.root(a) != self.root(b):
+            raise SpecError(
+                f"{what}: nodes {a} and {b} lie in parts of the circuit that no element "
+                "joins, so the voltage between them is undefined",
+                where.element.loc,
+            )
+        return sympy.Add(*(s * self.voltage(x) for x, s in self.tree.path(a, b)))
+
+    def root(self, node: str) -> str:
+        while (step := self.tree.parent.get(node)) is not None:
+            node = step[0]
+        return node
+
+    def control(self, branch: Branch) -> sympy.Expr:
+        """The value a controlled source, op-amp output or transformer winding must take."""
+        element = branch.element
+        if isinstance(element, Opamp):  # finite gain
+            plus, minus = element.inputs
+            # the port runs ground -> out: its voltage is -e(out)
+            return -element.A * self.between(plus, minus, element.label, branch)  # type: ignore[operator,no-any-return]
+        if isinstance(element, Transformer):
+            primary, secondary = (b for b in self.circuit.branches if b.element is element)
+            if branch is secondary:
+                return element.n * self.voltage(primary)  # type: ignore[no-any-return]
+            return -element.n * self.current(secondary)  # type: ignore[no-any-return]
+        assert isinstance(element, ControlledSource)
+        if element.sensed == "voltage":
+            sensed = element.gain * self.between(*element.sense, element.label, branch)
+            return sensed  # type: ignore[no-any-return]
+        return element.gain * self.current(sensed_branch(self.circuit, branch))  # type: ignore[no-any-return]
+
+
+def element_part(
+    circuit: Circuit,
+    tree: Tree,
+    loops: list[Loop],
+    couplings: list[Coupling],
+    signals: set[str],
+    taken: set[str],
+) -> CircuitPart:
+    net = TreeCircuit(circuit, tree, loops, couplings, signals)
+    taken = set(taken)
+    states: list[Unknown] = []
+    algebraic: list[Unknown] = []
+    for branch in circuit.branches:
+        made = _unknown(branch, net.in_tree(branch), taken)
+        if made is None:
+            continue
+        unknown, stored = made
+        taken.add(unknown.name)
+        net.symbol[branch.index] = symbols.signal(unknown.name)
+        net.dynamic.add(unknown.name)
+        (states if stored else algebraic).append(unknown)
+    equation: dict[str, sympy.Expr] = {}
+    balances: list[Balance] = []
+    notes: list[str] = []
+    output_of = {
+        b.element.name: net.symbol[b.index].name for b in circuit.branches if b.letter == "O"
+    }
+    for branch in circuit.branches:
+        owner = _owner(branch, net, output_of)
+        if owner is None:
+            continue
+        if branch.letter in "EFV" and not (branch.letter == "V" and net.in_tree(branch)):
+            value = branch.element.value if branch.letter == "V" else net.control(branch)  # type: ignore[attr-defined]
+            own = net.voltage(branch) if branch.letter in "EV" else net.current(branch)
+            equation[owner] = own - value
+            notes.append(_constraint_note(branch, own, value))
+            continue
+        balance = _balance(branch, owner, net)
+        equation[owner] = balance.inertia_term - sympy.Add(*(f.value for f in balance.forces))
+        balances.append(balance)
+    # capacitor voltages first, then inductor currents, as textbooks list them
+    states.sort(key=lambda u: u.what == WHAT["i"])
+    unknowns = [*states, *algebraic]
+    missing = [u for u in unknowns if u.name not in equation]
+    if missing:
+        raise SpecError(
+            f"nothing fixes the {missing[0].what} {missing[0].name} ({missing[0].origin}): "
+            "an op-amp's output needs its inputs in the circuit",
+            missing[0].loc,
+        )
+    return CircuitPart(
+        tuple(unknowns),
+        tuple(equation[u.name] for u in unknowns),
+        tuple(balances),
+        (),
+        (),
+        quantities(circuit, net),
+        {},
+        tuple(notes),
+    )
+
+
+def _unknown(branch: Branch, in_tree: bool, taken: set[str]) -> tuple[Unknown, bool] | None:
+    """The unknown a branch adds (and whether it stores energy), or None."""
+    letter, element, name = branch.letter, branch.element, branch.name
+    law = has_law(branch)
+    if letter == "C" and in_tree:
+        prefix, what, stored = ("q", "capacitor charge", True) if law else ("v", WHAT["v"], True)
+    elif letter == "C" and law:
+        raise SpecError(
+            f"capacitor {name} is given by a law v = f(q) and closes a loop of capacitors "
+            "and voltage sources: its charge is not independent and its law cannot be "
+            "inverted; give it a capacitance C",
+            element.loc,
+        )
+    elif letter == "L" and not in_tree:
+        prefix, what, stored = "i", WHAT["i"], True
+    elif letter == "R" and (in_tree or law):
+        prefix, what, stored = (
+            ("i", "resistor current", False) if law else ("v", "resistor voltage", False)
+        )
+    elif letter in "EO" and in_tree:
+        prefix, what, stored = "v", "source voltage", False
+    elif letter in "EFOV" and not in_tree:
+        prefix, what, stored = "i", "source current", False
+    elif letter in "IF" and in_tree:
+        raise SpecError(
+            f"{element.label} lies on a cutset of current sources only: KCL fixes its "
+            "current twice; connect a resistor across it",
+            element.loc,
+        )
+    elif letter == "M":
+        raise SpecError(
+            f"{element.label}: a motor needs 'variables: charge' (the element and node "
+            "variables do not take motors yet)",
+            element.loc,
+        )
+    else:
+        return None
+    if isinstance(element, Opamp) and letter in "EO":
+        origin = f"the output of op-amp {element.name}"
+    elif isinstance(element, Transformer):
+        side = "primary" if name == element.name else "secondary"
+        origin = f"the {side} of transformer {element.name}"
+    else:
+        origin = f"{element.type_name.replace('_', ' ')} {element.name}"
+    chosen = free_name([f"{prefix}_{name}", f"{prefix}_{name}_x"], taken)
+    description = f"{what} of {origin}" if stored else f"{what} of {origin} (algebraic)"
+    return Unknown(chosen, "electrical", what, origin, element.loc, description, stored), stored
+
+
+def _owner(branch: Branch, net: TreeCircuit, output_of: dict[str, str]) -> str | None:
+    """The unknown whose equation this branch writes."""
+    letter = branch.letter
+    if letter == "N":
+        return output_of.get(branch.element.name)
+    if branch.index in net.symbol and letter != "O":
+        return net.symbol[branch.index].name
+    return None
+
+
+def _balance(branch: Branch, owner: str, net: TreeCircuit) -> Balance:
+    element = branch.element
+    if net.in_tree(branch):
+        forces = tuple(
+            Force(owner, s * net.current(link), _label(link), link.element.kind)
+            for link, s in sorted(net.cutset.get(branch.index, []), key=lambda x: x[0].index)
+        )
+        unknown = net.symbol.get(branch.index)
+        if branch.letter == "C":
+            rate = net.ddt(unknown)  # type: ignore[arg-type]
+            inertia = rate if has_law(branch) else element.C * rate  # type: ignore[attr-defined]
+            law = (
+                f"Kirchhoff's current law over the cutset of capacitor {branch.name}: its "
+                "current is the sum of the link currents through it"
+            )
+        elif branch.letter == "N":
+            inertia = sympy.S.Zero
+            law = (
+                f"op-amp {element.name} draws no input current: Kirchhoff's current law "
+                "over the cutset of its inputs"
+            )
+        else:
+            inertia = unknown if has_law(branch) else unknown / element.R  # type: ignore[attr-defined,operator]
+            law = (
+                f"Kirchhoff's current law over the cutset of resistor {branch.name}: its "
+                "current is the sum of the link currents through it"
+            )
+        return Balance(owner, f"cutset of {branch.name}", law, forces, inertia, "cutset current")
+    loop = net.loop_of[branch.index]
+    forces = tuple(
+        Force(owner, -s * net.voltage(b), _label(b), b.element.kind)
+        for b, s in sorted(loop.branches[1:], key=lambda x: x[0].index)
+    )
+    if branch.letter == "L":
+        inertia = net.inductor_voltage(branch)
+        law = (
+            f"Kirchhoff's voltage law around the loop of inductor {branch.name} "
+            f"({loop.names()}): its voltage is the sum of the tree voltages around it"
+        )
+    elif branch.letter == "N":
+        inertia = sympy.S.Zero
+        law = (
+            f"op-amp {element.name}'s virtual short: Kirchhoff's voltage law around the "
+            f"loop of its inputs ({loop.names()}) gives e(+) - e(-) = 0"
+        )
+    else:
+        inertia = element.law.xreplace({_CURRENT: net.symbol[branch.index]})  # type: ignore[attr-defined]
+        law = (
+            f"Kirchhoff's voltage law around the loop of resistor {branch.name} "
+            f"({loop.names()}): its voltage R(i) is the sum of the tree voltages around it"
+        )
+    return Balance(owner, f"loop of {branch.name}", law, forces, inertia, "loop voltage")
+
+
+def _label(branch: Branch) -> str:
+    element = branch.element
+    if branch.letter == "N":
+        return f"op-amp {element.name} inputs"
+    if branch.letter in "OE" and isinstance(element, Opamp):
+        return f"op-amp {element.name} output"
+    if isinstance(element, Transformer):
+        side = "primary" if branch.name == element.name else "secondary"
+        return f"transformer {element.name} {side}"
+    return element.label
+
+
+def _constraint_note(branch: Branch, own: sympy.Expr, value: sympy.Expr) -> str:
+    what = "voltage" if branch.letter in "EV" else "current"
+    return f"{_label(branch)} fixes its {what}: {to_text(own)} = {to_text(value)}"
+
+
+def quantities(circuit: Circuit, net: TreeCircuit) -> dict[str, sympy.Expr]:
+    """v_X, i_X (q_X) of every element and v_<node> of every node joined to ground."""
+    values: dict[str, sympy.Expr] = {}
+    for branch in circuit.branches:
+        element, name = branch.element, branch.name
+        if branch.letter == "N":
+            continue
+        if isinstance(element, Opamp):
+            values[f"i_{name}"] = net.current(branch)  # delivered into the output node
+            continue
+        if isinstance(element, Transformer):
+            if name == element.name:
+                values[f"i_{name}"] = net.current(branch)
+            continue
+        values[f"v_{name}"] = net.voltage(branch)
+        values[f"i_{name}"] = net.current(branch)
+        if branch.letter == "C":
+            unknown = net.symbol.get(branch.index)
+            if has_law(branch) and unknown is not None:
+                values[f"q_{name}"] = unknown
+            else:
+                values[f"q_{name}"] = element.C * values[f"v_{name}"]  # type: ignore[attr-defined]
+    if GROUND in circuit.nodes:
+        for node in circuit.nodes:
+            if node != GROUND and net.root(node) == net.root(GROUND):
+                values.setdefault(f"v_{node}", net.between(node, GROUND, "", circuit.branches[0]))
+    return values

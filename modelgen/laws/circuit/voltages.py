@@ -1,0 +1,298 @@
+"""The node variables (``variables: node``): node voltages measured from ground and inductor
+currents, as nodal analysis writes them.
+
+KCL at each node sums the currents leaving it (a capacitor's C (e_a' - e_b'), a resistor's
+(e_a - e_b)/R, an inductor's own current); each inductor adds its law L i_L' = e_a - e_b. A
+voltage source (or controlled voltage source, op-amp output) adds its current as an unknown,
+fixed by its voltage e_a - e_b = value; an ideal op-amp's output current is fixed by the virtual
+short e(+) = e(-) instead. The reduction then eliminates every node without a capacitor.
+"""
+
+from __future__ import annotations
+
+import sympy
+
+from modelgen.elements.base import Force
+from modelgen.elements.controlled import ControlledSource, Opamp
+from modelgen.elements.magnetic import Transformer
+from modelgen.elements.mechanical import DELTA
+from modelgen.errors import SpecError
+from modelgen.expr import symbols
+from modelgen.expr.printer import to_text
+from modelgen.laws.circuit.graph import GROUND, Branch, Circuit, UnionFind
+from modelgen.laws.circuit.network import Coupling, has_law, sensed_branch
+from modelgen.laws.circuit.part import CircuitPart, free_name
+from modelgen.laws.circuit.system import Unknown, derivative
+from modelgen.laws.derivation import Balance
+
+_CHARGE = symbols.signal(DELTA, 0)
+_CURRENT = symbols.signal(DELTA, 1)
+
+
+class NodeCircuit:
+    """Branch voltages and currents in node voltages and the extra branch currents."""
+
+    def __init__(self, circuit: Circuit, couplings: list[Coupling], signals: set[str]) -> None:
+        self.circuit, self.couplings = circuit, couplings
+        self.node: dict[str, sympy.Expr] = {GROUND: sympy.S.Zero}
+        self.symbol: dict[int, sympy.Symbol] = {}
+        self.dynamic = set(signals)
+
+    def ddt(self, expr: sympy.Expr) -> sympy.Expr:
+        return derivative(expr, self.dynamic)
+
+    def voltage(self, branch: Branch) -> sympy.Expr:
+        return self.node[branch.n1] - self.node[branch.n2]
+
+    def between(self, a: str, b: str) -> sympy.Expr:
+        return self.node[a] - self.node[b]
+
+    def current(self, branch: Branch, seen: frozenset[int] = frozenset()) -> sympy.Expr:
+        letter, element = branch.letter, branch.element
+        if branch.index in self.symbol and letter != "C":
+            return self.symbol[branch.index]
+        if letter == "R":
+            return self.voltage(branch) / element.R  # type: ignore[attr-defined,no-any-return]
+        if letter == "C":
+            if has_law(branch):
+                return self.ddt(self.symbol[branch.index])
+            return element.C * self.ddt(self.voltage(branch))  # type: ignore[attr-defined,no-any-return]
+        if letter == "I":
+            return element.value  # type: ignore[attr-defined,no-any-return]
+        if letter == "N":
+            return sympy.S.Zero
+        assert letter == "F"
+        if branch.index in seen:
+            raise SpecError(
+                f"{element.label} is controlled, through other current-controlled sources, "
+                "by its own current: the circuit does not fix it",
+                element.loc,
+            )
+        return self.control(branch, seen | {branch.index})
+
+    def control(self, branch: Branch, seen: frozenset[int] = frozenset()) -> sympy.Expr:
+        element = branch.element
+        if isinstance(element, Opamp):  # finite gain; the port runs ground -> out
+            plus, minus = element.inputs
+            return -element.A * self.between(plus, minus)  # type: ignore[operator,no-any-return]
+        if isinstance(element, Transformer):
+            primary, secondary = (b for b in self.circuit.branches if b.element is element)
+            if branch is secondary:
+                return element.n * self.voltage(primary)  # type: ignore[no-any-return]
+            return -element.n * self.current(secondary, seen)  # type: ignore[no-any-return]
+        assert isinstance(element, ControlledSource)
+        if element.sensed == "voltage":
+            return element.gain * self.between(*element.sense)  # type: ignore[no-any-return]
+        sensed = sensed_branch(self.circuit, branch)
+        return element.gain * self.current(sensed, seen)  # type: ignore[no-any-return]
+
+    def inductor_voltage(self, branch: Branch) -> sympy.Expr:
+        total = branch.element.L * self.ddt(self.symbol[branch.index])  # type: ignore[attr-defined]
+        for coupling in self.couplings:
+            if branch in (coupling.first, coupling.second):
+                other = coupling.second if branch is coupling.first else coupling.first
+                total += coupling.M * self.ddt(self.symbol[other.index])
+        return total  # type: ignore[no-any-return]
+
+
+def node_voltage_part(
+    circuit: Circuit, couplings: list[Coupling], signals: set[str], taken: set[str]
+) -> CircuitPart:
+    _check_grounded(circuit)
+    net = NodeCircuit(circuit, couplings, signals)
+    taken = set(taken)
+    unknowns: list[Unknown] = []
+    capacitive = {n for b in circuit.branches if b.letter == "C" for n in (b.n1, b.n2)}
+    for node in circuit.nodes:
+        if node == GROUND:
+            continue
+        name = free_name([f"v_{node}", f"e_{node}"], taken)
+        taken.add(name)
+        net.node[node] = symbols.signal(name)
+        net.dynamic.add(name)
+        loc = next(b.element.loc for b in circuit.branches if node in (b.n1, b.n2))
+        unknowns.append(
+            Unknown(
+                name,
+                "electrical",
+                "node voltage",
+                f"node {node}",
+                loc,
+                f"voltage of node {node} (from ground)",
+                inertial=node in capacitive,
+            )
+        )
+    branch_unknowns: list[tuple[Branch, Unknown]] = []
+    for branch in circuit.branches:
+        made = _unknown(branch, taken)
+        if made is not None:
+            taken.add(made.name)
+            net.symbol[branch.index] = symbols.signal(made.name)
+            net.dynamic.add(made.name)
+            branch_unknowns.append((branch, made))
+    residuals: dict[str, sympy.Expr] = {}
+    balances: list[Balance] = []
+    for unknown in unknowns:
+        node = unknown.origin.removeprefix("node ")
+        forces = []
+        for branch in circuit.branches:
+            if node in (branch.n1, branch.n2) and branch.letter != "N":
+                sign = 1 if branch.n1 == node else -1
+                forces.append(
+                    Force(
+                        unknown.name,
+                        sign * net.current(branch),
+                        _label(branch),
+                        branch.element.kind,
+                    )
+                )
+        residuals[unknown.name] = sympy.Add(*(f.value for f in forces))
+        balances.append(
+            Balance(
+                unknown.name,
+                unknown.origin,
+                f"Kirchhoff's current law at {unknown.origin}: the currents leaving sum to zero",
+                tuple(forces),
+                sympy.S.Zero,
+                "current",
+            )
+        )
+    notes = []
+    output_of = {b.element.name: u.name for b, u in branch_unknowns if b.letter == "O"}
+    for branch in circuit.branches:
+        letter = branch.letter
+        if letter == "N":
+            plus, minus = branch.n1, branch.n2
+            residuals[output_of[branch.element.name]] = net.between(plus, minus)
+            notes.append(
+                f"op-amp {branch.element.name} is ideal: no current enters its inputs, and its "
+                f"output current is whatever keeps the virtual short "
+                f"{to_text(net.node[plus])} = {to_text(net.node[minus])}"
+            )
+        elif letter == "L":
+            name = net.symbol[branch.index].name
+            inertia = net.inductor_voltage(branch)
+            forces = (
+                Force(name, net.node[branch.n1], f"node {branch.n1}", "node"),
+                Force(name, -net.node[branch.n2], f"node {branch.n2}", "node"),
+            )
+            residuals[name] = inertia - sympy.Add(*(f.value for f in forces))
+            balances.append(
+                Balance(
+                    name,
+                    f"inductor {branch.name}",
+                    f"the law of inductor {branch.name}: its voltage is the difference of its "
+                    "node voltages",
+                    tuple(f for f in forces if f.value != 0),
+                    inertia,
+                    "inductor voltage",
+                )
+            )
+        elif branch.index in net.symbol:
+            name = net.symbol[branch.index].name
+            if letter in "VE":
+                value = branch.element.value if letter == "V" else net.control(branch)  # type: ignore[attr-defined]
+                residuals[name] = net.voltage(branch) - value
+                notes.append(
+                    f"{_label(branch)} fixes its voltage {to_text(net.voltage(branch))} = "
+                    f"{to_text(value)}; its current {name} follows from KCL"
+                )
+            elif letter in "CR":
+                variable = _CHARGE if letter == "C" else _CURRENT
+                law = branch.element.law.xreplace({variable: net.symbol[branch.index]})  # type: ignore[attr-defined]
+                residuals[name] = law - net.voltage(branch)
+                notes.append(
+                    f"{branch.element.label} is given by its voltage: {to_text(law)} = "
+                    f"{to_text(net.voltage(branch))}"
+                )
+    # Source currents first: each is eliminated by KCL at its node, which leaves the source's
+    # voltage to fix that node; then the nodes, then the inductor currents.
+    extra = [u for _, u in branch_unknowns if not u.inertial]
+    stored = [u for _, u in branch_unknowns if u.inertial]
+    ordered = [*extra, *unknowns, *stored]
+    return CircuitPart(
+        tuple(ordered),
+        tuple(residuals[u.name] for u in ordered),
+        tuple(balances),
+        (),
+        (),
+        quantities(circuit, net),
+        {},
+        tuple(notes),
+    )
+
+
+def _unknown(branch: Branch, taken: set[str]) -> Unknown | None:
+    letter, element, name = branch.letter, branch.element, branch.name
+    if letter == "L":
+        prefix, what, stored = "i", "inductor current", True
+    elif letter == "C" and has_law(branch):
+        prefix, what, stored = "q", "capacitor charge", True
+    elif letter == "R" and has_law(branch):
+        prefix, what, stored = "i", "resistor current", False
+    elif letter in "VEO":
+        prefix, what, stored = "i", "source current", False
+    elif letter == "M":
+        raise SpecError(
+            f"{element.label}: a motor needs 'variables: charge' (the element and node "
+            "variables do not take motors yet)",
+            element.loc,
+        )
+    else:
+        return None
+    origin = _origin(branch)
+    chosen = free_name([f"{prefix}_{name}", f"{prefix}_{name}_x"], taken)
+    description = f"{what} of {origin}" + ("" if stored else " (algebraic)")
+    return Unknown(chosen, "electrical", what, origin, element.loc, description, stored)
+
+
+def _origin(branch: Branch) -> str:
+    element = branch.element
+    if isinstance(element, (Opamp, Transformer)):
+        return _label(branch)
+    return f"{element.type_name.replace('_', ' ')} {element.name}"
+
+
+def _label(branch: Branch) -> str:
+    element = branch.element
+    if isinstance(element, Opamp):
+        return f"op-amp {element.name} output"
+    if isinstance(element, Transformer):
+        side = "primary" if branch.name == element.name else "secondary"
+        return f"transformer {element.name} {side}"
+    return element.label
+
+
+def _check_grounded(circuit: Circuit) -> None:
+    joined = UnionFind()
+    for branch in circuit.branches:
+        joined.union(branch.n1, branch.n2)
+    for branch in circuit.branches:
+        if GROUND not in circuit.nodes or joined.find(branch.n1) != joined.find(GROUND):
+            raise SpecError(
+                f"node voltages are measured from 'ground', but {branch.name} is not "
+                "connected to ground; name one node of each part of the circuit 'ground'",
+                branch.element.loc,
+            )
+
+
+def quantities(circuit: Circuit, net: NodeCircuit) -> dict[str, sympy.Expr]:
+    values: dict[str, sympy.Expr] = {}
+    for branch in circuit.branches:
+        element, name = branch.element, branch.name
+        if branch.letter == "N":
+            continue
+        if isinstance(element, (Opamp, Transformer)):
+            if name == element.name:
+                values[f"i_{name}"] = net.current(branch)
+            continue
+        values[f"v_{name}"] = net.voltage(branch)
+        values[f"i_{name}"] = net.current(branch)
+        if branch.letter == "C":
+            values[f"q_{name}"] = (
+                net.symbol[branch.index] if has_law(branch) else element.C * values[f"v_{name}"]  # type: ignore[attr-defined]
+            )
+    for node, value in net.node.items():
+        if node != GROUND:
+            values.setdefault(f"v_{node}", value)
+    return values
