@@ -38,8 +38,10 @@ from modelgen.laws.circuit.system import System, Unknown, derivatives, family, r
 from modelgen.laws.circuit.variables import (
     LAW_NAMES,
     UNITS,
+    absorb_input_rates,
     order_note,
     tidied,
+    tree_shift,
     variables_part,
     with_node_voltages,
 )
@@ -62,12 +64,13 @@ def coupled(spec: Spec) -> Derivation:
     if circuit is not None:
         if spec.variables not in ("element", "node"):
             refuse_in_charges(spec)
-        tree = normal_tree(circuit)
+        new_variables = spec.variables in ("element", "node")
+        tree = normal_tree(circuit, tree_shift(circuit) if new_variables else None)
         loops = fundamental_loops(circuit, tree)
         check_bridges(circuit, loops)
         notes += order_notes(circuit, loops)
         if spec.variables in ("element", "node"):
-            part = variables_part(spec, circuit, electrical, taken)
+            part = variables_part(spec, circuit, tree, loops, electrical, taken)
         elif method == "loop":
             part = loop_part(circuit, loops, electrical, taken)
         else:
@@ -123,7 +126,7 @@ def coupled(spec: Spec) -> Derivation:
     system = constrain(system, [e for e in spec.elements if isinstance(e, Constraint)])
     system = reduce(system)
     if spec.variables in ("element", "node"):
-        system = tidied(system)
+        system = tidied(absorb_input_rates(system))
         system = replace(system, notes=(*system.notes, *order_note(notes, system)))
     if not system.unknowns:
         raise SpecError(

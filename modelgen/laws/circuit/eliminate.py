@@ -18,7 +18,7 @@ _STORELESS = {
     "source current": "KCL",
     "source voltage": "the source's law",
     "resistor voltage": "KCL over its cutset",
-    "resistor current": "its law and KCL",
+    "resistor current": "KCL",
 }
 
 
@@ -64,9 +64,10 @@ def _eliminate(system: System, index: int, absent: bool) -> System:
     solutions = [
         _solve_linear(r, symbol, names) if r.has(symbol) else None for r in system.residuals
     ]
-    linear = all(s is not None for s, r in zip(solutions, system.residuals) if r.has(symbol))
+    # One equation linear in it suffices (its own first): a nonlinear law elsewhere, such as a
+    # resistor's v = R(i) with i fixed by KCL, takes the solution in.
     for e in [index] + [k for k in range(len(system.residuals)) if k != index]:
-        if linear and solutions[e] is not None:
+        if solutions[e] is not None:
             return _eliminate_with(system, index, e, solutions[e])  # type: ignore[arg-type]
     raise SpecError(
         f"{unknown.origin} fixes the {unknown.what} {unknown.name} without a "

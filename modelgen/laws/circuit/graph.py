@@ -10,7 +10,7 @@ inductors and current sources only — exactly the configurations that lower the
 from __future__ import annotations
 
 from collections import deque
-from collections.abc import Iterable
+from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 
 from modelgen.elements.controlled import ControlledSource, Opamp, Port
@@ -238,15 +238,17 @@ class Tree:
         return up + down[::-1]
 
 
-def normal_tree(circuit: Circuit, prefer: frozenset[int] = frozenset()) -> Tree:
-    """``prefer``: resistors to take into the tree before the others (a law v = R(i) is
-    explicit in a tree branch's current)."""
+def normal_tree(circuit: Circuit, shift: Mapping[int, float] | None = None) -> Tree:
+    """``shift``: moves a branch in the order (a resistor given by a law v = R(i) before the
+    other resistors, its law then being explicit; a transformer winding after the capacitors,
+    so that a capacitor across it keeps its state)."""
+    shift = shift or {}
     forest = UnionFind()
     chosen = [
         b
         for b in sorted(
             circuit.branches,
-            key=lambda b: (PRIORITY[b.letter] - 0.5 * (b.index in prefer), b.index),
+            key=lambda b: (PRIORITY[b.letter] + shift.get(b.index, 0), b.index),
         )
         if forest.union(b.n1, b.n2)
     ]

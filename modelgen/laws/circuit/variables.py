@@ -8,18 +8,20 @@ from dataclasses import replace
 
 import sympy
 
+from modelgen.elements.magnetic import Transformer
 from modelgen.errors import SpecError
 from modelgen.expr import symbols
-from modelgen.laws.circuit.graph import Circuit, fundamental_loops, normal_tree
+from modelgen.expr.printer import to_text
+from modelgen.laws.circuit.graph import Circuit, Loop, Tree
 from modelgen.laws.circuit.network import (
     check_sense_nodes,
     couplings,
     has_law,
     node_voltages,
 )
-from modelgen.laws.circuit.part import CircuitPart
+from modelgen.laws.circuit.part import CircuitPart, free_name
 from modelgen.laws.circuit.states import element_part
-from modelgen.laws.circuit.system import System, tidy
+from modelgen.laws.circuit.system import System, derivatives, family, tidy
 from modelgen.laws.circuit.voltages import node_voltage_part
 from modelgen.spec.model import Coordinate, Spec
 
@@ -37,8 +39,22 @@ UNITS = {
 }
 
 
+def tree_shift(circuit: Circuit) -> dict[int, float]:
+    """The element variables' normal tree takes a resistor given by a law v = R(i) before the
+    other resistors (its law is then explicit), and a transformer's secondary after the
+    capacitors (a capacitor across it keeps its state)."""
+    shift = {b.index: -0.5 for b in circuit.of("R") if has_law(b)}
+    shift.update({b.index: 1.5 for b in circuit.of("E") if isinstance(b.element, Transformer)})
+    return shift
+
+
 def variables_part(
-    spec: Spec, circuit: Circuit, electrical: list[Coordinate], taken: set[str]
+    spec: Spec,
+    circuit: Circuit,
+    tree: Tree,
+    loops: list[Loop],
+    electrical: list[Coordinate],
+    taken: set[str],
 ) -> CircuitPart:
     """The circuit written in element or node variables."""
     check_sense_nodes(circuit)
@@ -55,9 +71,7 @@ def variables_part(
     own = {n for n, e in spec.namespace.entries.items() if e.kind in PLACEHOLDERS}
     free = set(taken) - own
     if spec.variables == "element":
-        prefer = frozenset(b.index for b in circuit.of("R") if has_law(b))
-        tree = normal_tree(circuit, prefer)
-        return element_part(circuit, tree, fundamental_loops(circuit, tree), pairs, signals, free)
+        return element_part(circuit, tree, loops, pairs, signals, free)
     return node_voltage_part(circuit, pairs, signals, free)
 
 
@@ -82,13 +96,7 @@ def _weight(expr: sympy.Expr, variables: set[str]) -> int:
     """How many parameters the distributed equation shows, a ratio of them counting double."""
     total = 0
     for term in sympy.Add.make_args(sympy.expand(expr)):
-        coefficient = sympy.Mul(
-            *(
-                f
-                for f in sympy.Mul.make_args(term)
-                if not any(symbols.split_derivative(s)[0] in variables for s in f.free_symbols)
-            )
-        )
+        coefficient = _coefficient(term, variables)
         numerator, denominator = (
             len([s for s in part.free_symbols if s != symbols.t])
             for part in sympy.fraction(coefficient)
@@ -98,21 +106,49 @@ def _weight(expr: sympy.Expr, variables: set[str]) -> int:
 
 
 def _lowest(residual: sympy.Expr, variables: set[str]) -> sympy.Expr:
+    """The residual scaled to show the fewest parameters: one term's coefficient made 1, or
+    the common denominator of the terms (R C v' + v = v_in rather than C v' + v/R = v_in/R)."""
+    terms = sympy.Add.make_args(sympy.expand(residual))
+    coefficients = [_coefficient(t, variables) for t in terms]
+    signed = [c for c in coefficients if c.is_positive or c.is_negative]
+    scales = [1 / abs(c) for c in signed]
+    rates = [
+        c
+        for t, c in zip(terms, coefficients)
+        if (c.is_positive or c.is_negative)
+        and any(
+            symbols.split_derivative(s)[1] for s in t.free_symbols if isinstance(s, sympy.Symbol)
+        )
+    ]
+    if signed:
+        head = abs((rates or signed)[0])
+        denominators = [sympy.fraction(sympy.cancel(abs(c) / head))[1] for c in signed]
+        denominators = [d for d in denominators if d != 1]
+        if denominators:
+            scales += [sympy.gcd_list(denominators) / head, sympy.lcm_list(denominators) / head]
     best, weight = residual, _weight(residual, variables)
-    seen: set[sympy.Expr] = set()
-    for term in sympy.Add.make_args(residual):
-        denominator = sympy.fraction(sympy.factor_terms(term))[1]
-        if denominator == 1 or denominator in seen or not denominator.is_positive:
+    for scale in dict.fromkeys(scales):
+        if scale == 1 or scale.has(sympy.Add):
             continue
-        seen.add(denominator)
-        scaled = tidy(residual * denominator, variables)
+        scaled = tidy(residual * scale, variables)
         if (w := _weight(scaled, variables)) < weight:
             best, weight = scaled, w
     return best
 
 
+def _coefficient(term: sympy.Expr, variables: set[str]) -> sympy.Expr:
+    return sympy.Mul(
+        *(
+            f
+            for f in sympy.Mul.make_args(term)
+            if not any(symbols.split_derivative(s)[0] in variables for s in f.free_symbols)
+        )
+    )
+
+
 def order_note(notes: list[str], system: System) -> tuple[str, ...]:
-    """The order the graph counts, corrected when op-amps or controlled sources tie a store."""
+    """The order the stores count, corrected when an op-amp or a controlled source ties a
+    store algebraically."""
     order = len(system.unknowns)
     head = next((n for n in notes if ": its order is " in n), None)
     if head is None:
@@ -120,8 +156,103 @@ def order_note(notes: list[str], system: System) -> tuple[str, ...]:
     counted = int(head.rsplit(" ", 1)[1])
     if counted == order:
         return ()
-    return (
-        f"the order is {order}, not the {counted} the stores count: an op-amp's virtual "
-        "short or a controlled source fixes a capacitor voltage or inductor current "
-        "algebraically (above)",
+    why = (
+        "an op-amp's virtual short or a controlled source fixes a capacitor voltage or an "
+        "inductor current algebraically (above)"
+        if order < counted
+        else "a controlled source's or op-amp's law holds a derivative (above)"
     )
+    return (
+        f"the equations keep {order} state{'s' if order != 1 else ''}, not the {counted} "
+        f"the stores count: {why}",
+    )
+
+
+def absorb_input_rates(system: System) -> System:
+    """A state whose equation holds an input's rate (a current source feeding a cutset of
+    inductors, a voltage source closing a loop of capacitors) is shifted by that input,
+    z = x + (c/m) u, so that z' holds no u': the state form keeps one input column per input
+    and gains a D term, as textbooks write it."""
+    names = system.names()
+    for _ in range(len(system.unknowns)):
+        found = next(
+            (
+                (k, rates)
+                for k, u in enumerate(system.unknowns)
+                if (rates := _input_rates(system.residuals[k], u.name, names, system.signals))
+            ),
+            None,
+        )
+        if found is None:
+            return system
+        system = _shift(system, *found)
+    return system
+
+
+def _input_rates(
+    residual: sympy.Expr, name: str, names: set[str], signals: frozenset[str]
+) -> dict[str, sympy.Expr] | None:
+    """The coefficients c_u/m of the input rates u' in x's equation m x' + ... + c_u u' = 0,
+    when that equation is first order in x alone and the rates enter linearly."""
+    expanded = sympy.expand(residual)
+    rate = symbols.signal(name, 1)
+    mass = expanded.coeff(rate, 1)
+    if mass == 0 or mass.free_symbols & {symbols.t} or _has_unknown(mass, names):
+        return None
+    found: dict[str, sympy.Expr] = {}
+    for symbol in sorted(expanded.free_symbols, key=str):
+        if not isinstance(symbol, sympy.Symbol):
+            continue
+        base, order = symbols.split_derivative(symbol)
+        if base in names and order >= 1 and symbol != rate:
+            return None  # another state's rate: the mass matrix is not diagonal here
+        if base in signals and order >= 1:
+            coefficient = expanded.coeff(symbol, 1)
+            if (
+                order > 1
+                or _has_unknown(coefficient, names | signals)
+                or coefficient.has(symbols.t)
+            ):
+                return None
+            found[base] = sympy.factor(coefficient / mass)
+    return found or None
+
+
+def _has_unknown(expr: sympy.Expr, names: set[str] | frozenset[str]) -> bool:
+    return any(
+        isinstance(s, sympy.Symbol) and symbols.split_derivative(s)[0] in names
+        for s in expr.free_symbols
+    )
+
+
+def _shift(system: System, index: int, rates: dict[str, sympy.Expr]) -> System:
+    unknown = system.unknowns[index]
+    taken = set(system.taken) | system.names() | set(system.signals)
+    name = free_name(["z", "z1", "z2", "z3"] if "z" in taken else ["z"], taken)
+    if name in taken:
+        name = free_name([f"z_{unknown.name}"], taken)
+    shift = sympy.Add(*(c * symbols.signal(u) for u, c in rates.items()))
+    dynamic = (system.dynamic() - {unknown.name}) | {name}
+    values = derivatives(symbols.signal(name) - shift, dynamic, 3)
+    mapping = family(unknown.name, values)
+    variables = dynamic
+    residuals = list(system.residuals)
+    residuals = [tidy(r.xreplace(mapping), variables) for r in residuals]
+    outputs = tuple((n, tidy(x.xreplace(mapping), variables)) for n, x in system.outputs)
+    unknowns = list(system.unknowns)
+    definition = to_text(symbols.signal(unknown.name) + shift)
+    unknowns[index] = replace(
+        unknown,
+        name=name,
+        description=f"{definition} ({unknown.description}, shifted by the input)",
+    )
+    inputs = ", ".join(f"{u}'" for u in rates)
+    note = (
+        f"the equation of {unknown.name} holds the input rate{'s' if len(rates) > 1 else ''} "
+        f"{inputs}: the state {name} = {definition} absorbs "
+        f"{'them' if len(rates) > 1 else 'it'} ({unknown.name} = {to_text(values[0])}), so "
+        f"{name}' holds no input rate and the outputs gain a direct (D) term"
+    )
+    return replace(
+        system, unknowns=tuple(unknowns), residuals=tuple(residuals), outputs=outputs
+    ).with_note(note)
