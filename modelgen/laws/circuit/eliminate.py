@@ -64,10 +64,11 @@ def _eliminate(system: System, index: int, absent: bool) -> System:
     solutions = [
         _solve_linear(r, symbol, names) if r.has(symbol) else None for r in system.residuals
     ]
-    # One equation linear in it suffices (its own first): a nonlinear law elsewhere, such as a
-    # resistor's v = R(i) with i fixed by KCL, takes the solution in.
+    # Its own equation linear in it suffices (a resistor's v = R(i) elsewhere, with i fixed by
+    # KCL, takes the solution in); another equation only when every one is linear in it.
+    linear = all(s is not None for s, r in zip(solutions, system.residuals) if r.has(symbol))
     for e in [index] + [k for k in range(len(system.residuals)) if k != index]:
-        if solutions[e] is not None:
+        if solutions[e] is not None and (linear or e == index):
             return _eliminate_with(system, index, e, solutions[e])  # type: ignore[arg-type]
     raise SpecError(
         f"{unknown.origin} fixes the {unknown.what} {unknown.name} without a "

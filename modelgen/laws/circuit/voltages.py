@@ -205,6 +205,16 @@ def node_voltage_part(
                     f"{branch.element.label} is given by its voltage: {to_text(law)} = "
                     f"{to_text(net.voltage(branch))}"
                 )
+    # A resistor's law v = R(i) is linear in its node voltage, KCL at that node in its
+    # current: each writes the other's unknown.
+    for branch, unknown in branch_unknowns:
+        if branch.letter == "R":
+            node = branch.n2 if branch.n2 != GROUND else branch.n1
+            voltage = net.node[node].name  # type: ignore[attr-defined]
+            residuals[voltage], residuals[unknown.name] = (
+                residuals[unknown.name],
+                residuals[voltage],
+            )
     # Source currents first: each is eliminated by KCL at its node, which leaves the source's
     # voltage to fix that node; then the nodes, then the inductor currents.
     extra = [u for _, u in branch_unknowns if not u.inertial]
