@@ -17,8 +17,9 @@ import sympy
 
 from modelgen.elements.base import Element, FieldSpec, register
 from modelgen.elements.controlled import Port
-from modelgen.elements.electrical import NAME, CircuitElement
+from modelgen.elements.electrical import NAME, NODES, CircuitElement
 from modelgen.errors import Location, SpecError
+from modelgen.expr import symbols
 from modelgen.expr.printer import to_display
 
 
@@ -118,3 +119,48 @@ class Transformer(CircuitElement):
     @property
     def label(self) -> str:
         return f"ideal transformer {self.name} (n = {to_display(self.n)})"
+
+
+@register
+@dataclass(frozen=True)
+class Solenoid(CircuitElement):
+    kind = "solenoid"
+    domain: ClassVar[str] = "coupling"
+    letter = "L"
+    quantities = ("v", "i", "f")
+    summary = (
+        "coil whose inductance L(x) depends on a body's coordinate (solenoid, "
+        "electromagnet): v = d(L(x) i)/dt, force (1/2) i^2 dL/dx on the body; quantities "
+        "v_X, i_X, f_X"
+    )
+    fields = (
+        NAME,
+        NODES,
+        FieldSpec(
+            "L",
+            "expression",
+            "inductance as a function of the coordinate, e.g. L0/(1 + x/a)",
+            example="L0/(1 + x/a)",
+        ),
+        FieldSpec("coordinate", "coordinate", "the body (armature) coordinate x", example="x"),
+    )
+    example: ClassVar[dict[str, Any]] = {
+        "type": "solenoid",
+        "name": "L1",
+        "between": ["b", "ground"],
+        "L": "L0/(1 + x/a)",
+        "coordinate": "x",
+    }
+
+    L: sympy.Expr = sympy.S.One
+    coordinate: str = ""
+
+    @property
+    def label(self) -> str:
+        return f"solenoid {self.name} ({to_display(self.L)})"
+
+    def force(self, current: sympy.Expr) -> sympy.Expr:
+        """The magnetic force on the coordinate: the co-energy (1/2) L(x) i^2, differentiated."""
+        return (
+            sympy.Rational(1, 2) * current**2 * sympy.diff(self.L, symbols.signal(self.coordinate))
+        )

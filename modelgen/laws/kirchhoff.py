@@ -18,6 +18,7 @@ import sympy
 
 from modelgen.elements.coupling import Constraint, DcMotor
 from modelgen.elements.electrical import CircuitElement
+from modelgen.elements.magnetic import Solenoid
 from modelgen.errors import SpecError
 from modelgen.expr import symbols
 from modelgen.expr.namespace import RESERVED, Namespace, signal_entry
@@ -39,6 +40,7 @@ from modelgen.laws.circuit.variables import (
     LAW_NAMES,
     UNITS,
     absorb_input_rates,
+    gain_notes,
     order_note,
     tidied,
     tree_shift,
@@ -127,7 +129,9 @@ def coupled(spec: Spec) -> Derivation:
     system = reduce(system)
     if spec.variables in ("element", "node"):
         system = tidied(absorb_input_rates(system))
-        system = replace(system, notes=(*system.notes, *order_note(notes, system)))
+        electrical_order = len([u for u in system.unknowns if u.domain == "electrical"])
+        gains = gain_notes(spec, electrical_order, lambda ideal: coupled(ideal).unknowns)
+        system = replace(system, notes=(*system.notes, *order_note(notes, system), *gains))
     if not system.unknowns:
         raise SpecError(
             "the circuit stores no energy (no capacitor or inductor, or none that "
@@ -171,6 +175,8 @@ def _split(spec: Spec) -> tuple[list[Coordinate], list[Coordinate]]:
     for element in spec.elements:
         if isinstance(element, DcMotor):
             used.add(element.shaft)
+        elif isinstance(element, Solenoid):
+            used.add(element.coordinate)
         elif not isinstance(element, CircuitElement):
             used |= {end.name for end in getattr(element, "between", ())}
             used.add(getattr(element, "on", ""))

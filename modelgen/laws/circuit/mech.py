@@ -11,6 +11,7 @@ import sympy
 
 from modelgen.elements.base import Force, MechanicalElement
 from modelgen.elements.coupling import Constraint, DcMotor
+from modelgen.elements.magnetic import Solenoid
 from modelgen.errors import SpecError
 from modelgen.expr import symbols
 from modelgen.expr.printer import to_display, to_text
@@ -42,6 +43,22 @@ def mechanical_part(
                     element.shaft,
                     torque,
                     f"torque of motor {element.name} ({to_display(element.Kt)})",
+                    element.kind,
+                )
+            )
+        elif isinstance(element, Solenoid):
+            if element.coordinate not in by_body:
+                raise SpecError(
+                    f"the coordinate of solenoid {element.name}, '{element.coordinate}', is "
+                    "not a body coordinate",
+                    element.loc,
+                )
+            by_body[element.coordinate].append(
+                Force(
+                    element.coordinate,
+                    element.force(armature[element.name]),
+                    f"magnetic force of solenoid {element.name} ((1/2) i^2 dL/d"
+                    f"{element.coordinate})",
                     element.kind,
                 )
             )

@@ -10,12 +10,12 @@ import sympy
 
 from modelgen.elements.controlled import ControlledSource, Opamp
 from modelgen.elements.electrical import Capacitor, Resistor
-from modelgen.elements.magnetic import MutualInductance, Transformer
+from modelgen.elements.magnetic import MutualInductance, Solenoid, Transformer
 from modelgen.errors import SpecError
 from modelgen.laws.circuit.graph import GROUND, Branch, Circuit
 from modelgen.spec.model import Spec
 
-NEW_KINDS = (ControlledSource, Opamp, Transformer, MutualInductance)
+NEW_KINDS = (ControlledSource, Opamp, Transformer, MutualInductance, Solenoid)
 
 
 def refuse_in_charges(spec: Spec) -> None:
@@ -137,3 +137,31 @@ def node_voltages(circuit: Circuit, quantities: dict[str, sympy.Expr]) -> dict[s
             )
             queue.append(other)
     return {f"v_{n}": v for n, v in voltage.items() if n != GROUND}
+
+
+def check_solenoids(spec: Spec) -> list[str]:
+    """A solenoid's L may depend on parameters and its own coordinate only; the notes that
+    explain its voltage and force (energy method)."""
+    signals = {s.name for s in (*spec.inputs, *spec.disturbances)} | {
+        c.name for c in spec.coordinates
+    }
+    notes = []
+    for element in spec.elements:
+        if not isinstance(element, Solenoid):
+            continue
+        for symbol in sorted(element.L.free_symbols, key=str):
+            base = symbol.name.rstrip("'") if isinstance(symbol, sympy.Symbol) else ""
+            if (base in signals and symbol.name != element.coordinate) or base == "t":
+                raise SpecError(
+                    f"the inductance of solenoid {element.name} depends on '{symbol.name}'; "
+                    f"write it in parameters and its coordinate {element.coordinate} only",
+                    element.loc,
+                )
+        x = element.coordinate
+        notes.append(
+            f"solenoid {element.name}: its flux linkage is L({x}) i, so its voltage is "
+            f"d(L i)/dt = L({x}) i' + (dL/d{x}) {x}' i (the second term is the emf of the "
+            f"moving armature); by the energy method its magnetic co-energy (1/2) L({x}) i^2 "
+            f"gives the force (1/2) i^2 dL/d{x} on {x}"
+        )
+    return notes

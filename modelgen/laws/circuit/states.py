@@ -15,7 +15,7 @@ import sympy
 
 from modelgen.elements.base import Force
 from modelgen.elements.controlled import ControlledSource, Opamp
-from modelgen.elements.magnetic import Transformer
+from modelgen.elements.magnetic import Solenoid, Transformer
 from modelgen.elements.mechanical import DELTA
 from modelgen.errors import SpecError
 from modelgen.expr import symbols
@@ -95,7 +95,8 @@ class TreeCircuit:
     def inductor_voltage(self, branch: Branch, own: sympy.Expr | None = None) -> sympy.Expr:
         """L i' plus the mutual terms M i_other' (own: the branch's own current)."""
         current = self.current(branch) if own is None else own
-        total = branch.element.L * self.ddt(current)  # type: ignore[attr-defined]
+        # d(L i)/dt: L i' for a fixed inductance, plus (dL/dx) x' i for a solenoid's L(x)
+        total = self.ddt(branch.element.L * current)  # type: ignore[attr-defined]
         for coupling in self.couplings:
             if branch in (coupling.first, coupling.second):
                 other = coupling.second if branch is coupling.first else coupling.first
@@ -186,6 +187,7 @@ def element_part(
             "an op-amp's output needs its inputs in the circuit",
             missing[0].loc,
         )
+    armature = {b.name: net.current(b) for b in circuit.of("L") if isinstance(b.element, Solenoid)}
     return CircuitPart(
         tuple(unknowns),
         tuple(equation[u.name] for u in unknowns),
@@ -193,7 +195,7 @@ def element_part(
         (),
         (),
         quantities(circuit, net),
-        {},
+        armature,
         tuple(notes),
     )
 
@@ -344,6 +346,8 @@ def quantities(circuit: Circuit, net: TreeCircuit) -> dict[str, sympy.Expr]:
             continue
         values[f"v_{name}"] = net.voltage(branch)
         values[f"i_{name}"] = net.current(branch)
+        if isinstance(element, Solenoid):
+            values[f"f_{name}"] = element.force(values[f"i_{name}"])
         if branch.letter == "C":
             unknown = net.symbol.get(branch.index)
             if has_law(branch) and unknown is not None:

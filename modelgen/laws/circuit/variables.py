@@ -4,10 +4,12 @@ voltages, inductor currents); and the order a choice ends with, explained."""
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import replace
 
 import sympy
 
+from modelgen.elements.controlled import Opamp
 from modelgen.elements.magnetic import Transformer
 from modelgen.errors import SpecError
 from modelgen.expr import symbols
@@ -15,6 +17,7 @@ from modelgen.expr.printer import to_text
 from modelgen.laws.circuit.graph import Circuit, Loop, Tree
 from modelgen.laws.circuit.network import (
     check_sense_nodes,
+    check_solenoids,
     couplings,
     has_law,
     node_voltages,
@@ -67,12 +70,18 @@ def variables_part(
             coordinate.loc,
         )
     pairs = couplings(spec, circuit)
-    signals = {s.name for s in (*spec.inputs, *spec.disturbances)}
+    notes = check_solenoids(spec)
+    # the mechanical coordinates are dynamic too: a solenoid's L(x) has a rate
+    signals = {s.name for s in (*spec.inputs, *spec.disturbances)} | {
+        c.name for c in spec.coordinates
+    }
     own = {n for n, e in spec.namespace.entries.items() if e.kind in PLACEHOLDERS}
     free = set(taken) - own
     if spec.variables == "element":
-        return element_part(circuit, tree, loops, pairs, signals, free)
-    return node_voltage_part(circuit, pairs, signals, free)
+        part = element_part(circuit, tree, loops, pairs, signals, free)
+    else:
+        part = node_voltage_part(circuit, pairs, signals, free)
+    return replace(part, notes=(*notes, *part.notes))
 
 
 def with_node_voltages(part: CircuitPart, circuit: Circuit) -> CircuitPart:
@@ -87,9 +96,27 @@ def tidied(system: System) -> System:
     """Each equation collected by its variables, every coefficient in lowest terms, and scaled
     by the denominator that leaves the fewest parameters (R C v_C' + v_C = v_in)."""
     variables = system.dynamic()
-    residuals = tuple(_lowest(tidy(r, variables), variables) for r in system.residuals)
+    residuals = tuple(
+        (_unit_mass(r, u.name, variables) or _lowest(tidy(r, variables), variables))
+        if u.domain == "electrical"
+        else r
+        for r, u in zip(system.residuals, system.unknowns)
+    )
     outputs = tuple((n, tidy(x, variables)) for n, x in system.outputs)
     return replace(system, residuals=residuals, outputs=outputs)
+
+
+def _unit_mass(residual: sympy.Expr, name: str, variables: set[str]) -> sympy.Expr | None:
+    """An equation whose rate x' has a coefficient depending on a variable (a solenoid's
+    L(x) i') divided by that coefficient, so that the state form is x' = f(x, u); else None."""
+    for order in (2, 1):
+        mass = sympy.expand(residual).coeff(symbols.signal(name, order), 1)
+        if mass != 0:
+            if not _has_unknown(mass, variables):
+                return None
+            terms = sympy.Add.make_args(sympy.expand(residual))
+            return sympy.Add(*(sympy.factor(sympy.cancel(t / mass)) for t in terms))
+    return None
 
 
 def _weight(expr: sympy.Expr, variables: set[str]) -> int:
@@ -149,7 +176,7 @@ def _coefficient(term: sympy.Expr, variables: set[str]) -> sympy.Expr:
 def order_note(notes: list[str], system: System) -> tuple[str, ...]:
     """The order the stores count, corrected when an op-amp or a controlled source ties a
     store algebraically."""
-    order = len(system.unknowns)
+    order = len([u for u in system.unknowns if u.domain == "electrical"])
     head = next((n for n in notes if ": its order is " in n), None)
     if head is None:
         return ()
@@ -256,3 +283,44 @@ def _shift(system: System, index: int, rates: dict[str, sympy.Expr]) -> System:
     return replace(
         system, unknowns=tuple(unknowns), residuals=tuple(residuals), outputs=outputs
     ).with_note(note)
+
+
+def gain_notes(
+    spec: Spec, order: int, derive: Callable[[Spec], tuple[str, ...]]
+) -> tuple[str, ...]:
+    """What a finite open-loop gain changes: the output A (e(+) - e(-)) instead of the virtual
+    short, and the order against the ideal op-amp's (derived again with A -> infinity)."""
+    finite = [e for e in spec.elements if isinstance(e, Opamp) and e.A is not None]
+    if not finite:
+        return ()
+    ideal = replace(
+        spec,
+        elements=tuple(replace(e, A=None) if isinstance(e, Opamp) else e for e in spec.elements),
+    )
+    try:
+        states = derive(ideal)
+        ideal_order: int | None = len(states)
+    except SpecError:
+        ideal_order = None
+    names = ", ".join(f"{e.name} (A = {to_text(e.A)})" for e in finite)  # type: ignore[arg-type]
+    note = (
+        f"op-amp {names} has a finite gain: its output is A (e(+) - e(-)) rather than the "
+        "virtual short e(+) = e(-) it tends to as A grows without bound"
+    )
+    if ideal_order is None:
+        note += "; with an ideal op-amp the circuit would have no differential equation"
+    elif ideal_order == order:
+        note += f"; the order, {order}, is the same as with an ideal op-amp"
+    elif ideal_order < order:
+        note += (
+            f"; the order is {order}, against {ideal_order} with an ideal op-amp: the virtual "
+            f"short fixes {order - ideal_order} capacitor voltage"
+            f"{'s' if order - ideal_order > 1 else ''} (or inductor current) that the finite "
+            "gain leaves free"
+        )
+    else:
+        note += (
+            f"; the order is {order}, against {ideal_order} with an ideal op-amp: the finite "
+            "gain ties a store that the virtual short leaves free"
+        )
+    return (note,)

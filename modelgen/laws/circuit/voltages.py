@@ -14,7 +14,7 @@ import sympy
 
 from modelgen.elements.base import Force
 from modelgen.elements.controlled import ControlledSource, Opamp
-from modelgen.elements.magnetic import Transformer
+from modelgen.elements.magnetic import Solenoid, Transformer
 from modelgen.elements.mechanical import DELTA
 from modelgen.errors import SpecError
 from modelgen.expr import symbols
@@ -87,7 +87,8 @@ class NodeCircuit:
         return element.gain * self.current(sensed, seen)  # type: ignore[no-any-return]
 
     def inductor_voltage(self, branch: Branch) -> sympy.Expr:
-        total = branch.element.L * self.ddt(self.symbol[branch.index])  # type: ignore[attr-defined]
+        # d(L i)/dt: L i' for a fixed inductance, plus (dL/dx) x' i for a solenoid's L(x)
+        total = self.ddt(branch.element.L * self.symbol[branch.index])  # type: ignore[attr-defined]
         for coupling in self.couplings:
             if branch in (coupling.first, coupling.second):
                 other = coupling.second if branch is coupling.first else coupling.first
@@ -220,6 +221,9 @@ def node_voltage_part(
     extra = [u for _, u in branch_unknowns if not u.inertial]
     stored = [u for _, u in branch_unknowns if u.inertial]
     ordered = [*extra, *unknowns, *stored]
+    armature = {
+        b.name: net.symbol[b.index] for b in circuit.of("L") if isinstance(b.element, Solenoid)
+    }
     return CircuitPart(
         tuple(ordered),
         tuple(residuals[u.name] for u in ordered),
@@ -227,7 +231,7 @@ def node_voltage_part(
         (),
         (),
         quantities(circuit, net),
-        {},
+        armature,
         tuple(notes),
     )
 
@@ -298,6 +302,8 @@ def quantities(circuit: Circuit, net: NodeCircuit) -> dict[str, sympy.Expr]:
             continue
         values[f"v_{name}"] = net.voltage(branch)
         values[f"i_{name}"] = net.current(branch)
+        if isinstance(element, Solenoid):
+            values[f"f_{name}"] = element.force(values[f"i_{name}"])
         if branch.letter == "C":
             values[f"q_{name}"] = (
                 net.symbol[branch.index] if has_law(branch) else element.C * values[f"v_{name}"]  # type: ignore[attr-defined]
