@@ -43,3 +43,6 @@ class Derivation:
     notes: tuple[str, ...] = ()
     # Meaning of each unknown when it is not a declared coordinate (v = x', i = q_e').
     meanings: dict[str, str] = field(default_factory=dict)
+    # Circuits: each element and node quantity (v_C1, i_L1, v_a) and its rates, in the
+    # unknowns, so that an answer may use them: name -> (value, value', value'').
+    quantities: dict[str, tuple[sympy.Expr, ...]] = field(default_factory=dict)

@@ -125,8 +125,20 @@ def coupled(spec: Spec) -> Derivation:
         notes=tuple(notes) + (part.notes if part else ()),
     )
     system = replace(system, outputs=_outputs(spec, part, system))
+    quantity_names = _answer_quantities(spec, part, system)
+    system = replace(
+        system,
+        outputs=(*system.outputs, *((f"\0{n}", part.quantities[n]) for n in quantity_names)),  # type: ignore[union-attr]
+    )
     system = constrain(system, [e for e in spec.elements if isinstance(e, Constraint)])
     system = reduce(system)
+    kept = tuple((n, x) for n, x in system.outputs if not n.startswith("\0"))
+    quantities = {
+        n[1:]: tuple(derivatives(x, system.dynamic(), 2))
+        for n, x in system.outputs
+        if n.startswith("\0")
+    }
+    system = replace(system, outputs=kept)
     if spec.variables in ("element", "node"):
         system = tidied(absorb_input_rates(system))
         electrical_order = len([u for u in system.unknowns if u.domain == "electrical"])
@@ -166,6 +178,7 @@ def coupled(spec: Spec) -> Derivation:
         system.outputs,
         system.notes,
         meanings,
+        quantities,
     )
 
 
@@ -228,6 +241,23 @@ def _outputs(
                 mapping.update(family(base, rates))
         result.append((output.name, output.expr.xreplace(mapping)))
     return tuple(result)
+
+
+MAX_ANSWER_QUANTITIES = 120  # a long ladder's answers name its states, not every element
+
+
+def _answer_quantities(spec: Spec, part: CircuitPart | None, system: System) -> list[str]:
+    """The element and node quantities an answer may name in place of the unknowns."""
+    if part is None:
+        return []
+    names = system.names()
+    placeholders = [
+        n
+        for n, e in spec.namespace.entries.items()
+        if e.kind in ("element quantity", "node voltage") and n in part.quantities
+    ]
+    chosen = sorted(n for n in placeholders if n not in names)
+    return chosen if len(chosen) <= MAX_ANSWER_QUANTITIES else []
 
 
 def _known(part: CircuitPart | None, system: System) -> dict[sympy.Basic, sympy.Expr]:

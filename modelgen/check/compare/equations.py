@@ -121,7 +121,13 @@ def diagnose(
     )
     remaining = {m: v for m, v in expected.items() if m not in explained}
     faults.extend(
-        term_faults(ref, sides, remaining, ref.roles, home=lambda m: not _is_left(ref, target, m))
+        term_faults(
+            ref,
+            sides,
+            remaining,
+            ref.roles_for(target.unknown),
+            home=lambda m: not _is_left(ref, target, m),
+        )
     )
     faults.extend(dimension_faults(ref, list(student.sides.written)))
     return faults

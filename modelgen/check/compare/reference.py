@@ -59,6 +59,13 @@ class Reference:
     classification: Classification  # the model's, its reasons in display notation
     dimensions: object | None  # analysis.units.Dimensions when the spec declares units
     printer: SyntaxPrinter = field(compare=False)
+    # The roles read off each unknown's own balance, ahead of the shared ones: in a circuit the
+    # same voltage enters several balances through different elements.
+    equation_roles: dict[str, dict[sympy.Expr, Role]] = field(default_factory=dict)
+
+    def roles_for(self, unknown: str) -> dict[sympy.Expr, Role]:
+        own = self.equation_roles.get(unknown)
+        return {**self.roles, **own} if own else self.roles
 
     def is_signal(self, atom: sympy.Basic) -> bool:
         return isinstance(atom, sympy.Symbol) and atom.name.rstrip("'") in self.signals
@@ -127,6 +134,10 @@ def reference(model: Model) -> Reference:
             rates[symbols.signal(base, order)] = symbols.signal(rate, order - 1)
         if namespace.get(rate) is None:
             namespace.add(rate, signal_entry("coordinate", rate, 9))
+    # An element or node quantity (v_C1, i_L1, v_a) stands for its value in the unknowns.
+    for name, values in derivation.quantities.items():
+        for order, value in enumerate(values):
+            rates[symbols.signal(name, order)] = value.xreplace(rates)
     signals = frozenset(
         {
             *(
@@ -143,6 +154,7 @@ def reference(model: Model) -> Reference:
         return isinstance(atom, sympy.Symbol) and atom.name.rstrip("'") in signals
 
     roles = _roles(model, is_signal, rates)
+    by_equation = _equation_roles(model, is_signal, rates)
 
     odes = []
     for ode in model.odes:
@@ -170,6 +182,7 @@ def reference(model: Model) -> Reference:
         shown,
         _dimensions(model, printer),
         printer,
+        by_equation,
     )
 
 
@@ -188,6 +201,40 @@ def _dimensions(model: Model, printer: SyntaxPrinter) -> object | None:
     except ModelgenError:
         return None  # unreadable units are the spec's problem, reported by `modelgen units`
     return Dimensions(lookup, printer.doprint) if lookup else None
+
+
+def _equation_roles(
+    model: Model,
+    is_signal,
+    rates: dict[sympy.Symbol, sympy.Symbol],  # type: ignore[no-untyped-def]
+) -> dict[str, dict[sympy.Expr, Role]]:
+    """The element each monomial of a balance comes from, for the balances of an unknown that
+    keeps its own equation (a circuit's node, cutset or loop written in its variables); a
+    monomial two elements of one balance share is named by its kind when they agree."""
+    unknowns = set(model.derivation.unknowns)
+    if model.derivation.law.startswith("Newton"):
+        return {}
+    result: dict[str, dict[sympy.Expr, Role]] = {}
+    for balance in model.derivation.balances:
+        if balance.coordinate not in unknowns:
+            continue
+        names: dict[sympy.Expr, set[str]] = {}
+        kinds: dict[sympy.Expr, set[str]] = {}
+        for force in balance.forces:
+            for monomial in terms_of(force.value.xreplace(rates), is_signal):
+                if any(is_signal(s) for s in monomial.free_symbols):
+                    names.setdefault(monomial, set()).add(f"{force.label} term")
+                    kinds.setdefault(monomial, set()).add(force.element.replace("_", " "))
+        own = {}
+        for monomial, labels in names.items():
+            if len(labels) == 1:
+                own[monomial] = Role(next(iter(labels)))
+            elif len(kinds[monomial]) == 1:
+                own[monomial] = Role(f"{next(iter(kinds[monomial]))} term")
+            else:
+                own[monomial] = Role("term")
+        result[balance.coordinate] = own
+    return result
 
 
 def _roles(

@@ -35,6 +35,13 @@ WHAT = {
 }
 
 
+DESCRIBE = {
+    "capacitor voltage": "voltage across {}",
+    "capacitor charge": "charge of {}",
+    "inductor current": "current through {}",
+}
+
+
 class TreeCircuit:
     """Branch voltages and currents of a circuit in tree voltages and link currents."""
 
@@ -245,7 +252,7 @@ def _unknown(branch: Branch, in_tree: bool, taken: set[str]) -> tuple[Unknown, b
     else:
         origin = f"{element.type_name.replace('_', ' ')} {element.name}"
     chosen = free_name([f"{prefix}_{name}", f"{prefix}_{name}_x"], taken)
-    description = f"{what} of {origin}" if stored else f"{what} of {origin} (algebraic)"
+    description = DESCRIBE.get(what, f"{what} of {{}} (algebraic)").format(origin)
     return Unknown(chosen, "electrical", what, origin, element.loc, description, stored), stored
 
 
@@ -286,7 +293,8 @@ def _balance(branch: Branch, owner: str, net: TreeCircuit) -> Balance:
                 f"Kirchhoff's current law over the cutset of resistor {branch.name}: its "
                 "current is the sum of the link currents through it"
             )
-        return Balance(owner, f"cutset of {branch.name}", law, forces, inertia, "cutset current")
+        place = f"inputs of {element.name}" if branch.letter == "N" else branch.name
+        return Balance(owner, f"cutset of {place}", law, forces, inertia, "cutset current")
     loop = net.loop_of[branch.index]
     forces = tuple(
         Force(owner, -s * net.voltage(b), _label(b), b.element.kind)
@@ -310,7 +318,8 @@ def _balance(branch: Branch, owner: str, net: TreeCircuit) -> Balance:
             f"Kirchhoff's voltage law around the loop of resistor {branch.name} "
             f"({loop.names()}): its voltage R(i) is the sum of the tree voltages around it"
         )
-    return Balance(owner, f"loop of {branch.name}", law, forces, inertia, "loop voltage")
+    place = f"inputs of {element.name}" if branch.letter == "N" else branch.name
+    return Balance(owner, f"loop of {place}", law, forces, inertia, "loop voltage")
 
 
 def _label(branch: Branch) -> str:

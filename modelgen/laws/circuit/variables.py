@@ -102,8 +102,12 @@ def tidied(system: System) -> System:
         else r
         for r, u in zip(system.residuals, system.unknowns)
     )
-    outputs = tuple((n, tidy(x, variables)) for n, x in system.outputs)
+    outputs = tuple((n, _shorter(tidy(x, variables), x)) for n, x in system.outputs)
     return replace(system, residuals=residuals, outputs=outputs)
+
+
+def _shorter(tidied: sympy.Expr, original: sympy.Expr) -> sympy.Expr:
+    return tidied if sympy.count_ops(tidied) <= sympy.count_ops(original) else original
 
 
 def _unit_mass(residual: sympy.Expr, name: str, variables: set[str]) -> sympy.Expr | None:

@@ -22,6 +22,7 @@ from modelgen.expr.printer import to_text
 from modelgen.laws.circuit.graph import GROUND, Branch, Circuit, UnionFind
 from modelgen.laws.circuit.network import Coupling, has_law, sensed_branch
 from modelgen.laws.circuit.part import CircuitPart, free_name
+from modelgen.laws.circuit.states import DESCRIBE
 from modelgen.laws.circuit.system import Unknown, derivative
 from modelgen.laws.derivation import Balance
 
@@ -256,7 +257,7 @@ def _unknown(branch: Branch, taken: set[str]) -> Unknown | None:
         return None
     origin = _origin(branch)
     chosen = free_name([f"{prefix}_{name}", f"{prefix}_{name}_x"], taken)
-    description = f"{what} of {origin}" + ("" if stored else " (algebraic)")
+    description = DESCRIBE.get(what, f"{what} of {{}} (algebraic)").format(origin)
     return Unknown(chosen, "electrical", what, origin, element.loc, description, stored)
 
 
