@@ -125,7 +125,7 @@ def coupled(spec: Spec) -> Derivation:
         notes=tuple(notes) + (part.notes if part else ()),
     )
     system = replace(system, outputs=_outputs(spec, part, system))
-    quantity_names = _answer_quantities(spec, part, system)
+    quantity_names = _answer_quantities(spec, part)
     system = replace(
         system,
         outputs=(*system.outputs, *((f"\0{n}", part.quantities[n]) for n in quantity_names)),  # type: ignore[union-attr]
@@ -136,7 +136,7 @@ def coupled(spec: Spec) -> Derivation:
     quantities = {
         n[1:]: tuple(derivatives(x, system.dynamic(), 2))
         for n, x in system.outputs
-        if n.startswith("\0")
+        if n.startswith("\0") and n[1:] not in system.names()
     }
     system = replace(system, outputs=kept)
     if spec.variables in ("element", "node"):
@@ -246,17 +246,17 @@ def _outputs(
 MAX_ANSWER_QUANTITIES = 120  # a long ladder's answers name its states, not every element
 
 
-def _answer_quantities(spec: Spec, part: CircuitPart | None, system: System) -> list[str]:
+def _answer_quantities(spec: Spec, part: CircuitPart | None) -> list[str]:
     """The element and node quantities an answer may name in place of the unknowns."""
     if part is None:
         return []
-    names = system.names()
     placeholders = [
         n
         for n, e in spec.namespace.entries.items()
         if e.kind in ("element quantity", "node voltage") and n in part.quantities
     ]
-    chosen = sorted(n for n in placeholders if n not in names)
+    # an unknown the reduction eliminates (a resistor's voltage) is one too
+    chosen = sorted(placeholders)
     return chosen if len(chosen) <= MAX_ANSWER_QUANTITIES else []
 
 

@@ -97,13 +97,43 @@ def tidied(system: System) -> System:
     by the denominator that leaves the fewest parameters (R C v_C' + v_C = v_in)."""
     variables = system.dynamic()
     residuals = tuple(
-        (_unit_mass(r, u.name, variables) or _lowest(tidy(r, variables), variables))
+        (
+            _unit_mass(r, u.name, variables)
+            or _simplest(_lowest(tidy(r, variables), variables), variables)
+        )
         if u.domain == "electrical"
         else r
         for r, u in zip(system.residuals, system.unknowns)
     )
     outputs = tuple((n, _shorter(tidy(x, variables), x)) for n, x in system.outputs)
     return replace(system, residuals=residuals, outputs=outputs)
+
+
+def _simplest(residual: sympy.Expr, variables: set[str]) -> sympy.Expr:
+    """Each coefficient that is a sum in the form that shows the fewest terms once its products
+    are distributed: 1/(A + 1) + Ri/Rf rather than its factored (Rf + Ri + Ri A)/(Rf (A + 1))."""
+    collected: dict[sympy.Expr, sympy.Expr] = {}
+    for term in sympy.Add.make_args(sympy.expand(residual)):
+        coefficient = _coefficient(term, variables)
+        monomial = term / coefficient
+        collected[monomial] = collected.get(monomial, sympy.S.Zero) + coefficient
+    return sympy.Add(*(_fewest(c) * m for m, c in collected.items()))
+
+
+def _fewest(coefficient: sympy.Expr) -> sympy.Expr:
+    if not coefficient.has(sympy.Add) or coefficient.has(sympy.Function):
+        return coefficient
+    candidates = [sympy.factor(coefficient)]
+    for symbol in sorted(coefficient.free_symbols, key=str):
+        try:
+            candidates.append(sympy.apart(coefficient, symbol))
+        except (sympy.PolynomialError, NotImplementedError):
+            continue
+
+    def size(expr: sympy.Expr) -> tuple[int, int]:
+        return (len(sympy.Add.make_args(sympy.expand(expr))), sympy.count_ops(expr))
+
+    return min(candidates, key=size)
 
 
 def _shorter(tidied: sympy.Expr, original: sympy.Expr) -> sympy.Expr:
