@@ -23,7 +23,7 @@ class FieldSpec:
     kinds: "parameters" (an expression of parameters and t), "expression" (of any declared
     name), "law" (an expression of the stretch delta and its rate delta'), "ends" (two of:
     coordinate, ground, input or disturbance), "coordinate", "direction", "nodes" (two circuit
-    node names), "elements" (two element names), "text".
+    node names), "text".
     """
 
     name: str
@@ -93,16 +93,3 @@ def register(cls: type[Element]) -> type[Element]:
             raise ValueError(f"element type {name!r} registered twice")
         REGISTRY[name] = cls
     return cls
-
-
-def element_types() -> dict[str, type[Element]]:
-    """The registered element kinds by every name they answer to (imports all element modules)."""
-    from modelgen.elements import (  # noqa: F401  (registration on import)
-        controlled,
-        coupling,
-        electrical,
-        magnetic,
-        mechanical,
-    )
-
-    return REGISTRY

@@ -38,11 +38,11 @@ from modelgen.laws.circuit.reduce import reduce
 from modelgen.laws.circuit.system import System, Unknown, derivatives, family, renaming
 from modelgen.laws.circuit.variables import (
     LAW_NAMES,
+    NEW_VARIABLES,
     UNITS,
-    absorb_input_rates,
-    gain_notes,
-    order_note,
-    tidied,
+    finish,
+    quantity_outputs,
+    settle_quantities,
     tree_shift,
     variables_part,
     with_node_voltages,
@@ -55,53 +55,13 @@ _UNITS = {"charge": "C", "flux linkage": "Wb", **UNITS}
 
 def coupled(spec: Spec) -> Derivation:
     electrical, mechanical = _split(spec)
-    circuit = circuit_of(spec)
     method = spec.method or "loop"
     declared_rates = {c.velocity for c in spec.coordinates if c.velocity}
     # a node's voltage v_<node> is what the node method names the rate of its flux linkage
     nodes = {n for n, e in spec.namespace.entries.items() if e.kind == "node voltage"}
     taken = (set(spec.namespace.names()) | set(RESERVED)) - declared_rates - nodes
-    notes: list[str] = []
-    part = None
-    if circuit is not None:
-        if spec.variables not in ("element", "node"):
-            refuse_in_charges(spec)
-        new_variables = spec.variables in ("element", "node")
-        tree = normal_tree(circuit, tree_shift(circuit) if new_variables else None)
-        loops = fundamental_loops(circuit, tree)
-        check_bridges(circuit, loops)
-        notes += order_notes(circuit, loops)
-        if spec.variables in ("element", "node"):
-            part = variables_part(spec, circuit, tree, loops, electrical, taken)
-        elif method == "loop":
-            part = loop_part(circuit, loops, electrical, taken)
-        else:
-            _unused_in_node_method(spec, electrical)
-            part = node_part(circuit, taken)
-            if electrical:
-                notes.append(
-                    "the node method writes the circuit in node flux linkages and "
-                    "voltages; the declared loop charge"
-                    f"{'s' if len(electrical) > 1 else ''} "
-                    f"{', '.join(c.name for c in electrical)} "
-                    f"{'are' if len(electrical) > 1 else 'is'} not used"
-                )
-        if spec.variables not in ("element", "node"):
-            part = with_node_voltages(part, circuit)
-    elif electrical:
-        raise SpecError(
-            f"coordinate '{electrical[0].name}' is electrical, but the spec has no "
-            "circuit elements",
-            electrical[0].loc,
-        )
-    for coordinate in electrical:
-        if coordinate.inertia is not None:
-            raise SpecError(
-                f"coordinate '{coordinate.name}' is a circuit coordinate: its "
-                "inertia comes from the inductors (capacitors in the node method); "
-                "leave 'inertia' out",
-                coordinate.loc,
-            )
+    part, notes = _circuit_part(spec, electrical, method, taken)
+    _no_circuit_inertia(electrical)
     mech_unknowns, mech_residuals, mech_balances = mechanical_part(
         spec, mechanical, part.armature if part else {}, taken | _names(part)
     )
@@ -112,45 +72,11 @@ def coupled(spec: Spec) -> Derivation:
     ]
     if not electrical_first:
         groups.reverse()
-    unknowns = [u for group, _ in groups for u in group]
-    residuals = [r for _, group in groups for r in group]
-    system = System(
-        tuple(unknowns),
-        tuple(residuals),
-        (),
-        frozenset(s.name for s in (*spec.inputs, *spec.disturbances)),
-        frozenset(taken | _names(part)),
-        springs=part.springs if part else (),
-        sources=part.sources if part else (),
-        notes=tuple(notes) + (part.notes if part else ()),
-    )
-    system = replace(system, outputs=_outputs(spec, part, system))
-    quantity_names = _answer_quantities(spec, part)
-    system = replace(
-        system,
-        outputs=(*system.outputs, *((f"\0{n}", part.quantities[n]) for n in quantity_names)),  # type: ignore[union-attr]
-    )
-    system = constrain(system, [e for e in spec.elements if isinstance(e, Constraint)])
-    system = reduce(system)
-    kept = tuple((n, x) for n, x in system.outputs if not n.startswith("\0"))
-    quantities = {
-        n[1:]: tuple(derivatives(x, system.dynamic(), 2))
-        for n, x in system.outputs
-        if n.startswith("\0") and n[1:] not in system.names()
-    }
-    system = replace(system, outputs=kept)
-    if spec.variables in ("element", "node"):
-        system = tidied(absorb_input_rates(system))
-        electrical_order = len([u for u in system.unknowns if u.domain == "electrical"])
-        gains = gain_notes(spec, electrical_order, lambda ideal: coupled(ideal).unknowns)
-        system = replace(system, notes=(*system.notes, *order_note(notes, system), *gains))
-    if not system.unknowns:
-        raise SpecError(
-            "the circuit stores no energy (no capacitor or inductor, or none that "
-            "is independent): every current follows algebraically from the sources, "
-            "so there is no differential equation",
-            spec.elements[0].loc,
-        )
+    system = _system(spec, part, groups, frozenset(taken | _names(part)), notes)
+    system = _reduced(spec, system)
+    system, quantities = settle_quantities(system)
+    if spec.variables in NEW_VARIABLES:
+        system = finish(spec, system, notes, lambda ideal: coupled(ideal).unknowns)
     known = _known(part, system)
     circuit_balances = [_settled(b, known) for b in (part.balances if part else ())]
     balances = (
@@ -158,20 +84,12 @@ def coupled(spec: Spec) -> Derivation:
         if electrical_first
         else [*mech_balances, *circuit_balances]
     )
-    law = (
-        f"Kirchhoff's {'voltage' if method == 'loop' else 'current'} law ({method} method)"
-        if part
-        else "Newton's second law with kinematic constraints"
-    )
-    law = LAW_NAMES.get(spec.variables, law) if part else law
-    if part and mech_unknowns:
-        law += " and Newton's second law"
     renames = dict(system.renames)
     finals = {u.name for u in system.unknowns}
     meanings = {rate: f"{position}'" for position, rate in renames.items() if rate in finals}
     return Derivation(
         _derived_spec(spec, system, mechanical),
-        law,
+        _law_name(method, part is not None, bool(mech_unknowns), spec.variables),
         tuple(u.name for u in system.unknowns),
         system.residuals,
         tuple(_renamed(b, system.renames) for b in balances),
@@ -180,6 +98,98 @@ def coupled(spec: Spec) -> Derivation:
         meanings,
         quantities,
     )
+
+
+def _system(
+    spec: Spec,
+    part: CircuitPart | None,
+    groups: list[tuple[list[Unknown], list[sympy.Expr]]],
+    taken: frozenset[str],
+    notes: list[str],
+) -> System:
+    """The circuit's and the bodies' equations in one system, in the order of ``groups``."""
+    system = System(
+        tuple(u for group, _ in groups for u in group),
+        tuple(r for _, group in groups for r in group),
+        (),
+        frozenset(s.name for s in (*spec.inputs, *spec.disturbances)),
+        taken,
+        stores=part.stores if part else (),
+        sources=part.sources if part else (),
+        notes=tuple(notes) + (part.notes if part else ()),
+    )
+    outputs = (*_outputs(spec, part, system), *quantity_outputs(spec, part))
+    return replace(system, outputs=outputs)
+
+
+def _circuit_part(
+    spec: Spec, electrical: list[Coordinate], method: str, taken: set[str]
+) -> tuple[CircuitPart | None, list[str]]:
+    """The circuit's equations by the loop or node method (None without a circuit), and notes."""
+    circuit = circuit_of(spec)
+    if circuit is None:
+        if electrical:
+            raise SpecError(
+                f"coordinate '{electrical[0].name}' is electrical, but the spec has no "
+                "circuit elements",
+                electrical[0].loc,
+            )
+        return None, []
+    new_variables = spec.variables in NEW_VARIABLES
+    if not new_variables:
+        refuse_in_charges(spec)
+    tree = normal_tree(circuit, tree_shift(circuit) if new_variables else None)
+    loops = fundamental_loops(circuit, tree)
+    check_bridges(circuit, loops)
+    notes = order_notes(circuit, loops)
+    if new_variables:
+        return variables_part(spec, circuit, tree, loops, electrical, taken), notes
+    if method == "loop":
+        return with_node_voltages(loop_part(circuit, loops, electrical, taken), circuit), notes
+    _unused_in_node_method(spec, electrical)
+    part = node_part(circuit, taken)
+    if electrical:
+        notes.append(
+            "the node method writes the circuit in node flux linkages and "
+            "voltages; the declared loop charge"
+            f"{'s' if len(electrical) > 1 else ''} "
+            f"{', '.join(c.name for c in electrical)} "
+            f"{'are' if len(electrical) > 1 else 'is'} not used"
+        )
+    return with_node_voltages(part, circuit), notes
+
+
+def _no_circuit_inertia(electrical: list[Coordinate]) -> None:
+    for coordinate in electrical:
+        if coordinate.inertia is not None:
+            raise SpecError(
+                f"coordinate '{coordinate.name}' is a circuit coordinate: its "
+                "inertia comes from the inductors (capacitors in the node method); "
+                "leave 'inertia' out",
+                coordinate.loc,
+            )
+
+
+def _reduced(spec: Spec, system: System) -> System:
+    """Constraints applied, then the reduction to independent stores; an error if none is left."""
+    system = constrain(system, [e for e in spec.elements if isinstance(e, Constraint)])
+    system = reduce(system)
+    if not system.unknowns:
+        raise SpecError(
+            "the circuit stores no energy (no capacitor or inductor, or none that "
+            "is independent): every current follows algebraically from the sources, "
+            "so there is no differential equation",
+            spec.elements[0].loc,
+        )
+    return system
+
+
+def _law_name(method: str, circuit: bool, bodies: bool, variables: str) -> str:
+    if not circuit:
+        return "Newton's second law with kinematic constraints"
+    law = f"Kirchhoff's {'voltage' if method == 'loop' else 'current'} law ({method} method)"
+    law = LAW_NAMES.get(variables, law)
+    return law + " and Newton's second law" if bodies else law
 
 
 def _split(spec: Spec) -> tuple[list[Coordinate], list[Coordinate]]:
@@ -241,23 +251,6 @@ def _outputs(
                 mapping.update(family(base, rates))
         result.append((output.name, output.expr.xreplace(mapping)))
     return tuple(result)
-
-
-MAX_ANSWER_QUANTITIES = 120  # a long ladder's answers name its states, not every element
-
-
-def _answer_quantities(spec: Spec, part: CircuitPart | None) -> list[str]:
-    """The element and node quantities an answer may name in place of the unknowns."""
-    if part is None:
-        return []
-    placeholders = [
-        n
-        for n, e in spec.namespace.entries.items()
-        if e.kind in ("element quantity", "node voltage") and n in part.quantities
-    ]
-    # an unknown the reduction eliminates (a resistor's voltage) is one too
-    chosen = sorted(placeholders)
-    return chosen if len(chosen) <= MAX_ANSWER_QUANTITIES else []
 
 
 def _known(part: CircuitPart | None, system: System) -> dict[sympy.Basic, sympy.Expr]:

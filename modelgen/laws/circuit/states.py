@@ -14,20 +14,18 @@ from __future__ import annotations
 import sympy
 
 from modelgen.elements.base import Force
-from modelgen.elements.controlled import ControlledSource, Opamp
+from modelgen.elements.controlled import Opamp
 from modelgen.elements.magnetic import Solenoid, Transformer
-from modelgen.elements.mechanical import DELTA
 from modelgen.errors import SpecError
 from modelgen.expr import symbols
 from modelgen.expr.printer import to_text
 from modelgen.laws.circuit.graph import GROUND, Branch, Circuit, Loop, Tree
-from modelgen.laws.circuit.network import Coupling, has_law, sensed_branch
+from modelgen.laws.circuit.network import Coupling, has_law
 from modelgen.laws.circuit.part import CircuitPart, free_name
-from modelgen.laws.circuit.system import Unknown, derivative
+from modelgen.laws.circuit.system import Unknown
+from modelgen.laws.circuit.tree_circuit import CURRENT, TreeCircuit
 from modelgen.laws.derivation import Balance
 
-_CHARGE = symbols.signal(DELTA, 0)
-_CURRENT = symbols.signal(DELTA, 1)
 WHAT = {
     "v": "capacitor voltage",
     "q": "capacitor charge",
@@ -40,108 +38,6 @@ DESCRIBE = {
     "capacitor charge": "charge of {}",
     "inductor current": "current through {}",
 }
-
-
-class TreeCircuit:
-    """Branch voltages and currents of a circuit in tree voltages and link currents."""
-
-    def __init__(
-        self,
-        circuit: Circuit,
-        tree: Tree,
-        loops: list[Loop],
-        couplings: list[Coupling],
-        signals: set[str],
-    ) -> None:
-        self.circuit, self.tree, self.couplings = circuit, tree, couplings
-        self.loop_of = {loop.link.index: loop for loop in loops}
-        self.cutset: dict[int, list[tuple[Branch, int]]] = {}
-        for loop in loops:
-            for branch, sign in loop.branches[1:]:
-                self.cutset.setdefault(branch.index, []).append((loop.link, sign))
-        self.symbol: dict[int, sympy.Symbol] = {}  # the unknown a branch is written in
-        self.dynamic = set(signals)
-
-    def in_tree(self, branch: Branch) -> bool:
-        return branch.index in self.tree.branches
-
-    def ddt(self, expr: sympy.Expr) -> sympy.Expr:
-        return derivative(expr, self.dynamic)
-
-    def voltage(self, branch: Branch) -> sympy.Expr:
-        if not self.in_tree(branch):
-            loop = self.loop_of[branch.index]
-            return -sympy.Add(*(s * self.voltage(b) for b, s in loop.branches[1:]))
-        letter, element = branch.letter, branch.element
-        if letter == "V":
-            return element.value  # type: ignore[attr-defined,no-any-return]
-        if letter == "N":
-            return sympy.S.Zero
-        if letter == "L":
-            return self.inductor_voltage(branch)
-        unknown = self.symbol[branch.index]
-        if has_law(branch):  # a capacitor's v = f(q), a resistor's v = R(i)
-            variable = _CHARGE if letter == "C" else _CURRENT
-            return element.law.xreplace({variable: unknown})  # type: ignore[attr-defined,no-any-return]
-        return unknown
-
-    def current(self, branch: Branch) -> sympy.Expr:
-        if self.in_tree(branch):
-            return sympy.Add(*(s * self.current(b) for b, s in self.cutset.get(branch.index, [])))
-        letter, element = branch.letter, branch.element
-        if letter == "I":
-            return element.value  # type: ignore[attr-defined,no-any-return]
-        if letter == "N":
-            return sympy.S.Zero
-        if letter == "R" and not has_law(branch):
-            return self.voltage(branch) / element.R  # type: ignore[attr-defined,no-any-return]
-        if letter == "C":
-            return element.C * self.ddt(self.voltage(branch))  # type: ignore[attr-defined,no-any-return]
-        return self.symbol[branch.index]
-
-    def inductor_voltage(self, branch: Branch, own: sympy.Expr | None = None) -> sympy.Expr:
-        """L i' plus the mutual terms M i_other' (own: the branch's own current)."""
-        current = self.current(branch) if own is None else own
-        # d(L i)/dt: L i' for a fixed inductance, plus (dL/dx) x' i for a solenoid's L(x)
-        total = self.ddt(branch.element.L * current)  # type: ignore[attr-defined]
-        for coupling in self.couplings:
-            if branch in (coupling.first, coupling.second):
-                other = coupling.second if branch is coupling.first else coupling.first
-                total += coupling.M * self.ddt(self.current(other))
-        return total  # type: ignore[no-any-return]
-
-    def between(self, a: str, b: str, what: str, where: Branch) -> sympy.Expr:
-        """e(a) - e(b): the tree voltages along the path from a to b."""
-        if self.root(a) != self.root(b):
-            raise SpecError(
-                f"{what}: nodes {a} and {b} lie in parts of the circuit that no element "
-                "joins, so the voltage between them is undefined",
-                where.element.loc,
-            )
-        return sympy.Add(*(s * self.voltage(x) for x, s in self.tree.path(a, b)))
-
-    def root(self, node: str) -> str:
-        while (step := self.tree.parent.get(node)) is not None:
-            node = step[0]
-        return node
-
-    def control(self, branch: Branch) -> sympy.Expr:
-        """The value a controlled source, op-amp output or transformer winding must take."""
-        element = branch.element
-        if isinstance(element, Opamp):  # finite gain
-            plus, minus = element.inputs
-            # the port runs ground -> out: its voltage is -e(out)
-            return -element.A * self.between(plus, minus, element.label, branch)  # type: ignore[operator,no-any-return]
-        if isinstance(element, Transformer):
-            primary, secondary = (b for b in self.circuit.branches if b.element is element)
-            if branch is secondary:
-                return element.n * self.voltage(primary)  # type: ignore[no-any-return]
-            return -element.n * self.current(secondary)  # type: ignore[no-any-return]
-        assert isinstance(element, ControlledSource)
-        if element.sensed == "voltage":
-            sensed = element.gain * self.between(*element.sense, element.label, branch)
-            return sensed  # type: ignore[no-any-return]
-        return element.gain * self.current(sensed_branch(self.circuit, branch))  # type: ignore[no-any-return]
 
 
 def element_part(
@@ -313,7 +209,7 @@ def _balance(branch: Branch, owner: str, net: TreeCircuit) -> Balance:
             f"loop of its inputs ({loop.names()}) gives e(+) - e(-) = 0"
         )
     else:
-        inertia = element.law.xreplace({_CURRENT: net.symbol[branch.index]})  # type: ignore[attr-defined]
+        inertia = element.law.xreplace({CURRENT: net.symbol[branch.index]})  # type: ignore[attr-defined]
         law = (
             f"Kirchhoff's voltage law around the loop of resistor {branch.name} "
             f"({loop.names()}): its voltage R(i) is the sum of the tree voltages around it"
