@@ -210,6 +210,8 @@ def test_schema_lists_every_element(run) -> None:
     titles = {v["title"] for v in schema["properties"]["elements"]["items"]["oneOf"]}
     assert sorted(titles) == [
         "capacitor",
+        "cccs",
+        "ccvs",
         "coulomb_friction",
         "current_source",
         "damper",
@@ -224,12 +226,18 @@ def test_schema_lists_every_element(run) -> None:
         "inerter",
         "lever",
         "motor",
+        "mutual_inductance",
+        "opamp",
         "rack_and_pinion",
         "resistor",
         "rotational_damper",
+        "solenoid",
         "spring",
         "torque",
         "torsional_spring",
+        "transformer",
+        "vccs",
+        "vcvs",
         "voltage_source",
         "weight",
     ]
