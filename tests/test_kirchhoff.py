@@ -523,7 +523,8 @@ def test_error_nonlinear_resistor_in_the_node_method() -> None:
     )
     assert error_of(text, "node") == (
         "circuit.yaml:7:5: error: resistor R1 is given by a law v = R(i), which the node method "
-        "cannot turn into a current; use method: loop"
+        "cannot turn into a current; use method: loop, or variables: node (which keeps the "
+        "law's current as an unknown)"
     )
 
 

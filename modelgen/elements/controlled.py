@@ -213,7 +213,7 @@ class Opamp(CircuitElement):
         out = Port(self.name, self.output[1], self.output[0], "O" if self.A is None else "E")
         if self.A is not None:
             return (out,)
-        return (Port(f"{self.name}_in", self.inputs[0], self.inputs[1], "N"), out)
+        return (Port(f"{self.name} inputs", self.inputs[0], self.inputs[1], "N"), out)
 
     @property
     def label(self) -> str:

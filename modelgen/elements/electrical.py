@@ -144,7 +144,8 @@ class LinearOrLawBranch(CircuitElement):
         if self.law is not None:
             raise SpecError(
                 f"{self.kind} {self.name} is given by a law {self.law_form}, which the node "
-                "method cannot turn into a current; use method: loop",
+                "method cannot turn into a current; use method: loop, or variables: node "
+                "(which keeps the law's current as an unknown)",
                 self.loc,
             )
         return self.linear_current(self.characteristic(), voltage, rate)
