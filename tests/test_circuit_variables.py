@@ -485,3 +485,17 @@ def test_error_solenoid_inductance_of_an_input() -> None:
         "circuit.yaml:10:5: error: the inductance of solenoid S1 depends on 'u'; write it in "
         "parameters and its coordinate x only"
     )
+
+
+def test_error_node_voltage_without_ground() -> None:
+    text = circuit(
+        "element",
+        "type: voltage_source, name: V1, value: u, between: [a, b]",
+        "type: resistor, name: R1, R: R, between: [a, c]",
+        "type: capacitor, name: C1, C: C, between: [c, b]",
+    )
+    text += "outputs: {y: {value: v_c, description: c}}\n"
+    assert error_of(text) == (
+        "circuit.yaml:11:3: error: output 'y' uses v_c, the voltage of node c, but that part "
+        "of the circuit has no 'ground' to measure it from; name one of its nodes 'ground'"
+    )

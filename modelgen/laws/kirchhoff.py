@@ -41,6 +41,7 @@ from modelgen.laws.circuit.variables import (
     NEW_VARIABLES,
     UNITS,
     finish,
+    unknown_quantity,
     quantity_outputs,
     settle_quantities,
     tree_shift,
@@ -249,6 +250,8 @@ def _outputs(
             if base in quantities and symbols.signal(base) not in mapping:
                 rates = derivatives(quantities[base], dynamic, 2)
                 mapping.update(family(base, rates))
+            elif base not in quantities and base not in system.names():
+                unknown_quantity(spec, output, base)
         result.append((output.name, output.expr.xreplace(mapping)))
     return tuple(result)
 

@@ -4,6 +4,7 @@ charge variables for elements it has no loop charge for."""
 
 from __future__ import annotations
 
+from collections import deque
 from dataclasses import dataclass
 
 import sympy
@@ -117,13 +118,15 @@ def node_voltages(circuit: Circuit, quantities: dict[str, sympy.Expr]) -> dict[s
     """v_<node> from the element voltages: walk from ground, e(n2) = e(n1) - v_X."""
     if GROUND not in circuit.nodes:
         return {}
+    touching: dict[str, list[Branch]] = {}
+    for branch in circuit.branches:
+        touching.setdefault(branch.n1, []).append(branch)
+        touching.setdefault(branch.n2, []).append(branch)
     voltage: dict[str, sympy.Expr] = {GROUND: sympy.S.Zero}
-    queue = [GROUND]
+    queue = deque([GROUND])
     while queue:
-        node = queue.pop(0)
-        for branch in circuit.branches:
-            if node not in (branch.n1, branch.n2):
-                continue
+        node = queue.popleft()
+        for branch in touching.get(node, []):
             across = (
                 branch.element.value  # type: ignore[attr-defined]
                 if branch.letter == "V"

@@ -115,6 +115,6 @@ class TreeCircuit:
             return -element.n * self.current(secondary)  # type: ignore[no-any-return]
         assert isinstance(element, ControlledSource)
         if element.sensed == "voltage":
-            sensed = element.gain * self.between(*element.sense, element.label, branch)
-            return sensed  # type: ignore[no-any-return]
+            a, b = element.sense
+            return element.gain * self.between(a, b, element.label, branch)  # type: ignore[no-any-return]
         return element.gain * self.current(sensed_branch(self.circuit, branch))  # type: ignore[no-any-return]

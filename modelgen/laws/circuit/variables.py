@@ -26,7 +26,7 @@ from modelgen.laws.circuit.part import CircuitPart
 from modelgen.laws.circuit.states import element_part
 from modelgen.laws.circuit.system import System, derivatives
 from modelgen.laws.circuit.voltages import node_voltage_part
-from modelgen.spec.model import Coordinate, Spec
+from modelgen.spec.model import Coordinate, Output, Spec
 
 PLACEHOLDERS = ("element quantity", "node voltage")
 NEW_VARIABLES = ("element", "node")
@@ -195,3 +195,18 @@ def finish(
     order = len([u for u in system.unknowns if u.domain == "electrical"])
     more = (*order_note(notes, system), *gain_notes(spec, order, derive))
     return replace(system, notes=(*system.notes, *more))
+
+
+def unknown_quantity(spec: Spec, output: Output, name: str) -> None:
+    """An output naming a quantity the circuit does not define (a node voltage where no ground
+    is in reach) is an error, never a silent zero."""
+    entry = spec.namespace.get(name)
+    if entry is None or entry.kind not in PLACEHOLDERS:
+        return
+    what = (
+        f"the voltage of node {name[2:]}, but that part of the circuit has no 'ground' to "
+        "measure it from; name one of its nodes 'ground'"
+        if entry.kind == "node voltage"
+        else "a quantity the circuit does not define in these variables"
+    )
+    raise SpecError(f"output '{output.name}' uses {name}, {what}", output.loc)

@@ -104,18 +104,18 @@ def node_voltage_part(
         elif letter == "L":
             name = net.symbol[branch.index].name
             inertia = net.inductor_voltage(branch)
-            forces = (
+            across = (
                 Force(name, net.node[branch.n1], f"node {branch.n1}", "node"),
                 Force(name, -net.node[branch.n2], f"node {branch.n2}", "node"),
             )
-            residuals[name] = inertia - sympy.Add(*(f.value for f in forces))
+            residuals[name] = inertia - sympy.Add(*(f.value for f in across))
             balances.append(
                 Balance(
                     name,
                     f"inductor {branch.name}",
                     f"the law of inductor {branch.name}: its voltage is the difference of its "
                     "node voltages",
-                    tuple(f for f in forces if f.value != 0),
+                    tuple(f for f in across if f.value != 0),
                     inertia,
                     "inductor voltage",
                 )
