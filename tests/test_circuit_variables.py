@@ -496,6 +496,6 @@ def test_error_node_voltage_without_ground() -> None:
     )
     text += "outputs: {y: {value: v_c, description: c}}\n"
     assert error_of(text) == (
-        "circuit.yaml:11:3: error: output 'y' uses v_c, the voltage of node c, but that part "
+        "circuit.yaml:10:11: error: output 'y' uses v_c, the voltage of node c, but that part "
         "of the circuit has no 'ground' to measure it from; name one of its nodes 'ground'"
     )

@@ -41,10 +41,10 @@ from modelgen.laws.circuit.variables import (
     NEW_VARIABLES,
     UNITS,
     finish,
-    unknown_quantity,
     quantity_outputs,
     settle_quantities,
     tree_shift,
+    unknown_quantity,
     variables_part,
     with_node_voltages,
 )
