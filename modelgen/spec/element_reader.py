@@ -47,7 +47,7 @@ class ElementReader(Reader):
                     continue
                 for node in getattr(element, spec.name, ()):
                     name = f"v_{node}"
-                    taken = name in self.declared or name in getattr(self, "output_names", ())
+                    taken = name in self.declared or name in self.output_names
                     if node == "ground" or taken or len(name) > MAX_NAME:
                         continue
                     self.declare(name, "node voltage", element.loc)

@@ -50,6 +50,7 @@ class Reader:
         self.references: dict[str, Signal] = {}
         self._parameters: tuple[int, Namespace] | None = None
         self._law_space: Namespace | None = None
+        self.output_names: set[str] = set()  # names an output takes before a node voltage may
 
     def text(self, node: YNode | None, what: str) -> str:
         if node is None or node.value is None:
