@@ -499,3 +499,17 @@ def test_error_node_voltage_without_ground() -> None:
         "circuit.yaml:10:11: error: output 'y' uses v_c, the voltage of node c, but that part "
         "of the circuit has no 'ground' to measure it from; name one of its nodes 'ground'"
     )
+
+
+def test_a_shifted_state_keeps_the_inductor_current_as_a_quantity() -> None:
+    model = from_text(circuit("element", *CUTSET) + OUT)
+    assert str(model.derivation.quantities["i_Lb"][0]) == "L1*i_s/(L1 + L2) + z"
+    assert one_answer(model, "(L1 + L2)*i_Lb' + R*i_Lb = L1*i_s'") == "correct"
+
+
+def one_answer(model, text: str) -> str:  # type: ignore[no-untyped-def]
+    from modelgen.check.checker import Checker
+    from modelgen.check.read.answers import from_options
+
+    grade = Checker(model).check(from_options({"ode": [text]}, False))
+    return grade.results[0].verdict

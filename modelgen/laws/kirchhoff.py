@@ -75,9 +75,9 @@ def coupled(spec: Spec) -> Derivation:
         groups.reverse()
     system = _system(spec, part, groups, frozenset(taken | _names(part)), notes)
     system = _reduced(spec, system)
-    system, quantities = settle_quantities(system)
     if spec.variables in NEW_VARIABLES:
         system = finish(spec, system, notes, lambda ideal: coupled(ideal).unknowns)
+    system, quantities = settle_quantities(system)
     known = _known(part, system)
     circuit_balances = [_settled(b, known) for b in (part.balances if part else ())]
     balances = (

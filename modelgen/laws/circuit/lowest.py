@@ -190,17 +190,13 @@ def _has_unknown(expr: sympy.Expr, names: set[str] | frozenset[str]) -> bool:
 def _shift(system: System, index: int, rates: dict[str, sympy.Expr]) -> System:
     unknown = system.unknowns[index]
     taken = set(system.taken) | system.names() | set(system.signals)
-    name = free_name(["z", "z1", "z2", "z3"] if "z" in taken else ["z"], taken)
-    if name in taken:
-        name = free_name([f"z_{unknown.name}"], taken)
+    name = free_name(["z", "z1", "z2", "z3", f"z_{unknown.name}"], taken)
     shift = sympy.Add(*(c * symbols.signal(u) for u, c in rates.items()))
     dynamic = (system.dynamic() - {unknown.name}) | {name}
     values = derivatives(symbols.signal(name) - shift, dynamic, 3)
     mapping = family(unknown.name, values)
-    variables = dynamic
-    residuals = list(system.residuals)
-    residuals = [tidy(r.xreplace(mapping), variables) for r in residuals]
-    outputs = tuple((n, tidy(x.xreplace(mapping), variables)) for n, x in system.outputs)
+    residuals = [tidy(r.xreplace(mapping), dynamic) for r in system.residuals]
+    outputs = tuple((n, tidy(x.xreplace(mapping), dynamic)) for n, x in system.outputs)
     unknowns = list(system.unknowns)
     definition = to_text(symbols.signal(unknown.name) + shift)
     unknowns[index] = replace(
