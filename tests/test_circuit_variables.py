@@ -513,3 +513,39 @@ def one_answer(model, text: str) -> str:  # type: ignore[no-untyped-def]
 
     grade = Checker(model).check(from_options({"ode": [text]}, False))
     return grade.results[0].verdict
+
+
+# ----- a thermal network through the same machinery ------------------------------------------
+def test_thermal_network_in_element_and_node_variables() -> None:
+    """C1 T1' = q_h - (T1 - T2)/R12 - (T1 - T_a)/R1, C2 T2' = (T1 - T2)/R12 - (T2 - T_a)/R2."""
+    element = derived("thermal_two_capacity")
+    assert equations(element) == [
+        "C1*T_Cb1' + (1/R1 + 1/R12)*T_Cb1 - T_Cb2/R12 = q_h + T_a/R1",
+        "C2*T_Cb2' + (1/R12 + 1/R2)*T_Cb2 - T_Cb1/R12 = T_a/R2",
+    ]
+    assert outputs(element) == {"y": "x2", "q_loss": "x1/R1 - T_a/R1"}
+    spec = load_spec(model_path("thermal_two_capacity"))
+    node = model_of(dataclasses.replace(spec, variables="node"))
+    assert equations(node) == [
+        "C1*T_b1' + (1/R1 + 1/R12)*T_b1 - T_b2/R12 = q_h + T_a/R1",
+        "C2*T_b2' + (1/R12 + 1/R2)*T_b2 - T_b1/R12 = T_a/R2",
+    ]
+    assert element.derivation.law == (
+        "the heat balance, Kirchhoff's current law of a thermal network (element variables: "
+        "the capacitances' temperatures)"
+    )
+    assert element.derivation.notes[0] == (
+        "the thermal network stores heat in 2 thermal capacitances: its order is 2"
+    )
+
+
+def test_error_electrical_element_in_a_thermal_network() -> None:
+    text = circuit(
+        "element",
+        "type: heat_source, name: H, value: u, between: [ground, a]",
+        "type: thermal_capacitance, name: Ct, C: C, between: [a, ground]",
+        "type: resistor, name: R1, R: R, between: [a, ground]",
+    )
+    assert error_of(text) == (
+        "circuit.yaml:7:5: error: no law combines elements of the domains electrical, thermal"
+    )

@@ -7,10 +7,18 @@ own subclasses.
 
 from __future__ import annotations
 
-from modelgen.elements import controlled, coupling, electrical, magnetic, mechanical
+from modelgen.elements import controlled, coupling, electrical, magnetic, mechanical, thermal
 from modelgen.elements.base import REGISTRY, Element
 
-__all__ = ["controlled", "coupling", "electrical", "element_types", "magnetic", "mechanical"]
+__all__ = [
+    "controlled",
+    "coupling",
+    "electrical",
+    "element_types",
+    "magnetic",
+    "mechanical",
+    "thermal",
+]
 
 
 def element_types() -> dict[str, type[Element]]:

@@ -37,15 +37,16 @@ from modelgen.laws.circuit.part import CircuitPart
 from modelgen.laws.circuit.reduce import reduce
 from modelgen.laws.circuit.system import System, Unknown, derivatives, family, renaming
 from modelgen.laws.circuit.variables import (
-    LAW_NAMES,
     NEW_VARIABLES,
     UNITS,
     finish,
+    law_name,
     quantity_outputs,
     settle_quantities,
     tree_shift,
     unknown_quantity,
     variables_part,
+    with_default_variables,
     with_node_voltages,
 )
 from modelgen.laws.derivation import Balance, Derivation
@@ -55,6 +56,7 @@ _UNITS = {"charge": "C", "flux linkage": "Wb", **UNITS}
 
 
 def coupled(spec: Spec) -> Derivation:
+    spec = with_default_variables(spec)
     electrical, mechanical = _split(spec)
     method = spec.method or "loop"
     declared_rates = {c.velocity for c in spec.coordinates if c.velocity}
@@ -90,7 +92,7 @@ def coupled(spec: Spec) -> Derivation:
     meanings = {rate: f"{position}'" for position, rate in renames.items() if rate in finals}
     return Derivation(
         _derived_spec(spec, system, mechanical),
-        _law_name(method, part is not None, bool(mech_unknowns), spec.variables),
+        _law_name(method, part is not None, bool(mech_unknowns), spec),
         tuple(u.name for u in system.unknowns),
         system.residuals,
         tuple(_renamed(b, system.renames) for b in balances),
@@ -185,11 +187,11 @@ def _reduced(spec: Spec, system: System) -> System:
     return system
 
 
-def _law_name(method: str, circuit: bool, bodies: bool, variables: str) -> str:
+def _law_name(method: str, circuit: bool, bodies: bool, spec: Spec) -> str:
     if not circuit:
         return "Newton's second law with kinematic constraints"
     law = f"Kirchhoff's {'voltage' if method == 'loop' else 'current'} law ({method} method)"
-    law = LAW_NAMES.get(variables, law)
+    law = law_name(spec.variables, spec, law)
     return law + " and Newton's second law" if bodies else law
 
 
@@ -341,6 +343,7 @@ _DOMAINS = (
     {"electrical", "coupling", "mechanical"},
     {"coupling"},
     {"coupling", "mechanical"},
+    {"thermal"},
 )
 LAWS: dict[frozenset[str], Callable[[Spec], Derivation]] = {
     frozenset(domains): coupled for domains in _DOMAINS

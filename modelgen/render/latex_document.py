@@ -26,6 +26,8 @@ _LOADS = {
     "cutset current": ("currents", "through each tree branch's cutset"),
     "loop voltage": ("voltages", "around each link's loop"),
     "inductor voltage": ("voltages", "across each inductor"),
+    "cutset heat flow": ("heat flows", "through each tree branch's cutset"),
+    "heat flow": ("heat flows", "at each node"),
 }
 _MULTIPLIES = {"A": "x", "B": "u", "E": "d", "C": "x", "D": "u", "F": "d"}
 # A math piece of a classification reason, with what follows it and belongs in the same

@@ -111,6 +111,11 @@ _DIAGRAMS = {
         "Step 2. Node voltages across each inductor",
         ("inductor", "node", "voltage"),
     ),
+    "cutset heat flow": (
+        "Step 2. Link heat flows through each tree branch's cutset (into the capacitance)",
+        ("cutset", "element", "heat flow"),
+    ),
+    "heat flow": ("Step 2. Heat flows leaving each node", ("node", "element", "heat flow")),
 }
 _LOADS = {("force",): "forces", ("torque",): "torques"}
 

@@ -40,13 +40,13 @@ class ElementReader(Reader):
     def node_voltages(self, elements: list[Element]) -> None:
         """v_<node>, the voltage of each circuit node from ground, unless the name is taken."""
         for element in elements:
-            if type(element).domain != "electrical":
+            if type(element).domain not in ("electrical", "thermal"):
                 continue
             for spec in element.fields:
                 if spec.kind != "nodes" or spec.name == "sense":
                     continue
                 for node in getattr(element, spec.name, ()):
-                    name = f"v_{node}"
+                    name = f"{getattr(type(element), 'effort', 'v')}_{node}"
                     taken = name in self.declared or name in self.output_names
                     if node == "ground" or taken or len(name) > MAX_NAME:
                         continue

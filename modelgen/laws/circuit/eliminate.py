@@ -19,6 +19,9 @@ _STORELESS = {
     "source voltage": "the source's law",
     "resistor voltage": "KCL over its cutset",
     "resistor current": "KCL",
+    "temperature difference": "the heat balance over its cutset",
+    "source heat flow": "the heat balance",
+    "node temperature": "the heat balance",
 }
 
 

@@ -17,6 +17,7 @@ from modelgen.elements.controlled import ControlledSource, Opamp, Port
 from modelgen.elements.electrical import CircuitElement
 from modelgen.elements.magnetic import Transformer
 from modelgen.errors import SpecError
+from modelgen.laws.circuit.words import ELECTRICAL, words_of
 from modelgen.spec.model import Spec
 
 GROUND = "ground"
@@ -299,14 +300,15 @@ def order_notes(circuit: Circuit, loops: list[Loop]) -> list[str]:
     """Why the circuit has the order it has: its energy stores, less one for each loop of
     capacitors (and voltage sources) and each cutset of inductors (and current sources)."""
     inductors, capacitors = len(circuit.of("L")), len(circuit.of("C"))
+    words = words_of(circuit.branches[0].element)
     notes: list[str] = []
     for loop in loops:
         if loop.link.letter == "C":
             sources = any(b.letter == "V" for b, _ in loop.branches)
             notes.append(
-                f"{_listing(b for b, _ in loop.branches)} form a loop of capacitors"
-                f"{' and voltage sources' if sources else ''}: KVL ties their voltages, "
-                "so one capacitor charge is not independent and the order drops by one"
+                f"{_listing(b for b, _ in loop.branches)} form a loop of {words['C']}s"
+                f"{' and ' + words['V'] + 's' if sources else ''}: {words['tie']} and the "
+                "order drops by one"
             )
     cutsets: dict[int, list[Branch]] = {}
     for loop in loops:
@@ -324,8 +326,10 @@ def order_notes(circuit: Circuit, loops: list[Loop]) -> list[str]:
     drops = len(notes)
     order = inductors + capacitors - drops
     head = (
-        f"the circuit stores energy in {_count(inductors, 'inductor')} and "
-        f"{_count(capacitors, 'capacitor')}"
+        f"the {words['network']} stores {words['stores']} in "
+        f"{_count(inductors, 'inductor')} and {_count(capacitors, words['C'])}"
+        if words is ELECTRICAL or inductors
+        else f"the {words['network']} stores {words['stores']} in {_count(capacitors, words['C'])}"
     )
     head += f"; {drops} of them {'is' if drops == 1 else 'are'} dependent (below)" if drops else ""
     return [f"{head}: its order is {order}", *notes]

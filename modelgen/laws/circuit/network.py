@@ -12,11 +12,12 @@ import sympy
 from modelgen.elements.controlled import ControlledSource, Opamp
 from modelgen.elements.electrical import Capacitor, Resistor
 from modelgen.elements.magnetic import MutualInductance, Solenoid, Transformer
+from modelgen.elements.thermal import Thermal
 from modelgen.errors import SpecError
 from modelgen.laws.circuit.graph import GROUND, Branch, Circuit
 from modelgen.spec.model import Spec
 
-NEW_KINDS = (ControlledSource, Opamp, Transformer, MutualInductance, Solenoid)
+NEW_KINDS = (ControlledSource, Opamp, Transformer, MutualInductance, Solenoid, Thermal)
 
 
 def refuse_in_charges(spec: Spec) -> None:

@@ -24,6 +24,7 @@ from modelgen.laws.circuit.network import Coupling, has_law
 from modelgen.laws.circuit.part import CircuitPart, free_name
 from modelgen.laws.circuit.system import Unknown
 from modelgen.laws.circuit.tree_circuit import CURRENT, TreeCircuit
+from modelgen.laws.circuit.words import effort, flow, what_of, words_of
 from modelgen.laws.derivation import Balance
 
 WHAT = {
@@ -37,6 +38,8 @@ DESCRIBE = {
     "capacitor voltage": "voltage across {}",
     "capacitor charge": "charge of {}",
     "inductor current": "current through {}",
+    "temperature": "temperature of {}",
+    "node temperature": "temperature of {} (from the ambient)",
 }
 
 
@@ -109,6 +112,7 @@ def _unknown(branch: Branch, in_tree: bool, taken: set[str]) -> tuple[Unknown, b
     law = has_law(branch)
     if letter == "C" and in_tree:
         prefix, what, stored = ("q", "capacitor charge", True) if law else ("v", WHAT["v"], True)
+        prefix = prefix if law else effort(element)
     elif letter == "C" and law:
         raise SpecError(
             f"capacitor {name} is given by a law v = f(q) and closes a loop of capacitors "
@@ -120,12 +124,14 @@ def _unknown(branch: Branch, in_tree: bool, taken: set[str]) -> tuple[Unknown, b
         prefix, what, stored = "i", WHAT["i"], True
     elif letter == "R" and (in_tree or law):
         prefix, what, stored = (
-            ("i", "resistor current", False) if law else ("v", "resistor voltage", False)
+            ("i", "resistor current", False)
+            if law
+            else (effort(element), "resistor voltage", False)
         )
     elif letter in "EO" and in_tree:
         prefix, what, stored = "v", "source voltage", False
     elif letter in "EFOV" and not in_tree:
-        prefix, what, stored = "i", "source current", False
+        prefix, what, stored = flow(element), "source current", False
     elif letter in "IF" and in_tree:
         raise SpecError(
             f"{element.label} lies on a cutset of current sources only: KCL fixes its "
@@ -148,6 +154,7 @@ def _unknown(branch: Branch, in_tree: bool, taken: set[str]) -> tuple[Unknown, b
     else:
         origin = f"{element.type_name.replace('_', ' ')} {element.name}"
     chosen = free_name([f"{prefix}_{name}", f"{prefix}_{name}_x"], taken)
+    what = what_of(element, what)
     description = DESCRIBE.get(what, f"{what} of {{}} (algebraic)").format(origin)
     return Unknown(chosen, "electrical", what, origin, element.loc, description, stored), stored
 
@@ -164,6 +171,8 @@ def _owner(branch: Branch, net: TreeCircuit, output_of: dict[str, str]) -> str |
 
 def _balance(branch: Branch, owner: str, net: TreeCircuit) -> Balance:
     element = branch.element
+    words = words_of(element)
+    kcl, flows = words["kcl"][0].upper() + words["kcl"][1:], words["flow"]
     if net.in_tree(branch):
         forces = tuple(
             Force(owner, s * net.current(link), _label(link), link.element.kind)
@@ -174,8 +183,8 @@ def _balance(branch: Branch, owner: str, net: TreeCircuit) -> Balance:
             rate = net.ddt(unknown)  # type: ignore[arg-type]
             inertia = rate if has_law(branch) else element.C * rate  # type: ignore[attr-defined]
             law = (
-                f"Kirchhoff's current law over the cutset of capacitor {branch.name}: its "
-                "current is the sum of the link currents through it"
+                f"{kcl} over the cutset of {words['C']} {branch.name}: its {flows} is the "
+                f"sum of the link {flows}s through it"
             )
         elif branch.letter == "N":
             inertia = sympy.S.Zero
@@ -186,11 +195,11 @@ def _balance(branch: Branch, owner: str, net: TreeCircuit) -> Balance:
         else:
             inertia = unknown if has_law(branch) else unknown / element.R  # type: ignore[attr-defined,operator]
             law = (
-                f"Kirchhoff's current law over the cutset of resistor {branch.name}: its "
-                "current is the sum of the link currents through it"
+                f"{kcl} over the cutset of {words['R']} {branch.name}: its {flows} is the "
+                f"sum of the link {flows}s through it"
             )
         place = f"inputs of {element.name}" if branch.letter == "N" else branch.name
-        return Balance(owner, f"cutset of {place}", law, forces, inertia, "cutset current")
+        return Balance(owner, f"cutset of {place}", law, forces, inertia, f"cutset {flows}")
     loop = net.loop_of[branch.index]
     forces = tuple(
         Force(owner, -s * net.voltage(b), _label(b), b.element.kind)
@@ -249,18 +258,20 @@ def quantities(circuit: Circuit, net: TreeCircuit) -> dict[str, sympy.Expr]:
             if name == element.name:
                 values[f"i_{name}"] = net.current(branch)
             continue
-        values[f"v_{name}"] = net.voltage(branch)
-        values[f"i_{name}"] = net.current(branch)
+        values[f"{effort(element)}_{name}"] = net.voltage(branch)
+        values[f"{flow(element)}_{name}"] = net.current(branch)
         if isinstance(element, Solenoid):
             values[f"f_{name}"] = element.force(values[f"i_{name}"])
-        if branch.letter == "C":
+        if branch.letter == "C" and flow(element) == "i":
             unknown = net.symbol.get(branch.index)
             if has_law(branch) and unknown is not None:
                 values[f"q_{name}"] = unknown
             else:
                 values[f"q_{name}"] = element.C * values[f"v_{name}"]  # type: ignore[attr-defined]
     if GROUND in circuit.nodes:
+        prefix = effort(circuit.branches[0].element)
         for node in circuit.nodes:
             if node != GROUND and net.root(node) == net.root(GROUND):
-                values.setdefault(f"v_{node}", net.between(node, GROUND, "", circuit.branches[0]))
+                value = net.between(node, GROUND, "", circuit.branches[0])
+                values.setdefault(f"{prefix}_{node}", value)
     return values

@@ -32,12 +32,15 @@ PLACEHOLDERS = ("element quantity", "node voltage")
 NEW_VARIABLES = ("element", "node")
 MAX_ANSWER_QUANTITIES = 120  # a long ladder's answers name its states, not every element
 _MARK = "\0"  # marks a quantity carried through the reduction among the outputs
+THERMAL_LAW = "the heat balance, Kirchhoff's current law of a thermal network ({})"
 LAW_NAMES = {
     "element": "Kirchhoff's current and voltage laws (element variables: capacitor voltages "
     "and inductor currents)",
     "node": "Kirchhoff's current law (node variables: node voltages and inductor currents)",
 }
 UNITS = {
+    "temperature": "K",
+    "node temperature": "K",
     "capacitor voltage": "V",
     "capacitor charge": "C",
     "inductor current": "A",
@@ -210,3 +213,20 @@ def unknown_quantity(spec: Spec, output: Output, name: str) -> None:
         else "a quantity the circuit does not define in these variables"
     )
     raise SpecError(f"output '{output.name}' uses {name}, {what}", output.loc)
+
+
+def law_name(variables: str, spec: Spec, default: str) -> str:
+    """The law in the domain's words: Kirchhoff's laws, or a thermal network's heat balance."""
+    if any(getattr(type(e), "domain", "") == "thermal" for e in spec.elements):
+        return THERMAL_LAW.format(
+            "element variables: the capacitances' temperatures"
+            if variables == "element"
+            else "node variables: the node temperatures"
+        )
+    return LAW_NAMES.get(variables, default)
+
+
+def with_default_variables(spec: Spec) -> Spec:
+    """A thermal network has no loop charges: it is written in element variables by default."""
+    thermal = any(getattr(type(e), "domain", "") == "thermal" for e in spec.elements)
+    return replace(spec, variables="element") if thermal and not spec.variables else spec

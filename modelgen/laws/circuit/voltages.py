@@ -24,6 +24,7 @@ from modelgen.laws.circuit.node_circuit import CHARGE, CURRENT, NodeCircuit
 from modelgen.laws.circuit.part import CircuitPart, free_name
 from modelgen.laws.circuit.states import DESCRIBE
 from modelgen.laws.circuit.system import Unknown
+from modelgen.laws.circuit.words import effort, flow, what_of, words_of
 from modelgen.laws.derivation import Balance
 
 
@@ -35,10 +36,12 @@ def node_voltage_part(
     taken = set(taken)
     unknowns: list[Unknown] = []
     capacitive = {n for b in circuit.branches if b.letter == "C" for n in (b.n1, b.n2)}
+    first = circuit.branches[0].element
+    words, prefix = words_of(first), effort(first)
     for node in circuit.nodes:
         if node == GROUND:
             continue
-        name = free_name([f"v_{node}", f"e_{node}"], taken)
+        name = free_name([f"{prefix}_{node}", f"e_{node}"], taken)
         taken.add(name)
         net.node[node] = symbols.signal(name)
         net.dynamic.add(name)
@@ -47,10 +50,10 @@ def node_voltage_part(
             Unknown(
                 name,
                 "electrical",
-                "node voltage",
+                what_of(first, "node voltage"),
                 f"node {node}",
                 loc,
-                f"voltage of node {node} (from ground)",
+                f"{words['effort']} of node {node} (from {'ground' if prefix == 'v' else 'the ambient'})",
                 inertial=node in capacitive,
             )
         )
@@ -83,10 +86,11 @@ def node_voltage_part(
             Balance(
                 unknown.name,
                 unknown.origin,
-                f"Kirchhoff's current law at {unknown.origin}: the currents leaving sum to zero",
+                f"{words['kcl'][0].upper() + words['kcl'][1:]} at {unknown.origin}: the "
+                f"{words['flow']}s leaving sum to zero",
                 tuple(forces),
                 sympy.S.Zero,
-                "current",
+                "current" if prefix == "v" else words["flow"],
             )
         )
     notes = []
@@ -126,8 +130,9 @@ def node_voltage_part(
                 value = branch.element.value if letter == "V" else net.control(branch)  # type: ignore[attr-defined]
                 residuals[name] = net.voltage(branch) - value
                 notes.append(
-                    f"{_label(branch)} fixes its voltage {to_text(net.voltage(branch))} = "
-                    f"{to_text(value)}; its current {name} follows from KCL"
+                    f"{_label(branch)} fixes its {words['effort']} "
+                    f"{to_text(net.voltage(branch))} = {to_text(value)}; its {words['flow']} "
+                    f"{name} follows from {'KCL' if prefix == 'v' else words['kcl']}"
                 )
             elif letter in "CR":
                 variable = CHARGE if letter == "C" else CURRENT
@@ -176,7 +181,7 @@ def _unknown(branch: Branch, taken: set[str]) -> Unknown | None:
     elif letter == "R" and has_law(branch):
         prefix, what, stored = "i", "resistor current", False
     elif letter in "VEO":
-        prefix, what, stored = "i", "source current", False
+        prefix, what, stored = flow(element), "source current", False
     elif letter == "M":
         raise SpecError(
             f"{element.label}: a motor needs 'variables: charge' (the element and node "
@@ -186,6 +191,7 @@ def _unknown(branch: Branch, taken: set[str]) -> Unknown | None:
     else:
         return None
     origin = _origin(branch)
+    what = what_of(element, what)
     chosen = free_name([f"{prefix}_{name}", f"{prefix}_{name}_x"], taken)
     description = DESCRIBE.get(what, f"{what} of {{}} (algebraic)").format(origin)
     return Unknown(chosen, "electrical", what, origin, element.loc, description, stored)
@@ -231,15 +237,16 @@ def quantities(circuit: Circuit, net: NodeCircuit) -> dict[str, sympy.Expr]:
             if name == element.name:
                 values[f"i_{name}"] = net.current(branch)
             continue
-        values[f"v_{name}"] = net.voltage(branch)
-        values[f"i_{name}"] = net.current(branch)
+        values[f"{effort(element)}_{name}"] = net.voltage(branch)
+        values[f"{flow(element)}_{name}"] = net.current(branch)
         if isinstance(element, Solenoid):
             values[f"f_{name}"] = element.force(values[f"i_{name}"])
-        if branch.letter == "C":
+        if branch.letter == "C" and flow(element) == "i":
             values[f"q_{name}"] = (
                 net.symbol[branch.index] if has_law(branch) else element.C * values[f"v_{name}"]  # type: ignore[attr-defined]
             )
+    prefix = effort(circuit.branches[0].element)
     for node, value in net.node.items():
         if node != GROUND:
-            values.setdefault(f"v_{node}", value)
+            values.setdefault(f"{prefix}_{node}", value)
     return values
