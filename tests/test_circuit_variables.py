@@ -549,3 +549,44 @@ def test_error_electrical_element_in_a_thermal_network() -> None:
     assert error_of(text) == (
         "circuit.yaml:7:5: error: no law combines elements of the domains electrical, thermal"
     )
+
+
+# ----- a fluid (liquid-level) network --------------------------------------------------------
+def test_two_tanks_with_orifices() -> None:
+    """A1 h1' = q_in - a1 sqrt(2 g (h1 - h2)), A2 h2' = a1 sqrt(2 g (h1 - h2)) - a2 sqrt(2 g h2)."""
+    model = derived("two_tank")
+    assert equations(model) == [
+        "A1*h_T1' + a1*sqrt(g)*sqrt(2)*sqrt(h_T1 - h_T2) = q_in",
+        "A2*h_T2' - a1*sqrt(g)*sqrt(2)*sqrt(h_T1 - h_T2) + a2*sqrt(g)*sqrt(2)*sqrt(h_T2) = 0",
+    ]
+    assert model.derivation.notes[0] == "the fluid network stores liquid in 2 tanks: its order is 2"
+
+
+def test_two_tanks_linearized_at_an_operating_level() -> None:
+    """d/dh1 of -(a1 sqrt(2 g)/A1) sqrt(h1 - h2) at h1 - h2 = 1 is -a1 sqrt(2 g)/(2 A1)."""
+    from modelgen.analysis.linearize import linearize
+
+    result = linearize(derived("two_tank"), ["h_T1=2", "h_T2=1", "q_in=1"])
+    a1, a2, big1, big2, g = (symbols.parameter(n) for n in ("a1", "a2", "A1", "A2", "g"))
+    k = sympy.sqrt(2 * g)
+    expected = sympy.Matrix(
+        [
+            [-a1 * k / (2 * big1), a1 * k / (2 * big1)],
+            [a1 * k / (2 * big2), -(a1 + a2) * k / (2 * big2)],
+        ]
+    )
+    assert sympy.simplify(sympy.Matrix(result.matrices["A"]) - expected) == sympy.zeros(2, 2)
+
+
+def test_fluid_network_with_inertance_and_laminar_resistance() -> None:
+    """A head drives a long pipe into a drained tank: A h' = q - h/R2, I q' = h_s - R q - h."""
+    text = (
+        "name: f\ndomain: fluid\nparameters: {A: a, I: i, R: r, R2: r}\ninputs: {h_s: h}\n"
+        "elements:\n"
+        "  - {type: pressure_source, name: S, value: h_s, between: [s, ground]}\n"
+        "  - {type: inertance, name: P, I: I, between: [s, m]}\n"
+        "  - {type: laminar_resistance, name: Rp, R: R, between: [m, t]}\n"
+        "  - {type: tank, name: T, A: A, between: [t, ground]}\n"
+        "  - {type: laminar_resistance, name: Ro, R: R2, between: [t, ground]}\n"
+    )
+    assert equations(from_text(text)) == ["A*h_T' + h_T/R2 - q_P = 0", "I*q_P' + R*q_P + h_T = h_s"]

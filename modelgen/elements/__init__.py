@@ -7,7 +7,15 @@ own subclasses.
 
 from __future__ import annotations
 
-from modelgen.elements import controlled, coupling, electrical, magnetic, mechanical, thermal
+from modelgen.elements import (
+    controlled,
+    coupling,
+    electrical,
+    fluid,
+    magnetic,
+    mechanical,
+    thermal,
+)
 from modelgen.elements.base import REGISTRY, Element
 
 __all__ = [
@@ -15,6 +23,7 @@ __all__ = [
     "coupling",
     "electrical",
     "element_types",
+    "fluid",
     "magnetic",
     "mechanical",
     "thermal",

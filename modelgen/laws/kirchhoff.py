@@ -344,6 +344,7 @@ _DOMAINS = (
     {"coupling"},
     {"coupling", "mechanical"},
     {"thermal"},
+    {"fluid"},
 )
 LAWS: dict[frozenset[str], Callable[[Spec], Derivation]] = {
     frozenset(domains): coupled for domains in _DOMAINS

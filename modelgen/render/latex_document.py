@@ -28,6 +28,8 @@ _LOADS = {
     "inductor voltage": ("voltages", "across each inductor"),
     "cutset heat flow": ("heat flows", "through each tree branch's cutset"),
     "heat flow": ("heat flows", "at each node"),
+    "cutset flow": ("flows", "through each tree branch's cutset"),
+    "flow": ("flows", "at each node"),
 }
 _MULTIPLIES = {"A": "x", "B": "u", "E": "d", "C": "x", "D": "u", "F": "d"}
 # A math piece of a classification reason, with what follows it and belongs in the same

@@ -116,6 +116,11 @@ _DIAGRAMS = {
         ("cutset", "element", "heat flow"),
     ),
     "heat flow": ("Step 2. Heat flows leaving each node", ("node", "element", "heat flow")),
+    "cutset flow": (
+        "Step 2. Link flows through each tree branch's cutset (into the tank)",
+        ("cutset", "element", "flow"),
+    ),
+    "flow": ("Step 2. Flows leaving each node", ("node", "element", "flow")),
 }
 _LOADS = {("force",): "forces", ("torque",): "torques"}
 

@@ -40,7 +40,7 @@ class ElementReader(Reader):
     def node_voltages(self, elements: list[Element]) -> None:
         """v_<node>, the voltage of each circuit node from ground, unless the name is taken."""
         for element in elements:
-            if type(element).domain not in ("electrical", "thermal"):
+            if type(element).domain not in ("electrical", "thermal", "fluid"):
                 continue
             for spec in element.fields:
                 if spec.kind != "nodes" or spec.name == "sense":

@@ -27,7 +27,7 @@ TOP_LEVEL: tuple[Key, ...] = (
         "domain",
         "choice",
         "the physical domain",
-        ("translational", "rotational", "electrical", "thermal", "mixed", "generic"),
+        ("translational", "rotational", "electrical", "fluid", "thermal", "mixed", "generic"),
         "translational",
     ),
     Key("objective", "text", "what behaviour the model must predict (Lecture 2 §10, step 1)"),

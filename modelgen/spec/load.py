@@ -115,7 +115,7 @@ class SpecLoader(ElementReader):
         if (
             not coordinates
             and not self.errors.errors
-            and not any(type(e).domain in ("electrical", "thermal") for e in elements)
+            and not any(type(e).domain in ("electrical", "thermal", "fluid") for e in elements)
         ):
             self.errors.add(
                 "the spec declares no coordinates; add a 'coordinates' section", root.loc

@@ -13,8 +13,10 @@ from modelgen.expr.namespace import Namespace
 if TYPE_CHECKING:
     from modelgen.elements.base import Element
 
-DOMAINS = ("translational", "rotational", "electrical", "thermal", "mixed", "generic")
-Domain = Literal["translational", "rotational", "electrical", "thermal", "mixed", "generic"]
+DOMAINS = ("translational", "rotational", "electrical", "fluid", "thermal", "mixed", "generic")
+Domain = Literal[
+    "translational", "rotational", "electrical", "fluid", "thermal", "mixed", "generic"
+]
 # The roles of the lecture's Table 1 a declared name plays.
 Role = Literal["parameter", "input", "disturbance", "reference", "coordinate"]
 ROLES = ("parameter", "input", "disturbance", "reference", "coordinate", "output")

@@ -22,6 +22,9 @@ _STORELESS = {
     "temperature difference": "the heat balance over its cutset",
     "source heat flow": "the heat balance",
     "node temperature": "the heat balance",
+    "head difference": "continuity over its cutset",
+    "source flow": "continuity",
+    "node head": "continuity",
 }
 
 

@@ -327,7 +327,7 @@ def order_notes(circuit: Circuit, loops: list[Loop]) -> list[str]:
     order = inductors + capacitors - drops
     head = (
         f"the {words['network']} stores {words['stores']} in "
-        f"{_count(inductors, 'inductor')} and {_count(capacitors, words['C'])}"
+        f"{_count(inductors, words['L'])} and {_count(capacitors, words['C'])}"
         if words is ELECTRICAL or inductors
         else f"the {words['network']} stores {words['stores']} in {_count(capacitors, words['C'])}"
     )

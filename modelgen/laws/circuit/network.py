@@ -11,13 +11,14 @@ import sympy
 
 from modelgen.elements.controlled import ControlledSource, Opamp
 from modelgen.elements.electrical import Capacitor, Resistor
+from modelgen.elements.fluid import Fluid, Orifice
 from modelgen.elements.magnetic import MutualInductance, Solenoid, Transformer
 from modelgen.elements.thermal import Thermal
 from modelgen.errors import SpecError
 from modelgen.laws.circuit.graph import GROUND, Branch, Circuit
 from modelgen.spec.model import Spec
 
-NEW_KINDS = (ControlledSource, Opamp, Transformer, MutualInductance, Solenoid, Thermal)
+NEW_KINDS = (ControlledSource, Opamp, Transformer, MutualInductance, Solenoid, Thermal, Fluid)
 
 
 def refuse_in_charges(spec: Spec) -> None:
@@ -34,6 +35,8 @@ def refuse_in_charges(spec: Spec) -> None:
 
 def has_law(branch: Branch) -> bool:
     element = branch.element
+    if isinstance(element, Orifice):
+        return False  # its law gives the flow from the head: a conductance, read directly
     return isinstance(element, (Resistor, Capacitor)) and element.law is not None
 
 

@@ -7,6 +7,7 @@ from __future__ import annotations
 import sympy
 
 from modelgen.elements.controlled import ControlledSource, Opamp
+from modelgen.elements.fluid import Orifice
 from modelgen.elements.magnetic import Transformer
 from modelgen.elements.pathway import DELTA
 from modelgen.errors import SpecError
@@ -41,6 +42,8 @@ class NodeCircuit:
         letter, element = branch.letter, branch.element
         if branch.index in self.symbol and letter != "C":
             return self.symbol[branch.index]
+        if isinstance(element, Orifice):
+            return element.flow_of(self.voltage(branch))
         if letter == "R":
             return self.voltage(branch) / element.R  # type: ignore[attr-defined,no-any-return]
         if letter == "C":

@@ -15,6 +15,7 @@ import sympy
 
 from modelgen.elements.base import Force
 from modelgen.elements.controlled import Opamp
+from modelgen.elements.fluid import Orifice
 from modelgen.elements.magnetic import Solenoid, Transformer
 from modelgen.errors import SpecError
 from modelgen.expr import symbols
@@ -39,6 +40,9 @@ DESCRIBE = {
     "capacitor charge": "charge of {}",
     "inductor current": "current through {}",
     "temperature": "temperature of {}",
+    "level": "level in {}",
+    "pipe flow": "flow through {}",
+    "node head": "head at {} (from the open surface)",
     "node temperature": "temperature of {} (from the ambient)",
 }
 
@@ -84,7 +88,7 @@ def element_part(
         equation[owner] = balance.inertia_term - sympy.Add(*(f.value for f in balance.forces))
         balances.append(balance)
     # capacitor voltages first, then inductor currents, as textbooks list them
-    states.sort(key=lambda u: u.what == WHAT["i"])
+    states.sort(key=lambda u: u.what in (WHAT["i"], "pipe flow"))
     unknowns = [*states, *algebraic]
     missing = [u for u in unknowns if u.name not in equation]
     if missing:
@@ -121,7 +125,13 @@ def _unknown(branch: Branch, in_tree: bool, taken: set[str]) -> tuple[Unknown, b
             element.loc,
         )
     elif letter == "L" and not in_tree:
-        prefix, what, stored = "i", WHAT["i"], True
+        prefix, what, stored = flow(element), WHAT["i"], True
+    elif letter == "R" and in_tree and isinstance(element, Orifice):
+        raise SpecError(
+            f"orifice {name} is the only path to its node: give the node a tank (or a "
+            "source) so that its head is a state",
+            element.loc,
+        )
     elif letter == "R" and (in_tree or law):
         prefix, what, stored = (
             ("i", "resistor current", False)

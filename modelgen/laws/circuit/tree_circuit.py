@@ -6,6 +6,7 @@ from __future__ import annotations
 import sympy
 
 from modelgen.elements.controlled import ControlledSource, Opamp
+from modelgen.elements.fluid import Orifice
 from modelgen.elements.magnetic import Transformer
 from modelgen.elements.pathway import DELTA
 from modelgen.errors import SpecError
@@ -69,6 +70,8 @@ class TreeCircuit:
             return element.value  # type: ignore[attr-defined,no-any-return]
         if letter == "N":
             return sympy.S.Zero
+        if isinstance(element, Orifice):
+            return element.flow_of(self.voltage(branch))
         if letter == "R" and not has_law(branch):
             return self.voltage(branch) / element.R  # type: ignore[attr-defined,no-any-return]
         if letter == "C":

@@ -10,6 +10,7 @@ from dataclasses import replace
 import sympy
 
 from modelgen.elements.controlled import Opamp
+from modelgen.elements.fluid import Orifice
 from modelgen.elements.magnetic import Transformer
 from modelgen.errors import SpecError
 from modelgen.expr.printer import to_text
@@ -39,6 +40,9 @@ LAW_NAMES = {
     "node": "Kirchhoff's current law (node variables: node voltages and inductor currents)",
 }
 UNITS = {
+    "level": "m",
+    "pipe flow": "m^3/s",
+    "node head": "m",
     "temperature": "K",
     "node temperature": "K",
     "capacitor voltage": "V",
@@ -54,6 +58,7 @@ def tree_shift(circuit: Circuit) -> dict[int, float]:
     capacitors (a capacitor across it keeps its state)."""
     shift = {b.index: -0.5 for b in circuit.of("R") if has_law(b)}
     shift.update({b.index: 1.5 for b in circuit.of("E") if isinstance(b.element, Transformer)})
+    shift.update({b.index: 2.5 for b in circuit.of("R") if isinstance(b.element, Orifice)})
     return shift
 
 
@@ -217,6 +222,17 @@ def unknown_quantity(spec: Spec, output: Output, name: str) -> None:
 
 def law_name(variables: str, spec: Spec, default: str) -> str:
     """The law in the domain's words: Kirchhoff's laws, or a thermal network's heat balance."""
+    if any(getattr(type(e), "domain", "") == "fluid" for e in spec.elements):
+        return (
+            "continuity (the volume balance) and the head differences, Kirchhoff's laws of a "
+            "fluid network ("
+            + (
+                "element variables: the tank levels and pipe flows"
+                if variables == "element"
+                else "node variables: the node heads and pipe flows"
+            )
+            + ")"
+        )
     if any(getattr(type(e), "domain", "") == "thermal" for e in spec.elements):
         return THERMAL_LAW.format(
             "element variables: the capacitances' temperatures"
@@ -228,5 +244,5 @@ def law_name(variables: str, spec: Spec, default: str) -> str:
 
 def with_default_variables(spec: Spec) -> Spec:
     """A thermal network has no loop charges: it is written in element variables by default."""
-    thermal = any(getattr(type(e), "domain", "") == "thermal" for e in spec.elements)
+    thermal = any(getattr(type(e), "domain", "") in ("thermal", "fluid") for e in spec.elements)
     return replace(spec, variables="element") if thermal and not spec.variables else spec

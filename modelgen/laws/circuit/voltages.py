@@ -53,7 +53,7 @@ def node_voltage_part(
                 what_of(first, "node voltage"),
                 f"node {node}",
                 loc,
-                f"{words['effort']} of node {node} (from {'ground' if prefix == 'v' else 'the ambient'})",
+                f"{words['effort']} of node {node} (from {_REFERENCE.get(prefix, 'ground')})",
                 inertial=node in capacitive,
             )
         )
@@ -175,7 +175,7 @@ def node_voltage_part(
 def _unknown(branch: Branch, taken: set[str]) -> Unknown | None:
     letter, element, name = branch.letter, branch.element, branch.name
     if letter == "L":
-        prefix, what, stored = "i", "inductor current", True
+        prefix, what, stored = flow(element), "inductor current", True
     elif letter == "C" and has_law(branch):
         prefix, what, stored = "q", "capacitor charge", True
     elif letter == "R" and has_law(branch):
@@ -195,6 +195,9 @@ def _unknown(branch: Branch, taken: set[str]) -> Unknown | None:
     chosen = free_name([f"{prefix}_{name}", f"{prefix}_{name}_x"], taken)
     description = DESCRIBE.get(what, f"{what} of {{}} (algebraic)").format(origin)
     return Unknown(chosen, "electrical", what, origin, element.loc, description, stored)
+
+
+_REFERENCE = {"T": "the ambient", "h": "the open surface"}
 
 
 def _origin(branch: Branch) -> str:

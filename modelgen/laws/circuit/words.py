@@ -53,6 +53,29 @@ def words_of(element: Any) -> dict[str, str]:
     return WORDS.get(getattr(type(element), "domain", "electrical"), ELECTRICAL)
 
 
+WORDS["fluid"] = {
+    "network": "fluid network",
+    "stores": "liquid",
+    "C": "tank",
+    "R": "resistance",
+    "L": "inertance",
+    "V": "pressure source",
+    "I": "flow source",
+    "effort": "head",
+    "flow": "flow",
+    "kcl": "the volume balance (continuity)",
+    "kvl": "the head differences",
+    "tie": "their levels are tied, so one stored volume is not independent",
+}
+FLUID_WHAT = {
+    "capacitor voltage": "level",
+    "inductor current": "pipe flow",
+    "resistor voltage": "head difference",
+    "source current": "source flow",
+    "source voltage": "source head",
+    "node voltage": "node head",
+}
+
 # What an unknown is, in the thermal domain's words (the electrical ones are the keys).
 THERMAL_WHAT = {
     "capacitor voltage": "temperature",
@@ -64,6 +87,6 @@ THERMAL_WHAT = {
 
 
 def what_of(element: Any, what: str) -> str:
-    if getattr(type(element), "domain", "electrical") == "thermal":
-        return THERMAL_WHAT.get(what, what)
-    return what
+    domain = getattr(type(element), "domain", "electrical")
+    table = {"thermal": THERMAL_WHAT, "fluid": FLUID_WHAT}.get(domain, {})
+    return table.get(what, what)
