@@ -34,6 +34,8 @@ from modelgen.errors import Location, SpecError
 from modelgen.expr import symbols
 from modelgen.expr.printer import to_display
 
+# The classes below narrow their bases' fields, quantities and exclusive tuples, which mypy
+# infers as fixed-length: hence the assignment ignores.
 FLUID_NODES = FieldSpec(
     "between",
     "nodes",
@@ -55,7 +57,7 @@ class Fluid:
 @dataclass(frozen=True)
 class Tank(Fluid, Capacitor):
     kind = "tank"
-    quantities = ("h", "q")
+    quantities = ("h", "q")  # type: ignore[assignment]
     summary = "tank A h' = q (cross-section A, or a capacitance C); quantities h_X, q_X"
     fields = (
         NAME,
@@ -90,14 +92,18 @@ class LaminarResistance(Fluid, Resistor):
     kind = "laminar_resistance"
     quantities = ("h", "q")
     summary = "laminar flow resistance q = h/R; quantities h_X, q_X"
-    fields = (NAME, FLUID_NODES, FieldSpec("R", "parameters", "resistance (s/m^2)", example="R"))
+    fields = (  # type: ignore[assignment]
+        NAME,
+        FLUID_NODES,
+        FieldSpec("R", "parameters", "resistance (s/m^2)", example="R"),
+    )
     example: ClassVar[dict[str, Any]] = {
         "type": "laminar_resistance",
         "name": "R1",
         "R": "R",
         "between": ["a", "ground"],
     }
-    exclusive = ()
+    exclusive = ()  # type: ignore[assignment]
 
     @property
     def label(self) -> str:
@@ -113,7 +119,7 @@ class Orifice(Fluid, Resistor):
         "orifice q = a sqrt(2 g h) (Torricelli), or a law q(delta) in the head difference "
         "delta; quantities h_X, q_X"
     )
-    fields = (
+    fields = (  # type: ignore[assignment]
         NAME,
         FLUID_NODES,
         FieldSpec(

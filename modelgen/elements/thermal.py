@@ -25,6 +25,8 @@ from modelgen.elements.electrical import (
 )
 from modelgen.expr.printer import to_display
 
+# The classes below narrow their bases' fields, quantities and exclusive tuples, which mypy
+# infers as fixed-length: hence the assignment ignores.
 THERMAL_NODES = FieldSpec(
     "between",
     "nodes",
@@ -46,16 +48,20 @@ class Thermal:
 @dataclass(frozen=True)
 class ThermalCapacitance(Thermal, Capacitor):
     kind = "thermal_capacitance"
-    quantities = ("T", "q")
+    quantities = ("T", "q")  # type: ignore[assignment]
     summary = "thermal capacitance C T' = q (heat capacity m c); quantities T_X, q_X"
-    fields = (NAME, THERMAL_NODES, FieldSpec("C", "parameters", "heat capacity (J/K)", example="C"))
+    fields = (  # type: ignore[assignment]
+        NAME,
+        THERMAL_NODES,
+        FieldSpec("C", "parameters", "heat capacity (J/K)", example="C"),
+    )
     example: ClassVar[dict[str, Any]] = {
         "type": "thermal_capacitance",
         "name": "C1",
         "C": "C",
         "between": ["a", "ground"],
     }
-    exclusive = ()
+    exclusive = ()  # type: ignore[assignment]
 
     @property
     def label(self) -> str:
@@ -70,7 +76,7 @@ class ThermalResistance(Thermal, Resistor):
     summary = (
         "thermal resistance q = T/R (conduction L/(k A) or convection 1/(h A)); quantities T_X, q_X"
     )
-    fields = (
+    fields = (  # type: ignore[assignment]
         NAME,
         THERMAL_NODES,
         FieldSpec("R", "parameters", "thermal resistance (K/W)", example="R"),
@@ -81,7 +87,7 @@ class ThermalResistance(Thermal, Resistor):
         "R": "R",
         "between": ["a", "b"],
     }
-    exclusive = ()
+    exclusive = ()  # type: ignore[assignment]
 
     @property
     def label(self) -> str:
