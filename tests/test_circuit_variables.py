@@ -590,3 +590,18 @@ def test_fluid_network_with_inertance_and_laminar_resistance() -> None:
         "  - {type: laminar_resistance, name: Ro, R: R2, between: [t, ground]}\n"
     )
     assert equations(from_text(text)) == ["A*h_T' + h_T/R2 - q_P = 0", "I*q_P' + R*q_P + h_T = h_s"]
+
+
+def test_error_a_dimensionally_meaningless_analogue() -> None:
+    """The pendulum's m g l sin(theta): sin needs a dimensionless argument, and the translational
+    twin of the angle is a displacement in metres."""
+    from modelgen.analysis.analogy.analogue import analog
+    from modelgen.analysis.analogy.table import AnalogyError
+
+    with pytest.raises(AnalogyError) as caught:
+        analog(derived("pendulum"), "translational")
+    assert caught.value.message == (
+        "the term -g*l*m*sin(theta) has no translational analogue: sin(theta) needs a "
+        "dimensionless argument, and the angle (rad) becomes a displacement (m); Table 3 maps "
+        "linear elements, so the analogue would be dimensionally meaningless"
+    )

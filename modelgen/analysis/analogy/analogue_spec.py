@@ -24,6 +24,7 @@ from modelgen.analysis.model import Model
 from modelgen.analysis.units.dimension import UnitError, parse_unit
 from modelgen.elements.base import Element
 from modelgen.expr import symbols
+from modelgen.expr.printer import to_text
 from modelgen.spec.model import Domain, Signal
 from modelgen.spec.writer import Entry, Fields, SpecDocument, fields
 
@@ -54,6 +55,7 @@ def analogue_document(
         if chosen:
             what = ROLES[kind][target][2]
             assumptions.append(f"linear, constant {what}: " + ", ".join(chosen))
+    _check_dimensionless(model, source, target)
     coordinates: tuple[Entry, ...]
     elements: tuple[Fields, ...] | None = None
     equations: tuple[str, ...] | None = None
@@ -91,6 +93,30 @@ def analogue_document(
         equations=equations,
         outputs=_outputs(model, mapping),
     )
+
+
+def _check_dimensionless(model: Model, source: str, target: str) -> None:
+    """An angle is dimensionless (rad), its analogues are not (m, C): a function of it, such as
+    the pendulum's m g l sin(theta), has no meaningful analogue, so it is refused with why."""
+    if source != "rotational" or target == "rotational":
+        return
+    angles = {symbols.signal(c.name) for c in model.spec.coordinates}
+    for element in model.spec.elements:
+        for field in type(element).fields:
+            value = getattr(element, field.name, None)
+            if field.kind not in ("expression", "law") or not isinstance(value, sympy.Expr):
+                continue
+            for function in sorted(value.atoms(sympy.Function), key=str):
+                if any(arg.free_symbols & angles for arg in function.args):
+                    angle = COORDINATE[source]
+                    twin = COORDINATE[target]
+                    raise AnalogyError(
+                        f"the term {to_text(value)} has no {target} analogue: "
+                        f"{to_text(function)} needs a dimensionless argument, and the "
+                        f"{angle[3]} ({angle[2]}) becomes a {twin[3]} ({twin[2]}); Table 3 maps "
+                        "linear elements, so the analogue would be dimensionally meaningless",
+                        element.loc,
+                    )
 
 
 def _parameters(
