@@ -27,12 +27,12 @@ from modelgen.laws.circuit.graph import (
     circuit_of,
     fundamental_loops,
     normal_tree,
-    order_notes,
 )
 from modelgen.laws.circuit.loops import loop_part
 from modelgen.laws.circuit.mech import constrain, mechanical_part
 from modelgen.laws.circuit.network import refuse_in_charges
 from modelgen.laws.circuit.nodes import node_part
+from modelgen.laws.circuit.order import order_notes
 from modelgen.laws.circuit.part import CircuitPart
 from modelgen.laws.circuit.reduce import reduce
 from modelgen.laws.circuit.system import System, Unknown, derivatives, family, renaming
