@@ -113,7 +113,7 @@ BUNDLED = {
     # L i' + (dL/dx) x' i = v - R i divided by L(x).
     "solenoid": [
         "m*x'' + b*x' + k*x + (L0/(2*a))*(i_L1^2/(x/a + 1)^2) = 0",
-        "i_L1' - (x'*i_L1/(x + a)) + (R/L0)*i_L1 + (R/(L0*a))*(x*i_L1) - (x*v)/(L0*a) = v/L0",
+        "i_L1' - (x'*i_L1/(x + a)) + (R/L0)*i_L1 + (R/(L0*a))*i_L1*x - v*x/(L0*a) = v/L0",
     ],
 }
 

@@ -209,6 +209,9 @@ def test_schema_lists_every_element(run) -> None:
     schema = json.loads(result.stdout)
     titles = {v["title"] for v in schema["properties"]["elements"]["items"]["oneOf"]}
     assert sorted(titles) == [
+        "angle_damper",
+        "angle_spring",
+        "body_torque",
         "capacitor",
         "cccs",
         "ccvs",
@@ -233,6 +236,9 @@ def test_schema_lists_every_element(run) -> None:
         "mutual_inductance",
         "opamp",
         "orifice",
+        "point_damper",
+        "point_force",
+        "point_spring",
         "pressure_source",
         "pump",
         "rack_and_pinion",

@@ -14,6 +14,7 @@ from modelgen.elements import (
     fluid,
     magnetic,
     mechanical,
+    planar,
     thermal,
 )
 from modelgen.elements.base import REGISTRY, Element
@@ -26,6 +27,7 @@ __all__ = [
     "fluid",
     "magnetic",
     "mechanical",
+    "planar",
     "thermal",
 ]
 

@@ -99,7 +99,7 @@ def coupled(spec: Spec) -> Derivation:
         system.outputs,
         system.notes,
         meanings,
-        quantities,
+        quantities=quantities,
     )
 
 

@@ -96,6 +96,16 @@ class SpecLoader(ElementReader):
         disturbances = self.signals(top.get("disturbances"), "disturbances")
         references = self.signals(top.get("reference"), "reference")
         coordinates = self.coordinates(top.get("coordinates"), domain)
+        bodies = self.bodies(top.get("bodies"), coordinates)
+        gravity = self.gravity(top.get("gravity"))
+        if gravity is not None and not bodies and "bodies" not in top:
+            self.errors.add(
+                "'gravity' belongs to a planar spec (one with 'bodies'); in a 1-D spec "
+                "use a weight element",
+                top["gravity"].loc,
+            )
+        if bodies:
+            self.planar_coordinates(coordinates, top.get("coordinates"))
         outputs_node = top.get("outputs")
         # an output may take a name a node voltage v_<node> would have had
         self.output_names = (
@@ -105,6 +115,8 @@ class SpecLoader(ElementReader):
         )
         elements = self.elements(top.get("elements"), coordinates)
         equations = self.equations(top.get("equations"))
+        if bodies and equations:
+            self.errors.add("give either bodies or equations, not both", top["equations"].loc)
         if elements and equations:
             self.errors.add("give either elements or equations, not both", top["equations"].loc)
         outputs = self.outputs(top.get("outputs"), coordinates)
@@ -154,6 +166,8 @@ class SpecLoader(ElementReader):
             method=method,
             variables=variables,
             mistakes=mistakes,
+            bodies=bodies,
+            gravity=gravity,
             namespace=self.namespace,
         )
 
@@ -304,6 +318,18 @@ class SpecLoader(ElementReader):
                 )
             )
         return tuple(result)
+
+    def planar_coordinates(self, coordinates: tuple[Coordinate, ...], node: YNode | None) -> None:
+        """In a planar spec the bodies carry the inertia, not the coordinates."""
+        assert node is not None
+        for coordinate in coordinates:
+            entry = node.value[coordinate.name] if isinstance(node.value, dict) else None
+            if entry is not None and isinstance(entry.value, dict) and "inertia" in entry.value:
+                self.errors.add(
+                    f"coordinate '{coordinate.name}' has an inertia, but in a spec with "
+                    "'bodies' the bodies carry mass and inertia: move it to a body",
+                    entry.value["inertia"].loc,
+                )
 
     # ----- equations, outputs, states -------------------------------------------------------
     def equations(self, node: YNode | None) -> tuple[GivenEquation, ...]:
