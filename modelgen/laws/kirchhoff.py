@@ -18,6 +18,7 @@ import sympy
 
 from modelgen.elements.coupling import Constraint, DcMotor
 from modelgen.elements.electrical import CircuitElement
+from modelgen.elements.magnetic import Solenoid
 from modelgen.errors import SpecError
 from modelgen.expr import symbols
 from modelgen.expr.namespace import RESERVED, Namespace, signal_entry
@@ -26,25 +27,42 @@ from modelgen.laws.circuit.graph import (
     circuit_of,
     fundamental_loops,
     normal_tree,
-    order_notes,
 )
 from modelgen.laws.circuit.loops import loop_part
 from modelgen.laws.circuit.mech import constrain, mechanical_part
+from modelgen.laws.circuit.network import refuse_in_charges
 from modelgen.laws.circuit.nodes import node_part
+from modelgen.laws.circuit.order import order_notes
 from modelgen.laws.circuit.part import CircuitPart
 from modelgen.laws.circuit.reduce import reduce
 from modelgen.laws.circuit.system import System, Unknown, derivatives, family, renaming
+from modelgen.laws.circuit.variables import (
+    NEW_VARIABLES,
+    UNITS,
+    finish,
+    law_name,
+    quantity_outputs,
+    settle_quantities,
+    tree_shift,
+    unknown_quantity,
+    variables_part,
+    with_default_variables,
+    with_node_voltages,
+)
 from modelgen.laws.derivation import Balance, Derivation
 from modelgen.spec.model import Coordinate, Spec
 
-_UNITS = {"charge": "C", "flux linkage": "Wb"}
+_UNITS = {"charge": "C", "flux linkage": "Wb", **UNITS}
 
 
 def coupled(spec: Spec) -> Derivation:
+    spec = with_default_variables(spec)
     electrical, mechanical = _split(spec)
     method = spec.method or "loop"
     declared_rates = {c.velocity for c in spec.coordinates if c.velocity}
-    taken = (set(spec.namespace.names()) | set(RESERVED)) - declared_rates
+    # a node's voltage v_<node> is what the node method names the rate of its flux linkage
+    nodes = {n for n, e in spec.namespace.entries.items() if e.kind == "node voltage"}
+    taken = (set(spec.namespace.names()) | set(RESERVED)) - declared_rates - nodes
     part, notes = _circuit_part(spec, electrical, method, taken)
     _no_circuit_inertia(electrical)
     mech_unknowns, mech_residuals, mech_balances = mechanical_part(
@@ -59,6 +77,9 @@ def coupled(spec: Spec) -> Derivation:
         groups.reverse()
     system = _system(spec, part, groups, frozenset(taken | _names(part)), notes)
     system = _reduced(spec, system)
+    if spec.variables in NEW_VARIABLES:
+        system = finish(spec, system, notes, lambda ideal: coupled(ideal).unknowns)
+    system, quantities = settle_quantities(system)
     known = _known(part, system)
     circuit_balances = [_settled(b, known) for b in (part.balances if part else ())]
     balances = (
@@ -71,13 +92,14 @@ def coupled(spec: Spec) -> Derivation:
     meanings = {rate: f"{position}'" for position, rate in renames.items() if rate in finals}
     return Derivation(
         _derived_spec(spec, system, mechanical),
-        _law_name(method, part is not None, bool(mech_unknowns)),
+        _law_name(method, part is not None, bool(mech_unknowns), spec),
         tuple(u.name for u in system.unknowns),
         system.residuals,
         tuple(_renamed(b, system.renames) for b in balances),
         system.outputs,
         system.notes,
         meanings,
+        quantities=quantities,
     )
 
 
@@ -99,7 +121,8 @@ def _system(
         sources=part.sources if part else (),
         notes=tuple(notes) + (part.notes if part else ()),
     )
-    return replace(system, outputs=_outputs(spec, part, system))
+    outputs = (*_outputs(spec, part, system), *quantity_outputs(spec, part))
+    return replace(system, outputs=outputs)
 
 
 def _circuit_part(
@@ -115,12 +138,17 @@ def _circuit_part(
                 electrical[0].loc,
             )
         return None, []
-    tree = normal_tree(circuit)
+    new_variables = spec.variables in NEW_VARIABLES
+    if not new_variables:
+        refuse_in_charges(spec)
+    tree = normal_tree(circuit, tree_shift(circuit) if new_variables else None)
     loops = fundamental_loops(circuit, tree)
     check_bridges(circuit, loops)
     notes = order_notes(circuit, loops)
+    if new_variables:
+        return variables_part(spec, circuit, tree, loops, electrical, taken), notes
     if method == "loop":
-        return loop_part(circuit, loops, electrical, taken), notes
+        return with_node_voltages(loop_part(circuit, loops, electrical, taken), circuit), notes
     _unused_in_node_method(spec, electrical)
     part = node_part(circuit, taken)
     if electrical:
@@ -131,7 +159,7 @@ def _circuit_part(
             f"{', '.join(c.name for c in electrical)} "
             f"{'are' if len(electrical) > 1 else 'is'} not used"
         )
-    return part, notes
+    return with_node_voltages(part, circuit), notes
 
 
 def _no_circuit_inertia(electrical: list[Coordinate]) -> None:
@@ -159,10 +187,11 @@ def _reduced(spec: Spec, system: System) -> System:
     return system
 
 
-def _law_name(method: str, circuit: bool, bodies: bool) -> str:
+def _law_name(method: str, circuit: bool, bodies: bool, spec: Spec) -> str:
     if not circuit:
         return "Newton's second law with kinematic constraints"
     law = f"Kirchhoff's {'voltage' if method == 'loop' else 'current'} law ({method} method)"
+    law = law_name(spec.variables, spec, law)
     return law + " and Newton's second law" if bodies else law
 
 
@@ -172,6 +201,8 @@ def _split(spec: Spec) -> tuple[list[Coordinate], list[Coordinate]]:
     for element in spec.elements:
         if isinstance(element, DcMotor):
             used.add(element.shaft)
+        elif isinstance(element, Solenoid):
+            used.add(element.coordinate)
         elif not isinstance(element, CircuitElement):
             used |= {end.name for end in getattr(element, "between", ())}
             used.add(getattr(element, "on", ""))
@@ -221,6 +252,8 @@ def _outputs(
             if base in quantities and symbols.signal(base) not in mapping:
                 rates = derivatives(quantities[base], dynamic, 2)
                 mapping.update(family(base, rates))
+            elif base not in quantities and base not in system.names():
+                unknown_quantity(spec, output, base)
         result.append((output.name, output.expr.xreplace(mapping)))
     return tuple(result)
 
@@ -310,6 +343,8 @@ _DOMAINS = (
     {"electrical", "coupling", "mechanical"},
     {"coupling"},
     {"coupling", "mechanical"},
+    {"thermal"},
+    {"fluid"},
 )
 LAWS: dict[frozenset[str], Callable[[Spec], Derivation]] = {
     frozenset(domains): coupled for domains in _DOMAINS

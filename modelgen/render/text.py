@@ -100,6 +100,28 @@ _DIAGRAMS = {
         ("loop", "element", "voltage"),
     ),
     "current": ("Step 2. Element currents leaving each node", ("node", "element", "current")),
+    "cutset current": (
+        "Step 2. Link currents through each tree branch's cutset (into the capacitor, resistor)",
+        ("cutset", "element", "current"),
+    ),
+    "loop voltage": (
+        "Step 2. Tree voltages around each link's loop (across the inductor)",
+        ("loop", "element", "voltage"),
+    ),
+    "inductor voltage": (
+        "Step 2. Node voltages across each inductor",
+        ("inductor", "node", "voltage"),
+    ),
+    "cutset heat flow": (
+        "Step 2. Link heat flows through each tree branch's cutset (into the capacitance)",
+        ("cutset", "element", "heat flow"),
+    ),
+    "heat flow": ("Step 2. Heat flows leaving each node", ("node", "element", "heat flow")),
+    "cutset flow": (
+        "Step 2. Link flows through each tree branch's cutset (into the tank)",
+        ("cutset", "element", "flow"),
+    ),
+    "flow": ("Step 2. Flows leaving each node", ("node", "element", "flow")),
 }
 _LOADS = {("force",): "forces", ("torque",): "torques"}
 

@@ -27,7 +27,7 @@ TOP_LEVEL: tuple[Key, ...] = (
         "domain",
         "choice",
         "the physical domain",
-        ("translational", "rotational", "electrical", "mixed", "generic"),
+        ("translational", "rotational", "electrical", "fluid", "thermal", "mixed", "generic"),
         "translational",
     ),
     Key("objective", "text", "what behaviour the model must predict (Lecture 2 §10, step 1)"),
@@ -108,6 +108,15 @@ TOP_LEVEL: tuple[Key, ...] = (
     ),
     Key(
         "method", "choice", "circuit analysis method: loop (mesh) or node", ("loop", "node"), "loop"
+    ),
+    Key(
+        "variables",
+        "choice",
+        "circuit variables: charge (loop charges or node flux linkages, the lecture's), "
+        "element (capacitor voltages and inductor currents) or node (node voltages and "
+        "inductor currents)",
+        ("charge", "element", "node"),
+        "charge",
     ),
     Key(
         "mistakes",

@@ -13,6 +13,20 @@ from modelgen.expr import symbols
 from modelgen.expr.printer import to_text
 from modelgen.laws.circuit.system import System, Unknown, derivatives, family, tidy
 
+# What fixes the algebraic unknowns of the element and node variables.
+_STORELESS = {
+    "source current": "KCL",
+    "source voltage": "the source's law",
+    "resistor voltage": "KCL over its cutset",
+    "resistor current": "KCL",
+    "temperature difference": "the heat balance over its cutset",
+    "source heat flow": "the heat balance",
+    "node temperature": "the heat balance",
+    "head difference": "continuity over its cutset",
+    "source flow": "continuity",
+    "node head": "continuity",
+}
+
 
 # ----- unknowns no derivative constrains ------------------------------------------------------
 def eliminate_algebraic(system: System) -> System:
@@ -56,9 +70,11 @@ def _eliminate(system: System, index: int, absent: bool) -> System:
     solutions = [
         _solve_linear(r, symbol, names) if r.has(symbol) else None for r in system.residuals
     ]
+    # Its own equation linear in it suffices (a resistor's v = R(i) elsewhere, with i fixed by
+    # KCL, takes the solution in); another equation only when every one is linear in it.
     linear = all(s is not None for s, r in zip(solutions, system.residuals) if r.has(symbol))
     for e in [index] + [k for k in range(len(system.residuals)) if k != index]:
-        if linear and solutions[e] is not None:
+        if solutions[e] is not None and (linear or e == index):
             return _eliminate_with(system, index, e, solutions[e])  # type: ignore[arg-type]
     raise SpecError(
         f"{unknown.origin} fixes the {unknown.what} {unknown.name} without a "
@@ -119,6 +135,11 @@ def _solve_linear(residual: sympy.Expr, symbol: sympy.Symbol, names: set[str]) -
 
 def _algebraic_note(unknown: Unknown, solution: sympy.Expr) -> str:
     value = f"{unknown.name} = {to_text(solution)}"
+    if unknown.what in _STORELESS:
+        return (
+            f"{unknown.origin} stores no energy: {_STORELESS[unknown.what]} fixes its "
+            f"{unknown.what.split()[-1]} without a derivative, so {value} is eliminated"
+        )
     if unknown.what == "charge":
         return (
             f"KVL around {unknown.origin} ties the capacitor charges without a derivative, "

@@ -10,16 +10,25 @@ inductors and current sources only — exactly the configurations that lower the
 from __future__ import annotations
 
 from collections import deque
-from collections.abc import Iterable
+from collections.abc import Mapping
 from dataclasses import dataclass
 
+from modelgen.elements.controlled import ControlledSource, Opamp, Port
 from modelgen.elements.electrical import CircuitElement
+from modelgen.elements.magnetic import Transformer
 from modelgen.errors import SpecError
 from modelgen.spec.model import Spec
 
 GROUND = "ground"
-PRIORITY = {"V": 0, "C": 1, "R": 2, "M": 3, "L": 4, "I": 5}
+# E: a voltage fixed by the circuit (controlled source, transformer secondary, op-amp output of
+# finite gain); N: an ideal op-amp's inputs (nullator); F: a current fixed by the circuit; O: an
+# ideal op-amp's output (norator).
+PRIORITY = {"V": 0, "E": 0, "N": 0, "C": 1, "R": 2, "M": 3, "L": 4, "I": 5, "F": 5, "O": 6}
 NAMES = {
+    "E": "controlled voltage source",
+    "N": "op-amp input",
+    "F": "controlled current source",
+    "O": "op-amp output",
     "V": "voltage source",
     "C": "capacitor",
     "R": "resistor",
@@ -31,24 +40,27 @@ NAMES = {
 
 @dataclass(frozen=True)
 class Branch:
+    """One two-terminal branch: an element, or one port of an op-amp or transformer."""
+
     index: int
     element: CircuitElement
+    port: Port | None = None
 
     @property
     def name(self) -> str:
-        return self.element.name
+        return self.port.name if self.port else self.element.name
 
     @property
     def letter(self) -> str:
-        return self.element.letter
+        return self.port.letter if self.port else self.element.letter
 
     @property
     def n1(self) -> str:
-        return self.element.between[0]
+        return self.port.n1 if self.port else self.element.between[0]
 
     @property
     def n2(self) -> str:
-        return self.element.between[1]
+        return self.port.n2 if self.port else self.element.between[1]
 
 
 @dataclass(frozen=True)
@@ -105,12 +117,18 @@ def circuit_of(spec: Spec) -> Circuit | None:
     elements = [e for e in spec.elements if isinstance(e, CircuitElement)]
     if not elements:
         return None
-    branches = tuple(Branch(i, e) for i, e in enumerate(elements))
+    pieces: list[tuple[CircuitElement, Port | None]] = []
+    for element in elements:
+        ports = (
+            element.ports() if isinstance(element, (ControlledSource, Opamp, Transformer)) else ()
+        )
+        pieces.extend([(element, port) for port in ports] or [(element, None)])
+    branches = tuple(Branch(i, e, p) for i, (e, p) in enumerate(pieces))
     seen: dict[str, Branch] = {}
     degree: dict[str, list[Branch]] = {}
     for branch in branches:
         first = seen.setdefault(branch.name, branch)
-        if first is not branch:
+        if first is not branch and first.element is not branch.element:
             raise SpecError(
                 f"element name '{branch.name}' is used twice (first at line "
                 f"{first.element.loc.line}); circuit elements need unique names",
@@ -220,11 +238,18 @@ class Tree:
         return up + down[::-1]
 
 
-def normal_tree(circuit: Circuit) -> Tree:
+def normal_tree(circuit: Circuit, shift: Mapping[int, float] | None = None) -> Tree:
+    """``shift``: moves a branch in the order (a resistor given by a law v = R(i) before the
+    other resistors, its law then being explicit; a transformer winding after the capacitors,
+    so that a capacitor across it keeps its state)."""
+    shift = shift or {}
     forest = UnionFind()
     chosen = [
         b
-        for b in sorted(circuit.branches, key=lambda b: (PRIORITY[b.letter], b.index))
+        for b in sorted(
+            circuit.branches,
+            key=lambda b: (PRIORITY[b.letter] + shift.get(b.index, 0), b.index),
+        )
         if forest.union(b.n1, b.n2)
     ]
     adjacency: dict[str, list[tuple[str, Branch]]] = {}
@@ -262,53 +287,9 @@ def check_bridges(circuit: Circuit, loops: list[Loop]) -> None:
     """A branch no loop passes through carries no current by KCL: almost surely a wiring slip."""
     looped = {branch.index for loop in loops for branch, _ in loop.branches}
     for branch in circuit.branches:
-        if branch.index not in looped:
+        if branch.index not in looped and branch.letter != "N":
             raise SpecError(
                 f"no loop passes through {NAMES[branch.letter]} {branch.name}, so it "
                 "carries no current (KCL); close a loop through it or remove it",
                 branch.element.loc,
             )
-
-
-def order_notes(circuit: Circuit, loops: list[Loop]) -> list[str]:
-    """Why the circuit has the order it has: its energy stores, less one for each loop of
-    capacitors (and voltage sources) and each cutset of inductors (and current sources)."""
-    inductors, capacitors = len(circuit.of("L")), len(circuit.of("C"))
-    notes: list[str] = []
-    for loop in loops:
-        if loop.link.letter == "C":
-            sources = any(b.letter == "V" for b, _ in loop.branches)
-            notes.append(
-                f"{_listing(b for b, _ in loop.branches)} form a loop of capacitors"
-                f"{' and voltage sources' if sources else ''}: KVL ties their voltages, "
-                "so one capacitor charge is not independent and the order drops by one"
-            )
-    cutsets: dict[int, list[Branch]] = {}
-    for loop in loops:
-        for branch, _ in loop.branches[1:]:
-            if branch.letter == "L":
-                cutsets.setdefault(branch.index, [branch]).append(loop.link)
-    for index in sorted(cutsets):
-        members = cutsets[index]
-        notes.append(
-            f"{_listing(members)} form a cutset of inductors"
-            f"{' and current sources' if any(b.letter == 'I' for b in members) else ''}"
-            ": KCL ties their currents, so one inductor current is not independent and "
-            "the order drops by one"
-        )
-    drops = len(notes)
-    order = inductors + capacitors - drops
-    head = (
-        f"the circuit stores energy in {_count(inductors, 'inductor')} and "
-        f"{_count(capacitors, 'capacitor')}"
-    )
-    head += f"; {drops} of them {'is' if drops == 1 else 'are'} dependent (below)" if drops else ""
-    return [f"{head}: its order is {order}", *notes]
-
-
-def _count(n: int, word: str) -> str:
-    return f"{n} {word}{'' if n == 1 else 's'}"
-
-
-def _listing(branches: Iterable[Branch]) -> str:
-    return ", ".join(b.name for b in sorted(branches, key=lambda b: b.index))
