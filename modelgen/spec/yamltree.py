@@ -353,4 +353,4 @@ def read_tree(path: str, limits: tuple[int, int] | None = None) -> YNode:
             + _size_hint("spec" if limits is None else ""),
             Location.whole(path),
         )
-    return load_tree(decode(data, path, limit), path, nodes)
+    return load_tree(decode(data, path, limit), path, None if limits is None else nodes)
