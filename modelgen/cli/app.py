@@ -15,11 +15,13 @@ from typing import Annotated, Any, NoReturn
 import typer
 
 from modelgen import __version__
+from modelgen.cli.groups import WorkflowGroup
 
 EXIT_OK, EXIT_WRONG, EXIT_BAD_INPUT, EXIT_INTERNAL = 0, 1, 2, 3
 
 app = typer.Typer(
     name="modelgen",
+    cls=WorkflowGroup,
     help="Derive governing ODEs, classification and state form of lumped physical systems "
     "from a YAML spec.",
     no_args_is_help=True,
@@ -48,7 +50,37 @@ OutputOption = Annotated[
         help="Write to FILE (atomically) instead of standard output.",
     ),
 ]
-SpecArgument = Annotated[str, typer.Argument(metavar="SPEC", help="The model's YAML spec.")]
+
+
+def _spec_file(context: typer.Context, value: str) -> str:
+    """SPEC as a file: a path wins over a bundled model's name (``modelgen derive pendulum``).
+    While the shell completes a line, a SPEC typed so far is left as it is."""
+    from modelgen.cli.specs import resolve
+
+    if context.resilient_parsing:
+        return value
+    try:
+        return resolve(value)
+    except LookupError as error:
+        fail(str(error))
+
+
+def complete_spec(incomplete: str) -> list[str]:
+    """Shell completion of a spec: files and folders, then bundled names."""
+    from modelgen.cli.specs import complete
+
+    return complete(incomplete)
+
+
+SpecArgument = Annotated[
+    str,
+    typer.Argument(
+        metavar="SPEC",
+        help="The model's YAML spec: a file, or a bundled model's name (see 'modelgen models').",
+        callback=_spec_file,
+        autocompletion=complete_spec,
+    ),
+]
 Many = list[str] | None
 SetOption = Annotated[
     Many,
@@ -144,5 +176,15 @@ def show_sections(sections: list[Any], plain_flag: bool, output: str | None) -> 
     print_sections(sections)
 
 
+COMPLETE_VAR = "_MODELGEN_COMPLETE"
+
+
 def main() -> None:
-    app()
+    """The ``modelgen`` command. The shell's completion script calls it with _MODELGEN_COMPLETE
+    set; only then are the completion classes loaded, so ``--help`` does not pay for them."""
+    if os.environ.get(COMPLETE_VAR):
+        from typer.completion import completion_init
+
+        completion_init()
+    # The name the completion variable is made from, whether run as modelgen or python -m.
+    app(prog_name="modelgen")

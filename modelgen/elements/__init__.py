@@ -7,10 +7,29 @@ own subclasses.
 
 from __future__ import annotations
 
-from modelgen.elements import coupling, electrical, mechanical, planar
+from modelgen.elements import (
+    controlled,
+    coupling,
+    electrical,
+    fluid,
+    magnetic,
+    mechanical,
+    planar,
+    thermal,
+)
 from modelgen.elements.base import REGISTRY, Element
 
-__all__ = ["coupling", "electrical", "element_types", "mechanical", "planar"]
+__all__ = [
+    "controlled",
+    "coupling",
+    "electrical",
+    "element_types",
+    "fluid",
+    "magnetic",
+    "mechanical",
+    "planar",
+    "thermal",
+]
 
 
 def element_types() -> dict[str, type[Element]]:

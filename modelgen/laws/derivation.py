@@ -49,3 +49,6 @@ class Derivation:
     meanings: dict[str, str] = field(default_factory=dict)
     # The energy method's steps (T, V, D, Q, each equation's terms), for a planar spec.
     energy: LagrangeSteps | None = None
+    # Circuits: each element and node quantity (v_C1, i_L1, v_a) and its rates, in the
+    # unknowns, so that an answer may use them: name -> (value, value', value'').
+    quantities: dict[str, tuple[sympy.Expr, ...]] = field(default_factory=dict)

@@ -27,7 +27,7 @@ TOP_LEVEL: tuple[Key, ...] = (
         "domain",
         "choice",
         "the physical domain",
-        ("translational", "rotational", "electrical", "mixed", "generic"),
+        ("translational", "rotational", "electrical", "fluid", "thermal", "mixed", "generic"),
         "translational",
     ),
     Key("objective", "text", "what behaviour the model must predict (Lecture 2 §10, step 1)"),
@@ -110,6 +110,15 @@ TOP_LEVEL: tuple[Key, ...] = (
         "method", "choice", "circuit analysis method: loop (mesh) or node", ("loop", "node"), "loop"
     ),
     Key(
+        "variables",
+        "choice",
+        "circuit variables: charge (loop charges or node flux linkages, the lecture's), "
+        "element (capacitor voltages and inductor currents) or node (node voltages and "
+        "inductor currents)",
+        ("charge", "element", "node"),
+        "charge",
+    ),
+    Key(
         "mistakes",
         "mistakes",
         "anticipated wrong answers and the feedback `modelgen check` gives for each",
@@ -118,6 +127,10 @@ TOP_LEVEL: tuple[Key, ...] = (
 )
 
 # The fields each kind of declaration entry may hold (an entry may also be a bare description).
+# A declared name's LaTeX, when the default from its name is not what the course writes: mu
+# stays Latin (\mathit{mu}), ms is m_{s}. Letters, digits, _ ^ { } ' and the commands of
+# LATEX_COMMANDS only (checked by the loader): nothing that could run or read a file.
+LATEX_HELP = "its LaTeX, when not the default from the name: m_{s}, \\mathit{mu}, \\hat{x}"
 ENTRY_FIELDS: dict[str, tuple[Key, ...]] = {
     "parameters": (
         Key("description", "text", "what the parameter is"),
@@ -130,16 +143,23 @@ ENTRY_FIELDS: dict[str, tuple[Key, ...]] = {
         ),
         Key("time_varying", "bool", "true when the parameter changes with time: m(t)"),
         Key("positive", "bool", "false when the parameter may be zero or negative (default true)"),
+        Key("latex", "text", LATEX_HELP),
     ),
-    "inputs": (Key("description", "text", "what the input is"), Key("unit", "text", "its SI unit")),
+    "inputs": (
+        Key("description", "text", "what the input is"),
+        Key("unit", "text", "its SI unit"),
+        Key("latex", "text", LATEX_HELP),
+    ),
     "disturbances": (
         Key("description", "text", "what the disturbance is"),
         Key("unit", "text", "its SI unit"),
+        Key("latex", "text", LATEX_HELP),
     ),
     "reference": (
         Key("description", "text", "what the reference is"),
         Key("unit", "text", "its SI unit"),
         Key("tracks", "name", "the output it is the desired value of"),
+        Key("latex", "text", LATEX_HELP),
     ),
     "coordinates": (
         Key("description", "text", "what the coordinate measures"),
@@ -158,6 +178,7 @@ ENTRY_FIELDS: dict[str, tuple[Key, ...]] = {
             "translational, rotational, electrical or generic",
             ("translational", "rotational", "electrical", "generic"),
         ),
+        Key("latex", "text", LATEX_HELP),
     ),
 }
 BODY_FIELDS = (

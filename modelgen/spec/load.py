@@ -84,6 +84,12 @@ class SpecLoader(ElementReader):
         method = self.text(top.get("method"), "method")
         if method and method not in ("loop", "node"):
             self.errors.add(f"unknown method '{method}'; use 'loop' or 'node'", top["method"].loc)
+        variables = self.text(top.get("variables"), "variables")
+        if variables and variables not in ("charge", "element", "node"):
+            self.errors.add(
+                f"unknown variables '{variables}'; use 'charge', 'element' or 'node'",
+                top["variables"].loc,
+            )
 
         parameters = self.parameters(top.get("parameters"))
         inputs = self.signals(top.get("inputs"), "inputs")
@@ -100,6 +106,13 @@ class SpecLoader(ElementReader):
             )
         if bodies:
             self.planar_coordinates(coordinates, top.get("coordinates"))
+        outputs_node = top.get("outputs")
+        # an output may take a name a node voltage v_<node> would have had
+        self.output_names = (
+            set(outputs_node.value)
+            if isinstance(outputs_node, YNode) and isinstance(outputs_node.value, dict)
+            else set()
+        )
         elements = self.elements(top.get("elements"), coordinates)
         equations = self.equations(top.get("equations"))
         if bodies and equations:
@@ -114,7 +127,7 @@ class SpecLoader(ElementReader):
         if (
             not coordinates
             and not self.errors.errors
-            and not any(type(e).domain == "electrical" for e in elements)
+            and not any(type(e).domain in ("electrical", "thermal", "fluid") for e in elements)
         ):
             self.errors.add(
                 "the spec declares no coordinates; add a 'coordinates' section", root.loc
@@ -151,10 +164,12 @@ class SpecLoader(ElementReader):
             outputs=outputs,
             state_names=state_names,
             method=method,
+            variables=variables,
             mistakes=mistakes,
             bodies=bodies,
             gravity=gravity,
             namespace=self.namespace,
+            latex_names=tuple(sorted(self.latex_names.items())),
         )
 
     def entries(
@@ -174,6 +189,7 @@ class SpecLoader(ElementReader):
             elif isinstance(entry.value, dict):
                 self.check_keys(entry, ENTRY_FIELDS[section], f"{section} entry '{name}'")
                 fields = entry.value
+                self.latex(name, fields.get("latex"))
             else:
                 self.errors.add(
                     f"{section} entry '{name}' must be a mapping of fields or a "

@@ -13,8 +13,10 @@ from modelgen.expr.namespace import Namespace
 if TYPE_CHECKING:
     from modelgen.elements.base import Element
 
-DOMAINS = ("translational", "rotational", "electrical", "mixed", "generic")
-Domain = Literal["translational", "rotational", "electrical", "mixed", "generic"]
+DOMAINS = ("translational", "rotational", "electrical", "fluid", "thermal", "mixed", "generic")
+Domain = Literal[
+    "translational", "rotational", "electrical", "fluid", "thermal", "mixed", "generic"
+]
 # The roles of the lecture's Table 1 a declared name plays.
 Role = Literal["parameter", "input", "disturbance", "reference", "coordinate"]
 ROLES = ("parameter", "input", "disturbance", "reference", "coordinate", "output")
@@ -133,10 +135,13 @@ class Spec:
     outputs: tuple[Output, ...] = ()
     state_names: tuple[str, ...] = ()
     method: str = ""  # circuits: "loop" or "node"
+    variables: str = ""  # circuits: "charge" (default), "element" or "node"
     mistakes: tuple[Mistake, ...] = ()
     bodies: tuple[Body, ...] = ()  # a planar spec: its bodies move in the plane
     gravity: Gravity | None = None
     namespace: Namespace = field(default_factory=Namespace, compare=False)
+    # (name, LaTeX) of each declaration with a latex field: mu stays \mathit{mu}, ms is m_{s}.
+    latex_names: tuple[tuple[str, str], ...] = ()
 
     @property
     def form(self) -> str:

@@ -342,15 +342,15 @@ def read_tree(path: str, limits: tuple[int, int] | None = None) -> YNode:
         with open(path, "rb") as handle:
             data = handle.read(limit + 1)
     except FileNotFoundError:
-        raise SpecError("no such file", Location(path)) from None
+        raise SpecError("no such file", Location.whole(path)) from None
     except IsADirectoryError:
-        raise SpecError("is a directory, not a spec file", Location(path)) from None
+        raise SpecError("is a directory, not a spec file", Location.whole(path)) from None
     except OSError as exc:
-        raise SpecError(f"cannot read file: {exc.strerror}", Location(path)) from None
+        raise SpecError(f"cannot read file: {exc.strerror}", Location.whole(path)) from None
     if len(data) > limit:
         raise SpecError(
             f"file is larger than {limit} bytes, the limit for a spec"
             + _size_hint("spec" if limits is None else ""),
-            Location(path),
+            Location.whole(path),
         )
-    return load_tree(decode(data, path, limit), path, nodes)
+    return load_tree(decode(data, path, limit), path, None if limits is None else nodes)
