@@ -95,7 +95,7 @@ def test_scaled_message_names_the_factor() -> None:
     assert result.message == "equivalent: yours is the model's equation multiplied by -1"
     [result] = grade("mass_spring_damper", ode=["2*m*q'' + 2*b*q' + 2*k*q = 2*u + 2*d"]).results
     assert result.message == "equivalent: yours is the model's equation multiplied by 2"
-    [result] = grade("time_varying_msd", ode=["q'' + b/m*q' + k/m*q = u/m"]).results
+    [result] = grade("time_varying_msd", ode=["q'' + b(t)/m(t)*q' + k(t)/m(t)*q = u/m(t)"]).results
     assert result.message == "equivalent: yours is the model's equation divided by m(t)"
 
 

@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+import pytest
+
+from modelgen.errors import ModelgenError
 from tests.check_helpers import grade, messages
 
 MSD = "mass_spring_damper"
@@ -154,18 +157,19 @@ def test_wrong_equations_for_explicit_definitions() -> None:
 
 
 def test_invalid_definitions() -> None:
-    result = grade(MSD, states="x1 = q, x2 = 2*q", state=["x1' = x2"])
-    assert verdicts(result)[0] == (
-        "state definitions",
-        "wrong",
-        ("the states x1, x2 are not independent: they do not determine q, q'"),
-    )
-    result = grade(MSD, states="x1 = q, x2 = q''", state=["x1' = x2"])
-    assert messages(result.results[0]) == [
-        ("x2 = q'' is not a state: states are made of q, q', not q''")
-    ]
-    result = grade(MSD, states="x1 = q", state=["x1' = x2"])
-    assert messages(result.results[0])[0] == "the model has 2 states (order 2); you defined 1"
+    # Invalid states are an error before any grading (issue 16): an answer in them has no
+    # meaning, so no verdict is given in the spec's states instead.
+    cases = {
+        "x1 = q, x2 = 2*q": "the states x1, x2 are not independent: they do not determine q, q'",
+        "x1 = q, x2 = q''": "x2 = q'' is not a state: states are made of q, q', not q''",
+        "x1 = q": "the model has 2 states (order 2); you defined 1",
+    }
+    for text, problem in cases.items():
+        with pytest.raises(ModelgenError) as raised:
+            grade(MSD, states=text, state=["x1' = x2"])
+        assert raised.value.message == (
+            f"{problem}; define 2 independent states, as x1 = q, x2 = q'"
+        )
 
 
 def test_matrices_entry_by_entry() -> None:

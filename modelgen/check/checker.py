@@ -24,11 +24,13 @@ from modelgen.check.kinds.outputs import check_outputs
 from modelgen.check.kinds.state_equations import Checked, check_states, linear_parts
 from modelgen.check.read.answers import MATRICES, Answer, Submission
 from modelgen.check.read.state_choice import Frame, convention, convention_text, frame, named
+from modelgen.check.read.time_use import time_faults
 from modelgen.check.verdict import DIFFERENT_STATES, UNDECIDED, WRONG, Fault, Grade, Result, joined
 from modelgen.errors import Location, ModelgenError
 
 T = TypeVar("T")
 _STATE_SPACE = ("state", "output", *MATRICES)
+_TIMED = ("ode", *_STATE_SPACE)
 
 
 class Checker:
@@ -106,6 +108,7 @@ class Checker:
         results = self.timed(
             list(submission.answers), lambda: self.anticipated(chosen, submission, results)
         )
+        results = self.timed(list(submission.answers), lambda: self.time_use(submission, results))
         return Grade(
             submission.source,
             submission.student,
@@ -177,6 +180,23 @@ class Checker:
             else r
             for r in results
         ]
+
+    def time_use(self, submission: Submission, results: list[Result]) -> list[Result]:
+        """b(t) on a constant parameter (or b on a varying one) is wrong, whatever the rest."""
+        by_label = {a.label: a for a in submission.answers}
+        updated = []
+        for result in results:
+            answer = by_label.get(result.label)
+            found = (
+                time_faults(self.ref, answer)
+                if answer is not None and answer.kind == result.kind and answer.kind in _TIMED
+                else []
+            )
+            if found:
+                faults = (*found, *(result.faults if result.verdict == WRONG else ()))
+                result = replace(result, verdict=WRONG, faults=faults, message=joined(faults))
+            updated.append(result)
+        return updated
 
     def anticipated(
         self, chosen: Frame, submission: Submission, results: list[Result]

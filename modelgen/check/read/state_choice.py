@@ -17,7 +17,7 @@ from modelgen.check.compare.numeric import Sampler, atoms_of, evaluate
 from modelgen.check.compare.reference import Reference, Role
 from modelgen.check.read.answers import Answer
 from modelgen.check.read.parse import build, item_error, split_list, sub_answer, tree
-from modelgen.check.verdict import CORRECT, DIFFERENT_STATES, Fault, Result, wrong
+from modelgen.check.verdict import CORRECT, DIFFERENT_STATES, Fault, Result, joined
 from modelgen.errors import ExprError
 from modelgen.expr import symbols
 from modelgen.expr.namespace import RESERVED, Entry, Namespace
@@ -192,6 +192,14 @@ def definitions(ref: Reference, answer: Answer) -> tuple[tuple[StudentState, ...
             raise item_error(
                 answer, "each definition names a state, as in x1 = q", offset, len(item)
             )
+        if name in RESERVED:
+            raise item_error(
+                answer,
+                f"'{name}' is reserved ({'the time' if name == 't' else 'a word of the parser'})"
+                "; choose another name for the state, as in x1 = q",
+                offset,
+                len(item),
+            )
         entry = ref.namespace.get(name)
         if entry is not None and entry.kind in ("parameter", "input", "disturbance"):
             raise item_error(
@@ -207,7 +215,15 @@ def definitions(ref: Reference, answer: Answer) -> tuple[tuple[StudentState, ...
     faults = _validity(ref, states)
     result_kind = answer.kind
     if faults:
-        return None, wrong(answer.label, result_kind, answer.text, faults)
+        # Answers in states that are not states cannot be graded: no verdict is better than a
+        # confident one in the spec's states (x1' = x2 "correct" after x1 = q, x2 = q).
+        raise item_error(
+            answer,
+            f"{joined(faults)}; define {len(ref.meanings)} independent states, as "
+            f"{convention_text(ref)}",
+            0,
+            len(answer.text),
+        )
     chosen = tuple(states)
     same = [s.definition for s in chosen] == list(ref.meanings)
     if same:
@@ -228,7 +244,7 @@ def _validity(ref: Reference, states: list[StudentState]) -> list[Fault]:
     meanings = set(ref.meanings)
     allowed = (
         meanings
-        | {s for s in ref.model.state_space.inputs}
+        | set(ref.model.state_space.inputs)
         | set(ref.model.state_space.disturbances)
     )
     faults = []

@@ -155,15 +155,23 @@ def parse_order(text: str) -> int:
     """'2', 'second', '2nd order', 'second-order' -> 2."""
     words = [(m.group().lower(), m.start(), m.end()) for m in _WORD.finditer(text)]
     values = [
-        ORDINALS.get(w) or (int(w[:3]) if w.isdigit() else None)
+        ORDINALS.get(w) or (int(w) if w.isdigit() and len(w) <= 3 else None)
         for w, _, _ in words
         if w not in FILLER
     ]
-    if len(values) == 1 and values[0] is not None:
+    # Between the words only spaces, hyphens joining words (second-order) and a closing stop:
+    # "-2" and "2²" are not the order 2.
+    stray = _ORDER_STRAY.search(_WORD.sub("w", text.strip().rstrip(".")))
+    if len(values) == 1 and values[0] is not None and values[0] > 0 and stray is None:
         return values[0]
     return _bad_order(text, words)
 
 
+_ORDER_STRAY = re.compile(r"[^w\s-]|^-|-$|-(?=\s)|(?<=\s)-")
+
+
 def _bad_order(text: str, words: list[tuple[str, int, int]]) -> int:
     start, end = (words[0][1], words[-1][2]) if words else (0, max(1, len(text)))
-    raise ExprError("an order is a whole number (2) or a word (second)", text, start, end)
+    raise ExprError(
+        "an order is a positive whole number (2) or a word (second)", text, start, end
+    )
