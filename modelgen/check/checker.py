@@ -15,7 +15,14 @@ import sympy
 from modelgen.analysis.model import Model
 from modelgen.check.compare.equations import compare_odes
 from modelgen.check.compare.limits import DEFAULT_TIME_LIMIT, Deadline, deadline
-from modelgen.check.compare.reference import reference
+from modelgen.check.compare.readings import (
+    decimal,
+    note,
+    numbers_used,
+    reading,
+    uses_definitions,
+)
+from modelgen.check.compare.reference import Reference, reference
 from modelgen.check.compare.similarity import Realisation, Similarity, compare
 from modelgen.check.kinds.classification import check_classification, check_conditions, check_order
 from modelgen.check.kinds.matrices import Grid, check_matrices, expected_matrices
@@ -36,11 +43,21 @@ _TIMED = ("ode", *_STATE_SPACE)
 class Checker:
     """Checks submissions against one model (built once; reused across a batch)."""
 
-    def __init__(self, model: Model, time_limit: float | None = DEFAULT_TIME_LIMIT) -> None:
-        self.ref = reference(model)
+    def __init__(
+        self,
+        model: Model,
+        time_limit: float | None = DEFAULT_TIME_LIMIT,
+        ref: Reference | None = None,
+    ) -> None:
+        self.ref = reference(model) if ref is None else ref
         self.time_limit = time_limit
         self.convention = convention(self.ref)
         self.mistakes: list[Prepared] = []
+        # Definitions and values (9.81 for g): the answers read once more, only when wrong.
+        self.reading = reading(self.ref) if ref is None else None
+        self._other: Checker | None = None
+        if ref is not None:
+            return
         if model.spec.mistakes:
             with deadline(
                 time_limit and time_limit * len(model.spec.mistakes),
@@ -61,6 +78,62 @@ class Checker:
             raise ModelgenError("answer is nested too deeply to compare", where) from None
 
     def check(self, submission: Submission) -> Grade:
+        started = time.perf_counter()
+        grade = self.grade(submission)
+        if self.reading is not None and any(
+            r.verdict == WRONG and r.kind in _TIMED for r in grade.results
+        ):
+            grade = replace(grade, results=tuple(self.reread(submission, list(grade.results))))
+        return replace(grade, seconds=time.perf_counter() - started)
+
+    def reread(self, submission: Submission, results: list[Result]) -> list[Result]:
+        """Wrong answers that are right with a parameter's definition or value read for it."""
+        assert self.reading is not None
+        if self._other is None:
+            self._other = Checker(self.ref.model, self.time_limit, self.reading.ref)
+        try:
+            others = {r.label: r for r in self._other.grade(submission).results}
+        except ModelgenError:
+            return results
+        by_label = {a.label: a for a in submission.answers}
+        symbols_only = self.ref.model.spec.check_numbers == "symbols"
+        updated = []
+        for result in results:
+            other = others.get(result.label)
+            answer = by_label.get(result.label)
+            if (
+                result.verdict == WRONG
+                and other is not None
+                and other.passed
+                and answer is not None
+                and answer.kind == result.kind
+            ):
+                said = note(self.reading, answer)
+                used = numbers_used(self.reading, answer)
+                if symbols_only and used:
+                    faults = tuple(
+                        Fault(
+                            "number_for_parameter",
+                            f"{decimal(number)} is {name}: write {name}, as this homework "
+                            "asks for the parameters' names",
+                        )
+                        for name, number in used
+                    )
+                    result = replace(result, faults=faults, message=joined(faults))
+                else:
+                    result = replace(other, message=f"{other.message} ({said})")
+            elif (
+                result.verdict == WRONG
+                and other is not None
+                and answer is not None
+                and other.verdict == WRONG
+                and uses_definitions(self.reading, answer)
+            ):
+                result = other  # its faults are written in the definition the student used
+            updated.append(result)
+        return updated
+
+    def grade(self, submission: Submission) -> Grade:
         started = time.perf_counter()
         ref = self.ref
         results: list[Result] = []

@@ -96,6 +96,12 @@ TOP_LEVEL: tuple[Key, ...] = (
         "method", "choice", "circuit analysis method: loop (mesh) or node", ("loop", "node"), "loop"
     ),
     Key(
+        "check",
+        "check",
+        "how `modelgen check` grades answers to this spec",
+        example={"states": "fixed", "numbers": "symbols"},
+    ),
+    Key(
         "mistakes",
         "mistakes",
         "anticipated wrong answers and the feedback `modelgen check` gives for each",
@@ -173,6 +179,22 @@ MISTAKE_FIELDS = (
         "choice",
         "which answer it is (default: an ODE if it has '=', else a classification)",
         MISTAKE_KINDS,
+    ),
+)
+CHECK_FIELDS = (
+    Key(
+        "states",
+        "choice",
+        "fixed: answers must use the spec's states (x1 = q, x2 = q'); free (the default): any "
+        "valid choice of states is correct",
+        ("free", "fixed"),
+    ),
+    Key(
+        "numbers",
+        "choice",
+        "symbols: a parameter's value written as a number (9.81 for g) is wrong; values (the "
+        "default): it is correct, with a note",
+        ("values", "symbols"),
     ),
 )
 BOUNDARY_FIELDS = (

@@ -8,6 +8,7 @@ from modelgen.expr.namespace import Entry, Namespace, parameter_entry, signal_en
 from modelgen.spec.element_reader import ElementReader
 from modelgen.spec.fields import (
     BOUNDARY_FIELDS,
+    CHECK_FIELDS,
     ENTRY_FIELDS,
     MISTAKE_FIELDS,
     MISTAKE_KINDS,
@@ -94,6 +95,7 @@ class SpecLoader(ElementReader):
         self.check_references(references, outputs)
         state_names = self.state_names(top.get("states"))
         mistakes = self.mistakes(top.get("mistakes"))
+        check_states, check_numbers = self.check_options(top.get("check"))
         # A circuit needs none: the Kirchhoff law finds its loops (nodes) itself.
         if (
             not coordinates
@@ -136,6 +138,8 @@ class SpecLoader(ElementReader):
             state_names=state_names,
             method=method,
             mistakes=mistakes,
+            check_states=check_states,
+            check_numbers=check_numbers,
             namespace=self.namespace,
         )
 
@@ -338,6 +342,24 @@ class SpecLoader(ElementReader):
             if node is not None and not self.declare(name, "state", node.loc):
                 return ()
         return names
+
+    def check_options(self, node: YNode | None) -> tuple[str, str]:
+        """check: {states: fixed, numbers: symbols}: how answers to this spec are graded."""
+        options = self.mapping(node, "check")
+        if node is None or not options:
+            return "free", "values"
+        self.check_keys(node, CHECK_FIELDS, "check")
+        chosen = []
+        for key in CHECK_FIELDS:
+            value = self.text(options.get(key.name), f"check {key.name}") or key.choices[0]
+            if value not in key.choices:
+                self.errors.add(
+                    f"unknown check {key.name} '{value}'; use {' or '.join(key.choices)}",
+                    options[key.name].loc,
+                )
+                value = key.choices[0]
+            chosen.append(value)
+        return chosen[0], chosen[1]
 
     def mistakes(self, node: YNode | None) -> tuple[Mistake, ...]:
         """Anticipated mistakes; their answers are parsed by check, against the model."""

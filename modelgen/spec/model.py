@@ -105,6 +105,9 @@ class Spec:
     state_names: tuple[str, ...] = ()
     method: str = ""  # circuits: "loop" or "node"
     mistakes: tuple[Mistake, ...] = ()
+    # How check grades: "fixed" states (only the spec's), "symbols" (no numbers for parameters).
+    check_states: str = "free"
+    check_numbers: str = "values"
     namespace: Namespace = field(default_factory=Namespace, compare=False)
 
     def coordinate(self, name: str) -> Coordinate:

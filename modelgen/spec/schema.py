@@ -5,7 +5,14 @@ from __future__ import annotations
 from typing import Any
 
 from modelgen.elements.base import FieldSpec, element_types
-from modelgen.spec.fields import BOUNDARY_FIELDS, ENTRY_FIELDS, OUTPUT_FIELDS, TOP_LEVEL, Key
+from modelgen.spec.fields import (
+    BOUNDARY_FIELDS,
+    CHECK_FIELDS,
+    ENTRY_FIELDS,
+    OUTPUT_FIELDS,
+    TOP_LEVEL,
+    Key,
+)
 
 NAME_PATTERN = "^[A-Za-z][A-Za-z0-9_]*$"
 _KIND_SCHEMA: dict[str, dict[str, Any]] = {
@@ -93,6 +100,8 @@ def spec_schema() -> dict[str, Any]:
             schema["description"] = key.description
         elif key.kind == "boundary":
             schema = {**_object(BOUNDARY_FIELDS), "description": key.description}
+        elif key.kind == "check":
+            schema = {**_object(CHECK_FIELDS), "description": key.description}
         elif key.kind == "elements":
             schema = {**_elements(), "description": key.description}
         elif key.kind == "outputs":

@@ -59,6 +59,10 @@ class Reference:
     classification: Classification  # the model's, its reasons in display notation
     dimensions: object | None  # analysis.units.Dimensions when the spec declares units
     printer: SyntaxPrinter = field(compare=False)
+    # Another reading of answers (check/compare/readings.py): a parameter's definition for its
+    # name (k(t) -> k0 (1 + e cos(w t))) and parameters for their values (981/100 -> g).
+    expand: dict[sympy.Expr, sympy.Expr] = field(default_factory=dict, compare=False)
+    numbers: dict[sympy.Expr, sympy.Expr] = field(default_factory=dict, compare=False)
 
     def is_signal(self, atom: sympy.Basic) -> bool:
         return isinstance(atom, sympy.Symbol) and atom.name.rstrip("'") in self.signals
@@ -80,7 +84,27 @@ class Reference:
         floats = expr.atoms(sympy.Float)
         if floats:
             expr = expr.xreplace({f: sympy.Rational(repr(float(f))) for f in floats})
+        if self.expand:
+            expr = expr.xreplace(self.expand)
+        if self.numbers:
+            expr = named_numbers(expr, self.numbers)
         return expr
+
+
+def named_numbers(expr: sympy.Expr, numbers: dict[sympy.Expr, sympy.Expr]) -> sympy.Expr:
+    """Numbers that are parameters' values as those parameters (9.81 m l -> g m l); an exponent
+    stays a number (q^2 is no power g)."""
+    if expr.is_Number:
+        if expr in numbers:
+            return numbers[expr]
+        if -expr in numbers:
+            return -numbers[-expr]
+        return expr
+    if not expr.args:
+        return expr
+    if isinstance(expr, sympy.Pow):
+        return sympy.Pow(named_numbers(expr.base, numbers), expr.exp)
+    return expr.func(*(named_numbers(arg, numbers) for arg in expr.args))
 
 
 def terms_of(expr: sympy.Expr, is_signal) -> Terms:  # type: ignore[no-untyped-def]

@@ -242,11 +242,7 @@ def definitions(ref: Reference, answer: Answer) -> tuple[tuple[StudentState, ...
 def _validity(ref: Reference, states: list[StudentState]) -> list[Fault]:
     n = len(ref.meanings)
     meanings = set(ref.meanings)
-    allowed = (
-        meanings
-        | set(ref.model.state_space.inputs)
-        | set(ref.model.state_space.disturbances)
-    )
+    allowed = meanings | set(ref.model.state_space.inputs) | set(ref.model.state_space.disturbances)
     faults = []
     if len(states) != n:
         faults.append(

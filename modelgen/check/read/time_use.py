@@ -30,9 +30,7 @@ def time_faults(ref: Reference, answer: Answer) -> list[Fault]:
         if isinstance(node, Call):
             entry = ref.namespace.get(node.function)
             timed = (
-                len(node.args) == 1
-                and isinstance(node.args[0], Name)
-                and node.args[0].name == "t"
+                len(node.args) == 1 and isinstance(node.args[0], Name) and node.args[0].name == "t"
             )
             if entry is not None and entry.kind == "parameter" and timed:
                 if not entry.varying and node.function not in defined:

@@ -172,6 +172,4 @@ _ORDER_STRAY = re.compile(r"[^w\s-]|^-|-$|-(?=\s)|(?<=\s)-")
 
 def _bad_order(text: str, words: list[tuple[str, int, int]]) -> int:
     start, end = (words[0][1], words[-1][2]) if words else (0, max(1, len(text)))
-    raise ExprError(
-        "an order is a positive whole number (2) or a word (second)", text, start, end
-    )
+    raise ExprError("an order is a positive whole number (2) or a word (second)", text, start, end)

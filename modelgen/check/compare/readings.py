@@ -1,0 +1,131 @@
+"""Another reading of the same answers: a parameter defined by an expression may be answered by
+its definition (k0 (1 + e cos(w t)) for k(t)), and a parameter with a numeric value by that
+number (9.81 for g). The checker grades a wrong answer once more in this reading; the answer is
+right when it passes there, with a note saying what was read."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+
+import sympy
+
+from modelgen.check.compare.reference import ModelEquation, Reference, terms_of
+from modelgen.check.read.answers import Answer
+from modelgen.check.read.parse import tree
+from modelgen.errors import ExprError
+from modelgen.expr.syntax import Binary, Call, Equation, Matrix, Name, Node, Num, Unary
+
+
+@dataclass(frozen=True)
+class Reading:
+    ref: Reference  # the reference that reads definitions and values
+    definitions: tuple[tuple[str, sympy.Expr], ...]  # k -> its definition (time-varying ones)
+    values: tuple[tuple[str, sympy.Expr], ...]  # g -> 981/100
+
+
+def reading(ref: Reference) -> Reading | None:
+    """The other reading of ``ref``'s model (None when no parameter has a definition or value)."""
+    expand: dict[sympy.Expr, sympy.Expr] = {}
+    numbers: dict[sympy.Expr, sympy.Expr] = {}
+    definitions, values = [], []
+    for parameter in ref.model.spec.parameters:
+        if parameter.definition is not None and parameter.symbol != parameter.definition:
+            expand[parameter.symbol] = parameter.definition
+            definitions.append((parameter.name, parameter.definition))
+        elif parameter.value is not None:
+            number = sympy.Rational(repr(parameter.value))
+            # 0 and 1 are everywhere in an answer; they stand for no parameter.
+            if abs(number) not in (0, 1) and number not in numbers:
+                numbers[number] = parameter.symbol
+                values.append((parameter.name, number))
+    if not expand and not numbers:
+        return None
+    odes = tuple(_expanded(ref, equation, expand) for equation in ref.odes)
+    other = replace(
+        ref,
+        odes=odes,
+        f=tuple(e.xreplace(expand) for e in ref.f),
+        outputs={name: e.xreplace(expand) for name, e in ref.outputs.items()},
+        expand=expand,
+        numbers=numbers,
+    )
+    return Reading(other, tuple(definitions), tuple(values))
+
+
+def _expanded(
+    ref: Reference, equation: ModelEquation, expand: dict[sympy.Expr, sympy.Expr]
+) -> ModelEquation:
+    if not expand:
+        return equation
+    residual = equation.residual.xreplace(expand)
+    return replace(equation, residual=residual, terms=terms_of(residual, ref.is_signal))
+
+
+def numbers_used(reading: Reading, answer: Answer) -> list[tuple[str, sympy.Expr]]:
+    """The parameters whose values the answer writes as numbers (as read by the parser)."""
+    try:
+        root = tree(answer, reading.ref.known_names(), _form(answer))
+    except ExprError:
+        return []
+    written = set()
+    stack: list[Node] = [root]
+    while stack:
+        node = stack.pop()
+        if isinstance(node, Num):
+            try:
+                written.add(abs(sympy.Rational(node.text)))
+            except (TypeError, ValueError):
+                continue
+        elif isinstance(node, Call):
+            stack.extend(node.args)
+        elif isinstance(node, (Binary, Equation)):
+            stack.extend((node.left, node.right))
+        elif isinstance(node, Unary):
+            stack.append(node.operand)
+        elif isinstance(node, Matrix):
+            stack.extend(cell for row in node.rows for cell in row)
+    return [(name, number) for name, number in reading.values if number in written]
+
+
+def uses_definitions(reading: Reading, answer: Answer) -> bool:
+    """The answer writes a definition's own names (k0, e, w) for a parameter it stands for."""
+    inner = {
+        getattr(s, "name", "")
+        for _, definition in reading.definitions
+        for s in definition.free_symbols
+    }
+    try:
+        root = tree(answer, reading.ref.known_names(), _form(answer))
+    except ExprError:
+        return False
+    stack: list[Node] = [root]
+    while stack:
+        node = stack.pop()
+        if isinstance(node, Name) and node.name in inner:
+            return True
+        if isinstance(node, Call):
+            stack.extend(node.args)
+        elif isinstance(node, (Binary, Equation)):
+            stack.extend((node.left, node.right))
+        elif isinstance(node, Unary):
+            stack.append(node.operand)
+        elif isinstance(node, Matrix):
+            stack.extend(cell for row in node.rows for cell in row)
+    return False
+
+
+def note(reading: Reading, answer: Answer) -> str:
+    """What the other reading read in this answer: '9.81 is g', 'k = k0 (1 + e cos(w t))'."""
+    shown = reading.ref.show
+    parts = [f"{decimal(number)} is {name}" for name, number in numbers_used(reading, answer)]
+    parts += [f"{name} = {shown(definition)}" for name, definition in reading.definitions]
+    return "; ".join(parts)
+
+
+def decimal(number: sympy.Expr) -> str:
+    value = float(number)
+    return str(int(value)) if value == int(value) else repr(value)
+
+
+def _form(answer: Answer) -> str:
+    return "equation" if "=" in answer.text else "expression"
