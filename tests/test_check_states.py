@@ -187,7 +187,7 @@ def test_matrices_entry_by_entry() -> None:
     result = grade(MSD, A="[[0, 1], [-k, b/m]]", B="[[0, 0], [1/m, 1/m]]")
     assert [messages(r) for r in result.results] == [
         ["A[2,1]: -k where -k/m is expected", ("sign error in A[2,2]: b/m where -b/m is expected")],
-        ["B has the shape 2x2; it must be 2x1 (a column per input)"],
+        ["B holds E's column too: the disturbance terms go in E"],
     ]
 
 
@@ -196,18 +196,11 @@ def test_latex_matrix() -> None:
     assert result.all_right
 
 
-def test_transposed_a_has_the_same_characteristic_polynomial() -> None:
-    # A matrix answer is in the spec's states; the same polynomial is a hint, not a pass.
+def test_transposed_a_is_named() -> None:
+    # A matrix answer is in the spec's states; the transpose is named as such (issue 16).
     [result] = grade(MSD, A="[[0, -k/m], [1, -b/m]]").results
     assert result.verdict == "wrong"
-    assert messages(result) == [
-        "A[1,2]: -k/m where 1 is expected",
-        "A[2,1]: 1 where -k/m is expected",
-        (
-            "it would be right for another choice of states: it has the "
-            "model's characteristic polynomial s^2 + (b/m) s + k/m"
-        ),
-    ]
+    assert messages(result) == ["A is transposed: its rows are the model's columns"]
 
 
 def test_matrices_of_a_nonlinear_model() -> None:

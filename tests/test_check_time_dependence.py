@@ -60,4 +60,3 @@ def test_state_equations_and_matrices() -> None:
         "wrong",
         "b varies with time here: b(t)",
     )
-

@@ -32,31 +32,30 @@ def test_sign_error_on_the_input_is_wrong_in_the_specs_states(run) -> None:
         "state 2: x2' = -(k/m)*x1 - (b/m)*x2 - u/m\n"
         "  wrong:\n"
         "    - sign error on the input term: -u/m on the right-hand side should be u/m\n"
-        "    - it would be right for the states x1 = -q, x2 = -q'\n"
         "score: 1/2 answers right\n"
     )
 
 
+# A sign or a factor off on every state (z = -x, z = 2 x) leaves A as it is: that is the
+# mistake in the input term, and no hint of other states is given (issue 16).
 @pytest.mark.parametrize(
-    "model, second, fault, hint",
+    "model, second, fault",
     [
         (
             "hw4_state_form",
             "x2' = -(k/m)*x1 - (b/m)*x2 + 2*u/m",
             "wrong coefficient on the input term (u): 2/m where 1/m is expected",
-            "it would be right for the states x1 = 2 q, x2 = 2 q'",
         ),
         (
             "rotational",
             "x2' = -(k_theta/J)*x1 - (b_theta/J)*x2 - tau/J",
             "sign error on the input term: -τ/J on the right-hand side should be τ/J",
-            "it would be right for the states x1 = -θ, x2 = -θ'",
         ),
     ],
 )
-def test_wrong_input_terms_are_wrong(model: str, second: str, fault: str, hint: str) -> None:
+def test_wrong_input_terms_are_wrong(model: str, second: str, fault: str) -> None:
     result = grade(model, state=[X1, second])
-    assert answers(result)[1] == ("state 2", "wrong", f"{fault}; {hint}")
+    assert answers(result)[1] == ("state 2", "wrong", fault)
     assert not result.all_right
 
 
@@ -69,10 +68,7 @@ def test_wrong_b_matrix_is_wrong() -> None:
         (
             "B",
             "wrong",
-            (
-                "sign error in B[2,1]: -1/m where 1/m is expected; it would be right "
-                "for the states x1 = -q, x2 = -q'"
-            ),
+            "sign error in B[2,1]: -1/m where 1/m is expected",
         ),
     ]
 

@@ -23,7 +23,7 @@ from modelgen.check.compare.readings import (
     uses_definitions,
 )
 from modelgen.check.compare.reference import Reference, reference
-from modelgen.check.compare.similarity import Realisation, Similarity, compare
+from modelgen.check.compare.similarity import Realisation, Similarity, compare, simple
 from modelgen.check.kinds.classification import check_classification, check_conditions, check_order
 from modelgen.check.kinds.matrices import Grid, check_matrices, expected_matrices
 from modelgen.check.kinds.mistakes import Prepared, matching, prepare
@@ -79,20 +79,30 @@ class Checker:
 
     def check(self, submission: Submission) -> Grade:
         started = time.perf_counter()
-        grade = self.grade(submission)
+        definitions = submission.definitions
+        fixed = self.ref.model.spec.check_states == "fixed"
+        if definitions is not None and definitions.text.strip().lower() == "fixed":
+            # --states fixed: the homework's states are the spec's; no answer to grade.
+            fixed = True
+            kept = tuple(a for a in submission.answers if a is not definitions)
+            submission = replace(submission, answers=kept)
+        grade = self.grade(submission, fixed)
         if self.reading is not None and any(
             r.verdict == WRONG and r.kind in _TIMED for r in grade.results
         ):
-            grade = replace(grade, results=tuple(self.reread(submission, list(grade.results))))
+            results = self.reread(submission, list(grade.results), fixed)
+            grade = replace(grade, results=tuple(results))
         return replace(grade, seconds=time.perf_counter() - started)
 
-    def reread(self, submission: Submission, results: list[Result]) -> list[Result]:
+    def reread(
+        self, submission: Submission, results: list[Result], fixed: bool = False
+    ) -> list[Result]:
         """Wrong answers that are right with a parameter's definition or value read for it."""
         assert self.reading is not None
         if self._other is None:
             self._other = Checker(self.ref.model, self.time_limit, self.reading.ref)
         try:
-            others = {r.label: r for r in self._other.grade(submission).results}
+            others = {r.label: r for r in self._other.grade(submission, fixed).results}
         except ModelgenError:
             return results
         by_label = {a.label: a for a in submission.answers}
@@ -133,7 +143,9 @@ class Checker:
             updated.append(result)
         return updated
 
-    def grade(self, submission: Submission) -> Grade:
+    def grade(self, submission: Submission, fixed: bool = False) -> Grade:
+        """Every answer of the submission graded (``fixed``: only the spec's states are
+        right, as the homework fixed them)."""
         started = time.perf_counter()
         ref = self.ref
         results: list[Result] = []
@@ -174,10 +186,13 @@ class Checker:
             if single is not None:
                 results.append(self.timed([answer], partial(single, answer)))
         state_answers = [a for a in submission.answers if a.kind in _STATE_SPACE]
-        results = self.timed(
-            state_answers,
-            lambda: self.other_states(chosen, results, checked_states, checked_outputs, grids),
-        )
+        if fixed:
+            results = self.fixed_states(chosen, results)
+        else:
+            results = self.timed(
+                state_answers,
+                lambda: self.other_states(chosen, results, checked_states, checked_outputs, grids),
+            )
         results = self.timed(
             list(submission.answers), lambda: self.anticipated(chosen, submission, results)
         )
@@ -225,7 +240,9 @@ class Checker:
         if not chosen.renamed:
             # The spec's state names mean the spec's states (x1 = q, x2 = q', Lecture 2 Eq. 12):
             # the answer stays wrong in them; what it would be right for is a hint only.
-            return results if found.holds is None else _hinted(results, failing, student, found)
+            if found.holds is None or not simple(found.T):
+                return results
+            return _hinted(results, failing, student, found)
         if found.holds is None:
             message = (
                 "undecided: it may be right for a different choice of states, but the "
@@ -253,6 +270,22 @@ class Checker:
             else r
             for r in results
         ]
+
+    def fixed_states(self, chosen: Frame, results: list[Result]) -> list[Result]:
+        """The homework fixed the states: answers in states of the student's own are wrong."""
+        if not (chosen.explicit and not chosen.same_as_spec):
+            return results
+        fault = Fault(
+            "fixed_states",
+            f"this homework fixes the states: use {convention_text(self.ref)}",
+        )
+        updated = []
+        for result in results:
+            if result.kind == "states" or (result.kind in _STATE_SPACE and result.passed):
+                faults = (fault,) if result.kind == "states" else (*result.faults, fault)
+                result = replace(result, verdict=WRONG, faults=faults, message=joined(faults))
+            updated.append(result)
+        return updated
 
     def time_use(self, submission: Submission, results: list[Result]) -> list[Result]:
         """b(t) on a constant parameter (or b on a varying one) is wrong, whatever the rest."""

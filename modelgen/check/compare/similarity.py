@@ -37,6 +37,31 @@ class Similarity:
     holds: bool | None  # None: symbolic and numeric evidence disagree
     states: str  # the student's states in the model's variables, when T is known
     polynomial: str
+    T: sympy.Matrix | None = None  # z = T x, when known
+
+
+def simple(T: sympy.Matrix | None) -> bool:
+    """A change of states a first course uses: each new state one of the spec's (a coordinate
+    or its rate), scaled at most by a number and one parameter; not the spec's states
+    themselves, and not all scaled alike (z = m x or z = -x leaves A as it is and only scales B:
+    that is the mistake of a forgotten 1/m or a wrong sign, not a choice of states)."""
+    if T is None or sympy.eye(T.rows) == T:
+        return False
+    columns = []
+    for i in range(T.rows):
+        row = [j for j in range(T.cols) if T[i, j] != 0]
+        if len(row) != 1:
+            return False
+        factor = T[i, row[0]]
+        _, rest = factor.as_coeff_Mul()
+        symbols = rest.free_symbols
+        if len(symbols) > 1 or (symbols and rest not in {*symbols, *(1 / s for s in symbols)}):
+            return False
+        columns.append(row[0])
+    if sorted(columns) != list(range(T.cols)):
+        return False
+    factors = {T[i, columns[i]] for i in range(T.rows)}
+    return len(factors) > 1 or factors == {sympy.S.One}
 
 
 def characteristic(A: sympy.Matrix) -> list[sympy.Expr]:
@@ -122,7 +147,7 @@ def compare(frame: Frame, model: Realisation, student: Realisation) -> Similarit
     states = ", ".join(
         f"{s.name} = {frame.ref.show(sympy.expand(v))}" for s, v in zip(frame.states, implied)
     )
-    return Similarity(True, states, text)
+    return Similarity(True, states, text, T)
 
 
 def _markov(frame: Frame, model: Realisation, student: Realisation, text: str) -> Similarity:

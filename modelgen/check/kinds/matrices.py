@@ -7,11 +7,12 @@ import sympy
 from modelgen.check.compare.feedback import is_zero
 from modelgen.check.compare.limits import proves_zero
 from modelgen.check.compare.numeric import equal_everywhere
+from modelgen.check.kinds.arrangement import arrangement
 from modelgen.check.kinds.state_equations import linear_parts
 from modelgen.check.read.answers import Answer
 from modelgen.check.read.parse import matrix
 from modelgen.check.read.state_choice import Frame
-from modelgen.check.verdict import DIFFERENT_STATES, Fault, Result, decide, wrong
+from modelgen.check.verdict import DIFFERENT_STATES, WRONG, Fault, Result, decide, wrong
 
 Grid = list[list[sympy.Expr]]
 _WHAT = {
@@ -69,9 +70,11 @@ def check_matrices(frame: Frame, answers: list[Answer]) -> tuple[list[Result], d
                 wrong(answer.label, answer.kind, answer.text, [Fault("not_lti", expected)])
             )
             continue
-        results.append(
-            check_matrix(frame, answer, grid, expected[answer.kind], flat_vector(answer))
-        )
+        result = check_matrix(frame, answer, grid, expected[answer.kind], flat_vector(answer))
+        placed = arrangement(answer.kind, grid, expected) if result.verdict == WRONG else None
+        if placed is not None:
+            result = wrong(answer.label, answer.kind, answer.text, [placed])
+        results.append(result)
     return results, grids
 
 
