@@ -20,6 +20,7 @@ from modelgen.check.compare.feedback import (
     relation,
     term_faults,
 )
+from modelgen.check.compare.formulated import formulated
 from modelgen.check.compare.limits import proves_zero
 from modelgen.check.compare.numeric import proportional
 from modelgen.check.compare.reference import (
@@ -128,7 +129,11 @@ def diagnose(
 
 
 def compare_odes(ref: Reference, answers: list[Answer]) -> list[Result]:
-    """Match the student's equations to the model's (any order) and compare each pair."""
+    """Match the student's equations to the model's (any order) and compare each pair; in
+    other variables (outputs, mesh charges), judge the system as a whole."""
+    other = formulated(ref, answers)
+    if other is not None:
+        return other
     students = [read_equation(ref, answer) for answer in answers]
     targets = list(ref.odes)
     pairing = _pair(ref, students, targets)

@@ -1,0 +1,157 @@
+"""Governing equations in other variables than the model's: the outputs' names (C v' + v/R +
+iL = i), the mesh charges Kirchhoff's laws were written in before modelgen reduced the order
+(R1 q1' + (q1 - q2)/C = V). Linear time-invariant only.
+
+Each equation is a row of a polynomial matrix in s = d/dt over the variables and inputs. It
+holds on the model's solutions when it lies in the row space of the model's relations (rank,
+at random exact points: the generic rank), and the system determines them when its rank is the
+number of independent relations the model has among those variables (rank of the whole minus
+rank of the columns eliminated). Its characteristic polynomial (det of the square system) is
+then the model's, or the unreduced Kirchhoff system's (non-minimal, with a note), or neither
+(an equation differentiated or combined into extra dynamics: wrong).
+"""
+
+from __future__ import annotations
+
+import random
+from dataclasses import dataclass
+
+import sympy
+
+from modelgen.analysis.model import Model
+from modelgen.check.compare.limits import expand_full
+from modelgen.expr import symbols
+
+S = sympy.Symbol("s")
+ONE = "1"  # the column of constant terms
+POINTS = 2
+MAX_VARIABLES = 8
+
+
+@dataclass(frozen=True)
+class Description:
+    """One way the model is written: its variables (base names) and linear relations."""
+
+    name: str
+    variables: tuple[str, ...]
+    rows: tuple[sympy.Expr, ...]  # residuals, linear in the signals
+    labels: dict[sympy.Expr, str]  # monomial -> the element it comes from ("resistor R1")
+
+
+def descriptions(model: Model, is_signal) -> tuple[Description, ...]:  # type: ignore[no-untyped-def]
+    """The model's own equations with its outputs, then the balances before reduction."""
+    derivation = model.derivation
+    outputs = [(name, expr) for name, expr in derivation.outputs]
+    reduced = Description(
+        "the model's equations",
+        (*derivation.unknowns, *(name for name, _ in outputs)),
+        (
+            *(ode.lhs_expr - ode.rhs_expr for ode in model.odes),
+            *(symbols.signal(name) - expr for name, expr in outputs),
+        ),
+        {},
+    )
+    found = [reduced]
+    balances = [b for b in derivation.balances if b.forces]
+    if balances:
+        rows, labels, names = [], {}, set()
+        for balance in balances:
+            rows.append(balance.inertia_term - sum((f.value for f in balance.forces), sympy.S.Zero))
+            for force in balance.forces:
+                for monomial in _monomials(force.value, is_signal):
+                    labels.setdefault(monomial, force.label or force.element)
+            names |= {getattr(balance, "coordinate", "")}
+        variables = tuple(sorted(n for n in names if n))
+        if variables and set(variables) != set(derivation.unknowns):
+            found.append(
+                Description("Kirchhoff's laws before reduction", variables, tuple(rows), labels)
+            )
+    return tuple(found)
+
+
+def _monomials(expr: sympy.Expr, is_signal) -> list[sympy.Expr]:  # type: ignore[no-untyped-def]
+    out = []
+    for term in sympy.Add.make_args(expand_full(expr)):
+        signals = [s for s in term.free_symbols if is_signal(s)]
+        out.append(term.as_independent(*signals, as_Add=False)[1] if signals else sympy.S.One)
+    return out
+
+
+@dataclass(frozen=True)
+class Row:
+    """A residual as polynomial entries in s per column; None where it is not linear."""
+
+    entries: dict[str, sympy.Expr]
+
+
+def as_row(residual: sympy.Expr, is_signal) -> Row | None:  # type: ignore[no-untyped-def]
+    entries: dict[str, sympy.Expr] = {}
+    for term in sympy.Add.make_args(expand_full(residual)):
+        signals = [a for a in term.free_symbols if is_signal(a)]
+        if not signals:
+            entries[ONE] = entries.get(ONE, sympy.S.Zero) + term
+            continue
+        coefficient, monomial = term.as_independent(*signals, as_Add=False)
+        if not isinstance(monomial, sympy.Symbol):
+            return None  # q^2, sin(q), q u: not linear
+        base, order = symbols.split_derivative(monomial)
+        entries[base] = entries.get(base, sympy.S.Zero) + coefficient * S**order
+    return Row({k: v for k, v in entries.items() if v != 0})
+
+
+def points(atoms: list[sympy.Basic]) -> list[dict[sympy.Basic, sympy.Rational]]:
+    chooser = random.Random(16016)
+    found = []
+    for _ in range(POINTS):
+        point = {a: sympy.Rational(chooser.randint(11, 97), chooser.randint(7, 31)) for a in atoms}
+        point[S] = sympy.Rational(chooser.randint(11, 97), chooser.randint(7, 31))
+        found.append(point)
+    return found
+
+
+class Ranks:
+    """Exact ranks of row sets at random rational points (parameters and s)."""
+
+    def __init__(self, columns: list[str], rows: list[Row]) -> None:
+        self.columns = columns
+        atoms: set[sympy.Basic] = set()
+        for row in rows:
+            for value in row.entries.values():
+                atoms |= value.free_symbols - {S}
+        self.points = points(sorted(atoms, key=sympy.default_sort_key))
+
+    def rank(self, rows: list[Row], columns: list[str] | None = None) -> int | None:
+        """The generic rank; None when the points disagree (a special point: undecided)."""
+        columns = self.columns if columns is None else columns
+        if not rows or not columns:
+            return 0
+        found = set()
+        for point in self.points:
+            matrix = sympy.Matrix(
+                [
+                    [row.entries.get(c, sympy.S.Zero).xreplace(point) for c in columns]
+                    for row in rows
+                ]
+            )
+            found.add(matrix.rank())
+        return found.pop() if len(found) == 1 else None
+
+
+def determinant(rows: list[Row], variables: list[str]) -> sympy.Expr:
+    matrix = sympy.Matrix([[row.entries.get(v, sympy.S.Zero) for v in variables] for row in rows])
+    return sympy.expand(matrix.det(method="berkowitz"))
+
+
+def same_polynomial(a: sympy.Expr, b: sympy.Expr) -> bool:
+    """Equal up to a nonzero factor free of s."""
+    if a == 0 or b == 0:
+        return a == b == 0
+    pa, pb = sympy.Poly(a, S), sympy.Poly(b, S)
+    if pa.degree() != pb.degree():
+        return False
+    ratio = sympy.cancel(pa.LC() / pb.LC())
+    return sympy.expand(a - ratio * b) == 0 or sympy.cancel(a - ratio * b) == 0
+
+
+def degree(p: sympy.Expr) -> int:
+    return sympy.Poly(p, S).degree() if p != 0 else -1
