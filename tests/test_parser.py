@@ -271,8 +271,11 @@ expressions = st.recursive(_atoms, _combine, max_leaves=8)
 @settings(max_examples=300, deadline=None)
 @given(expressions)
 def test_round_trip_text(value: sympy.Expr) -> None:
-    if value.has(sympy.zoo, sympy.nan, sympy.I) or (
-        not value.free_symbols and value.is_number and abs(complex(value)) > 1e50
+    if (
+        value.has(sympy.zoo, sympy.nan, sympy.I)
+        or (not value.free_symbols
+        and value.is_number
+        and abs(complex(value)) > 1e50)
     ):
         return
     parsed = build_expression(to_text(value), namespace())
