@@ -106,6 +106,15 @@ def _is_left(ref: Reference, target: ModelEquation, monomial: sympy.Expr) -> boo
 def diagnose(
     ref: Reference, student: StudentEquation, target: ModelEquation, c: sympy.Expr | None
 ) -> list[Fault]:
+    factor = _signal_factor(ref, student.residual, target.residual)
+    if factor is not None:
+        return [
+            Fault(
+                "multiplied",
+                f"yours is the model's equation multiplied by {ref.show(factor)}, which is not "
+                f"a constant: divide both sides by {ref.show(factor)}",
+            )
+        ]
     faults: list[Fault] = []
     order = order_fault(ref, student.terms, target.unknown, target.order)
     if order is not None:
@@ -126,6 +135,21 @@ def diagnose(
     )
     faults.extend(dimension_faults(ref, list(student.sides.written)))
     return faults
+
+
+def _signal_factor(ref: Reference, student: sympy.Expr, model: sympy.Expr) -> sympy.Expr | None:
+    """q in q (m q'' + ...) = q (u + d): a single product of signals the equation is
+    multiplied by (None when there is none)."""
+    if model == 0 or student == 0:
+        return None
+    factor = sympy.factor_terms(sympy.cancel(student / model))
+    if not any(ref.is_signal(s) for s in factor.free_symbols) or factor.is_Add:
+        return None
+    if sympy.count_ops(factor) > 6 or sympy.fraction(factor)[1].free_symbols & {
+        s for s in factor.free_symbols if ref.is_signal(s)
+    }:
+        return None
+    return factor
 
 
 def compare_odes(ref: Reference, answers: list[Answer]) -> list[Result]:

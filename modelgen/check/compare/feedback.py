@@ -73,7 +73,9 @@ def best_scale(
         votes.setdefault(c, []).append(rank[monomial])
     if not votes:
         return None
-    return max(votes, key=lambda c: (len(votes[c]), -min(votes[c])))
+    # A student scales an equation by a product (m, -1, 1/m), not by a sum: (L + R)/L from
+    # L i' + R i' = v is a wrong term, not a factor.
+    return max(votes, key=lambda c: (len(votes[c]), not c.find(sympy.Add), -min(votes[c])))
 
 
 def order_key(ref: Reference) -> Callable[[sympy.Expr], tuple]:

@@ -51,7 +51,8 @@ def check_outputs(frame: Frame, answers: list[Answer]) -> Checked:
         hint = f" (in the states: {reading})" if reading else ""
         stray = _stray(frame, solved.value)
         if stray is not None:
-            results.append(wrong(answer.label, answer.kind, answer.text, [stray]))
+            measured = _measured(frame, solved, written)
+            results.append(wrong(answer.label, answer.kind, answer.text, [measured or stray]))
             continue
         values[solved.index] = solved.value
         claimed = solved.value.xreplace(frame.to_model)
@@ -106,6 +107,26 @@ def _output_in_states(frame: Frame, solved: Solved) -> tuple[Solved, str]:
     )
     moved = Solved(solved.answer, solved.target, solved.index, solved.scale, value, sides)
     return moved, f"{ref.show(solved.target)} = {ref.show(value)}"
+
+
+def _measured(frame: Frame, solved: Solved, written: sympy.Expr) -> Fault | None:
+    """y = q'' for a velocity sensor: name what the answer measures and what the output is."""
+    ref = frame.ref
+    if not isinstance(written, sympy.Symbol) or not ref.is_signal(written):
+        return None
+    name = ref.show(solved.target)
+    wanted = ref.outputs[list(ref.outputs)[solved.index]]
+    described = next(
+        (o.description for o in ref.model.spec.outputs if o.name == str(solved.target)), ""
+    )
+    about = f": {described}" if described else ""
+    in_states = frame.in_states(wanted)
+    also = f" (= {ref.show(in_states)})" if in_states is not None and in_states != wanted else ""
+    return Fault(
+        "wrong_output",
+        f"{name} = {ref.show(written)} measures {ref.show(written)}, but this model's output "
+        f"{name} is {ref.show(wanted)}{also}{about}",
+    )
 
 
 def _other_signal(
