@@ -20,7 +20,7 @@ def test_error_an_order_is_a_positive_whole_number(text: str) -> None:
 
 @pytest.mark.parametrize("text", ["2", "second", "2nd order", "second-order", "Second order."])
 def test_orders_as_written(text: str) -> None:
-    assert one(MSD, "order", text).verdict == "correct"
+    assert grade(MSD, order=text).results[0].verdict == "correct"
 
 
 def test_error_dependent_states_are_not_graded() -> None:

@@ -63,10 +63,16 @@ def check_classification(ref: Reference, answer: Answer) -> Result:
             )
     if claims.order is not None and claims.order != actual.order:
         faults.append(_order_fault(ref, claims.order))
+    unread = f" (words not read: {', '.join(claims.ignored)})" if claims.ignored else ""
     if faults:
+        if claims.ignored:
+            faults.append(Fault("unread", f"words not read: {', '.join(claims.ignored)}"))
         return wrong(answer.label, answer.kind, answer.text, faults)
     return correct(
-        answer.label, answer.kind, answer.text, f"correct: {ref.classification.summary()}"
+        answer.label,
+        answer.kind,
+        answer.text,
+        f"correct: {ref.classification.summary()}{unread}",
     )
 
 

@@ -8,6 +8,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 from modelgen.errors import ErrorList, Location, ModelgenError, SpecError, did_you_mean
+from modelgen.check.read.wrapping import unwrap
 from modelgen.expr.latex_reader import looks_like_latex
 from modelgen.spec.yamltree import YNode, read_tree
 
@@ -72,13 +73,14 @@ def from_options(options: dict[str, Sequence[str] | str | None], latex: bool = F
         texts = [given] if isinstance(given, str) else list(given)
         option = "--" + kind.replace("_", "-")
         for index, text in enumerate(texts):
+            bare = unwrap(text)
             answers.append(
                 Answer(
                     kind,
-                    text,
+                    bare.text,
                     _label(kind, index, len(texts)),
-                    Location(option, index + 1, 1),
-                    latex or looks_like_latex(text),
+                    bare.at(text, Location(option, index + 1, 1)),
+                    latex or bare.latex or looks_like_latex(bare.text),
                 )
             )
     if not answers:
@@ -125,13 +127,14 @@ def read_answers(path: str, latex: bool = False) -> Submission:
             continue
         items = _texts(node, kind, errors)
         for index, (text, loc) in enumerate(items):
+            bare = unwrap(text)
             answers.append(
                 Answer(
                     kind,
-                    text,
+                    bare.text,
                     _label(kind, index, len(items)),
-                    loc,
-                    force or looks_like_latex(text),
+                    bare.at(text, loc),
+                    force or bare.latex or looks_like_latex(bare.text),
                 )
             )
     if errors:

@@ -34,6 +34,12 @@ PHRASES: dict[str, dict[str, object]] = {
     "nonstationary": {"time_invariant": False},
     "non stationary": {"time_invariant": False},
     "varying coefficient": {"time_invariant": False},
+    "ti": {"time_invariant": True},
+    "tv": {"time_invariant": False},
+    "lti system": {"linear": True, "time_invariant": True},
+    "affine": {"linear": True},
+    "linear with constant forcing": {"linear": True},
+    "linear with a constant forcing": {"linear": True},
     "smooth": {"smooth": True},
     "nonsmooth": {"smooth": False},
     "non smooth": {"smooth": False},
@@ -82,12 +88,14 @@ _LEADING = {p.split()[0] for p in PHRASES if " " in p} - set(PHRASES)
 
 @dataclass(frozen=True)
 class Claims:
-    """What a classification answer states; None where it says nothing."""
+    """What a classification answer states; None where it says nothing. ``ignored``: words of
+    a sentence that state nothing ("linear because every term is first degree")."""
 
     linear: bool | None = None
     time_invariant: bool | None = None
     smooth: bool | None = None
     order: int | None = None
+    ignored: tuple[str, ...] = ()
 
     def get(self, attribute: str) -> object:
         return getattr(self, attribute)
@@ -101,21 +109,50 @@ def parse_classification(text: str) -> Claims:
         )
     claims: dict[str, object] = {}
     where: dict[str, tuple[int, int]] = {}
+    ignored: list[str] = []
+    # A sentence (a word outside the vocabulary): its claims are read by their keywords and
+    # the rest reported; an ordinal then counts only next to "order" ("first degree" is none).
+    sentence = _is_sentence(words)
     index = 0
     while index < len(words):
-        for size in range(min(_LONGEST, len(words) - index), 0, -1):
-            phrase = " ".join(w for w, _, _ in words[index : index + size])
+        negated = words[index][0] in _NEGATIONS and index + 1 < len(words)
+        start_at = index + 1 if negated else index
+        sizes = list(range(min(_LONGEST, len(words) - start_at), 0, -1))
+        if negated:
+            # "not linear, time-invariant" negates "linear", not "linear time invariant".
+            single = [
+                size
+                for size in sizes
+                if len(
+                    PHRASES.get(" ".join(w for w, _, _ in words[start_at : start_at + size]), ())
+                )
+                == 1
+            ]
+            sizes = single + [size for size in sizes if size not in single]
+        for size in sizes:
+            phrase = " ".join(w for w, _, _ in words[start_at : start_at + size])
+            if phrase in PHRASES and negated and len(PHRASES[phrase]) > 1:
+                raise ExprError(
+                    f"'{text[words[index][1] : words[start_at + size - 1][2]]}' is ambiguous: "
+                    "say which attribute does not hold, as in 'nonlinear, time-invariant'",
+                    text,
+                    words[index][1],
+                    words[start_at + size - 1][2],
+                )
             if phrase in PHRASES:
-                span = (words[index][1], words[index + size - 1][2])
+                span = (words[index][1], words[start_at + size - 1][2])
                 for attribute, value in PHRASES[phrase].items():
-                    _claim(claims, where, attribute, value, span, text)
-                index += size
+                    _claim(claims, where, attribute, not value if negated else value, span, text)
+                index = start_at + size
                 break
         else:
             word, start, end = words[index]
-            if word in ORDINALS or word.isdigit():
+            after = words[index + 1][0] if index + 1 < len(words) else ""
+            if (word in ORDINALS or word.isdigit()) and (not sentence or after == "order"):
                 order = ORDINALS.get(word) or int(word[:3])
                 _claim(claims, where, "order", order, (start, end), text)
+            elif sentence and word not in FILLER:
+                ignored.append(text[start:end])
             elif word not in FILLER:
                 known = sorted({*PHRASES, *ORDINALS})
                 if word in _LEADING and index + 1 < len(words):
@@ -127,7 +164,32 @@ def parse_classification(text: str) -> Claims:
                 )
                 raise ExprError(f"unknown classification term '{word}'{hint}", text, start, end)
             index += 1
-    return Claims(**claims)  # type: ignore[arg-type]
+    if sentence and not claims:
+        word, start, end = next(w for w in words if w[0] not in FILLER)
+        raise ExprError(
+            "no classification found; use words such as linear, nonlinear, time-invariant, "
+            "time-varying, smooth, nonsmooth, LTI",
+            text,
+            start,
+            end,
+        )
+    return Claims(**claims, ignored=tuple(ignored))  # type: ignore[arg-type]
+
+
+_NEGATIONS = {"not", "no", "isn"}
+
+
+def _is_sentence(words: list[tuple[str, int, int]]) -> bool:
+    """More than the vocabulary: three or more words of which one is no term of it."""
+    known = {w for p in PHRASES for w in p.split()} | set(ORDINALS) | FILLER | _NEGATIONS
+    return len(words) >= 3 and any(
+        w not in known and not w.isdigit() and not _near(w, known) for w, _, _ in words
+    )
+
+
+def _near(word: str, known: set[str]) -> bool:
+    """A misspelling of a term ('time variing'): an error to report, not a word to ignore."""
+    return bool(did_you_mean(word, sorted(known)))
 
 
 def _claim(
