@@ -7,8 +7,8 @@ import os
 from collections.abc import Sequence
 from dataclasses import dataclass
 
-from modelgen.errors import ErrorList, Location, ModelgenError, SpecError, did_you_mean
 from modelgen.check.read.wrapping import unwrap
+from modelgen.errors import ErrorList, Location, ModelgenError, SpecError, did_you_mean
 from modelgen.expr.latex_reader import looks_like_latex
 from modelgen.spec.yamltree import YNode, read_tree
 

@@ -40,12 +40,12 @@ def unwrap(written: str) -> Unwrapped:
         if text and text[-1] in _STOPS and not text.endswith("..."):
             text, changed = text[:-1].rstrip(), True
         for opening, closing in _PAIRS:
-            if len(text) > len(opening) + len(closing) and text.startswith(opening):
-                if text.endswith(closing):
-                    text = text[len(opening) : -len(closing)]
-                    offset += len(opening)
-                    changed = latex = True
-                    break
+            fits = len(text) > len(opening) + len(closing)
+            if fits and text.startswith(opening) and text.endswith(closing):
+                text = text[len(opening) : -len(closing)]
+                offset += len(opening)
+                changed = latex = True
+                break
         boxed = _BOXED.match(text)
         if boxed and text.endswith("}") and _balanced(text[boxed.end() : -1]):
             offset += boxed.end()
