@@ -72,6 +72,12 @@ def from_options(options: dict[str, Sequence[str] | str | None], latex: bool = F
             continue
         texts = [given] if isinstance(given, str) else list(given)
         option = "--" + kind.replace("_", "-")
+        if len(texts) > MAX_ANSWERS:
+            # The same bound as an answers file's: thousands would only stall the check.
+            raise ModelgenError(
+                f"{len(texts)} answers given to {option}; the limit is {MAX_ANSWERS}",
+                Location(option),
+            )
         for index, text in enumerate(texts):
             bare = unwrap(text)
             answers.append(
