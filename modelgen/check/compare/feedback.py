@@ -166,6 +166,10 @@ def term_faults(
                 )
             )
             continue
+        part = _part_fault(ref, sides, monomial, expected[monomial], sign, name, prefix)
+        if part is not None:
+            faults.append(part)
+            continue
         faults.append(
             Fault(
                 "wrong_coefficient",
@@ -175,6 +179,67 @@ def term_faults(
             )
         )
     return faults
+
+
+def _parts(coefficients: list[sympy.Expr]) -> list[sympy.Expr]:
+    return [p for c in coefficients for p in sympy.Add.make_args(sympy.expand(c)) if p != 0]
+
+
+def _part_fault(
+    ref: Reference,
+    sides: Sides,
+    monomial: sympy.Expr,
+    expected: sympy.Expr,
+    sign: int,
+    name: str,
+    prefix: str,
+) -> Fault | None:
+    """Two terms of one monomial (k1 x1 + k2 x1 on a chain): one of them missing, extra, of
+    the wrong sign or coefficient, named by itself rather than by their sum."""
+    mine = _parts([c for m, c in sides.written if m == monomial])
+    model = _parts([expected])
+    if len(model) < 2 and len(mine) < 2:
+        return None
+
+    def without(items: list[sympy.Expr], item: sympy.Expr) -> list[sympy.Expr] | None:
+        for index, other in enumerate(items):
+            if is_zero(other - item):
+                return items[:index] + items[index + 1 :]
+        return None
+
+    rest_mine, rest_model = list(mine), []
+    for part in model:
+        left = without(rest_mine, part)
+        if left is None:
+            rest_model.append(part)
+        else:
+            rest_mine = left
+    show = ref.show_term
+    if not rest_mine and len(rest_model) == 1:
+        return Fault(
+            "missing_term", f"{prefix}the {name} {show(monomial, sign * rest_model[0])} is missing"
+        )
+    if len(rest_mine) == 1 and not rest_model:
+        term = show(monomial, sign * rest_mine[0])
+        return Fault("extra_term", f"{prefix}extra term {term}: the model has no such term")
+    if len(rest_mine) == 1 and len(rest_model) == 1:
+        right = _parts([sides.right[monomial]]) if monomial in sides.right else []
+        on_right = any(is_zero(p + rest_mine[0]) for p in right)
+        side = -1 if on_right else 1
+        yours, wanted = side * rest_mine[0], side * rest_model[0]
+        if is_zero(yours + wanted):
+            where = "right" if on_right else "left"
+            return Fault(
+                "sign_error",
+                f"{prefix}sign error on the {name}: {show(monomial, yours)} on the "
+                f"{where}-hand side should be {show(monomial, wanted)}",
+            )
+        return Fault(
+            "wrong_coefficient",
+            f"{prefix}wrong coefficient on the {name} ({ref.show(monomial)}): "
+            f"{show(monomial, yours, False)} where {show(monomial, wanted, False)} is expected",
+        )
+    return None
 
 
 def _missing_side(
