@@ -25,6 +25,7 @@ from modelgen.check.compare.readings import (
 from modelgen.check.compare.reference import Reference, reference
 from modelgen.check.compare.similarity import Realisation, Similarity, compare, simple
 from modelgen.check.kinds.classification import check_classification, check_conditions, check_order
+from modelgen.check.kinds.linearized import check_linear_matrices
 from modelgen.check.kinds.matrices import Grid, check_matrices, expected_matrices
 from modelgen.check.kinds.mistakes import Prepared, matching, prepare
 from modelgen.check.kinds.outputs import check_outputs
@@ -36,7 +37,7 @@ from modelgen.check.verdict import DIFFERENT_STATES, UNDECIDED, WRONG, Fault, Gr
 from modelgen.errors import Location, ModelgenError
 
 T = TypeVar("T")
-_STATE_SPACE = ("state", "output", *MATRICES)
+_STATE_SPACE = ("state", "output", *MATRICES, "K")
 _TIMED = ("ode", *_STATE_SPACE)
 
 
@@ -170,7 +171,17 @@ class Checker:
         checked_outputs = self.timed(outputs, lambda: check_outputs(chosen, outputs))
         results += checked_outputs.results
         matrices = [a for a in submission.answers if a.kind in MATRICES]
-        matrix_results, grids = self.timed(matrices, lambda: check_matrices(chosen, matrices))
+        at = submission.of("at")
+        if at or submission.of("K"):
+            # A linearization (--at) or the constant forcing K: no other states are sought.
+            linear = matrices + submission.of("K")
+            matrix_results, _ = self.timed(
+                linear or at,
+                lambda: check_linear_matrices(chosen, at[0] if at else None, linear),
+            )
+            grids: dict[str, Grid] = {}
+        else:
+            matrix_results, grids = self.timed(matrices, lambda: check_matrices(chosen, matrices))
         results += matrix_results
         meanings = {
             s.name: s.definition.name

@@ -70,6 +70,18 @@ def check(
     d: Annotated[str | None, _matrix("D")] = None,
     e: Annotated[str | None, _matrix("E")] = None,
     f: Annotated[str | None, _matrix("F")] = None,
+    k: Annotated[
+        str | None,
+        typer.Option("--K", metavar="VECTOR", help="The constant forcing K of x' = Ax + Bu + K."),
+    ] = None,
+    at: Annotated[
+        str | None,
+        typer.Option(
+            "--at",
+            metavar="POINT",
+            help='The matrices are a linearization at POINT, as "theta=0, u=0".',
+        ),
+    ] = None,
     classification: Annotated[
         str | None,
         typer.Option(
@@ -132,6 +144,8 @@ def check(
         "D": d,
         "E": e,
         "F": f,
+        "K": k,
+        "at": at,
         "classification": classification,
         "order": order,
         "initial_conditions": initial_conditions,

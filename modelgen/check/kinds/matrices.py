@@ -22,6 +22,7 @@ _WHAT = {
     "C": "states",
     "D": "inputs",
     "F": "disturbances",
+    "K": "states",
 }
 _SHAPE = {
     "A": "a row and a column per state",
@@ -30,6 +31,7 @@ _SHAPE = {
     "C": "a row per output",
     "D": "a row per output, a column per input",
     "F": "a row per output, a column per disturbance",
+    "K": "a row per state",
 }
 
 

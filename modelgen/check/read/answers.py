@@ -7,6 +7,7 @@ import os
 from collections.abc import Sequence
 from dataclasses import dataclass
 
+from modelgen.check.read.linearized import linearized_texts, point_text
 from modelgen.check.read.wrapping import unwrap
 from modelgen.errors import ErrorList, Location, ModelgenError, SpecError, did_you_mean
 from modelgen.expr.latex_reader import looks_like_latex
@@ -16,17 +17,23 @@ MATRICES = ("A", "B", "C", "D", "E", "F")
 # The kinds of answer, in the order a report lists them.
 KINDS = (
     "states",
+    "at",  # the operating point the matrices are a linearization at
     "ode",
     "state",
     "output",
     *MATRICES,
+    "K",  # the constant forcing term of x' = A x + B u + K
     "classification",
     "order",
     "initial_conditions",
 )
 LISTS = ("ode", "state", "output")  # kinds that may be given several times
-FILE_KEYS = ("student", "latex", *KINDS)
-_TITLES = {"states": "state definitions", "initial_conditions": "initial conditions"}
+FILE_KEYS = ("student", "latex", "linearized", *KINDS)
+_TITLES = {
+    "states": "state definitions",
+    "initial_conditions": "initial conditions",
+    "at": "operating point",
+}
 
 
 @dataclass(frozen=True)
@@ -143,6 +150,8 @@ def read_answers(path: str, latex: bool = False) -> Submission:
                     force or bare.latex or looks_like_latex(bare.text),
                 )
             )
+    if "linearized" in fields:
+        answers += _linearized(fields["linearized"], {a.kind for a in answers}, force, errors)
     if errors:
         raise ErrorList(errors)
     if not answers:
@@ -157,6 +166,35 @@ def read_answers(path: str, latex: bool = False) -> Submission:
 MAX_ANSWERS = 100
 
 
+def _linearized(
+    node: YNode, given: set[str], latex: bool, errors: list[ModelgenError]
+) -> list[Answer]:
+    """linearized: {at: ..., A: ..., K: ...}: the same answers as --at, --A ... --K."""
+    found = []
+    for kind, item in linearized_texts(node, errors):
+        if kind in given:
+            errors.append(
+                SpecError(f"'{kind}' is given twice: at the top and in 'linearized'", item.loc)
+            )
+            continue
+        if kind == "at":
+            texts = [(point_text(item, errors), item.loc)]
+        else:
+            texts = _texts(item, kind, errors)
+        for text, loc in texts:
+            bare = unwrap(text)
+            found.append(
+                Answer(
+                    kind,
+                    bare.text,
+                    _label(kind, 0, 1),
+                    bare.at(text, loc),
+                    latex or bare.latex or looks_like_latex(bare.text),
+                )
+            )
+    return found
+
+
 def _texts(node: YNode, kind: str, errors: list[ModelgenError]) -> list[tuple[str, Location]]:
     """The answer texts of one key, each with the location where its text starts."""
     value = node.value
@@ -168,7 +206,7 @@ def _texts(node: YNode, kind: str, errors: list[ModelgenError]) -> list[tuple[st
         return []
     if not isinstance(value, list):
         return [(node.raw, node.text_start)]
-    if kind in MATRICES:
+    if kind in (*MATRICES, "K"):
         return [(_matrix_text(node, errors), node.loc)]
     if kind in ("initial_conditions", "states", "classification"):
         return [(", ".join(_scalar(item, kind, errors) for item in value), node.loc)]
