@@ -10,7 +10,7 @@ from dataclasses import dataclass
 from modelgen.check.read.linearized import linearized_texts, point_text
 from modelgen.check.read.wrapping import unwrap
 from modelgen.errors import ErrorList, Location, ModelgenError, SpecError, did_you_mean
-from modelgen.expr.latex_reader import looks_like_latex
+from modelgen.expr.latex import looks_like_latex
 from modelgen.spec.yamltree import YNode, read_tree
 
 MATRICES = ("A", "B", "C", "D", "E", "F")
