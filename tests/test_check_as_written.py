@@ -85,4 +85,7 @@ def test_error_an_ambiguous_negation() -> None:
 def test_error_a_sentence_without_a_classification() -> None:
     with pytest.raises(ModelgenError) as raised:
         grade(MSD, classification="the cat sat on the mat")
-    assert raised.value.message.startswith("no classification found")
+    assert raised.value.message == (
+        "unknown classification term 'cat'; use words such as linear, nonlinear, "
+        "time-invariant, time-varying, smooth, nonsmooth, LTI"
+    )

@@ -60,3 +60,16 @@ def test_state_equations_and_matrices() -> None:
         "wrong",
         "b varies with time here: b(t)",
     )
+
+
+def test_latex_answer() -> None:
+    result = one(MSD, "ode", r"m\ddot{q} + b(t)\dot{q} + kq = u + d")
+    assert (result.verdict, result.message) == (
+        "wrong",
+        "b is constant in this model; b(t) makes the equation time-varying",
+    )
+    assert one("hw3_c", "ode", r"m\ddot{x}(t) + b(t)\dot{x}(t) + kx(t) = u(t)").verdict == (
+        "correct"
+    )
+    result = grade(MSD, latex=True, states="x_1(t) = q(t), x_2(t) = \\dot{q}(t)")
+    assert result.results[0].message == "correct: the spec's choice of states"

@@ -54,7 +54,9 @@ def descriptions(model: Model, is_signal) -> tuple[Description, ...]:  # type: i
     found = [reduced]
     balances = [b for b in derivation.balances if b.forces]
     if balances:
-        rows, labels, names = [], {}, set()
+        rows: list[sympy.Expr] = []
+        labels: dict[sympy.Expr, str] = {}
+        names: set[str] = set()
         for balance in balances:
             rows.append(balance.inertia_term - sum((f.value for f in balance.forces), sympy.S.Zero))
             for force in balance.forces:

@@ -21,7 +21,7 @@ from modelgen.check.verdict import CORRECT, DIFFERENT_STATES, Fault, Result, joi
 from modelgen.errors import ExprError
 from modelgen.expr import symbols
 from modelgen.expr.namespace import RESERVED, Entry, Namespace
-from modelgen.expr.syntax import Name
+from modelgen.expr.syntax import Call, Name
 
 MAX_SYMBOLIC_STATES = 8  # inverse and determinant done symbolically up to this many states
 
@@ -187,6 +187,8 @@ def definitions(ref: Reference, answer: Answer) -> tuple[tuple[StudentState, ...
         part, text = sub_answer(answer, item, offset)
         node = tree(part, known, "equation", text)
         left = getattr(node, "left", None)
+        if isinstance(left, Call) and _timed(left):
+            left = Name(left.start, left.end, left.function)  # x1(t) = q(t)
         name = getattr(left, "name", None)
         if name is None or getattr(left, "primes", None):
             raise item_error(
@@ -237,6 +239,10 @@ def definitions(ref: Reference, answer: Answer) -> tuple[tuple[StudentState, ...
         DIFFERENT_STATES,
         f"a valid choice of states, different from the spec's ({convention_text(ref)})",
     )
+
+
+def _timed(call: Call) -> bool:
+    return len(call.args) == 1 and isinstance(call.args[0], Name) and call.args[0].name == "t"
 
 
 def _validity(ref: Reference, states: list[StudentState]) -> list[Fault]:

@@ -16,7 +16,7 @@ KIND = "time_dependence"
 
 def time_faults(ref: Reference, answer: Answer) -> list[Fault]:
     """One fault per parameter whose time dependence the answer gets wrong (first use each)."""
-    if answer.from_spec or answer.latex:
+    if answer.from_spec:
         return []
     try:
         root = tree(answer, ref.known_names(), "equation" if "=" in answer.text else "expression")

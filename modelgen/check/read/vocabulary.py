@@ -165,10 +165,11 @@ def parse_classification(text: str) -> Claims:
                 raise ExprError(f"unknown classification term '{word}'{hint}", text, start, end)
             index += 1
     if sentence and not claims:
+        # Nothing read: the first word that is no term is the one to show.
         word, start, end = next(w for w in words if w[0] not in FILLER)
         raise ExprError(
-            "no classification found; use words such as linear, nonlinear, time-invariant, "
-            "time-varying, smooth, nonsmooth, LTI",
+            f"unknown classification term '{word}'; use words such as linear, nonlinear, "
+            "time-invariant, time-varying, smooth, nonsmooth, LTI",
             text,
             start,
             end,

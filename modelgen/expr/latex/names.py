@@ -41,14 +41,16 @@ class Names(Cursor):
         end = self.raws[self.index - 1].end
         if subscript is not None:
             factor[-1] = Token("name", factor[-1].text, factor[-1].start, end)
-        return factor + self.primes() + self.drop_time()
+        primes = self.primes()
+        return factor + primes + self.drop_time(keep=not primes)
 
     def name_factor(self, text: str, raw: Raw, end: int) -> Factor:
         subscript = self.subscript()
         if subscript is not None:
             text = self.resolve_subscripted(text, subscript)
             end = self.raws[self.index - 1].end
-        return [self.token("name", text, raw.start, end), *self.primes(), *self.drop_time()]
+        primes = self.primes()
+        return [self.token("name", text, raw.start, end), *primes, *self.drop_time(not primes)]
 
     def subscript(self) -> str | None:
         if self.raws[self.index].text != "_":
@@ -105,14 +107,23 @@ class Names(Cursor):
                 tokens.append(self.token("prime", "'", raw.start, raw.end))
         return tokens
 
-    def drop_time(self) -> list[Token]:
-        """q(t), \\dot{q}(t), m(t): the (t) marks a signal of time; the name alone means that."""
+    def drop_time(self, keep: bool = False) -> list[Token]:
+        """q(t), \\dot{q}(t), m(t): the (t) marks a signal of time; the name alone means that.
+        ``keep``: a bare name keeps its (t), as the plain syntax reads it (b(t) on a constant
+        parameter is a fault the checker names, so it must not vanish here)."""
         mark = self.index
-        texts = []
+        raws = []
         for _ in range(3):
             if self.peek().kind == "end":
                 break
-            texts.append(self.advance().text)
-        if texts != ["(", "t", ")"]:
+            raws.append(self.advance())
+        if [raw.text for raw in raws] != ["(", "t", ")"]:
             self.index = mark
-        return []
+            return []
+        if not keep:
+            return []
+        return [
+            self.token("op", "(", raws[0].start, raws[0].end),
+            self.token("name", "t", raws[1].start, raws[1].end),
+            self.token("op", ")", raws[2].start, raws[2].end),
+        ]
