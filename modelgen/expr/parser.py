@@ -12,9 +12,13 @@ The grammar (EBNF; ``tokens`` defines NUMBER, NAME and PRIME; spaces are skipped
                | NAME [ "(" items ")" ]           (a call: no space before '(')
                | "(" input ")"
                | matrix ;
-    matrix     = "[" row [ "," ] { row [ "," ] } "]"   (rows of equal length)
-               | "[" [ items ] "]" ;              (one row: [a, b] is a row vector)
-    row        = "[" [ items ] "]" ;
+    matrix     = "[" row [ "," | ";" ] { row [ "," | ";" ] } "]"   (rows of equal length)
+               | "[" [ entries ] { ";" entries } "]" ;   (MATLAB: [0 1; -k/m -b/m])
+    row        = "[" [ entries ] "]" ;
+    entries    = sum { ( "," | SPACE ) sum } ;    (inside brackets whitespace separates
+                                                  entries: [0 1] is two; a sign after a
+                                                  space and before a factor starts one:
+                                                  [a -b] is a and -b, [a - b] a difference)
     items      = sum { "," sum } ;
 
 Notes the EBNF leaves out. SPACE is the implicit product of the textbook form ``m q''``: a
@@ -47,11 +51,17 @@ _UNARY_POWER = 30  # -x^2 is -(x^2); -a*b is (-a)*b which is the same product
 
 
 class Parser:
+    # Whitespace separates the entries of a matrix written in plain text (the LaTeX reader's
+    # tokens separate them by & and \\ instead).
+    SPACED_ENTRIES = True
+
     def __init__(self, source: str) -> None:
         self.source = source
         self.tokens = tokenize(source)
         self.index = 0
         self.depth = 0
+        self.entry = False  # parsing a matrix entry at its own level (not inside parentheses)
+        self.split_sign = False  # the last entry ended at a sign that starts the next one
 
     def error(self, message: str, token: Token) -> ExprError:
         return ExprError(message, self.source, token.start, token.end)
@@ -120,6 +130,9 @@ class Parser:
             left_power, right_power = _INFIX[op]
             if left_power < min_power:
                 break
+            if op in ("-", "+") and self._starts_entry(token):
+                self.split_sign = True
+                break
             self.advance()
             if op == "=":
                 if isinstance(left, Equation):
@@ -142,10 +155,19 @@ class Parser:
         """
         if token.kind not in ("num", "name") and token.text != "(":
             return False
+        if self.entry and self.SPACED_ENTRIES:
+            return False  # [0 1]: two entries, not a product
         previous = self.tokens[self.index - 1]
         if previous.end == token.start:
             return False
         return previous.kind in ("num", "name", "prime") or previous.text == ")"
+
+    def _starts_entry(self, sign: Token) -> bool:
+        """[a -b]: a sign after a space and right before a factor starts a new entry."""
+        if not (self.entry and self.SPACED_ENTRIES):
+            return False
+        previous, following = self.tokens[self.index - 1], self.tokens[self.index + 1]
+        return previous.end < sign.start and sign.end == following.start
 
     def prefix(self) -> Node:
         token = self.advance()
@@ -164,7 +186,9 @@ class Parser:
         if token.text == "(":
             if self.peek().text == ")":
                 raise self.error("empty parentheses", self.peek())
+            entry, self.entry = self.entry, False
             inner = self.expression(0)
+            self.entry = entry
             close = self.expect(")", "')'")
             del close
             return self.postfix(inner)
@@ -197,46 +221,87 @@ class Parser:
         args: list[Node] = []
         if self.peek().text == ")":
             raise self.error(f"{name.text}() needs an argument", self.peek())
+        entry, self.entry = self.entry, False
         while True:
             args.append(self.expression(2))
             if self.peek().text == ",":
                 self.advance()
                 continue
             close = self.expect(")", f"',' or ')' to close {name.text}(")
+            self.entry = entry
             return Call(name.start, close.end, name.text, tuple(args))
 
     def matrix(self, open_token: Token) -> Matrix:
         rows: list[tuple[Node, ...]] = []
+        readings: list[str] = []
         if self.peek().text == "[":
             while self.peek().text == "[":
                 start = self.advance()
-                rows.append(self._row(start))
-                if self.peek().text == ",":
+                row, closer = self._row(start, readings)
+                if closer == ";":
+                    raise self.error(
+                        "';' separates rows of [a b; c d], not entries of [a, b]", start
+                    )
+                rows.append(row)
+                if self.peek().text in (",", ";"):
                     self.advance()
             close = self.expect("]", "']' to close the matrix")
         else:
-            rows.append(self._row(open_token))
+            while True:
+                # [a, b] is a row vector; [a b; c d] has its rows split by ';'.
+                row, closer = self._row(open_token, readings)
+                rows.append(row)
+                if closer == "]":
+                    break
             close = self.tokens[self.index - 1]
-            # A single bracketed row [a, b] is a row vector.
         widths = {len(row) for row in rows}
         if len(widths) > 1:
             raise ExprError(
                 "matrix rows have different lengths", self.source, open_token.start, close.end
             )
-        return Matrix(open_token.start, close.end, tuple(rows))
+        return Matrix(open_token.start, close.end, tuple(rows), tuple(readings))
 
-    def _row(self, start: Token) -> tuple[Node, ...]:
+    def _row(self, start: Token, readings: list[str]) -> tuple[tuple[Node, ...], str]:
+        """The entries up to ']' or ';', and which of the two ended them."""
         items: list[Node] = []
-        if self.peek().text == "]":
-            self.advance()
-            return ()
-        while True:
-            items.append(self.expression(2))
-            if self.peek().text == ",":
-                self.advance()
-                continue
-            self.expect("]", "',' or ']'")
-            return tuple(items)
+        if self.peek().text in ("]", ";"):
+            return (), self.advance().text
+        entry, self.entry = self.entry, True
+        pending: Node | None = None  # the entry a sign split from the one being read
+        try:
+            while True:
+                self.split_sign = False
+                items.append(self.expression(2))
+                if pending is not None:
+                    readings.append(self._reading(pending, items[-1]))
+                    pending = None
+                token = self.peek()
+                if self.split_sign:
+                    pending = items[-1]
+                    continue
+                if token.text == ",":
+                    self.advance()
+                    continue
+                if token.text in ("]", ";"):
+                    return tuple(items), self.advance().text
+                previous = self.tokens[self.index - 1]
+                spaced = self.SPACED_ENTRIES and previous.end < token.start
+                if spaced and (token.kind in ("num", "name") or token.text in ("(", "[")):
+                    continue  # [0 1]: the space ends an entry
+                self.expect("]", "',' or ']'")
+        finally:
+            self.entry = entry
+
+    def _reading(self, before: Node, after: Node) -> str:
+        """How '[a -b]' was read, and how to write the other reading."""
+        left = self.source[before.start : before.end]
+        right = self.source[after.start : after.end]
+        sign, rest = right[0], right[1:]
+        word = "difference" if sign == "-" else "sum"
+        return (
+            f"'{left} {right}' is read as two entries, {left} and {right}; write "
+            f"{left} {sign} {rest} for a {word}"
+        )
 
 
 def parse(source: str, form: str = "expression") -> Node:

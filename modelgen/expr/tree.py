@@ -54,3 +54,5 @@ class Equation(Node):
 @dataclass(frozen=True)
 class Matrix(Node):
     rows: tuple[tuple[Node, ...], ...]
+    # How spacing was read where it could be read two ways ([a -b] is two entries).
+    readings: tuple[str, ...] = ()

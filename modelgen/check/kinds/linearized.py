@@ -7,12 +7,11 @@ from __future__ import annotations
 import sympy
 
 from modelgen.analysis.linearize import linearize
-from modelgen.check.kinds.arrangement import arrangement
-from modelgen.check.kinds.matrices import Grid, check_matrix, expected_matrices, flat_vector
+from modelgen.check.kinds.matrices import Grid, expected_matrices, graded_matrix
 from modelgen.check.read.answers import Answer
-from modelgen.check.read.parse import matrix, split_list
+from modelgen.check.read.parse import split_list
 from modelgen.check.read.state_choice import Frame
-from modelgen.check.verdict import WRONG, Fault, Result, wrong
+from modelgen.check.verdict import Fault, Result, wrong
 from modelgen.errors import ModelgenError
 
 _NAMES = ("A", "B", "E", "C", "D", "F")
@@ -68,12 +67,7 @@ def check_linear_matrices(
         expected["K"] = _constant(frame)
     results, grids = [], {}
     for answer in answers:
-        grid = matrix(answer, ref.namespace, ref)
-        grids[answer.kind] = grid
-        result = check_matrix(frame, answer, grid, expected[answer.kind], flat_vector(answer))
-        placed = arrangement(answer.kind, grid, expected) if result.verdict == WRONG else None
-        if placed is not None:
-            result = wrong(answer.label, answer.kind, answer.text, [placed])
+        result, grids[answer.kind] = graded_matrix(frame, answer, expected)
         if point and result.passed:
             result = Result(
                 result.label,

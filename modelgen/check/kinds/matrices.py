@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import sympy
 
 from modelgen.check.compare.feedback import is_zero
@@ -10,9 +12,9 @@ from modelgen.check.compare.numeric import equal_everywhere
 from modelgen.check.kinds.arrangement import arrangement
 from modelgen.check.kinds.state_equations import linear_parts
 from modelgen.check.read.answers import Answer
-from modelgen.check.read.parse import matrix
+from modelgen.check.read.parse import matrix, read_matrix
 from modelgen.check.read.state_choice import Frame
-from modelgen.check.verdict import DIFFERENT_STATES, WRONG, Fault, Result, decide, wrong
+from modelgen.check.verdict import DIFFERENT_STATES, WRONG, Fault, Result, decide, joined, wrong
 
 Grid = list[list[sympy.Expr]]
 _WHAT = {
@@ -65,26 +67,45 @@ def check_matrices(frame: Frame, answers: list[Answer]) -> tuple[list[Result], d
     results = []
     grids: dict[str, Grid] = {}
     for answer in answers:
-        grid = matrix(answer, frame.ref.namespace, frame.ref)
-        grids[answer.kind] = grid
         if isinstance(expected, str):
+            grids[answer.kind] = matrix(answer, frame.ref.namespace, frame.ref)
             results.append(
                 wrong(answer.label, answer.kind, answer.text, [Fault("not_lti", expected)])
             )
             continue
-        result = check_matrix(frame, answer, grid, expected[answer.kind], flat_vector(answer))
-        placed = arrangement(answer.kind, grid, expected) if result.verdict == WRONG else None
-        if placed is not None:
-            result = wrong(answer.label, answer.kind, answer.text, [placed])
+        result, grids[answer.kind] = graded_matrix(frame, answer, expected)
         results.append(result)
     return results, grids
+
+
+def graded_matrix(frame: Frame, answer: Answer, expected: dict[str, Grid]) -> tuple[Result, Grid]:
+    """One matrix answer against ``expected[answer.kind]``: entry by entry, or named as out of
+    place (rows swapped, ...); how ambiguous spacing was read is said either way."""
+    grid, readings = read_matrix(answer, frame.ref.namespace, frame.ref)
+    result = check_matrix(frame, answer, grid, expected[answer.kind], flat_vector(answer))
+    placed = arrangement(answer.kind, grid, expected) if result.verdict == WRONG else None
+    if placed is not None:
+        result = wrong(answer.label, answer.kind, answer.text, [placed])
+    if readings:
+        said = "; ".join(readings)
+        if result.faults:
+            faults = (*result.faults, Fault("read_as", said))
+            result = replace(result, faults=faults, message=joined(faults))
+        else:
+            result = replace(result, message=f"{result.message} ({said})")
+    return result, grid
 
 
 def flat_vector(answer: Answer) -> bool:
     """Written as a bare list [a, b]: a vector, read as the row or column expected. A matrix
     written with its rows, [[a, b]], or in LaTeX has the shape it is written in."""
     text = answer.text.strip()
-    return not answer.latex and text.startswith("[") and not text[1:].lstrip().startswith("[")
+    return (
+        not answer.latex
+        and text.startswith("[")
+        and not text[1:].lstrip().startswith("[")
+        and ";" not in text
+    )
 
 
 def check_matrix(

@@ -103,10 +103,23 @@ def expression(answer: Answer, namespace: Namespace, ref: Reference) -> sympy.Ex
 
 
 def matrix(answer: Answer, namespace: Namespace, ref: Reference) -> list[list[sympy.Expr]]:
-    """A matrix answer [[a, b], [c, d]] (a bare expression is a 1 x 1 matrix)."""
+    """A matrix answer [[a, b], [c, d]] or [a b; c d] (a bare expression is a 1 x 1 matrix)."""
+    return read_matrix(answer, namespace, ref)[0]
+
+
+def read_matrix(
+    answer: Answer, namespace: Namespace, ref: Reference
+) -> tuple[list[list[sympy.Expr]], tuple[str, ...]]:
+    """The matrix, and how its spacing was read where it reads two ways ([a -b])."""
     node = tree(answer, ref.known_names(), "expression")
     if not isinstance(node, Matrix):
-        return [[build(answer, node, namespace, ref)]]
+        return [[build(answer, node, namespace, ref)]], ()
+    return _cells(answer, node, namespace, ref), node.readings
+
+
+def _cells(
+    answer: Answer, node: Matrix, namespace: Namespace, ref: Reference
+) -> list[list[sympy.Expr]]:
     rows = [[build(answer, cell, namespace, ref) for cell in row] for row in node.rows]
     if not rows or not rows[0]:
         raise located(ExprError("empty matrix", answer.text, node.start, node.end), answer.loc)

@@ -31,6 +31,8 @@ def looks_like_latex(text: str) -> bool:
 class _TokenParser(Parser):
     """The Pratt parser of syntax.py, run over tokens read from LaTeX."""
 
+    SPACED_ENTRIES = False  # & and \\ separate a bmatrix's entries; a space is a product
+
     def __init__(self, source: str, tokens: list[Token]) -> None:
         super().__init__("")
         self.source = source
