@@ -89,3 +89,36 @@ def test_error_a_sentence_without_a_classification() -> None:
         "unknown classification term 'cat'; use words such as linear, nonlinear, "
         "time-invariant, time-varying, smooth, nonsmooth, LTI"
     )
+
+
+@pytest.mark.parametrize(
+    "state",
+    [
+        ["x_1' = x_2", "x_2' = -k/m*x_1 - b/m*x_2 + u/m + d/m"],
+        ["x1dot = x2", "ẋ2 = -k/m x1 - b/m x2 + u/m + d/m"],
+    ],
+)
+def test_state_names_as_written(state: list[str]) -> None:
+    assert [r.verdict for r in grade(MSD, state=state).results] == ["correct", "correct"]
+
+
+@pytest.mark.parametrize(
+    "ode",
+    [
+        "m d2q/dt2 + b dq/dt + k q = u + d",
+        "m qddot + b qdot + k q = u + d",
+        "m q̈ + b q̇ + k q = u + d",
+    ],
+)
+def test_derivatives_as_written(ode: str) -> None:
+    [result] = grade(MSD, ode=[ode]).results
+    assert (result.verdict, result.message) == ("correct", "correct: matches the model's equation")
+
+
+def test_error_unreadable_names_the_models_variables() -> None:
+    with pytest.raises(ModelgenError) as raised:
+        grade("rotational", ode=["J x'' = tau"])
+    assert raised.value.message == (
+        "unknown name 'x': the model's coordinate is θ; its parameters and inputs are J, b_θ, "
+        "k_θ, τ (its states are x1, x2)"
+    )

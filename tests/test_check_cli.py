@@ -48,8 +48,8 @@ def test_exit_2_with_a_caret_for_a_malformed_answer(run) -> None:
     assert result.exit_code == 2
     assert result.stdout == ""
     assert result.stderr == (
-        "--ode:2:18: error: unknown name 'x': the model's coordinate is q "
-        "(its states are x1, x2)\n"
+        "--ode:2:18: error: unknown name 'x': the model's coordinate is q; its parameters "
+        "and inputs are m, b, k, u, d (its states are x1, x2)\n"
         "    m*q'' + b*q' + k*x = u\n"
         "                     ^\n"
     )

@@ -191,15 +191,15 @@ def test_unknown_name_names_the_coordinate_and_states(run) -> None:
     result = run("check", MSD, "--ode", "m*x'' + b*x' + k*x = u + d")
     assert result.exit_code == 2
     assert result.stderr == (
-        "--ode:1:3: error: unknown name 'x': the model's coordinate is q "
-        "(its states are x1, x2)\n"
+        "--ode:1:3: error: unknown name 'x': the model's coordinate is q; its parameters "
+        "and inputs are m, b, k, u, d (its states are x1, x2)\n"
         "    m*x'' + b*x' + k*x = u + d\n"
         "      ^^^\n"
     )
     result = run("check", model_path("two_inertia_shaft"), "--ode", "J1*w'' = u")
     assert result.stderr.splitlines()[0] == (
-        "--ode:1:4: error: unknown name 'w': the model's coordinates are θ1, θ2 (its states "
-        "are x1, x2, x3, x4)"
+        "--ode:1:4: error: unknown name 'w': the model's coordinates are θ1, θ2; its "
+        "parameters and inputs are J1, J2, k, c, b1, b2, τ, τ_l (its states are x1, x2, x3, x4)"
     )
     # A name that splits into declared ones keeps its more precise hint.
     result = run("check", MSD, "--ode", "m*q'' + b*q' + kq = u + d")

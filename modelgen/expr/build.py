@@ -74,6 +74,9 @@ class Builder:
     def name(self, node: Name) -> sympy.Expr:
         entry = self.namespace.get(node.name)
         if entry is None:
+            spelled = self.spelling(node)
+            if spelled is not None:
+                return self.name(spelled)
             if node.name in CONSTANTS and not node.primes:
                 return CONSTANTS[node.name]
             if node.name == "t" and not node.primes:
@@ -99,6 +102,30 @@ class Builder:
             return entry.derivative(node.primes)
         return entry.value
 
+    def spelling(self, node: Name) -> Name | None:
+        """Other spellings of a declared name: x_2 for x2, x1dot for x1', qddot for q''."""
+        name = node.name
+        for suffix, primes in (("ddot", 2), ("dot", 1)):
+            base = name[: -len(suffix)].rstrip("_")
+            if name.endswith(suffix) and base and self.namespace.get(base) is not None:
+                return Name(node.start, node.end, base, node.primes + primes)
+        joined = name.replace("_", "")
+        if "_" in name and joined and self.namespace.get(joined) is not None:
+            return Name(node.start, node.end, joined, node.primes)
+        return None
+
+    def derivative_quotient(self, node: Binary) -> sympy.Expr | None:
+        """dx/dt, d2x/dt2 (Leibniz's notation written in plain text) for x', x''."""
+        left, right = node.left, node.right
+        if not (isinstance(left, Name) and isinstance(right, Name)) or left.primes:
+            return None
+        for order, top, bottom in ((2, "d2", "dt2"), (1, "d", "dt")):
+            base = left.name[len(top) :]
+            known = self.namespace.get(base) is not None or self.spelling(Name(0, 0, base))
+            if left.name.startswith(top) and right.name == bottom and base and known:
+                return self.name(Name(node.start, node.end, base, order))
+        return None
+
     def unknown(self, name: str, node: Node) -> ExprError:
         known = self.namespace.names()
         # Students write kq for k*q: say so when the name splits into declared names.
@@ -109,6 +136,17 @@ class Builder:
         return self.error(f"unknown name '{name}'{hint}", node)
 
     def binary(self, node: Binary) -> sympy.Expr:
+        if node.op == "/" and isinstance(node.right, Name):
+            rate = self.derivative_quotient(node)
+            if rate is not None:
+                return rate
+            left = node.left
+            if isinstance(left, Binary) and left.op == "*" and isinstance(left.right, Name):
+                # m d2q/dt2 reads as (m d2q)/dt2: the quotient is the last factor's.
+                inner = Binary(left.right.start, node.end, "/", left.right, node.right)
+                rate = self.derivative_quotient(inner)
+                if rate is not None:
+                    return self.build(left.left) * rate
         left = self.build(node.left)
         right = self.build(node.right)
         if node.op == "+":

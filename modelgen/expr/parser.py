@@ -101,6 +101,8 @@ class Parser:
         return node
 
     def _junk_message(self, node: Node, token: Token) -> str:
+        if token.text == ";":
+            return "unexpected ';': it separates the rows of a matrix, as in [a b; c d]"
         previous = self.tokens[self.index - 1]
         if token.kind in ("num", "name") or token.text in ("(", "["):
             left = self.source[previous.start : previous.end]

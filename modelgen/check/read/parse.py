@@ -79,6 +79,12 @@ def _for_student(error: ExprError, answer: Answer, ref: Reference) -> ExprError:
         if len(unknowns) == 1
         else f"the model's coordinates are {', '.join(unknowns)}"
     )
+    spec = ref.model.spec
+    others = [
+        ref.show(sympy.Symbol(q.name)) for q in (*spec.parameters, *spec.inputs, *spec.disturbances)
+    ]
+    if others:
+        coordinates += f"; its parameters and inputs are {', '.join(others)}"
     also = f" (its states are {', '.join(states)})" if states else ""
     return ExprError(
         f"unknown name '{name}': {coordinates}{also}",

@@ -26,8 +26,26 @@ class Unwrapped:
         return loc.shifted(self.offset) if "\n" not in written[: self.offset] else loc
 
 
+# A dot over a letter (ẋ, ẍ, q̇): the letter's time derivative, as the primes write it.
+_DOTTED = {"ẋ": ("x", 1), "ẍ": ("x", 2), "ẏ": ("y", 1), "ż": ("z", 1)}
+_OVER = {"\u0307": 1, "\u0308": 2}
+_DOTTED_NAME = re.compile(r"([A-Za-z])([\u0307\u0308])([A-Za-z0-9_]*)|([ẋẍẏż])([A-Za-z0-9_]*)")
+
+
+def undotted(text: str) -> str:
+    """ẋ1 -> x1', q̈ -> q''."""
+
+    def primed(match: re.Match[str]) -> str:
+        if match.group(1):
+            return match.group(1) + match.group(3) + "'" * _OVER[match.group(2)]
+        letter, primes = _DOTTED[match.group(4)]
+        return letter + match.group(5) + "'" * primes
+
+    return _DOTTED_NAME.sub(primed, text)
+
+
 def unwrap(written: str) -> Unwrapped:
-    text, offset, latex = written, 0, False
+    text, offset, latex = undotted(written), 0, False
     changed = True
     while changed:
         changed = False
