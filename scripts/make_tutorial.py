@@ -225,6 +225,120 @@ def example_two(run: Runner) -> str:
     )
 
 
+def checked(run: Runner, text: str, args: list[str]) -> str:
+    """One `modelgen check` run, shown as its command line and its output."""
+    return shell(text, run(["check", *args], ROOT))
+
+
+def other_forms(run: Runner) -> str:
+    """Answers in the textbook's own variables, MATLAB matrices and fixed states (issue 16)."""
+    mesh = "models/two_mesh_rlc.yaml"
+    msd = "models/mass_spring_damper.yaml"
+    return "\n".join(
+        [
+            "## Checking answers written in other forms\n",
+            (
+                "An answer is right when it describes the model's behaviour, whatever variables "
+                "or notation it uses; it is wrong when it does not, and then the fault is named.\n"
+            ),
+            "### Element variables and mesh charges\n",
+            (
+                "The governing equations may use the outputs' names and the mesh charges "
+                "Kirchhoff's laws are written in, even where modelgen reduced the order. The two "
+                "meshes of `two_mesh_rlc` share a capacitor, so the model needs only q_C1 and i2; "
+                "the textbook's mesh charges are still right, with a note:\n"
+            ),
+            checked(
+                run,
+                f'modelgen check {mesh} --ode "R1 q1\' + (q1 - q2)/C = V" '
+                "--ode \"L q2'' + R2 q2' + (q2 - q1)/C = 0\"",
+                [
+                    mesh,
+                    "--ode",
+                    "R1 q1' + (q1 - q2)/C = V",
+                    "--ode",
+                    "L q2'' + R2 q2' + (q2 - q1)/C = 0",
+                ],
+            ),
+            "and a wrong term is named by its element:\n",
+            checked(
+                run,
+                f'modelgen check {mesh} --ode "R1 q1\' + (q1 - q2)/C = V" '
+                "--ode \"L q2'' + R1 q2' + (q2 - q1)/C = 0\"",
+                [
+                    mesh,
+                    "--ode",
+                    "R1 q1' + (q1 - q2)/C = V",
+                    "--ode",
+                    "L q2'' + R1 q2' + (q2 - q1)/C = 0",
+                ],
+            ),
+            (
+                "The parallel RLC's outputs are y = v_C1 and i_out = i_L1; its node equation and "
+                "the inductor's law in them:\n"
+            ),
+            checked(
+                run,
+                'modelgen check models/rlc_parallel.yaml --ode "C y\' + y/R + i_out = i" '
+                '--ode "L i_out\' = y"',
+                [
+                    "models/rlc_parallel.yaml",
+                    "--ode",
+                    "C y' + y/R + i_out = i",
+                    "--ode",
+                    "L i_out' = y",
+                ],
+            ),
+            "### MATLAB matrices\n",
+            (
+                "Inside brackets, whitespace separates entries and `;` separates rows, as in "
+                "MATLAB and Octave; where a sign could start an entry or subtract, the answer "
+                "says how it was read:\n"
+            ),
+            checked(
+                run,
+                f'modelgen check {msd} --A "[0 1; -k/m -b/m]" --B "[0; 1/m]" --C "[1 0]"',
+                [msd, "--A", "[0 1; -k/m -b/m]", "--B", "[0; 1/m]", "--C", "[1 0]"],
+            ),
+            "Rows in the wrong order are named as such:\n",
+            checked(
+                run,
+                f'modelgen check {msd} --A "[-k/m -b/m; 0 1]"',
+                [msd, "--A", "[-k/m -b/m; 0 1]"],
+            ),
+            "### Fixed states\n",
+            (
+                "Any valid choice of states is right by default: with the momentum m q' as the "
+                "second state, A and B differ from the spec's and are still correct. When the "
+                "homework fixes the states, `--states fixed` (or `check: {states: fixed}` in the "
+                "spec) grades them in the spec's states only:\n"
+            ),
+            checked(
+                run,
+                f'modelgen check {msd} --states "x1 = q, x2 = m*q\'" --A "[0 1/m; -k -b/m]" '
+                '--B "[0; 1]"',
+                [msd, "--states", "x1 = q, x2 = m*q'", "--A", "[0 1/m; -k -b/m]", "--B", "[0; 1]"],
+            ),
+            checked(
+                run,
+                f'modelgen check {msd} --states fixed --A "[0 1/m; -k -b/m]" --B "[0; 1]"',
+                [msd, "--states", "fixed", "--A", "[0 1/m; -k -b/m]", "--B", "[0; 1]"],
+            ),
+            "### Time dependence\n",
+            (
+                "b(t) is not b: a constant parameter written with (t) makes the equation "
+                "time-varying, and a time-varying one written without it makes it time-invariant "
+                "(Homework 3):\n"
+            ),
+            checked(
+                run,
+                "modelgen check models/hw3_c.yaml --ode \"m x'' + b x' + k(t) x = u\"",
+                ["models/hw3_c.yaml", "--ode", "m x'' + b x' + k(t) x = u"],
+            ),
+        ]
+    )
+
+
 def tutorial(run: Runner = run_subprocess) -> str:
     with tempfile.TemporaryDirectory(prefix="modelgen-tutorial-") as scratch:
         first = example_one(run, pathlib.Path(scratch))
@@ -245,6 +359,7 @@ def tutorial(run: Runner = run_subprocess) -> str:
             ),
             first,
             example_two(run),
+            other_forms(run),
         ]
     )
 

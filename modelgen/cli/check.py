@@ -61,7 +61,8 @@ def check(
         typer.Option(
             "--states",
             metavar="DEFS",
-            help="Your state definitions, as \"x1=q, x2=q'\" (default: the spec's).",
+            help="Your state definitions, as \"x1=q, x2=q'\" (default: the spec's); "
+            "fixed: only the spec's states are right.",
         ),
     ] = None,
     a: Annotated[str | None, _matrix("A")] = None,
@@ -101,7 +102,7 @@ def check(
             "--answers",
             metavar="FILE",
             help="A YAML file of answers (keys: ode, state, output, "
-            "states, A..F, classification, order, "
+            "states, A..F, K, at, linearized, classification, order, "
             "initial_conditions).",
         ),
     ] = None,

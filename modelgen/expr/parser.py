@@ -261,7 +261,10 @@ class Parser:
             raise ExprError(
                 "matrix rows have different lengths", self.source, open_token.start, close.end
             )
-        return Matrix(open_token.start, close.end, tuple(rows), tuple(readings))
+        # With several rows of equal length, only one reading keeps them equal: [0 1; -a -b]
+        # is unambiguous. A single row [a -b] reads two ways, and says which it took.
+        said = tuple(readings) if len(rows) == 1 else ()
+        return Matrix(open_token.start, close.end, tuple(rows), said)
 
     def _row(self, start: Token, readings: list[str]) -> tuple[tuple[Node, ...], str]:
         """The entries up to ']' or ';', and which of the two ended them."""
