@@ -59,9 +59,7 @@ def test_error_unknown_name_in_the_point() -> None:
 
 
 def test_constant_forcing_and_a_shifted_state() -> None:
-    assert verdicts("hanging_mass", K="[0, -g]") == [
-        ("K", "correct", "correct (read as a column)")
-    ]
+    assert verdicts("hanging_mass", K="[0, -g]") == [("K", "correct", "correct (read as a column)")]
     assert verdicts("hanging_mass", K="[0, 0]") == [
         ("K", "wrong", "K[2,1]: 0 where -g is expected")
     ]
