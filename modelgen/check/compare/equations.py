@@ -106,7 +106,7 @@ def _is_left(ref: Reference, target: ModelEquation, monomial: sympy.Expr) -> boo
 def diagnose(
     ref: Reference, student: StudentEquation, target: ModelEquation, c: sympy.Expr | None
 ) -> list[Fault]:
-    factor = _signal_factor(ref, student.residual, target.residual)
+    factor = _signal_factor(ref, student, target.residual)
     if factor is not None:
         return [
             Fault(
@@ -137,17 +137,29 @@ def diagnose(
     return faults
 
 
-def _signal_factor(ref: Reference, student: sympy.Expr, model: sympy.Expr) -> sympy.Expr | None:
-    """q in q (m q'' + ...) = q (u + d): a single product of signals the equation is
-    multiplied by (None when there is none)."""
-    if model == 0 or student == 0:
+def _signal_factor(
+    ref: Reference, student: StudentEquation, model: sympy.Expr
+) -> sympy.Expr | None:
+    """q in q (m q'' + ...) = q (u + d): a product of signals every term of the student's
+    equation carries, by which it is the model's multiplied (None when there is none)."""
+    common: dict[sympy.Expr, sympy.Expr] | None = None
+    for monomial in student.terms:
+        powers = {
+            base: exponent
+            for base, exponent in monomial.as_powers_dict().items()
+            if ref.is_signal(base) and exponent.is_positive
+        }
+        if common is None:
+            common = powers
+        else:
+            common = {b: min(e, powers[b]) for b, e in common.items() if b in powers}
+        if not common:
+            return None  # (the usual case, decided without any algebra)
+    if not common or model == 0:
         return None
-    factor = sympy.factor_terms(sympy.cancel(student / model))
-    if not any(ref.is_signal(s) for s in factor.free_symbols) or factor.is_Add:
-        return None
-    if sympy.count_ops(factor) > 6 or sympy.fraction(factor)[1].free_symbols & {
-        s for s in factor.free_symbols if ref.is_signal(s)
-    }:
+    factor = sympy.Mul(*(base**exponent for base, exponent in common.items()))
+    scale = sympy.cancel(student.residual / (factor * model))
+    if scale == 0 or any(ref.is_signal(s) for s in scale.free_symbols):
         return None
     return factor
 
