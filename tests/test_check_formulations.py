@@ -106,3 +106,14 @@ def test_an_output_of_a_mechanical_model() -> None:
         "correct",
         "correct: equivalent to the model's equations, written in i_out, y",
     )
+
+
+def test_the_motor_angle_behind_a_gearbox() -> None:
+    # gear_train keeps the load angle θ2 (θ1 = n θ2); the input shaft's angle is as valid.
+    ode = "(J1 + J2/n^2) theta1'' + (b1 + b2/n^2) theta1' + k/n^2 theta1 = tau"
+    assert verdicts("gear_train", ode) == [
+        ("correct", "correct: equivalent to the model's equations, written in θ1")
+    ]
+    assert verdicts("gear_train", "(J1 + J2/n^2) theta1'' + k/n^2 theta1 = tau") == [
+        ("wrong", "the damping term ((b2 + b1 n^2)/n^2) θ1' is missing")
+    ]

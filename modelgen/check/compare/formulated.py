@@ -26,6 +26,7 @@ from modelgen.check.compare.reference import Reference
 from modelgen.check.read.answers import Answer
 from modelgen.check.read.parse import equation
 from modelgen.check.verdict import UNDECIDED, Fault, Result, correct, wrong
+from modelgen.elements.coupling import Constraint
 from modelgen.errors import ExprError
 from modelgen.expr import symbols
 from modelgen.expr.namespace import signal_entry
@@ -36,10 +37,14 @@ def formulated(ref: Reference, answers: list[Answer]) -> list[Result] | None:
     model = ref.model
     outputs = [name for name, _ in model.derivation.outputs]
     balanced = [getattr(b, "coordinate", "") for b in model.derivation.balances]
+    tied = [n for e in model.spec.elements if isinstance(e, Constraint) for n in e.relation()[:2]]
+    unknowns = set(model.derivation.unknowns) | {
+        s.rstrip("'") for s in model.derivation.meanings.values()
+    }
     extras = [
         n
-        for n in dict.fromkeys([*outputs, *balanced])
-        if n and n not in model.derivation.unknowns and n not in ref.signals
+        for n in dict.fromkeys([*outputs, *balanced, *tied])
+        if n and n not in unknowns and (n not in ref.signals or n in tied)
     ]
     if not extras:
         return None
@@ -135,7 +140,7 @@ def _grade(
                 )
             )
         else:
-            faults = diagnose(ref, chosen, relations, row, ranks, whole)
+            faults = diagnose(ref, chosen, relations, row, ranks, whole, {*used, *inputs, ONE})
             results.append(wrong(answer.label, answer.kind, answer.text, faults))
     holding = [row for row, rank in zip(student, holds) if rank == whole]
     independent: list[Row] = []
@@ -219,6 +224,13 @@ def _term(ref: Reference, column: str, power: int, coefficient: sympy.Expr) -> s
     return coefficient * symbols.signal(column, power)
 
 
+def _shown(ref: Reference, column: str, power: int, coefficient: sympy.Expr) -> str:
+    """A term as the feedback prints terms: ((b2 + b1 n^2)/n^2) θ1', -R2 q2'."""
+    if column == ONE:
+        return ref.show(coefficient)
+    return ref.show_term(symbols.signal(column, power), coefficient)
+
+
 def _label(ref: Reference, chosen: Description, monomial: sympy.Expr) -> str:
     """'the resistor R2 (R2) term' (its element), 'the damping term' (its role), else the
     term by its variable ('the iL term')."""
@@ -250,26 +262,39 @@ def diagnose(
     row: Row,
     ranks: Ranks,
     whole: int,
+    allowed: set[str],
 ) -> list[Fault]:
     """The one term that makes the equation hold: a sign, an extra term, a coefficient, a
     missing term; else that it is no combination of the model's equations."""
     pieces = _pieces(row)
     for column, power, coefficient in pieces:
-        term = _term(ref, column, power, coefficient)
         label = _label(ref, chosen, _term(ref, column, power, sympy.S.One))
         if ranks.rank([*relations, _with(row, column, power, -2 * coefficient)]) == whole:
             return [
                 Fault(
                     "sign_error",
-                    f"sign error on {label}: {ref.show(term)} should be {ref.show(-term)}",
+                    f"sign error on {label}: {_shown(ref, column, power, coefficient)} should be "
+                    f"{_shown(ref, column, power, -coefficient)}",
                 )
             ]
         if ranks.rank([*relations, _with(row, column, power, -coefficient)]) == whole:
             return [
-                Fault("extra_term", f"{label} {ref.show(term)} does not belong in this equation")
+                Fault(
+                    "extra_term",
+                    f"{label} {_shown(ref, column, power, coefficient)} does not belong in "
+                    "this equation",
+                )
             ]
     present = {(c, p) for c, p, _ in pieces}
-    candidates = list(dict.fromkeys((c, p) for r in relations for c, p, _ in _pieces(r)))
+    # A fix in the variables the student wrote: their own terms first, then the model's.
+    model_pieces = [(c, p) for r in relations for c, p, _ in _pieces(r)]
+    top = max((p for _, p in [*model_pieces, *((c, p) for c, p, _ in pieces)]), default=0)
+    every = [(c, p) for c in sorted(allowed) if c in chosen.variables for p in range(top + 1)]
+    candidates = [
+        (c, p)
+        for c, p in dict.fromkeys([(c, p) for c, p, _ in pieces] + model_pieces + every)
+        if c in allowed
+    ]
     for column, power in candidates:
         unit = Row({column: S**power})
         with_unit = ranks.rank([*relations, unit])
@@ -292,11 +317,7 @@ def diagnose(
                     f"{ref.show(yours)} where {ref.show(wanted)} is expected",
                 )
             ]
-        return [
-            Fault(
-                "missing_term", f"{label} {ref.show(_term(ref, column, power, change))} is missing"
-            )
-        ]
+        return [Fault("missing_term", f"{label} {_shown(ref, column, power, change)} is missing")]
     return [
         Fault(
             "mismatch",

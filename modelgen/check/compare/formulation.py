@@ -20,6 +20,7 @@ import sympy
 
 from modelgen.analysis.model import Model
 from modelgen.check.compare.limits import expand_full
+from modelgen.elements.coupling import Constraint
 from modelgen.expr import symbols
 
 S = sympy.Symbol("s")
@@ -42,18 +43,29 @@ def descriptions(model: Model, is_signal) -> tuple[Description, ...]:  # type: i
     """The model's own equations with its outputs, then the balances before reduction."""
     derivation = model.derivation
     outputs = [(name, expr) for name, expr in derivation.outputs]
+    # A gear, lever or rack ties a coordinate the model eliminated to one it kept (the motor
+    # angle behind a gearbox): theta1 - n theta2 = 0 is a relation of the model too.
+    tied = [e.relation() for e in model.spec.elements if isinstance(e, Constraint)]
+    tied = [(a, b, g) for a, b, g in tied if {a, b} - set(derivation.unknowns)]
     reduced = Description(
         "the model's equations",
-        (*derivation.unknowns, *(name for name, _ in outputs)),
+        (
+            *derivation.unknowns,
+            *(name for name, _ in outputs),
+            *dict.fromkeys(n for a, b, _ in tied for n in (a, b) if n not in derivation.unknowns),
+        ),
         (
             *(ode.lhs_expr - ode.rhs_expr for ode in model.odes),
             *(symbols.signal(name) - expr for name, expr in outputs),
+            *(symbols.signal(a) - g * symbols.signal(b) for a, b, g in tied),
         ),
         {},
     )
     found = [reduced]
+    # Kirchhoff's loops before reduction (mesh charges); a mechanical balance may lack a
+    # constraint's reaction, so only a circuit's are a description of their own.
     balances = [b for b in derivation.balances if b.forces]
-    if balances:
+    if balances and model.spec.domain == "electrical":
         rows: list[sympy.Expr] = []
         labels: dict[sympy.Expr, str] = {}
         names: set[str] = set()
