@@ -136,7 +136,7 @@ def test_linear_answer_to_a_nonlinear_model() -> None:
             "linearised",
             ("your equation is linear, but the model is nonlinear: k3 q^3 is cubic in q"),
         ),
-        ("missing_term", "the spring term k3 q^3 is missing"),
+        ("missing_term", "the cubic spring term k3 q^3 is missing"),
     ]
     assert faults("coulomb_friction", "m*q'' + F0*q' + k*q = u + d")[:3] == [
         (

@@ -32,8 +32,8 @@ def test_wrong_definition_is_explained_in_its_terms() -> None:
     result = one(PARAMETRIC, "ode", "m x'' + k0 (1 + e sin(w t)) x = 0")
     assert (result.verdict, result.message) == (
         "wrong",
-        "wrong coefficient on the spring term (x): k0 e sin(w t) x where k0 e cos(w t) x is "
-        "expected",
+        "wrong coefficient on the pumped spring term (x): k0 e sin(w t) x where k0 e cos(w t) x "
+        "is expected",
     )
 
 

@@ -215,6 +215,10 @@ def _part_fault(
         else:
             rest_mine = left
     show = ref.show_term
+    if rest_model:
+        # The part's own element: the tire's k_t x_u, not the suspension's k_s x_u.
+        own = ref.part_roles.get((monomial, frozenset(rest_model[0].free_symbols)))
+        name = own.name if own is not None else name
     if not rest_mine and len(rest_model) == 1:
         return Fault(
             "missing_term", f"{prefix}the {name} {show(monomial, sign * rest_model[0])} is missing"
@@ -402,7 +406,51 @@ def dimension_faults(
                     "units",
                     f"dimensionally inconsistent: "
                     f"{ref.show_term(monomial, coefficient, signed=False)} has "
-                    f"units {dimension}, not {reference}",
+                    f"units {dimension}, not {reference}"
+                    f"{_coefficient_units(ref, finder, monomial, coefficient, reference)}",
                 )
             )
     return list(dict.fromkeys(faults))
+
+
+def _coefficient_units(
+    ref: Reference, finder: Any, monomial: sympy.Expr, coefficient: sympy.Expr, wanted: Any
+) -> str:
+    """': C is in F where 1/F is needed': the units of the coefficient, which is what a
+    student writes wrong (C for 1/C)."""
+    from modelgen.analysis.units.consistency import DimensionConflict
+
+    if monomial == 1 or coefficient.is_Number:
+        return ""
+    try:
+        own, signal = finder.of(coefficient), finder.of(monomial)
+    except DimensionConflict:
+        return ""
+    if own is None or signal is None:
+        return ""
+    needed = wanted / signal
+    if needed != own**-1 or own.dimensionless:
+        return ""  # said only for the inverted coefficient (C for 1/C), where it is the fault
+    return (
+        f": {ref.show(coefficient)} is in {_unit(ref, finder, own)} where "
+        f"{_unit(ref, finder, needed)} is needed"
+    )
+
+
+def _unit(ref: Reference, finder: Any, dimension: Any) -> str:
+    """A dimension in a unit the spec declared when one matches (1/F for 1/C, N*s/m for b),
+    with the base units; else as the units module writes it (N (kg*m/s^2))."""
+    declared = [(q.name, q.unit) for q in (*ref.model.spec.parameters, *ref.model.spec.inputs)]
+    for name, unit in declared:
+        if not unit:
+            continue
+        own = finder.lookup.get(sympy.Symbol(name, positive=True)) or finder.lookup.get(
+            sympy.Symbol(name, real=True)
+        )
+        if own is None:
+            continue
+        if own == dimension and unit != dimension.base_text():
+            return f"{unit} ({dimension.base_text()})"
+        if own**-1 == dimension and not own.dimensionless:
+            return f"1/{unit} ({dimension.base_text()})"
+    return str(dimension)

@@ -65,6 +65,10 @@ class Reference:
     # name (k(t) -> k0 (1 + e cos(w t))) and parameters for their values (981/100 -> g).
     expand: dict[sympy.Expr, sympy.Expr] = field(default_factory=dict, compare=False)
     numbers: dict[sympy.Expr, sympy.Expr] = field(default_factory=dict, compare=False)
+    # The role of each part of a monomial's coefficient, by the part's parameters (k_t of x_u).
+    part_roles: dict[tuple[sympy.Expr, frozenset[sympy.Basic]], Role] = field(
+        default_factory=dict, compare=False
+    )
 
     def is_signal(self, atom: sympy.Basic) -> bool:
         return isinstance(atom, sympy.Symbol) and atom.name.rstrip("'") in self.signals
@@ -168,7 +172,8 @@ def reference(model: Model) -> Reference:
     def is_signal(atom: sympy.Basic) -> bool:
         return isinstance(atom, sympy.Symbol) and atom.name.rstrip("'") in signals
 
-    roles = _roles(model, is_signal, rates)
+    part_roles: dict[tuple[sympy.Expr, frozenset[sympy.Basic]], Role] = {}
+    roles = _roles(model, is_signal, rates, part_roles)
 
     odes = []
     for ode in model.odes:
@@ -197,6 +202,7 @@ def reference(model: Model) -> Reference:
         reasons,
         _dimensions(model, printer),
         printer,
+        part_roles=part_roles,
     )
 
 
@@ -221,23 +227,29 @@ def _roles(
     model: Model,
     is_signal,
     rates: dict[sympy.Symbol, sympy.Symbol],  # type: ignore[no-untyped-def]
+    part_roles: dict[tuple[sympy.Expr, frozenset[sympy.Basic]], Role],
 ) -> dict[sympy.Expr, Role]:
     """The role of each monomial of the equations, read off the free-body diagrams."""
     roles: dict[sympy.Expr, Role] = {}
+    parts = part_roles
     inputs = {s.name for s in model.spec.inputs}
     disturbances = {s.name for s in model.spec.disturbances}
+    labelled = {getattr(e, "label", "") for e in model.spec.elements} - {""}
     for balance in model.derivation.balances:
         inertia = balance.inertia_term.xreplace(rates)
         for monomial in terms_of(inertia, is_signal):
             roles.setdefault(monomial, Role("inertia term"))
         for force in balance.forces:
             value = force.value.xreplace(rates)
-            for monomial in terms_of(value, is_signal):
+            for monomial, coefficient in terms_of(value, is_signal).items():
                 dynamic = {s for s in monomial.free_symbols if is_signal(s)}
                 if not dynamic:
                     roles.setdefault(sympy.S.One, Role(_ROLE.get(force.element, "constant term")))
                     continue
                 name = _ROLE.get(force.element)
+                if name is not None and force.label in labelled and force.element != "weight":
+                    # The spec's own label names the element: "the tire stiffness term".
+                    name = f"{force.label} term"
                 if name is None:
                     names = {s.name.rstrip("'") for s in dynamic}
                     name = (
@@ -247,7 +259,10 @@ def _roles(
                         if names <= disturbances
                         else f"{force.label or force.element.replace('_', ' ')} term"
                     )
-                roles.setdefault(monomial, Role(name, _OPPOSES.get(force.element, "")))
+                role = Role(name, _OPPOSES.get(force.element, ""))
+                roles.setdefault(monomial, role)
+                # k_s x_u and k_t x_u share x_u: each part keeps its own element's name.
+                parts.setdefault((monomial, frozenset(coefficient.free_symbols)), role)
     for name in inputs:
         roles.setdefault(symbols.signal(name), Role("input term"))
     for name in disturbances:
