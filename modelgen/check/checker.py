@@ -13,15 +13,10 @@ from typing import TypeVar
 import sympy
 
 from modelgen.analysis.model import Model
+from modelgen.check.amend import STATE_SPACE, TIMED, fixed_states, reread, time_use
 from modelgen.check.compare.equations import compare_odes
 from modelgen.check.compare.limits import DEFAULT_TIME_LIMIT, Deadline, deadline
-from modelgen.check.compare.readings import (
-    decimal,
-    note,
-    numbers_used,
-    reading,
-    uses_definitions,
-)
+from modelgen.check.compare.readings import reading
 from modelgen.check.compare.reference import Reference, reference
 from modelgen.check.compare.similarity import Realisation, Similarity, compare, simple
 from modelgen.check.kinds.classification import check_classification, check_conditions, check_order
@@ -32,13 +27,11 @@ from modelgen.check.kinds.outputs import check_outputs
 from modelgen.check.kinds.state_equations import Checked, check_states, linear_parts
 from modelgen.check.read.answers import MATRICES, Answer, Submission
 from modelgen.check.read.state_choice import Frame, convention, convention_text, frame, named
-from modelgen.check.read.time_use import time_faults
 from modelgen.check.verdict import DIFFERENT_STATES, UNDECIDED, WRONG, Fault, Grade, Result, joined
 from modelgen.errors import Location, ModelgenError
 
 T = TypeVar("T")
-_STATE_SPACE = ("state", "output", *MATRICES, "K")
-_TIMED = ("ode", *_STATE_SPACE)
+_STATE_SPACE = STATE_SPACE
 
 
 class Checker:
@@ -89,60 +82,18 @@ class Checker:
             submission = replace(submission, answers=kept)
         grade = self.grade(submission, fixed)
         if self.reading is not None and any(
-            r.verdict == WRONG and r.kind in _TIMED for r in grade.results
+            r.verdict == WRONG and r.kind in TIMED for r in grade.results
         ):
-            results = self.reread(submission, list(grade.results), fixed)
-            grade = replace(grade, results=tuple(results))
+            if self._other is None:
+                self._other = Checker(self.ref.model, self.time_limit, self.reading.ref)
+            try:
+                others = self._other.grade(submission, fixed).results
+            except ModelgenError:
+                others = ()
+            if others:
+                results = reread(self.ref, self.reading, submission, list(grade.results), others)
+                grade = replace(grade, results=tuple(results))
         return replace(grade, seconds=time.perf_counter() - started)
-
-    def reread(
-        self, submission: Submission, results: list[Result], fixed: bool = False
-    ) -> list[Result]:
-        """Wrong answers that are right with a parameter's definition or value read for it."""
-        assert self.reading is not None
-        if self._other is None:
-            self._other = Checker(self.ref.model, self.time_limit, self.reading.ref)
-        try:
-            others = {r.label: r for r in self._other.grade(submission, fixed).results}
-        except ModelgenError:
-            return results
-        by_label = {a.label: a for a in submission.answers}
-        symbols_only = self.ref.model.spec.check_numbers == "symbols"
-        updated = []
-        for result in results:
-            other = others.get(result.label)
-            answer = by_label.get(result.label)
-            if (
-                result.verdict == WRONG
-                and other is not None
-                and other.passed
-                and answer is not None
-                and answer.kind == result.kind
-            ):
-                said = note(self.reading, answer)
-                used = numbers_used(self.reading, answer)
-                if symbols_only and used:
-                    faults = tuple(
-                        Fault(
-                            "number_for_parameter",
-                            f"{decimal(number)} is {name}: write {name}, as this homework "
-                            "asks for the parameters' names",
-                        )
-                        for name, number in used
-                    )
-                    result = replace(result, faults=faults, message=joined(faults))
-                else:
-                    result = replace(other, message=f"{other.message} ({said})")
-            elif (
-                result.verdict == WRONG
-                and other is not None
-                and answer is not None
-                and other.verdict == WRONG
-                and uses_definitions(self.reading, answer)
-            ):
-                result = other  # its faults are written in the definition the student used
-            updated.append(result)
-        return updated
 
     def grade(self, submission: Submission, fixed: bool = False) -> Grade:
         """Every answer of the submission graded (``fixed``: only the spec's states are
@@ -198,7 +149,7 @@ class Checker:
                 results.append(self.timed([answer], partial(single, answer)))
         state_answers = [a for a in submission.answers if a.kind in _STATE_SPACE]
         if fixed:
-            results = self.fixed_states(chosen, results)
+            results = fixed_states(ref, chosen, results)
         else:
             results = self.timed(
                 state_answers,
@@ -207,7 +158,7 @@ class Checker:
         results = self.timed(
             list(submission.answers), lambda: self.anticipated(chosen, submission, results)
         )
-        results = self.timed(list(submission.answers), lambda: self.time_use(submission, results))
+        results = self.timed(list(submission.answers), lambda: time_use(ref, submission, results))
         return Grade(
             submission.source,
             submission.student,
@@ -281,39 +232,6 @@ class Checker:
             else r
             for r in results
         ]
-
-    def fixed_states(self, chosen: Frame, results: list[Result]) -> list[Result]:
-        """The homework fixed the states: answers in states of the student's own are wrong."""
-        if not (chosen.explicit and not chosen.same_as_spec):
-            return results
-        fault = Fault(
-            "fixed_states",
-            f"this homework fixes the states: use {convention_text(self.ref)}",
-        )
-        updated = []
-        for result in results:
-            if result.kind == "states" or (result.kind in _STATE_SPACE and result.passed):
-                faults = (fault,) if result.kind == "states" else (*result.faults, fault)
-                result = replace(result, verdict=WRONG, faults=faults, message=joined(faults))
-            updated.append(result)
-        return updated
-
-    def time_use(self, submission: Submission, results: list[Result]) -> list[Result]:
-        """b(t) on a constant parameter (or b on a varying one) is wrong, whatever the rest."""
-        by_label = {a.label: a for a in submission.answers}
-        updated = []
-        for result in results:
-            answer = by_label.get(result.label)
-            found = (
-                time_faults(self.ref, answer)
-                if answer is not None and answer.kind == result.kind and answer.kind in _TIMED
-                else []
-            )
-            if found:
-                faults = (*found, *(result.faults if result.verdict == WRONG else ()))
-                result = replace(result, verdict=WRONG, faults=faults, message=joined(faults))
-            updated.append(result)
-        return updated
 
     def anticipated(
         self, chosen: Frame, submission: Submission, results: list[Result]

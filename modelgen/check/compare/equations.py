@@ -9,10 +9,10 @@ from dataclasses import dataclass, replace
 
 import sympy
 
+from modelgen.check.compare.dimension_words import dimension_faults
 from modelgen.check.compare.feedback import (
     Sides,
     best_scale,
-    dimension_faults,
     is_zero,
     linearised,
     order_fault,

@@ -7,9 +7,9 @@ from dataclasses import dataclass
 
 import sympy
 
+from modelgen.check.compare.dimension_words import dimension_faults
 from modelgen.check.compare.feedback import (
     Sides,
-    dimension_faults,
     is_zero,
     linearised,
     term_faults,
