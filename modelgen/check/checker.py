@@ -20,9 +20,9 @@ from modelgen.check.compare.readings import reading
 from modelgen.check.compare.reference import Reference, reference
 from modelgen.check.compare.similarity import Realisation, Similarity, compare, simple
 from modelgen.check.kinds.classification import check_classification, check_conditions, check_order
-from modelgen.check.kinds.linearized import check_linear_matrices
 from modelgen.check.kinds.matrices import Grid, check_matrices, expected_matrices
 from modelgen.check.kinds.mistakes import Prepared, matching, prepare
+from modelgen.check.kinds.operating_point import check_linear_matrices
 from modelgen.check.kinds.outputs import check_outputs
 from modelgen.check.kinds.state_equations import Checked, check_states, linear_parts
 from modelgen.check.read.answers import MATRICES, Answer, Submission

@@ -7,6 +7,7 @@ from typing import Any
 from modelgen.analysis.model import Model
 from modelgen.analysis.statespace import Matrix
 from modelgen.jsontext import dumps
+from modelgen.render.energy import energy_json, inversion_json
 from modelgen.render.equations import ModelPrinter
 from modelgen.render.reasons import printed_reasons
 
@@ -63,6 +64,11 @@ def model_dict(model: Model) -> dict[str, Any]:
             for name in ("A", "B", "E", "C", "D", "F")
         },
         "constant": [show.expr(k) for k in form.constant] if form.constant else None,
+        **(
+            {"inversion": inversion_json(form.inversion, show.expr)}
+            if form.inversion is not None
+            else {}
+        ),
     }
     return {
         "model": {
@@ -109,6 +115,11 @@ def model_dict(model: Model) -> dict[str, Any]:
             "unknowns": list(derivation.unknowns),
             "balances": balances,
             "notes": list(derivation.notes),
+            **(
+                {"energy": energy_json(derivation.energy, show.expr)}
+                if derivation.energy is not None
+                else {}
+            ),
         },
         "equations": equations,
         "classification": {

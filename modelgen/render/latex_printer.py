@@ -18,7 +18,13 @@ from sympy.printing.precedence import PRECEDENCE
 from modelgen.analysis.canonical import ODE
 from modelgen.analysis.model import Model
 from modelgen.analysis.statespace import Matrix
-from modelgen.analysis.terms import Term, join_terms, signed_coefficient, split_terms
+from modelgen.analysis.terms import (
+    Term,
+    join_terms,
+    plain_product,
+    signed_coefficient,
+    split_terms,
+)
 from modelgen.expr.printer import SignedSums
 from modelgen.expr.syntax import GREEK
 from modelgen.render.latex_escape import escape_text
@@ -86,6 +92,15 @@ class ModelLatexPrinter(SignedSums, LatexPrinter):
         self._settings["fold_func_brackets"] = len(expr.args) == 1 and expr.args[0].is_Symbol
         return super()._print_Function(expr, exp)
 
+    def _print_Derivative(self, expr: sympy.Derivative) -> str:
+        """\dot{l}(t): the rate of a parameter l(t) that changes with time."""
+        function = expr.expr
+        order = sum(count for _, count in expr.variable_count)
+        if isinstance(function, AppliedUndef) and order <= 2:
+            accent = r"\dot" if order == 1 else r"\ddot"
+            return f"{accent}{{{latex_name(type(function).__name__)}}}(t)"
+        return super()._print_Derivative(expr)
+
     def _print_Exp1(self, expr: sympy.Expr) -> str:
         return r"\exp(1)"  # a bare e would read as a parameter named e
 
@@ -150,6 +165,9 @@ def term_latex(term: Term, printer: ModelLatexPrinter) -> tuple[bool, str]:
     if monomial == 1:
         return negative, printer.doprint(coefficient)
     mono = printer.parenthesize(monomial, PRECEDENCE["Mul"], strict=False)
+    product = plain_product(monomial)
+    if product is not None:
+        mono = " ".join(printer.parenthesize(f, PRECEDENCE["Mul"], strict=False) for f in product)
     if monomial.is_Add:
         mono = rf"\left({printer.doprint(monomial)}\right)"
     if coefficient == 1:

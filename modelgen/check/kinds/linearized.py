@@ -1,80 +1,80 @@
-"""Matrices answered as a linearization at an operating point (--at "theta=0", or an answers
-file's linearized: {at: ..., A: ...}), checked against `modelgen linearize`; and the constant
-forcing K of an affine model (x' = A x + B u + K: gravity on a hanging mass)."""
+"""A, B ... of a nonlinear model: the student's matrices are checked against the model's
+linearization at its equilibria (the upright and the hanging pendulum), since such a model has
+no constant matrices of its own."""
 
 from __future__ import annotations
 
+import itertools
+from dataclasses import replace
+
 import sympy
 
-from modelgen.analysis.linearize import linearize
-from modelgen.check.kinds.matrices import Grid, expected_matrices, graded_matrix
+from modelgen.analysis.linearize import Linearization, linearize_about
+from modelgen.analysis.model import Model
 from modelgen.check.read.answers import Answer
-from modelgen.check.read.parse import split_list
 from modelgen.check.read.state_choice import Frame
-from modelgen.check.verdict import Fault, Result, wrong
+from modelgen.check.verdict import Fault, Result
 from modelgen.errors import ModelgenError
+from modelgen.expr.printer import display_name, to_display
 
-_NAMES = ("A", "B", "E", "C", "D", "F")
-
-
-def operating_point(answer: Answer) -> list[str]:
-    return [item.strip() for item, _ in split_list(answer)]
+MAX_ANGLES = 3  # 2^3 candidate equilibria at most
+_FOUND: dict[int, tuple[tuple[str, Linearization], ...]] = {}
 
 
-def _constant(frame: Frame) -> Grid:
-    """K in the student's states: each state's rate with every state and input at 0 (an
-    affine shift z = q - q0 moves the constant forcing into the states, K = 0 there)."""
-    form = frame.ref.model.state_space
-    zero = {s.symbol: sympy.S.Zero for s in frame.states}
-    zero |= dict.fromkeys((*form.inputs, *form.disturbances), sympy.S.Zero)
-    column = []
-    for rate in frame.expected:
-        in_states = frame.in_states(rate)
-        value = sympy.S.Zero if in_states is None else sympy.cancel(in_states.xreplace(zero))
-        column.append([value])
-    return column
-
-
-def check_linear_matrices(
-    frame: Frame, at: Answer | None, answers: list[Answer]
-) -> tuple[list[Result], dict[str, Grid]]:
-    """Every matrix answer (A ... F, K) against the linearization at ``at``, or K against the
-    model's constant forcing when no point is given."""
-    if at is not None and frame.explicit and not frame.same_as_spec:
-        raise ModelgenError(
-            "a linearization is checked in the spec's states; leave out --states", at.loc
-        )
-    ref = frame.ref
-    point = ""
-    if at is not None:
-        option = at.loc.file if at.loc.file.startswith("--") else "at"
+def equilibrium_points(model: Model) -> tuple[tuple[str, Linearization], ...]:
+    """The linearizations at the equilibria among the points with every rate 0 and every
+    angle 0 or π (the inputs 0), each with the point in words."""
+    key = id(model)
+    if key in _FOUND:
+        return _FOUND[key]
+    form = model.state_space
+    angles = [c.name for c in model.spec.coordinates if c.domain == "rotational"][:MAX_ANGLES]
+    found = []
+    for values in itertools.product((sympy.S.Zero, sympy.pi), repeat=len(angles)):
+        point = {
+            state.meaning: dict(zip(angles, values)).get(state.meaning.name, sympy.S.Zero)
+            for state in form.states
+        }
         try:
-            found = linearize(ref.model, operating_point(at), option=option)
-        except ModelgenError as error:
-            if option == "--at":
-                raise
-            raise ModelgenError(error.message, at.loc, error.excerpt) from None
-        expected = {name: found.matrices[name].tolist() for name in _NAMES}
-        expected["K"] = [[value] for value in found.f0]
-        point = ", ".join(
-            f"{ref.show(symbol)} = {ref.show(value)}" for symbol, value in found.point
-        )
-    else:
-        model = expected_matrices(frame)
-        if isinstance(model, str):
-            return [wrong(a.label, a.kind, a.text, [Fault("not_lti", model)]) for a in answers], {}
-        expected = dict(model)
-        expected["K"] = _constant(frame)
-    results, grids = [], {}
-    for answer in answers:
-        result, grids[answer.kind] = graded_matrix(frame, answer, expected)
-        if point and result.passed:
-            result = Result(
-                result.label,
-                result.kind,
-                result.answer,
-                result.verdict,
-                f"{result.message} (linearized at {point})",
+            linear = linearize_about(model, point)
+        except ModelgenError:
+            continue
+        if linear.equilibrium:
+            shown = ", ".join(f"{model_name(a)} = {to_display(v)}" for a, v in zip(angles, values))
+            found.append((shown or "the origin", linear))
+    _FOUND[key] = tuple(found)
+    return _FOUND[key]
+
+
+def model_name(name: str) -> str:
+    return display_name(name)
+
+
+def check_linearized(
+    frame: Frame,
+    answer: Answer,
+    grid: list[list[sympy.Expr]],
+    check,  # type: ignore[no-untyped-def]
+) -> Result | None:
+    """The result against the first equilibrium whose linearization the answer matches; if
+    none matches, the faults against the first equilibrium's (the one a course linearizes
+    about: the origin of the coordinates)."""
+    # Planar models only, for now: a 1-D model's matrices keep their not-LTI verdict.
+    if frame.ref.model.derivation.energy is None or (frame.explicit and not frame.same_as_spec):
+        return None
+    first: Result | None = None
+    for where, linear in equilibrium_points(frame.ref.model):
+        wanted = linear.matrices[answer.kind]
+        rows = [[wanted[i, j] for j in range(wanted.cols)] for i in range(wanted.rows)]
+        result = check(frame, answer, grid, rows)
+        if result.passed:
+            message = f"{result.message}: the linearization at the equilibrium {where}"
+            return Result(result.label, result.kind, result.answer, result.verdict, message)
+        if first is None:
+            note = Fault(
+                "linearised",
+                f"the model is nonlinear: compared with its linearization at the "
+                f"equilibrium {where}",
             )
-        results.append(result)
-    return results, grids
+            first = replace(result, faults=(note, *result.faults))
+    return first

@@ -10,6 +10,7 @@ from modelgen.check.compare.feedback import is_zero
 from modelgen.check.compare.limits import proves_zero
 from modelgen.check.compare.numeric import equal_everywhere
 from modelgen.check.kinds.arrangement import arrangement
+from modelgen.check.kinds.linearized import check_linearized
 from modelgen.check.kinds.state_equations import linear_parts
 from modelgen.check.read.answers import Answer
 from modelgen.check.read.parse import matrix, read_matrix
@@ -68,7 +69,12 @@ def check_matrices(frame: Frame, answers: list[Answer]) -> tuple[list[Result], d
     grids: dict[str, Grid] = {}
     for answer in answers:
         if isinstance(expected, str):
-            grids[answer.kind] = matrix(answer, frame.ref.namespace, frame.ref)
+            grid = matrix(answer, frame.ref.namespace, frame.ref)
+            grids[answer.kind] = grid
+            linearized = check_linearized(frame, answer, grid, check_matrix)
+            if linearized is not None:
+                results.append(linearized)
+                continue
             results.append(
                 wrong(answer.label, answer.kind, answer.text, [Fault("not_lti", expected)])
             )

@@ -50,6 +50,7 @@ def time_faults(ref: Reference, answer: Answer) -> list[Fault]:
                 entry is not None
                 and entry.kind == "parameter"
                 and entry.varying
+                and not node.primes  # l' is the rate of l(t), written as a rate
                 and node.name not in defined
             ):
                 faults.setdefault(
