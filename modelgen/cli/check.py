@@ -61,7 +61,8 @@ def check(
         typer.Option(
             "--states",
             metavar="DEFS",
-            help="Your state definitions, as \"x1=q, x2=q'\" (default: the spec's).",
+            help="Your state definitions, as \"x1=q, x2=q'\" (default: the spec's); "
+            "fixed: only the spec's states are right.",
         ),
     ] = None,
     a: Annotated[str | None, _matrix("A")] = None,
@@ -70,6 +71,18 @@ def check(
     d: Annotated[str | None, _matrix("D")] = None,
     e: Annotated[str | None, _matrix("E")] = None,
     f: Annotated[str | None, _matrix("F")] = None,
+    k: Annotated[
+        str | None,
+        typer.Option("--K", metavar="VECTOR", help="The constant forcing K of x' = Ax + Bu + K."),
+    ] = None,
+    at: Annotated[
+        str | None,
+        typer.Option(
+            "--at",
+            metavar="POINT",
+            help='The matrices are a linearization at POINT, as "theta=0, u=0".',
+        ),
+    ] = None,
     classification: Annotated[
         str | None,
         typer.Option(
@@ -89,7 +102,7 @@ def check(
             "--answers",
             metavar="FILE",
             help="A YAML file of answers (keys: ode, state, output, "
-            "states, A..F, classification, order, "
+            "states, A..F, K, at, linearized, classification, order, "
             "initial_conditions).",
         ),
     ] = None,
@@ -132,6 +145,8 @@ def check(
         "D": d,
         "E": e,
         "F": f,
+        "K": k,
+        "at": at,
         "classification": classification,
         "order": order,
         "initial_conditions": initial_conditions,

@@ -51,6 +51,7 @@ def spec_limits() -> tuple[int, int]:
 def _size_hint(kind: str) -> str:
     return f"; set {SIZE_VARIABLE} to raise it" if kind == "spec" else ""
 
+
 _PLAIN_TAGS = {
     "tag:yaml.org,2002:str",
     "tag:yaml.org,2002:int",

@@ -7,7 +7,6 @@ from __future__ import annotations
 from collections.abc import Callable
 from dataclasses import dataclass
 from functools import cached_property
-from typing import Any
 
 import sympy
 
@@ -73,7 +72,9 @@ def best_scale(
         votes.setdefault(c, []).append(rank[monomial])
     if not votes:
         return None
-    return max(votes, key=lambda c: (len(votes[c]), -min(votes[c])))
+    # A student scales an equation by a product (m, -1, 1/m), not by a sum: (L + R)/L from
+    # L i' + R i' = v is a wrong term, not a factor.
+    return max(votes, key=lambda c: (len(votes[c]), not c.find(sympy.Add), -min(votes[c])))
 
 
 def order_key(ref: Reference) -> Callable[[sympy.Expr], tuple]:
@@ -164,6 +165,10 @@ def term_faults(
                 )
             )
             continue
+        part = _part_fault(ref, sides, monomial, expected[monomial], sign, name, prefix)
+        if part is not None:
+            faults.append(part)
+            continue
         faults.append(
             Fault(
                 "wrong_coefficient",
@@ -173,6 +178,71 @@ def term_faults(
             )
         )
     return faults
+
+
+def _parts(coefficients: list[sympy.Expr]) -> list[sympy.Expr]:
+    return [p for c in coefficients for p in sympy.Add.make_args(sympy.expand(c)) if p != 0]
+
+
+def _part_fault(
+    ref: Reference,
+    sides: Sides,
+    monomial: sympy.Expr,
+    expected: sympy.Expr,
+    sign: int,
+    name: str,
+    prefix: str,
+) -> Fault | None:
+    """Two terms of one monomial (k1 x1 + k2 x1 on a chain): one of them missing, extra, of
+    the wrong sign or coefficient, named by itself rather than by their sum."""
+    mine = _parts([c for m, c in sides.written if m == monomial])
+    model = _parts([expected])
+    if len(model) < 2 and len(mine) < 2:
+        return None
+
+    def without(items: list[sympy.Expr], item: sympy.Expr) -> list[sympy.Expr] | None:
+        for index, other in enumerate(items):
+            if is_zero(other - item):
+                return items[:index] + items[index + 1 :]
+        return None
+
+    rest_mine, rest_model = list(mine), []
+    for part in model:
+        left = without(rest_mine, part)
+        if left is None:
+            rest_model.append(part)
+        else:
+            rest_mine = left
+    show = ref.show_term
+    if rest_model:
+        # The part's own element: the tire's k_t x_u, not the suspension's k_s x_u.
+        own = ref.part_roles.get((monomial, frozenset(rest_model[0].free_symbols)))
+        name = own.name if own is not None else name
+    if not rest_mine and len(rest_model) == 1:
+        return Fault(
+            "missing_term", f"{prefix}the {name} {show(monomial, sign * rest_model[0])} is missing"
+        )
+    if len(rest_mine) == 1 and not rest_model:
+        term = show(monomial, sign * rest_mine[0])
+        return Fault("extra_term", f"{prefix}extra term {term}: the model has no such term")
+    if len(rest_mine) == 1 and len(rest_model) == 1:
+        right = _parts([sides.right[monomial]]) if monomial in sides.right else []
+        on_right = any(is_zero(p + rest_mine[0]) for p in right)
+        side = -1 if on_right else 1
+        yours, wanted = side * rest_mine[0], side * rest_model[0]
+        if is_zero(yours + wanted):
+            where = "right" if on_right else "left"
+            return Fault(
+                "sign_error",
+                f"{prefix}sign error on the {name}: {show(monomial, yours)} on the "
+                f"{where}-hand side should be {show(monomial, wanted)}",
+            )
+        return Fault(
+            "wrong_coefficient",
+            f"{prefix}wrong coefficient on the {name} ({ref.show(monomial)}): "
+            f"{show(monomial, yours, False)} where {show(monomial, wanted, False)} is expected",
+        )
+    return None
 
 
 def _missing_side(
@@ -292,50 +362,3 @@ def relation(ref: Reference, c: sympy.Expr, rearranged: bool) -> str:
         shown = ref.show(-inverse if sign else inverse)
         return f"equivalent: yours is the model's equation divided by {sign}{shown}"
     return f"equivalent: yours is the model's equation multiplied by {ref.show(c)}"
-
-
-def dimension_faults(
-    ref: Reference,
-    terms: list[tuple[sympy.Expr, sympy.Expr]],
-    extra: dict[sympy.Basic, Any] | None = None,
-) -> list[Fault]:
-    """Terms whose units differ from the rest (only where the spec declares units)."""
-    if ref.dimensions is None:
-        return []
-    from modelgen.analysis.units.consistency import DimensionConflict, Dimensions
-
-    base: Any = ref.dimensions
-    finder = Dimensions({**base.lookup, **(extra or {})}, base.show)
-    faults: list[Fault] = []
-    found: list[tuple[sympy.Expr, sympy.Expr, Any]] = []
-    written = [(m, c) for m, c in sorted(terms, key=lambda mc: order_key(ref)(mc[0]))]
-    for monomial, coefficient in written:
-        value = coefficient * monomial
-        if is_zero(value):
-            continue  # a side written as 0 has whatever units the other side has
-        try:
-            dimension = finder.of(value)
-        except DimensionConflict as conflict:
-            faults.append(Fault("units", f"dimensionally inconsistent: {conflict}"))
-            continue
-        if dimension is not None:
-            found.append((monomial, coefficient, dimension))
-    counts: dict[Any, int] = {}
-    for _, _, dimension in found:
-        counts[dimension] = counts.get(dimension, 0) + 1
-    if len(counts) < 2:
-        return list(dict.fromkeys(faults))  # m - b inside two terms is one conflict
-    # The dimension most terms share is the equation's; the leading term breaks a tie.
-    order = [d for _, _, d in found]
-    reference = max(counts, key=lambda d: (counts[d], -order.index(d)))
-    for monomial, coefficient, dimension in found:
-        if dimension != reference:
-            faults.append(
-                Fault(
-                    "units",
-                    f"dimensionally inconsistent: "
-                    f"{ref.show_term(monomial, coefficient, signed=False)} has "
-                    f"units {dimension}, not {reference}",
-                )
-            )
-    return list(dict.fromkeys(faults))

@@ -17,11 +17,11 @@ from modelgen.check.compare.numeric import Sampler, atoms_of, evaluate
 from modelgen.check.compare.reference import Reference, Role
 from modelgen.check.read.answers import Answer
 from modelgen.check.read.parse import build, item_error, split_list, sub_answer, tree
-from modelgen.check.verdict import CORRECT, DIFFERENT_STATES, Fault, Result, wrong
+from modelgen.check.verdict import CORRECT, DIFFERENT_STATES, Fault, Result, joined
 from modelgen.errors import ExprError
 from modelgen.expr import symbols
 from modelgen.expr.namespace import RESERVED, Entry, Namespace
-from modelgen.expr.syntax import Name
+from modelgen.expr.syntax import Call, Name
 
 MAX_SYMBOLIC_STATES = 8  # inverse and determinant done symbolically up to this many states
 
@@ -187,10 +187,20 @@ def definitions(ref: Reference, answer: Answer) -> tuple[tuple[StudentState, ...
         part, text = sub_answer(answer, item, offset)
         node = tree(part, known, "equation", text)
         left = getattr(node, "left", None)
+        if isinstance(left, Call) and _timed(left):
+            left = Name(left.start, left.end, left.function)  # x1(t) = q(t)
         name = getattr(left, "name", None)
         if name is None or getattr(left, "primes", None):
             raise item_error(
                 answer, "each definition names a state, as in x1 = q", offset, len(item)
+            )
+        if name in RESERVED:
+            raise item_error(
+                answer,
+                f"'{name}' is reserved ({'the time' if name == 't' else 'a word of the parser'})"
+                "; choose another name for the state, as in x1 = q",
+                offset,
+                len(item),
             )
         entry = ref.namespace.get(name)
         if entry is not None and entry.kind in ("parameter", "input", "disturbance"):
@@ -207,7 +217,15 @@ def definitions(ref: Reference, answer: Answer) -> tuple[tuple[StudentState, ...
     faults = _validity(ref, states)
     result_kind = answer.kind
     if faults:
-        return None, wrong(answer.label, result_kind, answer.text, faults)
+        # Answers in states that are not states cannot be graded: no verdict is better than a
+        # confident one in the spec's states (x1' = x2 "correct" after x1 = q, x2 = q).
+        raise item_error(
+            answer,
+            f"{joined(faults)}; define {len(ref.meanings)} independent states, as "
+            f"{convention_text(ref)}",
+            0,
+            len(answer.text),
+        )
     chosen = tuple(states)
     same = [s.definition for s in chosen] == list(ref.meanings)
     if same:
@@ -223,14 +241,14 @@ def definitions(ref: Reference, answer: Answer) -> tuple[tuple[StudentState, ...
     )
 
 
+def _timed(call: Call) -> bool:
+    return len(call.args) == 1 and isinstance(call.args[0], Name) and call.args[0].name == "t"
+
+
 def _validity(ref: Reference, states: list[StudentState]) -> list[Fault]:
     n = len(ref.meanings)
     meanings = set(ref.meanings)
-    allowed = (
-        meanings
-        | {s for s in ref.model.state_space.inputs}
-        | set(ref.model.state_space.disturbances)
-    )
+    allowed = meanings | set(ref.model.state_space.inputs) | set(ref.model.state_space.disturbances)
     faults = []
     if len(states) != n:
         faults.append(
