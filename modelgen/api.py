@@ -2,11 +2,10 @@
 
 from __future__ import annotations
 
-import os
-import tempfile
 from collections.abc import Sequence
 
 from modelgen.analysis.model import Model, analyse
+from modelgen.files import write_output
 from modelgen.laws import derive
 from modelgen.spec.load import load_spec
 from modelgen.spec.model import Spec
@@ -25,15 +24,7 @@ def model_of(spec: Spec) -> Model:
 
 
 def write_atomic(path: str, text: str) -> None:
-    """Write ``text`` to ``path`` through a temporary file and a rename, so that an interrupted
-    run never leaves a truncated file or clobbers an existing one."""
-    folder = os.path.dirname(os.path.abspath(path))
-    handle, temporary = tempfile.mkstemp(prefix=".modelgen-", dir=folder)
-    try:
-        with os.fdopen(handle, "w", encoding="utf-8", newline="\n") as stream:
-            stream.write(text)
-        os.replace(temporary, path)
-    except BaseException:
-        if os.path.exists(temporary):
-            os.unlink(temporary)
-        raise
+    """Write ``text`` to ``path`` without destroying anything: atomically for a regular file
+    (keeping its mode and its hard links), through a device, FIFO or symlink, never onto a file
+    the run has read (modelgen.files.write_output)."""
+    write_output(path, text)

@@ -125,6 +125,16 @@ def caret_excerpt(source: str, offset: int, end: int) -> str:
     return f"    {printable}\n    {' ' * column}{'^' * width}"
 
 
+_CONTROLS = {i: ascii(chr(i))[1:-1] for i in [*range(0x20), *range(0x7F, 0xA0)]}
+_CONTROLS.update({0x2028: "\\u2028", 0x2029: "\\u2029", 0x202E: "\\u202e", 0x200E: "\\u200e"})
+
+
+def printable(text: str) -> str:
+    """User text safe to echo to a terminal: every control character (escape sequences, a
+    carriage return that would forge a line, a bidirectional override) written as its escape."""
+    return text.translate(_CONTROLS)
+
+
 def closest(name: str, candidates: list[str] | tuple[str, ...] | set[str]) -> str | None:
     """The known name closest to a misspelt one, if any is close enough to suggest."""
     import difflib

@@ -125,7 +125,9 @@ def test_one_way_of_giving_answers(run, tmp_path) -> None:
 def test_report_needs_csv_or_json(run) -> None:
     result = run("check", MSD, "--ode", RIGHT, "--report", "out.txt")
     assert result.exit_code == 2
-    assert result.stderr == ("error: --report out.txt: the report file must end in .csv or .json\n")
+    assert result.stderr == (
+        "--report:1:1: error: the report file must end in .csv or .json, not 'out.txt'\n"
+    )
 
 
 HOSTILE = [

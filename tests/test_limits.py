@@ -156,7 +156,8 @@ def test_error_bad_configuration(monkeypatch: pytest.MonkeyPatch, value: str) ->
     with pytest.raises(ModelgenError) as caught:
         limits.bounded(lambda: None)
     assert caught.value.render() == (
-        f"error: MODELGEN_TIME_LIMIT must be a number >= 0 (0 for no limit), not {value!r}"
+        f"MODELGEN_TIME_LIMIT:1:1: error: must be a number of seconds >= 0 (0 for no limit), "
+        f"not {value!r}"
     )
 
 

@@ -17,9 +17,10 @@ from dataclasses import dataclass
 from multiprocessing.connection import Connection, wait
 
 from modelgen.check.checker import Checker
-from modelgen.check.read.answers import read_answers, submission_files
+from modelgen.check.read.answers import link_outside, read_answers, submission_files
 from modelgen.check.verdict import Grade
 from modelgen.errors import ModelgenError
+from modelgen.limits import remaining
 
 Progress = Callable[[int, int], None]
 MEMORY_LIMIT = 2 * 1024**3  # extra address space a worker may take, in bytes
@@ -64,11 +65,21 @@ def grade_folder(
     """Grade every answers file of ``directory``; ``hard_limit`` (seconds per file, default
     ten answers' time limits plus 10 s) is when a worker is killed and replaced."""
     started = time.perf_counter()
-    paths = submission_files(directory)
-    jobs = max(1, min(jobs, len(paths)))
+    paths = []
+    refused = []
+    for path in submission_files(directory):
+        reason = link_outside(directory, path)
+        if reason:
+            refused.append(Grade(path, error=reason))
+        else:
+            paths.append(path)
+    jobs = max(1, min(jobs, len(paths), cores()))
     if jobs == 1 or "fork" not in multiprocessing.get_all_start_methods():
         grades = []
         for index, path in enumerate(paths):
+            if run_over():
+                grades += [Grade(p, error=NOT_GRADED) for p in paths[index:]]
+                break
             grades.append(grade_file(checker, path, latex))
             if progress:
                 progress(index + 1, len(paths))
@@ -76,8 +87,26 @@ def grade_folder(
         limit = checker.time_limit or 0.0
         hard = hard_limit if hard_limit is not None else (10 * limit + 10 if limit else None)
         grades = _parallel(checker, paths, latex, jobs, progress, hard)
-    ordered = tuple(sorted(grades, key=lambda g: g.source))
+    ordered = tuple(sorted([*grades, *refused], key=lambda g: g.source))
     return Batch(spec, ordered, time.perf_counter() - started, jobs)
+
+
+NOT_GRADED = "not graded: the run's time limit (MODELGEN_TIME_LIMIT) ran out first"
+_MARGIN = 0.5  # seconds before the run's deadline at which the batch stops, to report
+
+
+def run_over() -> bool:
+    """Whether the run's time limit is (nearly) over: the batch stops and reports."""
+    left = remaining()
+    return left is not None and left <= _MARGIN
+
+
+def cores() -> int:
+    """The cores this process may run on: --jobs is capped there (-j 3000 is not 3000 forks)."""
+    try:
+        return max(1, len(os.sched_getaffinity(0)))
+    except (AttributeError, OSError):
+        return max(1, os.cpu_count() or 1)
 
 
 def _serve(connection: Connection, latex: bool) -> None:
@@ -91,13 +120,19 @@ def _serve(connection: Connection, latex: bool) -> None:
 
 
 def _limit_memory() -> None:
+    """A worker may take MEMORY_LIMIT more than it holds at the fork, and never more than the
+    run's own cap (MODELGEN_MEMORY_LIMIT_MB, inherited through fork): the cap only lowers."""
     try:
         import resource
 
         with open("/proc/self/statm") as handle:
             pages = int(handle.read().split()[0])
         used = pages * os.sysconf("SC_PAGE_SIZE")
-        resource.setrlimit(resource.RLIMIT_AS, (used + MEMORY_LIMIT, used + MEMORY_LIMIT))
+        soft, hard = resource.getrlimit(resource.RLIMIT_AS)
+        wanted = used + MEMORY_LIMIT
+        if soft != resource.RLIM_INFINITY:
+            wanted = min(wanted, soft)
+        resource.setrlimit(resource.RLIMIT_AS, (wanted, hard))
     except (OSError, ValueError, ImportError, AttributeError):
         pass  # no /proc or no rlimit: the time limits still bound the work
 
@@ -143,11 +178,17 @@ def _parallel(
     grades: list[Grade] = []
     try:
         while pending or any(w.task for w in workers):
+            if run_over():
+                unfinished = [w.task for w in workers if w.task] + list(pending)
+                grades += [Grade(path, error=NOT_GRADED) for path in unfinished]
+                break
             for worker in workers:
                 if worker.task is None and pending:
                     worker.give(pending.popleft())
             busy = {w.connection: w for w in workers if w.task}
-            for connection in wait(list(busy), timeout=0.5):
+            left = remaining()
+            pause = 0.5 if left is None else max(0.01, min(0.5, left - _MARGIN))
+            for connection in wait(list(busy), timeout=pause):
                 worker = busy[connection]  # type: ignore[index]
                 try:
                     grades.append(worker.connection.recv())

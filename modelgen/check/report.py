@@ -21,16 +21,23 @@ from modelgen.check.verdict import (
     Grade,
     Result,
 )
+from modelgen.errors import printable
 
 _CELL = {CORRECT: "ok", DIFFERENT_STATES: "ok*", WRONG: "wrong", UNDECIDED: "?", INVALID: "invalid"}
 
 
 def result_lines(result: Result) -> list[str]:
-    head = f"{result.label}: {result.answer}" if result.answer else f"{result.label}:"
+    """An answer and its verdict; the student's text with its control characters escaped."""
+    answer = printable(result.answer)
+    head = f"{result.label}: {answer}" if answer else f"{result.label}:"
     if result.faults:
         word = VERDICT_WORDS[result.verdict]
-        return [head, f"  {word}:", *(f"    - {fault.message}" for fault in result.faults)]
-    return [head, f"  {result.message}"]
+        return [
+            head,
+            f"  {word}:",
+            *(f"    - {printable(fault.message)}" for fault in result.faults),
+        ]
+    return [head, f"  {printable(result.message)}"]
 
 
 def grade_text(grade: Grade) -> str:
@@ -38,7 +45,7 @@ def grade_text(grade: Grade) -> str:
     for result in grade.results:
         lines.extend(result_lines(result))
     if grade.error:
-        lines.append(f"error: {grade.error}")
+        lines.append(f"error: {printable(grade.error)}")
     lines.append(
         f"score: {grade.passed}/{grade.total} answer{'s' if grade.total != 1 else ''} right"
     )
@@ -93,8 +100,8 @@ def table(grades: Sequence[Grade]) -> tuple[tuple[str, ...], list[tuple[str, ...
         score = f"{grade.passed}/{grade.total}" if not grade.error else "error"
         rows.append(
             (
-                os.path.basename(grade.source),
-                grade.student,
+                printable(os.path.basename(grade.source)),
+                printable(grade.student),
                 *(verdicts.get(label, "-") for label in labels),
                 score,
             )
@@ -128,7 +135,11 @@ def summary_line(grades: Sequence[Grade]) -> str:
 
 
 def errors_text(grades: Sequence[Grade]) -> str:
-    return "".join(f"{os.path.basename(g.source)}: {g.error}\n" for g in grades if g.error)
+    return "".join(
+        f"{printable(os.path.basename(g.source))}: {printable(g.error)}\n"
+        for g in grades
+        if g.error
+    )
 
 
 def batch_csv(grades: Sequence[Grade]) -> str:

@@ -43,10 +43,10 @@ def _model(spec: str, settings: Many) -> Model:
     return build(spec, settings or ())
 
 
-def _json(data: object, output: str | None) -> None:
+def _json(data: object, output: str | None, flag: str = "--output") -> None:
     from modelgen.render.json_output import dumps
 
-    emit(dumps(data), output)
+    emit(dumps(data), output, flag)
 
 
 @app.command()
@@ -195,9 +195,9 @@ def tf(
         values = settings_map(model.spec, params or [], "--param") if params else None
         found = transfer_functions(model, inputs or [], outputs or [], values)
         if fmt is Format.json:
-            _json(beyond.transfer_json(model, found), output)
+            _json(beyond.transfer_json(model, found), output, "--file")
         else:
-            show_sections(beyond.transfer_sections(model, found), plain, output)
+            show_sections(beyond.transfer_sections(model, found), plain, output, "--file")
         return EXIT_OK
 
     guarded(action)
@@ -299,7 +299,7 @@ def simulate(
                 model, params or [], inputs or [], initial or [], t_end, samples, method, report
             )
         if csv or not plot:
-            emit(result.csv(), csv)
+            emit(result.csv(), csv, "--csv")
         if plot:
             form = model.state_space
             curves = result.columns[1 + len(form.states) :] or result.columns[1:]

@@ -79,8 +79,27 @@ def _root(
 
 
 def fail(message: str, code: int = EXIT_BAD_INPUT) -> NoReturn:
-    sys.stderr.write(message.rstrip("\n") + "\n")
+    say(message)
     raise typer.Exit(code)
+
+
+_CONTROL = {i: f"\\x{i:02x}" for i in [*range(0x20), *range(0x7F, 0xA0)] if i not in (9, 10)}
+
+
+def say(message: str) -> None:
+    """A message on standard error: no control character reaches the terminal raw (no escape
+    sequence, no carriage return forging a line), and in the stream's own encoding."""
+    from modelgen.files import encodable
+
+    stream = sys.stderr
+    if stream is None or getattr(stream, "closed", False):
+        return
+    text = message.rstrip("\n").translate(_CONTROL) + "\n"
+    try:
+        stream.write(encodable(text, stream))
+        stream.flush()
+    except (OSError, ValueError):
+        pass  # standard error closed or broken: the exit code still tells
 
 
 def guarded(action: Callable[[], int | None]) -> None:
@@ -100,6 +119,10 @@ def guarded(action: Callable[[], int | None]) -> None:
         fail("error: input is too large to process")
     except KeyboardInterrupt:
         fail("interrupted", 130)
+    except BrokenPipeError:
+        # The reader went away (modelgen derive ... | head): quiet, as other tools are.
+        _silence_stdout()
+        raise typer.Exit(EXIT_OK) from None
     except (typer.Exit, typer.Abort, SystemExit):
         raise
     except Exception as error:
@@ -116,21 +139,32 @@ def styled(plain_flag: bool) -> bool:
     return not plain_flag and sys.stdout.isatty() and not os.environ.get("NO_COLOR")
 
 
-def emit(text: str, output: str | None) -> None:
+def _silence_stdout() -> None:
+    try:
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+    except (OSError, ValueError, AttributeError):
+        pass
+
+
+def emit(text: str, output: str | None, flag: str = "--output") -> None:
+    """Text to standard output, or to the file ``output`` (given by ``flag``) without
+    destroying anything (modelgen.files.write_output: never an input, a device or a link)."""
+    from modelgen.files import write_output, write_stdout
+
     if output:
-        from modelgen.api import write_atomic
-
-        write_atomic(output, text)
+        write_output(output, text, flag)
     else:
-        sys.stdout.write(text)
-        sys.stdout.flush()
+        write_stdout(text)
 
 
-def show_sections(sections: list[Any], plain_flag: bool, output: str | None) -> None:
+def show_sections(
+    sections: list[Any], plain_flag: bool, output: str | None, flag: str = "--output"
+) -> None:
     from modelgen.render.document import plain
 
     if output or not styled(plain_flag):
-        emit(plain(sections), output)
+        emit(plain(sections), output, flag)
         return
     from modelgen.cli.console import print_sections
 

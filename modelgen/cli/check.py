@@ -6,6 +6,7 @@ of a batch could not be graded), 2 for bad input (a malformed answer, with a car
 
 from __future__ import annotations
 
+import math
 import sys
 from typing import Annotated, Any
 
@@ -23,8 +24,10 @@ from modelgen.cli.app import (
     emit,
     fail,
     guarded,
+    say,
     styled,
 )
+from modelgen.limits import MAX_TIME_LIMIT
 
 _COLOURS = {
     "correct": "green",
@@ -138,8 +141,20 @@ def check(
     }
 
     def action() -> int:
+        from modelgen.files import shown
+
         if report and not report.endswith((".csv", ".json")):
-            fail(f"error: --report {report}: the report file must end in .csv or .json")
+            fail(
+                "--report:1:1: error: the report file must end in .csv or .json, "
+                f"not '{shown(report)}'"
+            )
+        if not math.isfinite(time_limit) or time_limit > MAX_TIME_LIMIT:
+            fail(
+                f"--time-limit:1:1: error: give a number of seconds from 0 to "
+                f"{MAX_TIME_LIMIT:g} (0: no limit), not {time_limit:g}"
+            )
+        if report:
+            _can_write(report, [spec, answers or ""])
         sources = [bool(answers), bool(answers_dir), any(v for v in given.values())]
         if sum(sources) > 1:
             fail("error: give answers one way: options, --answers FILE, or --answers-dir DIR")
@@ -168,14 +183,15 @@ def _single(
 
     submission = read_answers(answers, latex) if answers else from_options(given, latex)
     grade = checker.check(submission)
-    if report:
-        _write_report(report, spec, [grade])
+    # The results first: a report that cannot be written loses none of them.
     if fmt is Format.json:
         emit(reports.dumps({"spec": spec, **reports.grade_dict(grade)}), None)
     elif styled(plain):
         _print_styled(grade)
     else:
         emit(reports.grade_text(grade), None)
+    if report:
+        _write_report(report, spec, [grade])
     return EXIT_OK if grade.all_right else EXIT_WRONG
 
 
@@ -184,19 +200,20 @@ def _print_styled(grade: Any) -> None:
     from rich.text import Text
 
     from modelgen.check.verdict import VERDICT_WORDS
+    from modelgen.errors import printable
 
     console = Console(highlight=False, soft_wrap=True)
     for result in grade.results:
         head = Text(f"{result.label}: ", style="bold")
-        head.append(result.answer)
+        head.append(printable(result.answer))
         console.print(head)
         colour = _COLOURS.get(result.verdict, "")
         if result.faults:
             console.print(Text(f"  {VERDICT_WORDS[result.verdict]}:", style=colour))
             for fault in result.faults:
-                console.print(Text(f"    - {fault.message}"))
+                console.print(Text(f"    - {printable(fault.message)}"))
         else:
-            console.print(Text(f"  {result.message}", style=colour))
+            console.print(Text(f"  {printable(result.message)}", style=colour))
     console.print(Text(f"score: {grade.passed}/{grade.total} answers right", style="bold"))
 
 
@@ -212,6 +229,7 @@ def _batch(
 ) -> int:
     from modelgen.check import report as reports
     from modelgen.check.grade import grade_folder
+    from modelgen.files import shown
 
     show_progress = not plain and sys.stderr.isatty() and fmt is Format.text
     if show_progress:
@@ -230,8 +248,6 @@ def _batch(
     else:
         batch = grade_folder(checker, spec, folder, latex, jobs)
     grades = list(batch.grades)
-    if report:
-        _write_report(report, spec, grades)
     if fmt is Format.json:
         emit(reports.batch_json(spec, grades), None)
     else:
@@ -240,8 +256,10 @@ def _batch(
         else:
             emit(reports.table_text(grades), None)
         emit(reports.summary_line(grades) + reports.errors_text(grades), None)
+    if report and grades:
+        _write_report(report, spec, grades)
     if not grades:
-        sys.stderr.write(f"error: {folder}: no answers files (*.yaml) in the folder\n")
+        say(f"{shown(folder)}:1:1: error: no answers files (*.yaml) in the folder")
         return EXIT_BAD_INPUT
     return EXIT_OK if batch.all_right else EXIT_WRONG
 
@@ -263,9 +281,30 @@ def _print_table(grades: list[Any]) -> None:
     Console(highlight=False).print(table)
 
 
+def _can_write(path: str, inputs: list[str]) -> None:
+    """Refuse a report path that can never be written before grading, not after it."""
+    import os
+
+    from modelgen.files import OutputError, refuse_inputs, shown
+
+    refuse_inputs(path, inputs, "--report")
+    folder = os.path.dirname(os.path.abspath(path))
+    reason = (
+        "it is a folder; give a file name"
+        if os.path.isdir(path)
+        else "its folder does not exist"
+        if not os.path.isdir(folder)
+        else ""
+    )
+    if reason:
+        from modelgen.errors import Location
+
+        raise OutputError(f"cannot write {shown(path)}: {reason}", Location("--report"))
+
+
 def _write_report(path: str, spec: str, grades: list[Any]) -> None:
-    from modelgen.api import write_atomic
     from modelgen.check import report as reports
+    from modelgen.files import write_output
 
     text = reports.batch_csv(grades) if path.endswith(".csv") else reports.batch_json(spec, grades)
-    write_atomic(path, text)
+    write_output(path, text, "--report")

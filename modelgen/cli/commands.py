@@ -187,7 +187,7 @@ def new(
         with open(os.path.join(models_dir(), f"{from_model}.yaml"), encoding="utf-8") as source:
             text = source.read()
         text = re.sub(r"(?m)^name:.*$", f"name: {name}", text, count=1)
-        emit(text, target)
+        emit(text, target, "--output" if output else "NAME")
         emit(
             f"wrote {target} (from {from_model}); edit it, then run 'modelgen derive {target}'\n",
             None,

@@ -8,11 +8,11 @@ from __future__ import annotations
 
 import io
 import os
-import tempfile
 from collections.abc import Sequence
 
 from modelgen.errors import Location, ModelgenError
 from modelgen.expr.printer import display_name
+from modelgen.files import write_output
 
 FORMATS = ("png", "svg")
 
@@ -54,22 +54,4 @@ def plot_response(
         buffer = io.BytesIO()
         metadata = {"Date": None, "Creator": None} if extension == "svg" else {"Software": None}
         figure.savefig(buffer, format=extension, metadata=metadata)
-    write_bytes(path, buffer.getvalue())
-
-
-def write_bytes(path: str, data: bytes) -> None:
-    """Write through a temporary file and a rename (never a half-written plot)."""
-    folder = os.path.dirname(os.path.abspath(path))
-    handle, temporary = tempfile.mkstemp(prefix=".modelgen-", dir=folder)
-    try:
-        with os.fdopen(handle, "wb") as stream:
-            stream.write(data)
-        # mkstemp makes the file private; a plot is an ordinary file (umask applies).
-        umask = os.umask(0)
-        os.umask(umask)
-        os.chmod(temporary, 0o666 & ~umask)
-        os.replace(temporary, path)
-    except BaseException:
-        if os.path.exists(temporary):
-            os.unlink(temporary)
-        raise
+    write_output(path, buffer.getvalue(), "--plot")

@@ -40,7 +40,11 @@ _DEFAULT_UNITS = {"translational": "m", "rotational": "rad", "electrical": "C"}
 
 def load_spec(path: str) -> Spec:
     """Read and validate a spec file; raises ErrorList (all errors) or SpecError."""
-    return SpecLoader(read_tree(path), path).load()
+    from modelgen.limits import about
+
+    tree = read_tree(path)
+    about(Location(path))  # a run past its time limit from here on names this spec
+    return SpecLoader(tree, path).load()
 
 
 def load_spec_tree(tree: YNode, path: str) -> Spec:

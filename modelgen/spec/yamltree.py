@@ -302,19 +302,41 @@ def _attach(parent: tuple[str, Location, Any, dict[str, Location], list[Any]], n
     keys[key] = key_loc
 
 
-def read_tree(path: str) -> YNode:
-    """Read a spec file into a YNode tree."""
+def read_tree(path: str, kind: str = "spec") -> YNode:
+    """Read a spec file (or, with ``kind``, another YAML input) into a YNode tree."""
+    from modelgen.files import note_input
+    from modelgen.limits import activity
+
+    where = Location(path)
     try:
-        with open(path, "rb") as handle:
+        # A FIFO nobody writes to blocks in open(): the run's time limit says so.
+        with (
+            activity(
+                "reading the file did not finish within {{seconds}} s (is it a FIFO or a "
+                "device nobody writes to?)",
+                where,
+            ),
+            open(path, "rb") as handle,
+        ):
+            note_input(path)
             data = handle.read(MAX_BYTES + 1)
     except FileNotFoundError:
-        raise SpecError("no such file", Location(path)) from None
+        raise SpecError("no such file", where) from None
     except IsADirectoryError:
-        raise SpecError("is a directory, not a spec file", Location(path)) from None
+        folder = "; grade a folder with --answers-dir" if kind != "spec" else ""
+        raise SpecError(f"is a folder, not {article(kind)} {kind} file{folder}", where) from None
     except OSError as exc:
-        raise SpecError(f"cannot read file: {exc.strerror}", Location(path)) from None
+        raise SpecError(
+            f"cannot read the file: {(exc.strerror or str(exc)).lower()}", where
+        ) from None
     if len(data) > MAX_BYTES:
         raise SpecError(
-            f"file is larger than {MAX_BYTES} bytes, the limit for a spec", Location(path)
+            f"file is larger than {MAX_BYTES} bytes, the limit for {article(kind)} {kind}"
+            + (" file" if kind != "spec" else ""),
+            Location(path),
         )
     return load_tree(decode(data, path), path)
+
+
+def article(word: str) -> str:
+    return "an" if word[:1] in "aeiou" else "a"

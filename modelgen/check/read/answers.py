@@ -92,7 +92,7 @@ def from_options(options: dict[str, Sequence[str] | str | None], latex: bool = F
 def read_answers(path: str, latex: bool = False) -> Submission:
     """An answers file (YAML, read with the safe loader): the keys are the answer kinds."""
     try:
-        tree = read_tree(path)
+        tree = read_tree(path, "answers")
     except SpecError as error:
         # The YAML reader speaks of specs; this file is a student's answers.
         message = error.message.replace("a spec", "an answers file").replace(
@@ -210,4 +210,21 @@ def submission_files(directory: str) -> list[str]:
         for name in os.listdir(directory)
         if name.endswith((".yaml", ".yml")) and not name.startswith(".")
     )
-    return [os.path.join(directory, name) for name in names]
+    from modelgen.files import note_input
+
+    paths = [os.path.join(directory, name) for name in names]
+    for path in paths:
+        note_input(path)
+    return paths
+
+
+def link_outside(directory: str, path: str) -> str | None:
+    """Why ``path`` of the folder is not read, if it is a symbolic link that leads out of the
+    folder (a link to /etc/shadow must not land in a report); links inside it are fine."""
+    if not os.path.islink(path):
+        return None
+    folder = os.path.realpath(directory)
+    target = os.path.realpath(path)
+    if os.path.commonpath([folder, target]) == folder:
+        return None
+    return "is a symbolic link to a file outside the folder; not read (copy the file in instead)"
