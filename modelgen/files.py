@@ -108,7 +108,8 @@ def refuse_inputs(path: str, inputs: Iterable[str], flag: str) -> None:
         return
     given = same_file(path, [*_inputs, *inputs])
     if given is not None:
-        raise _error(flag, path, f"it is {shown(given)}, an input of this run; choose another file")
+        which = "" if given == path else f" {shown(given)}"
+        raise _error(flag, path, f"it is the input{which} this run reads; choose another file")
 
 
 def write_output(

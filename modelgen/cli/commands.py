@@ -34,7 +34,11 @@ def validate(spec: SpecArgument) -> None:
         from modelgen.spec.load import load_spec
 
         loaded = load_spec(spec)
-        model_of(loaded)  # the physics must hold together too (loops, orders, outputs)
+        model = model_of(loaded)  # the physics must hold together too (loops, orders, outputs)
+        if loaded.mistakes:  # and every anticipated mistake must be an answer check can read
+            from modelgen.check.checker import Checker
+
+            Checker(model)
         emit(
             f"{spec}: ok ({loaded.name}: {len(loaded.coordinates)} coordinate(s), "
             f"{len(loaded.elements) or len(loaded.equations)} "

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 from modelgen.errors import ErrorList, Location, SpecError, did_you_mean
 from modelgen.expr import symbols
 from modelgen.expr.namespace import Entry, Namespace, parameter_entry, signal_entry
@@ -26,6 +28,9 @@ from modelgen.spec.model import (
     Spec,
 )
 from modelgen.spec.yamltree import YNode, read_tree
+
+if TYPE_CHECKING:
+    import sympy
 
 MAX_DERIVATIVE = 9
 _SECTION_ROLE = {
@@ -178,31 +183,37 @@ class SpecLoader(ElementReader):
             varying = self.flag(fields, "time_varying", False)
             self.namespace.add(name, parameter_entry(name, positive, varying))
         base = Namespace(dict(self.namespace.entries))
+        values: dict[str, float | None] = {}
+        definitions: dict[str, sympy.Expr] = {}
+        for name, _, fields in declared:
+            positive = self.flag(fields, "positive", True)
+            values[name] = None
+            value_node = fields.get("value")
+            if value_node is None:
+                continue
+            if isinstance(value_node.value, (int, float)) and not isinstance(
+                value_node.value, bool
+            ):
+                values[name] = float(value_node.value)
+                if positive and values[name] <= 0:  # type: ignore[operator]
+                    self.errors.add(
+                        f"parameter '{name}' is positive but its value is "
+                        f"{value_node.value}; give a positive value or declare "
+                        "positive: false",
+                        value_node.loc,
+                    )
+                continue
+            definition = self.expression(value_node, base, f"the value of '{name}'")
+            if definition is not None and definition.is_Number:
+                values[name] = float(definition)
+            elif definition is not None:
+                definitions[name] = definition
+        resolved = self.resolve_definitions(declared, base, definitions)
         result = []
         for name, loc, fields in declared:
             positive = self.flag(fields, "positive", True)
             varying = self.flag(fields, "time_varying", False)
-            value: float | None = None
-            definition = None
-            value_node = fields.get("value")
-            if value_node is not None:
-                if isinstance(value_node.value, (int, float)) and not isinstance(
-                    value_node.value, bool
-                ):
-                    value = float(value_node.value)
-                    if positive and value <= 0:
-                        self.errors.add(
-                            f"parameter '{name}' is positive but its value is "
-                            f"{value_node.value}; give a positive value or declare "
-                            "positive: false",
-                            value_node.loc,
-                        )
-                else:
-                    own = base.with_entries({})
-                    own.entries.pop(name, None)
-                    definition = self.expression(value_node, own, f"the value of '{name}'")
-            if definition is not None and definition.is_Number:
-                value, definition = float(definition), None
+            definition = resolved.get(name)
             if definition is not None and definition.has(symbols.t):
                 varying = True
             if definition is not None and not varying:
@@ -224,11 +235,62 @@ class SpecLoader(ElementReader):
                     symbol,
                     positive,
                     varying,
-                    value,
+                    values[name],
                     definition,
                 )
             )
         return tuple(result)
+
+    def resolve_definitions(
+        self,
+        declared: list[tuple[str, Location, dict[str, YNode]]],
+        base: Namespace,
+        definitions: dict[str, sympy.Expr],
+    ) -> dict[str, sympy.Expr]:
+        """Each parameter defined by the others (b: {value: 2*sqrt(k*m)}), in terms of the
+        parameters that are not defined; a definition that leads back to itself (m: k and
+        k: m, or m: 2*m) is a cycle, an error naming it."""
+        own = {name: base.entries[name].value for name in definitions}
+        uses = {
+            name: [other for other in definitions if definition.has(own[other])]
+            for name, definition in definitions.items()
+        }
+        where = {name: fields["value"].loc for name, _, fields in declared if name in definitions}
+        resolved: dict[str, sympy.Expr] = {}
+        reported: set[str] = set()
+
+        def resolve(name: str, path: list[str]) -> sympy.Expr | None:
+            if name in resolved:
+                return resolved[name]
+            if name in path:
+                cycle = [*path[path.index(name) :], name]
+                if not reported & set(cycle):
+                    reported.update(cycle)
+                    what = (
+                        f"the value of '{name}' uses '{name}' itself"
+                        if len(cycle) == 2
+                        else "the values of "
+                        + ", ".join(f"'{n}'" for n in cycle[:-1])
+                        + f" refer to each other ({' -> '.join(cycle)})"
+                    )
+                    self.errors.add(
+                        f"{what}: a cycle, so no value is defined; give one of them a number",
+                        where[cycle[0]],
+                    )
+                return None
+            parts = {}
+            for other in uses[name]:
+                value = resolve(other, [*path, name])
+                if value is None:
+                    return None
+                parts[own[other]] = value
+            value = definitions[name].xreplace(parts) if parts else definitions[name]
+            resolved[name] = value
+            return value
+
+        for name in definitions:
+            resolve(name, [])
+        return resolved
 
     def signals(self, node: YNode | None, section: str) -> tuple[Signal, ...]:
         result = []

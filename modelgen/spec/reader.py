@@ -14,6 +14,8 @@ from modelgen.errors import ErrorList, ExprError, Location, ModelgenError, SpecE
 from modelgen.expr import symbols
 from modelgen.expr.build import build_equation, build_expression
 from modelgen.expr.namespace import RESERVED, Namespace
+
+LAPLACE = "s"  # the variable of G(s): a parameter named s would read as m s^2 + s s + k
 from modelgen.spec.fields import Key
 from modelgen.spec.model import Signal
 from modelgen.spec.yamltree import YNode
@@ -127,6 +129,13 @@ class Reader:
                 "diff": "the derivative",
             }.get(name, "a function")
             self.errors.add(f"'{name}' is reserved ({what}); choose another name", loc)
+            return False
+        if name == LAPLACE and role == "parameter":
+            self.errors.add(
+                f"'{name}' is reserved for parameters (the Laplace variable s of transfer "
+                "functions); choose another name",
+                loc,
+            )
             return False
         if name in self.declared:
             first_role, first = self.declared[name]
