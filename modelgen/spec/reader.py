@@ -14,12 +14,11 @@ from modelgen.errors import ErrorList, ExprError, Location, ModelgenError, SpecE
 from modelgen.expr import symbols
 from modelgen.expr.build import build_equation, build_expression
 from modelgen.expr.namespace import RESERVED, Namespace
-
-LAPLACE = "s"  # the variable of G(s): a parameter named s would read as m s^2 + s s + k
 from modelgen.spec.fields import Key
 from modelgen.spec.model import Signal
 from modelgen.spec.yamltree import YNode
 
+LAPLACE = "s"  # the variable of G(s): a parameter named s would read as m s^2 + s s + k
 IDENTIFIER = re.compile(r"[A-Za-z][A-Za-z0-9_]*\Z")
 MAX_NAME = 32
 
