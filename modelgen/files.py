@@ -112,6 +112,19 @@ def refuse_inputs(path: str, inputs: Iterable[str], flag: str) -> None:
         raise _error(flag, path, f"it is the input{which} this run reads; choose another file")
 
 
+def check_writable(path: str, flag: str, inputs: Iterable[str] = ()) -> None:
+    """Refuse, before the work, an output path that can never be written: an input of the run,
+    a folder, or a file in a folder that does not exist (the write still checks the rest)."""
+    if path in STDOUT_NAMES:
+        return
+    refuse_inputs(path, inputs, flag)
+    target = os.path.realpath(path)
+    if os.path.isdir(target):
+        raise _error(flag, path, "it is a folder; give a file name")
+    if not os.path.isdir(os.path.dirname(target) or "."):
+        raise _error(flag, path, "its folder does not exist")
+
+
 def write_output(
     path: str, text: str | bytes, flag: str = "--output", inputs: Iterable[str] = ()
 ) -> None:

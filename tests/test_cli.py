@@ -159,14 +159,17 @@ def test_new_writes_a_starter(run, tmp_path) -> None:
     assert run("validate", str(target)).exit_code == 0
     again = run("new", "my_model", "--from", "rotational", "-o", str(target))
     assert again.exit_code == 2
-    assert again.stderr == f"error: {target} exists; choose another name or remove it first\n"
+    assert again.stderr == (
+        f"--output:1:1: error: {target} exists; choose another name or remove it first\n"
+    )
 
 
 def test_new_unknown_model(run, tmp_path) -> None:
     result = run("new", "x", "--from", "rotationl", "-o", str(tmp_path / "x.yaml"))
     assert result.exit_code == 2
     assert result.stderr == (
-        "error: no bundled model 'rotationl'; did you mean 'rotational'?; see 'modelgen models'\n"
+        "--from:1:1: error: no bundled model 'rotationl'; did you mean 'rotational'?; "
+        "see 'modelgen models'\n"
     )
 
 

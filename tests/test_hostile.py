@@ -20,12 +20,19 @@ the input's path:
     env: NAME=VALUE               (repeatable)
     stdout-has: REGEX             (repeatable; for the cases that must succeed)
     stdout-lacks: REGEX           (repeatable)
+    setup: mkdir NAME             (repeatable: a folder in the case's folder, before the run)
+    setup: file NAME TEXT         (a file holding TEXT; \\n for a line end)
+    setup: copy NAME FROM         (a copy of FROM: {path}, {models}/...)
+    setup: symlink NAME TARGET    (a symbolic link NAME -> TARGET)
+    setup: hardlink NAME TARGET   (a second name for TARGET)
+    setup: fifo NAME              (a named pipe nobody reads or writes)
     xfail: REASON                 (a known defect, reported; the expected text is the fix's)
     stderr:
     {path}:3:12: error: ...
 
-Each case runs in its own empty folder, which must hold nothing but the input afterwards (no
-file written, no payload run), without a traceback. The cases run once per session, WORKERS at
+Each case runs in its own empty folder, which must hold nothing but the input and what its
+`setup:` lines made afterwards, each byte for byte and of the same kind (no file written or
+replaced, no link or FIFO turned into a file, no payload run), without a traceback. The cases run once per session, WORKERS at
 a time, as children forked from one interpreter that has imported modelgen (the same code path
 as `python -m modelgen`, without a second of imports per case); `test_cold_start` runs two
 cases as real `python -m modelgen` processes to show that the two agree.
@@ -61,7 +68,7 @@ MODELS = ROOT / "models"
 TIME_LIMIT = 5.0
 MEMORY_LIMIT = 500 * 2**20
 WORKERS = max(2, min(4, os.cpu_count() or 2))
-_REPEATABLE = {"env", "stdout-has", "stdout-lacks"}
+_REPEATABLE = {"env", "stdout-has", "stdout-lacks", "setup"}
 
 
 @dataclass(frozen=True)
@@ -76,12 +83,14 @@ class Case:
     stdout_has: tuple[str, ...] = ()
     stdout_lacks: tuple[str, ...] = ()
     xfail: str = ""
+    setup: tuple[str, ...] = ()
 
 
 @dataclass
 class Outcome:
     path: str
     folder_files: list[str]
+    changed: list[str]
     code: int | None
     stdout: str
     stderr: str
@@ -110,6 +119,7 @@ def read_case(expected: Path) -> Case:
         stdout_has=tuple(values.get("stdout-has", [])),
         stdout_lacks=tuple(values.get("stdout-lacks", [])),
         xfail=values.get("xfail", [""])[0],
+        setup=tuple(values.get("setup", [])),
     )
 
 
@@ -136,12 +146,59 @@ def _generate(case: Case, path: Path) -> None:
 
 @dataclass(frozen=True)
 class Job:
-    """One case ready to run: its own folder, the input placed in it, the command line."""
+    """One case ready to run: its own folder, the input placed in it, the command line, and
+    what the folder holds before the run (name -> kind and bytes or link target)."""
 
     case: Case
     folder: str
     path: str
     args: tuple[str, ...]
+    before: dict[str, tuple[str, bytes]]
+
+
+def _substitute(text: str, values: dict[str, str]) -> str:
+    for key, value in values.items():
+        text = text.replace("{" + key + "}", value)
+    return text
+
+
+def _set_up(line: str, folder: Path, values: dict[str, str]) -> None:
+    kind, name, *rest = _substitute(line, values).split(" ", 2)
+    target = folder / name
+    argument = rest[0] if rest else ""
+    if kind == "mkdir":
+        target.mkdir()
+    elif kind == "file":
+        target.write_text(argument.replace("\\n", "\n"), encoding="utf-8")
+    elif kind == "copy":
+        shutil.copyfile(argument, target)
+    elif kind == "symlink":
+        target.symlink_to(argument)
+    elif kind == "hardlink":
+        os.link(folder / argument, target)
+    elif kind == "fifo":
+        os.mkfifo(target)
+    else:
+        raise AssertionError(f"unknown setup {kind!r}")
+
+
+def snapshot(folder: Path) -> dict[str, tuple[str, bytes]]:
+    """Every entry of the folder (one level into sub-folders): its kind and content."""
+    found: dict[str, tuple[str, bytes]] = {}
+    for entry in sorted(folder.rglob("*")):
+        name = os.fspath(entry.relative_to(folder))
+        if name.count(os.sep) > 1:
+            continue
+        if entry.is_symlink():
+            found[name] = ("symlink", os.fsencode(os.readlink(entry)))
+        elif entry.is_fifo():
+            found[name] = ("fifo", b"")
+        elif entry.is_dir():
+            found[name] = ("folder", b"")
+        else:
+            info = entry.stat()
+            found[name] = (f"file {info.st_mode:o} {info.st_ino}", entry.read_bytes())
+    return found
 
 
 def prepare(case: Case, root: Path) -> Job:
@@ -154,10 +211,11 @@ def prepare(case: Case, root: Path) -> Job:
         if case.generate:
             _generate(case, target)
         path = os.fspath(target)
-    line = case.args
-    for key, value in (("path", path), ("models", os.fspath(MODELS)), ("tmp", os.fspath(folder))):
-        line = line.replace("{" + key + "}", value)
-    return Job(case, os.fspath(folder), path, tuple(shlex.split(line)))
+    values = {"path": path, "models": os.fspath(MODELS), "tmp": os.fspath(folder)}
+    for setup in case.setup:
+        _set_up(setup, folder, values)
+    line = _substitute(case.args, values)
+    return Job(case, os.fspath(folder), path, tuple(shlex.split(line)), snapshot(folder))
 
 
 # ----- the runner: one interpreter imports modelgen once, then forks a child per case --------
@@ -274,9 +332,11 @@ def run_all(cases: list[Case]) -> dict[str, Outcome]:
         for job in prepared:
             name = job.case.name
             result = results[name]
+            after = snapshot(Path(job.folder))
             outcomes[name] = Outcome(
                 job.path,
                 sorted(os.listdir(job.folder)),
+                sorted(k for k in {*job.before, *after} if job.before.get(k) != after.get(k)),
                 result["code"],
                 (captures / f"{name}.out").read_text(encoding="utf-8", errors="replace"),
                 (captures / f"{name}.err").read_text(encoding="utf-8", errors="replace"),
@@ -342,9 +402,9 @@ def test_hostile(case: Case, outcomes: dict[str, Outcome]) -> None:
     assert outcome.seconds < TIME_LIMIT
     expected = case.stderr.replace("{path}", outcome.path)
     assert (outcome.code, outcome.stderr) == (case.exit_code, expected), outcome.stdout[-2000:]
-    # Nothing written beside the input: no output file, no payload's 'pwned'.
-    inputs = [Path(outcome.path).name] if outcome.path else []
-    assert outcome.folder_files == inputs
+    # Nothing written beside the input: no output file, no payload's 'pwned'; nothing the
+    # folder held (the input, a link, a FIFO, a hard link) replaced or changed.
+    assert outcome.changed == []
     if case.exit_code == 2:
         assert outcome.stdout == ""
         lines = expected.splitlines()

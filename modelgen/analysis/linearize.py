@@ -9,10 +9,7 @@ kink itself there is no derivative, and that is an error that says so.
 
 from __future__ import annotations
 
-import signal
-import threading
-from collections.abc import Iterator, Mapping, Sequence
-from contextlib import contextmanager
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 
 import sympy
@@ -25,6 +22,7 @@ from modelgen.analysis.variables import Variables
 from modelgen.errors import Location, ModelgenError
 from modelgen.expr import symbols
 from modelgen.expr.printer import display_name, to_display
+from modelgen.limits import TimeLimitExceeded, time_limit
 
 SOLVE_SECONDS = 10
 MAX_SOLVE_STATES = 6
@@ -185,27 +183,8 @@ def _element_location(model: Model, atom: sympy.Expr) -> Location:
     return Location(model.spec.file)
 
 
-@contextmanager
-def bounded(seconds: int) -> Iterator[None]:
-    """Stop a symbolic solve that runs too long (main thread on Unix; unbounded elsewhere)."""
-    usable = hasattr(signal, "SIGALRM") and threading.current_thread() is threading.main_thread()
-    if not usable:
-        yield
-        return
-
-    def stop(signum: int, frame: object) -> None:
-        raise LinearizeError(
-            f"solving for the equilibria took longer than {seconds} s; give "
-            "numeric parameter values with --set"
-        )
-
-    previous = signal.signal(signal.SIGALRM, stop)
-    signal.alarm(seconds)
-    try:
-        yield
-    finally:
-        signal.alarm(0)
-        signal.signal(signal.SIGALRM, previous)
+class SolveTimeout(LinearizeError, TimeLimitExceeded):
+    """The symbolic solve for the equilibria ran past its bound (or the run's)."""
 
 
 def equilibria(
@@ -238,7 +217,15 @@ def equilibria(
             f"{len(unknown)} states to solve for: more than "
             f"{MAX_SOLVE_STATES}; linearize with --at at a point you know"
         )
-    with bounded(SOLVE_SECONDS):
+    # Nested in the run's own limit (modelgen.limits): the solve ends at the earlier of its
+    # own bound and the run's, and never resets the run's timer.
+    with time_limit(
+        SOLVE_SECONDS,
+        "solving for the equilibria took longer than {seconds} s; give numeric parameter "
+        "values with --set, or linearize with --at at a point you know",
+        SolveTimeout,
+        Location(model.spec.file),
+    ):
         solutions = sympy.solve(rest, unknown, dict=True) if rest else [{}]
     if rest and not solutions:
         return ()

@@ -290,8 +290,12 @@ def simulate(
     def action() -> int:
         from modelgen.analysis.simulate.response import require_sim
         from modelgen.analysis.simulate.response import simulate as run
+        from modelgen.files import check_writable
         from modelgen.render.plot import plot_response
 
+        for path, flag in ((csv, "--csv"), (plot, "--plot")):
+            if path:
+                check_writable(path, flag, [spec])
         require_sim()
         model = _model(spec, settings)
         with _progress() as report:

@@ -154,7 +154,9 @@ def check(
                 f"{MAX_TIME_LIMIT:g} (0: no limit), not {time_limit:g}"
             )
         if report:
-            _can_write(report, [spec, answers or ""])
+            from modelgen.files import check_writable
+
+            check_writable(report, "--report", [spec, answers or "", *_folder_files(answers_dir)])
         sources = [bool(answers), bool(answers_dir), any(v for v in given.values())]
         if sum(sources) > 1:
             fail("error: give answers one way: options, --answers FILE, or --answers-dir DIR")
@@ -281,25 +283,12 @@ def _print_table(grades: list[Any]) -> None:
     Console(highlight=False).print(table)
 
 
-def _can_write(path: str, inputs: list[str]) -> None:
-    """Refuse a report path that can never be written before grading, not after it."""
+def _folder_files(folder: str | None) -> list[str]:
     import os
 
-    from modelgen.files import OutputError, refuse_inputs, shown
+    from modelgen.check.read.answers import submission_files
 
-    refuse_inputs(path, inputs, "--report")
-    folder = os.path.dirname(os.path.abspath(path))
-    reason = (
-        "it is a folder; give a file name"
-        if os.path.isdir(path)
-        else "its folder does not exist"
-        if not os.path.isdir(folder)
-        else ""
-    )
-    if reason:
-        from modelgen.errors import Location
-
-        raise OutputError(f"cannot write {shown(path)}: {reason}", Location("--report"))
+    return submission_files(folder) if folder and os.path.isdir(folder) else []
 
 
 def _write_report(path: str, spec: str, grades: list[Any]) -> None:

@@ -176,24 +176,32 @@ def new(
         import re
 
         from modelgen.errors import did_you_mean
+        from modelgen.files import shown
 
-        if not re.fullmatch(r"[A-Za-z][A-Za-z0-9_]*", name):
-            fail(f"error: '{name}' is not a valid model name: use letters, digits and '_'")
+        if not re.fullmatch(r"[A-Za-z][A-Za-z0-9_]{0,99}", name):
+            fail(
+                f"NAME:1:1: error: '{shown(name, 40)}' is not a valid model name: use up to 100 "
+                "ASCII letters, digits and '_', starting with a letter"
+            )
         known = [n for n, _ in _bundled()]
         if from_model not in known:
             fail(
-                f"error: no bundled model '{from_model}'{did_you_mean(from_model, known)}; "
-                "see 'modelgen models'"
+                f"--from:1:1: error: no bundled model '{shown(from_model, 40)}'"
+                f"{did_you_mean(from_model, known)}; see 'modelgen models'"
             )
         target = output or f"{name}.yaml"
-        if os.path.exists(target):
-            fail(f"error: {target} exists; choose another name or remove it first")
+        flag = "--output" if output else "NAME"
+        if os.path.lexists(target):
+            fail(
+                f"{flag}:1:1: error: {shown(target)} exists; choose another name or remove it first"
+            )
         with open(os.path.join(models_dir(), f"{from_model}.yaml"), encoding="utf-8") as source:
             text = source.read()
         text = re.sub(r"(?m)^name:.*$", f"name: {name}", text, count=1)
-        emit(text, target, "--output" if output else "NAME")
+        emit(text, target, flag)
         emit(
-            f"wrote {target} (from {from_model}); edit it, then run 'modelgen derive {target}'\n",
+            f"wrote {shown(target)} (from {from_model}); edit it, then run "
+            f"'modelgen derive {shown(target)}'\n",
             None,
         )
         return EXIT_OK

@@ -312,7 +312,7 @@ def read_tree(path: str, kind: str = "spec") -> YNode:
         # A FIFO nobody writes to blocks in open(): the run's time limit says so.
         with (
             activity(
-                "reading the file did not finish within {{seconds}} s (is it a FIFO or a "
+                "reading the file did not finish within {seconds} s (is it a FIFO or a "
                 "device nobody writes to?)",
                 where,
             ),
