@@ -52,6 +52,11 @@ def inputs_read() -> tuple[str, ...]:
     return tuple(_inputs)
 
 
+def forget_inputs() -> None:
+    """A new run (the CLI calls this first): no file read by an earlier one counts."""
+    _inputs.clear()
+
+
 def shown(text: str, limit: int = _SHOWN) -> str:
     """User text made safe to echo on one line: control characters escaped, long text cut."""
     safe = printable(text if len(text) <= 4 * limit else text[: 4 * limit])

@@ -321,7 +321,7 @@ class _progress:
 
     def __enter__(self):  # type: ignore[no-untyped-def]
         self.bar = None
-        if sys.stderr.isatty():
+        if sys.stderr is not None and sys.stderr.isatty():
             from rich.progress import Progress
 
             self.bar = Progress(transient=True)

@@ -105,8 +105,10 @@ def say(message: str) -> None:
 def guarded(action: Callable[[], int | None]) -> None:
     """Run a command: modelgen's errors become one-line messages and exit code 2."""
     from modelgen.errors import ModelgenError
+    from modelgen.files import forget_inputs
     from modelgen.limits import bounded
 
+    forget_inputs()
     try:
         # A time limit and memory cap (MODELGEN_TIME_LIMIT, MODELGEN_MEMORY_LIMIT_MB): no input
         # may hang a run or exhaust the machine.
@@ -136,7 +138,14 @@ def guarded(action: Callable[[], int | None]) -> None:
 
 def styled(plain_flag: bool) -> bool:
     """Rich styling only on a terminal, never when piped, with NO_COLOR, or with --plain."""
-    return not plain_flag and sys.stdout.isatty() and not os.environ.get("NO_COLOR")
+    stream = sys.stdout
+    return (
+        not plain_flag
+        and stream is not None  # closed by the caller (modelgen ... >&-): an error at emit
+        and not getattr(stream, "closed", False)
+        and stream.isatty()
+        and not os.environ.get("NO_COLOR")
+    )
 
 
 def _silence_stdout() -> None:

@@ -233,7 +233,9 @@ def _batch(
     from modelgen.check.grade import grade_folder
     from modelgen.files import shown
 
-    show_progress = not plain and sys.stderr.isatty() and fmt is Format.text
+    show_progress = (
+        not plain and sys.stderr is not None and sys.stderr.isatty() and fmt is Format.text
+    )
     if show_progress:
         from rich.progress import Progress
 
