@@ -99,7 +99,7 @@ def test_never_onto_an_input_even_by_another_name(tmp_path: Path) -> None:
     os.link(spec, tmp_path / "hard.txt")
     (tmp_path / "soft.txt").symlink_to("s.yaml")
     for name in ("s.yaml", "hard.txt", "soft.txt"):
-        with pytest.raises(OutputError, match="an input|the input"):
+        with pytest.raises(OutputError, match=r"the input"):
             write_output(os.fspath(tmp_path / name), "gone\n", "-o", [os.fspath(spec)])
     assert spec.read_text() == "name: x\n"
 
