@@ -14,7 +14,10 @@ TARGET = ROOT / "docs" / "architecture.md"
 
 # The pipeline, bottom layer first (the order of [tool.importlinter] in pyproject.toml).
 LAYERS = (
-    ("errors, limits", ("modelgen.errors", "modelgen.limits")),
+    (
+        "errors, limits, files",
+        ("modelgen.errors", "modelgen.limits", "modelgen.files", "modelgen.ascii_notation"),
+    ),
     ("expr", ("modelgen.expr",)),
     ("elements", ("modelgen.elements",)),
     ("spec", ("modelgen.spec",)),
