@@ -295,3 +295,74 @@ def test_time_limit_raises_a_given_error_class() -> None:
         limits.time_limit(0.05, "answer", Deadline),
     ):
         spin(5)
+
+
+@pytest.mark.parametrize(
+    "variable, value, message",
+    [
+        (
+            "MODELGEN_TIME_LIMIT",
+            "99999999999",
+            "99999999999 is out of range: give 0.001 to 604800 seconds (0 for no limit)",
+        ),
+        (
+            "MODELGEN_TIME_LIMIT",
+            "\uff15",  # a full-width 5: float() reads it, a limit must not
+            "must be a number of seconds >= 0 (0 for no limit), not '\uff15'",
+        ),
+        (
+            "MODELGEN_MEMORY_LIMIT_MB",
+            "1",
+            "1 is out of range: give 200 to 1.07374e+09 MB (0 for no limit)",
+        ),
+        (
+            "MODELGEN_MEMORY_LIMIT_MB",
+            "x" * 100,
+            f"must be a number of MB >= 0 (0 for no limit), not '{'x' * 37}...'",
+        ),
+    ],
+)
+def test_out_of_range_configuration(
+    monkeypatch: pytest.MonkeyPatch, variable: str, value: str, message: str
+) -> None:
+    monkeypatch.setenv(variable, value)
+    with pytest.raises(ModelgenError) as caught:
+        limits.bounded(lambda: None)
+    assert caught.value.render() == f"{variable}:1:1: error: {message}"
+
+
+def test_zero_keeps_its_meaning(monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.setenv("MODELGEN_TIME_LIMIT", "0")
+    monkeypatch.setenv("MODELGEN_MEMORY_LIMIT_MB", "0")
+    assert limits.bounded(limits.remaining) is None  # no deadline is running
+
+
+def test_inner_bounds_take_what_is_left_of_the_run() -> None:
+    assert limits.within(5) == 5 and limits.within(None) is None
+    with limits.time_limit(1.0, "the run"):
+        left = limits.within(30)
+        assert left is not None and 0.9 < left <= 1.0
+        assert limits.within(0.2) == 0.2
+        unbounded = limits.within(float("inf"))
+        assert unbounded is not None and 0.8 < unbounded <= 1.0  # inf: the run's rest
+
+
+def test_the_run_names_what_it_was_doing() -> None:
+    """When the run's own limit passes, the message names and locates the innermost activity."""
+    from modelgen.errors import Location
+
+    with pytest.raises(limits.TimeLimitExceeded) as caught:  # noqa: SIM117 - the order matters
+        with limits.time_limit(0.2, limits._RUN), limits.activity("answer", Location("--ode")):
+            spin(5)
+    assert caught.value.render() == "--ode:1:1: error: answer is too large to decide within 0.2 s"
+
+
+def test_no_module_touches_the_alarm_but_limits() -> None:
+    """One timer for the run: nothing else may set SIGALRM or ITIMER_REAL (and reset it)."""
+    offenders = [
+        os.fspath(path.relative_to(ROOT))
+        for path in (ROOT / "modelgen").rglob("*.py")
+        if path.name != "limits.py"
+        and any(word in path.read_text() for word in ("signal.alarm", "setitimer", "SIGALRM"))
+    ]
+    assert offenders == []
