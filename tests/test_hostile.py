@@ -265,6 +265,9 @@ def serve(jobs: list[dict[str, Any]]) -> dict[str, dict[str, Any]]:
         "modelgen.render.latex_document",
         "modelgen.render.text",
         "modelgen.render.json_output",
+        "modelgen.analysis.simulate.response",  # numpy and scipy, for the simulate cases
+        "scipy.integrate",
+        "modelgen.render.plot",
     ):
         with contextlib.suppress(Exception):  # a module that fails to import fails its cases
             importlib.import_module(module)
