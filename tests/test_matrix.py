@@ -17,7 +17,6 @@ from pathlib import Path
 import pytest
 from hypothesis import HealthCheck, Phase, given, settings
 from hypothesis import strategies as st
-
 from test_hostile import CORPUS, MODELS, Case, Outcome, run_all
 
 # (name, arguments, the file its -o writes): {path} is the spec's copy in the run's folder.
