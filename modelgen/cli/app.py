@@ -6,6 +6,7 @@ Nothing here imports sympy at module level: ``modelgen --help`` stays fast.
 from __future__ import annotations
 
 import os
+import re
 import sys
 from collections.abc import Callable
 from enum import Enum
@@ -84,6 +85,15 @@ def fail(message: str, code: int = EXIT_BAD_INPUT) -> NoReturn:
 
 
 _CONTROL = {i: f"\\x{i:02x}" for i in [*range(0x20), *range(0x7F, 0xA0)] if i not in (9, 10)}
+_LONG_QUOTE = re.compile(r"'([^'\n]{80})[^'\n]+'")
+_MAX_LINE = 1000
+
+
+def _short(line: str) -> str:
+    """One line of a message, with its control characters escaped and an echo of user text
+    (a quoted 980 KB value) cut to its first 80 characters."""
+    line = _LONG_QUOTE.sub(lambda found: f"'{found.group(1)}...'", line.translate(_CONTROL))
+    return line if len(line) <= _MAX_LINE else line[: _MAX_LINE - 3] + "..."
 
 
 def say(message: str) -> None:
@@ -94,7 +104,7 @@ def say(message: str) -> None:
     stream = sys.stderr
     if stream is None or getattr(stream, "closed", False):
         return
-    text = message.rstrip("\n").translate(_CONTROL) + "\n"
+    text = "\n".join(_short(line) for line in message.rstrip("\n").split("\n")) + "\n"
     try:
         stream.write(encodable(text, stream))
         stream.flush()

@@ -178,15 +178,17 @@ class SpecLoader(ElementReader):
     def parameters(self, node: YNode | None) -> tuple[Parameter, ...]:
         declared = self.entries(node, "parameters")
         # First every parameter's own symbol, so that definitions can use any of them.
+        flags = {}
         for name, _, fields in declared:
             positive = self.flag(fields, "positive", True)
             varying = self.flag(fields, "time_varying", False)
+            flags[name] = (positive, varying)
             self.namespace.add(name, parameter_entry(name, positive, varying))
         base = Namespace(dict(self.namespace.entries))
         values: dict[str, float | None] = {}
         definitions: dict[str, sympy.Expr] = {}
         for name, _, fields in declared:
-            positive = self.flag(fields, "positive", True)
+            positive = flags[name][0]
             values[name] = None
             value_node = fields.get("value")
             if value_node is None:
@@ -211,8 +213,7 @@ class SpecLoader(ElementReader):
         resolved = self.resolve_definitions(declared, base, definitions)
         result = []
         for name, loc, fields in declared:
-            positive = self.flag(fields, "positive", True)
-            varying = self.flag(fields, "time_varying", False)
+            positive, varying = flags[name]
             definition = resolved.get(name)
             if definition is not None and definition.has(symbols.t):
                 varying = True
