@@ -111,15 +111,23 @@ def _expire(signum: int, frame: object) -> None:
     for due, seconds, what, error, location in _deadlines:
         if now >= due - 1e-3:
             if what == _RUN:
-                what, location = (
-                    _activities[-1]
-                    if _activities
-                    else ("the model", _subject[-1] if _subject else None)
-                )
+                what, location = _run_activity()
             raise error(_message(what, seconds), location)
     if _deadlines:  # woken early (timer granularity): wait for the nearest deadline
         nearest = min(entry[0] for entry in _deadlines)
         signal.setitimer(signal.ITIMER_REAL, max(nearest - now, 1e-3))
+
+
+def _run_activity() -> tuple[str, Location | None]:
+    """What the run was doing when its own limit passed, and where that is written."""
+    if _activities:
+        return _activities[-1]
+    if _subject:
+        return "the model", _subject[-1]
+    return (
+        "the run did not finish within {seconds} s (the limit MODELGEN_TIME_LIMIT sets)",
+        Location(TIME_VARIABLE),
+    )
 
 
 def _usable() -> bool:

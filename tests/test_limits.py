@@ -185,7 +185,9 @@ def test_bounded_stops_a_large_derivation(monkeypatch: pytest.MonkeyPatch, tmp_p
     with pytest.raises(limits.TimeLimitExceeded) as caught:
         limits.bounded(lambda: build(os.fspath(path)))
     assert time.monotonic() - started < 2
-    assert caught.value.render() == "error: the model is too large to decide within 0.3 s"
+    assert (
+        caught.value.render() == f"{path}:1:1: error: the model is too large to decide within 0.3 s"
+    )
 
 
 def _python(script: str, **env: str) -> subprocess.CompletedProcess[str]:
@@ -276,10 +278,13 @@ def test_cli_reports_the_time_limit(tmp_path: Path) -> None:
         check=False,
         env={**os.environ, "MODELGEN_TIME_LIMIT": "0.5"},
     )
-    assert (done.returncode, done.stdout, done.stderr) == (
-        2,
-        "",
-        "error: the model is too large to decide within 0.5 s\n",
+    # Located at the spec once it is being read; before that (a busy machine can spend the
+    # half second importing sympy) at the limit itself.
+    assert (done.returncode, done.stdout) == (2, "")
+    assert done.stderr in (
+        f"{path}:1:1: error: the model is too large to decide within 0.5 s\n",
+        "MODELGEN_TIME_LIMIT:1:1: error: the run did not finish within 0.5 s (the limit "
+        "MODELGEN_TIME_LIMIT sets)\n",
     )
 
 

@@ -47,9 +47,8 @@ def load_spec(path: str) -> Spec:
     """Read and validate a spec file; raises ErrorList (all errors) or SpecError."""
     from modelgen.limits import about
 
-    tree = read_tree(path)
     about(Location(path))  # a run past its time limit from here on names this spec
-    return SpecLoader(tree, path).load()
+    return SpecLoader(read_tree(path), path).load()
 
 
 def load_spec_tree(tree: YNode, path: str) -> Spec:

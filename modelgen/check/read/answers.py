@@ -202,7 +202,9 @@ def submission_files(directory: str) -> list[str]:
     """The answers files in a folder (*.yaml, *.yml), sorted by name; not recursive."""
     if not os.path.isdir(directory):
         raise ModelgenError(
-            "no such folder" if not os.path.exists(directory) else "is not a folder",
+            "no such folder"
+            if not os.path.exists(directory)
+            else "is not a folder (grade one answers file with --answers FILE)",
             Location(directory),
         )
     names = sorted(

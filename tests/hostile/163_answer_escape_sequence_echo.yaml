@@ -1,0 +1,2 @@
+student: "\e]0;pwned\a\e[2J"
+order: "\e[31m2"

@@ -1,0 +1,2 @@
+ode: "m*q'' + b*q' + k*q = u + d"
+order: 2
