@@ -15,15 +15,23 @@ TARGET = ROOT / "docs" / "architecture.md"
 # The pipeline, bottom layer first (the order of [tool.importlinter] in pyproject.toml).
 LAYERS = (
     (
-        "errors, limits, files",
-        ("modelgen.errors", "modelgen.limits", "modelgen.files", "modelgen.ascii_notation"),
+        "errors, limits, jsontext, files",
+        (
+            "modelgen.errors",
+            "modelgen.limits",
+            "modelgen.jsontext",
+            "modelgen.files",
+            "modelgen.ascii_notation",
+        ),
     ),
     ("expr", ("modelgen.expr",)),
     ("elements", ("modelgen.elements",)),
     ("spec", ("modelgen.spec",)),
     ("laws", ("modelgen.laws",)),
     ("analysis", ("modelgen.analysis",)),
-    ("render | check", ("modelgen.render", "modelgen.check")),
+    ("render", ("modelgen.render",)),
+    # check words its feedback with render's phrasing of the classification (render.reasons).
+    ("check", ("modelgen.check",)),
     ("api", ("modelgen.api",)),
     ("cli", ("modelgen.cli",)),
 )

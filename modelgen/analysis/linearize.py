@@ -55,7 +55,7 @@ class Equilibrium:
     stability: str
 
 
-def linearize(model: Model, at: Sequence[str] = (), option: str = "--at") -> Linearization:
+def linearize(model: Model, at: Sequence[str] = (), option: str = "point") -> Linearization:
     """Linearize about the point given as NAME=VALUE texts (the rest at 0)."""
     return linearize_about(model, parse_assignments(model, at, option))
 
@@ -188,7 +188,7 @@ class SolveTimeout(LinearizeError, TimeLimitExceeded):
 
 
 def equilibria(
-    model: Model, inputs: Sequence[str] = (), option: str = "--equilibrium"
+    model: Model, inputs: Sequence[str] = (), option: str = "inputs"
 ) -> tuple[Equilibrium, ...]:
     """The states where f(x, u0, d0) = 0 for the constant inputs given (the rest 0)."""
     form = model.state_space
@@ -201,7 +201,7 @@ def equilibria(
         raise LinearizeError(
             "the model is nonsmooth: its equilibria are not isolated roots "
             "(friction can hold a body anywhere in its stiction band); "
-            "linearize with --at instead",
+            "linearize about an operating point instead",
             Location(model.spec.file),
         )
     known: dict[sympy.Symbol, sympy.Expr] = {}
@@ -215,14 +215,14 @@ def equilibria(
     if len(unknown) > MAX_SOLVE_STATES:
         raise LinearizeError(
             f"{len(unknown)} states to solve for: more than "
-            f"{MAX_SOLVE_STATES}; linearize with --at at a point you know"
+            f"{MAX_SOLVE_STATES}; linearize about an operating point you know"
         )
     # Nested in the run's own limit (modelgen.limits): the solve ends at the earlier of its
     # own bound and the run's, and never resets the run's timer.
     with time_limit(
         SOLVE_SECONDS,
-        "solving for the equilibria took longer than {seconds} s; give numeric parameter "
-        "values with --set, or linearize with --at at a point you know",
+        "solving for the equilibria took longer than {seconds} s; give the parameters "
+        "numeric values, or linearize about an operating point you know",
         SolveTimeout,
         Location(model.spec.file),
     ):

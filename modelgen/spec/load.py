@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, cast
 
 from modelgen.errors import ErrorList, Location, SpecError, did_you_mean
 from modelgen.expr import symbols
@@ -19,11 +19,13 @@ from modelgen.spec.fields import (
 from modelgen.spec.model import (
     DOMAINS,
     Coordinate,
+    Domain,
     GivenEquation,
     Mistake,
     Output,
     Parameter,
     Quantity,
+    Role,
     Signal,
     Spec,
 )
@@ -33,7 +35,7 @@ if TYPE_CHECKING:
     import sympy
 
 MAX_DERIVATIVE = 9
-_SECTION_ROLE = {
+_SECTION_ROLE: dict[str, Role] = {
     "parameters": "parameter",
     "inputs": "input",
     "disturbances": "disturbance",
@@ -128,7 +130,7 @@ class SpecLoader(ElementReader):
             name=name,
             file=self.file,
             description=description,
-            domain=domain,
+            domain=cast(Domain, domain),  # checked against DOMAINS above
             objective=objective,
             includes=includes,
             excludes=excludes,
@@ -348,7 +350,7 @@ class SpecLoader(ElementReader):
                     positive=self.text(fields.get("positive"), "positive"),
                     inertia=inertia,
                     velocity=velocity,
-                    domain=own_domain,
+                    domain=cast(Domain, own_domain),  # a choice of the coordinate's schema
                 )
             )
         return tuple(result)

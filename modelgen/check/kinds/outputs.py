@@ -6,21 +6,20 @@ from __future__ import annotations
 import sympy
 
 from modelgen.check.compare.feedback import Sides
-from modelgen.check.compare.numeric import equal_everywhere
 from modelgen.check.compare.reference import terms_of, written_terms
 from modelgen.check.kinds.state_equations import (
     Checked,
     Solved,
-    _faults,
-    _message,
-    _solve,
-    _stray,
-    _verdict,
-    same,
+    compared,
+    find_faults,
+    graded,
+    solve_answer,
+    solved_message,
+    stray_signal,
 )
 from modelgen.check.read.answers import Answer
 from modelgen.check.read.state_choice import Frame
-from modelgen.check.verdict import Fault, Result, decide, wrong
+from modelgen.check.verdict import Fault, Result, wrong
 from modelgen.expr.namespace import Entry
 
 
@@ -42,57 +41,44 @@ def check_outputs(frame: Frame, answers: list[Answer]) -> Checked:
                 )
             )
             continue
-        solved = _solve(frame, answer, targets, "an output equation", extra)
+        solved = solve_answer(frame, answer, targets, "an output equation", extra)
         if isinstance(solved, Fault):
             results.append(wrong(answer.label, answer.kind, answer.text, [solved]))
             continue
         written = solved.value
         solved, reading = _output_in_states(frame, solved)
         hint = f" (in the states: {reading})" if reading else ""
-        stray = _stray(frame, solved.value)
+        stray = stray_signal(frame, solved.value)
         if stray is not None:
             results.append(wrong(answer.label, answer.kind, answer.text, [stray]))
             continue
         values[solved.index] = solved.value
         claimed = solved.value.xreplace(frame.to_model)
         wanted = ref.outputs[names[solved.index]]
-        numeric = equal_everywhere(claimed, wanted, ref.is_signal)
-        symbolic = same(claimed, wanted, ref.is_signal, numeric)
+        symbolic, numeric = compared(frame, claimed, wanted)
         faults = (
             []
             if symbolic
             else (
                 _other_signal(frame, solved, written, claimed, wanted)
-                or _faults(frame, solved, frame.in_states(wanted), True)
+                or find_faults(frame, solved, frame.in_states(wanted), True)
             )
         )
         if faults and reading and faults[0].kind != "wrong_output":
             # The faults name the states' terms (x2): say how the answer was read in them.
             faults.insert(0, Fault("in_states", f"read in the states as {reading}"))
-        results.append(
-            _verdict(
-                frame,
-                decide(
-                    answer.label,
-                    answer.kind,
-                    answer.text,
-                    symbolic,
-                    numeric,
-                    _message(frame, solved, "output equation") + hint,
-                    faults,
-                ),
-            )
-        )
+        message = solved_message(frame, solved, "output equation") + hint
+        results.append(graded(frame, answer, symbolic, numeric, message, faults))
     return Checked(results, values)
 
 
 def _output_in_states(frame: Frame, solved: Solved) -> tuple[Solved, str]:
     """An output written in the coordinates (y = q', as the lecture writes y = q-dot) read in
     the states (y = x2), with that reading ("y = x2"); other answers unchanged (and "")."""
-    if frame.to_states is None or _stray(frame, solved.value) is None:
+    if frame.to_states is None or stray_signal(frame, solved.value) is None:
         return solved, ""
     value = solved.value.xreplace(frame.to_states)
-    if _stray(frame, value) is not None:
+    if stray_signal(frame, value) is not None:
         return solved, ""
     ref = frame.ref
 
