@@ -13,7 +13,7 @@ from dataclasses import replace
 import sympy
 
 from modelgen.errors import ExprError, Location, SpecError, did_you_mean
-from modelgen.expr.build import Builder
+from modelgen.expr.build import Builder, power_problem
 from modelgen.expr.namespace import Namespace
 from modelgen.expr.printer import to_display
 from modelgen.expr.syntax import Equation, Name, Node, parse
@@ -123,10 +123,56 @@ def settings_map(spec: Spec, settings: Sequence[str], option: str) -> dict[sympy
             raise SpecError(f"{option} gives '{parameter.name}' twice", Location(option))
         seen.add(parameter.name)
         mapping[parameter.symbol] = value
+    given = dict(mapping)
     # Settings may use each other (b=2*sqrt(k*m), k=4): apply them until nothing changes.
     for _ in range(len(mapping)):
         mapping = {key: value.xreplace(mapping) for key, value in mapping.items()}
+    looped = [key for key, value in mapping.items() if value.has(*mapping)]
+    if looped:
+        raise SpecError(_cycle(given, looped[0]), Location(option))
     return mapping
+
+
+def _cycle(given: Mapping[sympy.Basic, sympy.Expr], start: sympy.Basic) -> str:
+    """The words for settings that refer to each other (b=k, k=b): no value is defined."""
+    path = [start]
+    while True:
+        following = next(key for key in given if key != path[-1] and given[path[-1]].has(key))
+        if following in path:
+            loop = [*path[path.index(following) :], following]
+            break
+        path.append(following)
+    names = [to_display(key) for key in loop]
+    listed = ", ".join(f"'{name}'" for name in names[:-1])
+    return (
+        f"the values of {listed} refer to each other ({' -> '.join(names)}): a cycle, so no "
+        "value is defined; give one of them a number"
+    )
+
+
+class ValueTooLarge(SpecError):
+    """A value put in for a parameter makes an expression the parser would refuse to build."""
+
+
+def check_bounds(exprs: Sequence[sympy.Expr], mapping: Mapping[sympy.Basic, sympy.Expr]) -> None:
+    """Refuse values that make a power past the parser's bounds (n = 20000 in delta^n), before
+    they are put in: the same limits as a number written in the text."""
+    keys = list(mapping)
+    for expr in exprs:
+        if not expr.has(*keys):
+            continue
+        for power in sorted(expr.atoms(sympy.Pow), key=sympy.default_sort_key):
+            if not power.has(*keys):
+                continue
+            exponent = power.exp.xreplace(mapping)
+            if not exponent.is_Number:
+                continue
+            problem = power_problem(power.base.xreplace(mapping), exponent)
+            if problem is not None:
+                names = ", ".join(
+                    f"{to_display(k)} = {to_display(mapping[k])}" for k in keys if power.has(k)
+                )
+                raise ValueTooLarge(f"{names} in {to_display(power)}: {problem}")
 
 
 def apply_settings(derivation: Derivation, mapping: Mapping[sympy.Basic, sympy.Expr]) -> Derivation:
@@ -134,6 +180,7 @@ def apply_settings(derivation: Derivation, mapping: Mapping[sympy.Basic, sympy.E
     outputs and free-body forces (a force that becomes zero drops out of its balance)."""
     if not mapping:
         return derivation
+    check_bounds([*derivation.residuals, *(e for _, e in derivation.outputs)], mapping)
 
     # subs, not xreplace: m(t) is replaced as a whole, and the result re-evaluates (0*q' -> 0).
     def put(expr: sympy.Expr) -> sympy.Expr:

@@ -18,13 +18,16 @@ _RUN_FLAGS = {"t_end": "--t", "samples": "--samples", "method": "--method"}
 def model_with_settings(path: str, settings: Sequence[str]) -> Model:
     """The model of the spec at ``path`` with each ``--set NAME=VALUE`` put in first."""
     from modelgen.analysis.model import analyse
-    from modelgen.analysis.substitute import apply_settings, settings_map
+    from modelgen.analysis.substitute import ValueTooLarge, apply_settings, settings_map
     from modelgen.laws import derive
     from modelgen.spec.load import load_spec
 
     derivation = derive(load_spec(path))
     mapping = settings_map(derivation.spec, settings, "--set") if settings else {}
-    return analyse(apply_settings(derivation, mapping))
+    try:
+        return analyse(apply_settings(derivation, mapping))
+    except ValueTooLarge as error:
+        raise ModelgenError(error.message, Location("--set")) from None
 
 
 def simulate_flags(

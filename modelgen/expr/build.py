@@ -32,6 +32,23 @@ MAX_EXPONENT = 100
 MAX_RESULT_DIGITS = MAX_DIGITS
 
 
+def power_problem(base: sympy.Expr, exponent: sympy.Expr) -> str | None:
+    """Why base^exponent (a number exponent) is beyond what the parser builds, if it is: an
+    exponent past MAX_EXPONENT, 0 to a negative power, a number with too many digits. Values
+    put in from outside the text (--set, -p) pass the same bounds."""
+    if abs(exponent) > MAX_EXPONENT:
+        return f"exponent {exponent} is too large (the limit is {MAX_EXPONENT})"
+    if base == 0 and exponent.is_negative:
+        return "division by zero (0 to a negative power)"
+    if base.is_Number and base != 0:
+        size = max(abs(base.p), base.q) if base.is_Rational else abs(float(base))
+        digits = float(abs(exponent)) * abs(math.log10(size))
+        if digits > (MAX_RESULT_DIGITS if base.is_Rational else 300):
+            shown = f"({base})" if base.is_negative or not base.is_Integer else base
+            return f"{shown}^{exponent} has too many digits"
+    return None
+
+
 class Builder:
     def __init__(self, source: str, namespace: Namespace) -> None:
         self.source = source
@@ -125,18 +142,9 @@ class Builder:
 
     def power(self, base: sympy.Expr, exponent: sympy.Expr, node: Binary) -> sympy.Expr:
         if exponent.is_Number:
-            if abs(exponent) > MAX_EXPONENT:
-                raise self.error(
-                    f"exponent {exponent} is too large (the limit is {MAX_EXPONENT})", node.right
-                )
-            if base == 0 and exponent.is_negative:
-                raise self.error("division by zero (0 to a negative power)", node)
-            if base.is_Number and base != 0:
-                size = max(abs(base.p), base.q) if base.is_Rational else abs(float(base))
-                digits = float(abs(exponent)) * abs(math.log10(size))
-                if digits > (MAX_RESULT_DIGITS if base.is_Rational else 300):
-                    shown = f"({base})" if base.is_negative or not base.is_Integer else base
-                    raise self.error(f"{shown}^{exponent} has too many digits", node)
+            problem = power_problem(base, exponent)
+            if problem is not None:
+                raise self.error(problem, node.right if problem.startswith("exponent") else node)
         elif exponent.has(sympy.Symbol) or exponent.has(sympy.Function):
             pass
         else:

@@ -61,9 +61,11 @@ class Token:
     end: int
 
 
+# Only ASCII digits are digits and only ASCII blanks are space: Python's \d would read '1١' as
+# 11 and '１.５' as 1.5, and its \s takes the control character \x1c for a space.
 _TOKEN = re.compile(
-    r"(?P<ws>\s+)"
-    r"|(?P<num>(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?)"
+    r"(?P<ws>[ \t\r\n]+)"
+    r"|(?P<num>(?:[0-9]+\.?[0-9]*|\.[0-9]+)(?:[eE][+-]?[0-9]+)?)"
     r"|(?P<name>[A-Za-z_α-ωΑ-Ω][A-Za-z0-9_α-ωΑ-Ω]*)"
     r"|(?P<op>\*\*|[-+*/^(),=\[\]])"
     r"|(?P<prime>['′″])"
@@ -120,6 +122,21 @@ def _bad_character(ch: str) -> str:
         return f"unexpected {ch!r}: LaTeX is accepted only in answers (use --latex)"
     if ch == "\x00":
         return "unexpected NUL byte in expression"
+    return odd_character(ch)
+
+
+def odd_character(ch: str) -> str:
+    """Why a character that no expression holds is refused: a digit that is not ASCII, a
+    control character, or another letter or sign that is not ASCII."""
+    import unicodedata
+
+    if unicodedata.category(ch) == "Nd":
+        return (
+            f"{ch!r} (U+{ord(ch):04X} {unicodedata.name(ch, 'DIGIT')}) is not an ASCII digit: "
+            "write numbers with the digits 0-9"
+        )
+    if unicodedata.category(ch) in ("Cc", "Cf", "Zl", "Zp") or (ch.isspace() and ch != " "):
+        return f"unexpected control character {ch!r} (U+{ord(ch):04X})"
     if not ch.isascii():
         return (
             f"unexpected character {ch!r} (U+{ord(ch):04X}): names must be ASCII letters, "

@@ -152,7 +152,28 @@ def _scalar(event: yaml.ScalarEvent, file: str) -> YNode:
         raise SpecError(f"invalid value {event.value!r}: {exc}", loc) from None
     if isinstance(value, float) and not math.isfinite(value):
         value = event.value  # .nan / .inf are not numbers a spec can use; keep the text
+    if isinstance(value, int) and not isinstance(value, bool):
+        _bounded_integer(value, event.value, loc)
     return YNode(value, loc, style=event.style or None, raw=event.value)
+
+
+def _bounded_integer(value: int, text: str, loc: Location) -> None:
+    """An integer as the parser would take it: at most MAX_DIGITS digits (a 400-digit value,
+    or its hex, octal or binary form, would overflow every float), and never YAML 1.1's
+    base-60 reading of 190:20:30."""
+    from modelgen.expr.tokens import MAX_DIGITS
+
+    if ":" in text:
+        raise SpecError(
+            f"'{text[:40]}' is a base-60 number to YAML 1.1 ({value}); quote it if it is text, "
+            "or write the number in decimal",
+            loc,
+        )
+    digits = int(abs(value).bit_length() * 0.30103) + 1
+    if digits > MAX_DIGITS:
+        raise SpecError(
+            f"integer has about {digits} digits; numbers may have at most {MAX_DIGITS}", loc
+        )
 
 
 def _hint(problem: str, text: str, loc: Location) -> str:

@@ -6,12 +6,12 @@ from __future__ import annotations
 import re
 
 from modelgen.errors import ExprError
-from modelgen.expr.tokens import GREEK, MAX_TOKENS
+from modelgen.expr.tokens import GREEK, MAX_TOKENS, odd_character
 
 RAW = re.compile(
-    r"(?P<ws>\s+|\\[,;:! ]|~|\\q?quad(?![A-Za-z]))"
+    r"(?P<ws>[ \t\r\n]+|\\[,;:! ]|~|\\q?quad(?![A-Za-z]))"
     r"|(?P<cmd>\\(?:[A-Za-z]+|\\|[{}|]))"
-    r"|(?P<num>\d+\.\d+|\.\d+|\d+)"
+    r"|(?P<num>[0-9]+\.[0-9]+|\.[0-9]+|[0-9]+)"
     r"|(?P<letter>[A-Za-zα-ωΑ-Ω])"
     r"|(?P<sym>[-+*/=()\[\]{}^_',&|]|′|″)"
 )
@@ -31,7 +31,9 @@ def lex(source: str) -> list[Raw]:
         match = RAW.match(source, pos)
         if match is None:
             ch = source[pos]
-            raise ExprError(f"unexpected character {ch!r} in LaTeX", source, pos, pos + 1)
+            plain = ch.isascii() and ch.isprintable()
+            reason = f"unexpected character {ch!r} in LaTeX" if plain else odd_character(ch)
+            raise ExprError(reason, source, pos, pos + 1)
         kind = match.lastgroup or ""
         raws.append(Raw(kind, match.group(), pos, match.end()))
         pos = match.end()
