@@ -21,6 +21,7 @@ from modelgen.cli.app import (
     app,
     emit,
     guarded,
+    say,
     show_sections,
 )
 from modelgen.errors import Location, ModelgenError
@@ -318,12 +319,21 @@ def simulate(
         for path, flag in ((csv, "--csv"), (plot, "--plot")):
             if path:
                 check_writable(path, flag, [spec])
+        from modelgen.analysis.simulate.guard import SimulationStopped
+        from modelgen.analysis.simulate.response import Simulation
+
         require_sim()
         model = _model(spec, settings)
+        stopped = None
         with _progress() as report:
-            result = simulate_flags(
-                model, params or [], inputs or [], initial or [], t_end, samples, method, report
-            )
+            try:
+                result = simulate_flags(
+                    model, params or [], inputs or [], initial or [], t_end, samples, method, report
+                )
+            except SimulationStopped as error:
+                # The samples up to where the run left the model's domain, then why (exit 1).
+                stopped = error
+                result = Simulation(error.columns, error.rows)
         if csv or not plot:
             emit(result.csv(), csv, "--csv")
         if plot:
@@ -333,6 +343,9 @@ def simulate(
             plot_response(result.columns, result.rows, plot, curves, title)
         for note in result.notes:
             sys.stderr.write(f"note: {note}\n")
+        if stopped is not None:
+            say(stopped.render())
+            return EXIT_WRONG
         return EXIT_OK
 
     guarded(action)

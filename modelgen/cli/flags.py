@@ -43,6 +43,7 @@ def simulate_flags(
     """``modelgen simulate``: -p, -i and --ic read into mappings, --t, --samples and --method
     checked, then the run; a core error about one of them is said in the flag's words."""
     from modelgen.analysis.point import parse_assignments
+    from modelgen.analysis.simulate.guard import UndefinedValues
     from modelgen.analysis.simulate.response import (
         InitialValueError,
         MissingValues,
@@ -78,6 +79,8 @@ def simulate_flags(
             f"no value for {', '.join(names)}: give each with --param (e.g. --param {names[0]}=1)",
             error.location,
         ) from None
+    except UndefinedValues as error:
+        raise ModelgenError(error.message, Location("--param")) from None
     except InitialValueError as error:
         raise ModelgenError(
             f"--ic {error.name}: the value must be a number", Location("--ic")

@@ -9,6 +9,7 @@ impulse in a signal that enters f, becomes a jump of the states (x(t+) = x(t-) +
 
 from __future__ import annotations
 
+import warnings
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from itertools import pairwise
@@ -17,10 +18,20 @@ from typing import Any
 import sympy
 
 from modelgen.analysis.model import Model
+from modelgen.analysis.simulate.guard import (
+    UNDEFINED,
+    SimulationStopped,
+    Stopped,
+    domain_reason,
+    guarded,
+    numeric,
+    refuse_undefined,
+)
 from modelgen.analysis.simulate.signals import InputSignal
 from modelgen.analysis.substitute import parameter_values, unvalued
 from modelgen.errors import Location, ModelgenError
 from modelgen.expr import symbols
+from modelgen.expr.printer import to_display
 from modelgen.spec.model import Spec
 
 PIECES = 20
@@ -136,6 +147,9 @@ def simulate(
         raise ModelgenError(problem[1])
     values = run_values(spec, params)
     f, h = valued_equations(model, values)
+    f, h = [numeric(e) for e in f], [numeric(e) for e in h]
+    zeros = [p.name for p in spec.parameters if values.get(p.symbol) == 0]
+    refuse_undefined(f, h, [s.name for s in form.states], list(form.outputs), zeros)
     x = [state.symbol for state in form.states]
     w = [*form.inputs, *form.disturbances]
     signals = dict(inputs or {})
@@ -148,11 +162,17 @@ def simulate(
         x0.append(float(value))
     notes: list[str] = []
     jumps = _jumps(f, x, w, signals, notes)
-    rhs = sympy.lambdify([symbols.t, x, w], f, modules="numpy", dummify=True)
-    jac = sympy.lambdify(
-        [symbols.t, x, w], sympy.Matrix(f).jacobian(x), modules="numpy", dummify=True
+    meanings = {state.symbol: state.meaning for state in form.states}
+    describe = domain_reason(f, x, w, meanings)
+    rhs = guarded(sympy.lambdify([symbols.t, x, w], f, modules="numpy", dummify=True), describe)
+    slopes = sympy.Matrix(f).jacobian(x).applyfunc(numeric)
+    # The Jacobian only helps the stiff methods; where it is undefined they go without it.
+    jac = (
+        None
+        if slopes.has(*UNDEFINED) or method not in ("LSODA", "Radau", "BDF")
+        else sympy.lambdify([symbols.t, x, w], slopes, modules="numpy", dummify=True)
     )
-    out = sympy.lambdify([symbols.t, x, w], h, modules="numpy", dummify=True)
+    out = guarded(sympy.lambdify([symbols.t, x, w], h, modules="numpy", dummify=True), describe)
     times = numpy.linspace(0.0, t_end, samples)
     breaks = sorted(
         {
@@ -164,38 +184,74 @@ def simulate(
     )
     state = numpy.array(x0, dtype=float)
     rows: list[tuple[float, ...]] = []
-    for index, (left, right) in enumerate(pairwise(breaks)):
-        state = state + sum((jump for at, jump in jumps if at == left), numpy.zeros(len(x)))
-        drive = _drive(w, signals, left)
-        last = index == len(breaks) - 2
-        inside = times[(times >= left) & ((times <= right) if last else (times < right))]
-        # The piece's end is evaluated too: it is where the next piece starts.
-        wanted = numpy.append(inside, right) if not len(inside) or inside[-1] < right else inside
-        solution = integrate.solve_ivp(
-            lambda t, y, drive=drive: rhs(t, y, drive(t)),
-            (left, right),
-            state,
-            method=method,
-            t_eval=wanted,
-            rtol=1e-10,
-            atol=1e-12,
-            jac=(lambda t, y, drive=drive: jac(t, y, drive(t)))
-            if method in ("LSODA", "Radau", "BDF")
-            else None,
-        )
-        if not solution.success:
-            raise ModelgenError(f"the solver stopped near t = {left:g}: {solution.message}", where)
-        for k, t in enumerate(solution.t[: len(inside)]):
-            point = solution.y[:, k]
-            rows.append(
-                (float(t), *map(float, point), *(float(v) for v in out(t, point, drive(t))))
-            )
-        state = solution.y[:, -1]
-        if progress is not None:
-            progress(right / t_end)
-    columns = ["t", *(state.meaning.name for state in form.states)]
-    columns += [n if n not in columns else f"{n}_output" for n in form.outputs]
-    return Simulation(tuple(columns), tuple(rows), tuple(notes))
+    columns = ("t", *(s.meaning.name for s in form.states))
+    columns += tuple(n if n not in columns else f"{n}_output" for n in form.outputs)
+    # numpy's warnings would print lambdify's generated source; the guard says what happened.
+    with warnings.catch_warnings(), numpy.errstate(all="ignore"):
+        warnings.simplefilter("ignore")
+        for index, (left, right) in enumerate(pairwise(breaks)):
+            state = state + sum((jump for at, jump in jumps if at == left), numpy.zeros(len(x)))
+            drive = _drive(w, signals, left)
+            last = index == len(breaks) - 2
+            inside = times[(times >= left) & ((times <= right) if last else (times < right))]
+
+            def solve(
+                end: float, wanted: Any, drive: Any = drive, left: float = left, start: Any = state
+            ) -> Any:
+                return integrate.solve_ivp(
+                    lambda t, y: rhs(t, y, drive(t)),
+                    (left, end),
+                    start,
+                    method=method,
+                    t_eval=wanted,
+                    rtol=1e-10,
+                    atol=1e-12,
+                    jac=None if jac is None else (lambda t, y: jac(t, y, drive(t))),  # type: ignore[misc]
+                )
+
+            # The piece's end is evaluated too: it is where the next piece starts.
+            ends = inside[-1] < right if len(inside) else True
+            try:
+                solution = solve(right, numpy.append(inside, right) if ends else inside)
+            except Stopped as stop:
+                rows += _until(stop, solve, inside, out, drive, left)
+                raise SimulationStopped(
+                    stop.reason, columns, tuple(rows), stop.where or where
+                ) from None
+            if not solution.success:
+                raise ModelgenError(
+                    f"the solver stopped near t = {left:g}: {solution.message}", where
+                )
+            rows += _rows(solution, len(inside), out, drive)
+            state = solution.y[:, -1]
+            if progress is not None:
+                progress(right / t_end)
+    return Simulation(columns, tuple(rows), tuple(notes))
+
+
+def _rows(solution: Any, count: int, out: Any, drive: Any) -> list[tuple[float, ...]]:
+    rows = []
+    for k, t in enumerate(solution.t[:count]):
+        point = solution.y[:, k]
+        rows.append((float(t), *map(float, point), *(float(v) for v in out(t, point, drive(t)))))
+    return rows
+
+
+def _until(
+    stop: Stopped, solve: Callable[..., Any], inside: Any, out: Any, drive: Any, left: float
+) -> list[tuple[float, ...]]:
+    """The samples of a piece before the run stopped at ``stop.t`` (solved again up to there;
+    a trial step can stop it earlier, which moves the end back)."""
+    end = stop.t
+    for _ in range(5):
+        wanted = inside[inside < end]
+        if not len(wanted) or end <= left:
+            return []
+        try:
+            return _rows(solve(end, wanted), len(wanted), out, drive)
+        except Stopped as again:
+            end = min(again.t, end - 1e-9 * max(1.0, abs(end)))
+    return []
 
 
 def _drive(
@@ -212,7 +268,24 @@ def _drive(
         piece = signal.value(left >= signal.start)
         exprs.append(sympy.diff(piece, symbols.t, order) if order else piece)
     function = sympy.lambdify([symbols.t], exprs, modules="math")
-    return lambda t: function(t)
+
+    def value(t: float) -> list[float]:
+        try:
+            return function(t)  # type: ignore[no-any-return]
+        except (OverflowError, ValueError, ZeroDivisionError):
+            for symbol, expr in zip(w, exprs):
+                try:
+                    float(sympy.lambdify([symbols.t], expr, modules="math")(t))
+                except (OverflowError, ValueError, ZeroDivisionError):
+                    name = symbols.split_derivative(symbol)[0]
+                    raise Stopped(
+                        t,
+                        f"the input {to_display(symbol)} has no finite value at t = {t:.6g}",
+                        signals[name].where,
+                    ) from None
+            raise
+
+    return value
 
 
 def _jumps(
