@@ -220,3 +220,74 @@ def test_error_missing_extra(monkeypatch: pytest.MonkeyPatch) -> None:
 
     with pytest.raises(ModelgenError, match="plotting needs matplotlib"):
         plot_response(("t", "y"), ((0.0, 0.0),), "out.png", ["y"], "title")
+
+
+TANK = """name: tank
+description: a draining tank, A h' = q_in - a sqrt(2 g h)
+parameters:
+  A: {value: 1}
+  a: {value: 0.1}
+  g: {value: 9.81}
+inputs:
+  q_in: {unit: m^3/s}
+coordinates:
+  h: {description: level, unit: m}
+equations:
+  - "A*h' = q_in - a*sqrt(2*g*h)"
+outputs:
+  y: h
+"""
+
+
+def test_leaving_the_domain_stops_with_the_samples_up_to_there(tmp_path: Path) -> None:
+    """Torricelli's tank from h = 1 m: sqrt(h) = 1 - c t, c = a sqrt(2 g) / (2 A), so it is empty
+    at T = 1/c = 4.515 s; past that the level the solver tries is negative under the sqrt."""
+    path = tmp_path / "tank.yaml"
+    path.write_text(TANK, encoding="utf-8")
+    result = cli("simulate", os.fspath(path), "--ic", "h=1", "--t", "20", "--samples", "41")
+    assert result.exit_code == 1
+    c = 0.1 * math.sqrt(2 * 9.81) / 2
+    rows = [list(map(float, line.split(","))) for line in result.stdout.splitlines()[1:]]
+    assert rows and all(t < 1 / c + 0.5 for t, *_ in rows)
+    for t, h, y in rows:
+        if t < 4:
+            assert h == pytest.approx((1 - c * t) ** 2, abs=1e-6) and y == h
+    head, _, rest = result.stderr.partition(": error: the state left the model's domain at t = ")
+    assert head == os.fspath(path) + ":1:1"
+    when, _, where = rest.partition(": ")
+    assert 1 / c <= float(when) < 1 / c + 0.5
+    assert where.startswith("h = -") and where.endswith(" under sqrt\n")
+    assert "lambdify" not in result.stderr and "Warning" not in result.stderr
+
+
+def test_an_input_that_overflows_stops_at_its_time() -> None:
+    """exp(exp(t)) passes the largest float where exp(t) > 709.78, at t = ln(709.78) = 6.565."""
+    result = cli("simulate", MSD, *(f"-p{v}" for v in VALUES), "-i", "u=exp(exp(t))")
+    assert result.exit_code == 1
+    prefix = "--input:1:1: error: the input u has no finite value at t = "
+    assert result.stderr.startswith(prefix)
+    assert math.log(709.78) <= float(result.stderr[len(prefix) :]) < 6.6
+    last = float(result.stdout.splitlines()[-1].split(",")[0])
+    assert 6.5 <= last < 6.6  # every sample up to there is written
+
+
+def test_a_zero_mass_is_refused() -> None:
+    result = cli("simulate", MSD, "-p", "m=0", "-p", "b=1", "-p", "k=1")
+    assert (result.exit_code, result.stdout) == (2, "")
+    assert result.stderr == (
+        "--param:1:1: error: the equation of x2' is undefined with these parameter values "
+        "(m = 0): it divides by zero; give the parameters values that keep the model defined\n"
+    )
+
+
+def test_coulomb_friction_step_runs() -> None:
+    """sgn(q') in f, DiracDelta(q') in its Jacobian: a unit step on m = k = 1 with Coulomb
+    friction F0 = 0.1. Each half swing is a cosine about u - F0 sgn(q') = 0.9 or 1.1, so from
+    rest at 0 the body reaches 1.8 at t = pi and turns back at 0.4 at t = 2 pi."""
+    model = os.fspath(MODELS / "coulomb_friction.yaml")
+    result = cli("simulate", model, "-p", "m=1", "-p", "k=1", "-p", "F0=0.1", "-i", "u=step")
+    assert result.exit_code == 0, result.stderr
+    rows = [list(map(float, line.split(","))) for line in result.stdout.splitlines()[1:]]
+    assert all(math.isfinite(v) for row in rows for v in row)
+    assert max(q for t, q, *_ in rows if t < 5) == pytest.approx(1.8, abs=1e-3)
+    assert min(q for t, q, *_ in rows if 4 < t < 8) == pytest.approx(0.4, abs=1e-3)

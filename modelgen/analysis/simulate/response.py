@@ -240,17 +240,17 @@ def _rows(solution: Any, count: int, out: Any, drive: Any) -> list[tuple[float, 
 def _until(
     stop: Stopped, solve: Callable[..., Any], inside: Any, out: Any, drive: Any, left: float
 ) -> list[tuple[float, ...]]:
-    """The samples of a piece before the run stopped at ``stop.t`` (solved again up to there;
-    a trial step can stop it earlier, which moves the end back)."""
+    """The samples of a piece before the run stopped at ``stop.t``, solved again up to there
+    (a method's trial step can pass its end and stop it again: each retry ends sooner)."""
     end = stop.t
-    for _ in range(5):
+    for _ in range(10):
         wanted = inside[inside < end]
         if not len(wanted) or end <= left:
             return []
         try:
             return _rows(solve(end, wanted), len(wanted), out, drive)
         except Stopped as again:
-            end = min(again.t, end - 1e-9 * max(1.0, abs(end)))
+            end = left + (min(again.t, end) - left) * 0.9
     return []
 
 
