@@ -10,10 +10,11 @@ kink itself there is no derivative, and that is an error that says so.
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import sympy
 
+from modelgen.analysis import roots
 from modelgen.analysis.canonical import ODE, canonical
 from modelgen.analysis.classify import NONSMOOTH
 from modelgen.analysis.model import Model
@@ -22,7 +23,7 @@ from modelgen.analysis.variables import Variables
 from modelgen.errors import Location, ModelgenError
 from modelgen.expr import symbols
 from modelgen.expr.printer import display_name, to_display
-from modelgen.limits import TimeLimitExceeded, time_limit
+from modelgen.limits import TimeLimitExceeded, remaining, time_limit
 
 SOLVE_SECONDS = 10
 MAX_SOLVE_STATES = 6
@@ -187,10 +188,27 @@ class SolveTimeout(LinearizeError, TimeLimitExceeded):
     """The symbolic solve for the equilibria ran past its bound (or the run's)."""
 
 
+@dataclass(frozen=True)
+class EquilibriumSearch:
+    """The equilibria found, and a note when the list may be incomplete (no closed form: the
+    obvious ones and a numeric search, modelgen.analysis.roots)."""
+
+    found: tuple[Equilibrium, ...]
+    note: str = ""
+
+
 def equilibria(
     model: Model, inputs: Sequence[str] = (), option: str = "inputs"
 ) -> tuple[Equilibrium, ...]:
     """The states where f(x, u0, d0) = 0 for the constant inputs given (the rest 0)."""
+    return equilibria_search(model, inputs, option).found
+
+
+def equilibria_search(
+    model: Model, inputs: Sequence[str] = (), option: str = "inputs"
+) -> EquilibriumSearch:
+    """The equilibria, by sympy's solve where it has a closed form; else the obvious ones and
+    a numeric search, with a note that the list may be incomplete."""
     form = model.state_space
     signals = [*form.inputs, *form.disturbances]
     given = parse_assignments(model, inputs, option, allowed=signals)
@@ -217,19 +235,39 @@ def equilibria(
             f"{len(unknown)} states to solve for: more than "
             f"{MAX_SOLVE_STATES}; linearize about an operating point you know"
         )
-    # Nested in the run's own limit (modelgen.limits): the solve ends at the earlier of its
-    # own bound and the run's, and never resets the run's timer.
-    with time_limit(
-        SOLVE_SECONDS,
-        "solving for the equilibria took longer than {seconds} s; give the parameters "
-        "numeric values, or linearize about an operating point you know",
-        SolveTimeout,
-        Location(model.spec.file),
-    ):
-        solutions = sympy.solve(rest, unknown, dict=True) if rest else [{}]
-    if rest and not solutions:
-        return ()
+    note = ""
+    numbers: dict[sympy.Basic, sympy.Expr] = {}
     meaning = {s.symbol: s.meaning for s in form.states}
+    try:
+        # Nested in the run's own limit (modelgen.limits): the solve ends at the earlier of
+        # its own bound and the run's, and never resets the run's timer (the run's own limit
+        # raises its own error, which is not caught here).
+        left = remaining()  # half of what the run has left, so that the fallback has time
+        with time_limit(
+            SOLVE_SECONDS if left is None else min(SOLVE_SECONDS, left / 2),
+            "solving for the equilibria took longer than {seconds} s",
+            SolveTimeout,
+            Location(model.spec.file),
+        ):
+            solutions = sympy.solve(rest, unknown, dict=True) if rest else [{}]
+    except (NotImplementedError, SolveTimeout) as error:
+        from modelgen.analysis.substitute import parameter_values
+
+        why = (
+            "sympy found none in its time"
+            if isinstance(error, SolveTimeout)
+            else ("sympy cannot solve them")
+        )
+        values = parameter_values(model.spec)
+        names = [to_display(meaning[s]) for s in unknown]
+        solutions, note = roots.without_closed_form(rest, unknown, values, why, names)
+        if solutions:  # roots found with these numbers: linearized in the same numbers
+            numbers = values
+    obvious = roots.origin(rest, unknown)
+    if obvious is not None and not any(roots.same(obvious, s, unknown) for s in solutions):
+        solutions.append(obvious)
+    if rest and not solutions:
+        return EquilibriumSearch((), note)
     result = []
     for solution in sorted(
         solutions, key=lambda s: [sympy.default_sort_key(s.get(v, v)) for v in unknown]
@@ -237,9 +275,37 @@ def equilibria(
         values = {**known, **solution}
         states = tuple((meaning[s], values.get(s)) for s in x)
         point = {**{meaning[s]: v for s, v in values.items()}, **constant}
-        linear = linearize_about(model, point)
+        linear = _numbered(linearize_about(model, point), numbers)
         result.append(Equilibrium(states, linear, stability(linear.matrices["A"])))
-    return tuple(result)
+    return EquilibriumSearch(tuple(result), note)
+
+
+def _numbered(linear: Linearization, numbers: Mapping[sympy.Basic, sympy.Expr]) -> Linearization:
+    """A linearization about a root found with these parameter values, in the same values."""
+    if not numbers:
+        return linear
+    return replace(
+        linear,
+        matrices={k: m.xreplace(numbers) for k, m in linear.matrices.items()},
+        f0=tuple(e.xreplace(numbers) for e in linear.f0),
+        h0=tuple(e.xreplace(numbers) for e in linear.h0),
+    )
+
+
+def periodic(model: Model) -> bool:
+    """Whether shifting every state that appears under sin, cos or tan by 2 pi leaves f as it
+    is (a pendulum; not one with a torsional spring, whose k θ grows with the angle)."""
+    form = model.state_space
+    trig = (sympy.sin, sympy.cos, sympy.tan)
+    angles = [
+        s.symbol
+        for s in form.states
+        if any(atom.has(s.symbol) for e in form.f for atom in e.atoms(*trig))
+    ]
+    if not angles:
+        return False
+    shift = {a: a + 2 * sympy.pi for a in angles}
+    return all(sympy.simplify(e.xreplace(shift) - e) == 0 for e in form.f)
 
 
 def stability(a: sympy.ImmutableMatrix) -> str:

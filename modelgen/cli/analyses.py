@@ -118,9 +118,10 @@ def linearize(
 
         model = _model(spec, settings)
         if equilibrium or equilibria:
-            found = lin.equilibria(model, equilibrium or [], "--equilibrium")
+            search = lin.equilibria_search(model, equilibrium or [], "--equilibrium")
+            found = search.found
             given = ", ".join(equilibrium or []) or "every input 0"
-            periodic = any(e.has(f) for e in model.state_space.f for f in _trig())
+            periodic = lin.periodic(model)
             if fmt is Format.json:
                 from modelgen.expr.printer import to_text
 
@@ -137,10 +138,11 @@ def linearize(
                     ],
                     output,
                 )
+                if search.note:
+                    say(f"note: {search.note}")
             else:
-                show_sections(
-                    beyond.equilibria_sections(model, found, given, periodic), plain, output
-                )
+                sections = beyond.equilibria_sections(model, found, given, periodic, search.note)
+                show_sections(sections, plain, output)
             return EXIT_OK
         linear = lin.linearize(model, at or [], "--at")
         if fmt is Format.json:
@@ -150,12 +152,6 @@ def linearize(
         return EXIT_OK
 
     guarded(action)
-
-
-def _trig() -> tuple[object, ...]:
-    import sympy
-
-    return (sympy.sin, sympy.cos, sympy.tan)
 
 
 @app.command()

@@ -173,7 +173,7 @@ def linearization_json(model: Model, linear: Linearization) -> dict[str, Any]:
 
 
 def equilibria_sections(
-    model: Model, found: Sequence[Equilibrium], given: str, periodic: bool
+    model: Model, found: Sequence[Equilibrium], given: str, periodic: bool, note: str = ""
 ) -> list[Section]:
     show = _printer(model, True)
     lines: list[str] = []
@@ -194,6 +194,8 @@ def equilibria_sections(
         )
     if periodic and found:
         lines.append("(angles repeat every 2π: each equilibrium stands for its 2π shifts)")
+    if note:
+        lines.append(f"note: {note}")
     return [Section(f"Equilibria for {given}", (Lines(tuple(lines)),))]
 
 
