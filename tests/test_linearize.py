@@ -3,6 +3,7 @@ operating-point syntax; --set limiting cases."""
 
 from __future__ import annotations
 
+import math
 import os
 from pathlib import Path
 
@@ -267,3 +268,88 @@ def test_cli_linearize_json() -> None:
     assert data["matrices"]["A"] == [["0", "1"], ["m*g*l/J", "-b/J"]]
     assert data["point"] == {"theta": "pi", "theta'": "0", "u": "0"}
     assert data["equilibrium"] is True
+
+
+TORSIONAL = (
+    (MODELS / "pendulum.yaml")
+    .read_text(encoding="utf-8")
+    .replace(
+        "  - {type: torque, value: u, on: theta, label: applied torque u}\n",
+        "  - {type: torque, value: u, on: theta, label: applied torque u}\n"
+        "  - {type: torsional_spring, k: k_theta, between: [theta, ground]}\n",
+    )
+    .replace("  l: {", "  k_theta: {description: torsional stiffness, unit: N*m/rad}\n  l: {")
+)
+
+
+def test_equilibria_without_a_closed_form_are_searched(tmp_path: Path) -> None:
+    """J θ'' + b θ' + m g l sin θ + k_θ θ = 0 has no closed-form roots: θ = 0 always, and with
+    m g l = 9.81, k_θ = 2 the roots of sin θ = -2 θ / 9.81, found numerically and checked."""
+    path = tmp_path / "torsional.yaml"
+    path.write_text(TORSIONAL, encoding="utf-8")
+    sets = [f"--set={v}" for v in ("J=1", "b=0.1", "m=1", "l=1", "k_theta=2")]
+    result = cli("linearize", os.fspath(path), "--equilibria", *sets)
+    assert result.exit_code == 0, result.stderr
+    lines = [line for line in result.stdout.splitlines() if line[:1].isdigit()]
+    angles = [float(line.split("θ = ")[1].split(",")[0]) for line in lines]
+    assert angles == sorted(angles) and len(angles) == 5 and angles[2] == 0
+    for angle in angles:
+        assert abs(9.81 * math.sin(angle) + 2 * angle) < 1e-9
+    assert angles[3] == pytest.approx(4.15027863712) and angles[4] == pytest.approx(4.85512122513)
+    assert [line.split(": ", 1)[1].split(" ")[0] for line in lines] == [
+        "asymptotically",
+        "unstable",
+        "asymptotically",
+        "unstable",
+        "asymptotically",
+    ]
+    assert result.stdout.splitlines()[-1] == (
+        "note: no closed form for the equilibria (sympy cannot solve them): listed are the "
+        "obvious ones and the roots found by Newton's method from 41 starting points in "
+        "[-10, 10] for θ, with g = 9.81; the list may be incomplete"
+    )
+    assert "angles repeat every 2π" not in result.stdout  # k_θ θ is not periodic
+
+
+def test_equilibria_without_numbers_report_the_origin(tmp_path: Path, monkeypatch) -> None:
+    from modelgen.analysis import linearize as lin
+
+    monkeypatch.setattr(lin, "SOLVE_SECONDS", 0.5)
+    path = tmp_path / "torsional.yaml"
+    path.write_text(TORSIONAL, encoding="utf-8")
+    search = lin.equilibria_search(build(os.fspath(path)))
+    assert [[str(v) for _, v in e.states] for e in search.found] == [["0", "0"]]
+    assert search.found[0].stability == "asymptotically stable"
+    assert search.note in (
+        "no closed form for the equilibria (sympy found none in its time), and no numeric "
+        "search (J, k_θ, l, m have no number): listed are the obvious ones only; the list "
+        "may be incomplete",
+        "no closed form for the equilibria (sympy cannot solve them), and no numeric "
+        "search (J, k_θ, l, m have no number): listed are the obvious ones only; the list "
+        "may be incomplete",
+    )
+
+
+def test_equilibria_keep_the_runs_time_limit(tmp_path: Path) -> None:
+    """The solve nests in MODELGEN_TIME_LIMIT: it no longer resets the run's timer."""
+    import subprocess
+    import sys
+    import time
+
+    path = tmp_path / "torsional.yaml"
+    path.write_text(TORSIONAL, encoding="utf-8")
+    started = time.monotonic()
+    done = subprocess.run(
+        [sys.executable, "-m", "modelgen", "linearize", os.fspath(path), "--equilibria"],
+        capture_output=True,
+        text=True,
+        timeout=60,
+        check=False,
+        env={**os.environ, "MODELGEN_TIME_LIMIT": "4"},
+    )
+    assert time.monotonic() - started < 8
+    assert done.returncode in (0, 2), done.stderr
+    if done.returncode == 0:
+        assert "the list may be incomplete" in done.stdout
+    else:
+        assert done.stderr.startswith(f"{path}:1:1: error: ")

@@ -177,3 +177,53 @@ def test_generated_specs_through_every_command(tmp_path_factory, spec: str) -> N
     assert path.read_text(encoding="utf-8") == spec
     written = {output for _, _, output in COMMANDS} - {""}
     assert set(os.listdir(folder)) <= {"spec.yaml", *written}
+
+
+# ----- derive -f json reads back: every equation it writes parses to the model's own ---------
+NONSMOOTH = (
+    (MODELS / "mass_spring_damper.yaml")
+    .read_text(encoding="utf-8")
+    .replace(
+        "value: u, on: q,", 'value: "u + heaviside(t - 1) + sign(q) + abs(q) + min(q, 1)", on: q,'
+    )
+)
+
+
+@pytest.mark.parametrize("spec", [*(p.stem for p in BUNDLED), "nonsmooth"], ids=lambda name: name)
+def test_derive_json_round_trips_through_the_parser(spec: str, tmp_path: Path) -> None:
+    import json
+
+    import sympy
+    from typer.testing import CliRunner
+
+    from modelgen.api import build
+    from modelgen.cli import app
+    from modelgen.expr import symbols
+    from modelgen.expr.build import build_equation, build_expression
+    from modelgen.expr.namespace import signal_entry
+
+    path = MODELS / f"{spec}.yaml"
+    if spec == "nonsmooth":
+        path = tmp_path / "nonsmooth.yaml"
+        path.write_text(NONSMOOTH, encoding="utf-8")
+    result = CliRunner().invoke(app, ["derive", os.fspath(path), "-f", "json"])
+    assert result.exit_code == 0, result.stderr
+    data = json.loads(result.stdout)
+    model = build(os.fspath(path))
+    space = model.spec.namespace
+    # A rate named in the spec (v of x) is the same signal as x' once read back.
+    rates = {
+        symbols.signal(name, k): symbols.signal(entry.base, entry.order + k)
+        for name, entry in space.entries.items()
+        if entry.base and entry.base != name
+        for k in range(3)
+    }
+    for written, equation in zip(data["equations"], model.odes, strict=True):
+        left, right = build_equation(f"{written['lhs']} = {written['rhs']}", space)
+        expected = (equation.lhs_expr - equation.rhs_expr).xreplace(rates)
+        assert sympy.expand(left - right - expected) == 0, written
+    states = space.with_entries(
+        {s.name: signal_entry("state", s.name, 1) for s in model.state_space.states}
+    )
+    for written, expected in zip(data["state_space"]["f"], model.state_space.f, strict=True):
+        assert sympy.expand(build_expression(written, states) - expected) == 0, written

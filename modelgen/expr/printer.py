@@ -135,7 +135,13 @@ class SyntaxPrinter(SignedSums, StrPrinter):
         return f"{name}({', '.join(self._print(arg) for arg in expr.args)})"
 
     _print_Abs = _print_Function
-    _print_Heaviside = _print_Function
+
+    def _print_Heaviside(self, expr: sympy.Expr) -> str:
+        # sympy keeps H(0) = 1/2 as a second argument; the parser's heaviside(x) means that
+        # one, so it is printed as it is written and reads back (heaviside(t - 1)).
+        if len(expr.args) == 2 and expr.args[1] == sympy.Rational(1, 2):
+            return f"heaviside({self._print(expr.args[0])})"
+        return self._print_Function(expr)
     _print_sign = _print_Function
 
     def _print_MinMaxBase(self, expr: sympy.Expr) -> str:
