@@ -49,7 +49,7 @@ class Checker:
     def timed(self, answers: list[Answer], action: Callable[[], T]) -> T:
         limit = None if self.time_limit is None else self.time_limit * max(1, len(answers))
         try:
-            with deadline(limit):
+            with deadline(limit, "answer", answers[0].loc if answers else None):
                 return action()
         except Deadline as error:
             where = answers[0].loc if answers else None

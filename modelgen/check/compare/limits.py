@@ -14,7 +14,7 @@ from contextlib import contextmanager
 
 import sympy
 
-from modelgen.errors import ModelgenError
+from modelgen.errors import Location, ModelgenError
 from modelgen.limits import TimeLimitExceeded, time_limit
 
 MAX_TERMS = 3000  # terms an answer may expand to
@@ -88,10 +88,13 @@ class Deadline(TimeLimitExceeded):
 
 
 @contextmanager
-def deadline(seconds: float | None, what: str = "answer") -> Iterator[None]:
+def deadline(
+    seconds: float | None, what: str = "answer", location: Location | None = None
+) -> Iterator[None]:
     """Raise Deadline in the block after ``seconds`` (main thread on Unix; else unbounded).
-    Nested in the run's own limit (modelgen.limits), which keeps running across answers."""
-    with time_limit(seconds, what, Deadline):
+    Nested in the run's own limit (modelgen.limits), which keeps running across answers; when
+    the run's limit passes first, its message is located at ``location`` (the answer)."""
+    with time_limit(seconds, what, Deadline, location):
         yield
 
 
