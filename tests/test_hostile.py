@@ -100,7 +100,7 @@ class Outcome:
 def read_case(expected: Path) -> Case:
     header, _, stderr = expected.read_text(encoding="utf-8").partition("stderr:\n")
     values: dict[str, list[str]] = {}
-    for line in header.splitlines():
+    for line in header.split("\n"):  # not splitlines: \x1c in an argument is no line end
         if line.strip() and not line.startswith("#"):
             key, _, value = line.partition(": ")
             values.setdefault(key.strip(), []).append(value)

@@ -135,7 +135,7 @@ def odd_character(ch: str) -> str:
             f"{ch!r} (U+{ord(ch):04X} {unicodedata.name(ch, 'DIGIT')}) is not an ASCII digit: "
             "write numbers with the digits 0-9"
         )
-    if unicodedata.category(ch) in ("Cc", "Cf", "Zl", "Zp") or (ch.isspace() and ch != " "):
+    if unicodedata.category(ch) in ("Cc", "Zl", "Zp") or (ch.isspace() and ch != " "):
         return f"unexpected control character {ch!r} (U+{ord(ch):04X})"
     if not ch.isascii():
         return (

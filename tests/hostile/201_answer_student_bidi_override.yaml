@@ -1,0 +1,3 @@
+student: "abc\u202edcba"
+ode: "m*q'' + b*q' + k*q = u + d"
+order: 2
