@@ -211,3 +211,31 @@ def test_500_submissions_of_5_answers_on_2_cores(tmp_path) -> None:
 def test_grade_records_are_plain(tmp_path) -> None:
     grade = Grade("x.yaml", error="boom")
     assert not grade.all_right and grade.score == 0.0
+
+
+def test_batch_stops_before_the_runs_limit_and_says_what_it_missed(tmp_path) -> None:
+    """The run's deadline holds over a batch: files not reached are rows of their own, not a
+    run killed with its results lost."""
+    from modelgen import limits
+    from modelgen.check.grade import NOT_GRADED
+
+    for name in ("a", "b", "c", "stuck"):
+        (tmp_path / f"{name}.yaml").write_text("order: 2\n", encoding="utf-8")
+    stuck = _Stuck(checker("mass_spring_damper").ref.model, time_limit=None)
+    started = time.perf_counter()
+    with limits.time_limit(3.0, limits._RUN):
+        batch = grade_folder(stuck, MSD, str(tmp_path), jobs=2)
+    assert time.perf_counter() - started < 3.0
+    errors = {os.path.basename(g.source): g.error for g in batch.grades}
+    assert errors["stuck.yaml"] == NOT_GRADED
+    assert all(errors[name] in ("", NOT_GRADED) for name in ("a.yaml", "b.yaml", "c.yaml"))
+    assert NOT_GRADED == "not graded: the run's time limit (MODELGEN_TIME_LIMIT) ran out first"
+
+
+def test_jobs_are_capped_at_the_cores(tmp_path) -> None:
+    from modelgen.check.grade import cores
+
+    for index in range(3):
+        (tmp_path / f"{index}.yaml").write_text("order: 2\n", encoding="utf-8")
+    batch = grade_folder(checker("mass_spring_damper"), MSD, str(tmp_path), jobs=3000)
+    assert batch.jobs == min(3, cores()) and len(batch.grades) == 3
