@@ -32,6 +32,15 @@ MAX_EXPONENT = 100
 MAX_RESULT_DIGITS = MAX_DIGITS
 
 
+def exponent_problem(value: sympy.Expr) -> str | None:
+    """Why ``value`` prints past the parser's exponent bound, if it does: sympy merges powers
+    ((x^-64)^-6 is x^384, x^60*x^60 is x^120), so a result is checked, not only its parts."""
+    for piece in (value, *(value.args if value.is_Mul else ())):
+        if piece.is_Pow and piece.exp.is_Number and abs(piece.exp) > MAX_EXPONENT:
+            return f"the powers here combine to exponent {piece.exp} (the limit is {MAX_EXPONENT})"
+    return None
+
+
 def power_problem(base: sympy.Expr, exponent: sympy.Expr) -> str | None:
     """Why base^exponent (a number exponent) is beyond what the parser builds, if it is: an
     exponent past MAX_EXPONENT, 0 to a negative power, a number with too many digits. Values
@@ -80,6 +89,9 @@ class Builder:
         problem = number_problem(value)
         if problem:
             raise self.error(f"{self.source[node.start : node.end]} {problem}", node)
+        merged = exponent_problem(value)
+        if merged:
+            raise self.error(merged, node)
         return value
 
     def number(self, node: Num) -> sympy.Expr:

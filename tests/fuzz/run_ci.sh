@@ -18,7 +18,7 @@ for target in parser loader; do
   mkdir -p "$OUT/$target"
   echo "fuzz: $target for ${SECONDS_EACH} s"
   if ! "$PYTHON" "tests/fuzz/fuzz_$target.py" -max_total_time="$SECONDS_EACH" -timeout=20 \
-      -rss_limit_mb=2048 -dict="tests/fuzz/$target.dict" -artifact_prefix="$OUT/crash-" \
+      -rss_limit_mb=2048 -dict="tests/fuzz/$target.dict" -artifact_prefix="$OUT/" \
       -print_final_stats=1 "$OUT/$target" "tests/fuzz/seeds/$target" 2>"$OUT/$target.log"; then
     status=1
     tail -40 "$OUT/$target.log"
