@@ -142,7 +142,10 @@ HOSTILE = [
     ),
     ("lambda: q = u", "--ode:1:7: error: unexpected character ':'"),
     ("10^10^10*q = u", "--ode:1:4: error: exponent 10000000000 is too large (the limit is 100)"),
-    ("((q^100)^100)^100 = u", "--ode:1:3: error: exponent 1000000 is too large (the limit is 100)"),
+    (
+        "((q^100)^100)^100 = u",
+        "--ode:1:3: error: the powers here combine to exponent 10000 (the limit is 100)",
+    ),
     (
         "(q + q' + u + d)^100 = u",
         "--ode:1:2: error: answer is too large to compare: it expands to more than 3000 terms",
