@@ -18,6 +18,7 @@ from yaml.constructor import SafeConstructor
 from yaml.resolver import Resolver
 
 from modelgen.errors import Location, SpecError
+from modelgen.expr.tokens import MAX_DIGITS
 
 MAX_BYTES = 1_000_000
 MAX_DEPTH = 40
@@ -124,6 +125,7 @@ _resolver = Resolver()
 
 
 _STR = "tag:yaml.org,2002:str"
+_INT_BOUND = 10**MAX_DIGITS  # the integers a literal can write
 
 
 @functools.lru_cache(maxsize=1024)
@@ -152,7 +154,7 @@ def _scalar(event: yaml.ScalarEvent, file: str) -> YNode:
         raise SpecError(f"invalid value {event.value!r}: {exc}", loc) from None
     if isinstance(value, float) and not math.isfinite(value):
         value = event.value  # .nan / .inf are not numbers a spec can use; keep the text
-    if isinstance(value, int) and not isinstance(value, bool):
+    if type(value) is int and (":" in event.value or not -_INT_BOUND < value < _INT_BOUND):
         _bounded_integer(value, event.value, loc)
     return YNode(value, loc, style=event.style or None, raw=event.value)
 
@@ -161,8 +163,6 @@ def _bounded_integer(value: int, text: str, loc: Location) -> None:
     """An integer as the parser would take it: at most MAX_DIGITS digits (a 400-digit value,
     or its hex, octal or binary form, would overflow every float), and never YAML 1.1's
     base-60 reading of 190:20:30."""
-    from modelgen.expr.tokens import MAX_DIGITS
-
     if ":" in text:
         raise SpecError(
             f"'{text[:40]}' is a base-60 number to YAML 1.1 ({value}); quote it if it is text, "
