@@ -115,7 +115,10 @@ def check(
         ),
     ] = None,
     jobs: Annotated[
-        int, typer.Option("--jobs", "-j", min=1, help="Worker processes for --answers-dir.")
+        int,
+        typer.Option(
+            "--jobs", "-j", min=1, help="Worker processes for --answers-dir (at most the cores)."
+        ),
     ] = 2,
     time_limit: Annotated[
         float,
