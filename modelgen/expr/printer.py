@@ -142,6 +142,7 @@ class SyntaxPrinter(SignedSums, StrPrinter):
         if len(expr.args) == 2 and expr.args[1] == sympy.Rational(1, 2):
             return f"heaviside({self._print(expr.args[0])})"
         return self._print_Function(expr)
+
     _print_sign = _print_Function
 
     def _print_MinMaxBase(self, expr: sympy.Expr) -> str:
