@@ -159,7 +159,7 @@ def split_terms(expr: sympy.Expr, order: Rank | Sequence[sympy.Symbol]) -> list[
         coefficient, monomial = split_factors(factors, is_variable)
         collected.setdefault(monomial, []).append(coefficient)
     terms = [
-        Term(parts[0] if len(parts) == 1 else over_one_denominator(sympy.Add(*parts)), monomial)
+        Term(parts[0] if len(parts) == 1 else _collected(parts), monomial)
         for monomial, parts in collected.items()
     ]
     return order_terms([term for term in terms if term.coefficient != 0], rank)
@@ -218,6 +218,25 @@ def numer_denom(expr: sympy.Expr) -> tuple[sympy.Expr, sympy.Expr]:
     return sympy.Mul(*top), sympy.Mul(*bottom)
 
 
+def plain_product(monomial: sympy.Expr) -> list[sympy.Expr] | None:
+    """The factors of a monomial that is a plain product (no sum, no quotient), in the order
+    a textbook writes them; None for anything else."""
+    if not monomial.is_Mul or any(
+        f.is_Add or f.is_Number or (f.is_Pow and (f.exp.is_negative or not f.exp.is_Integer))
+        for f in monomial.args
+    ):
+        return None
+
+    def place(factor: sympy.Expr) -> int:
+        base = factor.base if factor.is_Pow else factor
+        if not isinstance(base, sympy.Symbol):
+            return 1
+        return 2 if base.name.endswith("'") else 0
+
+    # Positions, then functions, then rates: s sin(θ), cos(θ) θ'', sin(θ) θ'^2, s s' θ'.
+    return sorted(monomial.args, key=place)
+
+
 def term_text(term: Term, printer: SyntaxPrinter) -> tuple[bool, str]:
     """(negative, text) of one term, the coefficient written as a textbook does: (b1 + b2) x1',
     q_e/C, (k/m) x1, m g l sin(θ)."""
@@ -227,6 +246,9 @@ def term_text(term: Term, printer: SyntaxPrinter) -> tuple[bool, str]:
     if monomial == 1:
         return negative, printer.doprint(coefficient)
     mono = printer.parenthesize(monomial, 50, strict=False)
+    product = plain_product(monomial)
+    if product is not None:
+        mono = times.join(printer.parenthesize(f, 50, strict=False) for f in product)
     if monomial.is_Add:
         mono = f"({printer.doprint(monomial)})"
     if coefficient == 1:
@@ -259,3 +281,15 @@ def join_terms(
         else:
             parts.append(f" - {text}" if negative else f" + {text}")
     return "".join(parts)
+
+
+def _collected(parts: Sequence[sympy.Expr]) -> sympy.Expr:
+    """The coefficients of one monomial summed, a factor common to all of them taken out as a
+    textbook does ((m1 + m2) l1^2, not m1 l1^2 + m2 l1^2), over one denominator."""
+    total = over_one_denominator(sympy.Add(*parts))
+    if not total.is_Add or any(
+        f.is_Pow and f.exp.is_negative for t in total.args for f in sympy.Mul.make_args(t)
+    ):
+        return total
+    common = sympy.factor_terms(total)
+    return common if common.is_Mul and not common.as_coeff_Mul()[0] < 0 else total

@@ -7,10 +7,10 @@ own subclasses.
 
 from __future__ import annotations
 
-from modelgen.elements import coupling, electrical, mechanical
+from modelgen.elements import coupling, electrical, mechanical, planar
 from modelgen.elements.base import REGISTRY, Element
 
-__all__ = ["coupling", "electrical", "element_types", "mechanical"]
+__all__ = ["coupling", "electrical", "element_types", "mechanical", "planar"]
 
 
 def element_types() -> dict[str, type[Element]]:
