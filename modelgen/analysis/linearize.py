@@ -80,7 +80,7 @@ def linearize_about(model: Model, given: Mapping[sympy.Symbol, sympy.Expr]) -> L
     u, d = list(form.inputs), list(form.disturbances)
 
     def jacobian(exprs: list[sympy.Expr], wrt: list[sympy.Symbol]) -> sympy.ImmutableMatrix:
-        rows = [[_at(sympy.diff(e, v), at) for v in wrt] for e in exprs]
+        rows = [[_defined(sympy.diff(e, v), at, point, model) for v in wrt] for e in exprs]
         return sympy.ImmutableMatrix(len(exprs), len(wrt), [c for row in rows for c in row])
 
     matrices = {
@@ -100,6 +100,31 @@ def linearize_about(model: Model, given: Mapping[sympy.Symbol, sympy.Expr]) -> L
         tuple(_at(e, at) for e in f),
         tuple(_at(e, at) for e in h),
         tuple(notes),
+    )
+
+
+_UNDEFINED = (sympy.nan, sympy.zoo, sympy.oo, -sympy.oo)
+
+
+def _defined(
+    slope: sympy.Expr,
+    at: Mapping[sympy.Symbol, sympy.Expr],
+    point: Mapping[sympy.Symbol, sympy.Expr],
+    model: Model,
+) -> sympy.Expr:
+    """A derivative at the point, or an error when it has no value there (k q^n at q = 0 with
+    n unknown: 0^(n - 1) is 0, 1 or infinite as n is): never a nan in a matrix."""
+    value = _at(slope, at)
+    if not value.has(*_UNDEFINED):
+        return value
+    meanings = {s.symbol: s.meaning for s in model.state_space.states}
+    order = model.order_names
+    where = ", ".join(f"{to_display(k, order)} = {to_display(v, order)}" for k, v in point.items())
+    shown = to_display(slope.xreplace(meanings), order)
+    raise LinearizeError(
+        f"cannot linearize at {where}: the derivative {shown} has no value there; give the "
+        "parameters it depends on numbers, or linearize about another operating point",
+        Location(model.spec.file),
     )
 
 
