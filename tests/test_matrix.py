@@ -92,7 +92,7 @@ def test_every_command_on_every_bundled_model() -> None:
     known = [p for p in found if p.partition(":")[0] in KNOWN]
     assert [p for p in found if p not in known] == []
     if known:
-        pytest.xfail("; ".join(KNOWN[p.partition(":")[0]] for p in known))
+        pytest.xfail("; ".join(sorted({KNOWN[p.partition(":")[0]] for p in known})))
     # The matrix means something: most runs succeed, and every command succeeds somewhere.
     for name, _, _ in COMMANDS:
         codes = [o.code for key, o in outcomes.items() if key.endswith(f"--{name}")]
