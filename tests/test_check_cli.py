@@ -125,7 +125,9 @@ def test_one_way_of_giving_answers(run, tmp_path) -> None:
 def test_report_needs_csv_or_json(run) -> None:
     result = run("check", MSD, "--ode", RIGHT, "--report", "out.txt")
     assert result.exit_code == 2
-    assert result.stderr == ("error: --report out.txt: the report file must end in .csv or .json\n")
+    assert result.stderr == (
+        "--report:1:1: error: the report file must end in .csv or .json, not 'out.txt'\n"
+    )
 
 
 # (answer, the whole first line of the error): the flag, the column, what is wrong.
@@ -140,7 +142,10 @@ HOSTILE = [
     ),
     ("lambda: q = u", "--ode:1:7: error: unexpected character ':'"),
     ("10^10^10*q = u", "--ode:1:4: error: exponent 10000000000 is too large (the limit is 100)"),
-    ("((q^100)^100)^100 = u", "--ode:1:3: error: exponent 1000000 is too large (the limit is 100)"),
+    (
+        "((q^100)^100)^100 = u",
+        "--ode:1:3: error: the powers here combine to exponent 10000 (the limit is 100)",
+    ),
     (
         "(q + q' + u + d)^100 = u",
         "--ode:1:2: error: answer is too large to compare: it expands to more than 3000 terms",

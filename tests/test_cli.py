@@ -312,7 +312,9 @@ def test_new_writes_a_starter(run, tmp_path) -> None:
     assert run("validate", str(target)).exit_code == 0
     again = run("new", "my_model", "--from", "rotational", "-o", str(target))
     assert again.exit_code == 2
-    assert again.stderr == f"error: {target} exists; choose another name or remove it first\n"
+    assert again.stderr == (
+        f"--output:1:1: error: {target} exists; choose another name or remove it first\n"
+    )
 
 
 def test_new_unknown_model(run, tmp_path) -> None:

@@ -9,14 +9,12 @@ kink itself there is no derivative, and that is an error that says so.
 
 from __future__ import annotations
 
-import signal
-import threading
-from collections.abc import Iterator, Mapping, Sequence
-from contextlib import contextmanager
-from dataclasses import dataclass
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, replace
 
 import sympy
 
+from modelgen.analysis import roots
 from modelgen.analysis.canonical import ODE, canonical
 from modelgen.analysis.classify import NONSMOOTH
 from modelgen.analysis.model import Model
@@ -25,6 +23,7 @@ from modelgen.analysis.variables import Variables
 from modelgen.errors import Location, ModelgenError
 from modelgen.expr import symbols
 from modelgen.expr.printer import display_name, to_display
+from modelgen.limits import TimeLimitExceeded, remaining, time_limit
 
 SOLVE_SECONDS = 10
 MAX_SOLVE_STATES = 6
@@ -81,7 +80,7 @@ def linearize_about(model: Model, given: Mapping[sympy.Symbol, sympy.Expr]) -> L
     u, d = list(form.inputs), list(form.disturbances)
 
     def jacobian(exprs: list[sympy.Expr], wrt: list[sympy.Symbol]) -> sympy.ImmutableMatrix:
-        rows = [[_at(sympy.diff(e, v), at) for v in wrt] for e in exprs]
+        rows = [[_defined(sympy.diff(e, v), at, point, model) for v in wrt] for e in exprs]
         return sympy.ImmutableMatrix(len(exprs), len(wrt), [c for row in rows for c in row])
 
     matrices = {
@@ -101,6 +100,31 @@ def linearize_about(model: Model, given: Mapping[sympy.Symbol, sympy.Expr]) -> L
         tuple(_at(e, at) for e in f),
         tuple(_at(e, at) for e in h),
         tuple(notes),
+    )
+
+
+_UNDEFINED = (sympy.nan, sympy.zoo, sympy.oo, -sympy.oo)
+
+
+def _defined(
+    slope: sympy.Expr,
+    at: Mapping[sympy.Symbol, sympy.Expr],
+    point: Mapping[sympy.Symbol, sympy.Expr],
+    model: Model,
+) -> sympy.Expr:
+    """A derivative at the point, or an error when it has no value there (k q^n at q = 0 with
+    n unknown: 0^(n - 1) is 0, 1 or infinite as n is): never a nan in a matrix."""
+    value = _at(slope, at)
+    if not value.has(*_UNDEFINED):
+        return value
+    meanings = {s.symbol: s.meaning for s in model.state_space.states}
+    order = model.order_names
+    where = ", ".join(f"{to_display(k, order)} = {to_display(v, order)}" for k, v in point.items())
+    shown = to_display(slope.xreplace(meanings), order)
+    raise LinearizeError(
+        f"cannot linearize at {where}: the derivative {shown} has no value there; give the "
+        "parameters it depends on numbers, or linearize about another operating point",
+        Location(model.spec.file),
     )
 
 
@@ -185,33 +209,31 @@ def _element_location(model: Model, atom: sympy.Expr) -> Location:
     return Location(model.spec.file)
 
 
-@contextmanager
-def bounded(seconds: int) -> Iterator[None]:
-    """Stop a symbolic solve that runs too long (main thread on Unix; unbounded elsewhere)."""
-    usable = hasattr(signal, "SIGALRM") and threading.current_thread() is threading.main_thread()
-    if not usable:
-        yield
-        return
+class SolveTimeout(LinearizeError, TimeLimitExceeded):
+    """The symbolic solve for the equilibria ran past its bound (or the run's)."""
 
-    def stop(signum: int, frame: object) -> None:
-        raise LinearizeError(
-            f"solving for the equilibria took longer than {seconds} s; give "
-            "the parameters numeric values"
-        )
 
-    previous = signal.signal(signal.SIGALRM, stop)
-    signal.alarm(seconds)
-    try:
-        yield
-    finally:
-        signal.alarm(0)
-        signal.signal(signal.SIGALRM, previous)
+@dataclass(frozen=True)
+class EquilibriumSearch:
+    """The equilibria found, and a note when the list may be incomplete (no closed form: the
+    obvious ones and a numeric search, modelgen.analysis.roots)."""
+
+    found: tuple[Equilibrium, ...]
+    note: str = ""
 
 
 def equilibria(
     model: Model, inputs: Sequence[str] = (), option: str = "inputs"
 ) -> tuple[Equilibrium, ...]:
     """The states where f(x, u0, d0) = 0 for the constant inputs given (the rest 0)."""
+    return equilibria_search(model, inputs, option).found
+
+
+def equilibria_search(
+    model: Model, inputs: Sequence[str] = (), option: str = "inputs"
+) -> EquilibriumSearch:
+    """The equilibria, by sympy's solve where it has a closed form; else the obvious ones and
+    a numeric search, with a note that the list may be incomplete."""
     form = model.state_space
     signals = [*form.inputs, *form.disturbances]
     given = parse_assignments(model, inputs, option, allowed=signals)
@@ -238,11 +260,39 @@ def equilibria(
             f"{len(unknown)} states to solve for: more than "
             f"{MAX_SOLVE_STATES}; linearize about an operating point you know"
         )
-    with bounded(SOLVE_SECONDS):
-        solutions = sympy.solve(rest, unknown, dict=True) if rest else [{}]
-    if rest and not solutions:
-        return ()
+    note = ""
+    numbers: dict[sympy.Basic, sympy.Expr] = {}
     meaning = {s.symbol: s.meaning for s in form.states}
+    try:
+        # Nested in the run's own limit (modelgen.limits): the solve ends at the earlier of
+        # its own bound and the run's, and never resets the run's timer (the run's own limit
+        # raises its own error, which is not caught here).
+        left = remaining()  # half of what the run has left, so that the fallback has time
+        with time_limit(
+            SOLVE_SECONDS if left is None else min(SOLVE_SECONDS, left / 2),
+            "solving for the equilibria took longer than {seconds} s",
+            SolveTimeout,
+            Location(model.spec.file),
+        ):
+            solutions = sympy.solve(rest, unknown, dict=True) if rest else [{}]
+    except (NotImplementedError, SolveTimeout) as error:
+        from modelgen.analysis.substitute import parameter_values
+
+        why = (
+            "sympy found none in its time"
+            if isinstance(error, SolveTimeout)
+            else ("sympy cannot solve them")
+        )
+        values = parameter_values(model.spec)
+        names = [to_display(meaning[s]) for s in unknown]
+        solutions, note = roots.without_closed_form(rest, unknown, values, why, names)
+        if solutions:  # roots found with these numbers: linearized in the same numbers
+            numbers = values
+    obvious = roots.origin(rest, unknown)
+    if obvious is not None and not any(roots.same(obvious, s, unknown) for s in solutions):
+        solutions.append(obvious)
+    if rest and not solutions:
+        return EquilibriumSearch((), note)
     result = []
     for solution in sorted(
         solutions, key=lambda s: [sympy.default_sort_key(s.get(v, v)) for v in unknown]
@@ -250,9 +300,37 @@ def equilibria(
         values = {**known, **solution}
         states = tuple((meaning[s], values.get(s)) for s in x)
         point = {**{meaning[s]: v for s, v in values.items()}, **constant}
-        linear = linearize_about(model, point)
+        linear = _numbered(linearize_about(model, point), numbers)
         result.append(Equilibrium(states, linear, stability(linear.matrices["A"])))
-    return tuple(result)
+    return EquilibriumSearch(tuple(result), note)
+
+
+def _numbered(linear: Linearization, numbers: Mapping[sympy.Basic, sympy.Expr]) -> Linearization:
+    """A linearization about a root found with these parameter values, in the same values."""
+    if not numbers:
+        return linear
+    return replace(
+        linear,
+        matrices={k: m.xreplace(numbers) for k, m in linear.matrices.items()},
+        f0=tuple(e.xreplace(numbers) for e in linear.f0),
+        h0=tuple(e.xreplace(numbers) for e in linear.h0),
+    )
+
+
+def periodic(model: Model) -> bool:
+    """Whether shifting every state that appears under sin, cos or tan by 2 pi leaves f as it
+    is (a pendulum; not one with a torsional spring, whose k θ grows with the angle)."""
+    form = model.state_space
+    trig = (sympy.sin, sympy.cos, sympy.tan)
+    angles = [
+        s.symbol
+        for s in form.states
+        if any(atom.has(s.symbol) for e in form.f for atom in e.atoms(*trig))
+    ]
+    if not angles:
+        return False
+    shift = {a: a + 2 * sympy.pi for a in angles}
+    return all(sympy.simplify(e.xreplace(shift) - e) == 0 for e in form.f)
 
 
 def stability(a: sympy.ImmutableMatrix) -> str:

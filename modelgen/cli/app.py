@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import gc
 import os
+import re
 import sys
 from collections.abc import Callable
 from enum import Enum
@@ -112,15 +113,45 @@ def _root(
 
 
 def fail(message: str, code: int = EXIT_BAD_INPUT) -> NoReturn:
-    sys.stderr.write(message.rstrip("\n") + "\n")
+    say(message)
     raise typer.Exit(code)
+
+
+_CONTROL = {i: f"\\x{i:02x}" for i in [*range(0x20), *range(0x7F, 0xA0)] if i not in (9, 10)}
+_LONG_QUOTE = re.compile(r"'([^'\n]{80})[^'\n]+'")
+_MAX_LINE = 1000
+
+
+def _short(line: str) -> str:
+    """One line of a message, with its control characters escaped and an echo of user text
+    (a quoted 980 KB value) cut to its first 80 characters."""
+    line = _LONG_QUOTE.sub(lambda found: f"'{found.group(1)}...'", line.translate(_CONTROL))
+    return line if len(line) <= _MAX_LINE else line[: _MAX_LINE - 3] + "..."
+
+
+def say(message: str) -> None:
+    """A message on standard error: no control character reaches the terminal raw (no escape
+    sequence, no carriage return forging a line), and in the stream's own encoding."""
+    from modelgen.files import encodable
+
+    stream = sys.stderr
+    if stream is None or getattr(stream, "closed", False):
+        return
+    text = "\n".join(_short(line) for line in message.rstrip("\n").split("\n")) + "\n"
+    try:
+        stream.write(encodable(text, stream))
+        stream.flush()
+    except (OSError, ValueError):
+        pass  # standard error closed or broken: the exit code still tells
 
 
 def guarded(action: Callable[[], int | None]) -> None:
     """Run a command: modelgen's errors become one-line messages and exit code 2."""
     from modelgen.errors import ModelgenError
+    from modelgen.files import forget_inputs
     from modelgen.limits import bounded
 
+    forget_inputs()
     # A run builds many small, long-lived objects (tree nodes, sympy terms): freeze what the
     # imports made and collect the young generation less often, or the collector's full passes
     # make a 10,000-body chain 20 % slower and its growth superlinear (benchmarks/phases.py).
@@ -138,6 +169,10 @@ def guarded(action: Callable[[], int | None]) -> None:
         fail("error: input is too large to process")
     except KeyboardInterrupt:
         fail("interrupted", 130)
+    except BrokenPipeError:
+        # The reader went away (modelgen derive ... | head): quiet, as other tools are.
+        _silence_stdout()
+        raise typer.Exit(EXIT_OK) from None
     except (typer.Exit, typer.Abort, SystemExit):
         raise
     except Exception as error:
@@ -151,24 +186,42 @@ def guarded(action: Callable[[], int | None]) -> None:
 
 def styled(plain_flag: bool) -> bool:
     """Rich styling only on a terminal, never when piped, with NO_COLOR, or with --plain."""
-    return not plain_flag and sys.stdout.isatty() and not os.environ.get("NO_COLOR")
+    stream = sys.stdout
+    return (
+        not plain_flag
+        and stream is not None  # closed by the caller (modelgen ... >&-): an error at emit
+        and not getattr(stream, "closed", False)
+        and stream.isatty()
+        and not os.environ.get("NO_COLOR")
+    )
 
 
-def emit(text: str, output: str | None) -> None:
+def _silence_stdout() -> None:
+    try:
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+    except (OSError, ValueError, AttributeError):
+        pass
+
+
+def emit(text: str, output: str | None, flag: str = "--output") -> None:
+    """Text to standard output, or to the file ``output`` (given by ``flag``) without
+    destroying anything (modelgen.files.write_output: never an input, a device or a link)."""
+    from modelgen.files import write_output, write_stdout
+
     if output:
-        from modelgen.api import write_atomic
-
-        write_atomic(output, text)
+        write_output(output, text, flag)
     else:
-        sys.stdout.write(text)
-        sys.stdout.flush()
+        write_stdout(text)
 
 
-def show_sections(sections: list[Any], plain_flag: bool, output: str | None) -> None:
+def show_sections(
+    sections: list[Any], plain_flag: bool, output: str | None, flag: str = "--output"
+) -> None:
     from modelgen.render.document import plain
 
     if output or not styled(plain_flag):
-        emit(plain(sections), output)
+        emit(plain(sections), output, flag)
         return
     from modelgen.cli.console import print_sections
 

@@ -18,13 +18,16 @@ _RUN_FLAGS = {"t_end": "--t", "samples": "--samples", "method": "--method"}
 def model_with_settings(path: str, settings: Sequence[str]) -> Model:
     """The model of the spec at ``path`` with each ``--set NAME=VALUE`` put in first."""
     from modelgen.analysis.model import analyse
-    from modelgen.analysis.substitute import apply_settings, settings_map
+    from modelgen.analysis.substitute import ValueTooLarge, apply_settings, settings_map
     from modelgen.laws import derive
     from modelgen.spec.load import load_spec
 
     derivation = derive(load_spec(path))
     mapping = settings_map(derivation.spec, settings, "--set") if settings else {}
-    return analyse(apply_settings(derivation, mapping))
+    try:
+        return analyse(apply_settings(derivation, mapping))
+    except ValueTooLarge as error:
+        raise ModelgenError(error.message, Location("--set")) from None
 
 
 def simulate_flags(
@@ -40,6 +43,7 @@ def simulate_flags(
     """``modelgen simulate``: -p, -i and --ic read into mappings, --t, --samples and --method
     checked, then the run; a core error about one of them is said in the flag's words."""
     from modelgen.analysis.point import parse_assignments
+    from modelgen.analysis.simulate.guard import UndefinedValues
     from modelgen.analysis.simulate.response import (
         InitialValueError,
         MissingValues,
@@ -75,6 +79,8 @@ def simulate_flags(
             f"no value for {', '.join(names)}: give each with --param (e.g. --param {names[0]}=1)",
             error.location,
         ) from None
+    except UndefinedValues as error:
+        raise ModelgenError(error.message, Location("--param")) from None
     except InitialValueError as error:
         raise ModelgenError(
             f"--ic {error.name}: the value must be a number", Location("--ic")

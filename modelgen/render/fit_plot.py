@@ -10,7 +10,8 @@ from collections.abc import Sequence
 
 from modelgen.errors import Location, ModelgenError
 from modelgen.expr.printer import display_name
-from modelgen.render.plot import plot_format, write_bytes
+from modelgen.files import write_output
+from modelgen.render.plot import plot_format
 
 
 def plot_fit(
@@ -65,4 +66,4 @@ def plot_fit(
         buffer = io.BytesIO()
         metadata = {"Date": None, "Creator": None} if extension == "svg" else {"Software": None}
         figure.savefig(buffer, format=extension, metadata=metadata)
-    write_bytes(path, buffer.getvalue())
+    write_output(path, buffer.getvalue(), "--plot")

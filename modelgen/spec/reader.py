@@ -18,6 +18,7 @@ from modelgen.spec.fields import Key
 from modelgen.spec.model import Signal
 from modelgen.spec.yamltree import YNode
 
+LAPLACE = "s"  # the variable of G(s): a parameter named s would read as m s^2 + s s + k
 IDENTIFIER = re.compile(r"[A-Za-z][A-Za-z0-9_]*\Z")
 MAX_NAME = 32
 
@@ -141,6 +142,13 @@ class Reader:
                 "diff": "the derivative",
             }.get(name, "a function")
             self.errors.add(f"'{name}' is reserved ({what}); choose another name", loc)
+            return False
+        if name == LAPLACE and role == "parameter":
+            self.errors.add(
+                f"'{name}' is reserved for parameters (the Laplace variable s of transfer "
+                "functions); choose another name",
+                loc,
+            )
             return False
         if name in self.declared:
             first_role, first = self.declared[name]

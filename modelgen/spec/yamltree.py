@@ -19,6 +19,7 @@ from yaml.constructor import SafeConstructor
 from yaml.resolver import Resolver
 
 from modelgen.errors import Location, ModelgenError, SpecError
+from modelgen.expr.tokens import MAX_DIGITS
 
 # A spec may be up to 16 MB (a 10,000-body chain is about 2.4 MB) with 125,000 YAML nodes per
 # MB; MODELGEN_MAX_SPEC_MB raises or lowers both. Answers files keep their own 1 MB.
@@ -154,6 +155,7 @@ _resolver = Resolver()
 
 
 _STR = "tag:yaml.org,2002:str"
+_INT_BOUND = 10**MAX_DIGITS  # the integers a literal can write
 
 
 @functools.lru_cache(maxsize=1024)
@@ -182,7 +184,26 @@ def _scalar(event: yaml.ScalarEvent, file: str) -> YNode:
         raise SpecError(f"invalid value {event.value!r}: {exc}", loc) from None
     if isinstance(value, float) and not math.isfinite(value):
         value = event.value  # .nan / .inf are not numbers a spec can use; keep the text
+    if type(value) is int and (":" in event.value or not -_INT_BOUND < value < _INT_BOUND):
+        _bounded_integer(value, event.value, loc)
     return YNode(value, loc, style=event.style or None, raw=event.value)
+
+
+def _bounded_integer(value: int, text: str, loc: Location) -> None:
+    """An integer as the parser would take it: at most MAX_DIGITS digits (a 400-digit value,
+    or its hex, octal or binary form, would overflow every float), and never YAML 1.1's
+    base-60 reading of 190:20:30."""
+    if ":" in text:
+        raise SpecError(
+            f"'{text[:40]}' is a base-60 number to YAML 1.1 ({value}); quote it if it is text, "
+            "or write the number in decimal",
+            loc,
+        )
+    digits = int(abs(value).bit_length() * 0.30103) + 1
+    if digits > MAX_DIGITS:
+        raise SpecError(
+            f"integer has about {digits} digits; numbers may have at most {MAX_DIGITS}", loc
+        )
 
 
 def _hint(problem: str, text: str, loc: Location) -> str:
@@ -335,19 +356,35 @@ def _attach(parent: tuple[str, Location, Any, dict[str, Location], list[Any]], n
     keys[key] = key_loc
 
 
-def read_tree(path: str, limits: tuple[int, int] | None = None) -> YNode:
+def read_tree(path: str, limits: tuple[int, int] | None = None, kind: str = "spec") -> YNode:
     """Read a spec file into a YNode tree; ``limits`` (bytes, YAML nodes) bound another kind of
-    file (an answers file) instead of a spec's."""
+    file (an answers file: ``kind``) instead of a spec's."""
+    from modelgen.files import note_input
+    from modelgen.limits import activity
+
     limit, nodes = spec_limits() if limits is None else limits
+    where = Location.whole(path)
     try:
-        with open(path, "rb") as handle:
+        # A FIFO nobody writes to blocks in open(): the run's time limit says so.
+        with (
+            activity(
+                "reading the file did not finish within {seconds} s (is it a FIFO or a "
+                "device nobody writes to?)",
+                where,
+            ),
+            open(path, "rb") as handle,
+        ):
+            note_input(path)
             data = handle.read(limit + 1)
     except FileNotFoundError:
-        raise SpecError("no such file", Location.whole(path)) from None
+        raise SpecError("no such file", where) from None
     except IsADirectoryError:
-        raise SpecError("is a directory, not a spec file", Location.whole(path)) from None
+        folder = "; grade a folder with --answers-dir" if kind != "spec" else ""
+        raise SpecError(f"is a folder, not {article(kind)} {kind} file{folder}", where) from None
     except OSError as exc:
-        raise SpecError(f"cannot read file: {exc.strerror}", Location.whole(path)) from None
+        raise SpecError(
+            f"cannot read the file: {(exc.strerror or str(exc)).lower()}", where
+        ) from None
     if len(data) > limit:
         raise SpecError(
             f"file is larger than {limit} bytes, the limit for a spec"
@@ -355,3 +392,7 @@ def read_tree(path: str, limits: tuple[int, int] | None = None) -> YNode:
             Location.whole(path),
         )
     return load_tree(decode(data, path, limit), path, None if limits is None else nodes)
+
+
+def article(word: str) -> str:
+    return "an" if word[:1] in "aeiou" else "a"
