@@ -99,7 +99,7 @@ capped at the cores, and every worker stays under the run's memory cap. Values g
 `--set` or `-p` pass the parser's bounds too (`--set n=20000` on `delta^n` is refused).
 
 **Text a user wrote** is echoed with its control characters escaped (an answer or a `student:`
-name cannot send a terminal escape sequence or forge a table row with `\r\n`), and an echo
+name cannot send a terminal escape sequence or forge a table row with `\\r\\n`), and an echo
 longer than 80 characters is cut. Only ASCII digits are digits (`１.５` and `1١` are errors that
 name the character).
 
