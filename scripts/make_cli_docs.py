@@ -50,7 +50,7 @@ CONVENTIONS = """\
 | Code | Meaning |
 |---|---|
 | 0 | success |
-| 1 | the command ran, and its answer is "no": an answer is wrong (`check`), units are inconsistent (`units`) |
+| 1 | the command ran, and its answer is "no": an answer is wrong (`check`), units are inconsistent (`units`), a simulation stopped early (`simulate`: the samples up to there are written, and standard error says where and why) |
 | 2 | bad input: a spec with errors, a missing file, a bad option value. The message on standard error has the form `FILE:LINE:COLUMN: error: ...`, pointing at the spec text at fault, with every error found in one run (`FILE: error: ...` for the file as a whole: missing, unreadable, too large) |
 | 3 | internal error (a bug in modelgen: please report it with the spec that caused it) |
 | 130 | interrupted (Ctrl-C) |
@@ -64,7 +64,44 @@ expression parser, never evaluated as Python.
 instead, atomically (through a temporary file and a rename, so an interrupted run never leaves
 a truncated file). Text output is styled with colour only on a terminal; it is plain when piped
 or redirected, when the environment variable `NO_COLOR` is set, or with `--plain`. The same spec
-always gives byte-identical output, in every format.
+always gives byte-identical output, in every format. When standard output cannot take Unicode
+(`PYTHONIOENCODING=ascii`, a C locale), the text is written in ASCII notation (`theta` for `θ`,
+`!=` for `≠`, `x_1` for `x₁`).
+
+**Writes never destroy** (every output flag: `-o`, `--file`, `--csv`, `--plot`, `--report`):
+
+- a file the run reads (the spec, an answers file, a file of `--answers-dir`) is never written,
+  under any name: a symbolic or hard link to it is refused too (compared with `samefile`);
+- `-`, `/dev/stdout` and `/dev/fd/1` write to standard output; a character device (`/dev/null`)
+  or a FIFO is written through, never replaced by a regular file (a FIFO nobody reads is an
+  error, not a hang);
+- a symbolic link is followed: its target is replaced atomically and the link stays a link;
+- a replaced file keeps its permission bits; a new file gets `0666` less the umask;
+- a file with other hard links (`st_nlink > 1`) is rewritten in place, so that every name still
+  shows the same file; this write is not atomic (an interrupted run can leave it truncated);
+- a folder, a missing folder, a read-only file system, a full disk (`/dev/full`), a name too
+  long: an exit-2 error naming the flag (`--output:1:1: error: cannot write out: it is a
+  folder; give a file name`), checked before the work where it can be.
+
+`check --report` is written after the results are printed, so a report that cannot be written
+loses none of them. In `--answers-dir`, a symbolic link that leads out of the folder is not read
+(a note on standard error says so); links inside the folder are graded.
+
+**Limits.** `MODELGEN_TIME_LIMIT` (seconds, default 60, at most 604800; `0`: no limit) and
+`MODELGEN_MEMORY_LIMIT_MB` (default 2000, from 200 up; `0`: no limit) bound every run; a value
+that is not a number, negative or out of range is an exit-2 error naming the variable. The run
+has one deadline: every inner bound (an answer's `--time-limit`, a file of a batch, the solve for
+equilibria) ends at the earlier of its own and the run's, and a run past its limit says what it
+was doing and where (`--ode:1:1: error: answer is too large to decide within 60 s`,
+`a.yaml:1:1: error: reading the file did not finish within 60 s (is it a FIFO ...)`). A batch
+stops grading before the run's limit and reports the files it could not reach; `--jobs` is
+capped at the cores, and every worker stays under the run's memory cap. Values given with
+`--set` or `-p` pass the parser's bounds too (`--set n=20000` on `delta^n` is refused).
+
+**Text a user wrote** is echoed with its control characters escaped (an answer or a `student:`
+name cannot send a terminal escape sequence or forge a table row with `\\r\\n`), and an echo
+longer than 80 characters is cut. Only ASCII digits are digits (`１.５` and `1١` are errors that
+name the character).
 
 **Notation in text output:** `q'` and `q''` are the first and second time derivatives of `q`;
 names spelled as Greek words print as letters (`theta` as `θ`, `b_theta` as `b_θ`); products

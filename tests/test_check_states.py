@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+import pytest
+
+from modelgen.errors import ModelgenError
 from tests.check_helpers import grade, messages
 
 MSD = "mass_spring_damper"
@@ -158,18 +161,19 @@ def test_wrong_equations_for_explicit_definitions() -> None:
 
 
 def test_invalid_definitions() -> None:
-    result = grade(MSD, states="x1 = q, x2 = 2*q", state=["x1' = x2"])
-    assert verdicts(result)[0] == (
-        "state definitions",
-        "wrong",
-        ("the states x1, x2 are not independent: they do not determine q, q'"),
-    )
-    result = grade(MSD, states="x1 = q, x2 = q''", state=["x1' = x2"])
-    assert messages(result.results[0]) == [
-        ("x2 = q'' is not a state: states are made of q, q', not q''")
-    ]
-    result = grade(MSD, states="x1 = q", state=["x1' = x2"])
-    assert messages(result.results[0])[0] == "the model has 2 states (order 2); you defined 1"
+    # Invalid states are an error before any grading (issue 16): an answer in them has no
+    # meaning, so no verdict is given in the spec's states instead.
+    cases = {
+        "x1 = q, x2 = 2*q": "the states x1, x2 are not independent: they do not determine q, q'",
+        "x1 = q, x2 = q''": "x2 = q'' is not a state: states are made of q, q', not q''",
+        "x1 = q": "the model has 2 states (order 2); you defined 1",
+    }
+    for text, problem in cases.items():
+        with pytest.raises(ModelgenError) as raised:
+            grade(MSD, states=text, state=["x1' = x2"])
+        assert raised.value.message == (
+            f"{problem}; define 2 independent states, as x1 = q, x2 = q'"
+        )
 
 
 def test_matrices_entry_by_entry() -> None:
@@ -187,7 +191,7 @@ def test_matrices_entry_by_entry() -> None:
     result = grade(MSD, A="[[0, 1], [-k, b/m]]", B="[[0, 0], [1/m, 1/m]]")
     assert [messages(r) for r in result.results] == [
         ["A[2,1]: -k where -k/m is expected", ("sign error in A[2,2]: b/m where -b/m is expected")],
-        ["B has the shape 2x2; it must be 2x1 (a column per input)"],
+        ["B holds E's column too: the disturbance terms go in E"],
     ]
 
 
@@ -196,18 +200,11 @@ def test_latex_matrix() -> None:
     assert result.all_right
 
 
-def test_transposed_a_has_the_same_characteristic_polynomial() -> None:
-    # A matrix answer is in the spec's states; the same polynomial is a hint, not a pass.
+def test_transposed_a_is_named() -> None:
+    # A matrix answer is in the spec's states; the transpose is named as such (issue 16).
     [result] = grade(MSD, A="[[0, -k/m], [1, -b/m]]").results
     assert result.verdict == "wrong"
-    assert messages(result) == [
-        "A[1,2]: -k/m where 1 is expected",
-        "A[2,1]: 1 where -k/m is expected",
-        (
-            "it would be right for another choice of states: it has the "
-            "model's characteristic polynomial s^2 + (b/m) s + k/m"
-        ),
-    ]
+    assert messages(result) == ["A is transposed: its rows are the model's columns"]
 
 
 def test_matrices_of_a_nonlinear_model() -> None:

@@ -316,7 +316,7 @@ def test_one_submission_as_an_autograder(run, tmp_path) -> None:
     expected = HOMEWORK / "expected"
     assert results.read_text() == (expected / "gradescope" / "claude_shannon.json").read_text()
     pl = json.loads((tmp_path / "pl.json").read_text())
-    assert pl["gradable"] is True and pl["score"] == round(14 / 19, 4)
+    assert pl["gradable"] is True and pl["score"] == round(16 / 19, 4)
 
 
 # ----- robust batches ------------------------------------------------------------------------
@@ -410,8 +410,8 @@ def test_check_grades_the_rest_of_a_file_with_bad_keys(run, tmp_path) -> None:
         f"  invalid: {path}:4:8: error: 'order' takes one answer, not a list\n"
         "explanation: torques\n"
         f"  invalid: {path}:3:1: error: unknown answer 'explanation'; known keys: student, "
-        "latex, states, ode, state, output, A, B, C, D, E, F, classification, order, "
-        "initial_conditions, id\n"
+        "latex, linearized, states, at, ode, state, output, A, B, C, D, E, F, K, classification, "
+        "order, initial_conditions, id\n"
         "latex: maybe\n"
         f"  invalid: {path}:1:8: error: 'latex' must be true or false\n"
         "score: 1/4 answers right\n"

@@ -156,7 +156,8 @@ def test_error_bad_configuration(monkeypatch: pytest.MonkeyPatch, value: str) ->
     with pytest.raises(ModelgenError) as caught:
         limits.bounded(lambda: None)
     assert caught.value.render() == (
-        f"error: MODELGEN_TIME_LIMIT must be a number >= 0 (0 for no limit), not {value!r}"
+        f"MODELGEN_TIME_LIMIT:1:1: error: must be a number of seconds >= 0 (0 for no limit), "
+        f"not {value!r}"
     )
 
 
@@ -184,7 +185,9 @@ def test_bounded_stops_a_large_derivation(monkeypatch: pytest.MonkeyPatch, tmp_p
     with pytest.raises(limits.TimeLimitExceeded) as caught:
         limits.bounded(lambda: build(os.fspath(path)))
     assert time.monotonic() - started < 2
-    assert caught.value.render() == "error: the model is too large to decide within 0.3 s"
+    assert (
+        caught.value.render() == f"{path}:1:1: error: the model is too large to decide within 0.3 s"
+    )
 
 
 def _python(script: str, **env: str) -> subprocess.CompletedProcess[str]:
@@ -275,10 +278,13 @@ def test_cli_reports_the_time_limit(tmp_path: Path) -> None:
         check=False,
         env={**os.environ, "MODELGEN_TIME_LIMIT": "0.5"},
     )
-    assert (done.returncode, done.stdout, done.stderr) == (
-        2,
-        "",
-        "error: the model is too large to decide within 0.5 s\n",
+    # Located at the spec once it is being read; before that (a busy machine can spend the
+    # half second importing sympy) at the limit itself.
+    assert (done.returncode, done.stdout) == (2, "")
+    assert done.stderr in (
+        f"{path}:1:1: error: the model is too large to decide within 0.5 s\n",
+        "MODELGEN_TIME_LIMIT:1:1: error: the run did not finish within 0.5 s (the limit "
+        "MODELGEN_TIME_LIMIT sets)\n",
     )
 
 
@@ -294,3 +300,74 @@ def test_time_limit_raises_a_given_error_class() -> None:
         limits.time_limit(0.05, "answer", Deadline),
     ):
         spin(5)
+
+
+@pytest.mark.parametrize(
+    "variable, value, message",
+    [
+        (
+            "MODELGEN_TIME_LIMIT",
+            "99999999999",
+            "99999999999 is out of range: give 0.001 to 604800 seconds (0 for no limit)",
+        ),
+        (
+            "MODELGEN_TIME_LIMIT",
+            "\uff15",  # a full-width 5: float() reads it, a limit must not
+            "must be a number of seconds >= 0 (0 for no limit), not '\uff15'",
+        ),
+        (
+            "MODELGEN_MEMORY_LIMIT_MB",
+            "1",
+            "1 is out of range: give 200 to 1.07374e+09 MB (0 for no limit)",
+        ),
+        (
+            "MODELGEN_MEMORY_LIMIT_MB",
+            "x" * 100,
+            f"must be a number of MB >= 0 (0 for no limit), not '{'x' * 37}...'",
+        ),
+    ],
+)
+def test_out_of_range_configuration(
+    monkeypatch: pytest.MonkeyPatch, variable: str, value: str, message: str
+) -> None:
+    monkeypatch.setenv(variable, value)
+    with pytest.raises(ModelgenError) as caught:
+        limits.bounded(lambda: None)
+    assert caught.value.render() == f"{variable}:1:1: error: {message}"
+
+
+def test_zero_keeps_its_meaning(monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.setenv("MODELGEN_TIME_LIMIT", "0")
+    monkeypatch.setenv("MODELGEN_MEMORY_LIMIT_MB", "0")
+    assert limits.bounded(limits.remaining) is None  # no deadline is running
+
+
+def test_inner_bounds_take_what_is_left_of_the_run() -> None:
+    assert limits.within(5) == 5 and limits.within(None) is None
+    with limits.time_limit(1.0, "the run"):
+        left = limits.within(30)
+        assert left is not None and 0.9 < left <= 1.0
+        assert limits.within(0.2) == 0.2
+        unbounded = limits.within(float("inf"))
+        assert unbounded is not None and 0.8 < unbounded <= 1.0  # inf: the run's rest
+
+
+def test_the_run_names_what_it_was_doing() -> None:
+    """When the run's own limit passes, the message names and locates the innermost activity."""
+    from modelgen.errors import Location
+
+    with pytest.raises(limits.TimeLimitExceeded) as caught:  # noqa: SIM117 - the order matters
+        with limits.time_limit(0.2, limits._RUN), limits.activity("answer", Location("--ode")):
+            spin(5)
+    assert caught.value.render() == "--ode:1:1: error: answer is too large to decide within 0.2 s"
+
+
+def test_no_module_touches_the_alarm_but_limits() -> None:
+    """One timer for the run: nothing else may set SIGALRM or ITIMER_REAL (and reset it)."""
+    offenders = [
+        os.fspath(path.relative_to(ROOT))
+        for path in (ROOT / "modelgen").rglob("*.py")
+        if path.name != "limits.py"
+        and any(word in path.read_text() for word in ("signal.alarm", "setitimer", "SIGALRM"))
+    ]
+    assert offenders == []

@@ -12,13 +12,16 @@ from typing import TypeVar
 import sympy
 
 from modelgen.analysis.model import Model
+from modelgen.check.amend import STATE_SPACE, TIMED, fixed_states, reread, time_use
 from modelgen.check.compare.equations import compare_odes
 from modelgen.check.compare.limits import DEFAULT_TIME_LIMIT, Deadline, deadline
-from modelgen.check.compare.reference import reference
-from modelgen.check.compare.similarity import Realisation, Similarity, compare
+from modelgen.check.compare.readings import reading
+from modelgen.check.compare.reference import Reference, reference
+from modelgen.check.compare.similarity import Realisation, Similarity, compare, simple
 from modelgen.check.kinds.classification import check_classification, check_conditions, check_order
 from modelgen.check.kinds.matrices import Grid, check_matrices, expected_matrices
 from modelgen.check.kinds.mistakes import Prepared, matching, prepare
+from modelgen.check.kinds.operating_point import check_linear_matrices
 from modelgen.check.kinds.outputs import check_outputs
 from modelgen.check.kinds.state_equations import Checked, check_states, linear_parts
 from modelgen.check.per_item import check_errors, each_answer
@@ -37,17 +40,27 @@ from modelgen.errors import Location, ModelgenError
 
 T = TypeVar("T")
 __all__ = ["Checker", "check_errors"]
-_STATE_SPACE = ("state", "output", *MATRICES)
+_STATE_SPACE = STATE_SPACE
 
 
 class Checker:
     """Checks submissions against one model (built once; reused across a batch)."""
 
-    def __init__(self, model: Model, time_limit: float | None = DEFAULT_TIME_LIMIT) -> None:
-        self.ref = reference(model)
+    def __init__(
+        self,
+        model: Model,
+        time_limit: float | None = DEFAULT_TIME_LIMIT,
+        ref: Reference | None = None,
+    ) -> None:
+        self.ref = reference(model) if ref is None else ref
         self.time_limit = time_limit
         self.convention = convention(self.ref)
         self.mistakes: list[Prepared] = []
+        # Definitions and values (9.81 for g): the answers read once more, only when wrong.
+        self.reading = reading(self.ref) if ref is None else None
+        self._other: Checker | None = None
+        if ref is not None:
+            return
         if model.spec.mistakes:
             with deadline(
                 time_limit and time_limit * len(model.spec.mistakes),
@@ -58,7 +71,7 @@ class Checker:
     def timed(self, answers: list[Answer], action: Callable[[], T]) -> T:
         limit = None if self.time_limit is None else self.time_limit * max(1, len(answers))
         try:
-            with deadline(limit):
+            with deadline(limit, "answer", answers[0].loc if answers else None):
                 return action()
         except Deadline as error:
             where = answers[0].loc if answers else None
@@ -72,6 +85,30 @@ class Checker:
         return each_answer(self._check, submission)
 
     def _check(self, submission: Submission) -> tuple[Result, ...]:
+        definitions = submission.definitions
+        fixed = self.ref.model.spec.check_states == "fixed"
+        if definitions is not None and definitions.text.strip().lower() == "fixed":
+            # --states fixed: the homework's states are the spec's; no answer to grade.
+            fixed = True
+            kept = tuple(a for a in submission.answers if a is not definitions)
+            submission = replace(submission, answers=kept)
+        results = self.grade(submission, fixed)
+        if self.reading is not None and any(
+            r.verdict == WRONG and r.kind in TIMED for r in results
+        ):
+            if self._other is None:
+                self._other = Checker(self.ref.model, self.time_limit, self.reading.ref)
+            try:
+                others = self._other.grade(submission, fixed)
+            except ModelgenError:
+                others = ()
+            if others:
+                results = tuple(reread(self.ref, self.reading, submission, list(results), others))
+        return results
+
+    def grade(self, submission: Submission, fixed: bool = False) -> tuple[Result, ...]:
+        """Every answer of the submission graded together (``fixed``: only the spec's states
+        are right, as the homework fixed them); an error stops the whole."""
         ref = self.ref
         results: list[Result] = []
         definitions = submission.definitions
@@ -95,7 +132,17 @@ class Checker:
         checked_outputs = self.timed(outputs, lambda: check_outputs(chosen, outputs))
         results += checked_outputs.results
         matrices = [a for a in submission.answers if a.kind in MATRICES]
-        matrix_results, grids = self.timed(matrices, lambda: check_matrices(chosen, matrices))
+        at = submission.of("at")
+        if at or submission.of("K"):
+            # A linearization (--at) or the constant forcing K: no other states are sought.
+            linear = matrices + submission.of("K")
+            matrix_results, _ = self.timed(
+                linear or at,
+                lambda: check_linear_matrices(chosen, at[0] if at else None, linear),
+            )
+            grids: dict[str, Grid] = {}
+        else:
+            matrix_results, grids = self.timed(matrices, lambda: check_matrices(chosen, matrices))
         results += matrix_results
         meanings = {
             s.name: s.definition.name
@@ -111,13 +158,17 @@ class Checker:
             if single is not None:
                 results.append(self.timed([answer], partial(single, answer)))
         state_answers = [a for a in submission.answers if a.kind in _STATE_SPACE]
-        results = self.timed(
-            state_answers,
-            lambda: self.other_states(chosen, results, checked_states, checked_outputs, grids),
-        )
+        if fixed:
+            results = fixed_states(ref, chosen, results)
+        else:
+            results = self.timed(
+                state_answers,
+                lambda: self.other_states(chosen, results, checked_states, checked_outputs, grids),
+            )
         results = self.timed(
             list(submission.answers), lambda: self.anticipated(chosen, submission, results)
         )
+        results = self.timed(list(submission.answers), lambda: time_use(ref, submission, results))
         return tuple(results)
 
     def other_states(
@@ -156,7 +207,9 @@ class Checker:
         if not chosen.renamed:
             # The spec's state names mean the spec's states (x1 = q, x2 = q', Lecture 2 Eq. 12):
             # the answer stays wrong in them; what it would be right for is a hint only.
-            return results if found.holds is None else _hinted(results, failing, student, found)
+            if found.holds is None or not simple(found.T):
+                return results
+            return _hinted(results, failing, student, found)
         if found.holds is None:
             message = (
                 "undecided: it may be right for a different choice of states, but the "

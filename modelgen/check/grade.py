@@ -18,6 +18,7 @@ from modelgen.errors import ModelgenError, SpecError
 
 Progress = pool.Progress
 MEMORY_LIMIT_MB = pool.DEFAULT_MEMORY_MB
+NOT_GRADED = pool.RUN_OVER  # a file the batch did not reach before the run's limit
 
 
 @dataclass(frozen=True)
@@ -76,7 +77,7 @@ def grade_folder(
     """Grade every answers file of ``directory``; ``hard_limit`` (seconds per file, default
     ten answers' time limits plus 10 s) is when a worker is killed and replaced."""
     started = time.perf_counter()
-    listing = list_folder(directory)
+    listing = list_folder(directory, hint=" (grade one answers file with --answers FILE)")
     paths = [entry.path for entry in listing.entries]
     limit = checker.time_limit or 0.0
     hard = hard_limit if hard_limit is not None else (10 * limit + 10 if limit else None)

@@ -13,6 +13,7 @@ from dataclasses import replace
 from modelgen.check.read.answers import KINDS, Answer, Submission, Unreadable, unreadable
 from modelgen.check.verdict import INVALID, Fault, Grade, Result
 from modelgen.errors import ErrorList, Location, ModelgenError
+from modelgen.limits import LimitExceeded
 
 Check = Callable[[Submission], tuple[Result, ...]]
 
@@ -33,6 +34,8 @@ def each_answer(check: Check, submission: Submission) -> Grade:
         try:
             results = check(remaining)
             break
+        except LimitExceeded:
+            raise  # the run's own limit (an answer's own is a located ModelgenError): it ends
         except ModelgenError as error:
             culprit = _culprit(check, remaining, error)
             if culprit is None:

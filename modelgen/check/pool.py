@@ -20,12 +20,14 @@ from collections.abc import Callable
 from multiprocessing.connection import Connection, wait
 from typing import Any, Generic, TypeVar
 
-from modelgen.limits import LimitExceeded
+from modelgen.limits import LimitExceeded, remaining
 
 Task = TypeVar("Task")
 Done = TypeVar("Done")
 Progress = Callable[[int, int], None]
 DEFAULT_MEMORY_MB = 1500.0  # address space a worker may add to what it inherits
+RUN_OVER = "not graded: the run's time limit (MODELGEN_TIME_LIMIT) ran out first"
+_MARGIN = 0.5  # seconds before the run's deadline at which the batch stops, to report
 # The work of the running batch, set in the parent before forking (the workers inherit it).
 _WORK: dict[str, Callable[[Any], Any]] = {}
 
@@ -35,6 +37,12 @@ def usable_cores() -> int:
         return max(1, len(os.sched_getaffinity(0)))
     except (AttributeError, OSError):
         return max(1, os.cpu_count() or 1)
+
+
+def run_over() -> bool:
+    """Whether the run's time limit is (nearly) over: the batch stops and reports what it did."""
+    left = remaining()
+    return left is not None and left <= _MARGIN
 
 
 def worker_count(jobs: int, tasks: int) -> int:
@@ -82,6 +90,9 @@ def _serial(
     results: list[Done] = []
     try:
         for task in tasks:
+            if run_over():
+                results += [failed(t, RUN_OVER) for t in tasks[len(results) :]]
+                return Stopped(results, RUN_OVER)
             results.append(work(task))
             if progress:
                 progress(len(results), len(tasks))
@@ -114,7 +125,11 @@ def _limit_memory(memory_mb: float | None) -> None:
         with open("/proc/self/statm") as handle:
             pages = int(handle.read().split()[0])
         cap = pages * os.sysconf("SC_PAGE_SIZE") + int(memory_mb * 1024**2)
-        resource.setrlimit(resource.RLIMIT_AS, (cap, cap))
+        soft, hard = resource.getrlimit(resource.RLIMIT_AS)
+        # Never above the run's own cap (MODELGEN_MEMORY_LIMIT_MB, inherited): it only lowers.
+        if soft != resource.RLIM_INFINITY:
+            cap = min(cap, soft)
+        resource.setrlimit(resource.RLIMIT_AS, (cap, hard))
     except (OSError, ValueError, ImportError, AttributeError):
         pass  # no /proc or no rlimit: the time limits still bound the work
 
@@ -166,12 +181,17 @@ def _parallel(
     try:
         workers = [_Worker(context, memory_mb) for _ in range(jobs)]
         while pending or any(w.task is not None for w in workers):
+            if run_over():
+                reason = RUN_OVER
+                break
             for worker in workers:
                 if worker.task is None and pending:
                     index = pending.popleft()
                     worker.give(index, tasks[index])
             busy = {w.connection: w for w in workers if w.task is not None}
-            for connection in wait(list(busy), timeout=0.5):
+            left = remaining()
+            pause = 0.5 if left is None else max(0.01, min(0.5, left - _MARGIN))
+            for connection in wait(list(busy), timeout=pause):
                 worker = busy[connection]  # type: ignore[index]
                 given = worker.task
                 assert given is not None

@@ -20,20 +20,27 @@ from modelgen.check.verdict import (
     Grade,
     Result,
 )
+from modelgen.errors import printable
 from modelgen.jsontext import dumps
 
 _CELL = {CORRECT: "ok", DIFFERENT_STATES: "ok*", WRONG: "wrong", UNDECIDED: "?", INVALID: "invalid"}
 
 
 def result_lines(result: Result) -> list[str]:
-    head = f"{result.label}: {result.answer}" if result.answer else f"{result.label}:"
+    """An answer and its verdict; the student's text with its control characters escaped."""
+    answer = printable(result.answer)
+    head = f"{result.label}: {answer}" if answer else f"{result.label}:"
     if result.verdict == INVALID:
-        excerpt = [f"  {line}" for line in result.excerpt.splitlines()]
-        return [head, f"  invalid: {result.message}", *excerpt]
+        excerpt = [f"  {printable(line)}" for line in result.excerpt.splitlines()]
+        return [head, f"  invalid: {printable(result.message)}", *excerpt]
     if result.faults:
         word = VERDICT_WORDS[result.verdict]
-        return [head, f"  {word}:", *(f"    - {fault.message}" for fault in result.faults)]
-    return [head, f"  {result.message}"]
+        return [
+            head,
+            f"  {word}:",
+            *(f"    - {printable(fault.message)}" for fault in result.faults),
+        ]
+    return [head, f"  {printable(result.message)}"]
 
 
 def grade_text(grade: Grade) -> str:
@@ -41,7 +48,7 @@ def grade_text(grade: Grade) -> str:
     for result in grade.results:
         lines.extend(result_lines(result))
     if grade.error:
-        lines.append(f"error: {grade.error}")
+        lines.append(f"error: {printable(grade.error)}")
     lines.append(
         f"score: {grade.passed}/{grade.total} answer{'s' if grade.total != 1 else ''} right"
     )
@@ -92,8 +99,8 @@ def table(grades: Sequence[Grade]) -> tuple[tuple[str, ...], list[tuple[str, ...
         score = f"{grade.passed}/{grade.total}" if not grade.error else "error"
         rows.append(
             (
-                os.path.basename(grade.source),
-                grade.student,
+                printable(os.path.basename(grade.source)),
+                printable(grade.student),
                 *(verdicts.get(label, "-") for label in labels),
                 score,
             )
@@ -130,10 +137,12 @@ def errors_text(grades: Sequence[Grade]) -> str:
     """The files that could not be read, and the answers that could not be, one a line."""
     lines = []
     for grade in grades:
-        name = os.path.basename(grade.source)
+        name = printable(os.path.basename(grade.source))
         if grade.error:
-            lines.append(f"{name}: {grade.error}\n")
-        lines += [f"{name}: {r.message}\n" for r in grade.results if r.verdict == INVALID]
+            lines.append(f"{name}: {printable(grade.error)}\n")
+        lines += [
+            f"{name}: {printable(r.message)}\n" for r in grade.results if r.verdict == INVALID
+        ]
     return "".join(lines)
 
 

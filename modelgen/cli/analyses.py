@@ -21,6 +21,7 @@ from modelgen.cli.app import (
     app,
     emit,
     guarded,
+    say,
     show_sections,
 )
 from modelgen.errors import Location, ModelgenError
@@ -61,10 +62,10 @@ def spec_values(model: Model, settings: Sequence[str]) -> dict[sympy.Basic, symp
     }
 
 
-def _json(data: object, output: str | None) -> None:
+def _json(data: object, output: str | None, flag: str = "--output") -> None:
     from modelgen.render.json_output import dumps
 
-    emit(dumps(data), output)
+    emit(dumps(data), output, flag)
 
 
 @app.command()
@@ -133,9 +134,10 @@ def linearize(
 
         model = _model(spec, settings)
         if equilibrium or equilibria:
-            found = lin.equilibria(model, equilibrium or [], "--equilibrium")
+            search = lin.equilibria_search(model, equilibrium or [], "--equilibrium")
+            found = search.found
             given = ", ".join(equilibrium or []) or "every input 0"
-            periodic = any(e.has(f) for e in model.state_space.f for f in _trig())
+            periodic = lin.periodic(model)
             if fmt is Format.json:
                 from modelgen.expr.printer import to_text
 
@@ -152,10 +154,11 @@ def linearize(
                     ],
                     output,
                 )
+                if search.note:
+                    say(f"note: {search.note}")
             else:
-                show_sections(
-                    beyond.equilibria_sections(model, found, given, periodic), plain, output
-                )
+                sections = beyond.equilibria_sections(model, found, given, periodic, search.note)
+                show_sections(sections, plain, output)
             return EXIT_OK
         linear = lin.linearize(model, at or [], "--at")
         if fmt is Format.json:
@@ -165,12 +168,6 @@ def linearize(
         return EXIT_OK
 
     guarded(action)
-
-
-def _trig() -> tuple[object, ...]:
-    import sympy
-
-    return (sympy.sin, sympy.cos, sympy.tan)
 
 
 @app.command()
@@ -227,9 +224,9 @@ def tf(
                 f"{flag}: unknown name '{error.name}'{error.hint}", Location(flag)
             ) from None
         if fmt is Format.json:
-            _json(beyond.transfer_json(model, found), output)
+            _json(beyond.transfer_json(model, found), output, "--file")
         else:
-            show_sections(beyond.transfer_sections(model, found), plain, output)
+            show_sections(beyond.transfer_sections(model, found), plain, output, "--file")
         return EXIT_OK
 
     guarded(action)
@@ -331,6 +328,7 @@ def simulate(
     def action() -> int:
         from modelgen.analysis.simulate.response import require_sim
         from modelgen.cli.flags import simulate_flags
+        from modelgen.files import check_writable
         from modelgen.render.plot import plot_format, plot_response
 
         if plot and not plot_format(plot):
@@ -338,14 +336,26 @@ def simulate(
             raise ModelgenError(
                 f"--plot writes .png or .svg files, not '{name}'", Location("--plot")
             )
+        for path, flag in ((csv, "--csv"), (plot, "--plot")):
+            if path:
+                check_writable(path, flag, [spec])
+        from modelgen.analysis.simulate.guard import SimulationStopped
+        from modelgen.analysis.simulate.response import Simulation
+
         require_sim()
         model = _model(spec, settings)
+        stopped = None
         with _progress() as report:
-            result = simulate_flags(
-                model, params or [], inputs or [], initial or [], t_end, samples, method, report
-            )
+            try:
+                result = simulate_flags(
+                    model, params or [], inputs or [], initial or [], t_end, samples, method, report
+                )
+            except SimulationStopped as error:
+                # The samples up to where the run left the model's domain, then why (exit 1).
+                stopped = error
+                result = Simulation(error.columns, error.rows)
         if csv or not plot:
-            emit(result.csv(), csv)
+            emit(result.csv(), csv, "--csv")
         if plot:
             form = model.state_space
             curves = result.columns[1 + len(form.states) :] or result.columns[1:]
@@ -356,6 +366,9 @@ def simulate(
             plot_response(result.columns, result.rows, plot, curves, title, units)
         for note in result.notes:
             sys.stderr.write(f"note: {note}\n")
+        if stopped is not None:
+            say(stopped.render())
+            return EXIT_WRONG
         return EXIT_OK
 
     guarded(action)
@@ -366,7 +379,7 @@ class _progress:
 
     def __enter__(self):  # type: ignore[no-untyped-def]
         self.bar = None
-        if sys.stderr.isatty():
+        if sys.stderr is not None and sys.stderr.isatty():
             from rich.progress import Progress
 
             self.bar = Progress(transient=True)

@@ -35,7 +35,11 @@ def validate(spec: SpecArgument) -> None:
         from modelgen.spec.load import load_spec
 
         loaded = load_spec(spec)
-        model_of(loaded)  # the physics must hold together too (loops, orders, outputs)
+        model = model_of(loaded)  # the physics must hold together too (loops, orders, outputs)
+        if loaded.mistakes:  # and every anticipated mistake must be an answer check can read
+            from modelgen.check.checker import Checker
+
+            Checker(model)
         emit(
             f"{spec}: ok ({loaded.name}: {len(loaded.coordinates)} coordinate(s), "
             f"{len(loaded.elements) or len(loaded.equations)} "
@@ -188,25 +192,33 @@ def new(
         import re
 
         from modelgen.cli.specs import resolve
+        from modelgen.files import shown
 
-        if not re.fullmatch(r"[A-Za-z][A-Za-z0-9_]*", name):
-            fail(f"error: '{name}' is not a valid model name: use letters, digits and '_'")
+        if not re.fullmatch(r"[A-Za-z][A-Za-z0-9_]{0,99}", name):
+            fail(
+                f"NAME:1:1: error: '{shown(name, 40)}' is not a valid model name: use up to 100 "
+                "ASCII letters, digits and '_', starting with a letter"
+            )
         try:
             source_path = resolve(from_model)
         except LookupError as error:
             fail(str(error))
         target = output or f"{name}.yaml"
-        if os.path.exists(target):
-            fail(f"error: {target} exists; choose another name or remove it first")
+        flag = "--output" if output else "NAME"
+        if os.path.lexists(target):
+            fail(
+                f"{flag}:1:1: error: {shown(target)} exists; choose another name or remove it first"
+            )
         from modelgen.spec.yamltree import read_tree
 
         read_tree(source_path)  # a missing or unreadable --from is reported as a spec is
         with open(source_path, encoding="utf-8") as source:
             text = source.read()
         text = re.sub(r"(?m)^name:.*$", f"name: {name}", text, count=1)
-        emit(text, target)
+        emit(text, target, flag)
         emit(
-            f"wrote {target} (from {from_model}); edit it, then run 'modelgen derive {target}'\n",
+            f"wrote {shown(target)} (from {from_model}); edit it, then run "
+            f"'modelgen derive {shown(target)}'\n",
             None,
         )
         return EXIT_OK

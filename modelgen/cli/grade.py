@@ -23,6 +23,7 @@ from modelgen.cli.app import (
     emit,
     fail,
     guarded,
+    say,
 )
 
 _FORMATS = "text, canvas, moodle, json, gradescope, prairielearn, markdown, latex, feedback"
@@ -120,12 +121,12 @@ def grade(
         else:
             emit(renderer.whole(grades), None)  # type: ignore[misc]
         if grades.stopped == "interrupted":
-            sys.stderr.write("interrupted: the reports hold what was graded before\n")
+            say("interrupted: the reports hold what was graded before")
             return 130
         if grades.stopped:
-            sys.stderr.write(f"{grades.stopped}: the reports hold what was graded before\n")
+            say(f"{grades.stopped}: the reports hold what was graded before")
         if not grades.students:
-            sys.stderr.write(f"error: {submissions}: no submissions (*.yaml files or folders)\n")
+            say(f"error: {submissions}: no submissions (*.yaml files or folders)")
             return EXIT_BAD_INPUT
         return EXIT_OK if grades.all_right else EXIT_WRONG
 
@@ -193,14 +194,15 @@ def _grade(
 
 
 def _write(renderer: Any, path: str, grades: Any, one: bool, render_each: Any) -> None:
-    from modelgen.api import write_atomic
+    from modelgen.files import write_output
 
+    flag = "--report"
     if not renderer.per_student:
-        write_atomic(path, renderer.whole(grades))
+        write_output(path, renderer.whole(grades), flag)
         return
     files = render_each(renderer, grades)
     if one and len(files) == 1 and not os.path.isdir(path):
-        write_atomic(path, next(iter(files.values())))
+        write_output(path, next(iter(files.values())), flag)
         return
     if os.path.exists(path) and not os.path.isdir(path):
         fail(
@@ -208,4 +210,4 @@ def _write(renderer: Any, path: str, grades: Any, one: bool, render_each: Any) -
         )
     os.makedirs(path, exist_ok=True)
     for name, text in files.items():
-        write_atomic(os.path.join(path, name), text)
+        write_output(os.path.join(path, name), text, flag)

@@ -32,6 +32,32 @@ MAX_EXPONENT = 100
 MAX_RESULT_DIGITS = MAX_DIGITS
 
 
+def exponent_problem(value: sympy.Expr) -> str | None:
+    """Why ``value`` prints past the parser's exponent bound, if it does: sympy merges powers
+    ((x^-64)^-6 is x^384, x^60*x^60 is x^120), so a result is checked, not only its parts."""
+    for piece in (value, *(value.args if value.is_Mul else ())):
+        if piece.is_Pow and piece.exp.is_Number and abs(piece.exp) > MAX_EXPONENT:
+            return f"the powers here combine to exponent {piece.exp} (the limit is {MAX_EXPONENT})"
+    return None
+
+
+def power_problem(base: sympy.Expr, exponent: sympy.Expr) -> str | None:
+    """Why base^exponent (a number exponent) is beyond what the parser builds, if it is: an
+    exponent past MAX_EXPONENT, 0 to a negative power, a number with too many digits. Values
+    put in from outside the text (--set, -p) pass the same bounds."""
+    if abs(exponent) > MAX_EXPONENT:
+        return f"exponent {exponent} is too large (the limit is {MAX_EXPONENT})"
+    if base == 0 and exponent.is_negative:
+        return "division by zero (0 to a negative power)"
+    if base.is_Number and base != 0:
+        size = max(abs(base.p), base.q) if base.is_Rational else abs(float(base))
+        digits = float(abs(exponent)) * abs(math.log10(size))
+        if digits > (MAX_RESULT_DIGITS if base.is_Rational else 300):
+            shown = f"({base})" if base.is_negative or not base.is_Integer else base
+            return f"{shown}^{exponent} has too many digits"
+    return None
+
+
 class Builder:
     def __init__(self, source: str, namespace: Namespace) -> None:
         self.source = source
@@ -63,6 +89,9 @@ class Builder:
         problem = number_problem(value)
         if problem:
             raise self.error(f"{self.source[node.start : node.end]} {problem}", node)
+        merged = exponent_problem(value)
+        if merged:
+            raise self.error(merged, node)
         return value
 
     def number(self, node: Num) -> sympy.Expr:
@@ -74,6 +103,9 @@ class Builder:
     def name(self, node: Name) -> sympy.Expr:
         entry = self.namespace.get(node.name)
         if entry is None:
+            spelled = self.spelling(node)
+            if spelled is not None:
+                return self.name(spelled)
             if node.name in CONSTANTS and not node.primes:
                 return CONSTANTS[node.name]
             if node.name == "t" and not node.primes:
@@ -102,6 +134,30 @@ class Builder:
             return entry.derivative(node.primes)
         return entry.value
 
+    def spelling(self, node: Name) -> Name | None:
+        """Other spellings of a declared name: x_2 for x2, x1dot for x1', qddot for q''."""
+        name = node.name
+        for suffix, primes in (("ddot", 2), ("dot", 1)):
+            base = name[: -len(suffix)].rstrip("_")
+            if name.endswith(suffix) and base and self.namespace.get(base) is not None:
+                return Name(node.start, node.end, base, node.primes + primes)
+        joined = name.replace("_", "")
+        if "_" in name and joined and self.namespace.get(joined) is not None:
+            return Name(node.start, node.end, joined, node.primes)
+        return None
+
+    def derivative_quotient(self, node: Binary) -> sympy.Expr | None:
+        """dx/dt, d2x/dt2 (Leibniz's notation written in plain text) for x', x''."""
+        left, right = node.left, node.right
+        if not (isinstance(left, Name) and isinstance(right, Name)) or left.primes:
+            return None
+        for order, top, bottom in ((2, "d2", "dt2"), (1, "d", "dt")):
+            base = left.name[len(top) :]
+            known = self.namespace.get(base) is not None or self.spelling(Name(0, 0, base))
+            if left.name.startswith(top) and right.name == bottom and base and known:
+                return self.name(Name(node.start, node.end, base, order))
+        return None
+
     def unknown(self, name: str, node: Node) -> ExprError:
         known = self.namespace.names()
         # Students write kq for k*q: say so when the name splits into declared names.
@@ -112,6 +168,17 @@ class Builder:
         return self.error(f"unknown name '{name}'{hint}", node)
 
     def binary(self, node: Binary) -> sympy.Expr:
+        if node.op == "/" and isinstance(node.right, Name):
+            rate = self.derivative_quotient(node)
+            if rate is not None:
+                return rate
+            left = node.left
+            if isinstance(left, Binary) and left.op == "*" and isinstance(left.right, Name):
+                # m d2q/dt2 reads as (m d2q)/dt2: the quotient is the last factor's.
+                inner = Binary(left.right.start, node.end, "/", left.right, node.right)
+                rate = self.derivative_quotient(inner)
+                if rate is not None:
+                    return self.build(left.left) * rate
         left = self.build(node.left)
         right = self.build(node.right)
         if node.op == "+":
@@ -128,18 +195,9 @@ class Builder:
 
     def power(self, base: sympy.Expr, exponent: sympy.Expr, node: Binary) -> sympy.Expr:
         if exponent.is_Number:
-            if abs(exponent) > MAX_EXPONENT:
-                raise self.error(
-                    f"exponent {exponent} is too large (the limit is {MAX_EXPONENT})", node.right
-                )
-            if base == 0 and exponent.is_negative:
-                raise self.error("division by zero (0 to a negative power)", node)
-            if base.is_Number and base != 0:
-                size = max(abs(base.p), base.q) if base.is_Rational else abs(float(base))
-                digits = float(abs(exponent)) * abs(math.log10(size))
-                if digits > (MAX_RESULT_DIGITS if base.is_Rational else 300):
-                    shown = f"({base})" if base.is_negative or not base.is_Integer else base
-                    raise self.error(f"{shown}^{exponent} has too many digits", node)
+            problem = power_problem(base, exponent)
+            if problem is not None:
+                raise self.error(problem, node.right if problem.startswith("exponent") else node)
         elif exponent.has(sympy.Symbol) or exponent.has(sympy.Function):
             pass
         else:

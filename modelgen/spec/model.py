@@ -137,6 +137,9 @@ class Spec:
     method: str = ""  # circuits: "loop" or "node"
     variables: str = ""  # circuits: "charge" (default), "element" or "node"
     mistakes: tuple[Mistake, ...] = ()
+    # How check grades: "fixed" states (only the spec's), "symbols" (no numbers for parameters).
+    check_states: str = "free"
+    check_numbers: str = "values"
     bodies: tuple[Body, ...] = ()  # a planar spec: its bodies move in the plane
     gravity: Gravity | None = None
     namespace: Namespace = field(default_factory=Namespace, compare=False)

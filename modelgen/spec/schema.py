@@ -9,6 +9,7 @@ from modelgen.elements.base import FieldSpec
 from modelgen.spec.fields import (
     BODY_FIELDS,
     BOUNDARY_FIELDS,
+    CHECK_FIELDS,
     ENTRY_FIELDS,
     GRAVITY_FIELDS,
     OUTPUT_FIELDS,
@@ -137,6 +138,8 @@ def spec_schema() -> dict[str, Any]:
             schema["description"] = key.description
         elif key.kind == "boundary":
             schema = {**_object(BOUNDARY_FIELDS), "description": key.description}
+        elif key.kind == "check":
+            schema = {**_object(CHECK_FIELDS), "description": key.description}
         elif key.kind == "bodies":
             schema = {
                 "type": "object",

@@ -6,6 +6,8 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass
 
+from modelgen.check.read.linearized import linearized_texts, point_text
+from modelgen.check.read.wrapping import unwrap
 from modelgen.errors import Location, ModelgenError, SpecError, did_you_mean
 from modelgen.expr.latex import looks_like_latex
 from modelgen.spec.yamltree import YNode, read_tree
@@ -17,17 +19,23 @@ MATRICES = ("A", "B", "C", "D", "E", "F")
 # The kinds of answer, in the order a report lists them.
 KINDS = (
     "states",
+    "at",  # the operating point the matrices are a linearization at
     "ode",
     "state",
     "output",
     *MATRICES,
+    "K",  # the constant forcing term of x' = A x + B u + K
     "classification",
     "order",
     "initial_conditions",
 )
 LISTS = ("ode", "state", "output")  # kinds that may be given several times
-FILE_KEYS = ("student", "latex", *KINDS)
-_TITLES = {"states": "state definitions", "initial_conditions": "initial conditions"}
+FILE_KEYS = ("student", "latex", "linearized", *KINDS)
+_TITLES = {
+    "states": "state definitions",
+    "initial_conditions": "initial conditions",
+    "at": "operating point",
+}
 
 
 @dataclass(frozen=True)
@@ -104,10 +112,18 @@ def _answers(
     kind: str, items: list[tuple[str, Location]], latex: bool
 ) -> tuple[list[Answer], list[Answer]]:
     kept, repeated = _distinct(kind, items)
-    answers = [
-        Answer(kind, text, _label(kind, index, len(kept)), loc, latex or looks_like_latex(text))
-        for index, (text, loc) in enumerate(kept)
-    ]
+    answers = []
+    for index, (text, loc) in enumerate(kept):
+        bare = unwrap(text)
+        answers.append(
+            Answer(
+                kind,
+                bare.text,
+                _label(kind, index, len(kept)),
+                bare.at(text, loc),
+                latex or bare.latex or looks_like_latex(bare.text),
+            )
+        )
     copies = [
         Answer(kind, text, f"{_TITLES.get(kind, kind)} (repeated)", loc, latex)
         for text, loc in repeated
@@ -125,6 +141,12 @@ def from_options(options: dict[str, Sequence[str] | str | None], latex: bool = F
             continue
         texts = [given] if isinstance(given, str) else list(given)
         option = "--" + kind.replace("_", "-")
+        if len(texts) > MAX_ANSWERS:
+            # The same bound as an answers file's: thousands would only stall the check.
+            raise ModelgenError(
+                f"{len(texts)} answers given to {option}; the limit is {MAX_ANSWERS}",
+                Location(option),
+            )
         items = [(text, Location(option, index + 1, 1)) for index, text in enumerate(texts)]
         kept, copies = _answers(kind, items, latex)
         answers += kept
@@ -144,7 +166,7 @@ def read_answers(path: str, latex: bool = False) -> Submission:
 
 def _answers_tree(path: str) -> YNode:
     try:
-        return read_tree(path, ANSWERS_LIMITS)
+        return read_tree(path, ANSWERS_LIMITS, "answers")
     except SpecError as error:
         raise as_answers_error(error) from None
 
@@ -211,6 +233,15 @@ def answers_of(
         kept, copies = _answers(kind, items, force)
         answers += kept
         duplicates += copies
+    if "linearized" in fields:
+        node = fields["linearized"]
+        errors = []
+        found = _linearized(node, {a.kind for a in answers}, force, errors)
+        if errors:
+            first = sorted(errors, key=lambda e: _place(e.location))[0]
+            bad.append(unreadable(first, "linearized", "linearized", node.raw))
+        else:
+            answers += found
     texts = [
         Answer("text", _free_text(fields[key]), key, fields[key].text_start)
         for key in free_text
@@ -249,6 +280,35 @@ def _free_text(node: YNode) -> str:
 MAX_ANSWERS = 100
 
 
+def _linearized(
+    node: YNode, given: set[str], latex: bool, errors: list[ModelgenError]
+) -> list[Answer]:
+    """linearized: {at: ..., A: ..., K: ...}: the same answers as --at, --A ... --K."""
+    found = []
+    for kind, item in linearized_texts(node, errors):
+        if kind in given:
+            errors.append(
+                SpecError(f"'{kind}' is given twice: at the top and in 'linearized'", item.loc)
+            )
+            continue
+        if kind == "at":
+            texts = [(point_text(item, errors), item.loc)]
+        else:
+            texts = _texts(item, kind, errors)
+        for text, loc in texts:
+            bare = unwrap(text)
+            found.append(
+                Answer(
+                    kind,
+                    bare.text,
+                    _label(kind, 0, 1),
+                    bare.at(text, loc),
+                    latex or bare.latex or looks_like_latex(bare.text),
+                )
+            )
+    return found
+
+
 def _texts(node: YNode, kind: str, errors: list[ModelgenError]) -> list[tuple[str, Location]]:
     """The answer texts of one key, each with the location where its text starts."""
     value = node.value
@@ -260,7 +320,7 @@ def _texts(node: YNode, kind: str, errors: list[ModelgenError]) -> list[tuple[st
         return []
     if not isinstance(value, list):
         return [(node.raw, node.text_start)]
-    if kind in MATRICES:
+    if kind in (*MATRICES, "K"):
         return [(_matrix_text(node, errors), node.loc)]
     if kind in ("initial_conditions", "states", "classification"):
         return [(", ".join(_scalar(item, kind, errors) for item in value), node.loc)]

@@ -15,6 +15,7 @@ from dataclasses import dataclass
 
 from modelgen.check.read.answers import ANSWERS_LIMITS
 from modelgen.errors import Location, ModelgenError, SpecError
+from modelgen.files import note_input
 from modelgen.spec.yamltree import YNode, decode, load_tree
 
 MAX_BYTES, MAX_NODES = ANSWERS_LIMITS  # an answers or assignment file is a few KB
@@ -52,12 +53,15 @@ def _kind(mode: int) -> str:
     return "not a regular file"
 
 
-def list_folder(directory: str, root: str | None = None, folders: bool = False) -> Listing:
+def list_folder(
+    directory: str, root: str | None = None, folders: bool = False, hint: str = ""
+) -> Listing:
     """The answers files (*.yaml, *.yml) of ``directory``, sorted by name, and with
-    ``folders`` its sub-folders too; not recursive. ``root`` is the folder links must stay in."""
+    ``folders`` its sub-folders too; not recursive. ``root`` is the folder links must stay in;
+    ``hint`` follows "is not a folder" (what to give instead)."""
     if not os.path.isdir(directory):
         raise ModelgenError(
-            "no such folder" if not os.path.exists(directory) else "is not a folder",
+            "no such folder" if not os.path.exists(directory) else "is not a folder" + hint,
             Location(directory),
         )
     root = directory if root is None else root
@@ -94,6 +98,7 @@ def list_folder(directory: str, root: str | None = None, folders: bool = False) 
             notes.append(f"{path}: skipped: {_kind(info.st_mode)}, not an answers file")
             continue
         stem = name.rsplit(".", 1)[0]
+        note_input(path)  # no report may be written over it
         entries.append(Entry(path, stem, False))
     return Listing(tuple(entries), tuple(notes))
 
