@@ -35,3 +35,23 @@ def one(name: str, kind: str, text: str, **more: object) -> Result:
 
 def messages(result: Result) -> list[str]:
     return [fault.message for fault in result.faults]
+
+
+def invalid(graded: Grade) -> Grade:
+    """Raise the first unreadable answer's error as a ModelgenError (per-item grading reports it
+    as that item's INVALID result, with the other answers graded), so tests can read its
+    message and location as they did when it stopped the whole check."""
+    import re
+
+    from modelgen.errors import Location, ModelgenError
+
+    for result in graded.results:
+        if result.verdict == "invalid":
+            found = re.match(r"(.*?):(\d+):(\d+): error: (.*)", result.message)
+            if found:
+                where = Location(found[1], int(found[2]), int(found[3]))
+                raise ModelgenError(found[4], where)
+            raise ModelgenError(result.message.split("error: ", 1)[-1])
+    if graded.error:
+        raise ModelgenError(graded.error.split("error: ", 1)[-1])
+    return graded

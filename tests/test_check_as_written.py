@@ -8,7 +8,7 @@ import pytest
 
 from modelgen.check.read.wrapping import unwrap
 from modelgen.errors import ModelgenError
-from tests.check_helpers import grade, one
+from tests.check_helpers import grade, invalid, one
 
 MSD = "mass_spring_damper"
 LATEX = r"m\ddot{q} + b\dot{q} + kq = u + d"
@@ -33,7 +33,7 @@ def test_wrapping_is_taken_off(written: str) -> None:
 
 def test_error_caret_lands_in_the_students_text() -> None:
     with pytest.raises(ModelgenError) as raised:
-        grade(MSD, ode=["$m\\ddot{q} + b\\dot{q} + kq = u + $"])
+        invalid(grade(MSD, ode=["$m\\ddot{q} + b\\dot{q} + kq = u + $"]))
     assert str(raised.value.location) == "--ode:1:33"
 
 
@@ -75,7 +75,7 @@ def test_negation_is_a_claim() -> None:
 
 def test_error_an_ambiguous_negation() -> None:
     with pytest.raises(ModelgenError) as raised:
-        grade(MSD, classification="not LTI")
+        invalid(grade(MSD, classification="not LTI"))
     assert raised.value.message == (
         "'not LTI' is ambiguous: say which attribute does not hold, as in "
         "'nonlinear, time-invariant'"
@@ -84,7 +84,7 @@ def test_error_an_ambiguous_negation() -> None:
 
 def test_error_a_sentence_without_a_classification() -> None:
     with pytest.raises(ModelgenError) as raised:
-        grade(MSD, classification="the cat sat on the mat")
+        invalid(grade(MSD, classification="the cat sat on the mat"))
     assert raised.value.message == (
         "unknown classification term 'cat'; use words such as linear, nonlinear, "
         "time-invariant, time-varying, smooth, nonsmooth, LTI"
@@ -117,7 +117,7 @@ def test_derivatives_as_written(ode: str) -> None:
 
 def test_error_unreadable_names_the_models_variables() -> None:
     with pytest.raises(ModelgenError) as raised:
-        grade("rotational", ode=["J x'' = tau"])
+        invalid(grade("rotational", ode=["J x'' = tau"]))
     assert raised.value.message == (
         "unknown name 'x': the model's coordinate is θ; its parameters and inputs are J, b_θ, "
         "k_θ, τ (its states are x1, x2)"

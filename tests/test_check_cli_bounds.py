@@ -18,4 +18,6 @@ def test_error_too_many_command_line_answers(run) -> None:  # type: ignore[no-un
 
 
 def test_the_limit_itself_is_read() -> None:
-    assert len(from_options({"ode": [ODE] * MAX_ANSWERS}).answers) == MAX_ANSWERS
+    # The limit itself is read; the copies of one answer are graded once.
+    read = from_options({"ode": [ODE] * MAX_ANSWERS})
+    assert (len(read.answers), len(read.duplicates)) == (1, MAX_ANSWERS - 1)

@@ -9,7 +9,7 @@ import pytest
 
 from modelgen.check.read.answers import read_answers
 from modelgen.errors import ModelgenError
-from tests.check_helpers import checker, grade
+from tests.check_helpers import checker, grade, invalid
 
 AT_ZERO = "linearized at θ = 0, θ' = 0, u = 0"
 
@@ -41,18 +41,16 @@ def test_linearization_in_an_answers_file(tmp_path: Path) -> None:
 def test_error_linearization_needs_a_point(tmp_path: Path) -> None:
     answers = tmp_path / "answers.yaml"
     answers.write_text("linearized:\n  A: [[0, 1], [0, 0]]\n  Q: 1\n", encoding="utf-8")
-    with pytest.raises(ModelgenError) as raised:
-        read_answers(str(answers))
-    assert [str(e) for e in raised.value.errors] == [  # type: ignore[attr-defined]
+    # Graded per item: the unreadable 'linearized' is that item's error (its first).
+    read = read_answers(str(answers))
+    assert [u.error for u in read.unreadable] == [
         f"{answers}:2:3: error: 'linearized' needs 'at', the operating point",
-        f"{answers}:3:3: error: unknown key 'Q' in 'linearized'; its keys are at, A, B, C, D, "
-        "E, F, K",
     ]
 
 
 def test_error_unknown_name_in_the_point() -> None:
     with pytest.raises(ModelgenError) as raised:
-        grade("pendulum", at="thet=0", A="[[0, 1], [0, 0]]")
+        invalid(grade("pendulum", at="thet=0", A="[[0, 1], [0, 0]]"))
     assert raised.value.message == (
         "unknown name 'thet'; did you mean 'theta'?; --at takes one of theta, theta', u, x1, x2"
     )

@@ -7,7 +7,7 @@ import pytest
 
 from modelgen.errors import ModelgenError
 from modelgen.expr.syntax import parse
-from tests.check_helpers import grade
+from tests.check_helpers import grade, invalid
 
 MSD = "mass_spring_damper"
 
@@ -54,7 +54,7 @@ def test_an_ambiguous_sign_says_how_it_was_read() -> None:
 
 def test_error_rows_of_different_lengths() -> None:
     with pytest.raises(ModelgenError) as raised:
-        grade(MSD, A="[0 1; -k/m-b/m]")
+        invalid(grade(MSD, A="[0 1; -k/m-b/m]"))
     assert raised.value.message == "matrix rows have different lengths"
 
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 import pytest
 
 from modelgen.errors import ModelgenError
-from tests.check_helpers import grade, messages
+from tests.check_helpers import grade, invalid, messages
 
 MSD = "mass_spring_damper"
 X2 = "x2' = -k/m*x1 - b/m*x2 + u/m + d/m"
@@ -170,7 +170,7 @@ def test_invalid_definitions() -> None:
     }
     for text, problem in cases.items():
         with pytest.raises(ModelgenError) as raised:
-            grade(MSD, states=text, state=["x1' = x2"])
+            invalid(grade(MSD, states=text, state=["x1' = x2"]))
         assert raised.value.message == (
             f"{problem}; define 2 independent states, as x1 = q, x2 = q'"
         )

@@ -6,7 +6,7 @@ from __future__ import annotations
 import pytest
 
 from modelgen.errors import ModelgenError
-from tests.check_helpers import grade, one
+from tests.check_helpers import grade, invalid, one
 
 MSD = "mass_spring_damper"
 
@@ -14,7 +14,7 @@ MSD = "mass_spring_damper"
 @pytest.mark.parametrize("text", ["-2", "2²", "2.5", "0", "2 - 1"])
 def test_error_an_order_is_a_positive_whole_number(text: str) -> None:
     with pytest.raises(ModelgenError) as raised:
-        grade(MSD, order=text)
+        invalid(grade(MSD, order=text))
     assert raised.value.message == "an order is a positive whole number (2) or a word (second)"
 
 
@@ -25,7 +25,7 @@ def test_orders_as_written(text: str) -> None:
 
 def test_error_dependent_states_are_not_graded() -> None:
     with pytest.raises(ModelgenError) as raised:
-        grade(MSD, states="x1=q, x2=q", state=["x1' = x2"])
+        invalid(grade(MSD, states="x1=q, x2=q", state=["x1' = x2"]))
     assert raised.value.message == (
         "the states x1, x2 are not independent: they do not determine q, q'; define 2 "
         "independent states, as x1 = q, x2 = q'"
@@ -34,7 +34,7 @@ def test_error_dependent_states_are_not_graded() -> None:
 
 def test_error_the_time_is_no_state() -> None:
     with pytest.raises(ModelgenError) as raised:
-        grade(MSD, states="t=q, x2=q'", state=["t' = x2"])
+        invalid(grade(MSD, states="t=q, x2=q'", state=["t' = x2"]))
     assert raised.value.message == (
         "'t' is reserved (the time); choose another name for the state, as in x1 = q"
     )

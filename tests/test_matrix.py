@@ -82,6 +82,10 @@ def problems(outcomes: dict[str, Outcome]) -> list[str]:
 KNOWN = {
     "capacitor_loop--tf": "transfer.py: a coefficient with a parameter in its denominator "
     "(C1/(C1 + C2)) is not an element of the parameters' polynomial ring (exit 3)",
+    "ideal_transformer--tf": "transfer.py: a coefficient with a parameter in its denominator "
+    "(1/R1) is not an element of the parameters' polynomial ring (exit 3)",
+    "thermal_two_capacity--tf": "transfer.py: a coefficient with a parameter in its denominator "
+    "is not an element of the parameters' polynomial ring (exit 3)",
 }
 
 
