@@ -75,7 +75,8 @@ def test_completion_of_specs(tmp_path, monkeypatch) -> None:
     assert complete("pend") == ["pend.yml", "pendulum"]
     assert complete("mo") == ["models/"]
     assert complete("models/") == ["models/mine.yaml"]
-    assert complete("rc_") == ["rc_lowpass"]
+    assert complete("rc_l") == ["rc_ladder_node", "rc_lowpass"]
+    assert complete("rc_lo") == ["rc_lowpass"]
 
 
 def _complete(shell: str, words: str) -> str:

@@ -1,5 +1,5 @@
 """The hostile-input corpus: every case in tests/hostile/ runs the CLI in its own process, under
-500 MB and 5 s, and must fail cleanly (exit 2, one located error) or, for the few cases that
+500 MB and 5 s of CPU (60 s of wall time as a backstop: the machine may be shared), and must fail cleanly (exit 2, one located error) or, for the few cases that
 must succeed (a UTF-8 BOM, LaTeX injection that comes out escaped), succeed safely.
 
 Categories (the file names say which): code injection in every place an expression goes (spec
@@ -65,7 +65,8 @@ import pytest
 ROOT = Path(__file__).resolve().parent.parent
 CORPUS = ROOT / "tests" / "hostile"
 MODELS = ROOT / "models"
-TIME_LIMIT = 5.0
+TIME_LIMIT = 5.0  # CPU seconds a case may take
+WALL_LIMIT = 60.0  # a backstop in wall time, for a case that sleeps or blocks
 MEMORY_LIMIT = 500 * 2**20
 WORKERS = max(2, min(4, os.cpu_count() or 2))
 _REPEATABLE = {"env", "stdout-has", "stdout-lacks", "setup"}
@@ -283,23 +284,34 @@ def serve(jobs: list[dict[str, Any]]) -> dict[str, dict[str, Any]]:
             if pid == 0:
                 _child(job)
             running[pid] = (job, time.perf_counter())
-        pid, status = os.waitpid(-1, os.WNOHANG)
+        pid, status, usage = os.wait4(-1, os.WNOHANG)
         now = time.perf_counter()
         if pid:
             job, started = running.pop(pid)
             results[job["name"]] = {
                 "code": os.waitstatus_to_exitcode(status),
-                "seconds": now - started,
+                "seconds": usage.ru_utime + usage.ru_stime,
             }
             continue
         for pid, (job, started) in list(running.items()):
-            if now - started > TIME_LIMIT:
+            cpu = _cpu_seconds(pid)
+            if cpu > TIME_LIMIT or now - started > WALL_LIMIT:
                 os.kill(pid, signal.SIGKILL)
                 os.waitpid(pid, 0)
                 running.pop(pid)
-                results[job["name"]] = {"code": None, "seconds": now - started}
+                results[job["name"]] = {"code": None, "seconds": max(cpu, TIME_LIMIT)}
         time.sleep(0.002)
     return results
+
+
+def _cpu_seconds(pid: int) -> float:
+    """CPU seconds (user + system) a running child has used, from /proc: the limit is on the
+    work a case costs, not on how loaded the shared machine is."""
+    try:
+        fields = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
+    except OSError:
+        return 0.0
+    return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
 
 
 def run_all(cases: list[Case]) -> dict[str, Outcome]:

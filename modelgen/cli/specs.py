@@ -37,7 +37,9 @@ def unknown_spec(value: str) -> str:
     files = [value + suffix for suffix in SPEC_SUFFIXES if os.path.isfile(value + suffix)]
     hint = f"; did you mean the file '{files[0]}'?" if files else did_you_mean(value, names)
     listing = f" (bundled: {', '.join(names)})" if names else ""
-    return f"{value}: error: no such file, nor a bundled model{hint}{listing}"
+    from modelgen.files import shown
+
+    return f"{shown(value, 40)}: error: no such file, nor a bundled model{hint}{listing}"
 
 
 def complete(incomplete: str) -> list[str]:

@@ -44,19 +44,23 @@ def undotted(text: str) -> str:
     return _DOTTED_NAME.sub(primed, text)
 
 
+# Only blanks are taken off: any other control character stays, for the parser to refuse.
+_BLANKS = " \t\r\n"
+
+
 def unwrap(written: str) -> Unwrapped:
     text, offset, latex = undotted(written), 0, False
     changed = True
     while changed:
         changed = False
-        stripped = text.strip()
-        offset += len(text) - len(text.lstrip())
+        stripped = text.strip(_BLANKS)
+        offset += len(text) - len(text.lstrip(_BLANKS))
         text = stripped
         number = _NUMBER.search(text)
         if number and number.start() > 0:
-            text, changed, latex = text[: number.start()].rstrip(), True, True
+            text, changed, latex = text[: number.start()].rstrip(_BLANKS), True, True
         if text and text[-1] in _STOPS and not text.endswith("..."):
-            text, changed = text[:-1].rstrip(), True
+            text, changed = text[:-1].rstrip(_BLANKS), True
         for opening, closing in _PAIRS:
             fits = len(text) > len(opening) + len(closing)
             if fits and text.startswith(opening) and text.endswith(closing):
