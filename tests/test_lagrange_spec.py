@@ -174,3 +174,21 @@ def test_given_equations_with_a_coefficient_depending_on_the_state(run, write_sp
     ) in lines
     assert "    x4' = (τ/x1^2)/m - 2 (x2 x4/x1)" in lines
     assert "    x2' = x1 x4^2 + F/m" in lines
+
+
+def test_bodies_and_gravity_need_no_elements(run, write_spec) -> None:
+    # A bead on a wire turned at the rate w: the bodies and gravity are all its physics; the
+    # spec was refused with "the spec has neither elements nor equations".
+    path = write_spec(
+        """name: bead_wire
+parameters: {m: mass, g: gravity, w: rate}
+coordinates:
+  r: {description: distance along the wire, domain: translational}
+bodies:
+  bead: {mass: m, position: ["r*cos(w*t)", "r*sin(w*t)"]}
+gravity: g
+"""
+    )
+    result = run("derive", path, "--plain")
+    assert result.exit_code == 0, result.stderr
+    assert "    m r'' - m w^2 r = -m g sin(w t)\n" in result.stdout

@@ -245,3 +245,55 @@ def test_symbolic_denominators_are_cleared() -> None:
         symbols.parameter("R") * symbols.parameter("C"),
         1,
     ]
+
+
+def test_set_a_root_of_parameters_critical_damping() -> None:
+    # --set b=2*sqrt(k*m), the critical damping of docs/beyond.md, made tf exit 3: sqrt(k) is
+    # no polynomial of the symbols, so it is a generator of the ring of its own.
+    spec = os.fspath(MODELS / "mass_spring_damper.yaml")
+    result = cli("tf", spec, "--set", "b=2*sqrt(k*m)", "--input", "u", "--plain")
+    assert result.exit_code == 0, result.output
+    assert "Y(s)/U(s) = 1/(m s^2 + 2 sqrt(m) sqrt(k) s + k)" in result.output
+    assert "poles: -sqrt(k)/sqrt(m), -sqrt(k)/sqrt(m)" in result.output
+
+
+SPEC_TRIG = """\
+name: trig1d
+domain: translational
+parameters:
+  m: mass
+  k: spring
+  alpha: {description: incline angle, unit: rad}
+inputs:
+  u: force
+coordinates:
+  q: {inertia: m}
+elements:
+  - {type: spring, k: k, between: [q, ground]}
+  - {type: force, value: "VALUE", on: q}
+outputs:
+  y: q
+"""
+
+
+def test_function_of_a_parameter(tmp_path: Path) -> None:
+    # cos(alpha) in an LTI model (a force along an incline) made tf exit 3, also with -p alpha=0.5.
+    spec = tmp_path / "trig.yaml"
+    spec.write_text(SPEC_TRIG.replace("VALUE", "u*cos(alpha)"))
+    result = cli("tf", os.fspath(spec), "--plain")
+    assert result.exit_code == 0, result.output
+    assert "Y(s)/U(s) = cos(α)/(m s^2 + k)" in result.output
+    assert "DC gain G(0): cos(α)/k" in result.output
+    numeric = cli("tf", os.fspath(spec), "-p", "alpha=1/2", "-p", "m=1", "-p", "k=4", "--plain")
+    assert numeric.exit_code == 0, numeric.output
+    assert "Y(s)/U(s) = cos(1/2)/(s^2 + 4)" in numeric.output
+
+
+def test_a_sum_over_the_denominator_keeps_its_parentheses(tmp_path: Path) -> None:
+    # G = (alpha + k)/(m s^2 + k) was printed "alpha + k/(m s^2 + k)", in text and in JSON's G.
+    spec = tmp_path / "sum.yaml"
+    spec.write_text(SPEC_TRIG.replace("VALUE", "(k + alpha)*u"))
+    text = cli("tf", os.fspath(spec), "--plain")
+    assert "Y(s)/U(s) = (α + k)/(m s^2 + k)" in text.output
+    found = json.loads(cli("tf", os.fspath(spec), "-f", "json").output)
+    assert found[0]["G"] == "(alpha + k)/(m*s^2 + k)"

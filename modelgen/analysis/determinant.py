@@ -22,12 +22,19 @@ class TermBudgetExceeded(Exception):
 
 
 def polynomial_ring(entries: Sequence[sympy.Expr], first: sympy.Symbol) -> PolyRing:
-    """QQ[first, the other symbols of the entries in name order]."""
+    """QQ[first, the other symbols of the entries in name order, then the entries' other
+    generators]: a function of the parameters (cos(alpha), sin(1/2)) or a root of one (sqrt(k)
+    from --set b=2*sqrt(k*m)) is a generator of its own, so the entries are polynomials."""
     names: set[sympy.Symbol] = set()
+    others: set[sympy.Expr] = set()
     for entry in entries:
         names |= entry.free_symbols
+        others |= entry.atoms(sympy.Function)
+        others |= {p for p in entry.atoms(sympy.Pow) if not p.exp.is_Integer}
     names.discard(first)
-    return ring([first, *sorted(names, key=str)], QQ)[0]
+    others = {g for g in others if not g.has(first)}
+    generators = [*sorted(names, key=str), *sorted(others, key=sympy.default_sort_key)]
+    return ring([first, *generators], QQ)[0]
 
 
 def to_ring(entry: sympy.Expr, polys: PolyRing) -> PolyElement:

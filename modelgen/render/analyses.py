@@ -207,7 +207,8 @@ def ratio_text(transfer: Transfer, show: SyntaxPrinter) -> str:
     top, bottom = poly_text(transfer.numerator, show), poly_text(transfer.denominator, show)
     if transfer.denominator.degree() == 0 and transfer.denominator.LC() == 1:
         return top
-    if len(transfer.numerator.terms()) > 1:
+    # A sum needs its parentheses, also when it is one coefficient of s^0: (k + alpha)/(...).
+    if len(transfer.numerator.terms()) > 1 or transfer.numerator.as_expr().is_Add:
         top = f"({top})"
     return f"{top}/({bottom})"
 

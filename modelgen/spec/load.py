@@ -119,7 +119,8 @@ class SpecLoader(ElementReader):
             self.errors.add(
                 "the spec declares no coordinates; add a 'coordinates' section", root.loc
             )
-        if not elements and not equations and not self.errors.errors:
+        # A planar spec's bodies and gravity are physics enough (a free double pendulum).
+        if not elements and not equations and not bodies and not self.errors.errors:
             self.errors.add(
                 "the spec has neither elements nor equations; add an 'elements' "
                 "or an 'equations' section",
