@@ -184,7 +184,10 @@ def transfer_functions(
     outputs_rows = []
     for name, expr in chosen_outputs:
         output = expand_linear(expr.xreplace(exact))
-        picked, scale = cleared_rows([[_laplace(output, unknown) for unknown in unknowns]])
+        # The output row and its direct terms (the D of each signal) cleared together.
+        row = [_laplace(output, unknown) for unknown in unknowns]
+        row += [_laplace(output, signal.name) for signal, _ in chosen_signals]
+        picked, scale = cleared_rows([row])
         outputs_rows.append((name, output, picked[0], scale[0]))
         entries.extend(picked[0])
     polys = polynomial_ring(entries, s)
@@ -195,7 +198,7 @@ def transfer_functions(
         raise TransferError("the equations are singular in s: no transfer function", where)
     result = []
     for name, output, pick, scale in outputs_rows:
-        picked = {j: to_ring(e, polys) for j, e in enumerate(pick) if e != 0}
+        picked = {j: to_ring(e, polys) for j, e in enumerate(pick[:size]) if e != 0}
         for index, (signal, role) in enumerate(chosen_signals):
             # c adj(P) r = -det [[P, r], [c, 0]]: one determinant of the bordered matrix.
             bordered = [
@@ -209,7 +212,7 @@ def transfer_functions(
             through = -_det(bordered, polys, where)
             # G = through / (scale det) + direct: one fraction of ring elements, no Expr.
             scaled = to_ring(scale, polys) * determinant
-            numerator = through + to_ring(_laplace(output, signal.name), polys) * scaled
+            numerator = through + to_ring(pick[size + index], polys) * determinant
             result.append(lowest_terms(name, signal, role, numerator, scaled, polys))
     return tuple(result)
 
