@@ -26,14 +26,14 @@ ROOT = HERE.parent
 sys.path.insert(0, str(HERE))
 sys.path.insert(0, str(ROOT))
 
-import numpy  # noqa: E402
-import specs  # noqa: E402
+import numpy
+import specs
 
-from modelgen.analysis.fit.data import Measured  # noqa: E402
-from modelgen.analysis.fit.estimate import fit  # noqa: E402
-from modelgen.analysis.fit.predictor import Predictor, Start  # noqa: E402
-from modelgen.analysis.substitute import settings_map  # noqa: E402
-from modelgen.api import build  # noqa: E402
+from modelgen.analysis.fit.data import Measured
+from modelgen.analysis.fit.estimate import fit
+from modelgen.analysis.fit.predictor import Predictor, Start
+from modelgen.analysis.substitute import settings_map
+from modelgen.api import build
 
 
 def case(

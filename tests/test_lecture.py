@@ -85,7 +85,7 @@ def test_constitutive_relations(where: str, name: str, loads: list[tuple[str, st
 
 
 def test_eq12_to_14_state_form() -> None:
-    model, printer = show("hw4_state_form")
+    _model, printer = show("hw4_state_form")
     assert printer.state_equations() == ["x1' = x2", "x2' = -(k/m) x1 - (b/m) x2 + u/m"]
 
 

@@ -39,7 +39,7 @@ def test_time_limit_names_what_it_bounds() -> None:
     with (
         pytest.raises(
             limits.TimeLimitExceeded,
-            match="^error: the answer is too large to decide within 0.1 s$",
+            match=r"^error: the answer is too large to decide within 0\.1 s$",
         ),
         limits.time_limit(0.1, "the answer"),
     ):
@@ -76,7 +76,7 @@ def test_nested_limit_keeps_the_outer_one() -> None:
     started = time.monotonic()
     with (
         pytest.raises(
-            limits.TimeLimitExceeded, match="the run is too large to decide within 0.4 s"
+            limits.TimeLimitExceeded, match=r"the run is too large to decide within 0\.4 s"
         ),
         limits.time_limit(0.4, "the run"),
     ):
@@ -296,7 +296,7 @@ def test_time_limit_raises_a_given_error_class() -> None:
 
     with (
         limits.time_limit(5, "the run"),
-        pytest.raises(Deadline, match="^error: answer is too large to decide within 0.05 s$"),
+        pytest.raises(Deadline, match=r"^error: answer is too large to decide within 0\.05 s$"),
         limits.time_limit(0.05, "answer", Deadline),
     ):
         spin(5)

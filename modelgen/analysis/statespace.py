@@ -70,7 +70,7 @@ class StateSpace:
 
     def rank(self, symbol: sympy.Basic) -> int | None:
         """A variable's place in x, u, d order (for ordering terms), None for the rest."""
-        return self._ranks.get(symbol)  # type: ignore[call-overload]
+        return self._ranks.get(symbol)
 
     @cached_property
     def _ranks(self) -> dict[sympy.Symbol, int]:
@@ -107,8 +107,8 @@ def state_space(
     solved, inversion = solve_highest(odes, highest, to_state)
 
     signal_set = set(variables.signal_symbols())
-    order = [s.symbol for s in states] + [s for s in variables.signal_symbols()]
-    rank = {symbol: index for index, symbol in enumerate(order)}.get
+    printed = [s.symbol for s in states] + list(variables.signal_symbols())
+    rank = {symbol: index for index, symbol in enumerate(printed)}.get
     f_terms: list[tuple[Term, ...]] = []
     position = 0
     for unknown_order, solution in zip(orders, solved):

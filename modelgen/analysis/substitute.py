@@ -35,8 +35,10 @@ def parse_setting(text: str, spec: Spec, option: str) -> tuple[Parameter, sympy.
         tree = parse(text, "equation")
     except ExprError as error:
         if "expected an equation" in error.message:
-            raise SpecError(f"{option} takes NAME=VALUE (b=0, k=4*m), not '{text}'", where)
-        raise error.at(where)
+            raise SpecError(
+                f"{option} takes NAME=VALUE (b=0, k=4*m), not '{text}'", where
+            ) from None
+        raise error.at(where) from None
     assert isinstance(tree, Equation)
     if not isinstance(tree.left, Name) or tree.left.primes:
         raise ExprError(
@@ -74,7 +76,7 @@ def parse_setting(text: str, spec: Spec, option: str) -> tuple[Parameter, sympy.
     try:
         value = builder.build(tree.right)
     except ExprError as error:
-        raise error.at(where)
+        raise error.at(where) from None
     if value.has(sympy.zoo, sympy.nan, sympy.oo):
         raise ExprError("the value is undefined", text, tree.right.start, tree.right.end).at(where)
     if value.has(parameter.symbol):

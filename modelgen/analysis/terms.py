@@ -55,7 +55,7 @@ def factor_lists(expr: sympy.Expr) -> list[tuple[sympy.Expr, ...]]:
     products: list[tuple[sympy.Expr, ...]] = [()]
     for factor in expr.args:
         if not (factor.is_Add or factor.is_Mul):
-            products = [p + (factor,) for p in products]
+            products = [(*p, factor) for p in products]
             continue
         pieces = factor_lists(factor)
         if len(products) * len(pieces) > MAX_EXPANDED_TERMS:
@@ -152,7 +152,7 @@ def split_terms(expr: sympy.Expr, order: Rank | Sequence[sympy.Symbol]) -> list[
     rank = as_rank(order)
 
     def is_variable(symbol: sympy.Basic) -> bool:
-        return rank(symbol) is not None  # type: ignore[arg-type]
+        return rank(symbol) is not None
 
     collected: dict[sympy.Expr, list[sympy.Expr]] = {}
     for factors in factor_lists(expr):
@@ -183,7 +183,7 @@ def order_terms(terms: Sequence[Term], order: Rank | Sequence[sympy.Symbol]) -> 
         if isinstance(monomial, sympy.Symbol):
             return (0, rank(monomial), 0, "")
         # A nonlinear term follows the linear term of its first variable: k1 q + k3 q^3.
-        ranks = sorted(r for s in monomial.free_symbols if (r := rank(s)) is not None)  # type: ignore[arg-type,type-var]
+        ranks = sorted(r for s in monomial.free_symbols if (r := rank(s)) is not None)  # type: ignore[type-var]
         return (0, ranks[0] if ranks else (), 1, str(monomial))
 
     return sorted(terms, key=key)

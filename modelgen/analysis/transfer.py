@@ -188,7 +188,7 @@ def transfer_functions(
         row = [_laplace(output, unknown) for unknown in unknowns]
         row += [_laplace(output, signal.name) for signal, _ in chosen_signals]
         picked, scale = cleared_rows([row])
-        outputs_rows.append((name, output, picked[0], scale[0]))
+        outputs_rows.append((name, picked[0], scale[0]))
         entries.extend(picked[0])
     polys = polynomial_ring(entries, s)
     ring_rows = [{j: to_ring(e, polys) for j, e in enumerate(row) if e != 0} for row in rows]
@@ -197,8 +197,8 @@ def transfer_functions(
     if not determinant:
         raise TransferError("the equations are singular in s: no transfer function", where)
     result = []
-    for name, output, pick, scale in outputs_rows:
-        picked = {j: to_ring(e, polys) for j, e in enumerate(pick[:size]) if e != 0}
+    for name, pick, scale in outputs_rows:
+        border = {j: to_ring(e, polys) for j, e in enumerate(pick[:size]) if e != 0}
         for index, (signal, role) in enumerate(chosen_signals):
             # c adj(P) r = -det [[P, r], [c, 0]]: one determinant of the bordered matrix.
             bordered = [
@@ -208,7 +208,7 @@ def transfer_functions(
                 }
                 for i, row in enumerate(plant)
             ]
-            bordered.append(picked)
+            bordered.append(border)
             through = -_det(bordered, polys, where)
             # G = through / (scale det) + direct: one fraction of ring elements, no Expr.
             scaled = to_ring(scale, polys) * determinant
@@ -248,7 +248,7 @@ class UnknownChoice(TransferError):
         super().__init__(f"unknown {what} '{name}'{self.hint}")
 
 
-def _choose(items: list, names: Sequence[str], what: Literal["input", "output"], name_of) -> list:  # type: ignore[no-untyped-def]
+def _choose(items: list, names: Sequence[str], what: Literal["input", "output"], name_of) -> list:
     if not names:
         return items
     known = [name_of(item) for item in items]

@@ -54,7 +54,7 @@ class Variables:
         index = self._index.get(base)
         return None if index is None else (index, order)
 
-    def equation_rank(self, own: int):  # type: ignore[no-untyped-def]
+    def equation_rank(self, own: int):
         """Rank of each variable in equation ``own``, in textbook order: unknowns by derivative,
         highest first, the equation's own unknown first within each order; then signals."""
         signal_rank = self._signal_rank
@@ -64,7 +64,7 @@ class Variables:
             if found is not None:
                 index, order = found
                 return (0, -order, 0 if index == own else 1 + index)
-            position = signal_rank.get(symbol)  # type: ignore[call-overload]
+            position = signal_rank.get(symbol)
             return None if position is None else (1, position, 0)
 
         return rank

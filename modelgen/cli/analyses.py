@@ -377,7 +377,7 @@ def simulate(
 class _progress:
     """A rich progress bar on a terminal's standard error; nothing when it is not a terminal."""
 
-    def __enter__(self):  # type: ignore[no-untyped-def]
+    def __enter__(self):
         self.bar = None
         if sys.stderr is not None and sys.stderr.isatty():
             from rich.progress import Progress

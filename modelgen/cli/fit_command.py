@@ -183,7 +183,7 @@ def _run(
     signals = [s.name for s in (*form.inputs, *form.disturbances)]
     optional = [s.name for s in form.disturbances]
 
-    def measured(path: str):  # type: ignore[no-untyped-def]
+    def measured(path: str):
         return read_measured(
             path, read_text(path), "t", signals, list(form.outputs), columns, optional
         )
@@ -198,7 +198,7 @@ def _run(
             flags.bounds_map(bound),
             flags.guesses_map(guess),
             settings_map(model.spec, params, "--param"),
-            flags.initial_map(model, initial),  # type: ignore[arg-type]
+            flags.initial_map(model, initial),
             estimate_ic,
             hold,  # type: ignore[arg-type]
         )

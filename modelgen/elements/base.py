@@ -64,7 +64,7 @@ class Element(ABC):
 
     @classmethod
     def create(cls, type_name: str, loc: Location, values: dict[str, Any]) -> Element:
-        return cls(type_name, loc, **values)  # type: ignore[call-arg]
+        return cls(type_name, loc, **values)
 
     def quantity_names(self) -> tuple[str, ...]:
         """Names of element quantities an output may use (a capacitor's voltage v_C1).

@@ -76,7 +76,7 @@ class MutualInductance(Element):
         return f"mutual inductance {self.name} ({word} = {to_display(value)})"
 
     def mutual(self, l1: sympy.Expr, l2: sympy.Expr) -> sympy.Expr:
-        value = self.M if self.M is not None else self.k * sympy.sqrt(l1 * l2)  # type: ignore[operator]
+        value = self.M if self.M is not None else self.k * sympy.sqrt(l1 * l2)
         return -value if self.dots == "opposite" else value
 
 

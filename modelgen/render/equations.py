@@ -42,7 +42,8 @@ class ModelPrinter:
         form = self.model.state_space
         show = self.over_common_denominator if form.inversion is not None else self.terms
         return [
-            f"{self.symbol(s.name + chr(39))} = {show(f)}" for s, f in zip(form.states, form.f_terms)
+            f"{self.symbol(s.name + chr(39))} = {show(f)}"
+            for s, f in zip(form.states, form.f_terms)
         ]
 
     def over_common_denominator(self, terms: Sequence[Term]) -> str:

@@ -123,7 +123,7 @@ class ModelLatexPrinter(SignedSums, LatexPrinter):
         return super()._print_Function(expr, exp)
 
     def _print_Derivative(self, expr: sympy.Derivative) -> str:
-        """\dot{l}(t): the rate of a parameter l(t) that changes with time."""
+        r"""\dot{l}(t): the rate of a parameter l(t) that changes with time."""
         function = expr.expr
         order = sum(count for _, count in expr.variable_count)
         if isinstance(function, AppliedUndef) and order <= 2:

@@ -82,4 +82,3 @@ def y_label(curves: Sequence[str], units: Mapping[str, str]) -> str:
     if len(found) == 1 and None not in found:
         return f"{', '.join(map(display_name, curves))} [{found.pop()}]"
     return "value (units in the legend)"
-

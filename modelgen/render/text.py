@@ -123,7 +123,7 @@ _DIAGRAMS = {
     ),
     "flow": ("Step 2. Flows leaving each node", ("node", "element", "flow")),
 }
-_LOADS = {("force",): "forces", ("torque",): "torques"}
+_LOADS: dict[tuple[str, ...], str] = {("force",): "forces", ("torque",): "torques"}
 
 
 def _diagram_blocks(balances: tuple[Balance, ...], show: ModelPrinter) -> list[Lines | Table]:
@@ -138,7 +138,7 @@ def _diagram_blocks(balances: tuple[Balance, ...], show: ModelPrinter) -> list[L
             loads = _LOADS.get(tuple(sorted({b.quantity for b in chosen})), "forces and torques")
             title = f"Step 2. Free-body diagram: {loads} along each positive direction"
             header = ("body", "load", "value")
-        rows = []
+        rows: list[tuple[str, ...]] = []
         for balance in chosen:
             place = balance.body or balance.coordinate
             rows.extend((place, force.label, show.expr(force.value)) for force in balance.forces)

@@ -35,7 +35,9 @@ def check_round_trip(value: object, source: str) -> None:
     try:
         again = build_expression(text, NAMESPACE)
     except common.ModelgenError as error:
-        raise AssertionError(f"printed form {text!r} of {source!r} does not parse: {error}")
+        raise AssertionError(
+            f"printed form {text!r} of {source!r} does not parse: {error}"
+        ) from error
     if again != value and sympy.simplify(again - value) != 0:
         raise AssertionError(f"{source!r} -> {text!r} -> {again!r}, not {value!r}")
 

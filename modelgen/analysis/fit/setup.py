@@ -92,9 +92,10 @@ def unknowns(
     clash = [p.name for p in chosen if p.symbol in (params or {})]
     if clash:
         raise ChoiceError(f"'{clash[0]}' is given a value and also estimated", "estimate", where)
-    for about, names in (("bound", bounds), ("guess", guesses)):
-        for name in names:
-            if name not in {p.name for p in chosen}:
+    chosen_names = {p.name for p in chosen}
+    for about, given_for in (("bound", set(bounds)), ("guess", set(guesses))):
+        for name in sorted(given_for):
+            if name not in chosen_names:
                 raise ChoiceError(f"'{name}' has a {about} but is not estimated", about, where)
     free = {p.symbol for p in chosen}
     values = {k: v for k, v in parameter_values(spec, params).items() if k not in free}

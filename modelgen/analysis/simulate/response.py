@@ -206,7 +206,7 @@ def simulate(
                     t_eval=wanted,
                     rtol=1e-10,
                     atol=1e-12,
-                    jac=None if jac is None else (lambda t, y: jac(t, y, drive(t))),  # type: ignore[misc]
+                    jac=None if jac is None else (lambda t, y: jac(t, y, drive(t))),
                 )
 
             # The piece's end is evaluated too: it is where the next piece starts.
@@ -271,7 +271,7 @@ def _drive(
 
     def value(t: float) -> list[float]:
         try:
-            return function(t)  # type: ignore[no-any-return]
+            return function(t)
         except (OverflowError, ValueError, ZeroDivisionError):
             for symbol, expr in zip(w, exprs):
                 try:

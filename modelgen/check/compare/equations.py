@@ -270,7 +270,7 @@ def _pair(
     return pairs
 
 
-def _agreement(student: Terms, model: Terms, key) -> int:  # type: ignore[no-untyped-def]
+def _agreement(student: Terms, model: Terms, key) -> int:
     c = best_scale(student, model, key)
     shared = set(student) & set(model)
     if c is None:

@@ -112,7 +112,7 @@ def _grade(
     student: list[Row],
     used: set[str],
     inputs: list[str],
-    is_signal,  # type: ignore[no-untyped-def]
+    is_signal,
 ) -> list[Result]:
     model_rows = [as_row(r, is_signal) for r in chosen.rows]
     if any(r is None for r in model_rows):

@@ -39,7 +39,7 @@ class Description:
     labels: dict[sympy.Expr, str]  # monomial -> the element it comes from ("resistor R1")
 
 
-def descriptions(model: Model, is_signal) -> tuple[Description, ...]:  # type: ignore[no-untyped-def]
+def descriptions(model: Model, is_signal) -> tuple[Description, ...]:
     """The model's own equations with its outputs, then the balances before reduction."""
     derivation = model.derivation
     outputs = [(name, expr) for name, expr in derivation.outputs]
@@ -83,7 +83,7 @@ def descriptions(model: Model, is_signal) -> tuple[Description, ...]:  # type: i
     return tuple(found)
 
 
-def _monomials(expr: sympy.Expr, is_signal) -> list[sympy.Expr]:  # type: ignore[no-untyped-def]
+def _monomials(expr: sympy.Expr, is_signal) -> list[sympy.Expr]:
     out = []
     for term in sympy.Add.make_args(expand_full(expr)):
         signals = [s for s in term.free_symbols if is_signal(s)]
@@ -98,7 +98,7 @@ class Row:
     entries: dict[str, sympy.Expr]
 
 
-def as_row(residual: sympy.Expr, is_signal) -> Row | None:  # type: ignore[no-untyped-def]
+def as_row(residual: sympy.Expr, is_signal) -> Row | None:
     entries: dict[str, sympy.Expr] = {}
     for term in sympy.Add.make_args(expand_full(residual)):
         signals = [a for a in term.free_symbols if is_signal(a)]

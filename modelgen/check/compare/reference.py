@@ -121,7 +121,7 @@ def named_numbers(expr: sympy.Expr, numbers: dict[sympy.Expr, sympy.Expr]) -> sy
     return expr.func(*(named_numbers(arg, numbers) for arg in expr.args))
 
 
-def terms_of(expr: sympy.Expr, is_signal) -> Terms:  # type: ignore[no-untyped-def]
+def terms_of(expr: sympy.Expr, is_signal) -> Terms:
     """``expr`` expanded into monomials of the signals, each with its coefficient."""
     collected: Terms = {}
     for term in sympy.Add.make_args(expand_full(expr)):
@@ -137,7 +137,7 @@ def terms_of(expr: sympy.Expr, is_signal) -> Terms:  # type: ignore[no-untyped-d
 def written_terms(
     left: sympy.Expr,
     right: sympy.Expr,
-    is_signal,  # type: ignore[no-untyped-def]
+    is_signal,
 ) -> tuple[tuple[sympy.Expr, sympy.Expr], ...]:
     """Each term as the student wrote it (not collected), as (monomial, coefficient) of
     lhs - rhs: m q'' and b q'' stay two terms."""
@@ -240,7 +240,7 @@ def _dimensions(model: Model, printer: SyntaxPrinter) -> object | None:
 def _equation_roles(
     model: Model,
     is_signal,
-    rates: dict[sympy.Symbol, sympy.Symbol],  # type: ignore[no-untyped-def]
+    rates: dict[sympy.Symbol, sympy.Symbol],
 ) -> dict[str, dict[sympy.Expr, Role]]:
     """The element each monomial of a balance comes from, for the balances of an unknown that
     keeps its own equation (a circuit's node, cutset or loop written in its variables); a
@@ -274,7 +274,7 @@ def _equation_roles(
 def _roles(
     model: Model,
     is_signal,
-    rates: dict[sympy.Symbol, sympy.Symbol],  # type: ignore[no-untyped-def]
+    rates: dict[sympy.Symbol, sympy.Symbol],
     part_roles: dict[tuple[sympy.Expr, frozenset[sympy.Basic]], Role],
 ) -> dict[sympy.Expr, Role]:
     """The role of each monomial of the equations, read off the free-body diagrams."""

@@ -181,5 +181,5 @@ def _show(ref: Reference, condition: str) -> str:
     return ref.show(sympy.Symbol(condition[:-3])) + "(0)"
 
 
-def _cap(ref: Reference):  # type: ignore[no-untyped-def]
+def _cap(ref: Reference):
     return lambda name: _show(ref, name)

@@ -54,7 +54,7 @@ def check_linearized(
     frame: Frame,
     answer: Answer,
     grid: list[list[sympy.Expr]],
-    check,  # type: ignore[no-untyped-def]
+    check,
 ) -> Result | None:
     """The result against the first equilibrium whose linearization the answer matches; if
     none matches, the faults against the first equilibrium's (the one a course linearizes

@@ -49,8 +49,8 @@ def expected_matrices(frame: Frame) -> dict[str, Grid] | str:
     outputs = [frame.in_states(h) for h in ref.outputs.values()]
     if any(e is None for e in (*states, *outputs)):
         return "your state definitions are not linear in the model's variables"
-    dynamics = linear_parts(frame, states)  # type: ignore[arg-type]
-    measured = linear_parts(frame, outputs)  # type: ignore[arg-type]
+    dynamics = linear_parts(frame, states)
+    measured = linear_parts(frame, outputs)
     if dynamics is None or measured is None:
         return "your state definitions make the model nonlinear in your states"
     return {

@@ -117,14 +117,14 @@ def matching(ref: Reference, frame: Frame, answer: Answer, prepared: list[Prepar
 
 def _same(ref: Reference, kind: str, student: object, mistake: object) -> bool:
     if kind == "ode":
-        c = best_scale(student.terms, mistake.terms, order_key(ref))  # type: ignore[attr-defined]
+        # An ODE answer's data has its terms and residual (check/compare/equations.py).
+        mine: Any = student
+        theirs: Any = mistake
+        c = best_scale(mine.terms, theirs.terms, order_key(ref))
         return (
-            proportional_terms(student.terms, mistake.terms, c)
-            and proportional(  # type: ignore[attr-defined]
-                student.residual, mistake.residual, ref.is_signal
-            )
-            is not False
-        )  # type: ignore[attr-defined]
+            proportional_terms(mine.terms, theirs.terms, c)
+            and proportional(mine.residual, theirs.residual, ref.is_signal) is not False
+        )
     if kind in ("state", "output"):
         if not isinstance(student, tuple) or not isinstance(mistake, tuple):
             return False

@@ -289,7 +289,7 @@ def graded(
 def same(
     left: sympy.Expr,
     right: sympy.Expr,
-    is_signal,  # type: ignore[no-untyped-def]
+    is_signal,
     numeric: bool | None = None,
 ) -> bool:
     """Equal as functions of the signals: every coefficient of the difference is zero (by

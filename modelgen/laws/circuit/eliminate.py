@@ -75,7 +75,7 @@ def _eliminate(system: System, index: int, absent: bool) -> System:
     linear = all(s is not None for s, r in zip(solutions, system.residuals) if r.has(symbol))
     for e in [index] + [k for k in range(len(system.residuals)) if k != index]:
         if solutions[e] is not None and (linear or e == index):
-            return _eliminate_with(system, index, e, solutions[e])  # type: ignore[arg-type]
+            return _eliminate_with(system, index, e, solutions[e])
     raise SpecError(
         f"{unknown.origin} fixes the {unknown.what} {unknown.name} without a "
         "derivative, through a nonlinear law: modelgen cannot solve for it; "

@@ -110,7 +110,7 @@ def _rational(value: Fraction) -> sympy.Rational:
     return sympy.Rational(value.numerator, value.denominator)
 
 
-def _axpy(target: dict, factor: Fraction, source: dict) -> None:  # type: ignore[type-arg]
+def _axpy(target: dict, factor: Fraction, source: dict) -> None:
     for key, value in source.items():
         updated = target.get(key, 0) + factor * value
         if updated:

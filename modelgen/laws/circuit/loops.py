@@ -173,7 +173,7 @@ def _drop(branch: Branch, combo: dict[str, sympy.Expr]) -> sympy.Expr:
     if isinstance(element, DcMotor):
         return element.back_emf()
     if branch.letter == "V":
-        return element.value  # type: ignore[attr-defined,no-any-return]
+        return element.value  # type: ignore[attr-defined]
     charge, current, rate = (linear_combination(combo, k) for k in range(3))
     return element.voltage(charge, current, rate)
 

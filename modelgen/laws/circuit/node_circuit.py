@@ -45,13 +45,13 @@ class NodeCircuit:
         if isinstance(element, Orifice):
             return element.flow_of(self.voltage(branch))
         if letter == "R":
-            return self.voltage(branch) / element.R  # type: ignore[attr-defined,no-any-return]
+            return self.voltage(branch) / element.R  # type: ignore[attr-defined]
         if letter == "C":
             if has_law(branch):
                 return self.ddt(self.symbol[branch.index])
-            return element.C * self.ddt(self.voltage(branch))  # type: ignore[attr-defined,no-any-return]
+            return element.C * self.ddt(self.voltage(branch))  # type: ignore[attr-defined]
         if letter == "I":
-            return element.value  # type: ignore[attr-defined,no-any-return]
+            return element.value  # type: ignore[attr-defined]
         if letter == "N":
             return sympy.S.Zero
         assert letter == "F"
@@ -67,17 +67,17 @@ class NodeCircuit:
         element = branch.element
         if isinstance(element, Opamp):  # finite gain; the port runs ground -> out
             plus, minus = element.inputs
-            return -element.A * self.between(plus, minus)  # type: ignore[operator,no-any-return]
+            return -element.A * self.between(plus, minus)  # type: ignore[operator]
         if isinstance(element, Transformer):
             primary, secondary = (b for b in self.circuit.branches if b.element is element)
             if branch is secondary:
-                return element.n * self.voltage(primary)  # type: ignore[no-any-return]
-            return -element.n * self.current(secondary, seen)  # type: ignore[no-any-return]
+                return element.n * self.voltage(primary)
+            return -element.n * self.current(secondary, seen)
         assert isinstance(element, ControlledSource)
         if element.sensed == "voltage":
-            return element.gain * self.between(*element.sense)  # type: ignore[no-any-return]
+            return element.gain * self.between(*element.sense)
         sensed = sensed_branch(self.circuit, branch)
-        return element.gain * self.current(sensed, seen)  # type: ignore[no-any-return]
+        return element.gain * self.current(sensed, seen)
 
     def inductor_voltage(self, branch: Branch) -> sympy.Expr:
         # d(L i)/dt: L i' for a fixed inductance, plus (dL/dx) x' i for a solenoid's L(x)
@@ -86,4 +86,4 @@ class NodeCircuit:
             if branch in (coupling.first, coupling.second):
                 other = coupling.second if branch is coupling.first else coupling.first
                 total += coupling.M * self.ddt(self.symbol[other.index])
-        return total  # type: ignore[no-any-return]
+        return total

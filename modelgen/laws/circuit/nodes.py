@@ -180,7 +180,7 @@ def _where(root: str, members: list[str], fixed: list[Branch], root_of: dict[str
 
 def _current(branch: Branch, combo: dict[str, sympy.Expr]) -> sympy.Expr:
     if branch.letter == "I":
-        return branch.element.value  # type: ignore[attr-defined,no-any-return]
+        return branch.element.value  # type: ignore[attr-defined]
     flux, voltage, rate = (linear_combination(combo, k) for k in range(3))
     return branch.element.current(flux, voltage, rate)
 

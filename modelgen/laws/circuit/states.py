@@ -190,7 +190,7 @@ def _balance(branch: Branch, owner: str, net: TreeCircuit) -> Balance:
         )
         unknown = net.symbol.get(branch.index)
         if branch.letter == "C":
-            rate = net.ddt(unknown)  # type: ignore[arg-type]
+            rate = net.ddt(unknown)
             inertia = rate if has_law(branch) else element.C * rate  # type: ignore[attr-defined]
             law = (
                 f"{kcl} over the cutset of {words['C']} {branch.name}: its {flows} is the "
@@ -203,7 +203,7 @@ def _balance(branch: Branch, owner: str, net: TreeCircuit) -> Balance:
                 "over the cutset of its inputs"
             )
         else:
-            inertia = unknown if has_law(branch) else unknown / element.R  # type: ignore[attr-defined,operator]
+            inertia = unknown if has_law(branch) else unknown / element.R  # type: ignore[attr-defined]
             law = (
                 f"{kcl} over the cutset of {words['R']} {branch.name}: its {flows} is the "
                 f"sum of the link {flows}s through it"

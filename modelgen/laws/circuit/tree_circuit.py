@@ -51,7 +51,7 @@ class TreeCircuit:
             return -sympy.Add(*(s * self.voltage(b) for b, s in loop.branches[1:]))
         letter, element = branch.letter, branch.element
         if letter == "V":
-            return element.value  # type: ignore[attr-defined,no-any-return]
+            return element.value  # type: ignore[attr-defined]
         if letter == "N":
             return sympy.S.Zero
         if letter == "L":
@@ -59,7 +59,7 @@ class TreeCircuit:
         unknown = self.symbol[branch.index]
         if has_law(branch):  # a capacitor's v = f(q), a resistor's v = R(i)
             variable = CHARGE if letter == "C" else CURRENT
-            return element.law.xreplace({variable: unknown})  # type: ignore[attr-defined,no-any-return]
+            return element.law.xreplace({variable: unknown})  # type: ignore[attr-defined]
         return unknown
 
     def current(self, branch: Branch) -> sympy.Expr:
@@ -67,15 +67,15 @@ class TreeCircuit:
             return sympy.Add(*(s * self.current(b) for b, s in self.cutset.get(branch.index, [])))
         letter, element = branch.letter, branch.element
         if letter == "I":
-            return element.value  # type: ignore[attr-defined,no-any-return]
+            return element.value  # type: ignore[attr-defined]
         if letter == "N":
             return sympy.S.Zero
         if isinstance(element, Orifice):
             return element.flow_of(self.voltage(branch))
         if letter == "R" and not has_law(branch):
-            return self.voltage(branch) / element.R  # type: ignore[attr-defined,no-any-return]
+            return self.voltage(branch) / element.R  # type: ignore[attr-defined]
         if letter == "C":
-            return element.C * self.ddt(self.voltage(branch))  # type: ignore[attr-defined,no-any-return]
+            return element.C * self.ddt(self.voltage(branch))  # type: ignore[attr-defined]
         return self.symbol[branch.index]
 
     def inductor_voltage(self, branch: Branch, own: sympy.Expr | None = None) -> sympy.Expr:
@@ -87,7 +87,7 @@ class TreeCircuit:
             if branch in (coupling.first, coupling.second):
                 other = coupling.second if branch is coupling.first else coupling.first
                 total += coupling.M * self.ddt(self.current(other))
-        return total  # type: ignore[no-any-return]
+        return total
 
     def between(self, a: str, b: str, what: str, where: Branch) -> sympy.Expr:
         """e(a) - e(b): the tree voltages along the path from a to b."""
@@ -110,14 +110,14 @@ class TreeCircuit:
         if isinstance(element, Opamp):  # finite gain
             plus, minus = element.inputs
             # the port runs ground -> out: its voltage is -e(out)
-            return -element.A * self.between(plus, minus, element.label, branch)  # type: ignore[operator,no-any-return]
+            return -element.A * self.between(plus, minus, element.label, branch)  # type: ignore[operator]
         if isinstance(element, Transformer):
             primary, secondary = (b for b in self.circuit.branches if b.element is element)
             if branch is secondary:
-                return element.n * self.voltage(primary)  # type: ignore[no-any-return]
-            return -element.n * self.current(secondary)  # type: ignore[no-any-return]
+                return element.n * self.voltage(primary)
+            return -element.n * self.current(secondary)
         assert isinstance(element, ControlledSource)
         if element.sensed == "voltage":
             a, b = element.sense
-            return element.gain * self.between(a, b, element.label, branch)  # type: ignore[no-any-return]
-        return element.gain * self.current(sensed_branch(self.circuit, branch))  # type: ignore[no-any-return]
+            return element.gain * self.between(a, b, element.label, branch)
+        return element.gain * self.current(sensed_branch(self.circuit, branch))

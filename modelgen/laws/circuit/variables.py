@@ -142,7 +142,7 @@ def gain_notes(
         ideal_order: int | None = len(states)
     except SpecError:
         ideal_order = None
-    names = ", ".join(f"{e.name} (A = {to_text(e.A)})" for e in finite)  # type: ignore[arg-type]
+    names = ", ".join(f"{e.name} (A = {to_text(e.A)})" for e in finite)
     note = (
         f"op-amp {names} has a finite gain: its output is A (e(+) - e(-)) rather than the "
         "virtual short e(+) = e(-) it tends to as A grows without bound"

@@ -147,7 +147,7 @@ def node_voltage_part(
     for branch, unknown in branch_unknowns:
         if branch.letter == "R":
             node = branch.n2 if branch.n2 != GROUND else branch.n1
-            voltage = net.node[node].name  # type: ignore[attr-defined]
+            voltage = net.node[node].name
             residuals[voltage], residuals[unknown.name] = (
                 residuals[unknown.name],
                 residuals[voltage],
