@@ -79,14 +79,7 @@ def problems(outcomes: dict[str, Outcome]) -> list[str]:
 
 # Defects the matrix found in code outside issue 13, still open: reported as an expected failure
 # (the rest of the matrix must hold), and the test passes again once they are fixed.
-KNOWN = {
-    "capacitor_loop--tf": "transfer.py: a coefficient with a parameter in its denominator "
-    "(C1/(C1 + C2)) is not an element of the parameters' polynomial ring (exit 3)",
-    "ideal_transformer--tf": "transfer.py: a coefficient with a parameter in its denominator "
-    "(1/R1) is not an element of the parameters' polynomial ring (exit 3)",
-    "thermal_two_capacity--tf": "transfer.py: a coefficient with a parameter in its denominator "
-    "is not an element of the parameters' polynomial ring (exit 3)",
-}
+KNOWN: dict[str, str] = {}
 
 
 def test_every_command_on_every_bundled_model() -> None:

@@ -22,18 +22,19 @@ class TermBudgetExceeded(Exception):
 
 
 def polynomial_ring(entries: Sequence[sympy.Expr], first: sympy.Symbol) -> PolyRing:
-    """QQ[first, the other symbols of the entries in name order, then any other generator]:
-    a root of a parameter (--set b=2*sqrt(k*m) gives sqrt(k) s) is a generator of its own, which
-    the identities of a determinant hold for; converted back, sqrt(k)^2 is k again."""
-    names: set[sympy.Expr] = set()
+    """QQ[first, the other symbols of the entries in name order, then the entries' other
+    generators]: a function of the parameters (cos(alpha), sin(1/2)) or a root of one (sqrt(k)
+    from --set b=2*sqrt(k*m)) is a generator of its own, so the entries are polynomials."""
+    names: set[sympy.Symbol] = set()
+    others: set[sympy.Expr] = set()
     for entry in entries:
         names |= entry.free_symbols
-        if entry != 0 and not entry.is_polynomial(*entry.free_symbols):
-            names |= set(sympy.Poly(entry).gens)
+        others |= entry.atoms(sympy.Function)
+        others |= {p for p in entry.atoms(sympy.Pow) if not p.exp.is_Integer}
     names.discard(first)
-    ordered = sorted(names, key=lambda g: (not g.is_Symbol, sympy.default_sort_key(g)))
-    symbols_first = sorted((g for g in ordered if g.is_Symbol), key=str)
-    return ring([first, *symbols_first, *(g for g in ordered if not g.is_Symbol)], QQ)[0]
+    others = {g for g in others if not g.has(first)}
+    generators = [*sorted(names, key=str), *sorted(others, key=sympy.default_sort_key)]
+    return ring([first, *generators], QQ)[0]
 
 
 def to_ring(entry: sympy.Expr, polys: PolyRing) -> PolyElement:
@@ -56,7 +57,7 @@ def cleared_rows(
         # Only symbols are cleared (the ring is over QQ): numbers keep the model's own scale.
         multiplier = multiplier.as_coeff_Mul()[1]
         scales.append(multiplier)
-        scaled.append([sympy.expand(entry * multiplier) for entry in row])
+        scaled.append([sympy.expand(sympy.cancel(entry * multiplier)) for entry in row])
     return scaled, scales
 
 
