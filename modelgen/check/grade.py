@@ -38,7 +38,7 @@ class Batch:
 def guarded(path: str, action: object) -> Grade:
     """Any failure of grading one file becomes the grade's error, never an exception."""
     try:
-        return action()  # type: ignore[operator, no-any-return]
+        return action()  # type: ignore[operator]
     except SpecError as error:
         return Grade(path, error=as_answers_error(error).render().splitlines()[0])
     except ModelgenError as error:

@@ -192,7 +192,7 @@ def _parallel(
             left = remaining()
             pause = 0.5 if left is None else max(0.01, min(0.5, left - _MARGIN))
             for connection in wait(list(busy), timeout=pause):
-                worker = busy[connection]  # type: ignore[index]
+                worker = busy[connection]
                 given = worker.task
                 assert given is not None
                 try:
