@@ -352,7 +352,7 @@ inputs:
   u: {description: "\\include{secret}", unit: "#1"}
 coordinates:
   q: {body: "\\input{secret.txt}", inertia: m, description: "\\input{secret.txt}",
-      positive: "\\input{secret.txt}"}
+      positive: right}
 elements:
   - {type: spring, k: k, between: [q, ground]}
   - {type: damper, b: b, between: [q, ground]}

@@ -46,6 +46,7 @@ class Force:
     value: sympy.Expr
     label: str  # what it is, in words: "spring k", "control input u"
     element: str  # the element kind that applies it
+    reason: str = ""  # why the sign, when a sign convention decided it (shown in Step 2)
 
 
 @dataclass(frozen=True)

@@ -175,9 +175,9 @@ class Load(MechanicalElement):
         FieldSpec(
             "direction",
             "direction",
-            "'positive' (along the coordinate) or 'negative'",
+            "'positive' (along the coordinate, the default), 'negative', or a direction "
+            "word on the coordinate's line (up, left, clockwise, ...)",
             required=False,
-            default="positive",
         ),
         FieldSpec("label", "text", "what the force is, in words", required=False, default=""),
     )
@@ -185,11 +185,11 @@ class Load(MechanicalElement):
 
     on: str = ""
     value: sympy.Expr = sympy.S.Zero
-    direction: str = "positive"
+    direction: str | None = None  # None: along the coordinate
     label: str = ""
 
     def forces(self, inertias: Mapping[str, sympy.Expr]) -> tuple[Force, ...]:
-        sign = 1 if self.direction == "positive" else -1
+        sign = -1 if self.direction == "negative" else 1
         label = self.label or f"{self.type_name} {to_display(self.value)}"
         return (Force(self.on, sign * self.value, label, self.kind),)
 
@@ -199,7 +199,10 @@ class Load(MechanicalElement):
 class Weight(MechanicalElement):
     kind = "weight"
     aliases = ("gravity",)
-    summary = "the weight m*g of a body, a constant load (negative direction by default)"
+    summary = (
+        "the weight m*g of a body, a constant load acting down: its sign follows the "
+        "coordinate's positive direction (up: -m*g, down: +m*g)"
+    )
     fields = (
         FieldSpec("on", "coordinate", "the coordinate of the body", example="q"),
         FieldSpec("g", "parameters", "gravitational acceleration", example="g"),
@@ -207,9 +210,9 @@ class Weight(MechanicalElement):
         FieldSpec(
             "direction",
             "direction",
-            "the direction of gravity along the coordinate",
+            "override of gravity's direction along the coordinate: 'positive', 'negative' "
+            "or a direction word (default: down, signed by the coordinate's direction)",
             required=False,
-            default="negative",
         ),
     )
     example = {"type": "weight", "on": "q", "g": "g"}
@@ -217,7 +220,7 @@ class Weight(MechanicalElement):
     on: str = ""
     g: sympy.Expr = sympy.S.Zero
     mass: sympy.Expr | None = None
-    direction: str = "negative"
+    direction: str | None = None  # None: down (the law signs it by the coordinate)
 
     def forces(self, inertias: Mapping[str, sympy.Expr]) -> tuple[Force, ...]:
         sign = 1 if self.direction == "positive" else -1

@@ -43,3 +43,5 @@ class Derivation:
     notes: tuple[str, ...] = ()
     # Meaning of each unknown when it is not a declared coordinate (v = x', i = q_e').
     meanings: dict[str, str] = field(default_factory=dict)
+    # Step 1's word on a coordinate whose sense opposes another's on its line.
+    conventions: dict[str, str] = field(default_factory=dict)

@@ -35,6 +35,7 @@ from modelgen.laws.circuit.part import CircuitPart
 from modelgen.laws.circuit.reduce import reduce
 from modelgen.laws.circuit.system import System, Unknown, derivatives, family, renaming
 from modelgen.laws.derivation import Balance, Derivation
+from modelgen.laws.signs import line_conventions
 from modelgen.spec.model import Coordinate, Spec
 
 _UNITS = {"charge": "C", "flux linkage": "Wb"}
@@ -138,6 +139,7 @@ def coupled(spec: Spec) -> Derivation:
         system.outputs,
         system.notes,
         meanings,
+        line_conventions(spec.elements, mechanical),
     )
 
 

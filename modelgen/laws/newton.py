@@ -9,6 +9,7 @@ from modelgen.errors import SpecError
 from modelgen.expr import symbols
 from modelgen.expr.printer import to_display
 from modelgen.laws.derivation import Balance, Derivation
+from modelgen.laws.signs import element_loads, explained, line_conventions
 from modelgen.laws.velocity import in_velocity
 from modelgen.spec.model import Spec
 
@@ -16,9 +17,11 @@ from modelgen.spec.model import Spec
 def newton(spec: Spec) -> Derivation:
     inertias = {c.name: c.inertia for c in spec.coordinates}
     by_body: dict[str, list[Force]] = {c.name: [] for c in spec.coordinates}
+    by_name = {c.name: c for c in spec.coordinates}
+    explain = explained(spec.elements, by_name)
     for element in spec.elements:
         assert isinstance(element, MechanicalElement)
-        for force in element.forces(inertias):
+        for force in element_loads(element, inertias, by_name, explain):
             by_body[force.on].append(force)
     balances = []
     residuals = []
@@ -53,5 +56,6 @@ def newton(spec: Spec) -> Derivation:
         tuple(residuals),
         tuple(balances),
         tuple((o.name, o.expr) for o in spec.outputs),
+        conventions=line_conventions(spec.elements, spec.coordinates),
     )
     return in_velocity(derivation)

@@ -42,7 +42,12 @@ def model_dict(model: Model) -> dict[str, Any]:
                 "law": balance.law,
                 "quantity": balance.quantity,
                 "forces": [
-                    {"label": f.label, "value": show.expr(f.value), "element": f.element}
+                    {
+                        "label": f.label,
+                        "value": show.expr(f.value),
+                        "element": f.element,
+                        **({"reason": f.reason} if f.reason else {}),
+                    }
                     for f in balance.forces
                 ],
                 "inertia_term": show.expr(balance.inertia_term),

@@ -281,6 +281,8 @@ def forces_section(model: Model, show: LatexModel) -> str:
         )
         if coordinate.positive:
             text += f"; positive {escape_text(coordinate.positive)}"
+        if coordinate.name in derivation.conventions:
+            text += f", {escape_text(derivation.conventions[coordinate.name])}"
         coordinates.append(text)
     body = ["Coordinates and sign conventions:\n", _itemize(coordinates) if coordinates else ""]
     places: dict[str, list[str]] = {}
@@ -289,7 +291,7 @@ def forces_section(model: Model, show: LatexModel) -> str:
         places.setdefault(where, []).append(loads)
     title = "; ".join(f"{' and '.join(loads)} {where}" for where, loads in places.items())
     if derivation.balances:
-        rows = [
+        rows: list[tuple[str, ...]] = [
             (escape_text(b.body or b.coordinate), escape_text(f.label), f"${show.expr(f.value)}$")
             for b in derivation.balances
             for f in b.forces
@@ -299,10 +301,22 @@ def forces_section(model: Model, show: LatexModel) -> str:
             for b in derivation.balances
             if not b.forces
         ]
-        header = ("Body" if set(places) == {"on each body"} else "Body or loop", "Load", "Value")
+        header: tuple[str, ...] = (
+            "Body" if set(places) == {"on each body"} else "Body or loop",
+            "Load",
+            "Value",
+        )
+        widths: tuple[float, ...] = (0.22, 0.38, 0.28)
+        reasons = [f.reason for b in derivation.balances for f in b.forces]
+        if any(reasons):
+            header, widths = (*header, "Sign"), (0.14, 0.24, 0.2, 0.34)
+            rows = [
+                (*row, escape_text(reason))
+                for row, reason in zip(rows, [*reasons, *[""] * (len(rows) - len(reasons))])
+            ]
         body += [
             "Free-body diagram: each load along the positive direction of its coordinate.\n",
-            _table(header, (0.22, 0.38, 0.28), rows),
+            _table(header, widths, rows),
         ]
     title = title or "loads on each body"
     return _section(title[0].upper() + title[1:], *body)

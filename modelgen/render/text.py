@@ -115,12 +115,21 @@ def _diagram_blocks(balances: tuple[Balance, ...], show: ModelPrinter) -> list[L
             loads = _LOADS.get(tuple(sorted({b.quantity for b in chosen})), "forces and torques")
             title = f"Step 2. Free-body diagram: {loads} along each positive direction"
             header = ("body", "load", "value")
-        rows = []
+        reasons = any(force.reason for balance in chosen for force in balance.forces)
+        if reasons:
+            header = (*header, "sign")  # type: ignore[assignment]
+        rows: list[tuple[str, ...]] = []
         for balance in chosen:
             place = balance.body or balance.coordinate
-            rows.extend((place, force.label, show.expr(force.value)) for force in balance.forces)
+            for force in balance.forces:
+                row = (place, force.label, show.expr(force.value))
+                rows.append((*row, force.reason) if reasons else row)
             if not balance.forces:
-                rows.append((place, "(nothing acts)", "0"))
+                rows.append(
+                    (place, "(nothing acts)", "0", "")
+                    if reasons
+                    else (place, "(nothing acts)", "0")
+                )
         blocks.extend([Lines((title,)), Table(header, tuple(rows))])
     return blocks
 
@@ -134,6 +143,8 @@ def steps_section(model: Model, show: ModelPrinter) -> Section:
         text = f"{show.symbol(coordinate.name)}: {coordinate.description or coordinate.name}"
         if coordinate.positive:
             text += f"; positive {coordinate.positive}"
+        if coordinate.name in derivation.conventions:
+            text += f", {derivation.conventions[coordinate.name]}"
         coordinate_lines.append(text)
     blocks.append(
         Lines(

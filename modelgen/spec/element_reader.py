@@ -8,6 +8,7 @@ from modelgen.elements.base import Element, FieldSpec, element_types
 from modelgen.elements.mechanical import DELTA, End
 from modelgen.errors import did_you_mean
 from modelgen.expr.namespace import signal_entry
+from modelgen.spec.direction import VOCABULARY, read_direction
 from modelgen.spec.model import Coordinate
 from modelgen.spec.reader import IDENTIFIER, Reader
 from modelgen.spec.yamltree import YNode
@@ -120,8 +121,12 @@ class ElementReader(Reader):
             return self.ends(node, what)
         if spec.kind == "direction":
             text = self.text(node, what)
-            if text not in ("positive", "negative"):
-                self.errors.add(f"{what} must be 'positive' or 'negative', not '{text}'", node.loc)
+            if text not in ("positive", "negative") and read_direction(text) is None:
+                self.errors.add(
+                    f"{what} must be 'positive', 'negative' (along the coordinate) or a "
+                    f"direction ({VOCABULARY}), not '{text}'",
+                    node.loc,
+                )
                 return None
             return text
         if spec.kind == "nodes":

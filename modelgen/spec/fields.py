@@ -131,7 +131,13 @@ ENTRY_FIELDS: dict[str, tuple[Key, ...]] = {
         Key("description", "text", "what the coordinate measures"),
         Key("body", "text", "the body (or loop) it belongs to"),
         Key("inertia", "expression", "the body's mass or inertia (m, J, m(t))"),
-        Key("positive", "text", "its positive direction: right, up, counterclockwise, ..."),
+        Key(
+            "positive",
+            "text",
+            "its positive direction: right, left, up, down, forward, backward, "
+            "counterclockwise, clockwise, or +x / -x along a named axis (the law signs "
+            "weights and stretches by it); a circuit coordinate's text is a caption",
+        ),
         Key("unit", "text", "its unit (default m, rad or C by domain)"),
         Key(
             "velocity",

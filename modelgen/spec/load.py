@@ -5,6 +5,8 @@ from __future__ import annotations
 from modelgen.errors import ErrorList, Location, SpecError, did_you_mean
 from modelgen.expr import symbols
 from modelgen.expr.namespace import Entry, Namespace, parameter_entry, signal_entry
+from modelgen.spec.conventions import convention_errors
+from modelgen.spec.direction import direction_error, read_direction
 from modelgen.spec.element_reader import ElementReader
 from modelgen.spec.fields import (
     BOUNDARY_FIELDS,
@@ -50,7 +52,10 @@ def load_spec_tree(tree: YNode, path: str) -> Spec:
 class SpecLoader(ElementReader):
     """Validates a whole spec: declarations, elements, equations, outputs, states."""
 
+    unreadable: set[str]  # coordinates whose 'positive' names no direction
+
     def load(self) -> Spec:
+        self.unreadable = set()
         root = self.tree
         if not isinstance(root.value, dict):
             raise SpecError(
@@ -87,6 +92,8 @@ class SpecLoader(ElementReader):
         references = self.signals(top.get("reference"), "reference")
         coordinates = self.coordinates(top.get("coordinates"), domain)
         elements = self.elements(top.get("elements"), coordinates)
+        for message, loc in convention_errors(coordinates, elements, self.unreadable):
+            self.errors.add(message, loc)
         equations = self.equations(top.get("equations"))
         if elements and equations:
             self.errors.add("give either elements or equations, not both", top["equations"].loc)
@@ -271,6 +278,15 @@ class SpecLoader(ElementReader):
             own_domain = self.text(fields.get("domain"), "domain") or (
                 domain if domain in ("translational", "rotational", "electrical") else "generic"
             )
+            positive = self.text(fields.get("positive"), "positive")
+            direction = None
+            if positive and own_domain != "electrical":
+                # A circuit coordinate's sense is its elements' node order; the text is a caption.
+                problem = direction_error(name, positive, own_domain)
+                if problem:
+                    self.errors.add(problem, fields["positive"].loc)
+                    self.unreadable.add(name)
+                direction = read_direction(positive)
             result.append(
                 Coordinate(
                     name,
@@ -279,7 +295,8 @@ class SpecLoader(ElementReader):
                     self.text(fields.get("unit"), "unit") or _DEFAULT_UNITS.get(own_domain, ""),
                     loc,
                     body=self.text(fields.get("body"), "body"),
-                    positive=self.text(fields.get("positive"), "positive"),
+                    positive=positive,
+                    direction=direction,
                     inertia=inertia,
                     velocity=velocity,
                     domain=own_domain,

@@ -9,6 +9,7 @@ import sympy
 
 from modelgen.errors import Location
 from modelgen.expr.namespace import Namespace
+from modelgen.spec.direction import Direction
 
 if TYPE_CHECKING:
     from modelgen.elements.base import Element
@@ -49,7 +50,8 @@ class Coordinate(Quantity):
     """A generalized coordinate: a body's displacement or angle, or a dependent variable."""
 
     body: str = ""
-    positive: str = ""  # the sign convention, in words (right, up, counterclockwise)
+    positive: str = ""  # the sign convention, as written (right, up, counterclockwise)
+    direction: Direction | None = None  # what ``positive`` names; None for circuit text
     inertia: sympy.Expr | None = None
     velocity: str = ""  # the name of its rate (v, omega, i), used when modelled in velocity
     domain: str = "generic"

@@ -5,6 +5,7 @@ from __future__ import annotations
 from typing import Any
 
 from modelgen.elements.base import FieldSpec, element_types
+from modelgen.spec.direction import ALIASES, AXIS_PATTERN, WORDS
 from modelgen.spec.fields import BOUNDARY_FIELDS, ENTRY_FIELDS, OUTPUT_FIELDS, TOP_LEVEL, Key
 
 NAME_PATTERN = "^[A-Za-z][A-Za-z0-9_]*$"
@@ -19,7 +20,12 @@ _KIND_SCHEMA: dict[str, dict[str, Any]] = {
     "law": {"type": "string"},
     "number_or_expression": {"type": ["number", "string"]},
     "coordinate": {"type": "string", "pattern": NAME_PATTERN},
-    "direction": {"enum": ["positive", "negative"]},
+    "direction": {
+        "anyOf": [
+            {"enum": ["positive", "negative", *WORDS, *ALIASES]},
+            {"type": "string", "pattern": AXIS_PATTERN},
+        ]
+    },
     "ends": {"type": "array", "items": {"type": "string"}, "minItems": 2, "maxItems": 2},
     "nodes": {
         "type": "array",

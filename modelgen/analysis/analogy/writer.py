@@ -21,6 +21,7 @@ from modelgen.analysis.model import Model
 from modelgen.analysis.units.dimension import UnitError, parse_unit
 from modelgen.elements.base import Element
 from modelgen.expr import symbols
+from modelgen.spec.conventions import load_sign
 
 _WORDS = {
     "translational": ("force", "forces"),
@@ -342,7 +343,9 @@ def series_circuit(
         elif kind == "force" and element.value.free_symbols <= {  # type: ignore[attr-defined]
             *(symbols.signal(q.name) for q in (*spec.inputs, *spec.disturbances))
         }:
-            sign = 1 if element.direction == "positive" else -1  # type: ignore[attr-defined]
+            sign, _ = load_sign(element, coordinate)
+            if sign is None:
+                return None
             sources.append(sign * element.value)  # type: ignore[attr-defined]
         else:
             return None

@@ -16,6 +16,7 @@ from modelgen.expr import symbols
 from modelgen.expr.printer import to_display, to_text
 from modelgen.laws.circuit.system import System, Unknown, scaled
 from modelgen.laws.derivation import Balance
+from modelgen.laws.signs import element_loads, explained
 from modelgen.laws.velocity import _rate_name
 from modelgen.spec.model import Coordinate, Spec
 
@@ -25,6 +26,8 @@ def mechanical_part(
 ) -> tuple[list[Unknown], list[sympy.Expr], list[Balance]]:
     inertias = {c.name: c.inertia for c in coordinates}
     by_body: dict[str, list[Force]] = {c.name: [] for c in coordinates}
+    by_name = {c.name: c for c in coordinates}
+    explain = explained(spec.elements, by_name)
     constrained = {
         end.name for e in spec.elements if isinstance(e, Constraint) for end in e.between
     }
@@ -46,7 +49,7 @@ def mechanical_part(
                 )
             )
         elif isinstance(element, MechanicalElement):
-            for force in element.forces(inertias):
+            for force in element_loads(element, inertias, by_name, explain):
                 if force.on not in by_body:
                     raise SpecError(
                         f"a {element.type_name} acts on '{force.on}', which is a "
