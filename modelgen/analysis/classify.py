@@ -9,21 +9,13 @@ from dataclasses import dataclass
 import sympy
 
 from modelgen.analysis.canonical import ODE
+from modelgen.analysis.smoothness import NOT_SMOOTH, SWITCHING, is_smooth, switches
 from modelgen.analysis.terms import Term
 from modelgen.analysis.variables import Variables
 from modelgen.expr import symbols
 from modelgen.expr.printer import display_name, to_display, to_text
 
-NONSMOOTH = (
-    sympy.sign,
-    sympy.Abs,
-    sympy.Heaviside,
-    sympy.Min,
-    sympy.Max,
-    sympy.Piecewise,
-    sympy.floor,
-    sympy.ceiling,
-)
+NONSMOOTH = SWITCHING  # the functions whose differentiability smoothness.switches decides
 _DEGREE = {2: "quadratic", 3: "cubic", 4: "quartic", 5: "quintic"}
 
 
@@ -109,7 +101,7 @@ def classify(
                 f"{show(term.value)} {_kink(term.monomial, dynamic, show)}" for term, _ in nonsmooth
             )
         else:
-            reasons["smoothness"] = "smooth: every nonlinear term is differentiable"
+            reasons["smoothness"] = _smooth_reason([t for t, _ in nonlinear], dynamic, show)
     else:
         names = ", ".join(
             show(s) for s in [*variables.unknown_symbols(), *_present_signals(terms, variables)]
@@ -172,18 +164,38 @@ def _nonlinearity(term: Term, dynamic: set[sympy.Symbol], show) -> str:  # type:
 
 
 def _kink(monomial: sympy.Expr, dynamic: set[sympy.Symbol], show) -> str:  # type: ignore[no-untyped-def]
-    atom = next(
-        a
-        for a in sorted(monomial.atoms(*NONSMOOTH), key=sympy.default_sort_key)
-        if a.free_symbols & dynamic
-    )
-    jumps = isinstance(atom, (sympy.sign, sympy.Heaviside, sympy.floor, sympy.ceiling))
-    where = " = ".join([show(atom.args[0]), "0"]) if len(atom.args) == 1 else "its switch points"
-    return f"{'jumps' if jumps else 'has a kink'} at {where}"
+    switch = next(s for s in switches(monomial, dynamic) if s.verdict in NOT_SMOOTH)
+    if switch.verdict == "undecided" or isinstance(switch.atom, sympy.Piecewise):
+        return "has a kink at its switch points"
+    where = f"{show(switch.argument)} = 0"
+    return f"{'jumps' if switch.verdict == 'jump' else 'has a kink'} at {where}"
 
 
 def _is_nonsmooth(monomial: sympy.Expr, dynamic: set[sympy.Symbol]) -> bool:
-    return any(atom.free_symbols & dynamic for atom in monomial.atoms(*NONSMOOTH))
+    return not is_smooth(monomial, dynamic)
+
+
+def _smooth_reason(terms: Sequence[Term], dynamic: set[sympy.Symbol], show) -> str:  # type: ignore[no-untyped-def]
+    """Smooth: every nonlinear term is differentiable, or C¹ where it switches formula; a
+    fractional power's point of unbounded slope is said, not hidden."""
+    joined, singular = [], []
+    for term in terms:
+        for switch in switches(term.monomial, dynamic):
+            where = f"{show(switch.argument)} = 0"
+            if switch.verdict == "C1":
+                joined.append(
+                    f"{show(term.value)} is continuously differentiable at {where} (its two "
+                    "pieces meet with equal slopes)"
+                )
+            elif switch.verdict == "singular":
+                singular.append(
+                    f"{show(term.value)} is not differentiable at {where} (its slope grows "
+                    f"without bound there; smooth where {show(switch.argument)} > 0)"
+                )
+    if singular:
+        return "smooth except at isolated points: " + "; ".join([*singular, *joined])
+    reason = "smooth: every nonlinear term is differentiable"
+    return reason + "".join(f"; {part}" for part in joined)
 
 
 def _time_dependence(terms: Sequence[Term]) -> list[sympy.Expr]:

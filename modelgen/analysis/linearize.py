@@ -21,6 +21,7 @@ from modelgen.analysis.canonical import ODE, canonical
 from modelgen.analysis.classify import NONSMOOTH
 from modelgen.analysis.model import Model
 from modelgen.analysis.point import parse_assignments
+from modelgen.analysis.smoothness import NOT_SMOOTH, branches, is_smooth, switches
 from modelgen.analysis.variables import Variables
 from modelgen.errors import Location, ModelgenError
 from modelgen.expr import symbols
@@ -81,7 +82,7 @@ def linearize_about(model: Model, given: Mapping[sympy.Symbol, sympy.Expr]) -> L
     u, d = list(form.inputs), list(form.disturbances)
 
     def jacobian(exprs: list[sympy.Expr], wrt: list[sympy.Symbol]) -> sympy.ImmutableMatrix:
-        rows = [[_at(sympy.diff(e, v), at) for v in wrt] for e in exprs]
+        rows = [[_slope(e, v, at, point, model) for v in wrt] for e in exprs]
         return sympy.ImmutableMatrix(len(exprs), len(wrt), [c for row in rows for c in row])
 
     matrices = {
@@ -98,8 +99,8 @@ def linearize_about(model: Model, given: Mapping[sympy.Symbol, sympy.Expr]) -> L
         tuple(point.items()),
         tuple(defaulted),
         matrices,
-        tuple(_at(e, at) for e in f),
-        tuple(_at(e, at) for e in h),
+        tuple(_value(e, at, point, model) for e in f),
+        tuple(_value(e, at, point, model) for e in h),
         tuple(notes),
     )
 
@@ -107,6 +108,83 @@ def linearize_about(model: Model, given: Mapping[sympy.Symbol, sympy.Expr]) -> L
 def _at(expr: sympy.Expr, at: Mapping[sympy.Symbol, sympy.Expr]) -> sympy.Expr:
     # xreplace, not subs: the point is put in as given, and sympy evaluates cos(pi) = -1.
     return expr.xreplace(at)
+
+
+_UNDEFINED = (sympy.zoo, sympy.nan, sympy.oo, -sympy.oo)
+
+
+def _where(point: Mapping[sympy.Symbol, sympy.Expr], model: Model) -> str:
+    return ", ".join(
+        f"{to_display(k, model.order_names)} = {to_display(v, model.order_names)}"
+        for k, v in point.items()
+    )
+
+
+def _undefined(
+    expr: sympy.Expr,
+    wrt: sympy.Symbol | None,
+    at: Mapping[sympy.Symbol, sympy.Expr],
+    point: Mapping[sympy.Symbol, sympy.Expr],
+    model: Model,
+) -> LinearizeError:
+    """The error for a value or slope that is not finite at the point, naming the term."""
+    meanings = {s.symbol: s.meaning for s in model.state_space.states}
+
+    def show(e: sympy.Expr) -> str:
+        return to_display(e.xreplace(meanings), model.order_names)
+
+    culprit = next(
+        (
+            term
+            for term in sympy.Add.make_args(expr)
+            if _at(sympy.diff(term, wrt) if wrt is not None else term, at).has(*_UNDEFINED)
+        ),
+        expr,
+    )
+    singular = [s for s in switches(culprit, set(at)) if s.verdict == "singular"]
+    why = (
+        f": {show(singular[0].atom)} is not differentiable at {show(singular[0].argument)} = 0 "
+        f"(its slope grows without bound); linearize about a point with "
+        f"{show(singular[0].argument)} > 0"
+        if singular
+        else ""
+    )
+    of = (
+        f"the slope of {show(culprit)} with respect to {show(wrt)}"
+        if wrt is not None
+        else (f"the value of {show(culprit)}")
+    )
+    atom = singular[0].atom if singular else culprit
+    return LinearizeError(
+        f"cannot linearize at {_where(point, model)}: {of} is undefined there{why}",
+        _element_location(model, atom.xreplace(meanings)),
+    )
+
+
+def _slope(
+    expr: sympy.Expr,
+    wrt: sympy.Symbol,
+    at: Mapping[sympy.Symbol, sympy.Expr],
+    point: Mapping[sympy.Symbol, sympy.Expr],
+    model: Model,
+) -> sympy.Expr:
+    """d expr/d wrt at the point; an error naming the term when it is not finite."""
+    value = _at(sympy.diff(expr, wrt), at)
+    if value.has(*_UNDEFINED):
+        raise _undefined(expr, wrt, at, point, model)
+    return value
+
+
+def _value(
+    expr: sympy.Expr,
+    at: Mapping[sympy.Symbol, sympy.Expr],
+    point: Mapping[sympy.Symbol, sympy.Expr],
+    model: Model,
+) -> sympy.Expr:
+    value = _at(expr, at)
+    if value.has(*_UNDEFINED):
+        raise _undefined(expr, None, at, point, model)
+    return value
 
 
 def _smooth_branch(
@@ -141,6 +219,16 @@ def _smooth_branch(
             raise LinearizeError(f"cannot linearize {show(atom)}: it is not differentiable")
         value = argument.xreplace(at)
         where = ", ".join(f"{show(k)} = {show(v)}" for k, v in point.items())
+        if value == 0 and _joined_smoothly(expr, atom, set(at)):
+            pieces = branches(atom)
+            assert pieces is not None
+            replacements[atom] = pieces[1]
+            term = next(t for t in sympy.Add.make_args(expr) if t.has(atom))
+            notes.append(
+                f"{show(term)} is continuously differentiable where {show(argument)} = 0 "
+                "(its two pieces meet with equal slopes): either piece gives its derivative"
+            )
+            continue
         if value == 0:
             state = show(argument)
             raise LinearizeError(
@@ -175,6 +263,11 @@ def _smooth_branch(
     return expr.xreplace(replacements) if replacements else expr
 
 
+def _joined_smoothly(expr: sympy.Expr, atom: sympy.Expr, dynamic: set[sympy.Symbol]) -> bool:
+    """Whether ``expr`` is C¹ across the switch of ``atom`` (v|v| at v = 0)."""
+    return any(s.atom == atom and s.verdict == "C1" for s in switches(expr, dynamic))
+
+
 def _element_location(model: Model, atom: sympy.Expr) -> Location:
     """Where the element that brings a nonsmooth term is written (else the spec file)."""
     inertias = {c.name: c.inertia for c in model.spec.coordinates}
@@ -182,6 +275,9 @@ def _element_location(model: Model, atom: sympy.Expr) -> Location:
         forces = getattr(element, "forces", None)
         if forces is not None and any(f.value.has(atom) for f in forces(inertias)):
             return element.loc
+    for equation in model.spec.equations:
+        if (equation.lhs - equation.rhs).has(atom):
+            return equation.loc
     return Location(model.spec.file)
 
 
@@ -218,10 +314,22 @@ def equilibria(
     constant = {s: given.get(s, sympy.S.Zero) for s in signals}
     x = [s.symbol for s in form.states]
     f = [e.xreplace(constant) for e in form.f]
-    if any(atom.free_symbols & set(x) for e in f for atom in e.atoms(*NONSMOOTH)):
+    if not all(is_smooth(e, set(x)) for e in f):
+        friction = any(e.kind == "coulomb_friction" for e in model.spec.elements)
+        kinks = [
+            switch.atom for e in f for switch in switches(e, set(x)) if switch.verdict in NOT_SMOOTH
+        ]
+        meanings = {s.symbol: s.meaning for s in form.states}
+        named = ", ".join(
+            dict.fromkeys(to_display(k.xreplace(meanings), model.order_names) for k in kinks)
+        )
+        why = (
+            "friction can hold a body anywhere in its stiction band"
+            if friction
+            else f"{named} has a kink or jump, where a whole range of states may balance"
+        )
         raise LinearizeError(
-            "the model is nonsmooth: its equilibria are not isolated roots "
-            "(friction can hold a body anywhere in its stiction band); "
+            f"the model is nonsmooth: its equilibria are not isolated roots ({why}); "
             "linearize with --at instead",
             Location(model.spec.file),
         )
@@ -297,7 +405,7 @@ def linear_odes(model: Model, linear: Linearization) -> tuple[ODE, ...]:
         smooth = _smooth_branch(residual, at, point, model, notes)
         residuals.append(
             sympy.Add(
-                *(_at(sympy.diff(smooth, v), at) * rename[v] for v in dynamic if smooth.has(v))
+                *(_slope(smooth, v, at, point, model) * rename[v] for v in dynamic if smooth.has(v))
             )
         )
     deviations = Variables(

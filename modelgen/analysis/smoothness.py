@@ -115,6 +115,8 @@ def switches(expr: sympy.Expr, dynamic: Iterable[sympy.Symbol]) -> tuple[Switch,
         argument = pieces[0] if pieces is not None else atom
         if isinstance(atom, (sympy.floor, sympy.ceiling)):
             argument = atom.args[0]
+        if argument.could_extract_minus_sign():
+            argument = -argument  # max(0, x) switches at x = 0, not -x = 0
         result.append(Switch(atom, argument, across(expr, atom, moving)))
     for power in _singular_powers(expr, moving):
         result.append(Switch(power, power.base, "singular"))
