@@ -251,3 +251,56 @@ def test_directions_change_only_signs(chain: tuple[str, str, list[int]]) -> None
     ):
         assert sympy.expand(residual - sense * ideal.xreplace(flip)) == 0
     assert model.classification.order == reference.classification.order
+
+
+# ----- property: massless points; the order counts the independent energy stores -----------
+@st.composite
+def chains_with_massless_points(draw: st.DrawFn) -> tuple[str, int]:
+    """(spec, independent energy stores): bodies in a line from the ground, each link a spring
+    or a spring parallel to a damper; some bodies massless (never the last), forces on
+    bodies with mass, directions left or right at random."""
+    n = draw(st.integers(2, 5))
+    massless = draw(st.lists(st.booleans(), min_size=n, max_size=n))
+    massless[-1] = False
+    links = draw(st.lists(st.sampled_from(["spring", "both"]), min_size=n, max_size=n))
+    senses = draw(st.lists(st.sampled_from(["right", "left"]), min_size=n, max_size=n))
+    lines = ["name: chain", "domain: translational", "parameters:"]
+    lines += [f"  {p}{i}: {p}{i}" for i in range(1, n + 1) for p in "mkb"]
+    lines += ["inputs:", "  F: force", "coordinates:"]
+    for i in range(1, n + 1):
+        inertia = "" if massless[i - 1] else f", inertia: m{i}"
+        lines.append(f"  x{i}: {{body: body{i}{inertia}, positive: {senses[i - 1]}}}")
+    lines.append("elements:")
+    for i, link in enumerate(links, 1):
+        other = f"x{i - 1}" if i > 1 else "ground"
+        lines.append(f"  - {{type: spring, k: k{i}, between: [x{i}, {other}]}}")
+        if link == "both":
+            lines.append(f"  - {{type: damper, b: b{i}, between: [x{i}, {other}]}}")
+    lines.append(f"  - {{type: force, value: F, on: x{massless.index(False) + 1}}}")
+    lines += ["outputs:", f"  y: x{n}"]
+    # Stores: each mass; a link between bodies with mass (or the ground) is one store; along a
+    # run of massless points every link carries the same force, so its plain springs share
+    # one store and each spring parallel to a damper keeps its own.
+    stores = massless.count(False)
+    index = 0
+    while index < n:
+        if not massless[index]:
+            stores += 1  # the link into a body with mass from one with mass (or the ground)
+            index += 1
+            continue
+        end = index
+        while massless[end]:
+            end += 1
+        run = links[index : end + 1]  # the links into and out of the massless points
+        stores += ("spring" in run) + run.count("both")
+        index = end + 1
+    return "\n".join(lines) + "\n", stores
+
+
+@settings(max_examples=30, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(chains_with_massless_points())
+def test_massless_chain_order_counts_energy_stores(chain: tuple[str, int]) -> None:
+    text, stores = chain
+    model = model_of(text)
+    assert model.classification.order == stores
+    assert len(model.state_space.states) == stores

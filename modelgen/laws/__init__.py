@@ -7,6 +7,7 @@ from collections.abc import Callable
 from modelgen.errors import SpecError
 from modelgen.laws.derivation import Balance, Derivation
 from modelgen.laws.given import given
+from modelgen.laws.massless import has_massless_points
 from modelgen.laws.newton import newton
 from modelgen.spec.model import Spec
 
@@ -30,6 +31,9 @@ def derive(spec: Spec) -> Derivation:
     if not spec.elements:
         raise SpecError("the spec has neither elements nor equations", None)
     domains = frozenset(type(element).domain for element in spec.elements)
+    if domains == {"mechanical"} and has_massless_points(spec):
+        # A massless point's balance may be algebraic: the coupled machinery eliminates it.
+        domains = frozenset({"coupling", "mechanical"})
     law = _laws().get(domains)
     if law is None:
         raise SpecError(

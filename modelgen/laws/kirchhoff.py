@@ -21,6 +21,7 @@ from modelgen.elements.electrical import CircuitElement
 from modelgen.errors import SpecError
 from modelgen.expr import symbols
 from modelgen.expr.namespace import RESERVED, Namespace, signal_entry
+from modelgen.laws.circuit.eliminate import orders_of
 from modelgen.laws.circuit.graph import (
     check_bridges,
     circuit_of,
@@ -35,6 +36,7 @@ from modelgen.laws.circuit.part import CircuitPart
 from modelgen.laws.circuit.reduce import reduce
 from modelgen.laws.circuit.system import System, Unknown, derivatives, family, renaming
 from modelgen.laws.derivation import Balance, Derivation
+from modelgen.laws.massless import massless_notes
 from modelgen.laws.signs import line_conventions
 from modelgen.spec.model import Coordinate, Spec
 
@@ -106,6 +108,9 @@ def coupled(spec: Spec) -> Derivation:
     system = replace(system, outputs=_outputs(spec, part, system))
     system = constrain(system, [e for e in spec.elements if isinstance(e, Constraint)])
     system = reduce(system)
+    orders = orders_of(system)
+    for note in massless_notes(spec, system.names(), orders):
+        system = system.with_note(note)
     if not system.unknowns:
         raise SpecError(
             "the circuit stores no energy (no capacitor or inductor, or none that "
@@ -124,6 +129,8 @@ def coupled(spec: Spec) -> Derivation:
         f"Kirchhoff's {'voltage' if method == 'loop' else 'current'} law ({method} method)"
         if part
         else "Newton's second law with kinematic constraints"
+        if any(isinstance(e, Constraint) for e in spec.elements)
+        else "Newton's second law"
     )
     if part and mech_unknowns:
         law += " and Newton's second law"

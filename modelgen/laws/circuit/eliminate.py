@@ -22,7 +22,7 @@ def eliminate_algebraic(system: System) -> System:
             (
                 k
                 for k, u in enumerate(system.unknowns)
-                if u.domain == "electrical" and orders.get(u.name, -1) <= 0
+                if (u.domain == "electrical" or not u.inertial) and orders.get(u.name, -1) <= 0
             ),
             None,
         )
@@ -47,6 +47,14 @@ def _eliminate(system: System, index: int, absent: bool) -> System:
     unknown = system.unknowns[index]
     symbol = symbols.signal(unknown.name)
     names = system.names()
+    if absent and unknown.domain == "mechanical":
+        name = next((p for p, rate in system.renames if rate == unknown.name), unknown.name)
+        raise SpecError(
+            f"'{name}' is a massless point ({unknown.origin}) whose balance does not involve "
+            f"{name}: nothing holds it, so no motion of it balances the loads on it; give it "
+            "an inertia, or connect it with a spring or damper",
+            unknown.loc,
+        )
     if absent:
         raise SpecError(
             f"the equations do not determine {unknown.name} ({unknown.origin}): "
@@ -60,6 +68,13 @@ def _eliminate(system: System, index: int, absent: bool) -> System:
     for e in [index] + [k for k in range(len(system.residuals)) if k != index]:
         if linear and solutions[e] is not None:
             return _eliminate_with(system, index, e, solutions[e])  # type: ignore[arg-type]
+    if unknown.domain == "mechanical":
+        raise SpecError(
+            f"the balance of the massless point '{unknown.name}' ({unknown.origin}) fixes it "
+            "without a derivative, through a nonlinear law: modelgen cannot solve for it; "
+            "use linear springs there, or give the point an inertia or a damper",
+            unknown.loc,
+        )
     raise SpecError(
         f"{unknown.origin} fixes the {unknown.what} {unknown.name} without a "
         "derivative, through a nonlinear law: modelgen cannot solve for it; "
@@ -119,6 +134,12 @@ def _solve_linear(residual: sympy.Expr, symbol: sympy.Symbol, names: set[str]) -
 
 def _algebraic_note(unknown: Unknown, solution: sympy.Expr) -> str:
     value = f"{unknown.name} = {to_text(solution)}"
+    if unknown.domain == "mechanical":
+        load = "torque" if unknown.what == "angle" else "force"
+        return (
+            f"{unknown.name} ({unknown.origin}) is a massless point: its {load} balance has "
+            f"no derivative of {unknown.name}, so it fixes {value}, which is eliminated"
+        )
     if unknown.what == "charge":
         return (
             f"KVL around {unknown.origin} ties the capacitor charges without a derivative, "
@@ -187,7 +208,16 @@ def resolve_dependent(system: System) -> System:
         f"the equations of {origins} are dependent in their highest derivatives: their "
         f"combination {to_text(combined)} = 0 holds no derivative, so {{}} is eliminated"
     )
-    for candidate in reversed(unknowns):
+    involved = [system.unknowns[k] for k, w in enumerate(weights) if w != 0]
+    if all(u.domain == "mechanical" and not u.inertial for u in involved):
+        note = (
+            f"the balances of the massless points {origins} add up to "
+            f"{to_text(combined)} = 0, which holds no derivative (one force passes through "
+            "them all), so {} is eliminated"
+        )
+    # A body with mass keeps its coordinate: a massless point's follows from the others.
+    last_first = unknowns[::-1]
+    for candidate in sorted(last_first, key=lambda u: u.domain == "mechanical" and u.inertial):
         position = [u.name for u in system.unknowns].index(candidate.name)
         solution = _solve_linear(combined, symbols.signal(candidate.name), names)
         if solution is not None:

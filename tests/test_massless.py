@@ -1,0 +1,138 @@
+"""Massless points: their balances solved (springs in series, a force at a free end, massless
+gears between compliant shafts) or kept first order (the Maxwell element), with the notes that
+explain the order, and a located error where nothing holds the point."""
+
+from __future__ import annotations
+
+import pytest
+
+from modelgen.analysis.model import Model, analyse
+from modelgen.errors import ModelgenError
+from modelgen.laws import derive
+from modelgen.render.equations import ModelPrinter
+from modelgen.spec import yamltree
+from modelgen.spec.load import load_spec_tree
+
+
+def model_of(text: str) -> Model:
+    return analyse(derive(load_spec_tree(yamltree.load_tree(text, "s.yaml"), "s.yaml")))
+
+
+def equations(model: Model) -> list[str]:
+    show = ModelPrinter(model, display=False)
+    return [" = ".join(show.ode(ode)) for ode in model.odes]
+
+
+def junction(elements: str, extra: str = "") -> str:
+    return (
+        "name: j\ndomain: translational\n"
+        "parameters: {m: mass, k: k, k1: k1, k2: k2, b: b}\ninputs: {u: force}\n"
+        "coordinates:\n  x1: {body: mass, inertia: m, positive: right}\n"
+        "  x2: {body: junction, positive: right}\n"
+        f"elements:\n{elements}outputs: {{y: x1{extra}}}\n"
+    )
+
+
+SERIES = junction(
+    "  - {type: spring, k: k1, between: [x1, x2]}\n"
+    "  - {type: spring, k: k2, between: [x2, ground]}\n"
+    "  - {type: force, value: u, on: x1}\n"
+)
+MAXWELL = junction(
+    "  - {type: spring, k: k, between: [x1, x2]}\n"
+    "  - {type: damper, b: b, between: [x2, ground]}\n"
+    "  - {type: force, value: u, on: x1}\n"
+)
+FREE_END = junction(
+    "  - {type: damper, b: b, between: [x1, ground]}\n"
+    "  - {type: spring, k: k, between: [x2, x1]}\n"
+    "  - {type: force, value: u, on: x2}\n",
+    ", s: x2",
+)
+
+
+def test_springs_in_series() -> None:
+    model = model_of(SERIES)
+    assert equations(model) == ["m*x1'' + (k1*k2/(k1 + k2))*x1 = u"]
+    assert model.classification.order == 2
+    assert model.derivation.notes == (
+        "x2 (junction) is a massless point: its force balance has no derivative of x2, so it "
+        "fixes x2 = k1*x1/(k1 + k2), which is eliminated",
+        "the springs k1 and k2 meet at the massless point x2: in series they act as one "
+        "spring k1*k2/(k1 + k2) between x1 and ground (1/k = 1/k1 + 1/k2)",
+    )
+
+
+def test_maxwell_element_is_first_order_in_the_junction() -> None:
+    model = model_of(MAXWELL)
+    assert equations(model) == ["m*x1'' + k*x1 - k*x2 = u", "b*x2' + k*x2 - k*x1 = 0"]
+    assert model.classification.order == 3
+    assert [s.meaning.name for s in model.state_space.states] == ["x1", "x1'", "x2"]
+    assert model.derivation.notes == (
+        "x2 is a massless point: with no inertia its balance is first order in x2 (a damper "
+        "acts on it), so it adds one state, x2, not two; the order is one less than if it "
+        "had a mass",
+    )
+
+
+def test_force_at_a_massless_free_end_acts_through_the_spring() -> None:
+    model = model_of(FREE_END)
+    assert equations(model) == ["m*x1'' + b*x1' = u"]
+    assert [str(e) for _, e in model.derivation.outputs] == ["x1", "x1 + u/k"]
+
+
+def test_compliant_gears() -> None:
+    text = (
+        "name: g\ndomain: rotational\nparameters: {J1: J1, J2: J2, k1: k1, k2: k2, n: n, b2: b2}\n"
+        "inputs: {tau: torque}\ncoordinates:\n"
+        "  theta1: {body: motor, inertia: J1, positive: counterclockwise}\n"
+        "  theta_a: {body: gear 1, positive: counterclockwise}\n"
+        "  theta_b: {body: gear 2, positive: clockwise}\n"
+        "  theta2: {body: load, inertia: J2, positive: clockwise}\n"
+        "elements:\n"
+        "  - {type: torsional_spring, k: k1, between: [theta1, theta_a]}\n"
+        "  - {type: gear, ratio: n, between: [theta_a, theta_b]}\n"
+        "  - {type: torsional_spring, k: k2, between: [theta_b, theta2]}\n"
+        "  - {type: rotational_damper, b: b2, between: [theta2, ground]}\n"
+        "  - {type: torque, value: tau, on: theta1}\n"
+        "outputs: {y: theta2}\n"
+    )
+    model = model_of(text)
+    assert equations(model) == [
+        "J1*theta1'' + (k1*k2/(k2 + k1*n^2))*theta1 - (k1*k2*n/(k2 + k1*n^2))*theta2 = tau",
+        "J2*theta2'' + b2*theta2' + (k1*k2*n^2/(k2 + k1*n^2))*theta2"
+        " - (k1*k2*n/(k2 + k1*n^2))*theta1 = 0",
+    ]
+    assert model.derivation.notes[1] == (
+        "theta_a (gear 1) is a massless point: its torque balance has no derivative of "
+        "theta_a, so it fixes theta_a = k1*n^2*theta1/(k2 + k1*n^2) + "
+        "k2*n*theta2/(k2 + k1*n^2), which is eliminated"
+    )
+
+
+def test_error_massless_point_held_by_nothing() -> None:
+    text = junction(
+        "  - {type: spring, k: k, between: [x1, ground]}\n  - {type: force, value: u, on: x2}\n"
+    )
+    with pytest.raises(ModelgenError) as caught:
+        model_of(text)
+    assert caught.value.render() == (
+        "s.yaml:7:3: error: 'x2' is a massless point (junction) whose balance does not "
+        "involve x2: nothing holds it, so no motion of it balances the loads on it; give it "
+        "an inertia, or connect it with a spring or damper"
+    )
+
+
+def test_error_nonlinear_massless_balance() -> None:
+    text = junction(
+        "  - {type: spring, law: 'k*delta^3', between: [x1, x2]}\n"
+        "  - {type: spring, k: k2, between: [x2, ground]}\n"
+        "  - {type: force, value: u, on: x1}\n"
+    )
+    with pytest.raises(ModelgenError) as caught:
+        model_of(text)
+    assert caught.value.render() == (
+        "s.yaml:7:3: error: the balance of the massless point 'x2' (junction) fixes it "
+        "without a derivative, through a nonlinear law: modelgen cannot solve for it; use "
+        "linear springs there, or give the point an inertia or a damper"
+    )
