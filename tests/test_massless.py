@@ -136,3 +136,62 @@ def test_error_nonlinear_massless_balance() -> None:
         "without a derivative, through a nonlinear law: modelgen cannot solve for it; use "
         "linear springs there, or give the point an inertia or a damper"
     )
+
+
+# ----- inertia: momentum form, inertia depending on a coordinate ------------------------------
+CART = """name: cart
+domain: translational
+parameters:
+  m0: empty mass
+  mu: loading rate
+  m: {description: mass, value: "m0 + mu*t"}
+  b: damping
+inputs: {u: force}
+coordinates:
+  x: {body: cart, inertia: m, positive: right, momentum: true}
+elements:
+  - {type: damper, b: b, between: [x, ground]}
+  - {type: force, value: u, on: x}
+outputs: {y: "x'"}
+"""
+
+
+def test_momentum_form_of_a_cart_loaded_from_rest() -> None:
+    model = model_of(CART)
+    assert equations(model) == ["m(t)*v' + (b + mu)*v = u"]
+    balance = model.derivation.balances[0]
+    assert balance.law == "Newton's second law in momentum form: sum of forces = d/dt(m(t) x')"
+    assert model.derivation.notes[0] == (
+        "x declares momentum: true, so its law is d/dt(m(t) x') = sum of forces: the mass it "
+        "gains starts from rest"
+    )
+
+
+def test_error_momentum_needs_the_rate_of_the_inertia() -> None:
+    text = CART.replace('m: {description: mass, value: "m0 + mu*t"}', "m: {time_varying: true}")
+    with pytest.raises(ModelgenError) as caught:
+        model_of(text)
+    assert caught.value.render() == (
+        "s.yaml:10:3: error: momentum: true on 'x' needs the rate of its inertia m(t): give "
+        "the time-varying parameter a value that says how it varies (m: {value: m0 + mu*t})"
+    )
+
+
+def test_inertia_depending_on_a_coordinate_is_named() -> None:
+    from modelgen.laws import derive as derive_only
+
+    text = (
+        "name: r\ndomain: rotational\nparameters: {m: mass, k: k}\n"
+        "inputs: {tau: torque}\ncoordinates:\n"
+        "  theta: {body: rod, inertia: 'm*r^2', positive: counterclockwise}\n"
+        "  r: {body: bead, inertia: m, domain: translational, positive: +s}\n"
+        "elements:\n  - {type: torque, value: tau, on: theta}\n"
+        "  - {type: spring, k: k, between: [r, ground]}\n"
+        "outputs: {y: theta}\n"
+    )
+    derivation = derive_only(load_spec_tree(yamltree.load_tree(text, "s.yaml"), "s.yaml"))
+    assert derivation.notes[0] == (
+        "the inertia m r^2 of theta depends on the coordinate r: a 1-D balance writes "
+        "m r^2 \u03b8'' and leaves out the 2 m r r' \u03b8' of d/dt of the momentum; a geometry "
+        "that changes needs the energy method (Lagrange's equations)"
+    )

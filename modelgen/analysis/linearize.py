@@ -99,7 +99,7 @@ def linearize_about(model: Model, given: Mapping[sympy.Symbol, sympy.Expr]) -> L
         tuple(point.items()),
         tuple(defaulted),
         matrices,
-        tuple(_value(e, at, point, model) for e in f),
+        tuple(_simplified(_value(e, at, point, model)) for e in f),
         tuple(_value(e, at, point, model) for e in h),
         tuple(notes),
     )
@@ -173,6 +173,14 @@ def _slope(
     if value.has(*_UNDEFINED):
         raise _undefined(expr, wrt, at, point, model)
     return value
+
+
+def _simplified(value: sympy.Expr) -> sympy.Expr:
+    """f at the point in its simplest form, so that one identically zero is an equilibrium
+    (sin(pi/2)**2 + cos(pi/2)**2 - 1); big expressions are left as they are."""
+    if value == 0 or value.is_Number or sympy.count_ops(value) > 200:
+        return value
+    return sympy.simplify(value)
 
 
 def _value(

@@ -83,9 +83,10 @@ def coupled(spec: Spec) -> Derivation:
                 "leave 'inertia' out",
                 coordinate.loc,
             )
-    mech_unknowns, mech_residuals, mech_balances = mechanical_part(
+    mech_unknowns, mech_residuals, mech_balances, mech_notes = mechanical_part(
         spec, mechanical, part.armature if part else {}, taken | _names(part)
     )
+    notes += mech_notes
     electrical_first = not spec.coordinates or spec.coordinates[0] in electrical
     groups = [
         (list(part.unknowns), list(part.residuals)) if part else ([], []),

@@ -6,9 +6,8 @@ import sympy
 
 from modelgen.elements.base import Force, MechanicalElement
 from modelgen.errors import SpecError
-from modelgen.expr import symbols
-from modelgen.expr.printer import to_display
 from modelgen.laws.derivation import Balance, Derivation
+from modelgen.laws.inertia import inertia_side
 from modelgen.laws.signs import element_loads, explained, line_conventions
 from modelgen.laws.velocity import in_velocity
 from modelgen.spec.model import Spec
@@ -25,6 +24,8 @@ def newton(spec: Spec) -> Derivation:
             by_body[force.on].append(force)
     balances = []
     residuals = []
+    notes = []
+    definitions = {p.symbol: p.definition for p in spec.parameters if p.definition is not None}
     for coordinate in spec.coordinates:
         forces = tuple(by_body[coordinate.name])
         inertia = coordinate.inertia
@@ -36,14 +37,10 @@ def newton(spec: Spec) -> Derivation:
             )
         rotational = coordinate.domain == "rotational"
         quantity = "torque" if rotational else "force"
-        acceleration = symbols.signal(coordinate.name, 2)
-        inertia_term = (inertia or sympy.S.Zero) * acceleration
         sigma = "sum of torques" if rotational else "sum of forces"
-        law = (
-            f"Newton's second law: {sigma} = {to_display(inertia_term)}"
-            if inertia is not None
-            else f"massless point: {sigma} = 0"
-        )
+        inertia_term, law, note = inertia_side(coordinate, spec.coordinates, sigma, definitions)
+        if note:
+            notes.append(note)
         balances.append(
             Balance(coordinate.name, coordinate.body, law, forces, inertia_term, quantity)
         )
@@ -56,6 +53,7 @@ def newton(spec: Spec) -> Derivation:
         tuple(residuals),
         tuple(balances),
         tuple((o.name, o.expr) for o in spec.outputs),
+        tuple(notes),
         conventions=line_conventions(spec.elements, spec.coordinates),
     )
     return in_velocity(derivation)

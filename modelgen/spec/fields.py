@@ -130,7 +130,18 @@ ENTRY_FIELDS: dict[str, tuple[Key, ...]] = {
     "coordinates": (
         Key("description", "text", "what the coordinate measures"),
         Key("body", "text", "the body (or loop) it belongs to"),
-        Key("inertia", "expression", "the body's mass or inertia (m, J, m(t))"),
+        Key(
+            "inertia",
+            "expression",
+            "the body's mass or inertia (m, J, m(t)); it may depend on other coordinates "
+            "(m*r^2), which makes the model nonlinear",
+        ),
+        Key(
+            "momentum",
+            "bool",
+            "true: the law is d/dt(m q') = sum of forces (mass joining from rest); default "
+            "false: m(t) q'' (the mass that leaves moves with the body)",
+        ),
         Key(
             "positive",
             "text",

@@ -255,14 +255,15 @@ class SpecLoader(ElementReader):
         declared = self.entries(node, "coordinates")
         for name, _, _ in declared:
             self.namespace.add(name, signal_entry("coordinate", name, MAX_DERIVATIVE))
-        parameters_only = self.parameter_namespace()
+        # An inertia may depend on the bodies' positions (m r^2 with a coordinate r).
+        positions = self.parameter_namespace().with_entries(
+            {other: signal_entry("coordinate", other, 0) for other, _, _ in declared}
+        )
         result = []
         for name, loc, fields in declared:
             inertia = None
             if "inertia" in fields:
-                inertia = self.expression(
-                    fields["inertia"], parameters_only, f"the inertia of '{name}'"
-                )
+                inertia = self.expression(fields["inertia"], positions, f"the inertia of '{name}'")
                 if inertia is not None and (inertia.is_zero or inertia.is_negative):
                     self.errors.add(
                         f"the inertia of '{name}' is {inertia}; an inertia must be "
@@ -298,6 +299,7 @@ class SpecLoader(ElementReader):
                     positive=positive,
                     direction=direction,
                     inertia=inertia,
+                    momentum=self.flag(fields, "momentum", False),
                     velocity=velocity,
                     domain=own_domain,
                 )

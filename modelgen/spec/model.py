@@ -53,6 +53,7 @@ class Coordinate(Quantity):
     positive: str = ""  # the sign convention, as written (right, up, counterclockwise)
     direction: Direction | None = None  # what ``positive`` names; None for circuit text
     inertia: sympy.Expr | None = None
+    momentum: bool = False  # d/dt(m q') = sum of forces, instead of m q''
     velocity: str = ""  # the name of its rate (v, omega, i), used when modelled in velocity
     domain: str = "generic"
 

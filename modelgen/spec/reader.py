@@ -50,6 +50,7 @@ class Reader:
         self.references: dict[str, Signal] = {}
         self._parameters: tuple[int, Namespace] | None = None
         self._law_space: Namespace | None = None
+        self.refused: set[str] = set()  # reserved names a declaration tried to take
 
     def text(self, node: YNode | None, what: str) -> str:
         if node is None or node.value is None:
@@ -107,7 +108,9 @@ class Reader:
                 return build_equation(source, namespace)
             return build_expression(source, namespace)
         except ExprError as exc:
-            self.errors.record(exc.at(node.text_start))
+            # A use of a name already refused at its declaration is not a second error.
+            if not any(exc.message.startswith(f"unknown name '{n}'") for n in self.refused):
+                self.errors.record(exc.at(node.text_start))
             return None
 
     def declare(self, name: str, role: str, loc: Location) -> bool:
@@ -122,11 +125,13 @@ class Reader:
             what = {
                 "t": "the time",
                 "ground": "the fixed ground",
-                DELTA: "the stretch in force laws",
+                DELTA: "the stretch in force laws: a spring's or damper's law is written in "
+                "delta and delta'",
                 "pi": "the constant pi",
                 "diff": "the derivative",
             }.get(name, "a function")
             self.errors.add(f"'{name}' is reserved ({what}); choose another name", loc)
+            self.refused.add(name)
             return False
         if name in self.declared:
             first_role, first = self.declared[name]

@@ -16,6 +16,7 @@ from modelgen.expr import symbols
 from modelgen.expr.printer import to_display, to_text
 from modelgen.laws.circuit.system import System, Unknown, scaled
 from modelgen.laws.derivation import Balance
+from modelgen.laws.inertia import inertia_side
 from modelgen.laws.signs import element_loads, explained
 from modelgen.laws.velocity import _rate_name
 from modelgen.spec.model import Coordinate, Spec
@@ -23,7 +24,7 @@ from modelgen.spec.model import Coordinate, Spec
 
 def mechanical_part(
     spec: Spec, coordinates: list[Coordinate], armature: Mapping[str, sympy.Expr], taken: set[str]
-) -> tuple[list[Unknown], list[sympy.Expr], list[Balance]]:
+) -> tuple[list[Unknown], list[sympy.Expr], list[Balance], list[str]]:
     inertias = {c.name: c.inertia for c in coordinates}
     by_body: dict[str, list[Force]] = {c.name: [] for c in coordinates}
     by_name = {c.name: c for c in coordinates}
@@ -58,6 +59,8 @@ def mechanical_part(
                     )
                 by_body[force.on].append(force)
     unknowns, residuals, balances = [], [], []
+    notes: list[str] = []
+    definitions = {p.symbol: p.definition for p in spec.parameters if p.definition is not None}
     taken = set(taken)
     for coordinate in coordinates:
         forces = tuple(by_body[coordinate.name])
@@ -70,12 +73,9 @@ def mechanical_part(
             )
         rotational = coordinate.domain == "rotational"
         sigma = "sum of torques" if rotational else "sum of forces"
-        inertia_term = (inertia or sympy.S.Zero) * symbols.signal(coordinate.name, 2)
-        law = (
-            f"Newton's second law: {sigma} = {to_display(inertia_term)}"
-            if inertia is not None
-            else f"massless point: {sigma} = 0"
-        )
+        inertia_term, law, note = inertia_side(coordinate, coordinates, sigma, definitions)
+        if note:
+            notes.append(note)
         balances.append(
             Balance(
                 coordinate.name,
@@ -103,7 +103,7 @@ def mechanical_part(
                 declared_rate=bool(coordinate.velocity),
             )
         )
-    return unknowns, residuals, balances
+    return unknowns, residuals, balances, notes
 
 
 def constrain(system: System, constraints: list[Constraint]) -> System:

@@ -1,0 +1,98 @@
+"""The inertia side of a body's balance, and what the derivation says about its form.
+
+The lecture's law is m q'' = sum of forces, also when m varies: the mass that leaves moves with
+the body's velocity and carries its momentum away. A body picking mass up from rest obeys the
+momentum form d/dt(m q') = sum of forces instead (``momentum: true``). An inertia that varies
+because the geometry varies (m r^2 with a coordinate r) needs the energy method, which keeps
+the 2 m r r' theta' term that a 1-D balance leaves out.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+
+import sympy
+
+from modelgen.errors import SpecError
+from modelgen.expr import symbols
+from modelgen.expr.printer import to_display
+from modelgen.spec.model import Coordinate
+
+
+def _rate(
+    inertia: sympy.Expr,
+    coordinates: Sequence[Coordinate],
+    definitions: Mapping[sympy.Expr, sympy.Expr] | None = None,
+) -> sympy.Expr:
+    """dm/dt: its explicit time dependence (through the definitions of time-varying
+    parameters, m(t) = m0 + mu t) plus its dependence through the coordinates."""
+    total = sympy.diff(inertia.xreplace(dict(definitions or {})), symbols.t)
+    for other in coordinates:
+        position = symbols.signal(other.name)
+        if inertia.has(position):
+            total += sympy.diff(inertia, position) * symbols.signal(other.name, 1)
+    return total
+
+
+def inertia_side(
+    coordinate: Coordinate,
+    coordinates: Sequence[Coordinate],
+    sigma: str,
+    definitions: Mapping[sympy.Expr, sympy.Expr],
+) -> tuple[sympy.Expr, str, str]:
+    """(the inertia term, the law in words, a note on its form or '') of one body.
+
+    ``definitions`` are the time-varying parameters' definitions (m(t) = m0 + mu t): the
+    momentum form needs the rate of the inertia.
+    """
+    inertia = coordinate.inertia
+    if inertia is None:
+        return sympy.S.Zero, f"massless point: {sigma} = 0", ""
+    name = coordinate.name
+    acceleration = symbols.signal(name, 2)
+    velocity = symbols.signal(name, 1)
+    geometric = [o.name for o in coordinates if inertia.has(symbols.signal(o.name))]
+    varying = inertia.has(symbols.t)
+    if coordinate.momentum:
+        rate = _rate(inertia, coordinates, definitions)
+        if rate.has(sympy.Derivative):
+            raise SpecError(
+                f"momentum: true on '{name}' needs the rate of its inertia "
+                f"{to_display(inertia)}: give the time-varying parameter a value that says "
+                "how it varies (m: {value: m0 + mu*t})",
+                coordinate.loc,
+            )
+        term = inertia * acceleration + rate * velocity
+        momentum = to_display(inertia * velocity)
+        law = f"Newton's second law in momentum form: {sigma} = d/dt({momentum})"
+        note = (
+            f"{name} declares momentum: true, so its law is d/dt({momentum}) = {sigma}: the "
+            "mass it gains starts from rest"
+        )
+        return term, law, note
+    term = inertia * acceleration
+    law = f"Newton's second law: {sigma} = {to_display(term)}"
+    if geometric:
+        return (
+            term,
+            law,
+            (
+                f"the inertia {to_display(inertia)} of {name} depends on the coordinate"
+                f"{'s' if len(geometric) > 1 else ''} {', '.join(geometric)}: a 1-D balance "
+                f"writes {to_display(term)} and leaves out the {to_display(_rate(inertia, coordinates) * velocity)} "
+                "of d/dt of the momentum; a geometry that changes needs the energy method "
+                "(Lagrange's equations)"
+            ),
+        )
+    if varying:
+        return (
+            term,
+            law,
+            (
+                f"the inertia {to_display(inertia)} of {name} varies with time: the law is "
+                f"written {to_display(term)}, the lecture's form (the mass that leaves moves with "
+                f"the body's velocity); declare momentum: true on {name} for "
+                f"d/dt({to_display(inertia * velocity)}) = {sigma} (mass picked up from rest)"
+            ),
+        )
+    return term, law, ""
