@@ -64,9 +64,8 @@ def explained(elements: Sequence[Element], coordinates: Mapping[str, Coordinate]
 def _stretch_reasons(element: Element, sense: int) -> dict[str, str]:
     """Why each end's load has its sign: it opposes the stretch, or is its reaction."""
     first, second = element.between  # type: ignore[attr-defined]
-    spring = element.kind == "spring"
-    motion = "stretch" if spring else "relative velocity"
-    order = 0 if spring else 1
+    order = getattr(element, "order", {"spring": 0, "inerter": 2}.get(element.kind, 1))
+    motion = ("stretch", "relative velocity", "relative acceleration")[min(order, 2)]
     stretch = to_display(first.position(order) - sense * second.position(order))
     if sense < 0:
         return {
