@@ -98,6 +98,11 @@ def register(cls: type[Element]) -> type[Element]:
 
 def element_types() -> dict[str, type[Element]]:
     """The registered element kinds by every name they answer to (imports all element modules)."""
-    from modelgen.elements import coupling, electrical, mechanical  # noqa: F401  (registration on import)
+    from modelgen.elements import (  # noqa: F401  (registration on import)
+        coupling,
+        electrical,
+        mechanical,
+        rigid,
+    )
 
     return REGISTRY

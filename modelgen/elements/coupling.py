@@ -17,12 +17,13 @@ the ideal constraint force does no net work.
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any, ClassVar
 
 import sympy
 
-from modelgen.elements.base import Element, FieldSpec, register
+from modelgen.elements.base import Element, FieldSpec, Force, register
 from modelgen.elements.electrical import NAME, NODES, CircuitElement
 from modelgen.elements.pathway import End
 from modelgen.errors import Location, SpecError
@@ -110,6 +111,15 @@ class Constraint(Element):
         """(a, b, g) with a = g*b, in the element's own statement."""
         raise NotImplementedError
 
+    def signed_relation(self, sense: int) -> tuple[str, str, sympy.Expr]:
+        """The relation for ends that count motion the same way (sense 1) or opposite ways
+        (-1) along their line. A gear's statement already holds its reversal: it ignores it."""
+        return self.relation()
+
+    def loads(self, inertias: Mapping[str, sympy.Expr | None]) -> tuple[Force, ...]:
+        """Loads the constraint itself puts on its ends (a pulley's reflected inertia)."""
+        return ()
+
     def kept(self) -> str:
         return self.keep or self.between[0].name
 
@@ -186,20 +196,42 @@ class RackAndPinion(Constraint):
 class Lever(Constraint):
     kind = "lever"
     ratio_field = "arm"
-    summary = "rigid lever about a pivot: x = arm*theta at the arm's end (small angles)"
+    summary = (
+        "rigid lever about a pivot: x = arm*theta at the arm's end (small angles), or between "
+        "two translations on opposite sides of the pivot x2 = -(arm2/arm)*x1"
+    )
     fields = (
-        _ENDS_ROTATION,
+        FieldSpec(
+            "between",
+            "ends",
+            "[theta, x]: the lever's angle and a translation it drives; or [x1, x2]: two "
+            "translations (with arm2)",
+            example=["theta", "x"],
+        ),
         FieldSpec(
             "arm",
             "parameters",
-            "distance l from the pivot to the point that moves by x",
+            "distance l from the pivot to the point that moves by x (to x1, with arm2)",
             example="l",
+        ),
+        FieldSpec(
+            "arm2",
+            "parameters",
+            "between two translations: the distance from the pivot to x2, on the other side",
+            required=False,
         ),
         _KEEP,
     )
     example: ClassVar[dict[str, Any]] = {"type": "lever", "arm": "l", "between": ["theta", "x"]}
 
     arm: sympy.Expr = sympy.S.One
+    arm2: sympy.Expr | None = None
 
     def relation(self) -> tuple[str, str, sympy.Expr]:
+        if self.arm2 is not None:  # the ends move opposite ways, in the ratio of the arms
+            return self.between[1].name, self.between[0].name, -self.arm2 / self.arm
         return self.between[1].name, self.between[0].name, self.arm
+
+    def signed_relation(self, sense: int) -> tuple[str, str, sympy.Expr]:
+        a, b, ratio = self.relation()
+        return a, b, ratio * sense if self.arm2 is not None else ratio

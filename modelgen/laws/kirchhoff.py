@@ -152,7 +152,8 @@ def _no_circuit_inertia(electrical: list[Coordinate]) -> None:
 
 def _reduced(spec: Spec, system: System) -> System:
     """Constraints applied, then the reduction to independent stores; an error if none is left."""
-    system = constrain(system, [e for e in spec.elements if isinstance(e, Constraint)])
+    constraints = [e for e in spec.elements if isinstance(e, Constraint)]
+    system = constrain(system, constraints, spec.coordinates)
     system = reduce(system)
     for note in massless_notes(spec, system.names(), orders_of(system)):
         system = system.with_note(note)

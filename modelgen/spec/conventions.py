@@ -87,7 +87,8 @@ def convention_errors(
     by_name = {c.name: c for c in coordinates}
     errors = []
     for element in elements:
-        touched = {getattr(element, "on", None), *(two_ended(element) or ())}
+        ends = getattr(element, "between", ())
+        touched = {getattr(element, "on", None), *(getattr(e, "name", e) for e in ends)}
         if touched & unreadable:
             continue
         pair = two_ended(element)
@@ -103,6 +104,12 @@ def convention_errors(
                         element.loc,
                     )
                 )
+        if element.kind in _KINEMATIC and not touched & unreadable:
+            ends = [by_name.get(end.name) for end in element.between]  # type: ignore[attr-defined]
+            if all(ends):
+                message = _kinematic_error(element, ends[0], ends[1])  # type: ignore[arg-type]
+                if message:
+                    errors.append((message, element.loc))
         on = getattr(element, "on", None)
         if element.kind in ("weight", "force") and on in by_name:
             sign, message = load_sign(element, by_name[on])
@@ -119,3 +126,60 @@ def flipped(first: Direction | None, second: Direction | None) -> bool:
         and first.line == second.line
         and (first.sense != second.sense)
     )
+
+
+_KINEMATIC = ("rigid_link", "pulley", "lever")
+
+
+def motion_kind(coordinate: Coordinate) -> str:
+    """'rotational', 'translational' or '' (not known) for a coordinate."""
+    if coordinate.domain in ("rotational", "translational"):
+        return coordinate.domain
+    direction = coordinate.direction
+    if direction is not None and direction.rotational:
+        return "rotational"
+    if direction is not None and direction.translational:
+        return "translational"
+    return ""
+
+
+def _kinematic_error(element: Element, first: Coordinate, second: Coordinate) -> str:
+    """Why a rigid link, pulley or lever cannot join these two coordinates ('' if it can)."""
+    a, b = motion_kind(first), motion_kind(second)
+    shown = f"{_shown(first)} and {_shown(second)}"
+    if element.kind == "lever":
+        two_arms = getattr(element, "arm2", None) is not None
+        if two_arms and "rotational" in (a, b):
+            return (
+                f"a lever with 'arm2' joins two translations; {shown} are not both "
+                "translations (a lever between an angle and a translation takes 'arm' alone)"
+            )
+        if not two_arms and a == b == "translational":
+            return (
+                f"a lever between the translations {shown} needs 'arm2' too: the distances "
+                "from the pivot to each end ('arm' to the first, 'arm2' to the second)"
+            )
+        if not two_arms and a == b == "rotational":
+            return (
+                f"a lever ties its angle to a translation, and {shown} are both angles: two "
+                "angles that turn together are a rigid_link (or a gear)"
+            )
+        if not two_arms and (a, b) == ("translational", "rotational"):
+            return f"a lever's ends are [angle, translation]: write [{second.name}, {first.name}]"
+        return ""
+    if a and b and a != b:
+        return (
+            f"a {element.type_name} joins two coordinates of one kind; {shown} are a "
+            f"{a[:-2]} and a {b[:-2]} (a rack_and_pinion or a lever ties an angle to a "
+            "translation)"
+        )
+    if element.kind == "pulley" and "rotational" in (a, b):
+        return f"a pulley's rope ends move along lines; {shown} are angles"
+    one, other = first.direction, second.direction
+    if one is not None and other is not None and one.line != other.line:
+        return (
+            f"a {element.type_name} between {shown}: its ends move along different lines "
+            f"({one.line_words()} and {other.line_words()}); give both coordinates "
+            "directions on one line"
+        )
+    return ""

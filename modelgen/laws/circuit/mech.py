@@ -4,7 +4,7 @@ coordinate by adding its balance, scaled by the ratio, to the coordinate it is t
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from dataclasses import replace
 
 import sympy
@@ -19,6 +19,7 @@ from modelgen.laws.derivation import Balance
 from modelgen.laws.inertia import inertia_side
 from modelgen.laws.signs import element_loads, explained
 from modelgen.laws.velocity import _rate_name
+from modelgen.spec.direction import relative_sense
 from modelgen.spec.model import Coordinate, Spec
 
 
@@ -49,6 +50,10 @@ def mechanical_part(
                     element.kind,
                 )
             )
+        elif isinstance(element, Constraint):
+            for force in element.loads(inertias):
+                if force.on in by_body:
+                    by_body[force.on].append(force)
         elif isinstance(element, MechanicalElement):
             for force in element_loads(element, inertias, by_name, explain):
                 if force.on not in by_body:
@@ -106,10 +111,19 @@ def mechanical_part(
     return unknowns, residuals, balances, notes
 
 
-def constrain(system: System, constraints: list[Constraint]) -> System:
+def constrain(
+    system: System, constraints: list[Constraint], coordinates: Sequence[Coordinate] = ()
+) -> System:
     """Eliminate one coordinate per constraint: x = c*y turns x's balance, times c, into part of
-    y's (virtual work: the ideal constraint's internal force does no net work)."""
+    y's (virtual work: the ideal constraint's internal force does no net work). A rigid link,
+    a pulley and a two-armed lever read the ends' senses from the coordinates' directions."""
     tied: dict[str, tuple[sympy.Expr, str]] = {}
+    by_name = {c.name: c for c in coordinates}
+
+    def sense(a: str, b: str) -> int:
+        if a not in by_name or b not in by_name:
+            return 1
+        return relative_sense(by_name[a].direction, by_name[b].direction)
 
     def resolve(name: str) -> tuple[sympy.Expr, str]:
         factor: sympy.Expr = sympy.S.One
@@ -119,7 +133,8 @@ def constrain(system: System, constraints: list[Constraint]) -> System:
         return factor, name
 
     for element in constraints:
-        a, b, ratio = element.relation()
+        a, b, ratio = element.signed_relation(sense(*(end.name for end in element.between)))
+        statement = f"{a} = {to_text(ratio * symbols.signal(b))}"
         kept = element.kept()
         gone, factor = (a, ratio) if kept == b else (b, 1 / ratio)
         for end in (a, b):
@@ -133,12 +148,12 @@ def constrain(system: System, constraints: list[Constraint]) -> System:
         if root_gone == root_kept:
             if sympy.simplify(scale - 1) != 0:
                 raise SpecError(
-                    f"the {element.type_name} ({element.describe()}) closes a loop of "
+                    f"the {element.type_name} ({statement}) closes a loop of "
                     "constraints whose ratios disagree: the mechanism cannot move",
                     element.loc,
                 )
             system = system.with_note(
-                f"the {element.type_name} ({element.describe()}) repeats "
+                f"the {element.type_name} ({statement}) repeats "
                 "what the other constraints already fix"
             )
             continue
@@ -160,12 +175,35 @@ def constrain(system: System, constraints: list[Constraint]) -> System:
         system = system.substitute(scaled(root_gone, scale, root_kept))
         relation = to_text(scale * symbols.signal(root_kept))
         system = system.with_note(
-            f"the {element.type_name.replace('_', ' ')} ({element.describe()}) eliminates "
+            f"the {element.type_name.replace('_', ' ')} ({statement}) eliminates "
             f"{root_gone} = {relation}, and adds the balance of {root_gone}, times "
             f"{to_text(scale)}, to that of {root_kept} (the ideal constraint force does no net "
             "work)"
         )
+        if element.kind in ("rigid_link", "pulley"):
+            system = system.with_note(_moving_together(element, root_gone, root_kept, by_name))
     return system
+
+
+def _moving_together(
+    element: Constraint, gone: str, kept: str, coordinates: Mapping[str, Coordinate]
+) -> str:
+    """The rigid link's (pulley's) dependent store, said as for two capacitors in parallel."""
+    masses = [coordinates[n].inertia for n in (kept, gone) if n in coordinates]
+    present = [m for m in masses if m is not None]
+    total = sympy.Add(*present)
+    pulley = getattr(element, "inertia", None)
+    radius = getattr(element, "radius", None)
+    reflected = ""
+    if pulley is not None and radius is not None:
+        total += pulley / radius**2
+        reflected = f" and the pulley's {to_text(pulley / radius**2)} reflected to the rope"
+    what = "the rope makes them" if element.kind == "pulley" else "the link makes them"
+    return (
+        f"{what} one moving body: {kept} and {gone} carry one kinetic energy, not two (a "
+        f"dependent store, as two capacitors in parallel are one), so their inertias add"
+        f"{reflected}: {to_text(total)}"
+    )
 
 
 def _retied(
