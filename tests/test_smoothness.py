@@ -10,6 +10,7 @@ from modelgen.analysis.linearize import LinearizeError, equilibria, linearize
 from modelgen.analysis.model import Model, analyse
 from modelgen.analysis.smoothness import Switch, is_smooth, switches
 from modelgen.laws import derive
+from modelgen.render.reasons import printed_reasons
 from modelgen.spec import yamltree
 from modelgen.spec.load import load_spec_tree
 
@@ -44,6 +45,10 @@ def test_smooth_for_linearization() -> None:
     assert not is_smooth(sympy.sign(v), {v})
 
 
+def reasons_of(model: Model) -> dict[str, str]:
+    return printed_reasons(model.classification, model.order_names, display=False)[1]
+
+
 def model_of(text: str) -> Model:
     return analyse(derive(load_spec_tree(yamltree.load_tree(text, "s.yaml"), "s.yaml")))
 
@@ -73,7 +78,7 @@ outputs: {y: h}
 def test_quadratic_drag_is_smooth() -> None:
     model = model_of(DRAG.replace("LAW", "c*delta'*abs(delta')"))
     assert model.classification.smooth
-    assert model.classification.reasons["smoothness"] == (
+    assert reasons_of(model)["smoothness"] == (
         "smooth: every nonlinear term is differentiable; c*v*abs(v) is continuously "
         "differentiable at v = 0 (its two pieces meet with equal slopes)"
     )
@@ -91,19 +96,20 @@ def test_quadratic_drag_is_smooth() -> None:
 def test_abs_drag_is_nonsmooth_and_names_no_friction() -> None:
     model = model_of(DRAG.replace("LAW", "c*abs(delta')"))
     assert not model.classification.smooth
-    assert model.classification.reasons["smoothness"] == ("nonsmooth: c*abs(v) has a kink at v = 0")
+    assert reasons_of(model)["smoothness"] == ("nonsmooth: c*abs(v) has a kink at v = 0")
     with pytest.raises(LinearizeError) as caught:
         equilibria(model, ["u=1"])
     assert caught.value.message == (
         "the model is nonsmooth: its equilibria are not isolated roots (abs(v) has a kink "
-        "or jump, where a whole range of states may balance); linearize with --at instead"
+        "or jump, where a whole range of states may balance); linearize about an operating "
+        "point instead"
     )
 
 
 def test_orifice_is_not_differentiable_at_empty() -> None:
     model = model_of(TANK)
     assert model.classification.smooth
-    assert model.classification.reasons["smoothness"] == (
+    assert reasons_of(model)["smoothness"] == (
         "smooth except at isolated points: a*sqrt(g)*sqrt(h)*sqrt(2) is not differentiable "
         "at h = 0 (its slope grows without bound there; smooth where h > 0)"
     )
