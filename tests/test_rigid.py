@@ -130,3 +130,17 @@ def test_error_rigid_connections(link: str, message: str) -> None:
     error = caught.value
     errors = error.errors if isinstance(error, ErrorList) else [error]
     assert [e.render() for e in errors] == [f"s.yaml:13:5: error: {message}"]
+
+
+def test_error_setting_that_divides_by_zero() -> None:
+    """--set r=0 on the Atwood machine would print zoo: it is an error naming the term."""
+    from modelgen.analysis.substitute import apply_settings, settings_map
+
+    spec = load_spec_tree(yamltree.load_tree(ATWOOD.replace("SECOND", "up"), "s.yaml"), "s.yaml")
+    with pytest.raises(ModelgenError) as caught:
+        apply_settings(derive(spec), settings_map(spec, ["r=0"], "--set"))
+    assert caught.value.render() == (
+        "--set:1:1: error: r = 0 makes J y1''/r^2 undefined (a division by zero) in the "
+        "equation of y1: that limiting case has no model; give a nonzero value or leave the "
+        "parameter out"
+    )

@@ -129,6 +129,9 @@ def settings_map(spec: Spec, settings: Sequence[str], option: str) -> dict[sympy
     return mapping
 
 
+_UNDEFINED = (sympy.zoo, sympy.nan, sympy.oo, -sympy.oo)
+
+
 def apply_settings(derivation: Derivation, mapping: Mapping[sympy.Basic, sympy.Expr]) -> Derivation:
     """The derivation with each parameter of ``mapping`` put to its value in its residuals,
     outputs and free-body forces (a force that becomes zero drops out of its balance)."""
@@ -152,9 +155,19 @@ def apply_settings(derivation: Derivation, mapping: Mapping[sympy.Basic, sympy.E
         for balance in derivation.balances
     )
     words = ", ".join(f"{to_display(key)} = {to_display(value)}" for key, value in mapping.items())
+    residuals = tuple(put(r) for r in derivation.residuals)
+    for unknown, before, after in zip(derivation.unknowns, derivation.residuals, residuals):
+        if after.has(*_UNDEFINED):
+            term = next((t for t in sympy.Add.make_args(before) if put(t).has(*_UNDEFINED)), before)
+            raise SpecError(
+                f"{words} makes {to_display(term)} undefined (a division by zero) in the "
+                f"equation of {unknown}: that limiting case has no model; give a nonzero "
+                "value or leave the parameter out",
+                Location("--set"),
+            )
     return replace(
         derivation,
-        residuals=tuple(put(r) for r in derivation.residuals),
+        residuals=residuals,
         outputs=tuple((name, put(expr)) for name, expr in derivation.outputs),
         balances=balances,
         notes=(*derivation.notes, f"limiting case: {words} (set before deriving)"),
