@@ -106,6 +106,12 @@ def model_dict(model: Model) -> dict[str, Any]:
                 "unit": c.unit,
                 "domain": c.domain,
                 "inertia": show.expr(c.inertia) if c.inertia is not None else None,
+                # Only where a sign convention needs saying (a sense opposite its line's).
+                **(
+                    {"convention": derivation.conventions[c.name]}
+                    if c.name in derivation.conventions
+                    else {}
+                ),
             }
             for c in spec.coordinates
         ],
