@@ -304,3 +304,19 @@ def test_massless_chain_order_counts_energy_stores(chain: tuple[str, int]) -> No
     model = model_of(text)
     assert model.classification.order == stores
     assert len(model.state_space.states) == stores
+
+
+def test_json_carries_the_convention_and_the_reasons() -> None:
+    from modelgen.render.json_output import model_dict
+
+    data = model_dict(model_of(CARTS.replace("SECOND", "left").replace("FORCE", "left")))
+    assert data["coordinates"][1]["convention"] == (
+        "opposite to x1 along the horizontal line: the spring between them stretches by x1 + x2"
+    )
+    assert "convention" not in data["coordinates"][0]
+    assert data["derivation"]["balances"][0]["forces"][0] == {
+        "label": "spring k",
+        "value": "-k*(x1 + x2)",
+        "element": "spring",
+        "reason": "opposes the stretch x1 + x2 (x2 counts the other way)",
+    }
