@@ -276,7 +276,8 @@ def chains_with_massless_points(draw: st.DrawFn) -> tuple[str, int]:
         lines.append(f"  - {{type: spring, k: k{i}, between: [x{i}, {other}]}}")
         if link == "both":
             lines.append(f"  - {{type: damper, b: b{i}, between: [x{i}, {other}]}}")
-    lines.append(f"  - {{type: force, value: F, on: x{massless.index(False) + 1}}}")
+    first = massless.index(False) + 1  # the force pushes rightward, whatever x counts
+    lines.append(f"  - {{type: force, value: F, on: x{first}, direction: right}}")
     lines += ["outputs:", f"  y: x{n}"]
     # Stores: each mass; a link between bodies with mass (or the ground) is one store; along a
     # run of massless points every link carries the same force, so its plain springs share
@@ -300,10 +301,29 @@ def chains_with_massless_points(draw: st.DrawFn) -> tuple[str, int]:
 @settings(max_examples=30, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(chains_with_massless_points())
 def test_massless_chain_order_counts_energy_stores(chain: tuple[str, int]) -> None:
+    """The order is the number of independent stores, and the equations are those of the same
+    chain with every coordinate counting rightward, after x_i -> -x_i for the leftward ones
+    (each equation the same or negated)."""
     text, stores = chain
     model = model_of(text)
     assert model.classification.order == stores
     assert len(model.state_space.states) == stores
+    senses = {
+        line.split(":")[0].strip(): -1 if "positive: left" in line else 1
+        for line in text.splitlines()
+        if "positive:" in line
+    }
+    reference = model_of(text.replace("positive: left", "positive: right"))
+    assert model.derivation.unknowns == reference.derivation.unknowns
+    flip: dict[sympy.Basic, sympy.Expr] = {}
+    for name, sense in senses.items():
+        rates = [n for n, m in model.derivation.meanings.items() if m == f"{name}'"]
+        for base in [name, *rates]:
+            for order in range(3):
+                flip[symbols.signal(base, order)] = sense * symbols.signal(base, order)
+    for residual, ideal in zip(model.derivation.residuals, reference.derivation.residuals):
+        mirrored = ideal.xreplace(flip)
+        assert sympy.expand(residual - mirrored) == 0 or sympy.expand(residual + mirrored) == 0
 
 
 def test_json_carries_the_convention_and_the_reasons() -> None:
