@@ -83,6 +83,14 @@ def test_atwood_machine() -> None:
     assert model.derivation.notes[1].endswith(
         "so their inertias add and the pulley's J/r^2 reflected to the rope: m1 + m2 + J/r^2"
     )
+    from modelgen.render.reasons import printed_reasons
+
+    reasons = printed_reasons(model.classification, model.order_names, display=False)[1]
+    assert reasons["linearity"] == (
+        "linear: every term is linear in y1, y1', y1''; m2*g - m1*g is a constant forcing "
+        "term that nothing at rest opposes (no position in its equation): a steady "
+        "acceleration, with no equilibrium to shift to"
+    )
     # y2 counted downward: the rope makes y2 = y1, and the physics is the same.
     down = model_of(ATWOOD.replace("SECOND", "down"))
     assert equations(down) == ["(m1 + m2 + J/r^2)*y1'' = m2*g - m1*g"]

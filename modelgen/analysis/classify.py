@@ -60,6 +60,9 @@ class Classification:
     forcing: tuple[sympy.Expr, ...]  # constant terms (-m g): a shifted equilibrium
     time_parts: tuple[sympy.Expr, ...]  # the pieces of coefficients that depend on t
     first_signal: str  # an input or disturbance, for the time-invariance reason ("" if none)
+    # Constant terms of equations where no unknown's position appears: nothing at rest opposes
+    # them (the Atwood machine's (m2 - m1) g), so no shift of the coordinates removes them.
+    unheld_forcing: tuple[sympy.Expr, ...] = ()
 
     @property
     def lti(self) -> bool:
@@ -111,7 +114,20 @@ def classify(odes: Sequence[ODE], variables: Variables) -> Classification:
         ),
         time_parts=tuple(varying),
         first_signal=next(iter(variables.inputs + variables.disturbances), ""),
+        unheld_forcing=_unheld_forcing(odes, variables),
     )
+
+
+def _unheld_forcing(odes: Sequence[ODE], variables: Variables) -> tuple[sympy.Expr, ...]:
+    """The constant terms of equations that hold no unknown's position."""
+    positions = {symbols.signal(name) for name in variables.unknowns}
+    found = []
+    for ode in odes:
+        terms = (*ode.lhs, *ode.rhs)
+        if any(term.monomial.free_symbols & positions for term in terms):
+            continue
+        found += [t.value for t in terms if t.monomial == 1 and not t.coefficient.has(symbols.t)]
+    return tuple(found)
 
 
 def _present_signals(terms: Sequence[Term], variables: Variables) -> list[sympy.Symbol]:

@@ -55,10 +55,17 @@ def classification_reasons(
     else:
         names = ", ".join(show(s) for s in c.linear_in)
         words["linearity"] = f"linear: every term is linear in {names}"
-        if c.forcing:
+        held = [f for f in c.forcing if f not in c.unheld_forcing]
+        if held:
             words["linearity"] += (
-                f"; {', '.join(show(f) for f in c.forcing)} is a constant forcing term "
+                f"; {', '.join(show(f) for f in held)} is a constant forcing term "
                 "(shift the coordinates to the equilibrium to remove it)"
+            )
+        if c.unheld_forcing:
+            words["linearity"] += (
+                f"; {', '.join(show(f) for f in c.unheld_forcing)} is a constant forcing "
+                "term that nothing at rest opposes (no position in its equation): a steady "
+                "acceleration, with no equilibrium to shift to"
             )
     if c.time_parts:
         words["time"] = "time-varying: " + "; ".join(
