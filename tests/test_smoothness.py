@@ -123,3 +123,26 @@ def test_orifice_is_not_differentiable_at_empty() -> None:
     )
     linear = linearize(model, ["h=1"])
     assert str(linear.matrices["A"]) == "Matrix([[-sqrt(2)*a*sqrt(g)/(2*A)]])"
+
+
+def test_check_grades_quadratic_drag_smooth() -> None:
+    """The issue's report: 'nonlinear, smooth' was graded wrong for c v|v|."""
+    from typer.testing import CliRunner
+
+    from modelgen.cli import app
+    from tests.conftest import model_path
+
+    spec = model_path("quadratic_drag")
+    right = CliRunner().invoke(
+        app, ["check", spec, "--classification", "nonlinear, smooth, time-invariant"]
+    )
+    assert right.exit_code == 0, right.output
+    wrong = CliRunner().invoke(
+        app, ["check", spec, "--classification", "nonlinear, nonsmooth, time-invariant"]
+    )
+    assert wrong.exit_code == 1
+    assert (
+        "the model is smooth, not nonsmooth: every nonlinear term is differentiable; "
+        "c v abs(v) is continuously differentiable at v = 0 (its two pieces meet with equal "
+        "slopes)" in wrong.output
+    )
