@@ -19,24 +19,27 @@ from modelgen.expr.printer import to_display
 from modelgen.spec.model import Coordinate
 
 
+def positions_of(coordinates: Sequence[Coordinate]) -> dict[sympy.Basic, str]:
+    """Each coordinate's position symbol and its name (built once per derivation)."""
+    return {symbols.signal(c.name): c.name for c in coordinates}
+
+
 def _rate(
     inertia: sympy.Expr,
-    coordinates: Sequence[Coordinate],
+    positions: Mapping[sympy.Basic, str],
     definitions: Mapping[sympy.Expr, sympy.Expr] | None = None,
 ) -> sympy.Expr:
     """dm/dt: its explicit time dependence (through the definitions of time-varying
     parameters, m(t) = m0 + mu t) plus its dependence through the coordinates."""
     total = sympy.diff(inertia.xreplace(dict(definitions or {})), symbols.t)
-    for other in coordinates:
-        position = symbols.signal(other.name)
-        if inertia.has(position):
-            total += sympy.diff(inertia, position) * symbols.signal(other.name, 1)
+    for position in sorted(inertia.free_symbols & set(positions), key=str):
+        total += sympy.diff(inertia, position) * symbols.signal(positions[position], 1)
     return total
 
 
 def inertia_side(
     coordinate: Coordinate,
-    coordinates: Sequence[Coordinate],
+    positions: Mapping[sympy.Basic, str],
     sigma: str,
     definitions: Mapping[sympy.Expr, sympy.Expr],
 ) -> tuple[sympy.Expr, str, str]:
@@ -51,10 +54,10 @@ def inertia_side(
     name = coordinate.name
     acceleration = symbols.signal(name, 2)
     velocity = symbols.signal(name, 1)
-    geometric = [o.name for o in coordinates if inertia.has(symbols.signal(o.name))]
+    geometric = sorted(positions[s] for s in inertia.free_symbols if s in positions)
     varying = inertia.has(symbols.t)
     if coordinate.momentum:
-        rate = _rate(inertia, coordinates, definitions)
+        rate = _rate(inertia, positions, definitions)
         if rate.has(sympy.Derivative):
             raise SpecError(
                 f"momentum: true on '{name}' needs the rate of its inertia "
@@ -79,7 +82,7 @@ def inertia_side(
             (
                 f"the inertia {to_display(inertia)} of {name} depends on the coordinate"
                 f"{'s' if len(geometric) > 1 else ''} {', '.join(geometric)}: a 1-D balance "
-                f"writes {to_display(term)} and leaves out the {to_display(_rate(inertia, coordinates) * velocity)} "
+                f"writes {to_display(term)} and leaves out the {to_display(_rate(inertia, positions) * velocity)} "
                 "of d/dt of the momentum; a geometry that changes needs the energy method "
                 "(Lagrange's equations)"
             ),

@@ -7,7 +7,7 @@ import sympy
 from modelgen.elements.base import Force, MechanicalElement
 from modelgen.errors import SpecError
 from modelgen.laws.derivation import Balance, Derivation
-from modelgen.laws.inertia import inertia_side
+from modelgen.laws.inertia import inertia_side, positions_of
 from modelgen.laws.signs import element_loads, explained, line_conventions
 from modelgen.laws.velocity import in_velocity
 from modelgen.spec.model import Spec
@@ -26,6 +26,7 @@ def newton(spec: Spec) -> Derivation:
     residuals = []
     notes = []
     definitions = {p.symbol: p.definition for p in spec.parameters if p.definition is not None}
+    positions = positions_of(spec.coordinates)
     for coordinate in spec.coordinates:
         forces = tuple(by_body[coordinate.name])
         inertia = coordinate.inertia
@@ -38,7 +39,7 @@ def newton(spec: Spec) -> Derivation:
         rotational = coordinate.domain == "rotational"
         quantity = "torque" if rotational else "force"
         sigma = "sum of torques" if rotational else "sum of forces"
-        inertia_term, law, note = inertia_side(coordinate, spec.coordinates, sigma, definitions)
+        inertia_term, law, note = inertia_side(coordinate, positions, sigma, definitions)
         if note:
             notes.append(note)
         balances.append(

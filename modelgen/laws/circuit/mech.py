@@ -16,7 +16,7 @@ from modelgen.expr import symbols
 from modelgen.expr.printer import to_display, to_text
 from modelgen.laws.circuit.system import System, Unknown, scaled
 from modelgen.laws.derivation import Balance
-from modelgen.laws.inertia import inertia_side
+from modelgen.laws.inertia import inertia_side, positions_of
 from modelgen.laws.signs import element_loads, explained
 from modelgen.laws.velocity import _rate_name
 from modelgen.spec.direction import relative_sense
@@ -67,6 +67,7 @@ def mechanical_part(
     notes: list[str] = []
     definitions = {p.symbol: p.definition for p in spec.parameters if p.definition is not None}
     taken = set(taken)
+    positions = positions_of(coordinates)
     for coordinate in coordinates:
         forces = tuple(by_body[coordinate.name])
         inertia = coordinate.inertia
@@ -78,7 +79,7 @@ def mechanical_part(
             )
         rotational = coordinate.domain == "rotational"
         sigma = "sum of torques" if rotational else "sum of forces"
-        inertia_term, law, note = inertia_side(coordinate, coordinates, sigma, definitions)
+        inertia_term, law, note = inertia_side(coordinate, positions, sigma, definitions)
         if note:
             notes.append(note)
         balances.append(
