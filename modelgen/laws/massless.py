@@ -16,29 +16,35 @@ from modelgen.expr.printer import to_text
 from modelgen.spec.model import Spec
 
 
-def _acting_on(spec: Spec, name: str) -> list[Element]:
-    found = []
+def _acting(spec: Spec) -> dict[str, list[Element]]:
+    """The elements touching each coordinate, in the spec's order (one pass over them)."""
+    found: dict[str, list[Element]] = {}
     for element in spec.elements:
         ends = getattr(element, "between", ())
         names = {getattr(end, "name", end) for end in ends} | {getattr(element, "on", None)}
-        if name in names:
-            found.append(element)
+        for name in names:
+            if isinstance(name, str):
+                found.setdefault(name, []).append(element)
     return found
 
 
 def has_massless_points(spec: Spec) -> bool:
     """Whether some coordinate without inertia is a point elements act on."""
-    return any(c.inertia is None and _acting_on(spec, c.name) for c in spec.coordinates)
+    if all(c.inertia is not None for c in spec.coordinates):
+        return False
+    acting = _acting(spec)
+    return any(c.inertia is None and acting.get(c.name) for c in spec.coordinates)
 
 
 def massless_notes(spec: Spec, remaining: Collection[str], orders: dict[str, int]) -> list[str]:
     """Notes on each massless point: eliminated (springs in series) or first order."""
     notes = []
+    touching = _acting(spec)
     for coordinate in spec.coordinates:
         if coordinate.inertia is not None or coordinate.domain == "electrical":
             continue
         name = coordinate.name
-        acting = _acting_on(spec, name)
+        acting = touching.get(name, [])
         if name in remaining and orders.get(name) == 1:
             notes.append(
                 f"{name} is a massless point: with no inertia its balance is first order in "
