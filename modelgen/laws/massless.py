@@ -45,6 +45,8 @@ def massless_notes(spec: Spec, remaining: Collection[str], orders: dict[str, int
             continue
         name = coordinate.name
         acting = touching.get(name, [])
+        if not acting:  # a circuit's charge: no body element reaches it
+            continue
         if name in remaining and orders.get(name) == 1:
             notes.append(
                 f"{name} is a massless point: with no inertia its balance is first order in "
