@@ -195,3 +195,20 @@ def test_inertia_depending_on_a_coordinate_is_named() -> None:
         "m r^2 \u03b8'' and leaves out the 2 m r r' \u03b8' of d/dt of the momentum; a geometry "
         "that changes needs the energy method (Lagrange's equations)"
     )
+
+
+def test_cart_and_pendulum_as_1d_bodies_are_said_to_be_uncoupled() -> None:
+    text = (
+        "name: cp\nparameters: {M: M, m: m, l: l, g: g, J: J}\ninputs: {u: force}\n"
+        "coordinates:\n  x: {body: cart, inertia: M + m, domain: translational}\n"
+        "  theta: {body: pendulum, inertia: J, domain: rotational}\n"
+        "elements:\n  - {type: force, value: u, on: x}\n"
+        "  - {type: torque, value: '-m*g*l*sin(theta)', on: theta}\n"
+        "outputs: {y: x}\n"
+    )
+    model = model_of(text)
+    assert model.derivation.notes == (
+        "the equations fall into groups that nothing joins, {x} and {theta}: if a body both "
+        "translates and swings (a cart with a pendulum), 1-D balances miss the coupling "
+        "(m l cos(theta) theta''); write it with the energy method (Lagrange's equations)",
+    )

@@ -99,3 +99,41 @@ def inertia_side(
             ),
         )
     return term, law, ""
+
+
+def uncoupled_note(coordinates: Sequence[Coordinate], residuals: Sequence[sympy.Expr]) -> str:
+    """A word when translations and rotations fall into groups no equation joins (a cart and
+    a pendulum written as 1-D bodies): their coupling m l cos(theta) theta'' is missing."""
+    kinds = {c.name: c.domain for c in coordinates}
+    if not {"translational", "rotational"} <= set(kinds.values()):
+        return ""
+    group = {name: name for name in kinds}
+
+    def root(name: str) -> str:
+        while group[name] != name:
+            name = group[name]
+        return name
+
+    for residual in residuals:
+        present = sorted(
+            {
+                symbols.split_derivative(s)[0]
+                for s in residual.free_symbols
+                if isinstance(s, sympy.Symbol)
+            }
+            & set(kinds)
+        )
+        for other in present[1:]:
+            group[root(other)] = root(present[0])
+    groups: dict[str, list[str]] = {}
+    for name in kinds:
+        groups.setdefault(root(name), []).append(name)
+    mixed = [g for g in groups.values() if len({kinds[n] for n in g}) > 1]
+    if len(groups) < 2 or mixed:
+        return ""
+    listed = " and ".join("{" + ", ".join(g) + "}" for g in groups.values())
+    return (
+        f"the equations fall into groups that nothing joins, {listed}: if a body both "
+        "translates and swings (a cart with a pendulum), 1-D balances miss the coupling "
+        "(m l cos(theta) theta''); write it with the energy method (Lagrange's equations)"
+    )

@@ -7,7 +7,7 @@ import sympy
 from modelgen.elements.base import Force, MechanicalElement
 from modelgen.errors import SpecError
 from modelgen.laws.derivation import Balance, Derivation
-from modelgen.laws.inertia import inertia_side, positions_of
+from modelgen.laws.inertia import inertia_side, positions_of, uncoupled_note
 from modelgen.laws.signs import element_loads, explained, line_conventions
 from modelgen.laws.velocity import in_velocity
 from modelgen.spec.model import Spec
@@ -47,6 +47,9 @@ def newton(spec: Spec) -> Derivation:
         )
         total = sympy.Add(*(force.value for force in forces))
         residuals.append(inertia_term - total)
+    uncoupled = uncoupled_note(spec.coordinates, residuals)
+    if uncoupled:
+        notes.append(uncoupled)
     derivation = Derivation(
         spec,
         "Newton's second law",
