@@ -4,7 +4,8 @@ The lecture's law is m q'' = sum of forces, also when m varies: the mass that le
 the body's velocity and carries its momentum away. A body picking mass up from rest obeys the
 momentum form d/dt(m q') = sum of forces instead (``momentum: true``). An inertia that varies
 because the geometry varies (m r^2 with a coordinate r) needs the energy method, which keeps
-the 2 m r r' theta' term that a 1-D balance leaves out.
+the 2 m r r' theta' term that a 1-D balance leaves out; so does a body that both translates
+and swings, which 1-D balances write as two groups nothing joins.
 """
 
 from __future__ import annotations
