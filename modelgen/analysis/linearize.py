@@ -21,6 +21,7 @@ from modelgen.analysis.canonical import ODE, canonical
 from modelgen.analysis.classify import NONSMOOTH
 from modelgen.analysis.model import Model
 from modelgen.analysis.point import parse_assignments
+from modelgen.analysis.slopes import UNDEFINED, element_location, simplified, undefined_at
 from modelgen.analysis.smoothness import NOT_SMOOTH, branches, is_smooth, switches
 from modelgen.analysis.variables import Variables
 from modelgen.errors import Location, ModelgenError
@@ -99,7 +100,7 @@ def linearize_about(model: Model, given: Mapping[sympy.Symbol, sympy.Expr]) -> L
         tuple(point.items()),
         tuple(defaulted),
         matrices,
-        tuple(_simplified(_value(e, at, point, model)) for e in f),
+        tuple(simplified(_value(e, at, point, model)) for e in f),
         tuple(_value(e, at, point, model) for e in h),
         tuple(notes),
     )
@@ -108,57 +109,6 @@ def linearize_about(model: Model, given: Mapping[sympy.Symbol, sympy.Expr]) -> L
 def _at(expr: sympy.Expr, at: Mapping[sympy.Symbol, sympy.Expr]) -> sympy.Expr:
     # xreplace, not subs: the point is put in as given, and sympy evaluates cos(pi) = -1.
     return expr.xreplace(at)
-
-
-_UNDEFINED = (sympy.zoo, sympy.nan, sympy.oo, -sympy.oo)
-
-
-def _where(point: Mapping[sympy.Symbol, sympy.Expr], model: Model) -> str:
-    return ", ".join(
-        f"{to_display(k, model.order_names)} = {to_display(v, model.order_names)}"
-        for k, v in point.items()
-    )
-
-
-def _undefined(
-    expr: sympy.Expr,
-    wrt: sympy.Symbol | None,
-    at: Mapping[sympy.Symbol, sympy.Expr],
-    point: Mapping[sympy.Symbol, sympy.Expr],
-    model: Model,
-) -> LinearizeError:
-    """The error for a value or slope that is not finite at the point, naming the term."""
-    meanings = {s.symbol: s.meaning for s in model.state_space.states}
-
-    def show(e: sympy.Expr) -> str:
-        return to_display(e.xreplace(meanings), model.order_names)
-
-    culprit = next(
-        (
-            term
-            for term in sympy.Add.make_args(expr)
-            if _at(sympy.diff(term, wrt) if wrt is not None else term, at).has(*_UNDEFINED)
-        ),
-        expr,
-    )
-    singular = [s for s in switches(culprit, set(at)) if s.verdict == "singular"]
-    why = (
-        f": {show(singular[0].atom)} is not differentiable at {show(singular[0].argument)} = 0 "
-        f"(its slope grows without bound); linearize about a point with "
-        f"{show(singular[0].argument)} > 0"
-        if singular
-        else ""
-    )
-    of = (
-        f"the slope of {show(culprit)} with respect to {show(wrt)}"
-        if wrt is not None
-        else (f"the value of {show(culprit)}")
-    )
-    atom = singular[0].atom if singular else culprit
-    return LinearizeError(
-        f"cannot linearize at {_where(point, model)}: {of} is undefined there{why}",
-        _element_location(model, atom.xreplace(meanings)),
-    )
 
 
 def _slope(
@@ -170,17 +120,9 @@ def _slope(
 ) -> sympy.Expr:
     """d expr/d wrt at the point; an error naming the term when it is not finite."""
     value = _at(sympy.diff(expr, wrt), at)
-    if value.has(*_UNDEFINED):
-        raise _undefined(expr, wrt, at, point, model)
+    if value.has(*UNDEFINED):
+        raise LinearizeError(*undefined_at(expr, wrt, at, point, model))
     return value
-
-
-def _simplified(value: sympy.Expr) -> sympy.Expr:
-    """f at the point in its simplest form, so that one identically zero is an equilibrium
-    (sin(pi/2)**2 + cos(pi/2)**2 - 1); big expressions are left as they are."""
-    if value == 0 or value.is_Number or sympy.count_ops(value) > 200:
-        return value
-    return sympy.simplify(value)
 
 
 def _value(
@@ -190,8 +132,8 @@ def _value(
     model: Model,
 ) -> sympy.Expr:
     value = _at(expr, at)
-    if value.has(*_UNDEFINED):
-        raise _undefined(expr, None, at, point, model)
+    if value.has(*UNDEFINED):
+        raise LinearizeError(*undefined_at(expr, None, at, point, model))
     return value
 
 
@@ -244,7 +186,7 @@ def _smooth_branch(
                 f"and {state} = 0 at this point, so it has no derivative there (a nonsmooth "
                 f"model, Lecture 2 §6); linearize about a point with {state} ≠ 0, or model "
                 "the effect smoothly (e.g. viscous instead of Coulomb friction)",
-                _element_location(model, atom.xreplace(meanings)),
+                element_location(model, atom.xreplace(meanings)),
             )
         side = 1 if value.is_positive else -1 if value.is_negative else 0
         if side == 0:
@@ -274,19 +216,6 @@ def _smooth_branch(
 def _joined_smoothly(expr: sympy.Expr, atom: sympy.Expr, dynamic: set[sympy.Symbol]) -> bool:
     """Whether ``expr`` is C¹ across the switch of ``atom`` (v|v| at v = 0)."""
     return any(s.atom == atom and s.verdict == "C1" for s in switches(expr, dynamic))
-
-
-def _element_location(model: Model, atom: sympy.Expr) -> Location:
-    """Where the element that brings a nonsmooth term is written (else the spec file)."""
-    inertias = {c.name: c.inertia for c in model.spec.coordinates}
-    for element in model.spec.elements:
-        forces = getattr(element, "forces", None)
-        if forces is not None and any(f.value.has(atom) for f in forces(inertias)):
-            return element.loc
-    for equation in model.spec.equations:
-        if (equation.lhs - equation.rhs).has(atom):
-            return equation.loc
-    return Location(model.spec.file)
 
 
 @contextmanager
