@@ -103,6 +103,10 @@ def test_compliant_gears() -> None:
         "J2*theta2'' + b2*theta2' + (k1*k2*n^2/(k2 + k1*n^2))*theta2"
         " - (k1*k2*n/(k2 + k1*n^2))*theta1 = 0",
     ]
+    assert model.derivation.notes[2] == (
+        "the massless gears theta_a, theta_b pass the shaft k2 to theta_a's side as k2/n^2, "
+        "in series with k1: one spring k1*k2/(k2 + k1*n^2) between theta1 and n*theta2"
+    )
     assert model.derivation.notes[1] == (
         "theta_a (gear 1) is a massless point: its torque balance has no derivative of "
         "theta_a, so it fixes theta_a = k1*n^2*theta1/(k2 + k1*n^2) + "

@@ -12,6 +12,7 @@ from collections.abc import Collection
 import sympy
 
 from modelgen.elements.base import Element
+from modelgen.expr import symbols
 from modelgen.expr.printer import to_text
 from modelgen.spec.model import Spec
 
@@ -69,5 +70,41 @@ def massless_notes(spec: Spec, remaining: Collection[str], orders: dict[str, int
             f"the springs {to_text(k1)} and {to_text(k2)} meet at the massless point {name}: in "
             f"series they act as one spring {to_text(equivalent)} between {others[0]} and "
             f"{others[1]} (1/k = 1/{to_text(k1)} + 1/{to_text(k2)})"
+        )
+    return notes + _through_gears(spec, touching)
+
+
+def _through_gears(spec: Spec, touching: dict[str, list[Element]]) -> list[str]:
+    """Compliant shafts on both sides of a massless gear pair act as one spring, the far
+    shaft's stiffness reflected through the ratio (k2/n^2 seen from the driving side)."""
+    massless = {c.name for c in spec.coordinates if c.inertia is None}
+    notes = []
+    for gear in (e for e in spec.elements if e.kind == "gear"):
+        a, b = (end.name for end in gear.between)  # type: ignore[attr-defined]
+        if not {a, b} <= massless:
+            continue
+        shafts = []
+        for end in (a, b):
+            others = [e for e in touching.get(end, []) if e is not gear]
+            if (
+                len(others) != 1
+                or others[0].kind != "spring"
+                or getattr(others[0], "k", None) is None
+            ):
+                break
+            shafts.append(others[0])
+        if len(shafts) != 2:
+            continue
+        k1, k2 = (shaft.k for shaft in shafts)  # type: ignore[attr-defined]
+        far = [
+            next(end.name for end in shaft.between if end.name != own)  # type: ignore[attr-defined]
+            for shaft, own in zip(shafts, (a, b))
+        ]
+        n = gear.ratio  # type: ignore[attr-defined]
+        equivalent = sympy.factor(k1 * k2 / (k2 + k1 * n**2))
+        notes.append(
+            f"the massless gears {a}, {b} pass the shaft {to_text(k2)} to {a}'s side as "
+            f"{to_text(k2 / n**2)}, in series with {to_text(k1)}: one spring "
+            f"{to_text(equivalent)} between {far[0]} and {to_text(n * symbols.signal(far[1]))}"
         )
     return notes
