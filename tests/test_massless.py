@@ -216,3 +216,29 @@ def test_cart_and_pendulum_as_1d_bodies_are_said_to_be_uncoupled() -> None:
         "translates and swings (a cart with a pendulum), 1-D balances miss the coupling "
         "(m l cos(theta) theta''); write it with the energy method (Lagrange's equations)",
     )
+
+
+def test_inertia_depending_on_a_coordinate_solves_through_det_m() -> None:
+    """m r^2 theta'' = tau: nonlinear (that term), and the state form divides by m r^2 where
+    det M = m^2 r^2 is nonzero."""
+    from modelgen.render.reasons import printed_reasons
+
+    text = (
+        "name: r\ndomain: rotational\nparameters: {m: mass, k: k}\n"
+        "inputs: {tau: torque, F: force}\ncoordinates:\n"
+        "  theta: {body: rod, inertia: 'm*r^2', positive: counterclockwise}\n"
+        "  r: {body: bead, inertia: m, domain: translational, positive: +s}\n"
+        "elements:\n  - {type: torque, value: tau, on: theta}\n"
+        "  - {type: spring, k: k, between: [r, ground]}\n"
+        "  - {type: force, value: F, on: r}\n"
+        "outputs: {y: theta}\n"
+    )
+    model = model_of(text)
+    assert equations(model) == ["m*r^2*theta'' = tau", "m*r'' + k*r = F"]
+    reasons = printed_reasons(model.classification, model.order_names, display=False)[1]
+    assert reasons["linearity"] == "nonlinear: m*theta''*r^2 is a product of theta'' and r^2"
+    assert [str(f) for f in model.state_space.f] == ["x2", "tau/(m*x3**2)", "x4", "F/m - k*x3/m"]
+    inversion = model.state_space.inversion
+    assert inversion is not None
+    assert str(inversion.determinant) == "m**2*x3**2"
+    assert not inversion.everywhere  # det M = 0 at r = 0: the solve holds where r != 0

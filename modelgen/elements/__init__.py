@@ -7,10 +7,10 @@ own subclasses.
 
 from __future__ import annotations
 
-from modelgen.elements import coupling, electrical, mechanical, rigid
+from modelgen.elements import coupling, electrical, mechanical, planar, rigid
 from modelgen.elements.base import REGISTRY, Element
 
-__all__ = ["coupling", "electrical", "element_types", "mechanical", "rigid"]
+__all__ = ["coupling", "electrical", "element_types", "mechanical", "planar", "rigid"]
 
 
 def element_types() -> dict[str, type[Element]]:

@@ -3,11 +3,15 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 import sympy
 
 from modelgen.elements.base import Force
 from modelgen.spec.model import Spec
+
+if TYPE_CHECKING:
+    from modelgen.laws.energy_steps import LagrangeSteps
 
 
 @dataclass(frozen=True)
@@ -45,3 +49,5 @@ class Derivation:
     meanings: dict[str, str] = field(default_factory=dict)
     # Step 1's word on a coordinate whose sense opposes another's on its line.
     conventions: dict[str, str] = field(default_factory=dict)
+    # The energy method's steps (T, V, D, Q, each equation's terms), for a planar spec.
+    energy: LagrangeSteps | None = None

@@ -94,11 +94,23 @@ class SpecLoader(ElementReader):
         inputs = self.signals(top.get("inputs"), "inputs")
         disturbances = self.signals(top.get("disturbances"), "disturbances")
         references = self.signals(top.get("reference"), "reference")
-        coordinates = self.coordinates(top.get("coordinates"), domain)
+        coordinates = self.coordinates(top.get("coordinates"), domain, "bodies" in top)
+        bodies = self.bodies(top.get("bodies"), coordinates)
+        gravity = self.gravity(top.get("gravity"))
+        if gravity is not None and not bodies and "bodies" not in top:
+            self.errors.add(
+                "'gravity' belongs to a planar spec (one with 'bodies'); in a 1-D spec "
+                "use a weight element",
+                top["gravity"].loc,
+            )
+        if bodies:
+            self.planar_coordinates(coordinates, top.get("coordinates"))
         elements = self.elements(top.get("elements"), coordinates)
         for message, loc in convention_errors(coordinates, elements, self.unreadable):
             self.errors.add(message, loc)
         equations = self.equations(top.get("equations"))
+        if bodies and equations:
+            self.errors.add("give either bodies or equations, not both", top["equations"].loc)
         if elements and equations:
             self.errors.add("give either elements or equations, not both", top["equations"].loc)
         outputs = self.outputs(top.get("outputs"), coordinates)
@@ -147,6 +159,8 @@ class SpecLoader(ElementReader):
             state_names=state_names,
             method=method,
             mistakes=mistakes,
+            bodies=bodies,
+            gravity=gravity,
             namespace=self.namespace,
         )
 
@@ -255,7 +269,9 @@ class SpecLoader(ElementReader):
             result.append(signal)
         return tuple(result)
 
-    def coordinates(self, node: YNode | None, domain: str) -> tuple[Coordinate, ...]:
+    def coordinates(
+        self, node: YNode | None, domain: str, planar: bool = False
+    ) -> tuple[Coordinate, ...]:
         declared = self.entries(node, "coordinates")
         for name, _, _ in declared:
             self.namespace.add(name, signal_entry("coordinate", name, MAX_DERIVATIVE))
@@ -285,8 +301,9 @@ class SpecLoader(ElementReader):
             )
             positive = self.text(fields.get("positive"), "positive")
             direction = None
-            if positive and own_domain != "electrical":
-                # A circuit coordinate's sense is its elements' node order; the text is a caption.
+            if positive and own_domain != "electrical" and not planar:
+                # A circuit coordinate's sense is its elements' node order, a planar one's the
+                # bodies' geometry: there the text is a caption.
                 problem = direction_error(name, positive, own_domain)
                 if problem:
                     self.errors.add(problem, fields["positive"].loc)
@@ -309,6 +326,18 @@ class SpecLoader(ElementReader):
                 )
             )
         return tuple(result)
+
+    def planar_coordinates(self, coordinates: tuple[Coordinate, ...], node: YNode | None) -> None:
+        """In a planar spec the bodies carry the inertia, not the coordinates."""
+        assert node is not None
+        for coordinate in coordinates:
+            entry = node.value[coordinate.name] if isinstance(node.value, dict) else None
+            if entry is not None and isinstance(entry.value, dict) and "inertia" in entry.value:
+                self.errors.add(
+                    f"coordinate '{coordinate.name}' has an inertia, but in a spec with "
+                    "'bodies' the bodies carry mass and inertia: move it to a body",
+                    entry.value["inertia"].loc,
+                )
 
     # ----- equations, outputs, states -------------------------------------------------------
     def equations(self, node: YNode | None) -> tuple[GivenEquation, ...]:
