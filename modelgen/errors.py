@@ -7,17 +7,22 @@ from dataclasses import dataclass
 
 @dataclass(frozen=True)
 class Location:
-    """A place in the user's text; line and column count from 1."""
+    """A place in the user's text; line and column count from 1. Line 0 is the file as a whole
+    (it is missing, unreadable or too large): it prints as the file's name alone."""
 
     file: str
     line: int = 1
     column: int = 1
 
+    @classmethod
+    def whole(cls, file: str) -> Location:
+        return cls(file, 0, 0)
+
     def shifted(self, columns: int) -> Location:
         return Location(self.file, self.line, self.column + columns)
 
     def __str__(self) -> str:
-        return f"{self.file}:{self.line}:{self.column}"
+        return f"{self.file}:{self.line}:{self.column}" if self.line else self.file
 
 
 class ModelgenError(Exception):
@@ -123,6 +128,16 @@ def caret_excerpt(source: str, offset: int, end: int) -> str:
         width = min(width, 100)
     printable = "".join(ch if ch.isprintable() else "?" for ch in line)
     return f"    {printable}\n    {' ' * column}{'^' * width}"
+
+
+_CONTROLS = {i: ascii(chr(i))[1:-1] for i in [*range(0x20), *range(0x7F, 0xA0)]}
+_CONTROLS.update({0x2028: "\\u2028", 0x2029: "\\u2029", 0x202E: "\\u202e", 0x200E: "\\u200e"})
+
+
+def printable(text: str) -> str:
+    """User text safe to echo to a terminal: every control character (escape sequences, a
+    carriage return that would forge a line, a bidirectional override) written as its escape."""
+    return text.translate(_CONTROLS)
 
 
 def closest(name: str, candidates: list[str] | tuple[str, ...] | set[str]) -> str | None:

@@ -14,7 +14,16 @@ TARGET = ROOT / "docs" / "architecture.md"
 
 # The pipeline, bottom layer first (the order of [tool.importlinter] in pyproject.toml).
 LAYERS = (
-    ("errors, limits, jsontext", ("modelgen.errors", "modelgen.limits", "modelgen.jsontext")),
+    (
+        "errors, limits, jsontext, files",
+        (
+            "modelgen.errors",
+            "modelgen.limits",
+            "modelgen.jsontext",
+            "modelgen.files",
+            "modelgen.ascii_notation",
+        ),
+    ),
     ("expr", ("modelgen.expr",)),
     ("elements", ("modelgen.elements",)),
     ("spec", ("modelgen.spec",)),

@@ -48,8 +48,8 @@ def test_exit_2_with_a_caret_for_a_malformed_answer(run) -> None:
     assert result.exit_code == 2
     assert result.stdout == ""
     assert result.stderr == (
-        "--ode:2:18: error: unknown name 'x': the model's coordinate is q "
-        "(its states are x1, x2)\n"
+        "--ode:2:18: error: unknown name 'x': the model's coordinate is q; its parameters "
+        "and inputs are m, b, k, u, d (its states are x1, x2)\n"
         "    m*q'' + b*q' + k*x = u\n"
         "                     ^\n"
     )
@@ -125,7 +125,9 @@ def test_one_way_of_giving_answers(run, tmp_path) -> None:
 def test_report_needs_csv_or_json(run) -> None:
     result = run("check", MSD, "--ode", RIGHT, "--report", "out.txt")
     assert result.exit_code == 2
-    assert result.stderr == ("error: --report out.txt: the report file must end in .csv or .json\n")
+    assert result.stderr == (
+        "--report:1:1: error: the report file must end in .csv or .json, not 'out.txt'\n"
+    )
 
 
 # (answer, the whole first line of the error): the flag, the column, what is wrong.
@@ -140,7 +142,10 @@ HOSTILE = [
     ),
     ("lambda: q = u", "--ode:1:7: error: unexpected character ':'"),
     ("10^10^10*q = u", "--ode:1:4: error: exponent 10000000000 is too large (the limit is 100)"),
-    ("((q^100)^100)^100 = u", "--ode:1:3: error: exponent 1000000 is too large (the limit is 100)"),
+    (
+        "((q^100)^100)^100 = u",
+        "--ode:1:3: error: the powers here combine to exponent 10000 (the limit is 100)",
+    ),
     (
         "(q + q' + u + d)^100 = u",
         "--ode:1:2: error: answer is too large to compare: it expands to more than 3000 terms",
@@ -193,7 +198,7 @@ def test_huge_answers_file_is_rejected(run, tmp_path) -> None:
     result = run("check", MSD, "--answers", str(path))
     assert result.exit_code == 2
     assert result.stderr == (
-        f"{path}:1:1: error: file is larger than 1000000 bytes, the limit for an answers file\n"
+        f"{path}: error: file is larger than 1000000 bytes, the limit for an answers file\n"
     )
     assert time.perf_counter() - started < 5
 
@@ -329,7 +334,7 @@ def test_same_input_same_bytes_across_hash_seeds(tmp_path) -> None:
 def test_bad_spec_or_folder_exits_2(run, tmp_path) -> None:
     result = run("check", str(tmp_path / "missing.yaml"), "--ode", RIGHT)
     assert result.exit_code == 2
-    assert result.stderr == f"{tmp_path / 'missing.yaml'}:1:1: error: no such file\n"
+    assert result.stderr == f"{tmp_path / 'missing.yaml'}: error: no such file\n"
     result = run("check", MSD, "--answers-dir", str(tmp_path / "nowhere"))
     assert result.exit_code == 2
     assert result.stderr == f"{tmp_path / 'nowhere'}:1:1: error: no such folder\n"

@@ -32,31 +32,30 @@ def test_sign_error_on_the_input_is_wrong_in_the_specs_states(run) -> None:
         "state 2: x2' = -(k/m)*x1 - (b/m)*x2 - u/m\n"
         "  wrong:\n"
         "    - sign error on the input term: -u/m on the right-hand side should be u/m\n"
-        "    - it would be right for the states x1 = -q, x2 = -q'\n"
         "score: 1/2 answers right\n"
     )
 
 
+# A sign or a factor off on every state (z = -x, z = 2 x) leaves A as it is: that is the
+# mistake in the input term, and no hint of other states is given (issue 16).
 @pytest.mark.parametrize(
-    "model, second, fault, hint",
+    "model, second, fault",
     [
         (
             "hw4_state_form",
             "x2' = -(k/m)*x1 - (b/m)*x2 + 2*u/m",
             "wrong coefficient on the input term (u): 2/m where 1/m is expected",
-            "it would be right for the states x1 = 2 q, x2 = 2 q'",
         ),
         (
             "rotational",
             "x2' = -(k_theta/J)*x1 - (b_theta/J)*x2 - tau/J",
             "sign error on the input term: -τ/J on the right-hand side should be τ/J",
-            "it would be right for the states x1 = -θ, x2 = -θ'",
         ),
     ],
 )
-def test_wrong_input_terms_are_wrong(model: str, second: str, fault: str, hint: str) -> None:
+def test_wrong_input_terms_are_wrong(model: str, second: str, fault: str) -> None:
     result = grade(model, state=[X1, second])
-    assert answers(result)[1] == ("state 2", "wrong", f"{fault}; {hint}")
+    assert answers(result)[1] == ("state 2", "wrong", fault)
     assert not result.all_right
 
 
@@ -69,10 +68,7 @@ def test_wrong_b_matrix_is_wrong() -> None:
         (
             "B",
             "wrong",
-            (
-                "sign error in B[2,1]: -1/m where 1/m is expected; it would be right "
-                "for the states x1 = -q, x2 = -q'"
-            ),
+            "sign error in B[2,1]: -1/m where 1/m is expected",
         ),
     ]
 
@@ -195,15 +191,15 @@ def test_unknown_name_names_the_coordinate_and_states(run) -> None:
     result = run("check", MSD, "--ode", "m*x'' + b*x' + k*x = u + d")
     assert result.exit_code == 2
     assert result.stderr == (
-        "--ode:1:3: error: unknown name 'x': the model's coordinate is q "
-        "(its states are x1, x2)\n"
+        "--ode:1:3: error: unknown name 'x': the model's coordinate is q; its parameters "
+        "and inputs are m, b, k, u, d (its states are x1, x2)\n"
         "    m*x'' + b*x' + k*x = u + d\n"
         "      ^^^\n"
     )
     result = run("check", model_path("two_inertia_shaft"), "--ode", "J1*w'' = u")
     assert result.stderr.splitlines()[0] == (
-        "--ode:1:4: error: unknown name 'w': the model's coordinates are θ1, θ2 (its states "
-        "are x1, x2, x3, x4)"
+        "--ode:1:4: error: unknown name 'w': the model's coordinates are θ1, θ2; its "
+        "parameters and inputs are J1, J2, k, c, b1, b2, τ, τ_l (its states are x1, x2, x3, x4)"
     )
     # A name that splits into declared ones keeps its more precise hint.
     result = run("check", MSD, "--ode", "m*q'' + b*q' + kq = u + d")

@@ -90,6 +90,10 @@ HELP = {
         "Estimate parameters from measured data (exit 1 if not identifiable or not validated).",
     ),
     "check": ("{SPEC}", "Check answers against the model derived from SPEC, naming each fault."),
+    "completion": (
+        "{SHELL}",
+        "Print the shell completion script (commands, options, spec files, bundled names).",
+    ),
     "models": ("", "List the bundled models with a one-line description each."),
     "new": (
         "{name}",
@@ -99,9 +103,33 @@ HELP = {
 
 
 def test_help_covers_every_command(run) -> None:
-    listing = run("--help").stdout.split("Commands:\n")[1].splitlines()
-    commands = [line.split()[0] for line in listing if line.startswith("  ") and line.split()]
+    from modelgen.cli.groups import GROUPS
+
+    listing = run("--help").stdout.split("-h, --help  Show this message and exit.\n")[1]
+    commands = [line.split()[0] for line in listing.splitlines() if line.startswith("  ")]
     assert sorted(commands) == sorted(HELP)
+    # In the workflow's order (derive ... | check ... | units ... | models ...), by the table.
+    table = [name for _, rows in GROUPS for name, _ in rows if name in HELP]
+    assert commands == table
+    headings = [line for line in listing.splitlines() if line and not line.startswith(" ")]
+    assert headings == [
+        f"{heading}:" for heading, rows in GROUPS if {n for n, _ in rows} & set(HELP)
+    ]
+    # Each description fits the 80-column help on one line.
+    assert all(len(line) <= 80 for line in listing.splitlines())
+
+
+def test_a_command_outside_the_table_is_listed_last() -> None:
+    from modelgen.cli.groups import ordered
+
+    assert ordered(["new", "zeta", "derive"]) == [
+        (
+            "Derive the model",
+            [("derive", "ODEs with their derivation, classification, state form")],
+        ),
+        ("Specs", [("new", "start a spec from a bundled model")]),
+        ("Other", [("zeta", None)]),
+    ]
 
 
 @pytest.mark.parametrize("command", sorted(HELP))
@@ -217,32 +245,51 @@ def test_schema_lists_every_element(run) -> None:
         "angle_spring",
         "body_torque",
         "capacitor",
+        "cccs",
+        "ccvs",
         "coulomb_friction",
         "current_source",
         "damper",
         "dashpot",
         "dc_motor",
+        "flow_source",
         "force",
         "friction",
         "gear",
         "gravity",
+        "heat_source",
         "ideal_gear",
         "inductor",
+        "inertance",
         "inerter",
+        "laminar_resistance",
         "lever",
         "motor",
+        "mutual_inductance",
+        "opamp",
+        "orifice",
         "point_damper",
         "point_force",
         "point_spring",
+        "pressure_source",
         "pulley",
+        "pump",
         "rack_and_pinion",
         "resistor",
         "rigid_link",
         "rigid_rod",
         "rotational_damper",
+        "solenoid",
         "spring",
+        "tank",
+        "temperature_source",
+        "thermal_capacitance",
+        "thermal_resistance",
         "torque",
         "torsional_spring",
+        "transformer",
+        "vccs",
+        "vcvs",
         "voltage_source",
         "weight",
     ]
@@ -268,14 +315,18 @@ def test_new_writes_a_starter(run, tmp_path) -> None:
     assert run("validate", str(target)).exit_code == 0
     again = run("new", "my_model", "--from", "rotational", "-o", str(target))
     assert again.exit_code == 2
-    assert again.stderr == f"error: {target} exists; choose another name or remove it first\n"
+    assert again.stderr == (
+        f"--output:1:1: error: {target} exists; choose another name or remove it first\n"
+    )
 
 
 def test_new_unknown_model(run, tmp_path) -> None:
     result = run("new", "x", "--from", "rotationl", "-o", str(tmp_path / "x.yaml"))
     assert result.exit_code == 2
+    names = ", ".join(sorted(p[:-5] for p in os.listdir(ROOT / "models") if p.endswith(".yaml")))
     assert result.stderr == (
-        "error: no bundled model 'rotationl'; did you mean 'rotational'?; see 'modelgen models'\n"
+        "rotationl: error: no such file, nor a bundled model; did you mean 'rotational'? "
+        f"(bundled: {names})\n"
     )
 
 

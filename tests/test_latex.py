@@ -46,29 +46,29 @@ MSD_EQUATIONS = r"""% Governing equations
 \end{align}
 % LTI form and matrices
 \begin{align*}
-  \dot{\mathbf{x}} &= A \mathbf{x} + B u + E d \\
-  y &= C \mathbf{x} + D u + F d
+  \dot{\mathbf{x}} &= \mathbf{A} \mathbf{x} + \mathbf{B} u + \mathbf{E} d \\
+  y &= \mathbf{C} \mathbf{x} + \mathbf{D} u + \mathbf{F} d
 \end{align*}
 \begin{gather*}
-  A = \begin{bmatrix}
+  \mathbf{A} = \begin{bmatrix}
     0 & 1 \\
     -\frac{k}{m} & -\frac{b}{m}
   \end{bmatrix}, \quad
-  B = \begin{bmatrix}
+  \mathbf{B} = \begin{bmatrix}
     0 \\
     \frac{1}{m}
   \end{bmatrix}, \quad
-  E = \begin{bmatrix}
+  \mathbf{E} = \begin{bmatrix}
     0 \\
     \frac{1}{m}
   \end{bmatrix} \\
-  C = \begin{bmatrix}
+  \mathbf{C} = \begin{bmatrix}
     1 & 0
   \end{bmatrix}, \quad
-  D = \begin{bmatrix}
+  \mathbf{D} = \begin{bmatrix}
     0
   \end{bmatrix}, \quad
-  F = \begin{bmatrix}
+  \mathbf{F} = \begin{bmatrix}
     0
   \end{bmatrix}
 \end{gather*}
@@ -102,6 +102,14 @@ def test_mass_spring_damper_matrices(msd: LatexModel) -> None:
         "\\begin{bmatrix}\n    0 \\\\\n    \\frac{1}{m}\n  \\end{bmatrix}"
     )
     assert msd.bmatrix(matrices["C"]) == "\\begin{bmatrix}\n    1 & 0\n  \\end{bmatrix}"
+
+
+def test_matrices_are_bold_and_the_vectors_stated() -> None:
+    """The RLC's capacitance C is no matrix C: matrices print bold, and u = [v] is said."""
+    text = equations_latex(build(str(ROOT / "models" / "rlc_series.yaml")))
+    assert "  y &= \\mathbf{C} \\mathbf{x} + \\mathbf{D} u\n" in text
+    assert "  u = \\begin{bmatrix} v \\end{bmatrix} \\\\\n" in text
+    assert "  \\mathbf{C} = \\begin{bmatrix}\n    \\frac{1}{C} & 0\n  \\end{bmatrix}" in text
 
 
 def test_latex_command_prints_the_equations() -> None:
@@ -142,7 +150,7 @@ def test_error_latex_command_missing_spec(tmp_path: pathlib.Path) -> None:
     missing = tmp_path / "missing.yaml"
     result = CliRunner().invoke(app, ["latex", str(missing)])
     assert result.exit_code == 2
-    assert result.stderr == f"{missing}:1:1: error: no such file\n"
+    assert result.stderr == f"{missing}: error: no such file\n"
 
 
 def test_repr_latex_for_jupyter() -> None:
@@ -207,7 +215,8 @@ def test_printer_notation() -> None:
     assert printer.doprint(-symbols.parameter("k") / m) == r"-\frac{k}{m}"
     assert printer.doprint(symbols.signal("q") ** 3) == "q^{3}"
     assert printer.doprint(sympy.Heaviside(q1)) == r"\operatorname{H}(\dot{q})"
-    assert printer.doprint(sympy.Float(1.5e-5) * m) == r"1.5 \cdot 10^{-5} m"
+    # Positional: 1.5 \cdot 10^{-5} would read back as a product of two rounded floats.
+    assert printer.doprint(sympy.Float(1.5e-5) * m) == r"0.000015 m"
     assert printer.doprint(sympy.Rational(1, 2) * m) == r"\frac{m}{2}"
     assert printer.doprint(sympy.Rational(-1, 2)) == r"-\frac{1}{2}"
     assert printer.doprint(2 * sympy.pi * m) == r"2 m \pi"
@@ -403,3 +412,47 @@ def test_hostile_spec_compiles_and_reads_nothing(tmp_path: pathlib.Path) -> None
         "model.tex",
         "secret.txt",
     ]
+
+
+LATEX_FIELD_SPEC = r"""name: sled
+parameters:
+  ms: {description: mass of the sled, unit: kg, latex: "m_{s}"}
+  mu: {description: viscous friction coefficient, unit: N*s/m, latex: "\\mathit{mu}"}
+inputs:
+  u: {description: pull, unit: N}
+coordinates:
+  q: {body: sled, inertia: ms, positive: right, latex: "x"}
+elements:
+  - {type: damper, b: mu, between: [q, ground]}
+  - {type: force, value: u, on: q}
+outputs:
+  y: {value: q}
+"""
+
+
+def test_a_spec_names_a_symbol_in_latex(write_spec) -> None:
+    """mu stays Latin, ms is m_{s}, a coordinate q written x (its dots follow)."""
+    text = equations_latex(build(write_spec(LATEX_FIELD_SPEC)))
+    assert "  m_{s} \\ddot{x} + \\mathit{mu} \\dot{x} &= u\n" in text
+    assert r"\begin{bmatrix} x \\ \dot{x} \end{bmatrix}" in text
+    assert r"-\frac{\mathit{mu}}{m_{s}} x_{2} + \frac{1}{m_{s}} u" in text
+
+
+@pytest.mark.parametrize(
+    ("latex", "message"),
+    [
+        (
+            r"\\input{/etc/passwd}",
+            r"uses \input; a name's LaTeX may use Greek letters, accents and fonts",
+        ),
+        ("m_{s", "has an unclosed brace"),
+        ("a$b", r"may not hold '$' (letters, digits, _ ^ { } and \commands)"),
+    ],
+)
+def test_a_latex_field_is_safe_latex(run, write_spec, latex: str, message: str) -> None:
+    path = write_spec(LATEX_FIELD_SPEC.replace('latex: "m_{s}"', f'latex: "{latex}"'))
+    result = run("validate", path)
+    assert (result.exit_code, result.stderr) == (
+        2,
+        f"{path}:3:56: error: the latex of 'ms' {message}\n",
+    )

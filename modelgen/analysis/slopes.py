@@ -53,7 +53,8 @@ def undefined_at(
         f"(its slope grows without bound); linearize about a point with "
         f"{show(singular[0].argument)} > 0"
         if singular
-        else ""
+        else "; give the parameters it depends on numbers, or linearize about another "
+        "operating point"
     )
     of = (
         f"the slope of {show(culprit)} with respect to {show(wrt)}"

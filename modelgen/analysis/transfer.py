@@ -184,7 +184,14 @@ def transfer_functions(
     outputs_rows = []
     for name, expr in chosen_outputs:
         output = expand_linear(expr.xreplace(exact))
-        picked, scale = cleared_rows([[_laplace(output, unknown) for unknown in unknowns]])
+        # The direct terms (D: -1/R1 of an op-amp's input) are cleared with the row, so that
+        # each is a polynomial too.
+        picked, scale = cleared_rows(
+            [
+                [_laplace(output, unknown) for unknown in unknowns]
+                + [_laplace(output, signal.name) for signal, _ in chosen_signals]
+            ]
+        )
         outputs_rows.append((name, output, picked[0], scale[0]))
         entries.extend(picked[0])
     polys = polynomial_ring(entries, s)
@@ -194,8 +201,8 @@ def transfer_functions(
     if not determinant:
         raise TransferError("the equations are singular in s: no transfer function", where)
     result = []
-    for name, output, pick, scale in outputs_rows:
-        picked = {j: to_ring(e, polys) for j, e in enumerate(pick) if e != 0}
+    for name, _output, pick, scale in outputs_rows:
+        picked = {j: to_ring(e, polys) for j, e in enumerate(pick[:size]) if e != 0}
         for index, (signal, role) in enumerate(chosen_signals):
             # c adj(P) r = -det [[P, r], [c, 0]]: one determinant of the bordered matrix.
             bordered = [
@@ -207,9 +214,10 @@ def transfer_functions(
             ]
             bordered.append(picked)
             through = -_det(bordered, polys, where)
-            # G = through / (scale det) + direct: one fraction of ring elements, no Expr.
+            # G = through / (scale det) + direct: one fraction of ring elements, no Expr
+            # (the direct term comes scaled: pick[size + index] = scale D).
             scaled = to_ring(scale, polys) * determinant
-            numerator = through + to_ring(_laplace(output, signal.name), polys) * scaled
+            numerator = through + to_ring(pick[size + index], polys) * determinant
             result.append(lowest_terms(name, signal, role, numerator, scaled, polys))
     return tuple(result)
 

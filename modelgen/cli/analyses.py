@@ -21,11 +21,16 @@ from modelgen.cli.app import (
     app,
     emit,
     guarded,
+    say,
     show_sections,
 )
 from modelgen.errors import Location, ModelgenError
 
 if TYPE_CHECKING:
+    from collections.abc import Sequence
+
+    import sympy
+
     from modelgen.analysis.model import Model
 
 ParamOption = Annotated[
@@ -45,10 +50,22 @@ def _model(spec: str, settings: Many) -> Model:
     return model_with_settings(spec, settings or ())
 
 
-def _json(data: object, output: str | None) -> None:
+def spec_values(model: Model, settings: Sequence[str]) -> dict[sympy.Basic, sympy.Expr]:
+    """The spec's own 'value' of each parameter (the default of -p), except those --set puts."""
+    import sympy
+
+    put = {text.split("=", 1)[0].strip() for text in settings}
+    return {
+        parameter.symbol: sympy.Float(parameter.value)
+        for parameter in model.spec.parameters
+        if parameter.value is not None and parameter.name not in put
+    }
+
+
+def _json(data: object, output: str | None, flag: str = "--output") -> None:
     from modelgen.render.json_output import dumps
 
-    emit(dumps(data), output)
+    emit(dumps(data), output, flag)
 
 
 @app.command()
@@ -117,9 +134,10 @@ def linearize(
 
         model = _model(spec, settings)
         if equilibrium or equilibria:
-            found = lin.equilibria(model, equilibrium or [], "--equilibrium")
+            search = lin.equilibria_search(model, equilibrium or [], "--equilibrium")
+            found = search.found
             given = ", ".join(equilibrium or []) or "every input 0"
-            periodic = any(e.has(f) for e in model.state_space.f for f in _trig())
+            periodic = lin.periodic(model)
             if fmt is Format.json:
                 from modelgen.expr.printer import to_text
 
@@ -136,10 +154,11 @@ def linearize(
                     ],
                     output,
                 )
+                if search.note:
+                    say(f"note: {search.note}")
             else:
-                show_sections(
-                    beyond.equilibria_sections(model, found, given, periodic), plain, output
-                )
+                sections = beyond.equilibria_sections(model, found, given, periodic, search.note)
+                show_sections(sections, plain, output)
             return EXIT_OK
         linear = lin.linearize(model, at or [], "--at")
         if fmt is Format.json:
@@ -149,12 +168,6 @@ def linearize(
         return EXIT_OK
 
     guarded(action)
-
-
-def _trig() -> tuple[object, ...]:
-    import sympy
-
-    return (sympy.sin, sympy.cos, sympy.tan)
 
 
 @app.command()
@@ -174,6 +187,13 @@ def tf(
     ] = None,
     params: ParamOption = None,
     settings: SetOption = None,
+    symbolic: Annotated[
+        bool,
+        typer.Option(
+            "--symbolic",
+            help="Keep every parameter a symbol: ignore the spec's 'value's (-p still applies).",
+        ),
+    ] = False,
     fmt: FormatOption = Format.text,
     plain: PlainOption = False,
     output: Annotated[
@@ -194,18 +214,19 @@ def tf(
         from modelgen.render import analyses as beyond
 
         model = _model(spec, settings)
-        values = settings_map(model.spec, params or [], "--param") if params else None
+        given = settings_map(model.spec, params or [], "--param") if params else {}
+        values = given if symbolic else {**spec_values(model, settings or ()), **given}
         try:
-            found = transfer_functions(model, inputs or [], outputs or [], values)
+            found = transfer_functions(model, inputs or [], outputs or [], values or None)
         except UnknownChoice as error:
             flag = f"--{error.what}"
             raise ModelgenError(
                 f"{flag}: unknown name '{error.name}'{error.hint}", Location(flag)
             ) from None
         if fmt is Format.json:
-            _json(beyond.transfer_json(model, found), output)
+            _json(beyond.transfer_json(model, found), output, "--file")
         else:
-            show_sections(beyond.transfer_sections(model, found), plain, output)
+            show_sections(beyond.transfer_sections(model, found), plain, output, "--file")
         return EXIT_OK
 
     guarded(action)
@@ -307,6 +328,7 @@ def simulate(
     def action() -> int:
         from modelgen.analysis.simulate.response import require_sim
         from modelgen.cli.flags import simulate_flags
+        from modelgen.files import check_writable
         from modelgen.render.plot import plot_format, plot_response
 
         if plot and not plot_format(plot):
@@ -314,21 +336,39 @@ def simulate(
             raise ModelgenError(
                 f"--plot writes .png or .svg files, not '{name}'", Location("--plot")
             )
+        for path, flag in ((csv, "--csv"), (plot, "--plot")):
+            if path:
+                check_writable(path, flag, [spec])
+        from modelgen.analysis.simulate.guard import SimulationStopped
+        from modelgen.analysis.simulate.response import Simulation
+
         require_sim()
         model = _model(spec, settings)
+        stopped = None
         with _progress() as report:
-            result = simulate_flags(
-                model, params or [], inputs or [], initial or [], t_end, samples, method, report
-            )
+            try:
+                result = simulate_flags(
+                    model, params or [], inputs or [], initial or [], t_end, samples, method, report
+                )
+            except SimulationStopped as error:
+                # The samples up to where the run left the model's domain, then why (exit 1).
+                stopped = error
+                result = Simulation(error.columns, error.rows)
         if csv or not plot:
-            emit(result.csv(), csv)
+            emit(result.csv(), csv, "--csv")
         if plot:
             form = model.state_space
             curves = result.columns[1 + len(form.states) :] or result.columns[1:]
             title = f"{model.spec.name}: {', '.join(inputs or []) or 'free response'}"
-            plot_response(result.columns, result.rows, plot, curves, title)
+            from modelgen.analysis.units.consistency import quantity_units
+
+            units = quantity_units(model)
+            plot_response(result.columns, result.rows, plot, curves, title, units)
         for note in result.notes:
             sys.stderr.write(f"note: {note}\n")
+        if stopped is not None:
+            say(stopped.render())
+            return EXIT_WRONG
         return EXIT_OK
 
     guarded(action)
@@ -339,7 +379,7 @@ class _progress:
 
     def __enter__(self):  # type: ignore[no-untyped-def]
         self.bar = None
-        if sys.stderr.isatty():
+        if sys.stderr is not None and sys.stderr.isatty():
             from rich.progress import Progress
 
             self.bar = Progress(transient=True)

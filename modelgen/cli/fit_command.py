@@ -247,10 +247,10 @@ def _run(
 
 
 def _write(path: str, text: str) -> None:
-    """Through a temporary file and a rename, with the mode an ordinary new file gets."""
-    from modelgen.render.plot import write_bytes
+    """Through modelgen's one safe write (never onto an input, symlinks and modes kept)."""
+    from modelgen.files import write_output
 
-    write_bytes(path, text.encode("utf-8"))
+    write_output(path, text, "--write-values")
 
 
 def _refuse_inputs(path: str, inputs: list[str], flag: str) -> None:

@@ -7,10 +7,31 @@ own subclasses.
 
 from __future__ import annotations
 
-from modelgen.elements import coupling, electrical, mechanical, planar, rigid
+from modelgen.elements import (
+    controlled,
+    coupling,
+    electrical,
+    fluid,
+    magnetic,
+    mechanical,
+    planar,
+    rigid,
+    thermal,
+)
 from modelgen.elements.base import REGISTRY, Element
 
-__all__ = ["coupling", "electrical", "element_types", "mechanical", "planar", "rigid"]
+__all__ = [
+    "controlled",
+    "coupling",
+    "electrical",
+    "element_types",
+    "fluid",
+    "magnetic",
+    "mechanical",
+    "planar",
+    "rigid",
+    "thermal",
+]
 
 
 def element_types() -> dict[str, type[Element]]:

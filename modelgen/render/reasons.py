@@ -114,8 +114,16 @@ def _smooth(terms: tuple[Nonlinearity, ...], show: Show) -> str:
     """Smooth: every nonlinear term is differentiable, or C¹ where it switches formula; a point
     of unbounded slope (sqrt(h) at h = 0) is said, not hidden."""
     joined, singular = [], []
+    said: set[tuple[sympy.Expr, sympy.Expr]] = set()
     for n in terms:
+        # One term in two balances (an orifice's flow out of one tank and into the next) is
+        # said once: the same switch of the same term up to its sign.
+        value = -n.value if n.value.could_extract_minus_sign() else n.value
         for switch in n.joins:
+            key = (value, switch.argument)
+            if key in said:
+                continue
+            said.add(key)
             where = f"{show(switch.argument)} = 0"
             if switch.verdict == "C1":
                 joined.append(

@@ -14,8 +14,10 @@ from modelgen.spec.direction import Direction
 if TYPE_CHECKING:
     from modelgen.elements.base import Element
 
-DOMAINS = ("translational", "rotational", "electrical", "mixed", "generic")
-Domain = Literal["translational", "rotational", "electrical", "mixed", "generic"]
+DOMAINS = ("translational", "rotational", "electrical", "fluid", "thermal", "mixed", "generic")
+Domain = Literal[
+    "translational", "rotational", "electrical", "fluid", "thermal", "mixed", "generic"
+]
 # The roles of the lecture's Table 1 a declared name plays.
 Role = Literal["parameter", "input", "disturbance", "reference", "coordinate"]
 ROLES = ("parameter", "input", "disturbance", "reference", "coordinate", "output")
@@ -136,10 +138,16 @@ class Spec:
     outputs: tuple[Output, ...] = ()
     state_names: tuple[str, ...] = ()
     method: str = ""  # circuits: "loop" or "node"
+    variables: str = ""  # circuits: "charge" (default), "element" or "node"
     mistakes: tuple[Mistake, ...] = ()
+    # How check grades: "fixed" states (only the spec's), "symbols" (no numbers for parameters).
+    check_states: str = "free"
+    check_numbers: str = "values"
     bodies: tuple[Body, ...] = ()  # a planar spec: its bodies move in the plane
     gravity: Gravity | None = None
     namespace: Namespace = field(default_factory=Namespace, compare=False)
+    # (name, LaTeX) of each declaration with a latex field: mu stays \mathit{mu}, ms is m_{s}.
+    latex_names: tuple[tuple[str, str], ...] = ()
 
     @property
     def form(self) -> str:

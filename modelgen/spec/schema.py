@@ -10,6 +10,7 @@ from modelgen.spec.direction import ALIASES, AXIS_PATTERN, WORDS
 from modelgen.spec.fields import (
     BODY_FIELDS,
     BOUNDARY_FIELDS,
+    CHECK_FIELDS,
     ENTRY_FIELDS,
     GRAVITY_FIELDS,
     OUTPUT_FIELDS,
@@ -36,6 +37,7 @@ _KIND_SCHEMA: dict[str, dict[str, Any]] = {
         ]
     },
     "ends": {"type": "array", "items": {"type": "string"}, "minItems": 2, "maxItems": 2},
+    "elements": {"type": "array", "items": {"type": "string"}, "minItems": 2, "maxItems": 2},
     "vector": {
         "type": "array",
         "items": {"type": ["string", "number"]},
@@ -142,6 +144,8 @@ def spec_schema() -> dict[str, Any]:
             schema["description"] = key.description
         elif key.kind == "boundary":
             schema = {**_object(BOUNDARY_FIELDS), "description": key.description}
+        elif key.kind == "check":
+            schema = {**_object(CHECK_FIELDS), "description": key.description}
         elif key.kind == "bodies":
             schema = {
                 "type": "object",

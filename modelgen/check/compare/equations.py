@@ -9,10 +9,10 @@ from dataclasses import dataclass, replace
 
 import sympy
 
+from modelgen.check.compare.dimension_words import dimension_faults
 from modelgen.check.compare.feedback import (
     Sides,
     best_scale,
-    dimension_faults,
     is_zero,
     linearised,
     order_fault,
@@ -20,6 +20,7 @@ from modelgen.check.compare.feedback import (
     relation,
     term_faults,
 )
+from modelgen.check.compare.formulated import formulated
 from modelgen.check.compare.limits import proves_zero
 from modelgen.check.compare.numeric import proportional
 from modelgen.check.compare.reference import (
@@ -105,6 +106,15 @@ def _is_left(ref: Reference, target: ModelEquation, monomial: sympy.Expr) -> boo
 def diagnose(
     ref: Reference, student: StudentEquation, target: ModelEquation, c: sympy.Expr | None
 ) -> list[Fault]:
+    factor = _signal_factor(ref, student, target.residual)
+    if factor is not None:
+        return [
+            Fault(
+                "multiplied",
+                f"yours is the model's equation multiplied by {ref.show(factor)}, which is not "
+                f"a constant: divide both sides by {ref.show(factor)}",
+            )
+        ]
     faults: list[Fault] = []
     order = order_fault(ref, student.terms, target.unknown, target.order)
     if order is not None:
@@ -121,14 +131,51 @@ def diagnose(
     )
     remaining = {m: v for m, v in expected.items() if m not in explained}
     faults.extend(
-        term_faults(ref, sides, remaining, ref.roles, home=lambda m: not _is_left(ref, target, m))
+        term_faults(
+            ref,
+            sides,
+            remaining,
+            ref.roles_for(target.unknown),
+            home=lambda m: not _is_left(ref, target, m),
+        )
     )
     faults.extend(dimension_faults(ref, list(student.sides.written)))
     return faults
 
 
+def _signal_factor(
+    ref: Reference, student: StudentEquation, model: sympy.Expr
+) -> sympy.Expr | None:
+    """q in q (m q'' + ...) = q (u + d): a product of signals every term of the student's
+    equation carries, by which it is the model's multiplied (None when there is none)."""
+    common: dict[sympy.Expr, sympy.Expr] | None = None
+    for monomial in student.terms:
+        powers = {
+            base: exponent
+            for base, exponent in monomial.as_powers_dict().items()
+            if ref.is_signal(base) and exponent.is_positive
+        }
+        if common is None:
+            common = powers
+        else:
+            common = {b: min(e, powers[b]) for b, e in common.items() if b in powers}
+        if not common:
+            return None  # (the usual case, decided without any algebra)
+    if not common or model == 0:
+        return None
+    factor = sympy.Mul(*(base**exponent for base, exponent in common.items()))
+    scale = sympy.cancel(student.residual / (factor * model))
+    if scale == 0 or any(ref.is_signal(s) for s in scale.free_symbols):
+        return None
+    return factor
+
+
 def compare_odes(ref: Reference, answers: list[Answer]) -> list[Result]:
-    """Match the student's equations to the model's (any order) and compare each pair."""
+    """Match the student's equations to the model's (any order) and compare each pair; in
+    other variables (outputs, mesh charges), judge the system as a whole."""
+    other = formulated(ref, answers)
+    if other is not None:
+        return other
     students = [read_equation(ref, answer) for answer in answers]
     targets = list(ref.odes)
     pairing = _pair(ref, students, targets)

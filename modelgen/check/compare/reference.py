@@ -61,6 +61,22 @@ class Reference:
     reasons: dict[str, str]  # its reasons in display notation, by key (render.reasons)
     dimensions: object | None  # analysis.units.Dimensions when the spec declares units
     printer: SyntaxPrinter = field(compare=False)
+    # The roles read off each unknown's own balance, ahead of the shared ones: in a circuit the
+    # same voltage enters several balances through different elements.
+    equation_roles: dict[str, dict[sympy.Expr, Role]] = field(default_factory=dict)
+
+    # Another reading of answers (check/compare/readings.py): a parameter's definition for its
+    # name (k(t) -> k0 (1 + e cos(w t))) and parameters for their values (981/100 -> g).
+    expand: dict[sympy.Expr, sympy.Expr] = field(default_factory=dict, compare=False)
+    numbers: dict[sympy.Expr, sympy.Expr] = field(default_factory=dict, compare=False)
+    # The role of each part of a monomial's coefficient, by the part's parameters (k_t of x_u).
+    part_roles: dict[tuple[sympy.Expr, frozenset[sympy.Basic]], Role] = field(
+        default_factory=dict, compare=False
+    )
+
+    def roles_for(self, unknown: str) -> dict[sympy.Expr, Role]:
+        own = self.equation_roles.get(unknown)
+        return {**self.roles, **own} if own else self.roles
 
     def is_signal(self, atom: sympy.Basic) -> bool:
         return isinstance(atom, sympy.Symbol) and atom.name.rstrip("'") in self.signals
@@ -82,7 +98,27 @@ class Reference:
         floats = expr.atoms(sympy.Float)
         if floats:
             expr = expr.xreplace({f: sympy.Rational(repr(float(f))) for f in floats})
+        if self.expand:
+            expr = expr.xreplace(self.expand)
+        if self.numbers:
+            expr = named_numbers(expr, self.numbers)
         return expr
+
+
+def named_numbers(expr: sympy.Expr, numbers: dict[sympy.Expr, sympy.Expr]) -> sympy.Expr:
+    """Numbers that are parameters' values as those parameters (9.81 m l -> g m l); an exponent
+    stays a number (q^2 is no power g)."""
+    if expr.is_Number:
+        if expr in numbers:
+            return numbers[expr]
+        if -expr in numbers:
+            return -numbers[-expr]
+        return expr
+    if not expr.args:
+        return expr
+    if isinstance(expr, sympy.Pow):
+        return sympy.Pow(named_numbers(expr.base, numbers), expr.exp)
+    return expr.func(*(named_numbers(arg, numbers) for arg in expr.args))
 
 
 def terms_of(expr: sympy.Expr, is_signal) -> Terms:  # type: ignore[no-untyped-def]
@@ -129,6 +165,10 @@ def reference(model: Model) -> Reference:
             rates[symbols.signal(base, order)] = symbols.signal(rate, order - 1)
         if namespace.get(rate) is None:
             namespace.add(rate, signal_entry("coordinate", rate, 9))
+    # An element or node quantity (v_C1, i_L1, v_a) stands for its value in the unknowns.
+    for name, values in derivation.quantities.items():
+        for order, value in enumerate(values):
+            rates[symbols.signal(name, order)] = value.xreplace(rates)
     signals = frozenset(
         {
             *(
@@ -144,7 +184,9 @@ def reference(model: Model) -> Reference:
     def is_signal(atom: sympy.Basic) -> bool:
         return isinstance(atom, sympy.Symbol) and atom.name.rstrip("'") in signals
 
-    roles = _roles(model, is_signal, rates)
+    part_roles: dict[tuple[sympy.Expr, frozenset[sympy.Basic]], Role] = {}
+    roles = _roles(model, is_signal, rates, part_roles)
+    by_equation = _equation_roles(model, is_signal, rates)
 
     odes = []
     for ode in model.odes:
@@ -173,6 +215,8 @@ def reference(model: Model) -> Reference:
         reasons,
         _dimensions(model, printer),
         printer,
+        by_equation,
+        part_roles=part_roles,
     )
 
 
@@ -193,27 +237,67 @@ def _dimensions(model: Model, printer: SyntaxPrinter) -> object | None:
     return Dimensions(lookup, printer.doprint) if lookup else None
 
 
+def _equation_roles(
+    model: Model,
+    is_signal,
+    rates: dict[sympy.Symbol, sympy.Symbol],  # type: ignore[no-untyped-def]
+) -> dict[str, dict[sympy.Expr, Role]]:
+    """The element each monomial of a balance comes from, for the balances of an unknown that
+    keeps its own equation (a circuit's node, cutset or loop written in its variables); a
+    monomial two elements of one balance share is named by its kind when they agree."""
+    unknowns = set(model.derivation.unknowns)
+    if model.derivation.law.startswith("Newton"):
+        return {}
+    result: dict[str, dict[sympy.Expr, Role]] = {}
+    for balance in model.derivation.balances:
+        if balance.coordinate not in unknowns:
+            continue
+        names: dict[sympy.Expr, set[str]] = {}
+        kinds: dict[sympy.Expr, set[str]] = {}
+        for force in balance.forces:
+            for monomial in terms_of(force.value.xreplace(rates), is_signal):
+                if any(is_signal(s) for s in monomial.free_symbols):
+                    names.setdefault(monomial, set()).add(f"{force.label} term")
+                    kinds.setdefault(monomial, set()).add(force.element.replace("_", " "))
+        own = {}
+        for monomial, labels in names.items():
+            if len(labels) == 1:
+                own[monomial] = Role(next(iter(labels)))
+            elif len(kinds[monomial]) == 1:
+                own[monomial] = Role(f"{next(iter(kinds[monomial]))} term")
+            else:
+                own[monomial] = Role("term")
+        result[balance.coordinate] = own
+    return result
+
+
 def _roles(
     model: Model,
     is_signal,
     rates: dict[sympy.Symbol, sympy.Symbol],  # type: ignore[no-untyped-def]
+    part_roles: dict[tuple[sympy.Expr, frozenset[sympy.Basic]], Role],
 ) -> dict[sympy.Expr, Role]:
     """The role of each monomial of the equations, read off the free-body diagrams."""
     roles: dict[sympy.Expr, Role] = {}
+    parts = part_roles
     inputs = {s.name for s in model.spec.inputs}
     disturbances = {s.name for s in model.spec.disturbances}
+    labelled = {getattr(e, "label", "") for e in model.spec.elements} - {""}
     for balance in model.derivation.balances:
         inertia = balance.inertia_term.xreplace(rates)
         for monomial in terms_of(inertia, is_signal):
             roles.setdefault(monomial, Role("inertia term"))
         for force in balance.forces:
             value = force.value.xreplace(rates)
-            for monomial in terms_of(value, is_signal):
+            for monomial, coefficient in terms_of(value, is_signal).items():
                 dynamic = {s for s in monomial.free_symbols if is_signal(s)}
                 if not dynamic:
                     roles.setdefault(sympy.S.One, Role(_ROLE.get(force.element, "constant term")))
                     continue
                 name = _ROLE.get(force.element)
+                if name is not None and force.label in labelled and force.element != "weight":
+                    # The spec's own label names the element: "the tire stiffness term".
+                    name = f"{force.label} term"
                 if name is None:
                     names = {s.name.rstrip("'") for s in dynamic}
                     name = (
@@ -223,7 +307,10 @@ def _roles(
                         if names <= disturbances
                         else f"{force.label or force.element.replace('_', ' ')} term"
                     )
-                roles.setdefault(monomial, Role(name, _OPPOSES.get(force.element, "")))
+                role = Role(name, _OPPOSES.get(force.element, ""))
+                roles.setdefault(monomial, role)
+                # k_s x_u and k_t x_u share x_u: each part keeps its own element's name.
+                parts.setdefault((monomial, frozenset(coefficient.free_symbols)), role)
     for name in inputs:
         roles.setdefault(symbols.signal(name), Role("input term"))
     for name in disturbances:

@@ -2,17 +2,20 @@
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import sympy
 
 from modelgen.check.compare.feedback import is_zero
 from modelgen.check.compare.limits import proves_zero
 from modelgen.check.compare.numeric import equal_everywhere
+from modelgen.check.kinds.arrangement import arrangement
 from modelgen.check.kinds.linearized import check_linearized
 from modelgen.check.kinds.state_equations import linear_parts
 from modelgen.check.read.answers import Answer
-from modelgen.check.read.parse import matrix
+from modelgen.check.read.parse import matrix, read_matrix
 from modelgen.check.read.state_choice import Frame
-from modelgen.check.verdict import DIFFERENT_STATES, Fault, Result, decide, wrong
+from modelgen.check.verdict import DIFFERENT_STATES, WRONG, Fault, Result, decide, joined, wrong
 
 Grid = list[list[sympy.Expr]]
 _WHAT = {
@@ -22,6 +25,7 @@ _WHAT = {
     "C": "states",
     "D": "inputs",
     "F": "disturbances",
+    "K": "states",
 }
 _SHAPE = {
     "A": "a row and a column per state",
@@ -30,6 +34,7 @@ _SHAPE = {
     "C": "a row per output",
     "D": "a row per output, a column per input",
     "F": "a row per output, a column per disturbance",
+    "K": "a row per state",
 }
 
 
@@ -63,9 +68,9 @@ def check_matrices(frame: Frame, answers: list[Answer]) -> tuple[list[Result], d
     results = []
     grids: dict[str, Grid] = {}
     for answer in answers:
-        grid = matrix(answer, frame.ref.namespace, frame.ref)
-        grids[answer.kind] = grid
         if isinstance(expected, str):
+            grid = matrix(answer, frame.ref.namespace, frame.ref)
+            grids[answer.kind] = grid
             linearized = check_linearized(frame, answer, grid, check_matrix)
             if linearized is not None:
                 results.append(linearized)
@@ -74,17 +79,39 @@ def check_matrices(frame: Frame, answers: list[Answer]) -> tuple[list[Result], d
                 wrong(answer.label, answer.kind, answer.text, [Fault("not_lti", expected)])
             )
             continue
-        results.append(
-            check_matrix(frame, answer, grid, expected[answer.kind], flat_vector(answer))
-        )
+        result, grids[answer.kind] = graded_matrix(frame, answer, expected)
+        results.append(result)
     return results, grids
+
+
+def graded_matrix(frame: Frame, answer: Answer, expected: dict[str, Grid]) -> tuple[Result, Grid]:
+    """One matrix answer against ``expected[answer.kind]``: entry by entry, or named as out of
+    place (rows swapped, ...); how ambiguous spacing was read is said either way."""
+    grid, readings = read_matrix(answer, frame.ref.namespace, frame.ref)
+    result = check_matrix(frame, answer, grid, expected[answer.kind], flat_vector(answer))
+    placed = arrangement(answer.kind, grid, expected) if result.verdict == WRONG else None
+    if placed is not None:
+        result = wrong(answer.label, answer.kind, answer.text, [placed])
+    if readings:
+        said = "; ".join(readings)
+        if result.faults:
+            faults = (*result.faults, Fault("read_as", said))
+            result = replace(result, faults=faults, message=joined(faults))
+        else:
+            result = replace(result, message=f"{result.message} ({said})")
+    return result, grid
 
 
 def flat_vector(answer: Answer) -> bool:
     """Written as a bare list [a, b]: a vector, read as the row or column expected. A matrix
     written with its rows, [[a, b]], or in LaTeX has the shape it is written in."""
     text = answer.text.strip()
-    return not answer.latex and text.startswith("[") and not text[1:].lstrip().startswith("[")
+    return (
+        not answer.latex
+        and text.startswith("[")
+        and not text[1:].lstrip().startswith("[")
+        and ";" not in text
+    )
 
 
 def check_matrix(

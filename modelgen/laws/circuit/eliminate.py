@@ -13,6 +13,20 @@ from modelgen.expr import symbols
 from modelgen.expr.printer import to_text
 from modelgen.laws.circuit.system import System, Unknown, derivatives, family, tidy
 
+# What fixes the algebraic unknowns of the element and node variables.
+_STORELESS = {
+    "source current": "KCL",
+    "source voltage": "the source's law",
+    "resistor voltage": "KCL over its cutset",
+    "resistor current": "KCL",
+    "temperature difference": "the heat balance over its cutset",
+    "source heat flow": "the heat balance",
+    "node temperature": "the heat balance",
+    "head difference": "continuity over its cutset",
+    "source flow": "continuity",
+    "node head": "continuity",
+}
+
 
 # ----- unknowns no derivative constrains ------------------------------------------------------
 def eliminate_algebraic(system: System) -> System:
@@ -64,9 +78,11 @@ def _eliminate(system: System, index: int, absent: bool) -> System:
     solutions = [
         _solve_linear(r, symbol, names) if r.has(symbol) else None for r in system.residuals
     ]
+    # Its own equation linear in it suffices (a resistor's v = R(i) elsewhere, with i fixed by
+    # KCL, takes the solution in); another equation only when every one is linear in it.
     linear = all(s is not None for s, r in zip(solutions, system.residuals) if r.has(symbol))
     for e in [index] + [k for k in range(len(system.residuals)) if k != index]:
-        if linear and solutions[e] is not None:
+        if solutions[e] is not None and (linear or e == index):
             return _eliminate_with(system, index, e, solutions[e])  # type: ignore[arg-type]
     if unknown.domain == "mechanical":
         raise SpecError(
@@ -139,6 +155,11 @@ def _algebraic_note(unknown: Unknown, solution: sympy.Expr) -> str:
         return (
             f"{unknown.name} ({unknown.origin}) is a massless point: its {load} balance has "
             f"no derivative of {unknown.name}, so it fixes {value}, which is eliminated"
+        )
+    if unknown.what in _STORELESS:
+        return (
+            f"{unknown.origin} stores no energy: {_STORELESS[unknown.what]} fixes its "
+            f"{unknown.what.split()[-1]} without a derivative, so {value} is eliminated"
         )
     if unknown.what == "charge":
         return (
