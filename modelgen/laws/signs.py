@@ -95,7 +95,7 @@ def element_loads(
     if not hasattr(element, "between"):
         return forces
     sense = -1 if _is_flipped(element, coordinates) else 1
-    second = element.between[1].name  # type: ignore[attr-defined]
+    second = element.between[1].name
     if sense < 0:
         mirror = {
             symbols.signal(second, order): -symbols.signal(second, order)

@@ -123,7 +123,7 @@ _DIAGRAMS = {
     ),
     "flow": ("Step 2. Flows leaving each node", ("node", "element", "flow")),
 }
-_LOADS = {("force",): "forces", ("torque",): "torques"}
+_LOADS: dict[tuple[str, ...], str] = {("force",): "forces", ("torque",): "torques"}
 
 
 def _diagram_blocks(balances: tuple[Balance, ...], show: ModelPrinter) -> list[Lines | Table]:
@@ -132,6 +132,7 @@ def _diagram_blocks(balances: tuple[Balance, ...], show: ModelPrinter) -> list[L
     kinds = [b.quantity if b.quantity in _DIAGRAMS else "mechanical" for b in balances]
     for kind in dict.fromkeys(kinds):  # in the order the balances come
         chosen = [b for b, k in zip(balances, kinds) if k == kind]
+        header: tuple[str, ...]
         if kind in _DIAGRAMS:
             title, header = _DIAGRAMS[kind]
         else:
@@ -140,7 +141,7 @@ def _diagram_blocks(balances: tuple[Balance, ...], show: ModelPrinter) -> list[L
             header = ("body", "load", "value")
         reasons = any(force.reason for balance in chosen for force in balance.forces)
         if reasons:
-            header = (*header, "sign")  # type: ignore[assignment]
+            header = (*header, "sign")
         rows: list[tuple[str, ...]] = []
         for balance in chosen:
             place = balance.body or balance.coordinate

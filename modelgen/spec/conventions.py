@@ -107,7 +107,7 @@ def convention_errors(
         if element.kind in _KINEMATIC and not touched & unreadable:
             ends = [by_name.get(end.name) for end in element.between]  # type: ignore[attr-defined]
             if all(ends):
-                message = _kinematic_error(element, ends[0], ends[1])  # type: ignore[arg-type]
+                message = _kinematic_error(element, ends[0], ends[1])
                 if message:
                     errors.append((message, element.loc))
         on = getattr(element, "on", None)

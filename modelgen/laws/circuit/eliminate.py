@@ -83,7 +83,7 @@ def _eliminate(system: System, index: int, absent: bool) -> System:
     linear = all(s is not None for s, r in zip(solutions, system.residuals) if r.has(symbol))
     for e in [index] + [k for k in range(len(system.residuals)) if k != index]:
         if solutions[e] is not None and (linear or e == index):
-            return _eliminate_with(system, index, e, solutions[e])  # type: ignore[arg-type]
+            return _eliminate_with(system, index, e, solutions[e])
     if unknown.domain == "mechanical":
         raise SpecError(
             f"the balance of the massless point '{unknown.name}' ({unknown.origin}) fixes it "
