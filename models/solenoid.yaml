@@ -11,7 +11,7 @@ boundary:
   excludes: [magnetic saturation, eddy currents, end stops]
 assumptions:
   - the magnetic circuit is linear in the current; L depends on the gap only
-  - the armature moves along one axis; x is the gap, positive opening it
+  - the armature moves along one axis; x is the gap, positive (right) opening it
 parameters:
   R: {description: coil resistance, unit: ohm}
   L0: {description: coil inductance with the gap closed (x = 0), unit: H}
@@ -22,7 +22,7 @@ parameters:
 inputs:
   v: {description: coil voltage, unit: V}
 coordinates:
-  x: {inertia: m, description: armature position (gap opening), unit: m, positive: opening the gap}
+  x: {inertia: m, description: armature position (gap opening), unit: m, positive: right}
 elements:
   - {type: voltage_source, name: V1, value: v, between: [in, ground]}
   - {type: resistor, name: R1, R: R, between: [in, c]}

@@ -11,20 +11,12 @@ from typing import Literal
 import sympy
 
 from modelgen.analysis.canonical import ODE
+from modelgen.analysis.smoothness import NOT_SMOOTH, SWITCHING, Switch, switches
 from modelgen.analysis.terms import Term
 from modelgen.analysis.variables import Variables
 from modelgen.expr import symbols
 
-NONSMOOTH = (
-    sympy.sign,
-    sympy.Abs,
-    sympy.Heaviside,
-    sympy.Min,
-    sympy.Max,
-    sympy.Piecewise,
-    sympy.floor,
-    sympy.ceiling,
-)
+NONSMOOTH = SWITCHING  # the functions whose differentiability smoothness.switches decides
 
 
 @dataclass(frozen=True)
@@ -46,6 +38,9 @@ class Nonlinearity:
     of: tuple[sympy.Expr, ...]
     degree: int = 0
     kink: Kink | None = None  # where it is not differentiable, when it is nonsmooth
+    # Switch points where it stays smooth enough to say so: C¹ joins (v|v| at v = 0) and
+    # points of unbounded slope (sqrt(h) at h = 0), from analysis.smoothness.
+    joins: tuple[Switch, ...] = ()
 
 
 @dataclass(frozen=True)
@@ -65,6 +60,9 @@ class Classification:
     forcing: tuple[sympy.Expr, ...]  # constant terms (-m g): a shifted equilibrium
     time_parts: tuple[sympy.Expr, ...]  # the pieces of coefficients that depend on t
     first_signal: str  # an input or disturbance, for the time-invariance reason ("" if none)
+    # Constant terms of equations where no unknown's position appears: nothing at rest opposes
+    # them (the Atwood machine's (m2 - m1) g), so no shift of the coordinates removes them.
+    unheld_forcing: tuple[sympy.Expr, ...] = ()
 
     @property
     def lti(self) -> bool:
@@ -116,7 +114,20 @@ def classify(odes: Sequence[ODE], variables: Variables) -> Classification:
         ),
         time_parts=tuple(varying),
         first_signal=next(iter(variables.inputs + variables.disturbances), ""),
+        unheld_forcing=_unheld_forcing(odes, variables),
     )
+
+
+def _unheld_forcing(odes: Sequence[ODE], variables: Variables) -> tuple[sympy.Expr, ...]:
+    """The constant terms of equations that hold no unknown's position."""
+    positions = {symbols.signal(name) for name in variables.unknowns}
+    found = []
+    for ode in odes:
+        terms = (*ode.lhs, *ode.rhs)
+        if any(term.monomial.free_symbols & positions for term in terms):
+            continue
+        found += [t.value for t in terms if t.monomial == 1 and not t.coefficient.has(symbols.t)]
+    return tuple(found)
 
 
 def _present_signals(terms: Sequence[Term], variables: Variables) -> list[sympy.Symbol]:
@@ -128,28 +139,26 @@ def _nonlinearity(term: Term, dynamic: set[sympy.Symbol]) -> Nonlinearity | None
     monomial = term.monomial
     if monomial == 1 or monomial in dynamic:
         return None
-    kink = _kink(monomial, dynamic) if _is_nonsmooth(monomial, dynamic) else None
+    found = switches(monomial, dynamic)
+    kink = _kink(found)
+    joins = tuple(s for s in found if s.verdict in ("C1", "singular"))
     factors = sympy.Mul.make_args(monomial)
     if len(factors) > 1:
-        return Nonlinearity(term.value, "product", factors, kink=kink)
+        return Nonlinearity(term.value, "product", factors, kink=kink, joins=joins)
     if monomial.is_Pow and monomial.base in dynamic and monomial.exp.is_Integer:
-        return Nonlinearity(term.value, "power", (monomial.base,), int(monomial.exp), kink)
+        return Nonlinearity(term.value, "power", (monomial.base,), int(monomial.exp), kink, joins)
     inside = sorted((s for s in monomial.free_symbols if s in dynamic), key=lambda s: s.name)
-    return Nonlinearity(term.value, "function", tuple(inside), kink=kink)
+    return Nonlinearity(term.value, "function", tuple(inside), kink=kink, joins=joins)
 
 
-def _kink(monomial: sympy.Expr, dynamic: set[sympy.Symbol]) -> Kink:
-    atom = next(
-        a
-        for a in sorted(monomial.atoms(*NONSMOOTH), key=sympy.default_sort_key)
-        if a.free_symbols & dynamic
-    )
-    jumps = isinstance(atom, (sympy.sign, sympy.Heaviside, sympy.floor, sympy.ceiling))
-    return Kink(atom.args[0] if len(atom.args) == 1 else None, jumps)
-
-
-def _is_nonsmooth(monomial: sympy.Expr, dynamic: set[sympy.Symbol]) -> bool:
-    return any(atom.free_symbols & dynamic for atom in monomial.atoms(*NONSMOOTH))
+def _kink(found: Sequence[Switch]) -> Kink | None:
+    """The first switch point where the term is not C¹ (a kink or a jump), if any: decided
+    by the values and slopes of its pieces there, not by the function's name."""
+    switch = next((s for s in found if s.verdict in NOT_SMOOTH), None)
+    if switch is None:
+        return None
+    known = switch.verdict != "undecided" and not isinstance(switch.atom, sympy.Piecewise)
+    return Kink(switch.argument if known else None, switch.verdict == "jump")
 
 
 def _time_dependence(terms: Sequence[Term]) -> list[sympy.Expr]:

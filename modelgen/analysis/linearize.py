@@ -19,6 +19,8 @@ from modelgen.analysis.canonical import ODE, canonical
 from modelgen.analysis.classify import NONSMOOTH
 from modelgen.analysis.model import Model
 from modelgen.analysis.point import parse_assignments
+from modelgen.analysis.slopes import UNDEFINED, element_location, simplified, undefined_at
+from modelgen.analysis.smoothness import NOT_SMOOTH, branches, is_smooth, switches
 from modelgen.analysis.variables import Variables
 from modelgen.errors import Location, ModelgenError
 from modelgen.expr import symbols
@@ -80,7 +82,7 @@ def linearize_about(model: Model, given: Mapping[sympy.Symbol, sympy.Expr]) -> L
     u, d = list(form.inputs), list(form.disturbances)
 
     def jacobian(exprs: list[sympy.Expr], wrt: list[sympy.Symbol]) -> sympy.ImmutableMatrix:
-        rows = [[_defined(sympy.diff(e, v), at, point, model) for v in wrt] for e in exprs]
+        rows = [[_slope(e, v, at, point, model) for v in wrt] for e in exprs]
         return sympy.ImmutableMatrix(len(exprs), len(wrt), [c for row in rows for c in row])
 
     matrices = {
@@ -97,40 +99,41 @@ def linearize_about(model: Model, given: Mapping[sympy.Symbol, sympy.Expr]) -> L
         tuple(point.items()),
         tuple(defaulted),
         matrices,
-        tuple(_at(e, at) for e in f),
-        tuple(_at(e, at) for e in h),
+        tuple(simplified(_value(e, at, point, model)) for e in f),
+        tuple(_value(e, at, point, model) for e in h),
         tuple(notes),
-    )
-
-
-_UNDEFINED = (sympy.nan, sympy.zoo, sympy.oo, -sympy.oo)
-
-
-def _defined(
-    slope: sympy.Expr,
-    at: Mapping[sympy.Symbol, sympy.Expr],
-    point: Mapping[sympy.Symbol, sympy.Expr],
-    model: Model,
-) -> sympy.Expr:
-    """A derivative at the point, or an error when it has no value there (k q^n at q = 0 with
-    n unknown: 0^(n - 1) is 0, 1 or infinite as n is): never a nan in a matrix."""
-    value = _at(slope, at)
-    if not value.has(*_UNDEFINED):
-        return value
-    meanings = {s.symbol: s.meaning for s in model.state_space.states}
-    order = model.order_names
-    where = ", ".join(f"{to_display(k, order)} = {to_display(v, order)}" for k, v in point.items())
-    shown = to_display(slope.xreplace(meanings), order)
-    raise LinearizeError(
-        f"cannot linearize at {where}: the derivative {shown} has no value there; give the "
-        "parameters it depends on numbers, or linearize about another operating point",
-        Location(model.spec.file),
     )
 
 
 def _at(expr: sympy.Expr, at: Mapping[sympy.Symbol, sympy.Expr]) -> sympy.Expr:
     # xreplace, not subs: the point is put in as given, and sympy evaluates cos(pi) = -1.
     return expr.xreplace(at)
+
+
+def _slope(
+    expr: sympy.Expr,
+    wrt: sympy.Symbol,
+    at: Mapping[sympy.Symbol, sympy.Expr],
+    point: Mapping[sympy.Symbol, sympy.Expr],
+    model: Model,
+) -> sympy.Expr:
+    """d expr/d wrt at the point; an error naming the term when it is not finite."""
+    value = _at(sympy.diff(expr, wrt), at)
+    if value.has(*UNDEFINED):
+        raise LinearizeError(*undefined_at(expr, wrt, at, point, model))
+    return value
+
+
+def _value(
+    expr: sympy.Expr,
+    at: Mapping[sympy.Symbol, sympy.Expr],
+    point: Mapping[sympy.Symbol, sympy.Expr],
+    model: Model,
+) -> sympy.Expr:
+    value = _at(expr, at)
+    if value.has(*UNDEFINED):
+        raise LinearizeError(*undefined_at(expr, None, at, point, model))
+    return value
 
 
 def _smooth_branch(
@@ -165,6 +168,16 @@ def _smooth_branch(
             raise LinearizeError(f"cannot linearize {show(atom)}: it is not differentiable")
         value = argument.xreplace(at)
         where = ", ".join(f"{show(k)} = {show(v)}" for k, v in point.items())
+        if value == 0 and _joined_smoothly(expr, atom, set(at)):
+            pieces = branches(atom)
+            assert pieces is not None
+            replacements[atom] = pieces[1]
+            term = next(t for t in sympy.Add.make_args(expr) if t.has(atom))
+            notes.append(
+                f"{show(term)} is continuously differentiable where {show(argument)} = 0 "
+                "(its two pieces meet with equal slopes): either piece gives its derivative"
+            )
+            continue
         if value == 0:
             state = show(argument)
             raise LinearizeError(
@@ -172,7 +185,7 @@ def _smooth_branch(
                 f"and {state} = 0 at this point, so it has no derivative there (a nonsmooth "
                 f"model, Lecture 2 §6); linearize about a point with {state} ≠ 0, or model "
                 "the effect smoothly (e.g. viscous instead of Coulomb friction)",
-                _element_location(model, atom.xreplace(meanings)),
+                element_location(model, atom.xreplace(meanings)),
             )
         side = 1 if value.is_positive else -1 if value.is_negative else 0
         if side == 0:
@@ -199,14 +212,9 @@ def _smooth_branch(
     return expr.xreplace(replacements) if replacements else expr
 
 
-def _element_location(model: Model, atom: sympy.Expr) -> Location:
-    """Where the element that brings a nonsmooth term is written (else the spec file)."""
-    inertias = {c.name: c.inertia for c in model.spec.coordinates}
-    for element in model.spec.elements:
-        forces = getattr(element, "forces", None)
-        if forces is not None and any(f.value.has(atom) for f in forces(inertias)):
-            return element.loc
-    return Location(model.spec.file)
+def _joined_smoothly(expr: sympy.Expr, atom: sympy.Expr, dynamic: set[sympy.Symbol]) -> bool:
+    """Whether ``expr`` is C¹ across the switch of ``atom`` (v|v| at v = 0)."""
+    return any(s.atom == atom and s.verdict == "C1" for s in switches(expr, dynamic))
 
 
 class SolveTimeout(LinearizeError, TimeLimitExceeded):
@@ -240,10 +248,22 @@ def equilibria_search(
     constant = {s: given.get(s, sympy.S.Zero) for s in signals}
     x = [s.symbol for s in form.states]
     f = [e.xreplace(constant) for e in form.f]
-    if any(atom.free_symbols & set(x) for e in f for atom in e.atoms(*NONSMOOTH)):
+    if not all(is_smooth(e, set(x)) for e in f):
+        friction = any(e.kind == "coulomb_friction" for e in model.spec.elements)
+        kinks = [
+            switch.atom for e in f for switch in switches(e, set(x)) if switch.verdict in NOT_SMOOTH
+        ]
+        meanings = {s.symbol: s.meaning for s in form.states}
+        named = ", ".join(
+            dict.fromkeys(to_display(k.xreplace(meanings), model.order_names) for k in kinks)
+        )
+        why = (
+            "friction can hold a body anywhere in its stiction band"
+            if friction
+            else f"{named} has a kink or jump, where a whole range of states may balance"
+        )
         raise LinearizeError(
-            "the model is nonsmooth: its equilibria are not isolated roots "
-            "(friction can hold a body anywhere in its stiction band); "
+            f"the model is nonsmooth: its equilibria are not isolated roots ({why}); "
             "linearize about an operating point instead",
             Location(model.spec.file),
         )
@@ -275,7 +295,9 @@ def equilibria_search(
             Location(model.spec.file),
         ):
             solutions = sympy.solve(rest, unknown, dict=True) if rest else [{}]
-    except (NotImplementedError, SolveTimeout) as error:
+    except (NotImplementedError, TypeError, SolveTimeout) as error:
+        # TypeError: sympy's solve fails inside (a relational of a complex candidate root of
+        # k q |q| + k q^3 = 0); the numeric search below still finds the real ones.
         from modelgen.analysis.substitute import parameter_values
 
         why = (
@@ -375,7 +397,7 @@ def linear_odes(model: Model, linear: Linearization) -> tuple[ODE, ...]:
         smooth = _smooth_branch(residual, at, point, model, notes)
         residuals.append(
             sympy.Add(
-                *(_at(sympy.diff(smooth, v), at) * rename[v] for v in dynamic if smooth.has(v))
+                *(_slope(smooth, v, at, point, model) * rename[v] for v in dynamic if smooth.has(v))
             )
         )
     deviations = Variables(

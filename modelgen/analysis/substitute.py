@@ -135,6 +135,9 @@ def settings_map(spec: Spec, settings: Sequence[str], option: str) -> dict[sympy
     return mapping
 
 
+_UNDEFINED = (sympy.zoo, sympy.nan, sympy.oo, -sympy.oo)
+
+
 def _cycle(given: Mapping[sympy.Basic, sympy.Expr], start: sympy.Basic) -> str:
     """The words for settings that refer to each other (b=k, k=b): no value is defined."""
     path = [start]
@@ -156,9 +159,14 @@ class ValueTooLarge(SpecError):
     """A value put in for a parameter makes an expression the parser would refuse to build."""
 
 
-def check_bounds(exprs: Sequence[sympy.Expr], mapping: Mapping[sympy.Basic, sympy.Expr]) -> None:
+def check_bounds(
+    exprs: Sequence[sympy.Expr],
+    mapping: Mapping[sympy.Basic, sympy.Expr],
+    division: bool = True,
+) -> None:
     """Refuse values that make a power past the parser's bounds (n = 20000 in delta^n), before
-    they are put in: the same limits as a number written in the text."""
+    they are put in: the same limits as a number written in the text. With ``division`` False
+    a zero to a negative power is left to the caller, which names the term and its equation."""
     keys = list(mapping)
     for expr in exprs:
         if not expr.has(*keys):
@@ -169,7 +177,10 @@ def check_bounds(exprs: Sequence[sympy.Expr], mapping: Mapping[sympy.Basic, symp
             exponent = power.exp.xreplace(mapping)
             if not exponent.is_Number:
                 continue
-            problem = power_problem(power.base.xreplace(mapping), exponent)
+            base = power.base.xreplace(mapping)
+            if not division and base == 0 and exponent.is_negative:
+                continue
+            problem = power_problem(base, exponent)
             if problem is not None:
                 names = ", ".join(
                     f"{to_display(k)} = {to_display(mapping[k])}" for k in keys if power.has(k)
@@ -182,7 +193,8 @@ def apply_settings(derivation: Derivation, mapping: Mapping[sympy.Basic, sympy.E
     outputs and free-body forces (a force that becomes zero drops out of its balance)."""
     if not mapping:
         return derivation
-    check_bounds([*derivation.residuals, *(e for _, e in derivation.outputs)], mapping)
+    outputs = [e for _, e in derivation.outputs]
+    check_bounds([*derivation.residuals, *outputs], mapping, division=False)
 
     # subs, not xreplace: m(t) is replaced as a whole, and the result re-evaluates (0*q' -> 0).
     def put(expr: sympy.Expr) -> sympy.Expr:
@@ -201,9 +213,20 @@ def apply_settings(derivation: Derivation, mapping: Mapping[sympy.Basic, sympy.E
         for balance in derivation.balances
     )
     words = ", ".join(f"{to_display(key)} = {to_display(value)}" for key, value in mapping.items())
+    residuals = tuple(put(r) for r in derivation.residuals)
+    for unknown, before, after in zip(derivation.unknowns, derivation.residuals, residuals):
+        if after.has(*_UNDEFINED):
+            term = next((t for t in sympy.Add.make_args(before) if put(t).has(*_UNDEFINED)), before)
+            raise SpecError(
+                f"{words} makes {to_display(term)} undefined (a division by zero) in the "
+                f"equation of {unknown}: that limiting case has no model; give a nonzero "
+                "value or leave the parameter out",
+                Location("--set"),
+            )
+    check_bounds(outputs, mapping)
     return replace(
         derivation,
-        residuals=tuple(put(r) for r in derivation.residuals),
+        residuals=residuals,
         outputs=tuple((name, put(expr)) for name, expr in derivation.outputs),
         balances=balances,
         notes=(*derivation.notes, f"limiting case: {words} (set before deriving)"),

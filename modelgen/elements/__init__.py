@@ -15,6 +15,7 @@ from modelgen.elements import (
     magnetic,
     mechanical,
     planar,
+    rigid,
     thermal,
 )
 from modelgen.elements.base import REGISTRY, Element
@@ -28,6 +29,7 @@ __all__ = [
     "magnetic",
     "mechanical",
     "planar",
+    "rigid",
     "thermal",
 ]
 

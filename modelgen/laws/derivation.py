@@ -47,6 +47,8 @@ class Derivation:
     notes: tuple[str, ...] = ()
     # Meaning of each unknown when it is not a declared coordinate (v = x', i = q_e').
     meanings: dict[str, str] = field(default_factory=dict)
+    # Step 1's word on a coordinate whose sense opposes another's on its line.
+    conventions: dict[str, str] = field(default_factory=dict)
     # The energy method's steps (T, V, D, Q, each equation's terms), for a planar spec.
     energy: LagrangeSteps | None = None
     # Circuits: each element and node quantity (v_C1, i_L1, v_a) and its rates, in the

@@ -22,6 +22,7 @@ from modelgen.elements.magnetic import Solenoid
 from modelgen.errors import SpecError
 from modelgen.expr import symbols
 from modelgen.expr.namespace import RESERVED, Namespace, signal_entry
+from modelgen.laws.circuit.eliminate import orders_of
 from modelgen.laws.circuit.graph import (
     check_bridges,
     circuit_of,
@@ -50,6 +51,8 @@ from modelgen.laws.circuit.variables import (
     with_node_voltages,
 )
 from modelgen.laws.derivation import Balance, Derivation
+from modelgen.laws.massless import massless_notes
+from modelgen.laws.signs import line_conventions
 from modelgen.spec.model import Coordinate, Spec
 
 _UNITS = {"charge": "C", "flux linkage": "Wb", **UNITS}
@@ -65,9 +68,10 @@ def coupled(spec: Spec) -> Derivation:
     taken = (set(spec.namespace.names()) | set(RESERVED)) - declared_rates - nodes
     part, notes = _circuit_part(spec, electrical, method, taken)
     _no_circuit_inertia(electrical)
-    mech_unknowns, mech_residuals, mech_balances = mechanical_part(
+    mech_unknowns, mech_residuals, mech_balances, mech_notes = mechanical_part(
         spec, mechanical, part.armature if part else {}, taken | _names(part)
     )
+    notes += mech_notes
     electrical_first = not spec.coordinates or spec.coordinates[0] in electrical
     groups = [
         (list(part.unknowns), list(part.residuals)) if part else ([], []),
@@ -99,6 +103,7 @@ def coupled(spec: Spec) -> Derivation:
         system.outputs,
         system.notes,
         meanings,
+        line_conventions(spec.elements, mechanical),
         quantities=quantities,
     )
 
@@ -175,8 +180,11 @@ def _no_circuit_inertia(electrical: list[Coordinate]) -> None:
 
 def _reduced(spec: Spec, system: System) -> System:
     """Constraints applied, then the reduction to independent stores; an error if none is left."""
-    system = constrain(system, [e for e in spec.elements if isinstance(e, Constraint)])
+    constraints = [e for e in spec.elements if isinstance(e, Constraint)]
+    system = constrain(system, constraints, spec.coordinates)
     system = reduce(system)
+    for note in massless_notes(spec, system.names(), orders_of(system)):
+        system = system.with_note(note)
     if not system.unknowns:
         raise SpecError(
             "the circuit stores no energy (no capacitor or inductor, or none that "
@@ -189,7 +197,9 @@ def _reduced(spec: Spec, system: System) -> System:
 
 def _law_name(method: str, circuit: bool, bodies: bool, spec: Spec) -> str:
     if not circuit:
-        return "Newton's second law with kinematic constraints"
+        # Bodies with massless points come here too, without a constraint.
+        constraints = any(isinstance(e, Constraint) for e in spec.elements)
+        return "Newton's second law" + (" with kinematic constraints" if constraints else "")
     law = f"Kirchhoff's {'voltage' if method == 'loop' else 'current'} law ({method} method)"
     law = law_name(spec.variables, spec, law)
     return law + " and Newton's second law" if bodies else law

@@ -6,9 +6,9 @@ import sympy
 
 from modelgen.elements.base import Force, MechanicalElement
 from modelgen.errors import SpecError
-from modelgen.expr import symbols
-from modelgen.expr.printer import to_display
 from modelgen.laws.derivation import Balance, Derivation
+from modelgen.laws.inertia import inertia_side, positions_of, uncoupled_note
+from modelgen.laws.signs import element_loads, explained, line_conventions
 from modelgen.laws.velocity import in_velocity
 from modelgen.spec.model import Spec
 
@@ -16,12 +16,17 @@ from modelgen.spec.model import Spec
 def newton(spec: Spec) -> Derivation:
     inertias = {c.name: c.inertia for c in spec.coordinates}
     by_body: dict[str, list[Force]] = {c.name: [] for c in spec.coordinates}
+    by_name = {c.name: c for c in spec.coordinates}
+    explain = explained(spec.elements, by_name)
     for element in spec.elements:
         assert isinstance(element, MechanicalElement)
-        for force in element.forces(inertias):
+        for force in element_loads(element, inertias, by_name, explain):
             by_body[force.on].append(force)
     balances = []
     residuals = []
+    notes = []
+    definitions = {p.symbol: p.definition for p in spec.parameters if p.definition is not None}
+    positions = positions_of(spec.coordinates)
     for coordinate in spec.coordinates:
         forces = tuple(by_body[coordinate.name])
         inertia = coordinate.inertia
@@ -33,19 +38,18 @@ def newton(spec: Spec) -> Derivation:
             )
         rotational = coordinate.domain == "rotational"
         quantity = "torque" if rotational else "force"
-        acceleration = symbols.signal(coordinate.name, 2)
-        inertia_term = (inertia or sympy.S.Zero) * acceleration
         sigma = "sum of torques" if rotational else "sum of forces"
-        law = (
-            f"Newton's second law: {sigma} = {to_display(inertia_term)}"
-            if inertia is not None
-            else f"massless point: {sigma} = 0"
-        )
+        inertia_term, law, note = inertia_side(coordinate, positions, sigma, definitions)
+        if note:
+            notes.append(note)
         balances.append(
             Balance(coordinate.name, coordinate.body, law, forces, inertia_term, quantity)
         )
         total = sympy.Add(*(force.value for force in forces))
         residuals.append(inertia_term - total)
+    uncoupled = uncoupled_note(spec.coordinates, residuals)
+    if uncoupled:
+        notes.append(uncoupled)
     derivation = Derivation(
         spec,
         "Newton's second law",
@@ -53,5 +57,7 @@ def newton(spec: Spec) -> Derivation:
         tuple(residuals),
         tuple(balances),
         tuple((o.name, o.expr) for o in spec.outputs),
+        tuple(notes),
+        conventions=line_conventions(spec.elements, spec.coordinates),
     )
     return in_velocity(derivation)

@@ -45,7 +45,12 @@ def model_dict(model: Model) -> dict[str, Any]:
                 "law": balance.law,
                 "quantity": balance.quantity,
                 "forces": [
-                    {"label": f.label, "value": show.expr(f.value), "element": f.element}
+                    {
+                        "label": f.label,
+                        "value": show.expr(f.value),
+                        "element": f.element,
+                        **({"reason": f.reason} if f.reason else {}),
+                    }
                     for f in balance.forces
                 ],
                 "inertia_term": show.expr(balance.inertia_term),
@@ -107,6 +112,12 @@ def model_dict(model: Model) -> dict[str, Any]:
                 "unit": c.unit,
                 "domain": c.domain,
                 "inertia": show.expr(c.inertia) if c.inertia is not None else None,
+                # Only where a sign convention needs saying (a sense opposite its line's).
+                **(
+                    {"convention": derivation.conventions[c.name]}
+                    if c.name in derivation.conventions
+                    else {}
+                ),
             }
             for c in spec.coordinates
         ],

@@ -51,14 +51,21 @@ def classification_reasons(
                 f"{show(n.value)} {_kink(n.kink, show)}" for n in c.nonsmooth_terms if n.kink
             )
         else:
-            words["smoothness"] = "smooth: every nonlinear term is differentiable"
+            words["smoothness"] = _smooth(c.nonlinear_terms, show)
     else:
         names = ", ".join(show(s) for s in c.linear_in)
         words["linearity"] = f"linear: every term is linear in {names}"
-        if c.forcing:
+        held = [f for f in c.forcing if f not in c.unheld_forcing]
+        if held:
             words["linearity"] += (
-                f"; {', '.join(show(f) for f in c.forcing)} is a constant forcing term "
+                f"; {', '.join(show(f) for f in held)} is a constant forcing term "
                 "(shift the coordinates to the equilibrium to remove it)"
+            )
+        if c.unheld_forcing:
+            words["linearity"] += (
+                f"; {', '.join(show(f) for f in c.unheld_forcing)} is a constant forcing "
+                "term that nothing at rest opposes (no position in its equation): a steady "
+                "acceleration, with no equilibrium to shift to"
             )
     if c.time_parts:
         words["time"] = "time-varying: " + "; ".join(
@@ -101,6 +108,36 @@ def _nonlinearity(n: Nonlinearity, show: Show) -> str:
         return f"{text} is {word} in {show(n.of[0])}"
     kind = "nonlinear and nonsmooth" if n.kink is not None else "nonlinear"
     return f"{text} is {kind} in {', '.join(show(s) for s in n.of)}"
+
+
+def _smooth(terms: tuple[Nonlinearity, ...], show: Show) -> str:
+    """Smooth: every nonlinear term is differentiable, or C¹ where it switches formula; a point
+    of unbounded slope (sqrt(h) at h = 0) is said, not hidden."""
+    joined, singular = [], []
+    said: set[tuple[sympy.Expr, sympy.Expr]] = set()
+    for n in terms:
+        # One term in two balances (an orifice's flow out of one tank and into the next) is
+        # said once: the same switch of the same term up to its sign.
+        value = -n.value if n.value.could_extract_minus_sign() else n.value
+        for switch in n.joins:
+            key = (value, switch.argument)
+            if key in said:
+                continue
+            said.add(key)
+            where = f"{show(switch.argument)} = 0"
+            if switch.verdict == "C1":
+                joined.append(
+                    f"{show(n.value)} is continuously differentiable at {where} (its two "
+                    "pieces meet with equal slopes)"
+                )
+            else:
+                singular.append(
+                    f"{show(n.value)} is not differentiable at {where} (its slope grows "
+                    f"without bound there; smooth where {show(switch.argument)} > 0)"
+                )
+    if singular:
+        return "smooth except at isolated points: " + "; ".join([*singular, *joined])
+    return "smooth: every nonlinear term is differentiable" + "".join(f"; {j}" for j in joined)
 
 
 def _kink(kink: Kink, show: Show) -> str:

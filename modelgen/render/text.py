@@ -132,18 +132,28 @@ def _diagram_blocks(balances: tuple[Balance, ...], show: ModelPrinter) -> list[L
     kinds = [b.quantity if b.quantity in _DIAGRAMS else "mechanical" for b in balances]
     for kind in dict.fromkeys(kinds):  # in the order the balances come
         chosen = [b for b, k in zip(balances, kinds) if k == kind]
+        header: tuple[str, ...]
         if kind in _DIAGRAMS:
             title, header = _DIAGRAMS[kind]
         else:
             loads = _LOADS.get(tuple(sorted({b.quantity for b in chosen})), "forces and torques")
             title = f"Step 2. Free-body diagram: {loads} along each positive direction"
             header = ("body", "load", "value")
+        reasons = any(force.reason for balance in chosen for force in balance.forces)
+        if reasons:
+            header = (*header, "sign")
         rows: list[tuple[str, ...]] = []
         for balance in chosen:
             place = balance.body or balance.coordinate
-            rows.extend((place, force.label, show.expr(force.value)) for force in balance.forces)
+            for force in balance.forces:
+                row = (place, force.label, show.expr(force.value))
+                rows.append((*row, force.reason) if reasons else row)
             if not balance.forces:
-                rows.append((place, "(nothing acts)", "0"))
+                rows.append(
+                    (place, "(nothing acts)", "0", "")
+                    if reasons
+                    else (place, "(nothing acts)", "0")
+                )
         blocks.extend([Lines((title,)), Table(header, tuple(rows))])
     return blocks
 
@@ -157,6 +167,8 @@ def steps_section(model: Model, show: ModelPrinter) -> Section:
         text = f"{show.symbol(coordinate.name)}: {coordinate.description or coordinate.name}"
         if coordinate.positive:
             text += f"; positive {coordinate.positive}"
+        if coordinate.name in derivation.conventions:
+            text += f", {derivation.conventions[coordinate.name]}"
         coordinate_lines.append(text)
     blocks.append(
         Lines(

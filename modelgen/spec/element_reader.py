@@ -9,6 +9,7 @@ from modelgen.elements.base import Element, FieldSpec
 from modelgen.elements.pathway import DELTA, End
 from modelgen.errors import did_you_mean
 from modelgen.expr.namespace import signal_entry
+from modelgen.spec.direction import VOCABULARY, read_direction
 from modelgen.spec.model import Coordinate
 from modelgen.spec.planar_reader import PLANAR_FIELD_KINDS, PlanarReader
 from modelgen.spec.reader import IDENTIFIER, MAX_NAME
@@ -141,8 +142,12 @@ class ElementReader(PlanarReader):
             return self.ends(node, what)
         if spec.kind == "direction":
             text = self.text(node, what)
-            if text not in ("positive", "negative"):
-                self.errors.add(f"{what} must be 'positive' or 'negative', not '{text}'", node.loc)
+            if text not in ("positive", "negative") and read_direction(text) is None:
+                self.errors.add(
+                    f"{what} must be 'positive', 'negative' (along the coordinate) or a "
+                    f"direction ({VOCABULARY}), not '{text}'",
+                    node.loc,
+                )
                 return None
             return text
         if spec.kind == "nodes":

@@ -7,6 +7,8 @@ from typing import TYPE_CHECKING, cast
 from modelgen.errors import ErrorList, Location, SpecError, did_you_mean
 from modelgen.expr import symbols
 from modelgen.expr.namespace import Entry, Namespace, parameter_entry, signal_entry
+from modelgen.spec.conventions import convention_errors
+from modelgen.spec.direction import direction_error, read_direction
 from modelgen.spec.element_reader import ElementReader
 from modelgen.spec.fields import (
     BOUNDARY_FIELDS,
@@ -61,7 +63,10 @@ def load_spec_tree(tree: YNode, path: str) -> Spec:
 class SpecLoader(ElementReader):
     """Validates a whole spec: declarations, elements, equations, outputs, states."""
 
+    unreadable: set[str]  # coordinates whose 'positive' names no direction
+
     def load(self) -> Spec:
+        self.unreadable = set()
         root = self.tree
         if not isinstance(root.value, dict):
             raise SpecError(
@@ -102,7 +107,7 @@ class SpecLoader(ElementReader):
         inputs = self.signals(top.get("inputs"), "inputs")
         disturbances = self.signals(top.get("disturbances"), "disturbances")
         references = self.signals(top.get("reference"), "reference")
-        coordinates = self.coordinates(top.get("coordinates"), domain)
+        coordinates = self.coordinates(top.get("coordinates"), domain, "bodies" in top)
         bodies = self.bodies(top.get("bodies"), coordinates)
         gravity = self.gravity(top.get("gravity"))
         if gravity is not None and not bodies and "bodies" not in top:
@@ -121,6 +126,8 @@ class SpecLoader(ElementReader):
             else set()
         )
         elements = self.elements(top.get("elements"), coordinates)
+        for message, loc in convention_errors(coordinates, elements, self.unreadable):
+            self.errors.add(message, loc)
         equations = self.equations(top.get("equations"))
         if bodies and equations:
             self.errors.add("give either bodies or equations, not both", top["equations"].loc)
@@ -347,18 +354,21 @@ class SpecLoader(ElementReader):
             result.append(signal)
         return tuple(result)
 
-    def coordinates(self, node: YNode | None, domain: str) -> tuple[Coordinate, ...]:
+    def coordinates(
+        self, node: YNode | None, domain: str, planar: bool = False
+    ) -> tuple[Coordinate, ...]:
         declared = self.entries(node, "coordinates")
         for name, _, _ in declared:
             self.namespace.add(name, signal_entry("coordinate", name, MAX_DERIVATIVE))
-        parameters_only = self.parameter_namespace()
+        # An inertia may depend on the bodies' positions (m r^2 with a coordinate r).
+        positions = self.parameter_namespace().with_entries(
+            {other: signal_entry("coordinate", other, 0) for other, _, _ in declared}
+        )
         result = []
         for name, loc, fields in declared:
             inertia = None
             if "inertia" in fields:
-                inertia = self.expression(
-                    fields["inertia"], parameters_only, f"the inertia of '{name}'"
-                )
+                inertia = self.expression(fields["inertia"], positions, f"the inertia of '{name}'")
                 if inertia is not None and (inertia.is_zero or inertia.is_negative):
                     self.errors.add(
                         f"the inertia of '{name}' is {inertia}; an inertia must be "
@@ -374,6 +384,16 @@ class SpecLoader(ElementReader):
             own_domain = self.text(fields.get("domain"), "domain") or (
                 domain if domain in ("translational", "rotational", "electrical") else "generic"
             )
+            positive = self.text(fields.get("positive"), "positive")
+            direction = None
+            if positive and own_domain != "electrical" and not planar:
+                # A circuit coordinate's sense is its elements' node order, a planar one's the
+                # bodies' geometry: there the text is a caption.
+                problem = direction_error(name, positive, own_domain)
+                if problem:
+                    self.errors.add(problem, fields["positive"].loc)
+                    self.unreadable.add(name)
+                direction = read_direction(positive)
             result.append(
                 Coordinate(
                     name,
@@ -382,8 +402,10 @@ class SpecLoader(ElementReader):
                     self.text(fields.get("unit"), "unit") or _DEFAULT_UNITS.get(own_domain, ""),
                     loc,
                     body=self.text(fields.get("body"), "body"),
-                    positive=self.text(fields.get("positive"), "positive"),
+                    positive=positive,
+                    direction=direction,
                     inertia=inertia,
+                    momentum=self.flag(fields, "momentum", False),
                     velocity=velocity,
                     domain=cast(Domain, own_domain),  # a choice of the coordinate's schema
                 )

@@ -6,6 +6,7 @@ from typing import Any
 
 from modelgen.elements import element_types
 from modelgen.elements.base import FieldSpec
+from modelgen.spec.direction import ALIASES, AXIS_PATTERN, WORDS
 from modelgen.spec.fields import (
     BODY_FIELDS,
     BOUNDARY_FIELDS,
@@ -29,7 +30,12 @@ _KIND_SCHEMA: dict[str, dict[str, Any]] = {
     "law": {"type": "string"},
     "number_or_expression": {"type": ["number", "string"]},
     "coordinate": {"type": "string", "pattern": NAME_PATTERN},
-    "direction": {"enum": ["positive", "negative"]},
+    "direction": {
+        "anyOf": [
+            {"enum": ["positive", "negative", *WORDS, *ALIASES]},
+            {"type": "string", "pattern": AXIS_PATTERN},
+        ]
+    },
     "ends": {"type": "array", "items": {"type": "string"}, "minItems": 2, "maxItems": 2},
     "elements": {"type": "array", "items": {"type": "string"}, "minItems": 2, "maxItems": 2},
     "vector": {

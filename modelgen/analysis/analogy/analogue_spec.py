@@ -25,6 +25,7 @@ from modelgen.analysis.units.dimension import UnitError, parse_unit
 from modelgen.elements.base import Element
 from modelgen.expr import symbols
 from modelgen.expr.printer import to_text
+from modelgen.spec.conventions import load_sign
 from modelgen.spec.model import Domain, Signal
 from modelgen.spec.writer import Entry, Fields, SpecDocument, fields
 
@@ -355,7 +356,9 @@ def series_circuit(
         elif kind == "force" and element.value.free_symbols <= {  # type: ignore[attr-defined]
             *(symbols.signal(q.name) for q in (*spec.inputs, *spec.disturbances))
         }:
-            sign = 1 if element.direction == "positive" else -1  # type: ignore[attr-defined]
+            sign, _ = load_sign(element, coordinate)
+            if sign is None:
+                return None
             sources.append(sign * element.value)  # type: ignore[attr-defined]
         else:
             return None
