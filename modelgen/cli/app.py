@@ -35,7 +35,7 @@ app = typer.Typer(
 )
 
 
-class Format(str, Enum):
+class Format(str, Enum):  # noqa: UP042  (typer shows a str-Enum choice by its value; a StrEnum is untested here)
     text = "text"
     json = "json"
 
