@@ -64,7 +64,7 @@ def output_unit(model: Model, name: str) -> str:
     expr = dict(model.derivation.outputs).get(name)
     try:
         lookup = dimension_lookup(model, declared_dimensions(model.spec))
-        dimension = Dimensions(lookup).of(sympy.sympify(expr)) if expr is not None else None
+        dimension = Dimensions(lookup).of(sympy.Add(expr)) if expr is not None else None
     except (ModelgenError, DimensionConflict):
         return ""
     if dimension is None:

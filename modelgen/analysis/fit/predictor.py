@@ -84,8 +84,9 @@ class Predictor:
                 "its signals, not their derivatives (measured data has no derivative)",
                 where,
             )
-        f = [sympy.sympify(e).subs(values) for e in form.f]
-        h = [sympy.sympify(form.h[i]).subs(values) for i in self.rows]
+        # The state form's entries are sympy expressions already: no conversion.
+        f = [sympy.Add(e).subs(values) for e in form.f]
+        h = [sympy.Add(form.h[i]).subs(values) for i in self.rows]
         known = {*self.x, *self.w_symbols, symbols.t, *self.free}
         stray = set().union(*(e.free_symbols for e in (*f, *h))) - known
         if stray:

@@ -158,7 +158,7 @@ def unknowns(
 
 def _used(model: Model, parameter: Parameter) -> bool:
     form = model.state_space
-    return any(sympy.sympify(e).has(parameter.symbol) for e in (*form.f, *form.h))
+    return any(sympy.Add(e).has(parameter.symbol) for e in (*form.f, *form.h))
 
 
 def _in_definitions(parameters: Sequence[Parameter], parameter: Parameter) -> bool:
