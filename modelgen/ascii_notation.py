@@ -6,7 +6,7 @@ from __future__ import annotations
 
 import unicodedata
 
-_GREEK = {
+GREEK_NAMES = {
     "α": "alpha",
     "β": "beta",
     "γ": "gamma",
@@ -89,8 +89,8 @@ def to_ascii(text: str) -> str:
         ch = text[index]
         if ch < "\x80":
             out.append(ch)
-        elif ch in _GREEK:
-            name = _GREEK[ch]
+        elif ch in GREEK_NAMES:
+            name = GREEK_NAMES[ch]
             # θ1 stays readable, θx needs a separator so that the name does not run on
             follows = text[index + 1 : index + 2]
             out.append(name + ("_" if follows.isascii() and follows.isalpha() else ""))

@@ -9,6 +9,7 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 
+from modelgen.ascii_notation import GREEK_NAMES
 from modelgen.errors import ExprError
 
 MAX_LENGTH = 20_000
@@ -16,41 +17,9 @@ MAX_TOKENS = 2_000
 MAX_DEPTH = 60
 MAX_DIGITS = 60
 
-GREEK = {
-    "α": "alpha",
-    "β": "beta",
-    "γ": "gamma",
-    "δ": "delta",
-    "ε": "epsilon",
-    "ζ": "zeta",
-    "η": "eta",
-    "θ": "theta",
-    "ι": "iota",
-    "κ": "kappa",
-    "λ": "lambda_",
-    "μ": "mu",
-    "ν": "nu",
-    "ξ": "xi",
-    "π": "pi",
-    "ρ": "rho",
-    "σ": "sigma",
-    "τ": "tau",
-    "υ": "upsilon",
-    "φ": "phi",
-    "χ": "chi",
-    "ψ": "psi",
-    "ω": "omega",
-    "Γ": "Gamma",
-    "Δ": "Delta",
-    "Θ": "Theta",
-    "Λ": "Lambda",
-    "Ξ": "Xi",
-    "Π": "Pi",
-    "Σ": "Sigma",
-    "Φ": "Phi",
-    "Ψ": "Psi",
-    "Ω": "Omega",
-}
+# The Greek letters by name (one table, in the bottom layer); λ reads as lambda_, since
+# `lambda` is a word the syntax keeps for itself.
+GREEK = {**GREEK_NAMES, "λ": "lambda_"}
 
 
 @dataclass(frozen=True)
