@@ -9,6 +9,7 @@ from dataclasses import dataclass, replace
 
 import sympy
 
+from modelgen.check.compare.combined import regrade
 from modelgen.check.compare.dimension_words import dimension_faults
 from modelgen.check.compare.feedback import (
     Sides,
@@ -203,6 +204,10 @@ def compare_odes(ref: Reference, answers: list[Answer]) -> list[Result]:
                     ],
                 )
             )
+    if len(students) == len(targets):
+        # Equations that combine the model's (one substituted into the other) are right.
+        residuals = [s.residual for s in students]
+        results = regrade(ref, residuals, [s.sides for s in students], results)
     return results
 
 

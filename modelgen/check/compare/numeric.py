@@ -228,3 +228,19 @@ def exact_point(exprs: Iterable[sympy.Expr]) -> dict[sympy.Basic, sympy.Rational
         atom: sympy.Rational(chooser.randint(11, 97), chooser.randint(7, 31))
         for atom in atoms_of(exprs)
     }
+
+
+def solve(matrix: Sequence[Sequence[mpmath.mpf]], vector: Sequence[mpmath.mpf]) -> list | None:
+    """The solution of ``matrix x = vector`` at 30 digits; None when the matrix is singular
+    there (relative to the size of its entries)."""
+    size = max((abs(v) for row in matrix for v in row), default=0)
+    if not size:
+        return None
+    try:
+        A = _CONTEXT.matrix([list(row) for row in matrix])
+        if abs(_CONTEXT.det(A)) <= TOLERANCE * size ** len(matrix):
+            return None
+        x = _CONTEXT.lu_solve(A, _CONTEXT.matrix(list(vector)))
+    except (ZeroDivisionError, ValueError):
+        return None
+    return [x[i] for i in range(len(vector))]
