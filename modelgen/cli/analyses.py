@@ -329,7 +329,8 @@ def simulate(
         from modelgen.analysis.simulate.response import require_sim
         from modelgen.cli.flags import simulate_flags
         from modelgen.files import check_writable
-        from modelgen.render.plot import plot_format, plot_response
+        from modelgen.render.figure import plot_format
+        from modelgen.render.plot import plot_response
 
         if plot and not plot_format(plot):
             name = os.path.basename(plot)

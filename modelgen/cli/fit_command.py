@@ -102,7 +102,7 @@ def fit(
 
     def action() -> int:
         from modelgen.analysis.fit.predictor import HOLDS, require_fit
-        from modelgen.render.plot import plot_format
+        from modelgen.render.figure import plot_format
 
         if hold not in HOLDS:
             raise ModelgenError(f"--hold is zoh or linear, not '{hold}'", Location("--hold"))

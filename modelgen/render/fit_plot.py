@@ -1,17 +1,13 @@
 """The plot of a fit: for each fitted output, measured and predicted against t, and the residual
 beneath it (measured - predicted); a validation adds its own pair of panels. Reproducible bytes
-as ``render.plot`` writes them."""
+as ``render.figure`` writes them."""
 
 from __future__ import annotations
 
-import io
-import os
 from collections.abc import Sequence
 
-from modelgen.errors import Location, ModelgenError
 from modelgen.expr.printer import display_name
-from modelgen.files import write_output
-from modelgen.render.plot import plot_format
+from modelgen.render.figure import written_figure
 
 
 def plot_fit(
@@ -25,24 +21,8 @@ def plot_fit(
 ) -> None:
     """``panels``: (label, times, measured per output, predicted per output) for the fit data
     and, when given, the validation data."""
-    extension = plot_format(path)
-    if not extension:
-        raise ModelgenError(
-            f"a plot is written as a .png or .svg file, not '{os.path.basename(path)}'",
-            Location(path),
-        )
-    try:
-        import matplotlib
-        from matplotlib.backends.backend_agg import FigureCanvasAgg
-        from matplotlib.figure import Figure
-    except ImportError:
-        raise ModelgenError(
-            "plotting needs matplotlib: install modelgen[sim] (pip install 'modelgen[sim]')"
-        ) from None
     pairs = [(label, times, m, p, j) for label, times, m, p in panels for j in range(len(outputs))]
-    with matplotlib.rc_context({"svg.hashsalt": "modelgen", "svg.fonttype": "path"}):
-        figure = Figure(figsize=(7, 3.2 * len(pairs)), dpi=100)
-        FigureCanvasAgg(figure)
+    with written_figure(path, (7, 3.2 * len(pairs)), "--plot") as figure:
         grid = figure.add_gridspec(2 * len(pairs), 1, height_ratios=[3, 1] * len(pairs))
         for k, (label, times, measured, predicted, j) in enumerate(pairs):
             name = display_name(outputs[j])
@@ -62,8 +42,3 @@ def plot_fit(
             bottom.set_ylabel(f"residual{unit}")
             bottom.set_xlabel("t [s]")
             bottom.grid(True, alpha=0.3)
-        figure.tight_layout()
-        buffer = io.BytesIO()
-        metadata = {"Date": None, "Creator": None} if extension == "svg" else {"Software": None}
-        figure.savefig(buffer, format=extension, metadata=metadata)
-    write_output(path, buffer.getvalue(), "--plot")
