@@ -6,8 +6,8 @@ determines the same highest derivatives.
 
 An answer equation, a(q, q', u) q'' + c(q, q', u) = 0, holds on the model's solutions when it
 vanishes at the model's q'' = -M^-1 b: numerically at random points (the model's system solved
-there), and symbolically when small (det M times it, with M^-1 = adj M / det M, is zero once
-expanded and reduced modulo sin^2 + cos^2 = 1). The answers determine the q'' when the det of
+there, 30 digits), and exactly (det M times it, with M^-1 = adj M / det M, is 0 in exact
+rational arithmetic at random points of the parameters and of each angle's unit circle). The answers determine the q'' when the det of
 their own coefficient matrix is not zero at the points. Each holding equation is then a
 combination T_i of the model's (T = A M^-1); one multiplied by a factor that vanishes for some
 states (cos(θ)) no longer determines q'' there, and is said to be so.
@@ -15,6 +15,7 @@ states (cos(θ)) no longer determines q'' there, and is said to be so.
 
 from __future__ import annotations
 
+import random
 from dataclasses import dataclass, replace
 
 import sympy
@@ -25,7 +26,8 @@ from modelgen.check.compare.reference import Reference
 from modelgen.expr import symbols
 
 MAX_UNKNOWNS = 4  # the symbolic look (adjugates) stays small
-SIGN_POINTS = 24  # samples that look for a sign change of a factor
+EXACT_POINTS = 2  # exact rational points at which an identity is asked
+SEED = 18016
 
 
 @dataclass(frozen=True)
@@ -182,15 +184,35 @@ def _numeric(
 
 
 def _zero(expr: sympy.Expr) -> bool:
-    """Zero as a function: its numerator, with sums of angles expanded, reduced modulo
-    sin(a)^2 + cos(a)^2 - 1 to nothing (bounded by the expansion limit)."""
-    try:
-        guard_size(expr)
-        top = sympy.numer(sympy.together(sympy.expand_trig(expr)))
-        guard_size(top)
-        return bool(normal(sympy.expand(top), cancelled=False) == 0)
-    except (TooLarge, sympy.PolynomialError):
+    """Zero as a function, decided exactly at random rational points: each angle's sine and
+    cosine are 2 t/(1 + t^2) and (1 - t^2)/(1 + t^2) for a rational t (every point of the
+    circle but one), the other atoms rationals. A nonzero rational function of these vanishes
+    at such a point with negligible probability; two points are asked, both must give 0."""
+    expr = sympy.expand_trig(expr)
+    trig = expr.atoms(sympy.sin, sympy.cos)
+    if any(not f.args[0].is_Symbol for f in trig) or expr.has(sympy.tan, sympy.exp, sympy.log):
         return False
+    chooser = random.Random(SEED)
+    tried = 0
+    for _ in range(2 * EXACT_POINTS):
+        point: dict[sympy.Basic, sympy.Expr] = {}
+        for f in trig:
+            t = sympy.Rational(chooser.randint(-97, 97), chooser.randint(7, 31))
+            point[sympy.sin(f.args[0])] = 2 * t / (1 + t**2)
+            point[sympy.cos(f.args[0])] = (1 - t**2) / (1 + t**2)
+        value = expr.xreplace(point)
+        atoms = atoms_of([value])
+        value = value.xreplace(
+            {a: sympy.Rational(chooser.randint(11, 97), chooser.randint(7, 31)) for a in atoms}
+        )
+        if value.has(sympy.zoo, sympy.nan, sympy.oo) or not value.is_Number:
+            continue  # a pole: another point
+        if value != 0:
+            return False
+        tried += 1
+        if tried == EXACT_POINTS:
+            return True
+    return False
 
 
 def normal(expr: sympy.Expr, cancelled: bool = True) -> sympy.Expr:
