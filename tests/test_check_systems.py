@@ -179,3 +179,26 @@ def test_crane_and_spring_pendulum_combined() -> None:
         ("correct", "equivalent: yours is the model's equation divided by m"),
         ("correct", "correct: the model's equations of s and θ combined"),
     ]
+
+
+BALL = "(m + J_b/R^2)*r'' - (J_b/R)*alpha'' - m*r*alpha'^2 + m*g*sin(alpha) = 0"
+BEAM_SUM = (
+    "(m + J_b/R^2 - J_b/R)*r'' + (J + J_b + m*r^2 - J_b/R)*alpha'' - m*r*alpha'^2"
+    " + m*g*sin(alpha) + 2*m*r*alpha'*r' + m*g*r*cos(alpha) = tau"
+)
+
+
+def test_ball_and_beam_sum_and_its_perturbation() -> None:
+    assert verdicts("ball_beam", BALL, BEAM_SUM)[1] == (
+        "correct",
+        "correct: the model's equations of r and α combined",
+    )
+    dropped = BEAM_SUM.replace(" + 2*m*r*alpha'*r'", "")
+    assert faults("ball_beam", BALL, dropped)[1] == [
+        (
+            "combined",
+            "compared with the model's equations of r and α combined as your r'' and α'' terms "
+            "combine them",
+        ),
+        ("missing_term", "the term 2 m r α' r' is missing"),
+    ]

@@ -45,7 +45,7 @@ FAULT_KINDS = (
     "invalid_definitions",
 )
 # Faults that only say more about others (a hint, the instructor's remark): they cost nothing.
-HINT_FAULTS = ("anticipated", "other_states", "in_states", "combined")
+HINT_FAULTS = ("anticipated", "other_states", "in_states", "combined", "substituted")
 
 
 @dataclass(frozen=True)

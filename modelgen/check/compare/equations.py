@@ -31,9 +31,10 @@ from modelgen.check.compare.reference import (
     terms_of,
     written_terms,
 )
+from modelgen.check.compare.substituted import Substitution
 from modelgen.check.read.answers import Answer
 from modelgen.check.read.parse import equation
-from modelgen.check.verdict import Fault, Result, decide, wrong
+from modelgen.check.verdict import UNDECIDED, WRONG, Fault, Result, decide, joined, wrong
 from modelgen.errors import ExprError
 
 
@@ -175,9 +176,56 @@ def compare_odes(ref: Reference, answers: list[Answer]) -> list[Result]:
     """Match the student's equations to the model's (any order) and compare each pair; in
     other variables (outputs, mesh charges), judge the system as a whole."""
     other = formulated(ref, answers)
+    if isinstance(other, Substitution):
+        return _substituted(ref, answers, other)
     if other is not None:
         return other
     students = [read_equation(ref, answer) for answer in answers]
+    return _compared(ref, students)
+
+
+def _substituted(ref: Reference, answers: list[Answer], found: Substitution) -> list[Result]:
+    """Answers in names the model defines (y1 = x), graded once substituted: right with a note
+    of what was substituted; wrong with their faults where no derivative goes beyond the
+    model's own (substituted.Substitution.within), undecided otherwise."""
+    students = [
+        StudentEquation(
+            answer,
+            Sides(
+                terms_of(left, ref.is_signal),
+                terms_of(right, ref.is_signal),
+                written_terms(left, right, ref.is_signal),
+            ),
+            left - right,
+            terms_of(left - right, ref.is_signal),
+        )
+        for answer, (left, right) in zip(answers, found.sides)
+    ]
+    results = []
+    for index, result in enumerate(_compared(ref, students)):
+        note = found.notes[index] if index < len(found.notes) else ""
+        if not note:
+            results.append(result)
+            continue
+        if result.passed:
+            result = replace(result, message=f"{result.message} ({note})")
+        elif result.verdict == WRONG and found.within[index]:
+            faults = (Fault("substituted", f"read with {note}"), *result.faults)
+            result = replace(result, faults=faults, message=joined(faults))
+        elif result.verdict == WRONG:
+            result = Result(
+                result.label,
+                result.kind,
+                result.answer,
+                UNDECIDED,
+                f"undecided: with {note}, it is not one of the model's equations nor a "
+                "combination of them; for a nonlinear model other forms are not decided",
+            )
+        results.append(result)
+    return results
+
+
+def _compared(ref: Reference, students: list[StudentEquation]) -> list[Result]:
     targets = list(ref.odes)
     pairing = _pair(ref, students, targets)
     results: list[Result] = []

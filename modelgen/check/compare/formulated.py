@@ -23,6 +23,7 @@ from modelgen.check.compare.formulation import (
     same_polynomial,
 )
 from modelgen.check.compare.reference import Reference
+from modelgen.check.compare.substituted import Substitution, substitute
 from modelgen.check.read.answers import Answer
 from modelgen.check.read.parse import equation
 from modelgen.check.verdict import UNDECIDED, Fault, Result, correct, wrong
@@ -32,8 +33,9 @@ from modelgen.expr import symbols
 from modelgen.expr.namespace import signal_entry
 
 
-def formulated(ref: Reference, answers: list[Answer]) -> list[Result] | None:
-    """The results, or None when the answers use only the model's own variables."""
+def formulated(ref: Reference, answers: list[Answer]) -> list[Result] | Substitution | None:
+    """The results, or None when the answers use only the model's own variables (or, for a
+    nonlinear model, the answers with the names it defines substituted, to grade as usual)."""
     model = ref.model
     outputs = [name for name, _ in model.derivation.outputs]
     balanced = [getattr(b, "coordinate", "") for b in model.derivation.balances]
@@ -60,6 +62,7 @@ def formulated(ref: Reference, answers: list[Answer]) -> list[Result] | None:
         return isinstance(atom, sympy.Symbol) and atom.name.rstrip("'") in names
 
     residuals = []
+    sides = []
     raw = replace(ref, rates={})  # q2' stays q2' (the mesh charges keep their own rates)
     for answer in answers:
         try:
@@ -67,12 +70,18 @@ def formulated(ref: Reference, answers: list[Answer]) -> list[Result] | None:
         except ExprError:
             return None  # the usual reading says what is wrong with it
         residuals.append(left - right)
+        sides.append((left, right))
     used = {
         symbols.split_derivative(a)[0] for r in residuals for a in r.free_symbols if is_signal(a)
     }
     if not used & (set(extras) | set(outputs)):
         return None
     if not model.classification.lti:
+        # Nonlinear: the outputs' names replaced by their definitions (exact), then graded in
+        # the model's variables.
+        found = substitute(ref, sides, used & (set(extras) | set(outputs)) - unknowns, is_signal)
+        if found is not None:
+            return found
         return _undecided(
             answers,
             f"undecided: equations in {', '.join(sorted(used & set(extras)))} are checked for "

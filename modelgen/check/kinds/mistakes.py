@@ -20,6 +20,7 @@ from modelgen.check.read.answers import MATRICES, Answer
 from modelgen.check.read.parse import matrix
 from modelgen.check.read.state_choice import Frame
 from modelgen.check.read.vocabulary import parse_order
+from modelgen.errors import ExprError
 from modelgen.expr.latex import looks_like_latex
 from modelgen.expr.namespace import Entry
 from modelgen.spec.model import Mistake
@@ -108,7 +109,10 @@ def matching(ref: Reference, frame: Frame, answer: Answer, prepared: list[Prepar
     candidates = [p for p in prepared if p.kind == answer.kind]
     if not candidates:
         return ""
-    student = data_of(ref, frame, answer)
+    try:
+        student = data_of(ref, frame, answer)
+    except ExprError:
+        return ""  # in names only its grading reads (y1 for x): not a mistake as written
     for candidate in candidates:
         if _same(ref, answer.kind, student, candidate.data):
             return candidate.feedback
