@@ -202,3 +202,29 @@ def test_ball_and_beam_sum_and_its_perturbation() -> None:
         ),
         ("missing_term", "the term 2 m r α' r' is missing"),
     ]
+
+
+def test_a_linear_model_combined_too() -> None:
+    body = "m_s x_s'' + b_s x_s' - b_s x_u' + k_s x_s - k_s x_u = u"
+    # The sum of the two balances: the suspension's forces cancel, the tire's remain.
+    assert verdicts("quarter_car", body, "m_s x_s'' + m_u x_u'' + k_t x_u = k_t y_r")[1] == (
+        "correct",
+        "correct: the model's equations of x_s and x_u combined",
+    )
+    assert faults("quarter_car", body, "m_s x_s'' + m_u x_u'' + k_t x_u = y_r")[1] == [
+        (
+            "combined",
+            "compared with the model's equations of x_s and x_u combined as your x_s'' and "
+            "x_u'' terms combine them",
+        ),
+        (
+            "wrong_coefficient",
+            "wrong coefficient on the tire stiffness term (y_r): 1 where k_t is expected",
+        ),
+    ]
+    assert verdicts(
+        "two_mesh_rlc", "R1 q_C1' + q_C1/C + R1 i2 = V", "R1 q_C1' + L i2' + R2 i2 + R1 i2 = V"
+    )[1] == (
+        "correct",
+        "correct: the model's equations of q_C1 and i2 combined",
+    )
