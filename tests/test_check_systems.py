@@ -228,3 +228,17 @@ def test_a_linear_model_combined_too() -> None:
         "correct",
         "correct: the model's equations of q_C1 and i2 combined",
     )
+
+
+def test_two_tanks_total_balance() -> None:
+    # The sum of the tanks' balances (the orifice between them cancels), with square roots.
+    first = "A1 h_T1' + q_O1 = q_in"
+    assert verdicts("two_tank", first, "A1 h_T1' + A2 h_T2' + q_O2 = q_in")[1] == (
+        "correct",
+        "correct: the model's equations of h_T1 and h_T2 combined",
+    )
+    assert faults("two_tank", first, "A1 h_T1' + A2 h_T2' - q_O2 = q_in")[1][1] == (
+        "sign_error",
+        "sign error on the orifice O2 (a2 sqrt(2 g Δh)) term: -a2 sqrt(g) sqrt(2) sqrt(h_T2) on "
+        "the left-hand side should be a2 sqrt(g) sqrt(2) sqrt(h_T2)",
+    )

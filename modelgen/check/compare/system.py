@@ -7,8 +7,8 @@ determines the same highest derivatives.
 An answer equation, a(q, q', u) q'' + c(q, q', u) = 0, holds on the model's solutions when it
 vanishes at the model's q'' = -M^-1 b: numerically at random points (the model's system solved
 there, 30 digits), and exactly (det M times it, with M^-1 = adj M / det M, is 0 in exact
-rational arithmetic at random points of the parameters and of each angle's unit circle). The answers determine the q'' when the det of
-their own coefficient matrix is not zero at the points. Each holding equation is then a
+arithmetic at random rational points of the parameters and of each angle's unit circle). The
+answers determine the q'' when the det of their own coefficient matrix is not zero there. Each holding equation is then a
 combination T_i of the model's (T = A M^-1); one multiplied by a factor that vanishes for some
 states (cos(θ)) no longer determines q'' there, and is said to be so.
 """
@@ -205,8 +205,12 @@ def _zero(expr: sympy.Expr) -> bool:
         value = value.xreplace(
             {a: sympy.Rational(chooser.randint(11, 97), chooser.randint(7, 31)) for a in atoms}
         )
-        if value.has(sympy.zoo, sympy.nan, sympy.oo) or not value.is_Number:
+        if value.has(sympy.zoo, sympy.nan, sympy.oo):
             continue  # a pole: another point
+        if not value.is_Number:
+            value = sympy.expand(value)  # square roots of rationals: a canonical sum
+            if value.has(sympy.zoo, sympy.nan, sympy.oo):
+                continue
         if value != 0:
             return False
         tried += 1
