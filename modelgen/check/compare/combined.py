@@ -185,6 +185,6 @@ def _difference(ref: Reference, missing: sympy.Expr, sides: Sides, expected: Ter
         if not monomials & set(expected)
         else "wrong_coefficient"
     )
-    if sides.right and not sides.left.keys() - {h for h in sides.left if len(sides.left) == 1}:
+    if sides.right and len(sides.left) <= 1:  # q'' = ...: said on the right
         return Fault(kind, f"it holds once {ref.show(-shown)} is added to its right-hand side")
     return Fault(kind, f"it holds once {ref.show(shown)} is added to its left-hand side")
