@@ -6,6 +6,7 @@ from modelgen.cli import (
     analyses,  # noqa: F401  (registers units, linearize, tf, analog, simulate)
     check,  # noqa: F401  (registers `modelgen check`)
     commands,  # noqa: F401  (registers the commands on app)
+    draw_command,  # noqa: F401  (registers `modelgen draw`)
     fit_command,  # noqa: F401  (registers `modelgen fit`)
     grade,  # noqa: F401  (registers `modelgen grade`)
     latex_command,  # noqa: F401  (registers `modelgen latex`)

@@ -18,6 +18,7 @@ GROUPS: tuple[tuple[str, tuple[tuple[str, str], ...]], ...] = (
             ("classify", "order, initial conditions, linearity, time variance"),
             ("state", "state form x' = f(x,u,d), y = h(x,u,d); A..F if LTI"),
             ("latex", "the equations as LaTeX, or a write-up (--standalone)"),
+            ("draw", "a figure of the system (SVG, TikZ, PNG)"),
         ),
     ),
     (

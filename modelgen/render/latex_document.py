@@ -51,6 +51,9 @@ PREAMBLE = r"""\documentclass[11pt]{article}
 \allowdisplaybreaks
 % The default bullet is a TS1 glyph that a minimal TeX installation lacks as a Type 1 font.
 \renewcommand{\labelitemi}{\ensuremath{\bullet}}
+% The figure of the system is TikZ; without it the document still compiles, and says so.
+\usepackage{graphicx}
+\IfFileExists{tikz.sty}{\usepackage{tikz}}{}
 """
 # amsmath's bmatrix takes 10 columns unless told more; the dense matrices shown have up to 12.
 PREAMBLE += f"\\setcounter{{MaxMatrixCols}}{{{DENSE_LIMIT}}}\n"
@@ -131,6 +134,22 @@ def model_section(model: Model) -> str:
         return _section("Model", "The spec gives no description.\n")
     items = "".join(f"  \\item[{label}] {value}\n" for label, value in facts)
     return _section("Model", f"\\begin{{description}}\n{items}\\end{{description}}\n")
+
+
+def figure_block(model: Model) -> str:
+    """The drawing of the system (``modelgen draw``) as a TikZ figure, scaled down to the
+    text width when wider."""
+    from modelgen.render.draw import drawing
+    from modelgen.render.draw.tikz import tikz_picture
+
+    picture = tikz_picture(drawing(model.spec))
+    return (
+        "\\begin{figure}[h]\n\\centering\n\\ifdefined\\tikzpicture\n"
+        "\\resizebox{\\ifdim\\width>\\linewidth\\linewidth\\else\\width\\fi}{!}{%\n"
+        f"{picture}}}\n"
+        "\\else\n\\fbox{The figure needs TikZ: \\texttt{modelgen draw} writes it as SVG.}\n"
+        "\\fi\n\\caption{The system as the spec describes it.}\n\\end{figure}\n"
+    )
 
 
 def assumptions_section(model: Model) -> str:
@@ -324,6 +343,7 @@ def standalone_latex(model: Model) -> str:
             rf"\begin{{center}}{{\Large\bfseries {escape_text(model.spec.name)}}}\end{{center}}",
             "\n",
             model_section(model),
+            figure_block(model),
             assumptions_section(model),
             variables_section(model, show),
             forces_section(model, show),

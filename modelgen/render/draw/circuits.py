@@ -1,0 +1,349 @@
+"""The layout of circuits (and of fluid and thermal networks, drawn with the same symbols: an
+effort source as a voltage source, a flow source as a current source, a capacitance as a
+capacitor, a resistance as a resistor; a tank as an open vessel, an orifice as a valve).
+
+Nodes other than ground sit on a top rail, in the order a walk from the first source meets
+them; ground is the bottom rail. An element to ground hangs from its node down to the ground
+rail (several side by side); an element between neighbouring nodes lies on the top rail, and
+one between the same nodes again, or between nodes further apart, on a lane above it. An op-amp
+sits between its inverting input's node and its output's node, with its output wired up to
+the rail; a transformer or a mutual inductance puts its two coils side by side with the core
+between them.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from modelgen.elements.base import Element
+from modelgen.elements.controlled import Opamp
+from modelgen.elements.electrical import CircuitElement
+from modelgen.elements.magnetic import MutualInductance, Transformer
+from modelgen.render.draw import shapes
+from modelgen.render.draw.labels import Namer
+from modelgen.render.draw.scene import Pen, Piece, Point, words
+from modelgen.spec.model import Spec
+
+GROUND = "ground"
+RAIL = 0.0
+BOTTOM = -2.6  # the ground rail
+SLOT = 1.5  # between elements hanging from one node
+GAP = 2.8  # between nodes joined by an element on the rail
+COUPLED = 1.3  # between the two coils of a transformer
+LANE = 1.2  # between the lanes above the rail
+OPAMP = 1.3  # an op-amp triangle's length
+
+
+@dataclass(frozen=True)
+class Slot:
+    """Where an element hanging to ground is drawn: its node, x, and whether it is drawn
+    upwards (the second coil of a coupled pair faces the first)."""
+
+    element: Element
+    x: float
+    upwards: bool = False
+
+
+class CircuitLayout:
+    def __init__(self, spec: Spec, namer: Namer) -> None:
+        self.spec = spec
+        self.namer = namer
+        self.pen = Pen()
+        self.branches = [
+            e
+            for e in spec.elements
+            if isinstance(e, CircuitElement) and not isinstance(e, Opamp | Transformer)
+        ]
+        self.opamps = [e for e in spec.elements if isinstance(e, Opamp)]
+        self.transformers = [e for e in spec.elements if isinstance(e, Transformer)]
+        self.mutuals = [e for e in spec.elements if isinstance(e, MutualInductance)]
+        self.order = self._order()
+        self.coupled_pairs = self._coupled_pairs()
+        self.x: dict[str, float] = {}
+        self.slots: dict[str, list[Slot]] = {}
+        self.coupling_points: dict[str, Point] = {}  # a motor's or solenoid's symbol centre
+        self._columns()
+
+    # -- order and columns ----------------------------------------------------------------
+
+    def _links(self) -> list[tuple[str, str, str]]:
+        """(node, node, why) for everything that joins two non-ground nodes."""
+        links = []
+        for element in self.branches:
+            a, b = element.between
+            if GROUND not in (a, b):
+                links.append((a, b, "series"))
+        for opamp in self.opamps:
+            for node in opamp.inputs:
+                links.append((node, opamp.output[0], "opamp"))
+        for transformer in self.transformers:
+            links.append((_top(transformer.primary), _top(transformer.secondary), "coupled"))
+        for a, b in self._mutual_nodes():
+            links.append((a, b, "coupled"))
+        return [(a, b, why) for a, b, why in links if GROUND not in (a, b) and a != b]
+
+    def _mutual_nodes(self) -> list[tuple[str, str]]:
+        by_name = {e.name: e for e in self.branches}
+        pairs = []
+        for mutual in self.mutuals:
+            inductors = [by_name[n] for n in mutual.inductors if n in by_name]
+            if len(inductors) == 2:
+                pairs.append((_top(inductors[0].between), _top(inductors[1].between)))
+        return pairs
+
+    def _order(self) -> list[str]:
+        nodes: list[str] = []
+        for element in self.spec.elements:
+            for name in _nodes_of(element):
+                if name != GROUND and name not in nodes:
+                    nodes.append(name)
+        sources = [e for e in self.branches if e.letter in "VI"]
+        start = [n for e in sources for n in e.between if n != GROUND][:1] or nodes[:1]
+        order: list[str] = []
+        links = self._links()
+        for root in [*start, *nodes]:
+            if root in order:
+                continue
+            queue = [root]
+            order.append(root)
+            while queue:
+                here = queue.pop(0)
+                for a, b, _ in links:
+                    for there in (b,) if a == here else (a,) if b == here else ():
+                        if there not in order:
+                            order.append(there)
+                            queue.append(there)
+        return order
+
+    def _coupled_pairs(self) -> list[tuple[Element, Element, Piece]]:
+        """(first coil, second coil, label) of each transformer and mutual inductance."""
+        pairs: list[tuple[Element, Element, Piece]] = []
+        by_name = {e.name: e for e in self.branches}
+        for mutual in self.mutuals:
+            coils = [by_name[n] for n in mutual.inductors if n in by_name]
+            if len(coils) == 2:
+                value = getattr(mutual, "M", None) or mutual.k
+                pairs.append((coils[0], coils[1], self.namer.short(value, mutual.name)))
+        return pairs
+
+    def _columns(self) -> None:
+        hanging: dict[str, list[Element]] = {node: [] for node in self.order}
+        second_coils = {id(pair[1]) for pair in self.coupled_pairs}
+        first_coils = {id(pair[0]) for pair in self.coupled_pairs}
+        # (ids only rank the coils within one node; nothing of them reaches the drawing)
+        for element in self.branches:
+            a, b = element.between
+            if GROUND in (a, b) and a != b:
+                node = b if a == GROUND else a
+                hanging[node].append(element)
+        for transformer in self.transformers:  # its coils face each other across the core
+            hanging[_top(transformer.primary)].append(transformer)
+            hanging[_top(transformer.secondary)].insert(0, transformer)
+        for elements in hanging.values():
+            # A mutual pair's coils face each other too: the first last, the second first.
+            elements.sort(key=lambda e: (id(e) in first_coils) - (id(e) in second_coils))
+        x = 0.0
+        links = self._links()
+        for index, node in enumerate(self.order):
+            if index:
+                previous = self.order[index - 1]
+                why = {w for a, b, w in links if {a, b} == {previous, node}}
+                gap = GAP
+                if "opamp" in why:
+                    gap = OPAMP + 1.6
+                elif why == {"coupled"}:
+                    gap = COUPLED
+                x += gap
+            self.x[node] = x
+            self.slots[node] = [
+                Slot(element, x + k * SLOT, upwards=id(element) in second_coils)
+                for k, element in enumerate(hanging[node])
+            ]
+            x += max(0, len(hanging[node]) - 1) * SLOT
+
+    def right(self, node: str) -> float:
+        slots = self.slots.get(node) or []
+        return max([self.x[node], *(s.x for s in slots)])
+
+    # -- drawing --------------------------------------------------------------------------
+
+    def draw(self) -> Pen:
+        low, high = 0.0, 0.0
+        for node in self.order:
+            left, right = self.x[node], self.right(node)
+            if right > left:
+                self.pen.line((left, RAIL), (right, RAIL))
+            self.pen.text((left - 0.08, RAIL + 0.12), [words(node)], "south east", 0.7, True)
+            high = max(high, right)
+        grounded = [s.x for slots in self.slots.values() for s in slots]
+        grounded += list(self._opamp_grounds())
+        if grounded:
+            low, high = min(grounded), max(grounded)
+            self.pen.line((low, BOTTOM), (high, BOTTOM))
+            shapes.ground_symbol(self.pen, (low, BOTTOM))
+        for slots in self.slots.values():
+            for slot in slots:
+                self._hanging(slot)
+        self._series()
+        for a, b, label in self.coupled_pairs:
+            self._core(a, b, label)
+        for opamp in self.opamps:
+            self._opamp(opamp)
+        for node in self.order:
+            self._dots(node)
+        return self.pen
+
+    def _hanging(self, slot: Slot) -> None:
+        element = slot.element
+        top, bottom = (slot.x, RAIL), (slot.x, BOTTOM)
+        if isinstance(element, Transformer):
+            first = _top(element.primary) == self._node_at(slot)
+            if first:
+                shapes.inductor(self.pen, top, bottom)
+            else:
+                shapes.inductor(self.pen, bottom, top)
+            if first:
+                self._core_bars(slot.x + COUPLED / 2, self.namer.short(element.n, element.name))
+            return
+        _a, b = element.between  # type: ignore[attr-defined]
+        start, end = (top, bottom) if b == GROUND else (bottom, top)
+        if slot.upwards:
+            start, end = bottom, top
+        self._symbol(element, start, end)
+        middle = (RAIL + BOTTOM) / 2
+        reach = 0.6 if element.kind in ("tank", "voltage_source", "current_source") else 0.45
+        if element.kind == "dc_motor":  # the circle says M; its shaft leaves on the right
+            return
+        if element.kind == "solenoid" or any(pair[0] is element for pair in self.coupled_pairs):
+            # The core (or the plunger) is on its right.
+            self.pen.text((slot.x - reach, middle), [self._label(element)], "east")
+        else:
+            self.pen.text((slot.x + reach, middle), [self._label(element)], "west")
+
+    def _node_at(self, slot: Slot) -> str:
+        return next(node for node, slots in self.slots.items() if slot in slots)
+
+    def _symbol(self, element: Element, start: Point, end: Point) -> None:
+        kind, letter = element.kind, getattr(element, "letter", "")
+        if kind == "tank":
+            shapes.tank(self.pen, start, end)
+        elif kind == "orifice":
+            shapes.valve(self.pen, start, end)
+        elif kind == "dc_motor":
+            shapes.motor(self.pen, start, end)
+            self.coupling_points[element.name] = ((start[0] + end[0]) / 2, (start[1] + end[1]) / 2)  # type: ignore[attr-defined]
+        elif kind == "solenoid":
+            shapes.inductor(self.pen, start, end)
+            self.coupling_points[element.name] = ((start[0] + end[0]) / 2, (start[1] + end[1]) / 2)  # type: ignore[attr-defined]
+        elif letter == "R":
+            shapes.resistor(self.pen, start, end)
+        elif letter == "L":
+            shapes.inductor(self.pen, start, end)
+        elif letter == "C":
+            shapes.capacitor(self.pen, start, end)
+        elif letter == "V":
+            shapes.voltage_source(self.pen, start, end)
+        elif letter == "I":
+            shapes.current_source(self.pen, start, end)
+        else:  # a controlled source: a diamond
+            shapes.diamond(self.pen, start, end)
+
+    def _label(self, element: Element) -> Piece:
+        name = getattr(element, "name", "") or element.kind
+        for field_name in ("R", "L", "C", "value", "gain"):
+            if field_name in {f.name for f in element.fields}:
+                value = getattr(element, field_name, None)
+                if value is not None:
+                    return self.namer.short(value, name)
+        return words(name)
+
+    def _series(self) -> None:
+        lanes: list[list[tuple[float, float]]] = [[]]
+        for element in self.branches:
+            a, b = element.between
+            if GROUND in (a, b) or a == b:
+                continue
+            ia, ib = self.order.index(a), self.order.index(b)
+            (left, right) = (a, b) if ia < ib else (b, a)
+            x0, x1 = self.right(left), self.x[right]
+            lane = 0 if abs(ia - ib) == 1 else 1
+            while True:
+                while len(lanes) <= lane:
+                    lanes.append([])
+                if all(x1 <= s or x0 >= e for s, e in lanes[lane]):
+                    break
+                lane += 1
+            lanes[lane].append((x0, x1))
+            y = RAIL + lane * LANE
+            if lane:
+                self.pen.line((x0, RAIL), (x0, y))
+                self.pen.line((x1, RAIL), (x1, y))
+            start, end = ((x0, y), (x1, y)) if left == a else ((x1, y), (x0, y))
+            self._symbol(element, start, end)
+            self.pen.text(((x0 + x1) / 2, y + 0.4), [self._label(element)], "south")
+
+    def _core_bars(self, x: float, label: Piece) -> None:
+        for dx in (-0.07, 0.07):
+            self.pen.line((x + dx, RAIL - 0.55), (x + dx, BOTTOM + 0.55), width=1.2)
+        self.pen.text((x, BOTTOM + 0.45), [label], "north")
+
+    def _core(self, first: Element, second: Element, label: Piece) -> None:
+        xs = [s.x for slots in self.slots.values() for s in slots if s.element in (first, second)]
+        if len(xs) == 2:
+            self._core_bars(sum(xs) / 2, label)
+
+    def _opamp_grounds(self) -> list[float]:
+        found = []
+        for opamp in self.opamps:
+            if GROUND in opamp.inputs:
+                found.append(self._opamp_back(opamp) - 0.3)
+        return found
+
+    def _opamp_back(self, opamp: Opamp) -> float:
+        out = opamp.output[0]
+        return self.x.get(out, 0.0) - 0.3 - OPAMP
+
+    def _opamp(self, opamp: Opamp) -> None:
+        out = opamp.output[0]
+        x_out = self.x.get(out, 0.0)
+        y = (RAIL + BOTTOM) / 2
+        tip = (x_out - 0.3, y)
+        minus, plus = shapes.opamp(self.pen, tip, OPAMP)
+        self.pen.line(tip, (x_out, y), (x_out, RAIL))
+        self.pen.text((tip[0] - OPAMP / 2, y), [self.namer.name(opamp.name)], "center", 0.7)
+        for node, stub in zip((opamp.inputs[1], opamp.inputs[0]), (minus, plus)):
+            lead = (stub[0] - 0.3, stub[1])
+            if node == GROUND:
+                self.pen.line(stub, lead, (lead[0], BOTTOM))
+            elif node == out:  # a follower: the output fed back over the triangle
+                high = y + OPAMP * 0.55 + 0.3
+                self.pen.line(stub, lead, (lead[0], high), (x_out, high))
+                shapes.dot(self.pen, (x_out, high))
+            else:  # into the rail between the node's last element and the op-amp
+                x_node = self.right(node)
+                if self.slots.get(node) and x_node < lead[0] - 0.3:
+                    x_node = (x_node + lead[0]) / 2
+                    self.pen.line((self.right(node), RAIL), (x_node, RAIL))
+                    shapes.dot(self.pen, (self.right(node), RAIL))
+                self.pen.line(stub, (x_node, stub[1]), (x_node, RAIL))
+
+    def _dots(self, node: str) -> None:
+        if len(self.slots.get(node) or []) + self._degree(node) >= 3:
+            shapes.dot(self.pen, (self.x[node], RAIL))
+
+    def _degree(self, node: str) -> int:
+        return sum(1 for a, b, _ in self._links() if node in (a, b))
+
+
+def _top(pair: tuple[str, str]) -> str:
+    return pair[1] if pair[0] == GROUND else pair[0]
+
+
+def _nodes_of(element: Element) -> list[str]:
+    if isinstance(element, Opamp):
+        return [*element.inputs, *element.output]
+    if isinstance(element, Transformer):
+        return [*element.primary, *element.secondary]
+    if isinstance(element, CircuitElement):
+        return list(element.between)
+    return []
