@@ -1,4 +1,5 @@
-"""Regenerate the golden outputs of every bundled model: tests/golden/<model>.txt, .json, .tex.
+"""Regenerate the golden outputs of every bundled model: tests/golden/<model>.txt, .json, .tex,
+and the drawing .svg.
 
 Run from anywhere: ``python scripts/regenerate_golden.py`` (or with model names to regenerate
 only those). Golden files are never edited by hand; review the diff, then commit it.
@@ -18,6 +19,7 @@ FORMATS = {
     "txt": ["derive", "SPEC", "--plain"],
     "json": ["derive", "SPEC", "--format", "json"],
     "tex": ["latex", "SPEC", "--standalone"],
+    "svg": ["draw", "SPEC", "--format", "svg"],
 }
 
 

@@ -54,7 +54,9 @@ def draw(
 
         chosen = (form or "").lower()
         if form is not None and chosen not in FORMATS:
-            raise ModelgenError(f"--format is svg, tex or png, not '{form}'", Location.whole("--format"))
+            raise ModelgenError(
+                f"--format is svg, tex or png, not '{form}'", Location.whole("--format")
+            )
         if not chosen and output and output != "-":
             chosen = drawing_format(output)
             if not chosen:

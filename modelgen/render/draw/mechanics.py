@@ -102,12 +102,10 @@ class MechanicalLayout(LoadArrows):
             else:
                 start, end = (x, low), (x, high)
             if name == "ground":
-                # Hatched on the side away from the bodies.
-                side = 1.0 if (self.vertical and self.frame.sign < 0) else -1.0
-                if not self.vertical:
-                    side = 1.0 if self.frame.sign > 0 else -1.0
-                    start, end = (x, high), (x, low)
-                shapes.hatch(self.pen, start, end, side)
+                # Hatched on the side away from the bodies: the wall runs left to right or
+                # upwards, and hatch's side +1 is its left, -1 its right.
+                side = -1.0 if self.vertical else 1.0
+                shapes.hatch(self.pen, start, end, side * self.frame.sign)
             else:
                 self._moving_anchor(name, start, end)
 

@@ -26,7 +26,7 @@ def png_bytes(scene: Scene, flag: str = "--output") -> bytes:
         raise ModelgenError(
             "a PNG drawing needs matplotlib: install modelgen[sim] "
             "(pip install 'modelgen[sim]'), or write .svg or .tex",
-            Location(flag),
+            Location.whole(flag),
         ) from None
     left, bottom, right, top = scene.bounds()
     with matplotlib.rc_context({"mathtext.fontset": "dejavuserif", "font.family": "DejaVu Serif"}):
