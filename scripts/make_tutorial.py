@@ -66,6 +66,50 @@ def section_of(report: dict[str, str], prefix: str) -> str:
     return next(body for title, body in report.items() if title.startswith(prefix))
 
 
+def drawn(run: Runner, scratch: pathlib.Path, model: str) -> str:
+    """``modelgen draw MODEL -o MODEL.svg`` run for real; the figure must be the one
+    docs/drawings/ shows (scripts/make_drawings.py writes those), so the tutorial's pictures
+    are what the command draws."""
+    output = run(["draw", model, "-o", f"{model}.svg"], scratch)
+    figure = (scratch / f"{model}.svg").read_text(encoding="utf-8")
+    shown = ROOT / "docs" / "drawings" / f"{model}.svg"
+    if not shown.exists() or shown.read_text(encoding="utf-8") != figure:
+        raise RuntimeError(f"{shown} is out of date: run python scripts/make_drawings.py first")
+    return shell(f"modelgen draw {model} -o {model}.svg", output)
+
+
+def see_your_system(run: Runner, scratch: pathlib.Path) -> str:
+    return "\n".join(
+        [
+            "### See your system\n",
+            (
+                "Before deriving anything, look at what the spec describes: `modelgen draw` draws "
+                "the system as the lecture's figures do, from the spec alone. A spring tied to the "
+                "wrong body, a force pointing the wrong way or a coordinate counted the other way "
+                "shows at a glance:\n"
+            ),
+            drawn(run, scratch, "mass_spring_damper"),
+            "![the mass-spring-damper as modelgen draw makes it](drawings/mass_spring_damper.svg)\n",
+            (
+                "The wall is hatched on its far side, the spring and damper join it to the mass, "
+                "the forces u and d point the way the spec declares them (along q, to the right), "
+                "and the arrow over the mass is q's positive sense. A system that moves up and down "
+                "is drawn upright, standing on its road or hanging from its ceiling, and one whose "
+                "force is declared `direction: negative` has its arrow reversed; the quarter car's "
+                "actuator pushes the body up and the wheel down:\n"
+            ),
+            drawn(run, scratch, "quarter_car"),
+            "![the quarter car as modelgen draw makes it](drawings/quarter_car.svg)\n",
+            (
+                "`-o figure.tex` writes the same figure as a TikZ picture for a homework sheet "
+                "(`--standalone` for a document of its own), `-o figure.png` a PNG (the `sim` "
+                "extra), and `modelgen latex --standalone` puts the figure in its write-up. "
+                "[`drawings.md`](drawings.md) shows every bundled model's figure.\n"
+            ),
+        ]
+    )
+
+
 def example_one(run: Runner, scratch: pathlib.Path) -> str:
     spec = "models/mass_spring_damper.yaml"
     derived = run(["derive", spec, "--plain"], ROOT)
@@ -89,6 +133,7 @@ def example_one(run: Runner, scratch: pathlib.Path) -> str:
                 "a malformed expression is reported with its file, line and column.\n"
             ),
             shell(f"modelgen validate {spec}", run(["validate", spec], ROOT)),
+            see_your_system(run, scratch),
             "### Steps 1 and 2: objective, system boundary and assumptions\n",
             (
                 "The fields `objective`, `boundary` (what the model includes, what it leaves outside) "

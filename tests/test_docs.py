@@ -105,3 +105,21 @@ def test_readme_names_every_extra_after_the_setup_commands() -> None:
     assert text.index("Extras, installed as") < text.index("\n## ")
     names = re.findall(r"^\| `(\w+)` \|", table, re.M)
     assert sorted(names) == sorted(extras)
+
+
+def test_drawings_in_docs_are_current() -> None:
+    """docs/drawings/ holds every bundled model's figure as modelgen draw makes it."""
+    import subprocess
+    import sys
+
+    result = subprocess.run(
+        [sys.executable, "scripts/make_drawings.py", "--check"],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        check=False,
+    )
+    assert (result.returncode, result.stdout) == (0, "")
+    assert sorted(p.stem for p in (ROOT / "docs" / "drawings").glob("*.svg")) == sorted(
+        p.stem for p in (ROOT / "models").glob("*.yaml")
+    )

@@ -43,13 +43,17 @@ def test_wheel_and_sdist_hold_the_bundled_files(dist: Path) -> None:
     for folder in ("models", "docs"):
         assert {f"modelgen/{folder}/{name}" for name in _bundled(folder)} <= names
     assert "modelgen/py.typed" in names
+    assert "modelgen/docs/drawings/mass_spring_damper.svg" in names
     assert "License-Expression: MIT\n" in metadata
+    assert "License-File: LICENSE\n" in metadata
+    assert "modelgen-0.1.0.dist-info/licenses/LICENSE" in names
     with tarfile.open(sdist) as archive:
         members = set(archive.getnames())
     top = sdist.name[: -len(".tar.gz")]
     for folder in ("models", "docs"):
         assert {f"{top}/{folder}/{name}" for name in _bundled(folder)} <= members
     assert f"{top}/tests/test_packaging.py" in members
+    assert f"{top}/LICENSE" in members
     assert f"{top}/tests/golden/pendulum.txt" in members
     checked = _run(
         [sys.executable, "-m", "twine", "check", "--strict", *map(str, (wheel, sdist))], dist
@@ -88,4 +92,8 @@ def test_installed_wheel_runs_every_bundled_command(dist: Path, tmp_path: Path) 
         [str(venv / "bin" / "python"), "-c", "import modelgen.bundled as b; print(b.docs_dir())"],
         work,
     )
-    assert sorted(os.listdir(docs.stdout.strip())) == _bundled("docs")
+    assert sorted(os.listdir(docs.stdout.strip())) == sorted(os.listdir(ROOT / "docs"))
+
+    drawn = _run([modelgen, "draw", "quarter_car", "--format", "svg"], work)
+    assert drawn.returncode == 0, drawn.stderr
+    assert drawn.stdout == (ROOT / "tests" / "golden" / "quarter_car.svg").read_text("utf-8")
