@@ -237,12 +237,13 @@ def test_greek_is_unicode_in_svg_and_latex_in_tikz(tmp_path: pathlib.Path) -> No
 def test_tikz_document_compiles(name: str, tmp_path: pathlib.Path) -> None:
     if shutil.which("pdflatex") is None or shutil.which("kpsewhich") is None:
         pytest.skip("pdflatex is not installed")
-    found = subprocess.run(["kpsewhich", "tikz.sty"], capture_output=True, text=True)
+    found = subprocess.run(["kpsewhich", "tikz.sty"], check=False, capture_output=True, text=True)
     if not found.stdout.strip():
         pytest.skip("TikZ is not installed (texlive-pictures)")
     (tmp_path / "figure.tex").write_text(tikz_document(scene_of(name)), encoding="utf-8")
     result = subprocess.run(
         ["pdflatex", "-halt-on-error", "-interaction=nonstopmode", "figure.tex"],
+        check=False,
         cwd=tmp_path,
         capture_output=True,
         text=True,
