@@ -65,6 +65,10 @@ HELP = {
         "{SPEC}",
         "LaTeX of the model: ODEs (align), state equations, and matrices (bmatrix) if LTI.",
     ),
+    "draw": (
+        "{SPEC}",
+        "A figure of the system: masses, springs, dampers, discs, circuits, with its signals.",
+    ),
     "units": (
         "{SPEC}",
         "Check units: every term of every equation must have the same dimension (exit 1 if not).",

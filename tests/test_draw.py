@@ -325,3 +325,31 @@ def test_same_bytes_across_hash_seeds() -> None:
         )
         outputs.append(run.stdout)
     assert outputs[0] == outputs[1] and outputs[0].startswith("\\begin{tikzpicture}")
+
+
+def test_a_chain_between_two_walls_has_a_wall_at_each_end(tmp_path: pathlib.Path) -> None:
+    """The textbook's two masses between two walls: wall, k1, m1, k2, m2, k3 and b, wall."""
+    spec = tmp_path / "walls.yaml"
+    spec.write_text(
+        "name: walls\nparameters:\n  m1: {}\n  m2: {}\n  k1: {}\n  k2: {}\n  k3: {}\n  b: {}\n"
+        "inputs:\n  F: {}\ncoordinates:\n"
+        "  x1: {body: mass 1, inertia: m1, positive: right}\n"
+        "  x2: {body: mass 2, inertia: m2, positive: right}\n"
+        "elements:\n"
+        "  - {type: spring, k: k1, between: [x1, ground]}\n"
+        "  - {type: spring, k: k2, between: [x1, x2]}\n"
+        "  - {type: spring, k: k3, between: [x2, ground]}\n"
+        "  - {type: damper, b: b, between: [x2, ground]}\n"
+        "  - {type: force, value: F, on: x1}\n",
+        encoding="utf-8",
+    )
+    scene = drawing(load_spec(str(spec)))
+    xs = [label_at(scene, name)[0] for name in ("k1", "m1", "k2", "m2", "k3")]
+    assert xs == sorted(xs)
+    assert label_at(scene, "m1")[1] == label_at(scene, "m2")[1]  # one row
+    walls = [s for s in scene.shapes if isinstance(s, Path) and s.width == 1.6]
+    assert sorted(s.points[0][0] for s in walls) == [0.0, 10.2]
+    # Both sides of m1 are taken: F is drawn beside it, still pointing right.
+    force = label_at(scene, "F")
+    assert force[1] < label_at(scene, "m1")[1]
+    assert head_near(scene, force)[1] == pytest.approx((1.0, 0.0))

@@ -128,9 +128,9 @@ class CircuitLayout:
 
     def _columns(self) -> None:
         hanging: dict[str, list[Element]] = {node: [] for node in self.order}
-        second_coils = {id(pair[1]) for pair in self.coupled_pairs}
-        first_coils = {id(pair[0]) for pair in self.coupled_pairs}
-        # (ids only rank the coils within one node; nothing of them reaches the drawing)
+        # Coils are named uniquely in a spec (the loader checks): their names say which is which.
+        first_coils = {getattr(pair[0], "name", "") for pair in self.coupled_pairs}
+        second_coils = {getattr(pair[1], "name", "") for pair in self.coupled_pairs}
         for element in self.branches:
             a, b = element.between
             if GROUND in (a, b) and a != b:
@@ -141,7 +141,7 @@ class CircuitLayout:
             hanging[_top(transformer.secondary)].insert(0, transformer)
         for elements in hanging.values():
             # A mutual pair's coils face each other too: the first last, the second first.
-            elements.sort(key=lambda e: (id(e) in first_coils) - (id(e) in second_coils))
+            elements.sort(key=lambda e: _named(e, first_coils) - _named(e, second_coils))
         x = 0.0
         links = self._links()
         for index, node in enumerate(self.order):
@@ -156,7 +156,7 @@ class CircuitLayout:
                 x += gap
             self.x[node] = x
             self.slots[node] = [
-                Slot(element, x + k * SLOT, upwards=id(element) in second_coils)
+                Slot(element, x + k * SLOT, upwards=bool(_named(element, second_coils)))
                 for k, element in enumerate(hanging[node])
             ]
             x += max(0, len(hanging[node]) - 1) * SLOT
@@ -333,6 +333,11 @@ class CircuitLayout:
 
     def _degree(self, node: str) -> int:
         return sum(1 for a, b, _ in self._links() if node in (a, b))
+
+
+def _named(element: Element, names: set[str]) -> int:
+    """1 when ``element`` is a coil named in ``names`` (a transformer never is)."""
+    return int(isinstance(element, CircuitElement) and element.name in names)
 
 
 def _top(pair: tuple[str, str]) -> str:

@@ -16,7 +16,7 @@ from __future__ import annotations
 from modelgen.elements.base import Element
 from modelgen.render.draw import shapes
 from modelgen.render.draw.loads import LoadArrows
-from modelgen.render.draw.placement import BLOCK, DISC, PARALLEL, Link, is_rotational
+from modelgen.render.draw.placement import BLOCK, DISC, FAR_WALL, PARALLEL, Link, is_rotational
 from modelgen.render.draw.scene import Pen, Piece, Point, words
 from modelgen.spec.model import Coordinate
 
@@ -101,10 +101,10 @@ class MechanicalLayout(LoadArrows):
                 start, end = (low, y), (high, y)
             else:
                 start, end = (x, low), (x, high)
-            if name == "ground":
+            if name in ("ground", FAR_WALL):
                 # Hatched on the side away from the bodies: the wall runs left to right or
                 # upwards, and hatch's side +1 is its left, -1 its right.
-                side = -1.0 if self.vertical else 1.0
+                side = (-1.0 if self.vertical else 1.0) * (-1.0 if name == FAR_WALL else 1.0)
                 shapes.hatch(self.pen, start, end, side * self.frame.sign)
             else:
                 self._moving_anchor(name, start, end)

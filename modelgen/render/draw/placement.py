@@ -70,6 +70,9 @@ def is_rotational(coordinate: Coordinate) -> bool:
     return coordinate.domain == "rotational"
 
 
+FAR_WALL = "ground (far wall)"
+
+
 class Placement:
     """The places of the coordinates in ``names`` of ``spec``, of their anchors, and the links
     among them. ``sign`` -1 puts the anchors on the right (a rotor driven from a motor on its
@@ -102,8 +105,51 @@ class Placement:
     def _anchor(self, name: str) -> bool:
         return name not in self.coordinates
 
+    def _between_walls(self) -> list[str]:
+        """The bodies in order when they form one chain held by the ground at both of its ends
+        (a wall, m1, m2, a wall): the textbook draws the second wall on the far side."""
+        if self.vertical or any(link.element.kind == "pulley" for link in self.links):
+            return []
+        neighbours: dict[str, list[str]] = {name: [] for name in self.coordinates}
+        grounded: set[str] = set()
+        for link in self.links:
+            ends = (link.first, link.second)
+            bodies = [name for name in ends if name in self.coordinates]
+            if len(bodies) == 2 and bodies[0] != bodies[1]:
+                neighbours[bodies[0]].append(bodies[1])
+                neighbours[bodies[1]].append(bodies[0])
+            elif len(bodies) == 1 and "ground" in ends:
+                grounded.add(bodies[0])
+            elif len(bodies) == 1:
+                return []  # a prescribed motion: anchored as it is
+        pairs = {tuple(sorted((a, b))) for a, others in neighbours.items() for b in others}
+        tips = [name for name, others in neighbours.items() if len(set(others)) == 1]
+        if len(self.coordinates) < 2 or len(pairs) != len(self.coordinates) - 1 or len(tips) != 2:
+            return []
+        if any(len(set(others)) > 2 for others in neighbours.values()) or grounded != set(tips):
+            return []
+        chain = [tips[0]]
+        while len(chain) < len(self.coordinates):
+            chain.append(next(n for n in neighbours[chain[-1]] if n not in chain))
+        return chain
+
     def _levels(self) -> dict[str, int]:
         """Each node's distance from an anchor (anchors 0); a body held by nothing gets 1."""
+        chain = self._between_walls()
+        if chain:
+            far = chain[-1]
+            self.links = [
+                Link(
+                    link.element,
+                    *(
+                        FAR_WALL if n == "ground" and far in (link.first, link.second) else n
+                        for n in (link.first, link.second)
+                    ),
+                )
+                for link in self.links
+            ]
+            placed = {"ground": 0, **{name: i + 1 for i, name in enumerate(chain)}}
+            return {**placed, FAR_WALL: len(chain) + 1}
         levels: dict[str, int] = {}
         for link in self.links:
             for name in (link.first, link.second):
@@ -145,7 +191,8 @@ class Placement:
     def _places(self) -> dict[str, Point]:
         by_level: dict[int, list[str]] = {}
         anchors = [n for n in self.levels if self.levels[n] == 0]
-        for name in [*anchors, *self.coordinates]:
+        far = [FAR_WALL] if FAR_WALL in self.levels else []
+        for name in [*anchors, *self.coordinates, *far]:
             if name in self.levels:
                 by_level.setdefault(self.levels[name], []).append(name)
         places = {}
