@@ -347,7 +347,11 @@ def test_a_chain_between_two_walls_has_a_wall_at_each_end(tmp_path: pathlib.Path
     xs = [label_at(scene, name)[0] for name in ("k1", "m1", "k2", "m2", "k3")]
     assert xs == sorted(xs)
     assert label_at(scene, "m1")[1] == label_at(scene, "m2")[1]  # one row
-    walls = [s for s in scene.shapes if isinstance(s, Path) and s.width == 1.6]
+    walls = [
+        s
+        for s in scene.shapes
+        if isinstance(s, Path) and s.width == 1.6 and abs(s.points[0][1] - s.points[-1][1]) > 1.5
+    ]
     assert sorted(s.points[0][0] for s in walls) == [0.0, 10.2]
     # Both sides of m1 are taken: F is drawn beside it, still pointing right.
     force = label_at(scene, "F")

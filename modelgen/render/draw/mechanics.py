@@ -191,6 +191,14 @@ class MechanicalLayout(LoadArrows):
         middle = ((start[0] + end[0]) / 2, (start[1] + end[1]) / 2)
         label = self._label(link.element)
         reach = 0.55 if link.element.kind == "gear" else 0.3  # clear of the gear wheels
+        if count >= 3 and offset == 0:  # between its neighbours: beside its lead, past the symbol
+            length = abs(end[0] - start[0]) + abs(end[1] - start[1])
+            past = min(length / 2 - 0.1, 0.75)
+            if along_x:
+                self.pen.text((middle[0] + past, middle[1] + 0.05), [label], "south west")
+            else:
+                self.pen.text((middle[0] + 0.08, middle[1] + past), [label], "west")
+            return
         if along_x:
             place = (middle[0], middle[1] + reach * outer)
             self.pen.text(place, [label], "south" if outer > 0 else "north")
@@ -235,7 +243,7 @@ class MechanicalLayout(LoadArrows):
             shapes.rigid(self.pen, start, end)
 
     def _label(self, element: Element) -> Piece:
-        for field_name in ("k", "b", "ratio", "arm", "radius"):
+        for field_name in ("k", "b", "F0", "ratio", "arm", "radius"):
             value = getattr(element, field_name, None)
             if value is not None and field_name in {f.name for f in element.fields}:
                 piece = self.namer.short(value, element.type_name.replace("_", " "))

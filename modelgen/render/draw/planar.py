@@ -163,8 +163,11 @@ class PlanarSketch:
                 shapes.circle(self.pen, (x + dx, y - 0.55), 0.15)
             shapes.hatch(self.pen, (x + 2.2, y - 0.7), (x - 2.2, y - 0.7), 1.0)
             self.pen.text(place, label)
-            for name in sorted(moving):  # under the ground line, clear of any rod
-                low = y - 1.3
+            # Under the ground line, clear of a rod standing up from the cart; above the cart
+            # when a load hangs below it (a crane).
+            hanging = any(self.where(other)[1] < y for other in self.spec.bodies)
+            for name in sorted(moving):
+                low = y + 0.65 if hanging else y - 1.3
                 self.pen.line((x - 0.5, low - 0.2), (x - 0.5, low + 0.2), width=0.8)
                 shapes.arrow(self.pen, (x - 0.5, low), (x + 0.4, low), width=0.8)
                 self.pen.text((x + 0.5, low), [self.namer.name(name)], "west")
