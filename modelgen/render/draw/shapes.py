@@ -6,7 +6,6 @@ ground and arrows. Each helper adds paths to a ``Pen`` and returns the points ot
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
 
 from modelgen.render.draw.scene import Pen, Piece, Point, at, unit
 
@@ -241,10 +240,6 @@ def ground_symbol(pen: Pen, top: Point) -> None:
 
 def dot(pen: Pen, center: Point) -> None:
     circle(pen, center, 0.06, fill="black")
-
-
-def label(pen: Pen, place: Point, pieces: Sequence[Piece], anchor: str, size: float = 1.0) -> None:
-    pen.text(place, pieces, anchor, size)
 
 
 def motor(pen: Pen, start: Point, end: Point) -> None:

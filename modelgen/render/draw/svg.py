@@ -4,6 +4,7 @@ Unicode and subscripts as smaller, lowered text, so the same spec writes the sam
 from __future__ import annotations
 
 import re
+from collections.abc import Callable
 from xml.sax.saxutils import escape
 
 from modelgen.render.draw.scene import FONT, Circle, Path, Piece, Scene, Text
@@ -58,18 +59,14 @@ def svg_text(scene: Scene, title: str = "") -> str:
 
 
 def _stroke(width: float, fill: str) -> str:
-    style = ""
-    if width != 1.0:
-        style += f' stroke-width="{number(width * STROKE)}"'
-    else:
-        style += f' stroke-width="{number(STROKE)}"'
+    style = f' stroke-width="{number(width * STROKE)}"'
     if fill != "none":
         style += f' fill="{FILLS[fill]}"'
     return style
 
 
-def _text(shape: Text, xy: object) -> str:
-    x, y = xy(shape.at).split(",")  # type: ignore[operator]
+def _text(shape: Text, xy: Callable[[tuple[float, float]], str]) -> str:
+    x, y = xy(shape.at).split(",")
     anchor = next((v for k, v in _ANCHOR.items() if k in shape.anchor), "middle")
     size = FONT * SCALE * shape.size
     # SVG places the baseline at y: shift by the anchor's vertical side.
