@@ -186,15 +186,51 @@ def test_yaml_is_deterministic() -> None:
             "electrical",
             (
                 "an analogue is made from a translational, rotational or "
-                "series-circuit model of elements (Table 3); this spec has no elements (it gives its "
-                "equations directly)"
+                "series-circuit model of elements, or a fluid or thermal network (Table 3); this "
+                "spec has no elements (it gives its equations directly)"
+            ),
+        ),
+        (
+            "mass_spring_damper",
+            "acoustic",
+            (
+                "the target domain must be one of translational, rotational, electrical, fluid, "
+                "thermal, not 'acoustic'"
             ),
         ),
         (
             "mass_spring_damper",
             "thermal",
             (
-                "the target domain must be one of translational, rotational, electrical, not 'thermal'"
+                "the mass m has no thermal analogue in Table 3: the thermal domain has no "
+                "inertance (nothing stores the momentum of a heat flow), so a second-order "
+                "mechanical system has none"
+            ),
+        ),
+        (
+            "rlc_series",
+            "thermal",
+            (
+                "the inductance L has no thermal analogue in Table 3: the thermal domain has no "
+                "inertance (nothing stores the momentum of a heat flow)"
+            ),
+        ),
+        (
+            "pendulum",
+            "translational",
+            (
+                "the term -g*l*m*sin(theta) has no translational analogue: sin(theta) needs a "
+                "dimensionless argument, and the angle (rad) becomes a displacement (m); Table 3 "
+                "maps linear elements, so the analogue would be dimensionally meaningless"
+            ),
+        ),
+        (
+            "two_tank",
+            "translational",
+            (
+                "a fluid network reaches a mechanical domain through its electrical analogue in "
+                "loop charges: run 'modelgen analog SPEC --to electrical -o FILE', then "
+                "'modelgen analog FILE --to translational' (Table 3, force-voltage analogy)"
             ),
         ),
     ],
@@ -215,7 +251,7 @@ def test_cli_analog(tmp_path: Path) -> None:
         f"wrote {target}: the electrical analogue of mass_spring_damper\n"
         "  mass_spring_damper: m q'' + b q' + k q = u + d\n"
         "  mass_spring_damper_electrical: L q_e'' + R q_e' + q_e/C = u + d\n"
-        "same structure (Lecture 2, Table 3): m -> L, b -> R, k -> 1/C\n"
+        "same structure (Lecture 2, Table 3, force-voltage analogy): m -> L, b -> R, k -> 1/C\n"
     )
     derived = cli("derive", target, "--plain")
     assert derived.exit_code == 0 and "    L q_e'' + R q_e' + q_e/C = u + d\n" in derived.stdout

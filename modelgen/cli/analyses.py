@@ -14,6 +14,7 @@ from modelgen.cli.app import (
     Format,
     FormatOption,
     Many,
+    OptionalSpecArgument,
     OutputOption,
     PlainOption,
     SetOption,
@@ -234,27 +235,40 @@ def tf(
 
 @app.command()
 def analog(
-    spec: SpecArgument,
+    spec: OptionalSpecArgument = None,
     to: Annotated[
-        str,
+        str | None,
         typer.Option(
             "--to",
             metavar="DOMAIN",
-            help=("translational, rotational or electrical (Lecture 2, Table 3)"),
+            help=("translational, rotational, electrical, fluid or thermal (Table 3)"),
         ),
-    ],
+    ] = None,
+    table: Annotated[
+        bool, typer.Option("--table", help="Print Table 3 in its five domains, and stop.")
+    ] = False,
     output: OutputOption = None,
 ) -> None:
-    """Write the analogous spec in another domain (Table 3: m↔J↔L, b↔b_θ↔R, k↔k_θ↔1/C)."""
+    """Write the analogous spec in another domain (Table 3: m↔J↔L↔I, b↔b_θ↔R, k↔k_θ↔1/C)."""
 
     def action() -> int:
         from modelgen.analysis.analogy.analogue import TargetError, same_structure
         from modelgen.analysis.analogy.analogue import analog as make
         from modelgen.analysis.analogy.table import DOMAINS
         from modelgen.api import build
-        from modelgen.render.analyses import structure_lines
+        from modelgen.render.analyses import structure_lines, table_text
         from modelgen.spec.writer import spec_yaml
 
+        if table:
+            emit(table_text(), output)
+            return EXIT_OK
+        if spec is None or to is None:
+            flag = "SPEC" if spec is None else "--to"
+            raise ModelgenError(
+                f"{flag} is missing: write 'modelgen analog SPEC --to DOMAIN', or "
+                "'modelgen analog --table'",
+                Location(flag),
+            )
         model = _model(spec, [])
         if to not in DOMAINS:
             raise ModelgenError(

@@ -66,6 +66,11 @@ def _spec_file(context: typer.Context, value: str) -> str:
         fail(str(error))
 
 
+def optional_spec_file(context: typer.Context, value: str | None) -> str | None:
+    """An optional SPEC (``analog --table`` needs none), resolved as ``_spec_file`` does."""
+    return None if value is None else _spec_file(context, value)
+
+
 def complete_spec(incomplete: str) -> list[str]:
     """Shell completion of a spec: files and folders, then bundled names."""
     from modelgen.cli.specs import complete
@@ -80,6 +85,16 @@ SpecArgument = Annotated[
         help="The model's YAML spec: a file, or a bundled model's name (see 'modelgen models').",
         callback=_spec_file,
         autocompletion=complete_spec,
+    ),
+]
+OptionalSpecArgument = Annotated[
+    str | None,
+    typer.Argument(
+        metavar="SPEC",
+        help="The model's YAML spec: a file, or a bundled model's name (see 'modelgen models').",
+        callback=optional_spec_file,
+        autocompletion=complete_spec,
+        show_default=False,
     ),
 ]
 Many = list[str] | None

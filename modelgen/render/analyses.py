@@ -346,12 +346,46 @@ def transfer_json(model: Model, transfers: Sequence[Transfer]) -> list[dict[str,
     return result
 
 
+def table_text() -> str:
+    """Table 3 in five domains, aligned in columns, with its notes."""
+    from modelgen.analysis.analogy.printed import TABLE_NOTES, table_rows
+
+    rows = table_rows()
+    widths = [max(len(row[i]) for row in rows) for i in range(len(rows[0]))]
+    lines = ["Table 3 (Lecture 2), grown to five domains", ""]
+    for index, row in enumerate(rows):
+        lines.append("  ".join(c.ljust(w) for c, w in zip(row, widths)).rstrip())
+        if index == 0:
+            lines.append("  ".join("-" * w for w in widths))
+    lines += ["", *(f"- {note}" for note in TABLE_NOTES)]
+    return "".join(line + "\n" for line in lines)
+
+
+def analogy_words(analogy: Analogy) -> str:
+    """Which analogy maps the two, in words: "force-voltage analogy", or between networks
+    "effort-effort analogy: temperature -> voltage, heat flow -> current, heat -> charge"."""
+    if analogy.analogy == "force-voltage":
+        return "force-voltage analogy"
+    from modelgen.analysis.analogy.network import network_words
+
+    return f"effort-effort analogy: {network_words(analogy.source, analogy.target)}"
+
+
 def structure_lines(
     source: Model, analogue: Model, analogy: Analogy, same: bool, path: str
 ) -> list[str]:
     """What the analogue is, its equations beside the source's, and the verdict."""
     lines = [f"wrote {path}: the {analogy.target} analogue of {source.spec.name}"]
-    for model in (source, analogue):
+    if analogy.compared is not None and analogy.analogy == "force-voltage":
+        lines.append(
+            f"  (Table 3 maps loop charges: {source.spec.name} is compared in charge variables)"
+        )
+    elif analogy.compared is not None:
+        lines.append(
+            f"  (the {analogy.target} network has no charge variables: {source.spec.name} is "
+            "compared in element variables)"
+        )
+    for model in (analogy.compared or source, analogue):
         show = _printer(model, True)
         for ode in model.odes:
             lines.append(
@@ -367,7 +401,7 @@ def structure_lines(
         )
     )
     lines.append(
-        f"same structure (Lecture 2, Table 3): {pairs}"
+        f"same structure (Lecture 2, Table 3, {analogy_words(analogy)}): {pairs}"
         if same
         else "the structure differs: please report this with the spec"
     )

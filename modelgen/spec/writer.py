@@ -39,6 +39,7 @@ class SpecDocument:
     elements: tuple[Fields, ...] | None
     equations: tuple[str, ...] | None
     outputs: tuple[Entry, ...]
+    variables: str | None = None  # a network's choice of variables (element, node)
 
 
 def fields(**values: object) -> Fields:
@@ -60,7 +61,10 @@ def spec_yaml(document: SpecDocument) -> str:
     for section, entries in (("inputs", document.inputs), ("disturbances", document.disturbances)):
         if entries:
             lines += [f"{section}:", *_entries(entries)]
-    lines += ["coordinates:", *_entries(document.coordinates)]
+    if document.variables:
+        lines.append(f"variables: {document.variables}")
+    if document.coordinates or document.elements is None:
+        lines += ["coordinates:", *_entries(document.coordinates)]
     if document.elements is not None:
         lines += ["elements:", *(f"  - {flow(e)}" for e in document.elements)]
     if document.equations is not None:

@@ -1,33 +1,41 @@
-"""Analogous systems (Lecture 2 §9, Table 3, the force-voltage analogy): the same structure in
-another domain.
+"""Analogous systems (Lecture 2 §9, Table 3 grown to five domains, the force-voltage analogy):
+the same structure in another domain.
 
 The analogue is a spec record (``SpecDocument``, written as YAML by ``spec.writer``) built from
 the source's elements: a mechanical target gets the same elements under their rotational or
 translational names; an electrical target gets the series-loop circuit when the circuit
-elements are registered, otherwise its ODEs written out (``equations:``). A spring k becomes a
-capacitor C = 1/k.
+elements are registered, otherwise its ODEs written out (``equations:``); a fluid or thermal
+target of a mechanical model gets its ODEs in volume or heat. A spring k becomes a capacitance
+C = 1/k. Between the networks (electrical, fluid, thermal) the graph is kept, element for
+element (``network.py``); a fluid or thermal network reaches a mechanical domain through its
+electrical analogue in loop charges.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import sympy
 
 from modelgen.analysis.analogy.analogue_spec import analogue_document
+from modelgen.analysis.analogy.network import network_document, signal_mapping
 from modelgen.analysis.analogy.table import (
     COORDINATE,
     DOMAINS,
-    ROLES,
+    MECHANICAL,
+    NETWORKS,
+    NO_THERMAL_INERTANCE,
     AnalogyError,
     check_circuit,
     in_coordinates,
     parameter_roles,
     rename,
+    role_names,
 )
 from modelgen.analysis.model import Model
 from modelgen.errors import Location
 from modelgen.expr import symbols
+from modelgen.expr.printer import to_text
 from modelgen.spec.writer import SpecDocument
 
 
@@ -38,6 +46,8 @@ class Analogy:
     names: dict[str, str]  # source name -> analogue name (parameters, coordinates, rates)
     symbols: dict[sympy.Basic, sympy.Expr]  # source symbol -> its analogue (k -> 1/C)
     spec: SpecDocument  # the analogue, as a spec to write (spec.writer.spec_yaml)
+    analogy: str = "force-voltage"  # which analogy: "force-voltage", or "effort-effort"
+    compared: Model | None = None  # the source re-derived in the analogue's variables, if not it
 
 
 class TargetError(AnalogyError):
@@ -47,8 +57,8 @@ class TargetError(AnalogyError):
 
 def source_domain(model: Model) -> str:
     kinds = {type(e).domain for e in model.spec.elements}
-    if kinds == {"electrical"}:
-        return "electrical"
+    if len(kinds) == 1 and kinds <= set(NETWORKS):
+        return kinds.pop()
     domains = {c.domain for c in model.spec.coordinates}
     if kinds == {"mechanical"} and len(domains) == 1 and domains <= {"translational", "rotational"}:
         return domains.pop()
@@ -59,7 +69,7 @@ def source_domain(model: Model) -> str:
     )
     raise AnalogyError(
         "an analogue is made from a translational, rotational or series-circuit "
-        f"model of elements (Table 3); this spec has {what}",
+        f"model of elements, or a fluid or thermal network (Table 3); this spec has {what}",
         Location(model.spec.file),
     )
 
@@ -70,10 +80,22 @@ def analog(model: Model, target: str) -> Analogy:
     source = source_domain(model)
     if source == target:
         raise TargetError(f"the model is already {target}; choose another domain")
-    spec = model.spec
-    if source == "electrical":
+    given = model
+    if source == "electrical" and target in MECHANICAL:
         check_circuit(model)
+        model = _in_charge_variables(model)
+    spec = model.spec
+    if source in ("fluid", "thermal") and target in MECHANICAL:
+        raise AnalogyError(
+            f"a {source} network reaches a mechanical domain through its electrical analogue in "
+            f"loop charges: run 'modelgen analog SPEC --to electrical -o FILE', then "
+            f"'modelgen analog FILE --to {target}' (Table 3, force-voltage analogy)",
+            Location(spec.file),
+        )
     roles = parameter_roles(model)
+    if target == "thermal":
+        _check_thermal(model, source, roles)
+    network = source in NETWORKS and target in NETWORKS
     names: dict[str, str] = {}
     mapping: dict[sympy.Basic, sympy.Expr] = {}
     taken = {p.name for p in spec.parameters if p.name not in roles}
@@ -81,22 +103,35 @@ def analog(model: Model, target: str) -> Analogy:
     for parameter in spec.parameters:
         role = roles.get(parameter.name)
         if role is None:
-            if target == "electrical":
+            if target in NETWORKS and not network:
                 raise AnalogyError(
-                    f"parameter '{parameter.name}' has no electrical analogue in "
+                    f"parameter '{parameter.name}' has no {target} analogue in "
                     "Table 3 (only inertias, dampers and springs do)",
                     parameter.loc,
                 )
             continue
-        new = rename(parameter.name, ROLES[role][source][0], ROLES[role][target][0], taken)
+        source_names = role_names(role, source)[0]
+        new = rename(parameter.name, source_names, role_names(role, target)[0], taken)
         names[parameter.name] = new
         taken.add(new)
         symbol = (
             symbols.varying_parameter(new) if parameter.time_varying else symbols.parameter(new)
         )
-        # k <-> 1/C: the stiffness is inverted whenever one side is the circuit.
-        mapping[parameter.symbol] = (
-            1 / symbol if role == "stiffness" and "electrical" in (source, target) else symbol
+        # k <-> 1/C: the stiffness is inverted whenever one side is a network.
+        inverted = role == "stiffness" and (source in MECHANICAL) != (target in MECHANICAL)
+        mapping[parameter.symbol] = 1 / symbol if inverted else symbol
+    if network:
+        compared = _in_element_variables(model)
+        mapping.update(signal_mapping(compared, source, target))
+        document = network_document(compared, source, target, names, mapping, roles)
+        return Analogy(
+            source,
+            target,
+            names,
+            mapping,
+            document,
+            "effort-effort",
+            compared if compared is not model else None,
         )
     several = len(spec.coordinates) > 1
     rates = {m.rstrip("'"): r for r, m in model.derivation.meanings.items()}
@@ -107,7 +142,7 @@ def analog(model: Model, target: str) -> Analogy:
         if coordinate.velocity:
             names[coordinate.velocity] = rate + suffix
         shift = 0
-        if coordinate.name in rates and target == "electrical":
+        if coordinate.name in rates and target in NETWORKS:
             # Written in its rate (cruise control): the circuit's unknown is the current.
             names[coordinate.name] = names[rates[coordinate.name]] = rate + suffix
             shift = 1
@@ -124,12 +159,61 @@ def analog(model: Model, target: str) -> Analogy:
                     symbols.signal(base, order + len(meaning) - len(base))
                 ]
     document = analogue_document(model, source, target, names, mapping, roles)
-    return Analogy(source, target, names, mapping, document)
+    compared = model if model is not given else None
+    return Analogy(source, target, names, mapping, document, compared=compared)
+
+
+def _check_thermal(model: Model, source: str, roles: dict[str, str]) -> None:
+    """A mass, an inertia, an inductance or an inertance has no thermal twin."""
+    why = ", so a second-order mechanical system has none" if source in MECHANICAL else ""
+    for parameter in model.spec.parameters:
+        if roles.get(parameter.name) == "inertia":
+            raise AnalogyError(
+                NO_THERMAL_INERTANCE.format(what=f"{ROLE_WORDS[source]} {parameter.name}", why=why),
+                parameter.loc,
+            )
+    for coordinate in model.spec.coordinates:
+        if coordinate.inertia is not None:
+            what = f"the inertia {to_text(coordinate.inertia)} of {coordinate.name}"
+            raise AnalogyError(NO_THERMAL_INERTANCE.format(what=what, why=why), coordinate.loc)
+
+
+ROLE_WORDS = {
+    "translational": "the mass",
+    "rotational": "the inertia",
+    "electrical": "the inductance",
+    "fluid": "the inertance",
+}
+
+
+def _in_element_variables(model: Model) -> Model:
+    """A circuit in loop charges re-derived in element variables (capacitor voltages and
+    inductor currents): the fluid and thermal networks have no charge variables."""
+    from modelgen.analysis.model import analyse
+    from modelgen.laws import derive
+
+    spec = model.spec
+    if spec.variables in ("element", "node") or type(spec.elements[0]).domain != "electrical":
+        return model
+    return analyse(derive(replace(spec, variables="element", coordinates=())))
+
+
+def _in_charge_variables(model: Model) -> Model:
+    """A circuit in element or node variables re-derived in loop charges, which Table 3 maps to
+    displacements (a capacitor's voltage is a spring's force, not a displacement)."""
+    from modelgen.analysis.model import analyse
+    from modelgen.laws import derive
+
+    if model.spec.variables in ("", "charge"):
+        return model
+    return analyse(derive(replace(model.spec, variables="", coordinates=())))
 
 
 def same_structure(source: Model, analogue: Model, analogy: Analogy) -> bool:
     """True when every governing equation of the analogue is the source's, term for term,
-    under the analogy's renaming (k -> 1/C included)."""
+    under the analogy's renaming (k -> 1/C included); a circuit in loop charges is compared
+    in the element variables its fluid or thermal analogue is written in."""
+    source = analogy.compared or source
     if len(source.derivation.residuals) != len(analogue.derivation.residuals):
         return False
     for mine, theirs in zip(source.derivation.residuals, analogue.derivation.residuals):

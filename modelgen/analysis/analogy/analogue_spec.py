@@ -13,12 +13,15 @@ from modelgen.analysis.analogy.table import (
     COORDINATE,
     EFFORT,
     ELEMENT_NAMES,
-    ROLES,
+    FLOW,
+    MECHANICAL,
+    NETWORKS,
     AnalogyError,
     element_kind,
     equations_text,
     expr_text,
     in_coordinates,
+    role_names,
 )
 from modelgen.analysis.model import Model
 from modelgen.analysis.units.dimension import UnitError, parse_unit
@@ -33,6 +36,13 @@ _WORDS = {
     "translational": ("force", "forces"),
     "rotational": ("torque", "torques"),
     "electrical": ("voltage", "voltages"),
+    "fluid": ("head", "heads"),
+    "thermal": ("temperature", "temperatures"),
+}
+_FLOW_WORDS = {
+    "electrical": ("current", "currents"),
+    "fluid": ("flow", "flows"),
+    "thermal": ("heat flow", "heat flows"),
 }
 _ARROW = "->"
 
@@ -54,7 +64,7 @@ def analogue_document(
     for kind in ("inertia", "damping", "stiffness"):
         chosen = [names[p] for p, r in roles.items() if r == kind]
         if chosen:
-            what = ROLES[kind][target][2]
+            what = role_names(kind, target)[2]
             assumptions.append(f"linear, constant {what}: " + ", ".join(chosen))
     _check_dimensionless(model, source, target)
     coordinates: tuple[Entry, ...]
@@ -68,14 +78,14 @@ def analogue_document(
             coordinates, elements = circuit
         else:
             coordinates = _coordinates(model, source, target, names, mapping)
-        if target == "electrical" and circuit is None:
-            _check_electrical(model)
+        if target in NETWORKS and circuit is None:
+            _check_network(model, target)
             unknowns = [
                 names.get(model.derivation.meanings.get(u, u).rstrip("'"), u)
                 for u in model.derivation.unknowns
             ]
             equations = tuple(equations_text(model, mapping, unknowns))
-        elif target != "electrical":
+        elif target in MECHANICAL:
             elements = tuple(_element(e, target, names, mapping) for e in spec.elements)
     return SpecDocument(
         comments=(
@@ -86,13 +96,13 @@ def analogue_document(
         description=f"{target.capitalize()} analogue of {spec.name}",
         domain=cast(Domain, target),  # one of DOMAINS (analogue.analog checks it)
         assumptions=tuple(assumptions),
-        parameters=_parameters(model, target, names, mapping, roles),
-        inputs=_signals(spec.inputs, source, target),
-        disturbances=_signals(spec.disturbances, source, target),
+        parameters=parameters(model, target, names, mapping, roles),
+        inputs=signals(spec.inputs, source, target),
+        disturbances=signals(spec.disturbances, source, target),
         coordinates=coordinates,
         elements=elements,
         equations=equations,
-        outputs=_outputs(model, mapping),
+        outputs=outputs(model, mapping),
     )
 
 
@@ -120,13 +130,16 @@ def _check_dimensionless(model: Model, source: str, target: str) -> None:
                     )
 
 
-def _parameters(
+def parameters(
     model: Model,
     target: str,
     names: dict[str, str],
     mapping: dict[sympy.Basic, sympy.Expr],
     roles: dict[str, str],
+    units: dict[str, str] | None = None,
 ) -> tuple[Entry, ...]:
+    """The analogue's parameters; ``units`` gives a role-less coefficient its unit in the target
+    (an orifice's), otherwise it has none: a law's coefficient changes its dimension."""
     entries: list[Entry] = []
     for parameter in model.spec.parameters:
         role = roles.get(parameter.name)
@@ -137,15 +150,20 @@ def _parameters(
             else _number(parameter.value)
         )
         if role is None:
-            # Its unit is left out: the dimension of a law's coefficient changes with the domain.
+            unit = (units or {}).get(parameter.name)
             entries.append(
                 (
                     parameter.name,
-                    fields(description=parameter.description, value=value, time_varying=varying),
+                    fields(
+                        description=parameter.description,
+                        unit=unit,
+                        value=value,
+                        time_varying=varying,
+                    ),
                 )
             )
             continue
-        _, unit, what = ROLES[role][target]
+        _, unit, what = role_names(role, target)
         analogue = expr_text(parameter.symbol, mapping)
         description = f"{what}; {analogue} is the analogue of {parameter.name}"
         entries.append(
@@ -157,12 +175,12 @@ def _parameters(
     return tuple(entries)
 
 
-def _signals(signals: Sequence[Signal], source: str, target: str) -> tuple[Entry, ...]:
+def signals(signals: Sequence[Signal], source: str, target: str) -> tuple[Entry, ...]:
     return tuple(
         (
             signal.name,
             fields(
-                description=_words(signal.description, source, target),
+                description=words(signal.description, source, target),
                 unit=_unit(signal.unit, source, target),
             ),
         )
@@ -182,7 +200,7 @@ def _coordinates(
     rates = {m.rstrip("'") for m in model.derivation.meanings.values()}
     for coordinate in model.spec.coordinates:
         values: dict[str, object] = {"description": f"{base_word} (analogue of {coordinate.name})"}
-        if target != "electrical":
+        if target in MECHANICAL:
             values["body"] = coordinate.body or coordinate.name
             if coordinate.inertia is not None:
                 values["inertia"] = expr_text(coordinate.inertia, mapping)
@@ -191,11 +209,18 @@ def _coordinates(
                 if target == source
                 else ("counterclockwise" if target == "rotational" else "right")
             )
-        else:
+        elif target == "electrical":
             values["domain"] = "electrical"
             if coordinate.name in rates:
                 values.update(
                     description=f"loop current (analogue of {coordinate.name}')", unit="A"
+                )
+        else:
+            values["unit"] = COORDINATE[target][2]
+            if coordinate.name in rates:
+                values.update(
+                    description=f"{FLOW[target][1]} (analogue of {coordinate.name}')",
+                    unit=FLOW[target][0],
                 )
         if coordinate.velocity and names[coordinate.velocity] != names[coordinate.name]:
             values["velocity"] = names[coordinate.velocity]
@@ -203,7 +228,7 @@ def _coordinates(
     return tuple(entries)
 
 
-def _outputs(model: Model, mapping: dict[sympy.Basic, sympy.Expr]) -> tuple[Entry, ...]:
+def outputs(model: Model, mapping: dict[sympy.Basic, sympy.Expr]) -> tuple[Entry, ...]:
     """The derived outputs: element quantities (v_C1) are already written in the unknowns."""
     return tuple(
         (name, fields(value=expr_text(expr, mapping))) for name, expr in model.derivation.outputs
@@ -258,19 +283,20 @@ def _from_circuit(
     return tuple(coordinates), tuple(elements), None
 
 
-def _check_electrical(model: Model) -> None:
+def _check_network(model: Model, target: str) -> None:
     for element in model.spec.elements:
         kind = element_kind(element)
         ends = getattr(element, "between", ())
         if kind not in ("spring", "damper", "force") or getattr(element, "law", None) is not None:
             raise AnalogyError(
-                f"a {element.type_name} has no electrical analogue in Table 3 "
+                f"a {element.type_name} has no {target} analogue in Table 3 "
                 "(only linear masses, dampers, springs and forces do)",
                 element.loc,
             )
         if any(end.kind == "signal" for end in ends):
+            where = "series circuit" if target == "electrical" else f"{target} analogue"
             raise AnalogyError(
-                "a prescribed motion has no analogue in the force-voltage series circuit",
+                f"a prescribed motion has no analogue in the force-voltage {where}",
                 element.loc,
             )
 
@@ -306,10 +332,15 @@ def _number(value: float | None) -> str | None:
     return None if value is None else repr(value)
 
 
-def _words(text: str, source: str, target: str) -> str:
+def words(text: str, source: str, target: str) -> str:
     old, olds = _WORDS[source]
     new, news = _WORDS[target]
-    return re.sub(rf"\b{olds}\b", news, re.sub(rf"\b{old}\b", new, text))
+    text = re.sub(rf"\b{olds}\b", news, re.sub(rf"\b{old}\b", new, text))
+    if source in _FLOW_WORDS and target in _FLOW_WORDS:
+        old, olds = _FLOW_WORDS[source]
+        new, news = _FLOW_WORDS[target]
+        text = re.sub(rf"\b{olds}\b", news, re.sub(rf"\b{old}\b", new, text))
+    return text
 
 
 def _unit(unit: str, source: str, target: str) -> str:
@@ -325,6 +356,8 @@ def _unit(unit: str, source: str, target: str) -> str:
         return EFFORT[target][0]
     if dimension == parse_unit(COORDINATE[source][2]):
         return COORDINATE[target][2]
+    if dimension == parse_unit(FLOW[source][0]):
+        return FLOW[target][0]
     return unit
 
 

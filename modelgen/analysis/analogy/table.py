@@ -1,6 +1,9 @@
-"""Table 3 of Lecture 2 (the force-voltage analogy) and what the analogue's builders share:
-the roles of parameters, the names in each domain, and the source's ODEs under a renaming.
-m ↔ J ↔ L, b ↔ b_θ ↔ R, k ↔ k_θ ↔ 1/C, q ↔ θ ↔ q_e, F ↔ τ ↔ v.
+"""Table 3 of Lecture 2, grown to five domains (the force-voltage analogy, effort for effort),
+and what the analogue's builders share: the roles of parameters, the names in each domain, and
+the source's ODEs under a renaming.
+m ↔ J ↔ L ↔ I (inertance), b ↔ b_θ ↔ R ↔ R ↔ R, k ↔ k_θ ↔ 1/C ↔ 1/C ↔ 1/C,
+q ↔ θ ↔ q_e ↔ V (volume) ↔ Q (heat), F ↔ τ ↔ v ↔ h (head) ↔ T (temperature).
+The thermal domain has no inertance: nothing stores the momentum of a heat flow.
 """
 
 from __future__ import annotations
@@ -14,38 +17,94 @@ from modelgen.errors import Location, ModelgenError
 from modelgen.expr import symbols
 from modelgen.expr.printer import SyntaxPrinter, to_text
 
-DOMAINS = ("translational", "rotational", "electrical")
-# Per role: the names (longest first), unit and description in each domain.
-ROLES: dict[str, dict[str, tuple[tuple[str, ...], str, str]]] = {
+DOMAINS = ("translational", "rotational", "electrical", "fluid", "thermal")
+MECHANICAL = ("translational", "rotational")
+NETWORKS = ("electrical", "fluid", "thermal")  # the domains of the circuit graph machinery
+# Per role: the names (longest first), unit and description in each domain; None: no analogue.
+ROLES: dict[str, dict[str, tuple[tuple[str, ...], str, str] | None]] = {
     "inertia": {
         "translational": (("m",), "kg", "mass"),
         "rotational": (("J",), "kg*m^2", "rotational inertia"),
         "electrical": (("L",), "H", "inductance"),
+        "fluid": (("I",), "s^2/m^2", "fluid inertance (head units)"),
+        "thermal": None,
     },
     "damping": {
         "translational": (("b", "c"), "N*s/m", "viscous damping coefficient"),
         "rotational": (("b_theta", "b", "c"), "N*m*s/rad", "rotational damping coefficient"),
         "electrical": (("R",), "ohm", "resistance"),
+        "fluid": (("R",), "s/m^2", "fluid resistance (head units)"),
+        "thermal": (("R",), "K/W", "thermal resistance"),
     },
     "stiffness": {
         "translational": (("k",), "N/m", "spring stiffness"),
         "rotational": (("k_theta", "k"), "N*m/rad", "torsional stiffness"),
         "electrical": (("C",), "F", "capacitance"),
+        "fluid": (("C", "A"), "m^2", "fluid capacitance (a tank's cross-section, head units)"),
+        "thermal": (("C",), "J/K", "thermal capacitance"),
     },
 }
+# The coordinate (displacement-like), its rate (flow-like), the coordinate's unit and word.
 COORDINATE = {
     "translational": ("q", "v", "m", "displacement"),
     "rotational": ("theta", "omega", "rad", "angle"),
     "electrical": ("q_e", "i", "C", "charge"),
+    "fluid": ("V", "q", "m^3", "volume"),
+    "thermal": ("Q", "q", "J", "heat"),
 }
+# The effort: its unit and word, and the flow (the coordinate's rate): unit and word.
 EFFORT = {
     "translational": ("N", "force"),
     "rotational": ("N*m", "torque"),
     "electrical": ("V", "voltage"),
+    "fluid": ("m", "head"),
+    "thermal": ("K", "temperature"),
 }
+FLOW = {
+    "translational": ("m/s", "velocity"),
+    "rotational": ("rad/s", "angular velocity"),
+    "electrical": ("A", "current"),
+    "fluid": ("m^3/s", "volume flow"),
+    "thermal": ("W", "heat flow"),
+}
+# The momentum-like quantity (the integral of the effort) and its unit; None: no such store.
+MOMENTUM = {
+    "translational": ("p = m v", "N*s"),
+    "rotational": ("J ω", "N*m*s"),
+    "electrical": ("λ = L i", "Wb"),
+    "fluid": ("Γ = I q", "m*s"),
+    "thermal": None,
+}
+# A network's element and node quantities: effort and flow prefixes (v_R1, h_T1, T_Cb1).
+PREFIXES = {"electrical": ("v", "i"), "fluid": ("h", "q"), "thermal": ("T", "q")}
 ELEMENT_NAMES = {
     "translational": {"spring": "spring", "damper": "damper", "force": "force"},
     "rotational": {"spring": "torsional_spring", "damper": "rotational_damper", "force": "torque"},
+}
+# A network's element types by the branch letter of the circuit machinery, and the field of
+# each value (None: the domain has no such element).
+NETWORK_TYPES: dict[str, dict[str, tuple[str, str] | None]] = {
+    "electrical": {
+        "R": ("resistor", "R"),
+        "L": ("inductor", "L"),
+        "C": ("capacitor", "C"),
+        "V": ("voltage_source", "value"),
+        "I": ("current_source", "value"),
+    },
+    "fluid": {
+        "R": ("laminar_resistance", "R"),
+        "L": ("inertance", "I"),
+        "C": ("tank", "C"),
+        "V": ("pressure_source", "value"),
+        "I": ("flow_source", "value"),
+    },
+    "thermal": {
+        "R": ("thermal_resistance", "R"),
+        "L": None,
+        "C": ("thermal_capacitance", "C"),
+        "V": ("temperature_source", "value"),
+        "I": ("heat_source", "value"),
+    },
 }
 _ROLE_FIELD = {
     ("spring", "k"): "stiffness",
@@ -53,8 +112,27 @@ _ROLE_FIELD = {
     ("inductor", "L"): "inertia",
     ("resistor", "R"): "damping",
     ("capacitor", "C"): "stiffness",
+    ("tank", "C"): "stiffness",
+    ("laminar_resistance", "R"): "damping",
+    ("inertance", "I"): "inertia",
+    ("thermal_capacitance", "C"): "stiffness",
+    ("thermal_resistance", "R"): "damping",
 }
 _CIRCUIT_KINDS = ("resistor", "inductor", "capacitor", "voltage_source")
+
+
+def role_names(role: str, domain: str) -> tuple[tuple[str, ...], str, str]:
+    """The names, unit and description of a role in a domain; the caller has refused a role
+    the domain does not have (the thermal inertia)."""
+    found = ROLES[role][domain]
+    assert found is not None, (role, domain)
+    return found
+
+
+NO_THERMAL_INERTANCE = (
+    "{what} has no thermal analogue in Table 3: the thermal domain has no inertance (nothing "
+    "stores the momentum of a heat flow){why}"
+)
 
 
 class AnalogyError(ModelgenError):

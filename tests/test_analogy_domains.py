@@ -1,0 +1,216 @@
+"""Table 3 in five domains: fluid and thermal analogues, with their units checked."""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+import pytest
+from typer.testing import CliRunner
+
+from modelgen.analysis.analogy.analogue import analog, same_structure
+from modelgen.analysis.terms import join_terms
+from modelgen.analysis.units.consistency import check_units
+from modelgen.api import build
+from modelgen.expr.printer import SyntaxPrinter
+from modelgen.spec.writer import spec_yaml
+
+MODELS = Path(__file__).resolve().parent.parent / "models"
+
+
+def equations(found) -> list[str]:  # type: ignore[no-untyped-def]
+    printer = SyntaxPrinter(found.order_names, display=False)
+    return [f"{join_terms(o.lhs, printer)} = {join_terms(o.rhs, printer)}" for o in found.odes]
+
+
+def derived(path: str, target: str, tmp_path: Path):  # type: ignore[no-untyped-def]
+    source = build(path)
+    found = analog(source, target)
+    out = tmp_path / f"{source.spec.name}_{target}.yaml"
+    out.write_text(spec_yaml(found.spec), encoding="utf-8")
+    return source, found, build(os.fspath(out)), os.fspath(out)
+
+
+def bundled(name: str) -> str:
+    return os.fspath(MODELS / f"{name}.yaml")
+
+
+def test_msd_to_fluid_is_the_force_voltage_ode_in_volume(tmp_path: Path) -> None:
+    source, found, twin, _ = derived(bundled("mass_spring_damper"), "fluid", tmp_path)
+    assert equations(twin) == ["I*V'' + R*V' + V/C = u + d"]
+    assert found.analogy == "force-voltage"
+    assert same_structure(source, twin, found)
+    assert check_units(twin).verdict() == "units: consistent"
+    text = spec_yaml(found.spec)
+    assert (
+        '  I: {description: "fluid inertance (head units); I is the analogue of m", '
+        'unit: "s^2/m^2"}\n' in text
+    )
+    assert '  u: {description: "applied control head", unit: m}\n' in text
+    assert '  V: {description: "volume (analogue of q)", unit: "m^3"}\n' in text
+
+
+def test_rc_to_thermal_is_the_same_network_in_element_variables(tmp_path: Path) -> None:
+    source, found, twin, _ = derived(bundled("rc_lowpass"), "thermal", tmp_path)
+    assert equations(twin) == ["R*C*T_C1' + T_C1 = v_in"]
+    assert found.analogy == "effort-effort"
+    assert found.compared is not None and equations(found.compared) == ["R*C*v_C1' + v_C1 = v_in"]
+    assert same_structure(source, twin, found)
+    assert check_units(twin).verdict() == "units: consistent"
+    text = spec_yaml(found.spec)
+    assert "variables: element\nelements:\n" in text
+    assert "  - {type: temperature_source, name: V1, value: v_in, between: [in, ground]}\n" in text
+    assert "  - {type: thermal_resistance, name: R1, R: R, between: [in, out]}\n" in text
+    assert "  - {type: thermal_capacitance, name: C1, C: C, between: [out, ground]}\n" in text
+    assert '  v_out: {value: T_C1, description: "output temperature"}\n' in text
+    assert '  v_in: {description: "input temperature", unit: K}\n' in text
+
+
+def test_thermal_to_electrical(tmp_path: Path) -> None:
+    source, found, twin, _ = derived(bundled("thermal_two_capacity"), "electrical", tmp_path)
+    assert equations(twin) == [
+        "C1*v_Cb1' + (1/R1 + 1/R12)*v_Cb1 - v_Cb2/R12 = q_h + T_a/R1",
+        "C2*v_Cb2' + (1/R12 + 1/R2)*v_Cb2 - v_Cb1/R12 = T_a/R2",
+    ]
+    assert same_structure(source, twin, found)
+    assert check_units(twin).verdict() == "units: consistent"
+    text = spec_yaml(found.spec)
+    assert "  - {type: current_source, name: H, value: q_h, between: [ground, b1]}\n" in text
+    assert '  q_h: {description: "heater power", unit: A}\n' in text
+    assert '  q_loss: {value: i_R_1, description: "heat lost by body 1 to the ambient"}\n' in text
+
+
+def test_two_tank_to_electrical_keeps_the_orifice_law_with_units(tmp_path: Path) -> None:
+    source, found, twin, _ = derived(bundled("two_tank"), "electrical", tmp_path)
+    assert equations(twin) == [
+        "C1*v_T1' + a1*sqrt(g)*sqrt(2)*sqrt(v_T1 - v_T2) = q_in",
+        "C2*v_T2' - a1*sqrt(g)*sqrt(2)*sqrt(v_T1 - v_T2) + a2*sqrt(g)*sqrt(2)*sqrt(v_T2) = 0",
+    ]
+    assert same_structure(source, twin, found)
+    assert check_units(twin).verdict() == "units: consistent"
+    text = spec_yaml(found.spec)
+    assert (
+        '  a1: {description: "effective area of the orifice between the tanks", '
+        'unit: "A*s/(m*V)^(1/2)"}\n' in text
+    )
+    assert '  C1: {description: "capacitance; C1 is the analogue of A1", unit: F}\n' in text
+
+
+def test_fluid_network_to_electrical_and_back(tmp_path: Path) -> None:
+    spec = tmp_path / "tank.yaml"
+    spec.write_text(LEVEL, encoding="utf-8")
+    source, found, twin, path = derived(os.fspath(spec), "electrical", tmp_path)
+    assert equations(source) == ["A*h_T' + h_T/R = q_in"]
+    assert equations(twin) == ["C*v_T' + v_T/R = q_in"]
+    assert check_units(twin).verdict() == "units: consistent"
+    back, again, twice, _ = derived(path, "fluid", tmp_path)
+    assert equations(twice) == ["C*h_T' + h_T/R = q_in"]
+    assert same_structure(back, twice, again)
+
+
+@pytest.mark.parametrize(("first", "second"), [("electrical", "thermal"), ("fluid", "electrical")])
+def test_round_trip_gives_back_the_equations(first: str, second: str, tmp_path: Path) -> None:
+    source, _, twin, path = derived(bundled("thermal_two_capacity"), first, tmp_path)
+    if second == "thermal":
+        _, _, back, _ = derived(path, "thermal", tmp_path / "..")
+    else:
+        _, _, middle, middle_path = derived(path, second, tmp_path)
+        _, _, back, _ = derived(middle_path, "thermal", tmp_path)
+    assert equations(back) == equations(source)
+
+
+def test_element_variables_circuit_to_mechanics_is_in_charges(tmp_path: Path) -> None:
+    _, _, thermal, path = derived(bundled("rc_lowpass"), "thermal", tmp_path)
+    _, _, circuit, circuit_path = derived(path, "electrical", tmp_path)
+    assert equations(circuit) == ["R*C*v_C1' + v_C1 = v_in"]
+    source, found, twin, _ = derived(circuit_path, "translational", tmp_path)
+    assert found.compared is not None and equations(found.compared) == ["R*q1' + q1/C = v_in"]
+    assert equations(twin) == ["b*q' + k*q = v_in"]
+    assert same_structure(source, twin, found)
+    assert check_units(twin).verdict() == "units: consistent"
+
+
+LEVEL = """\
+name: level
+description: "A tank filled by a pump, drained through a laminar pipe (Ogata Example 4-1)"
+domain: fluid
+parameters:
+  A: {description: tank cross-section, unit: m^2}
+  R: {description: laminar resistance of the outlet, unit: s/m^2}
+inputs:
+  q_in: {description: inflow from the pump, unit: m^3/s}
+elements:
+  - {type: pump, name: P, value: q_in, between: [ground, a]}
+  - {type: tank, name: T, A: A, between: [a, ground]}
+  - {type: laminar_resistance, name: Ro, R: R, between: [a, ground]}
+outputs:
+  q_out: {value: q_Ro, description: outflow}
+"""
+
+
+def test_thermal_refuses_an_inertance(tmp_path: Path) -> None:
+    from modelgen.analysis.analogy.table import AnalogyError
+
+    spec = tmp_path / "pipe.yaml"
+    text = LEVEL.replace(
+        "  - {type: laminar_resistance, name: Ro, R: R, between: [a, ground]}\n",
+        "  - {type: laminar_resistance, name: Ro, R: R, between: [a, b]}\n"
+        "  - {type: inertance, name: Pi, I: I, between: [b, ground]}\n",
+    ).replace("parameters:\n", "parameters:\n  I: {description: pipe inertance, unit: s^2/m^2}\n")
+    spec.write_text(text, encoding="utf-8")
+    with pytest.raises(AnalogyError) as caught:
+        analog(build(os.fspath(spec)), "thermal")
+    assert caught.value.message == (
+        "the inertance I has no thermal analogue in Table 3: the thermal domain has no "
+        "inertance (nothing stores the momentum of a heat flow)"
+    )
+
+
+def test_cli_table_and_the_analogy_named() -> None:
+    from modelgen.cli import app
+
+    result = CliRunner().invoke(app, ["analog", "--table"], catch_exceptions=False)
+    assert result.exit_code == 0
+    lines = result.stdout.splitlines()
+    assert lines[2].split() == [
+        "Mathematical",
+        "role",
+        "translational",
+        "rotational",
+        "electrical",
+        "fluid",
+        "thermal",
+    ]
+    assert " ".join(lines[8].split()) == (
+        "Second-derivative coefficient (inertia) m [kg] J [kg*m^2] L [H] I [s^2/m^2] "
+        "none (no inertance)"
+    )
+    assert " ".join(lines[10].split()) == (
+        "Coordinate coefficient (store) k [N/m] k_θ [N*m/rad] 1/C (C [F]) 1/C (C [m^2]) "
+        "1/C (C [J/K])"
+    )
+    missing = CliRunner().invoke(app, ["analog"], catch_exceptions=False)
+    assert missing.exit_code == 2
+    assert missing.stderr == (
+        "SPEC:1:1: error: SPEC is missing: write 'modelgen analog SPEC --to DOMAIN', or "
+        "'modelgen analog --table'\n"
+    )
+
+
+def test_cli_names_the_effort_effort_analogy(tmp_path: Path) -> None:
+    from modelgen.cli import app
+
+    target = os.fspath(tmp_path / "th.yaml")
+    result = CliRunner().invoke(
+        app, ["analog", bundled("rc_lowpass"), "--to", "thermal", "-o", target]
+    )
+    assert result.exit_code == 0
+    assert result.stdout == (
+        f"wrote {target}: the thermal analogue of rc_lowpass\n"
+        "  (the thermal network has no charge variables: rc_lowpass is compared in element "
+        "variables)\n"
+        "  rc_lowpass: R C v_C1' + v_C1 = v_in\n"
+        "  rc_lowpass_thermal: R C T_C1' + T_C1 = v_in\n"
+        "same structure (Lecture 2, Table 3, effort-effort analogy: voltage -> temperature, "
+        "current -> heat flow, charge -> heat): R -> R, C -> C\n"
+    )
