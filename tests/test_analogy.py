@@ -228,9 +228,8 @@ def test_yaml_is_deterministic() -> None:
             "two_tank",
             "translational",
             (
-                "a fluid network reaches a mechanical domain through its electrical analogue in "
-                "loop charges: run 'modelgen analog SPEC --to electrical -o FILE', then "
-                "'modelgen analog FILE --to translational' (Table 3, force-voltage analogy)"
+                "a flow_source has no mechanical analogue in the force-voltage analogy of Table 3 "
+                "(only linear laminar resistances, inertances, tanks and pressure sources do)"
             ),
         ),
     ],

@@ -99,28 +99,77 @@ def test_two_tank_to_electrical_keeps_the_orifice_law_with_units(tmp_path: Path)
 def test_fluid_network_to_electrical_and_back(tmp_path: Path) -> None:
     spec = tmp_path / "tank.yaml"
     spec.write_text(LEVEL, encoding="utf-8")
-    source, found, twin, path = derived(os.fspath(spec), "electrical", tmp_path)
+    source, _, twin, path = derived(os.fspath(spec), "electrical", tmp_path)
     assert equations(source) == ["A*h_T' + h_T/R = q_in"]
     assert equations(twin) == ["C*v_T' + v_T/R = q_in"]
     assert check_units(twin).verdict() == "units: consistent"
     back, again, twice, _ = derived(path, "fluid", tmp_path)
+    # The tank's A comes back as C, the fluid capacitance's name in Table 3.
     assert equations(twice) == ["C*h_T' + h_T/R = q_in"]
     assert same_structure(back, twice, again)
 
 
-@pytest.mark.parametrize(("first", "second"), [("electrical", "thermal"), ("fluid", "electrical")])
-def test_round_trip_gives_back_the_equations(first: str, second: str, tmp_path: Path) -> None:
-    source, _, twin, path = derived(bundled("thermal_two_capacity"), first, tmp_path)
-    if second == "thermal":
-        _, _, back, _ = derived(path, "thermal", tmp_path / "..")
-    else:
-        _, _, middle, middle_path = derived(path, second, tmp_path)
-        _, _, back, _ = derived(middle_path, "thermal", tmp_path)
+@pytest.mark.parametrize("middle", ["electrical", "fluid"])
+def test_thermal_round_trip_gives_back_its_equations(middle: str, tmp_path: Path) -> None:
+    source, _, _, path = derived(bundled("thermal_two_capacity"), middle, tmp_path)
+    _, _, back, _ = derived(path, "thermal", tmp_path)
     assert equations(back) == equations(source)
+    assert equations(back) == [
+        "C1*T_Cb1' + (1/R1 + 1/R12)*T_Cb1 - T_Cb2/R12 = q_h + T_a/R1",
+        "C2*T_Cb2' + (1/R12 + 1/R2)*T_Cb2 - T_Cb1/R12 = T_a/R2",
+    ]
+
+
+def test_mechanical_round_trip_through_the_circuit(tmp_path: Path) -> None:
+    source, _, _, path = derived(bundled("mass_spring_damper"), "electrical", tmp_path)
+    _, _, back, _ = derived(path, "translational", tmp_path)
+    assert equations(back) == equations(source) == ["m*q'' + b*q' + k*q = u + d"]
+
+
+RESERVOIR = """\
+name: reservoir_tank
+description: "A tank filled from a reservoir through a long pipe (Palm §7.4)"
+domain: fluid
+parameters:
+  A: {description: tank cross-section, unit: m^2}
+  R: {description: laminar resistance of the pipe, unit: s/m^2}
+  I: {description: inertance of the pipe, unit: s^2/m^2}
+inputs:
+  h_s: {description: head of the reservoir, unit: m}
+elements:
+  - {type: pressure_source, name: S, value: h_s, between: [s, ground]}
+  - {type: laminar_resistance, name: Rp, R: R, between: [s, m]}
+  - {type: inertance, name: Ip, I: I, between: [m, a]}
+  - {type: tank, name: T, A: A, between: [a, ground]}
+outputs:
+  level: {value: h_T, description: level in the tank}
+  inflow: {value: q_Rp, description: flow in the pipe}
+"""
+
+
+def test_fluid_series_loop_to_translational_through_the_circuit(tmp_path: Path) -> None:
+    spec = tmp_path / "reservoir.yaml"
+    spec.write_text(RESERVOIR, encoding="utf-8")
+    source, found, twin, _ = derived(os.fspath(spec), "translational", tmp_path)
+    assert equations(source) == ["A*h_T' - q_Ip = 0", "I*q_Ip' + R*q_Ip + h_T = h_s"]
+    assert found.compared is not None
+    assert equations(found.compared) == ["L*q1'' + R*q1' + q1/C = h_s"]
+    assert equations(twin) == ["m*q'' + b*q' + k*q = h_s"]
+    assert same_structure(source, twin, found)
+    assert check_units(twin).verdict() == "units: consistent"
+    text = spec_yaml(found.spec)
+    assert text.startswith(
+        "# The translational analogue of reservoir_tank through its electrical analogue in loop "
+        "charges (Lecture 2, Table 3: force-voltage analogy).\n"
+        "# Written by 'modelgen analog'; A -> 1/k, R -> b, I -> m.\n"
+    )
+    assert '  k: {description: "spring stiffness; 1/k is the analogue of A", unit: "N/m"}\n' in text
+    # The level is an effort: its analogue is the spring's force, not the displacement.
+    assert '  level: {value: "k*q"}\n  inflow: {value: "q\'"}\n' in text
 
 
 def test_element_variables_circuit_to_mechanics_is_in_charges(tmp_path: Path) -> None:
-    _, _, thermal, path = derived(bundled("rc_lowpass"), "thermal", tmp_path)
+    _, _, _, path = derived(bundled("rc_lowpass"), "thermal", tmp_path)
     _, _, circuit, circuit_path = derived(path, "electrical", tmp_path)
     assert equations(circuit) == ["R*C*v_C1' + v_C1 = v_in"]
     source, found, twin, _ = derived(circuit_path, "translational", tmp_path)

@@ -379,6 +379,9 @@ def structure_lines(
     if analogy.compared is not None and analogy.analogy == "force-voltage":
         lines.append(
             f"  (Table 3 maps loop charges: {source.spec.name} is compared in charge variables)"
+            if analogy.compared.spec.name == source.spec.name
+            else f"  (Table 3 maps loop charges: {source.spec.name} is compared as its "
+            f"electrical analogue {analogy.compared.spec.name}, in charge variables)"
         )
     elif analogy.compared is not None:
         lines.append(

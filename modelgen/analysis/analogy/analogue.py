@@ -36,7 +36,7 @@ from modelgen.analysis.model import Model
 from modelgen.errors import Location
 from modelgen.expr import symbols
 from modelgen.expr.printer import to_text
-from modelgen.spec.writer import SpecDocument
+from modelgen.spec.writer import SpecDocument, spec_yaml
 
 
 @dataclass(frozen=True)
@@ -84,14 +84,9 @@ def analog(model: Model, target: str) -> Analogy:
     if source == "electrical" and target in MECHANICAL:
         check_circuit(model)
         model = _in_charge_variables(model)
-    spec = model.spec
     if source in ("fluid", "thermal") and target in MECHANICAL:
-        raise AnalogyError(
-            f"a {source} network reaches a mechanical domain through its electrical analogue in "
-            f"loop charges: run 'modelgen analog SPEC --to electrical -o FILE', then "
-            f"'modelgen analog FILE --to {target}' (Table 3, force-voltage analogy)",
-            Location(spec.file),
-        )
+        return _through_circuit(model, source, target)
+    spec = model.spec
     roles = parameter_roles(model)
     if target == "thermal":
         _check_thermal(model, source, roles)
@@ -159,8 +154,8 @@ def analog(model: Model, target: str) -> Analogy:
                     symbols.signal(base, order + len(meaning) - len(base))
                 ]
     document = analogue_document(model, source, target, names, mapping, roles)
-    compared = model if model is not given else None
-    return Analogy(source, target, names, mapping, document, compared=compared)
+    charged = model if model is not given else None
+    return Analogy(source, target, names, mapping, document, compared=charged)
 
 
 def _check_thermal(model: Model, source: str, roles: dict[str, str]) -> None:
@@ -196,6 +191,55 @@ def _in_element_variables(model: Model) -> Model:
     if spec.variables in ("element", "node") or type(spec.elements[0]).domain != "electrical":
         return model
     return analyse(derive(replace(spec, variables="element", coordinates=())))
+
+
+def _through_circuit(model: Model, source: str, target: str) -> Analogy:
+    """A fluid or thermal network's mechanical analogue: its electrical analogue (the same
+    graph) in loop charges, then that circuit's by the force-voltage analogy. The comparison is
+    with the circuit in loop charges (the fluid and thermal networks have no charge variables)."""
+    from modelgen.analysis.model import analyse
+    from modelgen.laws import derive
+    from modelgen.spec.load import load_spec_tree
+    from modelgen.spec.yamltree import load_tree
+
+    check_circuit(model, source)
+    first = analog(model, "electrical")
+    written = spec_yaml(replace(first.spec, variables=None))
+    where = f"<the electrical analogue of {model.spec.name}>"
+    circuit = analyse(derive(load_spec_tree(load_tree(written, where), where)))
+    second = analog(circuit, target)
+    names = {old: second.names.get(new, new) for old, new in first.names.items()}
+    mapping = dict(second.symbols)
+    by_name = {p.name: p.symbol for p in model.spec.parameters}
+    for old in first.names:
+        mapping[by_name[old]] = first.symbols[by_name[old]].xreplace(second.symbols)
+    pairs = ", ".join(f"{old} -> {to_text(mapping[by_name[old]])}" for old in first.names)
+    comments = (
+        f"The {target} analogue of {model.spec.name} through its electrical analogue in loop "
+        "charges (Lecture 2, Table 3: force-voltage analogy).",
+        f"Written by 'modelgen analog'; {pairs}.",
+    )
+    back = {new: old for old, new in first.names.items()}
+    parameters = []
+    for name, values in second.spec.parameters:
+        text: object = dict(values).get("description")
+        for new, old in back.items():
+            if isinstance(text, str) and text.endswith(f" is the analogue of {new}"):
+                text = text[: -len(new)] + old
+        parameters.append((name, tuple((k, text if k == "description" else v) for k, v in values)))
+    document = replace(
+        second.spec,
+        comments=comments,
+        name=f"{model.spec.name}_{target}",
+        description=f"{target.capitalize()} analogue of {model.spec.name}",
+        assumptions=(
+            f"the {target} analogue of {model.spec.name} under Lecture 2, Table 3, through its "
+            "electrical analogue in loop charges",
+            *second.spec.assumptions[1:],
+        ),
+        parameters=tuple(parameters),
+    )
+    return Analogy(source, target, names, mapping, document, compared=circuit)
 
 
 def _in_charge_variables(model: Model) -> Model:

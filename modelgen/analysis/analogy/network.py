@@ -27,7 +27,7 @@ from modelgen.analysis.analogy.table import (
     role_names,
 )
 from modelgen.analysis.model import Model
-from modelgen.elements.electrical import CircuitElement
+from modelgen.elements.electrical import Capacitor, CircuitElement
 from modelgen.elements.fluid import Orifice
 from modelgen.expr import symbols
 from modelgen.expr.printer import to_text
@@ -97,14 +97,14 @@ def renamed(
     if source == "electrical":
         _, _, target_effort, _ = _prefixes(source, target)
         for element in model.spec.elements:
-            if type(element).letter == "C":  # type: ignore[attr-defined]
-                name = element.name  # type: ignore[attr-defined]
-                charges[symbols.signal(f"q_{name}")] = element.C.xreplace(  # type: ignore[attr-defined]
-                    mapping
-                ) * symbols.signal(f"{target_effort}_{name}")
+            if isinstance(element, Capacitor) and element.C is not None:
+                capacitance = element.C.xreplace(mapping)
+                effort_of = symbols.signal(f"{target_effort}_{element.name}")
+                charges[symbols.signal(f"q_{element.name}")] = capacitance * effort_of
     replacement: dict[sympy.Basic, sympy.Expr] = dict(charges)
     for symbol in expr.free_symbols:
-        name, order = symbols.split_derivative(symbol)  # type: ignore[arg-type]
+        assert isinstance(symbol, sympy.Symbol)
+        name, order = symbols.split_derivative(symbol)
         if symbol not in charges and name in names:
             replacement[symbol] = symbols.signal(names[name], order)
     return expr.xreplace(replacement).xreplace(mapping)

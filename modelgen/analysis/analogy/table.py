@@ -16,6 +16,7 @@ from modelgen.elements.base import Element
 from modelgen.errors import Location, ModelgenError
 from modelgen.expr import symbols
 from modelgen.expr.printer import SyntaxPrinter, to_text
+from modelgen.spec.yamltree import article
 
 DOMAINS = ("translational", "rotational", "electrical", "fluid", "thermal")
 MECHANICAL = ("translational", "rotational")
@@ -118,7 +119,6 @@ _ROLE_FIELD = {
     ("thermal_capacitance", "C"): "stiffness",
     ("thermal_resistance", "R"): "damping",
 }
-_CIRCUIT_KINDS = ("resistor", "inductor", "capacitor", "voltage_source")
 
 
 def role_names(role: str, domain: str) -> tuple[tuple[str, ...], str, str]:
@@ -139,17 +139,25 @@ class AnalogyError(ModelgenError):
     pass
 
 
-def check_circuit(model: Model) -> None:
-    """Only the series-loop elements of Table 3 have mechanical twins."""
+def check_circuit(model: Model, domain: str = "electrical") -> None:
+    """Only the series-loop elements of Table 3 have mechanical twins: linear R, L, C and
+    effort sources (in a fluid or thermal network: its resistances, stores and effort sources)."""
+    allowed = {kind[0] for letter, kind in NETWORK_TYPES[domain].items() if kind and letter != "I"}
     for element in model.spec.elements:
         kind = element_kind(element)
-        if kind not in _CIRCUIT_KINDS or getattr(element, "law", None) is not None:
+        if kind not in allowed or getattr(element, "law", None) is not None:
             raise AnalogyError(
-                f"a {element.type_name} has no mechanical analogue in the "
-                "force-voltage analogy of Table 3 (only linear R, L, C and "
-                "voltage sources do)",
+                f"{article(element.type_name)} {element.type_name} has no mechanical analogue in "
+                f"the force-voltage analogy of Table 3 (only {_SERIES_WORDS[domain]} do)",
                 element.loc,
             )
+
+
+_SERIES_WORDS = {
+    "electrical": "linear R, L, C and voltage sources",
+    "fluid": "linear laminar resistances, inertances, tanks and pressure sources",
+    "thermal": "linear thermal resistances, thermal capacitances and temperature sources",
+}
 
 
 def parameter_roles(model: Model) -> dict[str, str]:
