@@ -400,7 +400,7 @@ def structure_lines(
         for old, new in (
             (p.name, analogy.symbols[p.symbol])
             for p in source.spec.parameters
-            if p.symbol in analogy.symbols
+            if p.symbol in analogy.symbols and p.name in analogy.names
         )
     )
     lines.append(

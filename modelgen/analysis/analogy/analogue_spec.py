@@ -21,6 +21,7 @@ from modelgen.analysis.analogy.table import (
     equations_text,
     expr_text,
     in_coordinates,
+    made_of,
     role_names,
 )
 from modelgen.analysis.model import Model
@@ -66,6 +67,7 @@ def analogue_document(
         if chosen:
             what = role_names(kind, target)[2]
             assumptions.append(f"linear, constant {what}: " + ", ".join(chosen))
+    assumptions += definition_notes(model, roles, names)
     _check_dimensionless(model, source, target)
     coordinates: tuple[Entry, ...]
     elements: tuple[Fields, ...] | None = None
@@ -106,6 +108,20 @@ def analogue_document(
     )
 
 
+def definition_notes(model: Model, roles: dict[str, str], names: dict[str, str]) -> list[str]:
+    """Why a defined parameter's factors are left out (R = 1/(h_c*A_w) becomes one R)."""
+    notes = []
+    for name, powers in made_of(model, roles).items():
+        definition = next(p.definition for p in model.spec.parameters if p.name == name)
+        assert definition is not None
+        factors = ", ".join(sorted(str(b) for b in powers))
+        notes.append(
+            f"{name} = {to_text(definition)} in {model.spec.name} is one parameter "
+            f"{names[name]} here ({factors}: of the source's domain)"
+        )
+    return notes
+
+
 def _check_dimensionless(model: Model, source: str, target: str) -> None:
     """An angle is dimensionless (rad), its analogues are not (m, C): a function of it, such as
     the pendulum's m g l sin(theta), has no meaningful analogue, so it is refused with why."""
@@ -141,12 +157,16 @@ def parameters(
     """The analogue's parameters; ``units`` gives a role-less coefficient its unit in the target
     (an orifice's), otherwise it has none: a law's coefficient changes its dimension."""
     entries: list[Entry] = []
+    factors = made_of(model, roles)
+    inside = {str(base) for powers in factors.values() for base in powers}
     for parameter in model.spec.parameters:
         role = roles.get(parameter.name)
+        if role is None and parameter.name in inside:
+            continue  # a factor of a role's definition (h_c of R = 1/(h_c*A_w)): left out
         varying = True if parameter.time_varying else None
         value = (
             expr_text(parameter.definition, mapping)
-            if parameter.definition is not None
+            if parameter.definition is not None and parameter.name not in factors
             else _number(parameter.value)
         )
         if role is None:

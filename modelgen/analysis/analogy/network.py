@@ -13,7 +13,13 @@ from typing import cast
 
 import sympy
 
-from modelgen.analysis.analogy.analogue_spec import outputs, parameters, signals, words
+from modelgen.analysis.analogy.analogue_spec import (
+    definition_notes,
+    outputs,
+    parameters,
+    signals,
+    words,
+)
 from modelgen.analysis.analogy.table import (
     COORDINATE,
     EFFORT,
@@ -157,6 +163,7 @@ def network_document(
             assumptions.append(
                 f"linear, constant {role_names(kind, target)[2]}: " + ", ".join(chosen)
             )
+    assumptions += definition_notes(model, roles, names)
     elements: tuple[Fields, ...] | None = None
     equations: tuple[str, ...] | None = None
     coordinates: tuple[Entry, ...] = ()

@@ -168,8 +168,10 @@ def parameter_roles(model: Model) -> dict[str, str]:
     def claim(expr: sympy.Expr | None, role: str, where: Location) -> None:
         if expr is None:
             return
-        for atom in expr.free_symbols | expr.atoms(sympy.Function):
-            name = by_symbol.get(atom)
+        # A parameter defined by others (R: 1/(h_c*A_w)) holds the role itself.
+        whole = [by_symbol[expr]] if expr in by_symbol and not expr.is_Symbol else []
+        for atom in whole or expr.free_symbols | expr.atoms(sympy.Function):
+            name = atom if isinstance(atom, str) else by_symbol.get(atom)
             if name is None:
                 continue
             if roles.setdefault(name, role) != role:
@@ -186,6 +188,35 @@ def parameter_roles(model: Model) -> dict[str, str]:
             if getattr(type(element), "kind", "") == kind:
                 claim(getattr(element, field, None), role, element.loc)
     return roles
+
+
+def made_of(model: Model, roles: dict[str, str]) -> dict[str, dict[sympy.Symbol, sympy.Expr]]:
+    """The parameters holding a role that are defined as a product of powers of others
+    (R = 1/(h_c*A_w)): each with its factors and their powers. The analogue keeps the one
+    parameter and leaves its factors out: their meaning (a convection coefficient, an area)
+    belongs to the source's domain."""
+    declared = {p.symbol: p for p in model.spec.parameters if p.definition is None}
+    found: dict[str, dict[sympy.Symbol, sympy.Expr]] = {}
+    for parameter in model.spec.parameters:
+        definition = parameter.definition
+        if parameter.name not in roles or definition is None or parameter.time_varying:
+            continue
+        powers: dict[sympy.Symbol, sympy.Expr] = {}
+        for factor in sympy.Mul.make_args(definition):
+            if factor.is_Number:
+                continue
+            base, power = factor.as_base_exp()
+            if base not in declared or not power.is_Rational:
+                raise AnalogyError(
+                    f"parameter '{parameter.name}' plays the role of {roles[parameter.name]} and "
+                    f"is defined as {to_text(definition)}, which is not a product of powers of "
+                    "parameters; give it a number, or no value, for its analogue",
+                    parameter.loc,
+                )
+            assert isinstance(base, sympy.Symbol)
+            powers[base] = powers.get(base, sympy.S.Zero) + power
+        found[parameter.name] = powers
+    return found
 
 
 def rename(
