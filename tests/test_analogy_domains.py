@@ -263,3 +263,66 @@ def test_cli_names_the_effort_effort_analogy(tmp_path: Path) -> None:
         "same structure (Lecture 2, Table 3, effort-effort analogy: voltage -> temperature, "
         "current -> heat flow, charge -> heat): R -> R, C -> C\n"
     )
+
+
+ROOM = """\
+name: room
+description: "A room with a heater and convective wall losses (Palm §7.3)"
+domain: thermal
+variables: node
+parameters:
+  C: {description: heat capacity of the air, unit: J/K}
+  h_c: {description: convection coefficient, unit: W/(m^2*K)}
+  A_w: {description: wall area, unit: m^2}
+  R: {description: wall resistance, unit: K/W, value: "1/(h_c*A_w)"}
+inputs:
+  q_h: {description: heater power, unit: W}
+disturbances:
+  T_o: {description: outside temperature, unit: K}
+elements:
+  - {type: heat_source, name: H, value: q_h, between: [ground, room]}
+  - {type: thermal_capacitance, name: Ca, C: C, between: [room, ground]}
+  - {type: thermal_resistance, name: Rw, R: R, between: [room, out]}
+  - {type: temperature_source, name: O, value: T_o, between: [out, ground]}
+outputs:
+  T: {value: T_room, description: room temperature}
+"""
+
+
+def test_a_defined_resistance_stays_one_parameter(tmp_path: Path) -> None:
+    spec = tmp_path / "room.yaml"
+    spec.write_text(ROOM, encoding="utf-8")
+    source, found, twin, _ = derived(os.fspath(spec), "electrical", tmp_path)
+    assert equations(source) == ["C*T_room' + h_c*A_w*T_room = q_h + h_c*A_w*T_o"]
+    assert equations(twin) == ["C*v_room' + v_room/R = q_h + T_o/R"]
+    assert same_structure(source, twin, found)
+    assert check_units(twin).verdict() == "units: consistent"
+    text = spec_yaml(found.spec)
+    # Only in the note: the convection coefficient and the wall area are thermal.
+    assert "  h_c:" not in text and "  A_w:" not in text and text.count("h_c") == 2
+    assert "  - \"R = 1/(A_w*h_c) in room is one parameter R here (A_w, h_c: of the source's " in (
+        text
+    )
+    assert "  - {type: resistor, name: Rw, R: R, between: [room, out]}\n" in text
+    assert "variables: node\n" in text
+
+
+def test_a_defined_resistance_of_a_parameter_with_a_role_is_refused(tmp_path: Path) -> None:
+    from modelgen.analysis.analogy.table import AnalogyError
+
+    spec = tmp_path / "room.yaml"
+    spec.write_text(
+        ROOM.replace(
+            "  - {type: temperature_source,",
+            '  - {type: thermal_resistance, name: Rx, R: "2/h_c", between: [room, ground]}\n'
+            "  - {type: temperature_source,",
+        ),
+        encoding="utf-8",
+    )
+    with pytest.raises(AnalogyError) as caught:
+        analog(build(os.fspath(spec)), "electrical")
+    assert caught.value.message == (
+        "parameter 'R' is defined by h_c, which plays a role of its own; Table 3 maps one "
+        "parameter per role: give it a number, or no value"
+    )
+    assert str(caught.value.location).endswith("room.yaml:9:3")
