@@ -18,6 +18,7 @@ from dataclasses import dataclass, replace
 import sympy
 
 from modelgen.analysis.analogy.analogue_spec import analogue_document
+from modelgen.analysis.analogy.definitions import absorb, made_of
 from modelgen.analysis.analogy.network import network_document, signal_mapping
 from modelgen.analysis.analogy.table import (
     COORDINATE,
@@ -28,7 +29,6 @@ from modelgen.analysis.analogy.table import (
     AnalogyError,
     check_circuit,
     in_coordinates,
-    made_of,
     parameter_roles,
     rename,
     role_names,
@@ -120,7 +120,7 @@ def analog(model: Model, target: str) -> Analogy:
         # k <-> 1/C: the stiffness is inverted whenever one side is a network.
         inverted = role == "stiffness" and (source in MECHANICAL) != (target in MECHANICAL)
         mapping[parameter.symbol] = 1 / symbol if inverted else symbol
-    _absorb(model, factors, roles, mapping)
+    absorb(model, factors, roles, mapping)
     if network:
         compared = _in_element_variables(model)
         mapping.update(signal_mapping(compared, source, target))
@@ -162,41 +162,6 @@ def analog(model: Model, target: str) -> Analogy:
     document = analogue_document(model, source, target, names, mapping, roles)
     charged = model if model is not given else None
     return Analogy(source, target, names, mapping, document, compared=charged)
-
-
-def _absorb(
-    model: Model,
-    factors: dict[str, dict[sympy.Symbol, sympy.Expr]],
-    roles: dict[str, str],
-    mapping: dict[sympy.Basic, sympy.Expr],
-) -> None:
-    """R = 1/(h_c*A_w) -> R_new: the first factor carries the whole product, so the source's
-    equations read in R_new; refused when a factor is used anywhere else."""
-    by_name = {p.name: p for p in model.spec.parameters}
-    for name, powers in factors.items():
-        used = sorted(str(b) for b in powers if str(b) in roles)
-        if used:
-            raise AnalogyError(
-                f"parameter '{name}' is defined by {', '.join(used)}, which "
-                + ("play roles of their own" if len(used) > 1 else "plays a role of its own")
-                + "; Table 3 maps one parameter per role: give it a number, or no value",
-                by_name[name].loc,
-            )
-        definition = by_name[name].symbol
-        first = sorted(powers, key=str)[0]
-        rest = definition / first ** powers[first]
-        mapping[first] = (mapping[definition] / rest) ** (1 / powers[first])
-    inside = {b for powers in factors.values() for b in powers}
-    for residual in model.derivation.residuals:
-        stray = sorted(str(s) for s in residual.xreplace(mapping).free_symbols & inside)
-        if stray:
-            name = next(n for n, powers in factors.items() if set(powers) & inside)
-            raise AnalogyError(
-                f"parameter '{name}' is defined by {', '.join(stray)}, which the model also "
-                "uses elsewhere; Table 3 maps one parameter per role: give it a number, or no "
-                "value",
-                by_name[name].loc,
-            )
 
 
 def _check_thermal(model: Model, source: str, roles: dict[str, str]) -> None:

@@ -190,35 +190,6 @@ def parameter_roles(model: Model) -> dict[str, str]:
     return roles
 
 
-def made_of(model: Model, roles: dict[str, str]) -> dict[str, dict[sympy.Symbol, sympy.Expr]]:
-    """The parameters holding a role that are defined as a product of powers of others
-    (R = 1/(h_c*A_w)): each with its factors and their powers. The analogue keeps the one
-    parameter and leaves its factors out: their meaning (a convection coefficient, an area)
-    belongs to the source's domain."""
-    declared = {p.symbol: p for p in model.spec.parameters if p.definition is None}
-    found: dict[str, dict[sympy.Symbol, sympy.Expr]] = {}
-    for parameter in model.spec.parameters:
-        definition = parameter.definition
-        if parameter.name not in roles or definition is None or parameter.time_varying:
-            continue
-        powers: dict[sympy.Symbol, sympy.Expr] = {}
-        for factor in sympy.Mul.make_args(definition):
-            if factor.is_Number:
-                continue
-            base, power = factor.as_base_exp()
-            if base not in declared or not power.is_Rational:
-                raise AnalogyError(
-                    f"parameter '{parameter.name}' plays the role of {roles[parameter.name]} and "
-                    f"is defined as {to_text(definition)}, which is not a product of powers of "
-                    "parameters; give it a number, or no value, for its analogue",
-                    parameter.loc,
-                )
-            assert isinstance(base, sympy.Symbol)
-            powers[base] = powers.get(base, sympy.S.Zero) + power
-        found[parameter.name] = powers
-    return found
-
-
 def rename(
     name: str, source_letters: tuple[str, ...], target_letters: tuple[str, ...], taken: set[str]
 ) -> str:
