@@ -326,3 +326,37 @@ def test_a_defined_resistance_of_a_parameter_with_a_role_is_refused(tmp_path: Pa
         "parameter per role: give it a number, or no value"
     )
     assert str(caught.value.location).endswith("room.yaml:9:3")
+
+
+@pytest.mark.parametrize(
+    ("name", "message"),
+    [
+        (
+            "inverting_amplifier",
+            "an opamp has no fluid analogue in Table 3 (only linear resistances, capacitances, "
+            "inductances and independent sources have one)",
+        ),
+        (
+            "transformer_coupled",
+            "a mutual_inductance has no fluid analogue in Table 3 (only linear resistances, "
+            "capacitances, inductances and independent sources have one)",
+        ),
+    ],
+)
+def test_active_and_coupling_elements_have_no_fluid_twin(name: str, message: str) -> None:
+    from modelgen.analysis.analogy.table import AnalogyError
+
+    with pytest.raises(AnalogyError) as caught:
+        analog(build(bundled(name)), "fluid")
+    assert caught.value.message == message
+
+
+def test_two_tank_to_thermal_keeps_the_orifice_law(tmp_path: Path) -> None:
+    source, found, twin, _ = derived(bundled("two_tank"), "thermal", tmp_path)
+    assert equations(twin) == [
+        "C1*T_T1' + a1*sqrt(g)*sqrt(2)*sqrt(T_T1 - T_T2) = q_in",
+        "C2*T_T2' - a1*sqrt(g)*sqrt(2)*sqrt(T_T1 - T_T2) + a2*sqrt(g)*sqrt(2)*sqrt(T_T2) = 0",
+    ]
+    assert same_structure(source, twin, found)
+    assert check_units(twin).verdict() == "units: consistent"
+    assert '  q_in: {description: "inflow to tank 1", unit: W}\n' in spec_yaml(found.spec)

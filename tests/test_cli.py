@@ -78,8 +78,8 @@ HELP = {
         "Transfer functions G(s) of an LTI model: lowest terms, poles, zeros, DC gain, ωn, ζ.",
     ),
     "analog": (
-        "{SPEC}",
-        "Write the analogous spec in another domain (Table 3: m↔J↔L, b↔b_θ↔R, k↔k_θ↔1/C).",
+        "[SPEC]",
+        "Write the analogous spec in another domain (Table 3: m↔J↔L↔I, b↔b_θ↔R, k↔k_θ↔1/C).",
     ),
     "simulate": (
         "{SPEC}",

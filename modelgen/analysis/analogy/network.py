@@ -28,6 +28,7 @@ from modelgen.analysis.analogy.table import (
     NO_THERMAL_INERTANCE,
     PREFIXES,
     AnalogyError,
+    element_kind,
     equations_text,
     expr_text,
     role_names,
@@ -39,24 +40,18 @@ from modelgen.expr import symbols
 from modelgen.expr.printer import to_text
 from modelgen.spec.model import Domain
 from modelgen.spec.writer import Entry, Fields, SpecDocument, fields
+from modelgen.spec.yamltree import article
 
 
 def network_elements(
-    model: Model, target: str, mapping: dict[sympy.Basic, sympy.Expr]
+    model: Model, source: str, target: str, mapping: dict[sympy.Basic, sympy.Expr]
 ) -> tuple[Fields, ...]:
     """The source's elements under their names in the target domain, in the source's order."""
     out: list[Fields] = []
+    check_twins(model, source, target, laws=False)
     for element in model.spec.elements:
-        assert isinstance(element, CircuitElement)  # analogue.source_domain checked the domain
+        assert isinstance(element, CircuitElement)  # check_twins: a twin of each element
         letter = type(element).letter
-        linear = letter not in ("R", "C") or getattr(element, "law", None) is None
-        if isinstance(element, Orifice) or not linear or letter not in NETWORK_TYPES[target]:
-            raise AnalogyError(
-                f"the {element.type_name} {element.name} has no {target} element in Table 3 (only "
-                "linear resistances, capacitances, inductances and sources do); its analogue is "
-                "written as equations",
-                element.loc,
-            )
         kind = NETWORK_TYPES[target][letter]
         if kind is None:
             raise AnalogyError(
@@ -70,6 +65,29 @@ def network_elements(
         values["between"] = list(element.between)
         out.append(tuple(values.items()))
     return tuple(out)
+
+
+def check_twins(model: Model, source: str, target: str, laws: bool) -> None:
+    """Each element has a twin in the target: a linear R, L, C or independent source (with
+    ``laws``, an orifice or a nonlinear law too, whose law goes into the analogue's ODEs)."""
+    for element in model.spec.elements:
+        letter = str(getattr(type(element), "letter", ""))
+        twin = NETWORK_TYPES[source].get(letter)
+        lawful = isinstance(element, Orifice) or getattr(element, "law", None) is not None
+        if lawful and laws:
+            continue
+        if (
+            not isinstance(element, CircuitElement)
+            or twin is None
+            or element_kind(element) != twin[0]
+            or lawful
+        ):
+            raise AnalogyError(
+                f"{article(element.type_name)} {element.type_name} has no {target} analogue in "
+                "Table 3 (only linear resistances, capacitances, inductances and independent "
+                "sources have one)",
+                element.loc,
+            )
 
 
 def needs_equations(model: Model) -> bool:
@@ -170,6 +188,7 @@ def network_document(
     variables: str | None = None
     units: dict[str, str] = {}
     if needs_equations(model):
+        check_twins(model, source, target, laws=True)
         coordinates, equations = _as_equations(model, source, target, mapping)
         units = orifice_units(model, target)
         assumptions.append(
@@ -179,7 +198,7 @@ def network_document(
         )
         written = outputs(model, mapping)
     else:
-        elements = network_elements(model, target, mapping)
+        elements = network_elements(model, source, target, mapping)
         variables = spec.variables or None
         written = tuple(
             (
