@@ -360,3 +360,38 @@ def test_two_tank_to_thermal_keeps_the_orifice_law(tmp_path: Path) -> None:
     assert same_structure(source, twin, found)
     assert check_units(twin).verdict() == "units: consistent"
     assert '  q_in: {description: "inflow to tank 1", unit: W}\n' in spec_yaml(found.spec)
+
+
+PRESSURE_TANK = """\
+name: pressure_tank
+description: "A tank whose capacitance is written as a product of parameters"
+domain: fluid
+parameters:
+  A: {description: cross-section, unit: m^2}
+  rho: {description: density, unit: kg/m^3}
+  g: {description: gravity, unit: m/s^2}
+  R: {description: outlet resistance, unit: s/m^2}
+inputs:
+  q_in: {description: inflow, unit: m^3/s}
+elements:
+  - {type: flow_source, name: Q, value: q_in, between: [ground, a]}
+  - {type: tank, name: T, C: "A/(rho*g)", between: [a, ground]}
+  - {type: laminar_resistance, name: Ro, R: R, between: [a, ground]}
+outputs:
+  h: {value: h_T, description: level}
+"""
+
+
+def test_a_product_of_parameters_in_a_role_is_refused(tmp_path: Path) -> None:
+    from modelgen.analysis.analogy.table import AnalogyError
+
+    spec = tmp_path / "tank.yaml"
+    spec.write_text(PRESSURE_TANK, encoding="utf-8")
+    with pytest.raises(AnalogyError) as caught:
+        analog(build(os.fspath(spec)), "electrical")
+    assert caught.value.message == (
+        "the coefficient A/(g*rho) is a product of parameters (A, g, rho); Table 3 maps one "
+        "parameter per role, and each would get the role's unit: declare one parameter whose "
+        "value is A/(g*rho)"
+    )
+    assert str(caught.value.location).endswith("tank.yaml:13:5")

@@ -232,6 +232,7 @@ def _through_circuit(model: Model, source: str, target: str) -> Analogy:
         for new, old in back.items():
             if isinstance(text, str) and text.endswith(f" is the analogue of {new}"):
                 text = text[: -len(new)] + old
+                break
         parameters.append((name, tuple((k, text if k == "description" else v) for k, v in values)))
     document = replace(
         second.spec,

@@ -170,6 +170,21 @@ def parameter_roles(model: Model) -> dict[str, str]:
             return
         # A parameter defined by others (R: 1/(h_c*A_w)) holds the role itself.
         whole = [by_symbol[expr]] if expr in by_symbol and not expr.is_Symbol else []
+        for term in [] if whole else sympy.Add.make_args(expr):
+            inside = sorted(
+                {
+                    by_symbol[a]
+                    for a in term.free_symbols | term.atoms(sympy.Function)
+                    if a in by_symbol
+                }
+            )
+            if len(inside) > 1:
+                raise AnalogyError(
+                    f"the coefficient {to_text(expr)} is a product of parameters "
+                    f"({', '.join(inside)}); Table 3 maps one parameter per role, and each would "
+                    f"get the role's unit: declare one parameter whose value is {to_text(expr)}",
+                    where,
+                )
         for atom in whole or expr.free_symbols | expr.atoms(sympy.Function):
             name = atom if isinstance(atom, str) else by_symbol.get(atom)
             if name is None:
