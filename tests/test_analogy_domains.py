@@ -395,3 +395,22 @@ def test_a_product_of_parameters_in_a_role_is_refused(tmp_path: Path) -> None:
         "value is A/(g*rho)"
     )
     assert str(caught.value.location).endswith("tank.yaml:13:5")
+
+
+@pytest.mark.parametrize(
+    ("target", "expected"),
+    [
+        ("electrical", "L*q_e1'' + q_e1/(C1*C2*(1/C1 + 1/C2)) = u"),
+        ("fluid", "I*V1'' + V1/(C1*C2*(1/C1 + 1/C2)) = u"),
+    ],
+)
+def test_a_massless_junction_is_no_coordinate_of_the_analogue(
+    target: str, expected: str, tmp_path: Path
+) -> None:
+    source, found, twin, _ = derived(bundled("springs_in_series"), target, tmp_path)
+    assert equations(twin) == [expected]
+    assert [name for name, _ in found.spec.coordinates] == [
+        "q_e1" if target == "electrical" else "V1"
+    ]
+    assert same_structure(source, twin, found)
+    assert check_units(twin).verdict() == "units: consistent"

@@ -86,6 +86,8 @@ def analogue_document(
                 for u in model.derivation.unknowns
             ]
             equations = tuple(equations_text(model, mapping, unknowns))
+            # A massless coordinate the derivation eliminated (springs in series) is not one.
+            coordinates = tuple(entry for entry in coordinates if entry[0] in unknowns)
         elif target in MECHANICAL:
             elements = tuple(_element(e, target, names, mapping) for e in spec.elements)
     return SpecDocument(
