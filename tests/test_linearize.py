@@ -11,14 +11,10 @@ import pytest
 import sympy
 from typer.testing import CliRunner
 
-from modelgen.analysis.linearize import (
-    LinearizeError,
-    equilibria,
-    linear_odes,
-    linearize,
-    stability,
-)
+from modelgen.analysis.equilibria import equilibria
+from modelgen.analysis.linearize import LinearizeError, linear_odes, linearize
 from modelgen.analysis.model import analyse
+from modelgen.analysis.stability import stability
 from modelgen.analysis.substitute import apply_settings, settings_map
 from modelgen.analysis.terms import join_terms
 from modelgen.api import build
@@ -101,7 +97,7 @@ def test_pendulum_equilibria() -> None:
     ]
     assert found[0].stability == "asymptotically stable"
     assert found[1].stability == (
-        "unstable (a coefficient of the characteristic polynomial is negative)"
+        "unstable (an eigenvalue has a positive real part: unstable also for the nonlinear model)"
     )
     assert found[1].linearization.matrices["A"] == sympy.Matrix([[0, 1], [m * g * l / J, -b / J]])
 
@@ -122,8 +118,14 @@ def test_hanging_mass_equilibrium_is_the_static_sag() -> None:
 
 def test_stability_of_small_systems() -> None:
     a, c = sympy.symbols("a c", positive=True)
+    # an undamped oscillator: ±j sqrt(a) on the axis, which the linearization does not decide
     assert stability(sympy.ImmutableMatrix([[0, 1], [-a, 0]])) == (
-        "not asymptotically stable (a coefficient of the characteristic polynomial is 0)"
+        "marginal (eigenvalues on the imaginary axis, none to the right): the linearization "
+        "does not decide the stability of the nonlinear model"
+    )
+    assert stability(sympy.ImmutableMatrix([[0, 1], [0, -a]])) == (
+        "marginal (an eigenvalue 0, none to the right): the linearization does not decide the "
+        "stability of the nonlinear model"
     )
     assert stability(sympy.ImmutableMatrix([[-a]])) == "asymptotically stable"
     assert stability(sympy.ImmutableMatrix([[a]])).startswith("unstable")
@@ -304,15 +306,15 @@ def test_equilibria_without_a_closed_form_are_searched(tmp_path: Path) -> None:
         "asymptotically",
     ]
     assert result.stdout.splitlines()[-1] == (
-        "note: no closed form for the equilibria (sympy cannot solve them): listed are the "
-        "obvious ones and the roots found by Newton's method from 41 starting points in "
-        "[-10, 10] for θ, with g = 9.81; the list may be incomplete"
+        "note: undecided: no closed form for 2 θ + g sin(θ) = 0; listed are the equilibria "
+        "solved in closed form, the obvious ones and the roots found by Newton's method from 41 "
+        "starting points in [-10, 10] for θ, with g = 9.81; the list may be incomplete"
     )
     assert "angles repeat every 2π" not in result.stdout  # k_θ θ is not periodic
 
 
 def test_equilibria_without_numbers_report_the_origin(tmp_path: Path, monkeypatch) -> None:
-    from modelgen.analysis import linearize as lin
+    from modelgen.analysis import equilibria as lin
 
     monkeypatch.setattr(lin, "SOLVE_SECONDS", 0.5)
     path = tmp_path / "torsional.yaml"
@@ -320,13 +322,14 @@ def test_equilibria_without_numbers_report_the_origin(tmp_path: Path, monkeypatc
     search = lin.equilibria_search(build(os.fspath(path)))
     assert [[str(v) for _, v in e.states] for e in search.found] == [["0", "0"]]
     assert search.found[0].stability == "asymptotically stable"
+    # J is not in the equations at rest (J θ'' = 0 there): only k_θ, l, m need numbers.
     assert search.note in (
-        "no closed form for the equilibria (sympy found none in its time), and no numeric "
-        "search (J, k_θ, l, m have no number): listed are the obvious ones only; the list "
-        "may be incomplete",
-        "no closed form for the equilibria (sympy cannot solve them), and no numeric "
-        "search (J, k_θ, l, m have no number): listed are the obvious ones only; the list "
-        "may be incomplete",
+        "undecided: no closed form for k_θ θ + m g l sin(θ) = 0; listed are the equilibria "
+        "solved in closed form and the obvious ones (no numeric search: k_θ, l, m have no "
+        "number); the list may be incomplete",
+        "undecided: solving for the equilibria took longer than 0.5 s; listed are the "
+        "equilibria solved in closed form and the obvious ones (no numeric search: k_θ, l, m "
+        "have no number); the list may be incomplete",
     )
 
 

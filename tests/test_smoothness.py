@@ -6,7 +6,8 @@ from __future__ import annotations
 import pytest
 import sympy
 
-from modelgen.analysis.linearize import LinearizeError, equilibria, linearize
+from modelgen.analysis.equilibria import equilibria
+from modelgen.analysis.linearize import LinearizeError, linearize
 from modelgen.analysis.model import Model, analyse
 from modelgen.analysis.smoothness import Switch, is_smooth, switches
 from modelgen.laws import derive

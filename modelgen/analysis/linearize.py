@@ -1,4 +1,4 @@
-"""Linearization about an operating point, and the equilibria of a model for constant inputs.
+"""Linearization about an operating point (the equilibria: modelgen.analysis.equilibria).
 
 The Jacobians are taken of modelgen's own state form f(x, u, d), h(x, u, d), whose states and
 signals are plain symbols: nothing like sympy's Derivative objects can be left over in A, B, C,
@@ -10,25 +10,20 @@ kink itself there is no derivative, and that is an error that says so.
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 
 import sympy
 
-from modelgen.analysis import roots
 from modelgen.analysis.canonical import ODE, canonical
 from modelgen.analysis.classify import NONSMOOTH
 from modelgen.analysis.model import Model
 from modelgen.analysis.point import parse_assignments
 from modelgen.analysis.slopes import UNDEFINED, element_location, simplified, undefined_at
-from modelgen.analysis.smoothness import NOT_SMOOTH, branches, is_smooth, switches
+from modelgen.analysis.smoothness import branches, switches
 from modelgen.analysis.variables import Variables
 from modelgen.errors import Location, ModelgenError
 from modelgen.expr import symbols
 from modelgen.expr.printer import display_name, to_display
-from modelgen.limits import TimeLimitExceeded, remaining, time_limit
-
-SOLVE_SECONDS = 10
-MAX_SOLVE_STATES = 6
 
 
 class LinearizeError(ModelgenError):
@@ -49,13 +44,6 @@ class Linearization:
     @property
     def equilibrium(self) -> bool:
         return all(value == 0 for value in self.f0)
-
-
-@dataclass(frozen=True)
-class Equilibrium:
-    states: tuple[tuple[sympy.Symbol, sympy.Expr | None], ...]  # None: any value
-    linearization: Linearization
-    stability: str
 
 
 def linearize(model: Model, at: Sequence[str] = (), option: str = "point") -> Linearization:
@@ -215,169 +203,6 @@ def _smooth_branch(
 def _joined_smoothly(expr: sympy.Expr, atom: sympy.Expr, dynamic: set[sympy.Symbol]) -> bool:
     """Whether ``expr`` is C¹ across the switch of ``atom`` (v|v| at v = 0)."""
     return any(s.atom == atom and s.verdict == "C1" for s in switches(expr, dynamic))
-
-
-class SolveTimeout(LinearizeError, TimeLimitExceeded):
-    """The symbolic solve for the equilibria ran past its bound (or the run's)."""
-
-
-@dataclass(frozen=True)
-class EquilibriumSearch:
-    """The equilibria found, and a note when the list may be incomplete (no closed form: the
-    obvious ones and a numeric search, modelgen.analysis.roots)."""
-
-    found: tuple[Equilibrium, ...]
-    note: str = ""
-
-
-def equilibria(
-    model: Model, inputs: Sequence[str] = (), option: str = "inputs"
-) -> tuple[Equilibrium, ...]:
-    """The states where f(x, u0, d0) = 0 for the constant inputs given (the rest 0)."""
-    return equilibria_search(model, inputs, option).found
-
-
-def equilibria_search(
-    model: Model, inputs: Sequence[str] = (), option: str = "inputs"
-) -> EquilibriumSearch:
-    """The equilibria, by sympy's solve where it has a closed form; else the obvious ones and
-    a numeric search, with a note that the list may be incomplete."""
-    form = model.state_space
-    signals = [*form.inputs, *form.disturbances]
-    given = parse_assignments(model, inputs, option, allowed=signals)
-    constant = {s: given.get(s, sympy.S.Zero) for s in signals}
-    x = [s.symbol for s in form.states]
-    f = [e.xreplace(constant) for e in form.f]
-    if not all(is_smooth(e, set(x)) for e in f):
-        friction = any(e.kind == "coulomb_friction" for e in model.spec.elements)
-        kinks = [
-            switch.atom for e in f for switch in switches(e, set(x)) if switch.verdict in NOT_SMOOTH
-        ]
-        meanings = {s.symbol: s.meaning for s in form.states}
-        named = ", ".join(
-            dict.fromkeys(to_display(k.xreplace(meanings), model.order_names) for k in kinks)
-        )
-        why = (
-            "friction can hold a body anywhere in its stiction band"
-            if friction
-            else f"{named} has a kink or jump, where a whole range of states may balance"
-        )
-        raise LinearizeError(
-            f"the model is nonsmooth: its equilibria are not isolated roots ({why}); "
-            "linearize about an operating point instead",
-            Location(model.spec.file),
-        )
-    known: dict[sympy.Symbol, sympy.Expr] = {}
-    # x1' = x2 forces x2 = 0: the rate states are found without solving.
-    for expr in f:
-        if expr in x:
-            known[expr] = sympy.S.Zero
-    rest = [e.xreplace(known) for e in f if e not in x]
-    rest = [e for e in rest if e != 0]
-    unknown = [s for s in x if s not in known]
-    if len(unknown) > MAX_SOLVE_STATES:
-        raise LinearizeError(
-            f"{len(unknown)} states to solve for: more than "
-            f"{MAX_SOLVE_STATES}; linearize about an operating point you know"
-        )
-    note = ""
-    numbers: dict[sympy.Basic, sympy.Expr] = {}
-    meaning = {s.symbol: s.meaning for s in form.states}
-    try:
-        # Nested in the run's own limit (modelgen.limits): the solve ends at the earlier of
-        # its own bound and the run's, and never resets the run's timer (the run's own limit
-        # raises its own error, which is not caught here).
-        left = remaining()  # half of what the run has left, so that the fallback has time
-        with time_limit(
-            SOLVE_SECONDS if left is None else min(SOLVE_SECONDS, left / 2),
-            "solving for the equilibria took longer than {seconds} s",
-            SolveTimeout,
-            Location(model.spec.file),
-        ):
-            solutions = sympy.solve(rest, unknown, dict=True) if rest else [{}]
-    except (NotImplementedError, TypeError, SolveTimeout) as error:
-        # TypeError: sympy's solve fails inside (a relational of a complex candidate root of
-        # k q |q| + k q^3 = 0); the numeric search below still finds the real ones.
-        from modelgen.analysis.substitute import parameter_values
-
-        why = (
-            "sympy found none in its time"
-            if isinstance(error, SolveTimeout)
-            else ("sympy cannot solve them")
-        )
-        values = parameter_values(model.spec)
-        names = [to_display(meaning[s]) for s in unknown]
-        solutions, note = roots.without_closed_form(rest, unknown, values, why, names)
-        if solutions:  # roots found with these numbers: linearized in the same numbers
-            numbers = values
-    obvious = roots.origin(rest, unknown)
-    if obvious is not None and not any(roots.same(obvious, s, unknown) for s in solutions):
-        solutions.append(obvious)
-    if rest and not solutions:
-        return EquilibriumSearch((), note)
-    result = []
-    for solution in sorted(
-        solutions, key=lambda s: [sympy.default_sort_key(s.get(v, v)) for v in unknown]
-    ):
-        values = {**known, **solution}
-        states = tuple((meaning[s], values.get(s)) for s in x)
-        point = {**{meaning[s]: v for s, v in values.items()}, **constant}
-        linear = _numbered(linearize_about(model, point), numbers)
-        result.append(Equilibrium(states, linear, stability(linear.matrices["A"])))
-    return EquilibriumSearch(tuple(result), note)
-
-
-def _numbered(linear: Linearization, numbers: Mapping[sympy.Basic, sympy.Expr]) -> Linearization:
-    """A linearization about a root found with these parameter values, in the same values."""
-    if not numbers:
-        return linear
-    return replace(
-        linear,
-        matrices={k: m.xreplace(numbers) for k, m in linear.matrices.items()},
-        f0=tuple(e.xreplace(numbers) for e in linear.f0),
-        h0=tuple(e.xreplace(numbers) for e in linear.h0),
-    )
-
-
-def periodic(model: Model) -> bool:
-    """Whether shifting every state that appears under sin, cos or tan by 2 pi leaves f as it
-    is (a pendulum; not one with a torsional spring, whose k θ grows with the angle)."""
-    form = model.state_space
-    trig = (sympy.sin, sympy.cos, sympy.tan)
-    angles = [
-        s.symbol
-        for s in form.states
-        if any(atom.has(s.symbol) for e in form.f for atom in e.atoms(*trig))
-    ]
-    if not angles:
-        return False
-    shift = {a: a + 2 * sympy.pi for a in angles}
-    return all(sympy.simplify(e.xreplace(shift) - e) == 0 for e in form.f)
-
-
-def stability(a: sympy.ImmutableMatrix) -> str:
-    """Asymptotic stability from the signs of the characteristic polynomial's coefficients
-    (Routh-Hurwitz up to third order); 'unknown' when the parameters do not decide it."""
-    s = sympy.Symbol("s")
-    coefficients = [sympy.factor(c) for c in a.charpoly(s).all_coeffs()]
-    n = len(coefficients) - 1
-    signs = [c.is_positive for c in coefficients]
-    if any(c.is_negative for c in coefficients):
-        return "unstable (a coefficient of the characteristic polynomial is negative)"
-    if any(c == 0 for c in coefficients):
-        return "not asymptotically stable (a coefficient of the characteristic polynomial is 0)"
-    if not all(signs):
-        return "unknown (the signs of the characteristic polynomial depend on the parameters)"
-    if n <= 2:
-        return "asymptotically stable"
-    if n == 3:
-        a3, a2, a1, a0 = coefficients
-        test = sympy.factor(a2 * a1 - a3 * a0)
-        if test.is_positive:
-            return "asymptotically stable"
-        if test.is_negative or test == 0:
-            return "not asymptotically stable (Routh-Hurwitz: a2 a1 <= a3 a0)"
-    return "unknown (decide with Routh-Hurwitz for the parameter values)"
 
 
 def linear_odes(model: Model, linear: Linearization) -> tuple[ODE, ...]:

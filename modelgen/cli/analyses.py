@@ -134,31 +134,17 @@ def linearize(
 
         model = _model(spec, settings)
         if equilibrium or equilibria:
-            search = lin.equilibria_search(model, equilibrium or [], "--equilibrium")
-            found = search.found
-            given = ", ".join(equilibrium or []) or "every input 0"
-            periodic = lin.periodic(model)
-            if fmt is Format.json:
-                from modelgen.expr.printer import to_text
+            from modelgen.analysis.equilibria import equilibria_search
+            from modelgen.render.equilibria import equilibria_json, equilibria_sections
 
-                _json(
-                    [
-                        {
-                            "states": {
-                                k.name: None if v is None else to_text(v) for k, v in e.states
-                            },
-                            "stability": e.stability,
-                            "linearization": beyond.linearization_json(model, e.linearization),
-                        }
-                        for e in found
-                    ],
-                    output,
-                )
+            search = equilibria_search(model, equilibrium or [], "--equilibrium")
+            given = ", ".join(equilibrium or []) or "every input 0"
+            if fmt is Format.json:
+                _json(equilibria_json(model, search), output)
                 if search.note:
                     say(f"note: {search.note}")
             else:
-                sections = beyond.equilibria_sections(model, found, given, periodic, search.note)
-                show_sections(sections, plain, output)
+                show_sections(equilibria_sections(model, search, given), plain, output)
             return EXIT_OK
         linear = lin.linearize(model, at or [], "--at")
         if fmt is Format.json:

@@ -9,7 +9,7 @@ from typing import Any
 import sympy
 
 from modelgen.analysis.analogy.analogue import Analogy
-from modelgen.analysis.linearize import Equilibrium, Linearization, linear_odes
+from modelgen.analysis.linearize import Linearization, linear_odes
 from modelgen.analysis.model import Model
 from modelgen.analysis.terms import Term, join_terms
 from modelgen.analysis.transfer import Transfer, s
@@ -170,33 +170,6 @@ def linearization_json(model: Model, linear: Linearization) -> dict[str, Any]:
         },
         "notes": list(linear.notes),
     }
-
-
-def equilibria_sections(
-    model: Model, found: Sequence[Equilibrium], given: str, periodic: bool, note: str = ""
-) -> list[Section]:
-    show = _printer(model, True)
-    lines: list[str] = []
-    if not found:
-        lines.append("no equilibrium: f(x, u0) = 0 has no solution")
-    for index, equilibrium in enumerate(found, 1):
-        where = ", ".join(
-            f"{show.doprint(k)} = {'any' if v is None else show.doprint(v)}"
-            for k, v in equilibrium.states
-        )
-        lines.append(f"{index}. {where}: {equilibrium.stability}")
-        a = equilibrium.linearization.matrices["A"]
-        lines.extend(
-            "   " + line
-            for line in matrix_block(
-                "A", [[show.doprint(a[i, j]) for j in range(a.cols)] for i in range(a.rows)]
-            )
-        )
-    if periodic and found:
-        lines.append("(angles repeat every 2π: each equilibrium stands for its 2π shifts)")
-    if note:
-        lines.append(f"note: {note}")
-    return [Section(f"Equilibria for {given}", (Lines(tuple(lines)),))]
 
 
 def poly_text(poly: sympy.Poly, show: SyntaxPrinter) -> str:
