@@ -24,7 +24,12 @@ def test_linearization_from_flags() -> None:
         ("B", "correct", f"correct (read as a column) ({AT_ZERO})"),
     ]
     assert verdicts("pendulum", at="theta=pi", A="[[0, 1], [-m*g*l/J, -b/J]]") == [
-        ("A", "wrong", "sign error in A[2,1]: -m g l/J where m g l/J is expected"),
+        (
+            "A",
+            "wrong",
+            "compared with the linearization at the equilibrium θ = π, θ' = 0, u = 0; "
+            "sign error in A[2,1]: -m g l/J where m g l/J is expected",
+        ),
     ]
 
 

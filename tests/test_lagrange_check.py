@@ -80,7 +80,8 @@ def test_wrong_linearization_is_compared_with_the_upright_one(run) -> None:
     assert code == 1
     assert out.splitlines()[1:4] == [
         "  wrong:",
-        "    - the model is nonlinear: compared with its linearization at the equilibrium θ = 0",
+        "    - the model is nonlinear: compared with its linearization at the equilibrium θ = 0 "
+        "(the nearest of its 2 equilibria)",
         "    - sign error in A[2,3]: m g/M where -m g/M is expected",
     ]
 

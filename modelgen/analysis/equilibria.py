@@ -64,8 +64,10 @@ def equilibria(
 
 
 def equilibria_search(
-    model: Model, inputs: Sequence[str] = (), option: str = "inputs"
+    model: Model, inputs: Sequence[str] = (), option: str = "inputs", judged: bool = True
 ) -> EquilibriumSearch:
+    """The equilibria for the constant inputs given (the rest 0); ``judged``: each with its
+    stability and its matrices in their simplest form (check, which compares, needs neither)."""
     form = model.state_space
     signals = [*form.inputs, *form.disturbances]
     given = parse_assignments(model, inputs, option, allowed=signals)
@@ -107,7 +109,7 @@ def equilibria_search(
     found = []
     for point, numbers in points:
         try:
-            equilibrium = _equilibrium(model, point, constant, numbers)
+            equilibrium = _equilibrium(model, point, constant, numbers, judged)
         except LinearizeError as error:  # the state form undefined there: no equilibrium of it
             solved.excluded.append(error.message)
             continue
@@ -225,6 +227,7 @@ def _equilibrium(
     point: Point,
     constant: Mapping[sympy.Symbol, sympy.Expr],
     numbers: Mapping[sympy.Basic, sympy.Expr],
+    judged: bool = True,
 ) -> Equilibrium:
     form = model.state_space
     states = []
@@ -237,7 +240,10 @@ def _equilibrium(
             given[state.meaning] = value
         elif any(e.has(state.symbol) for e in form.f):
             given[state.meaning] = state.meaning  # free, and the matrices depend on it
-    linear = _tidied(linearize_about(model, given), numbers)
+    linear = linearize_about(model, given)
+    if not judged:
+        return Equilibrium(tuple(states), _numbered(linear, numbers), "")
+    linear = _tidied(linear, numbers)
     a = linear.matrices["A"]
     found = eigenvalues(a, lambda: _undamped(model, a, given, numbers))
     return Equilibrium(tuple(states), linear, verdict(found), found)
@@ -269,23 +275,30 @@ def _undamped(
     return undamped_side(a, mass, pairs)
 
 
+def _numbered(linear: Linearization, numbers: Mapping[sympy.Basic, sympy.Expr]) -> Linearization:
+    """A linearization about a root found with these parameter values, in the same values."""
+    if not numbers:
+        return linear
+    return replace(
+        linear,
+        matrices={k: m.xreplace(numbers) for k, m in linear.matrices.items()},
+        f0=tuple(e.xreplace(numbers) for e in linear.f0),
+        h0=tuple(e.xreplace(numbers) for e in linear.h0),
+    )
+
+
 def _tidied(linear: Linearization, numbers: Mapping[sympy.Basic, sympy.Expr]) -> Linearization:
     """The matrices at an equilibrium in their simplest form (g (M + m)/(M l)), and in the
     parameters' numbers when the point was found with them."""
 
     def tidy(entry: sympy.Expr) -> sympy.Expr:
-        entry = entry.xreplace(numbers) if numbers else entry
         if not entry.free_symbols:
             return entry
         entry = sympy.cancel(entry)
         return sympy.factor(entry) if sympy.count_ops(entry) <= MAX_FACTORED_OPS else entry
 
-    return replace(
-        linear,
-        matrices={k: m.applyfunc(tidy) for k, m in linear.matrices.items()},
-        f0=tuple(e.xreplace(numbers) for e in linear.f0),
-        h0=tuple(e.xreplace(numbers) for e in linear.h0),
-    )
+    linear = _numbered(linear, numbers)
+    return replace(linear, matrices={k: m.applyfunc(tidy) for k, m in linear.matrices.items()})
 
 
 def _note(solved: Solved, how: str) -> str:

@@ -4,6 +4,8 @@ forcing K of an affine model (x' = A x + B u + K: gravity on a hanging mass)."""
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import sympy
 
 from modelgen.analysis.linearize import linearize
@@ -11,7 +13,7 @@ from modelgen.check.kinds.matrices import Grid, expected_matrices, graded_matrix
 from modelgen.check.read.answers import Answer
 from modelgen.check.read.parse import split_list
 from modelgen.check.read.state_choice import Frame
-from modelgen.check.verdict import Fault, Result, wrong
+from modelgen.check.verdict import Fault, Result, joined, wrong
 from modelgen.errors import ModelgenError
 
 _NAMES = ("A", "B", "E", "C", "D", "F")
@@ -46,6 +48,7 @@ def check_linear_matrices(
         )
     ref = frame.ref
     point = ""
+    which = ""
     if at is not None:
         option = at.loc.file if at.loc.file.startswith("--") else "at"
         try:
@@ -58,6 +61,11 @@ def check_linear_matrices(
         expected["K"] = [[value] for value in found.f0]
         point = ", ".join(
             f"{ref.show(symbol)} = {ref.show(value)}" for symbol, value in found.point
+        )
+        which = (
+            f"compared with the linearization at the equilibrium {point}"
+            if found.equilibrium
+            else f"compared with the linearization at {point} (not an equilibrium: f(x0, u0) ≠ 0)"
         )
     else:
         model = expected_matrices(frame)
@@ -76,5 +84,8 @@ def check_linear_matrices(
                 result.verdict,
                 f"{result.message} (linearized at {point})",
             )
+        elif which and not result.passed:
+            faults = (Fault("linearised", which), *result.faults)
+            result = replace(result, faults=faults, message=joined(faults))
         results.append(result)
     return results, grids
