@@ -283,3 +283,66 @@ def test_check_finds_the_arm_upright(run, tmp_path: Path) -> None:
         "    - the model is nonlinear: compared with its linearization at the equilibrium "
         "q1 = π/2, q2 = 0 (the nearest of its 4 equilibria)"
     ) in result.stdout
+
+
+SPRING_CART = """\
+name: spring_cart_pendulum
+description: "A pendulum hanging from a cart that a spring ties to a wall"
+domain: mixed
+parameters:
+  M: {description: cart mass, unit: kg}
+  m: {description: bob mass, unit: kg}
+  k: {description: spring stiffness, unit: N/m}
+  c: {description: hinge damping, unit: N*m*s/rad}
+  l: {description: rod length, unit: m}
+  g: {description: gravity, unit: m/s^2, value: 9.81}
+inputs:
+  F: {description: force on the cart, unit: N}
+coordinates:
+  x: {description: cart position from the spring's rest, positive: right, domain: translational}
+  phi: {description: rod angle from the downward vertical, positive: counterclockwise, domain: rotational}
+bodies:
+  cart: {mass: M, position: [x, 0]}
+  bob: {mass: m, position: ["x + l*sin(phi)", "-l*cos(phi)"]}
+gravity: g
+elements:
+  - {type: spring, k: k, between: [x, ground]}
+  - {type: rotational_damper, b: c, between: [phi, ground]}
+  - {type: point_force, at: cart, value: F, direction: [1, 0]}
+outputs:
+  y: x
+"""
+
+
+def test_cart_pendulum_on_a_spring(tmp_path: Path) -> None:
+    """k x = F and m g l sin φ = 0: the spring holds the cart at F/k. Hanging, the hinge's
+    damping reaches every mode (Routh-Hurwitz on a quartic: stable); upright, unstable."""
+    M, m, k, c, l, g = (p(n) for n in ("M", "m", "k", "c", "l", "g"))
+    spec = tmp_path / "spring_cart.yaml"
+    spec.write_text(SPRING_CART, encoding="utf-8")
+    hanging, upright = equilibria(build(os.fspath(spec)), ["F=2"])
+    assert hanging.states == ((q("x"), 2 / k), (q("x", 1), 0), (q("phi"), 0), (q("phi", 1), 0))
+    assert upright.states[0] == (q("x"), 2 / k) and upright.states[2] == (q("phi"), sympy.pi)
+    assert hanging.stability == "asymptotically stable"
+    assert upright.stability == UNSTABLE
+    assert same(
+        hanging.linearization.matrices["A"],
+        sympy.Matrix(
+            [
+                [0, 1, 0, 0],
+                [-k / M, 0, m * g / M, c / (M * l)],
+                [0, 0, 0, 1],
+                [k / (M * l), 0, -g * (M + m) / (M * l), -c * (M + m) / (M * m * l**2)],
+            ]
+        ),
+    )
+
+
+def test_check_reads_a_flat_b_of_a_planar_model(run) -> None:
+    result = run(
+        "check", os.fspath(MODELS / "cart_pendulum.yaml"), "--plain", "--B", "[0, 1/M, 0, -1/(M*l)]"
+    )
+    assert result.exit_code == 0, result.stdout
+    assert "  correct (read as a column): the linearization at the equilibrium θ = 0\n" in (
+        result.stdout
+    )

@@ -67,7 +67,7 @@ def equilibria_search(
     model: Model, inputs: Sequence[str] = (), option: str = "inputs", judged: bool = True
 ) -> EquilibriumSearch:
     """The equilibria for the constant inputs given (the rest 0); ``judged``: each with its
-    stability and its matrices in their simplest form (check, which compares, needs neither)."""
+    eigenvalues and stability (check, which compares the matrices, needs neither)."""
     form = model.state_space
     signals = [*form.inputs, *form.disturbances]
     given = parse_assignments(model, inputs, option, allowed=signals)
@@ -240,10 +240,9 @@ def _equilibrium(
             given[state.meaning] = value
         elif any(e.has(state.symbol) for e in form.f):
             given[state.meaning] = state.meaning  # free, and the matrices depend on it
-    linear = linearize_about(model, given)
+    linear = _tidied(linearize_about(model, given), numbers)
     if not judged:
-        return Equilibrium(tuple(states), _numbered(linear, numbers), "")
-    linear = _tidied(linear, numbers)
+        return Equilibrium(tuple(states), linear, "")
     a = linear.matrices["A"]
     found = eigenvalues(a, lambda: _undamped(model, a, given, numbers))
     return Equilibrium(tuple(states), linear, verdict(found), found)

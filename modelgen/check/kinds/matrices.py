@@ -71,7 +71,12 @@ def check_matrices(frame: Frame, answers: list[Answer]) -> tuple[list[Result], d
         if isinstance(expected, str):
             grid = matrix(answer, frame.ref.namespace, frame.ref)
             grids[answer.kind] = grid
-            linearized = check_linearized(frame, answer, grid, check_matrix)
+            linearized = check_linearized(
+                frame,
+                answer,
+                grid,
+                lambda f, a, g, w: check_matrix(f, a, g, w, flat_vector(a)),
+            )
             if linearized is not None:
                 results.append(linearized)
                 continue
