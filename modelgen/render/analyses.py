@@ -1,5 +1,6 @@
-"""Reports beyond the lecture as sections and JSON: units, linearization, equilibria, transfer
-functions. Expressions print in display form for text and in syntax form for JSON."""
+"""Reports beyond the lecture as sections and JSON: units, linearization, transfer functions
+(the equilibria: modelgen.render.equilibria). Expressions print in display form for text and in
+syntax form for JSON."""
 
 from __future__ import annotations
 
