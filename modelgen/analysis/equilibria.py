@@ -20,7 +20,7 @@ from modelgen.analysis import roots
 from modelgen.analysis.linearize import Linearization, LinearizeError, linearize_about
 from modelgen.analysis.model import Model
 from modelgen.analysis.point import parse_assignments
-from modelgen.analysis.rest import Point, Rest, Solved, at_rest, solve_rest, sort_key
+from modelgen.analysis.rest import Point, Solved, at_rest, solve_rest, sort_key
 from modelgen.analysis.slopes import UNDEFINED
 from modelgen.analysis.smoothness import NOT_SMOOTH, is_smooth, switches
 from modelgen.analysis.stability import Eigenvalues, eigenvalues, undamped_side, verdict
@@ -102,7 +102,9 @@ def equilibria_search(
     points: list[tuple[Point, Mapping[sympy.Basic, sympy.Expr]]] = [(p, {}) for p in solved.points]
     how = ""
     if solved.undecided and rest.equations:
-        points, how = _with_numeric_roots(model, rest, points)
+        from modelgen.analysis.substitute import parameter_values
+
+        points, how = roots.with_numeric_roots(rest, points, parameter_values(model.spec))
     angles = [q for q in rest.coordinates if q in rest.periodic]
     order = angles + [q for q in rest.coordinates if q not in angles] + list(rest.free)
     points.sort(key=lambda item: sort_key(item[0], order))
@@ -114,7 +116,9 @@ def equilibria_search(
             solved.excluded.append(error.message)
             continue
         if not numbers and not equilibrium.linearization.equilibrium:
-            where = ", ".join(f"{to_display(q)} = {to_display(v)}" for q, v in point.items())
+            where = ", ".join(
+                f"{to_display(q)} = {to_display(v)}" for q, v in point.items() if v is not None
+            )
             solved.undecided.append(f"f(x0) does not simplify to 0 at {where}")
             continue
         found.append(equilibrium)
@@ -174,54 +178,6 @@ def _admissible(
     return why
 
 
-def _with_numeric_roots(
-    model: Model, rest: Rest, points: list[tuple[Point, Mapping[sympy.Basic, sympy.Expr]]]
-) -> tuple[list[tuple[Point, Mapping[sympy.Basic, sympy.Expr]]], str]:
-    """The points found in closed form, the obvious one (every coordinate 0) and the roots
-    of the numeric search (with the parameters at their numbers), each once."""
-    from modelgen.analysis.substitute import parameter_values
-
-    unknown = list(rest.coordinates)
-    result = list(points)
-    obvious = roots.origin(rest.equations, unknown)
-    if obvious is not None:
-        candidate: Point = {**obvious, **dict.fromkeys(rest.free)}
-        if not any(_close(candidate, p, {}) for p, _ in result):
-            result.append((candidate, {}))
-    values = parameter_values(model.spec)
-    names = [to_display(q) for q in unknown]
-    found, how = roots.numeric_roots(rest.equations, unknown, values, names)
-    for root in found:
-        point: Point = {q: _wrapped(v) if q in rest.periodic else v for q, v in root.items()}
-        point.update(dict.fromkeys(rest.free))
-        if not any(_close(point, p, values) for p, _ in result):
-            result.append((point, values))
-    return result, how
-
-
-def _wrapped(value: sympy.Expr) -> sympy.Expr:
-    """An angle found numerically, moved into (-π, π]."""
-    import math
-
-    angle = math.remainder(float(value), 2 * math.pi)
-    if abs(angle + math.pi) < roots.TOLERANCE:
-        angle = math.pi
-    return sympy.S.Zero if abs(angle) < roots.TOLERANCE else sympy.Float(float(f"{angle:.12g}"))
-
-
-def _close(one: Point, other: Point, values: Mapping[sympy.Basic, sympy.Expr]) -> bool:
-    for q, value in one.items():
-        there = other.get(q)
-        if (value is None) != (there is None):
-            return False
-        if value is None or there is None:
-            continue
-        difference = (value - there).subs(values)
-        if not difference.is_number or abs(complex(difference)) > 1e-9:
-            return False
-    return True
-
-
 def _equilibrium(
     model: Model,
     point: Point,
@@ -240,7 +196,7 @@ def _equilibrium(
             given[state.meaning] = value
         elif any(e.has(state.symbol) for e in form.f):
             given[state.meaning] = state.meaning  # free, and the matrices depend on it
-    linear = _tidied(linearize_about(model, given), numbers)
+    linear = _tidied(linearize_about(model, given), numbers, judged)
     if not judged:
         return Equilibrium(tuple(states), linear, "")
     a = linear.matrices["A"]
@@ -286,13 +242,15 @@ def _numbered(linear: Linearization, numbers: Mapping[sympy.Basic, sympy.Expr]) 
     )
 
 
-def _tidied(linear: Linearization, numbers: Mapping[sympy.Basic, sympy.Expr]) -> Linearization:
+def _tidied(
+    linear: Linearization, numbers: Mapping[sympy.Basic, sympy.Expr], thorough: bool = True
+) -> Linearization:
     """The matrices at an equilibrium in their simplest form (g (M + m)/(M l)), and in the
     parameters' numbers when the point was found with them."""
 
     def tidy(entry: sympy.Expr) -> sympy.Expr:
-        if not entry.free_symbols:
-            return entry
+        if not entry.free_symbols or (not thorough and sympy.count_ops(entry) > MAX_FACTORED_OPS):
+            return entry  # (check compares; a long entry is left as it is, in its time)
         entry = sympy.cancel(entry)
         return sympy.factor(entry) if sympy.count_ops(entry) <= MAX_FACTORED_OPS else entry
 

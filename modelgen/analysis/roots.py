@@ -17,6 +17,7 @@ from collections.abc import Mapping, Sequence
 
 import sympy
 
+from modelgen.analysis.rest import Point, Rest
 from modelgen.limits import remaining
 
 BOX = 10.0
@@ -127,3 +128,56 @@ def same(
     unknown: Sequence[sympy.Symbol],
 ) -> bool:
     return all(sympy.simplify(one.get(s, s) - other.get(s, s)) == 0 for s in unknown)
+
+
+def with_numeric_roots(
+    rest: Rest,
+    points: list[tuple[Point, Mapping[sympy.Basic, sympy.Expr]]],
+    values: Mapping[sympy.Basic, sympy.Expr],
+) -> tuple[list[tuple[Point, Mapping[sympy.Basic, sympy.Expr]]], str]:
+    """The points found in closed form, the obvious one (every coordinate 0) and the roots
+    of the numeric search (with the parameters at their numbers), each once."""
+    unknown = list(rest.coordinates)
+    result = list(points)
+    obvious = origin(rest.equations, unknown)
+    if obvious is not None:
+        candidate: Point = {**obvious, **dict.fromkeys(rest.free)}
+        if not any(_close(candidate, p, {}) for p, _ in result):
+            result.append((candidate, {}))
+    names = [_name(q) for q in unknown]
+    found, how = numeric_roots(rest.equations, unknown, values, names)
+    for root in found:
+        point: Point = {q: _wrapped(v) if q in rest.periodic else v for q, v in root.items()}
+        point.update(dict.fromkeys(rest.free))
+        if not any(_close(point, p, values) for p, _ in result):
+            result.append((point, values))
+    return result, how
+
+
+def _wrapped(value: sympy.Expr) -> sympy.Expr:
+    """An angle found numerically, moved into (-π, π]."""
+    import math
+
+    angle = math.remainder(float(value), 2 * math.pi)
+    if abs(angle + math.pi) < TOLERANCE:
+        angle = math.pi
+    return sympy.S.Zero if abs(angle) < TOLERANCE else sympy.Float(float(f"{angle:.12g}"))
+
+
+def _close(one: Point, other: Point, values: Mapping[sympy.Basic, sympy.Expr]) -> bool:
+    for q, value in one.items():
+        there = other.get(q)
+        if (value is None) != (there is None):
+            return False
+        if value is None or there is None:
+            continue
+        difference = (value - there).subs(values)
+        if not difference.is_number or abs(complex(difference)) > 1e-9:
+            return False
+    return True
+
+
+def _name(symbol: sympy.Symbol) -> str:
+    from modelgen.expr.printer import to_display
+
+    return to_display(symbol)

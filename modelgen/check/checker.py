@@ -19,6 +19,7 @@ from modelgen.check.compare.readings import reading
 from modelgen.check.compare.reference import Reference, reference
 from modelgen.check.compare.similarity import Realisation, Similarity, compare, simple
 from modelgen.check.kinds.classification import check_classification, check_conditions, check_order
+from modelgen.check.kinds.linearized import equilibrium_points
 from modelgen.check.kinds.matrices import Grid, check_matrices, expected_matrices
 from modelgen.check.kinds.mistakes import Prepared, matching, prepare
 from modelgen.check.kinds.operating_point import check_linear_matrices
@@ -142,6 +143,10 @@ class Checker:
             )
             grids: dict[str, Grid] = {}
         else:
+            if matrices and not ref.model.classification.lti:
+                # The model's equilibria, once, under the run's limit and the solve's own, not
+                # an answer's: their time is the model's, not the answer's.
+                equilibrium_points(ref.model)
             matrix_results, grids = self.timed(matrices, lambda: check_matrices(chosen, matrices))
         results += matrix_results
         meanings = {

@@ -28,6 +28,8 @@ def equilibrium_points(model: Model) -> tuple[tuple[str, Linearization], ...]:
     cached = _FOUND.get(id(model))
     if cached is not None and cached[0] is model:
         return cached[1]
+    if model.derivation.energy is None:  # a 1-D model's matrices keep their not-LTI verdict
+        return ()
     try:
         search = equilibria_search(model, judged=False)
     except LinearizeError as error:  # none to compare with (nonsmooth, too many coordinates)
