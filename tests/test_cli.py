@@ -65,6 +65,10 @@ HELP = {
         "{SPEC}",
         "LaTeX of the model: ODEs (align), state equations, and matrices (bmatrix) if LTI.",
     ),
+    "draw": (
+        "{SPEC}",
+        "A figure of the system: masses, springs, dampers, discs, circuits, with its signals.",
+    ),
     "units": (
         "{SPEC}",
         "Check units: every term of every equation must have the same dimension (exit 1 if not).",
@@ -78,8 +82,8 @@ HELP = {
         "Transfer functions G(s) of an LTI model: lowest terms, poles, zeros, DC gain, ωn, ζ.",
     ),
     "analog": (
-        "{SPEC}",
-        "Write the analogous spec in another domain (Table 3: m↔J↔L, b↔b_θ↔R, k↔k_θ↔1/C).",
+        "[SPEC]",
+        "Write the analogous spec in another domain (Table 3: m↔J↔L↔I, b↔b_θ↔R, k↔k_θ↔1/C).",
     ),
     "simulate": (
         "{SPEC}",

@@ -9,23 +9,26 @@ from typing import cast
 
 import sympy
 
+from modelgen.analysis.analogy.circuit import from_circuit, series_circuit
+from modelgen.analysis.analogy.definitions import made_of
 from modelgen.analysis.analogy.table import (
     COORDINATE,
     EFFORT,
     ELEMENT_NAMES,
-    ROLES,
+    FLOW,
+    MECHANICAL,
+    NETWORKS,
     AnalogyError,
     element_kind,
     equations_text,
     expr_text,
-    in_coordinates,
+    role_names,
 )
 from modelgen.analysis.model import Model
 from modelgen.analysis.units.dimension import UnitError, parse_unit
 from modelgen.elements.base import Element
 from modelgen.expr import symbols
 from modelgen.expr.printer import to_text
-from modelgen.spec.conventions import load_sign
 from modelgen.spec.model import Domain, Signal
 from modelgen.spec.writer import Entry, Fields, SpecDocument, fields
 
@@ -33,6 +36,13 @@ _WORDS = {
     "translational": ("force", "forces"),
     "rotational": ("torque", "torques"),
     "electrical": ("voltage", "voltages"),
+    "fluid": ("head", "heads"),
+    "thermal": ("temperature", "temperatures"),
+}
+_FLOW_WORDS = {
+    "electrical": ("current", "currents"),
+    "fluid": ("flow", "flows"),
+    "thermal": ("heat flow", "heat flows"),
 }
 _ARROW = "->"
 
@@ -54,28 +64,31 @@ def analogue_document(
     for kind in ("inertia", "damping", "stiffness"):
         chosen = [names[p] for p, r in roles.items() if r == kind]
         if chosen:
-            what = ROLES[kind][target][2]
+            what = role_names(kind, target)[2]
             assumptions.append(f"linear, constant {what}: " + ", ".join(chosen))
+    assumptions += definition_notes(model, roles, names)
     _check_dimensionless(model, source, target)
     coordinates: tuple[Entry, ...]
     elements: tuple[Fields, ...] | None = None
     equations: tuple[str, ...] | None = None
     if source == "electrical":
-        coordinates, elements, equations = _from_circuit(model, target, names, mapping)
+        coordinates, elements, equations = from_circuit(model, target, names, mapping)
     else:
         circuit = series_circuit(model, names, mapping) if target == "electrical" else None
         if circuit is not None:
             coordinates, elements = circuit
         else:
             coordinates = _coordinates(model, source, target, names, mapping)
-        if target == "electrical" and circuit is None:
-            _check_electrical(model)
+        if target in NETWORKS and circuit is None:
+            _check_network(model, target)
             unknowns = [
                 names.get(model.derivation.meanings.get(u, u).rstrip("'"), u)
                 for u in model.derivation.unknowns
             ]
             equations = tuple(equations_text(model, mapping, unknowns))
-        elif target != "electrical":
+            # A massless coordinate the derivation eliminated (springs in series) is not one.
+            coordinates = tuple(entry for entry in coordinates if entry[0] in unknowns)
+        elif target in MECHANICAL:
             elements = tuple(_element(e, target, names, mapping) for e in spec.elements)
     return SpecDocument(
         comments=(
@@ -86,14 +99,28 @@ def analogue_document(
         description=f"{target.capitalize()} analogue of {spec.name}",
         domain=cast(Domain, target),  # one of DOMAINS (analogue.analog checks it)
         assumptions=tuple(assumptions),
-        parameters=_parameters(model, target, names, mapping, roles),
-        inputs=_signals(spec.inputs, source, target),
-        disturbances=_signals(spec.disturbances, source, target),
+        parameters=parameters(model, target, names, mapping, roles),
+        inputs=signals(spec.inputs, source, target),
+        disturbances=signals(spec.disturbances, source, target),
         coordinates=coordinates,
         elements=elements,
         equations=equations,
-        outputs=_outputs(model, mapping),
+        outputs=outputs(model, mapping),
     )
+
+
+def definition_notes(model: Model, roles: dict[str, str], names: dict[str, str]) -> list[str]:
+    """Why a defined parameter's factors are left out (R = 1/(h_c*A_w) becomes one R)."""
+    notes = []
+    for name, powers in made_of(model, roles).items():
+        definition = next(p.definition for p in model.spec.parameters if p.name == name)
+        assert definition is not None
+        factors = ", ".join(sorted(str(b) for b in powers))
+        notes.append(
+            f"{name} = {to_text(definition)} in {model.spec.name} is one parameter "
+            f"{names[name]} here ({factors}: of the source's domain)"
+        )
+    return notes
 
 
 def _check_dimensionless(model: Model, source: str, target: str) -> None:
@@ -120,32 +147,44 @@ def _check_dimensionless(model: Model, source: str, target: str) -> None:
                     )
 
 
-def _parameters(
+def parameters(
     model: Model,
     target: str,
     names: dict[str, str],
     mapping: dict[sympy.Basic, sympy.Expr],
     roles: dict[str, str],
+    units: dict[str, str] | None = None,
 ) -> tuple[Entry, ...]:
+    """The analogue's parameters; ``units`` gives a role-less coefficient its unit in the target
+    (an orifice's), otherwise it has none: a law's coefficient changes its dimension."""
     entries: list[Entry] = []
+    factors = made_of(model, roles)
+    inside = {str(base) for powers in factors.values() for base in powers}
     for parameter in model.spec.parameters:
         role = roles.get(parameter.name)
+        if role is None and parameter.name in inside:
+            continue  # a factor of a role's definition (h_c of R = 1/(h_c*A_w)): left out
         varying = True if parameter.time_varying else None
         value = (
             expr_text(parameter.definition, mapping)
-            if parameter.definition is not None
+            if parameter.definition is not None and parameter.name not in factors
             else _number(parameter.value)
         )
         if role is None:
-            # Its unit is left out: the dimension of a law's coefficient changes with the domain.
+            unit = (units or {}).get(parameter.name)
             entries.append(
                 (
                     parameter.name,
-                    fields(description=parameter.description, value=value, time_varying=varying),
+                    fields(
+                        description=parameter.description,
+                        unit=unit,
+                        value=value,
+                        time_varying=varying,
+                    ),
                 )
             )
             continue
-        _, unit, what = ROLES[role][target]
+        _, unit, what = role_names(role, target)
         analogue = expr_text(parameter.symbol, mapping)
         description = f"{what}; {analogue} is the analogue of {parameter.name}"
         entries.append(
@@ -157,12 +196,12 @@ def _parameters(
     return tuple(entries)
 
 
-def _signals(signals: Sequence[Signal], source: str, target: str) -> tuple[Entry, ...]:
+def signals(signals: Sequence[Signal], source: str, target: str) -> tuple[Entry, ...]:
     return tuple(
         (
             signal.name,
             fields(
-                description=_words(signal.description, source, target),
+                description=words(signal.description, source, target),
                 unit=_unit(signal.unit, source, target),
             ),
         )
@@ -182,7 +221,7 @@ def _coordinates(
     rates = {m.rstrip("'") for m in model.derivation.meanings.values()}
     for coordinate in model.spec.coordinates:
         values: dict[str, object] = {"description": f"{base_word} (analogue of {coordinate.name})"}
-        if target != "electrical":
+        if target in MECHANICAL:
             values["body"] = coordinate.body or coordinate.name
             if coordinate.inertia is not None:
                 values["inertia"] = expr_text(coordinate.inertia, mapping)
@@ -191,11 +230,18 @@ def _coordinates(
                 if target == source
                 else ("counterclockwise" if target == "rotational" else "right")
             )
-        else:
+        elif target == "electrical":
             values["domain"] = "electrical"
             if coordinate.name in rates:
                 values.update(
                     description=f"loop current (analogue of {coordinate.name}')", unit="A"
+                )
+        else:
+            values["unit"] = COORDINATE[target][2]
+            if coordinate.name in rates:
+                values.update(
+                    description=f"{FLOW[target][1]} (analogue of {coordinate.name}')",
+                    unit=FLOW[target][0],
                 )
         if coordinate.velocity and names[coordinate.velocity] != names[coordinate.name]:
             values["velocity"] = names[coordinate.velocity]
@@ -203,74 +249,27 @@ def _coordinates(
     return tuple(entries)
 
 
-def _outputs(model: Model, mapping: dict[sympy.Basic, sympy.Expr]) -> tuple[Entry, ...]:
+def outputs(model: Model, mapping: dict[sympy.Basic, sympy.Expr]) -> tuple[Entry, ...]:
     """The derived outputs: element quantities (v_C1) are already written in the unknowns."""
     return tuple(
         (name, fields(value=expr_text(expr, mapping))) for name, expr in model.derivation.outputs
     )
 
 
-def _from_circuit(
-    model: Model, target: str, names: dict[str, str], mapping: dict[sympy.Basic, sympy.Expr]
-) -> tuple[tuple[Entry, ...], tuple[Fields, ...] | None, tuple[str, ...] | None]:
-    """A one-loop circuit becomes a body with a spring, a damper and forces, read off its ODE
-    (L q'' + R q' + q/C = v -> m q'' + b q' + k q = v); more loops keep their ODEs."""
-    _base, _, _, word = COORDINATE[target]
-    (coordinate,) = model.spec.coordinates if len(model.spec.coordinates) == 1 else (None,)
-    unknowns = [
-        names.get(model.derivation.meanings.get(u, u).rstrip("'"), u)
-        for u in model.derivation.unknowns
-    ]
-    coordinates = [
-        (names[old.name], fields(description=f"{word} (analogue of {old.name})"))
-        for old in model.spec.coordinates
-    ]
-    if coordinate is None or len(unknowns) != 1:
-        return tuple(coordinates), None, tuple(equations_text(model, mapping, unknowns))
-    q = names[coordinate.name]
-    residual = in_coordinates(model, model.derivation.residuals[0]).xreplace(mapping)
-    position = [symbols.signal(q, k) for k in range(3)]
-    coefficients = [residual.coeff(p) for p in position]
-    rest = sympy.expand(residual - sum(c * p for c, p in zip(coefficients, position)))
-    if rest.has(*position) or any(c.has(*position) for c in coefficients):
-        raise AnalogyError("the circuit's equation is not linear in its charge", None)
-    stiffness, damping, inertia = coefficients
-    coordinates[0] = (
-        q,
-        fields(
-            description=f"{word} (analogue of {coordinate.name})",
-            body="body",
-            inertia=expr_text(inertia, {}) if inertia != 0 else None,
-        ),
-    )
-    kinds = ELEMENT_NAMES[target]
-    elements: list[Fields] = []
-    if stiffness != 0:
-        elements.append(
-            fields(type=kinds["spring"], k=expr_text(stiffness, {}), between=[q, "ground"])
-        )
-    if damping != 0:
-        elements.append(
-            fields(type=kinds["damper"], b=expr_text(damping, {}), between=[q, "ground"])
-        )
-    for term in sympy.Add.make_args(-rest):
-        elements.append(fields(type=kinds["force"], on=q, value=expr_text(term, {})))
-    return tuple(coordinates), tuple(elements), None
-
-
-def _check_electrical(model: Model) -> None:
+def _check_network(model: Model, target: str) -> None:
     for element in model.spec.elements:
         kind = element_kind(element)
         ends = getattr(element, "between", ())
         if kind not in ("spring", "damper", "force") or getattr(element, "law", None) is not None:
             raise AnalogyError(
-                f"a {element.type_name} has no electrical analogue in Table 3 "
+                f"a {element.type_name} has no {target} analogue in Table 3 "
                 "(only linear masses, dampers, springs and forces do)",
                 element.loc,
             )
         if any(end.kind == "signal" for end in ends):
+            where = "series circuit" if target == "electrical" else f"{target} analogue"
             raise AnalogyError(
-                "a prescribed motion has no analogue in the force-voltage series circuit",
+                f"a prescribed motion has no analogue in the force-voltage {where}",
                 element.loc,
             )
 
@@ -306,10 +305,15 @@ def _number(value: float | None) -> str | None:
     return None if value is None else repr(value)
 
 
-def _words(text: str, source: str, target: str) -> str:
+def words(text: str, source: str, target: str) -> str:
     old, olds = _WORDS[source]
     new, news = _WORDS[target]
-    return re.sub(rf"\b{olds}\b", news, re.sub(rf"\b{old}\b", new, text))
+    text = re.sub(rf"\b{olds}\b", news, re.sub(rf"\b{old}\b", new, text))
+    if source in _FLOW_WORDS and target in _FLOW_WORDS:
+        old, olds = _FLOW_WORDS[source]
+        new, news = _FLOW_WORDS[target]
+        text = re.sub(rf"\b{olds}\b", news, re.sub(rf"\b{old}\b", new, text))
+    return text
 
 
 def _unit(unit: str, source: str, target: str) -> str:
@@ -325,69 +329,6 @@ def _unit(unit: str, source: str, target: str) -> str:
         return EFFORT[target][0]
     if dimension == parse_unit(COORDINATE[source][2]):
         return COORDINATE[target][2]
+    if dimension == parse_unit(FLOW[source][0]):
+        return FLOW[target][0]
     return unit
-
-
-def series_circuit(
-    model: Model, names: dict[str, str], mapping: dict[sympy.Basic, sympy.Expr]
-) -> tuple[tuple[Entry, ...], tuple[Fields, ...]] | None:
-    """One body tied to ground by springs and dampers, driven by signals, as the series loop of
-    §9: voltage sources, resistors, an inductor and capacitors in a chain from ground and back.
-    None when the body has any other element (its ODEs are written out instead)."""
-    from modelgen.elements import element_types
-
-    spec = model.spec
-    if (
-        len(spec.coordinates) != 1
-        or model.derivation.meanings
-        or not {"voltage_source", "resistor", "inductor", "capacitor"} <= set(element_types())
-    ):
-        return None
-    (coordinate,) = spec.coordinates
-    sources: list[sympy.Expr] = []
-    resistors: list[sympy.Expr] = []
-    capacitors: list[sympy.Expr] = []
-    for element in spec.elements:
-        kind = element_kind(element)
-        ends = getattr(element, "between", None)
-        if kind in ("spring", "damper") and ends and ends[1].kind == "ground":
-            value = getattr(element, "k" if kind == "spring" else "b")
-            (capacitors if kind == "spring" else resistors).append(value.xreplace(mapping))
-        elif kind == "force" and element.value.free_symbols <= {  # type: ignore[attr-defined]
-            *(symbols.signal(q.name) for q in (*spec.inputs, *spec.disturbances))
-        }:
-            sign, _ = load_sign(element, coordinate)
-            if sign is None:
-                return None
-            sources.append(sign * element.value)  # type: ignore[attr-defined]
-        else:
-            return None
-    if coordinate.inertia is None or not capacitors:
-        return None
-    chain: list[tuple[str, str, sympy.Expr]] = [
-        *((f"V{i}", "voltage_source", v) for i, v in enumerate(sources, 1)),
-        *((f"R{i}", "resistor", r) for i, r in enumerate(resistors, 1)),
-        ("L1", "inductor", coordinate.inertia.xreplace(mapping)),
-        *((f"C{i}", "capacitor", 1 / c) for i, c in enumerate(capacitors, 1)),
-    ]
-    coordinates = (
-        (
-            names[coordinate.name],
-            fields(
-                description=f"charge of C1 (analogue of {coordinate.name})",
-                body="C1",
-                positive="clockwise loop current",
-            ),
-        ),
-    )
-    elements: list[Fields] = []
-    for index, (name, kind, value) in enumerate(chain):
-        # Each element from node n<index> to n<index+1>; the chain closes at ground.
-        start = "ground" if index == 0 else f"n{index}"
-        end = "ground" if index == len(chain) - 1 else f"n{index + 1}"
-        field = {"voltage_source": "value", "resistor": "R", "inductor": "L", "capacitor": "C"}[
-            kind
-        ]
-        ends = [end, start] if kind == "voltage_source" else [start, end]
-        elements.append(fields(type=kind, name=name, **{field: expr_text(value, {})}, between=ends))
-    return coordinates, tuple(elements)
