@@ -57,7 +57,9 @@ def cleared_rows(
         # Only symbols are cleared (the ring is over QQ): numbers keep the model's own scale.
         multiplier = multiplier.as_coeff_Mul()[1]
         scales.append(multiplier)
-        scaled.append([sympy.expand(sympy.cancel(entry * multiplier)) for entry in row])
+        scaled.append(
+            [entry if entry == 0 else sympy.expand(sympy.cancel(entry * multiplier)) for entry in row]
+        )
     return scaled, scales
 
 

@@ -8,6 +8,7 @@ Everything here is linear in the number of terms: it runs on 1000-body chains.
 from __future__ import annotations
 
 from collections.abc import Callable, Hashable, Sequence
+import math
 from dataclasses import dataclass
 from typing import Any
 
@@ -291,5 +292,32 @@ def _collected(parts: Sequence[sympy.Expr]) -> sympy.Expr:
         f.is_Pow and f.exp.is_negative for t in total.args for f in sympy.Mul.make_args(t)
     ):
         return total
+    if _no_common_factor(total.args):
+        return total  # what factor_terms would give back (b1 + b2), without its cost
     common = sympy.factor_terms(total)
     return common if common.is_Mul and not common.as_coeff_Mul()[0] < 0 else total
+
+
+def _no_common_factor(terms: Sequence[sympy.Expr]) -> bool:
+    """Whether terms that are each an integer times powers of symbols (b1, -2 k2, m1 l1^2)
+    share neither a symbol nor an integer factor, so that factor_terms has nothing to take out;
+    False for anything else (factor_terms decides)."""
+    common: set[sympy.Expr] | None = None
+    content = 0
+    for term in terms:
+        bases = set()
+        number = 1
+        for factor in sympy.Mul.make_args(term):
+            if factor.is_Integer:
+                number = int(factor)
+            elif factor.is_Symbol:
+                bases.add(factor)
+            elif factor.is_Pow and factor.base.is_Symbol and factor.exp.is_Integer:
+                if factor.exp < 1:
+                    return False
+                bases.add(factor.base)
+            else:
+                return False
+        common = bases if common is None else common & bases
+        content = math.gcd(content, number)
+    return not common and content == 1

@@ -172,21 +172,20 @@ def transfer_functions(
             where,
         )
     residuals = [expand_linear(r.xreplace(exact)) for r in model.derivation.residuals]
-    rows = [
-        [_laplace(r, name) for name in unknowns]
-        + [-_laplace(r, signal.name) for signal, _ in chosen_signals]
-        for r in residuals
-    ]
+    size = len(unknowns)
+    signal_names = [signal.name for signal, _ in chosen_signals]
+    rows = []
+    for r in residuals:
+        row = _laplace_row(r, [*unknowns, *signal_names])
+        rows.append(row[:size] + [-entry for entry in row[size:]])
     # Rows scaled to polynomials (L s + R + 1/(C s) -> C-scaled): x = P^-1 r is unchanged.
     rows = cleared_rows(rows)[0]
-    size = len(unknowns)
     entries = [e for row in rows for e in row]
     outputs_rows = []
     for name, expr in chosen_outputs:
         output = expand_linear(expr.xreplace(exact))
         # The output row and its direct terms (the D of each signal) cleared together.
-        row = [_laplace(output, unknown) for unknown in unknowns]
-        row += [_laplace(output, signal.name) for signal, _ in chosen_signals]
+        row = _laplace_row(output, [*unknowns, *signal_names])
         picked, scale = cleared_rows([row])
         outputs_rows.append((name, picked[0], scale[0]))
         entries.extend(picked[0])
@@ -260,17 +259,27 @@ def _choose(items: list, names: Sequence[str], what: Literal["input", "output"],
     return chosen
 
 
-def _laplace(expr: sympy.Expr, name: str) -> sympy.Expr:
-    """The coefficient polynomial in s of the signal ``name`` in a linear expression: the
-    terms c_k name^(k) give sum c_k s^k (zero initial conditions)."""
-    total = sympy.S.Zero
+def _laplace_row(expr: sympy.Expr, names: Sequence[str]) -> list[sympy.Expr]:
+    """The coefficient polynomial in s of each signal in ``names`` in a linear expression: the
+    terms c_k name^(k) give sum c_k s^k (zero initial conditions). One pass over the terms,
+    each looked up by its own symbols (not each term searched for every name: that was
+    quadratic in the bodies)."""
+    place = {name: index for index, name in enumerate(names)}
+    parts: list[list[sympy.Expr]] = [[] for _ in names]
     for term in sympy.Add.make_args(expr):
-        for order in range(10):
-            symbol = symbols.signal(name, order)
-            if term.has(symbol):
-                total += term.xreplace({symbol: sympy.S.One}) * s**order
-                break
-    return total
+        lowest: dict[int, tuple[int, sympy.Symbol]] = {}
+        for symbol in term.free_symbols:
+            if not isinstance(symbol, sympy.Symbol):
+                continue
+            base, order = symbols.split_derivative(symbol)
+            index = place.get(base)
+            if index is None or order >= 10 or symbol != symbols.signal(base, order):
+                continue
+            if index not in lowest or order < lowest[index][0]:
+                lowest[index] = (order, symbol)
+        for index, (order, symbol) in lowest.items():
+            parts[index].append(term.xreplace({symbol: sympy.S.One}) * s**order)
+    return [sympy.Add(*found) for found in parts]
 
 
 def lowest_terms(

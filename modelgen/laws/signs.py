@@ -36,7 +36,9 @@ def _sign_of(element: Element, coordinates: Mapping[str, Coordinate]) -> tuple[i
 
 def _is_flipped(element: Element, coordinates: Mapping[str, Coordinate]) -> bool:
     pair = two_ended(element)
-    if pair is None or not set(pair) <= set(coordinates):
+    # Membership per end, not set(coordinates): that set of every coordinate, built once per
+    # element, made a 10,000-body chain quadratic.
+    if pair is None or pair[0] not in coordinates or pair[1] not in coordinates:
         return False
     return flipped(coordinates[pair[0]].direction, coordinates[pair[1]].direction)
 
@@ -116,14 +118,14 @@ def line_conventions(
 ) -> dict[str, str]:
     """Step 1's word on each coordinate an element joins to one counting the other way."""
     by_name = {c.name: c for c in coordinates}
+    place = {c.name: index for index, c in enumerate(coordinates)}
     result: dict[str, str] = {}
     for element in elements:
         if not _is_flipped(element, by_name):
             continue
         pair = two_ended(element)
         assert pair is not None
-        order = [c.name for c in coordinates]
-        first, second = sorted(pair, key=order.index)  # the later one counts the other way
+        first, second = sorted(pair, key=place.__getitem__)  # the later one counts the other way
         lead = by_name[first].direction
         assert lead is not None
         stretch = to_display(symbols.signal(first) + symbols.signal(second))

@@ -41,6 +41,7 @@ def in_velocity(derivation: Derivation) -> Derivation:
         )
     if not mapping:
         return derivation
+    renamed = dict(zip(derivation.unknowns, unknowns))
     balances = tuple(
         replace(
             balance,
@@ -48,7 +49,7 @@ def in_velocity(derivation: Derivation) -> Derivation:
             law=balance.law.replace(
                 to_display(balance.inertia_term), to_display(balance.inertia_term.xreplace(mapping))
             ),
-            coordinate=unknowns[derivation.unknowns.index(balance.coordinate)],
+            coordinate=renamed[balance.coordinate],
             forces=tuple(
                 replace(force, value=force.value.xreplace(mapping)) for force in balance.forces
             ),
