@@ -58,7 +58,10 @@ def cleared_rows(
         multiplier = multiplier.as_coeff_Mul()[1]
         scales.append(multiplier)
         scaled.append(
-            [entry if entry == 0 else sympy.expand(sympy.cancel(entry * multiplier)) for entry in row]
+            [
+                entry if entry == 0 else sympy.expand(sympy.cancel(entry * multiplier))
+                for entry in row
+            ]
         )
     return scaled, scales
 

@@ -7,8 +7,8 @@ Everything here is linear in the number of terms: it runs on 1000-body chains.
 
 from __future__ import annotations
 
-from collections.abc import Callable, Hashable, Sequence
 import math
+from collections.abc import Callable, Hashable, Sequence
 from dataclasses import dataclass
 from typing import Any
 
