@@ -10,7 +10,7 @@ by a polynomial gcd in s; nothing is ever passed to simplify.
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Literal
 
 import sympy
@@ -23,6 +23,7 @@ from modelgen.analysis.determinant import (
     sparse_det,
     to_ring,
 )
+from modelgen.analysis.eigen_poles import EigenPoles, eigen_poles
 from modelgen.analysis.model import Model
 from modelgen.analysis.terms import expand_linear
 from modelgen.errors import Location, ModelgenError
@@ -51,6 +52,8 @@ class Transfer:
     role: Role  # "input" or "disturbance"
     numerator: sympy.Poly
     denominator: sympy.Poly
+    # A long numeric denominator's roots as the eigenvalues of A, with their precision.
+    eigen: EigenPoles | None = None
 
     @property
     def expr(self) -> sympy.Expr:
@@ -65,7 +68,7 @@ class Transfer:
     @property
     def poles(self) -> tuple[sympy.Expr, ...] | None:
         """Every pole, or None when some have no closed form (see ``factored_poles``)."""
-        found, rest = _roots(self.denominator)
+        found, rest = self.factored_poles
         return None if rest else found
 
     @property
@@ -75,7 +78,9 @@ class Transfer:
 
     @property
     def factored_poles(self) -> tuple[tuple[sympy.Expr, ...], tuple[sympy.Poly, ...]]:
-        """The poles found in closed form, and the factors of degree > 2 left over."""
+        """The poles found in closed form (or numerically), and the factors left over."""
+        if self.eigen is not None:
+            return self.eigen.values, ()
         return _roots(self.denominator)
 
     @property
@@ -213,7 +218,30 @@ def transfer_functions(
             scaled = to_ring(scale, polys) * determinant
             numerator = through + to_ring(pick[size + index], polys) * determinant
             result.append(lowest_terms(name, signal, role, numerator, scaled, polys))
+    if numeric:
+        result = _with_eigen_poles(model, result, exact)
     return tuple(result)
+
+
+def _with_eigen_poles(
+    model: Model, transfers: list[Transfer], exact: Mapping[sympy.Basic, sympy.Expr]
+) -> list[Transfer]:
+    """Each numeric G whose denominator is too long to solve but keeps every state: its poles
+    are the eigenvalues of A (analysis/eigen_poles.py), computed once for all of them."""
+    matrices = model.state_space.matrices
+    if matrices is None:
+        return transfers
+    states = matrices["A"].rows
+    wanted = [
+        t.denominator.degree() > NUMERIC_ROOT_DEGREE and t.denominator.degree() == states
+        for t in transfers
+    ]
+    if not any(wanted):
+        return transfers
+    found = eigen_poles(matrices["A"], exact)
+    if found is None:
+        return transfers
+    return [replace(t, eigen=found) if w else t for t, w in zip(transfers, wanted)]
 
 
 def _det(rows: list[dict[int, PolyElement]], polys: PolyRing, where: Location) -> PolyElement:

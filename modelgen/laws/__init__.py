@@ -43,7 +43,8 @@ def derive(spec: Spec) -> Derivation:
     if domains == {"mechanical"} and has_massless_points(spec):
         # A massless point's balance may be algebraic: the coupled machinery eliminates it.
         domains = frozenset({"coupling", "mechanical"})
-    law = _laws().get(domains)
+    # Newton's law needs none of the circuit machinery (importing it costs a start-up).
+    law = newton if domains == {"mechanical"} else _laws().get(domains)
     if law is None:
         raise SpecError(
             f"no law combines elements of the domains {', '.join(sorted(domains))}",

@@ -9,6 +9,7 @@ from typing import Any
 import sympy
 
 from modelgen.analysis.analogy.analogue import Analogy
+from modelgen.analysis.eigen_poles import EigenPoles
 from modelgen.analysis.linearize import Equilibrium, Linearization, linear_odes
 from modelgen.analysis.model import Model
 from modelgen.analysis.terms import Term, join_terms
@@ -260,23 +261,27 @@ def _has_root(expr: sympy.Expr) -> bool:
 
 
 def _roots_text(
-    found: tuple[tuple[sympy.Expr, ...], tuple[sympy.Poly, ...]], show: SyntaxPrinter
+    found: tuple[tuple[sympy.Expr, ...], tuple[sympy.Poly, ...]],
+    show: SyntaxPrinter,
+    eigen: EigenPoles | None = None,
 ) -> str:
     roots, rest = found
-    parts = [_root_text(r, show) for r in roots]
+    digits = eigen.digits if eigen is not None else 6
+    parts = [_root_text(r, show, digits) for r in roots]
     parts += [f"the roots of {poly_text(p, show)}" for p in rest]
-    return ", ".join(parts) or "none"
+    text = ", ".join(parts) or "none"
+    return f"{text} ({eigen.words()})" if eigen is not None else text
 
 
-def _root_text(root: sympy.Expr, show: SyntaxPrinter) -> str:
+def _root_text(root: sympy.Expr, show: SyntaxPrinter, digits: int = 6) -> str:
     """A numeric root as a decimal (complex ones as a ± bj); a symbolic one as it stands."""
     if not root.is_number or root.is_Rational:
         return show.doprint(root)
     value = complex(root)
     if value.imag == 0:
-        return f"{value.real:.6g}"
+        return f"{value.real:.{digits}g}"
     sign = "+" if value.imag > 0 else "-"
-    return f"{value.real:.6g} {sign} {abs(value.imag):.6g}j"
+    return f"{value.real:.{digits}g} {sign} {abs(value.imag):.{digits}g}j"
 
 
 def _signal_name(symbol: sympy.Symbol, show: SyntaxPrinter) -> str:
@@ -297,7 +302,7 @@ def transfer_sections(model: Model, transfers: Sequence[Transfer]) -> list[Secti
             f"{ratio_text(transfer, show)}   ({transfer.role} {show.doprint(signal)} "
             f"to output {show.doprint(output)})"
         )
-        lines.append(f"  poles: {_roots_text(transfer.factored_poles, show)}")
+        lines.append(f"  poles: {_roots_text(transfer.factored_poles, show, transfer.eigen)}")
         lines.append(f"  zeros: {_roots_text(transfer.factored_zeros, show)}")
         gain = transfer.dc_gain
         lines.append(
@@ -318,10 +323,15 @@ def transfer_sections(model: Model, transfers: Sequence[Transfer]) -> list[Secti
 def transfer_json(model: Model, transfers: Sequence[Transfer]) -> list[dict[str, Any]]:
     show = _printer(model, False)
 
-    def roots(found: tuple[tuple[sympy.Expr, ...], tuple[sympy.Poly, ...]]) -> dict[str, Any]:
+    def roots(
+        found: tuple[tuple[sympy.Expr, ...], tuple[sympy.Poly, ...]],
+        eigen: EigenPoles | None = None,
+    ) -> dict[str, Any]:
+        digits = eigen.digits if eigen is not None else 6
         return {
-            "roots": [_root_text(r, show) for r in found[0]],
+            "roots": [_root_text(r, show, digits) for r in found[0]],
             "unsolved_factors": [poly_text(p, show) for p in found[1]],
+            **({"precision": eigen.words()} if eigen is not None else {}),
         }
 
     result = []
@@ -336,7 +346,7 @@ def transfer_json(model: Model, transfers: Sequence[Transfer]) -> list[dict[str,
                 "numerator": poly_text(transfer.numerator, show),
                 "denominator": poly_text(transfer.denominator, show),
                 "G": ratio_text(transfer, show),
-                "poles": roots(transfer.factored_poles),
+                "poles": roots(transfer.factored_poles, transfer.eigen),
                 "zeros": roots(transfer.factored_zeros),
                 "dc_gain": show.doprint(gain) if gain is not None else None,
                 "wn": second[0] if second else None,
