@@ -28,8 +28,10 @@ ROOT = HERE.parent
 sys.path.insert(0, str(HERE))
 
 import peers
+import phases
+import scale
 import specs
-from table import Row, grade_row, render, targets
+from table import Row, grade_row, render, scale_rows, targets
 
 MSD = str(ROOT / "models" / "mass_spring_damper.yaml")
 CHAIN_N = (10, 50, 100, 1000)  # 50: the peer's middle size, so every peer N has a ratio
@@ -349,10 +351,17 @@ def main(argv: list[str]) -> int:
             "grade": grade_class(folder),
             "peers": run_peers(options.quick, options.timeout),
         }
+    # Issue 19's scale targets (benchmarks/scale.py): each a child process measured in CPU.
+    scale_table, per_phase = scale.measure(options.quick)
+    results["scale"] = {"rows": scale_table, "phases": {str(n): t for n, t in per_phase.items()}}
     info["load_average_end"] = [round(x, 2) for x in os.getloadavg()]
     info["total_seconds"] = round(time.perf_counter() - started, 1)
     rows: list[Row] = targets(results, options.timeout, MECHANICS_N, LCAPY_N)
+    rows += scale_rows(scale_table)
     print(render(rows))
+    if per_phase:
+        print("\nper-phase CPU seconds of the chain, in process (benchmarks/phases.py):")
+        print(phases.table(sorted(per_phase), per_phase))
     print(
         f"\n{info['cpus']} cpus, load average {info['load_average_start']} at start, "
         f"{info['load_average_end']} at end; {info['total_seconds']} s in all"

@@ -76,7 +76,13 @@ def _verdict(value: float | None, target: float) -> str:
 
 
 def run(quick: bool) -> list[dict[str, Any]]:
+    return measure(quick)[0]
+
+
+def measure(quick: bool) -> tuple[list[dict[str, Any]], dict[int, dict[str, float]]]:
+    """The rows, and the per-phase CPU seconds at N=1000 and N=10000 (empty with --quick)."""
     rows: list[dict[str, Any]] = []
+    per_phase: dict[int, dict[str, float]] = {}
     code = "import json, sys; sys.path.insert(0, 'benchmarks'); import phases; "
     for n in (100, 1000):
         got = _child(["-c", code + f"print(json.dumps([phases.measure({n}), phases.floor({n})]))"])
@@ -118,6 +124,7 @@ def run(quick: bool) -> list[dict[str, Any]]:
                 ["-c", code + "print(json.dumps([phases.measure(1000), phases.measure(10000)]))"]
             )
             small, large = json.loads(got["stdout"])
+            per_phase = {1000: small, 10000: large}
             for phase in phases.PHASES:
                 exponent = phases.growth(small[phase], large[phase], 1000, 10000)
                 rows.append(
@@ -158,7 +165,7 @@ def run(quick: bool) -> list[dict[str, Any]]:
             "verdict": _verdict(seconds, 2.0) if degree == 200 else "FAIL",
         }
     )
-    return rows
+    return rows, per_phase
 
 
 def main() -> int:
@@ -167,7 +174,9 @@ def main() -> int:
     parser.add_argument("--quick", action="store_true")
     args = parser.parse_args()
     load = os.getloadavg()[0]
-    rows = run(args.quick)
+    rows, per_phase = measure(args.quick)
+    if per_phase:
+        print(phases.table(sorted(per_phase), per_phase), end="\n\n")
     widths = [max(len(str(r[k])) for r in rows) for k in ("row", "value", "target")]
     for r in rows:
         print(

@@ -235,3 +235,12 @@ def targets(
         )
     )
     return rows
+
+
+def scale_rows(table: list[dict[str, Any]]) -> list[Row]:
+    """Issue 19's rows from benchmarks/scale.py: what was measured (CPU seconds, a ratio or a
+    growth exponent) in the ratio column, judged against the target."""
+    return [
+        Row(f"scale: {row['row']}", ratio=row["value"], target=row["target"], result=row["verdict"])
+        for row in table
+    ]
