@@ -102,7 +102,12 @@ def measure(quick: bool) -> tuple[list[dict[str, Any]], dict[int, dict[str, floa
             if n not in sizes:
                 rows.append({"row": f"chain N={n}", "value": "", "target": "", "verdict": "SKIP"})
                 continue
-            got = _child(["-m", "modelgen", "state", "--format", "json", _spec(folder, "chain", n)])
+            # The run's time limit is wall time, which a loaded machine stretches: lifted here,
+            # since the target is on CPU (the memory cap stays the default).
+            got = _child(
+                ["-m", "modelgen", "state", "--format", "json", _spec(folder, "chain", n)],
+                env={"MODELGEN_TIME_LIMIT": "0"},
+            )
             cpu_target, mb_target = (2.0, 1e9) if n == 1000 else (30.0, 500.0)
             ok = got["code"] == 0
             rows.append(

@@ -205,7 +205,8 @@ def check_chain_latex(path: str, n: int) -> None:
     with open(path, encoding="utf-8") as stream:
         text = stream.read()
     assert f"m_{{{n}}} \\ddot{{x}}_{{{n}}}" in text, f"no ODE of body {n}"
-    assert f"\\dot{{x}}_{{{2 * n}}} &=" in text, f"no state equation of x{2 * n}"
+    # States are z1, z2, ... when the coordinates already take x1 ... xN (default_state_names).
+    assert f"\\dot{{z}}_{{{2 * n}}} &=" in text, f"no state equation of z{2 * n}"
 
 
 def check_grades(path: str, expected: dict[str, dict[str, bool]]) -> None:
