@@ -76,7 +76,13 @@ def _verdict(value: float | None, target: float) -> str:
 
 
 def run(quick: bool) -> list[dict[str, Any]]:
+    return measure(quick)[0]
+
+
+def measure(quick: bool) -> tuple[list[dict[str, Any]], dict[int, dict[str, float]]]:
+    """The rows, and the per-phase CPU seconds at N=1000 and N=10000 (empty with --quick)."""
     rows: list[dict[str, Any]] = []
+    per_phase: dict[int, dict[str, float]] = {}
     code = "import json, sys; sys.path.insert(0, 'benchmarks'); import phases; "
     for n in (100, 1000):
         got = _child(["-c", code + f"print(json.dumps([phases.measure({n}), phases.floor({n})]))"])
@@ -96,7 +102,12 @@ def run(quick: bool) -> list[dict[str, Any]]:
             if n not in sizes:
                 rows.append({"row": f"chain N={n}", "value": "", "target": "", "verdict": "SKIP"})
                 continue
-            got = _child(["-m", "modelgen", "state", "--format", "json", _spec(folder, "chain", n)])
+            # The run's time limit is wall time, which a loaded machine stretches: lifted here,
+            # since the target is on CPU (the memory cap stays the default).
+            got = _child(
+                ["-m", "modelgen", "state", "--format", "json", _spec(folder, "chain", n)],
+                env={"MODELGEN_TIME_LIMIT": "0"},
+            )
             cpu_target, mb_target = (2.0, 1e9) if n == 1000 else (30.0, 500.0)
             ok = got["code"] == 0
             rows.append(
@@ -118,6 +129,7 @@ def run(quick: bool) -> list[dict[str, Any]]:
                 ["-c", code + "print(json.dumps([phases.measure(1000), phases.measure(10000)]))"]
             )
             small, large = json.loads(got["stdout"])
+            per_phase = {1000: small, 10000: large}
             for phase in phases.PHASES:
                 exponent = phases.growth(small[phase], large[phase], 1000, 10000)
                 rows.append(
@@ -158,7 +170,7 @@ def run(quick: bool) -> list[dict[str, Any]]:
             "verdict": _verdict(seconds, 2.0) if degree == 200 else "FAIL",
         }
     )
-    return rows
+    return rows, per_phase
 
 
 def main() -> int:
@@ -167,7 +179,9 @@ def main() -> int:
     parser.add_argument("--quick", action="store_true")
     args = parser.parse_args()
     load = os.getloadavg()[0]
-    rows = run(args.quick)
+    rows, per_phase = measure(args.quick)
+    if per_phase:
+        print(phases.table(sorted(per_phase), per_phase), end="\n\n")
     widths = [max(len(str(r[k])) for r in rows) for k in ("row", "value", "target")]
     for r in rows:
         print(

@@ -10,7 +10,7 @@ by a polynomial gcd in s; nothing is ever passed to simplify.
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Literal
 
 import sympy
@@ -23,6 +23,7 @@ from modelgen.analysis.determinant import (
     sparse_det,
     to_ring,
 )
+from modelgen.analysis.eigen_poles import EigenPoles, eigen_poles
 from modelgen.analysis.model import Model
 from modelgen.analysis.terms import expand_linear
 from modelgen.errors import Location, ModelgenError
@@ -51,6 +52,8 @@ class Transfer:
     role: Role  # "input" or "disturbance"
     numerator: sympy.Poly
     denominator: sympy.Poly
+    # A long numeric denominator's roots as the eigenvalues of A, with their precision.
+    eigen: EigenPoles | None = None
 
     @property
     def expr(self) -> sympy.Expr:
@@ -65,7 +68,7 @@ class Transfer:
     @property
     def poles(self) -> tuple[sympy.Expr, ...] | None:
         """Every pole, or None when some have no closed form (see ``factored_poles``)."""
-        found, rest = _roots(self.denominator)
+        found, rest = self.factored_poles
         return None if rest else found
 
     @property
@@ -75,7 +78,9 @@ class Transfer:
 
     @property
     def factored_poles(self) -> tuple[tuple[sympy.Expr, ...], tuple[sympy.Poly, ...]]:
-        """The poles found in closed form, and the factors of degree > 2 left over."""
+        """The poles found in closed form (or numerically), and the factors left over."""
+        if self.eigen is not None:
+            return self.eigen.values, ()
         return _roots(self.denominator)
 
     @property
@@ -172,21 +177,20 @@ def transfer_functions(
             where,
         )
     residuals = [expand_linear(r.xreplace(exact)) for r in model.derivation.residuals]
-    rows = [
-        [_laplace(r, name) for name in unknowns]
-        + [-_laplace(r, signal.name) for signal, _ in chosen_signals]
-        for r in residuals
-    ]
+    size = len(unknowns)
+    signal_names = [signal.name for signal, _ in chosen_signals]
+    rows = []
+    for r in residuals:
+        row = _laplace_row(r, [*unknowns, *signal_names])
+        rows.append(row[:size] + [-entry for entry in row[size:]])
     # Rows scaled to polynomials (L s + R + 1/(C s) -> C-scaled): x = P^-1 r is unchanged.
     rows = cleared_rows(rows)[0]
-    size = len(unknowns)
     entries = [e for row in rows for e in row]
     outputs_rows = []
     for name, expr in chosen_outputs:
         output = expand_linear(expr.xreplace(exact))
         # The output row and its direct terms (the D of each signal) cleared together.
-        row = [_laplace(output, unknown) for unknown in unknowns]
-        row += [_laplace(output, signal.name) for signal, _ in chosen_signals]
+        row = _laplace_row(output, [*unknowns, *signal_names])
         picked, scale = cleared_rows([row])
         outputs_rows.append((name, picked[0], scale[0]))
         entries.extend(picked[0])
@@ -214,7 +218,30 @@ def transfer_functions(
             scaled = to_ring(scale, polys) * determinant
             numerator = through + to_ring(pick[size + index], polys) * determinant
             result.append(lowest_terms(name, signal, role, numerator, scaled, polys))
+    if numeric:
+        result = _with_eigen_poles(model, result, exact)
     return tuple(result)
+
+
+def _with_eigen_poles(
+    model: Model, transfers: list[Transfer], exact: Mapping[sympy.Basic, sympy.Expr]
+) -> list[Transfer]:
+    """Each numeric G whose denominator is too long to solve but keeps every state: its poles
+    are the eigenvalues of A (analysis/eigen_poles.py), computed once for all of them."""
+    matrices = model.state_space.matrices
+    if matrices is None:
+        return transfers
+    states = matrices["A"].rows
+    wanted = [
+        t.denominator.degree() > NUMERIC_ROOT_DEGREE and t.denominator.degree() == states
+        for t in transfers
+    ]
+    if not any(wanted):
+        return transfers
+    found = eigen_poles(matrices["A"], exact)
+    if found is None:
+        return transfers
+    return [replace(t, eigen=found) if w else t for t, w in zip(transfers, wanted)]
 
 
 def _det(rows: list[dict[int, PolyElement]], polys: PolyRing, where: Location) -> PolyElement:
@@ -260,17 +287,27 @@ def _choose(items: list, names: Sequence[str], what: Literal["input", "output"],
     return chosen
 
 
-def _laplace(expr: sympy.Expr, name: str) -> sympy.Expr:
-    """The coefficient polynomial in s of the signal ``name`` in a linear expression: the
-    terms c_k name^(k) give sum c_k s^k (zero initial conditions)."""
-    total = sympy.S.Zero
+def _laplace_row(expr: sympy.Expr, names: Sequence[str]) -> list[sympy.Expr]:
+    """The coefficient polynomial in s of each signal in ``names`` in a linear expression: the
+    terms c_k name^(k) give sum c_k s^k (zero initial conditions). One pass over the terms,
+    each looked up by its own symbols (not each term searched for every name: that was
+    quadratic in the bodies)."""
+    place = {name: index for index, name in enumerate(names)}
+    parts: list[list[sympy.Expr]] = [[] for _ in names]
     for term in sympy.Add.make_args(expr):
-        for order in range(10):
-            symbol = symbols.signal(name, order)
-            if term.has(symbol):
-                total += term.xreplace({symbol: sympy.S.One}) * s**order
-                break
-    return total
+        lowest: dict[int, tuple[int, sympy.Symbol]] = {}
+        for symbol in term.free_symbols:
+            if not isinstance(symbol, sympy.Symbol):
+                continue
+            base, order = symbols.split_derivative(symbol)
+            index = place.get(base)
+            if index is None or order >= 10 or symbol != symbols.signal(base, order):
+                continue
+            if index not in lowest or order < lowest[index][0]:
+                lowest[index] = (order, symbol)
+        for index, (order, symbol) in lowest.items():
+            parts[index].append(term.xreplace({symbol: sympy.S.One}) * s**order)
+    return [sympy.Add(*found) for found in parts]
 
 
 def lowest_terms(
