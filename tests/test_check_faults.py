@@ -42,7 +42,11 @@ def test_extra_term_written_beside_the_right_one() -> None:
     assert faults(MSD, "m*q'' + b*q'' + k*q = u + d") == [
         ("extra_term", "extra term b q'': the model has no such term"),
         ("missing_term", "the damping term b q' is missing"),
-        ("units", "dimensionally inconsistent: b q'' has units kg*m/s^3, not N (kg*m/s^2)"),
+        (
+            "units",
+            "dimensionally inconsistent: b q'' has units (N*s/m)*(m/s^2) (kg*m/s^3), "
+            "not N (kg*m/s^2)",
+        ),
     ]
 
 
@@ -75,8 +79,8 @@ def test_sign_error_on_either_side() -> None:
         (
             "sign_error",
             (
-                "sign error on the gravity torque term: -m g l sin(θ) on the left-hand "
-                "side should be m g l sin(θ)"
+                "sign error on the gravity torque term: $-m g l \\sin {\\theta}$ on the "
+                "left-hand side should be $m g l \\sin {\\theta}$"
             ),
         )
     ]

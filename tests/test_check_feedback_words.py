@@ -23,6 +23,6 @@ def test_the_inverted_coefficient_in_declared_units() -> None:
     result = one("rlc_series", "ode", "L q_e'' + R q_e' + C q_e = v")
     assert [f.message for f in result.faults] == [
         "wrong coefficient on the capacitor C1 (C) term (q_e): C where 1/C is expected",
-        "dimensionally inconsistent: C q_e has units s^5*A^3/(kg*m^2), not V (kg*m^2/(s^3*A)): "
+        "dimensionally inconsistent: C q_e has units F*C (s^5*A^3/(kg*m^2)), not V (kg*m^2/(s^3*A)): "
         "C is in F (s^4*A^2/(kg*m^2)) where 1/F (kg*m^2/(s^4*A^2)) is needed",
     ]

@@ -66,7 +66,7 @@ def test_latex_answer() -> None:
     result = one(MSD, "ode", r"m\ddot{q} + b(t)\dot{q} + kq = u + d")
     assert (result.verdict, result.message) == (
         "wrong",
-        "b is constant in this model; b(t) makes the equation time-varying",
+        "$b$ is constant in this model; $b(t)$ makes the equation time-varying",
     )
     assert one("hw3_c", "ode", r"m\ddot{x}(t) + b(t)\dot{x}(t) + kx(t) = u(t)").verdict == (
         "correct"

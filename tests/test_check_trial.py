@@ -120,14 +120,18 @@ def test_missing_input_term_is_named(run) -> None:
 
 
 @pytest.mark.parametrize(
-    "args",
-    [("--output", "y = q'"), ("--output", r"y = \dot{q}"), ("--latex", "--output", r"y = \dot{q}")],
+    ("args", "reading"),
+    [
+        (("--output", "y = q'"), "y = x2"),
+        (("--output", r"y = \dot{q}"), "$y = x_{2}$"),
+        (("--latex", "--output", r"y = \dot{q}"), "$y = x_{2}$"),
+    ],
 )
-def test_velocity_output_in_the_coordinates(run, args: tuple[str, ...]) -> None:
+def test_velocity_output_in_the_coordinates(run, args: tuple[str, ...], reading: str) -> None:
     result = run("check", VELOCITY, *args)
     assert result.exit_code == 0
     assert result.stdout.splitlines()[1:] == [
-        "  correct (in the states: y = x2)",
+        f"  correct (in the states: {reading})",
         "score: 1/1 answer right",
     ]
 

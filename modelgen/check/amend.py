@@ -46,8 +46,8 @@ def reread(
                 faults = tuple(
                     Fault(
                         "number_for_parameter",
-                        f"{decimal(number)} is {name}: write {name}, as this homework "
-                        "asks for the parameters' names",
+                        f"{ref.quote(decimal(number))} is {ref.show_name(name)}: write "
+                        f"{ref.show_name(name)}, as this homework asks for the parameters' names",
                     )
                     for name, number in used
                 )

@@ -5,6 +5,7 @@ mistakes."""
 from __future__ import annotations
 
 from collections.abc import Callable
+import copy
 from dataclasses import replace
 from functools import partial
 from typing import TypeVar
@@ -16,7 +17,7 @@ from modelgen.check.amend import STATE_SPACE, TIMED, fixed_states, reread, time_
 from modelgen.check.compare.equations import compare_odes
 from modelgen.check.compare.limits import DEFAULT_TIME_LIMIT, Deadline, deadline
 from modelgen.check.compare.readings import reading
-from modelgen.check.compare.reference import Reference, reference
+from modelgen.check.compare.reference import Reference, latex_twin, reference
 from modelgen.check.compare.similarity import Realisation, Similarity, compare, simple
 from modelgen.check.kinds.classification import check_classification, check_conditions, check_order
 from modelgen.check.kinds.matrices import Grid, check_matrices, expected_matrices
@@ -41,6 +42,7 @@ from modelgen.errors import Location, ModelgenError
 T = TypeVar("T")
 __all__ = ["Checker", "check_errors"]
 _STATE_SPACE = STATE_SPACE
+_WORDS = ("classification", "order")  # answers in words, in no notation of their own
 
 
 class Checker:
@@ -59,6 +61,7 @@ class Checker:
         # Definitions and values (9.81 for g): the answers read once more, only when wrong.
         self.reading = reading(self.ref) if ref is None else None
         self._other: Checker | None = None
+        self._latex: Checker | None = None  # the same checker wording feedback in LaTeX
         if ref is not None:
             return
         if model.spec.mistakes:
@@ -85,6 +88,35 @@ class Checker:
         return each_answer(self._check, submission)
 
     def _check(self, submission: Submission) -> tuple[Result, ...]:
+        """Feedback in each answer's notation: a LaTeX answer's faults quote LaTeX. Words
+        (a classification, an order) follow the submission's math answers."""
+        math = [a for a in submission.answers if a.kind not in _WORDS]
+        latex = {a.label for a in math if a.latex}
+        if not latex:
+            return self._graded(submission)
+        tex = tuple(replace(r, latex=True) for r in self.in_latex()._graded(submission))
+        if len(latex) == len(math):
+            return tex
+        # Text and LaTeX answers mixed: each result taken from the grading in its notation.
+        text = self._graded(submission)
+        by_label = {r.label: r for r in tex}
+        return tuple(by_label.get(r.label, r) if r.label in latex else r for r in text)
+
+    def in_latex(self) -> Checker:
+        """This checker with its feedback worded in LaTeX (built once, on first use)."""
+        if self.ref.latex:
+            return self
+        if self._latex is None:
+            twin = copy.copy(self)
+            twin.ref = latex_twin(self.ref)
+            twin.convention = convention(twin.ref)
+            twin.reading = reading(twin.ref) if self.reading is not None else None
+            twin._other = None
+            twin._latex = twin
+            self._latex = twin
+        return self._latex
+
+    def _graded(self, submission: Submission) -> tuple[Result, ...]:
         definitions = submission.definitions
         fixed = self.ref.model.spec.check_states == "fixed"
         if definitions is not None and definitions.text.strip().lower() == "fixed":

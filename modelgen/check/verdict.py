@@ -70,6 +70,7 @@ class Result:
     message: str
     faults: tuple[Fault, ...] = ()
     excerpt: str = ""  # an unreadable answer's line with a caret under the offending text
+    latex: bool = False  # the answer was LaTeX: its messages quote math as $...$ in LaTeX
 
     @property
     def passed(self) -> bool:

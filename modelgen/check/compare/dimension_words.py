@@ -10,6 +10,7 @@ import sympy
 from modelgen.check.compare.feedback import is_zero, order_key
 from modelgen.check.compare.reference import Reference
 from modelgen.check.verdict import Fault
+from modelgen.expr import symbols
 
 
 def dimension_faults(
@@ -53,7 +54,8 @@ def dimension_faults(
                     "units",
                     f"dimensionally inconsistent: "
                     f"{ref.show_term(monomial, coefficient, signed=False)} has "
-                    f"units {dimension}, not {reference}"
+                    f"units {_term_unit(ref, finder, dimension, monomial, coefficient)}, "
+                    f"not {_unit(ref, finder, reference)}"
                     f"{_coefficient_units(ref, finder, monomial, coefficient, reference)}",
                 )
             )
@@ -79,25 +81,79 @@ def _coefficient_units(
     if needed != own**-1 or own.dimensionless:
         return ""  # said only for the inverted coefficient (C for 1/C), where it is the fault
     return (
-        f": {ref.show(coefficient)} is in {_unit(ref, finder, own)} where "
-        f"{_unit(ref, finder, needed)} is needed"
+        f": {ref.show(coefficient)} is in {_unit(ref, finder, own, True)} where "
+        f"{_unit(ref, finder, needed, True)} is needed"
     )
 
 
-def _unit(ref: Reference, finder: Any, dimension: Any) -> str:
+def _term_unit(
+    ref: Reference, finder: Any, dimension: Any, monomial: sympy.Expr, coefficient: sympy.Expr
+) -> str:
+    """A term's units; where no unit names them, as its coefficient's unit times its signal's
+    (C q_e: F*C, b q: (N*s/m)*m), each a unit the spec declared or a named one, where the
+    base units are three or more (m/s^2 stays)."""
+    named = _named(ref, finder, dimension)
+    if named is not None or monomial == 1 or coefficient.is_Number:
+        return _unit(ref, finder, dimension)
+    if sum(1 for e in dimension.exponents if e) < 3:
+        return str(dimension)  # m/s^2 reads as it is
+    from modelgen.analysis.units.consistency import DimensionConflict
+
+    try:
+        parts = [finder.of(coefficient), finder.of(monomial)]
+    except DimensionConflict:
+        return str(dimension)
+    names = [None if part is None else _named(ref, finder, part, True) for part in parts]
+    names[1] = names[1] or _signal_unit(ref, monomial)
+    if any(name is None for name in names):
+        return str(dimension)
+    shown = "*".join(f"({n})" if "/" in n else n for n in names if n)
+    return f"{shown} ({dimension.base_text()})"
+
+
+def _unit(ref: Reference, finder: Any, dimension: Any, whole: bool = False) -> str:
     """A dimension in a unit the spec declared when one matches (1/F for 1/C, N*s/m for b),
     with the base units; else as the units module writes it (N (kg*m/s^2))."""
-    declared = [(q.name, q.unit) for q in (*ref.model.spec.parameters, *ref.model.spec.inputs)]
-    for name, unit in declared:
-        if not unit:
+    named = _named(ref, finder, dimension, whole)
+    if named is None or named == dimension.base_text():
+        return str(dimension)
+    return f"{named} ({dimension.base_text()})"
+
+
+def _signal_unit(ref: Reference, monomial: sympy.Expr) -> str | None:
+    """The unit of a derivative of a signal whose unit the spec declares: q' in m/s."""
+    if not isinstance(monomial, sympy.Symbol):
+        return None
+    base, order = symbols.split_derivative(monomial)
+    spec = ref.model.spec
+    for quantity in (*spec.inputs, *spec.disturbances, *spec.coordinates):
+        if quantity.name == base and quantity.unit:
+            unit = f"({quantity.unit})" if "/" in quantity.unit else quantity.unit
+            return f"{unit}/s" if order == 1 else f"{unit}/s^{order}"
+    return None
+
+
+def _named(ref: Reference, finder: Any, dimension: Any, whole: bool = False) -> str | None:
+    """The unit the spec declares for a quantity of this dimension (or 1/it), else a named
+    unit (N, V, ohm), else None. ``whole``: the dimension is one quantity's (a coefficient's),
+    not a product's, so a unit per radian fits it."""
+    spec = ref.model.spec
+    # The signals' units first: an equation's units are its input's (tau: N*m, not N*m/rad).
+    for quantity in (*spec.inputs, *spec.disturbances, *spec.coordinates, *spec.parameters):
+        if not quantity.unit:
             continue
-        own = finder.lookup.get(sympy.Symbol(name, positive=True)) or finder.lookup.get(
-            sympy.Symbol(name, real=True)
+        own = finder.lookup.get(sympy.Symbol(quantity.name, positive=True)) or finder.lookup.get(
+            sympy.Symbol(quantity.name, real=True)
         )
-        if own is None:
+        if own is None or own.dimensionless:
             continue
-        if own == dimension and unit != dimension.base_text():
-            return f"{unit} ({dimension.base_text()})"
-        if own**-1 == dimension and not own.dimensionless:
-            return f"1/{unit} ({dimension.base_text()})"
-    return str(dimension)
+        if not whole and "rad" in quantity.unit:
+            continue  # N*m*s/rad is b_theta's unit, not that of a momentum b_theta theta
+        if own == dimension:
+            return quantity.unit
+        if own**-1 == dimension:
+            return f"1/{quantity.unit}"
+    shown = str(dimension)
+    if dimension.dimensionless or shown == dimension.base_text():
+        return None
+    return shown.split(" (", 1)[0]

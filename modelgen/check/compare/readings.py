@@ -116,9 +116,12 @@ def uses_definitions(reading: Reading, answer: Answer) -> bool:
 
 def note(reading: Reading, answer: Answer) -> str:
     """What the other reading read in this answer: '9.81 is g', 'k = k0 (1 + e cos(w t))'."""
-    shown = reading.ref.show
-    parts = [f"{decimal(number)} is {name}" for name, number in numbers_used(reading, answer)]
-    parts += [f"{name} = {shown(definition)}" for name, definition in reading.definitions]
+    ref = reading.ref
+    parts = [
+        f"{ref.quote(decimal(number))} is {ref.show_name(name)}"
+        for name, number in numbers_used(reading, answer)
+    ]
+    parts += [ref.show_equal(name, definition) for name, definition in reading.definitions]
     return "; ".join(parts)
 
 

@@ -3,7 +3,9 @@ may use, and the role of each term (the damping term b q') for feedback. Built o
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+import re
+from dataclasses import dataclass, field, replace
+from typing import Any
 
 import sympy
 
@@ -15,7 +17,8 @@ from modelgen.errors import ModelgenError
 from modelgen.expr import symbols
 from modelgen.expr.namespace import Namespace, signal_entry
 from modelgen.expr.printer import SyntaxPrinter
-from modelgen.render.reasons import printed_reasons
+from modelgen.render.latex_printer import ModelLatexPrinter, latex_name, term_latex
+from modelgen.render.reasons import classification_reasons, printed_reasons
 
 _ROLE = {
     "spring": "spring term",
@@ -29,6 +32,7 @@ _OPPOSES = {
     "coulomb_friction": "friction opposes the motion",
 }
 Terms = dict[sympy.Expr, sympy.Expr]  # monomial -> coefficient
+_CONDITION = re.compile(r"\$([^$]*)\$\(0\)")
 
 
 @dataclass(frozen=True)
@@ -60,7 +64,7 @@ class Reference:
     classification: Classification  # the model's
     reasons: dict[str, str]  # its reasons in display notation, by key (render.reasons)
     dimensions: object | None  # analysis.units.Dimensions when the spec declares units
-    printer: SyntaxPrinter = field(compare=False)
+    printer: Any = field(compare=False)  # a SyntaxPrinter, or ModelLatexPrinter when latex
     # The roles read off each unknown's own balance, ahead of the shared ones: in a circuit the
     # same voltage enters several balances through different elements.
     equation_roles: dict[str, dict[sympy.Expr, Role]] = field(default_factory=dict)
@@ -73,6 +77,8 @@ class Reference:
     part_roles: dict[tuple[sympy.Expr, frozenset[sympy.Basic]], Role] = field(
         default_factory=dict, compare=False
     )
+    # Feedback on a LaTeX answer quotes its math in LaTeX, each piece as $...$ (latex_twin).
+    latex: bool = field(default=False, compare=False)
 
     def roles_for(self, unknown: str) -> dict[sympy.Expr, Role]:
         own = self.equation_roles.get(unknown)
@@ -84,12 +90,33 @@ class Reference:
     def known_names(self) -> list[str]:
         return self.namespace.names()
 
+    def quote(self, text: str) -> str:
+        return f"${text}$" if self.latex else text
+
     def show(self, expr: sympy.Expr) -> str:
-        return self.printer.doprint(expr)
+        return self.quote(self.printer.doprint(expr))
 
     def show_term(self, monomial: sympy.Expr, coefficient: sympy.Expr, signed: bool = True) -> str:
-        negative, text = term_text(Term(coefficient, monomial), self.printer)
-        return f"-{text}" if negative and signed else text
+        render = term_latex if self.latex else term_text
+        negative, text = render(Term(coefficient, monomial), self.printer)
+        return self.quote(f"-{text}" if negative and signed else text)
+
+    def show_terms(self, terms: list[Term]) -> str:
+        """A signed sum of terms (a characteristic polynomial), in the answer's notation."""
+        return self.quote(join_terms(terms, self.printer, term_latex if self.latex else term_text))
+
+    def show_name(self, name: str, timed: bool = False) -> str:
+        """A name as the answer writes it (b_theta; in LaTeX b_{\\theta}), with (t) if timed."""
+        if not self.latex:
+            return f"{name}(t)" if timed else name
+        return self.quote(latex_name(name, self.printer.names) + ("(t)" if timed else ""))
+
+    def show_equal(self, name: str, expr: sympy.Expr) -> str:
+        """name = expr (x1 = q') as one piece of math."""
+        if not self.latex:
+            return f"{name} = {self.show(expr)}"
+        tex = latex_name(name, self.printer.names)
+        return self.quote(f"{tex} = {self.printer.doprint(expr)}")
 
     def normalise(self, expr: sympy.Expr) -> sympy.Expr:
         """x' -> v for a model written in velocity; decimals -> exact fractions."""
@@ -213,14 +240,36 @@ def reference(model: Model) -> Reference:
         outputs,
         model.classification,
         reasons,
-        _dimensions(model, printer),
+        _dimensions(model, printer.doprint),
         printer,
         by_equation,
         part_roles=part_roles,
     )
 
 
-def _dimensions(model: Model, printer: SyntaxPrinter) -> object | None:
+def latex_twin(ref: Reference) -> Reference:
+    """The same reference wording its feedback in LaTeX (for an answer written in LaTeX): the
+    project's LaTeX printer, each quoted expression as $...$, the reasons and the dimension
+    messages in it too."""
+    model = ref.model
+    printer = ModelLatexPrinter(model.order_names, dict(model.spec.latex_names))
+    twin = replace(ref, printer=printer, latex=True)
+    show = twin.show
+
+    def name_of(signal: sympy.Symbol) -> str:
+        return show(signal)
+
+    def name(text: str) -> str:
+        return twin.show_name(text)
+
+    _, worded = classification_reasons(model.classification, show, name_of, name)
+    # theta(0) as one piece of math: $\theta(0)$, not $\theta$(0).
+    reasons = {key: _CONDITION.sub(r"$\1(0)$", text) for key, text in worded.items()}
+    dimensions = _dimensions(model, show) if ref.dimensions is not None else None
+    return replace(twin, reasons=reasons, dimensions=dimensions)
+
+
+def _dimensions(model: Model, show: Any) -> object | None:
     """A dimension finder over the declared units (None when the spec declares none)."""
     try:
         from modelgen.analysis.units.consistency import (
@@ -234,7 +283,7 @@ def _dimensions(model: Model, printer: SyntaxPrinter) -> object | None:
         lookup = dimension_lookup(model, declared_dimensions(model.spec))
     except ModelgenError:
         return None  # unreadable units are the spec's problem, reported by `modelgen units`
-    return Dimensions(lookup, printer.doprint) if lookup else None
+    return Dimensions(lookup, show) if lookup else None
 
 
 def _equation_roles(

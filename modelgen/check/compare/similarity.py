@@ -14,7 +14,7 @@ from dataclasses import dataclass
 
 import sympy
 
-from modelgen.analysis.terms import Term, join_terms
+from modelgen.analysis.terms import Term
 from modelgen.check.compare.feedback import is_zero
 from modelgen.check.compare.limits import proves_zero
 from modelgen.check.compare.numeric import SEED, equal_everywhere, exact_point
@@ -71,7 +71,7 @@ def characteristic(A: sympy.Matrix) -> list[sympy.Expr]:
 def polynomial_text(frame: Frame, coefficients: list[sympy.Expr]) -> str:
     degree = len(coefficients) - 1
     terms = [Term(c, S ** (degree - k)) for k, c in enumerate(coefficients) if c != 0]
-    return join_terms(terms, frame.ref.printer)
+    return frame.ref.show_terms(terms)
 
 
 def _zero(entries: list[sympy.Expr] | sympy.Matrix, frame: Frame) -> bool | None:
@@ -145,7 +145,7 @@ def compare(frame: Frame, model: Realisation, student: Realisation) -> Similarit
     meanings = sympy.Matrix(frame.ref.meanings)
     implied = T * meanings
     states = ", ".join(
-        f"{s.name} = {frame.ref.show(sympy.expand(v))}" for s, v in zip(frame.states, implied)
+        frame.ref.show_equal(s.name, sympy.expand(v)) for s, v in zip(frame.states, implied)
     )
     return Similarity(True, states, text, T)
 

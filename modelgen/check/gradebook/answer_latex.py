@@ -14,7 +14,7 @@ from modelgen.errors import ModelgenError
 from modelgen.expr.latex import parse_latex
 from modelgen.expr.syntax import Binary, Call, Equation, Matrix, Name, Node, Num, Unary, parse
 from modelgen.render.latex_escape import escape_text
-from modelgen.render.latex_printer import latex_name
+from modelgen.render.latex_printer import GREEK_LETTERS, latex_name
 
 _FUNCTIONS = {
     "sin": r"\sin",
@@ -90,6 +90,50 @@ def _binary(node: Binary) -> str:
         return f"{left}{joint}{right}"
     right = _wrapped(node.right, 2) if node.op == "-" else _tex(node.right)
     return f"{_tex(node.left)} {node.op} {right}"
+
+
+# What modelgen's LaTeX printer writes in a feedback message's math: these commands, the
+# escaped specials, and plain ASCII; nothing that reads a file, defines or writes (\input,
+# \def, \write18, \begin{filecontents}) nor a ^^ character code.
+_COMMANDS = frozenset(
+    {
+        *GREEK_LETTERS,
+        *(tex.lstrip("\\") for tex in _FUNCTIONS.values() if not tex.startswith("\\operatorname")),
+        *"frac dfrac dot ddot left right cdot sqrt mathit mathrm operatorname text ensuremath "
+        "backslash pi exp sin cos tan cot sec csc sinh cosh tanh log ln min max infty".split(),
+    }
+)
+_COMMAND = re.compile(r"\\([A-Za-z]+|[{}_&#%,;! |$^~])")
+_PLAIN = re.compile(r"[A-Za-z0-9 +\-*/=^_{}()\[\],.'|<>:]*")
+
+
+def safe_math(tex: str) -> bool:
+    """Whether ``tex`` is math as modelgen's printer writes it (see _COMMANDS): it may then go
+    into a document as it is."""
+    if "^^" in tex or tex.count("{") != tex.count("}"):
+        return False
+    for command in _COMMAND.finditer(tex):
+        name = command.group(1)
+        if name.isalpha() and name not in _COMMANDS:
+            return False
+    return bool(_PLAIN.fullmatch(_COMMAND.sub("", tex)))
+
+
+def message_latex(message: str, latex: bool) -> str:
+    """A feedback message as LaTeX text: its $...$ pieces (the math of feedback on a LaTeX
+    answer) as math where they are what the printer writes, everything else escaped."""
+    pieces = message.split("$")
+    if not latex or len(pieces) % 2 == 0:
+        return escape_text(message)
+    out = []
+    for index, piece in enumerate(pieces):
+        if index % 2 == 0:
+            out.append(escape_text(piece))
+        elif piece.strip() and safe_math(piece):
+            out.append(f"${piece}$")
+        else:
+            out.append(r"\texttt{" + escape_text(piece) + "}")
+    return "".join(out)
 
 
 def _parts(text: str) -> list[str]:

@@ -3,7 +3,7 @@ each answer (in LaTeX notation in the LaTeX file) with what checking found and t
 
 from __future__ import annotations
 
-from modelgen.check.gradebook.answer_latex import answer_latex
+from modelgen.check.gradebook.answer_latex import answer_latex, message_latex
 from modelgen.check.gradebook.results import item_text
 from modelgen.check.gradebook.tables import points
 from modelgen.check.homework import ClassGrade
@@ -135,12 +135,14 @@ def _result_latex(result: Result) -> list[str]:
             rf"\item \textbf{{{label}}} {quoted}: could not be read: {escape_text(result.message)}"
         ]
     if not result.faults:
-        return [rf"\item \textbf{{{label}}} {quoted}: {escape_text(result.message)}"]
+        return [
+            rf"\item \textbf{{{label}}} {quoted}: {message_latex(result.message, result.latex)}"
+        ]
     word = escape_text(VERDICT_WORDS[result.verdict])
     return [
         rf"\item \textbf{{{label}}} {quoted}: {word}:",
         r"\begin{itemize}",
-        *(rf"\item {escape_text(fault.message)}" for fault in result.faults),
+        *(rf"\item {message_latex(fault.message, result.latex)}" for fault in result.faults),
         r"\end{itemize}",
     ]
 

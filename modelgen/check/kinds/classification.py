@@ -5,6 +5,8 @@ from __future__ import annotations
 
 import re
 
+import sympy
+
 from modelgen.check.compare.reference import Reference
 from modelgen.check.read.answers import Answer
 from modelgen.check.read.parse import item_error, located, split_list, sub_answer, tree
@@ -160,7 +162,7 @@ def check_conditions(ref: Reference, answer: Answer, state_names: dict[str, str]
                     "extra_condition",
                     f"{_show(ref, name)} is not an initial "
                     "condition of this model: its state is "
-                    f"{', '.join(_show(ref, n)[:-3] for n in needed)}",
+                    f"{', '.join(ref.show(sympy.Symbol(n[:-3])) for n in needed)}",
                 )
             )
     if len(given) != len(set(given)):
@@ -176,9 +178,8 @@ def check_conditions(ref: Reference, answer: Answer, state_names: dict[str, str]
 
 
 def _show(ref: Reference, condition: str) -> str:
-    import sympy
-
-    return ref.show(sympy.Symbol(condition[:-3])) + "(0)"
+    """q'(0) as the answer writes it ($\\dot{q}(0)$ in LaTeX)."""
+    return ref.quote(ref.printer.doprint(sympy.Symbol(condition[:-3])) + "(0)")
 
 
 def _cap(ref: Reference):

@@ -92,7 +92,7 @@ def _output_in_states(frame: Frame, solved: Solved) -> tuple[Solved, str]:
         terms_of(left, is_signal), terms_of(right, is_signal), written_terms(left, right, is_signal)
     )
     moved = Solved(solved.answer, solved.target, solved.index, solved.scale, value, sides)
-    return moved, f"{ref.show(solved.target)} = {ref.show(value)}"
+    return moved, ref.show_equal(str(solved.target), value)
 
 
 def _measured(frame: Frame, solved: Solved, written: sympy.Expr) -> Fault | None:
@@ -110,7 +110,8 @@ def _measured(frame: Frame, solved: Solved, written: sympy.Expr) -> Fault | None
     also = f" (= {ref.show(in_states)})" if in_states is not None and in_states != wanted else ""
     return Fault(
         "wrong_output",
-        f"{name} = {ref.show(written)} measures {ref.show(written)}, but this model's output "
+        f"{ref.show_equal(str(solved.target), written)} measures {ref.show(written)}, but this "
+        "model's output "
         f"{name} is {ref.show(wanted)}{also}{about}",
     )
 

@@ -52,11 +52,11 @@ class Frame:
         return None if self.to_states is None else expr.xreplace(self.to_states)
 
     def definitions_text(self) -> str:
-        return ", ".join(f"{s.name} = {self.ref.show(s.definition)}" for s in self.states)
+        return ", ".join(self.ref.show_equal(s.name, s.definition) for s in self.states)
 
 
 def convention_text(ref: Reference) -> str:
-    return ", ".join(f"{s.name} = {ref.show(s.meaning)}" for s in ref.model.state_space.states)
+    return ", ".join(ref.show_equal(s.name, s.meaning) for s in ref.model.state_space.states)
 
 
 def time_derivative(ref: Reference, expr: sympy.Expr) -> sympy.Expr:
@@ -267,8 +267,7 @@ def _validity(ref: Reference, states: list[StudentState]) -> list[Fault]:
             faults.append(
                 Fault(
                     "invalid_definitions",
-                    f"{state.name} = "
-                    f"{ref.show(state.definition)} is not a state: states are made "
+                    f"{ref.show_equal(state.name, state.definition)} is not a state: states are made "
                     f"of {', '.join(ref.show(m) for m in ref.meanings)}, not "
                     f"{ref.show(stray[0])}",
                 )

@@ -38,8 +38,9 @@ def time_faults(ref: Reference, answer: Answer) -> list[Fault]:
                         node.function,
                         Fault(
                             KIND,
-                            f"{node.function} is constant in this model; "
-                            f"{node.function}(t) makes the equation time-varying",
+                            f"{ref.show_name(node.function)} is constant in this model; "
+                            f"{ref.show_name(node.function, True)} makes the equation "
+                            "time-varying",
                         ),
                     )
                 continue
@@ -55,7 +56,11 @@ def time_faults(ref: Reference, answer: Answer) -> list[Fault]:
             ):
                 faults.setdefault(
                     node.name,
-                    Fault(KIND, f"{node.name} varies with time here: {node.name}(t)"),
+                    Fault(
+                        KIND,
+                        f"{ref.show_name(node.name)} varies with time here: "
+                        f"{ref.show_name(node.name, True)}",
+                    ),
                 )
         elif isinstance(node, (Binary, Equation)):
             stack.extend((node.right, node.left))
