@@ -28,9 +28,10 @@ def model_of(spec: Spec) -> Model:
     return analyse(derive(spec))
 
 
-def checker_for(path: str, time_limit: float | None) -> Checker:
+def checker_for(path: str, time_limit: float | None, numbers: str | None = None) -> Checker:
     """A checker of students' answers against the model of the spec at ``path``, with at most
-    ``time_limit`` seconds per answer (None: no limit)."""
+    ``time_limit`` seconds per answer (None: no limit); ``numbers="symbols"``: a parameter's
+    value written for it is wrong (None: as the spec's check: {numbers: ...} says)."""
     from modelgen.check.checker import Checker
 
-    return Checker(build(path), time_limit)
+    return Checker(build(path), time_limit, numbers=numbers)

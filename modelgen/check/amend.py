@@ -23,12 +23,13 @@ def reread(
     submission: Submission,
     results: list[Result],
     graded: tuple[Result, ...],
+    symbols_only: bool = False,
 ) -> list[Result]:
     """Wrong answers that are right with a parameter's definition or value read for it
-    (``graded``: the same submission graded in that reading)."""
+    (``graded``: the same submission graded in that reading; ``symbols_only``: a value written
+    for a parameter stays wrong, as the spec or --symbols asks)."""
     others = {r.label: r for r in graded}
     by_label = {a.label: a for a in submission.answers}
-    symbols_only = ref.model.spec.check_numbers == "symbols"
     updated = []
     for result in results:
         other = others.get(result.label)

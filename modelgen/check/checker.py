@@ -4,8 +4,8 @@ mistakes."""
 
 from __future__ import annotations
 
-from collections.abc import Callable
 import copy
+from collections.abc import Callable
 from dataclasses import replace
 from functools import partial
 from typing import TypeVar
@@ -53,9 +53,13 @@ class Checker:
         model: Model,
         time_limit: float | None = DEFAULT_TIME_LIMIT,
         ref: Reference | None = None,
+        numbers: str | None = None,
     ) -> None:
+        """``numbers``: "symbols" (a parameter's value written for it is wrong) or "values"
+        (right, with a note); None: as the spec's check: {numbers: ...} says."""
         self.ref = reference(model) if ref is None else ref
         self.time_limit = time_limit
+        self.numbers = numbers or model.spec.check_numbers
         self.convention = convention(self.ref)
         self.mistakes: list[Prepared] = []
         # Definitions and values (9.81 for g): the answers read once more, only when wrong.
@@ -135,7 +139,10 @@ class Checker:
             except ModelgenError:
                 others = ()
             if others:
-                results = tuple(reread(self.ref, self.reading, submission, list(results), others))
+                symbols_only = self.numbers == "symbols"
+                results = tuple(
+                    reread(self.ref, self.reading, submission, list(results), others, symbols_only)
+                )
         return results
 
     def grade(self, submission: Submission, fixed: bool = False) -> tuple[Result, ...]:

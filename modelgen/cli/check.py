@@ -119,6 +119,14 @@ def check(
     latex: Annotated[
         bool, typer.Option("--latex", help="Read every answer as LaTeX (default: detect).")
     ] = False,
+    numbers_symbols: Annotated[
+        bool,
+        typer.Option(
+            "--symbols",
+            help="Numbers must stay symbols: 9.81 written for g is wrong (default: right, "
+            "with a note; the spec's check: {numbers: symbols}).",
+        ),
+    ] = False,
     fmt: FormatOption = Format.text,
     report: Annotated[
         str | None,
@@ -181,7 +189,7 @@ def check(
             fail("error: give answers one way: options, --answers FILE, or --answers-dir DIR")
         from modelgen.api import checker_for
 
-        checker = checker_for(spec, time_limit or None)
+        checker = checker_for(spec, time_limit or None, "symbols" if numbers_symbols else None)
         if answers_dir:
             return _batch(checker, spec, answers_dir, latex, jobs, fmt, report, plain)
         return _single(checker, spec, answers, given, latex, fmt, report, plain)

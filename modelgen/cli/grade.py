@@ -84,6 +84,14 @@ def grade(
     latex: Annotated[
         bool, typer.Option("--latex", help="Read every answer as LaTeX (default: detect).")
     ] = False,
+    numbers_symbols: Annotated[
+        bool,
+        typer.Option(
+            "--symbols",
+            help="Numbers must stay symbols: 9.81 written for g is wrong (default: right, "
+            "with a note; a spec's check: {numbers: symbols}).",
+        ),
+    ] = False,
     plain: PlainOption = False,
 ) -> None:
     """Grade every submission against ASSIGNMENT: points per item, gradebooks, feedback."""
@@ -108,6 +116,7 @@ def grade(
             time_limit,
             latex,
             plain,
+            "symbols" if numbers_symbols else None,
         )
         from modelgen.check.gradebook import render_each
 
@@ -164,6 +173,7 @@ def _grade(
     time_limit: float,
     latex: bool,
     plain: bool,
+    numbers: str | None = None,
 ) -> Any:
     from modelgen.api import build
     from modelgen.check.checker import Checker
@@ -173,7 +183,10 @@ def _grade(
 
     # The specs are the instructor's; they still get the configured limit to be derived.
     with bounded_time(time_limit_seconds(), "the assignment's specs"):
-        checkers = {p.name: Checker(build(p.spec), time_limit or None) for p in chosen.problems}
+        checkers = {
+            p.name: Checker(build(p.spec), time_limit or None, numbers=numbers)
+            for p in chosen.problems
+        }
     grader = Grader(chosen, checkers, latex, file_time_limit)
     if plain or not sys.stderr.isatty():
         return grade_class(grader, submissions, one, jobs, None, file_memory_limit)

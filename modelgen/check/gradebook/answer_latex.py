@@ -95,12 +95,16 @@ def _binary(node: Binary) -> str:
 # What modelgen's LaTeX printer writes in a feedback message's math: these commands, the
 # escaped specials, and plain ASCII; nothing that reads a file, defines or writes (\input,
 # \def, \write18, \begin{filecontents}) nor a ^^ character code.
+_PRINTED = ("frac", "dfrac", "dot", "ddot", "left", "right", "cdot", "sqrt", "pi", "exp", "infty")
+_WORDS = ("mathit", "mathrm", "operatorname", "text", "ensuremath", "backslash")
+_TRIGONOMETRY = ("sin", "cos", "tan", "cot", "sec", "csc", "sinh", "cosh", "tanh", "log", "ln")
 _COMMANDS = frozenset(
     {
         *GREEK_LETTERS,
         *(tex.lstrip("\\") for tex in _FUNCTIONS.values() if not tex.startswith("\\operatorname")),
-        *"frac dfrac dot ddot left right cdot sqrt mathit mathrm operatorname text ensuremath "
-        "backslash pi exp sin cos tan cot sec csc sinh cosh tanh log ln min max infty".split(),
+        *_PRINTED,
+        *_WORDS,
+        *_TRIGONOMETRY,
     }
 )
 _COMMAND = re.compile(r"\\([A-Za-z]+|[{}_&#%,;! |$^~])")

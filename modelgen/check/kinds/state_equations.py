@@ -85,7 +85,7 @@ def stray_signal(frame: Frame, value: sympy.Expr) -> Fault | None:
     )
     if not stray:
         return None
-    names = ", ".join(s.name for s in frame.states)
+    names = ", ".join(frame.ref.show_name(s.name) for s in frame.states)
     return Fault(
         "non_state",
         f"uses {frame.ref.show(stray[0])}, which is not a state: write "
