@@ -334,6 +334,7 @@ def other_forms(run: Runner) -> str:
     """Answers in the textbook's own variables, MATLAB matrices and fixed states (issue 16)."""
     mesh = "models/two_mesh_rlc.yaml"
     msd = "models/mass_spring_damper.yaml"
+    pendulum = "models/pendulum.yaml"
     return "\n".join(
         [
             "## Checking answers written in other forms\n",
@@ -434,6 +435,35 @@ def other_forms(run: Runner) -> str:
                 run,
                 "modelgen check models/hw3_c.yaml --ode \"m x'' + b x' + k(t) x = u\"",
                 ["models/hw3_c.yaml", "--ode", "m x'' + b x' + k(t) x = u"],
+            ),
+            "### Feedback in the answer's notation\n",
+            (
+                "Feedback on a LaTeX answer quotes its terms in LaTeX, each as `$...$` (a LaTeX "
+                "gradebook typesets them), and units in the units the spec declares (C in F, so "
+                "1/C in 1/F):\n"
+            ),
+            checked(
+                run,
+                "modelgen check models/rlc_series.yaml --ode "
+                "'$L\\ddot q_e + R\\dot q_e + C q_e = v$'",
+                ["models/rlc_series.yaml", "--ode", "$L\\ddot q_e + R\\dot q_e + C q_e = v$"],
+            ),
+            "### Numbers for parameters\n",
+            (
+                "A parameter with a numeric `value:` may be answered by the number; the answer is "
+                "right, with a note. `--symbols` (or the spec's `check: {numbers: symbols}`) "
+                "asks for the names:\n"
+            ),
+            checked(
+                run,
+                f"modelgen check {pendulum} --ode \"J theta'' + b theta' + 9.81 m l sin(theta) = u\"",
+                [pendulum, "--ode", "J theta'' + b theta' + 9.81 m l sin(theta) = u"],
+            ),
+            checked(
+                run,
+                f"modelgen check {pendulum} --symbols --ode "
+                "\"J theta'' + b theta' + 9.81 m l sin(theta) = u\"",
+                [pendulum, "--symbols", "--ode", "J theta'' + b theta' + 9.81 m l sin(theta) = u"],
             ),
         ]
     )

@@ -92,19 +92,23 @@ class Checker:
         return each_answer(self._check, submission)
 
     def _check(self, submission: Submission) -> tuple[Result, ...]:
-        """Feedback in each answer's notation: a LaTeX answer's faults quote LaTeX. Words
-        (a classification, an order) follow the submission's math answers."""
+        """Feedback in each answer's notation: a LaTeX answer's faults quote LaTeX. Words (a
+        classification, an order) are LaTeX when some math answer is, and so is a missing
+        equation when an answer of its kind is."""
         math = [a for a in submission.answers if a.kind not in _WORDS]
-        latex = {a.label for a in math if a.latex}
-        if not latex:
+        if not any(a.latex for a in math):
             return self._graded(submission)
         tex = tuple(replace(r, latex=True) for r in self.in_latex()._graded(submission))
-        if len(latex) == len(math):
+        if all(a.latex for a in math):
             return tex
         # Text and LaTeX answers mixed: each result taken from the grading in its notation.
         text = self._graded(submission)
+        written = {a.label: a.latex for a in math}
+        kinds = {a.kind for a in math if a.latex} | set(_WORDS)
         by_label = {r.label: r for r in tex}
-        return tuple(by_label.get(r.label, r) if r.label in latex else r for r in text)
+        return tuple(
+            by_label.get(r.label, r) if written.get(r.label, r.kind in kinds) else r for r in text
+        )
 
     def in_latex(self) -> Checker:
         """This checker with its feedback worded in LaTeX (built once, on first use)."""

@@ -336,7 +336,8 @@ def linearised(
             hints.append(
                 f"{ref.show_term(variable, slope)} is the linearisation of "
                 f"{ref.show_term(monomial, expected[monomial])} about "
-                f"{ref.show(variable)} = 0, valid only for small {ref.show(variable)}"
+                f"{ref.show_equal(variable, sympy.S.Zero)}, valid only for small "
+                f"{ref.show(variable)}"
             )
     reason = ref.reasons.get("linearity", "nonlinear")
     message = f"your equation is linear, but the model is {reason}"

@@ -111,11 +111,16 @@ class Reference:
             return f"{name}(t)" if timed else name
         return self.quote(latex_name(name, self.printer.names) + ("(t)" if timed else ""))
 
-    def show_equal(self, name: str, expr: sympy.Expr) -> str:
-        """name = expr (x1 = q') as one piece of math."""
+    def show_equal(self, left: str | sympy.Expr, expr: sympy.Expr) -> str:
+        """left = expr (x1 = q', θ = 0) as one piece of math; a str left is a name as written."""
         if not self.latex:
-            return f"{name} = {self.show(expr)}"
-        tex = latex_name(name, self.printer.names)
+            shown = left if isinstance(left, str) else self.show(left)
+            return f"{shown} = {self.show(expr)}"
+        tex = (
+            latex_name(left, self.printer.names)
+            if isinstance(left, str)
+            else self.printer.doprint(left)
+        )
         return self.quote(f"{tex} = {self.printer.doprint(expr)}")
 
     def normalise(self, expr: sympy.Expr) -> sympy.Expr:

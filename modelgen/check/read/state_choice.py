@@ -108,7 +108,9 @@ def named(ref: Reference, answers: list[Answer]) -> Frame | None:
         if not isinstance(left, Name) or left.primes != 1:
             return None
         name = left.name
-        if name in own or ref.namespace.get(name) is not None or name in RESERVED or name in names:
+        if re.sub(r"_(?=\d+\Z)", "", name) in own:
+            return None  # x_1 is the spec's x1, written as LaTeX writes it
+        if ref.namespace.get(name) is not None or name in RESERVED or name in names:
             return None
         names.append(name)
     ordered = sorted(
