@@ -243,3 +243,34 @@ def test_grade_symbols_flag(run, tmp_path: Path) -> None:
 
     assert item() == (0, 2.0, "correct", "correct: matches the model's equation (9.81 is g)")
     assert item("--symbols") == (1, 0.0, "wrong", NUMBER_FAULT)
+
+
+def test_mesh_charges_in_latex() -> None:
+    first, second = grade(
+        "two_mesh_rlc",
+        ode=[
+            r"$R_1\dot q_1 + \frac{q_1 - q_2}{C} = V$",
+            r"$L\ddot q_2 + R_1\dot q_2 + \frac{q_2 - q_1}{C} = 0$",
+        ],
+    ).results
+    assert (first.verdict, first.message) == (
+        "correct",
+        "correct: it holds on the model's solutions (Kirchhoff's laws before reduction, in "
+        "$q_{1}$, $q_{2}$)",
+    )
+    assert faults(second) == [
+        (
+            "wrong_coefficient",
+            r"wrong coefficient on the resistor R2 (R2) term ($\dot{q}_{2}$): $R_{1}$ where "
+            "$R_{2}$ is expected",
+        )
+    ]
+
+
+def test_an_unknown_name_lists_the_names_to_type_in_text() -> None:
+    [result] = grade("dc_motor", ode=[r"$L\dot i + R i = V - K_e \omega$"]).results
+    assert result.verdict == "invalid"
+    assert result.message == (
+        "--ode:1:26: error: unknown name 'omega': the model's coordinates are i, w; its "
+        "parameters and inputs are R, L, Ke, Kt, J, b, V, tl (its states are x1, x2)"
+    )

@@ -49,6 +49,7 @@ def formulated(ref: Reference, answers: list[Answer]) -> list[Result] | None:
     if not extras:
         return None
     words = {w for a in answers for w in re.findall(r"[A-Za-z_][A-Za-z_0-9]*", a.text)}
+    words |= {re.sub(r"_(?=\d+\Z)", "", w) for w in words}  # LaTeX's q_1 for q1
     if not words & {*extras, *outputs, *(_latex_name(n) for n in (*extras, *outputs))}:
         return None  # (a cheap look first: most answers use the model's own variables)
     namespace = ref.namespace.with_entries(

@@ -16,6 +16,7 @@ from modelgen.errors import ExprError, Location, caret_excerpt
 from modelgen.expr.build import Builder
 from modelgen.expr.latex import parse_latex
 from modelgen.expr.namespace import Namespace
+from modelgen.expr.printer import display_name
 from modelgen.expr.syntax import Equation, Matrix, Node, parse
 
 
@@ -72,7 +73,8 @@ def _for_student(error: ExprError, answer: Answer, ref: Reference) -> ExprError:
     ):
         return error
     name = message.split("'")[1]
-    unknowns = [ref.show(sympy.Symbol(u)) for u in ref.model.derivation.unknowns]
+    # Names to type, in text whatever the answer's notation (K_e reads as Ke, not \mathit{Ke}).
+    unknowns = [display_name(u) for u in ref.model.derivation.unknowns]
     states = [s.name for s in ref.model.state_space.states]
     coordinates = (
         f"the model's coordinate is {unknowns[0]}"
@@ -80,9 +82,7 @@ def _for_student(error: ExprError, answer: Answer, ref: Reference) -> ExprError:
         else f"the model's coordinates are {', '.join(unknowns)}"
     )
     spec = ref.model.spec
-    others = [
-        ref.show(sympy.Symbol(q.name)) for q in (*spec.parameters, *spec.inputs, *spec.disturbances)
-    ]
+    others = [display_name(q.name) for q in (*spec.parameters, *spec.inputs, *spec.disturbances)]
     if others:
         coordinates += f"; its parameters and inputs are {', '.join(others)}"
     also = f" (its states are {', '.join(states)})" if states else ""
