@@ -274,3 +274,25 @@ def test_an_unknown_name_lists_the_names_to_type_in_text() -> None:
         "--ode:1:26: error: unknown name 'omega': the model's coordinates are i, w; its "
         "parameters and inputs are R, L, Ke, Kt, J, b, V, tl (its states are x1, x2)"
     )
+
+
+def test_notes_on_how_an_answer_was_read_cost_nothing(run, tmp_path: Path) -> None:
+    """'2 -0' read as two entries is a note: the wrong entry beside it keeps its partial credit;
+    time_dependence is a fault kind an assignment may give credit for."""
+    assignment = tmp_path / "quiz.yaml"
+    assignment.write_text(
+        "title: Quiz\npartial_credit: {wrong_entry: 0.5, time_dependence: 0.25}\nproblems:\n"
+        "  p: {spec: mass_spring_damper, items: {C: 2, ode: 4}}\n",
+        encoding="utf-8",
+    )
+    folder = tmp_path / "class"
+    folder.mkdir()
+    (folder / "ada.yaml").write_text(
+        "p: {C: '[2 -0]', ode: \"m q'' + b(t) q' + k q = u + d\"}\n", encoding="utf-8"
+    )
+    result = run("grade", str(assignment), str(folder), "-f", "json", "-j", "1")
+    [student] = json.loads(result.stdout)["students"]
+    assert {i["item"]: (i["earned"], i["status"]) for i in student["items"]} == {
+        "C": (1.0, "partial"),
+        "ode": (1.0, "partial"),
+    }

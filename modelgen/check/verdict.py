@@ -43,9 +43,20 @@ FAULT_KINDS = (
     "missing_condition",
     "extra_condition",
     "invalid_definitions",
+    "time_dependence",
+    "number_for_parameter",
+    "fixed_states",
+    "swapped",
+    "transposed",
+    "mixed_up",
+    "missing_column",
+    "extra_column",
+    "multiplied",
+    "extra_dynamics",
 )
-# Faults that only say more about others (a hint, the instructor's remark): they cost nothing.
-HINT_FAULTS = ("anticipated", "other_states", "in_states")
+# Faults that only say more about others (a hint, the instructor's remark, how an answer was
+# read, the words of a sentence not read): they cost nothing.
+HINT_FAULTS = ("anticipated", "other_states", "in_states", "read_as", "unread")
 
 
 @dataclass(frozen=True)
