@@ -30,9 +30,11 @@ def test_every_term_fault_of_a_latex_answer_quotes_latex() -> None:
     assert (result.verdict, result.latex) == ("wrong", True)
     assert faults(result) == [
         (
-            "wrong_coefficient",
-            r"wrong coefficient on the damping term ($\dot{q}$): $k - b$ where $b$ is expected",
+            "sign_error",
+            r"sign error on the damping term: $-b \dot{q}$ on the left-hand side should be "
+            r"$b \dot{q}$ (the damping force opposes the velocity)",
         ),
+        ("extra_term", r"extra term $k \dot{q}$: the model has no such term"),
         (
             "wrong_coefficient",
             r"wrong coefficient on the spring term ($q$): $2 k$ where $k$ is expected",
@@ -59,6 +61,23 @@ def test_every_term_fault_of_a_latex_answer_quotes_latex() -> None:
         (
             "units",
             "dimensionally inconsistent: $b q$ has units (N*s/m)*m (kg*m/s), not N (kg*m/s^2)",
+        ),
+    ]
+
+
+def test_a_flipped_term_beside_an_extra_one_is_a_sign_error_and_an_extra_term() -> None:
+    # Not "k - b where b is expected": the student wrote two terms in q', each its own fault.
+    result = one(MSD, "ode", "m q'' - b q' + k q + k q' = u + d")
+    assert faults(result) == [
+        (
+            "sign_error",
+            "sign error on the damping term: -b q' on the left-hand side should be b q' (the "
+            "damping force opposes the velocity)",
+        ),
+        ("extra_term", "extra term k q': the model has no such term"),
+        (
+            "units",
+            "dimensionally inconsistent: k q' has units (N/m)*(m/s) (kg*m/s^3), not N (kg*m/s^2)",
         ),
     ]
 

@@ -169,6 +169,13 @@ def term_faults(
         if part is not None:
             faults.append(part)
             continue
+        why = f" ({role.why})" if role and role.why else ""
+        flipped = _flipped_and_extra(
+            ref, sides, monomial, expected[monomial], sign, (name, why), prefix
+        )
+        if flipped:
+            faults.extend(flipped)
+            continue
         faults.append(
             Fault(
                 "wrong_coefficient",
@@ -243,6 +250,44 @@ def _part_fault(
             f"{show(monomial, yours, False)} where {show(monomial, wanted, False)} is expected",
         )
     return None
+
+
+def _flipped_and_extra(
+    ref: Reference,
+    sides: Sides,
+    monomial: sympy.Expr,
+    expected: sympy.Expr,
+    sign: int,
+    named: tuple[str, str],
+    prefix: str,
+) -> list[Fault]:
+    """m q'' - b q' + k q' for m q'' + b q': a sign error on the damping term and an extra
+    term k q', not "k - b where b is expected" (the terms written in one monomial, one of them
+    the expected one with its sign flipped). ``named``: the term's role and why its sign."""
+    mine = _parts([c for m, c in sides.written if m == monomial])
+    if len(mine) < 2 or len(_parts([expected])) != 1:
+        return []
+    index = next((i for i, c in enumerate(mine) if is_zero(c + expected)), None)
+    if index is None:
+        return []
+    side = "right" if sign < 0 else "left"
+    role, why = named
+    faults = [
+        Fault(
+            "sign_error",
+            f"{prefix}sign error on the {role}: {ref.show_term(monomial, sign * mine[index])} "
+            f"on the {side}-hand side should be {ref.show_term(monomial, sign * expected)}{why}",
+        )
+    ]
+    faults += [
+        Fault(
+            "extra_term",
+            f"{prefix}extra term {ref.show_term(monomial, sign * c)}: the model has no such term",
+        )
+        for i, c in enumerate(mine)
+        if i != index
+    ]
+    return faults
 
 
 def _missing_side(
