@@ -17,7 +17,7 @@ from modelgen.check.amend import STATE_SPACE, TIMED, fixed_states, reread, time_
 from modelgen.check.compare.equations import compare_odes
 from modelgen.check.compare.limits import DEFAULT_TIME_LIMIT, Deadline, deadline
 from modelgen.check.compare.readings import reading
-from modelgen.check.compare.reference import Reference, latex_twin, reference
+from modelgen.check.compare.reference import Reference, reference
 from modelgen.check.compare.similarity import Realisation, Similarity, compare, simple
 from modelgen.check.kinds.classification import check_classification, check_conditions, check_order
 from modelgen.check.kinds.matrices import Grid, check_matrices, expected_matrices
@@ -25,6 +25,7 @@ from modelgen.check.kinds.mistakes import Prepared, matching, prepare
 from modelgen.check.kinds.operating_point import check_linear_matrices
 from modelgen.check.kinds.outputs import check_outputs
 from modelgen.check.kinds.state_equations import Checked, check_states, linear_parts
+from modelgen.check.notation import in_notations, latex_twin
 from modelgen.check.per_item import check_errors, each_answer
 from modelgen.check.read.answers import MATRICES, Answer, Submission
 from modelgen.check.read.state_choice import Frame, convention, convention_text, frame, named
@@ -42,7 +43,6 @@ from modelgen.errors import Location, ModelgenError
 T = TypeVar("T")
 __all__ = ["Checker", "check_errors"]
 _STATE_SPACE = STATE_SPACE
-_WORDS = ("classification", "order")  # answers in words, in no notation of their own
 
 
 class Checker:
@@ -92,23 +92,9 @@ class Checker:
         return each_answer(self._check, submission)
 
     def _check(self, submission: Submission) -> tuple[Result, ...]:
-        """Feedback in each answer's notation: a LaTeX answer's faults quote LaTeX. Words (a
-        classification, an order) are LaTeX when some math answer is, and so is a missing
-        equation when an answer of its kind is."""
-        math = [a for a in submission.answers if a.kind not in _WORDS]
-        if not any(a.latex for a in math):
-            return self._graded(submission)
-        tex = tuple(replace(r, latex=True) for r in self.in_latex()._graded(submission))
-        if all(a.latex for a in math):
-            return tex
-        # Text and LaTeX answers mixed: each result taken from the grading in its notation.
-        text = self._graded(submission)
-        written = {a.label: a.latex for a in math}
-        kinds = {a.kind for a in math if a.latex} | set(_WORDS)
-        by_label = {r.label: r for r in tex}
-        return tuple(
-            by_label.get(r.label, r) if written.get(r.label, r.kind in kinds) else r for r in text
-        )
+        """Every answer graded, its feedback in its notation (check/notation.py)."""
+        # (The LaTeX twin is built on the first LaTeX answer only.)
+        return in_notations(submission, self._graded, lambda s: self.in_latex()._graded(s))
 
     def in_latex(self) -> Checker:
         """This checker with its feedback worded in LaTeX (built once, on first use)."""

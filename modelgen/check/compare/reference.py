@@ -3,8 +3,7 @@ may use, and the role of each term (the damping term b q') for feedback. Built o
 
 from __future__ import annotations
 
-import re
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field
 from typing import Any
 
 import sympy
@@ -17,8 +16,8 @@ from modelgen.errors import ModelgenError
 from modelgen.expr import symbols
 from modelgen.expr.namespace import Namespace, signal_entry
 from modelgen.expr.printer import SyntaxPrinter
-from modelgen.render.latex_printer import ModelLatexPrinter, latex_name, term_latex
-from modelgen.render.reasons import classification_reasons, printed_reasons
+from modelgen.render.latex_printer import latex_name, term_latex
+from modelgen.render.reasons import printed_reasons
 
 _ROLE = {
     "spring": "spring term",
@@ -32,7 +31,6 @@ _OPPOSES = {
     "coulomb_friction": "friction opposes the motion",
 }
 Terms = dict[sympy.Expr, sympy.Expr]  # monomial -> coefficient
-_CONDITION = re.compile(r"\$([^$]*)\$\(0\)")
 
 
 @dataclass(frozen=True)
@@ -77,7 +75,7 @@ class Reference:
     part_roles: dict[tuple[sympy.Expr, frozenset[sympy.Basic]], Role] = field(
         default_factory=dict, compare=False
     )
-    # Feedback on a LaTeX answer quotes its math in LaTeX, each piece as $...$ (latex_twin).
+    # Feedback on a LaTeX answer quotes its math in LaTeX, each piece as $...$ (check.notation).
     latex: bool = field(default=False, compare=False)
 
     def roles_for(self, unknown: str) -> dict[sympy.Expr, Role]:
@@ -245,36 +243,14 @@ def reference(model: Model) -> Reference:
         outputs,
         model.classification,
         reasons,
-        _dimensions(model, printer.doprint),
+        dimensions_of(model, printer.doprint),
         printer,
         by_equation,
         part_roles=part_roles,
     )
 
 
-def latex_twin(ref: Reference) -> Reference:
-    """The same reference wording its feedback in LaTeX (for an answer written in LaTeX): the
-    project's LaTeX printer, each quoted expression as $...$, the reasons and the dimension
-    messages in it too."""
-    model = ref.model
-    printer = ModelLatexPrinter(model.order_names, dict(model.spec.latex_names))
-    twin = replace(ref, printer=printer, latex=True)
-    show = twin.show
-
-    def name_of(signal: sympy.Symbol) -> str:
-        return show(signal)
-
-    def name(text: str) -> str:
-        return twin.show_name(text)
-
-    _, worded = classification_reasons(model.classification, show, name_of, name)
-    # theta(0) as one piece of math: $\theta(0)$, not $\theta$(0).
-    reasons = {key: _CONDITION.sub(r"$\1(0)$", text) for key, text in worded.items()}
-    dimensions = _dimensions(model, show) if ref.dimensions is not None else None
-    return replace(twin, reasons=reasons, dimensions=dimensions)
-
-
-def _dimensions(model: Model, show: Any) -> object | None:
+def dimensions_of(model: Model, show: Any) -> object | None:
     """A dimension finder over the declared units (None when the spec declares none)."""
     try:
         from modelgen.analysis.units.consistency import (
