@@ -1,6 +1,8 @@
-"""Feedback in the answer's notation: a LaTeX answer's faults quote LaTeX ($b_{\\theta}
-\\dot{\\theta}$) from the project's printer, a text answer's text (b_θ θ'). A submission of both
-notations is graded in each only where its answers are written in it."""
+"""Feedback in the answer's notation: LaTeX for a LaTeX answer, text for a text one.
+
+A LaTeX answer's faults quote LaTeX from the project's printer, each piece as $...$
+($b_{\\theta} \\dot{\\theta}$), a text answer's text (b_θ θ'). A submission of both notations
+is graded in each only where its answers are written in it."""
 
 from __future__ import annotations
 
