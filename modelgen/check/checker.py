@@ -4,6 +4,7 @@ mistakes."""
 
 from __future__ import annotations
 
+import copy
 from collections.abc import Callable
 from dataclasses import replace
 from functools import partial
@@ -25,6 +26,7 @@ from modelgen.check.kinds.mistakes import Prepared, matching, prepare
 from modelgen.check.kinds.operating_point import check_linear_matrices
 from modelgen.check.kinds.outputs import check_outputs
 from modelgen.check.kinds.state_equations import Checked, check_states, linear_parts
+from modelgen.check.notation import in_notations, latex_twin
 from modelgen.check.per_item import check_errors, each_answer
 from modelgen.check.read.answers import MATRICES, Answer, Submission
 from modelgen.check.read.state_choice import Frame, convention, convention_text, frame, named
@@ -52,14 +54,19 @@ class Checker:
         model: Model,
         time_limit: float | None = DEFAULT_TIME_LIMIT,
         ref: Reference | None = None,
+        numbers: str | None = None,
     ) -> None:
+        """``numbers``: "symbols" (a parameter's value written for it is wrong) or "values"
+        (right, with a note); None: as the spec's check: {numbers: ...} says."""
         self.ref = reference(model) if ref is None else ref
         self.time_limit = time_limit
+        self.numbers = numbers or model.spec.check_numbers
         self.convention = convention(self.ref)
         self.mistakes: list[Prepared] = []
         # Definitions and values (9.81 for g): the answers read once more, only when wrong.
         self.reading = reading(self.ref) if ref is None else None
         self._other: Checker | None = None
+        self._latex: Checker | None = None  # the same checker wording feedback in LaTeX
         if ref is not None:
             return
         if model.spec.mistakes:
@@ -86,6 +93,25 @@ class Checker:
         return each_answer(self._check, submission)
 
     def _check(self, submission: Submission) -> tuple[Result, ...]:
+        """Every answer graded, its feedback in its notation (check/notation.py)."""
+        # (The LaTeX twin is built on the first LaTeX answer only.)
+        return in_notations(submission, self._graded, lambda s: self.in_latex()._graded(s))
+
+    def in_latex(self) -> Checker:
+        """This checker with its feedback worded in LaTeX (built once, on first use)."""
+        if self.ref.latex:
+            return self
+        if self._latex is None:
+            twin = copy.copy(self)
+            twin.ref = latex_twin(self.ref)
+            twin.convention = convention(twin.ref)
+            twin.reading = reading(twin.ref) if self.reading is not None else None
+            twin._other = None
+            twin._latex = twin
+            self._latex = twin
+        return self._latex
+
+    def _graded(self, submission: Submission) -> tuple[Result, ...]:
         definitions = submission.definitions
         fixed = self.ref.model.spec.check_states == "fixed"
         if definitions is not None and definitions.text.strip().lower() == "fixed":
@@ -104,7 +130,10 @@ class Checker:
             except ModelgenError:
                 others = ()
             if others:
-                results = tuple(reread(self.ref, self.reading, submission, list(results), others))
+                symbols_only = self.numbers == "symbols"
+                results = tuple(
+                    reread(self.ref, self.reading, submission, list(results), others, symbols_only)
+                )
         return results
 
     def grade(self, submission: Submission, fixed: bool = False) -> tuple[Result, ...]:

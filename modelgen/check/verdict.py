@@ -43,9 +43,28 @@ FAULT_KINDS = (
     "missing_condition",
     "extra_condition",
     "invalid_definitions",
+    "time_dependence",
+    "number_for_parameter",
+    "fixed_states",
+    "swapped",
+    "transposed",
+    "mixed_up",
+    "missing_column",
+    "extra_column",
+    "multiplied",
+    "extra_dynamics",
 )
-# Faults that only say more about others (a hint, the instructor's remark): they cost nothing.
-HINT_FAULTS = ("anticipated", "other_states", "in_states", "combined", "substituted")
+# Faults that only say more about others (a hint, the instructor's remark, how an answer was
+# read, the words of a sentence not read, a system combined or substituted): they cost nothing.
+HINT_FAULTS = (
+    "anticipated",
+    "other_states",
+    "in_states",
+    "read_as",
+    "unread",
+    "combined",
+    "substituted",
+)
 
 
 @dataclass(frozen=True)
@@ -70,6 +89,7 @@ class Result:
     message: str
     faults: tuple[Fault, ...] = ()
     excerpt: str = ""  # an unreadable answer's line with a caret under the offending text
+    latex: bool = False  # the answer was LaTeX: its messages quote math as $...$ in LaTeX
 
     @property
     def passed(self) -> bool:
