@@ -19,6 +19,7 @@ _STORELESS = {
     "source voltage": "the source's law",
     "resistor voltage": "KCL over its cutset",
     "resistor current": "KCL",
+    "armature current": "KCL",
     "temperature difference": "the heat balance over its cutset",
     "source heat flow": "the heat balance",
     "node temperature": "the heat balance",
@@ -81,7 +82,12 @@ def _eliminate(system: System, index: int, absent: bool) -> System:
     # Its own equation linear in it suffices (a resistor's v = R(i) elsewhere, with i fixed by
     # KCL, takes the solution in); another equation only when every one is linear in it.
     linear = all(s is not None for s, r in zip(solutions, system.residuals) if r.has(symbol))
-    for e in [index] + [k for k in range(len(system.residuals)) if k != index]:
+    # a circuit's unknown (a motor's armature current) by a circuit law before a body's
+    others = sorted(
+        (k for k in range(len(system.residuals)) if k != index),
+        key=lambda k: system.unknowns[k].domain != unknown.domain,
+    )
+    for e in [index, *others]:
         if solutions[e] is not None and (linear or e == index):
             return _eliminate_with(system, index, e, solutions[e])
     if unknown.domain == "mechanical":

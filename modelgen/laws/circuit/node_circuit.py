@@ -7,6 +7,7 @@ from __future__ import annotations
 import sympy
 
 from modelgen.elements.controlled import ControlledSource, Opamp
+from modelgen.elements.coupling import DcMotor
 from modelgen.elements.fluid import Orifice
 from modelgen.elements.magnetic import Transformer
 from modelgen.elements.pathway import DELTA
@@ -62,6 +63,16 @@ class NodeCircuit:
                 element.loc,
             )
         return self.control(branch, seen | {branch.index})
+
+    def fixed(self, branch: Branch) -> sympy.Expr:
+        """What a source fixes: a voltage source's value, a motor's back emf Ke theta', or a
+        controlled source's control."""
+        element = branch.element
+        if isinstance(element, DcMotor):
+            return element.back_emf()
+        if branch.letter == "V":
+            return element.value  # type: ignore[attr-defined]
+        return self.control(branch)
 
     def control(self, branch: Branch, seen: frozenset[int] = frozenset()) -> sympy.Expr:
         element = branch.element

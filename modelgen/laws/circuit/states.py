@@ -15,6 +15,7 @@ import sympy
 
 from modelgen.elements.base import Force
 from modelgen.elements.controlled import Opamp
+from modelgen.elements.coupling import DcMotor
 from modelgen.elements.fluid import Orifice
 from modelgen.elements.magnetic import Solenoid, Transformer
 from modelgen.errors import SpecError
@@ -78,9 +79,9 @@ def element_part(
         owner = _owner(branch, net, output_of)
         if owner is None:
             continue
-        if branch.letter in "EFV" and not (branch.letter == "V" and net.in_tree(branch)):
-            value = branch.element.value if branch.letter == "V" else net.control(branch)  # type: ignore[attr-defined]
-            own = net.voltage(branch) if branch.letter in "EV" else net.current(branch)
+        if branch.letter in "EFMV" and not (branch.letter == "V" and net.in_tree(branch)):
+            value = net.fixed(branch)
+            own = net.voltage(branch) if branch.letter in "EMV" else net.current(branch)
             equation[owner] = own - value
             notes.append(_constraint_note(branch, own, value))
             continue
@@ -98,6 +99,7 @@ def element_part(
             missing[0].loc,
         )
     armature = {b.name: net.current(b) for b in circuit.of("L") if isinstance(b.element, Solenoid)}
+    armature.update({b.name: net.current(b) for b in circuit.of("M")})
     return CircuitPart(
         tuple(unknowns),
         tuple(equation[u.name] for u in unknowns),
@@ -148,12 +150,8 @@ def _unknown(branch: Branch, in_tree: bool, taken: set[str]) -> tuple[Unknown, b
             "current twice; connect a resistor across it",
             element.loc,
         )
-    elif letter == "M":
-        raise SpecError(
-            f"{element.label}: a motor needs 'variables: charge' (the element and node "
-            "variables do not take motors yet)",
-            element.loc,
-        )
+    elif letter == "M" and not in_tree:
+        prefix, what, stored = "i", "armature current", False
     else:
         return None
     if isinstance(element, Opamp) and letter in "EO":
@@ -250,7 +248,7 @@ def _label(branch: Branch) -> str:
 
 
 def _constraint_note(branch: Branch, own: sympy.Expr, value: sympy.Expr) -> str:
-    what = "voltage" if branch.letter in "EV" else "current"
+    what = "voltage" if branch.letter in "EMV" else "current"
     return f"{_label(branch)} fixes its {what}: {to_text(own)} = {to_text(value)}"
 
 
@@ -272,6 +270,8 @@ def quantities(circuit: Circuit, net: TreeCircuit) -> dict[str, sympy.Expr]:
         values[f"{flow(element)}_{name}"] = net.current(branch)
         if isinstance(element, Solenoid):
             values[f"f_{name}"] = element.force(values[f"i_{name}"])
+        if isinstance(element, DcMotor):
+            values[f"tau_{name}"] = element.Kt * values[f"i_{name}"]
         if branch.letter == "C" and flow(element) == "i":
             unknown = net.symbol.get(branch.index)
             if has_law(branch) and unknown is not None:

@@ -6,6 +6,7 @@ from __future__ import annotations
 import sympy
 
 from modelgen.elements.controlled import ControlledSource, Opamp
+from modelgen.elements.coupling import DcMotor
 from modelgen.elements.fluid import Orifice
 from modelgen.elements.magnetic import Transformer
 from modelgen.elements.pathway import DELTA
@@ -50,8 +51,8 @@ class TreeCircuit:
             loop = self.loop_of[branch.index]
             return -sympy.Add(*(s * self.voltage(b) for b, s in loop.branches[1:]))
         letter, element = branch.letter, branch.element
-        if letter == "V":
-            return element.value  # type: ignore[attr-defined]
+        if letter in "MV":
+            return self.fixed(branch)
         if letter == "N":
             return sympy.S.Zero
         if letter == "L":
@@ -103,6 +104,16 @@ class TreeCircuit:
         while (step := self.tree.parent.get(node)) is not None:
             node = step[0]
         return node
+
+    def fixed(self, branch: Branch) -> sympy.Expr:
+        """What a source fixes: a voltage source's value, a motor's back emf Ke theta', or a
+        controlled source's control."""
+        element = branch.element
+        if isinstance(element, DcMotor):
+            return element.back_emf()
+        if branch.letter == "V":
+            return element.value  # type: ignore[attr-defined]
+        return self.control(branch)
 
     def control(self, branch: Branch) -> sympy.Expr:
         """The value a controlled source, op-amp output or transformer winding must take."""

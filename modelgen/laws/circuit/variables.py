@@ -10,6 +10,7 @@ from dataclasses import replace
 import sympy
 
 from modelgen.elements.controlled import Opamp
+from modelgen.elements.coupling import DcMotor
 from modelgen.elements.fluid import Orifice
 from modelgen.elements.magnetic import Transformer
 from modelgen.errors import SpecError
@@ -103,9 +104,9 @@ def with_node_voltages(part: CircuitPart, circuit: Circuit) -> CircuitPart:
     return replace(part, quantities=quantities)
 
 
-def order_note(notes: list[str], system: System) -> tuple[str, ...]:
-    """The order the stores count, corrected when an op-amp or a controlled source ties a
-    store algebraically."""
+def order_note(notes: list[str], system: System, motors: bool = False) -> tuple[str, ...]:
+    """The order the stores count, corrected when an op-amp, a controlled source or a motor's
+    back emf ties a store algebraically."""
     order = len([u for u in system.unknowns if u.domain == "electrical"])
     head = next((n for n in notes if ": its order is " in n), None)
     if head is None:
@@ -114,8 +115,13 @@ def order_note(notes: list[str], system: System) -> tuple[str, ...]:
     if counted == order:
         return ()
     why = (
-        "an op-amp's virtual short or a controlled source fixes a capacitor voltage or an "
-        "inductor current algebraically (above)"
+        (
+            "a motor's back emf ties a capacitor voltage to its shaft's speed, whose state "
+            "then carries it (above)"
+            if motors
+            else "an op-amp's virtual short or a controlled source fixes a capacitor voltage "
+            "or an inductor current algebraically (above)"
+        )
         if order < counted
         else "a controlled source's or op-amp's law holds a derivative (above)"
     )
@@ -201,7 +207,8 @@ def finish(
     terms, the order checked against the stores' count, a finite op-amp gain explained."""
     system = tidied(absorb_input_rates(system))
     order = len([u for u in system.unknowns if u.domain == "electrical"])
-    more = (*order_note(notes, system), *gain_notes(spec, order, derive))
+    motors = any(isinstance(e, DcMotor) for e in spec.elements)
+    more = (*order_note(notes, system, motors), *gain_notes(spec, order, derive))
     return replace(system, notes=(*system.notes, *more))
 
 

@@ -14,6 +14,7 @@ import sympy
 
 from modelgen.elements.base import Force
 from modelgen.elements.controlled import Opamp
+from modelgen.elements.coupling import DcMotor
 from modelgen.elements.magnetic import Solenoid, Transformer
 from modelgen.errors import SpecError
 from modelgen.expr import symbols
@@ -26,6 +27,8 @@ from modelgen.laws.circuit.states import DESCRIBE
 from modelgen.laws.circuit.system import Unknown
 from modelgen.laws.circuit.words import effort, flow, what_of, words_of
 from modelgen.laws.derivation import Balance
+
+ARMATURES = (Solenoid, DcMotor)  # the windings whose current acts on a body
 
 
 def node_voltage_part(
@@ -126,8 +129,8 @@ def node_voltage_part(
             )
         elif branch.index in net.symbol:
             name = net.symbol[branch.index].name
-            if letter in "VE":
-                value = branch.element.value if letter == "V" else net.control(branch)  # type: ignore[attr-defined]
+            if letter in "MVE":
+                value = net.fixed(branch)
                 residuals[name] = net.voltage(branch) - value
                 notes.append(
                     f"{_label(branch)} fixes its {words['effort']} "
@@ -158,7 +161,7 @@ def node_voltage_part(
     stored = [u for _, u in branch_unknowns if u.inertial]
     ordered = [*extra, *unknowns, *stored]
     armature = {
-        b.name: net.symbol[b.index] for b in circuit.of("L") if isinstance(b.element, Solenoid)
+        b.name: net.symbol[b.index] for b in circuit.of("LM") if isinstance(b.element, ARMATURES)
     }
     return CircuitPart(
         tuple(ordered),
@@ -183,11 +186,7 @@ def _unknown(branch: Branch, taken: set[str]) -> Unknown | None:
     elif letter in "VEO":
         prefix, what, stored = flow(element), "source current", False
     elif letter == "M":
-        raise SpecError(
-            f"{element.label}: a motor needs 'variables: charge' (the element and node "
-            "variables do not take motors yet)",
-            element.loc,
-        )
+        prefix, what, stored = "i", "armature current", False
     else:
         return None
     origin = _origin(branch)
@@ -244,6 +243,8 @@ def quantities(circuit: Circuit, net: NodeCircuit) -> dict[str, sympy.Expr]:
         values[f"{flow(element)}_{name}"] = net.current(branch)
         if isinstance(element, Solenoid):
             values[f"f_{name}"] = element.force(values[f"i_{name}"])
+        if isinstance(element, DcMotor):
+            values[f"tau_{name}"] = element.Kt * values[f"i_{name}"]
         if branch.letter == "C" and flow(element) == "i":
             values[f"q_{name}"] = (
                 net.symbol[branch.index] if has_law(branch) else element.C * values[f"v_{name}"]  # type: ignore[attr-defined]
