@@ -522,9 +522,9 @@ def test_error_nonlinear_resistor_in_the_node_method() -> None:
         "type: capacitor, name: C1, C: C, between: [b, ground]",
     )
     assert error_of(text, "node") == (
-        "circuit.yaml:7:5: error: resistor R1 is given by a law v = R(i), which the node method "
-        "cannot turn into a current; use method: loop, or variables: node (which keeps the "
-        "law's current as an unknown)"
+        "circuit.yaml:7:5: error: resistor R1 is given by a law v = R(i) that has no single "
+        "explicit inverse, which the node method needs for its current; use method: loop, or "
+        "variables: element or node (which keep the law's current as an unknown)"
     )
 
 

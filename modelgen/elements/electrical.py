@@ -27,6 +27,7 @@ from typing import Any, ClassVar
 import sympy
 
 from modelgen.elements.base import Element, FieldSpec, register
+from modelgen.elements.inverse import explicit_inverse, inverse_value
 from modelgen.elements.pathway import DELTA
 from modelgen.errors import Location, SpecError
 from modelgen.expr import symbols
@@ -141,14 +142,24 @@ class LinearOrLawBranch(CircuitElement):
         return self.linear_voltage(self.characteristic(), charge, current)
 
     def current(self, flux: sympy.Expr, voltage: sympy.Expr, rate: sympy.Expr) -> sympy.Expr:
-        if self.law is not None:
+        if self.law is None:
+            return self.linear_current(self.characteristic(), voltage, rate)
+        inverse = explicit_inverse(self.law, symbols.signal(DELTA, self.law_order))
+        if inverse is None:
             raise SpecError(
-                f"{self.kind} {self.name} is given by a law {self.law_form}, which the node "
-                "method cannot turn into a current; use method: loop, or variables: node "
-                "(which keeps the law's current as an unknown)",
+                f"{self.kind} {self.name} is given by a law {self.law_form} that has no single "
+                f"explicit inverse, which the node method needs for its current; use method: "
+                "loop, or variables: element or node (which keep the law's "
+                f"{'charge' if self.law_order == 0 else 'current'} as an unknown)",
                 self.loc,
             )
-        return self.linear_current(self.characteristic(), voltage, rate)
+        return self.inverse_current(inverse, voltage, rate)
+
+    def inverse_current(
+        self, inverse: sympy.Expr, voltage: sympy.Expr, rate: sympy.Expr
+    ) -> sympy.Expr:
+        """i from the law's inverse (the current, or the charge of the voltage), v and v'."""
+        return inverse.xreplace({inverse_value(): voltage})
 
     @staticmethod
     @abstractmethod
@@ -181,6 +192,13 @@ class Resistor(LinearOrLawBranch):
             "resistor), e.g. R0*delta' + R3*delta'^3",
             required=False,
         ),
+        FieldSpec(
+            "current_law",
+            "law",
+            "current as a function of the voltage delta (a nonlinear conductance), e.g. a "
+            "diode's Is*(exp(delta/VT) - 1)",
+            required=False,
+        ),
     )
     example: ClassVar[dict[str, Any]] = {
         "type": "resistor",
@@ -188,12 +206,59 @@ class Resistor(LinearOrLawBranch):
         "R": "R",
         "between": ["a", "b"],
     }
-    exclusive = ("R", "law")
+    exclusive: ClassVar[tuple[str, ...]] = ("R", "law", "current_law")
     coefficient = "R"
     law_order = 1
     law_form = "v = R(i)"
 
     R: sympy.Expr | None = None
+    current_law: sympy.Expr | None = None
+
+    def check(self) -> None:
+        super().check()
+        if self.current_law is not None and self.current_law.has(_CURRENT):
+            raise SpecError(
+                f"the current_law of resistor {self.name} is a function of delta only (the "
+                "voltage), not of delta'",
+                self.loc,
+            )
+
+    @property
+    def label(self) -> str:
+        if self.current_law is None:
+            return super().label
+        shown = self.current_law.xreplace({_CHARGE: sympy.Symbol("v")})
+        return f"resistor {self.name} (i = {to_display(shown)})"
+
+    def flow_of(self, voltage: sympy.Expr) -> sympy.Expr:
+        """The current of a current_law i = g(v) at this voltage."""
+        assert self.current_law is not None
+        return self.current_law.xreplace({_CHARGE: voltage})
+
+    def voltage_law(self) -> sympy.Expr | None:
+        """The law v = R(i) in delta': the given law, or a current_law's explicit inverse."""
+        if self.law is not None or self.current_law is None:
+            return self.law
+        inverse = explicit_inverse(self.current_law, _CHARGE)
+        return None if inverse is None else inverse.xreplace({inverse_value(): _CURRENT})
+
+    def voltage(self, charge: sympy.Expr, current: sympy.Expr, rate: sympy.Expr) -> sympy.Expr:
+        if self.current_law is None:
+            return super().voltage(charge, current, rate)
+        law = self.voltage_law()
+        if law is None:
+            raise SpecError(
+                f"resistor {self.name} is given by a current_law i = g(v) that has no single "
+                "explicit inverse, which the loop method needs for its voltage; use method: "
+                "node, or variables: element or node",
+                self.loc,
+            )
+        return law.xreplace({_CURRENT: current})
+
+    def current(self, flux: sympy.Expr, voltage: sympy.Expr, rate: sympy.Expr) -> sympy.Expr:
+        if self.current_law is None:
+            return super().current(flux, voltage, rate)
+        return self.flow_of(voltage)
 
     @staticmethod
     def linear_voltage(value: sympy.Expr, charge: sympy.Expr, current: sympy.Expr) -> sympy.Expr:
@@ -266,6 +331,20 @@ class Capacitor(LinearOrLawBranch):
     law_form = "v = f(q)"
 
     C: sympy.Expr | None = None
+
+    def inverse_current(
+        self, inverse: sympy.Expr, voltage: sympy.Expr, rate: sympy.Expr
+    ) -> sympy.Expr:
+        # q = h(v), so i = q' = h'(v) v'
+        return sympy.diff(inverse, inverse_value()).xreplace({inverse_value(): voltage}) * rate
+
+    def charge_of(self, voltage: sympy.Expr) -> sympy.Expr:
+        """q = C v, or the law's explicit inverse q = h(v) (the node method has it)."""
+        if self.law is None:
+            return self.characteristic() * voltage
+        inverse = explicit_inverse(self.law, _CHARGE)
+        assert inverse is not None  # current() refused the law already
+        return inverse.xreplace({inverse_value(): voltage})
 
     @staticmethod
     def linear_voltage(value: sympy.Expr, charge: sympy.Expr, current: sympy.Expr) -> sympy.Expr:

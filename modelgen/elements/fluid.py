@@ -103,7 +103,7 @@ class LaminarResistance(Fluid, Resistor):
         "R": "R",
         "between": ["a", "ground"],
     }
-    exclusive = ()  # type: ignore[assignment]
+    exclusive = ()
 
     @property
     def label(self) -> str:
@@ -119,7 +119,7 @@ class Orifice(Fluid, Resistor):
         "orifice q = a sqrt(2 g h) (Torricelli), or a law q(delta) in the head difference "
         "delta; quantities h_X, q_X"
     )
-    fields = (  # type: ignore[assignment]
+    fields = (
         NAME,
         FLUID_NODES,
         FieldSpec(

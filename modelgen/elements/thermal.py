@@ -87,7 +87,7 @@ class ThermalResistance(Thermal, Resistor):
         "R": "R",
         "between": ["a", "b"],
     }
-    exclusive = ()  # type: ignore[assignment]
+    exclusive = ()
 
     @property
     def label(self) -> str:

@@ -12,8 +12,10 @@ import sympy
 
 from modelgen.elements.base import Force
 from modelgen.elements.coupling import DcMotor
-from modelgen.elements.electrical import CircuitElement
+from modelgen.elements.electrical import CircuitElement, Resistor
+from modelgen.elements.pathway import DELTA
 from modelgen.errors import SpecError
+from modelgen.expr import symbols
 from modelgen.expr.printer import to_text
 from modelgen.laws.circuit.graph import Branch, Circuit, Loop
 from modelgen.laws.circuit.part import CircuitPart, free_name, rate_name
@@ -21,11 +23,15 @@ from modelgen.laws.circuit.system import Source, Store, Unknown, linear_combinat
 from modelgen.laws.derivation import Balance
 from modelgen.spec.model import Coordinate
 
+CHARGE = symbols.signal(DELTA, 0)  # a current law's variable: the voltage
+
 
 def loop_part(
     circuit: Circuit, loops: list[Loop], coordinates: list[Coordinate], taken: set[str]
 ) -> CircuitPart:
     unknown_loops = [loop for loop in loops if loop.link.letter != "I"]
+    for loop in unknown_loops:
+        _check_current_laws(loop)
     source_loops = [loop for loop in loops if loop.link.letter == "I"]
     bound = _bind(unknown_loops, coordinates)
     taken = set(taken) | {c.name for c in coordinates}
@@ -120,6 +126,26 @@ def loop_part(
         armature,
         notes,
     )
+
+
+def _check_current_laws(loop: Loop) -> None:
+    """KVL around a loop without an inductor holds no derivative of its current: a resistor's
+    current law i = g(v) on it, even inverted to v = R(i), leaves that current inside R, which
+    the loop method cannot solve for."""
+    if any(b.letter == "L" for b, _ in loop.branches):
+        return
+    for branch, _ in loop.branches:
+        element = branch.element
+        if isinstance(element, Resistor) and element.current_law is not None:
+            if sympy.diff(element.current_law, CHARGE, 2) == 0:
+                continue  # a linear conductance
+            raise SpecError(
+                f"{element.label} lies on loop {loop.number} ({loop.names()}), which has no "
+                "inductor: KVL there holds its current only inside the inverse of its law, "
+                "which the loop method cannot solve for; use method: node, or variables: "
+                "element or node",
+                element.loc,
+            )
 
 
 def _bind(loops: list[Loop], coordinates: list[Coordinate]) -> dict[int, Coordinate]:

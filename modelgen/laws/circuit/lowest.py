@@ -36,7 +36,7 @@ def _simplest(residual: sympy.Expr, variables: set[str]) -> sympy.Expr:
     """Each coefficient that is a sum in the form that shows the fewest terms once its products
     are distributed: 1/(A + 1) + Ri/Rf rather than its factored (Rf + Ri + Ri A)/(Rf (A + 1))."""
     collected: dict[sympy.Expr, sympy.Expr] = {}
-    for term in sympy.Add.make_args(sympy.expand(residual)):
+    for term in sympy.Add.make_args(sympy.expand(residual, power_exp=False)):
         coefficient = _coefficient(term, variables)
         monomial = term / coefficient
         collected[monomial] = collected.get(monomial, sympy.S.Zero) + coefficient
@@ -54,7 +54,10 @@ def _fewest(coefficient: sympy.Expr) -> sympy.Expr:
             continue
 
     def size(expr: sympy.Expr) -> tuple[int, int]:
-        return (len(sympy.Add.make_args(sympy.expand(expr))), sympy.count_ops(expr))
+        return (
+            len(sympy.Add.make_args(sympy.expand(expr, power_exp=False))),
+            sympy.count_ops(expr),
+        )
 
     return min(candidates, key=size)
 
@@ -67,11 +70,11 @@ def _unit_mass(residual: sympy.Expr, name: str, variables: set[str]) -> sympy.Ex
     """An equation whose rate x' has a coefficient depending on a variable (a solenoid's
     L(x) i') divided by that coefficient, so that the state form is x' = f(x, u); else None."""
     for order in (2, 1):
-        mass = sympy.expand(residual).coeff(symbols.signal(name, order), 1)
+        mass = sympy.expand(residual, power_exp=False).coeff(symbols.signal(name, order), 1)
         if mass != 0:
             if not _has_unknown(mass, variables):
                 return None
-            terms = sympy.Add.make_args(sympy.expand(residual))
+            terms = sympy.Add.make_args(sympy.expand(residual, power_exp=False))
             return sympy.Add(*(sympy.factor(sympy.cancel(t / mass)) for t in terms))
     return None
 
@@ -79,7 +82,7 @@ def _unit_mass(residual: sympy.Expr, name: str, variables: set[str]) -> sympy.Ex
 def _weight(expr: sympy.Expr, variables: set[str]) -> int:
     """How many parameters the distributed equation shows, a ratio of them counting double."""
     total = 0
-    for term in sympy.Add.make_args(sympy.expand(expr)):
+    for term in sympy.Add.make_args(sympy.expand(expr, power_exp=False)):
         coefficient = _coefficient(term, variables)
         numerator, denominator = (
             len([s for s in part.free_symbols if s != symbols.t])
@@ -92,7 +95,7 @@ def _weight(expr: sympy.Expr, variables: set[str]) -> int:
 def _lowest(residual: sympy.Expr, variables: set[str]) -> sympy.Expr:
     """The residual scaled to show the fewest parameters: one term's coefficient made 1, or
     the common denominator of the terms (R C v' + v = v_in rather than C v' + v/R = v_in/R)."""
-    terms = sympy.Add.make_args(sympy.expand(residual))
+    terms = sympy.Add.make_args(sympy.expand(residual, power_exp=False))
     coefficients = [_coefficient(t, variables) for t in terms]
     signed = [c for c in coefficients if c.is_positive or c.is_negative]
     scales = [1 / abs(c) for c in signed]
@@ -156,7 +159,7 @@ def _input_rates(
 ) -> dict[str, sympy.Expr] | None:
     """The coefficients c_u/m of the input rates u' in x's equation m x' + ... + c_u u' = 0,
     when that equation is first order in x alone and the rates enter linearly."""
-    expanded = sympy.expand(residual)
+    expanded = sympy.expand(residual, power_exp=False)
     rate = symbols.signal(name, 1)
     mass = expanded.coeff(rate, 1)
     if mass == 0 or mass.free_symbols & {symbols.t} or _has_unknown(mass, names):

@@ -34,10 +34,32 @@ def refuse_in_charges(spec: Spec) -> None:
 
 
 def has_law(branch: Branch) -> bool:
+    """Its voltage is a law of its current (a resistor's v = R(i), or a current_law with an
+    explicit inverse) or of its charge (a capacitor's v = f(q))."""
     element = branch.element
     if isinstance(element, Orifice):
         return False  # its law gives the flow from the head: a conductance, read directly
-    return isinstance(element, (Resistor, Capacitor)) and element.law is not None
+    if isinstance(element, Resistor):
+        return element.voltage_law() is not None
+    return isinstance(element, Capacitor) and element.law is not None
+
+
+def voltage_law(branch: Branch) -> sympy.Expr:
+    """The law of a branch ``has_law`` holds: v in delta (a capacitor's charge) or delta' (a
+    resistor's current)."""
+    element = branch.element
+    law = element.voltage_law() if isinstance(element, Resistor) else element.law  # type: ignore[attr-defined]
+    assert isinstance(law, sympy.Expr)
+    return law
+
+
+def by_voltage(branch: Branch) -> bool:
+    """Its current is an explicit function of its voltage: an orifice, a resistor's
+    current_law i = g(v)."""
+    element = branch.element
+    return isinstance(element, Orifice) or (
+        isinstance(element, Resistor) and element.current_law is not None
+    )
 
 
 @dataclass(frozen=True)

@@ -8,13 +8,12 @@ import sympy
 
 from modelgen.elements.controlled import ControlledSource, Opamp
 from modelgen.elements.coupling import DcMotor
-from modelgen.elements.fluid import Orifice
 from modelgen.elements.magnetic import Transformer
 from modelgen.elements.pathway import DELTA
 from modelgen.errors import SpecError
 from modelgen.expr import symbols
 from modelgen.laws.circuit.graph import GROUND, Branch, Circuit
-from modelgen.laws.circuit.network import Coupling, has_law, sensed_branch
+from modelgen.laws.circuit.network import Coupling, by_voltage, has_law, sensed_branch
 from modelgen.laws.circuit.system import derivative
 
 CHARGE = symbols.signal(DELTA, 0)  # the stretch delta of a law: a capacitor's charge
@@ -43,8 +42,8 @@ class NodeCircuit:
         letter, element = branch.letter, branch.element
         if branch.index in self.symbol and letter != "C":
             return self.symbol[branch.index]
-        if isinstance(element, Orifice):
-            return element.flow_of(self.voltage(branch))
+        if by_voltage(branch):
+            return element.flow_of(self.voltage(branch))  # type: ignore[attr-defined]
         if letter == "R":
             return self.voltage(branch) / element.R  # type: ignore[attr-defined]
         if letter == "C":

@@ -230,7 +230,7 @@ def _quantities(
         elif branch.letter != "I":
             values[f"i_{branch.name}"] = currents[branch.index]
         if branch.letter == "C":
-            values[f"q_{branch.name}"] = branch.element.C * voltage  # type: ignore[attr-defined]
+            values[f"q_{branch.name}"] = branch.element.charge_of(voltage)  # type: ignore[attr-defined]
         if isinstance(branch.element, DcMotor):
             values[f"tau_{branch.name}"] = branch.element.Kt * fixed[branch.index]
     return values

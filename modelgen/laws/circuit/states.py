@@ -22,7 +22,7 @@ from modelgen.errors import SpecError
 from modelgen.expr import symbols
 from modelgen.expr.printer import to_text
 from modelgen.laws.circuit.graph import GROUND, Branch, Circuit, Loop, Tree
-from modelgen.laws.circuit.network import Coupling, has_law
+from modelgen.laws.circuit.network import Coupling, by_voltage, has_law
 from modelgen.laws.circuit.part import CircuitPart, free_name
 from modelgen.laws.circuit.system import Unknown
 from modelgen.laws.circuit.tree_circuit import CURRENT, TreeCircuit
@@ -115,7 +115,8 @@ def element_part(
 def _unknown(branch: Branch, in_tree: bool, taken: set[str]) -> tuple[Unknown, bool] | None:
     """The unknown a branch adds (and whether it stores energy), or None."""
     letter, element, name = branch.letter, branch.element, branch.name
-    law = has_law(branch)
+    # a link whose current is a function of its voltage is read directly (as an orifice)
+    law = has_law(branch) and (in_tree or not by_voltage(branch))
     if letter == "C" and in_tree:
         prefix, what, stored = ("q", "capacitor charge", True) if law else ("v", WHAT["v"], True)
         prefix = prefix if law else effort(element)
@@ -201,7 +202,12 @@ def _balance(branch: Branch, owner: str, net: TreeCircuit) -> Balance:
                 "over the cutset of its inputs"
             )
         else:
-            inertia = unknown if has_law(branch) else unknown / element.R  # type: ignore[attr-defined]
+            if has_law(branch):
+                inertia = unknown
+            elif by_voltage(branch):
+                inertia = element.flow_of(unknown)  # type: ignore[attr-defined]
+            else:
+                inertia = unknown / element.R  # type: ignore[attr-defined]
             law = (
                 f"{kcl} over the cutset of {words['R']} {branch.name}: its {flows} is the "
                 f"sum of the link {flows}s through it"

@@ -136,7 +136,7 @@ def tidy(expr: sympy.Expr, variables: set[str]) -> sympy.Expr:
     """Collect an equation by its monomials in the variables and factor each coefficient, so
     that (1 - C2/(C1 + C2))/C1 reads 1/(C1 + C2) after an elimination."""
     collected: dict[sympy.Expr, sympy.Expr] = {}
-    for term in sympy.Add.make_args(sympy.expand(expr)):
+    for term in sympy.Add.make_args(sympy.expand(expr, power_exp=False)):
         coefficient, monomial = sympy.S.One, sympy.S.One
         for factor in sympy.Mul.make_args(term):
             if any(

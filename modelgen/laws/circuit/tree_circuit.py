@@ -7,13 +7,18 @@ import sympy
 
 from modelgen.elements.controlled import ControlledSource, Opamp
 from modelgen.elements.coupling import DcMotor
-from modelgen.elements.fluid import Orifice
 from modelgen.elements.magnetic import Transformer
 from modelgen.elements.pathway import DELTA
 from modelgen.errors import SpecError
 from modelgen.expr import symbols
 from modelgen.laws.circuit.graph import Branch, Circuit, Loop, Tree
-from modelgen.laws.circuit.network import Coupling, has_law, sensed_branch
+from modelgen.laws.circuit.network import (
+    Coupling,
+    by_voltage,
+    has_law,
+    sensed_branch,
+    voltage_law,
+)
 from modelgen.laws.circuit.system import derivative
 
 CHARGE = symbols.signal(DELTA, 0)  # the stretch delta of a law: a capacitor's charge
@@ -50,7 +55,7 @@ class TreeCircuit:
         if not self.in_tree(branch):
             loop = self.loop_of[branch.index]
             return -sympy.Add(*(s * self.voltage(b) for b, s in loop.branches[1:]))
-        letter, element = branch.letter, branch.element
+        letter = branch.letter
         if letter in "MV":
             return self.fixed(branch)
         if letter == "N":
@@ -59,8 +64,7 @@ class TreeCircuit:
             return self.inductor_voltage(branch)
         unknown = self.symbol[branch.index]
         if has_law(branch):  # a capacitor's v = f(q), a resistor's v = R(i)
-            variable = CHARGE if letter == "C" else CURRENT
-            return element.law.xreplace({variable: unknown})  # type: ignore[attr-defined]
+            return voltage_law(branch).xreplace({CHARGE if letter == "C" else CURRENT: unknown})
         return unknown
 
     def current(self, branch: Branch) -> sympy.Expr:
@@ -71,8 +75,8 @@ class TreeCircuit:
             return element.value  # type: ignore[attr-defined]
         if letter == "N":
             return sympy.S.Zero
-        if isinstance(element, Orifice):
-            return element.flow_of(self.voltage(branch))
+        if by_voltage(branch):
+            return element.flow_of(self.voltage(branch))  # type: ignore[attr-defined]
         if letter == "R" and not has_law(branch):
             return self.voltage(branch) / element.R  # type: ignore[attr-defined]
         if letter == "C":

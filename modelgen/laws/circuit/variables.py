@@ -11,13 +11,13 @@ import sympy
 
 from modelgen.elements.controlled import Opamp
 from modelgen.elements.coupling import DcMotor
-from modelgen.elements.fluid import Orifice
 from modelgen.elements.magnetic import Transformer
 from modelgen.errors import SpecError
 from modelgen.expr.printer import to_text
 from modelgen.laws.circuit.graph import Circuit, Loop, Tree
 from modelgen.laws.circuit.lowest import absorb_input_rates, tidied
 from modelgen.laws.circuit.network import (
+    by_voltage,
     check_sense_nodes,
     check_solenoids,
     couplings,
@@ -55,11 +55,12 @@ UNITS = {
 
 def tree_shift(circuit: Circuit) -> dict[int, float]:
     """The element variables' normal tree takes a resistor given by a law v = R(i) before the
-    other resistors (its law is then explicit), and a transformer's secondary after the
-    capacitors (a capacitor across it keeps its state)."""
-    shift = {b.index: -0.5 for b in circuit.of("R") if has_law(b)}
+    other resistors (its law is then explicit), one whose current is a law of its voltage (a
+    current_law, an orifice) after them, as a link, for the same reason, and a transformer's
+    secondary after the capacitors (a capacitor across it keeps its state)."""
+    shift = {b.index: -0.5 for b in circuit.of("R") if has_law(b) and not by_voltage(b)}
     shift.update({b.index: 1.5 for b in circuit.of("E") if isinstance(b.element, Transformer)})
-    shift.update({b.index: 2.5 for b in circuit.of("R") if isinstance(b.element, Orifice)})
+    shift.update({b.index: 2.5 for b in circuit.of("R") if by_voltage(b)})
     return shift
 
 

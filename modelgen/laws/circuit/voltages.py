@@ -20,7 +20,7 @@ from modelgen.errors import SpecError
 from modelgen.expr import symbols
 from modelgen.expr.printer import to_text
 from modelgen.laws.circuit.graph import GROUND, Branch, Circuit, UnionFind
-from modelgen.laws.circuit.network import Coupling, has_law
+from modelgen.laws.circuit.network import Coupling, by_voltage, has_law
 from modelgen.laws.circuit.node_circuit import CHARGE, CURRENT, NodeCircuit
 from modelgen.laws.circuit.part import CircuitPart, free_name
 from modelgen.laws.circuit.states import DESCRIBE
@@ -181,7 +181,7 @@ def _unknown(branch: Branch, taken: set[str]) -> Unknown | None:
         prefix, what, stored = flow(element), "inductor current", True
     elif letter == "C" and has_law(branch):
         prefix, what, stored = "q", "capacitor charge", True
-    elif letter == "R" and has_law(branch):
+    elif letter == "R" and has_law(branch) and not by_voltage(branch):
         prefix, what, stored = "i", "resistor current", False
     elif letter in "VEO":
         prefix, what, stored = flow(element), "source current", False
