@@ -82,10 +82,12 @@ def _eliminate(system: System, index: int, absent: bool) -> System:
     # Its own equation linear in it suffices (a resistor's v = R(i) elsewhere, with i fixed by
     # KCL, takes the solution in); another equation only when every one is linear in it.
     linear = all(s is not None for s, r in zip(solutions, system.residuals) if r.has(symbol))
-    # a circuit's unknown (a motor's armature current) by a circuit law before a body's
+    # a motor's armature current (element and node variables) by KCL before a body's balance
     others = sorted(
         (k for k in range(len(system.residuals)) if k != index),
-        key=lambda k: system.unknowns[k].domain != unknown.domain,
+        key=lambda k: (
+            unknown.what == "armature current" and system.unknowns[k].domain != unknown.domain
+        ),
     )
     for e in [index, *others]:
         if solutions[e] is not None and (linear or e == index):
