@@ -118,7 +118,7 @@ def test_diode_current_law_agrees_in_every_method() -> None:
         "C*v_b' + v_b/R - g*exp((u - v_b)/n) = -g"
     ]
     assert equations(from_text(_diode("element"))) == [
-        "C*v_C1' + v_C1/R - g*exp(u/n - v_C1/n) = -g"
+        "C*v_C1' + v_C1/R - g*exp((u - v_C1)/n) = -g"
     ]
 
 
@@ -190,7 +190,7 @@ def test_cubic_resistor_refused_by_nodes_naming_the_loop_method() -> None:
 
 def test_bundled_diode_model_in_node_and_element_variables() -> None:
     model = derived("diode_rc_node")
-    assert equations(model) == ["C*v_b' + v_b/R - Is*exp(u/VT - v_b/VT) = -Is"]
+    assert equations(model) == ["C*v_b' + v_b/R - Is*exp((u - v_b)/VT) = -Is"]
     spec = load_spec(model_path("diode_rc_node"))
     element = derived_spec(dataclasses.replace(spec, variables="element"))
     assert [str(f) for f in element.state_space.f] == [str(f) for f in model.state_space.f]

@@ -351,7 +351,17 @@ def test_answers_in_element_quantities_for_charge_models() -> None:
     assert one("parallel_rlc_element_states", "ode", answer).verdict == "correct"
 
 
-@pytest.mark.parametrize("name", ["parallel_rlc_element_states", "rc_ladder_node", "solenoid"])
+@pytest.mark.parametrize(
+    "name",
+    [
+        "parallel_rlc_element_states",
+        "rc_ladder_node",
+        "solenoid",
+        "dc_motor_element_states",
+        "dc_motor_node",
+        "diode_rc_node",
+    ],
+)
 def test_each_dropped_term_is_named_after_its_element(name: str) -> None:
     """Drop each term of each governing equation in turn: the fault names the element whose
     balance holds it (or, where two elements' terms add up, their kind), never another one."""
@@ -382,6 +392,11 @@ def _balances(model) -> list[set[str]]:  # type: ignore[no-untyped-def]
         names = by_unknown.setdefault(balance.coordinate, set())
         for force in balance.forces:
             names |= {force.label, force.element.replace("_", " "), force.label.split(" (")[0]}
+    # a coordinate a constraint eliminated (a motor's shaft) adds its balance to the kept one's
+    for gone, values in model.derivation.quantities.items():
+        if gone in by_unknown and len(values) > 1:
+            for symbol in values[1].free_symbols:
+                by_unknown.setdefault(symbol.name.rstrip("'"), set()).update(by_unknown[gone])
     return [by_unknown.get(ode.unknown, set()) for ode in model.odes]
 
 

@@ -1,6 +1,7 @@
-"""The explicit inverse of a one-variable law, y = f(x) solved for x = h(y), when it has exactly
-one: a diode's i = Is (exp(v/VT) - 1) gives v = VT log(1 + i/Is); a cubic v = R i + a i^3
-(three roots) has none that holds for every value, so it gets no inverse."""
+"""The explicit inverse of a one-variable law, x = h(y) from y = f(x), when it has exactly one.
+
+A diode's i = Is (exp(v/VT) - 1) gives v = VT log(1 + i/Is); a cubic v = R i + a i^3 (three
+roots) has none that holds for every value, so it gets no inverse."""
 
 from __future__ import annotations
 

@@ -84,6 +84,8 @@ def coupled(spec: Spec) -> Derivation:
     if spec.variables in NEW_VARIABLES:
         system = finish(spec, system, notes, lambda ideal: coupled(ideal).unknowns)
     system, quantities = settle_quantities(system)
+    if spec.variables in NEW_VARIABLES:
+        quantities.update(tied_quantities(system))
     known = _known(part, system)
     circuit_balances = [_settled(b, known) for b in (part.balances if part else ())]
     balances = (
@@ -106,6 +108,18 @@ def coupled(spec: Spec) -> Derivation:
         line_conventions(spec.elements, mechanical),
         quantities=quantities,
     )
+
+
+def tied_quantities(system: System) -> dict[str, tuple[sympy.Expr, ...]]:
+    """A coordinate a constraint eliminated (a motor's shaft behind a gear) and its rates in
+    the kept coordinate's, so that an answer's (and a step's) theta_m' reads n w."""
+    rename: dict[sympy.Basic, sympy.Expr] = {}
+    for position, rate in system.renames:
+        rename.update(renaming(position, rate))
+    return {
+        gone: tuple((ratio * symbols.signal(kept, k)).xreplace(rename) for k in range(3))
+        for gone, ratio, kept in system.tied
+    }
 
 
 def _system(

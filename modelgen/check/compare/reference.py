@@ -256,9 +256,9 @@ def _equation_roles(
         kinds: dict[sympy.Expr, set[str]] = {}
         for force in balance.forces:
             for monomial in terms_of(force.value.xreplace(rates), is_signal):
-                if any(is_signal(s) for s in monomial.free_symbols):
-                    names.setdefault(monomial, set()).add(f"{force.label} term")
-                    kinds.setdefault(monomial, set()).add(force.element.replace("_", " "))
+                # a constant of an element's law (a diode's -Is) is that element's term too
+                names.setdefault(monomial, set()).add(f"{force.label} term")
+                kinds.setdefault(monomial, set()).add(force.element.replace("_", " "))
         own = {}
         for monomial, labels in names.items():
             if len(labels) == 1:

@@ -20,7 +20,7 @@ def tidied(system: System) -> System:
     by the denominator that leaves the fewest parameters (R C v_C' + v_C = v_in)."""
     variables = system.dynamic()
     residuals = tuple(
-        (
+        _whole_exponents(
             _unit_mass(r, u.name, variables)
             or _simplest(_lowest(tidy(r, variables), variables), variables)
         )
@@ -28,8 +28,20 @@ def tidied(system: System) -> System:
         else r
         for r, u in zip(system.residuals, system.unknowns)
     )
-    outputs = tuple((n, _shorter(tidy(x, variables), x)) for n, x in system.outputs)
+    outputs = tuple(
+        (n, _whole_exponents(_shorter(tidy(x, variables), x))) for n, x in system.outputs
+    )
     return replace(system, residuals=residuals, outputs=outputs)
+
+
+def _whole_exponents(residual: sympy.Expr) -> sympy.Expr:
+    """An exponential's argument as one fraction, exp((u - v)/VT), as the law was written,
+    rather than the distributed exp(u/VT - v/VT)."""
+    if not residual.has(sympy.exp):
+        return residual
+    return residual.replace(
+        lambda e: isinstance(e, sympy.exp), lambda e: sympy.exp(sympy.factor(e.args[0]))
+    )
 
 
 def _simplest(residual: sympy.Expr, variables: set[str]) -> sympy.Expr:

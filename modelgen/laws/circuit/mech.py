@@ -187,8 +187,16 @@ def constrain(
             replace(store, combo=_retied(store.combo, root_gone, scale, root_kept))
             for store in system.stores
         )
+        earlier = tuple(
+            (name, ratio * scale, root_kept) if kept_name == root_gone else (name, ratio, kept_name)
+            for name, ratio, kept_name in system.tied
+        )
         system = replace(
-            system, unknowns=tuple(unknowns), residuals=tuple(residuals), stores=stores
+            system,
+            unknowns=tuple(unknowns),
+            residuals=tuple(residuals),
+            stores=stores,
+            tied=(*earlier, (root_gone, scale, root_kept)),
         )
         system = system.substitute(scaled(root_gone, scale, root_kept))
         relation = to_text(scale * symbols.signal(root_kept))

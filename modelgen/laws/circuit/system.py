@@ -65,6 +65,8 @@ class System:
     sources: tuple[Source, ...] = ()
     notes: tuple[str, ...] = ()
     renames: tuple[tuple[str, str], ...] = ()  # position -> the rate that replaced it
+    # a coordinate a constraint eliminated: (gone, ratio, kept), gone = ratio * kept
+    tied: tuple[tuple[str, sympy.Expr, str], ...] = ()
 
     def names(self) -> set[str]:
         return {u.name for u in self.unknowns}
