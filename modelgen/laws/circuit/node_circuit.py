@@ -7,13 +7,13 @@ from __future__ import annotations
 import sympy
 
 from modelgen.elements.controlled import ControlledSource, Opamp
-from modelgen.elements.fluid import Orifice
+from modelgen.elements.coupling import DcMotor
 from modelgen.elements.magnetic import Transformer
 from modelgen.elements.pathway import DELTA
 from modelgen.errors import SpecError
 from modelgen.expr import symbols
 from modelgen.laws.circuit.graph import GROUND, Branch, Circuit
-from modelgen.laws.circuit.network import Coupling, has_law, sensed_branch
+from modelgen.laws.circuit.network import Coupling, by_voltage, has_law, sensed_branch
 from modelgen.laws.circuit.system import derivative
 
 CHARGE = symbols.signal(DELTA, 0)  # the stretch delta of a law: a capacitor's charge
@@ -42,8 +42,8 @@ class NodeCircuit:
         letter, element = branch.letter, branch.element
         if branch.index in self.symbol and letter != "C":
             return self.symbol[branch.index]
-        if isinstance(element, Orifice):
-            return element.flow_of(self.voltage(branch))
+        if by_voltage(branch):
+            return element.flow_of(self.voltage(branch))  # type: ignore[attr-defined]
         if letter == "R":
             return self.voltage(branch) / element.R  # type: ignore[attr-defined]
         if letter == "C":
@@ -62,6 +62,16 @@ class NodeCircuit:
                 element.loc,
             )
         return self.control(branch, seen | {branch.index})
+
+    def fixed(self, branch: Branch) -> sympy.Expr:
+        """What a source fixes: a voltage source's value, a motor's back emf Ke theta', or a
+        controlled source's control."""
+        element = branch.element
+        if isinstance(element, DcMotor):
+            return element.back_emf()
+        if branch.letter == "V":
+            return element.value  # type: ignore[attr-defined]
+        return self.control(branch)
 
     def control(self, branch: Branch, seen: frozenset[int] = frozenset()) -> sympy.Expr:
         element = branch.element

@@ -10,13 +10,14 @@ from dataclasses import replace
 import sympy
 
 from modelgen.elements.controlled import Opamp
-from modelgen.elements.fluid import Orifice
+from modelgen.elements.coupling import DcMotor
 from modelgen.elements.magnetic import Transformer
 from modelgen.errors import SpecError
 from modelgen.expr.printer import to_text
 from modelgen.laws.circuit.graph import Circuit, Loop, Tree
 from modelgen.laws.circuit.lowest import absorb_input_rates, tidied
 from modelgen.laws.circuit.network import (
+    by_voltage,
     check_sense_nodes,
     check_solenoids,
     couplings,
@@ -54,11 +55,12 @@ UNITS = {
 
 def tree_shift(circuit: Circuit) -> dict[int, float]:
     """The element variables' normal tree takes a resistor given by a law v = R(i) before the
-    other resistors (its law is then explicit), and a transformer's secondary after the
-    capacitors (a capacitor across it keeps its state)."""
-    shift = {b.index: -0.5 for b in circuit.of("R") if has_law(b)}
+    other resistors (its law is then explicit), one whose current is a law of its voltage (a
+    current_law, an orifice) after them, as a link, for the same reason, and a transformer's
+    secondary after the capacitors (a capacitor across it keeps its state)."""
+    shift = {b.index: -0.5 for b in circuit.of("R") if has_law(b) and not by_voltage(b)}
     shift.update({b.index: 1.5 for b in circuit.of("E") if isinstance(b.element, Transformer)})
-    shift.update({b.index: 2.5 for b in circuit.of("R") if isinstance(b.element, Orifice)})
+    shift.update({b.index: 2.5 for b in circuit.of("R") if by_voltage(b)})
     return shift
 
 
@@ -103,9 +105,9 @@ def with_node_voltages(part: CircuitPart, circuit: Circuit) -> CircuitPart:
     return replace(part, quantities=quantities)
 
 
-def order_note(notes: list[str], system: System) -> tuple[str, ...]:
-    """The order the stores count, corrected when an op-amp or a controlled source ties a
-    store algebraically."""
+def order_note(notes: list[str], system: System, motors: bool = False) -> tuple[str, ...]:
+    """The order the stores count, corrected when an op-amp, a controlled source or a motor's
+    back emf ties a store algebraically."""
     order = len([u for u in system.unknowns if u.domain == "electrical"])
     head = next((n for n in notes if ": its order is " in n), None)
     if head is None:
@@ -114,8 +116,13 @@ def order_note(notes: list[str], system: System) -> tuple[str, ...]:
     if counted == order:
         return ()
     why = (
-        "an op-amp's virtual short or a controlled source fixes a capacitor voltage or an "
-        "inductor current algebraically (above)"
+        (
+            "a motor's back emf ties a capacitor voltage to its shaft's speed, whose state "
+            "then carries it (above)"
+            if motors
+            else "an op-amp's virtual short or a controlled source fixes a capacitor voltage "
+            "or an inductor current algebraically (above)"
+        )
         if order < counted
         else "a controlled source's or op-amp's law holds a derivative (above)"
     )
@@ -201,7 +208,8 @@ def finish(
     terms, the order checked against the stores' count, a finite op-amp gain explained."""
     system = tidied(absorb_input_rates(system))
     order = len([u for u in system.unknowns if u.domain == "electrical"])
-    more = (*order_note(notes, system), *gain_notes(spec, order, derive))
+    motors = any(isinstance(e, DcMotor) for e in spec.elements)
+    more = (*order_note(notes, system, motors), *gain_notes(spec, order, derive))
     return replace(system, notes=(*system.notes, *more))
 
 
