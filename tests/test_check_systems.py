@@ -242,3 +242,35 @@ def test_two_tanks_total_balance() -> None:
         "sign error on the orifice O2 (a2 sqrt(2 g Δh)) term: -a2 sqrt(g) sqrt(2) sqrt(h_T2) on "
         "the left-hand side should be a2 sqrt(g) sqrt(2) sqrt(h_T2)",
     )
+
+
+MISSING_THETA = ("wrong", "the equation of θ is missing")
+MISSING_X = ("wrong", "the equation of x is missing")
+
+
+def test_one_equation_solved_from_the_system_given_alone() -> None:
+    # A textbook often gives only x'' (or θ'') solved from the system: right on its own, and the
+    # other equation is named as missing, not the answer's terms as wrong.
+    assert verdicts(CART, SOLVED_X) == [
+        ("correct", "correct: the model's equations of x and θ combined, solved for x''"),
+        MISSING_THETA,
+    ]
+    assert verdicts(CART, SOLVED_THETA) == [
+        ("correct", "correct: the model's equations of x and θ combined, solved for θ''"),
+        MISSING_X,
+    ]
+    assert verdicts(CART, OGATA.format(b="b*")) == [
+        ("correct", "correct: the model's equations of x and θ combined, θ'' eliminated"),
+        MISSING_THETA,
+    ]
+
+
+def test_one_combined_equation_alone_with_a_dropped_term() -> None:
+    dropped = "(M + m*sin(theta)^2)*x'' - m*l*sin(theta)*theta'^2 + b*x' = F"
+    assert faults(CART, dropped) == [
+        [
+            ("combined", COMBINED),
+            ("missing_term", "the term m g cos(θ) sin(θ) is missing"),
+        ],
+        [("missing_equation", "the equation of θ is missing")],
+    ]

@@ -25,8 +25,8 @@ def regrade(
     sides: list[Sides],
     results: list[Result],
 ) -> list[Result]:
-    """``results`` (one per answer equation, in order, as compared one by one) revised by the
-    system check; unchanged where it does not apply."""
+    """``results`` (one per answer equation, in order, as compared one by one, then the missing
+    equations) revised by the system check; unchanged where it does not apply."""
     if len(ref.odes) < 2 or all(r.passed for r in results[: len(residuals)]):
         return results
     system = judge(ref, residuals)
@@ -40,6 +40,8 @@ def regrade(
             revised[index] = _holding(ref, system, found, sides[index], result)
         elif found.holds is False:
             revised[index] = _named(ref, system, index, sides[index], result)
+    if len(residuals) < len(ref.odes):
+        return revised  # the missing equations are named already; nothing is asked of the set
     holding = all(j.holds is True and j.proven for j in system.judged)
     if holding and system.determines is False:
         shown = _highest(ref, system)

@@ -252,8 +252,9 @@ def _compared(ref: Reference, students: list[StudentEquation]) -> list[Result]:
                     ],
                 )
             )
-    if len(students) == len(targets):
-        # Equations that combine the model's (one substituted into the other) are right.
+    if 0 < len(students) <= len(targets):
+        # Equations that combine the model's (one substituted into the other) are right, also
+        # when some are missing (x'' solved from the system, given alone).
         residuals = [s.residual for s in students]
         results = regrade(ref, residuals, [s.sides for s in students], results)
     return results

@@ -108,9 +108,11 @@ def linear(
 
 def judge(ref: Reference, residuals: list[sympy.Expr]) -> System | None:
     """The answer's equations (lhs - rhs, in the model's variables) against the model's system;
-    None when the system is not of this form."""
+    None when the system is not of this form. Fewer equations than the model's (one of them
+    solved for x'') are judged each on its own; whether they determine the q'' is then not
+    asked (``determines`` None)."""
     highest = highest_derivatives(ref)
-    if highest is None or len(residuals) != len(highest):
+    if highest is None or not 0 < len(residuals) <= len(highest):
         return None
     model = [linear(ref, e.residual, highest) for e in ref.odes]
     answer = [linear(ref, r, highest) for r in residuals]
@@ -177,7 +179,7 @@ def _numeric(
                 if holds[index] is not False:
                     holds[index] = close(value, 0 * value, scale)
             rows = [m for m in mine if m is not None]
-            if len(rows) == len(mine):
+            if len(rows) == len(mine) == len(model):
                 nonsingular = solve(rows, [1] * len(rows)) is not None
                 determines = bool(determines) or nonsingular
     return holds, determines
