@@ -240,6 +240,7 @@ def test_decimals_are_exact() -> None:
         r"m\ddot{q} + b\dot{q} + kq = u + d",
         "m*diff(q, t, 2) + b*diff(q, t) + k*q = u + d",
         "m*q(t)'' + b*q(t)' + k*q(t) = u(t) + d(t)",
+        "m q''(t) + b q'(t) + k q(t) = u(t) + d(t)",
     ],
 )
 def test_notations_of_the_same_equation(text: str) -> None:

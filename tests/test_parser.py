@@ -56,6 +56,8 @@ def error(text: str, equation: bool = False) -> ExprError:
         ("diff(q, t)", q1),
         ("diff(q(t), t)", q1),
         ("q(t)", q),
+        ("q'(t)", q1),
+        ("q''(t) + q(t)''", 2 * q2),
         ("v", q1),
         ("v'", q2),
         ("k1*q + k3*q^3", k1 * q + k3 * q**3),
@@ -111,6 +113,13 @@ def test_equation() -> None:
             "    ^^",
         ),
         ("k/0", "division by zero", "      ^"),
+        ("q'(x)", "'q' is a coordinate, not a function; write q or q(t)", "    ^^^^^"),
+        (
+            "k'(t)",
+            "'k' is a parameter and has no time derivative; only coordinates, states and "
+            "signals take a prime",
+            "    ^^^^^",
+        ),
         ("q = u", "an equation ('=') is not allowed here; write an expression", "      ^"),
         ("", "empty expression", "    ^"),
         ("()", "empty parentheses", "     ^"),

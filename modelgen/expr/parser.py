@@ -25,7 +25,8 @@ Notes the EBNF leaves out. SPACE is the implicit product of the textbook form ``
 number, name or '(' after whitespace that follows a number, name, prime or ')' (``2k`` and
 ``kq`` with no space stay errors, being far more often typos). A unary sign binds tighter than
 '*' and '/' but looser than '^' (-x^2 is -(x^2)), so ``-a*b`` is ``(-a)*b``. A prime may follow
-a name or a one-argument call (``q(t)'``), also in parentheses. A call needs at least one
+a name or a one-argument call (``q(t)'``), also in parentheses; ``q'(t)`` (the argument right
+after the primes) is read as ``q(t)'``. A call needs at least one
 argument. One '=' at most: a second one is an error, and ``build`` rejects an equation where
 an expression belongs (inside parentheses). The limits of ``tokens`` (length, tokens, nesting
 depth, digits) apply throughout.
@@ -211,6 +212,11 @@ class Parser:
             end = token.end
         if not primes:
             return node
+        if isinstance(node, Name) and self.peek().text == "(" and self.peek().start == end:
+            # q'(t), q''(t): the textbook's derivative with its argument, read as q(t)'.
+            marks = "'" * (node.primes + primes)
+            called = self.call(Token("name", node.name + marks, node.start, end))
+            return Call(node.start, called.end, called.function, called.args)
         if isinstance(node, Name):
             return Name(node.start, end, node.name, node.primes + primes)
         if isinstance(node, Call) and len(node.args) == 1:
