@@ -192,3 +192,34 @@ gravity: g
     result = run("derive", path, "--plain")
     assert result.exit_code == 0, result.stderr
     assert "    m r'' - m w^2 r = -m g sin(w t)\n" in result.stdout
+
+
+RADIAL = """\
+name: radial_spring_pendulum
+parameters:
+  m: {description: bob mass, unit: kg}
+  k: {description: stiffness, unit: N/m}
+  L0: {description: free length, unit: m}
+  g: {description: gravity, unit: m/s^2}
+coordinates:
+  r: {description: spring length, domain: translational}
+  theta: {description: angle from the downward vertical, domain: rotational}
+bodies:
+  bob: {mass: m, position: ["r*sin(theta)", "-r*cos(theta)"]}
+gravity: g
+elements:
+  - {type: point_spring, k: k, between: [bob, ground], length: L0}
+"""
+
+
+def test_point_spring_from_the_pivot_reads_k_r(tmp_path) -> None:  # type: ignore[no-untyped-def]
+    # The spring's length is |r|, its slope k (|r| - L0) sgn(r): abs(r) sgn(r) is r, and the
+    # free length keeps its sgn(r) (the spring's direction flips through the pivot).
+    path = tmp_path / "radial.yaml"
+    path.write_text(RADIAL)
+    residuals = derive(load_spec(str(path))).residuals
+    m, k, L0, g = (symbols.parameter(n) for n in ("m", "k", "L0", "g"))
+    r, th = symbols.signal("r"), symbols.signal("theta")
+    r2, th1 = symbols.signal("r", 2), symbols.signal("theta", 1)
+    expected = m * r2 - m * r * th1**2 + k * r - k * L0 * sympy.sign(r) - m * g * sympy.cos(th)
+    assert sympy.expand(residuals[0] - expected) == 0

@@ -69,7 +69,7 @@ def lagrange(spec: Spec) -> Derivation:
             coordinate.name,
             sympy.expand(momentum_rate),
             sympy.expand(kinetic_slope),
-            sympy.expand(sympy.diff(V, q)),
+            _signed(sympy.expand(sympy.diff(V, q))),
             sympy.expand(sympy.diff(D, q_dot)),
             sympy.expand(sympy.Add(*(term.value for term in found.forces[index]))),
         )
@@ -135,3 +135,24 @@ def mass_matrix_form(spec: Spec, found: Energies, residuals: list[sympy.Expr]) -
         tuple(columns),
         tuple(rest),
     )
+
+
+def _signed(expr: sympy.Expr) -> sympy.Expr:
+    """``expr`` with each product abs(a) sgn(a) written a (an identity for every real a): the
+    slope of a spring's ½ k (|r| - L0)^2 from the pivot reads k r - k L0 sgn(r), not
+    k abs(r) sgn(r) - k L0 sgn(r)."""
+
+    def paired(term: sympy.Expr) -> bool:
+        factors = term.args
+        return any(isinstance(f, sympy.Abs) and sympy.sign(f.args[0]) in factors for f in factors)
+
+    def plain(term: sympy.Expr) -> sympy.Expr:
+        factors = list(term.args)
+        for f in list(factors):
+            if isinstance(f, sympy.Abs) and f in factors and sympy.sign(f.args[0]) in factors:
+                factors.remove(f)
+                factors.remove(sympy.sign(f.args[0]))
+                factors.append(f.args[0])
+        return sympy.Mul(*factors)
+
+    return sympy.expand(expr.replace(lambda e: e.is_Mul and paired(e), plain))
