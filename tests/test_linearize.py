@@ -77,6 +77,17 @@ def test_pendulum_at_pi() -> None:
     )
 
 
+def test_one_at_with_commas_as_check_takes_it() -> None:
+    # "theta=pi, u=0" (check --at's form) is the two assignments; a comma inside a call is not
+    # a separator, and a trailing comma ends the list.
+    pendulum = model("pendulum")
+    both = linearize(pendulum, ["theta=pi, u=0"])
+    assert both.matrices == linearize(pendulum, ["theta=pi", "u=0"]).matrices
+    assert both.point == linearize(pendulum, ["theta=pi", "u=0"]).point
+    inside = linearize(pendulum, ["theta=atan2(1, 1),"])
+    assert inside.point == linearize(pendulum, ["theta=pi/4"]).point
+
+
 def test_not_an_equilibrium() -> None:
     linear = linearize(model("pendulum"), ["theta=pi/2"])
     assert not linear.equilibrium

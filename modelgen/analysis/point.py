@@ -37,7 +37,8 @@ def assignable(model: Model) -> dict[str, sympy.Symbol]:
 def parse_assignments(
     model: Model, texts: Sequence[str], option: str, allowed: Sequence[sympy.Symbol] | None = None
 ) -> dict[sympy.Symbol, sympy.Expr]:
-    """``NAME=VALUE`` each; ``allowed`` limits which symbols may be assigned."""
+    """``NAME=VALUE`` each, or several split by commas (``theta=pi, u=0``, as ``check --at``
+    takes them); ``allowed`` limits which symbols may be assigned."""
     where = Location(option)
     names = assignable(model)
     default = [s.meaning for s in model.state_space.states] + [
@@ -46,7 +47,7 @@ def parse_assignments(
     ]
     targets = set(allowed if allowed is not None else default)
     result: dict[sympy.Symbol, sympy.Expr] = {}
-    for text in texts:
+    for text in (piece for given in texts for piece in _pieces(given)):
         try:
             tree = parse(text, "equation")
         except ExprError as error:
@@ -86,3 +87,23 @@ def parse_assignments(
             )
         result[symbol] = value
     return result
+
+
+def _pieces(text: str) -> list[str]:
+    """``text`` split at its commas outside parentheses and brackets (``atan2(a, b)`` stays
+    whole), each piece stripped (a trailing comma ends the list); one piece when there is no such comma."""
+    pieces: list[str] = []
+    depth = 0
+    start = 0
+    for index, char in enumerate(text):
+        if char in "([":
+            depth += 1
+        elif char in ")]":
+            depth -= 1
+        elif char == "," and depth == 0:
+            pieces.append(text[start:index].strip())
+            start = index + 1
+    if not pieces:
+        return [text]
+    last = text[start:].strip()
+    return [*pieces, last] if last else pieces  # a trailing comma ends the list

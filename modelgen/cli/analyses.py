@@ -104,7 +104,7 @@ def linearize(
             metavar="NAME=VALUE",
             help=(
                 "The operating point: a state, rate or input (theta=pi, u=0); the rest are 0. "
-                "Repeatable."
+                "Repeatable, or several split by commas."
             ),
         ),
     ] = None,
