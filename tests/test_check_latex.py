@@ -46,6 +46,9 @@ def plain(source: str, spec=MSD):
     [
         (r"m\ddot{q} + b\dot{q} + kq = u + d", "m*q'' + b*q' + k*q = u + d"),
         (r"m\ddot{q}(t) + b\dot{q}(t) + kq(t) = u(t) + d(t)", "m*q'' + b*q' + k*q = u + d"),
+        # An unbraced \ddot q(t) and a power of a rate, \dot q^2(t): the (t) is the signal's.
+        (r"m\ddot q(t) + b\dot q^2(t) = u(t)", "m*q'' + b*q'^2 = u"),
+        (r"\dot{q}^{2}(t) + q^2 (t + 1)", "q'^2 + q^2*(t + 1)"),
         (r"\frac{d^2 q}{dt^2} m + \frac{dq}{dt} b + k q = u", "m*q'' + b*q' + k*q = u"),
         (r"\frac{\mathrm{d} q}{\mathrm{d} t} = \dot q", "q' = q'"),
         (
@@ -82,6 +85,14 @@ def test_implicit_products_resolve_against_declared_names() -> None:
     assert built("J\\ddot{θ} + b\\dot{θ} + mgl\\sin θ = u", PENDULUM) == plain(
         "J*theta'' + b*theta' + m*g*l*sin(theta) = u", PENDULUM
     )
+
+
+def test_unbraced_greek_rate_with_its_time_argument() -> None:
+    # \ddot\theta(t): the name's (t) is the signal's, not a second name inside \ddot.
+    assert built(
+        r"J\ddot\theta(t) + b\dot\theta(t) + m g l \sin\theta(t) = u(t)", PENDULUM
+    ) == plain("J*theta'' + b*theta' + m*g*l*sin(theta) = u", PENDULUM)
+    assert built(r"\dot\theta^2(t)", PENDULUM) == plain("theta'^2", PENDULUM)
 
 
 def test_bmatrix_is_a_matrix() -> None:

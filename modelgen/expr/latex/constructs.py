@@ -109,6 +109,8 @@ class Constructs(Names):
     def dotted(self, raw: Raw, dots: int) -> Factor:
         """\\dot{q}, \\ddot q, \\dot{x}_{2}, \\dot{x_2}, \\dot{\\theta}."""
         inner = self.braced(f"\\{raw.text[1:]}")
+        if len(inner) == 4 and [t.text for t in inner[1:]] == ["(", "t", ")"]:
+            inner = inner[:1]  # \ddot\theta(t): the unbraced name took its (t) along
         names = [t for t in inner if t.kind == "name"]
         others = [t for t in inner if t.kind != "name" and t.text not in ("(", ")")]
         if len(names) != 1 or others:

@@ -56,7 +56,10 @@ class LatexReader(Constructs):
                 out.append(self.op(operator, raw))
                 previous_factor = False
                 if operator == "^":
+                    derivative = len(out) > 1 and out[-2].kind == "prime"
                     out.extend(self.exponent(raw))
+                    if derivative:
+                        self.drop_time()  # \dot\theta^2(t): the rate's (t), not a factor t
                     previous_factor = True
                 continue
             factor = self.factor()
