@@ -58,6 +58,17 @@ def test_value_for_a_parameter() -> None:
     ]
 
 
+def test_value_in_an_answer_wrong_elsewhere_names_the_real_faults() -> None:
+    # 9.81 for g is right; the faults are the dropped damping and input, not "981/100 where g
+    # is expected" and a units fault.
+    result = one("pendulum", "ode", "J theta'' + 9.81 m l sin(theta) = 0")
+    assert [(f.kind, f.message) for f in result.faults] == [
+        ("substituted", "read with 9.81 is g"),
+        ("missing_term", "the damping term b θ' is missing"),
+        ("missing_term", "the input term u is missing (on the right-hand side)"),
+    ]
+
+
 def test_a_different_number_is_wrong() -> None:
     result = one("pendulum", "ode", "J theta'' + b theta' + 9.8 m l sin(theta) = u")
     assert result.verdict == "wrong"

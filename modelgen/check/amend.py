@@ -63,6 +63,19 @@ def reread(
             and uses_definitions(reading, answer)
         ):
             result = other  # its faults are written in the definition the student used
+        elif (
+            result.verdict == WRONG
+            and other is not None
+            and answer is not None
+            and other.verdict == WRONG
+            and not symbols_only
+            and numbers_used(reading, answer)
+            and len(other.faults) < len(result.faults)
+        ):
+            # 9.81 written for g in an answer wrong elsewhere: its faults are the other ones,
+            # not a "wrong coefficient 981/100 where g is expected".
+            faults = (Fault("substituted", f"read with {note(reading, answer)}"), *other.faults)
+            result = replace(other, faults=faults, message=joined(faults))
         updated.append(result)
     return updated
 
