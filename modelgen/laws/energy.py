@@ -20,6 +20,8 @@ from modelgen.elements.planar import EnergyLoad, Geometry, Pair, PlanarElement, 
 from modelgen.errors import SpecError
 from modelgen.expr import symbols
 from modelgen.expr.printer import to_display
+from modelgen.laws import monomials
+from modelgen.laws.partial import partial
 from modelgen.spec.model import Body, Spec
 
 HALF = sympy.Rational(1, 2)
@@ -83,7 +85,7 @@ class Motion:
     def velocity_parts(self, expr: sympy.Expr) -> tuple[list[sympy.Expr], sympy.Expr]:
         """d/dt expr = Σ_i parts[i] q_i' + rest: its Jacobian in the coordinates, and the rest
         (the rate from t and from the signals: a prescribed motion)."""
-        parts = [sympy.diff(expr, q) for q in self.coordinates]
+        parts = [partial(expr, q) for q in self.coordinates]
         rest = self.rate(expr, skip=frozenset(self.coordinates))
         return parts, sympy.expand(rest)
 
@@ -94,7 +96,7 @@ def _tidy(expr: sympy.Expr) -> sympy.Expr:
     c cos(a) cos(b) + c sin(a) sin(b) = c cos(a - b), c sin(a) cos(b) - c cos(a) sin(b) =
     c sin(a - b). l^2 m (sin² + cos²) -> l^2 m; m l1 l2 (cos θ1 cos θ2 + sin θ1 sin θ2) ->
     m l1 l2 cos(θ1 - θ2)."""
-    expanded = sympy.expand(expr)
+    expanded = monomials.expanded(expr)
     if not expanded.has(sympy.sin, sympy.cos):
         return expanded
     result = sympy.factor_terms(_paired(expanded))

@@ -10,6 +10,8 @@ from modelgen.expr import symbols
 from modelgen.laws.derivation import Derivation
 from modelgen.laws.energy import HALF, Energies, Motion, energies
 from modelgen.laws.energy_steps import LagrangeEquation, LagrangeSteps, MassMatrixForm
+from modelgen.laws.monomials import expanded
+from modelgen.laws.partial import partial
 from modelgen.spec.model import Spec
 
 LAW = "Lagrange's equations"
@@ -29,49 +31,46 @@ def lagrange(spec: Spec) -> Derivation:
     # T = ½ q'ᵀ M(q, t) q' + b(q, t)ᵀ q' + T0(q, t): its derivatives term by term from M, b and
     # T0, each entry small, never the whole energy.
     skip = frozenset(positions)
-    # ∂M_jk/∂q_i once for every entry, shared by d/dt M and by ∂T/∂q.
-    slopes = [
-        [
-            {i: sympy.diff(mass[j][k], q) for i, q in enumerate(positions) if mass[j][k].has(q)}
-            for k in range(n)
-        ]
-        for j in range(n)
-    ]
-    mass_rate = [
-        [
-            sympy.Add(
-                *(slope * rates[i] for i, slope in slopes[j][k].items()),
-                motion.rate(mass[j][k], skip),
+    # ∂M_jk/∂q_i once for every entry (M is symmetric: j <= k, mirrored), shared by d/dt M
+    # and by ∂T/∂q.
+    slopes: list[list[dict[int, sympy.Expr]]] = [[{} for _ in range(n)] for _ in range(n)]
+    mass_rate = [[sympy.S.Zero] * n for _ in range(n)]
+    for j in range(n):
+        for k in range(j, n):
+            entry = mass[j][k]
+            used = entry.free_symbols
+            slope = {i: partial(entry, q) for i, q in enumerate(positions) if q in used}
+            slopes[j][k] = slopes[k][j] = slope
+            mass_rate[j][k] = mass_rate[k][j] = sympy.Add(
+                *(value * rates[i] for i, value in slope.items()), motion.rate(entry, skip)
             )
-            for k in range(n)
-        ]
-        for j in range(n)
-    ]
     equations = []
     residuals = []
     for index, coordinate in enumerate(spec.coordinates):
         q, q_dot = positions[index], rates[index]
         momentum_rate = sympy.Add(
-            *(mass[index][j] * accelerations[j] + mass_rate[index][j] * rates[j] for j in range(n)),
+            *(mass[index][j] * accelerations[j] for j in range(n)),
+            *(mass_rate[index][j] * rates[j] for j in range(n)),
             motion.rate(found.linear[index]),
         )
+        # ½ Σ_jk ∂M_jk/∂q q_j' q_k': each pair j < k twice, so once without the ½.
         kinetic_slope = sympy.Add(
             *(
-                HALF * slopes[j][k][index] * rates[j] * rates[k]
+                (HALF if j == k else sympy.S.One) * slopes[j][k][index] * rates[j] * rates[k]
                 for j in range(n)
-                for k in range(n)
+                for k in range(j, n)
                 if index in slopes[j][k]
             ),
-            *(sympy.diff(found.linear[j], q) * rates[j] for j in range(n)),
-            sympy.diff(found.constant, q),
+            *(partial(found.linear[j], q) * rates[j] for j in range(n)),
+            partial(found.constant, q),
         )
         equation = LagrangeEquation(
             coordinate.name,
-            sympy.expand(momentum_rate),
-            sympy.expand(kinetic_slope),
-            sympy.expand(sympy.diff(V, q)),
-            sympy.expand(sympy.diff(D, q_dot)),
-            sympy.expand(sympy.Add(*(term.value for term in found.forces[index]))),
+            expanded(momentum_rate),
+            expanded(kinetic_slope),
+            expanded(partial(V, q)),
+            expanded(partial(D, q_dot)),
+            expanded(sympy.Add(*(term.value for term in found.forces[index]))),
         )
         equations.append(equation)
         residual = (
