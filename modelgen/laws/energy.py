@@ -20,8 +20,9 @@ from modelgen.elements.planar import EnergyLoad, Geometry, Pair, PlanarElement, 
 from modelgen.errors import SpecError
 from modelgen.expr import symbols
 from modelgen.expr.printer import to_display
-from modelgen.laws import monomials
+from modelgen.laws.monomials import expanded_sum
 from modelgen.laws.partial import partial
+from modelgen.laws.tidy import tidy, tidy_expanded
 from modelgen.spec.model import Body, Spec
 
 HALF = sympy.Rational(1, 2)
@@ -90,104 +91,6 @@ class Motion:
         return parts, sympy.expand(rest)
 
 
-def _tidy(expr: sympy.Expr) -> sympy.Expr:
-    """One small energy coefficient simplified by two exact identities, paired term by term
-    (trigsimp took 3.6 s of a 4-link chain): c sin(a)^2 + c cos(a)^2 = c, and
-    c cos(a) cos(b) + c sin(a) sin(b) = c cos(a - b), c sin(a) cos(b) - c cos(a) sin(b) =
-    c sin(a - b). l^2 m (sin² + cos²) -> l^2 m; m l1 l2 (cos θ1 cos θ2 + sin θ1 sin θ2) ->
-    m l1 l2 cos(θ1 - θ2)."""
-    expanded = monomials.expanded(expr)
-    if not expanded.has(sympy.sin, sympy.cos):
-        return expanded
-    result = sympy.factor_terms(_paired(expanded))
-    # What is left a polynomial (sin² + cos² gone): m (s + L0)^2, not m (s^2 + 2 L0 s + L0^2).
-    return result if result.has(sympy.sin, sympy.cos) else sympy.factor(result)
-
-
-def _trig_key(factors: list[sympy.Expr]) -> tuple[str, tuple[sympy.Expr, ...]] | None:
-    """What pairs with what: ('cc', (a, b)) for cos(a) cos(b), ('ss', ...), ('sc', (a, b))
-    for sin(a) cos(b), ('c2', (a,)) for cos(a)^2, ('s2', (a,))."""
-    if len(factors) == 1 and factors[0].is_Pow and factors[0].exp == 2:
-        base = factors[0].base
-        return ("c2" if isinstance(base, sympy.cos) else "s2", (base.args[0],))
-    if len(factors) != 2 or any(f.is_Pow for f in factors):
-        return None
-    first, second = factors
-    if isinstance(first, sympy.cos) and isinstance(second, sympy.sin):
-        first, second = second, first
-    kinds = (type(first).__name__, type(second).__name__)
-    a, b = first.args[0], second.args[0]
-    if kinds == ("sin", "cos"):
-        return ("sc", (a, b))
-    ordered = tuple(sorted((a, b), key=sympy.default_sort_key))
-    return ("cc" if kinds == ("cos", "cos") else "ss", ordered)
-
-
-def _paired(expanded: sympy.Expr) -> sympy.Expr:
-    groups: dict[tuple[str, tuple[sympy.Expr, ...]], list[sympy.Expr]] = {}
-    rest: list[sympy.Expr] = []
-    for term in sympy.Add.make_args(expanded):
-        trig = [f for f in sympy.Mul.make_args(term) if f.has(sympy.sin, sympy.cos)]
-        key = (
-            _trig_key(trig)
-            if all(
-                isinstance(f, (sympy.sin, sympy.cos))
-                or (f.is_Pow and isinstance(f.base, (sympy.sin, sympy.cos)))
-                for f in trig
-            )
-            else None
-        )
-        if key is None:
-            rest.append(term)
-        else:
-            coefficient = sympy.Mul(*(f for f in sympy.Mul.make_args(term) if f not in trig))
-            groups.setdefault(key, []).append(coefficient)
-    total = {key: sympy.Add(*parts) for key, parts in groups.items()}
-    out = list(rest)
-    done: set[tuple[str, tuple[sympy.Expr, ...]]] = set()
-    for key, c in total.items():
-        if key in done:
-            continue
-        kind, angles = key
-        partner = {
-            "c2": ("s2", angles),
-            "s2": ("c2", angles),
-            "cc": ("ss", angles),
-            "ss": ("cc", angles),
-            "sc": ("sc", angles[::-1]),
-        }[kind]
-        other = total.get(partner)
-        done.add(key)
-        if other is not None and partner not in done:
-            if kind in ("c2", "s2") and other == c:
-                out.append(c)
-                done.add(partner)
-                continue
-            if kind in ("cc", "ss") and other == c:
-                out.append(c * sympy.cos(angles[0] - angles[1]))
-                done.add(partner)
-                continue
-            if kind == "sc" and other == -c:
-                out.append(c * sympy.sin(angles[0] - angles[1]))
-                done.add(partner)
-                continue
-        out.append(c * _trig_value(key))
-    return sympy.Add(*out)
-
-
-def _trig_value(key: tuple[str, tuple[sympy.Expr, ...]]) -> sympy.Expr:
-    kind, angles = key
-    if kind == "c2":
-        return sympy.cos(angles[0]) ** 2
-    if kind == "s2":
-        return sympy.sin(angles[0]) ** 2
-    if kind == "cc":
-        return sympy.cos(angles[0]) * sympy.cos(angles[1])
-    if kind == "ss":
-        return sympy.sin(angles[0]) * sympy.sin(angles[1])
-    return sympy.sin(angles[0]) * sympy.cos(angles[1])
-
-
 Kinetic = tuple[tuple[tuple[sympy.Expr, ...], ...], tuple[sympy.Expr, ...], sympy.Expr]
 
 
@@ -203,12 +106,13 @@ def kinetic(body: Body, motion: Motion) -> tuple[Kinetic, sympy.Expr]:
 
     velocity = [rates(component) for component in body.position]
     spin = rates(body.angle) if body.inertia != 0 else None
+    rows = [(body.mass, *v) for v in velocity]
+    if spin is not None:
+        rows.append((body.inertia, *spin))
 
     def entry(i: int, j: int) -> sympy.Expr:
-        value = body.mass * sympy.Add(*(v[i] * v[j] for v in velocity))
-        if spin is not None:
-            value += body.inertia * spin[i] * spin[j]
-        return _tidy(value)
+        # m v_i·v_j + J ω_i ω_j, expanded
+        return tidy_expanded(expanded_sum([(row[0], row[i + 1], row[j + 1]) for row in rows]))
 
     q_dot = motion.velocities
     matrix = [[sympy.S.Zero] * n for _ in range(n)]
@@ -245,7 +149,7 @@ def energies(spec: Spec) -> Energies:
         down = spec.gravity.direction
         for body in spec.bodies:
             height = -(down[0] * body.position[0] + down[1] * body.position[1])
-            energy = _tidy(body.mass * spec.gravity.value * height)
+            energy = tidy(body.mass * spec.gravity.value * height)
             if energy != 0:
                 potential.append(EnergyTerm(f"gravity on {body.name}", energy))
 
@@ -262,7 +166,7 @@ def energies(spec: Spec) -> Energies:
             if load.potential != 0:
                 potential.append(EnergyTerm(load.label, load.potential))
             if load.dissipation != 0:
-                dissipation.append(EnergyTerm(load.label, _tidy(load.dissipation)))
+                dissipation.append(EnergyTerm(load.label, tidy(load.dissipation)))
             for index, q in enumerate(motion.coordinates):
                 share = sympy.Add(*(amount * sympy.diff(where_, q) for amount, where_ in load.work))
                 if share != 0:

@@ -10,7 +10,7 @@ from modelgen.expr import symbols
 from modelgen.laws.derivation import Derivation
 from modelgen.laws.energy import HALF, Energies, Motion, energies
 from modelgen.laws.energy_steps import LagrangeEquation, LagrangeSteps, MassMatrixForm
-from modelgen.laws.monomials import expanded
+from modelgen.laws.monomials import expanded, expanded_sum
 from modelgen.laws.partial import partial
 from modelgen.spec.model import Spec
 
@@ -32,42 +32,51 @@ def lagrange(spec: Spec) -> Derivation:
     # T0, each entry small, never the whole energy.
     skip = frozenset(positions)
     # ∂M_jk/∂q_i once for every entry (M is symmetric: j <= k, mirrored), shared by d/dt M
-    # and by ∂T/∂q.
+    # and by ∂T/∂q, and the rate of M_jk from explicit time.
     slopes: list[list[dict[int, sympy.Expr]]] = [[{} for _ in range(n)] for _ in range(n)]
-    mass_rate = [[sympy.S.Zero] * n for _ in range(n)]
+    own_rate = [[sympy.S.Zero] * n for _ in range(n)]
     for j in range(n):
         for k in range(j, n):
             entry = mass[j][k]
             used = entry.free_symbols
             slope = {i: partial(entry, q) for i, q in enumerate(positions) if q in used}
             slopes[j][k] = slopes[k][j] = slope
-            mass_rate[j][k] = mass_rate[k][j] = sympy.Add(
-                *(value * rates[i] for i, value in slope.items()), motion.rate(entry, skip)
-            )
+            own_rate[j][k] = own_rate[k][j] = motion.rate(entry, skip)
     equations = []
     residuals = []
     for index, coordinate in enumerate(spec.coordinates):
         q, q_dot = positions[index], rates[index]
-        momentum_rate = sympy.Add(
-            *(mass[index][j] * accelerations[j] for j in range(n)),
-            *(mass_rate[index][j] * rates[j] for j in range(n)),
-            motion.rate(found.linear[index]),
+        # d/dt ∂T/∂q' = Σ_j M_ij q_j'' + Σ_jk ∂M_ij/∂q_k q_k' q_j' + (∂M_ij/∂t) q_j' + d/dt b_i
+        momentum_rate = expanded_sum(
+            [
+                *((mass[index][j], accelerations[j]) for j in range(n)),
+                *(
+                    (value, rates[k], rates[j])
+                    for j in range(n)
+                    for k, value in slopes[index][j].items()
+                ),
+                *((own_rate[index][j], rates[j]) for j in range(n)),
+                (motion.rate(found.linear[index]),),
+            ]
         )
-        # ½ Σ_jk ∂M_jk/∂q q_j' q_k': each pair j < k twice, so once without the ½.
-        kinetic_slope = sympy.Add(
-            *(
-                (HALF if j == k else sympy.S.One) * slopes[j][k][index] * rates[j] * rates[k]
-                for j in range(n)
-                for k in range(j, n)
-                if index in slopes[j][k]
-            ),
-            *(partial(found.linear[j], q) * rates[j] for j in range(n)),
-            partial(found.constant, q),
+        # ∂T/∂q = ½ Σ_jk ∂M_jk/∂q q_j' q_k' (each pair j < k twice: once without the ½)
+        # + Σ_j ∂b_j/∂q q_j' + ∂T0/∂q
+        kinetic_slope = expanded_sum(
+            [
+                *(
+                    (HALF if j == k else sympy.S.One, slopes[j][k][index], rates[j], rates[k])
+                    for j in range(n)
+                    for k in range(j, n)
+                    if index in slopes[j][k]
+                ),
+                *((partial(found.linear[j], q), rates[j]) for j in range(n)),
+                (partial(found.constant, q),),
+            ]
         )
         equation = LagrangeEquation(
             coordinate.name,
-            expanded(momentum_rate),
-            expanded(kinetic_slope),
+            momentum_rate,
+            kinetic_slope,
             expanded(partial(V, q)),
             expanded(partial(D, q_dot)),
             expanded(sympy.Add(*(term.value for term in found.forces[index]))),

@@ -11,9 +11,14 @@ fractional power) still goes to it.
 
 from __future__ import annotations
 
+import functools
+import itertools
+from collections.abc import Sequence
+
 import sympy
 from sympy.core.function import AppliedUndef
 
+_ZERO = sympy.S.Zero
 _SIMPLE_FUNCTIONS = (sympy.sin, sympy.cos, AppliedUndef)
 
 
@@ -25,8 +30,32 @@ def expanded(expr: sympy.Expr) -> sympy.Expr:
     return sympy.Add(*terms)
 
 
+def expanded_sum(products: Sequence[Sequence[sympy.Expr]]) -> sympy.Expr:
+    """``sympy.expand`` of a sum of products (each a sequence of factors), distributed from the
+    plain monomials of each factor; by sympy.expand when a factor has none."""
+    found: list[sympy.Expr] = []
+    for factors in products:
+        if any(factor is _ZERO for factor in factors):
+            continue
+        split = []
+        for factor in factors:
+            terms = plain_terms(factor)
+            if terms is None:
+                return sympy.expand(sympy.Add(*(sympy.Mul(*f) for f in products)))
+            split.append(terms)
+        found.extend(sympy.Mul(*choice) for choice in itertools.product(*split))
+    return sympy.Add(*found)
+
+
+@functools.lru_cache(maxsize=4096)
+def plain_terms(expr: sympy.Expr) -> tuple[sympy.Expr, ...] | None:
+    """The monomials whose sum is ``expr`` expanded, or None where it needs sympy.expand.
+    Any product of such monomials is again one: its own expansion."""
+    terms = _terms(expr)
+    return None if terms is None else tuple(terms)
+
+
 def _terms(expr: sympy.Expr) -> list[sympy.Expr] | None:
-    """The monomials whose sum is ``expr`` expanded, or None where it needs sympy.expand."""
     if expr.is_Add:
         found: list[sympy.Expr] = []
         for term in expr.args:
