@@ -11,8 +11,12 @@ theta_i from the downward vertical, gravity g, a torque u at the pivot.
 * the peer: ``LagrangesMethod.form_lagranges_equations()``, then for N <= 3 ``rhs()`` (q''
   solved, as modelgen's state form) and past that ``mass_matrix_full`` and ``forcing_full``.
 
-Each measurement runs in a fresh interpreter; the time is the work after the imports (both
-import sympy), the median of ``--repeat`` runs. Usage::
+Each measurement runs in a fresh interpreter; the time is the work after the imports, wall
+and CPU (the machine is shared: CPU time is what load does not inflate), the median of
+``--repeat`` runs of each tool (the peer once at N = 8: about 30 s a run). Both children
+start from the same sympy modules: the peer's ``import sympy.physics.mechanics`` loads
+sympy.tensor, which sympy's Add otherwise imports on its first call (about 0.1 s, inside the
+first tool's clock), so the modelgen child imports it before its clock too. Usage::
 
     python benchmarks/pendulum_chain.py [--repeat R] [--timeout S] [--json FILE]
 """
@@ -49,8 +53,13 @@ def chain_spec(n: int) -> str:
     return "\n".join(lines) + "\n"
 
 
-def modelgen_work(n: int) -> float:
+Times = tuple[float, float]  # (wall, CPU) seconds
+
+
+def modelgen_work(n: int) -> Times:
     import time
+
+    import sympy.tensor.tensor  # noqa: F401  (what the peer's import loads: see the docstring)
 
     from modelgen.analysis.canonical import canonical
     from modelgen.analysis.classify import classify
@@ -61,7 +70,7 @@ def modelgen_work(n: int) -> float:
 
     with tempfile.NamedTemporaryFile("w", suffix=".yaml", delete=False) as handle:
         handle.write(chain_spec(n))
-    start = time.perf_counter()
+    start, cpu = time.perf_counter(), time.process_time()
     derivation = derive(load_spec(handle.name))
     if n <= INVERTED:
         model = analyse(derivation)
@@ -71,18 +80,18 @@ def modelgen_work(n: int) -> float:
         odes = [canonical(r, i, variables) for i, r in enumerate(derivation.residuals)]
         classify(odes, variables)
         assert derivation.energy is not None and len(derivation.energy.form.mass) == n
-    elapsed = time.perf_counter() - start
+    elapsed = time.perf_counter() - start, time.process_time() - cpu
     os.unlink(handle.name)
     return elapsed
 
 
-def mechanics_work(n: int) -> float:
+def mechanics_work(n: int) -> Times:
     import time
 
     import sympy
     from sympy.physics import mechanics
 
-    start = time.perf_counter()
+    start, cpu = time.perf_counter(), time.process_time()
     q = mechanics.dynamicsymbols(f"theta1:{n + 1}")
     m = sympy.symbols(f"m1:{n + 1}", positive=True)
     l = sympy.symbols(f"l1:{n + 1}", positive=True)
@@ -107,15 +116,16 @@ def mechanics_work(n: int) -> float:
     else:
         full = (method.mass_matrix_full, method.forcing_full)  # properties: computed on access
         assert full[0].shape == (2 * n, 2 * n)
-    return time.perf_counter() - start
+    return time.perf_counter() - start, time.process_time() - cpu
 
 
 def child(tool: str, n: int) -> None:
     work = modelgen_work if tool == "modelgen" else mechanics_work
-    print(json.dumps({"seconds": work(n)}))
+    wall, cpu = work(n)
+    print(json.dumps({"seconds": wall, "cpu_seconds": cpu}))
 
 
-def measure(tool: str, n: int, timeout: float) -> float | None:
+def measure(tool: str, n: int, timeout: float) -> Times | None:
     env = {**os.environ, "PYTHONPATH": str(ROOT)}
     try:
         done = subprocess.run(
@@ -128,7 +138,20 @@ def measure(tool: str, n: int, timeout: float) -> float | None:
         )
     except subprocess.TimeoutExpired:
         return None
-    return float(json.loads(done.stdout.splitlines()[-1])["seconds"])
+    found = json.loads(done.stdout.splitlines()[-1])
+    return float(found["seconds"]), float(found["cpu_seconds"])
+
+
+def median(runs: list[Times | None]) -> Times | None:
+    done = [run for run in runs if run is not None]
+    if len(done) < len(runs):
+        return None  # a run timed out
+    return statistics.median(r[0] for r in done), statistics.median(r[1] for r in done)
+
+
+def _shown(seconds: float | None, width: int, timeout: float) -> str:
+    text = f">= {timeout:.0f}" if seconds is None else f"{seconds:.3f}"
+    return text.rjust(width)
 
 
 def main(argv: list[str]) -> int:
@@ -141,23 +164,47 @@ def main(argv: list[str]) -> int:
     parser.add_argument("--json", default=str(HERE / "pendulum_chain.json"))
     options = parser.parse_args(argv)
     rows = []
-    print(f"{'N':>3}  {'form':<18}  {'modelgen s':>10}  {'mechanics s':>11}  {'ratio':>7}")
+    print(
+        f"{'N':>3}  {'form':<16}  {'modelgen s':>10}  {'mechanics s':>11}  {'ratio':>6}"
+        f"  {'modelgen CPU':>12}  {'mechanics CPU':>13}  {'CPU ratio':>9}"
+    )
     for n in SIZES:
-        ours = [measure("modelgen", n, options.timeout) for _ in range(options.repeat)]
-        theirs = measure("mechanics", n, options.timeout)
-        mine = statistics.median(t for t in ours if t is not None)
-        ratio = theirs / mine if theirs is not None else None
+        ours = median([measure("modelgen", n, options.timeout) for _ in range(options.repeat)])
+        peer_runs = options.repeat if n <= 4 else 1
+        theirs = median([measure("mechanics", n, options.timeout) for _ in range(peer_runs)])
+        assert ours is not None, f"modelgen timed out at N = {n}"
+        peer_wall, peer_cpu = (None, None) if theirs is None else theirs
+        wall = None if peer_wall is None else peer_wall / ours[0]
+        cpu = None if peer_cpu is None else peer_cpu / ours[1]
         form = "state form" if n <= INVERTED else "mass-matrix form"
-        peer = f"{theirs:11.2f}" if theirs is not None else f">= {options.timeout:.0f}".rjust(11)
-        shown = f"{ratio:6.1f}x" if ratio is not None else "   n/a"
-        print(f"{n:>3}  {form:<18}  {mine:10.3f}  {peer}  {shown}")
+
+        print(
+            f"{n:>3}  {form:<16}  {ours[0]:10.3f}  {_shown(peer_wall, 11, options.timeout)}"
+            f"  {'n/a' if wall is None else f'{wall:.1f}x':>6}  {ours[1]:12.3f}"
+            f"  {_shown(peer_cpu, 13, options.timeout)}  {'n/a' if cpu is None else f'{cpu:.1f}x':>9}"
+        )
         rows.append(
-            {"n": n, "form": form, "modelgen_s": mine, "mechanics_s": theirs, "ratio": ratio}
+            {
+                "n": n,
+                "form": form,
+                "modelgen_s": ours[0],
+                "mechanics_s": peer_wall,
+                "ratio": wall,
+                "modelgen_cpu_s": ours[1],
+                "mechanics_cpu_s": peer_cpu,
+                "cpu_ratio": cpu,
+                "modelgen_runs": options.repeat,
+                "mechanics_runs": peer_runs,
+            }
         )
     at_four = next(r for r in rows if r["n"] == 4)
     met = at_four["ratio"] is None or at_four["ratio"] >= GOAL
-    print(f"goal: >= {GOAL:.0f}x at N = 4: {'met' if met else 'NOT met'}")
-    Path(options.json).write_text(json.dumps({"rows": rows, "goal_met": met}, indent=2) + "\n")
+    cpu_met = at_four["cpu_ratio"] is None or at_four["cpu_ratio"] >= GOAL
+    load = os.getloadavg()[0]
+    print(f"goal: >= {GOAL:.0f}x at N = 4: {'met' if met else 'NOT met'} in wall time, ", end="")
+    print(f"{'met' if cpu_met else 'NOT met'} in CPU time (load average {load:.1f})")
+    result = {"rows": rows, "goal_met": met, "cpu_goal_met": cpu_met, "load_average": load}
+    Path(options.json).write_text(json.dumps(result, indent=2) + "\n")
     return 0 if met else 1
 
 

@@ -22,7 +22,8 @@ def partial(expr: sympy.Expr, symbol: sympy.Symbol) -> sympy.Expr:
     if expr.is_Atom:
         return _ZERO
     if expr.is_Add:
-        return sympy.Add(*(partial(term, symbol) for term in expr.args))
+        rates = [rate for term in expr.args if (rate := partial(term, symbol)) is not _ZERO]
+        return sympy.Add(*rates) if rates else _ZERO
     if expr.is_Mul:
         factors = expr.args
         terms = []
