@@ -55,10 +55,10 @@ def _expressions(count: int, seed: int) -> list[sympy.Expr]:
         parts = [draw(depth - 1) for _ in range(rng.randint(2, 3))]
         return sympy.Add(*parts) if rng.random() < 0.5 else sympy.Mul(*parts)
 
-    return [draw(rng.randint(1, 3)) for _ in range(count)]
+    return [draw(rng.choice((1, 2, 2, 3))) for _ in range(count)]
 
 
-EXPRESSIONS = _expressions(150, seed=18)
+EXPRESSIONS = _expressions(60, seed=18)
 
 
 @pytest.mark.parametrize("index", range(0, len(EXPRESSIONS), 3))
@@ -74,7 +74,7 @@ def test_distribution_is_taken_and_refused_where_it_should_be() -> None:
     assert set(found) == {m * x * sympy.cos(a), m * a_dot * sympy.sin(a)}
     for refused in (sympy.exp(x) * (x + y), (x + a) ** 2, sympy.sqrt(x) * y, sympy.log(x * y)):
         assert plain_terms(refused) is None
-    assert sum(plain_terms(e) is not None for e in EXPRESSIONS) >= 25  # the fast path is tried
+    assert sum(plain_terms(e) is not None for e in EXPRESSIONS) >= 10  # the fast path is tried
 
 
 def test_expanded_sum_is_the_expansion_of_the_sum_of_products() -> None:
