@@ -2,9 +2,9 @@
 on the few kinds of expression an energy is made of: sums, products, integer powers, sin and
 cos. Anything else goes to ``sympy.diff``.
 
-sympy.diff builds and evaluates a Derivative at every level of the expression (about 8 ms for
-one mass-matrix entry of a 4-link chain); the rule below gives the same derivative, term for
-term, in a fraction of that. The energy method differentiates every entry of M(q), every
+sympy.diff builds and evaluates a Derivative at every level of the expression (up to 8 ms for
+one mass-matrix entry of a 4-link chain on the loaded machine); the rule below gives the same
+derivative, term for term, in a fraction of that. The energy method differentiates every entry of M(q), every
 velocity and V and D by every coordinate, so this is most of its differentiation.
 """
 
