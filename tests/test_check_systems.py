@@ -274,3 +274,11 @@ def test_one_combined_equation_alone_with_a_dropped_term() -> None:
         ],
         [("missing_equation", "the equation of θ is missing")],
     ]
+
+
+def test_an_extra_equation_solved_from_the_system_is_right() -> None:
+    # Both equations, then x'' solved from them as a third: it holds, so it is right too.
+    assert verdicts(CART, X, THETA, SOLVED_X)[2] == (
+        "correct",
+        "correct: the model's equations of x and θ combined, solved for x''",
+    )

@@ -257,6 +257,13 @@ def _compared(ref: Reference, students: list[StudentEquation]) -> list[Result]:
         # when some are missing (x'' solved from the system, given alone).
         residuals = [s.residual for s in students]
         results = regrade(ref, residuals, [s.sides for s in students], results)
+    elif students:
+        # Beyond the model's count: an extra equation that combines the model's holds too.
+        for index, student in enumerate(students):
+            if index not in pairing and not results[index].passed:
+                [results[index]] = regrade(
+                    ref, [student.residual], [student.sides], [results[index]]
+                )
     return results
 
 
