@@ -282,3 +282,13 @@ def test_an_extra_equation_solved_from_the_system_is_right() -> None:
         "correct",
         "correct: the model's equations of x and θ combined, solved for x''",
     )
+
+
+def test_an_equation_divided_by_a_state_given_alone_names_the_other_missing() -> None:
+    # The spring pendulum's swing equation divided by m (L0 + s): it is θ's equation (paired
+    # by its terms with s's), so s's is the one missing.
+    swing = "(L0 + s) theta'' + 2 s' theta' + g sin(theta) = d/(m (L0 + s))"
+    assert verdicts("spring_pendulum", swing) == [
+        ("correct", "equivalent: yours is the model's equation divided by m s + m L0"),
+        ("wrong", "the equation of s is missing"),
+    ]

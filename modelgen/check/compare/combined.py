@@ -24,9 +24,12 @@ def regrade(
     residuals: list[sympy.Expr],
     sides: list[Sides],
     results: list[Result],
+    covered: dict[int, int] | None = None,
 ) -> list[Result]:
     """``results`` (one per answer equation, in order, as compared one by one, then the missing
-    equations) revised by the system check; unchanged where it does not apply."""
+    equations) revised by the system check; unchanged where it does not apply. ``covered``
+    gains, for each answer found right as a multiple of one model equation, that equation's
+    index."""
     if len(ref.odes) < 2 or all(r.passed for r in results[: len(residuals)]):
         return results
     system = judge(ref, residuals)
@@ -38,6 +41,9 @@ def regrade(
             continue
         if found.holds is True:
             revised[index] = _holding(ref, system, found, sides[index], result)
+            used = [j for j, c in enumerate(found.combination or ()) if c != 0]
+            if covered is not None and revised[index].passed and len(used) == 1:
+                covered[index] = used[0]
         elif found.holds is False:
             revised[index] = _named(ref, system, index, sides[index], result)
     if len(residuals) < len(ref.odes):

@@ -237,26 +237,18 @@ def _compared(ref: Reference, students: list[StudentEquation]) -> list[Result]:
             continue
         used.add(paired)
         results.append(compare_one(ref, student, targets[paired]))
-    for index, target in enumerate(targets):
-        if index not in used:
-            results.append(
-                wrong(
-                    f"ode for {ref.show(sympy.Symbol(target.unknown))}",
-                    "ode",
-                    "",
-                    [
-                        Fault(
-                            "missing_equation",
-                            f"the equation of {ref.show(sympy.Symbol(target.unknown))} is missing",
-                        )
-                    ],
-                )
-            )
+    results += _missing(ref, targets, used)
     if 0 < len(students) <= len(targets):
         # Equations that combine the model's (one substituted into the other) are right, also
         # when some are missing (x'' solved from the system, given alone).
         residuals = [s.residual for s in students]
-        results = regrade(ref, residuals, [s.sides for s in students], results)
+        covered: dict[int, int] = {}
+        results = regrade(ref, residuals, [s.sides for s in students], results, covered)
+        if covered and len(students) < len(targets):
+            # An answer found to be another equation than it was paired with (r θ'' + ... of
+            # θ, paired with r's): the missing ones are those no answer gives.
+            given = {j for i, j in pairing.items() if i not in covered} | set(covered.values())
+            results = results[: len(students)] + _missing(ref, targets, given)
     elif students:
         # Beyond the model's count: an extra equation that combines the model's holds too.
         for index, student in enumerate(students):
@@ -265,6 +257,25 @@ def _compared(ref: Reference, students: list[StudentEquation]) -> list[Result]:
                     ref, [student.residual], [student.sides], [results[index]]
                 )
     return results
+
+
+def _missing(ref: Reference, targets: list[ModelEquation], given: set[int]) -> list[Result]:
+    """A fault for each of the model's equations no answer gives."""
+    return [
+        wrong(
+            f"ode for {ref.show(sympy.Symbol(target.unknown))}",
+            "ode",
+            "",
+            [
+                Fault(
+                    "missing_equation",
+                    f"the equation of {ref.show(sympy.Symbol(target.unknown))} is missing",
+                )
+            ],
+        )
+        for index, target in enumerate(targets)
+        if index not in given
+    ]
 
 
 def _extra(
