@@ -292,3 +292,19 @@ def test_an_equation_divided_by_a_state_given_alone_names_the_other_missing() ->
         ("correct", "equivalent: yours is the model's equation divided by m s + m L0"),
         ("wrong", "the equation of s is missing"),
     ]
+
+
+def test_an_identity_is_no_equation_of_the_model() -> None:
+    # 0 = 0 and x' = x' hold for every motion: never "correct".
+    trivial = [
+        (
+            "mismatch",
+            "it holds for every motion (its two sides are the same), so it is none of the "
+            "model's equations",
+        )
+    ]
+    for identity in ("0 = 0", "x' = x'"):
+        assert faults(CART, identity) == [
+            trivial,
+            [("missing_equation", "the equation of θ is missing")],
+        ]

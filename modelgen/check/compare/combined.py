@@ -133,6 +133,20 @@ def _holding(ref: Reference, system: System, found: Judged, sides: Sides, result
             f"longer determine {_highest(ref, system)}) is not decided",
         )
     used = [c for c in found.combination if c != 0]
+    if not used:
+        # 0 = 0, x' = x': it holds for every motion, so it says nothing of the model's.
+        return wrong(
+            label,
+            kind,
+            text,
+            [
+                Fault(
+                    "mismatch",
+                    "it holds for every motion (its two sides are the same), so it is none of "
+                    "the model's equations",
+                )
+            ],
+        )
     if len(used) == 1:
         return correct(label, kind, text, relation(ref, used[0], True))
     row = system.answer[system.judged.index(found)].coefficients
