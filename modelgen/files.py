@@ -86,7 +86,10 @@ _REASONS = {
 }
 
 
-def _reason(error: OSError) -> str:
+def _reason(error: OSError, folder: str = "") -> str:
+    if error.errno == errno.ENOENT and folder and os.path.isdir(folder):
+        # The folder is there but refuses a new file (/proc, /sys): ENOENT does not mean missing.
+        return f"no new file can be made in {shown(folder)}"
     return _REASONS.get(error.errno or 0, (error.strerror or str(error)).lower())
 
 
@@ -148,6 +151,7 @@ def write_output(
         raise _error(flag, path, "the file name contains a NUL character")
     refuse_inputs(path, inputs, flag)
     data = text if isinstance(text, bytes) else text.encode("utf-8")
+    target = path
     try:
         target = os.path.realpath(path)
         info = _stat(target)
@@ -160,7 +164,7 @@ def write_output(
         else:
             _replace(target, info, data)
     except OSError as error:
-        raise _error(flag, path, _reason(error)) from None
+        raise _error(flag, path, _reason(error, os.path.dirname(target))) from None
 
 
 def _stat(path: str) -> os.stat_result | None:

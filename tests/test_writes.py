@@ -93,6 +93,18 @@ def test_os_errors_name_the_flag(tmp_path: Path, path: str, reason: str) -> None
     assert caught.value.render() == f"--csv:1:1: error: cannot write {files.shown(path)}: {reason}"
 
 
+@pytest.mark.skipif(not os.path.isdir("/proc/self"), reason="needs Linux /proc")
+def test_a_folder_that_takes_no_new_file_is_not_called_missing() -> None:
+    # /proc exists, but creating a file in it fails with ENOENT; the message must not say
+    # that the folder does not exist.
+    for path in ("/proc/x.svg", "/proc/version"):
+        with pytest.raises(OutputError) as caught:
+            write_output(path, "x\n", "--output")
+        assert caught.value.render() == (
+            f"--output:1:1: error: cannot write {path}: no new file can be made in /proc"
+        )
+
+
 def test_never_onto_an_input_even_by_another_name(tmp_path: Path) -> None:
     spec = tmp_path / "s.yaml"
     spec.write_text("name: x\n")
