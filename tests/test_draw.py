@@ -207,6 +207,38 @@ def test_a_cycle_of_bodies_falls_back_to_the_layered_layout(tmp_path: pathlib.Pa
     assert sum(1 for s in scene.shapes if isinstance(s, Text) and _read(s) == "k") == 4
 
 
+def test_a_tree_labels_its_slanted_springs_clear_of_them(tmp_path: pathlib.Path) -> None:
+    """Two absorbers on one body: the branches are slanted, and each spring's label sits off
+    its zig-zag on the outer side (it used to sit on the teeth)."""
+    spec = tmp_path / "tree.yaml"
+    spec.write_text(
+        "name: tree\nparameters:\n  M: {}\n  m: {}\n  K: {}\n  k1: {}\n  k2: {}\n"
+        "inputs:\n  u: {}\ncoordinates:\n  x: {body: main, inertia: M, positive: right}\n"
+        + "".join(f"  y{i}: {{body: absorber {i}, inertia: m, positive: right}}\n" for i in (1, 2))
+        + "elements:\n"
+        "  - {type: spring, k: K, between: [x, ground]}\n"
+        "  - {type: spring, k: k1, between: [x, y1]}\n"
+        "  - {type: spring, k: k2, between: [x, y2]}\n"
+        "  - {type: force, value: u, on: x}\n",
+        encoding="utf-8",
+    )
+    scene = drawing(load_spec(str(spec)))
+    zigzags = [s for s in scene.shapes if isinstance(s, Path) and len(s.points) == 8]
+    slanted = [z for z in zigzags if abs(z.points[-1][1] - z.points[0][1]) > 0.05]
+    assert len(slanted) == 2
+    labels = {_read(s): s for s in scene.shapes if isinstance(s, Text)}
+    for name in ("k1", "k2"):
+        at = labels[name].at
+        spring = min(slanted, key=lambda z: math.dist(at, z.points[len(z.points) // 2]))
+        (x0, y0), (x1, y1) = spring.points[0], spring.points[-1]
+        off_line = abs((x1 - x0) * (at[1] - y0) - (y1 - y0) * (at[0] - x0)) / math.dist(
+            (x0, y0), (x1, y1)
+        )
+        assert off_line >= 0.45  # the teeth reach 0.22 off the line
+        assert labels[name].anchor in ("south east", "south west")
+    assert labels["k1"].at[1] > labels["k2"].at[1]
+
+
 def test_svg_command_matches_the_golden_file(tmp_path: pathlib.Path) -> None:
     target = tmp_path / "msd.svg"
     result = CliRunner().invoke(app, ["draw", "mass_spring_damper", "-o", str(target)])

@@ -13,6 +13,8 @@ torques, in their declared senses.
 
 from __future__ import annotations
 
+import math
+
 from modelgen.elements.base import Element
 from modelgen.render.draw import shapes
 from modelgen.render.draw.loads import LoadArrows
@@ -199,7 +201,15 @@ class MechanicalLayout(LoadArrows):
             else:
                 self.pen.text((middle[0] + 0.08, middle[1] + past), [label], "west")
             return
-        if along_x:
+        rise, run = end[1] - start[1], end[0] - start[0]
+        if along_x and abs(rise) > 0.05:  # slanted (a tree's branch): clear of it, square to it
+            length = math.hypot(run, rise)
+            side = outer if run > 0 else -outer
+            normal = (-rise / length * side, run / length * side)
+            place = (middle[0] + normal[0] * (reach + 0.2), middle[1] + normal[1] * (reach + 0.2))
+            vertical = "south" if normal[1] > 0 else "north"
+            self.pen.text(place, [label], f"{vertical} {'west' if normal[0] > 0 else 'east'}")
+        elif along_x:
             place = (middle[0], middle[1] + reach * outer)
             self.pen.text(place, [label], "south" if outer > 0 else "north")
         else:
