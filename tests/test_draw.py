@@ -209,7 +209,8 @@ def test_a_cycle_of_bodies_falls_back_to_the_layered_layout(tmp_path: pathlib.Pa
 
 def test_a_tree_labels_its_slanted_springs_clear_of_them(tmp_path: pathlib.Path) -> None:
     """Two absorbers on one body: the branches are slanted, and each spring's label sits off
-    its zig-zag on the outer side (it used to sit on the teeth)."""
+    its zig-zag on the outer side (it used to sit on the teeth), and the two branches leave the
+    body's face apart (they used to leave from one point)."""
     spec = tmp_path / "tree.yaml"
     spec.write_text(
         "name: tree\nparameters:\n  M: {}\n  m: {}\n  K: {}\n  k1: {}\n  k2: {}\n"
@@ -237,6 +238,19 @@ def test_a_tree_labels_its_slanted_springs_clear_of_them(tmp_path: pathlib.Path)
         assert off_line >= 0.45  # the teeth reach 0.22 off the line
         assert labels[name].anchor in ("south east", "south west")
     assert labels["k1"].at[1] > labels["k2"].at[1]
+
+    # The branches leave the main body's face apart, each towards its absorber: no crossing.
+    def lead_start(zigzag: Path) -> tuple[float, float]:
+        (lead,) = [
+            s
+            for s in scene.shapes
+            if isinstance(s, Path) and len(s.points) == 2 and s.points[1] == zigzag.points[0]
+        ]
+        return lead.points[0]
+
+    upper, lower = sorted(slanted, key=lambda z: -z.points[-1][1])
+    assert lead_start(upper)[0] == pytest.approx(lead_start(lower)[0])  # on the one face
+    assert lead_start(upper)[1] > lead_start(lower)[1]
 
 
 def test_svg_command_matches_the_golden_file(tmp_path: pathlib.Path) -> None:

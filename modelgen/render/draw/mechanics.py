@@ -157,9 +157,12 @@ class MechanicalLayout(LoadArrows):
             if is_rotational(coordinate)
             else (BLOCK / 2 if coordinate.inertia is not None else 0.0)
         )
+        # A block's branches to bodies off its axis (a tree) leave from its face towards each,
+        # not all from the middle, so that two branches never cross at the face.
+        spread = BLOCK / 5 if half == BLOCK / 2 and not is_rotational(coordinate) else 0.0
         if abs(dx) >= abs(dy):
-            return (x + half * (1 if dx > 0 else -1), y)
-        return (x, y + half * (1 if dy > 0 else -1))
+            return (x + half * (1 if dx > 0 else -1), y + max(-spread, min(spread, dy)))
+        return (x + max(-spread, min(spread, dx)), y + half * (1 if dy > 0 else -1))
 
     def _link(self, link: Link, index: int, count: int) -> None:
         if link.element.kind == "pulley":
@@ -206,7 +209,14 @@ class MechanicalLayout(LoadArrows):
             length = math.hypot(run, rise)
             side = outer if run > 0 else -outer
             normal = (-rise / length * side, run / length * side)
-            place = (middle[0] + normal[0] * (reach + 0.2), middle[1] + normal[1] * (reach + 0.2))
+            # Past the middle, away from the body the branches leave (the end with more links),
+            # where neighbouring branches are farther apart.
+            ahead = 0.3 if self._degree(link.first) >= self._degree(link.second) else -0.3
+            clear = reach + 0.2
+            place = (
+                middle[0] + normal[0] * clear + run / length * ahead,
+                middle[1] + normal[1] * clear + rise / length * ahead,
+            )
             vertical = "south" if normal[1] > 0 else "north"
             self.pen.text(place, [label], f"{vertical} {'west' if normal[0] > 0 else 'east'}")
         elif along_x:
@@ -215,6 +225,9 @@ class MechanicalLayout(LoadArrows):
         else:
             place = (middle[0] - (reach + 0.05) * outer, middle[1])
             self.pen.text(place, [label], "east" if outer > 0 else "west")
+
+    def _degree(self, name: str) -> int:
+        return sum(1 for link in self.links if name in (link.first, link.second))
 
     def _on_anchor(self, anchor: Point, other: Point) -> Point:
         if self.vertical:
