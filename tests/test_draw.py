@@ -253,6 +253,42 @@ def test_a_tree_labels_its_slanted_springs_clear_of_them(tmp_path: pathlib.Path)
     assert lead_start(upper)[1] > lead_start(lower)[1]
 
 
+def test_a_hanging_tree_labels_its_slanted_springs_apart(tmp_path: pathlib.Path) -> None:
+    """Two absorbers hanging under one body: each slanted spring's label clear of both
+    springs (they used to sit side by side between them, reading 'k1k2')."""
+    spec = tmp_path / "vtree.yaml"
+    spec.write_text(
+        "name: vtree\nparameters:\n  M: {}\n  m: {}\n  K: {}\n  k1: {}\n  k2: {}\n"
+        "  g: {}\ncoordinates:\n  x: {body: main, inertia: M, positive: down}\n"
+        + "".join(f"  y{i}: {{body: absorber {i}, inertia: m, positive: down}}\n" for i in (1, 2))
+        + "elements:\n"
+        "  - {type: spring, k: K, between: [x, ground]}\n"
+        "  - {type: spring, k: k1, between: [x, y1]}\n"
+        "  - {type: spring, k: k2, between: [x, y2]}\n"
+        "  - {type: weight, on: x, g: g}\n",
+        encoding="utf-8",
+    )
+    scene = drawing(load_spec(str(spec)))
+    slanted = [
+        s
+        for s in scene.shapes
+        if isinstance(s, Path)
+        and len(s.points) == 8
+        and abs(s.points[-1][0] - s.points[0][0]) > 0.05
+    ]
+    assert len(slanted) == 2
+    labels = {_read(s): s for s in scene.shapes if isinstance(s, Text)}
+    for name in ("k1", "k2"):
+        at = labels[name].at
+        for spring in slanted:
+            (x0, y0), (x1, y1) = spring.points[0], spring.points[-1]
+            off_line = abs((x1 - x0) * (at[1] - y0) - (y1 - y0) * (at[0] - x0)) / math.dist(
+                (x0, y0), (x1, y1)
+            )
+            assert off_line >= 0.45
+    assert labels["k1"].at[0] < labels["k2"].at[0]
+
+
 def test_svg_command_matches_the_golden_file(tmp_path: pathlib.Path) -> None:
     target = tmp_path / "msd.svg"
     result = CliRunner().invoke(app, ["draw", "mass_spring_damper", "-o", str(target)])

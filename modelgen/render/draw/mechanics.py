@@ -205,26 +205,41 @@ class MechanicalLayout(LoadArrows):
                 self.pen.text((middle[0] + 0.08, middle[1] + past), [label], "west")
             return
         rise, run = end[1] - start[1], end[0] - start[0]
-        if along_x and abs(rise) > 0.05:  # slanted (a tree's branch): clear of it, square to it
-            length = math.hypot(run, rise)
-            side = outer if run > 0 else -outer
-            normal = (-rise / length * side, run / length * side)
-            # Past the middle, away from the body the branches leave (the end with more links),
-            # where neighbouring branches are farther apart.
-            ahead = 0.3 if self._degree(link.first) >= self._degree(link.second) else -0.3
-            clear = reach + 0.2
-            place = (
-                middle[0] + normal[0] * clear + run / length * ahead,
-                middle[1] + normal[1] * clear + rise / length * ahead,
-            )
-            vertical = "south" if normal[1] > 0 else "north"
-            self.pen.text(place, [label], f"{vertical} {'west' if normal[0] > 0 else 'east'}")
+        if abs(rise) > 0.05 and abs(run) > 0.05:  # slanted (a tree's branch)
+            self._slanted_label(link, start, end, label, outer, reach, along_x)
         elif along_x:
             place = (middle[0], middle[1] + reach * outer)
             self.pen.text(place, [label], "south" if outer > 0 else "north")
         else:
             place = (middle[0] - (reach + 0.05) * outer, middle[1])
             self.pen.text(place, [label], "east" if outer > 0 else "west")
+
+    def _slanted_label(
+        self,
+        link: Link,
+        start: Point,
+        end: Point,
+        label: Piece,
+        outer: int,
+        reach: float,
+        along_x: bool,
+    ) -> None:
+        """A slanted element's label: square to it, clear of its teeth, on its outer side (up
+        of a branch along x, left of one along y), past the middle away from the body the
+        branches leave (the end with more links), where neighbouring branches are apart."""
+        run, rise = end[0] - start[0], end[1] - start[1]
+        length = math.hypot(run, rise)
+        side = outer if (run if along_x else rise) > 0 else -outer
+        normal = (-rise / length * side, run / length * side)
+        ahead = 0.3 if self._degree(link.first) >= self._degree(link.second) else -0.3
+        clear = reach + 0.2
+        place = (
+            start[0] + run / 2 + normal[0] * clear + run / length * ahead,
+            start[1] + rise / 2 + normal[1] * clear + rise / length * ahead,
+        )
+        across = ("west" if normal[0] > 0 else "east") if abs(normal[0]) > 0.3 else ""
+        upright = ("south" if normal[1] > 0 else "north") if abs(normal[1]) > 0.3 else ""
+        self.pen.text(place, [label], f"{upright} {across}".strip())
 
     def _degree(self, name: str) -> int:
         return sum(1 for link in self.links if name in (link.first, link.second))
