@@ -15,7 +15,7 @@ from typing import Any, ClassVar
 import sympy
 
 from modelgen.elements.base import FieldSpec, Force, MechanicalElement, register
-from modelgen.elements.pathway import ENDS, LABEL, LinearOrLaw, TwoEnded
+from modelgen.elements.pathway import ENDS, LABEL, NAME, LinearOrLaw, TwoEnded
 from modelgen.expr.printer import to_display
 
 
@@ -39,6 +39,7 @@ class Spring(LinearOrLaw):
             example="k1*delta + k3*delta^3",
         ),
         LABEL,
+        NAME,
     )
     example: ClassVar[dict[str, Any]] = {"type": "spring", "k": "k", "between": ["q", "ground"]}
     exclusive = ("k", "law")
@@ -65,6 +66,7 @@ class Damper(LinearOrLaw):
             required=False,
         ),
         LABEL,
+        NAME,
     )
     example: ClassVar[dict[str, Any]] = {"type": "damper", "b": "b", "between": ["q", "ground"]}
     exclusive = ("b", "law")

@@ -11,14 +11,16 @@ velocity.
 
 from __future__ import annotations
 
+import re
 from abc import abstractmethod
 from collections.abc import Mapping
 from dataclasses import dataclass
-from typing import ClassVar
+from typing import Any, ClassVar
 
 import sympy
 
-from modelgen.elements.base import FieldSpec, Force, MechanicalElement
+from modelgen.elements.base import Element, FieldSpec, Force, MechanicalElement
+from modelgen.errors import Location, SpecError
 from modelgen.expr import symbols
 from modelgen.expr.printer import to_display
 
@@ -46,6 +48,19 @@ ENDS = FieldSpec(
     example=["q", "ground"],
 )
 LABEL = FieldSpec("label", "text", "what the element is, in words", required=False, default="")
+NAME = FieldSpec(
+    "name",
+    "text",
+    "a name X for its element quantities: the stretch delta_X (the first end's motion minus "
+    "the second's; delta_X' its rate) and the force f_X it exerts (tau_X for a torsional "
+    "one), positive when it opposes a positive stretch: -f_X acts on the first end, +f_X on "
+    "the second; outputs and answers may use them",
+    required=False,
+    default="",
+    example="s",
+)
+_NAME = re.compile(r"[A-Za-z][A-Za-z0-9_]*\Z")
+TORSIONAL = ("torsional_spring", "rotational_damper")
 
 
 @dataclass(frozen=True)
@@ -103,6 +118,31 @@ class LinearOrLaw(TwoEnded):
     exclusive: ClassVar[tuple[str, ...]]
 
     law: sympy.Expr | None = None
+    name: str = ""
+    rotational: bool = False  # between angles: its force is a torque, tau_X
+
+    @classmethod
+    def create(cls, type_name: str, loc: Location, values: dict[str, Any]) -> Element:
+        name = values.get("name", "")
+        if name and (not _NAME.match(name) or len(name) > 24):
+            raise SpecError(
+                f"'{name[:30]}' is not a valid element name: use letters, digits "
+                "and '_', starting with a letter (s, k_tire)",
+                loc,
+            )
+        return super().create(type_name, loc, {"rotational": type_name in TORSIONAL, **values})
+
+    def quantity_names(self) -> tuple[str, ...]:
+        if not self.name:
+            return ()
+        return (f"delta_{self.name}", f"{'tau' if self.rotational else 'f'}_{self.name}")
+
+    def quantities(self) -> dict[str, sympy.Expr]:
+        """Each element quantity's value in the ends' motions: delta_X and f_X (tau_X)."""
+        if not self.name:
+            return {}
+        delta, force = self.quantity_names()
+        return {delta: self.pathway.stretch(0), force: self.force_law()[0]}
 
     def force_law(self) -> tuple[sympy.Expr, str]:
         name = self.type_name.replace("_", " ")

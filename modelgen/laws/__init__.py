@@ -9,6 +9,7 @@ from modelgen.laws.derivation import Balance, Derivation
 from modelgen.laws.given import given
 from modelgen.laws.massless import has_massless_points
 from modelgen.laws.newton import newton
+from modelgen.laws.stretch import in_ends, keep_quantities
 from modelgen.spec.model import Spec
 
 __all__ = ["Balance", "Derivation", "derive"]
@@ -33,7 +34,12 @@ def _laws() -> dict[frozenset[str], Callable[[Spec], Derivation]]:
 
 def derive(spec: Spec) -> Derivation:
     """Apply the law the spec's form calls for (given equations, planar bodies), or for a
-    spec of 1-D elements the law of its elements' domains."""
+    spec of 1-D elements the law of its elements' domains. A named spring's or damper's
+    quantities (delta_s, f_s) are written in its ends' motions first."""
+    return keep_quantities(_derive(in_ends(spec)), spec)
+
+
+def _derive(spec: Spec) -> Derivation:
     by_form = _forms().get(spec.form)
     if by_form is not None:
         return by_form(spec)

@@ -2,11 +2,12 @@
 
 from __future__ import annotations
 
+from dataclasses import replace
 from typing import Any
 
 from modelgen.elements import element_types
 from modelgen.elements.base import Element, FieldSpec
-from modelgen.elements.pathway import DELTA, End
+from modelgen.elements.pathway import DELTA, End, LinearOrLaw
 from modelgen.errors import did_you_mean
 from modelgen.expr.namespace import signal_entry
 from modelgen.spec.direction import VOCABULARY, read_direction
@@ -31,6 +32,10 @@ class ElementReader(PlanarReader):
         result = []
         for item in node.value:
             element = self.element(item, types, coordinates)
+            if isinstance(element, LinearOrLaw) and element.name:
+                rotational = {c.name for c in coordinates if c.domain == "rotational"}
+                if any(end.name in rotational for end in element.between):
+                    element = replace(element, rotational=True)
             if element is not None:
                 result.append(element)
                 for name in element.quantity_names():
