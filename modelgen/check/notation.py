@@ -13,9 +13,10 @@ from dataclasses import replace
 import sympy
 
 from modelgen.check.amend import STATE_SPACE
-from modelgen.check.compare.reference import Reference, dimensions_of
+from modelgen.check.compare.reference import Reference, Role, dimensions_of
 from modelgen.check.read.answers import Submission
 from modelgen.check.verdict import Result
+from modelgen.expr.printer import to_display
 from modelgen.render.latex_printer import ModelLatexPrinter
 from modelgen.render.reasons import classification_reasons
 
@@ -43,7 +44,39 @@ def latex_twin(ref: Reference) -> Reference:
     # theta(0) as one piece of math: $\theta(0)$, not $\theta$(0).
     reasons = {key: _CONDITION.sub(r"$\1(0)$", text) for key, text in worded.items()}
     dimensions = dimensions_of(model, show) if ref.dimensions is not None else None
-    return replace(twin, reasons=reasons, dimensions=dimensions)
+    labels = _labels(ref, show)
+
+    def named(role: Role) -> Role:
+        base = role.name.removesuffix(" term")
+        tex = labels.get(base)
+        return role if tex is None else replace(role, name=role.name.replace(base, tex, 1))
+
+    return replace(
+        twin,
+        reasons=reasons,
+        dimensions=dimensions,
+        labels=labels,
+        roles={m: named(r) for m, r in ref.roles.items()},
+        equation_roles={
+            u: {m: named(r) for m, r in own.items()} for u, own in ref.equation_roles.items()
+        },
+        part_roles={key: named(r) for key, r in ref.part_roles.items()},
+    )
+
+
+def _labels(ref: Reference, show: Callable[[sympy.Expr], str]) -> dict[str, str]:
+    """Each circuit element's label with its parameter in LaTeX: "capacitor C1 (C)" ->
+    "capacitor C1 ($C$)"."""
+    labels = {}
+    for element in ref.model.spec.elements:
+        characteristic = getattr(element, "characteristic", None)
+        if characteristic is None:
+            continue
+        value = characteristic()
+        head = f"{element.kind} {getattr(element, 'name', '')}"
+        if getattr(element, "label", "") == f"{head} ({to_display(value)})":
+            labels[f"{head} ({to_display(value)})"] = f"{head} ({show(value)})"
+    return labels
 
 
 def in_notations(submission: Submission, text: Grading, tex: Grading) -> tuple[Result, ...]:

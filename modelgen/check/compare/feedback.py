@@ -144,15 +144,7 @@ def term_faults(
             continue
         extra = _extra_parts(sides, monomial, expected[monomial])
         if extra:
-            faults.extend(
-                Fault(
-                    "extra_term",
-                    f"{prefix}extra term "
-                    f"{ref.show_term(monomial, sign * c)}: the model has no such "
-                    "term",
-                )
-                for c in extra
-            )
+            faults.extend(_extra_fault(ref, sides, monomial, c, sign, prefix) for c in extra)
             continue
         if is_zero(yours + wanted):
             why = f" ({role.why})" if role and role.why else ""
@@ -280,14 +272,31 @@ def _flipped_and_extra(
         )
     ]
     faults += [
-        Fault(
-            "extra_term",
-            f"{prefix}extra term {ref.show_term(monomial, sign * c)}: the model has no such term",
-        )
+        _extra_fault(ref, sides, monomial, c, sign, prefix)
         for i, c in enumerate(mine)
         if i != index
     ]
     return faults
+
+
+def _extra_fault(
+    ref: Reference, sides: Sides, monomial: sympy.Expr, c: sympy.Expr, sign: int, prefix: str
+) -> Fault:
+    """An extra term c (of lhs - rhs) quoted as the student wrote it: where the monomial is
+    written on both sides (u - k q' + b q' after b q' on the left), on the side it was
+    written, with that side's sign and the side named."""
+    if monomial in sides.left and monomial in sides.right:
+        on_right = any(is_zero(p + c) for p in _parts([sides.right[monomial]]))
+        mine = _parts([sides.left[monomial]])
+        if on_right or any(is_zero(p - c) for p in mine):
+            where = "right" if on_right else "left"
+            term = ref.show_term(monomial, -c if on_right else c)
+            return Fault(
+                "extra_term",
+                f"{prefix}extra term {term} on the {where}-hand side: the model has no such term",
+            )
+    term = ref.show_term(monomial, sign * c)
+    return Fault("extra_term", f"{prefix}extra term {term}: the model has no such term")
 
 
 def _missing_side(

@@ -68,7 +68,9 @@ def formulated(ref: Reference, answers: list[Answer]) -> list[Result] | Substitu
     for answer in answers:
         try:
             left, right = equation(answer, namespace, raw, namespace.names())
-        except ExprError:
+        except ExprError as error:
+            if _unknown(error) not in ("", *extras, *outputs):
+                raise  # a name neither reading knows (= v for the input V): name it
             return None  # the usual reading says what is wrong with it
         residuals.append(left - right)
         sides.append((left, right))
@@ -105,6 +107,11 @@ def formulated(ref: Reference, answers: list[Answer]) -> list[Result] | Substitu
             f"{', '.join(ref.show(sympy.Symbol(u)) for u in model.derivation.unknowns)}",
         )
     return _grade(ref, answers, chosen, [r for r in rows if r is not None], used, inputs, is_signal)
+
+
+def _unknown(error: ExprError) -> str:
+    """The name an 'unknown name' error is about, or ''."""
+    return error.message.split("'")[1] if error.message.startswith("unknown name '") else ""
 
 
 def _latex_name(name: str) -> str:

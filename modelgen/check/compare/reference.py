@@ -77,6 +77,8 @@ class Reference:
     )
     # Feedback on a LaTeX answer quotes its math in LaTeX, each piece as $...$ (check.notation).
     latex: bool = field(default=False, compare=False)
+    # Element labels in that notation: "resistor R2 (R2)" -> "resistor R2 ($R_{2}$)".
+    labels: dict[str, str] = field(default_factory=dict, compare=False)
 
     def roles_for(self, unknown: str) -> dict[sympy.Expr, Role]:
         own = self.equation_roles.get(unknown)

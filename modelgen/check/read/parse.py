@@ -86,8 +86,17 @@ def _for_student(error: ExprError, answer: Answer, ref: Reference) -> ExprError:
     if others:
         coordinates += f"; its parameters and inputs are {', '.join(others)}"
     also = f" (its states are {', '.join(states)})" if states else ""
+    names = [*ref.model.derivation.unknowns, *states]
+    names += [q.name for q in (*spec.parameters, *spec.inputs, *spec.disturbances)]
+    twin = next((n for n in names if n != name and n.lower() == name.lower()), None)
+    said = (
+        f"unknown name '{name}'; did you mean '{display_name(twin)}'? {coordinates[0].upper()}"
+        f"{coordinates[1:]}"
+        if twin
+        else f"unknown name '{name}': {coordinates}"
+    )
     return ExprError(
-        f"unknown name '{name}': {coordinates}{also}",
+        f"{said}{also}",
         error.source,
         error.offset,
         error.end,
