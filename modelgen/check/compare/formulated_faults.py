@@ -28,7 +28,7 @@ def _shown(ref: Reference, column: str, power: int, coefficient: sympy.Expr) -> 
 def _label(ref: Reference, chosen: Description, monomial: sympy.Expr) -> str:
     """'the resistor R2 (R2) term' (its element), 'the damping term' (its role), else the
     term by its variable ('the iL term')."""
-    role: str = chosen.labels.get(monomial) or getattr(ref.roles.get(monomial), "name", "")
+    role = str(chosen.labels.get(monomial) or getattr(ref.roles.get(monomial), "name", ""))
     role = ref.labels.get(role, role)
     if role:
         return f"the {role}" if role.endswith("term") else f"the {role} term"
