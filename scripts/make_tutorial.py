@@ -435,6 +435,26 @@ def other_forms(run: Runner) -> str:
                     "L i_out' = y",
                 ],
             ),
+            (
+                "A spring or damper given a `name:` exports its stretch and force the same way: "
+                "`quarter_car_named` names its suspension spring `s` and damper `d`, so delta_s, "
+                "delta_d' and f_s = k_s delta_s, f_d = b_s delta_d' are outputs and answers:\n"
+            ),
+            checked(
+                run,
+                "modelgen check models/quarter_car_named.yaml "
+                "--ode \"m_s x_s'' + f_s + f_d = u\" "
+                '--ode "m_u x_u\'\' + k_t (x_u - y_r) = f_s + f_d - u" --output "travel = delta_s"',
+                [
+                    "models/quarter_car_named.yaml",
+                    "--ode",
+                    "m_s x_s'' + f_s + f_d = u",
+                    "--ode",
+                    "m_u x_u'' + k_t (x_u - y_r) = f_s + f_d - u",
+                    "--output",
+                    "travel = delta_s",
+                ],
+            ),
             "### MATLAB matrices\n",
             (
                 "Inside brackets, whitespace separates entries and `;` separates rows, as in "

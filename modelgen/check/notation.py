@@ -69,10 +69,12 @@ def _labels(ref: Reference, show: Callable[[sympy.Expr], str]) -> dict[str, str]
     "capacitor C1 ($C$)"."""
     labels = {}
     for element in ref.model.spec.elements:
-        characteristic = getattr(element, "characteristic", None)
-        if characteristic is None:
+        coefficient = getattr(element, "coefficient", None)
+        if not hasattr(element, "characteristic") or coefficient is None:
             continue
-        value = characteristic()
+        value = getattr(element, "law", None) or getattr(element, coefficient, None)
+        if not isinstance(value, sympy.Expr):
+            continue  # a resistor given by its current law i = g(v) is labelled by it
         head = f"{element.kind} {getattr(element, 'name', '')}"
         if getattr(element, "label", "") == f"{head} ({to_display(value)})":
             labels[f"{head} ({to_display(value)})"] = f"{head} ({show(value)})"
