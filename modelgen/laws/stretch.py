@@ -68,8 +68,10 @@ def in_ends(spec: Spec) -> Spec:
 
 
 def keep_quantities(derivation: Derivation, spec: Spec) -> Derivation:
-    """The derivation with the quantities an answer may name, written in its unknowns."""
+    """The derivation with the quantities an answer may name, written in its unknowns; its
+    spec keeps the outputs as written (travel = delta_s), as a circuit's keeps v_C1."""
     chains = rates(spec)
     if not chains:
         return derivation
-    return replace(derivation, quantities={**chains, **derivation.quantities})
+    written = replace(derivation.spec, outputs=spec.outputs)
+    return replace(derivation, spec=written, quantities={**chains, **derivation.quantities})
