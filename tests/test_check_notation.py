@@ -115,7 +115,7 @@ def test_the_element_by_its_label_in_latex() -> None:
 def test_units_in_the_units_the_spec_declares() -> None:
     result = one("rlc_series", "ode", r"L \ddot q_e + R \dot q_e + C q_e = v")
     assert messages(result) == [
-        r"wrong coefficient on the capacitor C1 (C) term ($q_{e}$): $C$ where $\frac{1}{C}$ is "
+        r"wrong coefficient on the capacitor C1 ($C$) term ($q_{e}$): $C$ where $\frac{1}{C}$ is "
         "expected",
         "dimensionally inconsistent: $C q_{e}$ has units F*C (s^5*A^3/(kg*m^2)), not V "
         "(kg*m^2/(s^3*A)): $C$ is in F (s^4*A^2/(kg*m^2)) where 1/F (kg*m^2/(s^4*A^2)) is needed",
@@ -280,7 +280,7 @@ def test_mesh_charges_in_latex() -> None:
     assert faults(second) == [
         (
             "wrong_coefficient",
-            r"wrong coefficient on the resistor R2 (R2) term ($\dot{q}_{2}$): $R_{1}$ where "
+            r"wrong coefficient on the resistor R2 ($R_{2}$) term ($\dot{q}_{2}$): $R_{1}$ where "
             "$R_{2}$ is expected",
         )
     ]
