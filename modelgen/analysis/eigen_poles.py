@@ -13,8 +13,6 @@ badly conditioned A), nothing is returned and the caller states the polynomial i
 from __future__ import annotations
 
 import math
-import os
-import sys
 from collections.abc import Mapping
 from dataclasses import dataclass
 
@@ -40,11 +38,6 @@ class EigenPoles:
 def eigen_poles(a: Matrix, values: Mapping[sympy.Basic, sympy.Expr]) -> EigenPoles | None:
     """The eigenvalues of ``a`` with ``values`` put in, or None (no numpy, an entry that is not
     a number, or a pole not known to MIN_DIGITS digits)."""
-    if "numpy" not in sys.modules:
-        # One BLAS thread: for a matrix of a few hundred states, OpenBLAS's threads only spin
-        # (a 200 x 200 eig takes 0.03 s of CPU on one thread, over 1 s on a loaded machine's
-        # two). Left as it is when numpy was loaded already, or the variable is set.
-        os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
     try:
         import numpy
     except ImportError:  # the sim extra is not installed

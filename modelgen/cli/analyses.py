@@ -198,6 +198,12 @@ def tf(
     def action() -> int:
         from modelgen.analysis.substitute import settings_map
         from modelgen.analysis.transfer import UnknownChoice, transfer_functions
+
+        # One BLAS thread for the numeric poles' eig (numpy loads later, if at all): for a few
+        # hundred states OpenBLAS's threads only spin (a 200 x 200 eig takes 0.03 s of CPU on
+        # one thread, over 1 s on a loaded machine's two). A variable already set is kept; this
+        # process is the command's own, so the library's callers are not touched.
+        os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
         from modelgen.render import analyses as beyond
 
         model = _model(spec, settings)
