@@ -168,25 +168,35 @@ def test_bounded_returns_the_result(monkeypatch: pytest.MonkeyPatch) -> None:
     assert signal.getitimer(signal.ITIMER_REAL) == (0.0, 0.0)
 
 
-def test_bounded_stops_a_large_derivation(monkeypatch: pytest.MonkeyPatch, tmp_path: Path) -> None:
-    """A real derivation (a 400-body chain takes seconds) is cut at the configured limit."""
-    sys.path.insert(0, os.fspath(ROOT / "benchmarks"))
-    try:
-        import specs
-    finally:
-        sys.path.remove(os.fspath(ROOT / "benchmarks"))
-    from modelgen.api import build
+def test_bounded_stops_a_large_derivation(tmp_path: Path) -> None:
+    """A real derivation (a 400-body chain takes seconds) is cut at the configured limit.
 
-    path = tmp_path / "chain.yaml"
-    path.write_text(specs.chain_yaml(400), encoding="utf-8")
-    monkeypatch.setenv("MODELGEN_TIME_LIMIT", "0.3")
-    monkeypatch.setenv("MODELGEN_MEMORY_LIMIT_MB", "0")
-    started = time.monotonic()
-    with pytest.raises(limits.TimeLimitExceeded) as caught:
-        limits.bounded(lambda: build(os.fspath(path)))
-    assert time.monotonic() - started < 2
-    assert (
-        caught.value.render() == f"{path}:1:1: error: the model is too large to decide within 0.3 s"
+    In a child process: pytest's plugins (Hypothesis) register gc callbacks, and an alarm that
+    fires inside one is swallowed by the interpreter, which no modelgen process has."""
+    done = _python(
+        f"""
+        import os, sys, time
+        sys.path.insert(0, {os.fspath(ROOT / "benchmarks")!r})
+        import specs
+        from modelgen import limits
+        from modelgen.api import build
+        path = {os.fspath(tmp_path / "chain.yaml")!r}
+        with open(path, "w", encoding="utf-8") as handle:
+            handle.write(specs.chain_yaml(400))
+        started = time.process_time()
+        try:
+            limits.bounded(lambda: build(path))
+        except limits.TimeLimitExceeded as error:
+            print(error.render())
+        print(time.process_time() - started < 2)
+        """,
+        MODELGEN_TIME_LIMIT="0.3",
+        MODELGEN_MEMORY_LIMIT_MB="0",
+    )
+    assert done.returncode == 0, done.stderr
+    assert done.stdout == (
+        f"{tmp_path / 'chain.yaml'}:1:1: error: the model is too large to decide within 0.3 s\n"
+        "True\n"
     )
 
 
