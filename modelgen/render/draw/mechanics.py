@@ -13,6 +13,8 @@ torques, in their declared senses.
 
 from __future__ import annotations
 
+import math
+
 from modelgen.elements.base import Element
 from modelgen.render.draw import shapes
 from modelgen.render.draw.loads import LoadArrows
@@ -155,9 +157,12 @@ class MechanicalLayout(LoadArrows):
             if is_rotational(coordinate)
             else (BLOCK / 2 if coordinate.inertia is not None else 0.0)
         )
+        # A block's branches to bodies off its axis (a tree) leave from its face towards each,
+        # not all from the middle, so that two branches never cross at the face.
+        spread = BLOCK / 5 if half == BLOCK / 2 and not is_rotational(coordinate) else 0.0
         if abs(dx) >= abs(dy):
-            return (x + half * (1 if dx > 0 else -1), y)
-        return (x, y + half * (1 if dy > 0 else -1))
+            return (x + half * (1 if dx > 0 else -1), y + max(-spread, min(spread, dy)))
+        return (x + max(-spread, min(spread, dx)), y + half * (1 if dy > 0 else -1))
 
     def _link(self, link: Link, index: int, count: int) -> None:
         if link.element.kind == "pulley":
@@ -199,12 +204,45 @@ class MechanicalLayout(LoadArrows):
             else:
                 self.pen.text((middle[0] + 0.08, middle[1] + past), [label], "west")
             return
-        if along_x:
+        rise, run = end[1] - start[1], end[0] - start[0]
+        if abs(rise) > 0.05 and abs(run) > 0.05:  # slanted (a tree's branch)
+            self._slanted_label(link, start, end, label, outer, reach, along_x)
+        elif along_x:
             place = (middle[0], middle[1] + reach * outer)
             self.pen.text(place, [label], "south" if outer > 0 else "north")
         else:
             place = (middle[0] - (reach + 0.05) * outer, middle[1])
             self.pen.text(place, [label], "east" if outer > 0 else "west")
+
+    def _slanted_label(
+        self,
+        link: Link,
+        start: Point,
+        end: Point,
+        label: Piece,
+        outer: int,
+        reach: float,
+        along_x: bool,
+    ) -> None:
+        """A slanted element's label: square to it, clear of its teeth, on its outer side (up
+        of a branch along x, left of one along y), past the middle away from the body the
+        branches leave (the end with more links), where neighbouring branches are apart."""
+        run, rise = end[0] - start[0], end[1] - start[1]
+        length = math.hypot(run, rise)
+        side = outer if (run if along_x else rise) > 0 else -outer
+        normal = (-rise / length * side, run / length * side)
+        ahead = 0.3 if self._degree(link.first) >= self._degree(link.second) else -0.3
+        clear = reach + 0.2
+        place = (
+            start[0] + run / 2 + normal[0] * clear + run / length * ahead,
+            start[1] + rise / 2 + normal[1] * clear + rise / length * ahead,
+        )
+        across = ("west" if normal[0] > 0 else "east") if abs(normal[0]) > 0.3 else ""
+        upright = ("south" if normal[1] > 0 else "north") if abs(normal[1]) > 0.3 else ""
+        self.pen.text(place, [label], f"{upright} {across}".strip())
+
+    def _degree(self, name: str) -> int:
+        return sum(1 for link in self.links if name in (link.first, link.second))
 
     def _on_anchor(self, anchor: Point, other: Point) -> Point:
         if self.vertical:
