@@ -81,6 +81,17 @@ def test_fractional_exponent() -> None:
     assert parse_unit("m^(1/2)").exponents[1] == Fraction(1, 2)
 
 
+def test_decimal_exponent() -> None:
+    # An orifice's K in q = K sqrt(h) is m^2.5/s (Ogata): the decimal is read as m^(5/2);
+    # a space or a factor after the point is still a product (m^2.s is m^2 s).
+    assert parse_unit("m^2.5/s") == parse_unit("m^(5/2)/s")
+    assert parse_unit("m^-0.5") == parse_unit("m^(-1/2)")
+    assert parse_unit("m^2.s") == parse_unit("m^2*s")
+    with pytest.raises(UnitError) as caught:
+        parse_unit("m^2 . 5")
+    assert caught.value.message == "a number (5) is not a unit; write 1 for dimensionless"
+
+
 @pytest.mark.parametrize(
     ("text", "message", "offset"),
     [
@@ -96,8 +107,8 @@ def test_fractional_exponent() -> None:
         (
             "m^x",
             (
-                "an exponent must be a whole number (m^2, s^-1) or a fraction in parentheses "
-                "(m^(1/2))"
+                "an exponent must be a whole number (m^2, s^-1), a decimal (m^2.5) or a "
+                "fraction in parentheses (m^(1/2))"
             ),
             2,
         ),
@@ -220,7 +231,7 @@ def test_error_unknown_unit_is_located(tmp_path: Path) -> None:
         f"{spec}:5:3: error: the unit 'Ns/m' of parameter 'b': unknown unit 'Ns'; did you "
         "mean N*s?\n"
         f"{spec}:6:3: error: the unit 'N/mm^x' of parameter 'k': an exponent must be a whole "
-        "number (m^2, s^-1) or a fraction in parentheses (m^(1/2))"
+        "number (m^2, s^-1), a decimal (m^2.5) or a fraction in parentheses (m^(1/2))"
     )
 
 

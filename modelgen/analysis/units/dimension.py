@@ -6,8 +6,9 @@ own pendulum J θ'' + b θ' + m g l sin θ = u inconsistent, since J is in kg*m^
 So N*m/rad is the dimension of N*m; a coordinate declared in rad is dimensionless.
 
 Unit strings are parsed here (never by sympify): products with '*', '.', '·' or a space,
-quotients with '/', powers with '^' or '**' (integers, or a fraction in parentheses), parentheses,
-superscripts (m², s⁻¹) and SI prefixes on the units that take them (mm, kN, uF, kohm).
+quotients with '/', powers with '^' or '**' (integers, decimals as m^2.5, or a fraction in
+parentheses), parentheses, superscripts (m², s⁻¹) and SI prefixes on the units that take them
+(mm, kN, uF, kohm).
 """
 
 from __future__ import annotations
@@ -293,15 +294,29 @@ class _Parser:
                 raise UnitError("division by zero in the exponent", pos)
             return Fraction(sign * numerator, denominator)
         if text == "-":
-            return Fraction(-self.integer(self.take()[1], pos))
-        return Fraction(self.integer(text, pos))
+            _, digits, at = self.take()
+            return -self.decimal(digits, at, pos)
+        return self.decimal(text, pos, pos)
+
+    def decimal(self, text: str, at: int, pos: int) -> Fraction:
+        """A whole exponent, or a decimal one written without spaces (m^2.5 is m^(5/2))."""
+        whole = Fraction(self.integer(text, pos))
+        if self.index + 1 >= len(self.tokens):
+            return whole
+        point, after = self.tokens[self.index], self.tokens[self.index + 1]
+        if point[1] != "." or point[2] != at + len(text) or after[0] != "num":
+            return whole
+        if after[2] != point[2] + 1 or not after[1].isdigit() or len(after[1]) > 3:
+            return whole
+        self.index += 2
+        return Fraction(f"{text}.{after[1]}")
 
     def integer(self, text: str, pos: int) -> int:
         sign = -1 if text.startswith("-") else 1
         digits = text.lstrip("-")
         if not digits.isdigit() or len(digits) > 3:
             raise UnitError(
-                "an exponent must be a whole number (m^2, s^-1) or a fraction "
+                "an exponent must be a whole number (m^2, s^-1), a decimal (m^2.5) or a fraction "
                 "in parentheses (m^(1/2))",
                 pos,
             )
