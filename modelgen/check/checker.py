@@ -17,7 +17,7 @@ from modelgen.check.amend import STATE_SPACE, TIMED, fixed_states, reread, time_
 from modelgen.check.compare.equations import compare_odes
 from modelgen.check.compare.limits import DEFAULT_TIME_LIMIT, Deadline, deadline
 from modelgen.check.compare.readings import reading
-from modelgen.check.compare.reference import Reference, reference
+from modelgen.check.compare.reference import Reference, reference, with_states
 from modelgen.check.compare.similarity import Realisation, Similarity, compare, simple
 from modelgen.check.kinds.classification import check_classification, check_conditions, check_order
 from modelgen.check.kinds.linearized import equilibrium_points
@@ -154,7 +154,10 @@ class Checker:
             chosen = renamed or chosen
         odes = submission.of("ode")
         if odes:
-            results += self.timed(odes, lambda: compare_odes(ref, odes))
+            # --states "v=v_C1, iL=i_L1": the student's names of coordinates read in ODEs too.
+            given = {s.name: s.definition for s in chosen.states} if definitions else {}
+            own = with_states(ref, given)
+            results += self.timed(odes, lambda: compare_odes(own, odes))
         states = submission.of("state")
         checked_states = self.timed(states, lambda: check_states(chosen, states))
         results += checked_states.results

@@ -3,7 +3,7 @@ may use, and the role of each term (the damping term b q') for feedback. Built o
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Any
 
 import sympy
@@ -14,7 +14,7 @@ from modelgen.analysis.terms import Term, join_terms, term_text
 from modelgen.check.compare.limits import expand_full
 from modelgen.errors import ModelgenError
 from modelgen.expr import symbols
-from modelgen.expr.namespace import Namespace, signal_entry
+from modelgen.expr.namespace import Entry, Namespace, signal_entry
 from modelgen.expr.printer import SyntaxPrinter
 from modelgen.render.latex_printer import latex_name, term_latex
 from modelgen.render.reasons import printed_reasons
@@ -195,6 +195,9 @@ def reference(model: Model) -> Reference:
             rates[symbols.signal(base, order)] = symbols.signal(rate, order - 1)
         if namespace.get(rate) is None:
             namespace.add(rate, signal_entry("coordinate", rate, 9))
+    named = set(spec.state_names)  # the spec's own names (states: [v, iL]), not x1, x2
+    states = {s.name: s.meaning for s in model.state_space.states if s.name in named}
+    namespace = namespace.with_entries(coordinate_states(namespace, states))
     # An element or node quantity (v_C1, i_L1, v_a) stands for its value in the unknowns.
     for name, values in derivation.quantities.items():
         for order, value in enumerate(values):
@@ -248,6 +251,27 @@ def reference(model: Model) -> Reference:
         by_equation,
         part_roles=part_roles,
     )
+
+
+def coordinate_states(namespace: Namespace, states: dict[str, sympy.Expr]) -> dict[str, Entry]:
+    """The names of states that are coordinates themselves (states: [v, iL] for v_C1 and i_L1,
+    as a textbook writes C v' + v/R + iL = is), as names of those coordinates in a governing
+    equation; a state for a rate (x2 = q') is not one, so x1' = x2 given as an ODE is still
+    told where state equations go."""
+    return {
+        name: signal_entry("coordinate", name, 9, base=meaning.name)
+        for name, meaning in states.items()
+        if isinstance(meaning, sympy.Symbol)
+        and "'" not in meaning.name
+        and meaning.name != name
+        and namespace.get(name) is None
+    }
+
+
+def with_states(ref: Reference, states: dict[str, sympy.Expr]) -> Reference:
+    """The reference with a student's state names (--states "v=v_C1") known in its ODEs."""
+    extra = coordinate_states(ref.namespace, states)
+    return replace(ref, namespace=ref.namespace.with_entries(extra)) if extra else ref
 
 
 def dimensions_of(model: Model, show: Any) -> object | None:
