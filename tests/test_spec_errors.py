@@ -111,6 +111,26 @@ CASES = {
         "elements:\n  - {type: spring, between: [q, ground]}\n",
         ["5:5: error: a spring needs exactly one of 'k' or 'law'"],
     ),
+    # A misspelt field is said once, at the typo, not again as the field it means missing.
+    "misspelt_exclusive_field": (
+        "name: x\nparameters: {m: mass, k: stiffness}\ncoordinates: {q: {inertia: m}}\n"
+        "elements:\n  - {type: spring, kk: k, between: [q, ground]}\n",
+        ["5:20: error: unknown field 'kk' in a spring; did you mean 'k'?"],
+    ),
+    "misspelt_required_field": (
+        "name: x\nparameters: {m: mass, k: stiffness}\ncoordinates: {q: {inertia: m}}\n"
+        "elements:\n  - {type: spring, k: k, betwen: [q, ground]}\n",
+        ["5:26: error: unknown field 'betwen' in a spring; did you mean 'between'?"],
+    ),
+    "unknown_field_and_missing_one": (
+        "name: x\nparameters: {m: mass, k: stiffness}\ncoordinates: {q: {inertia: m}}\n"
+        "elements:\n  - {type: spring, zzz: k, between: [q, ground]}\n",
+        [
+            "5:5: error: a spring needs exactly one of 'k' or 'law'",
+            "5:20: error: unknown field 'zzz' in a spring; known fields: between, k, law, "
+            "label, type",
+        ],
+    ),
     "reference_in_plant": (
         "name: x\nparameters: {m: mass}\nreference: {r: target}\n"
         "coordinates: {q: {inertia: m}}\n"

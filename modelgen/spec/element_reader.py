@@ -7,7 +7,7 @@ from typing import Any
 from modelgen.elements import element_types
 from modelgen.elements.base import Element, FieldSpec
 from modelgen.elements.pathway import DELTA, End
-from modelgen.errors import did_you_mean
+from modelgen.errors import closest, did_you_mean
 from modelgen.expr.namespace import signal_entry
 from modelgen.spec.direction import VOCABULARY, read_direction
 from modelgen.spec.model import Coordinate
@@ -79,12 +79,17 @@ class ElementReader(PlanarReader):
             self.errors.add(f"unknown element type '{type_name}'{hint}", type_node.loc)
             return None
         self.check_keys(item, cls.fields, f"a {type_name}", extra=("type",))
+        # A misspelt field (Rr for R) is said once, at the typo, not again as a missing one.
+        names = [f.name for f in cls.fields]
+        meant = {closest(key, names) for key in item.keys if key not in names and key != "type"}
         values: dict[str, Any] = {}
         ok = True
         for spec in cls.fields:
             field_node = fields.get(spec.name)
             if field_node is None:
-                if spec.required:
+                if spec.required and spec.name in meant:
+                    ok = False
+                elif spec.required:
                     self.errors.add(
                         f"a {type_name} needs '{spec.name}' ({spec.description})", item.loc
                     )
@@ -100,11 +105,12 @@ class ElementReader(PlanarReader):
         exclusive = getattr(cls, "exclusive", ())
         if ok and exclusive:
             given = [name for name in exclusive if name in values]
-            if len(given) != 1:
+            if len(given) != 1 and not (len(given) == 0 and meant & set(exclusive)):
                 self.errors.add(
                     f"a {type_name} needs exactly one of {' or '.join(repr(n) for n in exclusive)}",
                     item.loc,
                 )
+            if len(given) != 1:
                 ok = False
         if ok and cls.kind == "weight" and "mass" not in values:
             coordinate = next(c for c in coordinates if c.name == values["on"])
