@@ -128,7 +128,7 @@ CASES = {
         [
             "5:5: error: a spring needs exactly one of 'k' or 'law'",
             "5:20: error: unknown field 'zzz' in a spring; known fields: between, k, law, "
-            "label, type",
+            "label, name, type",
         ],
     ),
     "reference_in_plant": (
