@@ -8,6 +8,7 @@ import pytest
 import sympy
 from hypothesis import given, settings
 from hypothesis import strategies as st
+from sympy.calculus.accumulationbounds import AccumBounds
 
 from modelgen.errors import ExprError
 from modelgen.expr import symbols
@@ -277,10 +278,18 @@ def _combine(children: st.SearchStrategy) -> st.SearchStrategy:
 expressions = st.recursive(_atoms, _combine, max_leaves=8)
 
 
+def _undefined(value: sympy.Expr) -> bool:
+    """A generated value with no meaning as a model's term: a division by zero (zoo, or oo once
+    taken through Abs, and then sin(oo) = AccumBounds(-1, 1)), nan, or a complex number."""
+    return value.has(sympy.zoo, sympy.nan, sympy.I, sympy.oo, -sympy.oo) or bool(
+        value.atoms(AccumBounds)
+    )
+
+
 @settings(max_examples=300, deadline=None)
 @given(expressions)
 def test_round_trip_text(value: sympy.Expr) -> None:
-    if value.has(sympy.zoo, sympy.nan, sympy.I) or (
+    if _undefined(value) or (
         not value.free_symbols and value.is_number and abs(complex(value)) > 1e50
     ):
         return
@@ -304,7 +313,7 @@ def test_round_trip_of_a_real_part() -> None:
 @settings(max_examples=300, deadline=None)
 @given(expressions)
 def test_round_trip_display(value: sympy.Expr) -> None:
-    if value.has(sympy.zoo, sympy.nan, sympy.I):
+    if _undefined(value):
         return
     parsed = build_expression(to_display(value), namespace())
     assert same_value(parsed, value)
