@@ -16,6 +16,7 @@ from modelgen.elements import (
     mechanical,
     planar,
     rigid,
+    sources,
     thermal,
 )
 from modelgen.elements.base import REGISTRY, Element
@@ -30,6 +31,7 @@ __all__ = [
     "mechanical",
     "planar",
     "rigid",
+    "sources",
     "thermal",
 ]
 

@@ -24,12 +24,11 @@ from modelgen.elements.base import FieldSpec, register
 from modelgen.elements.electrical import (
     NAME,
     Capacitor,
-    CurrentSource,
     Inductor,
     Resistor,
-    VoltageSource,
 )
 from modelgen.elements.pathway import DELTA
+from modelgen.elements.sources import CurrentSource, VoltageSource
 from modelgen.errors import Location, SpecError
 from modelgen.expr import symbols
 from modelgen.expr.printer import to_display

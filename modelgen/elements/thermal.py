@@ -19,10 +19,9 @@ from modelgen.elements.base import FieldSpec, register
 from modelgen.elements.electrical import (
     NAME,
     Capacitor,
-    CurrentSource,
     Resistor,
-    VoltageSource,
 )
+from modelgen.elements.sources import CurrentSource, VoltageSource
 from modelgen.expr.printer import to_display
 
 # The classes below narrow their bases' fields, quantities and exclusive tuples, which mypy

@@ -15,8 +15,6 @@ from modelgen.check.compare.feedback import (
     Sides,
     best_scale,
     is_zero,
-    linearised,
-    order_fault,
     order_key,
     relation,
     term_faults,
@@ -24,6 +22,7 @@ from modelgen.check.compare.feedback import (
 from modelgen.check.compare.formulated import formulated
 from modelgen.check.compare.limits import proves_zero
 from modelgen.check.compare.numeric import proportional
+from modelgen.check.compare.order_faults import linearised, order_fault
 from modelgen.check.compare.reference import (
     ModelEquation,
     Reference,

@@ -11,11 +11,11 @@ from modelgen.check.compare.dimension_words import dimension_faults
 from modelgen.check.compare.feedback import (
     Sides,
     is_zero,
-    linearised,
     term_faults,
 )
 from modelgen.check.compare.limits import proves_zero
 from modelgen.check.compare.numeric import equal_everywhere
+from modelgen.check.compare.order_faults import linearised
 from modelgen.check.compare.reference import Terms, terms_of, written_terms
 from modelgen.check.read.answers import Answer
 from modelgen.check.read.parse import equation
