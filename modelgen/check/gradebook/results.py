@@ -10,6 +10,7 @@ from typing import Any
 
 from modelgen.check.assignment import TEXT
 from modelgen.check.homework import ClassGrade
+from modelgen.check.report import result_dict
 from modelgen.check.scoring import MANUAL, NOT_GRADED, REVIEW, RIGHT, ItemScore, StudentGrade
 from modelgen.check.verdict import VERDICT_WORDS, Result
 from modelgen.jsontext import dumps
@@ -18,15 +19,8 @@ _TOP = 4  # decimals kept in scores
 
 
 def result_json(result: Result) -> dict[str, Any]:
-    return {
-        "label": result.label,
-        "kind": result.kind,
-        "answer": result.answer,
-        "verdict": result.verdict,
-        "message": result.message,
-        "faults": [{"kind": f.kind, "message": f.message} for f in result.faults],
-        **({"excerpt": result.excerpt} if result.excerpt else {}),
-    }
+    """One answer's result as ``check --format json`` writes it, with the excerpt it quotes."""
+    return {**result_dict(result), **({"excerpt": result.excerpt} if result.excerpt else {})}
 
 
 def item_json(item: ItemScore) -> dict[str, Any]:
