@@ -179,6 +179,10 @@ def test_error_equation_required() -> None:
         ("1" * 100, "number has more than 60 digits"),
         ("q" * 30_000, "expression is 30000 characters long; the limit is 20000"),
         ("q\x00", "unexpected NUL byte in expression"),
+        # A float zero is zero: sympy (>= 1.13) holds Float(0.0) != 0 (a fuzz find: 0.0^0).
+        ("0.0^-1", "division by zero (0 to a negative power)"),
+        ("q/0.0", "division by zero"),
+        ("log(0.0)", "log(0) is undefined"),
     ],
 )
 def test_error_hostile_rejected_fast(text: str, message: str) -> None:
@@ -317,3 +321,11 @@ def test_round_trip_display(value: sympy.Expr) -> None:
         return
     parsed = build_expression(to_display(value), namespace())
     assert same_value(parsed, value)
+
+
+@pytest.mark.parametrize(
+    "text, expected", [("0.0^0", 1), ("00000E0900^0", 1), ("-100000000*00000E0900^0", -100000000)]
+)
+def test_float_zero_to_power_zero_is_one(text: str, expected: int) -> None:
+    # 0^0 is 1 by sympy's convention, whether the zero is written 0 or 0.0.
+    assert expr(text) == expected

@@ -47,9 +47,9 @@ def power_problem(base: sympy.Expr, exponent: sympy.Expr) -> str | None:
     put in from outside the text (--set, -p) pass the same bounds."""
     if abs(exponent) > MAX_EXPONENT:
         return f"exponent {exponent} is too large (the limit is {MAX_EXPONENT})"
-    if base == 0 and exponent.is_negative:
+    if base.is_zero and exponent.is_negative:
         return "division by zero (0 to a negative power)"
-    if base.is_Number and base != 0:
+    if base.is_Number and not base.is_zero:
         size = max(abs(base.p), base.q) if base.is_Rational else abs(float(base))
         digits = float(abs(exponent)) * abs(math.log10(size))
         if digits > (MAX_RESULT_DIGITS if base.is_Rational else 300):
@@ -188,7 +188,7 @@ class Builder:
         if node.op == "*":
             return left * right
         if node.op == "/":
-            if right == 0:
+            if right.is_zero:
                 raise self.error("division by zero", node.right)
             return left / right
         return self.power(left, right, node)
@@ -242,7 +242,7 @@ class Builder:
                 f"{name}() takes {arity}{more} argument{plural}, got {len(node.args)}", node
             )
         args = [self.build(arg) for arg in node.args]
-        if name in ("log", "ln") and args[0] == 0:
+        if name in ("log", "ln") and args[0].is_zero:
             raise self.error("log(0) is undefined", node)
         return function(*args)
 
