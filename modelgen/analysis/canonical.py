@@ -2,11 +2,12 @@
 
 from __future__ import annotations
 
+from collections.abc import Iterable
 from dataclasses import dataclass
 
 import sympy
 
-from modelgen.analysis.terms import Term, looks_negative, split_terms
+from modelgen.analysis.terms import Term, collect_terms, looks_negative
 from modelgen.analysis.variables import Variables
 
 
@@ -29,10 +30,10 @@ class ODE:
 
 
 def canonical(residual: sympy.Expr, index: int, variables: Variables) -> ODE:
-    terms = split_terms(residual, variables.equation_rank(index))
+    terms, monomials = collect_terms(residual, variables.equation_rank(index))
     lhs, rhs = [], []
     for term in terms:
-        if any(variables.unknown_index(s) is not None for s in term.monomial.free_symbols):
+        if _has_unknown(term.monomial, variables):
             lhs.append(term)
         else:
             rhs.append(Term(-term.coefficient, term.monomial))
@@ -41,16 +42,26 @@ def canonical(residual: sympy.Expr, index: int, variables: Variables) -> ODE:
         lhs = [Term(-t.coefficient, t.monomial) for t in lhs]
         rhs = [Term(-t.coefficient, t.monomial) for t in rhs]
     lhs, rhs = _drives_on_the_right(lhs, rhs, index, variables)
-    # The unknowns' index (not a set rebuilt per equation: that was quadratic in the bodies).
+    # The unknowns' index (not a set rebuilt per equation: that was quadratic in the bodies);
+    # every unknown of the residual is in a monomial, also one whose terms cancel.
     highest = max(
         (
             found[1]
-            for s in residual.free_symbols
+            for monomial in monomials
+            for s in _symbols_of(monomial)
             if (found := variables.unknown_index(s)) is not None
         ),
         default=0,
     )
     return ODE(variables.unknowns[index], tuple(lhs), tuple(rhs), highest)
+
+
+def _symbols_of(expr: sympy.Expr) -> Iterable[sympy.Basic]:
+    return (expr,) if type(expr) is sympy.Symbol else expr.free_symbols
+
+
+def _has_unknown(monomial: sympy.Expr, variables: Variables) -> bool:
+    return any(variables.unknown_index(s) is not None for s in _symbols_of(monomial))
 
 
 def _drives_on_the_right(

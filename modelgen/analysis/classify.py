@@ -12,7 +12,7 @@ import sympy
 
 from modelgen.analysis.canonical import ODE
 from modelgen.analysis.smoothness import NOT_SMOOTH, SWITCHING, Switch, switches
-from modelgen.analysis.terms import Term
+from modelgen.analysis.terms import Term, is_one
 from modelgen.analysis.variables import Variables
 from modelgen.expr import symbols
 
@@ -110,7 +110,7 @@ def classify(odes: Sequence[ODE], variables: Variables) -> Classification:
         forcing=tuple(
             term.value
             for term in terms
-            if term.monomial == 1 and not term.coefficient.has(symbols.t)
+            if is_one(term.monomial) and not term.coefficient.has(symbols.t)
         ),
         time_parts=tuple(varying),
         first_signal=next(iter(variables.inputs + variables.disturbances), ""),
@@ -137,7 +137,7 @@ def _present_signals(terms: Sequence[Term], variables: Variables) -> list[sympy.
 
 def _nonlinearity(term: Term, dynamic: set[sympy.Symbol]) -> Nonlinearity | None:
     monomial = term.monomial
-    if monomial == 1 or monomial in dynamic:
+    if monomial in dynamic or is_one(monomial):
         return None
     found = switches(monomial, dynamic)
     kink = _kink(found)
@@ -173,6 +173,8 @@ def _time_dependence(terms: Sequence[Term]) -> list[sympy.Expr]:
 
 
 def _t_parts(expr: sympy.Expr) -> list[sympy.Expr]:
+    if type(expr) is sympy.Symbol:  # the usual parameter: no walk of the tree
+        return [expr] if expr == symbols.t else []
     if not expr.has(symbols.t):
         return []
     if isinstance(expr, sympy.Function) and expr.args == (symbols.t,):

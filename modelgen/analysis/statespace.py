@@ -15,9 +15,9 @@ import sympy
 
 from modelgen.analysis.canonical import ODE
 from modelgen.analysis.inverse import Inversion, StateFormError, invert, linear_factor
-from modelgen.analysis.terms import Term, order_terms, split_terms
+from modelgen.analysis.terms import Term, is_one, order_terms, split_terms
 from modelgen.analysis.variables import Variables
-from modelgen.expr import symbols
+from modelgen.expr import fast, symbols
 
 Sparse = dict[tuple[int, int], sympy.Expr]
 
@@ -184,11 +184,11 @@ def _signals(names: Sequence[str], present: set[sympy.Basic]) -> tuple[sympy.Sym
     return tuple(result)
 
 
-def _lowest(coefficient: sympy.Expr, scale: sympy.Expr) -> sympy.Expr:
-    """coefficient * scale; cancelled when the scale is a sum, so that (1/R2 + 1/R3) over
-    (1/R2 + 1/R3) reads 1."""
-    product = sympy.Mul(coefficient, scale)
-    if not scale.has(sympy.Add):
+def _lowest(coefficient: sympy.Expr, scale: sympy.Expr, summed: bool) -> sympy.Expr:
+    """coefficient * scale; cancelled when the scale is a sum (``summed``), so that
+    (1/R2 + 1/R3) over (1/R2 + 1/R3) reads 1."""
+    product = fast.mul((coefficient, scale))
+    if not summed:
         return product
     cancelled = sympy.factor(sympy.cancel(product))
     return cancelled if sympy.count_ops(cancelled) < sympy.count_ops(product) else product
@@ -219,14 +219,17 @@ def solve_highest(
         rest: list[Term] = []
         residual = [*ode.lhs, *(Term(-t.coefficient, t.monomial) for t in ode.rhs)]
         for term in residual:
-            if term.monomial in index:
-                j = index[term.monomial]
-                row[j] = row.get(j, sympy.S.Zero) + term.coefficient
-            elif term.monomial.free_symbols & index.keys():
-                j, factor = linear_factor(term.monomial, index)
+            monomial = term.monomial
+            if monomial in index:
+                j = index[monomial]
+                row[j] = row[j] + term.coefficient if j in row else term.coefficient
+            elif type(monomial) is sympy.Symbol:
+                rest.append(Term(term.coefficient, to_state.get(monomial, monomial)))
+            elif monomial.free_symbols & index.keys():
+                j, factor = linear_factor(monomial, index)
                 row[j] = row.get(j, sympy.S.Zero) + term.coefficient * factor.xreplace(to_state)
             else:
-                rest.append(Term(term.coefficient, term.monomial.xreplace(to_state)))
+                rest.append(Term(term.coefficient, monomial.xreplace(to_state)))
         rows.append(row)
         rests.append(rest)
     states = frozenset(to_state.values())
@@ -237,8 +240,9 @@ def solve_highest(
         solved = []
         for i, (row, rest) in enumerate(zip(rows, rests)):
             # One product per term: c * (-1/m) keeps a sum's sign outside, -(k5 + k6)/m5.
-            scale = -1 / row[i]
-            solved.append([Term(_lowest(t.coefficient, scale), t.monomial) for t in rest])
+            scale = fast.mul((sympy.S.NegativeOne, sympy.Pow(row[i], -1)))  # -1/m
+            summed = scale.has(sympy.Add)
+            solved.append([Term(_lowest(t.coefficient, scale, summed), t.monomial) for t in rest])
         return solved, None
     n = len(highest)
     mass = sympy.Matrix(n, n, lambda i, j: rows[i].get(j, sympy.S.Zero))
@@ -273,7 +277,7 @@ def _matrices(
         for row, terms in enumerate(rows):
             constant = sympy.S.Zero
             for term in terms:
-                if term.monomial == 1:
+                if is_one(term.monomial):
                     constant += term.coefficient
                     continue
                 part, col = columns[term.monomial]

@@ -15,9 +15,12 @@ from typing import Any
 import sympy
 
 from modelgen.errors import ModelgenError
+from modelgen.expr import fast
 from modelgen.expr.printer import SyntaxPrinter
 
 MAX_EXPANDED_TERMS = 20_000
+_ONE = sympy.S.One
+_ZERO = sympy.S.Zero
 Rank = Callable[[sympy.Symbol], Hashable | None]  # a variable's place in the order, or None
 
 
@@ -29,6 +32,16 @@ class Term:
     @property
     def value(self) -> sympy.Expr:
         return self.coefficient * self.monomial
+
+
+def is_one(expr: sympy.Expr) -> bool:
+    """``expr == 1``, without sympify's cost for the usual symbol or product."""
+    return expr is _ONE or (expr.is_Number and expr == 1)
+
+
+def _is_zero(expr: sympy.Expr) -> bool:
+    """``expr == 0``, as cheaply."""
+    return expr is _ZERO or (expr.is_Number and expr == 0)
 
 
 class ExpansionTooLarge(ModelgenError):
@@ -74,11 +87,14 @@ def split_factors(
     coefficient: list[sympy.Expr] = []
     monomial: list[sympy.Expr] = []
     for factor in factors:
-        if factor.is_Number or not any(is_variable(s) for s in factor.free_symbols):
+        if type(factor) is sympy.Symbol:
+            # A plain symbol is its own free symbol (no set built).
+            (monomial if is_variable(factor) else coefficient).append(factor)
+        elif factor.is_Number or not any(is_variable(s) for s in factor.free_symbols):
             coefficient.append(factor)
         else:
             monomial.append(factor)
-    return sympy.Mul(*coefficient), sympy.Mul(*monomial)
+    return fast.mul(coefficient), fast.mul(monomial)
 
 
 def split_term(
@@ -150,6 +166,14 @@ def split_terms(expr: sympy.Expr, order: Rank | Sequence[sympy.Symbol]) -> list[
     ``order`` is either the variables in order, or a function giving a variable's rank (None
     for anything that is not a variable) — the latter avoids building per-call tables.
     """
+    return collect_terms(expr, order)[0]
+
+
+def collect_terms(
+    expr: sympy.Expr, order: Rank | Sequence[sympy.Symbol]
+) -> tuple[list[Term], list[sympy.Expr]]:
+    """(split_terms of ``expr``, every monomial met, also those whose coefficients cancel):
+    the monomials hold every variable of ``expr``, so a caller need not walk it again."""
     rank = as_rank(order)
 
     def is_variable(symbol: sympy.Basic) -> bool:
@@ -163,7 +187,8 @@ def split_terms(expr: sympy.Expr, order: Rank | Sequence[sympy.Symbol]) -> list[
         Term(parts[0] if len(parts) == 1 else _collected(parts), monomial)
         for monomial, parts in collected.items()
     ]
-    return order_terms([term for term in terms if term.coefficient != 0], rank)
+    kept = [term for term in terms if not _is_zero(term.coefficient)]
+    return order_terms(kept, rank), list(collected)
 
 
 def as_rank(order: Rank | Sequence[sympy.Symbol]) -> Rank:
@@ -179,7 +204,7 @@ def order_terms(terms: Sequence[Term], order: Rank | Sequence[sympy.Symbol]) -> 
 
     def key(term: Term) -> tuple[int, Hashable, int, str]:
         monomial = term.monomial
-        if monomial == 1:
+        if is_one(monomial):
             return (1, (), 0, "")
         if isinstance(monomial, sympy.Symbol):
             return (0, rank(monomial), 0, "")
@@ -287,7 +312,7 @@ def join_terms(
 def _collected(parts: Sequence[sympy.Expr]) -> sympy.Expr:
     """The coefficients of one monomial summed, a factor common to all of them taken out as a
     textbook does ((m1 + m2) l1^2, not m1 l1^2 + m2 l1^2), over one denominator."""
-    total = over_one_denominator(sympy.Add(*parts))
+    total = over_one_denominator(fast.add(parts))
     if not total.is_Add or any(
         f.is_Pow and f.exp.is_negative for t in total.args for f in sympy.Mul.make_args(t)
     ):

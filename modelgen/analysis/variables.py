@@ -22,6 +22,11 @@ class Variables:
     # physical domains are written as the textbook does (J w' + b w = Kt i - tl).
     families: tuple[str, ...] = ()
     _index: dict[str, int] = field(default_factory=dict, compare=False, repr=False)
+    # unknown_index of each symbol asked about (the canonical form asks tens of thousands of
+    # times on a 1000-body chain).
+    _found: dict[sympy.Basic, tuple[int, int] | None] = field(
+        default_factory=dict, compare=False, repr=False
+    )
 
     def __post_init__(self) -> None:
         self._index.update({name: i for i, name in enumerate(self.unknowns)})
@@ -50,9 +55,15 @@ class Variables:
         """(which unknown, derivative order) of an unknown's symbol, else None."""
         if not isinstance(symbol, sympy.Symbol):
             return None
+        try:
+            return self._found[symbol]
+        except KeyError:
+            pass
         base, order = symbols.split_derivative(symbol)
         index = self._index.get(base)
-        return None if index is None else (index, order)
+        found = None if index is None else (index, order)
+        self._found[symbol] = found
+        return found
 
     def equation_rank(self, own: int):
         """Rank of each variable in equation ``own``, in textbook order: unknowns by derivative,

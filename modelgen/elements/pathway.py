@@ -21,7 +21,7 @@ import sympy
 
 from modelgen.elements.base import Element, FieldSpec, Force, MechanicalElement
 from modelgen.errors import Location, SpecError
-from modelgen.expr import symbols
+from modelgen.expr import fast, symbols
 from modelgen.expr.printer import to_display
 
 DELTA = "delta"  # the relative displacement in a force law; delta' is its rate
@@ -72,7 +72,7 @@ class Pathway:
     def stretch(self, order: int = 0) -> sympy.Expr:
         """delta (order 0), delta' (1) or delta'' (2): the first end's motion minus the second's."""
         first, second = self.ends
-        return first.position(order) - second.position(order)
+        return fast.sub(first.position(order), second.position(order))
 
     def in_stretch(self, law: sympy.Expr) -> sympy.Expr:
         """A force law written in delta and delta', in the ends' motions."""
@@ -150,4 +150,4 @@ class LinearOrLaw(TwoEnded):
             return self.pathway.in_stretch(self.law), f"{name} {to_display(self.law)}"
         value = getattr(self, self.coefficient)
         assert isinstance(value, sympy.Expr)
-        return value * self.pathway.stretch(self.order), f"{name} {to_display(value)}"
+        return fast.mul((value, self.pathway.stretch(self.order))), f"{name} {to_display(value)}"

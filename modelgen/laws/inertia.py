@@ -15,7 +15,7 @@ from collections.abc import Mapping, Sequence
 import sympy
 
 from modelgen.errors import SpecError
-from modelgen.expr import symbols
+from modelgen.expr import fast, symbols
 from modelgen.expr.printer import to_display
 from modelgen.spec.model import Coordinate
 
@@ -74,7 +74,7 @@ def inertia_side(
             "mass it gains starts from rest"
         )
         return term, law, note
-    term = inertia * acceleration
+    term = fast.mul((inertia, acceleration))
     law = f"Newton's second law: {sigma} = {to_display(term)}"
     if geometric:
         return (

@@ -6,6 +6,7 @@ import sympy
 
 from modelgen.elements.base import Force, MechanicalElement
 from modelgen.errors import SpecError
+from modelgen.expr import fast
 from modelgen.laws.derivation import Balance, Derivation
 from modelgen.laws.inertia import inertia_side, positions_of, uncoupled_note
 from modelgen.laws.signs import element_loads, explained, line_conventions
@@ -45,8 +46,7 @@ def newton(spec: Spec) -> Derivation:
         balances.append(
             Balance(coordinate.name, coordinate.body, law, forces, inertia_term, quantity)
         )
-        total = sympy.Add(*(force.value for force in forces))
-        residuals.append(inertia_term - total)
+        residuals.append(_residual(inertia_term, [force.value for force in forces]))
     uncoupled = uncoupled_note(spec.coordinates, residuals)
     if uncoupled:
         notes.append(uncoupled)
@@ -61,3 +61,11 @@ def newton(spec: Spec) -> Derivation:
         conventions=line_conventions(spec.elements, spec.coordinates),
     )
     return in_velocity(derivation)
+
+
+def _residual(inertia_term: sympy.Expr, forces: list[sympy.Expr]) -> sympy.Expr:
+    """inertia_term - (the sum of the forces): one sum of the negated loads when none of them
+    combine (k2 (x2 - x1) and b2 (x2' - x1') of a chain), else sympy's own evaluation."""
+    terms = [inertia_term, *(term for force in forces for term in fast.negated_terms(force))]
+    built = fast.try_add(terms)
+    return inertia_term - sympy.Add(*forces) if built is None else built
