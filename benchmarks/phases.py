@@ -3,6 +3,7 @@ exponent of each phase between two sizes, so that a quadratic phase shows by nam
 
     python benchmarks/phases.py [N ...]          # default: 1000 10000
     python benchmarks/phases.py --floor N ...    # also the lean sparse-assembly floor (peers.py)
+    python benchmarks/phases.py --general N ...  # also each N with modelgen/expr/fast.py off
 
 The phases: yaml (events -> located tree), spec (the spec pass), law (Newton), canonical,
 classify, state (state form and A..F), json (rendering and json text). Each is timed with
@@ -36,8 +37,15 @@ def tune_gc() -> None:
     gc.set_threshold(50_000, 20, 100)
 
 
-def measure(n: int) -> dict[str, float]:
-    """CPU seconds per phase for the chain of ``n`` bodies."""
+def measure(n: int, general: bool = False) -> dict[str, float]:
+    """CPU seconds per phase for the chain of ``n`` bodies; ``general``: with the direct
+    construction of sums and products (modelgen/expr/fast.py) switched off, as a comparison
+    in the same run."""
+    from modelgen.expr import fast
+
+    if general:
+        with fast.general():
+            return measure(n)
     tune_gc()
     import specs
 
@@ -104,16 +112,26 @@ def growth(small: float, large: float, n_small: int, n_large: int) -> float:
     return math.log(large / small) / math.log(n_large / n_small)
 
 
-def table(sizes: list[int], runs: dict[int, dict[str, float]]) -> str:
+def table(
+    sizes: list[int],
+    runs: dict[int, dict[str, float]],
+    general: dict[int, dict[str, float]] | None = None,
+) -> str:
+    """The per-phase table; with ``general``, a column per N of the same phases measured with
+    expr/fast.py off."""
     head = ["phase", *(f"N={n} s" for n in sizes)]
     if len(sizes) >= 2:
         head.append(f"growth {sizes[0]}->{sizes[-1]}")
+    head += [f"N={n} general s" for n in sizes if general]
     rows = [head]
     for phase in (*PHASES, "total"):
         values = [runs[n][phase] if phase != "total" else sum(runs[n].values()) for n in sizes]
         row = [phase, *(f"{v:.3f}" for v in values)]
         if len(sizes) >= 2:
             row.append(f"N^{growth(values[0], values[-1], sizes[0], sizes[-1]):.2f}")
+        for n in sizes if general else ():
+            before = general[n][phase] if phase != "total" else sum(general[n].values())
+            row.append(f"{before:.3f}")
         rows.append(row)
     widths = [max(len(r[i]) for r in rows) for i in range(len(head))]
     return "\n".join("  ".join(c.ljust(w) for c, w in zip(r, widths)).rstrip() for r in rows)
@@ -123,11 +141,21 @@ def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("sizes", nargs="*", type=int, default=[1000, 10000])
     parser.add_argument("--floor", action="store_true", help="also time the lean floor")
+    parser.add_argument(
+        "--general", action="store_true", help="also time each N with expr/fast.py off"
+    )
     args = parser.parse_args()
     import sympy  # noqa: F401  (imports are not a phase)
 
-    runs = {n: measure(n) for n in args.sizes}
-    print(table(args.sizes, runs))
+    runs: dict[int, dict[str, float]] = {}
+    general: dict[int, dict[str, float]] = {}
+    if args.general:
+        measure(10)  # sympy's first-call imports (sympy.tensor), paid by neither column
+    for n in args.sizes:
+        if args.general:
+            general[n] = measure(n, general=True)
+        runs[n] = measure(n)
+    print(table(args.sizes, runs, general))
     if args.floor:
         for n in args.sizes:
             lean = floor(n)

@@ -39,6 +39,22 @@ def is_one(expr: sympy.Expr) -> bool:
     return expr is _ONE or (expr.is_Number and expr == 1)
 
 
+def _below_zero(number: sympy.Expr) -> bool:
+    """``number < 0`` for a sympy number (a rational's sign read off its numerator)."""
+    return number.p < 0 if number.is_Rational else bool(number < 0)
+
+
+def _above_zero(number: sympy.Expr) -> bool:
+    return number.p > 0 if number.is_Rational else bool(number > 0)
+
+
+def _equals(number: sympy.Expr, value: int) -> bool:
+    """``number == value`` for a sympy number: a rational other than the integer is not it."""
+    if number.is_Rational:
+        return number.q == 1 and number.p == value
+    return bool(number == value)
+
+
 def _is_zero(expr: sympy.Expr) -> bool:
     """``expr == 0``, as cheaply."""
     return expr is _ZERO or (expr.is_Number and expr == 0)
@@ -94,7 +110,13 @@ def split_factors(
             coefficient.append(factor)
         else:
             monomial.append(factor)
-    return fast.mul(coefficient), fast.mul(monomial)
+    return _product(coefficient), _product(monomial)
+
+
+def _product(factors: list[sympy.Expr]) -> sympy.Expr:
+    if len(factors) == 1:
+        return factors[0]
+    return fast.mul(factors) if factors else _ONE
 
 
 def split_term(
@@ -110,9 +132,10 @@ def looks_negative(expr: sympy.Expr) -> bool:
     A cheap, deterministic stand-in for sympy's could_extract_minus_sign, which is slow on sums.
     """
     if expr.is_Number:
-        return bool(expr < 0)
+        return _below_zero(expr)
     if expr.is_Mul:
-        return bool(expr.as_coeff_Mul()[0] < 0) or any(
+        first = expr.args[0]  # the number as_coeff_Mul reads, without building the rest
+        return (first.is_Number and _below_zero(first)) or any(
             factor.is_Add and looks_negative(factor) for factor in expr.args
         )
     if expr.is_Add:
@@ -124,9 +147,12 @@ def negated(expr: sympy.Expr) -> sympy.Expr:
     """-expr, keeping the shape a textbook shows: the minus comes off the number or the sum
     that carries it (-(k_s + k_t)/m_u -> (k_s + k_t)/m_u), nothing is redistributed."""
     if expr.is_Mul:
-        coefficient, rest = expr.as_coeff_Mul()
-        if coefficient < 0:
-            return rest if coefficient == -1 else sympy.Mul(-coefficient, rest, evaluate=False)
+        first = expr.args[0]
+        if first.is_Number and _below_zero(first):
+            coefficient, rest = expr.as_coeff_Mul()
+            if _equals(coefficient, -1):
+                return rest
+            return sympy.Mul(-coefficient, rest, evaluate=False)
         factors = list(expr.args)
         for index, factor in enumerate(factors):
             if factor.is_Add and looks_negative(factor):
@@ -138,7 +164,11 @@ def negated(expr: sympy.Expr) -> sympy.Expr:
 def over_one_denominator(coefficient: sympy.Expr) -> sympy.Expr:
     """k_s/m_u + k_t/m_u -> (k_s + k_t)/m_u when every term shares the denominator (cheap,
     unlike together)."""
-    if coefficient.is_Mul and looks_negative(coefficient) and coefficient.as_coeff_Mul()[0] > 0:
+    if (
+        coefficient.is_Mul
+        and looks_negative(coefficient)
+        and not (coefficient.args[0].is_Number and not _above_zero(coefficient.args[0]))
+    ):
         # (-k_s - k_t)/m_u: the minus is inside the sum; bring it out front.
         return sympy.Mul(-1, negated(coefficient))
     if not coefficient.is_Add or not any(
@@ -238,10 +268,13 @@ def numer_denom(expr: sympy.Expr) -> tuple[sympy.Expr, sympy.Expr]:
             top.append(sympy.Integer(factor.p))
             bottom.append(sympy.Integer(factor.q))
         elif factor.is_Pow and factor.exp.is_Number and factor.exp.is_negative:
-            bottom.append(factor.base if factor.exp == -1 else sympy.Pow(factor.base, -factor.exp))
+            exponent = factor.exp
+            bottom.append(
+                factor.base if _equals(exponent, -1) else sympy.Pow(factor.base, -exponent)
+            )
         else:
             top.append(factor)
-    return sympy.Mul(*top), sympy.Mul(*bottom)
+    return fast.mul(top), fast.mul(bottom)
 
 
 def plain_product(monomial: sympy.Expr) -> list[sympy.Expr] | None:
@@ -269,25 +302,26 @@ def term_text(term: Term, printer: SyntaxPrinter) -> tuple[bool, str]:
     negative, coefficient = signed_coefficient(term)
     monomial = term.monomial
     times = printer.times
-    if monomial == 1:
+    if is_one(monomial):
         return negative, printer.doprint(coefficient)
-    mono = printer.parenthesize(monomial, 50, strict=False)
     product = plain_product(monomial)
-    if product is not None:
-        mono = times.join(printer.parenthesize(f, 50, strict=False) for f in product)
     if monomial.is_Add:
         mono = f"({printer.doprint(monomial)})"
-    if coefficient == 1:
+    elif product is not None:
+        mono = times.join(printer.parenthesize(f, 50, strict=False) for f in product)
+    else:
+        mono = printer.parenthesize(monomial, 50, strict=False)
+    if is_one(coefficient):
         return negative, mono
     if coefficient.is_Add:
         return negative, f"({printer.doprint(coefficient)}){times}{mono}"
     numerator, denominator = numer_denom(coefficient)
-    if numerator == 1 and denominator != 1:
+    if is_one(numerator) and not is_one(denominator):
         below = printer.doprint(denominator)
         if denominator.is_Mul or denominator.is_Add:
             below = f"({below})"
         return negative, f"{mono}/{below}"
-    if denominator != 1:
+    if not is_one(denominator):
         return negative, f"({printer.doprint(coefficient)}){times}{mono}"
     return negative, f"{printer.doprint(coefficient)}{times}{mono}"
 
