@@ -77,6 +77,14 @@ def test_sub_is_sympys_difference(first: sympy.Expr, second: sympy.Expr) -> None
     _same(fast.sub(first, second), first - second)
 
 
+@settings(max_examples=300, deadline=None)
+@given(EXPRESSIONS)
+def test_free_symbols_are_sympys(expr: sympy.Expr) -> None:
+    bound = sympy.Integral(x * y, (x, 0, 1))  # x is bound: not free
+    for tree in (expr, expr + bound, sympy.Function("g")(expr) * bound):
+        assert fast.free_symbols(tree) == tree.free_symbols
+
+
 def test_the_shortcut_builds_what_a_chain_needs() -> None:
     """The cases the laws meet: a stretch, a spring force, a residual, a state-form entry;
     each is built directly (not handed to sympy) and is sympy's tree."""

@@ -8,7 +8,7 @@ from functools import cached_property
 
 import sympy
 
-from modelgen.expr import symbols
+from modelgen.expr import fast, symbols
 from modelgen.laws.derivation import Derivation
 
 
@@ -86,7 +86,7 @@ def orders_of(expressions: list[sympy.Expr], unknowns: tuple[str, ...]) -> dict[
     wanted = set(unknowns)
     highest: dict[str, int] = {}
     for expr in expressions:
-        for symbol in expr.free_symbols:
+        for symbol in fast.free_symbols(expr):
             if isinstance(symbol, sympy.Symbol):
                 base, order = symbols.split_derivative(symbol)
                 if base in wanted and order > highest.get(base, -1):

@@ -193,6 +193,23 @@ def mul(factors: Sequence[sympy.Expr]) -> sympy.Expr:
     return _MUL(*factors) if built is None else built
 
 
+def free_symbols(expr: sympy.Basic) -> set[sympy.Basic]:
+    """``expr.free_symbols``, walking sums, products and powers without building a set per
+    node (the other nodes, which may bind symbols, answer for themselves)."""
+    found: set[sympy.Basic] = set()
+    pending = [expr]
+    while pending:
+        node = pending.pop()
+        kind = type(node)
+        if kind is _SYMBOL:
+            found.add(node)
+        elif kind is _ADD or kind is _MUL or kind is _POW:
+            pending.extend(node.args)
+        elif not node.is_Number:
+            found |= node.free_symbols
+    return found
+
+
 def negated_terms(expr: sympy.Expr) -> list[sympy.Expr]:
     """The terms of ``-expr``: a sum's terms each negated (as sympy distributes the minus)."""
     if type(expr) is _ADD:

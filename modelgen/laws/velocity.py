@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from dataclasses import replace
 
-from modelgen.expr import symbols
+from modelgen.expr import fast, symbols
 from modelgen.expr.namespace import RESERVED
 from modelgen.expr.printer import to_display
 from modelgen.laws.derivation import Derivation
@@ -17,7 +17,7 @@ def in_velocity(derivation: Derivation) -> Derivation:
     spec = derivation.spec
     taken = set(spec.namespace.names()) | set(RESERVED)
     expressions = [*derivation.residuals, *(expr for _, expr in derivation.outputs)]
-    present = set().union(*(expr.free_symbols for expr in expressions))
+    present = set().union(*(fast.free_symbols(expr) for expr in expressions))
     unknowns = list(derivation.unknowns)
     mapping = {}
     meanings = dict(derivation.meanings)
