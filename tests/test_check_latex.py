@@ -138,6 +138,15 @@ def test_error_unclosed_brace() -> None:
     )
 
 
+def test_error_unclosed_absolute_value() -> None:
+    # A fuzz find: a \left| that the answer never closes read past the end of the tokens.
+    assert error(r"\left| q + u") == (
+        "error: expected \\right| to close \\left|\n    \\left| q + u\n                ^"
+    )
+    assert error(r"\left| q \right) + u").startswith("error: expected \\right| to close \\left|")
+    assert built(r"\left| q \rvert + \bigl| u \bigr|") == plain("abs(q) + abs(u)")
+
+
 def test_error_dollar_signs() -> None:
     assert error("$kq$") == "error: remove the $ signs around the LaTeX\n    $kq$\n    ^"
 

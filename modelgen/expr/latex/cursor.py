@@ -36,10 +36,12 @@ class Cursor(ABC):
         return self.raws[index]
 
     def advance(self) -> Raw:
+        """The next token past white space; at the end, the end token again (never past it)."""
         while self.raws[self.index].kind == "ws":
             self.index += 1
         raw = self.raws[self.index]
-        self.index += 1
+        if raw.kind != "end":
+            self.index += 1
         return raw
 
     def error(self, message: str, raw: Raw) -> ExprError:

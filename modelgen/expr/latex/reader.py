@@ -247,7 +247,10 @@ class LatexReader(Constructs):
             return self.after_group(self.group(delimiter, close))
         if delimiter.text in ("|", "\\|", "\\lvert"):
             inner = self.sequence(frozenset({"right", "rvert", "bigr", "Bigr"}))
-            self.advance()
-            end = self.advance()
+            end = stop = self.advance()
+            if stop.text in ("\\right", "\\bigr", "\\Bigr"):
+                end = self.advance()
+            if end.text not in ("|", "\\|", "\\rvert"):
+                raise self.error(f"expected \\right| to close \\{name}|", end)
             return self.call_tokens("abs", raw, inner, end)
         raise self.error(f"unsupported delimiter after \\{name}", delimiter)
