@@ -32,6 +32,9 @@ ATOMS = [x, y, z, k, m, other_x, sympy.Dummy("d"), sympy.sin(x), sympy.Function(
 NUMBERS = [0, 1, -1, 2, -3, sympy.Rational(1, 2), sympy.Rational(-2, 3), sympy.Float(0.5)]
 
 
+INFINITE = (sympy.oo, -sympy.oo, sympy.zoo, sympy.nan)
+
+
 def _leaf() -> st.SearchStrategy[sympy.Expr]:
     return st.one_of(
         st.sampled_from(ATOMS), st.sampled_from(NUMBERS).map(sympy.sympify), st.just(sympy.oo)
@@ -50,7 +53,13 @@ def _combine(children: st.SearchStrategy[sympy.Expr]) -> st.SearchStrategy[sympy
     )
 
 
-EXPRESSIONS = st.recursive(_leaf(), _combine, max_leaves=8)
+EVALUATED = st.recursive(_leaf(), _combine, max_leaves=8)
+_FINITE = st.lists(EVALUATED, min_size=1, max_size=3).filter(
+    lambda args: not any(a.has(*INFINITE) for a in args)
+)
+# Also unevaluated products of evaluated parts, as terms.negated builds them (of finite parts:
+# sympy cannot print an unevaluated oo*nan).
+EXPRESSIONS = st.one_of(EVALUATED, _FINITE.map(lambda args: sympy.Mul(*args, evaluate=False)))
 
 
 def _same(built: sympy.Expr, expected: sympy.Expr) -> None:

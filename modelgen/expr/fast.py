@@ -12,7 +12,8 @@ rational numbers; no two terms with the same non-numeric part (x and 2 x), no tw
 with the same base (x and 1/x), and none of the cases where sympy distributes a number over a
 sum (2 (a + b)). Then they sort with sympy's own sort key and build the expression from its
 arguments, which gives the very tree sympy builds (equal, same hash, same printing). Anything
-else goes to sympy unchanged. ``general()`` switches the shortcut off, so that tests can check
+else goes to sympy unchanged. The arguments are sympy's evaluated expressions, or unevaluated
+products of them (as ``analysis.terms.negated`` builds). ``general()`` switches the shortcut off, so that tests can check
 that both give the same results.
 """
 
@@ -63,11 +64,15 @@ def _term_key(term: sympy.Basic) -> tuple[sympy.Basic, ...] | None:
         return (term,) if term.is_commutative is True else None
     if kind is _MUL:
         args = term.args
-        if term.is_commutative is not True or any(type(a) is _MUL for a in args):
-            return None
+        if (
+            term.is_commutative is not True
+            or type(args[0]) is _MUL
+            or any(type(a) is _MUL or a.is_Number for a in args[1:])
+        ):
+            return None  # an unevaluated product of products, or with numbers inside
         if args[0].is_Number:
-            if not args[0].is_Rational or args[0] is _ONE:
-                return None
+            if not args[0].is_Rational or args[0] is _ONE or args[0] is _ZERO:
+                return None  # an unevaluated 1*x or 0*x: sympy rewrites it
             return args[1:]
         return args
     if kind is _POW:
@@ -80,7 +85,9 @@ def try_add(terms: Iterable[sympy.Expr]) -> sympy.Expr | None:
     """``sympy.Add(*terms)`` when no two terms combine, else None."""
     if not _enabled[-1]:
         return None
-    pending = list(terms)
+    pending = [term for term in terms if term is not _ZERO]
+    if len(pending) <= 1:  # as sympy: a single term comes back as it is
+        return pending[0] if pending else _ZERO
     seen: set[tuple[sympy.Basic, ...]] = set()
     kept: list[sympy.Expr] = []
     number: sympy.Expr = _ZERO
@@ -143,7 +150,8 @@ def _factors(factors: Sequence[sympy.Expr]) -> tuple[sympy.Expr, list[sympy.Expr
             continue
         elif kind is _POW:
             base, exponent = factor.args
-            if not (_plain_base(base) and exponent.is_Rational):
+            # x^1 and x^0 are what an unevaluated power may hold: sympy would rewrite them.
+            if not (_plain_base(base) and exponent.is_Rational) or exponent in (_ONE, _ZERO):
                 return None
         else:
             return None
