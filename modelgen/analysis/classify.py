@@ -5,14 +5,14 @@ not), time-invariant or time-varying — each verdict with the terms that decide
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Literal
 
 import sympy
 
 from modelgen.analysis.canonical import ODE
 from modelgen.analysis.smoothness import NOT_SMOOTH, SWITCHING, Switch, switches
-from modelgen.analysis.terms import Term
+from modelgen.analysis.terms import Term, split_terms
 from modelgen.analysis.variables import Variables
 from modelgen.expr import symbols
 
@@ -69,6 +69,11 @@ class Classification:
         return self.linear and self.time_invariant
 
     @property
+    def static(self) -> bool:
+        """No unknown, so no derivative: an algebraic model (a resistive circuit) of order 0."""
+        return not self.highest
+
+    @property
     def initial_conditions(self) -> tuple[str, ...]:
         return tuple(f"{signal.name}(0)" for signal in self.conditions)
 
@@ -84,7 +89,8 @@ class Classification:
         )
         time = "time-invariant" if self.time_invariant else "time-varying"
         lti = " (LTI)" if self.lti else ""
-        return f"order {self.order}, {linear}, {time}{lti}"
+        static = " (static)" if self.static else ""
+        return f"order {self.order}{static}, {linear}, {time}{lti}"
 
 
 def classify(odes: Sequence[ODE], variables: Variables) -> Classification:
@@ -116,6 +122,17 @@ def classify(odes: Sequence[ODE], variables: Variables) -> Classification:
         first_signal=next(iter(variables.inputs + variables.disturbances), ""),
         unheld_forcing=_unheld_forcing(odes, variables),
     )
+
+
+def classify_static(
+    outputs: Sequence[tuple[str, sympy.Expr]], variables: Variables
+) -> Classification:
+    """A static model (no unknown, order 0) classified by its output equations y = h(u): as
+    linear as h is, time-varying when h depends explicitly on t."""
+    rank = variables.equation_rank(0)
+    relations = [ODE(name, (), tuple(split_terms(value, rank)), 0) for name, value in outputs]
+    # a constant in h is an offset of the output, not a forcing that shifts an equilibrium
+    return replace(classify(relations, variables), orders=(), forcing=(), unheld_forcing=())
 
 
 def _unheld_forcing(odes: Sequence[ODE], variables: Variables) -> tuple[sympy.Expr, ...]:

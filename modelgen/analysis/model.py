@@ -5,7 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from modelgen.analysis.canonical import ODE, canonical
-from modelgen.analysis.classify import Classification, classify
+from modelgen.analysis.classify import Classification, classify, classify_static
 from modelgen.analysis.statespace import StateFormError, StateSpace, state_space
 from modelgen.analysis.variables import Variables, variables_of
 from modelgen.errors import Location
@@ -55,7 +55,9 @@ def analyse(derivation: Derivation) -> Model:
     odes = tuple(
         canonical(residual, index, variables) for index, residual in enumerate(derivation.residuals)
     )
-    classification = classify(odes, variables)
+    classification = (
+        classify(odes, variables) if odes else classify_static(derivation.outputs, variables)
+    )
     try:
         taken = frozenset(spec.namespace.names()) | frozenset(derivation.unknowns)
         form = state_space(

@@ -193,7 +193,8 @@ def transfer_functions(
         row = _laplace_row(output, [*unknowns, *signal_names])
         picked, scale = cleared_rows([row])
         outputs_rows.append((name, picked[0], scale[0]))
-        entries.extend(picked[0])
+        # a static model (no unknown, so no determinant to hold them) keeps its scale's symbols
+        entries.extend([*picked[0], scale[0]] if not size else picked[0])
     polys = polynomial_ring(entries, s)
     ring_rows = [{j: to_ring(e, polys) for j, e in enumerate(row) if e != 0} for row in rows]
     plant = [{j: e for j, e in row.items() if j < size} for row in ring_rows]

@@ -153,6 +153,12 @@ class Checker:
             renamed = self.timed(submission.of("state"), lambda: named(ref, submission.of("state")))
             chosen = renamed or chosen
         odes = submission.of("ode")
+        if odes and ref.model.classification.static:
+            raise ModelgenError(
+                "the model is static (order 0): it has no differential equation to check; "
+                'give its algebraic equations as outputs (--output "y = ...")',
+                odes[0].loc,
+            )
         if odes:
             # --states "v=v_C1, iL=i_L1": the student's names of coordinates read in ODEs too.
             given = {s.name: s.definition for s in chosen.states} if definitions else {}

@@ -134,6 +134,14 @@ def linearize(
         from modelgen.render import analyses as beyond
 
         model = model_for(spec, settings)
+        if (equilibrium or equilibria) and model.classification.static:
+            flag = "--equilibrium" if equilibrium else "--equilibria"
+            raise ModelgenError(
+                "the model is static (order 0): it has no state, so no equilibrium "
+                "to list; its outputs follow from the inputs at every instant (linearize "
+                "--at gives their slopes D)",
+                Location(flag),
+            )
         if equilibrium or equilibria:
             from modelgen.analysis.equilibria import equilibria_search
             from modelgen.render.equilibria import equilibria_json, equilibria_sections

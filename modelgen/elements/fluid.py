@@ -22,7 +22,6 @@ import sympy
 
 from modelgen.elements.base import FieldSpec, register
 from modelgen.elements.electrical import (
-    NAME,
     Capacitor,
     Inductor,
     Resistor,
@@ -35,6 +34,14 @@ from modelgen.expr.printer import to_display
 
 # The classes below narrow their bases' fields, quantities and exclusive tuples, which mypy
 # infers as fixed-length: hence the assignment ignores.
+FLUID_NAME = FieldSpec(
+    "name",
+    "text",
+    "the element's name (T1, R1, P1, ...); outputs use its quantities h_T1 (the head "
+    "h(n1) - h(n2) across it, a pressure over rho g: a tank's level) and q_T1 (the volume "
+    "flow through it)",
+    example="T1",
+)
 FLUID_NODES = FieldSpec(
     "between",
     "nodes",
@@ -59,7 +66,7 @@ class Tank(Fluid, Capacitor):
     quantities = ("h", "q")  # type: ignore[assignment]
     summary = "tank A h' = q (cross-section A, or a capacitance C); quantities h_X, q_X"
     fields = (
-        NAME,
+        FLUID_NAME,
         FLUID_NODES,
         FieldSpec("A", "parameters", "cross-section area (m^2)", required=False, example="A"),
         FieldSpec("C", "parameters", "fluid capacitance (m^2 in head units)", required=False),
@@ -92,7 +99,7 @@ class LaminarResistance(Fluid, Resistor):
     quantities = ("h", "q")
     summary = "laminar flow resistance q = h/R; quantities h_X, q_X"
     fields = (  # type: ignore[assignment]
-        NAME,
+        FLUID_NAME,
         FLUID_NODES,
         FieldSpec("R", "parameters", "resistance (s/m^2)", example="R"),
     )
@@ -119,7 +126,7 @@ class Orifice(Fluid, Resistor):
         "delta; quantities h_X, q_X"
     )
     fields = (
-        NAME,
+        FLUID_NAME,
         FLUID_NODES,
         FieldSpec(
             "a",
@@ -172,7 +179,11 @@ class Inertance(Fluid, Inductor):
     kind = "inertance"
     quantities = ("h", "q")
     summary = "fluid inertance h = I q' (a long pipe, I = L/(g A)); quantities h_X, q_X"
-    fields = (NAME, FLUID_NODES, FieldSpec("I", "parameters", "inertance (s^2/m^2)", example="I"))
+    fields = (
+        FLUID_NAME,
+        FLUID_NODES,
+        FieldSpec("I", "parameters", "inertance (s^2/m^2)", example="I"),
+    )
     example: ClassVar[dict[str, Any]] = {
         "type": "inertance",
         "name": "P1",
@@ -199,7 +210,7 @@ class FlowSource(Fluid, CurrentSource):
     quantities = ("h",)
     summary = "volume flow driven from n1 to n2 ([ground, a] fills node a); quantity h_X"
     fields = (
-        NAME,
+        FLUID_NAME,
         FLUID_NODES,
         FieldSpec(
             "value", "expression", "its flow (m^3/s), from an input or disturbance", example="q_in"
@@ -224,7 +235,7 @@ class PressureSource(Fluid, VoltageSource):
     quantities = ("q",)
     summary = "head h(n1) - h(n2) = value (pressure over rho g); quantity q_X"
     fields = (
-        NAME,
+        FLUID_NAME,
         FLUID_NODES,
         FieldSpec(
             "value", "expression", "its head (m), from an input or disturbance", example="h_s"

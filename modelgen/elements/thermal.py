@@ -17,7 +17,6 @@ from typing import Any, ClassVar
 
 from modelgen.elements.base import FieldSpec, register
 from modelgen.elements.electrical import (
-    NAME,
     Capacitor,
     Resistor,
 )
@@ -26,6 +25,14 @@ from modelgen.expr.printer import to_display
 
 # The classes below narrow their bases' fields, quantities and exclusive tuples, which mypy
 # infers as fixed-length: hence the assignment ignores.
+THERMAL_NAME = FieldSpec(
+    "name",
+    "text",
+    "the element's name (C1, R1, Q1, ...); outputs use its quantities T_C1 (the temperature "
+    "difference T(n1) - T(n2) across it: a capacitance's temperature above the ambient) "
+    "and q_C1 (the heat flow through it)",
+    example="C1",
+)
 THERMAL_NODES = FieldSpec(
     "between",
     "nodes",
@@ -50,7 +57,7 @@ class ThermalCapacitance(Thermal, Capacitor):
     quantities = ("T", "q")  # type: ignore[assignment]
     summary = "thermal capacitance C T' = q (heat capacity m c); quantities T_X, q_X"
     fields = (  # type: ignore[assignment]
-        NAME,
+        THERMAL_NAME,
         THERMAL_NODES,
         FieldSpec("C", "parameters", "heat capacity (J/K)", example="C"),
     )
@@ -76,7 +83,7 @@ class ThermalResistance(Thermal, Resistor):
         "thermal resistance q = T/R (conduction L/(k A) or convection 1/(h A)); quantities T_X, q_X"
     )
     fields = (  # type: ignore[assignment]
-        NAME,
+        THERMAL_NAME,
         THERMAL_NODES,
         FieldSpec("R", "parameters", "thermal resistance (K/W)", example="R"),
     )
@@ -100,7 +107,7 @@ class HeatSource(Thermal, CurrentSource):
     quantities = ("T",)
     summary = "heat flow driven from n1 to n2 ([ground, a] heats node a); quantity T_X"
     fields = (
-        NAME,
+        THERMAL_NAME,
         THERMAL_NODES,
         FieldSpec(
             "value", "expression", "its heat flow (W), from an input or disturbance", example="q_in"
@@ -125,7 +132,7 @@ class TemperatureSource(Thermal, VoltageSource):
     quantities = ("q",)
     summary = "temperature T(n1) - T(n2) = value (an ambient or bath); quantity q_X"
     fields = (
-        NAME,
+        THERMAL_NAME,
         THERMAL_NODES,
         FieldSpec(
             "value",

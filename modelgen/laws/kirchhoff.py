@@ -200,13 +200,23 @@ def _reduced(spec: Spec, system: System) -> System:
     for note in massless_notes(spec, system.names(), orders_of(system)):
         system = system.with_note(note)
     if not system.unknowns:
-        raise SpecError(
-            "the circuit stores no energy (no capacitor or inductor, or none that "
-            "is independent): every current follows algebraically from the sources, "
-            "so there is no differential equation",
-            spec.elements[0].loc,
-        )
+        if not spec.outputs:
+            raise SpecError(
+                "the circuit stores no energy (no capacitor or inductor, or none that "
+                "is independent): every current follows algebraically from the sources, "
+                "so there is no differential equation; name the voltages or currents you "
+                "want under 'outputs' (v_out: {value: v_out}) to get its algebraic model",
+                spec.elements[0].loc,
+            )
+        system = system.with_note(STATIC_NOTE)
     return system
+
+
+STATIC_NOTE = (
+    "no independent energy store is left: the model is static (order 0), with no state and "
+    "no differential equation; each output follows algebraically from the inputs at every "
+    "instant"
+)
 
 
 def _law_name(method: str, circuit: bool, bodies: bool, spec: Spec) -> str:

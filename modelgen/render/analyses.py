@@ -113,6 +113,11 @@ def linearization_sections(model: Model, linear: Linearization) -> list[Section]
         )
     head.extend(linear.notes)
     blocks: list[Lines | Table] = [Lines(tuple(head))]
+    if not form.states:  # a static model: the outputs' slopes alone
+        law = "δy = D δu" + (" + F δd" if form.disturbances else "")
+        blocks.append(Lines((f"static model (no state): {law} about the point",)))
+        blocks.append(Lines(tuple(_matrix_lines(linear, show)), math=True))
+        return [Section("Linearization", tuple(blocks))]
     if linear.equilibrium:
         blocks.append(
             Lines(
@@ -180,7 +185,11 @@ def poly_text(poly: sympy.Poly, show: SyntaxPrinter) -> str:
     return join_terms(terms, show)
 
 
-def ratio_text(transfer: Transfer, show: SyntaxPrinter) -> str:
+def ratio_text(transfer: Transfer, show: SyntaxPrinter, static: bool = False) -> str:
+    """G(s) as numerator/(denominator); a static model's G is its gain, written as one
+    expression (-R2/R1)."""
+    if static:
+        return show.doprint(sympy.cancel(transfer.expr))
     top, bottom = poly_text(transfer.numerator, show), poly_text(transfer.denominator, show)
     if transfer.denominator.degree() == 0 and transfer.denominator.LC() == 1:
         return top
@@ -266,6 +275,7 @@ def _signal_name(symbol: sympy.Symbol, show: SyntaxPrinter) -> str:
 
 def transfer_sections(model: Model, transfers: Sequence[Transfer]) -> list[Section]:
     show = _printer(model, True)
+    static = model.classification.static
     lines: list[str] = []
     for transfer in transfers:
         if lines:
@@ -273,8 +283,9 @@ def transfer_sections(model: Model, transfers: Sequence[Transfer]) -> list[Secti
         output, signal = sympy.Symbol(transfer.output), transfer.signal
         lines.append(
             f"{_signal_name(output, show)}/{_signal_name(signal, show)} = "
-            f"{ratio_text(transfer, show)}   ({transfer.role} {show.doprint(signal)} "
-            f"to output {show.doprint(output)})"
+            f"{ratio_text(transfer, show, static)}   ({transfer.role} {show.doprint(signal)} "
+            f"to output {show.doprint(output)}"
+            + ("; a static gain: no poles, so the output follows at once)" if static else ")")
         )
         lines.append(f"  poles: {_roots_text(transfer.factored_poles, show, transfer.eigen)}")
         lines.append(f"  zeros: {_roots_text(transfer.factored_zeros, show)}")
@@ -319,7 +330,7 @@ def transfer_json(model: Model, transfers: Sequence[Transfer]) -> list[dict[str,
                 "role": transfer.role,
                 "numerator": poly_text(transfer.numerator, show),
                 "denominator": poly_text(transfer.denominator, show),
-                "G": ratio_text(transfer, show),
+                "G": ratio_text(transfer, show, model.classification.static),
                 "poles": roots(transfer.factored_poles, transfer.eigen),
                 "zeros": roots(transfer.factored_zeros),
                 "dc_gain": show.doprint(gain) if gain is not None else None,

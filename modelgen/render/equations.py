@@ -11,6 +11,7 @@ from modelgen.analysis.model import Model
 from modelgen.analysis.statespace import Matrix
 from modelgen.analysis.terms import Term, join_terms, numer_denom, split_terms
 from modelgen.expr.printer import SyntaxPrinter
+from modelgen.render.grouping import grouped, grouped_sides
 
 
 class ModelPrinter:
@@ -29,14 +30,15 @@ class ModelPrinter:
         return self.printer.doprint(sympy.Symbol(name))
 
     def ode(self, ode: ODE) -> tuple[str, str]:
-        return join_terms(ode.lhs, self.printer), join_terms(ode.rhs, self.printer)
+        lhs, rhs = grouped_sides(ode.lhs, ode.rhs)
+        return join_terms(lhs, self.printer), join_terms(rhs, self.printer)
 
     def ordered(self, expr: sympy.Expr) -> str:
         """An expression of the states and inputs, terms in state order (x1, x2, u, d)."""
-        return join_terms(split_terms(expr, self.state_order), self.printer)
+        return join_terms(grouped(split_terms(expr, self.state_order)), self.printer)
 
     def terms(self, terms: Sequence[Term]) -> str:
-        return join_terms(terms, self.printer)
+        return join_terms(grouped(terms), self.printer)
 
     def state_equations(self) -> list[str]:
         form = self.model.state_space
@@ -64,6 +66,14 @@ class ModelPrinter:
         form = self.model.state_space
         return [f"{self.symbol(n)} = {self.terms(h)}" for n, h in zip(form.outputs, form.h_terms)]
 
+    def static_equations(self) -> list[str]:
+        """A static model's equations: each output's quantity (v_out) in the inputs."""
+        form = self.model.state_space
+        return [
+            f"{self.expr(quantity)} = {self.terms(h)}"
+            for quantity, h in zip(static_quantities(self.model), form.h_terms)
+        ]
+
     def matrix_rows(self, matrix: Matrix) -> list[list[str]]:
         return [
             [self.expr(matrix.get(i, j)) for j in range(matrix.cols)] for i in range(matrix.rows)
@@ -82,3 +92,14 @@ def matrix_block(name: str, rows: Sequence[Sequence[str]]) -> list[str]:
         cells = "  ".join(cell.ljust(width) for cell, width in zip(row, widths))
         lines.append((lead if index == 0 else " " * len(lead)) + f"[ {cells} ]")
     return lines
+
+
+def static_quantities(model: Model) -> list[sympy.Expr]:
+    """The left sides of a static model's equations: the quantity an output names (v_out for
+    y: {value: v_out}), or the output itself when its value is an expression."""
+    named = {output.name: output.expr for output in model.spec.outputs}
+    found = []
+    for name in model.state_space.outputs:
+        value = named.get(name)
+        found.append(value if isinstance(value, sympy.Symbol) else sympy.Symbol(name))
+    return found

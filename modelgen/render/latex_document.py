@@ -80,7 +80,7 @@ def reasons_latex(model: Model, show: LatexModel) -> list[str]:
 
     items = [
         rf"\textbf{{Order}} {c.order}: {tex(reasons['order'])}.",
-        rf"\textbf{{Initial conditions}}: {tex(', '.join(conditions))}.",
+        rf"\textbf{{Initial conditions}}: {tex(', '.join(conditions)) or 'none'}.",
     ]
     items += [
         tex(reasons[key][0].upper() + reasons[key][1:]) + "."
@@ -324,8 +324,16 @@ def law_section(model: Model, show: LatexModel) -> str:
 
 def state_section(model: Model, show: LatexModel) -> str:
     body = [state_vector_block(model, show), state_block(model, show)]
+    if model.classification.static:
+        body[0] = "The model is static (order 0): it has no state, so no state equation.\n"
     if model.state_space.matrices is not None:
-        body += ["The model is linear time-invariant:\n", matrices_block(model, show)]
+        lti = (
+            "The model is linear and static: $A$, $B$ and $C$ are empty (no state), and $D$ "
+            "alone is the model:\n"
+            if model.classification.static
+            else "The model is linear time-invariant:\n"
+        )
+        body += [lti, matrices_block(model, show)]
     else:
         body.append(
             "The model is not linear time-invariant, so it has no $A$, $B$, $C$, $D$ matrices.\n"

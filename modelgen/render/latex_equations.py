@@ -6,6 +6,7 @@ from __future__ import annotations
 
 from modelgen.analysis.model import Model
 from modelgen.analysis.statespace import Matrix
+from modelgen.render.equations import static_quantities
 from modelgen.render.latex_printer import LatexModel
 from modelgen.render.text import DENSE_LIMIT
 
@@ -19,12 +20,17 @@ def align(rows: list[tuple[str, str]], numbered: bool = True) -> str:
 
 
 def ode_block(model: Model, show: LatexModel) -> str:
+    if model.classification.static:  # no ODE: the outputs' algebraic equations
+        pairs = zip(static_quantities(model), model.state_space.h)
+        return align([(show.expr(quantity), show.ordered(h)) for quantity, h in pairs])
     return align([show.ode(ode) for ode in model.odes])
 
 
 def state_vector_block(model: Model, show: LatexModel) -> str:
     """x = [x1; x2] = [q; q'] as columns (Lecture 2, Eq. 12); a long state as one row each."""
     states = model.state_space.states
+    if not states:
+        return "% No state: the model is static (order 0), with no state equation\n"
     if len(states) > DENSE_LIMIT:
         return align([(show.symbol(s.name), show.expr(s.meaning)) for s in states], False)
     names = show.column([show.symbol(s.name) for s in states])

@@ -28,6 +28,7 @@ from modelgen.analysis.terms import (
 )
 from modelgen.expr.printer import SignedSums
 from modelgen.expr.syntax import GREEK
+from modelgen.render.grouping import grouped, grouped_sides
 from modelgen.render.latex_escape import escape_text
 
 # The Greek words the parser turns θ into (its table spells λ "lambda_"): each is a TeX command.
@@ -241,11 +242,12 @@ class LatexModel:
         return latex_name(name, self.printer.names)
 
     def ode(self, ode: ODE) -> tuple[str, str]:
-        return join_terms_latex(ode.lhs, self.printer), join_terms_latex(ode.rhs, self.printer)
+        lhs, rhs = grouped_sides(ode.lhs, ode.rhs)
+        return join_terms_latex(lhs, self.printer), join_terms_latex(rhs, self.printer)
 
     def ordered(self, expr: sympy.Expr) -> str:
         """An expression of the states and inputs, terms in state order (x1, x2, u, d)."""
-        return join_terms_latex(split_terms(expr, self.state_order), self.printer)
+        return join_terms_latex(grouped(split_terms(expr, self.state_order)), self.printer)
 
     def state_equations(self) -> list[tuple[str, str]]:
         form = self.model.state_space

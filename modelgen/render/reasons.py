@@ -82,6 +82,11 @@ def classification_reasons(
 
 def _order(c: Classification, show: Show, conditions: tuple[str, ...]) -> str:
     highest = [show(sympy.Symbol(signal.name)) for signal in c.highest]
+    if c.static:
+        return (
+            "no derivative: a static (algebraic) model, with no state and no initial "
+            "condition; the outputs follow from the inputs at every instant"
+        )
     if len(c.orders) == 1:
         plural = "s" if c.order != 1 else ""
         return (

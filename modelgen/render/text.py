@@ -170,6 +170,8 @@ def steps_section(model: Model, show: ModelPrinter) -> Section:
         if coordinate.name in derivation.conventions:
             text += f", {derivation.conventions[coordinate.name]}"
         coordinate_lines.append(text)
+    if not coordinate_lines and model.classification.static:
+        coordinate_lines.append("none: no energy store, so no coordinate (a static model)")
     blocks.append(
         Lines(
             (
@@ -200,6 +202,16 @@ def steps_section(model: Model, show: ModelPrinter) -> Section:
 
 
 def equations_section(model: Model, show: ModelPrinter) -> Section:
+    if model.classification.static:
+        head = Lines(
+            (
+                "no differential equation: the model is static (order 0); its outputs are algebraic "
+                "in the inputs:",
+            )
+        )
+        return Section(
+            "Governing equations", (head, Lines(tuple(show.static_equations()), math=True))
+        )
     lines = []
     for ode in model.odes:
         lhs, rhs = show.ode(ode)
@@ -212,7 +224,7 @@ def classification_section(model: Model) -> Section:
     conditions, reasons = printed_reasons(c, model.order_names, display=True)
     lines = [
         f"order: {c.order} ({reasons['order']})",
-        f"initial conditions: {', '.join(conditions)}",
+        f"initial conditions: {', '.join(conditions) or 'none'}",
         reasons["linearity"],
     ]
     if "smoothness" in reasons:
@@ -232,6 +244,8 @@ def state_section(model: Model, show: ModelPrinter) -> Section:
                 f"x = [{names}] = [{state_vector}]",
                 *(f"{show.symbol(s.name)} = {show.expr(s.meaning)}" for s in form.states),
             )
+            if form.states
+            else ("x = [] (no state: the model is static, so there is no state equation)",)
         ),
         Lines(tuple(show.state_equations()), math=True),
     ]
@@ -247,6 +261,8 @@ def state_section(model: Model, show: ModelPrinter) -> Section:
             vectors.append(f"y = [{', '.join(show.symbol(n) for n in form.outputs)}]")
         state_law = "x' = A x + B u + E d" if form.disturbances else "x' = A x + B u"
         output_law = ", y = C x + D u" + (" + F d" if form.disturbances else "")
+        if not form.states:
+            state_law, output_law = "", "y = D u" + (" + F d" if form.disturbances else "")
         blocks.append(
             Lines(
                 (
@@ -256,6 +272,9 @@ def state_section(model: Model, show: ModelPrinter) -> Section:
             )
         )
         matrix_lines: list[str] = []
+        if not form.states:
+            empty = "A, B, E and C" if form.disturbances else "A, B and C"
+            matrix_lines.append(f"{empty} are empty (no state); D alone is the model")
         # A parameter named B or C (cruise control's B, the RLC's C) must not read as a matrix.
         clash = bool(set(form.matrices) & set(model.spec.namespace.names()))
         for letter, matrix in form.matrices.items():

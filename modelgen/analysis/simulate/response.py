@@ -165,11 +165,11 @@ def simulate(
     meanings = {state.symbol: state.meaning for state in form.states}
     describe = domain_reason(f, x, w, meanings)
     rhs = guarded(sympy.lambdify([symbols.t, x, w], f, modules="numpy", dummify=True), describe)
-    slopes = sympy.Matrix(f).jacobian(x).applyfunc(numeric)
+    slopes = sympy.Matrix(f).jacobian(x).applyfunc(numeric) if x else sympy.Matrix()
     # The Jacobian only helps the stiff methods; where it is undefined they go without it.
     jac = (
         None
-        if slopes.has(*UNDEFINED) or method not in ("LSODA", "Radau", "BDF")
+        if not x or slopes.has(*UNDEFINED) or method not in ("LSODA", "Radau", "BDF")
         else sympy.lambdify([symbols.t, x, w], slopes, modules="numpy", dummify=True)
     )
     out = guarded(sympy.lambdify([symbols.t, x, w], h, modules="numpy", dummify=True), describe)
@@ -194,6 +194,9 @@ def simulate(
             drive = _drive(w, signals, left)
             last = index == len(breaks) - 2
             inside = times[(times >= left) & ((times <= right) if last else (times < right))]
+            if not x:  # a static model: its outputs are evaluated, nothing is integrated
+                rows += [(float(at), *map(float, out(at, state, drive(at)))) for at in inside]
+                continue
 
             def solve(
                 end: float, wanted: Any, drive: Any = drive, left: float = left, start: Any = state

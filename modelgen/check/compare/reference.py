@@ -305,15 +305,17 @@ def _equation_roles(
     if model.derivation.law.startswith("Newton"):
         return {}
     result: dict[str, dict[sympy.Expr, Role]] = {}
+    fixed = fixed_nodes(model)
     for balance in model.derivation.balances:
         if balance.coordinate not in unknowns:
             continue
         names: dict[sympy.Expr, set[str]] = {}
         kinds: dict[sympy.Expr, set[str]] = {}
         for force in balance.forces:
+            label = fixed.get(force.label, force.label) if force.element == "node" else force.label
             for monomial in terms_of(force.value.xreplace(rates), is_signal):
                 # a constant of an element's law (a diode's -Is) is that element's term too
-                names.setdefault(monomial, set()).add(f"{force.label} term")
+                names.setdefault(monomial, set()).add(f"{label} term")
                 kinds.setdefault(monomial, set()).add(force.element.replace("_", " "))
         own = {}
         for monomial, labels in names.items():
@@ -325,6 +327,18 @@ def _equation_roles(
                 own[monomial] = Role("term")
         result[balance.coordinate] = own
     return result
+
+
+def fixed_nodes(model: Model) -> dict[str, str]:
+    """'node c' -> the element that fixes that node's voltage from ground (a motor's back emf,
+    a voltage source), so that the node's term in an inductor's law is named by it."""
+    found: dict[str, str] = {}
+    for element in model.spec.elements:
+        between = tuple(getattr(element, "between", ()))
+        if getattr(type(element), "letter", "") in ("V", "M", "E") and "ground" in between:
+            node = between[0] if between[1] == "ground" else between[1]
+            found.setdefault(f"node {node}", element.label)  # type: ignore[attr-defined]
+    return found
 
 
 def _roles(
@@ -339,6 +353,7 @@ def _roles(
     inputs = {s.name for s in model.spec.inputs}
     disturbances = {s.name for s in model.spec.disturbances}
     labelled = {getattr(e, "label", "") for e in model.spec.elements} - {""}
+    fixed = fixed_nodes(model)
     for balance in model.derivation.balances:
         inertia = balance.inertia_term.xreplace(rates)
         for monomial in terms_of(inertia, is_signal):
@@ -361,7 +376,7 @@ def _roles(
                         if names <= inputs
                         else "disturbance term"
                         if names <= disturbances
-                        else f"{force.label or force.element.replace('_', ' ')} term"
+                        else f"{fixed.get(force.label, force.label) if force.element == 'node' else force.label or force.element.replace('_', ' ')} term"
                     )
                 role = Role(name, _OPPOSES.get(force.element, ""))
                 roles.setdefault(monomial, role)

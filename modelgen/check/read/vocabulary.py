@@ -45,6 +45,10 @@ PHRASES: dict[str, dict[str, object]] = {
     "non smooth": {"smooth": False},
     "discontinuous": {"smooth": False},
     "piecewise": {"smooth": False},
+    # order 0: no derivative (a resistive circuit's algebraic model)
+    "static": {"order": 0},
+    "algebraic": {"order": 0},
+    "memoryless": {"order": 0},
 }
 ORDINALS = {
     "first": 1,
@@ -63,6 +67,9 @@ ORDINALS = {
     "two": 2,
     "three": 3,
     "four": 4,
+    "zero": 0,
+    "zeroth": 0,
+    "0th": 0,
 }
 FILLER = {
     "and",
@@ -149,7 +156,7 @@ def parse_classification(text: str) -> Claims:
             word, start, end = words[index]
             after = words[index + 1][0] if index + 1 < len(words) else ""
             if (word in ORDINALS or word.isdigit()) and (not sentence or after == "order"):
-                order = ORDINALS.get(word) or int(word[:3])
+                order = ORDINALS[word] if word in ORDINALS else int(word[:3])
                 _claim(claims, where, "order", order, (start, end), text)
             elif sentence and word not in FILLER:
                 ignored.append(text[start:end])
@@ -218,14 +225,14 @@ def parse_order(text: str) -> int:
     """'2', 'second', '2nd order', 'second-order' -> 2."""
     words = [(m.group().lower(), m.start(), m.end()) for m in _WORD.finditer(text)]
     values = [
-        ORDINALS.get(w) or (int(w) if w.isdigit() and len(w) <= 3 else None)
+        ORDINALS[w] if w in ORDINALS else (int(w) if w.isdigit() and len(w) <= 3 else None)
         for w, _, _ in words
         if w not in FILLER
     ]
     # Between the words only spaces, hyphens joining words (second-order) and a closing stop:
     # "-2" and "2²" are not the order 2.
     stray = _ORDER_STRAY.search(_WORD.sub("w", text.strip().rstrip(".")))
-    if len(values) == 1 and values[0] is not None and values[0] > 0 and stray is None:
+    if len(values) == 1 and values[0] is not None and values[0] >= 0 and stray is None:
         return values[0]
     return _bad_order(text, words)
 
@@ -235,4 +242,9 @@ _ORDER_STRAY = re.compile(r"[^w\s-]|^-|-$|-(?=\s)|(?<=\s)-")
 
 def _bad_order(text: str, words: list[tuple[str, int, int]]) -> int:
     start, end = (words[0][1], words[-1][2]) if words else (0, max(1, len(text)))
-    raise ExprError("an order is a positive whole number (2) or a word (second)", text, start, end)
+    raise ExprError(
+        "an order is a whole number (2, or 0 for a static model) or a word (second)",
+        text,
+        start,
+        end,
+    )

@@ -14,6 +14,7 @@ from modelgen.elements.coupling import DcMotor
 from modelgen.elements.magnetic import Transformer
 from modelgen.errors import SpecError
 from modelgen.expr.printer import to_text
+from modelgen.laws.circuit.feedback import refuse_open_loop
 from modelgen.laws.circuit.graph import Circuit, Loop, Tree
 from modelgen.laws.circuit.lowest import absorb_input_rates, tidied
 from modelgen.laws.circuit.network import (
@@ -83,6 +84,7 @@ def variables_part(
             coordinate.loc,
         )
     pairs = couplings(spec, circuit)
+    refuse_open_loop(circuit, pairs)
     notes = check_solenoids(spec)
     # the mechanical coordinates are dynamic too: a solenoid's L(x) has a rate
     signals = {s.name for s in (*spec.inputs, *spec.disturbances)} | {
@@ -154,7 +156,7 @@ def gain_notes(
         f"op-amp {names} has a finite gain: its output is A (e(+) - e(-)) rather than the "
         "virtual short e(+) = e(-) it tends to as A grows without bound"
     )
-    if ideal_order is None:
+    if not ideal_order:  # None: refused; 0: static
         note += "; with an ideal op-amp the circuit would have no differential equation"
     elif ideal_order == order:
         note += f"; the order, {order}, is the same as with an ideal op-amp"
