@@ -11,11 +11,23 @@ from tests.check_helpers import grade, invalid, one
 MSD = "mass_spring_damper"
 
 
-@pytest.mark.parametrize("text", ["-2", "2²", "2.5", "0", "2 - 1"])
-def test_error_an_order_is_a_positive_whole_number(text: str) -> None:
+@pytest.mark.parametrize("text", ["-2", "2²", "2.5", "2 - 1"])
+def test_error_an_order_is_a_whole_number(text: str) -> None:
     with pytest.raises(ModelgenError) as raised:
         invalid(grade(MSD, order=text))
-    assert raised.value.message == "an order is a positive whole number (2) or a word (second)"
+    assert raised.value.message == (
+        "an order is a whole number (2, or 0 for a static model) or a word (second)"
+    )
+
+
+@pytest.mark.parametrize("text", ["0", "zero", "zeroth order"])
+def test_order_zero_is_a_wrong_order_of_a_dynamic_model(text: str) -> None:
+    result = one(MSD, "order", text)
+    assert result.verdict == "wrong"
+    assert [f.message for f in result.faults] == [
+        "the model is of order 2, not 0: the highest derivative is q'': second order, 2 "
+        "initial conditions (q(0), q'(0))"
+    ]
 
 
 @pytest.mark.parametrize("text", ["2", "second", "2nd order", "second-order", "Second order."])

@@ -567,7 +567,8 @@ def test_error_circuit_without_energy_store() -> None:
     assert error_of(text) == (
         "circuit.yaml:6:5: error: the circuit stores no energy (no capacitor or inductor, or "
         "none that is independent): every current follows algebraically from the sources, so "
-        "there is no differential equation"
+        "there is no differential equation; name the voltages or currents you want under "
+        "'outputs' (v_out: {value: v_out}) to get its algebraic model"
     )
 
 

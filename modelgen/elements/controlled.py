@@ -215,6 +215,19 @@ class Opamp(CircuitElement):
             return (out,)
         return (Port(f"{self.name} inputs", self.inputs[0], self.inputs[1], "N"), out)
 
+    def without_feedback(self) -> str:
+        """Why an ideal op-amp whose output reaches neither input cannot work, and what to do."""
+        out = self.output[0]
+        plus, minus = self.inputs
+        return (
+            f"op-amp {self.name} has no feedback: no element leads from its output (node "
+            f"{out}) back to its inverting input (node {minus}), so its output cannot act on "
+            f"its inputs and the ideal op-amp's virtual short v+ = v- (e({plus}) = e({minus})) "
+            "cannot hold with a finite output: the equations do not determine it; connect a "
+            f"feedback element (a resistor or capacitor) from {out} to {minus}, or give the "
+            "op-amp its open-loop gain A to model it without feedback"
+        )
+
     @property
     def label(self) -> str:
         gain = "ideal" if self.A is None else f"A = {to_display(self.A)}"

@@ -26,20 +26,7 @@ def refuse_open_loop(circuit: Circuit, couplings: list[Coupling]) -> None:
             continue
         reached = _reach(out, _links(circuit, couplings, element), held)
         if not targets & reached:
-            raise SpecError(_message(element), element.loc)
-
-
-def _message(opamp: Opamp) -> str:
-    out = opamp.output[0]
-    plus, minus = opamp.inputs
-    return (
-        f"op-amp {opamp.name} has no feedback: no element leads from its output (node {out}) "
-        f"back to its inverting input (node {minus}), so its output cannot act on its inputs "
-        f"and the ideal op-amp's virtual short v+ = v- (e({plus}) = e({minus})) cannot hold "
-        "with a finite output: the equations do not determine it; connect a feedback element "
-        f"(a resistor or capacitor) from {out} to {minus}, or give the op-amp its open-loop "
-        "gain A to model it without feedback"
-    )
+            raise SpecError(element.without_feedback(), element.loc)
 
 
 def _held(circuit: Circuit) -> set[str]:

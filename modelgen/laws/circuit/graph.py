@@ -139,6 +139,8 @@ def circuit_of(spec: Spec) -> Circuit | None:
     for node, touching in degree.items():
         if len(touching) == 1:
             branch = touching[0]
+            if branch.letter == "O" and isinstance(branch.element, Opamp):
+                raise SpecError(branch.element.without_feedback(), branch.element.loc)
             raise SpecError(
                 f"node '{node}' of {NAMES[branch.letter]} {branch.name} connects to "
                 "nothing else: it is floating (every node needs two or more "
