@@ -323,3 +323,17 @@ def test_a_missing_back_emf_is_named_by_its_motor() -> None:
     assert [f.message for f in result.faults] == [
         "the back emf of motor M (Ke) term (Ke/r) v is missing"
     ]
+
+
+def test_error_an_output_named_as_the_node_voltage_it_means() -> None:
+    text = circuit(
+        "node",
+        "type: voltage_source, name: V1, value: u, between: [in, ground]",
+        "type: resistor, name: Ra, R: R1, between: [in, out]",
+        "type: resistor, name: Rb, R: R2, between: [out, ground]",
+        extra="outputs: {v_out: {value: v_out}}\n",
+    )
+    assert error_of(text) == (
+        "circuit.yaml:6:26: error: output 'v_out' is defined as itself; to output the quantity "
+        "v_out (a node voltage), give the output another name (y: {value: v_out})"
+    )

@@ -568,7 +568,7 @@ def test_error_circuit_without_energy_store() -> None:
         "circuit.yaml:6:5: error: the circuit stores no energy (no capacitor or inductor, or "
         "none that is independent): every current follows algebraically from the sources, so "
         "there is no differential equation; name the voltages or currents you want under "
-        "'outputs' (v_out: {value: v_out}) to get its algebraic model"
+        "'outputs' (y: {value: v_out}) to get its algebraic model"
     )
 
 

@@ -134,7 +134,7 @@ def fail(message: str, code: int = EXIT_BAD_INPUT) -> NoReturn:
 
 _CONTROL = {i: f"\\x{i:02x}" for i in [*range(0x20), *range(0x7F, 0xA0)] if i not in (9, 10)}
 _LONG_QUOTE = re.compile(r"'([^'\n]{80})[^'\n]+'")
-_MAX_LINE = 1000
+_MAX_LINE = 2000  # the bundled models listed in one message take over 1000
 
 
 def _short(line: str) -> str:

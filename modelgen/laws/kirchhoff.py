@@ -205,7 +205,7 @@ def _reduced(spec: Spec, system: System) -> System:
                 "the circuit stores no energy (no capacitor or inductor, or none that "
                 "is independent): every current follows algebraically from the sources, "
                 "so there is no differential equation; name the voltages or currents you "
-                "want under 'outputs' (v_out: {value: v_out}) to get its algebraic model",
+                "want under 'outputs' (y: {value: v_out}) to get its algebraic model",
                 spec.elements[0].loc,
             )
         system = system.with_note(STATIC_NOTE)

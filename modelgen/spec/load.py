@@ -282,6 +282,14 @@ class SpecLoader(DeclarationReader):
                     self.errors.add(f"output '{name}' needs a 'value'", entry.loc)
                     continue
                 value_node = entry.value["value"]
+            if str(value_node.raw).strip() == name and self.namespace.get(name) is None:
+                # the output's name took the place of the quantity it meant (a node's v_out)
+                self.errors.add(
+                    f"output '{name}' is defined as itself; to output the quantity {name} (a "
+                    f"node voltage), give the output another name (y: {{value: {name}}})",
+                    value_node.loc,
+                )
+                continue
             expr = self.expression(value_node, self.namespace, f"output '{name}'")
             if expr is None:
                 continue
