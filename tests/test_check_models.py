@@ -55,6 +55,8 @@ def test_own_output_is_right(name: str) -> None:
 @pytest.mark.parametrize("name", MODELS)
 def test_scaled_and_rearranged_odes_are_right(name: str) -> None:
     model = checker(name).ref.model
+    if model.classification.static:
+        pytest.skip("a static model has no ODE (tests/test_circuit_edges.py checks its outputs)")
     printer = model.order_names
     answers = []
     for ode in model.odes:

@@ -115,10 +115,10 @@ def test_diode_current_law_agrees_in_every_method() -> None:
         (f,) = model.state_space.f
         assert sympy.expand(plain(f) - expected) == 0
     assert equations(from_text(_diode("charge", "node"))) == [
-        "C*v_b' + v_b/R - g*exp((u - v_b)/n) = -g"
+        "C*v_b' + v_b/R - g*(exp((u - v_b)/n) - 1) = 0"
     ]
     assert equations(from_text(_diode("element"))) == [
-        "C*v_C1' + v_C1/R - g*exp((u - v_C1)/n) = -g"
+        "C*v_C1' + v_C1/R - g*(exp((u - v_C1)/n) - 1) = 0"
     ]
 
 
@@ -154,7 +154,7 @@ def test_nonlinear_capacitor_agrees_by_loops_and_nodes() -> None:
     )
     loop = from_text(text.replace("variables: charge\n", "method: loop\n"))
     node = from_text(text.replace("variables: charge\n", "method: node\n"))
-    assert equations(loop) == ["L*q1'' + R*q1' + a*exp(q1/k) = u + a"]
+    assert equations(loop) == ["L*q1'' + R*q1' + a*(exp(q1/k) - 1) = u"]
     assert equations(node) == [
         "phi_L1'/R + phi_L1/L + v_c/R = u/R",
         "k*(v_c'/(v_c + a)) - phi_L1/L = 0",
@@ -190,7 +190,7 @@ def test_cubic_resistor_refused_by_nodes_naming_the_loop_method() -> None:
 
 def test_bundled_diode_model_in_node_and_element_variables() -> None:
     model = derived("diode_rc_node")
-    assert equations(model) == ["C*v_b' + v_b/R - Is*exp((u - v_b)/VT) = -Is"]
+    assert equations(model) == ["C*v_b' + v_b/R - Is*(exp((u - v_b)/VT) - 1) = 0"]
     spec = load_spec(model_path("diode_rc_node"))
     element = derived_spec(dataclasses.replace(spec, variables="element"))
     assert [str(f) for f in element.state_space.f] == [str(f) for f in model.state_space.f]

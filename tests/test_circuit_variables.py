@@ -392,6 +392,14 @@ def _balances(model) -> list[set[str]]:  # type: ignore[no-untyped-def]
         names = by_unknown.setdefault(balance.coordinate, set())
         for force in balance.forces:
             names |= {force.label, force.element.replace("_", " "), force.label.split(" (")[0]}
+            if force.element == "node":  # a node a source or a motor's back emf holds
+                node = force.label.removeprefix("node ")
+                names |= {
+                    e.label
+                    for e in model.spec.elements
+                    if e.kind in ("voltage_source", "dc_motor")
+                    and set(e.between) == {node, "ground"}
+                }
     # a coordinate a constraint eliminated (a motor's shaft) adds its balance to the kept one's
     for gone, values in model.derivation.quantities.items():
         if gone in by_unknown and len(values) > 1:

@@ -354,4 +354,7 @@ def test_every_bundled_model_derives(run, name: str) -> None:
     lines = result.stdout.splitlines()
     at = lines.index("Governing equations")
     printed = lines[at + 2 : lines.index("", at)]
+    if model.classification.static:  # no ODE: the outputs' algebraic equations
+        assert printed[1:] == [f"    {line}" for line in show.static_equations()]
+        return
     assert printed == [f"    {' = '.join(show.ode(ode))}" for ode in model.odes]

@@ -144,9 +144,9 @@ def _tidied(
 def _solve_linear(residual: sympy.Expr, symbol: sympy.Symbol, names: set[str]) -> sympy.Expr | None:
     if not residual.has(symbol):
         return None
-    expanded = sympy.expand(residual)
+    expanded = sympy.expand(residual, power_exp=False)
     coefficient = expanded.coeff(symbol, 1)
-    rest = sympy.expand(expanded - coefficient * symbol)
+    rest = sympy.expand(expanded - coefficient * symbol, power_exp=False)
     unknown_in = any(
         isinstance(s, sympy.Symbol) and symbols.split_derivative(s)[0] in names
         for s in coefficient.free_symbols
