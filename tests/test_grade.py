@@ -257,10 +257,12 @@ def test_both_layouts_and_names(run, quiz, tmp_path) -> None:
         ["flat", "", "", "", "", "4", "0", "0", "0", "0", "4"],
         ["Fay", "", "", "fay7", "", "4", "1", "0", "0", "4", "9"],
     ]
-    assert result.stdout.splitlines()[-1] == (
+    assert result.stdout.splitlines()[-2:] == [
         f"{folder / 'folded' / 'hw9.yaml'}: not graded: no problem 'hw9' in the assignment "
-        "(its problems: hw1, hw4; name each file after its problem)"
-    )
+        "(its problems: hw1, hw4; name each file after its problem)",
+        "no id: flat: Canvas matches these rows by name only, and the Moodle gradebook leaves "
+        "them out (give each submission an id:)",
+    ]
     assert result.stderr == ""  # no progress bar when not on a terminal
 
 

@@ -119,7 +119,10 @@ def grade(
             "symbols" if numbers_symbols else None,
         )
         from modelgen.check.gradebook import render_each
+        from modelgen.check.gradebook.tables import identity_notes
 
+        if not grades.students and not grades.stopped:
+            fail(f"error: {submissions}: no submissions (*.yaml files or folders)")
         for name, path in targets:
             renderer = RENDERERS[name]
             _write(renderer, path, grades, one, render_each)
@@ -129,6 +132,10 @@ def grade(
                 emit(text, None)
         else:
             emit(renderer.whole(grades), None)  # type: ignore[misc]
+        if fmt != "text" and {fmt, *(name for name, _ in targets)} & {"canvas", "moodle"}:
+            # The summary (standard output's default) holds them; a gradebook alone does not.
+            for note in identity_notes(grades):
+                say(f"note: {note}")
         if grades.stopped == "interrupted":
             say("interrupted: the reports hold what was graded before")
             return 130
@@ -221,6 +228,12 @@ def _write(renderer: Any, path: str, grades: Any, one: bool, render_each: Any) -
         fail(
             f"error: --report {renderer.name}={path}: is a file; per-student reports go in a folder"
         )
-    os.makedirs(path, exist_ok=True)
+    try:
+        os.makedirs(path, exist_ok=True)
+    except OSError as error:
+        fail(
+            f"error: --report {renderer.name}={path}: cannot make the folder "
+            f"({error.strerror or error}); give a folder that can be written"
+        )
     for name, text in files.items():
         write_output(os.path.join(path, name), text, flag)

@@ -4,7 +4,7 @@ each answer (in LaTeX notation in the LaTeX file) with what checking found and t
 from __future__ import annotations
 
 from modelgen.check.gradebook.answer_latex import answer_latex, message_latex
-from modelgen.check.gradebook.results import item_text
+from modelgen.check.gradebook.results import item_text, said
 from modelgen.check.gradebook.tables import points
 from modelgen.check.homework import ClassGrade
 from modelgen.check.scoring import MANUAL, REVIEW, ItemScore, StudentGrade
@@ -91,7 +91,7 @@ def markdown(student: StudentGrade, grades: ClassGrade) -> str:
                 lines += _result_markdown(result)
             if item.results:
                 lines.append("")
-            if item.note and item.note not in student.notes:
+            if item.note and not said(item.note, student.notes):
                 lines += [f"Note: {item.note}", ""]
             if not item.results and item.status == "missing":
                 lines += ["Not answered.", ""]
@@ -172,7 +172,7 @@ def latex(student: StudentGrade, grades: ClassGrade) -> str:
                 for result in item.results:
                     lines += _result_latex(result)
                 lines.append(r"\end{itemize}")
-            if item.note and item.note not in student.notes:
+            if item.note and not said(item.note, student.notes):
                 lines.append(rf"Note: {escape_text(item.note)}\par")
             if not item.results and item.status == "missing":
                 lines.append(r"Not answered.\par")
@@ -190,9 +190,11 @@ def latex(student: StudentGrade, grades: ClassGrade) -> str:
 def plain(student: StudentGrade, grades: ClassGrade) -> str:
     """The same feedback as plain text (an autograder's console)."""
     lines = [f"{grades.assignment.title}: {student.student}", *_head(student, grades)]
+    if student.notes:
+        lines += ["", "Notes:", *(f"  - {note}" for note in student.notes)]
     for title, items in _problems(grades, student):
         lines += ["", title]
         for item in items:
             lines.append(f"  {item.title}: {_score_line(item)}")
-            lines += [f"    {line}" for line in item_text(item).splitlines()]
+            lines += [f"    {line}" for line in item_text(item, student.notes).splitlines()]
     return "\n".join(lines) + "\n"

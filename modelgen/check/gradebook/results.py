@@ -6,6 +6,7 @@ results.json) documents.
 from __future__ import annotations
 
 import os
+from collections.abc import Collection
 from typing import Any
 
 from modelgen.check.assignment import TEXT
@@ -92,11 +93,23 @@ def class_json(grades: ClassGrade) -> str:
     )
 
 
-def item_text(item: ItemScore) -> str:
-    """What an item's verdicts say, as plain lines (an autograder's test output)."""
+_ANSWER = "Your answer: "
+
+
+def said(note: str, shown: Collection[str]) -> bool:
+    """Whether a note is among those already shown (a file's error is shown once, not under
+    every item of the file)."""
+    return any(note == line or line.endswith(f": {note}") for line in shown)
+
+
+def item_text(item: ItemScore, shown: Collection[str] = ()) -> str:
+    """What an item's verdicts say, as plain lines (an autograder's test output); notes in
+    ``shown`` (the student's, given once above) are referred to, not repeated."""
     lines = []
     if item.answer:
-        lines.append(f"Your answer: {item.answer}")
+        first, *more = item.answer.splitlines() or [""]
+        lines.append(_ANSWER + first)
+        lines += [" " * len(_ANSWER) + line for line in more]
     if item.status == MANUAL:
         lines.append("Graded by hand by your instructor.")
     elif item.status == REVIEW:
@@ -110,9 +123,12 @@ def item_text(item: ItemScore) -> str:
             lines.append(f"{result.label}: {result.message}")
         if result.excerpt:
             lines += result.excerpt.splitlines()
+    if item.status == NOT_GRADED:
+        lines.append("Not graded (see the note above)." if said(item.note, shown) else item.note)
+        return "\n".join(lines)
     if not item.results and item.status not in (MANUAL, REVIEW):
-        lines.append("Not answered." if item.status != NOT_GRADED else item.note)
-    elif item.note:
+        lines.append("Not answered.")
+    if item.note:
         lines.append(item.note)
     return "\n".join(lines)
 
@@ -148,7 +164,7 @@ def gradescope(student: StudentGrade, grades: ClassGrade) -> str:
         test["max_score"] = item.points
         if item.earned is not None:
             test["status"] = "passed" if item.status == RIGHT else "failed"
-        test["output"] = item_text(item)
+        test["output"] = item_text(item, student.notes)
         test["visibility"] = "visible"
         tests.append(test)
     return dumps(
@@ -182,7 +198,7 @@ def prairielearn(student: StudentGrade, grades: ClassGrade) -> str:
             "points": item.earned if item.earned is not None else 0,
             "max_points": item.points,
             "message": item.status,
-            "output": item_text(item),
+            "output": item_text(item, student.notes),
         }
         for item in student.items
     ]

@@ -3,19 +3,24 @@ layouts the LMSs import (docs/grading.md has their column conventions), and the 
 the terminal shows.
 
 Canvas: the columns Student, ID, SIS User ID, SIS Login ID and Section come first, then one
-column per item; the second row, "Points Possible", gives each column's points. Moodle: the
-identity columns, one column per item and one feedback column; no points row (Moodle would
-take it for a student it cannot find). A blank cell is an item left for the instructor (free
-text, or an answer checking could not decide): both LMSs leave a blank cell ungraded.
+column per item; the second row, "Points Possible", gives each column's points. Canvas matches
+a row by its SIS Login ID, else by the student's name, and leaves a blank cell as it is.
+Moodle: the identity columns, one column per item and one feedback column; no points row
+(Moodle would take it for a student it cannot find). Moodle's import stops at a row whose
+identifier matches no user, and gives a row with a blank identifier the user of the row before
+it: a student without an id is left out of its gradebook (and named in the summary). A blank
+cell is an item left for the instructor (free text, an answer checking could not decide, a
+file that could not be graded); Moodle imports it as "no grade".
 """
 
 from __future__ import annotations
 
 import csv
 import io
+import itertools
 
 from modelgen.check.homework import ClassGrade
-from modelgen.check.scoring import StudentGrade
+from modelgen.check.scoring import MISSING, NOT_GRADED, RIGHT, ItemScore, StudentGrade
 
 CANVAS_IDENTITY = ("Student", "ID", "SIS User ID", "SIS Login ID", "Section")
 MOODLE_IDENTITY = ("Full name", "ID number")
@@ -58,7 +63,16 @@ def _csv(rows: list[list[str]]) -> str:
 
 
 def _cells(student: StudentGrade) -> list[str]:
-    return [points(item.earned) for item in student.items]
+    """An item's points; blank when checking gave none: left for the instructor, or in a file
+    that could not be graded (unreadable, or past its time limit), which is not a 0."""
+    return ["" if item.status == NOT_GRADED else points(item.earned) for item in student.items]
+
+
+def _total(student: StudentGrade) -> str:
+    """The total; blank when none of the student's files could be graded."""
+    if student.items and all(item.status == NOT_GRADED for item in student.items):
+        return ""
+    return points(student.earned)
 
 
 def canvas(grades: ClassGrade) -> str:
@@ -82,36 +96,75 @@ def canvas(grades: ClassGrade) -> str:
                 student.student_id,
                 "",
                 *_cells(student),
-                points(student.earned),
+                _total(student),
             ]
         )
     return _csv(rows)
 
 
+def _item_feedback(item: ItemScore) -> str:
+    head = f"{item.column}: {item.status}"
+    faults = [f.message for r in item.results for f in r.faults if r.verdict != "correct"]
+    if item.note:
+        faults.append(item.note)
+    return f"{head} ({'; '.join(faults)})" if faults else head
+
+
+def _problem_feedback(problem: str, items: list[ItemScore]) -> list[str]:
+    """A problem not answered, or whose file could not be read, in one part; else one part
+    per item that is not right."""
+    if all(i.status == MISSING and not i.results and not i.note for i in items):
+        return [f"{problem}: not answered"]
+    notes = {i.note for i in items}
+    if all(i.status == NOT_GRADED for i in items) and len(notes) == 1:
+        return [f"{problem}: not graded ({notes.pop()})"]
+    return [_item_feedback(item) for item in items if item.status != RIGHT]
+
+
 def feedback_line(student: StudentGrade) -> str:
     """What is not right, in one line (Moodle's feedback cell)."""
     parts = []
-    for item in student.items:
-        if item.status == "correct":
-            continue
-        head = f"{item.column}: {item.status}"
-        faults = [f.message for r in item.results for f in r.faults if r.verdict != "correct"]
-        if item.note:
-            faults.append(item.note)
-        parts.append(f"{head} ({'; '.join(faults)})" if faults else head)
+    for problem, items in itertools.groupby(student.items, key=lambda i: i.problem):
+        parts += _problem_feedback(problem, list(items))
     return " | ".join(parts) if parts else "all correct"
+
+
+def identity_notes(grades: ClassGrade) -> list[str]:
+    """What an LMS cannot match: students without an id, and an id given by more than one
+    submission (an LMS keeps one row per student, so the last row would win unseen)."""
+    notes = []
+    unnamed = [s.key or s.student for s in grades.students if not s.student_id]
+    if unnamed:
+        notes.append(
+            f"no id: {', '.join(unnamed)}: Canvas matches these rows by name only, and the "
+            "Moodle gradebook leaves them out (give each submission an id:)"
+        )
+    by_id: dict[str, list[StudentGrade]] = {}
+    for student in grades.students:
+        if student.student_id:
+            by_id.setdefault(student.student_id, []).append(student)
+    for student_id, same in sorted(by_id.items()):
+        if len(same) > 1:
+            notes.append(
+                f"the id '{student_id}' is given by {len(same)} submissions "
+                f"({', '.join(s.key or s.student for s in same)}): a gradebook holds one row "
+                "per student and its import keeps only one of them; remove the others"
+            )
+    return notes
 
 
 def moodle(grades: ClassGrade) -> str:
     header = [*MOODLE_IDENTITY, *item_columns(grades), total_column(grades), "Feedback"]
     rows = [header]
     for student in grades.students:
+        if not student.student_id:
+            continue  # Moodle would stop there, or give the grades to the row before
         rows.append(
             [
                 student.student,
                 student.student_id,
                 *_cells(student),
-                points(student.earned),
+                _total(student),
                 feedback_line(student),
             ]
         )
@@ -147,7 +200,11 @@ def summary(grades: ClassGrade) -> str:
         f"{count} student{'s' if count != 1 else ''}; mean score {100 * mean:.1f} % of the "
         f"points possible; {sum(s.all_right for s in grades.students)} all right"
     )
-    notes = [*grades.notes, *(n for s in grades.students for n in s.notes)]
+    notes = [
+        *grades.notes,
+        *(n for s in grades.students for n in s.notes),
+        *identity_notes(grades),
+    ]
     if grades.stopped:
         notes.append(f"the run stopped early ({grades.stopped}): the rest is listed as not graded")
     return "\n".join(lines + notes) + "\n"

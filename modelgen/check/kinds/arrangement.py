@@ -34,6 +34,14 @@ def _swapped(order: tuple[int, ...], what: str) -> str:
     return f"the {what}s are in the order {', '.join(str(j + 1) for j in order)}"
 
 
+def _orders(size: int) -> list[tuple[int, ...]]:
+    """Every reordering of ``size`` rows (columns), fewest moved first: a single swap is named
+    as such, never as a longer cycle that moves zero rows along with it."""
+    identity = tuple(range(size))
+    orders = [order for order in itertools.permutations(identity) if order != identity]
+    return sorted(orders, key=lambda order: sum(i != j for i, j in enumerate(order)))
+
+
 def arrangement(name: str, grid: Grid, expected: dict[str, Grid]) -> Fault | None:
     """What is out of place in ``grid`` (the student's ``name``), or None."""
     wanted = expected[name]
@@ -41,16 +49,14 @@ def arrangement(name: str, grid: Grid, expected: dict[str, Grid]) -> Fault | Non
         return None
     rows, cols = len(wanted), len(wanted[0])
     shape = (len(grid), len(grid[0]))
-    if shape == (rows, cols) and len(wanted) <= MAX_PERMUTED:
-        for order in itertools.permutations(range(rows)):
-            if list(order) != list(range(rows)) and _same([grid[j] for j in order], wanted):
+    if shape == (rows, cols) and rows <= MAX_PERMUTED:
+        for order in _orders(rows):
+            if _same([grid[j] for j in order], wanted):
                 return Fault("swapped", f"{name}: {_swapped(order, 'row')}")
     if shape == (rows, cols) and cols <= MAX_PERMUTED:
         columns = _columns(grid)
-        for order in itertools.permutations(range(cols)):
-            if list(order) != list(range(cols)) and _same(
-                _columns([columns[j] for j in order]), wanted
-            ):
+        for order in _orders(cols):
+            if _same(_columns([columns[j] for j in order]), wanted):
                 return Fault("swapped", f"{name}: {_swapped(order, 'column')}")
     if shape == (cols, rows) and rows > 1 and cols > 1 and _same(_columns(grid), wanted):
         return Fault("transposed", f"{name} is transposed: its rows are the model's columns")

@@ -1,0 +1,8 @@
+student: Quinn Ross
+id: qross
+p4:
+  ode: "A*h_T1' + h_T1/R = q_in"
+  order: 1
+  classification: LTI
+p5:
+  ode: "J*theta'' = tau"

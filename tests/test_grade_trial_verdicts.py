@@ -1,0 +1,124 @@
+"""Wrong verdicts and imprecise feedback found by grading the homework of tests/grade_trial/ as
+an instructor would. Most come from modelgen/check/compare and modelgen/check/read (worked on
+elsewhere at the time), so each is a failing test here, marked xfail with its reason, for that
+work to fix; the expected results are the right ones."""
+
+from __future__ import annotations
+
+from functools import cache
+
+import pytest
+
+from modelgen.api import build
+from modelgen.check.checker import Checker
+from modelgen.check.read.answers import from_options
+from modelgen.check.verdict import DIFFERENT_STATES, Result
+from tests.check_helpers import grade
+from tests.conftest import ROOT
+
+TRIAL = ROOT / "tests" / "grade_trial"
+
+
+@cache
+def _checker(spec: str) -> Checker:
+    return Checker(build(str(TRIAL / f"{spec}.yaml")))
+
+
+def _results(spec: str, **answers: object) -> list[Result]:
+    return list(_checker(spec).check(from_options(answers, False)).results)  # type: ignore[arg-type]
+
+
+def _verdicts(results: list[Result]) -> list[tuple[str, str]]:
+    return [(r.label, r.verdict) for r in results]
+
+
+@pytest.mark.xfail(
+    strict=True,
+    reason="check/compare: the series RLC circuit's one ODE in its capacitor voltage (the "
+    "inductor current eliminated), L C v_C'' + R C v_C' + v_C = v_s, is judged wrong, with "
+    "'extra term L C v_C'': the model has no such term' and 'the equation of v_C is missing'",
+)
+def test_the_capacitor_voltage_ode_of_a_circuit_in_element_variables_is_right() -> None:
+    results = _results("rlc_vc", ode=["L*C*v_C'' + R*C*v_C' + v_C = v_s"])
+    assert _verdicts(results) == [("ode", "correct")]
+
+
+@pytest.mark.xfail(
+    strict=True,
+    reason="check/read: in a circuit written in charges (rlc_series), the output quantity v_C1 "
+    "takes at most one prime, so the textbook ODE L C v_C1'' + R C v_C1' + v_C1 = v cannot be "
+    "written ('v_C1'' is a derivative of order 2; at most 1 prime(s) are allowed')",
+)
+def test_the_capacitor_voltage_ode_of_a_circuit_in_charges_is_right() -> None:
+    results = grade("rlc_series", ode=["L*C*v_C1'' + R*C*v_C1' + v_C1 = v"]).results
+    assert _verdicts(list(results)) == [("ode", "correct")]
+
+
+@pytest.mark.xfail(
+    strict=True,
+    reason="check/compare: the circuit in the textbook's variables, L i_L1' + R i_L1 + v_C1 = v "
+    "and C v_C1' = i_L1, is half wrong on a spec in charges: the second equation (i_L1 = q_e' "
+    "by definition) is an 'extra equation' whose feedback lists the four terms of the other "
+    "one as missing",
+)
+def test_the_element_variable_system_is_right_on_a_spec_in_charges() -> None:
+    results = grade("rlc_series", ode=["L*i_L1' + R*i_L1 + v_C1 = v", "C*v_C1' = i_L1"]).results
+    assert [r.verdict for r in results] == ["correct", "correct"]
+
+
+@pytest.mark.xfail(
+    strict=True,
+    reason="check/read: state equations written in the circuit's quantities (v_C1' = i_L1/C, "
+    "i_L1' = ...) on a spec in charges are read as giving no state derivative, where states "
+    "named in the equations are another state choice",
+)
+def test_state_equations_in_the_circuit_quantities_are_another_state_choice() -> None:
+    results = grade(
+        "rlc_series", state=["v_C1' = i_L1/C", "i_L1' = -v_C1/L - R/L*i_L1 + v/L"]
+    ).results
+    assert {r.verdict for r in results if r.kind == "state"} == {DIFFERENT_STATES}
+
+
+@pytest.mark.xfail(
+    strict=True,
+    reason="check/compare: a state equation of the RLC circuit without its resistor term, "
+    "x2' = (v_s - x1)/L, is told 'the inertia term -(R/L) x2 is missing': the term is the "
+    "resistor's (the ODE's feedback names it: 'the resistor R1 (R) term R i_L')",
+)
+def test_a_missing_resistor_term_in_a_state_equation_is_named_by_its_element() -> None:
+    [first, second] = _results("rlc_vc", state=["x1' = x2/C", "x2' = (v_s - x1)/L"])
+    assert first.verdict == "correct"
+    assert [f.message for f in second.faults] == ["the resistor R1 (R) term -(R/L) x2 is missing"]
+
+
+@pytest.mark.xfail(
+    strict=True,
+    reason="check/compare (dimension_words): a reciprocal unit is written 1/s/m^2 for "
+    "1/(s/m^2) (it reads 1/(s m^2)), and (R/A) x1 is said to have units 1/m^3/s (s/m^3)",
+)
+def test_a_reciprocal_unit_is_written_with_parentheses() -> None:
+    [ode] = _results("tank_laminar", ode=["A*h_T1' + R*h_T1 = q_in"])
+    units = [f.message for f in ode.faults if f.kind == "units"]
+    assert units and all("1/s/m^2" not in m and "1/m^3/s" not in m for m in units), units
+
+
+@pytest.mark.xfail(
+    strict=True,
+    reason="check/read: Leibniz's second derivative in plain text, d^2z_b/dt^2, is an error "
+    "that asks for a '*' between 2 and z_b (dz_b/dt and LaTeX's \\frac{d^2 z_b}{dt^2} are read)",
+)
+def test_a_plain_second_derivative_in_leibniz_notation_is_read() -> None:
+    results = _results(
+        "quarter_car_road",
+        ode=[
+            "M*d^2z_b/dt^2 + c*(dz_b/dt - dz_w/dt) + k*(z_b - z_w) = 0",
+            "m*d^2z_w/dt^2 + c*(dz_w/dt - dz_b/dt) + k*(z_w - z_b) + k_t*(z_w - r) = 0",
+        ],
+    )
+    assert [r.verdict for r in results] == ["correct", "correct"]
+
+
+def test_a_name_in_the_wrong_case_suggests_the_name() -> None:
+    # Fixed in modelgen/errors.py (closest): it suggested z_w, the closer spelling.
+    [ode] = _results("quarter_car_road", ode=["M*z_B'' + c*(z_b' - z_w') + k*(z_b - z_w) = 0"])
+    assert ode.message == "--ode:1:3: error: unknown name 'z_B'; did you mean 'z_b'?"
