@@ -438,3 +438,71 @@ def test_a_report_folder_that_cannot_be_made_is_an_error(run, tmp_path) -> None:
         "error: --report markdown=out/dangling: cannot make the folder (File exists); give a "
         "folder that can be written\n"
     )
+
+
+def test_identities_a_gradebook_cannot_use_are_noted_and_formulas_quoted(run, tmp_path) -> None:
+    folder = _copy_class(tmp_path / "hw")
+    odd = folder / "odd"
+    odd.mkdir()
+    order = "p4: {order: 1}\n"
+    (odd / "a.yaml").write_text('student: "=HYPERLINK(1)"\nid: "+1 555"\n' + order)
+    (odd / "b.yaml").write_text("student: [Ann, Lee]\nid: {x: 1}\n" + order)
+    (odd / "c.yaml").write_text('student: "Lee, Ann \\"AL\\""\nid: 00123\n' + order)
+    (odd / "d.yaml").write_text('student:\nid: ""\n' + order)
+    result = _in(folder, run, "odd", "-f", "canvas", "-j", "1")
+    assert result.exit_code == 1
+    rows = list(csv.reader(io.StringIO(result.stdout)))[2:]
+    assert [[*r[:5], r[-1]] for r in rows] == [
+        ["'=HYPERLINK(1)", "", "", "'+1 555", "", "1"],
+        ["b", "", "", "", "", "1"],
+        ['Lee, Ann "AL"', "", "", "00123", "", "1"],
+        ["d", "", "", "", "", "1"],
+    ]
+    assert '\n"Lee, Ann ""AL""",,,00123,,' in result.stdout
+    summary = _in(folder, run, "odd", "-j", "1").stdout.splitlines()
+    assert summary[-5:] == [
+        "odd/b.yaml:1:10: 'student' must be text (a name), not a list; not used",
+        "odd/b.yaml:2:5: 'id' must be text (a login, an e-mail or an SIS id), not a mapping; not "
+        "used",
+        "odd/d.yaml:1:9: 'student' must be text (a name), not empty; not used",
+        "odd/d.yaml:2:5: 'id' must be text (a login, an e-mail or an SIS id), not empty; not used",
+        "no id: b, d: Canvas matches these rows by name only, and the Moodle gradebook leaves "
+        "them out (give each submission an id:)",
+    ]
+
+
+@pytest.mark.parametrize(
+    "name, schema",
+    [
+        ("gradescope", "gradescope_results.schema.json"),
+        ("prairielearn", "prairielearn_results.schema.json"),
+    ],
+)
+def test_the_autograder_results_of_the_class_follow_their_schemas(
+    run, tmp_path, name: str, schema: str
+) -> None:
+    jsonschema = pytest.importorskip("jsonschema")
+    validator = jsonschema.Draft202012Validator(
+        json.loads((ROOT / "tests" / "schemas" / schema).read_text(encoding="utf-8"))
+    )
+    folder = _copy_class(tmp_path / "hw")
+    result = _in(folder, run, "submissions", "-j", "2", "--report", f"{name}=out/{name}")
+    assert result.exit_code == 1
+    files = sorted((folder / "out" / name).glob("*.json"))
+    assert len(files) == 29
+    for path in files:
+        errors = [e.message for e in validator.iter_errors(json.loads(path.read_text()))]
+        assert errors == [], path.name
+    mo = json.loads((folder / "out" / name / "mo_diallo.json").read_text())
+    if name == "prairielearn":
+        assert mo == {
+            "gradable": False,
+            "message": "Your submission could not be read.",
+            "format_errors": ["submissions/mo_diallo.yaml:1:1: error: the answers file is empty"],
+        }
+    else:
+        assert mo["output"] == (
+            "mo_diallo: 0 of 46 points checked automatically.\n"
+            "submissions/mo_diallo.yaml:1:1: error: the answers file is empty"
+        )
+        assert {t["output"] for t in mo["tests"]} == {"Not graded (see the note above)."}

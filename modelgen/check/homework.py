@@ -156,11 +156,11 @@ class Grader:
                 f"an answers file is a mapping (hw1: ..., or ode: ...), not {tree.kind()}", tree.loc
             )
         fields = tree.value
-        named = fields["student"].raw if "student" in fields else ""
-        student_id = fields["id"].raw if "id" in fields else ""
+        notes: list[str] = []
+        named = _identity(fields, "student", "a name", notes)
+        student_id = _identity(fields, "id", "a login, an e-mail or an SIS id", notes)
         names = [p.name for p in self.assignment.problems]
         items: list[ItemScore] = []
-        notes: list[str] = []
         if task.problem:
             # One file of a student's folder: its answers at the top.
             items += self.problem_items(problems[0], tree, task.path)
@@ -180,6 +180,18 @@ class Grader:
                 else:
                     items += self.problem_items(problem, node, task.path)
         return Part(task.student, named, student_id, task.path, tuple(items), tuple(notes))
+
+
+def _identity(fields: dict[str, YNode], key: str, what: str, notes: list[str]) -> str:
+    """A file's student: or id: (text); anything else is noted and not used."""
+    node = fields.get(key)
+    if node is None:
+        return ""
+    if isinstance(node.value, (dict, list)) or node.value is None or not node.raw.strip():
+        kind = "empty" if isinstance(node.value, str) else node.kind()
+        notes.append(f"{node.loc}: '{key}' must be text ({what}), not {kind}; not used")
+        return ""
+    return node.raw
 
 
 def tasks_of(assignment: Assignment, path: str, one: bool = False) -> tuple[list[Task], list[str]]:

@@ -56,9 +56,18 @@ def auto_possible(grades: ClassGrade) -> float:
     )
 
 
+_FORMULA = ("=", "+", "-", "@", "\t", "\r")
+
+
+def _cell(text: str) -> str:
+    """A cell a spreadsheet would run as a formula (a student's name or id starting with =, +,
+    -, @) is quoted with a leading ', as OWASP advises against CSV injection; no grade is."""
+    return "'" + text if text.startswith(_FORMULA) else text
+
+
 def _csv(rows: list[list[str]]) -> str:
     out = io.StringIO()
-    csv.writer(out, lineterminator="\n").writerows(rows)
+    csv.writer(out, lineterminator="\n").writerows([[_cell(c) for c in row] for row in rows])
     return out.getvalue()
 
 
