@@ -350,7 +350,7 @@ def test_a_file_error_is_said_once_in_the_feedback(run, tmp_path) -> None:
         "",
     ]
     assert lines[7:9] == [
-        "  ode: 0 / 4 points (not graded)",
+        "  ode: – / 4 points (not graded)",
         "    Not graded (see the note above).",
     ]
     assert result.stdout.count("the answers file is empty") == 1

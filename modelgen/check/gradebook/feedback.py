@@ -7,7 +7,7 @@ from modelgen.check.gradebook.answer_latex import answer_latex, message_latex
 from modelgen.check.gradebook.results import item_text, said
 from modelgen.check.gradebook.tables import points
 from modelgen.check.homework import ClassGrade
-from modelgen.check.scoring import MANUAL, REVIEW, ItemScore, StudentGrade
+from modelgen.check.scoring import MANUAL, NOT_GRADED, REVIEW, ItemScore, StudentGrade
 from modelgen.check.verdict import INVALID, VERDICT_WORDS, Result
 from modelgen.expr.latex import looks_like_latex
 from modelgen.render.latex_escape import escape_text
@@ -25,7 +25,8 @@ _STATUS = {
 
 
 def _score_line(item: ItemScore) -> str:
-    earned = "–" if item.earned is None else points(item.earned)
+    # A file that could not be graded earned nothing certain: "–", as its gradebook cell is blank.
+    earned = "–" if item.earned is None or item.status == NOT_GRADED else points(item.earned)
     extra = "" if item.required else ", extra credit"
     return f"{earned} / {points(item.points)} points ({_STATUS[item.status]}{extra})"
 
@@ -76,6 +77,8 @@ def _result_markdown(result: Result) -> list[str]:
 
 def markdown(student: StudentGrade, grades: ClassGrade) -> str:
     lines = [f"# {grades.assignment.title}: {student.student}", "", *_head(student, grades), ""]
+    if student.notes:
+        lines += ["## Notes", "", *(f"- {note}" for note in student.notes), ""]
     for title, items in _problems(grades, student):
         lines += [f"## {title}", ""]
         for item in items:
@@ -91,12 +94,10 @@ def markdown(student: StudentGrade, grades: ClassGrade) -> str:
                 lines += _result_markdown(result)
             if item.results:
                 lines.append("")
-            if item.note and not said(item.note, student.notes):
-                lines += [f"Note: {item.note}", ""]
             if not item.results and item.status == "missing":
                 lines += ["Not answered.", ""]
-    if student.notes:
-        lines += ["## Notes", "", *(f"- {note}" for note in student.notes), ""]
+            if item.note and not said(item.note, student.notes):
+                lines += [f"Note: {item.note}", ""]
     return "\n".join(lines).rstrip("\n") + "\n"
 
 
@@ -155,6 +156,13 @@ def latex(student: StudentGrade, grades: ClassGrade) -> str:
         rf"\section*{{{title}}}",
         *(escape_text(line) + r"\par" for line in _head(student, grades)),
     ]
+    if student.notes:
+        lines += [
+            r"\subsection*{Notes}",
+            r"\begin{itemize}",
+            *(rf"\item {escape_text(note)}" for note in student.notes),
+            r"\end{itemize}",
+        ]
     for problem_title, items in _problems(grades, student):
         lines.append(rf"\subsection*{{{escape_text(problem_title)}}}")
         for item in items:
@@ -172,17 +180,10 @@ def latex(student: StudentGrade, grades: ClassGrade) -> str:
                 for result in item.results:
                     lines += _result_latex(result)
                 lines.append(r"\end{itemize}")
-            if item.note and not said(item.note, student.notes):
-                lines.append(rf"Note: {escape_text(item.note)}\par")
             if not item.results and item.status == "missing":
                 lines.append(r"Not answered.\par")
-    if student.notes:
-        lines += [
-            r"\subsection*{Notes}",
-            r"\begin{itemize}",
-            *(rf"\item {escape_text(note)}" for note in student.notes),
-            r"\end{itemize}",
-        ]
+            if item.note and not said(item.note, student.notes):
+                lines.append(rf"Note: {escape_text(item.note)}\par")
     lines.append(r"\end{document}")
     return "\n".join(lines) + "\n"
 
