@@ -506,3 +506,19 @@ def test_the_autograder_results_of_the_class_follow_their_schemas(
             "submissions/mo_diallo.yaml:1:1: error: the answers file is empty"
         )
         assert {t["output"] for t in mo["tests"]} == {"Not graded (see the note above)."}
+
+
+def test_thirds_add_up_to_the_total_shown(run, tmp_path) -> None:
+    # Two right equations and a wrong third earn 2/3 of each item; the gradebook's cells and
+    # its total are in hundredths, and the total is the sum of the cells.
+    folder = _copy_class(tmp_path / "hw")
+    (folder / "thirds").mkdir()
+    (folder / "thirds" / "extra.yaml").write_text(
+        "id: extra\np2:\n"
+        '  ode: ["C*v_C\' = i_L", "L*i_L\' + R*i_L + v_C = v_s", "v_C = v_s"]\n'
+        '  state: ["x1\' = x2/C", "x2\' = (v_s - x1 - R*x2)/L", "x1\' = x2"]\n'
+    )
+    result = _in(folder, run, "thirds", "-f", "canvas", "-j", "1")
+    row = list(csv.reader(io.StringIO(result.stdout)))[2]
+    assert row[4 + 9 : 4 + 17] == ["1.33", "0", "0", "1.33", "0", "0", "0", "0"]
+    assert row[-1] == "2.66"

@@ -122,3 +122,22 @@ def test_a_name_in_the_wrong_case_suggests_the_name() -> None:
     # Fixed in modelgen/errors.py (closest): it suggested z_w, the closer spelling.
     [ode] = _results("quarter_car_road", ode=["M*z_B'' + c*(z_b' - z_w') + k*(z_b - z_w) = 0"])
     assert ode.message == "--ode:1:3: error: unknown name 'z_B'; did you mean 'z_b'?"
+
+
+@pytest.mark.xfail(
+    strict=True,
+    reason="check/read: state equations written in the spec's own state variables by their "
+    "names (v_C' = i_L/C where x1 = v_C, x2 = i_L; h_T1' = ... where x1 = h_T1), as Nise writes "
+    "them, are wrong: 'a state equation gives exactly one state derivative, as in x2' = ...; "
+    "yours has none'",
+)
+@pytest.mark.parametrize(
+    "spec, states",
+    [
+        ("rlc_vc", ["v_C' = i_L/C", "i_L' = (v_s - v_C - R*i_L)/L"]),
+        ("tank_laminar", ["h_T1' = (q_in - h_T1/R)/A"]),
+    ],
+)
+def test_state_equations_in_the_state_variables_names_are_right(spec, states) -> None:
+    results = _results(spec, state=states)
+    assert [r.verdict for r in results] == ["correct"] * len(states)

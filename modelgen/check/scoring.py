@@ -181,8 +181,10 @@ def score_item(
         share = total / max(counts.get(item.kind, 1), len(own), 1)
     else:
         share = total / len(own)
+    # Hundredths, as the gradebooks show them: the points shown add up to the total shown
+    # (4/3 + 4/3 is 1.33 + 1.33 = 2.66, never a total of 2.67 beside cells of 1.33).
     return _scored(
-        item, problem, round(item.points * share, 4), _status(share, own), results, answer
+        item, problem, round(item.points * share, 2), _status(share, own), results, answer
     )
 
 
