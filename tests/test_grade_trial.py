@@ -522,3 +522,20 @@ def test_thirds_add_up_to_the_total_shown(run, tmp_path) -> None:
     row = list(csv.reader(io.StringIO(result.stdout)))[2]
     assert row[4 + 9 : 4 + 17] == ["1.33", "0", "0", "1.33", "0", "0", "0", "0"]
     assert row[-1] == "2.66"
+
+
+def test_what_is_said_of_the_states_goes_with_the_state_items(graded) -> None:
+    eli = next(s for s in graded["json"]["students"] if s["student"] == "Eli Santos")
+    items = {(i["problem"], i["item"]): i for i in eli["items"]}
+    assert items["p3", "state"]["note"] == (
+        "the states are fixed by the assignment: your state definitions are not used"
+    )
+    assert items["p3", "ode"]["note"] == ""
+    [definitions, *equations] = items["p1", "state"]["results"]
+    assert (definitions["label"], definitions["message"]) == (
+        "state definitions",
+        "a valid choice of states, different from the spec's (x1 = z_b, x2 = z_b', x3 = z_w, "
+        "x4 = z_w')",
+    )
+    assert [r["verdict"] for r in equations] == ["different_states"] * 4
+    assert [r["label"] for r in items["p1", "ode"]["results"]] == ["ode 1", "ode 2"]

@@ -25,6 +25,7 @@ from modelgen.check.grade import guarded
 from modelgen.check.read.answers import answers_of
 from modelgen.check.read.files import list_folder, read_yaml
 from modelgen.check.scoring import (
+    MISSING,
     NOT_GRADED,
     ItemScore,
     StudentGrade,
@@ -32,7 +33,7 @@ from modelgen.check.scoring import (
     score_problem,
     unanswered,
 )
-from modelgen.check.verdict import Grade
+from modelgen.check.verdict import Grade, Result
 from modelgen.errors import Location, ModelgenError
 from modelgen.limits import TimeLimitExceeded, time_limit
 from modelgen.spec.yamltree import YNode
@@ -103,8 +104,9 @@ class Grader:
         submission = replace(
             submission, answers=tuple(a for a in submission.answers if a.kind in asked)
         )
+        state_notes = []
         if problem.fixed_states and submission.definitions is not None:
-            notes.append(
+            state_notes.append(
                 "the states are fixed by the assignment: your state definitions are not used"
             )
             submission = replace(
@@ -116,18 +118,12 @@ class Grader:
         notes += [f"{copy.label}: {copy.text} (graded once)" for copy in submission.duplicates]
         items = score_problem(problem, grade, submission, self.counts[problem.name])
         extra = tuple(r for r in grade.results if r.kind == "states")
-        if notes or extra:
-            # Notes and the state definitions' verdict go with the problem's first item.
-            first = items[0]
-            items = (
-                replace(
-                    first,
-                    note="; ".join(filter(None, [first.note, *notes])),
-                    results=(*extra, *first.results),
-                ),
-                *items[1:],
-            )
-        return items
+        # Notes go with the problem's first item; the state definitions' verdict and what the
+        # assignment does with them, with its first item read in the states (state, A, ...).
+        read = [i for i, item in enumerate(items) if item.kind in _IN_STATES]
+        answered = [i for i in read if items[i].status != MISSING]
+        at = (answered or read or [0])[0]
+        return _noted(_noted(items, 0, notes), at, state_notes, extra)
 
     def grade_file(self, task: Task) -> Part:
         """One file, under the per-file time limit; any failure is a note, never an exception."""
@@ -180,6 +176,27 @@ class Grader:
                 else:
                     items += self.problem_items(problem, node, task.path)
         return Part(task.student, named, student_id, task.path, tuple(items), tuple(notes))
+
+
+_IN_STATES = ("state", "output", "A", "B", "C", "D", "E", "F")
+
+
+def _noted(
+    items: tuple[ItemScore, ...],
+    at: int,
+    notes: list[str],
+    results: tuple[Result, ...] = (),
+) -> tuple[ItemScore, ...]:
+    """The items with notes (and results) added to the one at ``at``."""
+    if not notes and not results:
+        return items
+    item = items[at]
+    noted = replace(
+        item,
+        note="; ".join(filter(None, [item.note, *notes])),
+        results=(*results, *item.results),
+    )
+    return (*items[:at], noted, *items[at + 1 :])
 
 
 def _identity(fields: dict[str, YNode], key: str, what: str, notes: list[str]) -> str:
