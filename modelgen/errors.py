@@ -141,13 +141,9 @@ def printable(text: str) -> str:
 
 
 def closest(name: str, candidates: list[str] | tuple[str, ...] | set[str]) -> str | None:
-    """The known name closest to a misspelt one, if any is close enough to suggest; a name
-    typed in the wrong case (z_B for z_b) is that name, before any closer spelling."""
+    """The known name closest to a misspelt one, if any is close enough to suggest."""
     import difflib
 
-    same = sorted(c for c in candidates if c.casefold() == name.casefold())
-    if same:
-        return same[0]
     matches = difflib.get_close_matches(name, sorted(candidates), n=1, cutoff=0.6)
     return matches[0] if matches else None
 
