@@ -205,9 +205,9 @@ def test_moodle_leaves_out_the_rows_it_cannot_match(graded) -> None:
         "highest derivatives v_C', i_L': 2 first-order states, 2 initial conditions (v_C(0), "
         "i_L(0))) | p2 state: missing | p2 A: missing | p2 B: missing | p2 C: missing | "
         "p2 D: missing | p3 ode: missing | p3 state: missing | p3 A: missing | p3 B: missing | "
-        "p3 C: missing | p3 D: missing | p4 ode: missing | p4 order: unreadable "
-        "(submissions/ivan_petrov.yaml:6:13: error: an order is a positive whole number (2) or a "
-        "word (second)) | p4 state: missing | p4 A: missing | p4 B: missing | p4 C: missing | "
+        "p3 C: missing | p3 D: missing | p4 ode: missing | p4 order: wrong (the model is of "
+        "order 1, not 0: the highest derivative is h_T1': first order, 1 initial condition "
+        "(h_T1(0))) | p4 state: missing | p4 A: missing | p4 B: missing | p4 C: missing | "
         "p4 D: missing"
     )
 
