@@ -8,7 +8,8 @@ from dataclasses import dataclass
 @dataclass(frozen=True)
 class Location:
     """A place in the user's text; line and column count from 1. Line 0 is the file as a whole
-    (it is missing, unreadable or too large): it prints as the file's name alone."""
+    (it is missing, unreadable or too large), or a flag, an argument or an environment variable,
+    which have no lines and columns: it prints as the name alone."""
 
     file: str
     line: int = 1
@@ -77,6 +78,10 @@ class ExprError(ModelgenError):
         """The same error, located in a file: ``base`` is where the expression text starts."""
         if base is None:
             return self
+        if not base.line:
+            # A flag's value is in no file the user can open: the error names the flag alone
+            # and shows the value with a caret under the place.
+            return ExprError(self.message, self.source, self.offset, self.end, base, True)
         line_start = self.source.rfind("\n", 0, self.offset) + 1
         line_no = self.source.count("\n", 0, self.offset)
         column = self.offset - line_start

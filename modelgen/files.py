@@ -66,7 +66,7 @@ def shown(text: str, limit: int = _SHOWN) -> str:
 
 
 def _error(flag: str, path: str, reason: str) -> OutputError:
-    return OutputError(f"cannot write {shown(path)}: {reason}", Location(flag))
+    return OutputError(f"cannot write {shown(path)}: {reason}", Location.whole(flag))
 
 
 _REASONS = {
@@ -141,12 +141,12 @@ def write_output(
     if path in STDOUT_NAMES:
         if isinstance(text, bytes):
             raise OutputError(
-                "a binary file cannot go to standard output; give a file name", Location(flag)
+                "a binary file cannot go to standard output; give a file name", Location.whole(flag)
             )
         write_stdout(text)
         return
     if not path:
-        raise OutputError("the file name is empty", Location(flag))
+        raise OutputError("the file name is empty", Location.whole(flag))
     if "\0" in path:
         raise _error(flag, path, "the file name contains a NUL character")
     refuse_inputs(path, inputs, flag)

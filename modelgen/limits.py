@@ -63,12 +63,12 @@ def _number(variable: str, default: float, low: float, high: float, unit: str) -
     if not math.isfinite(value) or value < 0:
         raise ModelgenError(
             f"must be a number of {unit} >= 0 (0 for no limit), not {shown!r}",
-            Location(variable),
+            Location.whole(variable),
         )
     if value and not low <= value <= high:
         raise ModelgenError(
             f"{shown} is out of range: give {low:g} to {high:g} {unit} (0 for no limit)",
-            Location(variable),
+            Location.whole(variable),
         )
     return value
 
@@ -126,7 +126,7 @@ def _run_activity() -> tuple[str, Location | None]:
         return "the model", _subject[-1]
     return (
         "the run did not finish within {seconds} s (the limit MODELGEN_TIME_LIMIT sets)",
-        Location(TIME_VARIABLE),
+        Location.whole(TIME_VARIABLE),
     )
 
 
@@ -258,7 +258,7 @@ def bounded(action: Callable[[], Result], seconds: float | None = None) -> Resul
             raise ModelgenError(
                 f"{megabytes:g} MB is less than modelgen needs: it already uses "
                 f"{in_use:.0f} MB; give at least {in_use + 200:.0f} (0 for no limit)",
-                Location(MEMORY_VARIABLE),
+                Location.whole(MEMORY_VARIABLE),
             )
     _subject.clear()
     with memory_cap(megabytes), time_limit(seconds, _RUN):

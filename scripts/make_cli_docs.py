@@ -80,7 +80,7 @@ always gives byte-identical output, in every format. When standard output cannot
 - a file with other hard links (`st_nlink > 1`) is rewritten in place, so that every name still
   shows the same file; this write is not atomic (an interrupted run can leave it truncated);
 - a folder, a missing folder, a read-only file system, a full disk (`/dev/full`), a name too
-  long: an exit-2 error naming the flag (`--output:1:1: error: cannot write out: it is a
+  long: an exit-2 error naming the flag (`--output: error: cannot write out: it is a
   folder; give a file name`), checked before the work where it can be.
 
 `check --report` is written after the results are printed, so a report that cannot be written

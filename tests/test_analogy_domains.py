@@ -241,7 +241,7 @@ def test_cli_table_and_the_analogy_named() -> None:
     missing = CliRunner().invoke(app, ["analog"], catch_exceptions=False)
     assert missing.exit_code == 2
     assert missing.stderr == (
-        "SPEC:1:1: error: SPEC is missing: write 'modelgen analog SPEC --to DOMAIN', or "
+        "SPEC: error: SPEC is missing: write 'modelgen analog SPEC --to DOMAIN', or "
         "'modelgen analog --table'\n"
     )
 

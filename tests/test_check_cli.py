@@ -135,7 +135,7 @@ def test_report_needs_csv_or_json(run) -> None:
     result = run("check", MSD, "--ode", RIGHT, "--report", "out.txt")
     assert result.exit_code == 2
     assert result.stderr == (
-        "--report:1:1: error: the report file must end in .csv or .json, not 'out.txt'\n"
+        "--report: error: the report file must end in .csv or .json, not 'out.txt'\n"
     )
 
 
@@ -349,4 +349,4 @@ def test_bad_spec_or_folder_exits_2(run, tmp_path) -> None:
     assert result.stderr == f"{tmp_path / 'missing.yaml'}: error: no such file\n"
     result = run("check", MSD, "--answers-dir", str(tmp_path / "nowhere"))
     assert result.exit_code == 2
-    assert result.stderr == f"{tmp_path / 'nowhere'}:1:1: error: no such folder\n"
+    assert result.stderr == f"{tmp_path / 'nowhere'}: error: no such folder\n"

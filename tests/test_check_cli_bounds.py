@@ -14,7 +14,7 @@ def test_error_too_many_command_line_answers(run) -> None:  # type: ignore[no-un
         arguments += ["--ode", ODE]
     result = run(*arguments)
     assert result.exit_code == 2
-    assert result.stderr == "--ode:1:1: error: 101 answers given to --ode; the limit is 100\n"
+    assert result.stderr == "--ode: error: 101 answers given to --ode; the limit is 100\n"
 
 
 def test_the_limit_itself_is_read() -> None:

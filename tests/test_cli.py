@@ -324,7 +324,7 @@ def test_new_writes_a_starter(run, tmp_path) -> None:
     again = run("new", "my_model", "--from", "rotational", "-o", str(target))
     assert again.exit_code == 2
     assert again.stderr == (
-        f"--output:1:1: error: {target} exists; choose another name or remove it first\n"
+        f"--output: error: {target} exists; choose another name or remove it first\n"
     )
 
 

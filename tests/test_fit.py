@@ -322,25 +322,25 @@ def test_column_mapping_and_flag_errors(tmp_path: Path) -> None:
     cases = [
         (
             ["--column", "z=position"],
-            "--column:1:1: error: --column z: not t, a signal or an output of mass_spring_damper (choose from d, t, u, y)",
+            "--column: error: 'z' is not t, a signal or an output of mass_spring_damper (choose from d, t, u, y)",
         ),
-        (["--bound", "b=5"], "--bound:1:1: error: --bound takes NAME=LOW:HIGH (b=0:10), not 'b=5'"),
+        (["--bound", "b=5"], "--bound: error: --bound takes NAME=LOW:HIGH (b=0:10), not 'b=5'"),
         (
             ["--bound", "b=5:1"],
-            "--bound:1:1: error: --bound b: the lower bound must be below the upper",
+            "--bound: error: the lower bound of b must be below the upper",
         ),
         (
             ["--guess", "m=heavy"],
-            "--guess:1:1: error: --guess: the guess of m 'heavy' is not a number",
+            "--guess: error: the guess of m 'heavy' is not a number",
         ),
-        (["--hold", "cubic"], "--hold:1:1: error: --hold is zoh or linear, not 'cubic'"),
+        (["--hold", "cubic"], "--hold: error: --hold is zoh or linear, not 'cubic'"),
         (
             ["--estimate", "m,b", "--guess", "k=3"],
-            "--guess:1:1: error: --guess: 'k' has a guess but is not estimated",
+            "--guess: error: 'k' has a guess but is not estimated",
         ),
         (
             ["--estimate", "m,x"],
-            "--estimate:1:1: error: --estimate: 'x' is not a parameter of mass_spring_damper",
+            "--estimate: error: 'x' is not a parameter of mass_spring_damper",
         ),
     ]
     for flags, message in cases:
@@ -381,7 +381,7 @@ def test_write_values_writes_a_spec_with_the_estimates(tmp_path: Path) -> None:
     )
     assert refused.exit_code == 2
     assert refused.stderr.strip() == (
-        f"--write-values:1:1: error: --write-values would overwrite the input '{copy}'; give "
+        f"--write-values: error: --write-values would overwrite the input '{copy}'; give "
         "another file"
     )
     assert copy.read_text() == original

@@ -156,7 +156,7 @@ def test_error_bad_configuration(monkeypatch: pytest.MonkeyPatch, value: str) ->
     with pytest.raises(ModelgenError) as caught:
         limits.bounded(lambda: None)
     assert caught.value.render() == (
-        f"MODELGEN_TIME_LIMIT:1:1: error: must be a number of seconds >= 0 (0 for no limit), "
+        f"MODELGEN_TIME_LIMIT: error: must be a number of seconds >= 0 (0 for no limit), "
         f"not {value!r}"
     )
 
@@ -293,7 +293,7 @@ def test_cli_reports_the_time_limit(tmp_path: Path) -> None:
     assert (done.returncode, done.stdout) == (2, "")
     assert done.stderr in (
         f"{path}:1:1: error: the model is too large to decide within 0.5 s\n",
-        "MODELGEN_TIME_LIMIT:1:1: error: the run did not finish within 0.5 s (the limit "
+        "MODELGEN_TIME_LIMIT: error: the run did not finish within 0.5 s (the limit "
         "MODELGEN_TIME_LIMIT sets)\n",
     )
 
@@ -343,7 +343,7 @@ def test_out_of_range_configuration(
     monkeypatch.setenv(variable, value)
     with pytest.raises(ModelgenError) as caught:
         limits.bounded(lambda: None)
-    assert caught.value.render() == f"{variable}:1:1: error: {message}"
+    assert caught.value.render() == f"{variable}: error: {message}"
 
 
 def test_zero_keeps_its_meaning(monkeypatch: pytest.MonkeyPatch) -> None:

@@ -177,33 +177,30 @@ def test_error_equilibria_of_a_nonsmooth_model() -> None:
     [
         (
             ["x=0"],
-            (
-                "--at:1:1: error: unknown name 'x'; did you mean 'x2'?; --at takes one of "
-                "theta, theta', u, x1, x2"
-            ),
+            "--at: error: unknown name 'x'; did you mean 'x2'?; --at takes one of "
+            "theta, theta', u, x1, x2\n    x=0\n    ^",
         ),
         (
             ["theta''=0"],
-            (
-                "--at:1:1: error: 'theta''' cannot be set here; --at takes one of theta, "
-                "theta', u, x1, x2"
-            ),
+            "--at: error: 'theta''' cannot be set here; --at takes one of theta, "
+            "theta', u, x1, x2\n    theta''=0\n    ^^^^^^^",
         ),
-        (["theta"], "--at:1:1: error: --at takes NAME=VALUE, not 'theta'"),
+        (["theta"], "--at: error: --at takes NAME=VALUE, not 'theta'"),
         (
             ["theta=u"],
-            (
-                "--at:1:7: error: 'u' is an input; a value here may use parameters, numbers, "
-                "pi and t only"
-            ),
+            "--at: error: 'u' is an input; a value here may use parameters, numbers, "
+            "pi and t only\n    theta=u\n          ^",
         ),
-        (["theta=0", "x1=1"], "--at:1:1: error: --at gives 'x1' twice"),
+        (["theta=0", "x1=1"], "--at: error: --at gives 'x1' twice\n    x1=1\n    ^^"),
+        (["theta+1=0"], "--at: error: the left side must be a name\n    theta+1=0\n    ^^^^^^^"),
     ],
 )
 def test_error_operating_point(at: list[str], message: str) -> None:
+    # A flag has no line and column: the error names the flag, then shows the value with a
+    # caret under the place.
     with pytest.raises(ModelgenError) as caught:
         linearize(model("pendulum"), at, "--at")
-    assert caught.value.render().split("\n")[0] == message
+    assert caught.value.render() == message
 
 
 def settled(derivation: Derivation, texts: list[str]) -> Derivation:
@@ -234,25 +231,23 @@ def test_set_expression_of_other_parameters() -> None:
 @pytest.mark.parametrize(
     ("setting", "message"),
     [
-        ("x=0", "--set:1:1: error: unknown parameter 'x'"),
-        ("u=0", "--set:1:1: error: 'u' is an input, not a parameter"),
-        ("b", "--set:1:1: error: --set takes NAME=VALUE (b=0, k=4*m), not 'b'"),
+        ("x=0", "--set: error: unknown parameter 'x'\n    x=0\n    ^"),
+        ("u=0", "--set: error: 'u' is an input, not a parameter\n    u=0\n    ^"),
+        ("b", "--set: error: --set takes NAME=VALUE (b=0, k=4*m), not 'b'"),
         (
             "b=q",
-            (
-                "--set:1:3: error: 'q' is a coordinate; a value here may use parameters, numbers, "
-                "pi and t only"
-            ),
+            "--set: error: 'q' is a coordinate; a value here may use parameters, numbers, "
+            "pi and t only\n    b=q\n      ^",
         ),
-        ("b=1/0", "--set:1:5: error: division by zero"),
-        ("b=b+1", "--set:1:3: error: the value of 'b' may not use 'b' itself"),
+        ("b=1/0", "--set: error: division by zero\n    b=1/0\n        ^"),
+        ("b=b+1", "--set: error: the value of 'b' may not use 'b' itself\n    b=b+1\n      ^^^"),
     ],
 )
 def test_error_set(setting: str, message: str) -> None:
     spec = load_spec(os.fspath(MODELS / "mass_spring_damper.yaml"))
     with pytest.raises(ModelgenError) as caught:
         settled(derive(spec), [setting])
-    assert caught.value.render().split("\n")[0] == message
+    assert caught.value.render() == message
 
 
 def test_cli_linearize() -> None:

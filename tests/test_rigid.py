@@ -148,7 +148,7 @@ def test_error_setting_that_divides_by_zero() -> None:
     with pytest.raises(ModelgenError) as caught:
         apply_settings(derive(spec), settings_map(spec, ["r=0"], "--set"))
     assert caught.value.render() == (
-        "--set:1:1: error: r = 0 makes J y1''/r^2 undefined (a division by zero) in the "
+        "--set: error: r = 0 makes J y1''/r^2 undefined (a division by zero) in the "
         "equation of y1: that limiting case has no model; give a nonzero value or leave the "
         "parameter out"
     )

@@ -278,7 +278,7 @@ def test_an_input_that_overflows_stops_at_its_time() -> None:
     """exp(exp(t)) passes the largest float where exp(t) > 709.78, at t = ln(709.78) = 6.565."""
     result = cli("simulate", MSD, *(f"-p{v}" for v in VALUES), "-i", "u=exp(exp(t))")
     assert result.exit_code == 1
-    prefix = "--input:1:1: error: the input u has no finite value at t = "
+    prefix = "--input: error: the input u has no finite value at t = "
     assert result.stderr.startswith(prefix)
     assert math.log(709.78) <= float(result.stderr[len(prefix) :]) < 6.6
     last = float(result.stdout.splitlines()[-1].split(",")[0])
@@ -289,7 +289,7 @@ def test_a_zero_mass_is_refused() -> None:
     result = cli("simulate", MSD, "-p", "m=0", "-p", "b=1", "-p", "k=1")
     assert (result.exit_code, result.stdout) == (2, "")
     assert result.stderr == (
-        "--param:1:1: error: the equation of x2' is undefined with these parameter values "
+        "--param: error: the equation of x2' is undefined with these parameter values "
         "(m = 0): it divides by zero; give the parameters values that keep the model defined\n"
     )
 

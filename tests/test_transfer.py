@@ -183,7 +183,7 @@ def test_error_unknown_input() -> None:
     assert caught.value.render() == "error: unknown input 'w'; choose from u, d"
     result = cli("tf", os.fspath(MODELS / "mass_spring_damper.yaml"), "--input", "w")
     assert result.exit_code == 2
-    assert result.stderr == "--input:1:1: error: --input: unknown name 'w'; choose from u, d\n"
+    assert result.stderr == "--input: error: unknown name 'w'; choose from u, d\n"
 
 
 def test_sympy_control_objects() -> None:

@@ -90,7 +90,7 @@ def test_os_errors_name_the_flag(tmp_path: Path, path: str, reason: str) -> None
     path = path.replace("{tmp}", os.fspath(tmp_path))
     with pytest.raises(OutputError) as caught:
         write_output(path, "x\n", "--csv")
-    assert caught.value.render() == f"--csv:1:1: error: cannot write {files.shown(path)}: {reason}"
+    assert caught.value.render() == f"--csv: error: cannot write {files.shown(path)}: {reason}"
 
 
 @pytest.mark.skipif(not os.path.isdir("/proc/self"), reason="needs Linux /proc")
@@ -101,7 +101,7 @@ def test_a_folder_that_takes_no_new_file_is_not_called_missing() -> None:
         with pytest.raises(OutputError) as caught:
             write_output(path, "x\n", "--output")
         assert caught.value.render() == (
-            f"--output:1:1: error: cannot write {path}: no new file can be made in /proc"
+            f"--output: error: cannot write {path}: no new file can be made in /proc"
         )
 
 

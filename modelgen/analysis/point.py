@@ -39,7 +39,7 @@ def parse_assignments(
 ) -> dict[sympy.Symbol, sympy.Expr]:
     """``NAME=VALUE`` each, or several split by commas (``theta=pi, u=0``, as ``check --at``
     takes them); ``allowed`` limits which symbols may be assigned."""
-    where = Location(option)
+    where = Location.whole(option)
     names = assignable(model)
     default = [s.meaning for s in model.state_space.states] + [
         *model.state_space.inputs,
@@ -57,9 +57,7 @@ def parse_assignments(
         assert isinstance(tree, Equation)
         left = tree.left
         if not isinstance(left, Name):
-            raise ExprError(
-                f"{option}: the left side must be a name", text, left.start, left.end
-            ).at(where)
+            raise ExprError("the left side must be a name", text, left.start, left.end).at(where)
         written = left.name + "'" * left.primes
         symbol = names.get(written)
         if symbol is None or symbol not in targets:

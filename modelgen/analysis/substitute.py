@@ -30,7 +30,7 @@ def parameter_namespace(spec: Spec) -> Namespace:
 
 def parse_setting(text: str, spec: Spec, option: str) -> tuple[Parameter, sympy.Expr]:
     """'b=0' -> (the parameter b, 0); the value is parsed by modelgen's own parser."""
-    where = Location(option)
+    where = Location.whole(option)
     try:
         tree = parse(text, "equation")
     except ExprError as error:
@@ -122,7 +122,7 @@ def settings_map(spec: Spec, settings: Sequence[str], option: str) -> dict[sympy
     for text in settings:
         parameter, value = parse_setting(text, spec, option)
         if parameter.name in seen:
-            raise SpecError(f"{option} gives '{parameter.name}' twice", Location(option))
+            raise SpecError(f"{option} gives '{parameter.name}' twice", Location.whole(option))
         seen.add(parameter.name)
         mapping[parameter.symbol] = value
     given = dict(mapping)
@@ -131,7 +131,7 @@ def settings_map(spec: Spec, settings: Sequence[str], option: str) -> dict[sympy
         mapping = {key: value.xreplace(mapping) for key, value in mapping.items()}
     looped = [key for key, value in mapping.items() if value.has(*mapping)]
     if looped:
-        raise SpecError(_cycle(given, looped[0]), Location(option))
+        raise SpecError(_cycle(given, looped[0]), Location.whole(option))
     return mapping
 
 
@@ -221,7 +221,7 @@ def apply_settings(derivation: Derivation, mapping: Mapping[sympy.Basic, sympy.E
                 f"{words} makes {to_display(term)} undefined (a division by zero) in the "
                 f"equation of {unknown}: that limiting case has no model; give a nonzero "
                 "value or leave the parameter out",
-                Location("--set"),
+                Location.whole("--set"),
             )
     check_bounds(outputs, mapping)
     return replace(

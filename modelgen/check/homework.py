@@ -188,7 +188,7 @@ def tasks_of(assignment: Assignment, path: str, one: bool = False) -> tuple[list
     names = [p.name for p in assignment.problems]
     if one and not os.path.isdir(path):
         if not os.path.exists(path):
-            raise ModelgenError("no such file or folder", Location(path))
+            raise ModelgenError("no such file or folder", Location.whole(path))
         return [Task(_stem(path), path)], []
     listing = list_folder(path, folders=not one)
     notes = list(listing.notes)

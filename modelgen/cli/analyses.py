@@ -214,7 +214,7 @@ def tf(
         except UnknownChoice as error:
             flag = f"--{error.what}"
             raise ModelgenError(
-                f"{flag}: unknown name '{error.name}'{error.hint}", Location(flag)
+                f"unknown name '{error.name}'{error.hint}", Location.whole(flag)
             ) from None
         if fmt is Format.json:
             _json(beyond.transfer_json(model, found), output, "--file")
@@ -259,17 +259,17 @@ def analog(
             raise ModelgenError(
                 f"{flag} is missing: write 'modelgen analog SPEC --to DOMAIN', or "
                 "'modelgen analog --table'",
-                Location(flag),
+                Location.whole(flag),
             )
         model = model_for(spec, [])
         if to not in DOMAINS:
             raise ModelgenError(
-                f"--to must be one of {', '.join(DOMAINS)}, not '{to}'", Location("--to")
+                f"--to must be one of {', '.join(DOMAINS)}, not '{to}'", Location.whole("--to")
             )
         try:
             found = make(model, to)
         except TargetError as error:
-            raise ModelgenError(error.message, Location("--to")) from None
+            raise ModelgenError(error.message, Location.whole("--to")) from None
         emit(spec_yaml(found.spec), output)
         if output:
             twin = build(output)

@@ -172,12 +172,11 @@ def check(
 
         if report and not report.endswith((".csv", ".json")):
             fail(
-                "--report:1:1: error: the report file must end in .csv or .json, "
-                f"not '{shown(report)}'"
+                f"--report: error: the report file must end in .csv or .json, not '{shown(report)}'"
             )
         if not math.isfinite(time_limit) or time_limit > MAX_TIME_LIMIT:
             fail(
-                f"--time-limit:1:1: error: give a number of seconds from 0 to "
+                f"--time-limit: error: give a number of seconds from 0 to "
                 f"{MAX_TIME_LIMIT:g} (0: no limit), not {time_limit:g}"
             )
         if report:
@@ -307,7 +306,7 @@ def _batch(
     if batch.stopped == "interrupted":
         return 130
     if not grades:
-        say(f"{shown(folder)}:1:1: error: no answers files (*.yaml) in the folder")
+        say(f"{shown(folder)}: error: no answers files (*.yaml) in the folder")
         return EXIT_BAD_INPUT
     return EXIT_OK if batch.all_right else EXIT_WRONG
 

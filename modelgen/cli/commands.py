@@ -196,7 +196,7 @@ def new(
 
         if not re.fullmatch(r"[A-Za-z][A-Za-z0-9_]{0,99}", name):
             fail(
-                f"NAME:1:1: error: '{shown(name, 40)}' is not a valid model name: use up to 100 "
+                f"NAME: error: '{shown(name, 40)}' is not a valid model name: use up to 100 "
                 "ASCII letters, digits and '_', starting with a letter"
             )
         try:
@@ -206,9 +206,7 @@ def new(
         target = output or f"{name}.yaml"
         flag = "--output" if output else "NAME"
         if os.path.lexists(target):
-            fail(
-                f"{flag}:1:1: error: {shown(target)} exists; choose another name or remove it first"
-            )
+            fail(f"{flag}: error: {shown(target)} exists; choose another name or remove it first")
         from modelgen.spec.yamltree import read_tree
 
         read_tree(source_path)  # a missing or unreadable --from is reported as a spec is

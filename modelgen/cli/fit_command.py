@@ -105,11 +105,11 @@ def fit(
         from modelgen.render.figure import plot_format
 
         if hold not in HOLDS:
-            raise ModelgenError(f"--hold is zoh or linear, not '{hold}'", Location("--hold"))
+            raise ModelgenError(f"--hold is zoh or linear, not '{hold}'", Location.whole("--hold"))
         if plot and not plot_format(plot):
             name = os.path.basename(plot)
             raise ModelgenError(
-                f"--plot writes .png or .svg files, not '{name}'", Location("--plot")
+                f"--plot writes .png or .svg files, not '{name}'", Location.whole("--plot")
             )
         inputs = [p for p in (spec, data, validate) if p]
         for flag, path in (
@@ -176,9 +176,9 @@ def _run(
     for name in columns:
         if name not in known:
             raise ModelgenError(
-                f"--column {name}: not t, a signal or an output of {model.spec.name} "
+                f"'{name}' is not t, a signal or an output of {model.spec.name} "
                 f"(choose from {', '.join(sorted(known))})",
-                Location("--column"),
+                Location.whole("--column"),
             )
     signals = [s.name for s in (*form.inputs, *form.disturbances)]
     optional = [s.name for s in form.disturbances]
@@ -205,7 +205,7 @@ def _run(
     except ChoiceError as error:
         # Said in the words of the flag that made the choice.
         flag = f"--{error.about}"
-        raise ModelgenError(f"{flag}: {error.message}", Location(flag)) from None
+        raise ModelgenError(error.message, Location.whole(flag)) from None
     checked = validate_fit(model, result, measured(validate)) if validate else None
     if fmt is Format.json:
         from modelgen.render.json_output import dumps
@@ -228,7 +228,7 @@ def _run(
             raise ModelgenError(
                 "--write-values: the estimates are not unique (see Identifiability); nothing "
                 "written",
-                Location("--write-values"),
+                Location.whole("--write-values"),
             )
         with open(spec, encoding="utf-8") as stream:
             text = stream.read()
@@ -263,5 +263,5 @@ def _refuse_inputs(path: str, inputs: list[str], flag: str) -> None:
         if same:
             raise ModelgenError(
                 f"{flag} would overwrite the input '{source}'; give another file",
-                Location(flag),
+                Location.whole(flag),
             )

@@ -27,7 +27,7 @@ def model_with_settings(path: str, settings: Sequence[str]) -> Model:
     try:
         return analyse(apply_settings(derivation, mapping))
     except ValueTooLarge as error:
-        raise ModelgenError(error.message, Location("--set")) from None
+        raise ModelgenError(error.message, Location.whole("--set")) from None
 
 
 def simulate_flags(
@@ -62,7 +62,7 @@ def simulate_flags(
             message = f"--t must be a positive end time, not {t_end}"
         elif which == "samples":
             message = "--samples " + message.removeprefix("the number of samples ")
-        raise ModelgenError(message, Location(_RUN_FLAGS[which]))
+        raise ModelgenError(message, Location.whole(_RUN_FLAGS[which]))
     spec = model.spec
     given = settings_map(spec, params, "--param")
     values = run_values(spec, given)
@@ -80,10 +80,10 @@ def simulate_flags(
             error.location,
         ) from None
     except UndefinedValues as error:
-        raise ModelgenError(error.message, Location("--param")) from None
+        raise ModelgenError(error.message, Location.whole("--param")) from None
     except InitialValueError as error:
         raise ModelgenError(
-            f"--ic {error.name}: the value must be a number", Location("--ic")
+            f"the value of {error.name} must be a number", Location.whole("--ic")
         ) from None
 
 
@@ -94,7 +94,7 @@ def names_list(text: str | None, flag: str) -> list[str] | None:
     names = [name.strip() for name in text.split(",")]
     if not all(names):
         raise ModelgenError(
-            f"{flag} takes names separated by commas (m,b,k), not '{text}'", Location(flag)
+            f"{flag} takes names separated by commas (m,b,k), not '{text}'", Location.whole(flag)
         )
     return names
 
@@ -106,9 +106,9 @@ def pairs(texts: Sequence[str], flag: str, example: str) -> dict[str, str]:
         name, sign, value = text.partition("=")
         name, value = name.strip(), value.strip()
         if not sign or not name or not value:
-            raise ModelgenError(f"{flag} takes {example}, not '{text}'", Location(flag))
+            raise ModelgenError(f"{flag} takes {example}, not '{text}'", Location.whole(flag))
         if name in result:
-            raise ModelgenError(f"{flag} gives '{name}' twice", Location(flag))
+            raise ModelgenError(f"{flag} gives '{name}' twice", Location.whole(flag))
         result[name] = value
     return result
 
@@ -119,9 +119,9 @@ def flag_number(text: str, flag: str, what: str) -> float:
     try:
         value = float(text)
     except ValueError:
-        raise ModelgenError(f"{flag}: {what} '{text}' is not a number", Location(flag)) from None
+        raise ModelgenError(f"{what} '{text}' is not a number", Location.whole(flag)) from None
     if math.isnan(value):
-        raise ModelgenError(f"{flag}: {what} must be a number, not NaN", Location(flag))
+        raise ModelgenError(f"{what} must be a number, not NaN", Location.whole(flag))
     return value
 
 
@@ -134,7 +134,8 @@ def bounds_map(texts: Sequence[str]) -> dict[str, tuple[float, float]]:
         low_text, colon, high_text = text.partition(":")
         if not colon:
             raise ModelgenError(
-                f"--bound takes NAME=LOW:HIGH (b=0:10), not '{name}={text}'", Location("--bound")
+                f"--bound takes NAME=LOW:HIGH (b=0:10), not '{name}={text}'",
+                Location.whole("--bound"),
             )
         low = flag_number(low_text, "--bound", "the lower bound") if low_text.strip() else -math.inf
         high = (
@@ -142,7 +143,7 @@ def bounds_map(texts: Sequence[str]) -> dict[str, tuple[float, float]]:
         )
         if not low < high:
             raise ModelgenError(
-                f"--bound {name}: the lower bound must be below the upper", Location("--bound")
+                f"the lower bound of {name} must be below the upper", Location.whole("--bound")
             )
         result[name] = (low, high)
     return result
@@ -164,6 +165,6 @@ def initial_map(model: Model, texts: Sequence[str]) -> dict[object, float]:
     result: dict[object, float] = {}
     for symbol, value in start.items():
         if not value.is_number or not value.is_real:
-            raise ModelgenError(f"--ic {symbol}: the value must be a number", Location("--ic"))
+            raise ModelgenError(f"the value of {symbol} must be a number", Location.whole("--ic"))
         result[symbol] = float(value)
     return result

@@ -80,7 +80,7 @@ def simulate(
         if plot and not plot_format(plot):
             name = os.path.basename(plot)
             raise ModelgenError(
-                f"--plot writes .png or .svg files, not '{name}'", Location("--plot")
+                f"--plot writes .png or .svg files, not '{name}'", Location.whole("--plot")
             )
         for path, flag in ((csv, "--csv"), (plot, "--plot")):
             if path:

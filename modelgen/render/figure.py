@@ -33,7 +33,7 @@ def written_figure(path: str, size: tuple[float, float], flag: str) -> Iterator[
     if not extension:
         raise ModelgenError(
             f"a plot is written as a .png or .svg file, not '{os.path.basename(path)}'",
-            Location(path),
+            Location.whole(flag),
         )
     try:
         import matplotlib

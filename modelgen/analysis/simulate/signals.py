@@ -59,7 +59,7 @@ def parse_inputs(
     option: str,
 ) -> dict[str, InputSignal]:
     """Each NAME=SIGNAL of ``texts`` by input name (``option`` labels errors: the CLI's flag)."""
-    where = Location(option)
+    where = Location.whole(option)
     names = [q.name for q in (*spec.inputs, *spec.disturbances)]
     result: dict[str, InputSignal] = {}
     for text in texts:

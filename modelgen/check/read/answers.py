@@ -145,7 +145,7 @@ def from_options(options: dict[str, Sequence[str] | str | None], latex: bool = F
             # The same bound as an answers file's: thousands would only stall the check.
             raise ModelgenError(
                 f"{len(texts)} answers given to {option}; the limit is {MAX_ANSWERS}",
-                Location(option),
+                Location.whole(option),
             )
         items = [(text, Location(option, index + 1, 1)) for index, text in enumerate(texts)]
         kept, copies = _answers(kind, items, latex)

@@ -62,7 +62,7 @@ def list_folder(
     if not os.path.isdir(directory):
         raise ModelgenError(
             "no such folder" if not os.path.exists(directory) else "is not a folder" + hint,
-            Location(directory),
+            Location.whole(directory),
         )
     root = directory if root is None else root
     entries: list[Entry] = []
@@ -71,7 +71,7 @@ def list_folder(
         names = sorted(os.listdir(directory))
     except OSError as error:
         raise ModelgenError(
-            f"cannot read the folder: {error.strerror}", Location(directory)
+            f"cannot read the folder: {error.strerror}", Location.whole(directory)
         ) from None
     for name in names:
         if name.startswith("."):
@@ -110,13 +110,13 @@ def read_regular(path: str) -> bytes:
         # A link the listing let through (it stays in the folder) is opened where it leads.
         handle = os.open(os.path.realpath(path), flags)
     except FileNotFoundError:
-        raise SpecError("no such file", Location(path)) from None
+        raise SpecError("no such file", Location.whole(path)) from None
     except OSError as error:
-        raise SpecError(f"cannot read file: {error.strerror}", Location(path)) from None
+        raise SpecError(f"cannot read file: {error.strerror}", Location.whole(path)) from None
     try:
         mode = os.fstat(handle).st_mode
         if not stat.S_ISREG(mode):
-            raise SpecError(f"{_kind(mode)}, not an answers file", Location(path))
+            raise SpecError(f"{_kind(mode)}, not an answers file", Location.whole(path))
         chunks, size = [], 0
         while size <= MAX_BYTES:
             chunk = os.read(handle, MAX_BYTES + 1 - size)
@@ -133,5 +133,5 @@ def read_yaml(path: str) -> YNode:
     """An answers or assignment file, read safely into a located YAML tree."""
     data = read_regular(path)
     if len(data) > MAX_BYTES:
-        raise SpecError(f"file is larger than {MAX_BYTES} bytes, the limit", Location(path))
+        raise SpecError(f"file is larger than {MAX_BYTES} bytes, the limit", Location.whole(path))
     return load_tree(decode(data, path, MAX_BYTES), path, MAX_NODES)
