@@ -115,7 +115,7 @@ def test_completion_scripts(run) -> None:
     wrong = run("completion", "tcsh")
     assert (wrong.exit_code, wrong.stderr) == (
         2,
-        "error: no completion for the shell 'tcsh'; modelgen completes bash, zsh and fish\n",
+        "SHELL: error: no completion for the shell 'tcsh'; modelgen completes bash, zsh and fish\n",
     )
 
 

@@ -273,30 +273,32 @@ def test_exit_0_when_all_right_and_2_without_submissions(run, tmp_path) -> None:
     empty.mkdir()
     result = run("grade", str(path), str(empty))
     assert result.exit_code == 2
-    assert result.stderr == f"error: {empty}: no submissions (*.yaml files or folders)\n"
+    assert result.stderr == f"{empty}: error: no submissions (*.yaml files or folders)\n"
 
 
 def test_error_bad_flags(run, quiz, tmp_path) -> None:
     result = run("grade", str(quiz), str(tmp_path), "-f", "excel")
     assert (result.exit_code, result.stderr) == (
         2,
-        "error: --format excel: no such format; the formats are text, canvas, moodle, json, "
+        "--format: error: no such format 'excel'; the formats are text, canvas, moodle, json, "
         "gradescope, prairielearn, markdown, latex, feedback\n",
     )
     result = run("grade", str(quiz), str(tmp_path), "--report", "canvas")
-    assert result.exit_code == 2 and result.stderr.startswith(
-        "error: --report canvas: give NAME=PATH"
+    assert (result.exit_code, result.stderr) == (
+        2,
+        "--report: error: give NAME=PATH, NAME one of text, canvas, moodle, json, gradescope, "
+        "prairielearn, markdown, latex, feedback; not 'canvas'\n",
     )
     result = run("grade", str(quiz), str(tmp_path), "--report", f"json={tmp_path}/x.json")
     assert result.stderr == (
-        f"error: --report json={tmp_path}/x.json: would write over the input; write elsewhere\n"
+        f"--report: error: json={tmp_path}/x.json would write over the input; write elsewhere\n"
     )
     spec = ROOT / "models" / "rotational.yaml"
     before = spec.read_bytes()
     result = run("grade", str(quiz), str(tmp_path / "none"), "--report", f"json={spec}")
     assert (result.exit_code, spec.read_bytes()) == (2, before)
     assert result.stderr == (
-        f"error: --report json={spec}: would write over the input; write elsewhere\n"
+        f"--report: error: json={spec} would write over the input; write elsewhere\n"
     )
 
 

@@ -172,3 +172,78 @@ def test_broken_pipe_is_quiet() -> None:
     )
     os.close(writer)
     assert (done.returncode, done.stderr) == (0, "")
+
+
+_STDOUT = "to write to standard output"
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        (
+            ["derive", MSD, "-o", ""],
+            f"--output: error: the file name is empty; give a file name, or leave out --output {_STDOUT}",
+        ),
+        (
+            ["latex", MSD, "--output", " "],
+            f"--output: error: the file name is empty; give a file name, or leave out --output {_STDOUT}",
+        ),
+        (
+            ["draw", MSD, "-o", ""],
+            "--output: error: the file name is empty; give a file name, or leave out --output to write the SVG to standard output",
+        ),
+        (
+            ["new", "starter", "-o", ""],
+            "--output: error: the file name is empty; give a file name, or leave out --output to write NAME.yaml",
+        ),
+        (
+            ["new", "starter", "--from", ""],
+            "--from: error: the spec name is empty; give a spec name, or leave out --from to start from mass_spring_damper",
+        ),
+        (
+            ["tf", MSD, "-o", ""],
+            f"--file: error: the file name is empty; give a file name, or leave out --file {_STDOUT}",
+        ),
+        (
+            ["schema", "-o", ""],
+            f"--output: error: the file name is empty; give a file name, or leave out --output {_STDOUT}",
+        ),
+        (
+            ["check", MSD, "--order", "2", "--report", ""],
+            "--report: error: the file name is empty; give a file name, or leave out --report for no report",
+        ),
+        (
+            ["check", MSD, "--answers", ""],
+            "--answers: error: the file name is empty; give a file name, or leave out --answers and give the answers as flags (--ode ...)",
+        ),
+        (
+            ["check", MSD, "--answers-dir", ""],
+            "--answers-dir: error: the folder name is empty; give a folder name, or leave out --answers-dir and give the answers as flags (--ode ...)",
+        ),
+        (
+            ["simulate", MSD, "--csv", ""],
+            f"--csv: error: the file name is empty; give a file name, or leave out --csv {_STDOUT}",
+        ),
+        (
+            ["simulate", MSD, "--plot", ""],
+            "--plot: error: the file name is empty; give a file name, or leave out --plot for no plot",
+        ),
+        (
+            ["fit", MSD, "data.csv", "--write-values", ""],
+            "--write-values: error: the file name is empty; give a file name, or leave out --write-values to write no spec",
+        ),
+        (
+            ["derive", ""],
+            "SPEC: error: the spec's name is empty; give a spec file or a bundled model's name (see 'modelgen models')",
+        ),
+    ],
+)
+def test_error_an_empty_file_name(
+    run, tmp_path: Path, monkeypatch, args: list[str], message: str
+) -> None:
+    # An empty name (a shell variable that expanded to nothing) is refused, not taken as "no
+    # flag": the run would otherwise print to standard output or write the default file.
+    monkeypatch.chdir(tmp_path)
+    result = run(*args)
+    assert (result.exit_code, result.stdout, result.stderr) == (2, "", message + "\n")
+    assert list(tmp_path.iterdir()) == []

@@ -11,6 +11,7 @@ import typer
 from modelgen.cli.app import (
     EXIT_OK,
     EXIT_WRONG,
+    TO_STANDARD_OUTPUT,
     Format,
     FormatOption,
     Many,
@@ -21,6 +22,7 @@ from modelgen.cli.app import (
     SpecArgument,
     app,
     emit,
+    file_flag,
     guarded,
     say,
     show_sections,
@@ -190,6 +192,7 @@ def tf(
             "-o",
             metavar="FILE",
             help=("Write to FILE (atomically) instead of standard output."),
+            callback=file_flag(TO_STANDARD_OUTPUT),
         ),
     ] = None,
 ) -> None:

@@ -40,6 +40,27 @@ class Format(str, Enum):  # noqa: UP042  (typer shows a str-Enum choice by its v
     json = "json"
 
 
+def file_flag(
+    instead: str, noun: str = "file"
+) -> Callable[[typer.Context, typer.CallbackParam, Any], Any]:
+    """The callback of a flag that names a file: an empty name (``-o ""``, a variable that
+    expanded to nothing) is an error, not a quiet fall-back to what leaving the flag out does
+    (``instead`` says what that is; ``noun`` what the flag names)."""
+
+    def check(context: typer.Context, param: typer.CallbackParam, value: Any) -> Any:
+        values = value if isinstance(value, list | tuple) else [value]
+        if context.resilient_parsing or all(v is None or v.strip() for v in values):
+            return value
+        flag = max(param.opts, key=len)
+        fail(
+            f"{flag}: error: the {noun} name is empty; give a {noun} name, or leave out {flag} "
+            + instead
+        )
+
+    return check
+
+
+TO_STANDARD_OUTPUT = "to write to standard output"
 FormatOption = Annotated[Format, typer.Option("--format", "-f", help="Output format.")]
 PlainOption = Annotated[bool, typer.Option("--plain", help="Plain text, no colour or styling.")]
 OutputOption = Annotated[
@@ -49,6 +70,7 @@ OutputOption = Annotated[
         "-o",
         metavar="FILE",
         help="Write to FILE (atomically) instead of standard output.",
+        callback=file_flag(TO_STANDARD_OUTPUT),
     ),
 ]
 
@@ -60,6 +82,11 @@ def _spec_file(context: typer.Context, value: str) -> str:
 
     if context.resilient_parsing:
         return value
+    if not value.strip():
+        fail(
+            "SPEC: error: the spec's name is empty; give a spec file or a bundled model's name "
+            "(see 'modelgen models')"
+        )
     try:
         return resolve(value)
     except LookupError as error:

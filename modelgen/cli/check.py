@@ -23,6 +23,7 @@ from modelgen.cli.app import (
     app,
     emit,
     fail,
+    file_flag,
     guarded,
     say,
     styled,
@@ -108,12 +109,16 @@ def check(
             help="A YAML file of answers (keys: ode, state, output, "
             "states, A..F, K, at, linearized, classification, order, "
             "initial_conditions).",
+            callback=file_flag("and give the answers as flags (--ode ...)"),
         ),
     ] = None,
     answers_dir: Annotated[
         str | None,
         typer.Option(
-            "--answers-dir", metavar="DIR", help="Grade every *.yaml answers file in DIR."
+            "--answers-dir",
+            metavar="DIR",
+            help="Grade every *.yaml answers file in DIR.",
+            callback=file_flag("and give the answers as flags (--ode ...)", "folder"),
         ),
     ] = None,
     latex: Annotated[
@@ -134,6 +139,7 @@ def check(
             "--report",
             metavar="FILE",
             help="Also write the results to FILE.csv or FILE.json (atomically).",
+            callback=file_flag("for no report"),
         ),
     ] = None,
     jobs: Annotated[

@@ -20,6 +20,7 @@ from modelgen.cli.app import (
     complete_spec,
     emit,
     fail,
+    file_flag,
     guarded,
     show_sections,
 )
@@ -173,6 +174,7 @@ def new(
             "--from",
             metavar="SPEC",
             help="The spec to start from: a bundled model's name or a spec file.",
+            callback=file_flag("to start from mass_spring_damper", "spec"),
             autocompletion=complete_spec,
         ),
     ] = "mass_spring_damper",
@@ -183,6 +185,7 @@ def new(
             "-o",
             metavar="FILE",
             help="Write the new spec to FILE instead of NAME.yaml (never over an existing file).",
+            callback=file_flag("to write NAME.yaml"),
         ),
     ] = None,
 ) -> None:
@@ -245,7 +248,7 @@ def completion(
         from modelgen.errors import did_you_mean
 
         fail(
-            f"error: no completion for the shell '{shell}'{did_you_mean(shell, SHELLS)}; "
+            f"SHELL: error: no completion for the shell '{shell}'{did_you_mean(shell, SHELLS)}; "
             "modelgen completes bash, zsh and fish"
         )
     from typer._completion_shared import get_completion_script

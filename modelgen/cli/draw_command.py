@@ -6,7 +6,7 @@ from typing import Annotated
 
 import typer
 
-from modelgen.cli.app import EXIT_OK, SpecArgument, app, guarded, say
+from modelgen.cli.app import EXIT_OK, SpecArgument, app, file_flag, guarded, say
 
 DrawOutput = Annotated[
     str | None,
@@ -16,6 +16,7 @@ DrawOutput = Annotated[
         metavar="FILE",
         help="Write the figure to FILE: .svg, .tex (TikZ) or .png (the sim extra); "
         "without it, the SVG (or --format's) goes to standard output.",
+        callback=file_flag("to write the SVG to standard output"),
     ),
 ]
 FormatChoice = Annotated[

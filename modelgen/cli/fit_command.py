@@ -19,6 +19,7 @@ from modelgen.cli.app import (
     SpecArgument,
     app,
     emit,
+    file_flag,
     guarded,
     show_sections,
 )
@@ -81,16 +82,29 @@ def fit(
     ] = "zoh",
     validate: Annotated[
         str | None,
-        typer.Option("--validate", metavar="OTHER.csv", help="Held-out data to predict."),
+        typer.Option(
+            "--validate",
+            metavar="OTHER.csv",
+            help="Held-out data to predict.",
+            callback=file_flag("for no validation"),
+        ),
     ] = None,
     plot: Annotated[
         str | None,
-        typer.Option("--plot", metavar="FIG.png", help="Measured vs predicted, and residuals."),
+        typer.Option(
+            "--plot",
+            metavar="FIG.png",
+            help="Measured vs predicted, and residuals.",
+            callback=file_flag("for no plot"),
+        ),
     ] = None,
     write_values: Annotated[
         str | None,
         typer.Option(
-            "--write-values", metavar="OUT.yaml", help="Write the spec with the estimated values."
+            "--write-values",
+            metavar="OUT.yaml",
+            help="Write the spec with the estimated values.",
+            callback=file_flag("to write no spec"),
         ),
     ] = None,
     settings: SetOption = None,

@@ -101,7 +101,7 @@ def grade(
 
         targets = _targets(report or [], RENDERERS)
         if fmt not in RENDERERS:
-            fail(f"error: --format {fmt}: no such format; the formats are {_FORMATS}")
+            fail(f"--format: error: no such format '{fmt}'; the formats are {_FORMATS}")
         from modelgen.check.assignment import read_assignment
 
         chosen = read_assignment(assignment)
@@ -135,7 +135,7 @@ def grade(
         if grades.stopped:
             say(f"{grades.stopped}: the reports hold what was graded before")
         if not grades.students:
-            say(f"error: {submissions}: no submissions (*.yaml files or folders)")
+            say(f"{submissions}: error: no submissions (*.yaml files or folders)")
             return EXIT_BAD_INPUT
         return EXIT_OK if grades.all_right else EXIT_WRONG
 
@@ -148,7 +148,7 @@ def _targets(reports: list[str], renderers: dict[str, Any]) -> list[tuple[str, s
     for given in reports:
         name, _, path = given.partition("=")
         if not path or name not in renderers:
-            fail(f"error: --report {given}: give NAME=PATH, NAME one of {_FORMATS}")
+            fail(f"--report: error: give NAME=PATH, NAME one of {_FORMATS}; not '{given}'")
         targets.append((name, path))
     return targets
 
@@ -160,7 +160,7 @@ def _refuse_inputs(targets: list[tuple[str, str]], files: list[str], submissions
     for name, path in targets:
         real = os.path.realpath(path)
         if real in read or real == inputs or real.startswith(inputs + os.sep):
-            fail(f"error: --report {name}={path}: would write over the input; write elsewhere")
+            fail(f"--report: error: {name}={path} would write over the input; write elsewhere")
 
 
 def _grade(
@@ -219,7 +219,7 @@ def _write(renderer: Any, path: str, grades: Any, one: bool, render_each: Any) -
         return
     if os.path.exists(path) and not os.path.isdir(path):
         fail(
-            f"error: --report {renderer.name}={path}: is a file; per-student reports go in a folder"
+            f"--report: error: {renderer.name}={path} is a file; per-student reports go in a folder"
         )
     os.makedirs(path, exist_ok=True)
     for name, text in files.items():

@@ -12,11 +12,13 @@ from modelgen.cli.analyses import ParamOption, model_for
 from modelgen.cli.app import (
     EXIT_OK,
     EXIT_WRONG,
+    TO_STANDARD_OUTPUT,
     Many,
     SetOption,
     SpecArgument,
     app,
     emit,
+    file_flag,
     guarded,
     say,
 )
@@ -55,7 +57,10 @@ def simulate(
     csv: Annotated[
         str | None,
         typer.Option(
-            "--csv", metavar="FILE", help=("Write the samples as CSV (default: standard output).")
+            "--csv",
+            metavar="FILE",
+            help=("Write the samples as CSV (default: standard output)."),
+            callback=file_flag(TO_STANDARD_OUTPUT),
         ),
     ] = None,
     plot: Annotated[
@@ -64,6 +69,7 @@ def simulate(
             "--plot",
             metavar="FILE",
             help=("Plot the outputs (or the states) to a .png or .svg file."),
+            callback=file_flag("for no plot"),
         ),
     ] = None,
     settings: SetOption = None,
