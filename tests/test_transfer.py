@@ -138,7 +138,8 @@ def test_lowest_terms() -> None:
 def test_numeric_values() -> None:
     values = {m: sympy.Integer(1), k: sympy.Integer(4), b: sympy.Float(0.5)}
     (to_u,) = transfer_functions(model("mass_spring_damper"), ["u"], ["y"], values)
-    assert to_u.expr == 1 / (s**2 + s / 2 + 4)
+    # Integer coefficients with no common factor: 2/(2 s^2 + s + 8), not 1/(s^2 + s/2 + 4).
+    assert (to_u.numerator, to_u.denominator) == (sympy.Poly(2, s), sympy.Poly(2 * s**2 + s + 8, s))
     assert to_u.natural_frequency == 2 and to_u.damping_ratio == sympy.Rational(1, 8)
     assert to_u.poles is not None
     assert [complex(p) for p in to_u.poles] == pytest.approx(
@@ -210,8 +211,8 @@ def test_python_control_objects_match_the_symbolic_matrices() -> None:
     assert numpy.allclose(system.C, [[1, 0]]) and numpy.allclose(system.D, [[0, 0]])
     tf = control_transfer_function(found, values, "u", "y")
     assert isinstance(tf, control.TransferFunction)
-    assert numpy.allclose(numpy.squeeze(tf.num), [1.0])
-    assert numpy.allclose(numpy.squeeze(tf.den), [1.0, 0.5, 4.0])
+    assert numpy.allclose(numpy.squeeze(tf.num), [2.0])
+    assert numpy.allclose(numpy.squeeze(tf.den), [2.0, 1.0, 8.0])
     assert numpy.allclose(control.dcgain(tf), 0.25)
 
 
@@ -358,4 +359,33 @@ def test_rational_coefficients_and_direct_terms_are_cleared() -> None:
     # The ideal op-amp's limit A -> oo: -(Rf/Ri)/(Rf Cf s + 1).
     assert (
         sympy.cancel(sympy.limit(amplifier.expr, A, sympy.oo) + Rf / (Ri * (Rf * Cf * s + 1))) == 0
+    )
+
+
+def test_numeric_ladder_has_integer_coefficients(tmp_path) -> None:
+    # A numeric ratio is written with integer coefficients sharing no factor: the scale the
+    # cleared rows put in (1/125/(27 s^6 + ... + 1/125)) is divided out of both.
+    from ladder import ladder_yaml
+
+    path = tmp_path / "ladder.yaml"
+    path.write_text(ladder_yaml(3, shared=True), "utf-8")
+    values = ["-p", "R=2", "-p", "L=3", "-p", "C=5"]
+    lines = cli("tf", os.fspath(path), *values, "--plain").stdout.splitlines()
+    assert lines[2] == (
+        "Y(s)/V(s) = 1/(3375 s^6 + 6750 s^5 + 5625 s^4 + 2500 s^3 + 590 s^2 + 60 s + 1)   "
+        "(input v to output y)"
+    )
+    values = ["-p", "R=1", "-p", "L=0.5", "-p", "C=0.25"]
+    (found,) = json.loads(cli("tf", os.fspath(path), *values, "-f", "json").stdout)
+    # Monic where that needs no fraction (the form is unique: integers with no common factor).
+    assert (found["numerator"], found["denominator"]) == (
+        "512",
+        "s^6 + 6*s^5 + 52*s^4 + 168*s^3 + 544*s^2 + 768*s + 512",
+    )
+
+
+def test_natural_frequency_of_a_reciprocal_is_one_over_a_root() -> None:
+    lines = cli("tf", os.fspath(MODELS / "sallen_key_lowpass.yaml"), "--plain").stdout.splitlines()
+    assert lines[6] == (
+        "  second order: ωn = 1/sqrt(R1 R2 C1 C2), ζ = (R1 C2 + R2 C2)/(2 sqrt(R1 R2 C1 C2))"
     )

@@ -320,7 +320,9 @@ def lowest_terms(
 ) -> Transfer:
     """top/bottom in lowest terms: a common factor in s found by the full gcd unless one point
     of the parameters proves there is none; a common factor of the parameters alone (the
-    content) divided out; the leading coefficient of the denominator made positive."""
+    content) divided out; the leading coefficient of the denominator made positive; a numeric
+    ratio written with integer coefficients sharing no factor (as a textbook writes it:
+    512/(s^2 + 6 s + 512), not 64/(s^2/8 + (3/4) s + 64))."""
     if not coprime_in_s(top, bottom, polys):
         common = top.gcd(bottom).monic()  # monic: the model's own scale stays (s^2 + s/2 + 4)
         top, bottom = top.exquo(common), bottom.exquo(common)
@@ -331,7 +333,24 @@ def lowest_terms(
     numerator, denominator = _in_s(top, polys), _in_s(bottom, polys)
     if denominator.LC().could_extract_minus_sign():
         numerator, denominator = -numerator, -denominator
+    numerator, denominator = integer_coefficients(numerator, denominator)
     return Transfer(name, signal, role, numerator, denominator)
+
+
+def integer_coefficients(top: sympy.Poly, bottom: sympy.Poly) -> tuple[sympy.Poly, sympy.Poly]:
+    """top/bottom scaled by one rational so that every coefficient is an integer and they share
+    no factor, when every coefficient is a rational number; as they are otherwise (a symbolic
+    ratio keeps the model's own scale)."""
+    coefficients = [*top.all_coeffs(), *bottom.all_coeffs()]
+    if not all(c.is_Rational for c in coefficients):
+        return top, bottom
+    scale = sympy.Rational(
+        sympy.ilcm(*(c.q for c in coefficients)), sympy.igcd(*(c.p for c in coefficients))
+    )
+    return (
+        sympy.Poly([c * scale for c in top.all_coeffs()], s),
+        sympy.Poly([c * scale for c in bottom.all_coeffs()], s),
+    )
 
 
 def coprime_in_s(top: PolyElement, bottom: PolyElement, polys: PolyRing) -> bool:

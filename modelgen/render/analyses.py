@@ -211,7 +211,10 @@ def second_order_text(transfer: Transfer, show: SyntaxPrinter) -> tuple[str, str
             show.doprint(zeta) if zeta.is_Rational else f"{float(zeta):.6g}",
         )
     times = show.times
-    ratio = show.doprint(sympy.cancel(a0 / a2))
+    top, bottom = sympy.fraction(sympy.cancel(a0 / a2))
+    # sqrt(k/m), and 1/sqrt(R1 R2 C1 C2) rather than sqrt(1/(R1 R2 C1 C2)).
+    ratio = show.doprint(top / bottom)
+    root = f"1/sqrt({show.doprint(bottom)})" if top == 1 else f"sqrt({ratio})"
     product = (
         f"{show.doprint(a0)}{times}{show.doprint(a2)}"
         if _simple(a0) and _simple(a2) and a0 != 1 and a2 != 1
@@ -221,7 +224,7 @@ def second_order_text(transfer: Transfer, show: SyntaxPrinter) -> tuple[str, str
     assert wn is not None and zeta is not None
     # Parameters are positive, so sympy's sqrt(a0/a2) and a1/(2 sqrt(a0 a2)) have cancelled
     # what they can (b = 2 sqrt(k m) gives ζ = 1); a root left is printed the textbook way.
-    natural = show.doprint(wn) if not _has_root(wn) else f"sqrt({ratio})"
+    natural = show.doprint(wn) if not _has_root(wn) else root
     if a1 == 0 or not _has_root(zeta):
         return natural, show.doprint(zeta)
     damping = show.doprint(a1)
