@@ -17,7 +17,12 @@ from dataclasses import dataclass, replace
 import sympy
 
 from modelgen.analysis import roots
-from modelgen.analysis.linearize import Linearization, LinearizeError, linearize_about
+from modelgen.analysis.linearize import (
+    Linearization,
+    LinearizeError,
+    linearize_about,
+    lowest_terms,
+)
 from modelgen.analysis.model import Model
 from modelgen.analysis.point import parse_assignments
 from modelgen.analysis.rest import Point, Solved, at_rest, solve_rest, sort_key
@@ -115,7 +120,8 @@ def equilibria_search(
         except LinearizeError as error:  # the state form undefined there: no equilibrium of it
             solved.excluded.append(error.message)
             continue
-        if not numbers and not equilibrium.linearization.equilibrium:
+        linear = equilibrium.linearization
+        if not numbers and not linear.equilibrium and not _zero_to_rounding(model, linear):
             where = ", ".join(
                 f"{to_display(q)} = {to_display(v)}" for q, v in point.items() if v is not None
             )
@@ -123,6 +129,27 @@ def equilibria_search(
             continue
         found.append(equilibrium)
     return EquilibriumSearch(tuple(found), _note(solved, how), rest.periodic)
+
+
+ROUNDING = 1e-9  # |f0| this small beside its terms' sizes is a float root's rounding
+
+
+def _zero_to_rounding(model: Model, linear: Linearization) -> bool:
+    """True when f at a point solved in floats (a spec's decimals) is zero but for rounding:
+    every f0 a number, each below ROUNDING times the sum of its terms' sizes."""
+    if not any(v.has(sympy.Float) for _, v in linear.point):
+        return False
+    form = model.state_space
+    meaning = {s.meaning: s.symbol for s in form.states}
+    at = {meaning.get(k, k): v for k, v in linear.point}
+    for expr in form.f:
+        terms = [t.xreplace(at) for t in sympy.Add.make_args(sympy.expand(expr))]
+        if not all(t.is_number for t in terms):
+            return False
+        values = [complex(t) for t in terms]
+        if abs(sum(values)) > ROUNDING * sum(abs(v) for v in values):
+            return False
+    return True
 
 
 def _smooth_or_raise(model: Model, constant: Mapping[sympy.Symbol, sympy.Expr]) -> None:
@@ -251,8 +278,7 @@ def _tidied(
     def tidy(entry: sympy.Expr) -> sympy.Expr:
         if not entry.free_symbols or (not thorough and sympy.count_ops(entry) > MAX_FACTORED_OPS):
             return entry  # (check compares; a long entry is left as it is, in its time)
-        entry = sympy.cancel(entry)
-        return sympy.factor(entry) if sympy.count_ops(entry) <= MAX_FACTORED_OPS else entry
+        return lowest_terms(entry, limit=None)
 
     linear = _numbered(linear, numbers)
     return replace(linear, matrices={k: m.applyfunc(tidy) for k, m in linear.matrices.items()})

@@ -9,8 +9,8 @@ kink itself there is no derivative, and that is an error that says so.
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
-from dataclasses import dataclass
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass, replace
 
 import sympy
 
@@ -24,6 +24,45 @@ from modelgen.analysis.variables import Variables
 from modelgen.errors import Location, ModelgenError
 from modelgen.expr import symbols
 from modelgen.expr.printer import display_name, to_display
+
+MAX_CANCEL_OPS = 2000  # a longer matrix entry is left as the Jacobian gives it
+MAX_FACTORED_OPS = 30  # an entry is shown factored (g (M + m)/(M l)) up to this size
+
+
+def floats_held(action: Callable[[sympy.Expr], sympy.Expr], value: sympy.Expr) -> sympy.Expr:
+    """``action`` (cancel, factor, a charpoly) done with each float of ``value`` held as a
+    positive symbol times its sign: over floats sympy writes 1.0*(1.0*C*R + 17.76*L) for
+    C R + 17.76 L, and -(-17.76 R - 1) for 17.76 R + 1."""
+    floats = value.atoms(sympy.Float)
+    if not floats:
+        return action(value)
+    held = {f: sympy.Dummy(positive=True) for f in {abs(f) for f in floats}}
+    signed = {f: (held[abs(f)] if f > 0 else -held[abs(f)]) for f in floats}
+    return action(value.xreplace(signed)).xreplace({d: f for f, d in held.items()})
+
+
+def lowest_terms(
+    entry: sympy.Expr, factored: bool = True, limit: int | None = MAX_CANCEL_OPS
+) -> sympy.Expr:
+    """An entry over one denominator in lowest terms, as the state form writes it (a/D - b/D^2
+    is one fraction), factored when short. Its floats are held as symbols meanwhile: sympy's
+    cancel and factor over floats write 1.0*(1.0*C*R + 17.76*L) for C R + 17.76 L."""
+
+    if not entry.free_symbols or (limit is not None and sympy.count_ops(entry) > limit):
+        return entry
+    return floats_held(lambda e: _lowest(e, factored), entry)
+
+
+def _lowest(entry: sympy.Expr, factored: bool) -> sympy.Expr:
+    entry = sympy.cancel(entry)
+    if factored and sympy.count_ops(entry) <= MAX_FACTORED_OPS:
+        return sympy.factor(entry)
+    if factored:
+        # One fraction, its denominator as the factors it came from: D^2, not D^2 expanded.
+        top, bottom = sympy.fraction(entry)
+        if not bottom.is_number:
+            return top / sympy.factor(bottom)
+    return entry
 
 
 class LinearizeError(ModelgenError):
@@ -47,8 +86,14 @@ class Linearization:
 
 
 def linearize(model: Model, at: Sequence[str] = (), option: str = "point") -> Linearization:
-    """Linearize about the point given as NAME=VALUE texts (the rest at 0)."""
-    return linearize_about(model, parse_assignments(model, at, option))
+    """Linearize about the point given as NAME=VALUE texts (the rest at 0), each matrix entry
+    in lowest terms."""
+    found = linearize_about(model, parse_assignments(model, at, option))
+    return replace(
+        found,
+        matrices={k: m.applyfunc(lowest_terms) for k, m in found.matrices.items()},
+        f0=tuple(lowest_terms(e, False) for e in found.f0),
+    )
 
 
 def linearize_about(model: Model, given: Mapping[sympy.Symbol, sympy.Expr]) -> Linearization:

@@ -53,7 +53,9 @@ def eigenvalues(
     if zeros:
         items.append(("root", sympy.S.Zero, zeros))
         sides.append(AXIS)
-    rest = sympy.Poly(coefficients, S)
+    floating = any(c.has(sympy.Float) for c in coefficients)
+    # Over floats sympy's own domain would rewrite s^2 + ... as 1.0 s^2 + 17.76 (1.0 L + ...).
+    rest = sympy.Poly(coefficients, S, domain="EX") if floating else sympy.Poly(coefficients, S)
     if rest.degree() < 1:
         return Eigenvalues(tuple(items), tuple(sides), ())
     factors = [(rest, 1)]  # a long polynomial: factoring costs far more than deciding its side
@@ -80,7 +82,17 @@ def _charpoly(a: sympy.MatrixBase) -> tuple[list[sympy.Expr], bool]:
     are d times A's, on the same sides of the axis, and it has polynomial entries, far faster
     than A's fractions."""
     if sum(sympy.count_ops(e) for e in a) <= MAX_SMALL_OPS:
-        return [sympy.factor(c) for c in sympy.Matrix(a).charpoly(S).all_coeffs()], False
+        # Floats held as symbols meanwhile: over floats, charpoly and factor write 1.0 s^2 and
+        # 17.76 (1.0 L + 0.0563063063063063 C R) for s^2 and C R + 17.76 L.
+        from modelgen.analysis.linearize import floats_held
+
+        packed = floats_held(
+            lambda m: sympy.Matrix(
+                [[sympy.factor(c) for c in sympy.Matrix(m).charpoly(S).all_coeffs()]]
+            ),
+            sympy.ImmutableMatrix(a),
+        )
+        return list(packed), False
     fractions = [sympy.fraction(sympy.together(e)) for e in a]
     d = sympy.lcm_list([den for _, den in fractions])
     if d.is_positive is not True:

@@ -7,6 +7,7 @@ terminal. Factors of a product are ordered as the spec declares its names (m g l
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping
 
 import sympy
@@ -15,6 +16,20 @@ from sympy.printing.str import StrPrinter
 
 from modelgen.expr import symbols
 from modelgen.expr.tokens import GREEK
+
+# A float64 holds every decimal of up to 15 significant digits exactly (its 53 bits are 15.95
+# decimal digits), so rounding to 15 keeps each number a user wrote and drops the noise of
+# arithmetic in the last bit.
+SIGNIFICANT_DIGITS = 15
+
+
+def short_float(value: float) -> str:
+    """A float as the shortest decimal of its value at SIGNIFICANT_DIGITS: 17.76 and 0.027 as
+    written (not 0.026999999999999996, which 1.2 - 0.2*5.865 gives), 1e-05 in Python's form."""
+    if not math.isfinite(value):
+        return repr(value)
+    return repr(float(f"{value:.{SIGNIFICANT_DIGITS}g}"))
+
 
 _GREEK_NAMES = {name: letter for letter, name in GREEK.items()}
 _FUNCTION_NAMES = {"Abs": "abs", "Heaviside": "heaviside", "Min": "min", "Max": "max"}
@@ -165,7 +180,7 @@ class SyntaxPrinter(SignedSums, StrPrinter):
     _print_Max = _print_MinMaxBase
 
     def _print_Float(self, expr: sympy.Float) -> str:
-        return repr(float(expr))
+        return short_float(float(expr))
 
     def _print_Pi(self, expr: sympy.Expr) -> str:
         return "π" if self.display else "pi"

@@ -6,19 +6,27 @@ from __future__ import annotations
 from typing import Any
 
 import sympy
+from sympy import default_sort_key as sort_key
 
 from modelgen.analysis.equilibria import Equilibrium, EquilibriumSearch
+from modelgen.analysis.linearize import floats_held
 from modelgen.analysis.model import Model
 from modelgen.analysis.stability import Eigenvalues, S
 from modelgen.analysis.terms import Term, join_terms
 from modelgen.expr.printer import SyntaxPrinter, to_text
-from modelgen.render.analyses import linearization_json
+from modelgen.render.analyses import _root_text, linearization_json
 from modelgen.render.document import Lines, Section
 from modelgen.render.equations import matrix_block
 
 
 def _printer(model: Model, display: bool) -> SyntaxPrinter:
     return SyntaxPrinter(model.order_names, display=display)
+
+
+def _factored(value: sympy.Expr) -> sympy.Expr:
+    """A coefficient factored, its floats held as symbols meanwhile (factor over floats writes
+    17.76 (1.0 L + 0.0563063063063063 C R) for 17.76 L + C R)."""
+    return floats_held(sympy.factor, value)
 
 
 def eigenvalue_texts(found: Eigenvalues, show: SyntaxPrinter) -> list[str]:
@@ -33,8 +41,12 @@ def eigenvalue_texts(found: Eigenvalues, show: SyntaxPrinter) -> list[str]:
             text = f"the {value} roots of det(sI - A)"
         else:
             assert isinstance(value, sympy.Poly)
-            terms = [Term(sympy.factor(c), S**k) for (k,), c in value.terms() if c != 0]
-            text = f"the roots of {join_terms(terms, show)}"
+            if all(c.is_number for c in value.all_coeffs()) and value.has(sympy.Float):
+                # A spec's decimals: the roots as decimals, as tf's poles are.
+                text = ", ".join(_root_text(r, show) for r in sorted(value.nroots(), key=sort_key))
+            else:
+                terms = [Term(_factored(c), S**k) for (k,), c in value.terms() if c != 0]
+                text = f"the roots of {join_terms(terms, show)}"
         times = {1: "", 2: " (twice)"}.get(multiplicity, f" ({multiplicity} times)")
         texts.append(text + times)
     return texts
@@ -57,7 +69,13 @@ def equilibria_sections(model: Model, search: EquilibriumSearch, given: str) -> 
     form = model.state_space
     lines: list[str] = []
     if not search.found:
-        lines.append("no equilibrium: f(x, u0) = 0 has no solution")
+        # With points left undecided, none found is not the same as none there.
+        undecided = search.note.startswith("undecided")
+        lines.append(
+            "no equilibrium found: see the note"
+            if undecided
+            else "no equilibrium: f(x, u0) = 0 has no solution"
+        )
     for index, equilibrium in enumerate(search.found, 1):
         lines.append(f"{index}. {_where(equilibrium, show)}: {equilibrium.stability}")
         if equilibrium.eigenvalues is not None:

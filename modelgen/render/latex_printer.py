@@ -26,7 +26,7 @@ from modelgen.analysis.terms import (
     signed_coefficient,
     split_terms,
 )
-from modelgen.expr.printer import SignedSums
+from modelgen.expr.printer import SignedSums, short_float
 from modelgen.expr.syntax import GREEK
 from modelgen.render.latex_escape import escape_text
 
@@ -84,11 +84,12 @@ POSITIONAL = 16
 
 
 def float_latex(value: float) -> str:
-    r"""A float as LaTeX that reads back as the same float: the digits of its shortest repr,
+    r"""A float as LaTeX that reads back as the float its text shows: the digits of its shortest
+    decimal at 15 significant digits (expr/printer.py's short_float, as text and JSON write it),
     positionally (0.000015, -0.0000482253086419753), or beyond 10^±16 as an integer times a
     power of ten (6626 \cdot 10^{-37}), which reads back exactly. A decimal mantissa times
     10^e (1.5 \cdot 10^{-5}) would be read as a product of two rounded floats."""
-    text = repr(value)
+    text = short_float(value)
     if "e" not in text:
         return text
     sign, digits, power = Decimal(text).as_tuple()

@@ -1,0 +1,125 @@
+"""Output at the command line's edges: decimals printed as the short decimal in text, JSON and
+LaTeX, and a linearization about a point with each entry in lowest terms."""
+
+from __future__ import annotations
+
+import json
+import os
+from pathlib import Path
+
+import sympy
+
+from modelgen.expr.printer import short_float, to_text
+from modelgen.render.latex_printer import float_latex
+
+ROOT = Path(__file__).resolve().parent.parent
+MODELS = ROOT / "models"
+
+FLOATY = """\
+name: floaty
+description: "A mass on a spring whose stiffness is a sum of decimals"
+parameters:
+  m: {value: 1.5, unit: kg}
+inputs:
+  u: {unit: N}
+coordinates:
+  q: {body: mass, inertia: m, unit: m}
+elements:
+  - {type: spring, k: 0.1 + 0.2, between: [q, ground]}
+  - {type: force, value: u, on: q}
+outputs:
+  y: {value: q}
+"""
+
+
+def test_a_float_prints_as_its_short_decimal() -> None:
+    # 0.3 - 0.273 is 0.026999999999999996 in floats: it prints as 0.027, as a user writes it.
+    assert short_float(0.3 - 0.273) == "0.027"
+    assert short_float(17.76) == "17.76"
+    assert short_float(1 / 3) == "0.333333333333333"
+    assert short_float(1e-05) == "1e-05"
+    assert short_float(6.62607015e-34) == "6.62607015e-34"
+    assert to_text(sympy.Float(0.1 + 0.2) * sympy.Symbol("q")) == "0.3*q"
+    assert float_latex(0.1 + 0.2) == "0.3"
+    assert float_latex(1.5e-5 + 1e-21) == "0.000015"
+
+
+def test_decimals_print_short_in_text_json_and_latex(run, tmp_path: Path) -> None:
+    spec = tmp_path / "floaty.yaml"
+    spec.write_text(FLOATY, encoding="utf-8")
+    text = run("derive", os.fspath(spec), "--plain").stdout
+    assert "    m q'' + 0.3 q = u\n" in text
+    assert "0.30000000000000004" not in text
+    data = json.loads(run("derive", os.fspath(spec), "-f", "json").stdout)
+    assert data["equations"][0]["lhs"] == "m*q'' + 0.3*q"
+    latex = run("latex", os.fspath(spec)).stdout
+    assert "  m \\ddot{q} + 0.3 q &= u" in latex
+    assert "0.30000000000000004" not in json.dumps(data) + latex
+
+
+def test_linearize_at_a_point_gives_each_entry_in_lowest_terms(run) -> None:
+    result = run("linearize", os.fspath(MODELS / "ball_beam.yaml"), "--at", "x1=1", "--plain")
+    assert result.exit_code == 0, result.stderr
+    lines = result.stdout.splitlines()
+    row = next(line for line in lines if line.strip().startswith("[ (m^3 g R^3 J_b"))
+    # a/D - b/D^2 as one fraction over D^2, not two terms (nor D^2 expanded).
+    assert row.split("  0  ")[0].strip() == (
+        "[ (m^3 g R^3 J_b + m^2 g R J_b^2 - m^2 g R^3 J_b^2 - m^2 g R^3 J_b J - m g R J_b^2 J)"
+        "/(J_b J + m J_b + m^2 R^2 + m R^2 J + m R^2 J_b)^2"
+    )
+
+
+TUNNEL_DIODE = """\
+name: tunnel_diode
+description: "Tunnel-diode circuit (Khalil, Nonlinear Systems, Example 2.1)"
+domain: electrical
+variables: node
+parameters:
+  C: {value: 2, unit: F}
+  L: {value: 5, unit: H}
+  R: {value: 1.5, unit: ohm}
+  E: {value: 1.2, unit: V}
+inputs:
+  u: {unit: V}
+elements:
+  - {type: voltage_source, name: V1, value: E + u, between: [a, ground]}
+  - {type: resistor, name: R1, R: R, between: [a, m]}
+  - {type: inductor, name: L1, L: L, between: [m, b]}
+  - {type: capacitor, name: C1, C: C, between: [b, ground]}
+  - type: resistor
+    name: D1
+    current_law: "17.76*delta - 103.79*delta^2 + 229.62*delta^3 - 226.31*delta^4 + 83.72*delta^5"
+    between: [b, ground]
+outputs:
+  y: {value: v_b}
+"""
+
+
+def test_tunnel_diode_equilibria_solved_in_floats(run, tmp_path: Path) -> None:
+    # The spec's decimals make the rest equations' roots floats: f there is zero but for
+    # rounding, so the three equilibria are listed (Khalil's Q1, Q2, Q3), with the
+    # eigenvalues as decimals, not 'no equilibrium' nor 'the roots of 1.0 s^2 + ...'.
+    spec = tmp_path / "tunnel.yaml"
+    spec.write_text(TUNNEL_DIODE, encoding="utf-8")
+    values = ["--set", "C=2", "--set", "L=5", "--set", "R=1.5", "--set", "E=1.2"]
+    result = run("linearize", os.fspath(spec), *values, "--equilibria", "--plain")
+    assert result.exit_code == 0, result.stderr
+    found = [line for line in result.stdout.splitlines() if line[:2] in ("1.", "2.", "3.")]
+    assert found == [
+        "1. v_b = 0.0626359592097212, i_L1 = 0.758242693860186: asymptotically stable",
+        "2. v_b = 0.285368724130036, i_L1 = 0.60975418391331: unstable (an eigenvalue has a "
+        "positive real part: unstable also for the nonlinear model)",
+        "3. v_b = 0.88442958887029, i_L1 = 0.210380274086485: asymptotically stable",
+    ]
+    eigen = [line.strip() for line in result.stdout.splitlines() if "eigenvalues" in line]
+    assert eigen == [
+        "eigenvalues: -3.59192, -0.330377",
+        "eigenvalues: -0.251734, 1.77185",
+        "eigenvalues: -1.34096, -0.396065",
+    ]
+    # Symbolic C, L, R: the origin's eigenvalues without float artefacts (1.0 L, 0.0563...).
+    result = run("linearize", os.fspath(spec), "--set", "E=0", "--equilibria", "--plain")
+    assert (
+        "   eigenvalues: the roots of s^2 + ((17.76 L + C R)/(C L)) s + (17.76 R + 1)/(C L)\n"
+        in (result.stdout)
+    )
