@@ -123,3 +123,23 @@ def test_tunnel_diode_equilibria_solved_in_floats(run, tmp_path: Path) -> None:
         "   eigenvalues: the roots of s^2 + ((17.76 L + C R)/(C L)) s + (17.76 R + 1)/(C L)\n"
         in (result.stdout)
     )
+
+
+def test_mass_matrix_labels_cannot_read_as_parameters(run) -> None:
+    # The cart-pendulum has a parameter M (the cart's mass) and g: the labels carry their
+    # arguments, M(q) = [M + m, ...], g(q) = [...], as no parameter is ever printed applied to q.
+    result = run("derive", os.fspath(MODELS / "cart_pendulum.yaml"), "--plain")
+    lines = result.stdout.splitlines()
+    start = lines.index("Step 4. Gathered in mass-matrix form:")
+    assert lines[start + 1 : start + 6] == [
+        "M(q) q'' + c(q, q') + g(q) = B(q) u, with q = [x, θ]:",
+        "  M(q) = [M + m, m l cos(θ); m l cos(θ), m l^2]",
+        "  c(q, q') = [b x' - m l θ'^2 sin(θ), 0]",
+        "  g(q) = [0, -m g l sin(θ)]",
+        "  B(q) = [1; 0]  (u = [F])",
+    ]
+    assert (
+        "x'', θ'' solved from their coefficient matrix M(x) = [M + m, m l cos(x3); m l cos(x3), "
+        "m l^2]: det M(x) = m l^2 (M + m sin(x3)^2), nonzero for every state, so M(x) is "
+        "invertible everywhere"
+    ) in lines

@@ -159,7 +159,7 @@ def test_spring_pendulum() -> None:
         "unknown (the sign of g m - L0 k decides it, and the parameters do not fix it)"
     )
     assert search.note == (
-        "left out, no equilibrium: s = -L0: det M = m^2 (s + L0)^2 is 0 there, so the state "
+        "left out, no equilibrium: s = -L0: det M(q) = m^2 (s + L0)^2 is 0 there, so the state "
         "form is undefined"
     )
 

@@ -169,8 +169,8 @@ def test_given_equations_with_a_coefficient_depending_on_the_state(run, write_sp
     assert result.exit_code == 0, result.output
     lines = result.stdout.splitlines()
     assert (
-        "r'', θ'' solved from their coefficient matrix M = [m, 0; 0, m x1^2]: det M = m^2 x1^2, "
-        "M is inverted where det M ≠ 0"
+        "r'', θ'' solved from their coefficient matrix M(x) = [m, 0; 0, m x1^2]: "
+        "det M(x) = m^2 x1^2, M(x) is inverted where det M(x) ≠ 0"
     ) in lines
     assert "    x4' = (τ/x1^2)/m - 2 (x2 x4/x1)" in lines
     assert "    x2' = x1 x4^2 + F/m" in lines

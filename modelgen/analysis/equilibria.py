@@ -199,7 +199,7 @@ def _admissible(
             det = to_display(
                 sympy.factor(inversion.determinant.xreplace({v: k for k, v in symbol.items()}))
             )
-            return f"{where}: det M = {det} is 0 there, so the state form is undefined"
+            return f"{where}: det M(q) = {det} is 0 there, so the state form is undefined"
         return f"{where}: the state form is undefined there"
 
     return why

@@ -45,13 +45,15 @@ def equation_parts(steps: LagrangeSteps, show: Show, name: Callable[[str], str])
 def mass_matrix_lines(steps: LagrangeSteps, show: Show, name: Callable[[str], str]) -> list[str]:
     form = steps.form
     q = ", ".join(name(c) for c in steps.energies.coordinates)
-    lines = [f"M(q) q'' + c(q, q') + g(q) = B u, with q = [{q}]:"]
-    lines += [f"  M = {_rows(form.mass, show)}"]
-    lines += [f"  c = [{', '.join(show(v) for v in form.velocity)}]"]
-    lines += [f"  g = [{', '.join(show(v) for v in form.position)}]"]
+    # Each label with its arguments, as the textbook writes them: a parameter M or g (the
+    # cart's mass, gravity) is never printed applied to q, so M(q) = [M + m, ...] reads right.
+    lines = [f"M(q) q'' + c(q, q') + g(q) = B(q) u, with q = [{q}]:"]
+    lines += [f"  M(q) = {_rows(form.mass, show)}"]
+    lines += [f"  c(q, q') = [{', '.join(show(v) for v in form.velocity)}]"]
+    lines += [f"  g(q) = [{', '.join(show(v) for v in form.position)}]"]
     if form.inputs:
         signals = ", ".join(show(s) for s in form.inputs)
-        lines += [f"  B = {_rows(form.input_matrix, show)}  (u = [{signals}])"]
+        lines += [f"  B(q) = {_rows(form.input_matrix, show)}  (u = [{signals}])"]
     if any(r != 0 for r in form.rest):
         lines += [f"  and on the left: [{', '.join(show(r) for r in form.rest)}]"]
     return lines
@@ -84,13 +86,14 @@ def energy_blocks(
 def inversion_line(inversion: Inversion, show: Show) -> str:
     highest = ", ".join(show(h) for h in inversion.highest)
     where = (
-        "nonzero for every state, so M is invertible everywhere"
+        "nonzero for every state, so M(x) is invertible everywhere"
         if inversion.everywhere
-        else "M is inverted where det M ≠ 0"
+        else "M(x) is inverted where det M(x) ≠ 0"
     )
+    matrix = _rows(_tuples(inversion), show)
     return (
-        f"{highest} solved from their coefficient matrix M = {_rows(_tuples(inversion), show)}: "
-        f"det M = {show(inversion.determinant)}, {where}"
+        f"{highest} solved from their coefficient matrix M(x) = {matrix}: "
+        f"det M(x) = {show(inversion.determinant)}, {where}"
     )
 
 
