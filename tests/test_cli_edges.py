@@ -143,3 +143,34 @@ def test_mass_matrix_labels_cannot_read_as_parameters(run) -> None:
         "m l^2]: det M(x) = m l^2 (M + m sin(x3)^2), nonzero for every state, so M(x) is "
         "invertible everywhere"
     ) in lines
+
+
+def test_an_equilibrium_under_a_condition_names_it(run) -> None:
+    # sin θ = b/(m g l) has roots only when b <= m g l: symbols leave that open, so the point
+    # stays undecided, and the note says which roots and under which condition.
+    result = run(
+        "linearize", os.fspath(MODELS / "pendulum.yaml"), "--equilibrium", "u=b", "--plain"
+    )
+    assert result.exit_code == 0, result.stderr
+    assert result.stdout.splitlines()[2:] == [
+        "no equilibrium found: see the note",
+        "note: undecided: sin(θ) = b/(m g l) has the roots θ = asin(b/(m g l)) and "
+        "θ = π - asin(b/(m g l)) only when b <= m g l, which these parameters leave open; listed "
+        "are the equilibria solved in closed form and the obvious ones (no numeric search: b, l, "
+        "m have no number); the list may be incomplete",
+    ]
+
+
+def test_a_cosine_condition_with_a_signed_ratio() -> None:
+    from modelgen.analysis.rest import _trig_condition
+    from modelgen.expr.printer import to_display
+
+    q = sympy.Symbol("q")
+    k, c, m = sympy.symbols("k c m", positive=True)
+    u = sympy.Symbol("u", real=True)
+    found = _trig_condition(k * sympy.cos(q) - u * c / m, q, to_display)
+    assert found == (
+        "cos(q) = c u/(k m) has the roots q = acos(c u/(k m)) and q = -acos(c u/(k m)) only when "
+        "|c u| <= k m, which these parameters leave open"
+    )
+    assert _trig_condition(k * sympy.sin(q) ** 2 - u, q, to_display) is None

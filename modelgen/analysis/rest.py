@@ -260,7 +260,8 @@ def _roots(
         if result is sympy.S.EmptySet:
             continue
         if not isinstance(result, sympy.FiniteSet):
-            undecided.append(f"no closed form for {show(base)} = 0")
+            condition = _trig_condition(base, q, show)
+            undecided.append(condition or f"no closed form for {show(base)} = 0")
             continue
         for root in result.args:
             if root.is_real is False:
@@ -274,6 +275,42 @@ def _roots(
             if not any(sympy.simplify(root - r) == 0 for r in found):
                 found.append(root)
     return found, undecided
+
+
+def _trig_condition(
+    equation: sympy.Expr, q: sympy.Symbol, show: Callable[[sympy.Expr], str]
+) -> str | None:
+    """For a sin q + c = 0 (or cos q), its roots and the condition on the parameters under
+    which they exist (|c/a| <= 1), which the parameters' symbols leave open; None for another
+    equation."""
+    for function, roots in (
+        (sympy.sin, ("asin({r})", "π - asin({r})")),
+        (sympy.cos, ("acos({r})", "-acos({r})")),
+    ):
+        z = sympy.Dummy()
+        written = equation.xreplace({function(q): z})
+        if written.has(q) or not written.has(z):
+            continue
+        polynomial = sympy.Poly(written, z)
+        if polynomial.degree() != 1:
+            return None
+        a, c = polynomial.all_coeffs()
+        ratio = sympy.factor(-c / a)
+        top, bottom = sympy.fraction(ratio)
+        if bottom.is_positive and top.is_positive:
+            condition = f"{show(top)} <= {show(bottom)}"
+        elif bottom.is_positive:
+            condition = f"|{show(top)}| <= {show(bottom)}"
+        else:
+            condition = f"|{show(ratio)}| <= 1"
+        text = show(ratio)
+        text = f"({text})" if ratio.is_Add else text
+        shown = " and ".join(f"{show(q)} = {r.format(r=text)}" for r in roots)
+        return (
+            f"{show(function(q))} = {show(ratio)} has the roots {shown} only when {condition}, "
+            "which these parameters leave open"
+        )
+    return None
 
 
 def _root_factor(factor: sympy.Expr) -> sympy.Expr | None:
