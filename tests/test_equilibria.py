@@ -236,8 +236,9 @@ def test_a_root_real_only_for_some_parameters_is_undecided() -> None:
     search = equilibria_search(model("pendulum"), ["u=b"])
     assert search.found == ()
     assert search.note == (
-        "undecided: no closed form for -b + m g l sin(θ) = 0; listed are the equilibria solved "
-        "in closed form and the obvious ones (no numeric search: b, l, m have no number); the "
+        "undecided: sin(θ) = b/(m g l) has the roots θ = asin(b/(m g l)) and "
+        "θ = π - asin(b/(m g l)) only when b <= m g l, which these parameters leave open; "
+        "listed are the equilibria solved in closed form and the obvious ones (no numeric search: b, l, m have no number); the "
         "list may be incomplete"
     )
 
