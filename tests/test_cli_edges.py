@@ -174,3 +174,56 @@ def test_a_cosine_condition_with_a_signed_ratio() -> None:
         "|c u| <= k m, which these parameters leave open"
     )
     assert _trig_condition(k * sympy.sin(q) ** 2 - u, q, to_display) is None
+
+
+SHAFT = """\
+name: flexible_drive
+description: "Motor and load on a flexible shaft with viscous friction"
+domain: rotational
+parameters:
+  J1: {value: 0.01, unit: kg*m^2}
+  J2: {value: 0.05, unit: kg*m^2}
+  k: {value: 12.5, unit: N*m/rad}
+  b1: {value: 0.002, unit: N*m*s/rad}
+  b2: {value: 0.015, unit: N*m*s/rad}
+inputs:
+  T: {description: motor torque, unit: N*m}
+coordinates:
+  th1: {body: motor, inertia: J1, unit: rad}
+  th2: {body: load, inertia: J2, unit: rad}
+elements:
+  - {type: torsional_spring, k: k, between: [th1, th2]}
+  - {type: rotational_damper, b: b1, between: [th1, ground]}
+  - {type: rotational_damper, b: b2, between: [th2, ground]}
+  - {type: torque, value: T, on: th1}
+outputs:
+  w2: {value: "th2'", description: load speed}
+"""
+
+
+def test_latex_refuses_to_write_source_into_a_pdf(run, tmp_path: Path) -> None:
+    spec = tmp_path / "shaft.yaml"
+    spec.write_text(SHAFT, encoding="utf-8")
+    result = run("latex", os.fspath(spec), "-o", os.fspath(tmp_path / "shaft.PDF"))
+    assert (result.exit_code, result.stderr) == (
+        2,
+        "--output: error: latex writes LaTeX source, not a PDF: give a .tex file (with "
+        "--standalone pdflatex compiles it)\n",
+    )
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["shaft.yaml"]
+
+
+def test_draw_notes_each_coordinate_once(run, tmp_path: Path) -> None:
+    spec = tmp_path / "shaft.yaml"
+    spec.write_text(SHAFT, encoding="utf-8")
+    result = run("draw", os.fspath(spec), "-f", "tex")
+    assert result.exit_code == 0
+    assert result.stderr == (
+        "note: 'th1' declares no positive direction: drawn away from the ground\n"
+        "note: 'th2' declares no positive direction: drawn away from the ground\n"
+    )
+    # A numeric ratio with integer coefficients: the spec's decimals scaled out.
+    lines = run("tf", os.fspath(spec), "--plain").stdout.splitlines()
+    assert lines[2] == (
+        "w2(s)/T(s) = 1250000/(50 s^3 + 25 s^2 + 75003 s + 21250)   (input T to output w2)"
+    )

@@ -80,7 +80,7 @@ def draw(
             )
         else:
             write_stdout(figure)
-        for note in scene.notes:
+        for note in dict.fromkeys(scene.notes):  # one note per coordinate, not per element
             say(f"note: {note}")
         return EXIT_OK
 

@@ -29,6 +29,14 @@ def latex(
         from modelgen.api import build
         from modelgen.render.formats import FORMATS
 
+        if output and output.lower().endswith((".pdf", ".dvi")):
+            from modelgen.errors import Location, ModelgenError
+
+            raise ModelgenError(
+                "latex writes LaTeX source, not a PDF: give a .tex file (with --standalone "
+                "pdflatex compiles it)",
+                Location.whole("--output"),
+            )
         model = build(spec)
         emit(FORMATS["latex"].text(model, "document" if standalone else "equations"), output)
         return EXIT_OK
