@@ -466,4 +466,4 @@ def test_data_file_size_is_bounded(tmp_path: Path, monkeypatch: pytest.MonkeyPat
     path.write_text("t,u,y\n" + "0,0,0\n" * 200_000)
     result = cli("fit", spec_of("msd_step"), os.fspath(path))
     assert result.exit_code == 2
-    assert result.stderr.strip() == f"{path}:1:1: error: the data file is larger than 1 MB"
+    assert result.stderr.strip() == f"{path}: error: the data file is larger than 1 MB"

@@ -36,14 +36,17 @@ class Measured:
 
 def read_text(path: str) -> str:
     """The file's text, refused when it is missing, a folder, too large or not UTF-8."""
-    where = Location(path)
+    if not path.strip():
+        raise DataError("the data file's name is empty; give a CSV file", Location.whole("DATA"))
+    where = Location.whole(path)  # the file as a whole: it has no line to point at
     try:
         if os.path.isdir(path):
             raise DataError("this is a folder, not a CSV file", where)
         with open(path, "rb") as stream:
             data = stream.read(MAX_BYTES + 1)
     except OSError as error:
-        raise DataError(f"cannot read the data file: {error.strerror}", where) from None
+        reason = (error.strerror or str(error)).lower()
+        raise DataError(f"cannot read the data file: {reason}", where) from None
     if len(data) > MAX_BYTES:
         raise DataError(f"the data file is larger than {MAX_BYTES // 2**20} MB", where)
     try:
