@@ -227,3 +227,18 @@ def test_draw_notes_each_coordinate_once(run, tmp_path: Path) -> None:
     assert lines[2] == (
         "w2(s)/T(s) = 1250000/(50 s^3 + 25 s^2 + 75003 s + 21250)   (input T to output w2)"
     )
+
+
+def test_fit_data_file_errors_name_the_file_as_a_whole(run, tmp_path: Path, monkeypatch) -> None:
+    monkeypatch.chdir(tmp_path)
+    spec = os.fspath(MODELS / "mass_spring_damper.yaml")
+    result = run("fit", spec, "")
+    assert (result.exit_code, result.stderr) == (
+        2,
+        "DATA: error: the data file's name is empty; give a CSV file\n",
+    )
+    result = run("fit", spec, "nodata.csv")
+    assert (result.exit_code, result.stderr) == (
+        2,
+        "nodata.csv: error: cannot read the data file: no such file or directory\n",
+    )
