@@ -24,7 +24,7 @@ from modelgen.expr import symbols
 from modelgen.expr.build import Builder, build_equation, build_expression
 from modelgen.expr.latex import parse_latex
 from modelgen.expr.namespace import Namespace, parameter_entry, signal_entry
-from modelgen.expr.printer import to_display, to_text
+from modelgen.expr.printer import short_float, to_display, to_text
 from modelgen.expr.syntax import Equation, Matrix, parse
 from modelgen.laws import derive
 from modelgen.render.latex_printer import ModelLatexPrinter
@@ -396,7 +396,17 @@ sources = st.recursive(_leaf, _grow, max_leaves=7)
 
 
 def same(left: sympy.Expr, right: sympy.Expr) -> bool:
+    if left == right or sympy.simplify(left - right) == 0:
+        return True
+    # A float prints as its shortest decimal at 15 significant digits (sin(0.25) as
+    # 0.247403959254523): it reads back as that decimal, equal to the value it came from at
+    # those digits, not in the last bit.
+    left, right = _short(left), _short(right)
     return left == right or sympy.simplify(left - right) == 0
+
+
+def _short(value: sympy.Expr) -> sympy.Expr:
+    return value.xreplace({f: sympy.Float(short_float(float(f))) for f in value.atoms(sympy.Float)})
 
 
 def built(source: str) -> sympy.Expr:

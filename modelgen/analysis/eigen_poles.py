@@ -20,7 +20,7 @@ import sympy
 
 from modelgen.analysis.statespace import Matrix
 
-MAX_DIGITS = 6  # the digits a numeric root is shown to (render/analyses._root_text)
+MAX_DIGITS = 6  # the digits a numeric root is shown to (render/analyses.root_text)
 MIN_DIGITS = 3  # fewer than this and the poles are left as the roots of the polynomial
 
 

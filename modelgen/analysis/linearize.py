@@ -47,7 +47,6 @@ def lowest_terms(
     """An entry over one denominator in lowest terms, as the state form writes it (a/D - b/D^2
     is one fraction), factored when short. Its floats are held as symbols meanwhile: sympy's
     cancel and factor over floats write 1.0*(1.0*C*R + 17.76*L) for C R + 17.76 L."""
-
     if not entry.free_symbols or (limit is not None and sympy.count_ops(entry) > limit):
         return entry
     return floats_held(lambda e: _lowest(e, factored), entry)

@@ -297,8 +297,8 @@ def _trig_condition(
         a, c = polynomial.all_coeffs()
         ratio = sympy.factor(-c / a)
         top, bottom = sympy.fraction(ratio)
-        if bottom.is_positive and top.is_positive:
-            condition = f"{show(top)} <= {show(bottom)}"
+        if bottom.is_positive and not sympy.Abs(top).has(sympy.Abs):
+            condition = f"{show(sympy.Abs(top))} <= {show(bottom)}"  # b <= m g l, for -b too
         elif bottom.is_positive:
             condition = f"|{show(top)}| <= {show(bottom)}"
         else:

@@ -28,7 +28,8 @@ from modelgen.expr.syntax import (
 
 MAX_EXPONENT = 100
 # A number the parser builds must print as text it can read back: no more digits than a
-# literal may have, and a float a Python float can hold (the printer writes its shortest decimal at 15 digits).
+# literal may have, and a float a Python float can hold (the printer writes its shortest
+# decimal at 15 significant digits).
 MAX_RESULT_DIGITS = MAX_DIGITS
 
 

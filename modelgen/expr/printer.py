@@ -25,7 +25,7 @@ SIGNIFICANT_DIGITS = 15
 
 def short_float(value: float) -> str:
     """A float as the shortest decimal of its value at SIGNIFICANT_DIGITS: 17.76 and 0.027 as
-    written (not 0.026999999999999996, which 1.2 - 0.2*5.865 gives), 1e-05 in Python's form."""
+    written (not 0.026999999999999996, which 0.3 - 0.273 gives), 1e-05 in Python's form."""
     if not math.isfinite(value):
         return repr(value)
     return repr(float(f"{value:.{SIGNIFICANT_DIGITS}g}"))

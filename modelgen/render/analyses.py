@@ -244,13 +244,13 @@ def _roots_text(
 ) -> str:
     roots, rest = found
     digits = eigen.digits if eigen is not None else 6
-    parts = [_root_text(r, show, digits) for r in roots]
+    parts = [root_text(r, show, digits) for r in roots]
     parts += [f"the roots of {poly_text(p, show)}" for p in rest]
     text = ", ".join(parts) or "none"
     return f"{text} ({eigen.words()})" if eigen is not None else text
 
 
-def _root_text(root: sympy.Expr, show: SyntaxPrinter, digits: int = 6) -> str:
+def root_text(root: sympy.Expr, show: SyntaxPrinter, digits: int = 6) -> str:
     """A numeric root as a decimal (complex ones as a ± bj); a symbolic one as it stands."""
     if not root.is_number or root.is_Rational:
         return show.doprint(root)
@@ -306,7 +306,7 @@ def transfer_json(model: Model, transfers: Sequence[Transfer]) -> list[dict[str,
     ) -> dict[str, Any]:
         digits = eigen.digits if eigen is not None else 6
         return {
-            "roots": [_root_text(r, show, digits) for r in found[0]],
+            "roots": [root_text(r, show, digits) for r in found[0]],
             "unsolved_factors": [poly_text(p, show) for p in found[1]],
             **({"precision": eigen.words()} if eigen is not None else {}),
         }

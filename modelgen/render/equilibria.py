@@ -14,7 +14,7 @@ from modelgen.analysis.model import Model
 from modelgen.analysis.stability import Eigenvalues, S
 from modelgen.analysis.terms import Term, join_terms
 from modelgen.expr.printer import SyntaxPrinter, to_text
-from modelgen.render.analyses import _root_text, linearization_json
+from modelgen.render.analyses import linearization_json, root_text
 from modelgen.render.document import Lines, Section
 from modelgen.render.equations import matrix_block
 
@@ -43,7 +43,7 @@ def eigenvalue_texts(found: Eigenvalues, show: SyntaxPrinter) -> list[str]:
             assert isinstance(value, sympy.Poly)
             if all(c.is_number for c in value.all_coeffs()) and value.has(sympy.Float):
                 # A spec's decimals: the roots as decimals, as tf's poles are.
-                text = ", ".join(_root_text(r, show) for r in sorted(value.nroots(), key=sort_key))
+                text = ", ".join(root_text(r, show) for r in sorted(value.nroots(), key=sort_key))
             else:
                 terms = [Term(_factored(c), S**k) for (k,), c in value.terms() if c != 0]
                 text = f"the roots of {join_terms(terms, show)}"
