@@ -425,7 +425,7 @@ def test_no_submissions_is_an_error_without_an_empty_table(run, tmp_path) -> Non
     (folder / "none").mkdir()
     result = _in(folder, run, "none")
     assert (result.exit_code, result.stdout) == (2, "")
-    assert result.stderr == "error: none: no submissions (*.yaml files or folders)\n"
+    assert result.stderr == "none: error: no submissions (*.yaml files or folders)\n"
 
 
 def test_a_report_folder_that_cannot_be_made_is_an_error(run, tmp_path) -> None:
@@ -436,7 +436,7 @@ def test_a_report_folder_that_cannot_be_made_is_an_error(run, tmp_path) -> None:
     result = _in(folder, run, "one", "--report", "markdown=out/dangling")
     assert result.exit_code == 2
     assert result.stderr == (
-        "error: --report markdown=out/dangling: cannot make the folder (File exists); give a "
+        "--report: error: markdown=out/dangling: cannot make the folder (File exists); give a "
         "folder that can be written\n"
     )
 

@@ -122,7 +122,7 @@ def grade(
         from modelgen.check.gradebook.tables import identity_notes
 
         if not grades.students and not grades.stopped:
-            fail(f"error: {submissions}: no submissions (*.yaml files or folders)")
+            fail(f"{submissions}: error: no submissions (*.yaml files or folders)")
         for name, path in targets:
             renderer = RENDERERS[name]
             _write(renderer, path, grades, one, render_each)
@@ -232,7 +232,7 @@ def _write(renderer: Any, path: str, grades: Any, one: bool, render_each: Any) -
         os.makedirs(path, exist_ok=True)
     except OSError as error:
         fail(
-            f"error: --report {renderer.name}={path}: cannot make the folder "
+            f"--report: error: {renderer.name}={path}: cannot make the folder "
             f"({error.strerror or error}); give a folder that can be written"
         )
     for name, text in files.items():
