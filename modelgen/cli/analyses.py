@@ -11,6 +11,7 @@ import typer
 from modelgen.cli.app import (
     EXIT_OK,
     EXIT_WRONG,
+    TO_STANDARD_OUTPUT,
     Format,
     FormatOption,
     Many,
@@ -21,6 +22,7 @@ from modelgen.cli.app import (
     SpecArgument,
     app,
     emit,
+    file_flag,
     guarded,
     say,
     show_sections,
@@ -134,6 +136,14 @@ def linearize(
         from modelgen.render import analyses as beyond
 
         model = model_for(spec, settings)
+        if (equilibrium or equilibria) and model.classification.static:
+            flag = "--equilibrium" if equilibrium else "--equilibria"
+            raise ModelgenError(
+                "the model is static (order 0): it has no state, so no equilibrium "
+                "to list; its outputs follow from the inputs at every instant (linearize "
+                "--at gives their slopes D)",
+                Location(flag),
+            )
         if equilibrium or equilibria:
             from modelgen.analysis.equilibria import equilibria_search
             from modelgen.render.equilibria import equilibria_json, equilibria_sections
@@ -190,6 +200,7 @@ def tf(
             "-o",
             metavar="FILE",
             help=("Write to FILE (atomically) instead of standard output."),
+            callback=file_flag(TO_STANDARD_OUTPUT),
         ),
     ] = None,
 ) -> None:
@@ -214,7 +225,7 @@ def tf(
         except UnknownChoice as error:
             flag = f"--{error.what}"
             raise ModelgenError(
-                f"{flag}: unknown name '{error.name}'{error.hint}", Location(flag)
+                f"unknown name '{error.name}'{error.hint}", Location.whole(flag)
             ) from None
         if fmt is Format.json:
             _json(beyond.transfer_json(model, found), output, "--file")
@@ -259,17 +270,17 @@ def analog(
             raise ModelgenError(
                 f"{flag} is missing: write 'modelgen analog SPEC --to DOMAIN', or "
                 "'modelgen analog --table'",
-                Location(flag),
+                Location.whole(flag),
             )
         model = model_for(spec, [])
         if to not in DOMAINS:
             raise ModelgenError(
-                f"--to must be one of {', '.join(DOMAINS)}, not '{to}'", Location("--to")
+                f"--to must be one of {', '.join(DOMAINS)}, not '{to}'", Location.whole("--to")
             )
         try:
             found = make(model, to)
         except TargetError as error:
-            raise ModelgenError(error.message, Location("--to")) from None
+            raise ModelgenError(error.message, Location.whole("--to")) from None
         emit(spec_yaml(found.spec), output)
         if output:
             twin = build(output)
