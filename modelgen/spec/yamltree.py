@@ -11,6 +11,7 @@ import codecs
 import functools
 import math
 import os
+import re
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -158,13 +159,13 @@ _STR = "tag:yaml.org,2002:str"
 _INT_BOUND = 10**MAX_DIGITS  # the integers a literal can write
 
 
-@functools.lru_cache(maxsize=1024)
+@functools.lru_cache(maxsize=16384)
 def _value(tag: str | None, text: str, implicit: tuple[bool, bool]) -> Any:
     """The value of a scalar with an allowed (or no) tag.
 
     Calls the tag's constructor directly: ``construct_object`` would remember every node in the
     module's constructor for ever (a leak across the files of a batch). Cached, because a large
-    spec repeats the same few words and numbers.
+    spec repeats the same words and numbers (bounded: a batch reads many files).
     """
     if tag in (None, "!"):
         tag = _resolver.resolve(yaml.ScalarNode, text, implicit)
@@ -174,19 +175,26 @@ def _value(tag: str | None, text: str, implicit: tuple[bool, bool]) -> Any:
 
 
 def _scalar(event: yaml.ScalarEvent, file: str) -> YNode:
-    loc = _mark(event.start_mark, file)
+    mark = event.start_mark
+    loc = Location(file, mark.line + 1, mark.column + 1)
     tag = event.tag
-    if tag not in (None, "!") and tag not in _PLAIN_TAGS:
+    text = event.value
+    if tag is not None and tag != "!" and tag not in _PLAIN_TAGS:
         raise SpecError(f"YAML tag '{_short(tag)}' is not allowed; write plain values", loc)
+    implicit = event.implicit
     try:
-        value = _value(tag, event.value, event.implicit)
+        # A quoted scalar without a tag is text; a plain one is resolved (and cached).
+        value = text if tag is None and not implicit[0] else _value(tag, text, implicit)
     except (yaml.YAMLError, ValueError) as exc:
-        raise SpecError(f"invalid value {event.value!r}: {exc}", loc) from None
-    if isinstance(value, float) and not math.isfinite(value):
-        value = event.value  # .nan / .inf are not numbers a spec can use; keep the text
-    if type(value) is int and (":" in event.value or not -_INT_BOUND < value < _INT_BOUND):
-        _bounded_integer(value, event.value, loc)
-    return YNode(value, loc, style=event.style or None, raw=event.value)
+        raise SpecError(f"invalid value {text!r}: {exc}", loc) from None
+    kind = type(value)
+    if kind is str:
+        pass  # most scalars: names, expressions, words
+    elif kind is float and not math.isfinite(value):
+        value = text  # .nan / .inf are not numbers a spec can use; keep the text
+    elif kind is int and (":" in text or not -_INT_BOUND < value < _INT_BOUND):
+        _bounded_integer(value, text, loc)
+    return YNode(value, loc, {}, event.style or None, text)
 
 
 def _bounded_integer(value: int, text: str, loc: Location) -> None:
@@ -224,50 +232,70 @@ def _hint(problem: str, text: str, loc: Location) -> str:
     return ""
 
 
+_FLOW_STOP = re.compile("['\"#]")  # what starts a quote or a comment
+_BRACKET = re.compile(r"[\[\]{}]")
+
+
 def _flow_depth(text: str, file: str) -> None:
     """Refuse [[[[...]]]] nesting before PyYAML sees it: libyaml has a depth limit of its own
-    (from 6.0.4), and ours must answer first, at the same place, whatever the version."""
-    depth, quote, comment = 0, "", False
-    line, column = 1, 0
-    for ch in text:
-        column += 1
-        if ch == "\n":
-            line, column, comment = line + 1, 0, False
-            continue
-        if comment:
-            continue
-        if quote:
-            if ch == quote:
-                quote = ""
-            continue
-        if ch in "'\"":
-            quote = ch
-        elif ch == "#":
-            comment = True
-        elif ch in "[{":
-            depth += 1
-            if depth >= MAX_DEPTH:
-                raise SpecError(
-                    f"spec is nested more than {MAX_DEPTH} levels deep",
-                    Location(file, line, column),
-                )
-        elif ch in "]}":
-            depth = max(depth - 1, 0)
+    (from 6.0.4), and ours must answer first, at the same place, whatever the version.
+
+    A bracket counts unless it is in a comment (from '#' to the end of its line) or between
+    quotes; the text is read a stretch at a time, from one quote or comment to the next."""
+    depth = 0
+    position = 0
+    while True:
+        stop = _FLOW_STOP.search(text, position)
+        upto = len(text) if stop is None else stop.start()
+        brackets = _BRACKET.findall(text, position, upto)
+        for index, ch in enumerate(brackets):
+            if ch in "[{":
+                depth += 1
+                if depth >= MAX_DEPTH:
+                    offset = _nth_bracket(text, position, index)
+                    raise SpecError(
+                        f"spec is nested more than {MAX_DEPTH} levels deep",
+                        _text_location(text, offset, file),
+                    )
+            elif depth:
+                depth -= 1
+        if stop is None:
+            return
+        # A comment ends at its line's end, a quote at the same quote character.
+        close = text.find("\n" if text[upto] == "#" else text[upto], upto + 1)
+        if close < 0:
+            return
+        position = close + 1
+
+
+def _nth_bracket(text: str, position: int, index: int) -> int:
+    """The offset of the bracket ``index`` places after ``position``."""
+    for count, match in enumerate(_BRACKET.finditer(text, position)):
+        if count == index:
+            return match.start()
+    raise AssertionError("fewer brackets than counted")
 
 
 def load_tree(text: str, file: str, max_nodes: int | None = None) -> YNode:
     """Parse YAML text into a YNode tree, or raise SpecError at the offending place."""
     _flow_depth(text, file)
     limit = spec_limits()[1] if max_nodes is None else max_nodes
-    stack: list[tuple[str, Location, Any, dict[str, Location], list[Any]]] = []
+    # One frame per open collection: [value, location, key locations, pending key, its location]
+    # (a sequence's frame has keys None).
+    stack: list[list[Any]] = []
     root: YNode | None = None
     documents = 0
     count = 0
     loader = _LOADER(text)
+    get_event = loader.get_event
+    scalar_event, alias_event = yaml.ScalarEvent, yaml.AliasEvent
+    start_events = (yaml.MappingStartEvent, yaml.SequenceStartEvent)
+    end_events = (yaml.MappingEndEvent, yaml.SequenceEndEvent)
+    mapping_start = yaml.MappingStartEvent
     try:
         # The loader's events one by one (yaml.parse adds a generator per event), scalars first:
         # they are most of a spec, and a 1 MB file of them must be refused in well under 5 s.
-        while (event := loader.get_event()) is not None:
+        while (event := get_event()) is not None:
             count += 1
             if count > limit:
                 raise SpecError(
@@ -276,25 +304,26 @@ def load_tree(text: str, file: str, max_nodes: int | None = None) -> YNode:
                     _mark(event.start_mark, file),
                 )
             kind_of = type(event)
-            if kind_of is yaml.ScalarEvent:
+            if kind_of is scalar_event:
                 node = _scalar(event, file)
-            elif kind_of is yaml.MappingEndEvent or kind_of is yaml.SequenceEndEvent:
-                _, loc, value, keys, _ = stack.pop()
-                node = YNode(value, loc, keys)
-            elif kind_of is yaml.MappingStartEvent or kind_of is yaml.SequenceStartEvent:
-                loc = _mark(event.start_mark, file)
+            elif kind_of in end_events:
+                frame = stack.pop()
+                node = YNode(frame[0], frame[1], frame[2] if frame[2] is not None else {})
+            elif kind_of in start_events:
+                mark = event.start_mark
+                loc = Location(file, mark.line + 1, mark.column + 1)
                 if event.tag not in (None, "!") and event.tag not in _COLLECTION_TAGS:
                     raise SpecError(
                         f"YAML tag '{_short(event.tag)}' is not allowed; write plain values", loc
                     )
                 if len(stack) >= MAX_DEPTH:
                     raise SpecError(f"spec is nested more than {MAX_DEPTH} levels deep", loc)
-                if kind_of is yaml.MappingStartEvent:
-                    stack.append(("map", loc, {}, {}, []))
+                if kind_of is mapping_start:
+                    stack.append([{}, loc, {}, None, None])
                 else:
-                    stack.append(("seq", loc, [], {}, []))
+                    stack.append([[], loc, None, None, None])
                 continue
-            elif kind_of is yaml.AliasEvent:
+            elif kind_of is alias_event:
                 raise SpecError(
                     "YAML aliases (*name) are not allowed in a spec; write the value out",
                     _mark(event.start_mark, file),
@@ -312,7 +341,16 @@ def load_tree(text: str, file: str, max_nodes: int | None = None) -> YNode:
             if not stack:
                 root = node
                 continue
-            _attach(stack[-1], node)
+            parent = stack[-1]
+            keys = parent[2]
+            if keys is None:
+                parent[0].append(node)
+            elif parent[3] is None:
+                parent[3], parent[4] = _key(node, parent[0], keys), node.loc
+            else:
+                parent[0][parent[3]] = node
+                keys[parent[3]] = parent[4]
+                parent[3] = None
     except yaml.MarkedYAMLError as exc:
         mark = exc.problem_mark or exc.context_mark
         loc = _mark(mark, file) if mark else Location(file)
@@ -331,29 +369,21 @@ def load_tree(text: str, file: str, max_nodes: int | None = None) -> YNode:
     return root
 
 
-def _attach(parent: tuple[str, Location, Any, dict[str, Location], list[Any]], node: YNode) -> None:
-    kind, _, value, keys, pending = parent
-    if kind == "seq":
-        value.append(node)
-        return
-    if not pending:
-        if not isinstance(node.value, (str, int, float, bool)) or node.value is None:
-            raise SpecError("a mapping key must be a plain name", node.loc)
-        key = node.raw
-        if key == "<<":
-            raise SpecError(
-                "YAML merge keys (<<) are not allowed in a spec; write the fields out", node.loc
-            )
-        if key in value:
-            first = keys[key]
-            raise SpecError(
-                f"duplicate key '{key}' (first given at line {first.line}); remove one", node.loc
-            )
-        pending.append((key, node.loc))
-        return
-    key, key_loc = pending.pop()
-    value[key] = node
-    keys[key] = key_loc
+def _key(node: YNode, mapping: dict[str, YNode], keys: dict[str, Location]) -> str:
+    """The key a scalar node gives the mapping it opens an entry of."""
+    if not isinstance(node.value, (str, int, float, bool)):
+        raise SpecError("a mapping key must be a plain name", node.loc)
+    key = node.raw
+    if key == "<<":
+        raise SpecError(
+            "YAML merge keys (<<) are not allowed in a spec; write the fields out", node.loc
+        )
+    if key in mapping:
+        first = keys[key]
+        raise SpecError(
+            f"duplicate key '{key}' (first given at line {first.line}); remove one", node.loc
+        )
+    return key
 
 
 def read_tree(path: str, limits: tuple[int, int] | None = None, kind: str = "spec") -> YNode:
