@@ -71,13 +71,14 @@ class SignedSums:
         on each side (k/m, 2 g/l); subclasses print the factors and the bar."""
         numerator: list[sympy.Expr] = []
         denominator: list[sympy.Expr] = []
+        one, minus_one = sympy.S.One, sympy.S.NegativeOne
         for factor in sympy.Mul.make_args(rest):
             if factor.is_Pow and factor.exp.is_Rational and factor.exp.is_negative:
                 exponent = factor.exp
                 denominator.append(
-                    factor.base if exponent == -1 else sympy.Pow(factor.base, -exponent)
+                    factor.base if exponent is minus_one else sympy.Pow(factor.base, -exponent)
                 )
-            elif factor != 1:
+            elif factor is not one and not (factor.is_Number and factor == 1):
                 numerator.append(factor)
         numerator.sort(key=self._factor_key)
         denominator.sort(key=self._factor_key)
@@ -91,11 +92,14 @@ class SignedSums:
             top.insert(0, self._print(coefficient))  # type: ignore[attr-defined]
         return self._join_product(top, bottom)
 
+    def _precedence(self, expr: sympy.Expr) -> float:
+        return float(precedence(expr))
+
     def _print_Add(self, expr: sympy.Expr, order: str | None = None) -> str:
         parts = []
         for index, term in enumerate(sorted(expr.args, key=lambda arg: bool(arg.is_Number))):
             text = self._print(term)  # type: ignore[attr-defined]
-            if precedence(term) < PRECEDENCE["Add"]:
+            if self._precedence(term) < PRECEDENCE["Add"]:
                 text = self._group(text)
             if text.startswith("-"):
                 parts.append(("-" if index == 0 else " - ") + text[1:])
@@ -108,7 +112,12 @@ class SignedSums:
         negative = bool(coefficient.is_negative)
         if negative:
             coefficient = -coefficient
-        text = self._positive_product(coefficient, rest)
+        if coefficient is sympy.S.One and rest.is_Mul and rest is not expr:
+            # -k2*(x2 - x1) is printed as k2*(x2 - x1) is, which a large model prints too
+            # (the reaction on the next body): through _print, which remembers it.
+            text = self._print(rest)  # type: ignore[attr-defined]
+        else:
+            text = self._positive_product(coefficient, rest)
         return "-" + text if negative else text
 
 
@@ -122,7 +131,45 @@ class SyntaxPrinter(SignedSums, StrPrinter):
         self.name_order = dict(order or {})
         self.display = display
         self.times = " " if display else "*"
+        # Large models print the same symbols and coefficients (x1', 1/m1, -k2/m1) many times
+        # over: each expression's text, grouped text and precedence is worked out once.
         self._memo: dict[sympy.Expr, str] = {}
+        self._grouped: dict[tuple[sympy.Expr, int, bool], str] = {}
+        self._precedences: dict[sympy.Expr, float] = {}
+        # The method sympy's dispatch (a walk up the class's MRO) finds for the commonest types.
+        self._direct = {
+            sympy.Symbol: self._print_Symbol,
+            sympy.Mul: self._print_Mul,
+            sympy.Add: self._print_Add,
+            sympy.Pow: self._print_Pow,
+        }
+
+    def _print(self, expr: sympy.Expr, **kwargs: object) -> str:
+        if kwargs:
+            return str(super()._print(expr, **kwargs))
+        text = self._memo.get(expr)
+        if text is None:
+            method = self._direct.get(type(expr))
+            text = method(expr) if method is not None else super()._print(expr)
+            self._memo[expr] = text
+        return text
+
+    def _precedence(self, expr: sympy.Expr) -> float:
+        value = self._precedences.get(expr)
+        if value is None:
+            value = self._precedences[expr] = float(precedence(expr))
+        return value
+
+    def parenthesize(self, item: sympy.Expr, level: int, strict: bool = False) -> str:
+        key = (item, level, strict)
+        text = self._grouped.get(key)
+        if text is None:
+            value = self._precedence(item)
+            text = self._print(item)
+            if value < level or (not strict and value <= level):
+                text = f"({text})"
+            self._grouped[key] = text
+        return text
 
     def _print_Symbol(self, expr: sympy.Symbol) -> str:
         return display_name(expr.name) if self.display else expr.name
@@ -184,7 +231,7 @@ class SyntaxPrinter(SignedSums, StrPrinter):
             return self._print_Mul(sympy.Mul(sympy.S.One, expr, evaluate=False))
         base_text = self._print(base)
         if (
-            precedence(base) <= PRECEDENCE["Pow"]
+            self._precedence(base) <= PRECEDENCE["Pow"]
             or base.is_Pow
             or (base.is_Number and base.is_negative)
             or (base.is_Rational and base.q != 1)
@@ -209,11 +256,7 @@ class SyntaxPrinter(SignedSums, StrPrinter):
         return self.parenthesize(factor, PRECEDENCE["Mul"], strict=False)
 
     def doprint(self, expr: sympy.Expr) -> str:
-        # Large models print the same coefficients (1/m, -k/m) many times over.
-        text = self._memo.get(expr)
-        if text is None:
-            text = self._memo[expr] = super().doprint(expr)
-        return text
+        return self._print(expr)
 
     def _product_parts(
         self, coefficient: sympy.Expr, numerator: list[sympy.Expr], denominator: list[sympy.Expr]

@@ -11,6 +11,7 @@ from modelgen.analysis.model import Model
 from modelgen.analysis.statespace import Matrix
 from modelgen.analysis.terms import Term, join_terms, numer_denom, split_terms
 from modelgen.expr.printer import SyntaxPrinter
+from modelgen.render.linear_terms import linear_term_text
 
 
 class ModelPrinter:
@@ -29,14 +30,17 @@ class ModelPrinter:
         return self.printer.doprint(sympy.Symbol(name))
 
     def ode(self, ode: ODE) -> tuple[str, str]:
-        return join_terms(ode.lhs, self.printer), join_terms(ode.rhs, self.printer)
+        return (
+            join_terms(ode.lhs, self.printer, linear_term_text),
+            join_terms(ode.rhs, self.printer, linear_term_text),
+        )
 
     def ordered(self, expr: sympy.Expr) -> str:
         """An expression of the states and inputs, terms in state order (x1, x2, u, d)."""
-        return join_terms(split_terms(expr, self.state_order), self.printer)
+        return join_terms(split_terms(expr, self.state_order), self.printer, linear_term_text)
 
     def terms(self, terms: Sequence[Term]) -> str:
-        return join_terms(terms, self.printer)
+        return join_terms(terms, self.printer, linear_term_text)
 
     def state_equations(self) -> list[str]:
         form = self.model.state_space
