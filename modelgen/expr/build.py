@@ -323,6 +323,8 @@ def number_problem(value: sympy.Basic) -> str:
 
 
 def _finite(value: sympy.Expr, source: str) -> sympy.Expr:
+    if value.is_Symbol:
+        return value  # most values a spec gives: a parameter's or a coordinate's name
     if value.has(sympy.zoo, sympy.nan, sympy.oo, -sympy.oo):
         raise ExprError(
             "expression is undefined (division by zero or infinity)", source, 0, len(source)
