@@ -1,7 +1,9 @@
-"""The text of the terms of a linear row (k2/m1 x2, -(b1 + b2)/m1 x1', x2', F/m1), worked out
-directly: a 1000-body chain prints some 14,000 of them, and ``terms.term_text`` builds sympy
-products (the signed coefficient, its numerator and denominator) for each only to compare them
-with 1. Any other term goes to ``term_text``; both give the same text for every term."""
+"""The text of a linear row's terms (k2/m1 x2, -(b1 + b2)/m1 x1', F/m1), worked out directly.
+
+A 1000-body chain prints some 14,000 of them, and ``terms.term_text`` builds sympy products
+(the signed coefficient, its numerator and denominator) for each only to compare them with 1.
+Any other term goes to ``term_text``; both give the same text for every term.
+"""
 
 from __future__ import annotations
 
