@@ -112,9 +112,15 @@ class SignedSums:
         negative = bool(coefficient.is_negative)
         if negative:
             coefficient = -coefficient
-        if coefficient is sympy.S.One and rest.is_Mul and rest is not expr:
-            # -k2*(x2 - x1) is printed as k2*(x2 - x1) is, which a large model prints too
-            # (the reaction on the next body): through _print, which remembers it.
+        if (
+            coefficient is sympy.S.One
+            and rest.is_Mul
+            and rest is not expr
+            and not rest.args[0].is_Number
+        ):
+            # -k2*(x2 - x1) is printed as k2*(x2 - x1) is (whose coefficient is 1), which a
+            # large model prints too (the reaction on the next body): through _print, which
+            # remembers it.
             text = self._print(rest)  # type: ignore[attr-defined]
         else:
             text = self._positive_product(coefficient, rest)
