@@ -12,6 +12,7 @@ from modelgen.analysis.statespace import Matrix
 from modelgen.analysis.terms import Term, join_terms, numer_denom, split_terms
 from modelgen.expr.printer import SyntaxPrinter
 from modelgen.render.grouping import grouped, grouped_sides
+from modelgen.render.linear_terms import linear_term_text
 
 
 class ModelPrinter:
@@ -31,14 +32,19 @@ class ModelPrinter:
 
     def ode(self, ode: ODE) -> tuple[str, str]:
         lhs, rhs = grouped_sides(ode.lhs, ode.rhs)
-        return join_terms(lhs, self.printer), join_terms(rhs, self.printer)
+        return (
+            join_terms(lhs, self.printer, linear_term_text),
+            join_terms(rhs, self.printer, linear_term_text),
+        )
 
     def ordered(self, expr: sympy.Expr) -> str:
         """An expression of the states and inputs, terms in state order (x1, x2, u, d)."""
-        return join_terms(grouped(split_terms(expr, self.state_order)), self.printer)
+        return join_terms(
+            grouped(split_terms(expr, self.state_order)), self.printer, linear_term_text
+        )
 
     def terms(self, terms: Sequence[Term]) -> str:
-        return join_terms(grouped(terms), self.printer)
+        return join_terms(grouped(terms), self.printer, linear_term_text)
 
     def state_equations(self) -> list[str]:
         form = self.model.state_space
