@@ -125,6 +125,13 @@ TOP_LEVEL: tuple[Key, ...] = (
         example={"states": "fixed", "numbers": "symbols"},
     ),
     Key(
+        "drawing",
+        "drawing",
+        "how `modelgen draw` lays the system out, where the spec cannot say (no effect on "
+        "the equations)",
+        example={"ground": "below"},
+    ),
+    Key(
         "mistakes",
         "mistakes",
         "anticipated wrong answers and the feedback `modelgen check` gives for each",
@@ -267,6 +274,18 @@ CHECK_FIELDS = (
         "symbols: a parameter's value written as a number (9.81 for g) is wrong; values (the "
         "default): it is correct, with a note",
         ("values", "symbols"),
+    ),
+)
+# A vertical body on a spring to ground has the same law hanging from a ceiling or standing on
+# a floor: only the drawing needs to know which.
+DRAWING_FIELDS = (
+    Key(
+        "ground",
+        "choice",
+        "where the ground of a vertical 1-D system is drawn: above (the bodies hang from a "
+        "ceiling, the default when they carry a weight) or below (they stand on it, on their "
+        "springs)",
+        ("above", "below"),
     ),
 )
 BOUNDARY_FIELDS = (

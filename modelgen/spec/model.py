@@ -143,6 +143,7 @@ class Spec:
     # How check grades: "fixed" states (only the spec's), "symbols" (no numbers for parameters).
     check_states: str = "free"
     check_numbers: str = "values"
+    drawing_ground: str = ""  # modelgen draw: "above" or "below" ("" lets the layout choose)
     bodies: tuple[Body, ...] = ()  # a planar spec: its bodies move in the plane
     gravity: Gravity | None = None
     namespace: Namespace = field(default_factory=Namespace, compare=False)

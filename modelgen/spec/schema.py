@@ -11,6 +11,7 @@ from modelgen.spec.fields import (
     BODY_FIELDS,
     BOUNDARY_FIELDS,
     CHECK_FIELDS,
+    DRAWING_FIELDS,
     ENTRY_FIELDS,
     GRAVITY_FIELDS,
     OUTPUT_FIELDS,
@@ -146,6 +147,8 @@ def spec_schema() -> dict[str, Any]:
             schema = {**_object(BOUNDARY_FIELDS), "description": key.description}
         elif key.kind == "check":
             schema = {**_object(CHECK_FIELDS), "description": key.description}
+        elif key.kind == "drawing":
+            schema = {**_object(DRAWING_FIELDS), "description": key.description}
         elif key.kind == "bodies":
             schema = {
                 "type": "object",

@@ -62,6 +62,7 @@ class CircuitLayout:
         self.x: dict[str, float] = {}
         self.slots: dict[str, list[Slot]] = {}
         self.coupling_points: dict[str, Point] = {}  # a motor's or solenoid's symbol centre
+        self.wires: dict[str, list[Point]] = {}  # each branch as drawn, from n1 to n2
         self._columns()
 
     # -- order and columns ----------------------------------------------------------------
@@ -191,6 +192,11 @@ class CircuitLayout:
             self._opamp(opamp)
         for node in self.order:
             self._dots(node)
+        from modelgen.render.draw.marks import loop_arrows, node_voltages
+
+        ground = (low, BOTTOM) if grounded else None
+        node_voltages(self.spec, self.pen, self.namer, self.x, RAIL, ground)
+        loop_arrows(self.spec, self.pen, self.namer, self.wires)
         return self.pen
 
     def _hanging(self, slot: Slot) -> None:
@@ -207,6 +213,7 @@ class CircuitLayout:
             return
         _a, b = element.between  # type: ignore[attr-defined]
         start, end = (top, bottom) if b == GROUND else (bottom, top)
+        self.wires[getattr(element, "name", "")] = [start, end]
         if slot.upwards:
             start, end = bottom, top
         self._symbol(element, start, end)
@@ -279,6 +286,8 @@ class CircuitLayout:
                 self.pen.line((x0, RAIL), (x0, y))
                 self.pen.line((x1, RAIL), (x1, y))
             start, end = ((x0, y), (x1, y)) if left == a else ((x1, y), (x0, y))
+            wire = [(x0, RAIL), (x0, y), (x1, y), (x1, RAIL)]
+            self.wires[element.name] = wire if left == a else wire[::-1]
             self._symbol(element, start, end)
             self.pen.text(((x0 + x1) / 2, y + 0.4), [self._label(element)], "south")
 

@@ -6,6 +6,8 @@ from __future__ import annotations
 
 import math
 
+import sympy
+
 from modelgen.elements.mechanical import Load, Weight
 from modelgen.render.draw import shapes
 from modelgen.render.draw.placement import BLOCK, DISC, Placement, is_rotational
@@ -29,14 +31,29 @@ class LoadArrows(Placement):
                 )
             elif isinstance(element, Weight) and element.on == coordinate.name:
                 mass = element.mass if element.mass is not None else coordinate.inertia
-                weight = mass * element.g if mass is not None else element.g
-                loads.append((-1, self.namer.expr(weight)))
+                # Gravity acts down, unless the spec says how it acts along the coordinate.
+                sense = (
+                    -1
+                    if element.direction is None
+                    else self._load_sense(coordinate, element.direction)
+                )
+                loads.append((sense, self._weight(mass, element.g)))
         place = self.places[coordinate.name]
         for index, (sense, label) in enumerate(loads):
             if is_rotational(coordinate):
                 self._torque(place, sense, label, index)
             else:
                 self._force(coordinate, place, sense, label, index, len(loads))
+
+    def _weight(self, mass: sympy.Expr | None, g: sympy.Expr) -> Piece:
+        """The weight as the textbook writes it, the mass before g: m₂ g, (m₁ + m₂) g."""
+        gravity = self.namer.expr(g)
+        if mass is None:
+            return gravity
+        body = self.namer.expr(mass)
+        if isinstance(mass, sympy.Add):
+            body = Piece(f"({body.text})", f"\\left({body.latex}\\right)", True)
+        return Piece(f"{body.text} {gravity.text}", f"{body.latex} {gravity.latex}", True)
 
     def _load_sense(self, coordinate: Coordinate, direction: str | None) -> int:
         base = self.world_sense(coordinate)

@@ -57,11 +57,26 @@ def mechanical_links(spec: Spec) -> list[Link]:
 
 
 def is_vertical(spec: Spec, names: Sequence[str]) -> bool:
+    """Whether the bodies move up and down: a coordinate says so, or one carries its weight
+    along it (gravity down, not along an incline's ``direction:``)."""
     for coordinate in spec.coordinates:
         direction = coordinate.direction
         if coordinate.name in names and direction is not None and direction.line == "vertical":
             return True
-    return any(isinstance(e, Weight) for e in spec.elements)
+    return any(_plumb(spec, e) for e in spec.elements if isinstance(e, Weight))
+
+
+def _plumb(spec: Spec, weight: Weight) -> bool:
+    """A weight acting down along its coordinate (not along an incline or a rotation)."""
+    if weight.direction is not None:
+        return False
+    coordinate = next((c for c in spec.coordinates if c.name == weight.on), None)
+    sideways = ("horizontal", "travel", "rotation")
+    return (
+        coordinate is None
+        or coordinate.direction is None
+        or coordinate.direction.line not in sideways
+    )
 
 
 def is_rotational(coordinate: Coordinate) -> bool:
@@ -87,18 +102,33 @@ class Placement:
             for link in mechanical_links(spec)
             if link.first in self.coordinates or link.second in self.coordinates
         ]
+        self.pen = Pen()
         self.vertical = is_vertical(spec, list(self.coordinates))
-        has_weight = any(isinstance(e, Weight) for e in spec.elements)
-        held = any("ground" in (link.first, link.second) for link in self.links)
-        pulleys = any(link.element.kind == "pulley" for link in self.links)
-        self.hanging = self.vertical and has_weight and (held or pulleys)
+        self.hanging = self._hangs()
         self.frame = Frame(self.vertical, -1 if self.hanging else sign)
         # Discs stacked across leave room for their curved arrows and a gear between them.
         rotational = any(is_rotational(c) for c in self.coordinates.values())
         self.across = ACROSS_ROTATION if rotational else ACROSS
-        self.pen = Pen()
         self.levels = self._levels()
         self.places = self._places()
+
+    def _hangs(self) -> bool:
+        """A vertical system held by the ground hangs from a ceiling when it carries a weight,
+        and stands on the ground otherwise; ``drawing: {ground: ...}`` decides for a body on a
+        spring, whose law is the same either way. Bodies on a pulley always hang from it."""
+        if any(link.element.kind == "pulley" for link in self.links):
+            return self.vertical
+        ground = self.spec.drawing_ground
+        if ground and not self.vertical:
+            self.pen.notes.append(
+                f"drawing: ground '{ground}' is for a system that moves up and down; "
+                "these bodies move sideways: the ground is drawn on the left"
+            )
+        if ground and self.vertical:
+            return ground == "above"
+        held = any("ground" in (link.first, link.second) for link in self.links)
+        weight = any(isinstance(e, Weight) for e in self.spec.elements)
+        return self.vertical and weight and held
 
     # -- where things go ------------------------------------------------------------------
 

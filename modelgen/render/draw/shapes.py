@@ -36,15 +36,22 @@ def arc_points(center: Point, radius: float, start: float, end: float) -> list[P
     ]
 
 
-def curved_arrow(pen: Pen, center: Point, radius: float, start: float, end: float) -> None:
-    """An arc with its head at angle ``end``: counterclockwise when end > start."""
+def curved_arrow(
+    pen: Pen, center: Point, radius: float, start: float, end: float, chord: bool = False
+) -> None:
+    """An arc with its head at angle ``end``: counterclockwise when end > start. The head
+    points along the tangent at the tip, or with ``chord`` (a small arc, whose tangent would
+    turn the head off it) from where the arc stops to the tip."""
     points = arc_points(center, radius, start, end)
     tip = points[-1]
     turn = math.radians(end) + (math.pi / 2 if end > start else -math.pi / 2)
     direction = (math.cos(turn), math.sin(turn))
-    # The head points along the tangent at the tip; the arc stops where the head starts.
+    # The arc stops where the head starts.
     cut = max(1, round(HEAD / (math.radians(abs(end - start)) * radius / (len(points) - 1))))
     pen.line(*points[: len(points) - cut])
+    if chord:
+        along, _ = unit(points[len(points) - cut - 1], tip)
+        direction = along
     base = (tip[0] - HEAD * direction[0], tip[1] - HEAD * direction[1])
     normal = (-direction[1], direction[0])
     pen.polygon(
