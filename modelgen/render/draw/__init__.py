@@ -96,7 +96,9 @@ def _coupled(spec: Spec, namer: Namer, mechanical: list[str]) -> Scene:
     motor = circuit.coupling_points[joint.name]
     body = layout.places[driven]
     left_of_body = min(x for x, _ in layout.places.values())
-    offset_x = motor[0] + 2.2 - left_of_body + (DISC if isinstance(joint, DcMotor) else 0.65)
+    # A solenoid's label sits under the pull, between the coil and the plunger.
+    gap = 2.2 if isinstance(joint, DcMotor) else max(2.2, circuit.label_width(joint) + 0.75)
+    offset_x = motor[0] + gap - left_of_body + (DISC if isinstance(joint, DcMotor) else 0.65)
     moved = mechanics.moved(offset_x, motor[1] - body[1])
     pen = Pen()
     target = (body[0] + offset_x, motor[1])

@@ -21,7 +21,7 @@ from modelgen.elements.electrical import CircuitElement
 from modelgen.elements.magnetic import MutualInductance, Transformer
 from modelgen.render.draw import shapes
 from modelgen.render.draw.labels import Namer
-from modelgen.render.draw.scene import Pen, Piece, Point, words
+from modelgen.render.draw.scene import Pen, Piece, Point, Text, words
 from modelgen.spec.model import Spec
 
 GROUND = "ground"
@@ -221,8 +221,10 @@ class CircuitLayout:
         reach = 0.6 if element.kind in ("tank", "voltage_source", "current_source") else 0.45
         if element.kind == "dc_motor":  # the circle says M; its shaft leaves on the right
             return
-        if element.kind == "solenoid" or any(pair[0] is element for pair in self.coupled_pairs):
-            # The core (or the plunger) is on its right.
+        if element.kind == "solenoid":  # under the plunger's pull, clear of the loop
+            self.pen.text((slot.x + 0.35, middle - 0.3), [self._label(element)], "north west")
+        elif any(pair[0] is element for pair in self.coupled_pairs):
+            # The core is on its right.
             self.pen.text((slot.x - reach, middle), [self._label(element)], "east")
         else:
             self.pen.text((slot.x + reach, middle), [self._label(element)], "west")
@@ -254,6 +256,9 @@ class CircuitLayout:
             shapes.current_source(self.pen, start, end)
         else:  # a controlled source: a diamond
             shapes.diamond(self.pen, start, end)
+
+    def label_width(self, element: Element) -> float:
+        return Text((0.0, 0.0), (self._label(element),)).width()
 
     def _label(self, element: Element) -> Piece:
         name = getattr(element, "name", "") or element.kind
@@ -337,8 +342,27 @@ class CircuitLayout:
                 self.pen.line(stub, (x_node, stub[1]), (x_node, RAIL))
 
     def _dots(self, node: str) -> None:
-        if len(self.slots.get(node) or []) + self._degree(node) >= 3:
-            shapes.dot(self.pen, (self.x[node], RAIL))
+        """A dot where three or more wires meet on the node's rail: at the node, and where a
+        lane's lead comes down onto it (a T or a crossing that is a junction)."""
+        dotted = (
+            {self.x[node]} if len(self.slots.get(node) or []) + self._degree(node) >= 3 else set()
+        )
+        left, right = self.x[node], self.right(node)
+        feet = {round(p[0], 6) for wire in self.wires.values() for p in (wire[0], wire[-1])}
+        for foot in sorted(feet):
+            if not left - 1e-6 <= foot <= right + 1e-6 or foot in dotted:
+                continue
+            wires = sum(
+                1
+                for wire in self.wires.values()
+                for p in (wire[0], wire[-1])
+                if abs(p[1] - RAIL) < 1e-6 and abs(p[0] - foot) < 1e-6
+            )
+            rails = (foot > left + 1e-6) + (foot < right - 1e-6)
+            if wires + rails >= 3 and abs(foot - self.x[node]) > 1e-6:
+                dotted.add(foot)
+        for x in sorted(dotted):
+            shapes.dot(self.pen, (x, RAIL))
 
     def _degree(self, node: str) -> int:
         return sum(1 for a, b, _ in self._links() if node in (a, b))

@@ -19,7 +19,7 @@ from modelgen.elements.base import Element
 from modelgen.render.draw import shapes
 from modelgen.render.draw.loads import LoadArrows
 from modelgen.render.draw.placement import BLOCK, DISC, FAR_WALL, PARALLEL, Link, is_rotational
-from modelgen.render.draw.scene import Pen, Piece, Point, words
+from modelgen.render.draw.scene import Pen, Piece, Point, Text, words
 from modelgen.spec.model import Coordinate
 
 
@@ -55,38 +55,48 @@ class MechanicalLayout(LoadArrows):
                 self.pen.text((place[0], place[1] - 0.12), [inertia], "north")
             self._angle_arrow(coordinate, place)
             return
-        if coordinate.inertia is None:  # a massless point: a dot with its name
+        if coordinate.inertia is None:  # a massless point: a dot, named by its arrow
             shapes.dot(self.pen, place)
-            self.pen.text((place[0], place[1] + 0.15), [self.namer.name(coordinate.name)], "south")
+            self._position_arrow(coordinate, place, 0.1)
             return
         shapes.block(self.pen, place, BLOCK, BLOCK)
         self.pen.text(place, [inertia])
         self._position_arrow(coordinate, place)
 
-    def _position_arrow(self, coordinate: Coordinate, place: Point) -> None:
+    def _position_arrow(
+        self, coordinate: Coordinate, place: Point, half: float = BLOCK / 2
+    ) -> None:
+        """The coordinate's positive sense: an arrow from a tick beside the body (above it, or
+        on its left when the system is vertical), with the coordinate's name."""
         sense = self.world_sense(coordinate)
         x, y = place
         label = [self.namer.name(coordinate.name)]
         if self.vertical:
-            side = x - BLOCK / 2 - 0.45
+            side = x - half - 0.45
             self.pen.line((side - 0.2, y), (side + 0.2, y), width=0.8)
             shapes.arrow(self.pen, (side, y), (side, y + sense * 0.9), width=0.8)
             self.pen.text((side - 0.15, y + sense * 0.6), label, "east")
         else:
-            top = y + BLOCK / 2 + 0.4
+            top = y + half + 0.4
             self.pen.line((x - 0.45, top - 0.2), (x - 0.45, top + 0.2), width=0.8)
             shapes.arrow(self.pen, (x - 0.45, top), (x - 0.45 + sense * 0.9, top), width=0.8)
             self.pen.text((x - 0.45 + sense * 0.45, top + 0.1), label, "south")
 
     def _angle_arrow(self, coordinate: Coordinate, place: Point) -> None:
+        """The angle's curved arrow over its disc, or under it when a link leaves the disc
+        upwards (a gear to a disc stacked above) and none downwards."""
         sense = self.world_sense(coordinate)
-        start, end = (35.0, 125.0) if sense > 0 else (125.0, 35.0)
+        ends = [self.places[n] for n in self._neighbours(coordinate.name) if n in self.places]
+        up = any(y > place[1] + 0.5 and abs(x - place[0]) < 0.5 for x, y in ends)
+        down = any(y < place[1] - 0.5 and abs(x - place[0]) < 0.5 for x, y in ends)
+        low = 35.0 if not up or down else 235.0
+        start, end = (low, low + 90.0) if sense > 0 else (low + 90.0, low)
         shapes.curved_arrow(self.pen, place, DISC + 0.3, start, end)
-        self.pen.text(
-            (place[0] + 0.2, place[1] + DISC + 0.45),
-            [self.namer.name(coordinate.name)],
-            "south west",
-        )
+        label = [self.namer.name(coordinate.name)]
+        if low < 180.0:
+            self.pen.text((place[0] + 0.2, place[1] + DISC + 0.45), label, "south west")
+        else:
+            self.pen.text((place[0] + 0.2, place[1] - DISC - 0.45), label, "north west")
 
     def _anchors(self) -> None:
         for name, place in self.places.items():
@@ -194,7 +204,7 @@ class MechanicalLayout(LoadArrows):
         # one of a pair, below (right) of the lower (right) one.
         outer = -1 if offset > 0 else 1
         middle = ((start[0] + end[0]) / 2, (start[1] + end[1]) / 2)
-        label = self._label(link.element)
+        label = self._fitting(link.element, math.dist(start, end) if along_x else 99.0)
         reach = 0.55 if link.element.kind == "gear" else 0.3  # clear of the gear wheels
         if count >= 3 and offset == 0:  # between its neighbours: beside its lead, past the symbol
             length = abs(end[0] - start[0]) + abs(end[1] - start[1])
@@ -279,6 +289,16 @@ class MechanicalLayout(LoadArrows):
             )
         else:  # a rigid link, lever, rack and pinion: a bar
             shapes.rigid(self.pen, start, end)
+
+    def _fitting(self, element: Element, room: float) -> Piece:
+        """The element's label, or, when its words are wider than the element drawn along x
+        (over a body beside it), its law written out when that is short."""
+        label = self._label(element)
+        law = getattr(element, "law", None)
+        if label.math or law is None or Text((0, 0), (label,)).width() <= room + 0.2:
+            return label
+        written = self.namer.short(law, "")
+        return written if written.text else label
 
     def _label(self, element: Element) -> Piece:
         for field_name in ("k", "b", "F0", "ratio", "arm", "radius"):

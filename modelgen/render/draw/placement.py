@@ -140,6 +140,8 @@ class Placement:
         (a wall, m1, m2, a wall): the textbook draws the second wall on the far side."""
         if self.vertical or any(link.element.kind == "pulley" for link in self.links):
             return []
+        if self.frame.sign < 0:  # driven from the left (a motor's shaft): no wall there
+            return []
         neighbours: dict[str, list[str]] = {name: [] for name in self.coordinates}
         grounded: set[str] = set()
         for link in self.links:
