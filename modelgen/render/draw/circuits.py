@@ -192,10 +192,11 @@ class CircuitLayout:
             self._opamp(opamp)
         for node in self.order:
             self._dots(node)
-        from modelgen.render.draw.marks import loop_arrows, node_voltages
+        from modelgen.render.draw.marks import element_senses, loop_arrows, node_voltages
 
         ground = (low, BOTTOM) if grounded else None
         node_voltages(self.spec, self.pen, self.namer, self.x, RAIL, ground)
+        element_senses(self.spec, self.pen, self.namer, self.wires)
         loop_arrows(self.spec, self.pen, self.namer, self.wires)
         return self.pen
 
@@ -210,6 +211,8 @@ class CircuitLayout:
                 shapes.inductor(self.pen, bottom, top)
             if first:
                 self._core_bars(slot.x + COUPLED / 2, self.namer.short(element.n, element.name))
+            winding = element.primary if first else element.secondary
+            self._polarity(slot.x, winding[0], -1 if first else 1)
             return
         _a, b = element.between  # type: ignore[attr-defined]
         start, end = (top, bottom) if b == GROUND else (bottom, top)
@@ -302,9 +305,22 @@ class CircuitLayout:
         self.pen.text((x, BOTTOM + 0.45), [label], "north")
 
     def _core(self, first: Element, second: Element, label: Piece) -> None:
-        xs = [s.x for slots in self.slots.values() for s in slots if s.element in (first, second)]
-        if len(xs) == 2:
-            self._core_bars(sum(xs) / 2, label)
+        places = {id(s.element): s.x for slots in self.slots.values() for s in slots}
+        if id(first) not in places or id(second) not in places:
+            return
+        self._core_bars((places[id(first)] + places[id(second)]) / 2, label)
+        names = {getattr(first, "name", ""), getattr(second, "name", "")}
+        mutual = next(m for m in self.mutuals if set(m.inductors) == names)
+        ends = (first.between, second.between)  # type: ignore[attr-defined]
+        opposite = mutual.dots == "opposite"
+        self._polarity(places[id(first)], ends[0][0], -1)
+        self._polarity(places[id(second)], ends[1][1] if opposite else ends[1][0], 1)
+
+    def _polarity(self, x: float, node: str, side: int) -> None:
+        """A coil's dot (the coupling's polarity), at its end on ``node``, on the side
+        ``side`` (-1 left, +1 right) away from the core."""
+        y = BOTTOM + 0.85 if node == GROUND else RAIL - 0.85
+        shapes.circle(self.pen, (x + side * 0.28, y), 0.07, fill="black")
 
     def _opamp_grounds(self) -> list[float]:
         found = []

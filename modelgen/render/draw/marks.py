@@ -13,9 +13,10 @@ import itertools
 import math
 from collections.abc import Sequence
 
+from modelgen.laws.circuit.variables import NEW_VARIABLES, with_default_variables
 from modelgen.render.draw import shapes
 from modelgen.render.draw.labels import Namer
-from modelgen.render.draw.scene import Circle, Path, Pen, Point, Shape, Text, words
+from modelgen.render.draw.scene import Circle, Path, Pen, Piece, Point, Shape, Text, at, unit, words
 from modelgen.render.draw.senses import caption_sense, loop_senses, node_effort
 from modelgen.spec.model import Spec
 
@@ -172,3 +173,61 @@ def node_voltages(
             "north west",
             0.75,
         )
+
+
+def element_senses(spec: Spec, pen: Pen, namer: Namer, wires: dict[str, list[Point]]) -> None:
+    """In element or node variables, the senses of a circuit's element quantities: each
+    inductor's current i_X as an arrowhead on its lead from its first node, and (element
+    variables) each capacitor's voltage v_X as + at its first node and - at its second."""
+    variables = with_default_variables(spec).variables
+    if variables not in NEW_VARIABLES:
+        return
+    for element in spec.elements:
+        name, letter = getattr(element, "name", ""), getattr(element, "letter", "")
+        if name not in wires or getattr(type(element), "domain", "") not in _ELECTRICAL:
+            continue
+        if letter == "L":
+            _current_arrow(pen, namer, name, wires[name])
+        elif letter == "C" and variables == "element":
+            _voltage_signs(pen, namer, name, wires[name])
+
+
+_ELECTRICAL = ("electrical", "coupling")
+
+
+def _body_segment(wire: list[Point]) -> tuple[Point, Point, bool]:
+    """The straight run a symbol sits on (the wire's longest segment, from the first node's
+    side), and whether it is upright."""
+    start, end = max(itertools.pairwise(wire), key=lambda pair: math.dist(*pair))
+    return start, end, abs(end[0] - start[0]) < abs(end[1] - start[1])
+
+
+def _current_arrow(pen: Pen, namer: Namer, name: str, wire: list[Point]) -> None:
+    start, end, upright = _body_segment(wire)
+    along, _ = unit(start, end)
+    tail, tip = at(start, along, along, 0.28), at(start, along, along, 0.74)
+    shapes.arrow(pen, tail, tip, width=0.9)
+    middle = ((tail[0] + tip[0]) / 2, (tail[1] + tip[1]) / 2)
+    label = [namer.name(f"i_{name}")]
+    if upright:
+        pen.text((middle[0] + 0.12, middle[1]), label, "west", 0.8)
+    else:
+        pen.text((middle[0], middle[1] - 0.12), label, "north", 0.8)
+
+
+def _voltage_signs(pen: Pen, namer: Namer, name: str, wire: list[Point]) -> None:
+    start, end, upright = _body_segment(wire)
+    along, _ = unit(start, end)
+    middle = ((start[0] + end[0]) / 2, (start[1] + end[1]) / 2)
+    # Upright: the signs on the left, the name under them; lying
+    # on a rail or lane: the signs over the plates' ends, the name after them (below may be
+    # another lane).
+    side, reach = ((-0.3, 0.0), 0.32) if upright else ((0.0, 0.2), 0.4)
+    for sign, offset in (("+", -reach), ("\u2212", reach)):
+        spot = at(middle, along, along, offset)
+        pen.text((spot[0] + side[0], spot[1] + side[1]), [Piece(sign, sign)], size=0.8)
+    label = [namer.name(f"v_{name}")]
+    if upright:  # under the "-": the value's label and a neighbour's are level with the plates
+        pen.text((middle[0] - 0.3, middle[1] - 0.5), label, "north", 0.8)
+    else:
+        pen.text((middle[0] + 0.62, middle[1] + 0.08), label, "south west", 0.8)
