@@ -1,6 +1,7 @@
 """The marks of a circuit's sign conventions in its schematic (the senses come from
-``senses``): a curved arrow inside each loop in its charge's positive sense, with its name, and
-in node variables each node's voltage named at its node, ground marked as the reference.
+``senses``): a curved arrow inside each loop in its charge's positive sense, with its name; in
+node variables each node's voltage named at its node, ground marked as the reference; in
+element (and node) variables each inductor's current and each capacitor's voltage.
 
 Whether a loop turns clockwise in the picture depends on where the layout put its elements, so
 it is read off the drawing: the loop's wires in its running order make a polygon whose signed

@@ -42,6 +42,7 @@ class PlanarSketch:
         self.values = {p.name: p.value for p in spec.parameters if p.value is not None}
         self.scale = 1.0
         self.drawn: set[int] = set()  # the elements drawn, by their place in the spec
+        self.joints: dict[str, Point] = {}  # where each angle is measured from
 
     def number(self, expr: sympy.Expr, zero: str = "") -> float:
         """The value of ``expr`` at the sample configuration (``zero``: that coordinate at 0)."""
@@ -66,22 +67,43 @@ class PlanarSketch:
         bodies = self.spec.bodies
         reach = max([math.hypot(*self.where(body)) for body in bodies] + [1e-9])
         self.scale = SIZE / reach if reach > 1e-6 else 1.0
-        for index, body in enumerate(bodies):
-            parent, remaining = self._parent(body, bodies[:index])
+        parents = [self._parent(body, bodies[:index]) for index, body in enumerate(bodies)]
+        for body, (parent, remaining) in zip(bodies, parents):
             start = self.where(parent) if parent is not None else (0.0, 0.0)
             end = self.where(body)
+            # An angle the parent already turns by (a second link's q1) is marked there.
+            own = remaining - (self._moved_by(parent) if parent is not None else set())
+            joint = self._joint(body, own)
+            link = joint is not None
             if remaining and remaining <= self.angles:
-                self.pen.line(start, end, width=1.6)
+                if joint is not None:  # a link: a bar from its joint to the next or its end
+                    start = joint
+                    children = [
+                        self._joint(b, r - self._moved_by(body))
+                        for b, (p, r) in zip(bodies, parents)
+                        if p is body
+                    ]
+                    ends = [c for c in children if c is not None]
+                    tip = ends[0] if ends else (2 * end[0] - start[0], 2 * end[1] - start[1])
+                    self.pen.line(start, tip, width=3.0)
+                    shapes.circle(self.pen, end, 0.1, fill="gray")
+                    if parent is not None:
+                        shapes.circle(self.pen, start, 0.08, fill="white")
+                else:
+                    self.pen.line(start, end, width=1.6)
                 if parent is None:
                     self._pivot(end)
-                for angle in sorted(remaining):
-                    self._angle(body, parent, angle)
+                for angle in sorted(own):
+                    self._angle(body, parent, angle, joint)
             elif remaining and self._sprung(remaining):
                 shapes.zigzag(self.pen, start, end, body=min(1.6, math.dist(start, end) * 0.6))
                 if parent is None:
                     self._pivot(end)
-                for angle in sorted(remaining & self.angles):
+                for angle in sorted(own & self.angles):
                     self._angle(body, parent, angle)
+            if link:
+                self._link_label(body, start, end)
+                continue
             self._body(body, remaining - self.angles if not self._sprung(remaining) else set())
         self._loads()
         if self.spec.gravity is not None:
@@ -109,6 +131,38 @@ class PlanarSketch:
                 best = (len(remaining), candidate, remaining)
         return best[1], best[2]
 
+    def _moved_by(self, body: Body) -> set[str]:
+        """The coordinates a body's position and angle depend on."""
+        parts = (*body.position, body.angle)
+        return {getattr(s, "name", "") for p in parts for s in p.free_symbols} & self.coordinates
+
+    def _joint(self, body: Body, own: set[str]) -> Point | None:
+        """Where a rigid link turns about when its own angle changes (an arm's joint), or None
+        for what is not such a link (a point mass on a rod, a beam pivoted at its centre): the
+        centre moves square to the arm r at the angle's rate, dc/dq = (dφ/dq) k × r."""
+        if body.inertia == 0 or body.angle == 0 or len(own) != 1 or not own <= self.angles:
+            return None
+        (name,) = own
+        found = [s for s in body.angle.free_symbols if getattr(s, "name", "") == name]
+        if not found:
+            return None
+        turn = self.number(sympy.diff(body.angle, found[0]))
+        if abs(turn) < 1e-9:
+            return None
+        vx, vy = (self.number(sympy.diff(part, found[0])) * self.scale for part in body.position)
+        x, y = self.where(body)
+        joint = (x - vy / turn, y + vx / turn)
+        return joint if math.dist(joint, (x, y)) > 1e-6 else None
+
+    def _link_label(self, body: Body, joint: Point, centre: Point) -> None:
+        """The link's mass beside its centre of mass, on its lower side."""
+        run, rise = centre[0] - joint[0], centre[1] - joint[1]
+        length = math.hypot(run, rise)
+        normal = (rise / length, -run / length) if run >= 0 else (-rise / length, run / length)
+        spot = (centre[0] + 0.3 * normal[0], centre[1] + 0.3 * normal[1])
+        anchor = "north west" if normal[0] >= 0 else "north east"
+        self.pen.text(spot, [self.namer.short(body.mass, body.name)], anchor)
+
     def _sprung(self, remaining: set[str]) -> bool:
         for element in self.spec.elements:
             ends = getattr(element, "between", ())
@@ -126,8 +180,10 @@ class PlanarSketch:
             self.pen.polygon([(0.0, 0.0), (-0.3, -0.45), (0.3, -0.45)])
             shapes.hatch(self.pen, (0.6, -0.45), (-0.6, -0.45), 1.0)
 
-    def _angle(self, body: Body, parent: Body | None, angle: str) -> None:
-        origin = self.where(parent) if parent is not None else (0.0, 0.0)
+    def _angle(
+        self, body: Body, parent: Body | None, angle: str, joint: Point | None = None
+    ) -> None:
+        origin = joint or (self.where(parent) if parent is not None else (0.0, 0.0))
         now, zero = self.where(body), self.where(body, zero=angle)
         start = math.degrees(math.atan2(zero[1] - origin[1], zero[0] - origin[0]))
         end = math.degrees(math.atan2(now[1] - origin[1], now[0] - origin[0]))
@@ -145,6 +201,7 @@ class PlanarSketch:
             width=0.6,
         )
         shapes.curved_arrow(self.pen, origin, 1.0, start, end)
+        self.joints.setdefault(angle, origin)
         middle = math.radians((start + end) / 2)
         spot = (origin[0] + 1.3 * math.cos(middle), origin[1] + 1.3 * math.sin(middle))
         self.pen.text(spot, [self.namer.name(angle)])
@@ -225,6 +282,7 @@ class PlanarSketch:
                     None,
                 )
                 place = self.where(body) if body is not None else (0.0, 0.0)
+                place = self.joints.get(element.on, place)  # a joint's torque acts there
                 sense = -1 if element.direction == "negative" else 1
                 low, high = (200.0, 290.0) if sense > 0 else (290.0, 200.0)
                 shapes.curved_arrow(self.pen, place, 0.6, low, high)
