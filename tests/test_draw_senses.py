@@ -326,3 +326,39 @@ def test_a_long_law_label_stays_clear_of_the_body() -> None:
     label = next(s for s in scene.shapes if isinstance(s, Text) and "δ" in read(s))
     mass = next(s for s in scene.shapes if isinstance(s, Text) and read(s) == "m")
     assert label.box()[2] < mass.at[0] - 0.65
+
+
+ABSORBER = """\
+name: vibration_absorber
+domain: translational
+parameters:
+  m1: {description: machine mass, unit: kg}
+  m2: {description: absorber mass, unit: kg}
+  k1: {description: mount stiffness, unit: N/m}
+  k2: {description: absorber stiffness, unit: N/m}
+  g: {description: gravity, unit: m/s^2, value: 9.81}
+inputs:
+  F: {description: force on the machine, unit: N}
+coordinates:
+  x1: {body: machine, inertia: m1, positive: up}
+  x2: {body: absorber, inertia: m2, positive: up}
+drawing: {ground: below}
+elements:
+  - {type: spring, k: k1, between: [x1, ground]}
+  - {type: spring, k: k2, between: [x2, x1]}
+  - {type: weight, on: x1, g: g}
+  - {type: force, value: F, on: x1}
+"""
+
+
+def test_loads_beside_a_body_are_named_at_their_tips_apart(tmp_path: pathlib.Path) -> None:
+    """The machine of a vibration absorber has springs above and below it: its weight and F
+    go beside it, the weight named under its downward tip and F over its upward one."""
+    scene = scene_from(ABSORBER, tmp_path)
+    assert _overlaps(scene) == []
+    machine = label_at(scene, "m1")
+    weight, force = label_at(scene, "m1 g"), label_at(scene, "F")
+    assert weight[1] < machine[1] < force[1]
+    assert force[0] > weight[0] > machine[0]
+    [(tip, direction)] = [h for h in heads(scene) if abs(h[0][0] - weight[0]) < 0.01]
+    assert direction == pytest.approx((0.0, -1.0)) and tip[1] > weight[1]

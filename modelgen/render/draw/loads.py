@@ -11,7 +11,7 @@ import sympy
 from modelgen.elements.mechanical import Load, Weight
 from modelgen.render.draw import shapes
 from modelgen.render.draw.placement import BLOCK, DISC, Placement, is_rotational
-from modelgen.render.draw.scene import Piece, Point
+from modelgen.render.draw.scene import Piece, Point, Text
 from modelgen.spec.direction import read_direction
 from modelgen.spec.model import Coordinate
 
@@ -39,6 +39,7 @@ class LoadArrows(Placement):
                 )
                 loads.append((sense, self._weight(mass, element.g)))
         place = self.places[coordinate.name]
+        self._beside_labels: list[tuple[int, Piece]] = []  # the loads beside this body so far
         for index, (sense, label) in enumerate(loads):
             if is_rotational(coordinate):
                 self._torque(place, sense, label, index)
@@ -107,10 +108,14 @@ class LoadArrows(Placement):
                 )
             return
         if self.vertical:
-            side = x + half + 0.35 + 0.5 * index
+            # Side by side on the body's right, each named at its tip (above an upward one,
+            # below a downward one), as far apart as the names before it are wide.
+            widths = [0.0, *(Text((0, 0), (piece,)).width() for _, piece in self._beside_labels)]
+            side = x + half + 0.35 + sum(max(0.5, w + 0.15) for w in widths[1:])
+            self._beside_labels.append((sense, label))
             start, end = (side, y - sense * length / 2), (side, y + sense * length / 2)
             shapes.arrow(self.pen, start, end, width=1.2)
-            self.pen.text((side + 0.1, y), [label], "west")
+            self.pen.text((side, end[1] + 0.08 * sense), [label], "south" if sense > 0 else "north")
         else:
             low = y - half - 0.35 - 0.45 * index
             start, end = (x - sense * length / 2, low), (x + sense * length / 2, low)
