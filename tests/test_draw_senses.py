@@ -362,3 +362,31 @@ def test_loads_beside_a_body_are_named_at_their_tips_apart(tmp_path: pathlib.Pat
     assert force[0] > weight[0] > machine[0]
     [(tip, direction)] = [h for h in heads(scene) if abs(h[0][0] - weight[0]) < 0.01]
     assert direction == pytest.approx((0.0, -1.0)) and tip[1] > weight[1]
+
+
+def test_a_two_link_arm_is_drawn_joint_to_joint_with_each_torque_at_its_joint() -> None:
+    """two_link_arm: link 1 turns about the base, link 2 about the elbow (l1 along link 1);
+    q1 and tau1 are marked at the base, q2 and tau2 at the elbow, once each."""
+    scene = scene_of("two_link_arm")
+    joints = [s.center for s in scene.shapes if isinstance(s, Circle) and s.fill == "white"]
+    base = (0.0, 0.0)
+    [elbow] = [j for j in joints if math.dist(j, base) > 0.5]
+    bars = [s.points for s in scene.shapes if isinstance(s, Path) and s.width == 3.0]
+    assert any(p[0] == pytest.approx(base) and p[1] == pytest.approx(elbow) for p in bars)
+    assert len(bars) == 2
+
+    def arcs(centre: Point, radius: float) -> int:
+        return sum(
+            1
+            for s in scene.shapes
+            if isinstance(s, Path)
+            and len(s.points) >= 3
+            and all(abs(math.dist(p, centre) - radius) < 1e-6 for p in s.points)
+        )
+
+    # One angle arc (radius 1) and one torque arc (radius 0.6) round each joint.
+    assert [arcs(base, 1.0), arcs(base, 0.6), arcs(elbow, 1.0), arcs(elbow, 0.6)] == [1, 1, 1, 1]
+    for name, joint, other in (("τ1", base, elbow), ("τ2", elbow, base)):
+        label = label_at(scene, name)
+        assert math.dist(label, joint) < 1.0 < math.dist(label, other), name
+    assert _overlaps(scene) == []

@@ -4,7 +4,7 @@ dots where three or more wires meet."""
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
+from dataclasses import dataclass
 
 from modelgen.elements.base import Element
 from modelgen.elements.controlled import Opamp
@@ -13,13 +13,20 @@ from modelgen.render.draw import shapes
 from modelgen.render.draw.labels import Namer
 from modelgen.render.draw.scene import Pen, Piece, Point
 
-if TYPE_CHECKING:
-    from modelgen.render.draw.circuits import Slot
-
 GROUND = "ground"
 RAIL = 0.0
 BOTTOM = -2.6  # the ground rail
 OPAMP = 1.3  # an op-amp triangle's length
+
+
+@dataclass(frozen=True)
+class Slot:
+    """Where an element hanging to ground is drawn: its node, x, and whether it is drawn
+    upwards (the second coil of a coupled pair faces the first)."""
+
+    element: Element
+    x: float
+    upwards: bool = False
 
 
 class CircuitParts:

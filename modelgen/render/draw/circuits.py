@@ -13,14 +13,12 @@ between them.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 from modelgen.elements.base import Element
 from modelgen.elements.controlled import Opamp
 from modelgen.elements.electrical import CircuitElement
 from modelgen.elements.magnetic import MutualInductance, Transformer
 from modelgen.render.draw import shapes
-from modelgen.render.draw.circuit_parts import BOTTOM, GROUND, OPAMP, RAIL, CircuitParts
+from modelgen.render.draw.circuit_parts import BOTTOM, GROUND, OPAMP, RAIL, CircuitParts, Slot
 from modelgen.render.draw.labels import Namer
 from modelgen.render.draw.scene import Pen, Piece, Point, Text, words
 from modelgen.spec.model import Spec
@@ -29,16 +27,6 @@ SLOT = 1.5  # between elements hanging from one node
 GAP = 2.8  # between nodes joined by an element on the rail
 COUPLED = 1.3  # between the two coils of a transformer
 LANE = 1.2  # between the lanes above the rail
-
-
-@dataclass(frozen=True)
-class Slot:
-    """Where an element hanging to ground is drawn: its node, x, and whether it is drawn
-    upwards (the second coil of a coupled pair faces the first)."""
-
-    element: Element
-    x: float
-    upwards: bool = False
 
 
 class CircuitLayout(CircuitParts):

@@ -21,7 +21,7 @@ from modelgen.elements.mechanical import Load
 from modelgen.elements.planar import PointForce
 from modelgen.render.draw import shapes
 from modelgen.render.draw.labels import Namer
-from modelgen.render.draw.scene import Pen, Point, words
+from modelgen.render.draw.scene import Pen, Point, Text, words
 from modelgen.spec.model import Body, Spec
 
 ANGLE = 0.5
@@ -43,6 +43,8 @@ class PlanarSketch:
         self.scale = 1.0
         self.drawn: set[int] = set()  # the elements drawn, by their place in the spec
         self.joints: dict[str, Point] = {}  # where each angle is measured from
+        # The directions (degrees) of what leaves each joint: bars, zero lines, angle arcs.
+        self.spokes: dict[Point, list[float]] = {}
 
     def number(self, expr: sympy.Expr, zero: str = "") -> float:
         """The value of ``expr`` at the sample configuration (``zero``: that coordinate at 0)."""
@@ -75,6 +77,7 @@ class PlanarSketch:
             own = remaining - (self._moved_by(parent) if parent is not None else set())
             joint = self._joint(body, own)
             link = joint is not None
+            tip = end  # a link's far end, once drawn
             if remaining and remaining <= self.angles:
                 if joint is not None:  # a link: a bar from its joint to the next or its end
                     start = joint
@@ -86,11 +89,15 @@ class PlanarSketch:
                     ends = [c for c in children if c is not None]
                     tip = ends[0] if ends else (2 * end[0] - start[0], 2 * end[1] - start[1])
                     self.pen.line(start, tip, width=3.0)
+                    self._spoke(start, tip)
+                    self._spoke(tip, start)
                     shapes.circle(self.pen, end, 0.1, fill="gray")
                     if parent is not None:
                         shapes.circle(self.pen, start, 0.08, fill="white")
                 else:
                     self.pen.line(start, end, width=1.6)
+                    self._spoke(start, end)
+                    self._spoke(end, start)
                 if parent is None:
                     self._pivot(end)
                 for angle in sorted(own):
@@ -102,7 +109,7 @@ class PlanarSketch:
                 for angle in sorted(own & self.angles):
                     self._angle(body, parent, angle)
             if link:
-                self._link_label(body, start, end)
+                self._link_label(body, start, tip)
                 continue
             self._body(body, remaining - self.angles if not self._sprung(remaining) else set())
         self._loads()
@@ -154,14 +161,23 @@ class PlanarSketch:
         joint = (x - vy / turn, y + vx / turn)
         return joint if math.dist(joint, (x, y)) > 1e-6 else None
 
-    def _link_label(self, body: Body, joint: Point, centre: Point) -> None:
-        """The link's mass beside its centre of mass, on its lower side."""
-        run, rise = centre[0] - joint[0], centre[1] - joint[1]
+    def _link_label(self, body: Body, joint: Point, tip: Point) -> None:
+        """The link's mass beside the middle of its bar, on the side farther from the labels
+        already drawn (its joints carry the angles and torques)."""
+        run, rise = tip[0] - joint[0], tip[1] - joint[1]
         length = math.hypot(run, rise)
-        normal = (rise / length, -run / length) if run >= 0 else (-rise / length, run / length)
-        spot = (centre[0] + 0.3 * normal[0], centre[1] + 0.3 * normal[1])
-        anchor = "north west" if normal[0] >= 0 else "north east"
-        self.pen.text(spot, [self.namer.short(body.mass, body.name)], anchor)
+        middle = ((joint[0] + tip[0]) / 2, (joint[1] + tip[1]) / 2)
+        labels = [shape.at for shape in self.pen.shapes if isinstance(shape, Text)]
+
+        def room(normal: Point) -> float:
+            spot = (middle[0] + 0.5 * normal[0], middle[1] + 0.5 * normal[1])
+            return min((math.dist(spot, other) for other in labels), default=math.inf)
+
+        normal = max(((-rise / length, run / length), (rise / length, -run / length)), key=room)
+        spot = (middle[0] + 0.3 * normal[0], middle[1] + 0.3 * normal[1])
+        across = "west" if normal[0] >= 0 else "east"
+        upright = "south" if normal[1] > 0.3 else ("north" if normal[1] < -0.3 else "")
+        self.pen.text(spot, [self.namer.short(body.mass, body.name)], f"{upright} {across}".strip())
 
     def _sprung(self, remaining: set[str]) -> bool:
         for element in self.spec.elements:
@@ -176,9 +192,26 @@ class PlanarSketch:
         if child[1] < 0:  # hanging: a ceiling above the pivot
             self.pen.line((0.0, 0.0), (0.0, 0.5))
             shapes.hatch(self.pen, (-0.7, 0.5), (0.7, 0.5), 1.0)
+            self._spoke((0.0, 0.0), (0.0, 0.5))
         else:
             self.pen.polygon([(0.0, 0.0), (-0.3, -0.45), (0.3, -0.45)])
             shapes.hatch(self.pen, (0.6, -0.45), (-0.6, -0.45), 1.0)
+            self._spoke((0.0, 0.0), (-0.3, -0.45))
+            self._spoke((0.0, 0.0), (0.3, -0.45))
+
+    def _spoke(self, joint: Point, towards: Point) -> None:
+        key = (round(joint[0], 6), round(joint[1], 6))
+        angle = math.degrees(math.atan2(towards[1] - joint[1], towards[0] - joint[0]))
+        self.spokes.setdefault(key, []).append(angle % 360.0)
+
+    def _free_sector(self, joint: Point) -> float:
+        """The middle (degrees) of the widest opening between what leaves ``joint``."""
+        taken = sorted(self.spokes.get((round(joint[0], 6), round(joint[1], 6)), []))
+        if not taken:
+            return 245.0
+        gaps = [(b - a, a) for a, b in zip(taken, [*taken[1:], taken[0] + 360.0])]
+        width, low = max(gaps)
+        return (low + width / 2) % 360.0
 
     def _angle(
         self, body: Body, parent: Body | None, angle: str, joint: Point | None = None
@@ -202,6 +235,10 @@ class PlanarSketch:
         )
         shapes.curved_arrow(self.pen, origin, 1.0, start, end)
         self.joints.setdefault(angle, origin)
+        steps = max(1, int(abs(end - start) / 10))
+        for step in range(steps + 1):  # the zero line and the arc leave the joint too
+            turn = math.radians(start + (end - start) * step / steps)
+            self._spoke(origin, (origin[0] + math.cos(turn), origin[1] + math.sin(turn)))
         middle = math.radians((start + end) / 2)
         spot = (origin[0] + 1.3 * math.cos(middle), origin[1] + 1.3 * math.sin(middle))
         self.pen.text(spot, [self.namer.name(angle)])
@@ -282,16 +319,40 @@ class PlanarSketch:
                     None,
                 )
                 place = self.where(body) if body is not None else (0.0, 0.0)
-                place = self.joints.get(element.on, place)  # a joint's torque acts there
                 sense = -1 if element.direction == "negative" else 1
-                low, high = (200.0, 290.0) if sense > 0 else (290.0, 200.0)
-                shapes.curved_arrow(self.pen, place, 0.6, low, high)
-                self.pen.text(
-                    (place[0] - 0.55, place[1] - 0.6),
-                    [self.namer.short(element.value, "τ")],
-                    "north east",
-                )
+                label = [self.namer.short(element.value, "τ")]
                 self.drawn.add(self.spec.elements.index(element))
+                if element.on not in self.joints:
+                    low, high = (200.0, 290.0) if sense > 0 else (290.0, 200.0)
+                    shapes.curved_arrow(self.pen, place, 0.6, low, high)
+                    self.pen.text((place[0] - 0.55, place[1] - 0.6), label, "north east")
+                    continue
+                # A joint's torque acts there, in the widest opening between its bars.
+                place = self.joints[element.on]
+                middle = self._free_sector(place)
+                low, high = middle - 40.0, middle + 40.0
+                shapes.curved_arrow(
+                    self.pen, place, 0.6, *((low, high) if sense > 0 else (high, low))
+                )
+                self._spoke(
+                    place,
+                    (
+                        place[0] + math.cos(math.radians(low)),
+                        place[1] + math.sin(math.radians(low)),
+                    ),
+                )
+                self._spoke(
+                    place,
+                    (
+                        place[0] + math.cos(math.radians(high)),
+                        place[1] + math.sin(math.radians(high)),
+                    ),
+                )
+                out = (math.cos(math.radians(middle)), math.sin(math.radians(middle)))
+                across = "east" if out[0] < -0.3 else ("west" if out[0] > 0.3 else "")
+                upright = "north" if out[1] < -0.3 else ("south" if out[1] > 0.3 else "")
+                spot = (place[0] + 0.75 * out[0], place[1] + 0.75 * out[1])
+                self.pen.text(spot, label, f"{upright} {across}".strip() or "center")
 
     def _rest(self) -> None:
         rest = [e for i, e in enumerate(self.spec.elements) if i not in self.drawn]
