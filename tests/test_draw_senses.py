@@ -390,3 +390,50 @@ def test_a_two_link_arm_is_drawn_joint_to_joint_with_each_torque_at_its_joint() 
         label = label_at(scene, name)
         assert math.dist(label, joint) < 1.0 < math.dist(label, other), name
     assert _overlaps(scene) == []
+
+
+def test_thermal_node_temperatures_are_measured_from_the_ambient(tmp_path: pathlib.Path) -> None:
+    scene = scene_from(
+        """\
+name: wall_node
+domain: thermal
+variables: node
+parameters:
+  C1: {description: capacity, unit: J/K}
+  R1: {description: resistance, unit: K/W}
+inputs:
+  q: {description: heat in, unit: W}
+elements:
+  - {type: heat_source, name: Q1, value: q, between: [ground, a]}
+  - {type: thermal_capacitance, name: Ca, C: C1, between: [a, ground]}
+  - {type: thermal_resistance, name: Ra, R: R1, between: [a, ground]}
+""",
+        tmp_path,
+    )
+    assert label_at(scene, "T measured from the ambient (ground)")
+    assert label_at(scene, "T_a")
+
+
+def test_a_weight_along_an_incline_is_drawn_along_the_coordinate(tmp_path: pathlib.Path) -> None:
+    """A weight whose direction: says how gravity acts along a horizontal coordinate (an
+    incline) keeps the layout horizontal: the weight points left, x right."""
+    scene = scene_from(
+        """\
+name: incline_block
+domain: translational
+parameters:
+  m: {description: mass, unit: kg}
+  k: {description: spring, unit: N/m}
+  g: {description: gravity, unit: m/s^2}
+coordinates:
+  x: {body: block, inertia: m, positive: right}
+elements:
+  - {type: spring, k: k, between: [x, ground]}
+  - {type: weight, on: x, g: g, direction: negative}
+""",
+        tmp_path,
+    )
+    mass, spring = label_at(scene, "m"), label_at(scene, "k")
+    assert spring[0] < mass[0] and abs(spring[1] - mass[1]) < 1
+    assert head_near(scene, label_at(scene, "m g"), reach=1.6)[1] == pytest.approx((-1.0, 0.0))
+    assert head_near(scene, label_at(scene, "x"))[1] == pytest.approx((1.0, 0.0))

@@ -168,12 +168,13 @@ def node_voltages(
         pen.text((x + 0.1, rail + 0.1), [namer.name(name)], "south west", 0.85)
     if ground is not None:
         x, y = ground
-        pen.text(
-            (x + 0.45, y - 0.12),
-            [namer.name(prefix), words(" = 0: the reference")],
-            "north west",
-            0.75,
-        )
+        origin = _ORIGINS.get(prefix)
+        said = words(f" measured from {origin} (ground)" if origin else " = 0: the reference")
+        pen.text((x + 0.45, y - 0.12), [namer.name(prefix), said], "north west", 0.75)
+
+
+# Where a thermal or fluid network's ground is (an electrical one's is 0 V).
+_ORIGINS = {"T": "the ambient", "h": "the open surface"}
 
 
 def element_senses(spec: Spec, pen: Pen, namer: Namer, wires: dict[str, list[Point]]) -> None:
