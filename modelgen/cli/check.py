@@ -23,6 +23,7 @@ from modelgen.cli.app import (
     app,
     emit,
     fail,
+    file_flag,
     guarded,
     say,
     styled,
@@ -108,12 +109,16 @@ def check(
             help="A YAML file of answers (keys: ode, state, output, "
             "states, A..F, K, at, linearized, classification, order, "
             "initial_conditions).",
+            callback=file_flag("and give the answers as flags (--ode ...)"),
         ),
     ] = None,
     answers_dir: Annotated[
         str | None,
         typer.Option(
-            "--answers-dir", metavar="DIR", help="Grade every *.yaml answers file in DIR."
+            "--answers-dir",
+            metavar="DIR",
+            help="Grade every *.yaml answers file in DIR.",
+            callback=file_flag("and give the answers as flags (--ode ...)", "folder"),
         ),
     ] = None,
     latex: Annotated[
@@ -134,6 +139,7 @@ def check(
             "--report",
             metavar="FILE",
             help="Also write the results to FILE.csv or FILE.json (atomically).",
+            callback=file_flag("for no report"),
         ),
     ] = None,
     jobs: Annotated[
@@ -172,12 +178,11 @@ def check(
 
         if report and not report.endswith((".csv", ".json")):
             fail(
-                "--report:1:1: error: the report file must end in .csv or .json, "
-                f"not '{shown(report)}'"
+                f"--report: error: the report file must end in .csv or .json, not '{shown(report)}'"
             )
         if not math.isfinite(time_limit) or time_limit > MAX_TIME_LIMIT:
             fail(
-                f"--time-limit:1:1: error: give a number of seconds from 0 to "
+                f"--time-limit: error: give a number of seconds from 0 to "
                 f"{MAX_TIME_LIMIT:g} (0: no limit), not {time_limit:g}"
             )
         if report:
@@ -307,7 +312,7 @@ def _batch(
     if batch.stopped == "interrupted":
         return 130
     if not grades:
-        say(f"{shown(folder)}:1:1: error: no answers files (*.yaml) in the folder")
+        say(f"{shown(folder)}: error: no answers files (*.yaml) in the folder")
         return EXIT_BAD_INPUT
     return EXIT_OK if batch.all_right else EXIT_WRONG
 
