@@ -13,38 +13,23 @@ between them.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 from modelgen.elements.base import Element
 from modelgen.elements.controlled import Opamp
 from modelgen.elements.electrical import CircuitElement
 from modelgen.elements.magnetic import MutualInductance, Transformer
 from modelgen.render.draw import shapes
+from modelgen.render.draw.circuit_parts import BOTTOM, GROUND, OPAMP, RAIL, CircuitParts, Slot
 from modelgen.render.draw.labels import Namer
-from modelgen.render.draw.scene import Pen, Piece, Point, words
+from modelgen.render.draw.scene import Pen, Piece, Point, Text, words
 from modelgen.spec.model import Spec
 
-GROUND = "ground"
-RAIL = 0.0
-BOTTOM = -2.6  # the ground rail
 SLOT = 1.5  # between elements hanging from one node
 GAP = 2.8  # between nodes joined by an element on the rail
 COUPLED = 1.3  # between the two coils of a transformer
 LANE = 1.2  # between the lanes above the rail
-OPAMP = 1.3  # an op-amp triangle's length
 
 
-@dataclass(frozen=True)
-class Slot:
-    """Where an element hanging to ground is drawn: its node, x, and whether it is drawn
-    upwards (the second coil of a coupled pair faces the first)."""
-
-    element: Element
-    x: float
-    upwards: bool = False
-
-
-class CircuitLayout:
+class CircuitLayout(CircuitParts):
     def __init__(self, spec: Spec, namer: Namer) -> None:
         self.spec = spec
         self.namer = namer
@@ -62,6 +47,7 @@ class CircuitLayout:
         self.x: dict[str, float] = {}
         self.slots: dict[str, list[Slot]] = {}
         self.coupling_points: dict[str, Point] = {}  # a motor's or solenoid's symbol centre
+        self.wires: dict[str, list[Point]] = {}  # each branch as drawn, from n1 to n2
         self._columns()
 
     # -- order and columns ----------------------------------------------------------------
@@ -161,10 +147,6 @@ class CircuitLayout:
             ]
             x += max(0, len(hanging[node]) - 1) * SLOT
 
-    def right(self, node: str) -> float:
-        slots = self.slots.get(node) or []
-        return max([self.x[node], *(s.x for s in slots)])
-
     # -- drawing --------------------------------------------------------------------------
 
     def draw(self) -> Pen:
@@ -191,6 +173,12 @@ class CircuitLayout:
             self._opamp(opamp)
         for node in self.order:
             self._dots(node)
+        from modelgen.render.draw.marks import element_senses, loop_arrows, node_voltages
+
+        ground = (low, BOTTOM) if grounded else None
+        node_voltages(self.spec, self.pen, self.namer, self.x, RAIL, ground)
+        element_senses(self.spec, self.pen, self.namer, self.wires)
+        loop_arrows(self.spec, self.pen, self.namer, self.wires)
         return self.pen
 
     def _hanging(self, slot: Slot) -> None:
@@ -204,9 +192,12 @@ class CircuitLayout:
                 shapes.inductor(self.pen, bottom, top)
             if first:
                 self._core_bars(slot.x + COUPLED / 2, self.namer.short(element.n, element.name))
+            winding = element.primary if first else element.secondary
+            self._polarity(slot.x, winding[0], -1 if first else 1)
             return
         _a, b = element.between  # type: ignore[attr-defined]
         start, end = (top, bottom) if b == GROUND else (bottom, top)
+        self.wires[getattr(element, "name", "")] = [start, end]
         if slot.upwards:
             start, end = bottom, top
         self._symbol(element, start, end)
@@ -214,8 +205,10 @@ class CircuitLayout:
         reach = 0.6 if element.kind in ("tank", "voltage_source", "current_source") else 0.45
         if element.kind == "dc_motor":  # the circle says M; its shaft leaves on the right
             return
-        if element.kind == "solenoid" or any(pair[0] is element for pair in self.coupled_pairs):
-            # The core (or the plunger) is on its right.
+        if element.kind == "solenoid":  # under the plunger's pull, clear of the loop
+            self.pen.text((slot.x + 0.35, middle - 0.3), [self._label(element)], "north west")
+        elif any(pair[0] is element for pair in self.coupled_pairs):
+            # The core is on its right.
             self.pen.text((slot.x - reach, middle), [self._label(element)], "east")
         else:
             self.pen.text((slot.x + reach, middle), [self._label(element)], "west")
@@ -248,6 +241,9 @@ class CircuitLayout:
         else:  # a controlled source: a diamond
             shapes.diamond(self.pen, start, end)
 
+    def label_width(self, element: Element) -> float:
+        return Text((0.0, 0.0), (self._label(element),)).width()
+
     def _label(self, element: Element) -> Piece:
         name = getattr(element, "name", "") or element.kind
         for field_name in ("R", "L", "C", "value", "gain"):
@@ -279,57 +275,33 @@ class CircuitLayout:
                 self.pen.line((x0, RAIL), (x0, y))
                 self.pen.line((x1, RAIL), (x1, y))
             start, end = ((x0, y), (x1, y)) if left == a else ((x1, y), (x0, y))
+            wire = [(x0, RAIL), (x0, y), (x1, y), (x1, RAIL)]
+            self.wires[element.name] = wire if left == a else wire[::-1]
             self._symbol(element, start, end)
             self.pen.text(((x0 + x1) / 2, y + 0.4), [self._label(element)], "south")
 
-    def _core_bars(self, x: float, label: Piece) -> None:
-        for dx in (-0.07, 0.07):
-            self.pen.line((x + dx, RAIL - 0.55), (x + dx, BOTTOM + 0.55), width=1.2)
-        self.pen.text((x, BOTTOM + 0.45), [label], "north")
-
-    def _core(self, first: Element, second: Element, label: Piece) -> None:
-        xs = [s.x for slots in self.slots.values() for s in slots if s.element in (first, second)]
-        if len(xs) == 2:
-            self._core_bars(sum(xs) / 2, label)
-
-    def _opamp_grounds(self) -> list[float]:
-        found = []
-        for opamp in self.opamps:
-            if GROUND in opamp.inputs:
-                found.append(self._opamp_back(opamp) - 0.3)
-        return found
-
-    def _opamp_back(self, opamp: Opamp) -> float:
-        out = opamp.output[0]
-        return self.x.get(out, 0.0) - 0.3 - OPAMP
-
-    def _opamp(self, opamp: Opamp) -> None:
-        out = opamp.output[0]
-        x_out = self.x.get(out, 0.0)
-        y = (RAIL + BOTTOM) / 2
-        tip = (x_out - 0.3, y)
-        minus, plus = shapes.opamp(self.pen, tip, OPAMP)
-        self.pen.line(tip, (x_out, y), (x_out, RAIL))
-        self.pen.text((tip[0] - OPAMP / 2, y), [self.namer.name(opamp.name)], "center", 0.7)
-        for node, stub in zip((opamp.inputs[1], opamp.inputs[0]), (minus, plus)):
-            lead = (stub[0] - 0.3, stub[1])
-            if node == GROUND:
-                self.pen.line(stub, lead, (lead[0], BOTTOM))
-            elif node == out:  # a follower: the output fed back over the triangle
-                high = y + OPAMP * 0.55 + 0.3
-                self.pen.line(stub, lead, (lead[0], high), (x_out, high))
-                shapes.dot(self.pen, (x_out, high))
-            else:  # into the rail between the node's last element and the op-amp
-                x_node = self.right(node)
-                if self.slots.get(node) and x_node < lead[0] - 0.3:
-                    x_node = (x_node + lead[0]) / 2
-                    self.pen.line((self.right(node), RAIL), (x_node, RAIL))
-                    shapes.dot(self.pen, (self.right(node), RAIL))
-                self.pen.line(stub, (x_node, stub[1]), (x_node, RAIL))
-
     def _dots(self, node: str) -> None:
-        if len(self.slots.get(node) or []) + self._degree(node) >= 3:
-            shapes.dot(self.pen, (self.x[node], RAIL))
+        """A dot where three or more wires meet on the node's rail: at the node, and where a
+        lane's lead comes down onto it (a T or a crossing that is a junction)."""
+        dotted = (
+            {self.x[node]} if len(self.slots.get(node) or []) + self._degree(node) >= 3 else set()
+        )
+        left, right = self.x[node], self.right(node)
+        feet = {round(p[0], 6) for wire in self.wires.values() for p in (wire[0], wire[-1])}
+        for foot in sorted(feet):
+            if not left - 1e-6 <= foot <= right + 1e-6 or foot in dotted:
+                continue
+            wires = sum(
+                1
+                for wire in self.wires.values()
+                for p in (wire[0], wire[-1])
+                if abs(p[1] - RAIL) < 1e-6 and abs(p[0] - foot) < 1e-6
+            )
+            rails = (foot > left + 1e-6) + (foot < right - 1e-6)
+            if wires + rails >= 3 and abs(foot - self.x[node]) > 1e-6:
+                dotted.add(foot)
+        for x in sorted(dotted):
+            shapes.dot(self.pen, (x, RAIL))
 
     def _degree(self, node: str) -> int:
         return sum(1 for a, b, _ in self._links() if node in (a, b))
