@@ -7,10 +7,10 @@ from __future__ import annotations
 from dataclasses import replace
 
 from modelgen.check.compare.readings import Reading, decimal, note, numbers_used, uses_definitions
-from modelgen.check.compare.reference import Reference
 from modelgen.check.read.answers import MATRICES, Submission
 from modelgen.check.read.state_choice import Frame, convention_text
 from modelgen.check.read.time_use import time_faults
+from modelgen.check.reference import Reference
 from modelgen.check.verdict import WRONG, Fault, Result, joined
 
 STATE_SPACE = ("state", "output", *MATRICES, "K")

@@ -15,9 +15,7 @@ import sympy
 from modelgen.analysis.model import Model
 from modelgen.check.amend import STATE_SPACE, TIMED, fixed_states, reread, time_use
 from modelgen.check.compare.equations import compare_odes
-from modelgen.check.compare.limits import DEFAULT_TIME_LIMIT, Deadline, deadline
 from modelgen.check.compare.readings import reading
-from modelgen.check.compare.reference import Reference, reference, with_states
 from modelgen.check.compare.similarity import Realisation, Similarity, compare, simple
 from modelgen.check.kinds.classification import check_classification, check_conditions, check_order
 from modelgen.check.kinds.linearized import equilibrium_points
@@ -26,10 +24,12 @@ from modelgen.check.kinds.mistakes import Prepared, matching, prepare
 from modelgen.check.kinds.operating_point import check_linear_matrices
 from modelgen.check.kinds.outputs import check_outputs
 from modelgen.check.kinds.state_equations import Checked, check_states, linear_parts
+from modelgen.check.limits import DEFAULT_TIME_LIMIT, Deadline, deadline
 from modelgen.check.notation import in_notations, latex_twin
 from modelgen.check.per_item import check_errors, each_answer
 from modelgen.check.read.answers import MATRICES, Answer, Submission
 from modelgen.check.read.state_choice import Frame, convention, convention_text, frame, named
+from modelgen.check.reference import Reference, reference, with_states
 from modelgen.check.verdict import (
     DIFFERENT_STATES,
     UNDECIDED,

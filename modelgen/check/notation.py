@@ -13,8 +13,8 @@ from dataclasses import replace
 import sympy
 
 from modelgen.check.amend import STATE_SPACE
-from modelgen.check.compare.reference import Reference, Role, dimensions_of
 from modelgen.check.read.answers import Submission
+from modelgen.check.reference import Reference, Role, dimensions_of
 from modelgen.check.verdict import Result
 from modelgen.expr.printer import to_display
 from modelgen.render.latex_printer import ModelLatexPrinter

@@ -11,8 +11,8 @@ from dataclasses import replace
 import sympy
 
 from modelgen.check.compare.feedback import Sides, relation, term_faults
-from modelgen.check.compare.reference import Reference, Terms, terms_of
 from modelgen.check.compare.system import Judged, System, judge, normal, vanishes
+from modelgen.check.reference import Reference, Terms, terms_of
 from modelgen.check.verdict import UNDECIDED, Fault, Result, correct, joined, wrong
 
 MANY = 3  # faults past which a one-by-one comparison is more noise than help

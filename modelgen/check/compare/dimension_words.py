@@ -8,7 +8,7 @@ from typing import Any
 import sympy
 
 from modelgen.check.compare.feedback import is_zero, order_key
-from modelgen.check.compare.reference import Reference
+from modelgen.check.reference import Reference
 from modelgen.check.verdict import Fault
 from modelgen.expr import symbols
 

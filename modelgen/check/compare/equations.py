@@ -20,19 +20,19 @@ from modelgen.check.compare.feedback import (
     term_faults,
 )
 from modelgen.check.compare.formulated import formulated
-from modelgen.check.compare.limits import proves_zero
-from modelgen.check.compare.numeric import proportional
 from modelgen.check.compare.order_faults import linearised, order_fault
-from modelgen.check.compare.reference import (
+from modelgen.check.compare.substituted import Substitution
+from modelgen.check.limits import proves_zero
+from modelgen.check.numeric import proportional
+from modelgen.check.read.answers import Answer
+from modelgen.check.read.parse import equation
+from modelgen.check.reference import (
     ModelEquation,
     Reference,
     Terms,
     terms_of,
     written_terms,
 )
-from modelgen.check.compare.substituted import Substitution
-from modelgen.check.read.answers import Answer
-from modelgen.check.read.parse import equation
 from modelgen.check.verdict import UNDECIDED, WRONG, Fault, Result, decide, joined, wrong
 from modelgen.errors import ExprError
 

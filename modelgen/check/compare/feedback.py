@@ -10,8 +10,8 @@ from functools import cached_property
 
 import sympy
 
-from modelgen.check.compare.numeric import Sampler, atoms_of, evaluate
-from modelgen.check.compare.reference import Reference, Role, Terms
+from modelgen.check.numeric import Sampler, atoms_of, evaluate
+from modelgen.check.reference import Reference, Role, Terms
 from modelgen.check.verdict import Fault
 from modelgen.expr import symbols
 

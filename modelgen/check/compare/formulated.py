@@ -22,10 +22,10 @@ from modelgen.check.compare.formulation import (
     determinant,
     same_polynomial,
 )
-from modelgen.check.compare.reference import Reference
 from modelgen.check.compare.substituted import Substitution, substitute
 from modelgen.check.read.answers import Answer
 from modelgen.check.read.parse import equation
+from modelgen.check.reference import Reference
 from modelgen.check.verdict import UNDECIDED, Fault, Result, correct, wrong
 from modelgen.elements.coupling import Constraint
 from modelgen.errors import ExprError

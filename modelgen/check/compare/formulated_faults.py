@@ -7,7 +7,7 @@ from __future__ import annotations
 import sympy
 
 from modelgen.check.compare.formulation import ONE, Description, Ranks, Row, S
-from modelgen.check.compare.reference import Reference
+from modelgen.check.reference import Reference
 from modelgen.check.verdict import Fault
 from modelgen.expr import symbols
 

@@ -19,7 +19,7 @@ from dataclasses import dataclass
 import sympy
 
 from modelgen.analysis.model import Model
-from modelgen.check.compare.limits import expand_full
+from modelgen.check.limits import expand_full
 from modelgen.elements.coupling import Constraint
 from modelgen.expr import symbols
 

@@ -7,7 +7,7 @@ from __future__ import annotations
 import sympy
 
 from modelgen.check.compare.feedback import is_zero
-from modelgen.check.compare.reference import Reference, Terms
+from modelgen.check.reference import Reference, Terms
 from modelgen.check.verdict import Fault
 from modelgen.expr import symbols
 

@@ -9,9 +9,9 @@ from dataclasses import dataclass, replace
 
 import sympy
 
-from modelgen.check.compare.reference import ModelEquation, Reference, terms_of
 from modelgen.check.read.answers import Answer
 from modelgen.check.read.parse import tree
+from modelgen.check.reference import ModelEquation, Reference, terms_of
 from modelgen.errors import ExprError
 from modelgen.expr.syntax import Binary, Call, Equation, Matrix, Name, Node, Num, Unary
 

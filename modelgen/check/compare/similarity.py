@@ -16,8 +16,8 @@ import sympy
 
 from modelgen.analysis.terms import Term
 from modelgen.check.compare.feedback import is_zero
-from modelgen.check.compare.limits import proves_zero
-from modelgen.check.compare.numeric import SEED, equal_everywhere, exact_point
+from modelgen.check.limits import proves_zero
+from modelgen.check.numeric import SEED, equal_everywhere, exact_point
 from modelgen.check.read.state_choice import Frame
 
 MAX_STATES = 6  # symbolic similarity beyond this is left undecided

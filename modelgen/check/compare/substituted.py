@@ -9,7 +9,7 @@ from dataclasses import dataclass
 
 import sympy
 
-from modelgen.check.compare.reference import Reference
+from modelgen.check.reference import Reference
 from modelgen.elements.coupling import Constraint
 from modelgen.expr import symbols
 

@@ -20,9 +20,9 @@ from dataclasses import dataclass, replace
 
 import sympy
 
-from modelgen.check.compare.limits import TooLarge, guard_size
-from modelgen.check.compare.numeric import Sampler, atoms_of, close, evaluate, solve
-from modelgen.check.compare.reference import Reference
+from modelgen.check.limits import TooLarge, guard_size
+from modelgen.check.numeric import Sampler, atoms_of, close, evaluate, solve
+from modelgen.check.reference import Reference
 from modelgen.expr import symbols
 
 MAX_UNKNOWNS = 4  # the symbolic look (adjugates) stays small

@@ -7,10 +7,10 @@ import re
 
 import sympy
 
-from modelgen.check.compare.reference import Reference
 from modelgen.check.read.answers import Answer
 from modelgen.check.read.parse import item_error, located, split_list, sub_answer, tree
 from modelgen.check.read.vocabulary import Claims, parse_classification, parse_order
+from modelgen.check.reference import Reference
 from modelgen.check.verdict import Fault, Result, correct, wrong
 from modelgen.errors import ExprError
 from modelgen.expr import symbols

@@ -7,11 +7,11 @@ from dataclasses import replace
 import sympy
 
 from modelgen.check.compare.feedback import is_zero
-from modelgen.check.compare.limits import proves_zero
-from modelgen.check.compare.numeric import equal_everywhere
 from modelgen.check.kinds.arrangement import arrangement
 from modelgen.check.kinds.linearized import check_linearized
 from modelgen.check.kinds.state_equations import linear_parts
+from modelgen.check.limits import proves_zero
+from modelgen.check.numeric import equal_everywhere
 from modelgen.check.read.answers import Answer
 from modelgen.check.read.parse import matrix, read_matrix
 from modelgen.check.read.state_choice import Frame

@@ -12,14 +12,14 @@ import sympy
 
 from modelgen.check.compare.equations import proportional_terms, read_equation
 from modelgen.check.compare.feedback import best_scale, is_zero, order_key
-from modelgen.check.compare.numeric import proportional
-from modelgen.check.compare.reference import Reference
 from modelgen.check.kinds.classification import claims_of, conditions_of
 from modelgen.check.kinds.state_equations import same, solve_answer
+from modelgen.check.numeric import proportional
 from modelgen.check.read.answers import MATRICES, Answer
 from modelgen.check.read.parse import matrix
 from modelgen.check.read.state_choice import Frame
 from modelgen.check.read.vocabulary import parse_order
+from modelgen.check.reference import Reference
 from modelgen.errors import ExprError
 from modelgen.expr.latex import looks_like_latex
 from modelgen.expr.namespace import Entry

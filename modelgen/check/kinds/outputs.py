@@ -6,7 +6,6 @@ from __future__ import annotations
 import sympy
 
 from modelgen.check.compare.feedback import Sides
-from modelgen.check.compare.reference import terms_of, written_terms
 from modelgen.check.kinds.state_equations import (
     Checked,
     Solved,
@@ -19,6 +18,7 @@ from modelgen.check.kinds.state_equations import (
 )
 from modelgen.check.read.answers import Answer
 from modelgen.check.read.state_choice import Frame
+from modelgen.check.reference import terms_of, written_terms
 from modelgen.check.verdict import Fault, Result, wrong
 from modelgen.expr.namespace import Entry
 

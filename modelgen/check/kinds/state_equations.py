@@ -13,13 +13,13 @@ from modelgen.check.compare.feedback import (
     is_zero,
     term_faults,
 )
-from modelgen.check.compare.limits import proves_zero
-from modelgen.check.compare.numeric import equal_everywhere
 from modelgen.check.compare.order_faults import linearised
-from modelgen.check.compare.reference import Terms, terms_of, written_terms
+from modelgen.check.limits import proves_zero
+from modelgen.check.numeric import equal_everywhere
 from modelgen.check.read.answers import Answer
 from modelgen.check.read.parse import equation
 from modelgen.check.read.state_choice import Frame
+from modelgen.check.reference import Terms, terms_of, written_terms
 from modelgen.check.verdict import DIFFERENT_STATES, Fault, Result, decide, wrong
 from modelgen.expr.namespace import Entry
 

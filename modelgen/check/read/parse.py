@@ -9,9 +9,9 @@ from collections.abc import Iterable
 
 import sympy
 
-from modelgen.check.compare.limits import TooLarge, guard_size
-from modelgen.check.compare.reference import Reference
+from modelgen.check.limits import TooLarge, guard_size
 from modelgen.check.read.answers import Answer
+from modelgen.check.reference import Reference
 from modelgen.errors import ExprError, Location, caret_excerpt
 from modelgen.expr.build import Builder
 from modelgen.expr.latex import parse_latex

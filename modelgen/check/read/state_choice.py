@@ -13,10 +13,10 @@ from dataclasses import dataclass, replace
 
 import sympy
 
-from modelgen.check.compare.numeric import Sampler, atoms_of, evaluate
-from modelgen.check.compare.reference import Reference, Role
+from modelgen.check.numeric import Sampler, atoms_of, evaluate
 from modelgen.check.read.answers import Answer
 from modelgen.check.read.parse import build, item_error, split_list, sub_answer, tree
+from modelgen.check.reference import Reference, Role
 from modelgen.check.verdict import CORRECT, DIFFERENT_STATES, Fault, Result, joined
 from modelgen.errors import ExprError
 from modelgen.expr import symbols

@@ -4,9 +4,9 @@ time-varying, and a time-varying parameter written without (t) makes it time-inv
 
 from __future__ import annotations
 
-from modelgen.check.compare.reference import Reference
 from modelgen.check.read.answers import Answer
 from modelgen.check.read.parse import tree
+from modelgen.check.reference import Reference
 from modelgen.check.verdict import Fault
 from modelgen.errors import ExprError
 from modelgen.expr.syntax import Binary, Call, Equation, Matrix, Name, Node, Unary

@@ -11,7 +11,7 @@ import sympy
 from modelgen.analysis.classify import Classification
 from modelgen.analysis.model import Model
 from modelgen.analysis.terms import Term, join_terms, term_text
-from modelgen.check.compare.limits import expand_full
+from modelgen.check.limits import expand_full
 from modelgen.errors import ModelgenError
 from modelgen.expr import symbols
 from modelgen.expr.namespace import Entry, Namespace, signal_entry
