@@ -113,3 +113,35 @@ def time_use(ref: Reference, submission: Submission, results: list[Result]) -> l
             result = replace(result, verdict=WRONG, faults=faults, message=joined(faults))
         updated.append(result)
     return updated
+
+
+def assumed_positive(
+    ref: Reference, names: tuple[str, ...], results: list[Result], graded: tuple[Result, ...]
+) -> list[Result]:
+    """Wrong answers that are right where the coordinates ``names`` are positive (``graded``:
+    the same answers graded with |r| = r): still wrong, with the reason in place of the terms
+    (the spec lets r be negative, where a spring along r has length |r|)."""
+    others = {r.label: r for r in graded}
+    shown = " and ".join(ref.show_name(name) for name in names)
+    fault = Fault(
+        "assumes_positive",
+        f"right only where {shown} > 0: {shown} may be negative in this spec, and a length "
+        f"along {shown} is then |{shown}| (the model keeps sgn({shown})); if {shown} is never "
+        f"negative (a distance from a pivot), declare range: positive on {shown} in the spec",
+    )
+    updated = []
+    for result in results:
+        other = others.get(result.label)
+        if result.verdict == WRONG and other is not None and other.passed:
+            result = replace(result, faults=(fault,), message=joined((fault,)))
+        elif (
+            result.verdict == WRONG
+            and other is not None
+            and other.verdict == WRONG
+            and len(other.faults) < len(result.faults)
+        ):
+            # Wrong elsewhere too: its faults as read where r > 0, not sgn(r)'s.
+            faults = (fault, *other.faults)
+            result = replace(result, faults=faults, message=joined(faults))
+        updated.append(result)
+    return updated

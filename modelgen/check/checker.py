@@ -13,9 +13,16 @@ from typing import TypeVar
 import sympy
 
 from modelgen.analysis.model import Model
-from modelgen.check.amend import STATE_SPACE, TIMED, fixed_states, reread, time_use
+from modelgen.check.amend import (
+    STATE_SPACE,
+    TIMED,
+    assumed_positive,
+    fixed_states,
+    reread,
+    time_use,
+)
 from modelgen.check.compare.equations import compare_odes
-from modelgen.check.compare.readings import reading
+from modelgen.check.compare.readings import positive_reading, reading, signed_coordinates
 from modelgen.check.compare.similarity import Realisation, Similarity, compare, simple
 from modelgen.check.kinds.classification import check_classification, check_conditions, check_order
 from modelgen.check.kinds.linearized import equilibrium_points
@@ -66,6 +73,10 @@ class Checker:
         # Definitions and values (9.81 for g): the answers read once more, only when wrong.
         self.reading = reading(self.ref) if ref is None else None
         self._other: Checker | None = None
+        # Coordinates whose sign the model keeps (a spring's |r|): answers read once more as if
+        # they were positive, only when wrong, to say why k (r - L0) is not the model's.
+        self.signed = signed_coordinates(self.ref) if ref is None else ()
+        self._positive: Checker | None = None
         self._latex: Checker | None = None  # the same checker wording feedback in LaTeX
         if ref is not None:
             return
@@ -107,6 +118,7 @@ class Checker:
             twin.convention = convention(twin.ref)
             twin.reading = reading(twin.ref) if self.reading is not None else None
             twin._other = None
+            twin._positive = None
             twin._latex = twin
             self._latex = twin
         return self._latex
@@ -134,6 +146,17 @@ class Checker:
                 results = tuple(
                     reread(self.ref, self.reading, submission, list(results), others, symbols_only)
                 )
+        if self.signed and any(r.verdict == WRONG and r.kind in TIMED for r in results):
+            # k (r - L0) for the model's k r - k L0 sgn(r): right only where r > 0.
+            if self._positive is None:
+                self._positive = Checker(
+                    self.ref.model, self.time_limit, positive_reading(self.ref, self.signed)
+                )
+            try:
+                others = self._positive.grade(submission, fixed)
+            except ModelgenError:
+                others = ()
+            results = tuple(assumed_positive(self.ref, self.signed, list(results), others))
         return results
 
     def grade(self, submission: Submission, fixed: bool = False) -> tuple[Result, ...]:

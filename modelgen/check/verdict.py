@@ -53,6 +53,7 @@ FAULT_KINDS = (
     "extra_column",
     "multiplied",
     "extra_dynamics",
+    "assumes_positive",
 )
 # Faults that only say more about others (a hint, the instructor's remark, how an answer was
 # read, the words of a sentence not read, a system combined or substituted): they cost nothing.

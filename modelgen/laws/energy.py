@@ -9,8 +9,8 @@ time-varying parameters l(t). The kinetic energy of each body is built as the qu
 
 from __future__ import annotations
 
-from collections.abc import Sequence
-from dataclasses import dataclass
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, replace
 
 import sympy
 
@@ -162,7 +162,7 @@ def energies(spec: Spec) -> Energies:
     geometry = Geometry(where, lambda name: bodies[name].angle, motion.rate)
     forces: list[list[EnergyTerm]] = [[] for _ in names]
     for element in spec.elements:
-        for load in _element_loads(element, geometry):
+        for load in map(_on_positive(spec), _element_loads(element, geometry)):
             if load.potential != 0:
                 potential.append(EnergyTerm(load.label, load.potential))
             if load.dissipation != 0:
@@ -181,6 +181,30 @@ def energies(spec: Spec) -> Energies:
         tuple(linear),
         constant,
     )
+
+
+def _on_positive(spec: Spec) -> Callable[[EnergyLoad], EnergyLoad]:
+    """A load with |r| = r and sgn(r) = 1 for each coordinate declared ``range: positive``
+    (a distance from a pivot): a spring along r then stores ½ k (r - L0)^2, and its force is
+    k (r - L0), not k r - k L0 sgn(r)."""
+    mapping: dict[sympy.Basic, sympy.Expr] = {}
+    for coordinate in spec.coordinates:
+        if coordinate.range == "positive":
+            q = symbols.signal(coordinate.name)
+            mapping[sympy.Abs(q)] = q
+            mapping[sympy.sign(q)] = sympy.S.One
+    if not mapping:
+        return lambda load: load
+
+    def plain(load: EnergyLoad) -> EnergyLoad:
+        return replace(
+            load,
+            potential=load.potential.xreplace(mapping),
+            dissipation=load.dissipation.xreplace(mapping),
+            work=tuple((a.xreplace(mapping), w.xreplace(mapping)) for a, w in load.work),
+        )
+
+    return plain
 
 
 def _element_loads(element: object, geometry: Geometry) -> Sequence[EnergyLoad]:

@@ -7,6 +7,7 @@ import sympy
 
 from modelgen.errors import SpecError
 from modelgen.expr import symbols
+from modelgen.expr.printer import to_display
 from modelgen.laws.derivation import Derivation
 from modelgen.laws.energy import HALF, Energies, Motion, energies
 from modelgen.laws.energy_steps import LagrangeEquation, LagrangeSteps, MassMatrixForm
@@ -105,6 +106,12 @@ def lagrange(spec: Spec) -> Derivation:
         tuple(residuals),
         outputs=tuple((o.name, o.expr) for o in spec.outputs),
         energy=steps,
+        conventions={
+            c.name: f"never negative (range: positive), so |{shown}| = {shown}"
+            for c in spec.coordinates
+            if c.range == "positive"
+            for shown in (to_display(symbols.signal(c.name)),)
+        },
     )
 
 

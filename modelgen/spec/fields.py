@@ -189,6 +189,13 @@ ENTRY_FIELDS: dict[str, tuple[Key, ...]] = {
             "counterclockwise, clockwise, or +x / -x along a named axis (the law signs "
             "weights and stretches by it); a circuit coordinate's text is a caption",
         ),
+        Key(
+            "range",
+            "choice",
+            "positive: the coordinate is never zero or negative (a distance r from a pivot), "
+            "so the laws take |r| = r; default any",
+            ("any", "positive"),
+        ),
         Key("unit", "text", "its unit (default m, rad or C by domain)"),
         Key(
             "velocity",

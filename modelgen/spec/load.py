@@ -234,9 +234,23 @@ class SpecLoader(DeclarationReader):
                     momentum=self.flag(fields, "momentum", False),
                     velocity=velocity,
                     domain=cast(Domain, own_domain),  # a choice of the coordinate's schema
+                    range=self.coordinate_range(name, fields.get("range")),
                 )
             )
         return tuple(result)
+
+    def coordinate_range(self, name: str, node: YNode | None) -> str:
+        """'positive' when the coordinate is declared never zero or negative, else 'any'."""
+        text = self.text(node, "range") or "any"
+        if text in ("any", "positive"):
+            return text
+        assert node is not None
+        self.errors.add(
+            f"the range of '{name}' is '{text}'; use 'positive' (never zero or negative, as a "
+            "distance from a pivot) or 'any' (the default)",
+            node.loc,
+        )
+        return "any"
 
     def planar_coordinates(self, coordinates: tuple[Coordinate, ...], node: YNode | None) -> None:
         """In a planar spec the bodies carry the inertia, not the coordinates."""

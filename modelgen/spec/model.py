@@ -61,6 +61,7 @@ class Coordinate(Quantity):
     momentum: bool = False  # d/dt(m q') = sum of forces, instead of m q''
     velocity: str = ""  # the name of its rate (v, omega, i), used when modelled in velocity
     domain: Domain = "generic"
+    range: str = "any"  # "positive": never zero or negative (a distance), so |r| = r
 
 
 @dataclass(frozen=True)

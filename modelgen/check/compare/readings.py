@@ -13,6 +13,7 @@ from modelgen.check.read.answers import Answer
 from modelgen.check.read.parse import tree
 from modelgen.check.reference import ModelEquation, Reference, terms_of
 from modelgen.errors import ExprError
+from modelgen.expr import symbols
 from modelgen.expr.syntax import Binary, Call, Equation, Matrix, Name, Node, Num, Unary
 
 
@@ -132,3 +133,33 @@ def decimal(number: sympy.Expr) -> str:
 
 def _form(answer: Answer) -> str:
     return "equation" if "=" in answer.text else "expression"
+
+
+def signed_coordinates(ref: Reference) -> tuple[str, ...]:
+    """The coordinates whose sign the model's equations keep (|r|, sgn(r)): those not declared
+    ``range: positive``, where a spring along r has length |r|."""
+    used: set[sympy.Basic] = set()
+    for equation in ref.odes:
+        used |= equation.residual.atoms(sympy.Abs, sympy.sign)
+    inside = {atom.args[0] for atom in used}
+    return tuple(
+        c.name
+        for c in ref.model.spec.coordinates
+        if c.range != "positive" and symbols.signal(c.name) in inside
+    )
+
+
+def positive_reading(ref: Reference, names: tuple[str, ...]) -> Reference:
+    """``ref`` read as if the coordinates ``names`` were positive: |r| = r, sgn(r) = 1."""
+    mapping: dict[sympy.Basic, sympy.Expr] = {}
+    for name in names:
+        q = symbols.signal(name)
+        mapping[sympy.Abs(q)] = q
+        mapping[sympy.sign(q)] = sympy.S.One
+    odes = tuple(_expanded(ref, equation, mapping) for equation in ref.odes)
+    return replace(
+        ref,
+        odes=odes,
+        f=tuple(e.xreplace(mapping) for e in ref.f),
+        outputs={name: e.xreplace(mapping) for name, e in ref.outputs.items()},
+    )
