@@ -32,7 +32,7 @@ def test_b_and_e_mixed_up() -> None:
 
 def test_extra_and_missing_columns() -> None:
     assert verdicts(B="[[0, 1/m], [1/m, 0]]") == [
-        ("B", "wrong", "B has an extra column 2 (it must be 2x1)")
+        ("B", "wrong", "B has an extra column 2 (u = [u], so it must be 2x1)")
     ]
     assert verdicts(D="[[0, 0]]") == [
         ("D", "wrong", "D holds F's column too: the disturbance terms go in F")

@@ -5,6 +5,7 @@ entry (the verdict stays wrong; only the wording changes)."""
 from __future__ import annotations
 
 import itertools
+from collections.abc import Callable
 
 import sympy
 
@@ -34,8 +35,15 @@ def _swapped(order: tuple[int, ...], what: str) -> str:
     return f"the {what}s are in the order {', '.join(str(j + 1) for j in order)}"
 
 
-def arrangement(name: str, grid: Grid, expected: dict[str, Grid]) -> Fault | None:
-    """What is out of place in ``grid`` (the student's ``name``), or None."""
+def arrangement(
+    name: str,
+    grid: Grid,
+    expected: dict[str, Grid],
+    column: Callable[[int], str] = lambda j: f"column {j + 1}",
+    vector: str = "",
+) -> Fault | None:
+    """What is out of place in ``grid`` (the student's ``name``), or None; ``column`` names a
+    column by its signal (the column of s''), ``vector`` is its signals (u = [s, s''])."""
     wanted = expected[name]
     if not grid or not wanted or not wanted[0]:
         return None
@@ -78,17 +86,18 @@ def arrangement(name: str, grid: Grid, expected: dict[str, Grid]) -> Fault | Non
                 j + 1 for j, m in enumerate(mine) if not any(_same([m], [c]) for c in theirs)
             ]
             if missing:
-                listed = ", ".join(map(str, missing))
+                listed = " and ".join(column(j - 1) for j in missing)
+                why = f"{vector}, so it must be" if vector else "it must be"
                 return Fault(
                     "missing_column",
-                    f"{name} lacks column{'s' if len(missing) > 1 else ''} {listed} "
-                    f"(it must be {rows}x{cols})",
+                    f"{name} lacks {listed} ({why} {rows}x{cols})",
                 )
         if shape[1] > cols and sum(present) == cols:
             extra = [j + 1 for j, kept in enumerate(present) if not kept]
             listed = ", ".join(map(str, extra))
+            why = f"{vector}, so it must be" if vector else "it must be"
             return Fault(
                 "extra_column",
-                f"{name} has an extra column {listed} (it must be {rows}x{cols})",
+                f"{name} has an extra column {listed} ({why} {rows}x{cols})",
             )
     return None

@@ -7,6 +7,7 @@ from dataclasses import replace
 import sympy
 
 from modelgen.check.compare.feedback import is_zero
+from modelgen.check.kinds.absent_inputs import column_name, vector_text, without_absent
 from modelgen.check.kinds.arrangement import arrangement
 from modelgen.check.kinds.linearized import check_linearized
 from modelgen.check.kinds.state_equations import linear_parts
@@ -93,8 +94,21 @@ def graded_matrix(frame: Frame, answer: Answer, expected: dict[str, Grid]) -> tu
     """One matrix answer against ``expected[answer.kind]``: entry by entry, or named as out of
     place (rows swapped, ...); how ambiguous spacing was read is said either way."""
     grid, readings = read_matrix(answer, frame.ref.namespace, frame.ref)
-    result = check_matrix(frame, answer, grid, expected[answer.kind], flat_vector(answer))
-    placed = arrangement(answer.kind, grid, expected) if result.verdict == WRONG else None
+    flat = flat_vector(answer)
+    result = check_matrix(frame, answer, grid, expected[answer.kind], flat)
+    # Against B for the inputs that enter (u = s'', not [s, s'']) when the answer is written so.
+    wanted, _ = without_absent(frame, answer.kind, grid, expected[answer.kind], flat)
+    placed = (
+        arrangement(
+            answer.kind,
+            grid,
+            {**expected, answer.kind: wanted},
+            lambda j: column_name(frame, answer.kind, j),
+            vector_text(frame, answer.kind) if wanted is expected[answer.kind] else "",
+        )
+        if result.verdict == WRONG
+        else None
+    )
     if placed is not None:
         result = wrong(answer.label, answer.kind, answer.text, [placed])
     if readings:
@@ -123,13 +137,20 @@ def check_matrix(
     frame: Frame, answer: Answer, grid: Grid, wanted: Grid, flat: bool = False
 ) -> Result:
     name = answer.kind
+    wanted, left_out = without_absent(frame, name, grid, wanted, flat)
     grid, note, fault = _fitted(frame, name, grid, wanted, flat)
+    if left_out is not None:
+        said = f"{left_out.vector}: {left_out.why}"
+        note = f"{note[:-1]}; {said})" if note else f" ({said})"
     if fault is not None:
         return wrong(answer.label, name, answer.text, [fault])
     faults, symbolic, numeric = _entries(frame, name, grid, wanted)
     message = "correct" + note
     if frame.explicit and not frame.same_as_spec:
         message = "correct for your states" + note
+    if left_out is not None and faults:
+        said = f"compared with {name} for {left_out.vector} ({left_out.why})"
+        faults.insert(0, Fault("read_as", said))
     result = decide(answer.label, name, answer.text, symbolic, numeric, message, faults)
     if result.passed and frame.explicit and not frame.same_as_spec:
         return Result(result.label, name, answer.text, DIFFERENT_STATES, result.message)
