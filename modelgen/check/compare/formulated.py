@@ -12,6 +12,7 @@ import sympy
 
 from modelgen.check.compare.formulated_faults import diagnose
 from modelgen.check.compare.formulation import (
+    MESHES,
     ONE,
     Description,
     Ranks,
@@ -20,13 +21,15 @@ from modelgen.check.compare.formulation import (
     degree,
     descriptions,
     determinant,
+    mesh_balances,
     same_polynomial,
 )
+from modelgen.check.compare.meshes import matched, words
 from modelgen.check.compare.substituted import Substitution, substitute
 from modelgen.check.read.answers import Answer
 from modelgen.check.read.parse import equation
 from modelgen.check.reference import Reference
-from modelgen.check.verdict import UNDECIDED, Fault, Result, correct, wrong
+from modelgen.check.verdict import UNDECIDED, WRONG, Fault, Result, correct, joined, wrong
 from modelgen.elements.coupling import Constraint
 from modelgen.errors import ExprError
 from modelgen.expr import symbols
@@ -43,6 +46,12 @@ def formulated(ref: Reference, answers: list[Answer]) -> list[Result] | Substitu
     unknowns = set(model.derivation.unknowns) | {
         s.rstrip("'") for s in model.derivation.meanings.values()
     }
+    words = {w for a in answers for w in re.findall(r"[A-Za-z_][A-Za-z_0-9]*", a.text)}
+    words |= {re.sub(r"_(?=\d+\Z)", "", w) for w in words}  # LaTeX's q_1 for q1
+    if any(ref.namespace.get(w) is None for w in words):
+        # Names the model does not know: perhaps the mesh charges of a circuit written in
+        # element or node variables (derived by the loop method only then).
+        balanced += [b.coordinate for b in mesh_balances(model)]
     extras = [
         n
         for n in dict.fromkeys([*outputs, *balanced, *tied])
@@ -50,8 +59,6 @@ def formulated(ref: Reference, answers: list[Answer]) -> list[Result] | Substitu
     ]
     if not extras:
         return None
-    words = {w for a in answers for w in re.findall(r"[A-Za-z_][A-Za-z_0-9]*", a.text)}
-    words |= {re.sub(r"_(?=\d+\Z)", "", w) for w in words}  # LaTeX's q_1 for q1
     if not words & {*extras, *outputs, *(_latex_name(n) for n in (*extras, *outputs))}:
         return None  # (a cheap look first: most answers use the model's own variables)
     namespace = ref.namespace.with_entries(
@@ -106,7 +113,35 @@ def formulated(ref: Reference, answers: list[Answer]) -> list[Result] | Substitu
             f"undecided: your equations {why}; write them in "
             f"{', '.join(ref.show(sympy.Symbol(u)) for u in model.derivation.unknowns)}",
         )
-    return _grade(ref, answers, chosen, [r for r in rows if r is not None], used, inputs, is_signal)
+    student = [r for r in rows if r is not None]
+    results = _grade(ref, answers, chosen, student, used, inputs, is_signal)
+    if chosen.name != MESHES:
+        return results
+    if any(r.verdict == WRONG for r in results):
+        # Perhaps the student numbered or directed the meshes otherwise than modelgen's loops.
+        found = matched(ref, chosen, student, inputs, is_signal)
+        if found is not None:
+            regraded = _grade(ref, answers, found[0], student, used, inputs, is_signal)
+            if all(r.passed for r in regraded):
+                return [replace(r, message=_with(r.message, found[1])) for r in regraded]
+    return [_loops_said(ref, chosen, r) for r in results]
+
+
+def _loops_said(ref: Reference, chosen: Description, result: Result) -> Result:
+    """The result with what each mesh charge is (modelgen's loops): a note when it passes, a
+    fault ahead of the others when it does not."""
+    said = words(ref, chosen, tuple((j, j, 1) for j in range(len(chosen.variables))))
+    if result.passed:
+        return replace(result, message=_with(result.message, said))
+    if result.verdict != WRONG or not result.answer:  # (a missing equation: no charges read)
+        return result
+    faults = (Fault("read_as", f"read with {said}"), *result.faults)
+    return replace(result, faults=faults, message=joined(faults))
+
+
+def _with(message: str, said: str) -> str:
+    """The message with what the charges are: inside its closing parenthesis, or in one."""
+    return f"{message[:-1]}; with {said})" if message.endswith(")") else f"{message} (with {said})"
 
 
 def _unknown(error: ExprError) -> str:

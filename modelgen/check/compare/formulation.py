@@ -14,14 +14,16 @@ then the model's, or the unreduced Kirchhoff system's (non-minimal, with a note)
 from __future__ import annotations
 
 import random
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import sympy
 
 from modelgen.analysis.model import Model
 from modelgen.check.limits import expand_full
 from modelgen.elements.coupling import Constraint
+from modelgen.errors import ModelgenError
 from modelgen.expr import symbols
+from modelgen.laws import Balance, derive
 
 S = sympy.Symbol("s")
 ONE = "1"  # the column of constant terms
@@ -37,6 +39,7 @@ class Description:
     variables: tuple[str, ...]
     rows: tuple[sympy.Expr, ...]  # residuals, linear in the signals
     labels: dict[sympy.Expr, str]  # monomial -> the element it comes from ("resistor R1")
+    meanings: tuple[str, ...] = ()  # what each variable is: "loop 1 (V1, R1, C1)"
 
 
 def descriptions(model: Model, is_signal) -> tuple[Description, ...]:
@@ -65,6 +68,9 @@ def descriptions(model: Model, is_signal) -> tuple[Description, ...]:
     # Kirchhoff's loops before reduction (mesh charges); a mechanical balance may lack a
     # constraint's reaction, so only a circuit's are a description of their own.
     balances = [b for b in derivation.balances if b.forces]
+    meshes = mesh_balances(model)
+    if meshes:
+        found.append(_kirchhoff(MESHES, meshes, is_signal))
     if balances and model.spec.domain == "electrical":
         rows: list[sympy.Expr] = []
         labels: dict[sympy.Expr, str] = {}
@@ -81,6 +87,50 @@ def descriptions(model: Model, is_signal) -> tuple[Description, ...]:
                 Description("Kirchhoff's laws before reduction", variables, tuple(rows), labels)
             )
     return tuple(found)
+
+
+def _kirchhoff(name: str, balances: tuple[Balance, ...], is_signal) -> Description:
+    rows: list[sympy.Expr] = []
+    labels: dict[sympy.Expr, str] = {}
+    for balance in balances:
+        rows.append(balance.inertia_term - sum((f.value for f in balance.forces), sympy.S.Zero))
+        for force in balance.forces:
+            for monomial in _monomials(force.value, is_signal):
+                labels.setdefault(monomial, force.label or force.element)
+    variables = tuple(sorted({b.coordinate for b in balances if b.coordinate}))
+    loops = {b.coordinate: b.law.split(" around ", 1)[-1].split(":")[0] for b in balances}
+    return Description(
+        name, variables, tuple(rows), labels, tuple(loops.get(v, "") for v in variables)
+    )
+
+
+# A circuit written in element variables (capacitor voltages, inductor currents) or node
+# voltages, derived once more by the loop method: its mesh charges' KVL balances.
+MESHES = "Kirchhoff's voltage law around the meshes"
+_MESHES: dict[int, tuple[Model, tuple[Balance, ...]]] = {}
+
+
+def mesh_balances(model: Model) -> tuple[Balance, ...]:
+    """The KVL balances of a circuit in element or node variables, in the mesh charges the loop
+    method names (q1, q2, ...); () for any other model, or when the loop method fails."""
+    spec = model.spec
+    if spec.domain != "electrical" or spec.variables not in ("element", "node"):
+        return ()
+    cached = _MESHES.get(id(model))
+    if cached is not None and cached[0] is model:
+        return cached[1]
+    try:
+        # (The model's spec holds the element variables as its coordinates: the loop method
+        # names its own, q1, q2, ...)
+        loop = derive(replace(spec, variables="charge", method="loop", coordinates=()))
+    except ModelgenError:
+        found: tuple[Balance, ...] = ()
+    else:
+        found = tuple(b for b in loop.balances if b.forces and b.coordinate)
+        if not found or any(b.quantity != "voltage" for b in found):
+            found = ()
+    _MESHES[id(model)] = (model, found)
+    return found
 
 
 def _monomials(expr: sympy.Expr, is_signal) -> list[sympy.Expr]:
