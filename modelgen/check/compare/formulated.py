@@ -119,11 +119,11 @@ def formulated(ref: Reference, answers: list[Answer]) -> list[Result] | Substitu
         return results
     if any(r.verdict == WRONG for r in results):
         # Perhaps the student numbered or directed the meshes otherwise than modelgen's loops.
-        found = matched(ref, chosen, student, inputs, is_signal)
-        if found is not None:
-            regraded = _grade(ref, answers, found[0], student, used, inputs, is_signal)
+        meshes = matched(ref, chosen, student, inputs, is_signal)
+        if meshes is not None:
+            regraded = _grade(ref, answers, meshes[0], student, used, inputs, is_signal)
             if all(r.passed for r in regraded):
-                return [replace(r, message=_with(r.message, found[1])) for r in regraded]
+                return [replace(r, message=_with(r.message, meshes[1])) for r in regraded]
     return [_loops_said(ref, chosen, r) for r in results]
 
 

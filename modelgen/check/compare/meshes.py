@@ -72,7 +72,7 @@ def matched(
 def words(ref: Reference, chosen: Description, matching: Matching) -> str:
     """'q1 the charge of loop 1 (V1, R1, C1), q2 that of loop 2 (C1, R2, C2) in the opposite
     direction'."""
-    parts = []
+    parts: list[str] = []
     for loop, charge, sign in sorted(matching, key=lambda m: m[1]):
         name = ref.show(sympy.Symbol(chosen.variables[charge]))
         where = chosen.meanings[loop] if chosen.meanings else f"loop {loop + 1}"
