@@ -173,7 +173,11 @@ class Checker:
             results.append(verdict)
         elif submission.of("state"):
             # z1' = ... without --states: states of the student's own, whatever they stand for.
-            renamed = self.timed(submission.of("state"), lambda: named(ref, submission.of("state")))
+            written = [
+                *submission.of("state"),
+                *(a for a in submission.withdrawn if a.kind == "state"),
+            ]
+            renamed = self.timed(submission.of("state"), lambda: named(ref, written))
             chosen = renamed or chosen
         odes = submission.of("ode")
         if odes:

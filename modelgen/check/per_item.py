@@ -48,7 +48,7 @@ def each_answer(check: Check, submission: Submission) -> Grade:
                 )
             invalid.append(_invalid(unreadable(error, culprit.label, culprit.kind, culprit.text)))
             left = tuple(a for a in remaining.answers if a is not culprit)
-            remaining = replace(remaining, answers=left)
+            remaining = replace(remaining, answers=left, withdrawn=(*remaining.withdrawn, culprit))
     # An answer that could not be read is not also "missing" from the equations.
     unread = {r.kind for r in invalid}
     written = {a.label for a in submission.answers}

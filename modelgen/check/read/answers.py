@@ -68,6 +68,9 @@ class Submission:
     duplicates: tuple[Answer, ...] = ()  # a second copy of an answer, graded once
     texts: tuple[Answer, ...] = ()  # free-text answers (kind "text"), kept for manual grading
     student_id: str = ""  # an id the gradebook matches on (login, e-mail, SIS id)
+    # Answers set aside as unreadable (check/per_item.py): a state equation's left-hand side
+    # still names the student's own state (z2' = ... with an unknown name on its right).
+    withdrawn: tuple[Answer, ...] = ()
 
     def of(self, kind: str) -> list[Answer]:
         return [answer for answer in self.answers if answer.kind == kind]

@@ -58,11 +58,13 @@ def build(
     except TooLarge as error:
         raise located(ExprError(error.message, source, node.start, node.end), answer.loc) from None
     except ExprError as error:
-        raise located(_for_student(error, answer, ref), answer.loc) from None
+        raise located(_for_student(error, answer, ref, namespace), answer.loc) from None
     return value
 
 
-def _for_student(error: ExprError, answer: Answer, ref: Reference) -> ExprError:
+def _for_student(
+    error: ExprError, answer: Answer, ref: Reference, namespace: Namespace
+) -> ExprError:
     """An unknown name in a student's answer: name the model's variables instead of the
     parser's advice to declare it in the spec (the student cannot change the spec)."""
     message = error.message
@@ -85,7 +87,17 @@ def _for_student(error: ExprError, answer: Answer, ref: Reference) -> ExprError:
     others = [display_name(q.name) for q in (*spec.parameters, *spec.inputs, *spec.disturbances)]
     if others:
         coordinates += f"; its parameters and inputs are {', '.join(others)}"
-    also = f" (its states are {', '.join(states)})" if states else ""
+    # States the answer names itself (z1' = z2, or --states "z1=q, ..."): those it may use.
+    own = [
+        n
+        for n in namespace.names()
+        if (entry := namespace.get(n)) is not None and entry.kind == "state" and n not in states
+    ]
+    if own:
+        also = f" (your states are {', '.join(own)})"
+        states = own
+    else:
+        also = f" (its states are {', '.join(states)})" if states else ""
     names = [*ref.model.derivation.unknowns, *states]
     names += [q.name for q in (*spec.parameters, *spec.inputs, *spec.disturbances)]
     twin = next((n for n in names if n != name and n.lower() == name.lower()), None)
