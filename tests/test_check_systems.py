@@ -237,11 +237,14 @@ def test_two_tanks_total_balance() -> None:
         "correct",
         "correct: the model's equations of h_T1 and h_T2 combined",
     )
-    assert faults("two_tank", first, "A1 h_T1' + A2 h_T2' - q_O2 = q_in")[1][1] == (
-        "sign_error",
-        "sign error on the orifice O2 (a2 sqrt(2 g Δh)) term: -a2 sqrt(g) sqrt(2) sqrt(h_T2) on "
-        "the left-hand side should be a2 sqrt(g) sqrt(2) sqrt(h_T2)",
-    )
+    # The outflow the answer names, by its name (check/rereading.py).
+    assert faults("two_tank", first, "A1 h_T1' + A2 h_T2' - q_O2 = q_in")[1] == [
+        (
+            "sign_error",
+            "sign error on the flow q_O2 of the orifice O2 (a2 sqrt(2 g Δh)) on the left-hand "
+            "side (q_O2 = a2 sqrt(g) sqrt(h_T2) sqrt(2))",
+        )
+    ]
 
 
 MISSING_THETA = ("wrong", "the equation of θ is missing")
@@ -289,7 +292,7 @@ def test_an_equation_divided_by_a_state_given_alone_names_the_other_missing() ->
     # by its terms with s's), so s's is the one missing.
     swing = "(L0 + s) theta'' + 2 s' theta' + g sin(theta) = d/(m (L0 + s))"
     assert verdicts("spring_pendulum", swing) == [
-        ("correct", "equivalent: yours is the model's equation divided by m s + m L0"),
+        ("correct", "equivalent: yours is the model's equation divided by m (s + L0)"),
         ("wrong", "the equation of s is missing"),
     ]
 

@@ -72,7 +72,10 @@ def test_value_in_an_answer_wrong_elsewhere_names_the_real_faults() -> None:
 def test_a_different_number_is_wrong() -> None:
     result = one("pendulum", "ode", "J theta'' + b theta' + 9.8 m l sin(theta) = u")
     assert result.verdict == "wrong"
-    assert [f.kind for f in result.faults] == ["wrong_coefficient", "units"]
+    # Wrong for that number, said so (not as a units fault: 9.8 has g's units as well).
+    assert [(f.kind, f.message) for f in result.faults] == [
+        ("wrong_coefficient", "9.8 differs from the spec's value of g, 9.81: write g")
+    ]
 
 
 def test_numbers_must_stay_symbols(tmp_path: Path) -> None:

@@ -37,6 +37,7 @@ from modelgen.check.per_item import check_errors, each_answer
 from modelgen.check.read.answers import MATRICES, Answer, Submission
 from modelgen.check.read.state_choice import Frame, convention, convention_text, frame, named
 from modelgen.check.reference import Reference, reference, with_states
+from modelgen.check.rereading import near_values_read, quantities_read
 from modelgen.check.verdict import (
     DIFFERENT_STATES,
     UNDECIDED,
@@ -123,7 +124,10 @@ class Checker:
             self._latex = twin
         return self._latex
 
-    def _graded(self, submission: Submission) -> tuple[Result, ...]:
+    def _graded(self, submission: Submission, rewritten: bool = True) -> tuple[Result, ...]:
+        """Every answer graded, and read once more where wrong (a parameter's value for its
+        name, ...); ``rewritten``: also graded once more with one thing written otherwise
+        (check/rereading.py), which never itself rewrites again."""
         definitions = submission.definitions
         fixed = self.ref.model.spec.check_states == "fixed"
         if definitions is not None and definitions.text.strip().lower() == "fixed":
@@ -146,6 +150,11 @@ class Checker:
                 results = tuple(
                     reread(self.ref, self.reading, submission, list(results), others, symbols_only)
                 )
+        if rewritten:
+            once = partial(self._graded, rewritten=False)
+            if self.reading is not None and self.reading.values:
+                results = near_values_read(self.ref, self.reading, submission, results, once)
+            results = quantities_read(self.ref, submission, results, once)
         if self.signed and any(r.verdict == WRONG and r.kind in TIMED for r in results):
             # k (r - L0) for the model's k r - k L0 sgn(r): right only where r > 0.
             if self._positive is None:

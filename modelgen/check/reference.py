@@ -97,6 +97,13 @@ class Reference:
         return self.quote(self.printer.doprint(expr))
 
     def show_term(self, monomial: sympy.Expr, coefficient: sympy.Expr, signed: bool = True) -> str:
+        if _over_a_sum(monomial):
+            # A term of a solved q'' (sin(θ)/(M l + m l sin(θ)^2) times -M g - m g): shown as
+            # one factored product, -g (M + m) sin(θ)/(l (M + m sin(θ)^2)).
+            whole = sympy.factor(coefficient * monomial)
+            if not signed and whole.could_extract_minus_sign():
+                whole = -whole
+            return self.show(whole)
         render = term_latex if self.latex else term_text
         negative, text = render(Term(coefficient, monomial), self.printer)
         return self.quote(f"-{text}" if negative and signed else text)
@@ -135,6 +142,14 @@ class Reference:
         if self.numbers:
             expr = named_numbers(expr, self.numbers)
         return expr
+
+
+def _over_a_sum(monomial: sympy.Expr) -> bool:
+    """A monomial divided by a sum (a solved q'' over det M), which reads badly as a product."""
+    denominator = sympy.fraction(monomial)[1]
+    return denominator != 1 and any(
+        isinstance(a, sympy.Add) for a in sympy.preorder_traversal(denominator)
+    )
 
 
 def named_numbers(expr: sympy.Expr, numbers: dict[sympy.Expr, sympy.Expr]) -> sympy.Expr:

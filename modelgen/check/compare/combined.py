@@ -197,6 +197,9 @@ def _normal_terms(ref: Reference, terms: Terms) -> Terms:
 def _difference(ref: Reference, missing: sympy.Expr, sides: Sides, expected: Terms) -> Fault:
     """What the equation lacks to hold, added to the side its terms are on (the right-hand
     side of a solved q'' = ...): a missing term, an extra one, or a wrong one."""
+    flipped = _flipped(ref, missing, sides)
+    if flipped is not None:
+        return flipped
     shown = sympy.trigsimp(missing)  # (a short expression: MAX_SHOWN_OPS)
     mine = _normal_terms(ref, dict(sides.residual))
     monomials = set(terms_of(normal(missing, cancelled=False), ref.is_signal))
@@ -210,3 +213,21 @@ def _difference(ref: Reference, missing: sympy.Expr, sides: Sides, expected: Ter
     if sides.right and len(sides.left) <= 1:  # q'' = ...: said on the right
         return Fault(kind, f"it holds once {ref.show(-shown)} is added to its right-hand side")
     return Fault(kind, f"it holds once {ref.show(shown)} is added to its left-hand side")
+
+
+def _flipped(ref: Reference, missing: sympy.Expr, sides: Sides) -> Fault | None:
+    """A sign error inside a side written as one fraction (θ'' = (... - (M + m) g sin(θ))/D):
+    what it lacks is twice one term of its numerator, so that term has the wrong sign."""
+    for side, terms, sign in (("right", sides.right, 1), ("left", sides.left, -1)):
+        total = sum((m * c for m, c in terms.items()), sympy.S.Zero)
+        numerator, denominator = sympy.fraction(sympy.together(total))
+        for monomial, coefficient in terms_of(numerator, ref.is_signal).items():
+            piece = coefficient * monomial / denominator
+            if normal(missing - 2 * sign * piece) == 0:
+                yours = sympy.factor(piece)
+                return Fault(
+                    "sign_error",
+                    f"sign error on the term: {ref.show(yours)} on the {side}-hand side "
+                    f"should be {ref.show(-yours)}",
+                )
+    return None

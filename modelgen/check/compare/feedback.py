@@ -343,6 +343,6 @@ def relation(ref: Reference, c: sympy.Expr, rearranged: bool) -> str:
     numerator, _ = c.as_numer_denom()
     if numerator in (1, -1) or (inverse.is_Symbol or (inverse.is_Mul and c.is_Pow)):
         sign = "-" if c.could_extract_minus_sign() else ""
-        shown = ref.show(-inverse if sign else inverse)
+        shown = ref.show(sympy.factor(-inverse if sign else inverse))
         return f"equivalent: yours is the model's equation divided by {sign}{shown}"
-    return f"equivalent: yours is the model's equation multiplied by {ref.show(c)}"
+    return f"equivalent: yours is the model's equation multiplied by {ref.show(sympy.factor(c))}"

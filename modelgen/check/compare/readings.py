@@ -163,3 +163,58 @@ def positive_reading(ref: Reference, names: tuple[str, ...]) -> Reference:
         f=tuple(e.xreplace(mapping) for e in ref.f),
         outputs={name: e.xreplace(mapping) for name, e in ref.outputs.items()},
     )
+
+
+NEAR = sympy.Rational(1, 20)  # a number within 5 % of a parameter's value stands for it
+
+
+@dataclass(frozen=True)
+class NearValue:
+    """A number written close to a parameter's value but not it (9.8 for g = 9.81)."""
+
+    name: str
+    value: sympy.Expr  # the spec's value
+    written: str  # as the answer writes it
+    start: int
+    end: int
+
+
+def near_values(reading: Reading, answer: Answer) -> list[NearValue]:
+    """The numbers of the answer near a parameter's value (within NEAR), each where it is
+    written; only where the answer's text at that place is the number itself."""
+    try:
+        root = tree(answer, reading.ref.known_names(), _form(answer))
+    except ExprError:
+        return []
+    found: list[NearValue] = []
+    stack: list[Node] = [root]
+    while stack:
+        node = stack.pop()
+        if isinstance(node, Num):
+            try:
+                number = sympy.Rational(node.text)
+            except (TypeError, ValueError):
+                continue
+            if answer.text[node.start : node.end] != node.text:
+                continue
+            for name, value in reading.values:
+                if number != value and abs(number - value) <= NEAR * abs(value):
+                    found.append(NearValue(name, value, node.text, node.start, node.end))
+                    break
+        elif isinstance(node, Call):
+            stack.extend(node.args)
+        elif isinstance(node, (Binary, Equation)):
+            stack.extend((node.left, node.right))
+        elif isinstance(node, Unary):
+            stack.append(node.operand)
+        elif isinstance(node, Matrix):
+            stack.extend(cell for row in node.rows for cell in row)
+    return sorted(found, key=lambda n: n.start)
+
+
+def with_values(answer: Answer, near: list[NearValue]) -> Answer:
+    """The answer with each near number written as the spec's value (9.8 -> 9.81)."""
+    text = answer.text
+    for item in sorted(near, key=lambda n: -n.start):
+        text = text[: item.start] + decimal(item.value) + text[item.end :]
+    return replace(answer, text=text)
