@@ -116,7 +116,7 @@ def term_faults(
     key = order_key(ref)
     faults: list[Fault] = []
     for monomial in sorted(set(student) | set(expected), key=key):
-        role = roles.get(monomial)
+        role = _role_of(ref, roles, monomial, expected.get(monomial, student.get(monomial)))
         name = role.name if role else "term"
         if monomial not in student:
             # Shown with the sign it has on the side it goes to; a side left at 0 is named,
@@ -175,6 +175,30 @@ def term_faults(
             )
         )
     return faults
+
+
+def _role_of(
+    ref: Reference,
+    roles: dict[sympy.Expr, Role],
+    monomial: sympy.Expr,
+    coefficient: sympy.Expr | None,
+) -> Role | None:
+    """The role of a term: by the parameters of its coefficient where two elements share the
+    monomial (fv1 x1' of the wall damper, fv2 x1' of the coupling damper in x2's equation),
+    else the monomial's (an equation's own roles, a circuit's, come first)."""
+    shared = roles.get(monomial)
+    if coefficient is None or shared is not ref.roles.get(monomial):
+        return shared
+    used = frozenset(coefficient.free_symbols)
+    own = ref.part_roles.get((monomial, used))
+    if own is not None:
+        return own
+    candidates = {
+        role.name: role
+        for (m, parameters), role in ref.part_roles.items()
+        if m == monomial and parameters and parameters <= used
+    }
+    return next(iter(candidates.values())) if len(candidates) == 1 else shared
 
 
 def _parts(coefficients: list[sympy.Expr]) -> list[sympy.Expr]:
