@@ -4,6 +4,13 @@ directed as the student chose, and says which of modelgen's loops each charge is
 
 from __future__ import annotations
 
+import functools
+import tempfile
+from pathlib import Path
+
+from modelgen.api import build
+from modelgen.check.checker import Checker
+from modelgen.check.read.answers import from_options
 from tests.check_helpers import grade
 
 MODEL = "two_mesh_element_states"
@@ -95,3 +102,59 @@ def test_latex_mesh_equations() -> None:
         "$q_{1}$ the charge of loop 1 (V1, R1, C1), $q_{2}$ that of loop 2 (C1, R2, C2))"
     )
     assert [(r.verdict, r.message) for r in graded] == [("correct", shown)] * 2
+
+
+# Found by a trial on a textbook circuit: its meshes (V, R1, L and L, R2, C) are not the loops
+# modelgen picks (V1, R1, L1 and V1, R1, R2, C1), and its first loop is written in its current
+# i1 = q1' (q1 never enters): the student's q1 is modelgen's two loops together.
+TWO_LOOP = """name: two_loop_rlc
+description: source, R1 and L in loop 1; L, R2 and C in loop 2
+domain: electrical
+variables: element
+parameters: {R1: {description: r1}, R2: {description: r2}, L: {description: l}, C: {description: c}}
+inputs: {V: {description: source}}
+elements:
+  - {type: voltage_source, name: V1, value: V, between: [a, ground]}
+  - {type: resistor, name: R1, R: R1, between: [a, b]}
+  - {type: inductor, name: L1, L: L, between: [b, ground]}
+  - {type: resistor, name: R2, R: R2, between: [b, c]}
+  - {type: capacitor, name: C1, C: C, between: [c, ground]}
+outputs: {y: {value: v_C1, description: capacitor voltage}}
+"""
+MIXED = (
+    "q1 the charge of loop 1 (V1, R1, L1) plus that of loop 2 (V1, R1, R2, C1), q2 that of "
+    "loop 2 (V1, R1, R2, C1)"
+)
+
+
+@functools.cache
+def two_loop() -> Checker:
+    path = Path(tempfile.mkdtemp()) / "two_loop.yaml"
+    path.write_text(TWO_LOOP, encoding="utf-8")
+    return Checker(build(str(path)))
+
+
+def test_meshes_that_are_a_combination_of_modelgens_loops() -> None:
+    odes = ["R1 q1' + L (q1'' - q2'') = V", "L (q2'' - q1'') + R2 q2' + q2/C = 0"]
+    graded = two_loop().check(from_options({"ode": odes}, False)).results
+    message = (
+        "correct: Kirchhoff's laws in q1, q2 (order 3); not every combination of q1, q2 is "
+        "dynamic, so the minimal order is 2: modelgen writes the model in v_C1, i_L1 (with "
+        f"{MIXED})"
+    )
+    assert [(r.verdict, r.message) for r in graded] == [("correct", message)] * 2
+
+
+def test_a_sign_error_is_diagnosed_in_the_students_meshes() -> None:
+    odes = ["R1 q1' + L (q1'' + q2'') = V", "L (q2'' - q1'') + R2 q2' + q2/C = 0"]
+    graded = two_loop().check(from_options({"ode": odes}, False)).results
+    assert graded[0].verdict == "wrong"
+    assert [(f.kind, f.message) for f in graded[0].faults] == [
+        ("read_as", f"read with {MIXED}"),
+        ("sign_error", "sign error on the q2'' term: L q2'' should be -L q2''"),
+    ]
+    assert (graded[1].verdict, graded[1].message) == (
+        "correct",
+        "correct: it holds on the model's solutions (Kirchhoff's voltage law around the "
+        f"meshes, in q1, q2; with {MIXED})",
+    )

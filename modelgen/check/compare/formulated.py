@@ -119,18 +119,28 @@ def formulated(ref: Reference, answers: list[Answer]) -> list[Result] | Substitu
         return results
     if any(r.verdict == WRONG for r in results):
         # Perhaps the student numbered or directed the meshes otherwise than modelgen's loops.
-        meshes = matched(ref, chosen, student, inputs, is_signal)
+        holding = sum(1 for r in results if r.passed and r.answer)
+        meshes = matched(ref, chosen, student, inputs, is_signal, holding)
         if meshes is not None:
             regraded = _grade(ref, answers, meshes[0], student, used, inputs, is_signal)
-            if all(r.passed for r in regraded):
+            if meshes[2] and all(r.passed for r in regraded):
                 return [replace(r, message=_with(r.message, meshes[1])) for r in regraded]
+            if not meshes[2]:
+                # Most equations hold in the student's loops: the rest diagnosed in them.
+                return [_said(r, meshes[1]) for r in regraded]
     return [_loops_said(ref, chosen, r) for r in results]
 
 
 def _loops_said(ref: Reference, chosen: Description, result: Result) -> Result:
+    n = len(chosen.variables)
+    return _said(
+        result, words(ref, chosen, tuple(tuple(int(i == j) for j in range(n)) for i in range(n)))
+    )
+
+
+def _said(result: Result, said: str) -> Result:
     """The result with what each mesh charge is (modelgen's loops): a note when it passes, a
     fault ahead of the others when it does not."""
-    said = words(ref, chosen, tuple((j, j, 1) for j in range(len(chosen.variables))))
     if result.passed:
         return replace(result, message=_with(result.message, said))
     if result.verdict != WRONG or not result.answer:  # (a missing equation: no charges read)

@@ -129,8 +129,34 @@ def mesh_balances(model: Model) -> tuple[Balance, ...]:
         found = tuple(b for b in loop.balances if b.forces and b.coordinate)
         if not found or any(b.quantity != "voltage" for b in found):
             found = ()
+        found = _in_charges(found, loop.meanings)
     _MESHES[id(model)] = (model, found)
     return found
+
+
+def _in_charges(balances: tuple[Balance, ...], meanings: dict[str, str]) -> tuple[Balance, ...]:
+    """The balances with a loop written in its current (i1 = q1', where q1 never enters) in
+    its charge again: an answer in mesh charges writes q1' and q1''."""
+    mapping: dict[sympy.Basic, sympy.Expr] = {}
+    names: dict[str, str] = {}
+    for current, meaning in meanings.items():
+        charge, order = symbols.split_derivative(sympy.Symbol(meaning))
+        if order != 1:
+            continue
+        names[current] = charge
+        for k in range(4):
+            mapping[symbols.signal(current, k)] = symbols.signal(charge, k + 1)
+    if not mapping:
+        return balances
+    return tuple(
+        replace(
+            b,
+            coordinate=names.get(b.coordinate, b.coordinate),
+            forces=tuple(replace(f, value=f.value.xreplace(mapping)) for f in b.forces),
+            inertia_term=b.inertia_term.xreplace(mapping),
+        )
+        for b in balances
+    )
 
 
 def _monomials(expr: sympy.Expr, is_signal) -> list[sympy.Expr]:
