@@ -283,7 +283,7 @@ class Checker:
             if found.holds is None or not simple(found.T):
                 return results
             return _hinted(results, failing, student, found)
-        if found.holds and not simple(found.T):
+        if found.holds and not simple(found.T, alike=True):
             # States of the student's own, undefined (w1' = w2, ...): right only for a choice
             # no first course makes (w = (M2/M1) x: a 1/M1 written for 1/M2) is a mistake.
             return results

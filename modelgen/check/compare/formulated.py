@@ -24,7 +24,7 @@ from modelgen.check.compare.formulation import (
     mesh_balances,
     same_polynomial,
 )
-from modelgen.check.compare.meshes import matched, words
+from modelgen.check.compare.meshes import charges_said, matched
 from modelgen.check.compare.substituted import Substitution, substitute
 from modelgen.check.read.answers import Answer
 from modelgen.check.read.parse import equation
@@ -134,7 +134,8 @@ def formulated(ref: Reference, answers: list[Answer]) -> list[Result] | Substitu
 def _loops_said(ref: Reference, chosen: Description, result: Result) -> Result:
     n = len(chosen.variables)
     return _said(
-        result, words(ref, chosen, tuple(tuple(int(i == j) for j in range(n)) for i in range(n)))
+        result,
+        charges_said(ref, chosen, tuple(tuple(int(i == j) for j in range(n)) for i in range(n))),
     )
 
 

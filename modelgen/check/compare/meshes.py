@@ -1,7 +1,8 @@
-"""Mesh charges numbered and directed as the student chose: modelgen's loop method names its
-loops q1, q2, ... (loop 1 (V1, R1, C1)) in its own order and direction; equations in mesh
-charges that hold once the student's charges are matched to modelgen's loops (another order, a
-charge of the opposite direction) are right, with the matching said."""
+"""Mesh charges numbered, directed and chosen as the student chose: modelgen's loop method picks
+its own loops q1, q2, ... (loop 1 (V1, R1, C1)), in its own order and direction; equations in
+mesh charges that hold once the student's charges are matched to modelgen's loops (another
+order, a charge of the opposite direction, a mesh that is two of modelgen's loops together) are
+right, with the matching said."""
 
 from __future__ import annotations
 
@@ -15,7 +16,7 @@ from modelgen.check.compare.formulation import ONE, Description, Ranks, Row, as_
 from modelgen.check.reference import Reference
 from modelgen.expr import symbols
 
-MAX_MESHES = 3  # every order and direction up to 3 meshes: 48 matchings
+MAX_MESHES = 3  # matchings are tried for up to 3 meshes (at most 48 at 3, 80 at 2)
 RATES = 3  # a charge and its derivatives up to q'''
 
 
@@ -85,13 +86,13 @@ def matched(
             return None
         holds = sum(1 for row in student if ranks.rank([*kept, row]) == whole)
         if holds == len(student):
-            return replace(chosen, rows=rows), words(ref, chosen, which), True
+            return replace(chosen, rows=rows), charges_said(ref, chosen, which), True
         if holds > holding and (best is None or holds > best[0]):
-            best = (holds, replace(chosen, rows=rows), words(ref, chosen, which))
+            best = (holds, replace(chosen, rows=rows), charges_said(ref, chosen, which))
     return None if best is None else (best[1], best[2], False)
 
 
-def words(ref: Reference, chosen: Description, matching: Matching) -> str:
+def charges_said(ref: Reference, chosen: Description, matching: Matching) -> str:
     """'q1 the charge of loop 1 (V1, R1, C1), q2 that of loop 2 (C1, R2, C2) in the opposite
     direction', or 'q1 the charge of loop 1 (...) plus that of loop 2 (...)'."""
     parts: list[str] = []

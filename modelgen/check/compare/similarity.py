@@ -40,11 +40,12 @@ class Similarity:
     T: sympy.Matrix | None = None  # z = T x, when known
 
 
-def simple(T: sympy.Matrix | None) -> bool:
+def simple(T: sympy.Matrix | None, alike: bool = False) -> bool:
     """A change of states a first course uses: each new state one of the spec's (a coordinate
     or its rate), scaled at most by a number and one parameter; not the spec's states
-    themselves, and not all scaled alike (z = m x or z = -x leaves A as it is and only scales B:
-    that is the mistake of a forgotten 1/m or a wrong sign, not a choice of states)."""
+    themselves, and (unless ``alike``) not all scaled alike (z = m x or z = -x leaves A as it is
+    and only scales B: that is the mistake of a forgotten 1/m or a wrong sign, not a choice of
+    states, where the spec's names x1, x2 are used)."""
     if T is None or sympy.eye(T.rows) == T:
         return False
     columns = []
@@ -61,7 +62,7 @@ def simple(T: sympy.Matrix | None) -> bool:
     if sorted(columns) != list(range(T.cols)):
         return False
     factors = {T[i, columns[i]] for i in range(T.rows)}
-    return len(factors) > 1 or factors == {sympy.S.One}
+    return alike or len(factors) > 1 or factors == {sympy.S.One}
 
 
 def characteristic(A: sympy.Matrix) -> list[sympy.Expr]:
