@@ -119,11 +119,10 @@ def test_odes_in_the_elements_quantities() -> None:
     assert verdicts(ode=[rates])[0] == ("correct", "correct: matches the model's equation")
     assert verdicts(ode=["m_s x_s'' + f_s - f_d = u", wheel]) == [
         (
+            # Named as written: f_d, not the terms it expands to (check/rereading.py).
             "wrong",
-            "sign error on the suspension damper term: -b_s x_s' on the left-hand side should "
-            "be b_s x_s' (the damping force opposes the velocity); sign error on the "
-            "suspension damper term: b_s x_u' on the left-hand side should be -b_s x_u' (the "
-            "damping force opposes the velocity)",
+            "sign error on the force f_d of the suspension damper on the left-hand side "
+            "(f_d = b_s (x_s' - x_u'))",
         ),
         ("correct", "correct: the model's equation with its terms rearranged"),
     ]
@@ -137,8 +136,8 @@ def test_outputs_answered_in_the_elements_quantities() -> None:
     assert verdicts(output=["travel = -delta_s"]) == [
         (
             "wrong",
-            "read in the states as travel = x3 - x1; every term of the right-hand side has "
-            "the wrong sign",
+            "sign error on the stretch delta_s of the suspension spring on the right-hand side "
+            "(delta_s = x_s - x_u)",
         )
     ]
 
