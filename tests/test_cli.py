@@ -324,7 +324,7 @@ def test_new_writes_a_starter(run, tmp_path) -> None:
     again = run("new", "my_model", "--from", "rotational", "-o", str(target))
     assert again.exit_code == 2
     assert again.stderr == (
-        f"--output:1:1: error: {target} exists; choose another name or remove it first\n"
+        f"--output: error: {target} exists; choose another name or remove it first\n"
     )
 
 
@@ -354,4 +354,7 @@ def test_every_bundled_model_derives(run, name: str) -> None:
     lines = result.stdout.splitlines()
     at = lines.index("Governing equations")
     printed = lines[at + 2 : lines.index("", at)]
+    if model.classification.static:  # no ODE: the outputs' algebraic equations
+        assert printed[1:] == [f"    {line}" for line in show.static_equations()]
+        return
     assert printed == [f"    {' = '.join(show.ode(ode))}" for ode in model.odes]

@@ -5,14 +5,14 @@ not), time-invariant or time-varying — each verdict with the terms that decide
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Literal
 
 import sympy
 
 from modelgen.analysis.canonical import ODE
 from modelgen.analysis.smoothness import NOT_SMOOTH, SWITCHING, Switch, switches
-from modelgen.analysis.terms import Term
+from modelgen.analysis.terms import Term, is_one, split_terms
 from modelgen.analysis.variables import Variables
 from modelgen.expr import symbols
 
@@ -69,6 +69,11 @@ class Classification:
         return self.linear and self.time_invariant
 
     @property
+    def static(self) -> bool:
+        """No unknown, so no derivative: an algebraic model (a resistive circuit) of order 0."""
+        return not self.highest
+
+    @property
     def initial_conditions(self) -> tuple[str, ...]:
         return tuple(f"{signal.name}(0)" for signal in self.conditions)
 
@@ -84,7 +89,8 @@ class Classification:
         )
         time = "time-invariant" if self.time_invariant else "time-varying"
         lti = " (LTI)" if self.lti else ""
-        return f"order {self.order}, {linear}, {time}{lti}"
+        static = " (static)" if self.static else ""
+        return f"order {self.order}{static}, {linear}, {time}{lti}"
 
 
 def classify(odes: Sequence[ODE], variables: Variables) -> Classification:
@@ -110,12 +116,23 @@ def classify(odes: Sequence[ODE], variables: Variables) -> Classification:
         forcing=tuple(
             term.value
             for term in terms
-            if term.monomial == 1 and not term.coefficient.has(symbols.t)
+            if is_one(term.monomial) and not term.coefficient.has(symbols.t)
         ),
         time_parts=tuple(varying),
         first_signal=next(iter(variables.inputs + variables.disturbances), ""),
         unheld_forcing=_unheld_forcing(odes, variables),
     )
+
+
+def classify_static(
+    outputs: Sequence[tuple[str, sympy.Expr]], variables: Variables
+) -> Classification:
+    """A static model (no unknown, order 0) classified by its output equations y = h(u): as
+    linear as h is, time-varying when h depends explicitly on t."""
+    rank = variables.equation_rank(0)
+    relations = [ODE(name, (), tuple(split_terms(value, rank)), 0) for name, value in outputs]
+    # a constant in h is an offset of the output, not a forcing that shifts an equilibrium
+    return replace(classify(relations, variables), orders=(), forcing=(), unheld_forcing=())
 
 
 def _unheld_forcing(odes: Sequence[ODE], variables: Variables) -> tuple[sympy.Expr, ...]:
@@ -137,7 +154,7 @@ def _present_signals(terms: Sequence[Term], variables: Variables) -> list[sympy.
 
 def _nonlinearity(term: Term, dynamic: set[sympy.Symbol]) -> Nonlinearity | None:
     monomial = term.monomial
-    if monomial == 1 or monomial in dynamic:
+    if monomial in dynamic or is_one(monomial):
         return None
     found = switches(monomial, dynamic)
     kink = _kink(found)
@@ -173,6 +190,8 @@ def _time_dependence(terms: Sequence[Term]) -> list[sympy.Expr]:
 
 
 def _t_parts(expr: sympy.Expr) -> list[sympy.Expr]:
+    if type(expr) is sympy.Symbol:  # the usual parameter: no walk of the tree
+        return [expr] if expr == symbols.t else []
     if not expr.has(symbols.t):
         return []
     if isinstance(expr, sympy.Function) and expr.args == (symbols.t,):

@@ -28,7 +28,8 @@ from modelgen.expr.syntax import (
 
 MAX_EXPONENT = 100
 # A number the parser builds must print as text it can read back: no more digits than a
-# literal may have, and a float a Python float can hold (the printer writes repr(float)).
+# literal may have, and a float a Python float can hold (the printer writes its shortest
+# decimal at 15 significant digits).
 MAX_RESULT_DIGITS = MAX_DIGITS
 
 
@@ -323,6 +324,8 @@ def number_problem(value: sympy.Basic) -> str:
 
 
 def _finite(value: sympy.Expr, source: str) -> sympy.Expr:
+    if value.is_Symbol:
+        return value  # most values a spec gives: a parameter's or a coordinate's name
     if value.has(sympy.zoo, sympy.nan, sympy.oo, -sympy.oo):
         raise ExprError(
             "expression is undefined (division by zero or infinity)", source, 0, len(source)

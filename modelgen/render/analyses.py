@@ -113,6 +113,11 @@ def linearization_sections(model: Model, linear: Linearization) -> list[Section]
         )
     head.extend(linear.notes)
     blocks: list[Lines | Table] = [Lines(tuple(head))]
+    if not form.states:  # a static model: the outputs' slopes alone
+        law = "δy = D δu" + (" + F δd" if form.disturbances else "")
+        blocks.append(Lines((f"static model (no state): {law} about the point",)))
+        blocks.append(Lines(tuple(_matrix_lines(linear, show)), math=True))
+        return [Section("Linearization", tuple(blocks))]
     if linear.equilibrium:
         blocks.append(
             Lines(
@@ -180,7 +185,11 @@ def poly_text(poly: sympy.Poly, show: SyntaxPrinter) -> str:
     return join_terms(terms, show)
 
 
-def ratio_text(transfer: Transfer, show: SyntaxPrinter) -> str:
+def ratio_text(transfer: Transfer, show: SyntaxPrinter, static: bool = False) -> str:
+    """G(s) as numerator/(denominator); a static model's G is its gain, written as one
+    expression (-R2/R1)."""
+    if static:
+        return show.doprint(sympy.cancel(transfer.expr))
     top, bottom = poly_text(transfer.numerator, show), poly_text(transfer.denominator, show)
     if transfer.denominator.degree() == 0 and transfer.denominator.LC() == 1:
         return top
@@ -211,7 +220,10 @@ def second_order_text(transfer: Transfer, show: SyntaxPrinter) -> tuple[str, str
             show.doprint(zeta) if zeta.is_Rational else f"{float(zeta):.6g}",
         )
     times = show.times
-    ratio = show.doprint(sympy.cancel(a0 / a2))
+    top, bottom = sympy.fraction(sympy.cancel(a0 / a2))
+    # sqrt(k/m), and 1/sqrt(R1 R2 C1 C2) rather than sqrt(1/(R1 R2 C1 C2)).
+    ratio = show.doprint(top / bottom)
+    root = f"1/sqrt({show.doprint(bottom)})" if top == 1 else f"sqrt({ratio})"
     product = (
         f"{show.doprint(a0)}{times}{show.doprint(a2)}"
         if _simple(a0) and _simple(a2) and a0 != 1 and a2 != 1
@@ -221,7 +233,7 @@ def second_order_text(transfer: Transfer, show: SyntaxPrinter) -> tuple[str, str
     assert wn is not None and zeta is not None
     # Parameters are positive, so sympy's sqrt(a0/a2) and a1/(2 sqrt(a0 a2)) have cancelled
     # what they can (b = 2 sqrt(k m) gives ζ = 1); a root left is printed the textbook way.
-    natural = show.doprint(wn) if not _has_root(wn) else f"sqrt({ratio})"
+    natural = show.doprint(wn) if not _has_root(wn) else root
     if a1 == 0 or not _has_root(zeta):
         return natural, show.doprint(zeta)
     damping = show.doprint(a1)
@@ -241,13 +253,13 @@ def _roots_text(
 ) -> str:
     roots, rest = found
     digits = eigen.digits if eigen is not None else 6
-    parts = [_root_text(r, show, digits) for r in roots]
+    parts = [root_text(r, show, digits) for r in roots]
     parts += [f"the roots of {poly_text(p, show)}" for p in rest]
     text = ", ".join(parts) or "none"
     return f"{text} ({eigen.words()})" if eigen is not None else text
 
 
-def _root_text(root: sympy.Expr, show: SyntaxPrinter, digits: int = 6) -> str:
+def root_text(root: sympy.Expr, show: SyntaxPrinter, digits: int = 6) -> str:
     """A numeric root as a decimal (complex ones as a ± bj); a symbolic one as it stands."""
     if not root.is_number or root.is_Rational:
         return show.doprint(root)
@@ -266,6 +278,7 @@ def _signal_name(symbol: sympy.Symbol, show: SyntaxPrinter) -> str:
 
 def transfer_sections(model: Model, transfers: Sequence[Transfer]) -> list[Section]:
     show = _printer(model, True)
+    static = model.classification.static
     lines: list[str] = []
     for transfer in transfers:
         if lines:
@@ -273,8 +286,9 @@ def transfer_sections(model: Model, transfers: Sequence[Transfer]) -> list[Secti
         output, signal = sympy.Symbol(transfer.output), transfer.signal
         lines.append(
             f"{_signal_name(output, show)}/{_signal_name(signal, show)} = "
-            f"{ratio_text(transfer, show)}   ({transfer.role} {show.doprint(signal)} "
-            f"to output {show.doprint(output)})"
+            f"{ratio_text(transfer, show, static)}   ({transfer.role} {show.doprint(signal)} "
+            f"to output {show.doprint(output)}"
+            + ("; a static gain: no poles, so the output follows at once)" if static else ")")
         )
         lines.append(f"  poles: {_roots_text(transfer.factored_poles, show, transfer.eigen)}")
         lines.append(f"  zeros: {_roots_text(transfer.factored_zeros, show)}")
@@ -303,7 +317,7 @@ def transfer_json(model: Model, transfers: Sequence[Transfer]) -> list[dict[str,
     ) -> dict[str, Any]:
         digits = eigen.digits if eigen is not None else 6
         return {
-            "roots": [_root_text(r, show, digits) for r in found[0]],
+            "roots": [root_text(r, show, digits) for r in found[0]],
             "unsolved_factors": [poly_text(p, show) for p in found[1]],
             **({"precision": eigen.words()} if eigen is not None else {}),
         }
@@ -319,7 +333,7 @@ def transfer_json(model: Model, transfers: Sequence[Transfer]) -> list[dict[str,
                 "role": transfer.role,
                 "numerator": poly_text(transfer.numerator, show),
                 "denominator": poly_text(transfer.denominator, show),
-                "G": ratio_text(transfer, show),
+                "G": ratio_text(transfer, show, model.classification.static),
                 "poles": roots(transfer.factored_poles, transfer.eigen),
                 "zeros": roots(transfer.factored_zeros),
                 "dc_gain": show.doprint(gain) if gain is not None else None,
