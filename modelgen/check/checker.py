@@ -13,11 +13,16 @@ from typing import TypeVar
 import sympy
 
 from modelgen.analysis.model import Model
-from modelgen.check.amend import STATE_SPACE, TIMED, fixed_states, reread, time_use
+from modelgen.check.amend import (
+    STATE_SPACE,
+    TIMED,
+    assumed_positive,
+    fixed_states,
+    reread,
+    time_use,
+)
 from modelgen.check.compare.equations import compare_odes
-from modelgen.check.compare.limits import DEFAULT_TIME_LIMIT, Deadline, deadline
-from modelgen.check.compare.readings import reading
-from modelgen.check.compare.reference import Reference, reference, with_states
+from modelgen.check.compare.readings import positive_reading, reading, signed_coordinates
 from modelgen.check.compare.similarity import Realisation, Similarity, compare, simple
 from modelgen.check.kinds.classification import check_classification, check_conditions, check_order
 from modelgen.check.kinds.linearized import equilibrium_points
@@ -26,10 +31,13 @@ from modelgen.check.kinds.mistakes import Prepared, matching, prepare
 from modelgen.check.kinds.operating_point import check_linear_matrices
 from modelgen.check.kinds.outputs import check_outputs
 from modelgen.check.kinds.state_equations import Checked, check_states, linear_parts
+from modelgen.check.limits import DEFAULT_TIME_LIMIT, Deadline, deadline
 from modelgen.check.notation import in_notations, latex_twin
 from modelgen.check.per_item import check_errors, each_answer
 from modelgen.check.read.answers import MATRICES, Answer, Submission
 from modelgen.check.read.state_choice import Frame, convention, convention_text, frame, named
+from modelgen.check.reference import Reference, reference, with_states
+from modelgen.check.rereading import near_values_read, quantities_read
 from modelgen.check.verdict import (
     DIFFERENT_STATES,
     UNDECIDED,
@@ -66,6 +74,10 @@ class Checker:
         # Definitions and values (9.81 for g): the answers read once more, only when wrong.
         self.reading = reading(self.ref) if ref is None else None
         self._other: Checker | None = None
+        # Coordinates whose sign the model keeps (a spring's |r|): answers read once more as if
+        # they were positive, only when wrong, to say why k (r - L0) is not the model's.
+        self.signed = signed_coordinates(self.ref) if ref is None else ()
+        self._positive: Checker | None = None
         self._latex: Checker | None = None  # the same checker wording feedback in LaTeX
         if ref is not None:
             return
@@ -107,11 +119,15 @@ class Checker:
             twin.convention = convention(twin.ref)
             twin.reading = reading(twin.ref) if self.reading is not None else None
             twin._other = None
+            twin._positive = None
             twin._latex = twin
             self._latex = twin
         return self._latex
 
-    def _graded(self, submission: Submission) -> tuple[Result, ...]:
+    def _graded(self, submission: Submission, rewritten: bool = True) -> tuple[Result, ...]:
+        """Every answer graded, and read once more where wrong (a parameter's value for its
+        name, ...); ``rewritten``: also graded once more with one thing written otherwise
+        (check/rereading.py), which never itself rewrites again."""
         definitions = submission.definitions
         fixed = self.ref.model.spec.check_states == "fixed"
         if definitions is not None and definitions.text.strip().lower() == "fixed":
@@ -134,6 +150,22 @@ class Checker:
                 results = tuple(
                     reread(self.ref, self.reading, submission, list(results), others, symbols_only)
                 )
+        if rewritten:
+            once = partial(self._graded, rewritten=False)
+            if self.reading is not None and self.reading.values:
+                results = near_values_read(self.ref, self.reading, submission, results, once)
+            results = quantities_read(self.ref, submission, results, once)
+        if self.signed and any(r.verdict == WRONG and r.kind in TIMED for r in results):
+            # k (r - L0) for the model's k r - k L0 sgn(r): right only where r > 0.
+            if self._positive is None:
+                self._positive = Checker(
+                    self.ref.model, self.time_limit, positive_reading(self.ref, self.signed)
+                )
+            try:
+                others = self._positive.grade(submission, fixed)
+            except ModelgenError:
+                others = ()
+            results = tuple(assumed_positive(self.ref, self.signed, list(results), others))
         return results
 
     def grade(self, submission: Submission, fixed: bool = False) -> tuple[Result, ...]:
@@ -150,7 +182,11 @@ class Checker:
             results.append(verdict)
         elif submission.of("state"):
             # z1' = ... without --states: states of the student's own, whatever they stand for.
-            renamed = self.timed(submission.of("state"), lambda: named(ref, submission.of("state")))
+            written = [
+                *submission.of("state"),
+                *(a for a in submission.withdrawn if a.kind == "state"),
+            ]
+            renamed = self.timed(submission.of("state"), lambda: named(ref, written))
             chosen = renamed or chosen
         odes = submission.of("ode")
         if odes and ref.model.classification.static:
@@ -253,6 +289,10 @@ class Checker:
             if found.holds is None or not simple(found.T):
                 return results
             return _hinted(results, failing, student, found)
+        if found.holds and not simple(found.T, alike=True):
+            # States of the student's own, undefined (w1' = w2, ...): right only for a choice
+            # no first course makes (w = (M2/M1) x: a 1/M1 written for 1/M2) is a mistake.
+            return results
         if found.holds is None:
             message = (
                 "undecided: it may be right for a different choice of states, but the "

@@ -10,8 +10,8 @@ from functools import cached_property
 
 import sympy
 
-from modelgen.check.compare.numeric import Sampler, atoms_of, evaluate
-from modelgen.check.compare.reference import Reference, Role, Terms
+from modelgen.check.numeric import Sampler, atoms_of, evaluate
+from modelgen.check.reference import Reference, Role, Terms
 from modelgen.check.verdict import Fault
 from modelgen.expr import symbols
 
@@ -116,7 +116,7 @@ def term_faults(
     key = order_key(ref)
     faults: list[Fault] = []
     for monomial in sorted(set(student) | set(expected), key=key):
-        role = roles.get(monomial)
+        role = _role_of(ref, roles, monomial, expected.get(monomial, student.get(monomial)))
         name = role.name if role else "term"
         if monomial not in student:
             # Shown with the sign it has on the side it goes to; a side left at 0 is named,
@@ -175,6 +175,30 @@ def term_faults(
             )
         )
     return faults
+
+
+def _role_of(
+    ref: Reference,
+    roles: dict[sympy.Expr, Role],
+    monomial: sympy.Expr,
+    coefficient: sympy.Expr | None,
+) -> Role | None:
+    """The role of a term: by the parameters of its coefficient where two elements share the
+    monomial (fv1 x1' of the wall damper, fv2 x1' of the coupling damper in x2's equation),
+    else the monomial's (an equation's own roles, a circuit's, come first)."""
+    shared = roles.get(monomial)
+    if coefficient is None or shared is not ref.roles.get(monomial):
+        return shared
+    used = frozenset(coefficient.free_symbols)
+    own = ref.part_roles.get((monomial, used))
+    if own is not None:
+        return own
+    candidates = {
+        role.name: role
+        for (m, parameters), role in ref.part_roles.items()
+        if m == monomial and parameters and parameters <= used
+    }
+    return next(iter(candidates.values())) if len(candidates) == 1 else shared
 
 
 def _parts(coefficients: list[sympy.Expr]) -> list[sympy.Expr]:
@@ -343,6 +367,6 @@ def relation(ref: Reference, c: sympy.Expr, rearranged: bool) -> str:
     numerator, _ = c.as_numer_denom()
     if numerator in (1, -1) or (inverse.is_Symbol or (inverse.is_Mul and c.is_Pow)):
         sign = "-" if c.could_extract_minus_sign() else ""
-        shown = ref.show(-inverse if sign else inverse)
+        shown = ref.show(sympy.factor(-inverse if sign else inverse))
         return f"equivalent: yours is the model's equation divided by {sign}{shown}"
-    return f"equivalent: yours is the model's equation multiplied by {ref.show(c)}"
+    return f"equivalent: yours is the model's equation multiplied by {ref.show(sympy.factor(c))}"

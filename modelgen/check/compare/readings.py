@@ -9,10 +9,11 @@ from dataclasses import dataclass, replace
 
 import sympy
 
-from modelgen.check.compare.reference import ModelEquation, Reference, terms_of
 from modelgen.check.read.answers import Answer
 from modelgen.check.read.parse import tree
+from modelgen.check.reference import ModelEquation, Reference, terms_of
 from modelgen.errors import ExprError
+from modelgen.expr import symbols
 from modelgen.expr.syntax import Binary, Call, Equation, Matrix, Name, Node, Num, Unary
 
 
@@ -132,3 +133,88 @@ def decimal(number: sympy.Expr) -> str:
 
 def _form(answer: Answer) -> str:
     return "equation" if "=" in answer.text else "expression"
+
+
+def signed_coordinates(ref: Reference) -> tuple[str, ...]:
+    """The coordinates whose sign the model's equations keep (|r|, sgn(r)): those not declared
+    ``range: positive``, where a spring along r has length |r|."""
+    used: set[sympy.Basic] = set()
+    for equation in ref.odes:
+        used |= equation.residual.atoms(sympy.Abs, sympy.sign)
+    inside = {atom.args[0] for atom in used}
+    return tuple(
+        c.name
+        for c in ref.model.spec.coordinates
+        if c.range != "positive" and symbols.signal(c.name) in inside
+    )
+
+
+def positive_reading(ref: Reference, names: tuple[str, ...]) -> Reference:
+    """``ref`` read as if the coordinates ``names`` were positive: |r| = r, sgn(r) = 1."""
+    mapping: dict[sympy.Basic, sympy.Expr] = {}
+    for name in names:
+        q = symbols.signal(name)
+        mapping[sympy.Abs(q)] = q
+        mapping[sympy.sign(q)] = sympy.S.One
+    odes = tuple(_expanded(ref, equation, mapping) for equation in ref.odes)
+    return replace(
+        ref,
+        odes=odes,
+        f=tuple(e.xreplace(mapping) for e in ref.f),
+        outputs={name: e.xreplace(mapping) for name, e in ref.outputs.items()},
+    )
+
+
+NEAR = sympy.Rational(1, 20)  # a number within 5 % of a parameter's value stands for it
+
+
+@dataclass(frozen=True)
+class NearValue:
+    """A number written close to a parameter's value but not it (9.8 for g = 9.81)."""
+
+    name: str
+    value: sympy.Expr  # the spec's value
+    written: str  # as the answer writes it
+    start: int
+    end: int
+
+
+def near_values(reading: Reading, answer: Answer) -> list[NearValue]:
+    """The numbers of the answer near a parameter's value (within NEAR), each where it is
+    written; only where the answer's text at that place is the number itself."""
+    try:
+        root = tree(answer, reading.ref.known_names(), _form(answer))
+    except ExprError:
+        return []
+    found: list[NearValue] = []
+    stack: list[Node] = [root]
+    while stack:
+        node = stack.pop()
+        if isinstance(node, Num):
+            try:
+                number = sympy.Rational(node.text)
+            except (TypeError, ValueError):
+                continue
+            if answer.text[node.start : node.end] != node.text:
+                continue
+            for name, value in reading.values:
+                if number != value and abs(number - value) <= NEAR * abs(value):
+                    found.append(NearValue(name, value, node.text, node.start, node.end))
+                    break
+        elif isinstance(node, Call):
+            stack.extend(node.args)
+        elif isinstance(node, (Binary, Equation)):
+            stack.extend((node.left, node.right))
+        elif isinstance(node, Unary):
+            stack.append(node.operand)
+        elif isinstance(node, Matrix):
+            stack.extend(cell for row in node.rows for cell in row)
+    return sorted(found, key=lambda n: n.start)
+
+
+def with_values(answer: Answer, near: list[NearValue]) -> Answer:
+    """The answer with each near number written as the spec's value (9.8 -> 9.81)."""
+    text = answer.text
+    for item in sorted(near, key=lambda n: -n.start):
+        text = text[: item.start] + decimal(item.value) + text[item.end :]
+    return replace(answer, text=text)
