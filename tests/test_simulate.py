@@ -285,12 +285,16 @@ def test_an_input_that_overflows_stops_at_its_time() -> None:
     assert 6.5 <= last < 6.6  # every sample up to there is written
 
 
-def test_a_zero_mass_is_refused() -> None:
-    result = cli("simulate", MSD, "-p", "m=0", "-p", "b=1", "-p", "k=1")
+@pytest.mark.parametrize("zero", ["0", "0.0", "-0.0"])
+def test_a_zero_mass_is_refused(zero: str) -> None:
+    """A float zero is named too (sympy >= 1.13 holds Float(0.0) != 0)."""
+    result = cli("simulate", MSD, "-p", f"m={zero}", "-p", "b=1", "-p", "k=1")
     assert (result.exit_code, result.stdout) == (2, "")
     assert result.stderr == (
         "--param:1:1: error: the equation of x2' is undefined with these parameter values "
-        "(m = 0): it divides by zero; give the parameters values that keep the model defined\n"
+        "(m = 0): it divides by zero; give the parameters values that keep the model defined, "
+        "or derive the limiting case with --set m=0 (a zero mass, inertia, inductance or "
+        "capacitance removes a derivative: the order drops)\n"
     )
 
 

@@ -156,7 +156,7 @@ def _smooth_branch(
             raise LinearizeError(f"cannot linearize {show(atom)}: it is not differentiable")
         value = argument.xreplace(at)
         where = ", ".join(f"{show(k)} = {show(v)}" for k, v in point.items())
-        if value == 0 and _joined_smoothly(expr, atom, set(at)):
+        if value.is_zero and _joined_smoothly(expr, atom, set(at)):
             pieces = branches(atom)
             assert pieces is not None
             replacements[atom] = pieces[1]
@@ -166,7 +166,7 @@ def _smooth_branch(
                 "(its two pieces meet with equal slopes): either piece gives its derivative"
             )
             continue
-        if value == 0:
+        if value.is_zero:
             state = show(argument)
             raise LinearizeError(
                 f"cannot linearize at {where}: {show(atom)} has a kink or jump where {state} = 0, "

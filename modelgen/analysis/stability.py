@@ -17,6 +17,7 @@ from dataclasses import dataclass
 
 import sympy
 
+from modelgen.analysis.numeric_roots import numeric_roots
 from modelgen.expr.printer import to_display
 
 S = sympy.Symbol("s")
@@ -80,16 +81,27 @@ def _charpoly(a: sympy.MatrixBase) -> tuple[list[sympy.Expr], bool]:
     are d times A's, on the same sides of the axis, and it has polynomial entries, far faster
     than A's fractions."""
     if sum(sympy.count_ops(e) for e in a) <= MAX_SMALL_OPS:
-        return [sympy.factor(c) for c in sympy.Matrix(a).charpoly(S).all_coeffs()], False
+        return [sympy.factor(c) for c in _coefficients(sympy.Matrix(a))], False
     fractions = [sympy.fraction(sympy.together(e)) for e in a]
     d = sympy.lcm_list([den for _, den in fractions])
     if d.is_positive is not True:
-        return [sympy.cancel(c) for c in sympy.Matrix(a).charpoly(S).all_coeffs()], False
+        return [sympy.cancel(c) for c in _coefficients(sympy.Matrix(a))], False
     entries = [
         num if den == d else sympy.expand(num * sympy.cancel(d / den)) for num, den in fractions
     ]
     numerators = sympy.Matrix(a.rows, a.cols, entries)
-    return [sympy.expand(c) for c in numerators.charpoly(S).all_coeffs()], True
+    return [sympy.expand(c) for c in _coefficients(numerators)], True
+
+
+def _coefficients(a: sympy.Matrix) -> list[sympy.Expr]:
+    """det(sI - A)'s coefficients. sympy's block-triangular charpoly sorts its factors and
+    fails on entries it cannot order (l'(t) at g = 0 in a reeled pendulum: TypeError); the
+    Berkowitz determinant has no sort."""
+    try:
+        return list(a.charpoly(S).all_coeffs())
+    except TypeError:
+        eye = sympy.eye(a.rows)
+        return list(sympy.Poly((S * eye - a).det(method="berkowitz"), S).all_coeffs())
 
 
 def _even(item: tuple[str, sympy.Basic]) -> bool:
@@ -141,7 +153,10 @@ def _factor(p: sympy.Poly) -> tuple[tuple[str, sympy.Basic], str]:
 
 
 def _numeric_side(p: sympy.Poly) -> str:
-    parts = [complex(r).real for r in p.nroots(n=30)]
+    found = numeric_roots(p, 30)
+    if found is None:
+        return UNKNOWN
+    parts = [complex(r).real for r in found]
     if any(re > TOLERANCE for re in parts):
         return RIGHT
     if any(abs(re) <= TOLERANCE for re in parts):

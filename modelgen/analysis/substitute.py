@@ -178,7 +178,7 @@ def check_bounds(
             if not exponent.is_Number:
                 continue
             base = power.base.xreplace(mapping)
-            if not division and base == 0 and exponent.is_negative:
+            if not division and base.is_zero and exponent.is_negative:
                 continue
             problem = power_problem(base, exponent)
             if problem is not None:
@@ -200,14 +200,20 @@ def apply_settings(derivation: Derivation, mapping: Mapping[sympy.Basic, sympy.E
     def put(expr: sympy.Expr) -> sympy.Expr:
         return expr.subs(mapping) if expr.has(*mapping) else expr
 
+    def shown(expr: sympy.Expr) -> sympy.Expr:
+        # A step's term the setting leaves undefined (v_R/R at R = 0, eliminated from the
+        # equations) is shown as written, never as zoo.
+        value = put(expr)
+        return expr if value.has(*_UNDEFINED) else value
+
     balances = tuple(
         replace(
             balance,
-            inertia_term=put(balance.inertia_term),
+            inertia_term=shown(balance.inertia_term),
             forces=tuple(
-                replace(force, value=put(force.value))
+                replace(force, value=shown(force.value))
                 for force in balance.forces
-                if put(force.value) != 0
+                if not put(force.value).is_zero
             ),
         )
         for balance in derivation.balances

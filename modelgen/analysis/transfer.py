@@ -25,9 +25,11 @@ from modelgen.analysis.determinant import (
 )
 from modelgen.analysis.eigen_poles import EigenPoles, eigen_poles
 from modelgen.analysis.model import Model
+from modelgen.analysis.numeric_roots import numeric_roots
 from modelgen.analysis.terms import expand_linear
 from modelgen.errors import Location, ModelgenError
 from modelgen.expr import symbols
+from modelgen.expr.printer import to_display
 from modelgen.spec.model import Role
 
 s = sympy.Symbol("s")
@@ -122,7 +124,10 @@ def _roots(poly: sympy.Poly) -> tuple[tuple[sympy.Expr, ...], tuple[sympy.Poly, 
             return (), (poly,)
         if all(c.is_Rational for c in poly.all_coeffs()) and poly.degree() <= 2:
             return _sorted(sympy.roots(poly, multiple=True)), ()
-        return _sorted([sympy.Float(r, 12) if r.is_real else r for r in poly.nroots(n=15)]), ()
+        numeric = numeric_roots(poly, 15)
+        if numeric is None:
+            return (), (poly,)
+        return _sorted([sympy.Float(r, 12) if r.is_real else r for r in numeric]), ()
     if poly.degree() > 2 and len(poly.terms()) > FACTOR_TERMS:
         # Symbolic factoring of a large polynomial costs minutes and rarely finds a factor a
         # student could use: its roots are stated as the roots of the polynomial.
@@ -176,6 +181,7 @@ def transfer_functions(
             f"for up to {MAX_NUMERIC_UNKNOWNS})",
             where,
         )
+    _refuse_undefined(model, exact, where)
     residuals = [expand_linear(r.xreplace(exact)) for r in model.derivation.residuals]
     size = len(unknowns)
     signal_names = [signal.name for signal, _ in chosen_signals]
@@ -377,3 +383,35 @@ def _in_s(poly: PolyElement, polys: PolyRing) -> sympy.Poly:
         powers[k].as_expr() if k in powers else sympy.S.Zero for k in range(degree, -1, -1)
     ]
     return sympy.Poly(coefficients, s)
+
+
+def _refuse_undefined(
+    model: Model, exact: Mapping[sympy.Basic, sympy.Expr], where: Location
+) -> None:
+    """TransferError when the parameters' values make a term of an equation or an output
+    divide by zero (C = 0 in q/C): that G(s) is undefined, not a polynomial to factor."""
+    if not exact:
+        return
+    undefined = (sympy.zoo, sympy.nan, sympy.oo, -sympy.oo)
+    labelled = [
+        *(
+            (f"the equation of {to_display(sympy.Symbol(u))}", r)
+            for u, r in zip(model.derivation.unknowns, model.derivation.residuals)
+        ),
+        *((f"the output {name}", e) for name, e in model.derivation.outputs),
+    ]
+    for label, expr in labelled:
+        if not expr.xreplace(exact).has(*undefined):
+            continue
+        for term in sympy.Add.make_args(expr):
+            if term.xreplace(exact).has(*undefined):
+                zeros = [
+                    k for k in sorted(term.free_symbols & set(exact), key=str) if exact[k] == 0
+                ]
+                given = f" ({', '.join(f'{to_display(k)} = 0' for k in zeros)})" if zeros else ""
+                raise TransferError(
+                    f"no transfer function with these parameter values{given}: "
+                    f"{to_display(term)} in {label} divides by zero; give the parameters "
+                    "values that keep the model defined",
+                    where,
+                )

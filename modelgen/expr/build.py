@@ -7,6 +7,7 @@ here, where the offending text is still known.
 from __future__ import annotations
 
 import math
+import sys
 
 import sympy
 
@@ -316,8 +317,11 @@ def number_problem(value: sympy.Basic) -> str:
             return f"gives a number with more than {MAX_RESULT_DIGITS} digits"
     elif value.is_Float:
         approximate = float(value)
-        # is_zero, not == 0: sympy (>= 1.13) holds Float(0.0) != 0.
-        if not math.isfinite(approximate) or (approximate == 0) != bool(value.is_zero):
+        # is_zero, not == 0: sympy (>= 1.13) holds Float(0.0) != 0. A subnormal (1e-320) is
+        # refused too: its reciprocal overflows (1/m would print as inf).
+        if not math.isfinite(approximate) or (
+            (abs(approximate) < sys.float_info.min) != bool(value.is_zero)
+        ):
             return "is out of the range of floating-point numbers (about 1e-308 to 1e308)"
     return ""
 

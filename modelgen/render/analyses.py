@@ -251,7 +251,9 @@ def _root_text(root: sympy.Expr, show: SyntaxPrinter, digits: int = 6) -> str:
     """A numeric root as a decimal (complex ones as a ± bj); a symbolic one as it stands."""
     if not root.is_number or root.is_Rational:
         return show.doprint(root)
-    value = complex(root)
+    # Enough working precision for the cancellation in an exact root's formula: at m = 1e-300,
+    # (-1 + sqrt(1 - 8 m))/(2 m) is -2, but complex() at 53 bits gives 5e176.
+    value = complex(sympy.N(root, 15, maxn=5000))
     if value.imag == 0:
         return f"{value.real:.{digits}g}"
     sign = "+" if value.imag > 0 else "-"

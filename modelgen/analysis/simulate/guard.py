@@ -68,9 +68,18 @@ def refuse_undefined(
     for label, expr in [*zip((f"{n}'" for n in names), f), *zip(outputs, h)]:
         if expr.has(*UNDEFINED):
             given = f" ({', '.join(f'{z} = 0' for z in zeros)})" if zeros else ""
+            # A zero inertia, inductance or capacitance removes a derivative: the model derived
+            # with it symbolic divides by it, and only re-deriving gives the lower order.
+            hint = (
+                f", or derive the limiting case with {' '.join(f'--set {z}=0' for z in zeros)} "
+                "(a zero mass, inertia, inductance or capacitance removes a derivative: the "
+                "order drops)"
+                if zeros
+                else ""
+            )
             raise UndefinedValues(
                 f"the equation of {label} is undefined with these parameter values{given}: "
-                "it divides by zero; give the parameters values that keep the model defined"
+                f"it divides by zero; give the parameters values that keep the model defined{hint}"
             )
 
 

@@ -112,8 +112,9 @@ def valued_equations(
     """f and h with the parameters' numbers in; MissingValues when some have none."""
     spec, form = model.spec, model.state_space
     where = Location(spec.file)
-    f = [e.subs(values) for e in form.f]
-    h = [e.subs(values) for e in form.h]
+    # A number put in for a time-varying parameter leaves Derivative(1.0, t): doit makes it 0.
+    f = [_valued(e, values) for e in form.f]
+    h = [_valued(e, values) for e in form.h]
     missing = unvalued(spec, values, [*form.f, *form.h])
     if missing:
         raise MissingValues(missing, where)
@@ -124,6 +125,11 @@ def valued_equations(
             f"cannot simulate: {', '.join(sorted(map(str, stray)))} has no value", where
         )
     return f, h
+
+
+def _valued(expr: sympy.Expr, values: Mapping[sympy.Basic, sympy.Expr]) -> sympy.Expr:
+    done = expr.subs(values)
+    return done.doit() if done.has(sympy.Derivative) else done
 
 
 def simulate(
@@ -148,7 +154,7 @@ def simulate(
     values = run_values(spec, params)
     f, h = valued_equations(model, values)
     f, h = [numeric(e) for e in f], [numeric(e) for e in h]
-    zeros = [p.name for p in spec.parameters if values.get(p.symbol) == 0]
+    zeros = [p.name for p in spec.parameters if p.symbol in values and values[p.symbol].is_zero]
     refuse_undefined(f, h, [s.name for s in form.states], list(form.outputs), zeros)
     x = [state.symbol for state in form.states]
     w = [*form.inputs, *form.disturbances]
