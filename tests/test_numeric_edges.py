@@ -138,3 +138,49 @@ def test_a_float_zero_rate_is_at_the_kink() -> None:
     float_zero = cli("linearize", model("coulomb_friction"), "--at", "q'=0.0")
     assert zero.exit_code == float_zero.exit_code == 2
     assert float_zero.stderr == zero.stderr.replace("q' = 0, u", "q' = 0.0, u")
+
+
+@pytest.mark.parametrize("zero", ["0", "0.0"])
+def test_fit_with_a_zero_mass_is_a_located_error(zero: str) -> None:
+    """m = 0 left zoo in A for lambdify (KeyError 'ComplexInfinity', exit 3)."""
+    data = os.fspath(MODELS / "data" / "msd_step.csv")
+    result = cli(
+        "fit", model("mass_spring_damper"), data, "--ic", "q=0", "--ic", "q'=0", "-p", f"m={zero}"
+    )
+    assert (result.exit_code, result.stderr) == (
+        2,
+        "--param:1:1: error: the equation of x2' is undefined with these parameter values "
+        "(m = 0): it divides by zero; give the parameters values that keep the model defined, "
+        "or estimate them\n",
+    )
+
+
+@pytest.mark.parametrize("guess", ["1e-320", "inf"])
+def test_fit_refuses_a_guess_past_a_double(guess: str) -> None:
+    """1/m at m = 1e-320 overflowed in the matrix exponential (OverflowError, exit 3)."""
+    data = os.fspath(MODELS / "data" / "msd_step.csv")
+    result = cli("fit", model("mass_spring_damper"), data, "--guess", f"m={guess}")
+    assert (result.exit_code, result.stderr) == (
+        2,
+        f"--guess:1:1: error: --guess: the guess of m must be a number of about 1e-308 to "
+        f"1e308 (or 0), not '{guess}'\n",
+    )
+
+
+def test_a_float_past_a_double_prints_its_digits() -> None:
+    """k/m at k = 1e308, m = 1e-300 is 1e608: printed as inf before."""
+    from modelgen.expr.printer import float_text
+    from modelgen.render.latex_printer import float_latex
+
+    big, tiny = sympy.Float("1e608", 15), sympy.Float("-2.5e-400", 15)
+    assert [float_text(big), float_text(tiny), float_text(sympy.Float(0.5))] == [
+        "1.0e+608",
+        "-2.5e-400",
+        "0.5",
+    ]
+    assert float_latex(float_text(big)) == r"10 \cdot 10^{607}"
+    result = cli("derive", model("mass_spring_damper"), "--set", "k=1e308", "--set", "m=1e-300")
+    assert (
+        "    x2' = -1.0e+608 x1 - 9.999999999999999e+299 b x2 + 9.999999999999999e+299 u + "
+        "9.999999999999999e+299 d" in result.stdout.splitlines()
+    )

@@ -146,7 +146,14 @@ def test_csv_text() -> None:
             {"params": VALUES, "method": "Euler"},
             ("unknown method 'Euler'; use one of LSODA, RK45, DOP853, Radau, BDF"),
         ),
-        ({"params": VALUES, "t_end": -1.0}, "--t must be a positive end time, not -1.0"),
+        (
+            {"params": VALUES, "t_end": -1.0},
+            "--t must be a positive end time (1e-12 s to below 1e12 s), not -1.0",
+        ),
+        (  # the solver's steps underflowed and it never finished
+            {"params": VALUES, "t_end": 1e-200},
+            "--t must be a positive end time (1e-12 s to below 1e12 s), not 1e-200",
+        ),
         (
             {"params": VALUES, "initial": ["u=1"]},
             ("'u' cannot be set here; --ic takes one of q, q', x1, x2"),
@@ -171,7 +178,10 @@ def test_core_takes_mappings_and_names_quantities() -> None:
     assert caught.value.message == "no value for b, k: give each parameter a number"
     with pytest.raises(ModelgenError) as caught:
         simulate(model, values, t_end=-1.0)
-    assert caught.value.render() == "error: the end time must be positive (below 1e12 s), not -1.0"
+    assert (
+        caught.value.render()
+        == "error: the end time must be from 1e-12 s to below 1e12 s, not -1.0"
+    )
 
 
 def test_cli_simulate_writes_csv_and_plots(tmp_path: Path) -> None:

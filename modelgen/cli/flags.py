@@ -59,7 +59,7 @@ def simulate_flags(
     if problem is not None:
         which, message = problem
         if which == "t_end":
-            message = f"--t must be a positive end time, not {t_end}"
+            message = f"--t must be a positive end time (1e-12 s to below 1e12 s), not {t_end}"
         elif which == "samples":
             message = "--samples " + message.removeprefix("the number of samples ")
         raise ModelgenError(message, Location(_RUN_FLAGS[which]))
@@ -149,10 +149,21 @@ def bounds_map(texts: Sequence[str]) -> dict[str, tuple[float, float]]:
 
 
 def guesses_map(texts: Sequence[str]) -> dict[str, float]:
-    return {
-        name: flag_number(text, "--guess", f"the guess of {name}")
-        for name, text in pairs(texts, "--guess", "NAME=VALUE (m=1.5)").items()
-    }
+    import math
+    import sys
+
+    result = {}
+    for name, text in pairs(texts, "--guess", "NAME=VALUE (m=1.5)").items():
+        value = flag_number(text, "--guess", f"the guess of {name}")
+        # inf, or a subnormal whose reciprocal overflows (1/m in A): the search cannot start.
+        if not math.isfinite(value) or 0 < abs(value) < sys.float_info.min:
+            raise ModelgenError(
+                f"--guess: the guess of {name} must be a number of about 1e-308 to 1e308 "
+                f"(or 0), not '{text}'",
+                Location("--guess"),
+            )
+        result[name] = value
+    return result
 
 
 def initial_map(model: Model, texts: Sequence[str]) -> dict[object, float]:

@@ -7,9 +7,11 @@ terminal. Factors of a product are ordered as the spec declares its names (m g l
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping
 
 import sympy
+from mpmath.libmp import to_str
 from sympy.printing.precedence import PRECEDENCE, precedence
 from sympy.printing.str import StrPrinter
 
@@ -165,7 +167,7 @@ class SyntaxPrinter(SignedSums, StrPrinter):
     _print_Max = _print_MinMaxBase
 
     def _print_Float(self, expr: sympy.Float) -> str:
-        return repr(float(expr))
+        return float_text(expr)
 
     def _print_Pi(self, expr: sympy.Expr) -> str:
         return "π" if self.display else "pi"
@@ -238,3 +240,12 @@ def to_text(expr: sympy.Expr, order: Mapping[str, int] | None = None) -> str:
 def to_display(expr: sympy.Expr, order: Mapping[str, int] | None = None) -> str:
     """The textbook display form: implicit products, Greek letters."""
     return SyntaxPrinter(order, display=True).doprint(expr)
+
+
+def float_text(value: sympy.Float) -> str:
+    """The shortest repr of the double ``value`` holds; past a double's range (k/m at k = 1e308,
+    m = 1e-300) its own 15 digits (1.0e+608), never inf or 0.0."""
+    number = float(value)
+    if math.isfinite(number) and (number != 0 or value.is_zero):
+        return repr(number)
+    return str(to_str(value._mpf_, 15))

@@ -26,7 +26,7 @@ from modelgen.analysis.terms import (
     signed_coefficient,
     split_terms,
 )
-from modelgen.expr.printer import SignedSums
+from modelgen.expr.printer import SignedSums, float_text
 from modelgen.expr.syntax import GREEK
 from modelgen.render.latex_escape import escape_text
 
@@ -83,12 +83,12 @@ def _subscript(part: str) -> str:
 POSITIONAL = 16
 
 
-def float_latex(value: float) -> str:
+def float_latex(value: float | str) -> str:
     r"""A float as LaTeX that reads back as the same float: the digits of its shortest repr,
     positionally (0.000015, -0.0000482253086419753), or beyond 10^±16 as an integer times a
     power of ten (6626 \cdot 10^{-37}), which reads back exactly. A decimal mantissa times
     10^e (1.5 \cdot 10^{-5}) would be read as a product of two rounded floats."""
-    text = repr(value)
+    text = value if isinstance(value, str) else repr(value)
     if "e" not in text:
         return text
     sign, digits, power = Decimal(text).as_tuple()
@@ -156,7 +156,7 @@ class ModelLatexPrinter(SignedSums, LatexPrinter):
         return ("-" if expr.p < 0 else "") + rf"\frac{{{abs(expr.p)}}}{{{expr.q}}}"
 
     def _print_Float(self, expr: sympy.Float) -> str:
-        return float_latex(float(expr))
+        return float_latex(float_text(expr))
 
     def _group(self, text: str) -> str:
         return rf"\left({text}\right)"

@@ -87,6 +87,17 @@ class Predictor:
         # The state form's entries are sympy expressions already: no conversion.
         f = [sympy.Add(e).subs(values) for e in form.f]
         h = [sympy.Add(form.h[i]).subs(values) for i in self.rows]
+        zeros = [f"{k} = 0" for k, v in values.items() if v.is_zero]
+        labels = [form.outputs[i] for i in self.rows]
+        for label, e in [*zip((f"{s.name}'" for s in form.states), f), *zip(labels, h)]:
+            if e.has(sympy.zoo, sympy.nan, sympy.oo, -sympy.oo):  # m = 0 in k/m
+                given = f" ({', '.join(zeros)})" if zeros else ""
+                raise ModelgenError(
+                    f"the equation of {label} is undefined with these parameter values{given}: "
+                    "it divides by zero; give the parameters values that keep the model "
+                    "defined, or estimate them",
+                    Location("--param"),
+                )
         known = {*self.x, *self.w_symbols, symbols.t, *self.free}
         stray = set().union(*(e.free_symbols for e in (*f, *h))) - known
         if stray:

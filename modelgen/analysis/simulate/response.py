@@ -85,8 +85,9 @@ class InitialValueError(ModelgenError):
 def run_problem(t_end: float, samples: int, method: str) -> tuple[str, str] | None:
     """Which of a run's end time ("t_end"), sample count ("samples") or method ("method")
     cannot be used, and why; None when all can."""
-    if not (t_end > 0 and t_end < 1e12):
-        return "t_end", f"the end time must be positive (below 1e12 s), not {t_end}"
+    # Below a picosecond the solver's steps underflow and it never finishes (--t 1e-200).
+    if not (t_end >= 1e-12 and t_end < 1e12):
+        return "t_end", f"the end time must be from 1e-12 s to below 1e12 s, not {t_end}"
     if not 2 <= samples <= MAX_SAMPLES:
         return "samples", f"the number of samples must be from 2 to {MAX_SAMPLES}"
     if method not in METHODS:
