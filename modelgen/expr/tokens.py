@@ -52,6 +52,15 @@ def tokenize(source: str) -> list[Token]:
         ch = source[pos]
         match = _TOKEN.match(source, pos)
         if match is None:
+            word = source[pos : pos + 4]
+            if word.lower() in _YAML_SPECIAL:  # .inf, .NaN: YAML's, not a number here
+                meaning = _YAML_SPECIAL[word.lower()]
+                raise ExprError(
+                    f"{word} ({meaning} in YAML) is not a number here: give a finite number",
+                    source,
+                    pos,
+                    pos + 4,
+                )
             raise ExprError(_bad_character(ch), source, pos, pos + 1)
         kind = match.lastgroup or ""
         text = match.group()
@@ -80,6 +89,9 @@ def tokenize(source: str) -> list[Token]:
         pos = match.end()
     tokens.append(Token("end", "", len(source), len(source)))
     return tokens
+
+
+_YAML_SPECIAL = {".inf": "infinity", ".nan": "not a number"}
 
 
 def _bad_character(ch: str) -> str:
