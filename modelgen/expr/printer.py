@@ -11,6 +11,7 @@ import math
 from collections.abc import Mapping
 
 import sympy
+from mpmath.libmp import to_str
 from sympy.printing.precedence import PRECEDENCE, precedence
 from sympy.printing.str import StrPrinter
 
@@ -233,7 +234,7 @@ class SyntaxPrinter(SignedSums, StrPrinter):
     _print_Max = _print_MinMaxBase
 
     def _print_Float(self, expr: sympy.Float) -> str:
-        return short_float(float(expr))
+        return float_text(expr)
 
     def _print_Pi(self, expr: sympy.Expr) -> str:
         return "π" if self.display else "pi"
@@ -302,3 +303,12 @@ def to_text(expr: sympy.Expr, order: Mapping[str, int] | None = None) -> str:
 def to_display(expr: sympy.Expr, order: Mapping[str, int] | None = None) -> str:
     """The textbook display form: implicit products, Greek letters."""
     return SyntaxPrinter(order, display=True).doprint(expr)
+
+
+def float_text(value: sympy.Float) -> str:
+    """The shortest decimal at SIGNIFICANT_DIGITS of the double ``value`` holds (short_float); past a double's range (k/m at k = 1e308,
+    m = 1e-300) its own 15 digits (1.0e+608), never inf or 0.0."""
+    number = float(value)
+    if math.isfinite(number) and (number != 0 or value.is_zero):
+        return short_float(number)
+    return str(to_str(value._mpf_, 15))

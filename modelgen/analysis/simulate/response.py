@@ -85,8 +85,9 @@ class InitialValueError(ModelgenError):
 def run_problem(t_end: float, samples: int, method: str) -> tuple[str, str] | None:
     """Which of a run's end time ("t_end"), sample count ("samples") or method ("method")
     cannot be used, and why; None when all can."""
-    if not (t_end > 0 and t_end < 1e12):
-        return "t_end", f"the end time must be positive (below 1e12 s), not {t_end}"
+    # Below a picosecond the solver's steps underflow and it never finishes (--t 1e-200).
+    if not (t_end >= 1e-12 and t_end < 1e12):
+        return "t_end", f"the end time must be from 1e-12 s to below 1e12 s, not {t_end}"
     if not 2 <= samples <= MAX_SAMPLES:
         return "samples", f"the number of samples must be from 2 to {MAX_SAMPLES}"
     if method not in METHODS:
@@ -112,8 +113,9 @@ def valued_equations(
     """f and h with the parameters' numbers in; MissingValues when some have none."""
     spec, form = model.spec, model.state_space
     where = Location(spec.file)
-    f = [e.subs(values) for e in form.f]
-    h = [e.subs(values) for e in form.h]
+    # A number put in for a time-varying parameter leaves Derivative(1.0, t): doit makes it 0.
+    f = [_valued(e, values) for e in form.f]
+    h = [_valued(e, values) for e in form.h]
     missing = unvalued(spec, values, [*form.f, *form.h])
     if missing:
         raise MissingValues(missing, where)
@@ -124,6 +126,11 @@ def valued_equations(
             f"cannot simulate: {', '.join(sorted(map(str, stray)))} has no value", where
         )
     return f, h
+
+
+def _valued(expr: sympy.Expr, values: Mapping[sympy.Basic, sympy.Expr]) -> sympy.Expr:
+    done = expr.subs(values)
+    return done.doit() if done.has(sympy.Derivative) else done
 
 
 def simulate(
@@ -148,7 +155,7 @@ def simulate(
     values = run_values(spec, params)
     f, h = valued_equations(model, values)
     f, h = [numeric(e) for e in f], [numeric(e) for e in h]
-    zeros = [p.name for p in spec.parameters if values.get(p.symbol) == 0]
+    zeros = [p.name for p in spec.parameters if p.symbol in values and values[p.symbol].is_zero]
     refuse_undefined(f, h, [s.name for s in form.states], list(form.outputs), zeros)
     x = [state.symbol for state in form.states]
     w = [*form.inputs, *form.disturbances]
