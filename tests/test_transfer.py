@@ -138,8 +138,11 @@ def test_lowest_terms() -> None:
 def test_numeric_values() -> None:
     values = {m: sympy.Integer(1), k: sympy.Integer(4), b: sympy.Float(0.5)}
     (to_u,) = transfer_functions(model("mass_spring_damper"), ["u"], ["y"], values)
-    # Integer coefficients with no common factor: 2/(2 s^2 + s + 8), not 1/(s^2 + s/2 + 4).
-    assert (to_u.numerator, to_u.denominator) == (sympy.Poly(2, s), sympy.Poly(2 * s**2 + s + 8, s))
+    # The model's own scale while its fractions are small: 1/(s^2 + s/2 + 4).
+    assert (to_u.numerator, to_u.denominator) == (
+        sympy.Poly(1, s),
+        sympy.Poly(s**2 + s / 2 + 4, s),
+    )
     assert to_u.natural_frequency == 2 and to_u.damping_ratio == sympy.Rational(1, 8)
     assert to_u.poles is not None
     assert [complex(p) for p in to_u.poles] == pytest.approx(
@@ -158,6 +161,7 @@ def test_numeric_values() -> None:
         "b=0.5",
         "--plain",
     )
+    assert "Y(s)/U(s) = 1/(s^2 + s/2 + 4)   (input u to output y)\n" in result.stdout
     assert "  poles: -0.25 - 1.98431j, -0.25 + 1.98431j\n" in result.stdout
     assert "  second order: ωn = 2, ζ = 1/8\n" in result.stdout
 
@@ -211,8 +215,8 @@ def test_python_control_objects_match_the_symbolic_matrices() -> None:
     assert numpy.allclose(system.C, [[1, 0]]) and numpy.allclose(system.D, [[0, 0]])
     tf = control_transfer_function(found, values, "u", "y")
     assert isinstance(tf, control.TransferFunction)
-    assert numpy.allclose(numpy.squeeze(tf.num), [2.0])
-    assert numpy.allclose(numpy.squeeze(tf.den), [2.0, 1.0, 8.0])
+    assert numpy.allclose(numpy.squeeze(tf.num), [1.0])
+    assert numpy.allclose(numpy.squeeze(tf.den), [1.0, 0.5, 4.0])
     assert numpy.allclose(control.dcgain(tf), 0.25)
 
 
@@ -389,3 +393,24 @@ def test_natural_frequency_of_a_reciprocal_is_one_over_a_root() -> None:
     assert lines[6] == (
         "  second order: ωn = 1/sqrt(R1 R2 C1 C2), ζ = (R1 C2 + R2 C2)/(2 sqrt(R1 R2 C1 C2))"
     )
+
+
+@pytest.mark.parametrize(
+    "values, expected",
+    [
+        # Kept in the model's scale, m s^2 + b s + k, while its fractions are small.
+        (["m=2", "b=0.5", "k=4"], "Y(s)/U(s) = 1/(2 s^2 + s/2 + 4)"),
+        # Monic when that has small fractions and the model's scale has not.
+        (["m=1/300", "b=1/150", "k=1/100"], "Y(s)/U(s) = 300/(s^2 + 2 s + 3)"),
+        # Integer coefficients sharing no factor when neither has (never 1/125/(...)).
+        (["m=1/101", "b=1/103", "k=1"], "Y(s)/U(s) = 10403/(103 s^2 + 101 s + 10403)"),
+        # A fraction of a gain keeps its parentheses.
+        (["m=1/7", "b=1/7", "k=2/7"], "Y(s)/U(s) = 7/(s^2 + s + 2)"),
+        (["m=2/3", "b=1", "k=1"], "Y(s)/U(s) = (3/2)/(s^2 + (3/2) s + 3/2)"),
+    ],
+)
+def test_numeric_scale(values: list[str], expected: str) -> None:
+    flags = [part for value in values for part in ("-p", value)]
+    result = cli("tf", os.fspath(MODELS / "mass_spring_damper.yaml"), "-i", "u", *flags, "--plain")
+    assert result.exit_code == 0, result.stderr
+    assert result.stdout.splitlines()[2] == expected + "   (input u to output y)"

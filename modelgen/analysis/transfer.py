@@ -344,16 +344,31 @@ def lowest_terms(
     return Transfer(name, signal, role, numerator, denominator)
 
 
+# The model's own scale (1/(m s^2 + b s + k) at its values: 1/(2 s^2 + s/2 + 4)) is kept
+# when it leads with an integer and its fractions stay this small; else a monic denominator
+# (512/(s^6 + 6 s^5 + ...), not 64/(s^6/8 + ...)) while its fractions do; past that, integer
+# coefficients sharing no factor (1/(3375 s^6 + ...), not 1/125/(27 s^6 + ...)).
+MAX_SHOWN_DENOMINATOR = 100
+
+
 def integer_coefficients(top: sympy.Poly, bottom: sympy.Poly) -> tuple[sympy.Poly, sympy.Poly]:
-    """top/bottom scaled by one rational so that every coefficient is an integer and they share
-    no factor, when every coefficient is a rational number; as they are otherwise (a symbolic
+    """top/bottom as the model's scale writes it, or scaled by one rational, when every
+    coefficient is a rational number: as it is when the denominator leads with an integer and
+    no coefficient has a denominator past MAX_SHOWN_DENOMINATOR, else to a monic denominator when that has none, else so that every
+    coefficient is an integer and they share no factor; as they are otherwise (a symbolic
     ratio keeps the model's own scale)."""
     coefficients = [*top.all_coeffs(), *bottom.all_coeffs()]
     if not all(c.is_Rational for c in coefficients):
         return top, bottom
-    scale = sympy.Rational(
-        sympy.ilcm(*(c.q for c in coefficients)), sympy.igcd(*(c.p for c in coefficients))
-    )
+    lead = bottom.LC()
+    if lead.is_Integer and all(c.q <= MAX_SHOWN_DENOMINATOR for c in coefficients):
+        return top, bottom
+    if all((c / lead).q <= MAX_SHOWN_DENOMINATOR for c in coefficients):
+        scale = 1 / lead
+    else:
+        scale = sympy.Rational(
+            sympy.ilcm(*(c.q for c in coefficients)), sympy.igcd(*(c.p for c in coefficients))
+        )
     return (
         sympy.Poly([c * scale for c in top.all_coeffs()], s),
         sympy.Poly([c * scale for c in bottom.all_coeffs()], s),

@@ -194,7 +194,9 @@ def ratio_text(transfer: Transfer, show: SyntaxPrinter, static: bool = False) ->
     if transfer.denominator.degree() == 0 and transfer.denominator.LC() == 1:
         return top
     # A sum needs its parentheses, also when it is one coefficient of s^0: (k + alpha)/(...).
-    if len(transfer.numerator.terms()) > 1 or transfer.numerator.as_expr().is_Add:
+    # And so does a quotient: (1/2)/(s^2 + s/4 + 2), never 1/2/(...).
+    gain = transfer.numerator.as_expr()
+    if len(transfer.numerator.terms()) > 1 or gain.is_Add or sympy.fraction(gain)[1] != 1:
         top = f"({top})"
     return f"{top}/({bottom})"
 
