@@ -66,29 +66,38 @@ def test_the_element_variable_system_is_right_on_a_spec_in_charges() -> None:
     assert [r.verdict for r in results] == ["correct", "correct"]
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="check/read: state equations written in the circuit's quantities (v_C1' = i_L1/C, "
-    "i_L1' = ...) on a spec in charges are read as giving no state derivative, where states "
-    "named in the equations are another state choice",
-)
 def test_state_equations_in_the_circuit_quantities_are_another_state_choice() -> None:
+    # v_C1 = q_e/C and i_L1 = q_e' on a spec in charges: states of the student's choice, named
+    # by the circuit's own quantities.
     results = grade(
-        "rlc_series", state=["v_C1' = i_L1/C", "i_L1' = -v_C1/L - R/L*i_L1 + v/L"]
+        "rlc_series",
+        state=["v_C1' = i_L1/C", "i_L1' = -v_C1/L - R/L*i_L1 + v/L"],
+        output=["y = v_C1"],
     ).results
-    assert {r.verdict for r in results if r.kind == "state"} == {DIFFERENT_STATES}
+    assert [(r.label, r.verdict, r.message) for r in results] == [
+        ("state 1", DIFFERENT_STATES, "correct for a different state choice"),
+        ("state 2", DIFFERENT_STATES, "correct for a different state choice"),
+        ("output", DIFFERENT_STATES, "correct for a different state choice"),
+    ]
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="check/compare: a state equation of the RLC circuit without its resistor term, "
-    "x2' = (v_s - x1)/L, is told 'the inertia term -(R/L) x2 is missing': the term is the "
-    "resistor's (the ODE's feedback names it: 'the resistor R1 (R) term R i_L')",
-)
+def test_a_wrong_state_equation_in_the_circuit_quantities_is_wrong() -> None:
+    results = grade("rlc_series", state=["v_C1' = i_L1/C", "i_L1' = -v_C1/L + v/L"]).results
+    assert [(r.label, r.verdict) for r in results] == [
+        ("state 1", DIFFERENT_STATES),
+        ("state 2", "wrong"),
+    ]
+
+
 def test_a_missing_resistor_term_in_a_state_equation_is_named_by_its_element() -> None:
     [first, second] = _results("rlc_vc", state=["x1' = x2/C", "x2' = (v_s - x1)/L"])
     assert first.verdict == "correct"
     assert [f.message for f in second.faults] == ["the resistor R1 (R) term -(R/L) x2 is missing"]
+
+
+def test_a_missing_capacitor_term_in_a_state_equation_is_named_by_its_element() -> None:
+    [_, second] = _results("rlc_vc", state=["x1' = x2/C", "x2' = (v_s - R*x2)/L"])
+    assert [f.message for f in second.faults] == ["the capacitor C (C) term -x1/L is missing"]
 
 
 @pytest.mark.xfail(
@@ -128,20 +137,24 @@ def test_a_name_in_the_wrong_case_suggests_its_case_twin() -> None:
     assert ode.message.startswith("--ode:1:3: error: unknown name 'z_B'; did you mean 'z_b'?")
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="check/read: state equations written in the spec's own state variables by their "
-    "names (v_C' = i_L/C where x1 = v_C, x2 = i_L; h_T1' = ... where x1 = h_T1), as Nise writes "
-    "them, are wrong: 'a state equation gives exactly one state derivative, as in x2' = ...; "
-    "yours has none'",
-)
 @pytest.mark.parametrize(
     "spec, states",
     [
         ("rlc_vc", ["v_C' = i_L/C", "i_L' = (v_s - v_C - R*i_L)/L"]),
+        ("rlc_vc", ["i_L' = (v_s - v_C - R*i_L)/L", "v_C' = i_L/C"]),
         ("tank_laminar", ["h_T1' = (q_in - h_T1/R)/A"]),
     ],
 )
 def test_state_equations_in_the_state_variables_names_are_right(spec, states) -> None:
+    # Nise's v_C' = i_L/C where the spec's states are x1 = v_C, x2 = i_L: the spec's states.
     results = _results(spec, state=states)
-    assert [r.verdict for r in results] == ["correct"] * len(states)
+    assert [(r.verdict, r.message) for r in results] == [("correct", "correct")] * len(states)
+
+
+def test_a_wrong_state_equation_in_the_state_variables_names_names_its_fault() -> None:
+    [ode] = _results("tank_laminar", state=["h_T1' = (q_in - h_T1)/A"])
+    assert [f.message for f in ode.faults] == [
+        "wrong coefficient on the laminar resistance R1 (R) term (h_T1): -1/A where -1/(A R) "
+        "is expected",
+        "dimensionally inconsistent: h_T1/A has units 1/m, not m/s",
+    ]

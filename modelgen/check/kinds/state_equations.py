@@ -16,7 +16,7 @@ from modelgen.check.compare.feedback import (
 from modelgen.check.compare.limits import proves_zero
 from modelgen.check.compare.numeric import equal_everywhere
 from modelgen.check.compare.order_faults import linearised
-from modelgen.check.compare.reference import Terms, terms_of, written_terms
+from modelgen.check.compare.reference import Role, Terms, terms_of, written_terms
 from modelgen.check.read.answers import Answer
 from modelgen.check.read.parse import equation
 from modelgen.check.read.state_choice import Frame
@@ -119,10 +119,21 @@ def find_faults(
         frame.ref,
         sides,
         remaining,
-        {} if plain else frame.ref.roles,
+        {} if plain else _roles(frame, solved.index),
         home=lambda m: m != solved.target,
     )
     return faults + dimension_faults(frame.ref, list(solved.sides.written), _state_units(frame))
+
+
+def _roles(frame: Frame, index: int) -> dict[sympy.Expr, Role]:
+    """The roles of a state's terms, its own balance's first (a circuit's loop names R i_L the
+    resistor's where the capacitor's node has i_L as its inertia), in the student's states."""
+    definition = frame.states[index].definition
+    own = frame.ref.equation_roles.get(getattr(definition, "name", ""), {})
+    if not own:
+        return frame.ref.roles
+    mapped = {s.symbol: own[s.definition] for s in frame.states if s.definition in own}
+    return {**frame.ref.roles, **own, **mapped}
 
 
 def _common_factor(

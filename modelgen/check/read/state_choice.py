@@ -110,9 +110,13 @@ def named(ref: Reference, answers: list[Answer]) -> Frame | None:
         name = left.name
         if re.sub(r"_(?=\d+\Z)", "", name) in own:
             return None  # x_1 is the spec's x1, written as LaTeX writes it
-        if ref.namespace.get(name) is not None or name in RESERVED or name in names:
+        if name in RESERVED or name in names:
             return None
         names.append(name)
+    if all(ref.namespace.get(name) is not None for name in names):
+        return quantities(ref, names)
+    if any(ref.namespace.get(name) is not None for name in names):
+        return None
     ordered = sorted(
         names,
         key=lambda name: [
@@ -127,13 +131,49 @@ def named(ref: Reference, answers: list[Answer]) -> Frame | None:
     return make_frame(ref, states, explicit=False, renamed=True)
 
 
+def quantities(ref: Reference, names: list[str]) -> Frame | None:
+    """State equations in the model's own quantities (v_C' = i_L/C, h_T1' = ...; in a circuit
+    in charges, v_C1' = i_L1/C): those quantities are the states, in the spec's order when they
+    are the spec's states (Nise writes them so); None when they are not a valid choice."""
+    values: list[sympy.Expr] = []
+    for name in names:
+        entry = ref.namespace.get(name)
+        if entry is None or entry.kind in ("parameter", "input", "disturbance", "state"):
+            return None
+        value = ref.normalise(entry.value)
+        if not ref.is_signal(entry.value) or value in values:
+            return None
+        values.append(value)
+    meanings = list(ref.meanings)
+    if set(values) == set(meanings):
+        names = [names[values.index(m)] for m in meanings]
+        values = meanings
+    states = [
+        StudentState(name, symbols.signal(name), symbols.signal(name, 1), value)
+        for name, value in zip(names, values)
+    ]
+    if _validity(ref, states):
+        return None
+    return make_frame(ref, tuple(states), explicit=values != meanings)
+
+
 def make_frame(
     ref: Reference, states: tuple[StudentState, ...], explicit: bool, renamed: bool = False
 ) -> Frame:
     entries = {s.name: Entry("state", s.symbol, s.name, 0, 1) for s in states}
     namespace = ref.namespace.with_entries(entries)
+    # A state named as a quantity of the model (v_C1 = q_e/C) is that state in the answer,
+    # not the quantity's value in the model's variables.
+    rates = {
+        key: value
+        for key, value in ref.rates.items()
+        if not any(key in (s.symbol, s.rate) for s in states)
+    }
     extended = replace(
-        ref, signals=ref.signals | {s.name for s in states}, roles=_state_roles(ref, states)
+        ref,
+        signals=ref.signals | {s.name for s in states},
+        roles=_state_roles(ref, states),
+        rates=rates,
     )
     to_model = {s.symbol: s.definition for s in states}
     expected = tuple(time_derivative(ref, s.definition) for s in states)
