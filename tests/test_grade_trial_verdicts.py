@@ -100,15 +100,20 @@ def test_a_missing_capacitor_term_in_a_state_equation_is_named_by_its_element() 
     assert [f.message for f in second.faults] == ["the capacitor C (C) term -x1/L is missing"]
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="check/compare (dimension_words): a reciprocal unit is written 1/s/m^2 for "
-    "1/(s/m^2) (it reads 1/(s m^2)), and (R/A) x1 is said to have units 1/m^3/s (s/m^3)",
-)
 def test_a_reciprocal_unit_is_written_with_parentheses() -> None:
+    # 1/s/m^2 would read 1/(s m^2): the reciprocal of s/m^2 is 1/(s/m^2).
     [ode] = _results("tank_laminar", ode=["A*h_T1' + R*h_T1 = q_in"])
-    units = [f.message for f in ode.faults if f.kind == "units"]
-    assert units and all("1/s/m^2" not in m and "1/m^3/s" not in m for m in units), units
+    assert [f.message for f in ode.faults] == [
+        "wrong coefficient on the laminar resistance R1 (R) term (h_T1): R where 1/R is expected",
+        "dimensionally inconsistent: R h_T1 has units s/m, not m^3/s: R is in s/m^2 where "
+        "1/(s/m^2) (m^2/s) is needed",
+    ]
+    [state] = _results("tank_laminar", state=["x1' = (q_in - R*x1)/A"])
+    assert [f.message for f in state.faults] == [
+        "wrong coefficient on the laminar resistance R1 (R) term (x1): -R/A where -1/(A R) is "
+        "expected",
+        "dimensionally inconsistent: (R/A) x1 has units 1/(m^3/s) (s/m^3), not m/s",
+    ]
 
 
 @pytest.mark.xfail(

@@ -152,7 +152,9 @@ def _named(ref: Reference, finder: Any, dimension: Any, whole: bool = False) -> 
         if own == dimension:
             return quantity.unit
         if own**-1 == dimension:
-            return f"1/{quantity.unit}"
+            # 1/(s/m^2), not 1/s/m^2 (which reads 1/(s m^2))
+            unit = quantity.unit
+            return f"1/({unit})" if any(c in unit for c in "/* ") else f"1/{unit}"
     shown = str(dimension)
     if dimension.dimensionless or shown == dimension.base_text():
         return None
