@@ -132,14 +132,15 @@ def test_a_plain_second_derivative_in_leibniz_notation_is_read() -> None:
     assert [r.verdict for r in results] == ["correct", "correct"]
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="check/read (parse.py): a name in the wrong case is suggested its case twin only when "
-    "the parser suggested nothing; z_B gets the parser's closer spelling, 'did you mean z_w?'",
-)
 def test_a_name_in_the_wrong_case_suggests_its_case_twin() -> None:
     [ode] = _results("quarter_car_road", ode=["M*z_B'' + c*(z_b' - z_w') + k*(z_b - z_w) = 0"])
-    assert ode.message.startswith("--ode:1:3: error: unknown name 'z_B'; did you mean 'z_b'?")
+    assert ode.message == (
+        "--ode:1:3: error: unknown name 'z_B'; did you mean 'z_b'? The model's coordinates are "
+        "z_b, z_w; its parameters and inputs are M, m, k, c, k_t, r (its states are x1, x2, x3, x4)"
+    )
+    # A misspelling that is no case twin keeps the parser's closest spelling.
+    [ode] = _results("quarter_car_road", ode=["M*z_q'' + c*(z_b' - z_w') + k*(z_b - z_w) = 0"])
+    assert ode.message == "--ode:1:3: error: unknown name 'z_q'; did you mean 'z_w'?"
 
 
 @pytest.mark.parametrize(

@@ -64,31 +64,31 @@ def build(
 
 def _for_student(error: ExprError, answer: Answer, ref: Reference) -> ExprError:
     """An unknown name in a student's answer: name the model's variables instead of the
-    parser's advice to declare it in the spec (the student cannot change the spec)."""
+    parser's advice to declare it in the spec (the student cannot change the spec), and a name
+    in the wrong case its twin whatever the parser suggested."""
     message = error.message
-    if (
-        answer.from_spec
-        or not message.startswith("unknown name '")
-        or "declare it in the spec" not in message
-    ):
+    if answer.from_spec or not message.startswith("unknown name '"):
         return error
     name = message.split("'")[1]
+    spec = ref.model.spec
+    states = [s.name for s in ref.model.state_space.states]
+    names = [*ref.model.derivation.unknowns, *states]
+    names += [q.name for q in (*spec.parameters, *spec.inputs, *spec.disturbances)]
+    # A name in the wrong case (z_B) is its twin (z_b), before the parser's closer spelling.
+    twin = next((n for n in names if n != name and n.lower() == name.lower()), None)
+    if "declare it in the spec" not in message and twin is None:
+        return error
     # Names to type, in text whatever the answer's notation (K_e reads as Ke, not \mathit{Ke}).
     unknowns = [display_name(u) for u in ref.model.derivation.unknowns]
-    states = [s.name for s in ref.model.state_space.states]
     coordinates = (
         f"the model's coordinate is {unknowns[0]}"
         if len(unknowns) == 1
         else f"the model's coordinates are {', '.join(unknowns)}"
     )
-    spec = ref.model.spec
     others = [display_name(q.name) for q in (*spec.parameters, *spec.inputs, *spec.disturbances)]
     if others:
         coordinates += f"; its parameters and inputs are {', '.join(others)}"
     also = f" (its states are {', '.join(states)})" if states else ""
-    names = [*ref.model.derivation.unknowns, *states]
-    names += [q.name for q in (*spec.parameters, *spec.inputs, *spec.disturbances)]
-    twin = next((n for n in names if n != name and n.lower() == name.lower()), None)
     said = (
         f"unknown name '{name}'; did you mean '{display_name(twin)}'? {coordinates[0].upper()}"
         f"{coordinates[1:]}"
