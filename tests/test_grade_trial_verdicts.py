@@ -116,11 +116,6 @@ def test_a_reciprocal_unit_is_written_with_parentheses() -> None:
     ]
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="check/read: Leibniz's second derivative in plain text, d^2z_b/dt^2, is an error "
-    "that asks for a '*' between 2 and z_b (dz_b/dt and LaTeX's \\frac{d^2 z_b}{dt^2} are read)",
-)
 def test_a_plain_second_derivative_in_leibniz_notation_is_read() -> None:
     results = _results(
         "quarter_car_road",
@@ -129,7 +124,17 @@ def test_a_plain_second_derivative_in_leibniz_notation_is_read() -> None:
             "m*d^2z_w/dt^2 + c*(dz_w/dt - dz_b/dt) + k*(z_w - z_b) + k_t*(z_w - r) = 0",
         ],
     )
-    assert [r.verdict for r in results] == ["correct", "correct"]
+    assert [(r.verdict, r.message) for r in results] == [
+        ("correct", "correct: matches the model's equation"),
+        ("correct", "correct: the model's equation with its terms rearranged"),
+    ]
+
+
+def test_an_error_after_a_leibniz_derivative_is_placed_in_the_answer_as_written() -> None:
+    [ode] = _results("quarter_car_road", ode=["M*d^2z_q/dt^2 + k*(z_b - z_w) = 0"])
+    assert ode.message == "--ode:1:6: error: unknown name 'z_q'; did you mean 'z_w'?"
+    [ode] = _results("quarter_car_road", ode=["M*d^2z_b/dt^2 + k*(z_b - z_w = 0"])
+    assert ode.message == "--ode:1:33: error: expected ')', found end of input"
 
 
 def test_a_name_in_the_wrong_case_suggests_its_case_twin() -> None:

@@ -5,6 +5,7 @@ Every error is placed at the answer's own location, with a caret under the offen
 
 from __future__ import annotations
 
+import re
 from collections.abc import Iterable
 
 import sympy
@@ -29,13 +30,25 @@ def located(error: ExprError, loc: Location) -> ExprError:
     return placed
 
 
+# Leibniz's d^2x/dt^2 in plain text (the parser reads d^2x as d^(2 x), and d2x/dt2): x''.
+_LEIBNIZ = re.compile(r"\bd\^([2-9])\s*([A-Za-z][A-Za-z0-9_]*)\s*/\s*dt\^\1\b")
+
+
+def _leibniz(match: re.Match[str]) -> str:
+    """d^2x/dt^2 as x'', the name in its own columns and padded to the length written, so that
+    an error's column is the answer's."""
+    lead = match.start(2) - match.start()
+    return (" " * lead + match[2] + "'" * int(match[1])).ljust(len(match[0]))
+
+
 def tree(answer: Answer, known: Iterable[str], form: str, text: str | None = None) -> Node:
     source = answer.text if text is None else text
     try:
         if answer.latex:
             return parse_latex(source, known, form)
-        return parse(source, form)
+        return parse(_LEIBNIZ.sub(_leibniz, source), form)
     except ExprError as error:
+        error.source = source  # the answer as written (d^2x/dt^2 is read as x'')
         raise located(error, answer.loc) from None
 
 
