@@ -15,9 +15,12 @@ from typing import Any
 import sympy
 
 from modelgen.errors import ModelgenError
+from modelgen.expr import fast
 from modelgen.expr.printer import SyntaxPrinter
 
 MAX_EXPANDED_TERMS = 20_000
+_ONE = sympy.S.One
+_ZERO = sympy.S.Zero
 Rank = Callable[[sympy.Symbol], Hashable | None]  # a variable's place in the order, or None
 
 
@@ -29,6 +32,32 @@ class Term:
     @property
     def value(self) -> sympy.Expr:
         return self.coefficient * self.monomial
+
+
+def is_one(expr: sympy.Expr) -> bool:
+    """``expr == 1``, without sympify's cost for the usual symbol or product."""
+    return expr is _ONE or (expr.is_Number and expr == 1)
+
+
+def _below_zero(number: sympy.Expr) -> bool:
+    """``number < 0`` for a sympy number (a rational's sign read off its numerator)."""
+    return number.p < 0 if number.is_Rational else bool(number < 0)
+
+
+def _above_zero(number: sympy.Expr) -> bool:
+    return number.p > 0 if number.is_Rational else bool(number > 0)
+
+
+def _equals(number: sympy.Expr, value: int) -> bool:
+    """``number == value`` for a sympy number: a rational other than the integer is not it."""
+    if number.is_Rational:
+        return number.q == 1 and number.p == value
+    return bool(number == value)
+
+
+def _is_zero(expr: sympy.Expr) -> bool:
+    """``expr == 0``, as cheaply."""
+    return expr is _ZERO or (expr.is_Number and expr == 0)
 
 
 class ExpansionTooLarge(ModelgenError):
@@ -74,11 +103,20 @@ def split_factors(
     coefficient: list[sympy.Expr] = []
     monomial: list[sympy.Expr] = []
     for factor in factors:
-        if factor.is_Number or not any(is_variable(s) for s in factor.free_symbols):
+        if type(factor) is sympy.Symbol:
+            # A plain symbol is its own free symbol (no set built).
+            (monomial if is_variable(factor) else coefficient).append(factor)
+        elif factor.is_Number or not any(is_variable(s) for s in factor.free_symbols):
             coefficient.append(factor)
         else:
             monomial.append(factor)
-    return sympy.Mul(*coefficient), sympy.Mul(*monomial)
+    return _product(coefficient), _product(monomial)
+
+
+def _product(factors: list[sympy.Expr]) -> sympy.Expr:
+    if len(factors) == 1:
+        return factors[0]
+    return fast.mul(factors) if factors else _ONE
 
 
 def split_term(
@@ -94,9 +132,10 @@ def looks_negative(expr: sympy.Expr) -> bool:
     A cheap, deterministic stand-in for sympy's could_extract_minus_sign, which is slow on sums.
     """
     if expr.is_Number:
-        return bool(expr < 0)
+        return _below_zero(expr)
     if expr.is_Mul:
-        return bool(expr.as_coeff_Mul()[0] < 0) or any(
+        first = expr.args[0]  # the number as_coeff_Mul reads, without building the rest
+        return (first.is_Number and _below_zero(first)) or any(
             factor.is_Add and looks_negative(factor) for factor in expr.args
         )
     if expr.is_Add:
@@ -108,9 +147,12 @@ def negated(expr: sympy.Expr) -> sympy.Expr:
     """-expr, keeping the shape a textbook shows: the minus comes off the number or the sum
     that carries it (-(k_s + k_t)/m_u -> (k_s + k_t)/m_u), nothing is redistributed."""
     if expr.is_Mul:
-        coefficient, rest = expr.as_coeff_Mul()
-        if coefficient < 0:
-            return rest if coefficient == -1 else sympy.Mul(-coefficient, rest, evaluate=False)
+        first = expr.args[0]
+        if first.is_Number and _below_zero(first):
+            coefficient, rest = expr.as_coeff_Mul()
+            if _equals(coefficient, -1):
+                return rest
+            return sympy.Mul(-coefficient, rest, evaluate=False)
         factors = list(expr.args)
         for index, factor in enumerate(factors):
             if factor.is_Add and looks_negative(factor):
@@ -122,7 +164,11 @@ def negated(expr: sympy.Expr) -> sympy.Expr:
 def over_one_denominator(coefficient: sympy.Expr) -> sympy.Expr:
     """k_s/m_u + k_t/m_u -> (k_s + k_t)/m_u when every term shares the denominator (cheap,
     unlike together)."""
-    if coefficient.is_Mul and looks_negative(coefficient) and coefficient.as_coeff_Mul()[0] > 0:
+    if (
+        coefficient.is_Mul
+        and looks_negative(coefficient)
+        and not (coefficient.args[0].is_Number and not _above_zero(coefficient.args[0]))
+    ):
         # (-k_s - k_t)/m_u: the minus is inside the sum; bring it out front.
         return sympy.Mul(-1, negated(coefficient))
     if not coefficient.is_Add or not any(
@@ -150,6 +196,14 @@ def split_terms(expr: sympy.Expr, order: Rank | Sequence[sympy.Symbol]) -> list[
     ``order`` is either the variables in order, or a function giving a variable's rank (None
     for anything that is not a variable) — the latter avoids building per-call tables.
     """
+    return collect_terms(expr, order)[0]
+
+
+def collect_terms(
+    expr: sympy.Expr, order: Rank | Sequence[sympy.Symbol]
+) -> tuple[list[Term], list[sympy.Expr]]:
+    """(split_terms of ``expr``, every monomial met, also those whose coefficients cancel):
+    the monomials hold every variable of ``expr``, so a caller need not walk it again."""
     rank = as_rank(order)
 
     def is_variable(symbol: sympy.Basic) -> bool:
@@ -163,7 +217,8 @@ def split_terms(expr: sympy.Expr, order: Rank | Sequence[sympy.Symbol]) -> list[
         Term(parts[0] if len(parts) == 1 else _collected(parts), monomial)
         for monomial, parts in collected.items()
     ]
-    return order_terms([term for term in terms if term.coefficient != 0], rank)
+    kept = [term for term in terms if not _is_zero(term.coefficient)]
+    return order_terms(kept, rank), list(collected)
 
 
 def as_rank(order: Rank | Sequence[sympy.Symbol]) -> Rank:
@@ -179,7 +234,7 @@ def order_terms(terms: Sequence[Term], order: Rank | Sequence[sympy.Symbol]) -> 
 
     def key(term: Term) -> tuple[int, Hashable, int, str]:
         monomial = term.monomial
-        if monomial == 1:
+        if is_one(monomial):
             return (1, (), 0, "")
         if isinstance(monomial, sympy.Symbol):
             return (0, rank(monomial), 0, "")
@@ -213,10 +268,13 @@ def numer_denom(expr: sympy.Expr) -> tuple[sympy.Expr, sympy.Expr]:
             top.append(sympy.Integer(factor.p))
             bottom.append(sympy.Integer(factor.q))
         elif factor.is_Pow and factor.exp.is_Number and factor.exp.is_negative:
-            bottom.append(factor.base if factor.exp == -1 else sympy.Pow(factor.base, -factor.exp))
+            exponent = factor.exp
+            bottom.append(
+                factor.base if _equals(exponent, -1) else sympy.Pow(factor.base, -exponent)
+            )
         else:
             top.append(factor)
-    return sympy.Mul(*top), sympy.Mul(*bottom)
+    return fast.mul(top), fast.mul(bottom)
 
 
 def plain_product(monomial: sympy.Expr) -> list[sympy.Expr] | None:
@@ -244,25 +302,26 @@ def term_text(term: Term, printer: SyntaxPrinter) -> tuple[bool, str]:
     negative, coefficient = signed_coefficient(term)
     monomial = term.monomial
     times = printer.times
-    if monomial == 1:
+    if is_one(monomial):
         return negative, printer.doprint(coefficient)
-    mono = printer.parenthesize(monomial, 50, strict=False)
     product = plain_product(monomial)
-    if product is not None:
-        mono = times.join(printer.parenthesize(f, 50, strict=False) for f in product)
     if monomial.is_Add:
         mono = f"({printer.doprint(monomial)})"
-    if coefficient == 1:
+    elif product is not None:
+        mono = times.join(printer.parenthesize(f, 50, strict=False) for f in product)
+    else:
+        mono = printer.parenthesize(monomial, 50, strict=False)
+    if is_one(coefficient):
         return negative, mono
     if coefficient.is_Add:
         return negative, f"({printer.doprint(coefficient)}){times}{mono}"
     numerator, denominator = numer_denom(coefficient)
-    if numerator == 1 and denominator != 1:
+    if is_one(numerator) and not is_one(denominator):
         below = printer.doprint(denominator)
         if denominator.is_Mul or denominator.is_Add:
             below = f"({below})"
         return negative, f"{mono}/{below}"
-    if denominator != 1:
+    if not is_one(denominator):
         return negative, f"({printer.doprint(coefficient)}){times}{mono}"
     return negative, f"{printer.doprint(coefficient)}{times}{mono}"
 
@@ -287,7 +346,7 @@ def join_terms(
 def _collected(parts: Sequence[sympy.Expr]) -> sympy.Expr:
     """The coefficients of one monomial summed, a factor common to all of them taken out as a
     textbook does ((m1 + m2) l1^2, not m1 l1^2 + m2 l1^2), over one denominator."""
-    total = over_one_denominator(sympy.Add(*parts))
+    total = over_one_denominator(fast.add(parts))
     if not total.is_Add or any(
         f.is_Pow and f.exp.is_negative for t in total.args for f in sympy.Mul.make_args(t)
     ):

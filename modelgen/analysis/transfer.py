@@ -25,9 +25,11 @@ from modelgen.analysis.determinant import (
 )
 from modelgen.analysis.eigen_poles import EigenPoles, eigen_poles
 from modelgen.analysis.model import Model
+from modelgen.analysis.numeric_roots import numeric_roots
 from modelgen.analysis.terms import expand_linear
 from modelgen.errors import Location, ModelgenError
 from modelgen.expr import symbols
+from modelgen.expr.printer import to_display
 from modelgen.spec.model import Role
 
 s = sympy.Symbol("s")
@@ -122,7 +124,10 @@ def _roots(poly: sympy.Poly) -> tuple[tuple[sympy.Expr, ...], tuple[sympy.Poly, 
             return (), (poly,)
         if all(c.is_Rational for c in poly.all_coeffs()) and poly.degree() <= 2:
             return _sorted(sympy.roots(poly, multiple=True)), ()
-        return _sorted([sympy.Float(r, 12) if r.is_real else r for r in poly.nroots(n=15)]), ()
+        numeric = numeric_roots(poly, 15)
+        if numeric is None:
+            return (), (poly,)
+        return _sorted([sympy.Float(r, 12) if r.is_real else r for r in numeric]), ()
     if poly.degree() > 2 and len(poly.terms()) > FACTOR_TERMS:
         # Symbolic factoring of a large polynomial costs minutes and rarely finds a factor a
         # student could use: its roots are stated as the roots of the polynomial.
@@ -176,6 +181,7 @@ def transfer_functions(
             f"for up to {MAX_NUMERIC_UNKNOWNS})",
             where,
         )
+    _refuse_undefined(model, exact, where)
     residuals = [expand_linear(r.xreplace(exact)) for r in model.derivation.residuals]
     size = len(unknowns)
     signal_names = [signal.name for signal, _ in chosen_signals]
@@ -193,7 +199,8 @@ def transfer_functions(
         row = _laplace_row(output, [*unknowns, *signal_names])
         picked, scale = cleared_rows([row])
         outputs_rows.append((name, picked[0], scale[0]))
-        entries.extend(picked[0])
+        # a static model (no unknown, so no determinant to hold them) keeps its scale's symbols
+        entries.extend([*picked[0], scale[0]] if not size else picked[0])
     polys = polynomial_ring(entries, s)
     ring_rows = [{j: to_ring(e, polys) for j, e in enumerate(row) if e != 0} for row in rows]
     plant = [{j: e for j, e in row.items() if j < size} for row in ring_rows]
@@ -320,7 +327,9 @@ def lowest_terms(
 ) -> Transfer:
     """top/bottom in lowest terms: a common factor in s found by the full gcd unless one point
     of the parameters proves there is none; a common factor of the parameters alone (the
-    content) divided out; the leading coefficient of the denominator made positive."""
+    content) divided out; the leading coefficient of the denominator made positive; a numeric
+    ratio written with integer coefficients sharing no factor (as a textbook writes it:
+    512/(s^2 + 6 s + 512), not 64/(s^2/8 + (3/4) s + 64))."""
     if not coprime_in_s(top, bottom, polys):
         common = top.gcd(bottom).monic()  # monic: the model's own scale stays (s^2 + s/2 + 4)
         top, bottom = top.exquo(common), bottom.exquo(common)
@@ -331,7 +340,24 @@ def lowest_terms(
     numerator, denominator = _in_s(top, polys), _in_s(bottom, polys)
     if denominator.LC().could_extract_minus_sign():
         numerator, denominator = -numerator, -denominator
+    numerator, denominator = integer_coefficients(numerator, denominator)
     return Transfer(name, signal, role, numerator, denominator)
+
+
+def integer_coefficients(top: sympy.Poly, bottom: sympy.Poly) -> tuple[sympy.Poly, sympy.Poly]:
+    """top/bottom scaled by one rational so that every coefficient is an integer and they share
+    no factor, when every coefficient is a rational number; as they are otherwise (a symbolic
+    ratio keeps the model's own scale)."""
+    coefficients = [*top.all_coeffs(), *bottom.all_coeffs()]
+    if not all(c.is_Rational for c in coefficients):
+        return top, bottom
+    scale = sympy.Rational(
+        sympy.ilcm(*(c.q for c in coefficients)), sympy.igcd(*(c.p for c in coefficients))
+    )
+    return (
+        sympy.Poly([c * scale for c in top.all_coeffs()], s),
+        sympy.Poly([c * scale for c in bottom.all_coeffs()], s),
+    )
 
 
 def coprime_in_s(top: PolyElement, bottom: PolyElement, polys: PolyRing) -> bool:
@@ -377,3 +403,35 @@ def _in_s(poly: PolyElement, polys: PolyRing) -> sympy.Poly:
         powers[k].as_expr() if k in powers else sympy.S.Zero for k in range(degree, -1, -1)
     ]
     return sympy.Poly(coefficients, s)
+
+
+def _refuse_undefined(
+    model: Model, exact: Mapping[sympy.Basic, sympy.Expr], where: Location
+) -> None:
+    """TransferError when the parameters' values make a term of an equation or an output
+    divide by zero (C = 0 in q/C): that G(s) is undefined, not a polynomial to factor."""
+    if not exact:
+        return
+    undefined = (sympy.zoo, sympy.nan, sympy.oo, -sympy.oo)
+    labelled = [
+        *(
+            (f"the equation of {to_display(sympy.Symbol(u))}", r)
+            for u, r in zip(model.derivation.unknowns, model.derivation.residuals)
+        ),
+        *((f"the output {name}", e) for name, e in model.derivation.outputs),
+    ]
+    for label, expr in labelled:
+        if not expr.xreplace(exact).has(*undefined):
+            continue
+        for term in sympy.Add.make_args(expr):
+            if term.xreplace(exact).has(*undefined):
+                zeros = [
+                    k for k in sorted(term.free_symbols & set(exact), key=str) if exact[k] == 0
+                ]
+                given = f" ({', '.join(f'{to_display(k)} = 0' for k in zeros)})" if zeros else ""
+                raise TransferError(
+                    f"no transfer function with these parameter values{given}: "
+                    f"{to_display(term)} in {label} divides by zero; give the parameters "
+                    "values that keep the model defined",
+                    where,
+                )

@@ -20,6 +20,7 @@ from modelgen.cli.app import (
     complete_spec,
     emit,
     fail,
+    file_flag,
     guarded,
     show_sections,
 )
@@ -173,6 +174,7 @@ def new(
             "--from",
             metavar="SPEC",
             help="The spec to start from: a bundled model's name or a spec file.",
+            callback=file_flag("to start from mass_spring_damper", "spec"),
             autocompletion=complete_spec,
         ),
     ] = "mass_spring_damper",
@@ -183,6 +185,7 @@ def new(
             "-o",
             metavar="FILE",
             help="Write the new spec to FILE instead of NAME.yaml (never over an existing file).",
+            callback=file_flag("to write NAME.yaml"),
         ),
     ] = None,
 ) -> None:
@@ -196,7 +199,7 @@ def new(
 
         if not re.fullmatch(r"[A-Za-z][A-Za-z0-9_]{0,99}", name):
             fail(
-                f"NAME:1:1: error: '{shown(name, 40)}' is not a valid model name: use up to 100 "
+                f"NAME: error: '{shown(name, 40)}' is not a valid model name: use up to 100 "
                 "ASCII letters, digits and '_', starting with a letter"
             )
         try:
@@ -206,9 +209,7 @@ def new(
         target = output or f"{name}.yaml"
         flag = "--output" if output else "NAME"
         if os.path.lexists(target):
-            fail(
-                f"{flag}:1:1: error: {shown(target)} exists; choose another name or remove it first"
-            )
+            fail(f"{flag}: error: {shown(target)} exists; choose another name or remove it first")
         from modelgen.spec.yamltree import read_tree
 
         read_tree(source_path)  # a missing or unreadable --from is reported as a spec is
@@ -247,7 +248,7 @@ def completion(
         from modelgen.errors import did_you_mean
 
         fail(
-            f"error: no completion for the shell '{shell}'{did_you_mean(shell, SHELLS)}; "
+            f"SHELL: error: no completion for the shell '{shell}'{did_you_mean(shell, SHELLS)}; "
             "modelgen completes bash, zsh and fish"
         )
     from typer._completion_shared import get_completion_script

@@ -7,6 +7,7 @@ here, where the offending text is still known.
 from __future__ import annotations
 
 import math
+import sys
 
 import sympy
 
@@ -28,7 +29,8 @@ from modelgen.expr.syntax import (
 
 MAX_EXPONENT = 100
 # A number the parser builds must print as text it can read back: no more digits than a
-# literal may have, and a float a Python float can hold (the printer writes repr(float)).
+# literal may have, and a float a Python float can hold (the printer writes its shortest
+# decimal at 15 significant digits).
 MAX_RESULT_DIGITS = MAX_DIGITS
 
 
@@ -316,13 +318,18 @@ def number_problem(value: sympy.Basic) -> str:
             return f"gives a number with more than {MAX_RESULT_DIGITS} digits"
     elif value.is_Float:
         approximate = float(value)
-        # is_zero, not == 0: sympy (>= 1.13) holds Float(0.0) != 0.
-        if not math.isfinite(approximate) or (approximate == 0) != bool(value.is_zero):
+        # is_zero, not == 0: sympy (>= 1.13) holds Float(0.0) != 0. A subnormal (1e-320) is
+        # refused too: its reciprocal overflows (1/m would print as inf).
+        if not math.isfinite(approximate) or (
+            (abs(approximate) < sys.float_info.min) != bool(value.is_zero)
+        ):
             return "is out of the range of floating-point numbers (about 1e-308 to 1e308)"
     return ""
 
 
 def _finite(value: sympy.Expr, source: str) -> sympy.Expr:
+    if value.is_Symbol:
+        return value  # most values a spec gives: a parameter's or a coordinate's name
     if value.has(sympy.zoo, sympy.nan, sympy.oo, -sympy.oo):
         raise ExprError(
             "expression is undefined (division by zero or infinity)", source, 0, len(source)

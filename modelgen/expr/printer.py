@@ -7,14 +7,30 @@ terminal. Factors of a product are ordered as the spec declares its names (m g l
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping
 
 import sympy
+from mpmath.libmp import to_str
 from sympy.printing.precedence import PRECEDENCE, precedence
 from sympy.printing.str import StrPrinter
 
 from modelgen.expr import symbols
 from modelgen.expr.tokens import GREEK
+
+# A float64 holds every decimal of up to 15 significant digits exactly (its 53 bits are 15.95
+# decimal digits), so rounding to 15 keeps each number a user wrote and drops the noise of
+# arithmetic in the last bit.
+SIGNIFICANT_DIGITS = 15
+
+
+def short_float(value: float) -> str:
+    """A float as the shortest decimal of its value at SIGNIFICANT_DIGITS: 17.76 and 0.027 as
+    written (not 0.026999999999999996, which 0.3 - 0.273 gives), 1e-05 in Python's form."""
+    if not math.isfinite(value):
+        return repr(value)
+    return repr(float(f"{value:.{SIGNIFICANT_DIGITS}g}"))
+
 
 _GREEK_NAMES = {name: letter for letter, name in GREEK.items()}
 _FUNCTION_NAMES = {"Abs": "abs", "Heaviside": "heaviside", "Min": "min", "Max": "max"}
@@ -71,13 +87,14 @@ class SignedSums:
         on each side (k/m, 2 g/l); subclasses print the factors and the bar."""
         numerator: list[sympy.Expr] = []
         denominator: list[sympy.Expr] = []
+        one, minus_one = sympy.S.One, sympy.S.NegativeOne
         for factor in sympy.Mul.make_args(rest):
             if factor.is_Pow and factor.exp.is_Rational and factor.exp.is_negative:
                 exponent = factor.exp
                 denominator.append(
-                    factor.base if exponent == -1 else sympy.Pow(factor.base, -exponent)
+                    factor.base if exponent is minus_one else sympy.Pow(factor.base, -exponent)
                 )
-            elif factor != 1:
+            elif factor is not one and not (factor.is_Number and factor == 1):
                 numerator.append(factor)
         numerator.sort(key=self._factor_key)
         denominator.sort(key=self._factor_key)
@@ -91,11 +108,14 @@ class SignedSums:
             top.insert(0, self._print(coefficient))  # type: ignore[attr-defined]
         return self._join_product(top, bottom)
 
+    def _precedence(self, expr: sympy.Expr) -> float:
+        return float(precedence(expr))
+
     def _print_Add(self, expr: sympy.Expr, order: str | None = None) -> str:
         parts = []
         for index, term in enumerate(sorted(expr.args, key=lambda arg: bool(arg.is_Number))):
             text = self._print(term)  # type: ignore[attr-defined]
-            if precedence(term) < PRECEDENCE["Add"]:
+            if self._precedence(term) < PRECEDENCE["Add"]:
                 text = self._group(text)
             if text.startswith("-"):
                 parts.append(("-" if index == 0 else " - ") + text[1:])
@@ -108,7 +128,18 @@ class SignedSums:
         negative = bool(coefficient.is_negative)
         if negative:
             coefficient = -coefficient
-        text = self._positive_product(coefficient, rest)
+        if (
+            coefficient is sympy.S.One
+            and rest.is_Mul
+            and rest is not expr
+            and not rest.args[0].is_Number
+        ):
+            # -k2*(x2 - x1) is printed as k2*(x2 - x1) is (whose coefficient is 1), which a
+            # large model prints too (the reaction on the next body): through _print, which
+            # remembers it.
+            text = self._print(rest)  # type: ignore[attr-defined]
+        else:
+            text = self._positive_product(coefficient, rest)
         return "-" + text if negative else text
 
 
@@ -122,7 +153,45 @@ class SyntaxPrinter(SignedSums, StrPrinter):
         self.name_order = dict(order or {})
         self.display = display
         self.times = " " if display else "*"
+        # Large models print the same symbols and coefficients (x1', 1/m1, -k2/m1) many times
+        # over: each expression's text, grouped text and precedence is worked out once.
         self._memo: dict[sympy.Expr, str] = {}
+        self._grouped: dict[tuple[sympy.Expr, int, bool], str] = {}
+        self._precedences: dict[sympy.Expr, float] = {}
+        # The method sympy's dispatch (a walk up the class's MRO) finds for the commonest types.
+        self._direct = {
+            sympy.Symbol: self._print_Symbol,
+            sympy.Mul: self._print_Mul,
+            sympy.Add: self._print_Add,
+            sympy.Pow: self._print_Pow,
+        }
+
+    def _print(self, expr: sympy.Expr, **kwargs: object) -> str:
+        if kwargs:
+            return str(super()._print(expr, **kwargs))
+        text = self._memo.get(expr)
+        if text is None:
+            method = self._direct.get(type(expr))
+            text = method(expr) if method is not None else super()._print(expr)
+            self._memo[expr] = text
+        return text
+
+    def _precedence(self, expr: sympy.Expr) -> float:
+        value = self._precedences.get(expr)
+        if value is None:
+            value = self._precedences[expr] = float(precedence(expr))
+        return value
+
+    def parenthesize(self, item: sympy.Expr, level: int, strict: bool = False) -> str:
+        key = (item, level, strict)
+        text = self._grouped.get(key)
+        if text is None:
+            value = self._precedence(item)
+            text = self._print(item)
+            if value < level or (not strict and value <= level):
+                text = f"({text})"
+            self._grouped[key] = text
+        return text
 
     def _print_Symbol(self, expr: sympy.Symbol) -> str:
         return display_name(expr.name) if self.display else expr.name
@@ -165,7 +234,7 @@ class SyntaxPrinter(SignedSums, StrPrinter):
     _print_Max = _print_MinMaxBase
 
     def _print_Float(self, expr: sympy.Float) -> str:
-        return repr(float(expr))
+        return float_text(expr)
 
     def _print_Pi(self, expr: sympy.Expr) -> str:
         return "π" if self.display else "pi"
@@ -184,7 +253,7 @@ class SyntaxPrinter(SignedSums, StrPrinter):
             return self._print_Mul(sympy.Mul(sympy.S.One, expr, evaluate=False))
         base_text = self._print(base)
         if (
-            precedence(base) <= PRECEDENCE["Pow"]
+            self._precedence(base) <= PRECEDENCE["Pow"]
             or base.is_Pow
             or (base.is_Number and base.is_negative)
             or (base.is_Rational and base.q != 1)
@@ -209,11 +278,7 @@ class SyntaxPrinter(SignedSums, StrPrinter):
         return self.parenthesize(factor, PRECEDENCE["Mul"], strict=False)
 
     def doprint(self, expr: sympy.Expr) -> str:
-        # Large models print the same coefficients (1/m, -k/m) many times over.
-        text = self._memo.get(expr)
-        if text is None:
-            text = self._memo[expr] = super().doprint(expr)
-        return text
+        return self._print(expr)
 
     def _product_parts(
         self, coefficient: sympy.Expr, numerator: list[sympy.Expr], denominator: list[sympy.Expr]
@@ -238,3 +303,12 @@ def to_text(expr: sympy.Expr, order: Mapping[str, int] | None = None) -> str:
 def to_display(expr: sympy.Expr, order: Mapping[str, int] | None = None) -> str:
     """The textbook display form: implicit products, Greek letters."""
     return SyntaxPrinter(order, display=True).doprint(expr)
+
+
+def float_text(value: sympy.Float) -> str:
+    """The shortest decimal at SIGNIFICANT_DIGITS of the double ``value`` holds (short_float); past a double's range (k/m at k = 1e308,
+    m = 1e-300) its own 15 digits (1.0e+608), never inf or 0.0."""
+    number = float(value)
+    if math.isfinite(number) and (number != 0 or value.is_zero):
+        return short_float(number)
+    return str(to_str(value._mpf_, 15))

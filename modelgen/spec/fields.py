@@ -125,6 +125,13 @@ TOP_LEVEL: tuple[Key, ...] = (
         example={"states": "fixed", "numbers": "symbols"},
     ),
     Key(
+        "drawing",
+        "drawing",
+        "how `modelgen draw` lays the system out, where the spec cannot say (no effect on "
+        "the equations)",
+        example={"ground": "below"},
+    ),
+    Key(
         "mistakes",
         "mistakes",
         "anticipated wrong answers and the feedback `modelgen check` gives for each",
@@ -188,6 +195,13 @@ ENTRY_FIELDS: dict[str, tuple[Key, ...]] = {
             "its positive direction: right, left, up, down, forward, backward, "
             "counterclockwise, clockwise, or +x / -x along a named axis (the law signs "
             "weights and stretches by it); a circuit coordinate's text is a caption",
+        ),
+        Key(
+            "range",
+            "choice",
+            "positive: the coordinate is never zero or negative (a distance r from a pivot), "
+            "so the laws take |r| = r; default any",
+            ("any", "positive"),
         ),
         Key("unit", "text", "its unit (default m, rad or C by domain)"),
         Key(
@@ -267,6 +281,18 @@ CHECK_FIELDS = (
         "symbols: a parameter's value written as a number (9.81 for g) is wrong; values (the "
         "default): it is correct, with a note",
         ("values", "symbols"),
+    ),
+)
+# A vertical body on a spring to ground has the same law hanging from a ceiling or standing on
+# a floor: only the drawing needs to know which.
+DRAWING_FIELDS = (
+    Key(
+        "ground",
+        "choice",
+        "where the ground of a vertical 1-D system is drawn: above (the bodies hang from a "
+        "ceiling, the default when they carry a weight) or below (they stand on it, on their "
+        "springs)",
+        ("above", "below"),
     ),
 )
 BOUNDARY_FIELDS = (

@@ -13,6 +13,7 @@ from modelgen.spec.direction import direction_error, read_direction
 from modelgen.spec.fields import (
     BOUNDARY_FIELDS,
     CHECK_FIELDS,
+    DRAWING_FIELDS,
     MISTAKE_FIELDS,
     MISTAKE_KINDS,
     OUTPUT_FIELDS,
@@ -128,6 +129,7 @@ class SpecLoader(DeclarationReader):
         state_names = self.state_names(top.get("states"))
         mistakes = self.mistakes(top.get("mistakes"))
         check_states, check_numbers = self.check_options(top.get("check"))
+        drawing_ground = self.drawing_options(top.get("drawing"))
         # A circuit needs none: the Kirchhoff law finds its loops (nodes) itself.
         if (
             not coordinates
@@ -174,6 +176,7 @@ class SpecLoader(DeclarationReader):
             mistakes=mistakes,
             check_states=check_states,
             check_numbers=check_numbers,
+            drawing_ground=drawing_ground,
             bodies=bodies,
             gravity=gravity,
             namespace=self.namespace,
@@ -234,9 +237,23 @@ class SpecLoader(DeclarationReader):
                     momentum=self.flag(fields, "momentum", False),
                     velocity=velocity,
                     domain=cast(Domain, own_domain),  # a choice of the coordinate's schema
+                    range=self.coordinate_range(name, fields.get("range")),
                 )
             )
         return tuple(result)
+
+    def coordinate_range(self, name: str, node: YNode | None) -> str:
+        """'positive' when the coordinate is declared never zero or negative, else 'any'."""
+        text = self.text(node, "range") or "any"
+        if text in ("any", "positive"):
+            return text
+        assert node is not None
+        self.errors.add(
+            f"the range of '{name}' is '{text}'; use 'positive' (never zero or negative, as a "
+            "distance from a pivot) or 'any' (the default)",
+            node.loc,
+        )
+        return "any"
 
     def planar_coordinates(self, coordinates: tuple[Coordinate, ...], node: YNode | None) -> None:
         """In a planar spec the bodies carry the inertia, not the coordinates."""
@@ -282,6 +299,14 @@ class SpecLoader(DeclarationReader):
                     self.errors.add(f"output '{name}' needs a 'value'", entry.loc)
                     continue
                 value_node = entry.value["value"]
+            if str(value_node.raw).strip() == name and self.namespace.get(name) is None:
+                # the output's name took the place of the quantity it meant (a node's v_out)
+                self.errors.add(
+                    f"output '{name}' is defined as itself; to output the quantity {name} (a "
+                    f"node voltage), give the output another name (y: {{value: {name}}})",
+                    value_node.loc,
+                )
+                continue
             expr = self.expression(value_node, self.namespace, f"output '{name}'")
             if expr is None:
                 continue
@@ -319,6 +344,22 @@ class SpecLoader(DeclarationReader):
                 value = key.choices[0]
             chosen.append(value)
         return chosen[0], chosen[1]
+
+    def drawing_options(self, node: YNode | None) -> str:
+        """drawing: {ground: below}: where modelgen draw puts the ground ("" for its choice)."""
+        options = self.mapping(node, "drawing")
+        if node is None or not options:
+            return ""
+        self.check_keys(node, DRAWING_FIELDS, "drawing")
+        key = DRAWING_FIELDS[0]
+        value = self.text(options.get(key.name), f"drawing {key.name}")
+        if value and value not in key.choices:
+            self.errors.add(
+                f"unknown drawing {key.name} '{value}'; use {' or '.join(key.choices)}",
+                options[key.name].loc,
+            )
+            return ""
+        return value
 
     def mistakes(self, node: YNode | None) -> tuple[Mistake, ...]:
         """Anticipated mistakes; their answers are parsed by check, against the model."""

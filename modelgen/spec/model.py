@@ -61,6 +61,7 @@ class Coordinate(Quantity):
     momentum: bool = False  # d/dt(m q') = sum of forces, instead of m q''
     velocity: str = ""  # the name of its rate (v, omega, i), used when modelled in velocity
     domain: Domain = "generic"
+    range: str = "any"  # "positive": never zero or negative (a distance), so |r| = r
 
 
 @dataclass(frozen=True)
@@ -143,6 +144,7 @@ class Spec:
     # How check grades: "fixed" states (only the spec's), "symbols" (no numbers for parameters).
     check_states: str = "free"
     check_numbers: str = "values"
+    drawing_ground: str = ""  # modelgen draw: "above" or "below" ("" lets the layout choose)
     bodies: tuple[Body, ...] = ()  # a planar spec: its bodies move in the plane
     gravity: Gravity | None = None
     namespace: Namespace = field(default_factory=Namespace, compare=False)

@@ -85,8 +85,9 @@ class InitialValueError(ModelgenError):
 def run_problem(t_end: float, samples: int, method: str) -> tuple[str, str] | None:
     """Which of a run's end time ("t_end"), sample count ("samples") or method ("method")
     cannot be used, and why; None when all can."""
-    if not (t_end > 0 and t_end < 1e12):
-        return "t_end", f"the end time must be positive (below 1e12 s), not {t_end}"
+    # Below a picosecond the solver's steps underflow and it never finishes (--t 1e-200).
+    if not (t_end >= 1e-12 and t_end < 1e12):
+        return "t_end", f"the end time must be from 1e-12 s to below 1e12 s, not {t_end}"
     if not 2 <= samples <= MAX_SAMPLES:
         return "samples", f"the number of samples must be from 2 to {MAX_SAMPLES}"
     if method not in METHODS:
@@ -112,8 +113,9 @@ def valued_equations(
     """f and h with the parameters' numbers in; MissingValues when some have none."""
     spec, form = model.spec, model.state_space
     where = Location(spec.file)
-    f = [e.subs(values) for e in form.f]
-    h = [e.subs(values) for e in form.h]
+    # A number put in for a time-varying parameter leaves Derivative(1.0, t): doit makes it 0.
+    f = [_valued(e, values) for e in form.f]
+    h = [_valued(e, values) for e in form.h]
     missing = unvalued(spec, values, [*form.f, *form.h])
     if missing:
         raise MissingValues(missing, where)
@@ -124,6 +126,11 @@ def valued_equations(
             f"cannot simulate: {', '.join(sorted(map(str, stray)))} has no value", where
         )
     return f, h
+
+
+def _valued(expr: sympy.Expr, values: Mapping[sympy.Basic, sympy.Expr]) -> sympy.Expr:
+    done = expr.subs(values)
+    return done.doit() if done.has(sympy.Derivative) else done
 
 
 def simulate(
@@ -148,7 +155,7 @@ def simulate(
     values = run_values(spec, params)
     f, h = valued_equations(model, values)
     f, h = [numeric(e) for e in f], [numeric(e) for e in h]
-    zeros = [p.name for p in spec.parameters if values.get(p.symbol) == 0]
+    zeros = [p.name for p in spec.parameters if p.symbol in values and values[p.symbol].is_zero]
     refuse_undefined(f, h, [s.name for s in form.states], list(form.outputs), zeros)
     x = [state.symbol for state in form.states]
     w = [*form.inputs, *form.disturbances]
@@ -165,11 +172,11 @@ def simulate(
     meanings = {state.symbol: state.meaning for state in form.states}
     describe = domain_reason(f, x, w, meanings)
     rhs = guarded(sympy.lambdify([symbols.t, x, w], f, modules="numpy", dummify=True), describe)
-    slopes = sympy.Matrix(f).jacobian(x).applyfunc(numeric)
+    slopes = sympy.Matrix(f).jacobian(x).applyfunc(numeric) if x else sympy.Matrix()
     # The Jacobian only helps the stiff methods; where it is undefined they go without it.
     jac = (
         None
-        if slopes.has(*UNDEFINED) or method not in ("LSODA", "Radau", "BDF")
+        if not x or slopes.has(*UNDEFINED) or method not in ("LSODA", "Radau", "BDF")
         else sympy.lambdify([symbols.t, x, w], slopes, modules="numpy", dummify=True)
     )
     out = guarded(sympy.lambdify([symbols.t, x, w], h, modules="numpy", dummify=True), describe)
@@ -194,6 +201,9 @@ def simulate(
             drive = _drive(w, signals, left)
             last = index == len(breaks) - 2
             inside = times[(times >= left) & ((times <= right) if last else (times < right))]
+            if not x:  # a static model: its outputs are evaluated, nothing is integrated
+                rows += [(float(at), *map(float, out(at, state, drive(at)))) for at in inside]
+                continue
 
             def solve(
                 end: float, wanted: Any, drive: Any = drive, left: float = left, start: Any = state

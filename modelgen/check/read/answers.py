@@ -68,6 +68,9 @@ class Submission:
     duplicates: tuple[Answer, ...] = ()  # a second copy of an answer, graded once
     texts: tuple[Answer, ...] = ()  # free-text answers (kind "text"), kept for manual grading
     student_id: str = ""  # an id the gradebook matches on (login, e-mail, SIS id)
+    # Answers set aside as unreadable (check/per_item.py): a state equation's left-hand side
+    # still names the student's own state (z2' = ... with an unknown name on its right).
+    withdrawn: tuple[Answer, ...] = ()
 
     def of(self, kind: str) -> list[Answer]:
         return [answer for answer in self.answers if answer.kind == kind]
@@ -145,7 +148,7 @@ def from_options(options: dict[str, Sequence[str] | str | None], latex: bool = F
             # The same bound as an answers file's: thousands would only stall the check.
             raise ModelgenError(
                 f"{len(texts)} answers given to {option}; the limit is {MAX_ANSWERS}",
-                Location(option),
+                Location.whole(option),
             )
         items = [(text, Location(option, index + 1, 1)) for index, text in enumerate(texts)]
         kept, copies = _answers(kind, items, latex)

@@ -10,9 +10,9 @@ from collections.abc import Iterable
 
 import sympy
 
-from modelgen.check.compare.limits import TooLarge, guard_size
-from modelgen.check.compare.reference import Reference
+from modelgen.check.limits import TooLarge, guard_size
 from modelgen.check.read.answers import Answer
+from modelgen.check.reference import Reference
 from modelgen.errors import ExprError, Location, caret_excerpt
 from modelgen.expr.build import Builder
 from modelgen.expr.latex import parse_latex
@@ -71,11 +71,13 @@ def build(
     except TooLarge as error:
         raise located(ExprError(error.message, source, node.start, node.end), answer.loc) from None
     except ExprError as error:
-        raise located(_for_student(error, answer, ref), answer.loc) from None
+        raise located(_for_student(error, answer, ref, namespace), answer.loc) from None
     return value
 
 
-def _for_student(error: ExprError, answer: Answer, ref: Reference) -> ExprError:
+def _for_student(
+    error: ExprError, answer: Answer, ref: Reference, namespace: Namespace
+) -> ExprError:
     """An unknown name in a student's answer: name the model's variables instead of the
     parser's advice to declare it in the spec (the student cannot change the spec), and a name
     in the wrong case its twin whatever the parser suggested."""
@@ -85,6 +87,17 @@ def _for_student(error: ExprError, answer: Answer, ref: Reference) -> ExprError:
     name = message.split("'")[1]
     spec = ref.model.spec
     states = [s.name for s in ref.model.state_space.states]
+    # States the answer names itself (z1' = z2, or --states "z1=q, ..."): those it may use.
+    own = [
+        n
+        for n in namespace.names()
+        if (entry := namespace.get(n)) is not None and entry.kind == "state" and n not in states
+    ]
+    if own:
+        also = f" (your states are {', '.join(own)})"
+        states = own
+    else:
+        also = f" (its states are {', '.join(states)})" if states else ""
     names = [*ref.model.derivation.unknowns, *states]
     names += [q.name for q in (*spec.parameters, *spec.inputs, *spec.disturbances)]
     # A name in the wrong case (z_B) is its twin (z_b), before the parser's closer spelling.
@@ -101,7 +114,6 @@ def _for_student(error: ExprError, answer: Answer, ref: Reference) -> ExprError:
     others = [display_name(q.name) for q in (*spec.parameters, *spec.inputs, *spec.disturbances)]
     if others:
         coordinates += f"; its parameters and inputs are {', '.join(others)}"
-    also = f" (its states are {', '.join(states)})" if states else ""
     said = (
         f"unknown name '{name}'; did you mean '{display_name(twin)}'? {coordinates[0].upper()}"
         f"{coordinates[1:]}"

@@ -11,7 +11,7 @@ import sympy
 from modelgen.analysis.classify import Classification
 from modelgen.analysis.model import Model
 from modelgen.analysis.terms import Term, join_terms, term_text
-from modelgen.check.compare.limits import expand_full
+from modelgen.check.limits import expand_full
 from modelgen.errors import ModelgenError
 from modelgen.expr import symbols
 from modelgen.expr.namespace import Entry, Namespace, signal_entry
@@ -97,6 +97,13 @@ class Reference:
         return self.quote(self.printer.doprint(expr))
 
     def show_term(self, monomial: sympy.Expr, coefficient: sympy.Expr, signed: bool = True) -> str:
+        if _over_a_sum(monomial):
+            # A term of a solved q'' (sin(θ)/(M l + m l sin(θ)^2) times -M g - m g): shown as
+            # one factored product, -g (M + m) sin(θ)/(l (M + m sin(θ)^2)).
+            whole = sympy.factor(coefficient * monomial)
+            if not signed and whole.could_extract_minus_sign():
+                whole = -whole
+            return self.show(whole)
         render = term_latex if self.latex else term_text
         negative, text = render(Term(coefficient, monomial), self.printer)
         return self.quote(f"-{text}" if negative and signed else text)
@@ -135,6 +142,14 @@ class Reference:
         if self.numbers:
             expr = named_numbers(expr, self.numbers)
         return expr
+
+
+def _over_a_sum(monomial: sympy.Expr) -> bool:
+    """A monomial divided by a sum (a solved q'' over det M), which reads badly as a product."""
+    denominator = sympy.fraction(monomial)[1]
+    return denominator != 1 and any(
+        isinstance(a, sympy.Add) for a in sympy.preorder_traversal(denominator)
+    )
 
 
 def named_numbers(expr: sympy.Expr, numbers: dict[sympy.Expr, sympy.Expr]) -> sympy.Expr:
@@ -305,15 +320,17 @@ def _equation_roles(
     if model.derivation.law.startswith("Newton"):
         return {}
     result: dict[str, dict[sympy.Expr, Role]] = {}
+    fixed = fixed_nodes(model)
     for balance in model.derivation.balances:
         if balance.coordinate not in unknowns:
             continue
         names: dict[sympy.Expr, set[str]] = {}
         kinds: dict[sympy.Expr, set[str]] = {}
         for force in balance.forces:
+            label = fixed.get(force.label, force.label) if force.element == "node" else force.label
             for monomial in terms_of(force.value.xreplace(rates), is_signal):
                 # a constant of an element's law (a diode's -Is) is that element's term too
-                names.setdefault(monomial, set()).add(f"{force.label} term")
+                names.setdefault(monomial, set()).add(f"{label} term")
                 kinds.setdefault(monomial, set()).add(force.element.replace("_", " "))
         own = {}
         for monomial, labels in names.items():
@@ -325,6 +342,18 @@ def _equation_roles(
                 own[monomial] = Role("term")
         result[balance.coordinate] = own
     return result
+
+
+def fixed_nodes(model: Model) -> dict[str, str]:
+    """'node c' -> the element that fixes that node's voltage from ground (a motor's back emf,
+    a voltage source), so that the node's term in an inductor's law is named by it."""
+    found: dict[str, str] = {}
+    for element in model.spec.elements:
+        between = tuple(getattr(element, "between", ()))
+        if getattr(type(element), "letter", "") in ("V", "M", "E") and "ground" in between:
+            node = between[0] if between[1] == "ground" else between[1]
+            found.setdefault(f"node {node}", element.label)  # type: ignore[attr-defined]
+    return found
 
 
 def _roles(
@@ -339,6 +368,7 @@ def _roles(
     inputs = {s.name for s in model.spec.inputs}
     disturbances = {s.name for s in model.spec.disturbances}
     labelled = {getattr(e, "label", "") for e in model.spec.elements} - {""}
+    fixed = fixed_nodes(model)
     for balance in model.derivation.balances:
         inertia = balance.inertia_term.xreplace(rates)
         for monomial in terms_of(inertia, is_signal):
@@ -361,7 +391,7 @@ def _roles(
                         if names <= inputs
                         else "disturbance term"
                         if names <= disturbances
-                        else f"{force.label or force.element.replace('_', ' ')} term"
+                        else f"{fixed.get(force.label, force.label) if force.element == 'node' else force.label or force.element.replace('_', ' ')} term"
                     )
                 role = Role(name, _OPPOSES.get(force.element, ""))
                 roles.setdefault(monomial, role)
