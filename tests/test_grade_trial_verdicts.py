@@ -66,47 +66,56 @@ def test_the_element_variable_system_is_right_on_a_spec_in_charges() -> None:
     assert [r.verdict for r in results] == ["correct", "correct"]
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="check/read: state equations written in the circuit's quantities (v_C1' = i_L1/C, "
-    "i_L1' = ...) on a spec in charges are read as giving no state derivative, where states "
-    "named in the equations are another state choice",
-)
 def test_state_equations_in_the_circuit_quantities_are_another_state_choice() -> None:
+    # v_C1 = q_e/C and i_L1 = q_e' on a spec in charges: states of the student's choice, named
+    # by the circuit's own quantities.
     results = grade(
-        "rlc_series", state=["v_C1' = i_L1/C", "i_L1' = -v_C1/L - R/L*i_L1 + v/L"]
+        "rlc_series",
+        state=["v_C1' = i_L1/C", "i_L1' = -v_C1/L - R/L*i_L1 + v/L"],
+        output=["y = v_C1"],
     ).results
-    assert {r.verdict for r in results if r.kind == "state"} == {DIFFERENT_STATES}
+    assert [(r.label, r.verdict, r.message) for r in results] == [
+        ("state 1", DIFFERENT_STATES, "correct for a different state choice"),
+        ("state 2", DIFFERENT_STATES, "correct for a different state choice"),
+        ("output", DIFFERENT_STATES, "correct for a different state choice"),
+    ]
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="check/compare: a state equation of the RLC circuit without its resistor term, "
-    "x2' = (v_s - x1)/L, is told 'the inertia term -(R/L) x2 is missing': the term is the "
-    "resistor's (the ODE's feedback names it: 'the resistor R1 (R) term R i_L')",
-)
+def test_a_wrong_state_equation_in_the_circuit_quantities_is_wrong() -> None:
+    results = grade("rlc_series", state=["v_C1' = i_L1/C", "i_L1' = -v_C1/L + v/L"]).results
+    assert [(r.label, r.verdict) for r in results] == [
+        ("state 1", DIFFERENT_STATES),
+        ("state 2", "wrong"),
+    ]
+
+
 def test_a_missing_resistor_term_in_a_state_equation_is_named_by_its_element() -> None:
     [first, second] = _results("rlc_vc", state=["x1' = x2/C", "x2' = (v_s - x1)/L"])
     assert first.verdict == "correct"
     assert [f.message for f in second.faults] == ["the resistor R1 (R) term -(R/L) x2 is missing"]
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="check/compare (dimension_words): a reciprocal unit is written 1/s/m^2 for "
-    "1/(s/m^2) (it reads 1/(s m^2)), and (R/A) x1 is said to have units 1/m^3/s (s/m^3)",
-)
+def test_a_missing_capacitor_term_in_a_state_equation_is_named_by_its_element() -> None:
+    [_, second] = _results("rlc_vc", state=["x1' = x2/C", "x2' = (v_s - R*x2)/L"])
+    assert [f.message for f in second.faults] == ["the capacitor C (C) term -x1/L is missing"]
+
+
 def test_a_reciprocal_unit_is_written_with_parentheses() -> None:
+    # 1/s/m^2 would read 1/(s m^2): the reciprocal of s/m^2 is 1/(s/m^2).
     [ode] = _results("tank_laminar", ode=["A*h_T1' + R*h_T1 = q_in"])
-    units = [f.message for f in ode.faults if f.kind == "units"]
-    assert units and all("1/s/m^2" not in m and "1/m^3/s" not in m for m in units), units
+    assert [f.message for f in ode.faults] == [
+        "wrong coefficient on the laminar resistance R1 (R) term (h_T1): R where 1/R is expected",
+        "dimensionally inconsistent: R h_T1 has units s/m, not m^3/s: R is in s/m^2 where "
+        "1/(s/m^2) (m^2/s) is needed",
+    ]
+    [state] = _results("tank_laminar", state=["x1' = (q_in - R*x1)/A"])
+    assert [f.message for f in state.faults] == [
+        "wrong coefficient on the laminar resistance R1 (R) term (x1): -R/A where -1/(A R) is "
+        "expected",
+        "dimensionally inconsistent: (R/A) x1 has units 1/(m^3/s) (s/m^3), not m/s",
+    ]
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="check/read: Leibniz's second derivative in plain text, d^2z_b/dt^2, is an error "
-    "that asks for a '*' between 2 and z_b (dz_b/dt and LaTeX's \\frac{d^2 z_b}{dt^2} are read)",
-)
 def test_a_plain_second_derivative_in_leibniz_notation_is_read() -> None:
     results = _results(
         "quarter_car_road",
@@ -115,33 +124,48 @@ def test_a_plain_second_derivative_in_leibniz_notation_is_read() -> None:
             "m*d^2z_w/dt^2 + c*(dz_w/dt - dz_b/dt) + k*(z_w - z_b) + k_t*(z_w - r) = 0",
         ],
     )
-    assert [r.verdict for r in results] == ["correct", "correct"]
+    assert [(r.verdict, r.message) for r in results] == [
+        ("correct", "correct: matches the model's equation"),
+        ("correct", "correct: the model's equation with its terms rearranged"),
+    ]
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="check/read (parse.py): a name in the wrong case is suggested its case twin only when "
-    "the parser suggested nothing; z_B gets the parser's closer spelling, 'did you mean z_w?'",
-)
+def test_an_error_after_a_leibniz_derivative_is_placed_in_the_answer_as_written() -> None:
+    [ode] = _results("quarter_car_road", ode=["M*d^2z_q/dt^2 + k*(z_b - z_w) = 0"])
+    assert ode.message == "--ode:1:6: error: unknown name 'z_q'; did you mean 'z_w'?"
+    [ode] = _results("quarter_car_road", ode=["M*d^2z_b/dt^2 + k*(z_b - z_w = 0"])
+    assert ode.message == "--ode:1:33: error: expected ')', found end of input"
+
+
 def test_a_name_in_the_wrong_case_suggests_its_case_twin() -> None:
     [ode] = _results("quarter_car_road", ode=["M*z_B'' + c*(z_b' - z_w') + k*(z_b - z_w) = 0"])
-    assert ode.message.startswith("--ode:1:3: error: unknown name 'z_B'; did you mean 'z_b'?")
+    assert ode.message == (
+        "--ode:1:3: error: unknown name 'z_B'; did you mean 'z_b'? The model's coordinates are "
+        "z_b, z_w; its parameters and inputs are M, m, k, c, k_t, r (its states are x1, x2, x3, x4)"
+    )
+    # A misspelling that is no case twin keeps the parser's closest spelling.
+    [ode] = _results("quarter_car_road", ode=["M*z_q'' + c*(z_b' - z_w') + k*(z_b - z_w) = 0"])
+    assert ode.message == "--ode:1:3: error: unknown name 'z_q'; did you mean 'z_w'?"
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="check/read: state equations written in the spec's own state variables by their "
-    "names (v_C' = i_L/C where x1 = v_C, x2 = i_L; h_T1' = ... where x1 = h_T1), as Nise writes "
-    "them, are wrong: 'a state equation gives exactly one state derivative, as in x2' = ...; "
-    "yours has none'",
-)
 @pytest.mark.parametrize(
     "spec, states",
     [
         ("rlc_vc", ["v_C' = i_L/C", "i_L' = (v_s - v_C - R*i_L)/L"]),
+        ("rlc_vc", ["i_L' = (v_s - v_C - R*i_L)/L", "v_C' = i_L/C"]),
         ("tank_laminar", ["h_T1' = (q_in - h_T1/R)/A"]),
     ],
 )
 def test_state_equations_in_the_state_variables_names_are_right(spec, states) -> None:
+    # Nise's v_C' = i_L/C where the spec's states are x1 = v_C, x2 = i_L: the spec's states.
     results = _results(spec, state=states)
-    assert [r.verdict for r in results] == ["correct"] * len(states)
+    assert [(r.verdict, r.message) for r in results] == [("correct", "correct")] * len(states)
+
+
+def test_a_wrong_state_equation_in_the_state_variables_names_names_its_fault() -> None:
+    [ode] = _results("tank_laminar", state=["h_T1' = (q_in - h_T1)/A"])
+    assert [f.message for f in ode.faults] == [
+        "wrong coefficient on the laminar resistance R1 (R) term (h_T1): -1/A where -1/(A R) "
+        "is expected",
+        "dimensionally inconsistent: h_T1/A has units 1/m, not m/s",
+    ]

@@ -5,6 +5,7 @@ Every error is placed at the answer's own location, with a caret under the offen
 
 from __future__ import annotations
 
+import re
 from collections.abc import Iterable
 
 import sympy
@@ -29,13 +30,25 @@ def located(error: ExprError, loc: Location) -> ExprError:
     return placed
 
 
+# Leibniz's d^2x/dt^2 in plain text (the parser reads d^2x as d^(2 x), and d2x/dt2): x''.
+_LEIBNIZ = re.compile(r"\bd\^([2-9])\s*([A-Za-z][A-Za-z0-9_]*)\s*/\s*dt\^\1\b")
+
+
+def _leibniz(match: re.Match[str]) -> str:
+    """d^2x/dt^2 as x'', the name in its own columns and padded to the length written, so that
+    an error's column is the answer's."""
+    lead = match.start(2) - match.start()
+    return (" " * lead + match[2] + "'" * int(match[1])).ljust(len(match[0]))
+
+
 def tree(answer: Answer, known: Iterable[str], form: str, text: str | None = None) -> Node:
     source = answer.text if text is None else text
     try:
         if answer.latex:
             return parse_latex(source, known, form)
-        return parse(source, form)
+        return parse(_LEIBNIZ.sub(_leibniz, source), form)
     except ExprError as error:
+        error.source = source  # the answer as written (d^2x/dt^2 is read as x'')
         raise located(error, answer.loc) from None
 
 
@@ -66,27 +79,14 @@ def _for_student(
     error: ExprError, answer: Answer, ref: Reference, namespace: Namespace
 ) -> ExprError:
     """An unknown name in a student's answer: name the model's variables instead of the
-    parser's advice to declare it in the spec (the student cannot change the spec)."""
+    parser's advice to declare it in the spec (the student cannot change the spec), and a name
+    in the wrong case its twin whatever the parser suggested."""
     message = error.message
-    if (
-        answer.from_spec
-        or not message.startswith("unknown name '")
-        or "declare it in the spec" not in message
-    ):
+    if answer.from_spec or not message.startswith("unknown name '"):
         return error
     name = message.split("'")[1]
-    # Names to type, in text whatever the answer's notation (K_e reads as Ke, not \mathit{Ke}).
-    unknowns = [display_name(u) for u in ref.model.derivation.unknowns]
-    states = [s.name for s in ref.model.state_space.states]
-    coordinates = (
-        f"the model's coordinate is {unknowns[0]}"
-        if len(unknowns) == 1
-        else f"the model's coordinates are {', '.join(unknowns)}"
-    )
     spec = ref.model.spec
-    others = [display_name(q.name) for q in (*spec.parameters, *spec.inputs, *spec.disturbances)]
-    if others:
-        coordinates += f"; its parameters and inputs are {', '.join(others)}"
+    states = [s.name for s in ref.model.state_space.states]
     # States the answer names itself (z1' = z2, or --states "z1=q, ..."): those it may use.
     own = [
         n
@@ -100,7 +100,20 @@ def _for_student(
         also = f" (its states are {', '.join(states)})" if states else ""
     names = [*ref.model.derivation.unknowns, *states]
     names += [q.name for q in (*spec.parameters, *spec.inputs, *spec.disturbances)]
+    # A name in the wrong case (z_B) is its twin (z_b), before the parser's closer spelling.
     twin = next((n for n in names if n != name and n.lower() == name.lower()), None)
+    if "declare it in the spec" not in message and twin is None:
+        return error
+    # Names to type, in text whatever the answer's notation (K_e reads as Ke, not \mathit{Ke}).
+    unknowns = [display_name(u) for u in ref.model.derivation.unknowns]
+    coordinates = (
+        f"the model's coordinate is {unknowns[0]}"
+        if len(unknowns) == 1
+        else f"the model's coordinates are {', '.join(unknowns)}"
+    )
+    others = [display_name(q.name) for q in (*spec.parameters, *spec.inputs, *spec.disturbances)]
+    if others:
+        coordinates += f"; its parameters and inputs are {', '.join(others)}"
     said = (
         f"unknown name '{name}'; did you mean '{display_name(twin)}'? {coordinates[0].upper()}"
         f"{coordinates[1:]}"
