@@ -57,13 +57,13 @@ def test_float_coefficients_with_a_repeated_root() -> None:
 
 def test_equilibria_with_float_values_and_a_double_eigenvalue() -> None:
     """1.0 for every R and C gives (s + 1)^2 with float coefficients: the stability search
-    raised NoConvergence (exit 3)."""
+    raised NoConvergence (exit 3), and nroots alone gave -1 - 2.7e-12j, -1 + 2.9e-13j."""
     values = [x for p in ("R1", "R2", "C1", "C2") for x in ("--set", f"{p}=1.0")]
     result = cli("linearize", model("sallen_key_lowpass"), "--equilibria", *values)
     assert result.exit_code == 0, result.stderr
     assert result.stdout.splitlines()[2:4] == [
         "1. v_Ca = 0, v_Cb = 0: asymptotically stable",
-        "   eigenvalues: the roots of 1.0 s^2 + 2.0 s + 1.0",
+        "   eigenvalues: -1, -1",
     ]
 
 
@@ -181,6 +181,5 @@ def test_a_float_past_a_double_prints_its_digits() -> None:
     assert float_latex(float_text(big)) == r"10 \cdot 10^{607}"
     result = cli("derive", model("mass_spring_damper"), "--set", "k=1e308", "--set", "m=1e-300")
     assert (
-        "    x2' = -1.0e+608 x1 - 9.999999999999999e+299 b x2 + 9.999999999999999e+299 u + "
-        "9.999999999999999e+299 d" in result.stdout.splitlines()
+        "    x2' = -1.0e+608 x1 - 1e+300 b x2 + 1e+300 u + 1e+300 d" in result.stdout.splitlines()
     )

@@ -231,8 +231,10 @@ def same_value(parsed: sympy.Expr, value: sympy.Expr) -> bool:
         point.update(
             {f: sympy.Rational(rng.randint(1, 40), 7) for f in functions if f.args == (symbols.t,)}
         )
-        a, b = complex(parsed.xreplace(point).evalf()), complex(value.xreplace(point).evalf())
-        if abs(a - b) > 1e-9 * max(1.0, abs(a)):
+        difference = (parsed.xreplace(point) - value.xreplace(point)).evalf()
+        scale = parsed.xreplace(point).evalf()
+        # Compared in sympy's numbers: exp(exp(pi - q)) at a point overflows a complex.
+        if abs(difference) > sympy.Float(1e-9) * sympy.Max(1, abs(scale)):
             return False
     return True
 

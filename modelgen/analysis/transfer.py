@@ -348,15 +348,15 @@ def lowest_terms(
 # when it leads with an integer and its fractions stay this small; else a monic denominator
 # (512/(s^6 + 6 s^5 + ...), not 64/(s^6/8 + ...)) while its fractions do; past that, integer
 # coefficients sharing no factor (1/(3375 s^6 + ...), not 1/125/(27 s^6 + ...)).
-MAX_SHOWN_DENOMINATOR = 100
+MAX_SHOWN_DENOMINATOR = 10
 
 
 def integer_coefficients(top: sympy.Poly, bottom: sympy.Poly) -> tuple[sympy.Poly, sympy.Poly]:
     """top/bottom as the model's scale writes it, or scaled by one rational, when every
     coefficient is a rational number: as it is when the denominator leads with an integer and
-    no coefficient has a denominator past MAX_SHOWN_DENOMINATOR, else to a monic denominator when that has none, else so that every
-    coefficient is an integer and they share no factor; as they are otherwise (a symbolic
-    ratio keeps the model's own scale)."""
+    no coefficient has a denominator past MAX_SHOWN_DENOMINATOR; else to a monic denominator
+    when that has none; else so that every coefficient is an integer and they share no factor.
+    As they are otherwise (a symbolic ratio keeps the model's own scale)."""
     coefficients = [*top.all_coeffs(), *bottom.all_coeffs()]
     if not all(c.is_Rational for c in coefficients):
         return top, bottom

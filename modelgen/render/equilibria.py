@@ -11,6 +11,7 @@ from sympy import default_sort_key as sort_key
 from modelgen.analysis.equilibria import Equilibrium, EquilibriumSearch
 from modelgen.analysis.linearize import floats_held
 from modelgen.analysis.model import Model
+from modelgen.analysis.numeric_roots import numeric_roots
 from modelgen.analysis.stability import Eigenvalues, S
 from modelgen.analysis.terms import Term, join_terms
 from modelgen.expr.printer import SyntaxPrinter, to_text
@@ -41,9 +42,12 @@ def eigenvalue_texts(found: Eigenvalues, show: SyntaxPrinter) -> list[str]:
             text = f"the {value} roots of det(sI - A)"
         else:
             assert isinstance(value, sympy.Poly)
-            if all(c.is_number for c in value.all_coeffs()) and value.has(sympy.Float):
-                # A spec's decimals: the roots as decimals, as tf's poles are.
-                text = ", ".join(root_text(r, show) for r in sorted(value.nroots(), key=sort_key))
+            numeric = all(c.is_number for c in value.all_coeffs()) and value.has(sympy.Float)
+            # A spec's decimals: the roots as decimals, as tf's poles are (repeated roots by
+            # square-free factors: nroots alone leaves -1 ± 1e-12j for (s + 1)^2).
+            roots = numeric_roots(value, 15) if numeric else None
+            if roots is not None:
+                text = ", ".join(root_text(r, show) for r in sorted(roots, key=sort_key))
             else:
                 terms = [Term(_factored(c), S**k) for (k,), c in value.terms() if c != 0]
                 text = f"the roots of {join_terms(terms, show)}"
