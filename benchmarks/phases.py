@@ -34,7 +34,7 @@ def tune_gc() -> None:
     """As the CLI runs (cli/app.guarded): imports frozen, the young generation collected less
     often."""
     gc.freeze()
-    gc.set_threshold(50_000, 20, 100)
+    gc.set_threshold(100_000, 50, 1000)
 
 
 def measure(n: int, general: bool = False) -> dict[str, float]:

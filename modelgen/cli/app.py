@@ -196,10 +196,11 @@ def guarded(action: Callable[[], int | None], seconds: float | None = None) -> N
 
     forget_inputs()
     # A run builds many small, long-lived objects (tree nodes, sympy terms): freeze what the
-    # imports made and collect the young generation less often, or the collector's full passes
-    # make a 10,000-body chain 20 % slower and its growth superlinear (benchmarks/phases.py).
+    # imports made and collect the young and middle generations less often, or the collector's
+    # full passes make a 10,000-body chain 20 % slower and the spec pass grow as N^1.16 (N^1.06
+    # with these thresholds, benchmarks/phases.py; the 10,000-body run stays under 500 MB).
     gc.freeze()
-    gc.set_threshold(50_000, 20, 100)
+    gc.set_threshold(100_000, 50, 1000)
     try:
         # A time limit and memory cap (MODELGEN_TIME_LIMIT, MODELGEN_MEMORY_LIMIT_MB): no input
         # may hang a run or exhaust the machine.
