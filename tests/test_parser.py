@@ -331,3 +331,14 @@ def test_round_trip_display(value: sympy.Expr) -> None:
 def test_float_zero_to_power_zero_is_one(text: str, expected: int) -> None:
     # 0^0 is 1 by sympy's convention, whether the zero is written 0 or 0.0.
     assert expr(text) == expected
+
+
+def test_nodes_walks_every_node_before_its_children() -> None:
+    from modelgen.expr.syntax import Name, Num, nodes, parse
+
+    tree = parse("-(q + 2) * sin(u) = k", "equation")
+    walked = list(nodes(tree))
+    assert walked[0] is tree
+    assert [n.name for n in walked if isinstance(n, Name)] == ["k", "u", "q"]
+    assert [n.text for n in walked if isinstance(n, Num)] == ["2"]
+    assert len(walked) == 9  # =, *, -, +, q, 2, sin, u, k

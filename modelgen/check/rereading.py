@@ -15,7 +15,7 @@ from modelgen.check.read.parse import tree
 from modelgen.check.reference import Reference
 from modelgen.check.verdict import WRONG, Fault, Result, joined
 from modelgen.errors import ExprError, ModelgenError
-from modelgen.expr.syntax import Binary, Call, Equation, Matrix, Name, Node, Unary
+from modelgen.expr.syntax import Name, nodes
 
 Grade = Callable[[Submission], tuple[Result, ...]]
 # How the corrected answer was read is not said: the student did not write it.
@@ -95,21 +95,11 @@ def _quantity_names(ref: Reference, answer: Answer, only: str = "") -> list[Name
     except ExprError:
         return []
     found: list[Name] = []
-    stack: list[Node] = [root]
-    while stack:
-        node = stack.pop()
+    for node in nodes(root):
         if isinstance(node, Name):
             wanted = node.name == only if only else node.name in quantities
             if wanted and answer.text[node.start : node.end] == node.name:
                 found.append(node)
-        elif isinstance(node, Call):
-            stack.extend(node.args)
-        elif isinstance(node, (Binary, Equation)):
-            stack.extend((node.left, node.right))
-        elif isinstance(node, Unary):
-            stack.append(node.operand)
-        elif isinstance(node, Matrix):
-            stack.extend(cell for row in node.rows for cell in row)
     return sorted(found, key=lambda n: n.start)
 
 

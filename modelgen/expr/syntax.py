@@ -17,7 +17,7 @@ from modelgen.expr.tokens import (
     Token,
     tokenize,
 )
-from modelgen.expr.tree import Binary, Call, Equation, Matrix, Name, Node, Num, Unary
+from modelgen.expr.tree import Binary, Call, Equation, Matrix, Name, Node, Num, Unary, nodes
 
 __all__ = [
     "GREEK",
@@ -35,6 +35,7 @@ __all__ = [
     "Parser",
     "Token",
     "Unary",
+    "nodes",
     "parse",
     "tokenize",
 ]

@@ -6,6 +6,7 @@ declared names, so parsing user text never executes anything.
 
 from __future__ import annotations
 
+from collections.abc import Iterator
 from dataclasses import dataclass
 
 
@@ -56,3 +57,19 @@ class Matrix(Node):
     rows: tuple[tuple[Node, ...], ...]
     # How spacing was read where it could be read two ways ([a -b] is two entries).
     readings: tuple[str, ...] = ()
+
+
+def nodes(root: Node) -> Iterator[Node]:
+    """Every node of the tree, each before its children (by a stack: no recursion limit)."""
+    stack: list[Node] = [root]
+    while stack:
+        node = stack.pop()
+        yield node
+        if isinstance(node, Call):
+            stack.extend(node.args)
+        elif isinstance(node, (Binary, Equation)):
+            stack.extend((node.left, node.right))
+        elif isinstance(node, Unary):
+            stack.append(node.operand)
+        elif isinstance(node, Matrix):
+            stack.extend(cell for row in node.rows for cell in row)

@@ -14,7 +14,7 @@ from modelgen.check.read.parse import tree
 from modelgen.check.reference import ModelEquation, Reference, terms_of
 from modelgen.errors import ExprError
 from modelgen.expr import symbols
-from modelgen.expr.syntax import Binary, Call, Equation, Matrix, Name, Node, Num, Unary
+from modelgen.expr.syntax import Name, Num, nodes
 
 
 @dataclass(frozen=True)
@@ -69,22 +69,12 @@ def numbers_used(reading: Reading, answer: Answer) -> list[tuple[str, sympy.Expr
     except ExprError:
         return []
     written = set()
-    stack: list[Node] = [root]
-    while stack:
-        node = stack.pop()
+    for node in nodes(root):
         if isinstance(node, Num):
             try:
                 written.add(abs(sympy.Rational(node.text)))
             except (TypeError, ValueError):
                 continue
-        elif isinstance(node, Call):
-            stack.extend(node.args)
-        elif isinstance(node, (Binary, Equation)):
-            stack.extend((node.left, node.right))
-        elif isinstance(node, Unary):
-            stack.append(node.operand)
-        elif isinstance(node, Matrix):
-            stack.extend(cell for row in node.rows for cell in row)
     return [(name, number) for name, number in reading.values if number in written]
 
 
@@ -99,20 +89,7 @@ def uses_definitions(reading: Reading, answer: Answer) -> bool:
         root = tree(answer, reading.ref.known_names(), _form(answer))
     except ExprError:
         return False
-    stack: list[Node] = [root]
-    while stack:
-        node = stack.pop()
-        if isinstance(node, Name) and node.name in inner:
-            return True
-        if isinstance(node, Call):
-            stack.extend(node.args)
-        elif isinstance(node, (Binary, Equation)):
-            stack.extend((node.left, node.right))
-        elif isinstance(node, Unary):
-            stack.append(node.operand)
-        elif isinstance(node, Matrix):
-            stack.extend(cell for row in node.rows for cell in row)
-    return False
+    return any(isinstance(node, Name) and node.name in inner for node in nodes(root))
 
 
 def note(reading: Reading, answer: Answer) -> str:
@@ -187,9 +164,7 @@ def near_values(reading: Reading, answer: Answer) -> list[NearValue]:
     except ExprError:
         return []
     found: list[NearValue] = []
-    stack: list[Node] = [root]
-    while stack:
-        node = stack.pop()
+    for node in nodes(root):
         if isinstance(node, Num):
             try:
                 number = sympy.Rational(node.text)
@@ -201,14 +176,6 @@ def near_values(reading: Reading, answer: Answer) -> list[NearValue]:
                 if number != value and abs(number - value) <= NEAR * abs(value):
                     found.append(NearValue(name, value, node.text, node.start, node.end))
                     break
-        elif isinstance(node, Call):
-            stack.extend(node.args)
-        elif isinstance(node, (Binary, Equation)):
-            stack.extend((node.left, node.right))
-        elif isinstance(node, Unary):
-            stack.append(node.operand)
-        elif isinstance(node, Matrix):
-            stack.extend(cell for row in node.rows for cell in row)
     return sorted(found, key=lambda n: n.start)
 
 
